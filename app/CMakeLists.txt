@@ -1,0 +1,5 @@
+# app: the tfwb executable. Glue only: parses the command line and calls the layers.
+file(GLOB TFWB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(tfwb ${TFWB_APP_SOURCES})
+target_link_libraries(tfwb PRIVATE tfwb_options tfwb_render tfwb_widgets tfwb_classify CLI11::CLI11
+  opencv_imgcodecs)

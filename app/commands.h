@@ -1,0 +1,10 @@
+#pragma once
+// Each `tfwb` subcommand registers itself on the top-level CLI11 app.
+#include <CLI/CLI.hpp>
+
+namespace tfwb::app {
+
+void add_info_command(CLI::App& app);
+void add_histogram_command(CLI::App& app);
+
+}  // namespace tfwb::app

@@ -1,0 +1,38 @@
+#pragma once
+// Byte-level helpers shared by the loaders and writers: whole-file reads, zlib/gzip,
+// byte order, and atomic writes (temporary file, then rename, so a failure never leaves a
+// half-written file or destroys the old one).
+#include <bit>
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace tfwb {
+
+enum class Endian { Little, Big };
+constexpr Endian host_endian() {
+  return std::endian::native == std::endian::little ? Endian::Little : Endian::Big;
+}
+
+// Throws Error(path, ...) when the file is missing or unreadable.
+std::vector<std::byte> read_file_bytes(const std::filesystem::path& path);
+
+// Inflates gzip or zlib data (auto-detected, concatenated gzip members allowed).
+// `expected_size`, when non-zero, is the size the caller needs; inflating stops there.
+// Throws Error(source, ...) on corrupt or truncated data.
+std::vector<std::byte> inflate_bytes(std::span<const std::byte> compressed, const std::string& source,
+                                     std::size_t expected_size = 0);
+// Deflates into a gzip stream (level 6).
+std::vector<std::byte> gzip_bytes(std::span<const std::byte> data);
+
+// Reverses the byte order of each element_size-byte element in place.
+void swap_byte_order(std::span<std::byte> data, std::size_t element_size);
+
+// Writes `data` to `path` through a temporary file in the same folder and a rename.
+// Throws Error(path, ...) and leaves any existing file untouched on failure.
+void write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> data);
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace tfwb

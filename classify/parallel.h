@@ -1,0 +1,40 @@
+#pragma once
+// A minimal parallel loop over an index range, one contiguous chunk per hardware thread.
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace tfwb {
+
+inline unsigned worker_count() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// Calls body(begin_i, end_i) on disjoint chunks covering [begin, end). Exceptions thrown by a
+// chunk are rethrown (the first one) after all chunks finished.
+template <class Body>
+void parallel_for(std::size_t begin, std::size_t end, Body&& body, std::size_t min_chunk = 1) {
+  const std::size_t n = end > begin ? end - begin : 0;
+  const std::size_t workers = std::min<std::size_t>(worker_count(), std::max<std::size_t>(1, n / std::max<std::size_t>(min_chunk, 1)));
+  if (workers <= 1) {
+    if (n) body(begin, end);
+    return;
+  }
+  std::vector<std::thread> threads;
+  std::vector<std::exception_ptr> errors(workers);
+  for (std::size_t w = 0; w < workers; ++w) {
+    const std::size_t lo = begin + n * w / workers, hi = begin + n * (w + 1) / workers;
+    threads.emplace_back([&, w, lo, hi] {
+      try {
+        body(lo, hi);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace tfwb

@@ -1,0 +1,19 @@
+# One GoogleTest executable per test file, so a test file reads as one specification.
+include(GoogleTest)
+find_program(TFWB_TEEM_UNU NAMES teem-unu unu)
+
+file(GLOB TFWB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS TFWB_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE tfwb_options tfwb_render tfwb_widgets tfwb_classify
+    GTest::gtest_main opencv_imgcodecs)
+  target_compile_definitions(${name} PRIVATE
+    TFWB_SHARED_DATA_DIR="${TFWB_SHARED_DATA_DIR}"
+    TFWB_TEEM_UNU="${TFWB_TEEM_UNU}"
+    TFWB_TFWB_EXE="$<TARGET_FILE:tfwb>"
+    TFWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} tfwb)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
