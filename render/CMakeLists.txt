@@ -14,4 +14,5 @@ add_custom_command(
 
 add_library(tfwb_render STATIC ${TFWB_RENDER_SOURCES} ${TFWB_SHADER_CPP})
 target_link_libraries(tfwb_render PUBLIC tfwb_classify
-  PRIVATE tfwb_options PkgConfig::OSMESA glfw glm::glm opencv_imgcodecs)
+  PUBLIC glm::glm
+  PRIVATE tfwb_options PkgConfig::OSMESA glfw opencv_imgcodecs)

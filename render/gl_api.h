@@ -36,7 +36,7 @@ namespace tfwb {
   X(CreateProgram, CREATEPROGRAM) X(AttachShader, ATTACHSHADER) X(LinkProgram, LINKPROGRAM)          \
   X(GetProgramiv, GETPROGRAMIV) X(GetProgramInfoLog, GETPROGRAMINFOLOG)                              \
   X(DeleteProgram, DELETEPROGRAM) X(UseProgram, USEPROGRAM) X(GetUniformLocation, GETUNIFORMLOCATION) \
-  X(ProgramUniform1i, PROGRAMUNIFORM1I) X(ProgramUniform1f, PROGRAMUNIFORM1F)                        \
+  X(ProgramUniform1i, PROGRAMUNIFORM1I) X(ProgramUniform1f, PROGRAMUNIFORM1F) X(ProgramUniform2f, PROGRAMUNIFORM2F)                        \
   X(ProgramUniform3f, PROGRAMUNIFORM3F) X(ProgramUniform4f, PROGRAMUNIFORM4F)                        \
   X(ProgramUniformMatrix4fv, PROGRAMUNIFORMMATRIX4FV)
 

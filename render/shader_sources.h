@@ -4,7 +4,7 @@
 
 namespace tfwb {
 
-// The text of render/shaders/<name> (for example "slice.vert"); throws std::logic_error for an
+// The text of render/shaders/<name> (for example "slice.frag.glsl"); throws std::logic_error for an
 // unknown name (a programming error, never user input).
 std::string_view shader_source(std::string_view name);
 

@@ -1,0 +1,61 @@
+#pragma once
+// The camera every image of tfwb shares, GL renderer and CPU reference alike: it orbits the
+// volume's box centre, looks at it, and frames the box's bounding sphere. World space is the
+// volume's physical space in mm with the box centred at the origin.
+//
+// Direction to the eye: (cos E cos A, cos E sin A, sin E) for azimuth A and elevation E; the
+// image's up is world +z (world +y when looking along z). Zoom 1 fits the bounding sphere into
+// the smaller image side; zoom Z magnifies Z times.
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+
+namespace tfwb {
+
+enum class Projection { Orthographic, Perspective };
+
+struct CameraSpec {
+  double azimuth_deg = 30.0;
+  double elevation_deg = 20.0;
+  double zoom = 1.0;
+  Projection projection = Projection::Orthographic;
+  double fov_deg = 30.0;  // perspective: full opening angle across the smaller image side
+};
+
+// "+x" "-x" "+y" "-y" "+z" "-z": the camera on that side of the volume looking at its centre
+// ("+x" is azimuth 0, elevation 0). Empty for anything else.
+std::optional<CameraSpec> axis_view(const std::string& name);
+
+struct Ray {
+  glm::dvec3 origin;
+  glm::dvec3 direction;  // unit
+};
+
+// The camera placed for a box of `box_extent_mm` and an image of width x height pixels.
+struct CameraFrame {
+  Projection projection = Projection::Orthographic;
+  glm::dvec3 eye{0.0};
+  glm::dvec3 forward{0.0, 0.0, -1.0};  // unit, from the eye into the scene
+  glm::dvec3 right{1.0, 0.0, 0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  // Half the image plane: in mm (orthographic) or as tangents of the half angles (perspective).
+  double half_width = 1.0;
+  double half_height = 1.0;
+  double near_mm = 0.1;
+  double far_mm = 10.0;
+  int width = 1;
+  int height = 1;
+
+  glm::dmat4 view() const;        // world -> eye (OpenGL convention, looking down -z)
+  glm::dmat4 projection_matrix() const;  // eye -> clip
+  // The ray through image position (x, y) in pixels: pixel (i, j) has its centre at
+  // (i + 0.5, j + 0.5), row 0 at the top (as RgbaImage stores it).
+  Ray ray(double x, double y) const;
+};
+
+// Throws std::invalid_argument for a zoom that is not positive, a field of view outside
+// (0, 170) degrees, or a size that is not positive.
+CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, int width, int height);
+
+}  // namespace tfwb

@@ -1,0 +1,59 @@
+#pragma once
+// What one image is made of besides the data: mode, shading, camera, image size, slice rate.
+// Shared by the slice renderer and the CPU reference integrator.
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+
+#include "render/camera.h"
+
+namespace tfwb {
+
+enum class RenderMode {
+  Post,      // post-classification: interpolate s, then look up the TF (1D or 2D)
+  Preint,    // pre-integrated slabs: (front s, back s) -> pre-integrated table (1D TF only)
+  Preclass,  // pre-classification: TF at the voxels, then interpolate RGBA (for comparison)
+  Mip,       // maximum intensity projection of s, grey
+  Iso,       // shaded opaque iso-surface s = iso_value, found in slabs between slices
+};
+const char* mode_name(RenderMode mode);
+std::optional<RenderMode> parse_mode(const std::string& name);
+
+// Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
+// direction fixed relative to the camera (a head light from the upper left).
+struct Lighting {
+  double ambient = 0.2;
+  double diffuse = 0.6;
+  double specular = 0.2;
+  double shininess = 32.0;
+  glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // x right, y up, z toward the viewer; normalized on use
+};
+
+struct RenderSettings {
+  RenderMode mode = RenderMode::Post;
+  bool shading = false;
+  CameraSpec camera;
+  int width = 256;
+  int height = 256;
+  // Slice spacing = smallest voxel spacing / slices_per_voxel, unless slice_count > 0, which
+  // spreads that many slices over the box's depth range along the viewing axis.
+  double slices_per_voxel = 1.0;
+  int slice_count = 0;
+  double iso_value = 0.5;                 // Iso: the surface s = iso_value (s in [0, 1])
+  glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
+  Lighting lighting;
+};
+
+// What a mode reads besides the scalar texture and the TF, so a scene computes only that.
+struct SceneNeeds {
+  bool gradients = false;          // shading, 2D TF (g axis), iso normals
+  bool preintegration_table = false;
+};
+SceneNeeds scene_needs(const RenderSettings& settings, bool tf_is_2d);
+
+// The slice spacing in mm for a box of `extent_mm`, voxels of `spacing_mm` and the camera of
+// `settings`. Throws std::invalid_argument for a slice rate or count that is not positive.
+double slice_spacing_mm(const RenderSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
+
+}  // namespace tfwb

@@ -1,0 +1,48 @@
+#include "render/scene_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "classify/parallel.h"
+
+namespace tfwb {
+
+ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {
+  ScalarField field;
+  field.dims = volume.dims();
+  field.spacing_mm = {volume.spacing_mm()[0], volume.spacing_mm()[1], volume.spacing_mm()[2]};
+  field.s.resize(volume.voxel_count());
+  parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const float s = window.normalize(volume.value(i));
+      field.s[i] = std::isnan(s) ? 0.f : s;  // a NaN voxel is treated as empty space
+    }
+  }, 1 << 16);
+  return field;
+}
+
+double ScalarField::min_spacing_mm() const { return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}); }
+
+GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients,
+                                            double g_max) {
+  if (!(g_max > 0.0) || !std::isfinite(g_max)) throw std::invalid_argument("g_max must be positive and finite");
+  if (gradients.size() != dims[0] * dims[1] * dims[2])
+    throw std::invalid_argument("gradient count does not match the volume's dimensions");
+  GradientVolume out;
+  out.dims = dims;
+  out.g_max = g_max;
+  out.texels.resize(gradients.size());
+  const float inv = static_cast<float>(1.0 / g_max);
+  parallel_for(0, gradients.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      std::array<float, 4> t{};
+      for (int c = 0; c < 3; ++c) t[c] = std::isfinite(gradients[i][c]) ? gradients[i][c] * inv : 0.f;
+      t[3] = std::min(1.f, std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
+      out.texels[i] = t;
+    }
+  }, 1 << 16);
+  return out;
+}
+
+}  // namespace tfwb

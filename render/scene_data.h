@@ -1,0 +1,63 @@
+#pragma once
+// The sampled fields both renderers read, in the exact form the GL textures hold, so the slice
+// renderer and the CPU reference see the same numbers:
+//   ScalarField    s in [0, 1] per voxel (the volume through its value window)
+//   GradientVolume per voxel grad f / g_max (physical units) and g = min(|grad f| / g_max, 1)
+//   PreintegrationTexture  pre-integrated (C, alpha) per (s_front, s_back) for one slab length
+// Voxel centres sit at (i + 1/2) spacing inside the box [0, dims * spacing]; world space centres
+// that box at the origin, and sampling clamps to the outermost voxel centres (GL_CLAMP_TO_EDGE).
+#include <glm/glm.hpp>
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "classify/gradient.h"
+#include "classify/tf_table.h"
+#include "classify/volume.h"
+
+namespace tfwb {
+
+struct ScalarField {
+  Dims dims{};
+  glm::dvec3 spacing_mm{1.0};
+  std::vector<float> s;  // x fastest
+
+  static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
+  glm::dvec3 extent_mm() const {
+    return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z};
+  }
+  double min_spacing_mm() const;
+};
+
+struct GradientVolume {
+  Dims dims{};
+  double g_max = 1.0;                       // data units per mm that map to g = 1
+  std::vector<std::array<float, 4>> texels;  // (grad f / g_max, min(|grad f| / g_max, 1))
+
+  // Throws std::invalid_argument when g_max is not positive or the sizes disagree.
+  static GradientVolume from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients, double g_max);
+  static GradientVolume from_field(const GradientField& field, double g_max) {
+    return from_vectors(field.dims(), field.vectors(), g_max);
+  }
+};
+
+// Pre-integrated slabs of one length: entry (i_front, i_back) at rgba[4 (i_front + size i_back)],
+// s_i = i / (size - 1) as in TfTable1D; colour associated (premultiplied), alpha for the slab.
+struct PreintegrationTexture {
+  std::size_t size = 0;
+  double segment_length_mm = 1.0;
+  std::vector<float> rgba;
+};
+
+// What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of
+// tf_1d, tf_2d is set.
+struct SceneData {
+  const ScalarField* volume = nullptr;
+  const GradientVolume* gradients = nullptr;
+  const TfTable1D* tf_1d = nullptr;
+  const TfTable2D* tf_2d = nullptr;
+  const PreintegrationTexture* preintegration = nullptr;
+};
+
+}  // namespace tfwb

@@ -1,0 +1,60 @@
+#pragma once
+// The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
+// back to front into a float target (seed ch. 5-6), in the modes of RenderMode. Textures are
+// uploaded by the set_* calls and kept until replaced; a frame uploads only its slice polygons.
+#include <memory>
+
+#include "render/image.h"
+#include "render/render_settings.h"
+#include "render/scene_data.h"
+
+namespace tfwb {
+
+class GlContext;
+class RenderTarget;
+
+struct FrameInfo {
+  int slice_count = 0;
+  double slice_spacing_mm = 0.0;
+};
+
+class SliceRenderer {
+ public:
+  // `context` must outlive the renderer and be current whenever it is used.
+  explicit SliceRenderer(GlContext& context);
+  ~SliceRenderer();
+  SliceRenderer(const SliceRenderer&) = delete;
+  SliceRenderer& operator=(const SliceRenderer&) = delete;
+
+  void set_volume(const ScalarField& volume);
+  void set_gradients(const GradientVolume& gradients);
+  void set_transfer_function(const TfTable1D& tf);
+  void set_transfer_function(const TfTable2D& tf);
+  void set_preintegration(const PreintegrationTexture& table);
+  // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
+  void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
+
+  // Draws one frame into the renderer's target (sized to the settings). Throws
+  // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
+  // a pre-integration table for another slab length, preint with a 2D TF).
+  FrameInfo draw(const RenderSettings& settings);
+  // Waits until the GL has finished drawing (glFinish), for timing.
+  void finish();
+  // The last frame, premultiplied RGBA over transparent black.
+  RgbaImage read() const;
+  RgbaImage render(const RenderSettings& settings) {
+    draw(settings);
+    return read();
+  }
+  const RenderTarget& target() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
+// pre-integration table and pre-classified voxels only where the mode uses them.
+void load_scene(SliceRenderer& renderer, const SceneData& scene, const RenderSettings& settings);
+
+}  // namespace tfwb

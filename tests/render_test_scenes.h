@@ -1,0 +1,61 @@
+#pragma once
+// Small scenes built in code for the render and reference tests.
+#include <cmath>
+
+#include "render/scene_data.h"
+
+namespace tfwb::test {
+
+// Every voxel has the same s.
+inline ScalarField homogeneous_field(Dims dims, double s, glm::dvec3 spacing = glm::dvec3(1.0)) {
+  ScalarField f;
+  f.dims = dims;
+  f.spacing_mm = spacing;
+  f.s.assign(dims[0] * dims[1] * dims[2], static_cast<float>(s));
+  return f;
+}
+
+// A constant TF: colour c and opacity alpha (for l0) everywhere.
+inline TfTable1D constant_tf(float alpha, std::array<float, 3> c, double l0 = 1.0, std::size_t n = 2) {
+  TfTable1D tf;
+  tf.l0 = l0;
+  tf.entries.resize(n);
+  for (auto& e : tf.entries) {
+    e.color = c;
+    e.alpha = alpha;
+  }
+  return tf;
+}
+
+// A ramp TF: opacity rising linearly from 0 at s = lo to `alpha` at s = hi, colour from blue to
+// orange along s; n entries.
+inline TfTable1D ramp_tf(double lo, double hi, float alpha, std::size_t n = 256, double l0 = 1.0) {
+  TfTable1D tf;
+  tf.l0 = l0;
+  tf.entries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
+    const double t = std::clamp((s - lo) / (hi - lo), 0.0, 1.0);
+    tf.entries[i].alpha = static_cast<float>(alpha * t);
+    tf.entries[i].color = {static_cast<float>(0.2 + 0.8 * s), static_cast<float>(0.3 + 0.4 * s), static_cast<float>(1.0 - 0.8 * s)};
+  }
+  return tf;
+}
+
+// A smooth blob: s = exp(-|p|^2 / (2 sigma^2)) with p in [-1, 1]^3 over the volume.
+inline ScalarField blob_field(std::size_t n, double sigma = 0.35, glm::dvec3 spacing = glm::dvec3(1.0)) {
+  ScalarField f;
+  f.dims = {n, n, n};
+  f.spacing_mm = spacing;
+  f.s.resize(n * n * n);
+  for (std::size_t z = 0; z < n; ++z)
+    for (std::size_t y = 0; y < n; ++y)
+      for (std::size_t x = 0; x < n; ++x) {
+        auto c = [&](std::size_t i) { return -1.0 + 2.0 * (static_cast<double>(i) + 0.5) / static_cast<double>(n); };
+        const double r2 = c(x) * c(x) + c(y) * c(y) + c(z) * c(z);
+        f.s[x + n * (y + n * z)] = static_cast<float>(std::exp(-r2 / (2.0 * sigma * sigma)));
+      }
+  return f;
+}
+
+}  // namespace tfwb::test

@@ -1,0 +1,138 @@
+// Camera model and view-aligned slice proxy geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/slice_geometry.h"
+
+namespace tfwb {
+namespace {
+
+double polygon_area(const std::vector<glm::dvec3>& p) {
+  glm::dvec3 sum(0.0);
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) sum += glm::cross(p[i] - p[0], p[i + 1] - p[0]);
+  return 0.5 * glm::length(sum);
+}
+
+TEST(SliceGeometry, AxisPlaneCutsAFaceSizedRectangle) {
+  const glm::dvec3 extent(4.0, 6.0, 10.0);
+  const auto p = box_plane_polygon(extent, {0, 0, 1}, 1.25);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_NEAR(polygon_area(p), 24.0, 1e-12);
+  for (const auto& v : p) EXPECT_NEAR(v.z, 1.25, 1e-12);
+  EXPECT_TRUE(box_plane_polygon(extent, {0, 0, 1}, 5.01).empty());
+}
+
+TEST(SliceGeometry, DiagonalPlaneThroughTheCentreIsARegularHexagon) {
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 1, 1));
+  const auto p = box_plane_polygon(glm::dvec3(2.0), axis, 0.0);
+  ASSERT_EQ(p.size(), 6u);
+  // Side sqrt(2) for the cube [-1, 1]^3: area 3 sqrt(3) / 2 * 2.
+  EXPECT_NEAR(polygon_area(p), 3.0 * std::sqrt(3.0), 1e-12);
+  // Ordered around the polygon: consecutive edges turn the same way.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % p.size()];
+    const auto& c = p[(i + 2) % p.size()];
+    EXPECT_GT(glm::dot(glm::cross(b - a, c - b), axis), 0.0);
+    EXPECT_NEAR(glm::length(b - a), std::sqrt(2.0), 1e-12);
+  }
+}
+
+TEST(SliceGeometry, PlaneThroughACornerGivesNoDuplicateVertices) {
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 1, 1));
+  // d of corner (1, 1, -1) is 1 / sqrt(3).
+  const auto p = box_plane_polygon(glm::dvec3(2.0), axis, 1.0 / std::sqrt(3.0));
+  EXPECT_EQ(p.size(), 3u);
+}
+
+TEST(SliceGeometry, StackCoversTheDepthRangeBackToFront) {
+  const glm::dvec3 extent(32.0, 32.0, 32.0);
+  const SliceStack stack = view_aligned_slices(extent, {0, 0, 1}, 0.5);
+  ASSERT_EQ(stack.depths.size(), 64u);
+  EXPECT_DOUBLE_EQ(stack.depths.front(), -16.0 + 0.25);
+  EXPECT_DOUBLE_EQ(stack.depths.back(), 16.0 - 0.25);
+  for (std::size_t i = 1; i < stack.depths.size(); ++i) EXPECT_NEAR(stack.depths[i] - stack.depths[i - 1], 0.5, 1e-12);
+  EXPECT_EQ(slice_triangles(stack).size(), 64u * 2u * 9u);
+  EXPECT_THROW(view_aligned_slices(extent, {0, 0, 1}, 0.0), std::invalid_argument);
+  EXPECT_THROW(view_aligned_slices(extent, {0, 0, 1}, 1e-4), std::invalid_argument);
+}
+
+TEST(SliceGeometry, SliceVolumeMatchesTheBoxForAnyAxis) {
+  // Sum of polygon area x spacing converges to the box volume.
+  const glm::dvec3 extent(20.0, 14.0, 9.0);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, -0.8, 0.52));
+  const SliceStack stack = view_aligned_slices(extent, axis, 0.05);
+  double volume = 0.0;
+  for (const auto& p : stack.polygons) volume += polygon_area(p) * stack.spacing_mm;
+  EXPECT_NEAR(volume / (20.0 * 14.0 * 9.0), 1.0, 1e-3);
+}
+
+TEST(Camera, AxisViewsLookAtTheCentreFromTheirSide) {
+  const glm::dvec3 extent(10.0, 10.0, 10.0);
+  const CameraFrame px = make_camera_frame(*axis_view("+x"), extent, 64, 64);
+  EXPECT_NEAR(px.forward.x, -1.0, 1e-12);
+  EXPECT_NEAR(px.up.z, 1.0, 1e-12);
+  const CameraFrame pz = make_camera_frame(*axis_view("+z"), extent, 64, 64);
+  EXPECT_NEAR(pz.forward.z, -1.0, 1e-12);
+  EXPECT_NEAR(pz.up.y, 1.0, 1e-9);
+  EXPECT_NEAR(pz.right.x, 1.0, 1e-9);
+  const CameraFrame my = make_camera_frame(*axis_view("-y"), extent, 64, 64);
+  EXPECT_NEAR(my.forward.y, 1.0, 1e-12);
+  EXPECT_FALSE(axis_view("x").has_value());
+}
+
+TEST(Camera, RaysMatchTheGlMatrices) {
+  // The reference integrator's rays and the GL's projection agree: the point a pixel's ray
+  // passes through projects back to that pixel's centre.
+  for (const Projection proj : {Projection::Orthographic, Projection::Perspective}) {
+    CameraSpec spec;
+    spec.projection = proj;
+    spec.zoom = 1.7;
+    const CameraFrame f = make_camera_frame(spec, {30.0, 20.0, 10.0}, 80, 50);
+    const glm::dmat4 m = f.projection_matrix() * f.view();
+    for (const auto& [x, y] : {std::pair{0.5, 0.5}, {79.5, 10.5}, {40.0, 25.0}, {12.5, 49.5}}) {
+      const Ray r = f.ray(x, y);
+      const glm::dvec4 clip = m * glm::dvec4(r.origin + 37.0 * r.direction, 1.0);
+      const double px = (clip.x / clip.w + 1.0) * 0.5 * 80.0, py = (1.0 - clip.y / clip.w) * 0.5 * 50.0;
+      EXPECT_NEAR(px, x, 1e-9);
+      EXPECT_NEAR(py, y, 1e-9);
+    }
+  }
+}
+
+TEST(Camera, ZoomOneFramesTheBoundingSphere) {
+  const glm::dvec3 extent(10.0, 20.0, 30.0);
+  const double radius = 0.5 * glm::length(extent);
+  const CameraFrame ortho = make_camera_frame(CameraSpec{}, extent, 100, 50);
+  EXPECT_NEAR(ortho.half_height, radius, 1e-12);
+  EXPECT_NEAR(ortho.half_width, 2.0 * radius, 1e-12);
+  CameraSpec spec;
+  spec.projection = Projection::Perspective;
+  spec.fov_deg = 40.0;
+  const CameraFrame persp = make_camera_frame(spec, extent, 50, 100);
+  // The eye sits where the sphere touches the 40 degree cone, outside the box.
+  EXPECT_NEAR(glm::length(persp.eye), radius / std::sin(20.0 * std::numbers::pi / 180.0), 1e-9);
+  EXPECT_GT(persp.near_mm, 0.0);
+  EXPECT_THROW(make_camera_frame(CameraSpec{.zoom = 0.0}, extent, 10, 10), std::invalid_argument);
+}
+
+TEST(RenderSettings, SliceSpacingFromRateOrCount) {
+  RenderSettings s;
+  s.slices_per_voxel = 4.0;
+  EXPECT_DOUBLE_EQ(slice_spacing_mm(s, {64, 64, 32}, {1.0, 1.0, 0.5}), 0.125);
+  s.camera = *axis_view("+z");
+  s.slice_count = 10;
+  EXPECT_NEAR(slice_spacing_mm(s, {64, 64, 32}, {1.0, 1.0, 0.5}), 3.2, 1e-9);
+  s.slice_count = 0;
+  s.slices_per_voxel = -1.0;
+  EXPECT_THROW(slice_spacing_mm(s, {1, 1, 1}, {1, 1, 1}), std::invalid_argument);
+  EXPECT_EQ(parse_mode("preint"), RenderMode::Preint);
+  EXPECT_FALSE(parse_mode("dvr").has_value());
+}
+
+}  // namespace
+}  // namespace tfwb

@@ -1,0 +1,141 @@
+// The slice renderer against analytic answers: empty TFs, homogeneous slabs of known optical
+// depth (orthographic and perspective), and opacity correction under a changing slice rate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/gl_context.h"
+#include "render/slice_renderer.h"
+#include "render_test_scenes.h"
+
+namespace tfwb {
+namespace {
+
+class SliceRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = create_osmesa_context().release(); }
+  static void TearDownTestSuite() {
+    delete context_;
+    context_ = nullptr;
+  }
+  static GlContext& context() { return *context_; }
+  static GlContext* context_;
+};
+GlContext* SliceRendererTest::context_ = nullptr;
+
+RenderSettings axis_settings(const char* view, int size = 64) {
+  RenderSettings s;
+  s.camera = *axis_view(view);
+  s.width = size;
+  s.height = size;
+  return s;
+}
+
+TEST_F(SliceRendererTest, EmptyTfLeavesEveryPixelTransparent) {
+  const ScalarField field = test::blob_field(32);
+  const TfTable1D tf = test::constant_tf(0.f, {1.f, 1.f, 1.f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  RenderSettings settings;
+  settings.width = settings.height = 48;
+  const RgbaImage image = renderer.render(settings);
+  for (float v : image.pixels) ASSERT_EQ(v, 0.f);
+  // ... so composited over any background it is that background exactly.
+  const RgbaImage shown = composite_over(image, {0.2f, 0.4f, 0.6f});
+  EXPECT_EQ(shown.at(24, 24), (Rgba{0.2f, 0.4f, 0.6f, 1.f}));
+}
+
+TEST_F(SliceRendererTest, HomogeneousSlabHasAnalyticOpacityOrthographic) {
+  // 32 voxels of 1 mm deep along z, alpha 0.05 per mm: alpha = 1 - exp(-tau 32).
+  const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
+  const TfTable1D tf = test::constant_tf(0.05f, {1.f, 0.5f, 0.25f});
+  const double tau = -std::log(1.0 - 0.05);
+  const double expected = 1.0 - std::exp(-tau * 32.0);
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  for (double rate : {1.0, 2.0, 0.5}) {
+    RenderSettings settings = axis_settings("+z");
+    settings.slices_per_voxel = rate;
+    const RgbaImage image = renderer.render(settings);
+    const Rgba c = image.at(32, 32);
+    EXPECT_NEAR(c[3], expected, 2e-5) << "slices per voxel " << rate;
+    EXPECT_NEAR(c[0], 1.0 * expected, 2e-5);
+    EXPECT_NEAR(c[1], 0.5 * expected, 2e-5);
+    EXPECT_NEAR(c[2], 0.25 * expected, 2e-5);
+  }
+}
+
+TEST_F(SliceRendererTest, SlabThicknessFollowsTheVoxelSpacing) {
+  // Spacing 2 mm along z: 16 voxels are 32 mm deep; alpha is per l0 = 1 mm.
+  const ScalarField field = test::homogeneous_field({16, 16, 16}, 0.5, {1.0, 1.0, 2.0});
+  const TfTable1D tf = test::constant_tf(0.05f, {1.f, 1.f, 1.f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  const double expected = 1.0 - std::exp(std::log(0.95) * 32.0);
+  EXPECT_NEAR(renderer.render(axis_settings("-z")).at(32, 32)[3], expected, 2e-5);
+  // Along x the box is 16 mm deep.
+  EXPECT_NEAR(renderer.render(axis_settings("+x")).at(32, 32)[3], 1.0 - std::exp(std::log(0.95) * 16.0), 2e-5);
+}
+
+TEST_F(SliceRendererTest, DoublingTheSlicesLeavesAHomogeneousImageUnchanged) {
+  // An oblique view: every pixel's optical depth is corrected for the slice spacing.
+  const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
+  const TfTable1D tf = test::constant_tf(0.03f, {0.8f, 0.6f, 0.4f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  RenderSettings settings;
+  settings.width = settings.height = 64;
+  settings.camera.azimuth_deg = 35.0;
+  settings.camera.elevation_deg = 25.0;
+  settings.slices_per_voxel = 1.0;
+  const RgbaImage one = renderer.render(settings);
+  settings.slices_per_voxel = 2.0;
+  const RgbaImage two = renderer.render(settings);
+  settings.slices_per_voxel = 4.0;
+  const RgbaImage four = renderer.render(settings);
+  // Only the slab quantization at the box's silhouette can differ (up to one slice's opacity).
+  const double one_slice = 1.0 - std::pow(0.97, 1.0);
+  EXPECT_LT(compare_images(one, two).rmse, 0.25 * one_slice);
+  EXPECT_LT(compare_images(two, four).rmse, 0.25 * one_slice);
+  // Without opacity correction 2x the slices would nearly double the optical depth in the centre.
+  EXPECT_NEAR(one.at(32, 32)[3], two.at(32, 32)[3], 0.5 * one_slice);
+}
+
+TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {
+  // Looking along -z at a 32 mm deep homogeneous slab, wide field of view: a ray at angle theta
+  // to the axis crosses 32 / cos(theta) mm.
+  const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
+  const TfTable1D tf = test::constant_tf(0.02f, {1.f, 1.f, 1.f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  RenderSettings settings = axis_settings("+z", 96);
+  settings.camera.projection = Projection::Perspective;
+  settings.camera.fov_deg = 60.0;
+  settings.camera.zoom = 1.0;
+  const RgbaImage image = renderer.render(settings);
+  const CameraFrame frame = make_camera_frame(settings.camera, field.extent_mm(), 96, 96);
+  const double tau = -std::log(1.0 - 0.02);
+  int checked = 0;
+  double longest = 1.0;
+  for (int y = 2; y < 96; y += 5)
+    for (int x = 2; x < 96; x += 5) {
+      const Ray ray = frame.ray(x + 0.5, y + 0.5);
+      // Where does the ray cross the front (z = 16) and back (z = -16) faces?
+      const double t_front = (16.0 - ray.origin.z) / ray.direction.z, t_back = (-16.0 - ray.origin.z) / ray.direction.z;
+      const glm::dvec3 a = ray.origin + t_front * ray.direction, b = ray.origin + t_back * ray.direction;
+      const double margin = 1.5;  // stay away from the side faces
+      if (std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}) > 16.0 - margin) continue;
+      const double cos_theta = -ray.direction.z;
+      const double expected = 1.0 - std::exp(-tau * 32.0 / cos_theta);
+      EXPECT_NEAR(image.at(x, y)[3], expected, 3e-5) << x << "," << y;
+      ++checked;
+      longest = std::max(longest, 1.0 / cos_theta);
+    }
+  EXPECT_GT(checked, 40);
+  // Some checked rays are clearly longer than the axial one: 1% more optical depth there is
+  // 30 times the tolerance, so a renderer using the slice spacing as the step would fail.
+  EXPECT_GT(longest, 1.01) << longest;
+}
+
+}  // namespace
+}  // namespace tfwb
