@@ -59,3 +59,85 @@ inline ScalarField blob_field(std::size_t n, double sigma = 0.35, glm::dvec3 spa
 }
 
 }  // namespace tfwb::test
+
+namespace tfwb::test {
+
+// The analytic gradient of blob_field (data units per mm), as GradientField would hold it.
+inline std::vector<std::array<float, 3>> blob_gradient(std::size_t n, double sigma = 0.35, double spacing = 1.0) {
+  std::vector<std::array<float, 3>> g(n * n * n);
+  const double dp_dmm = 2.0 / (static_cast<double>(n) * spacing);
+  for (std::size_t z = 0; z < n; ++z)
+    for (std::size_t y = 0; y < n; ++y)
+      for (std::size_t x = 0; x < n; ++x) {
+        auto c = [&](std::size_t i) { return -1.0 + 2.0 * (static_cast<double>(i) + 0.5) / static_cast<double>(n); };
+        const double px = c(x), py = c(y), pz = c(z);
+        const double s = std::exp(-(px * px + py * py + pz * pz) / (2.0 * sigma * sigma));
+        const double k = -s / (sigma * sigma) * dp_dmm;
+        g[x + n * (y + n * z)] = {static_cast<float>(k * px), static_cast<float>(k * py), static_cast<float>(k * pz)};
+      }
+  return g;
+}
+
+// A 2D TF over (s, g): opacity where s is mid-range and g is high (a boundary), colour by g.
+inline TfTable2D boundary_tf_2d(std::size_t ns = 64, std::size_t ng = 32, float alpha = 0.3f) {
+  TfTable2D tf;
+  tf.value_bins = ns;
+  tf.gradient_bins = ng;
+  tf.entries.resize(ns * ng);
+  for (std::size_t j = 0; j < ng; ++j)
+    for (std::size_t i = 0; i < ns; ++i) {
+      const double s = static_cast<double>(i) / (ns - 1), g = static_cast<double>(j) / (ng - 1);
+      TfSample& e = tf.at(i, j);
+      e.alpha = static_cast<float>(alpha * std::exp(-std::pow((s - 0.5) / 0.2, 2)) * g);
+      e.color = {static_cast<float>(g), 0.5f, static_cast<float>(1.0 - g)};
+    }
+  return tf;
+}
+
+}  // namespace tfwb::test
+
+#include "classify/optical_model.h"
+
+namespace tfwb::test {
+
+// A brute-force pre-integration table straight from DESIGN.md's slab formula (midpoint rule in
+// `steps` sub-steps), a test fixture for the renderer's preint plumbing; classify builds the
+// production tables.
+inline PreintegrationTexture brute_force_preintegration(const TfTable1D& tf, std::size_t size, double length_mm,
+                                                        int steps = 256) {
+  PreintegrationTexture t;
+  t.size = size;
+  t.segment_length_mm = length_mm;
+  t.rgba.resize(size * size * 4);
+  const double h = length_mm / steps;
+  for (std::size_t b = 0; b < size; ++b)
+    for (std::size_t f = 0; f < size; ++f) {
+      const double sf = static_cast<double>(f) / (size - 1), sb = static_cast<double>(b) / (size - 1);
+      double T = 1.0, C[3] = {0, 0, 0};
+      for (int k = 0; k < steps; ++k) {
+        const double w = (k + 0.5) / steps;
+        const TfSample e = tf.lookup((1.0 - w) * sf + w * sb);
+        const double a = alpha_from_extinction(extinction_from_alpha(e.alpha, tf.l0), h);
+        for (int c = 0; c < 3; ++c) C[c] += T * a * e.color[c];
+        T *= 1.0 - a;
+      }
+      float* out = t.rgba.data() + 4 * (f + size * b);
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(C[c]);
+      out[3] = static_cast<float>(1.0 - T);
+    }
+  return t;
+}
+
+// A TF with a narrow opacity peak around s = centre: what post-classification undersamples.
+inline TfTable1D peak_tf(double centre, double width, float alpha, std::size_t n = 512) {
+  TfTable1D tf;
+  tf.entries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / (n - 1);
+    tf.entries[i].alpha = static_cast<float>(alpha * std::exp(-0.5 * std::pow((s - centre) / width, 2)));
+    tf.entries[i].color = {1.f, static_cast<float>(s), 0.2f};
+  }
+  return tf;
+}
+
+}  // namespace tfwb::test

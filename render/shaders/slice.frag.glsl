@@ -129,8 +129,9 @@ void main() {
   out_color = slab;
 
 #elif defined(MODE_MIP)
+  // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
   float s = texture(scalar_volume, p).r;
-  out_color = vec4(s, s, s, 1.0);
+  out_color = vec4(s);
 
 #elif defined(MODE_ISO)
   // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).

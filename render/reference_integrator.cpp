@@ -1,0 +1,175 @@
+#include "render/reference_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "classify/optical_model.h"
+#include "classify/parallel.h"
+#include "render/optics.h"
+#include "render/preclassification.h"
+#include "render/trilinear_sampler.h"
+
+namespace tfwb {
+namespace {
+
+// Entry and exit of the ray through the box [-extent/2, extent/2] (slab method); t0 >= t1 when
+// it misses.
+glm::dvec2 box_interval(const Ray& ray, const glm::dvec3& extent) {
+  double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double h = 0.5 * extent[a];
+    if (ray.direction[a] == 0.0) {
+      if (std::abs(ray.origin[a]) > h) return {1.0, 0.0};
+      continue;
+    }
+    double lo = (-h - ray.origin[a]) / ray.direction[a], hi = (h - ray.origin[a]) / ray.direction[a];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+  }
+  return {t0, t1};
+}
+
+struct Integrator {
+  const SceneData& scene;
+  const RenderSettings& settings;
+  const ReferenceOptions& options;
+  CameraFrame frame;
+  glm::dvec3 extent{0.0};
+  glm::dvec3 light{0.0};
+  double max_step_mm = 1.0;
+  bool use_gradient = false;
+  bool preclassified = false;
+  std::vector<std::array<float, 4>> classified;
+  double l0 = 1.0;
+
+  Integrator(const SceneData& sc, const RenderSettings& se, const ReferenceOptions& op)
+      : scene(sc), settings(se), options(op) {
+    if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
+    const RenderMode mode = settings.mode;
+    const bool classifies = mode == RenderMode::Post || mode == RenderMode::Preint || mode == RenderMode::Preclass;
+    if (classifies && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
+    const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
+    use_gradient = needs.gradients;
+    if (use_gradient && !scene.gradients) throw std::invalid_argument("reference: this mode needs gradients");
+    if (!(options.step_voxels > 0.0)) throw std::invalid_argument("reference: the step must be positive");
+    extent = scene.volume->extent_mm();
+    frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
+    light = light_direction(frame, settings.lighting);
+    max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
+    preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
+    if (preclassified) classified = preclassify(scene);
+    l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
+  }
+
+  // Emission (non-associated colour after shading) and extinction at p for direction dir.
+  void optics(const glm::dvec3& p, const glm::dvec3& dir, glm::dvec3& color, double& tau) const {
+    const ScalarField& f = *scene.volume;
+    const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
+    std::array<double, 4> grad{};
+    if (use_gradient) grad = cell.sample(scene.gradients->texels.data());
+    double shading_weight = 1.0, alpha = 0.0;
+    if (preclassified) {
+      const auto v = cell.sample(classified.data());
+      alpha = v[3];
+      color = alpha > 0.0 ? glm::dvec3(v[0], v[1], v[2]) / alpha : glm::dvec3(0.0);
+    } else {
+      const double s = cell.sample(f.s.data());
+      const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, grad[3]) : scene.tf_1d->lookup(s);
+      alpha = t.alpha;
+      color = {t.color[0], t.color[1], t.color[2]};
+      shading_weight = t.shading;
+    }
+    tau = extinction_from_alpha(alpha, l0);
+    if (settings.shading) {
+      const double S = shading_weight * surface_scalar(grad[3]);
+      color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light, settings.lighting) * S;
+    }
+  }
+
+  double scalar(const glm::dvec3& p) const {
+    const ScalarField& f = *scene.volume;
+    return trilinear_cell(f.dims, f.spacing_mm, p).sample(f.s.data());
+  }
+
+  Rgba pixel(int x, int y) const {
+    const Ray ray = frame.ray(x + 0.5, y + 0.5);
+    const glm::dvec2 range = box_interval(ray, extent);
+    if (!(range.y > range.x)) return {0.f, 0.f, 0.f, 0.f};
+    const double length = range.y - range.x;
+    const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
+    const double h = length / static_cast<double>(std::max<std::size_t>(n, 1));
+    switch (settings.mode) {
+      case RenderMode::Mip: return mip(ray, range.x, h, n);
+      case RenderMode::Iso: return iso(ray, range.x, h, n);
+      default: return dvr(ray, range.x, h, n);
+    }
+  }
+
+  Rgba dvr(const Ray& ray, double t0, double h, std::size_t n) const {
+    glm::dvec3 C(0.0);
+    double T = 1.0;  // transmittance from the eye
+    for (std::size_t i = 0; i < n && T > 1e-9; ++i) {
+      const glm::dvec3 p = ray.origin + (t0 + (static_cast<double>(i) + 0.5) * h) * ray.direction;
+      glm::dvec3 c;
+      double tau = 0.0;
+      optics(p, ray.direction, c, tau);
+      const double alpha = alpha_from_extinction(tau, h);
+      C += T * alpha * c;  // front to back, seed eq. 2.12-2.13
+      T *= 1.0 - alpha;
+    }
+    return {float(C.x), float(C.y), float(C.z), float(1.0 - T)};
+  }
+
+  Rgba mip(const Ray& ray, double t0, double h, std::size_t n) const {
+    double m = 0.0;
+    for (std::size_t i = 0; i <= 2 * n; ++i) m = std::max(m, scalar(ray.origin + (t0 + 0.5 * h * i) * ray.direction));
+    return {float(m), float(m), float(m), float(m)};
+  }
+
+  Rgba iso(const Ray& ray, double t0, double h, std::size_t n) const {
+    const double iso_value = settings.iso_value;
+    auto at = [&](double t) { return scalar(ray.origin + t * ray.direction) - iso_value; };
+    double ta = t0, da = at(ta);
+    for (std::size_t i = 1; i <= n; ++i) {
+      const double tb = t0 + h * static_cast<double>(i), db = at(tb);
+      const bool crosses = !((da > 0 && db > 0) || (da < 0 && db < 0) || da == db);
+      if (crosses) {
+        // Bisection to the crossing of the trilinear field.
+        double lo = ta, hi = tb, dlo = da;
+        for (int k = 0; k < 40; ++k) {
+          const double mid = 0.5 * (lo + hi), dm = at(mid);
+          if ((dm > 0) == (dlo > 0) && dm != 0.0) lo = mid, dlo = dm;
+          else hi = mid;
+        }
+        const glm::dvec3 hit = ray.origin + 0.5 * (lo + hi) * ray.direction;
+        const ScalarField& f = *scene.volume;
+        const auto g = trilinear_cell(f.dims, f.spacing_mm, hit).sample(scene.gradients->texels.data());
+        const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.lighting);
+        return {float(c.x), float(c.y), float(c.z), 1.f};
+      }
+      ta = tb, da = db;
+    }
+    return {0.f, 0.f, 0.f, 0.f};
+  }
+};
+
+}  // namespace
+
+RgbaImage render_reference(const SceneData& scene, const RenderSettings& settings, const ReferenceOptions& options) {
+  const Integrator integrator(scene, settings, options);
+  RgbaImage image(settings.width, settings.height);
+  parallel_for(0, static_cast<std::size_t>(settings.height), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t y = lo; y < hi; ++y)
+      for (int x = 0; x < settings.width; ++x) {
+        const Rgba c = integrator.pixel(x, static_cast<int>(y));
+        std::copy(c.begin(), c.end(), image.pixel(x, static_cast<int>(y)));
+      }
+  });
+  return image;
+}
+
+}  // namespace tfwb
