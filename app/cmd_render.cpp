@@ -1,0 +1,220 @@
+// tfwb render: one image of a volume with the slice renderer (or the CPU reference), written as
+// PNG (and PFM); --error-vs-reference measures it against the reference.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/progress.h"
+#include "app/volume_args.h"
+#include "classify/error.h"
+#include "render/gl_context.h"
+#include "render/image_io.h"
+#include "render/reference_integrator.h"
+#include "render/slice_renderer.h"
+
+namespace tfwb::app {
+namespace {
+
+struct RenderArgs {
+  VolumeArgs volume;
+  std::string mode = "post";
+  bool shade = false;
+  double slices_per_voxel = 1.0;
+  int slices = 0;
+  std::string size = "512x512";
+  double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
+  std::string view;
+  double fov = 0.0;
+  std::string background = "0,0,0";
+  std::string output;
+  int bit_depth = 8;
+  std::string float_output;
+  bool reference = false;
+  bool error_vs_reference = false;
+  double iso = 0.5;
+  double reference_step = 1.0 / 16.0;
+  int frames = 5;
+};
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_w = 0, used_h = 0;
+    const int w = std::stoi(text.substr(0, x), &used_w), h = std::stoi(text.substr(x + 1), &used_h);
+    if (used_w != x || used_h != text.size() - x - 1 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+      throw std::invalid_argument(text);
+    return {w, h};
+  } catch (const std::logic_error&) {
+    throw Error("", "--size", "--size expects WIDTHxHEIGHT with both in 1..16384, got '" + text + "'");
+  }
+}
+
+Rgb parse_background(const std::string& text) {
+  Rgb c{};
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    std::stringstream one(item);
+    float v = -1.f;
+    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
+      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+    c[n++] = v;
+  }
+  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+  return c;
+}
+
+// Until presets and the classify TF builders exist: a ramp over the upper 70% of the value
+// window, cool to warm, opacity 0.6 t^4 per voxel of the smallest spacing.
+TfTable1D built_in_tf(double l0_mm) {
+  TfTable1D tf;
+  tf.l0 = l0_mm;
+  tf.entries.resize(256);
+  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
+    const double s = static_cast<double>(i) / 255.0;
+    const double t = std::clamp((s - 0.3) / 0.7, 0.0, 1.0);
+    tf.entries[i].alpha = static_cast<float>(0.6 * t * t * t * t);
+    tf.entries[i].color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t),
+                           static_cast<float>(0.85 - 0.6 * t)};
+  }
+  return tf;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void run_render(const RenderArgs& a) {
+  RenderSettings settings;
+  const auto mode = parse_mode(a.mode);
+  if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
+  settings.mode = *mode;
+  settings.shading = a.shade;
+  std::tie(settings.width, settings.height) = parse_size(a.size);
+  if (!a.view.empty()) {
+    const auto v = axis_view(a.view);
+    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
+    settings.camera = *v;
+  } else {
+    settings.camera.azimuth_deg = a.azimuth;
+    settings.camera.elevation_deg = a.elevation;
+  }
+  if (!(a.zoom > 0.0)) throw Error("", "--zoom", "--zoom must be positive");
+  settings.camera.zoom = a.zoom;
+  if (a.fov != 0.0) {
+    if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");
+    settings.camera.projection = Projection::Perspective;
+    settings.camera.fov_deg = a.fov;
+  }
+  if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
+  if (!(a.slices_per_voxel > 0.0) || a.slices_per_voxel > 64.0)
+    throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
+  settings.slices_per_voxel = a.slices_per_voxel;
+  settings.slice_count = a.slices;
+  if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
+  settings.iso_value = a.iso;
+  if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
+    throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
+  const Rgb background = parse_background(a.background);
+  if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
+
+  const Volume volume = a.volume.load();
+  const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
+  const TfTable1D tf = built_in_tf(field.min_spacing_mm());
+  const SceneNeeds needs = scene_needs(settings, false);
+  if (needs.gradients)
+    throw Error(volume.source(), "",
+                std::string(settings.mode == RenderMode::Iso ? "--mode iso" : "--shade") +
+                    " needs the gradient field, which this build does not compute yet");
+  if (needs.preintegration_table)
+    throw Error(volume.source(), "", "--mode preint needs the pre-integration table, which this build does not compute yet");
+  const SceneData scene{.volume = &field, .tf_1d = &tf};
+
+  RgbaImage image;
+  std::optional<RgbaImage> reference;
+  const ReferenceOptions ref_options{.step_voxels = a.reference_step};
+  if (a.reference || a.error_vs_reference) {
+    ProgressLine progress("reference integration");
+    reference = render_reference(scene, settings, ref_options);
+  }
+  double frame_ms = 0.0;
+  FrameInfo info;
+  if (!a.reference || a.error_vs_reference) {
+    const auto context = create_osmesa_context();
+    SliceRenderer renderer(*context);
+    load_scene(renderer, scene, settings);
+    info = renderer.draw(settings);  // first frame compiles the shader variant
+    renderer.finish();
+    std::vector<double> times;
+    if (a.error_vs_reference)
+      for (int i = 0; i < a.frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.draw(settings);
+        renderer.finish();
+        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      }
+    frame_ms = median(times);
+    if (!a.reference) image = renderer.read();
+  }
+  if (a.reference) image = *reference;
+
+  const RgbaImage shown = composite_over(image, background);
+  write_png(a.output, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
+  if (!a.float_output.empty()) write_pfm(a.float_output, shown);
+
+  std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
+            << (settings.shading ? " shaded" : "");
+  if (a.reference)
+    std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
+  else
+    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart\n";
+  if (a.error_vs_reference) {
+    const ImageError e = compare_images(image, *reference);
+    std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
+              << e.psnr_db << " dB\n"
+              << "GPU frame time: " << frame_ms << " ms (median of " << a.frames << " frames, glFinish)\n";
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Render an image with the slice renderer (or the CPU reference)");
+  args->volume.add_to(*cmd, false);
+  cmd->add_option("--mode", args->mode, "post | preint | preclass | mip | iso")->capture_default_str();
+  cmd->add_flag("--shade", args->shade, "Blinn-Phong shading weighted by the surface scalar");
+  auto* rate = cmd->add_option("--slices-per-voxel", args->slices_per_voxel,
+                               "Slice spacing = smallest voxel spacing / r")->capture_default_str();
+  auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
+  rate->excludes(count);
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
+  auto* el = cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
+  cmd->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
+  auto* view = cmd->add_option("--view", args->view, "Axis view: +x -x +y -y +z -z (camera on that side)");
+  view->excludes(az)->excludes(el);
+  cmd->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
+  cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output PNG")->required();
+  cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  cmd->add_option("--float", args->float_output, "Also write the image as a float PFM");
+  cmd->add_flag("--reference", args->reference, "Render with the CPU reference integrator instead of OpenGL");
+  cmd->add_flag("--error-vs-reference", args->error_vs_reference,
+                "Print RMSE, max abs error and PSNR against the reference, and the GPU frame time");
+  cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
+  cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
+  cmd->callback([args] { run_render(*args); });
+}
+
+}  // namespace tfwb::app

@@ -1,0 +1,69 @@
+// `tfwb render`: files written, the error report, and clear failures for bad options.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "render/image_io.h"
+#include "support/test_support.h"
+
+namespace tfwb {
+namespace {
+
+std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
+
+TEST(RenderCli, WritesPngAndPfmOfTheSameImage) {
+  test::TempDir dir;
+  const auto r = test::run_command(render_cmd("--size 40x30 --slices-per-voxel 2 -o " + (dir / "a.png").string() +
+                                              " --float " + (dir / "a.pfm").string() + " --background 0.1,0.2,0.3"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const RgbaImage png = read_png(dir / "a.png"), pfm = read_pfm(dir / "a.pfm");
+  ASSERT_EQ(png.width, 40);
+  ASSERT_EQ(png.height, 30);
+  EXPECT_LE(compare_images(png, pfm).max_abs, 0.5 / 255.0 + 1e-6);
+  // The corner shows the background; the centre shows the sphere.
+  EXPECT_NEAR(pfm.at(0, 0)[2], 0.3f, 1e-6);
+  EXPECT_GT(std::abs(pfm.at(20, 15)[0] - 0.1f), 0.05f);
+}
+
+TEST(RenderCli, ReportsTheErrorAgainstTheReference) {
+  test::TempDir dir;
+  const auto r = test::run_command(render_cmd("--size 32x32 --frames 2 --error-vs-reference -o " + (dir / "a.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("RMSE ([0-9.e+-]+), max abs ([0-9.e+-]+), PSNR ([0-9.e+-]+) dB"))) << r.output;
+  const double rmse = std::stod(m[1]);
+  EXPECT_GT(rmse, 0.0);
+  EXPECT_LT(rmse, 5e-3);
+  EXPECT_NE(r.output.find("GPU frame time"), std::string::npos);
+}
+
+TEST(RenderCli, ReferenceImageMatchesTheGlImageClosely) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_command(render_cmd("--size 32x32 --view -y --slices-per-voxel 4 --mode mip --float " +
+                                         (dir / "gl.pfm").string() + " -o " + (dir / "gl.png").string()))
+                .exit_code,
+            0);
+  const auto r = test::run_command(render_cmd("--size 32x32 --view -y --mode mip --reference --float " +
+                                              (dir / "ref.pfm").string() + " -o " + (dir / "ref.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LT(compare_images(read_pfm(dir / "gl.pfm"), read_pfm(dir / "ref.pfm")).rmse, 2e-3);
+}
+
+TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
+  test::TempDir dir;
+  const std::string out = " -o " + (dir / "a.png").string();
+  for (const std::string bad : {"--size 0x10", "--size 64", "--mode dvr", "--view +w", "--background 1,2,3",
+                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0"}) {
+    const auto r = test::run_command(render_cmd(bad + out));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << bad << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.png")) << bad;
+  }
+  const auto missing = test::run_command(test::tfwb_exe() + " render " + (dir / "none.nrrd").string() + out + " 2>&1");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("none.nrrd"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace tfwb
