@@ -12,7 +12,15 @@ add_custom_command(
   COMMENT "Embedding render/shaders/*.glsl"
   VERBATIM)
 
-add_library(tfwb_render STATIC ${TFWB_RENDER_SOURCES} ${TFWB_SHADER_CPP})
+# Mesa's OSMesa never frees a framebuffer it makes per context; LeakSanitizer would report it.
+# lsan_mesa.supp names only Mesa's library and is compiled in as __lsan_default_suppressions
+# (linked through osmesa_context.cpp), so sanitized builds need no environment set-up.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp TFWB_LSAN_SUPPRESSIONS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp)
+configure_file(lsan_suppressions.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lsan_suppressions.cpp @ONLY)
+
+add_library(tfwb_render STATIC ${TFWB_RENDER_SOURCES} ${TFWB_SHADER_CPP}
+  ${CMAKE_CURRENT_BINARY_DIR}/lsan_suppressions.cpp)
 target_link_libraries(tfwb_render PUBLIC tfwb_classify
   PUBLIC glm::glm
   PRIVATE tfwb_options PkgConfig::OSMESA glfw opencv_imgcodecs)

@@ -13,6 +13,9 @@
 #include "render/gl_error.h"
 
 namespace tfwb {
+
+extern const bool kLsanSuppressionsLinked;  // render/lsan_suppressions.cpp.in
+
 namespace {
 
 class OsmesaContext final : public GlContext {
@@ -34,7 +37,11 @@ class OsmesaContext final : public GlContext {
     while (api_.GetError() != GL_NO_ERROR) {
     }
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override {
+    // Release the context first: Mesa frees a framebuffer only once nothing is bound to it.
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
 
   void make_current() override {
     if (!OSMesaMakeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1))
@@ -51,6 +58,10 @@ class OsmesaContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_osmesa_context() { return std::make_unique<OsmesaContext>(); }
+std::unique_ptr<GlContext> create_osmesa_context() {
+  // Referencing the flag links Mesa's leak suppressions into every binary that uses OSMesa.
+  if (!kLsanSuppressionsLinked) throw GlError("sanitizer suppressions missing");
+  return std::make_unique<OsmesaContext>();
+}
 
 }  // namespace tfwb
