@@ -124,10 +124,30 @@ struct Integrator {
     return {float(C.x), float(C.y), float(C.z), float(1.0 - T)};
   }
 
+  // The maximum of s: samples every h, and each local maximum refined by golden-section search
+  // over its two neighbouring steps, so the result does not depend on h once h resolves the
+  // field's extrema.
   Rgba mip(const Ray& ray, double t0, double h, std::size_t n) const {
-    double m = 0.0;
-    for (std::size_t i = 0; i <= 2 * n; ++i) m = std::max(m, scalar(ray.origin + (t0 + 0.5 * h * i) * ray.direction));
-    return {float(m), float(m), float(m), float(m)};
+    auto at = [&](double t) { return scalar(ray.origin + t * ray.direction); };
+    double best = 0.0, before = at(t0), here = n > 0 ? at(t0 + h) : before;
+    best = std::max(before, here);
+    for (std::size_t i = 1; i <= n; ++i) {
+      const double after = i < n ? at(t0 + h * static_cast<double>(i + 1)) : -1.0;
+      if (here >= before && here >= after) {
+        const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+        double a = t0 + h * static_cast<double>(i - 1), b = std::min(t0 + h * static_cast<double>(i + 1), t0 + h * n);
+        double c = b - phi * (b - a), d = a + phi * (b - a), fc = at(c), fd = at(d);
+        for (int k = 0; k < 30; ++k) {
+          if (fc > fd) b = d, d = c, fd = fc, c = b - phi * (b - a), fc = at(c);
+          else a = c, c = d, fc = fd, d = a + phi * (b - a), fd = at(d);
+        }
+        best = std::max({best, fc, fd});
+      }
+      before = here;
+      here = after;
+    }
+    const auto m = static_cast<float>(best);
+    return {m, m, m, m};
   }
 
   Rgba iso(const Ray& ray, double t0, double h, std::size_t n) const {

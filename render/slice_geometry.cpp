@@ -75,6 +75,87 @@ SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& ax
   return stack;
 }
 
+namespace {
+
+// Convex hull of 2D points (Andrew's monotone chain), counter-clockwise, no repeated points.
+std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {
+  std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  auto cross = [](const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::vector<glm::dvec2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                           const SliceStack& stack, std::size_t k, double margin_mm) {
+  const glm::dvec3 axis = stack.axis;
+  const glm::dvec2 range = box_depth_range(extent_mm, axis);
+  const double d = stack.depths[k], half = 0.5 * stack.spacing_mm;
+  const double lo = k == 0 ? range.x : std::max(range.x, d - half);
+  const double hi = k + 1 == stack.depths.size() ? range.y : std::min(range.y, d + half);
+  // The cell's part of the box is a convex polyhedron: its vertices lie on the cuts at the
+  // cell's faces or are box corners inside the cell.
+  std::vector<glm::dvec3> points;
+  for (double cut : {lo, hi, d})
+    for (const auto& p : box_plane_polygon(extent_mm, axis, cut)) points.push_back(p);
+  for (const auto& c : box_corners(extent_mm)) {
+    const double dc = glm::dot(c, axis);
+    if (dc >= lo && dc <= hi) points.push_back(c);
+  }
+  if (points.empty()) return {};
+  // Project every point along its ray onto plane k.
+  const double eye_depth = glm::dot(frame.eye, axis);
+  const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
+  const glm::dvec3 v = glm::cross(axis, u);
+  const glm::dvec3 origin = d * axis;
+  std::vector<glm::dvec2> flat;
+  for (const auto& p : points) {
+    const double dp = glm::dot(p, axis);
+    const glm::dvec3 q = frame.projection == Projection::Orthographic
+                             ? p - (dp - d) * axis
+                             : frame.eye + (p - frame.eye) * ((d - eye_depth) / (dp - eye_depth));
+    flat.emplace_back(glm::dot(q - origin, u), glm::dot(q - origin, v));
+  }
+  const std::vector<glm::dvec2> hull = convex_hull(flat);
+  if (hull.size() < 3) return {};
+  // Grow the hull by margin_mm: move each vertex out along its corner's bisector far enough
+  // that every edge moves by at least the margin.
+  std::vector<glm::dvec3> out;
+  const std::size_t n = hull.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 a = hull[(i + n - 1) % n], b = hull[i], c = hull[(i + 1) % n];
+    const glm::dvec2 e0 = glm::normalize(b - a), e1 = glm::normalize(c - b);
+    const glm::dvec2 n0(e0.y, -e0.x), n1(e1.y, -e1.x);  // outward for a counter-clockwise hull
+    const glm::dvec2 bisector = glm::normalize(n0 + n1);
+    const double cos_half = std::max(glm::dot(bisector, n0), 0.05);
+    const glm::dvec2 q = b + bisector * (margin_mm / cos_half);
+    out.push_back(origin + q.x * u + q.y * v);
+  }
+  return out;
+}
+
+SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm) {
+  SliceStack stack = view_aligned_slices(extent_mm, -frame.forward, spacing_mm);
+  for (std::size_t k = 0; k < stack.depths.size(); ++k)
+    stack.polygons[k] = slab_cover_polygon(extent_mm, frame, stack, k, margin_mm);
+  return stack;
+}
+
 std::vector<float> slice_triangles(const SliceStack& stack) {
   std::vector<float> out;
   for (const auto& polygon : stack.polygons)

@@ -1,11 +1,18 @@
 #pragma once
 // View-aligned slice proxy geometry (seed ch. 5.4, 6.8): planes perpendicular to the viewing
-// axis, intersected with the volume's box each frame, drawn back to front. Each slice stands for
-// the slab of thickness `spacing_mm` centred on it, so the slices of a stack cover the box's depth
-// range [d_min, d_min + n spacing] with planes at d_min + (k + 1/2) spacing.
+// axis at d_min + (k + 1/2) spacing, computed each frame, drawn back to front.
+//
+// Slice k stands for its depth cell [d_k - spacing/2, d_k + spacing/2] of the box (the back-most
+// cell reaches down to d_min, the front-most up to d_max), so the cells partition the box. The
+// polygon drawn for slice k is not only the plane's cut through the box but covers every ray
+// that passes through the box within that cell (plus a margin against rasterization rounding):
+// the fragment shader clips each fragment's slab to its ray's box interval and its cell, so
+// every ray's slabs tile its box interval exactly, at the silhouette too.
 #include <glm/glm.hpp>
 
 #include <vector>
+
+#include "render/camera.h"
 
 namespace tfwb {
 
@@ -26,6 +33,14 @@ glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis);
 // All slices at d_min + (k + 1/2) spacing inside the box's depth range. Throws
 // std::invalid_argument for a spacing that is not positive or would give over 100000 slices.
 SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm);
+
+// The polygon for slice k of `stack` that covers, as seen from `frame`, the part of the box in
+// slice k's depth cell, grown by margin_mm in its plane. Empty when that part is empty.
+std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                           const SliceStack& stack, std::size_t k, double margin_mm);
+
+// view_aligned_slices with every polygon replaced by its slab_cover_polygon.
+SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm);
 
 // The stack as a triangle list (fans of each polygon, back to front), x y z per vertex.
 std::vector<float> slice_triangles(const SliceStack& stack);

@@ -202,7 +202,11 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
                                   " mm but the slices are " + std::to_string(spacing) + " mm apart");
   }
-  const SliceStack stack = view_aligned_slices(extent, -frame.forward, spacing);
+  // One pixel of margin around each slab's cover polygon (at the far side of the box under
+  // perspective) absorbs the rasterizer's sub-pixel rounding; the shader clips exactly.
+  const double pixel_mm = 2.0 * frame.half_width / frame.width *
+                          (frame.projection == Projection::Perspective ? frame.far_mm : 1.0);
+  const SliceStack stack = covering_slices(extent, frame, spacing, pixel_mm);
   const std::vector<float> triangles = slice_triangles(stack);
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
@@ -230,6 +234,8 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.ProgramUniform3f(program, loc("view_forward"), float(frame.forward.x), float(frame.forward.y), float(frame.forward.z));
   gl.ProgramUniform1i(program, loc("perspective"), frame.projection == Projection::Perspective);
   gl.ProgramUniform1f(program, loc("slice_spacing_mm"), float(spacing));
+  gl.ProgramUniform1f(program, loc("back_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.front()));
+  gl.ProgramUniform1f(program, loc("front_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
   gl.ProgramUniform1f(program, loc("tf_l0_mm"), float(m.tf.l0));
   gl.ProgramUniform1f(program, loc("preint_size"), float(m.preint_size));
   gl.ProgramUniform1f(program, loc("preint_length_mm"), float(m.preint_length_mm));

@@ -1,5 +1,6 @@
 #pragma once
 // Small scenes built in code for the render and reference tests.
+#include <algorithm>
 #include <cmath>
 
 #include "render/scene_data.h"

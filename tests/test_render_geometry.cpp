@@ -71,6 +71,55 @@ TEST(SliceGeometry, SliceVolumeMatchesTheBoxForAnyAxis) {
   EXPECT_NEAR(volume / (20.0 * 14.0 * 9.0), 1.0, 1e-3);
 }
 
+// For sampled pixels: every slice whose depth cell the pixel's ray crosses inside the box has a
+// cover polygon containing the ray's point on that slice's plane (so a fragment exists there).
+void expect_cover_polygons_cover_every_ray(const CameraSpec& spec) {
+  const glm::dvec3 extent(24.0, 16.0, 20.0);
+  const CameraFrame frame = make_camera_frame(spec, extent, 48, 48);
+  const double spacing = 0.7;
+  const SliceStack stack = covering_slices(extent, frame, spacing, 0.0);
+  const glm::dvec3 axis = stack.axis;
+  int checked = 0;
+  for (int y = 0; y < 48; y += 3)
+    for (int x = 0; x < 48; x += 3) {
+      const Ray ray = frame.ray(x + 0.5, y + 0.5);
+      double t_in = -1e300, t_out = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        double lo = (-0.5 * extent[a] - ray.origin[a]) / ray.direction[a], hi = (0.5 * extent[a] - ray.origin[a]) / ray.direction[a];
+        if (lo > hi) std::swap(lo, hi);
+        t_in = std::max(t_in, lo), t_out = std::min(t_out, hi);
+      }
+      if (t_out <= t_in) continue;
+      const double d_in = glm::dot(ray.origin + t_in * ray.direction, axis);
+      const double d_out = glm::dot(ray.origin + t_out * ray.direction, axis);
+      for (std::size_t k = 0; k < stack.depths.size(); ++k) {
+        const double lo = k == 0 ? -1e300 : stack.depths[k] - 0.5 * spacing;
+        const double hi = k + 1 == stack.depths.size() ? 1e300 : stack.depths[k] + 0.5 * spacing;
+        if (std::min(hi, d_in) - std::max(lo, d_out) <= 1e-9) continue;  // ray misses this cell
+        const double t = (stack.depths[k] - glm::dot(ray.origin, axis)) / glm::dot(ray.direction, axis);
+        const glm::dvec3 p = ray.origin + t * ray.direction;
+        const auto& poly = stack.polygons[k];
+        ASSERT_GE(poly.size(), 3u);
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+          const glm::dvec3 e = poly[(i + 1) % poly.size()] - poly[i];
+          // Counter-clockwise around the axis: the point is on the inner side of every edge.
+          EXPECT_GE(glm::dot(glm::cross(e, p - poly[i]), axis), -1e-9) << "pixel " << x << "," << y << " slice " << k;
+        }
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(SliceGeometry, CoverPolygonsCoverEveryRayOfTheirCellOrthographic) {
+  expect_cover_polygons_cover_every_ray(CameraSpec{.azimuth_deg = 27.0, .elevation_deg = 38.0});
+}
+
+TEST(SliceGeometry, CoverPolygonsCoverEveryRayOfTheirCellPerspective) {
+  expect_cover_polygons_cover_every_ray(
+      CameraSpec{.azimuth_deg = -61.0, .elevation_deg = 12.0, .zoom = 1.2, .projection = Projection::Perspective, .fov_deg = 50.0});
+}
+
 TEST(Camera, AxisViewsLookAtTheCentreFromTheirSide) {
   const glm::dvec3 extent(10.0, 10.0, 10.0);
   const CameraFrame px = make_camera_frame(*axis_view("+x"), extent, 64, 64);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render/gl_context.h"
+#include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
 #include "render_test_scenes.h"
 
@@ -78,7 +79,9 @@ TEST_F(SliceRendererTest, SlabThicknessFollowsTheVoxelSpacing) {
 }
 
 TEST_F(SliceRendererTest, DoublingTheSlicesLeavesAHomogeneousImageUnchanged) {
-  // An oblique view: every pixel's optical depth is corrected for the slice spacing.
+  // An oblique view: every pixel's optical depth is corrected for its own slab lengths, and the
+  // slabs of every ray tile its box interval, so the slice rate does not matter at all, not
+  // even at the silhouette.
   const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
   const TfTable1D tf = test::constant_tf(0.03f, {0.8f, 0.6f, 0.4f});
   SliceRenderer renderer(context());
@@ -89,16 +92,13 @@ TEST_F(SliceRendererTest, DoublingTheSlicesLeavesAHomogeneousImageUnchanged) {
   settings.camera.elevation_deg = 25.0;
   settings.slices_per_voxel = 1.0;
   const RgbaImage one = renderer.render(settings);
-  settings.slices_per_voxel = 2.0;
-  const RgbaImage two = renderer.render(settings);
-  settings.slices_per_voxel = 4.0;
-  const RgbaImage four = renderer.render(settings);
-  // Only the slab quantization at the box's silhouette can differ (up to one slice's opacity).
-  const double one_slice = 1.0 - std::pow(0.97, 1.0);
-  EXPECT_LT(compare_images(one, two).rmse, 0.25 * one_slice);
-  EXPECT_LT(compare_images(two, four).rmse, 0.25 * one_slice);
-  // Without opacity correction 2x the slices would nearly double the optical depth in the centre.
-  EXPECT_NEAR(one.at(32, 32)[3], two.at(32, 32)[3], 0.5 * one_slice);
+  for (double rate : {2.0, 4.0, 0.7}) {
+    settings.slices_per_voxel = rate;
+    const ImageError e = compare_images(renderer.render(settings), one);
+    EXPECT_LT(e.max_abs, 2e-5) << "rate " << rate;  // float rounding; one slice's alpha is 0.03
+  }
+  // ... and it is the reference's image of the same box.
+  EXPECT_LT(compare_images(one, render_reference({.volume = &field, .tf_1d = &tf}, settings)).max_abs, 2e-5);
 }
 
 TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {

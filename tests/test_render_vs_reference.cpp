@@ -149,7 +149,7 @@ TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
   for (double r : {1.0, 2.0, 4.0}) {
     s.slices_per_voxel = r;
     const PreintegrationTexture table =
-        test::brute_force_preintegration(b.tf, 256, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm));
+        test::brute_force_preintegration(b.tf, 128, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 64);
     load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);
     rmse.push_back(compare_images(renderer.render(s), reference).rmse);
     std::printf("  preint r=%g: RMSE %.3g\n", r, rmse.back());

@@ -1,6 +1,8 @@
 // One fragment of one view-aligned slice: the contribution of the slab of thickness
 // slice_spacing_mm (along the viewing axis) centred on the slice, composited back to front with
 // glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA): C = C_i + (1 - alpha_i) C_behind (seed eq. 2.11).
+// The first and last slab on each ray reach exactly to where the ray enters and leaves the box,
+// so the slabs of a ray tile its box interval with no gap and no overlap.
 // Variants by #define: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D;
 // SHADING; NEEDS_GRADIENT. The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
@@ -23,6 +25,8 @@ uniform vec3 eye_mm;
 uniform vec3 view_forward;   // unit, into the scene
 uniform bool perspective;
 uniform float slice_spacing_mm;
+uniform float back_slice_depth;   // depth dot(p, -view_forward) of the back-most slice
+uniform float front_slice_depth;  // ... and of the front-most one
 uniform float tf_l0_mm;
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
@@ -42,6 +46,29 @@ vec3 ray_direction() { return perspective ? normalize(world_mm - eye_mm) : view_
 // The slab's length along this fragment's ray: the slice spacing over the cosine between the
 // ray and the viewing axis (exact for planar slices under perspective, seed 5.4/5.5).
 float step_length(vec3 dir) { return slice_spacing_mm / dot(dir, view_forward); }
+
+// The ray interval [t_in, t_out] inside the box, t measured from this fragment along dir.
+vec2 box_interval(vec3 dir) {
+  vec3 safe = mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20)));
+  vec3 a = (-0.5 * box_extent_mm - world_mm) / safe, b = (0.5 * box_extent_mm - world_mm) / safe;
+  vec3 lo = min(a, b), hi = max(a, b);
+  return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+}
+
+// This fragment's slab [t_start, t_end] on its ray: its slice's depth cell, half a step to
+// either side (the back-most cell reaches to the box's back, the front-most to its front),
+// clipped to the ray's box interval. Cells partition the box, so a ray's slabs tile its box
+// interval exactly (render/slice_geometry.h); an empty slab means this ray misses the cell.
+vec2 slab_interval(vec3 dir) {
+  float L = step_length(dir);
+  vec2 box = box_interval(dir);
+  float depth = dot(world_mm, -view_forward);
+  bool back_most = depth < back_slice_depth + 0.25 * slice_spacing_mm;
+  bool front_most = depth > front_slice_depth - 0.25 * slice_spacing_mm;
+  float t_start = front_most ? box.x : max(box.x, -0.5 * L);
+  float t_end = back_most ? box.y : min(box.y, 0.5 * L);
+  return vec2(t_start, t_end);
+}
 
 // tau = -ln(1 - min(alpha, 1 - 1e-6)) / l0 (optical_model.h); a series keeps small alphas exact.
 float extinction(float alpha) {
@@ -82,8 +109,11 @@ float surface_scalar(float g) { return 1.0 - (1.0 - g) * (1.0 - g); }
 
 void main() {
   vec3 dir = ray_direction();
-  float D = step_length(dir);
-  vec3 p = texcoord(world_mm);
+  vec2 slab = slab_interval(dir);
+  if (slab.y <= slab.x) discard;
+  float D = slab.y - slab.x;                                  // this slab's length along the ray
+  vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
+  vec3 p = texcoord(0.5 * (front + back));                    // its midpoint
 #ifdef NEEDS_GRADIENT
   vec4 grad = texture(gradient_volume, p);
 #else
@@ -112,21 +142,22 @@ void main() {
   out_color = vec4(c * alpha, alpha);
 
 #elif defined(MODE_PREINT)
-  // The slab from D/2 in front of the slice to D/2 behind it (seed ch. 19-20).
-  float sf = texture(scalar_volume, texcoord(world_mm - 0.5 * D * dir)).r;
-  float sb = texture(scalar_volume, texcoord(world_mm + 0.5 * D * dir)).r;
-  vec4 slab = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
-  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab.a > 0.0) {
-    // Perspective: this ray's slab is longer than the table's; scale its optical depth.
-    float a = 1.0 - pow(1.0 - min(slab.a, 1.0 - 1e-6), D / preint_length_mm);
-    slab = vec4(slab.rgb * (a / slab.a), a);
+  // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
+  float sf = texture(scalar_volume, texcoord(front)).r;
+  float sb = texture(scalar_volume, texcoord(back)).r;
+  vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab_rgba.a > 0.0) {
+    // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
+    // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
+    float a = 1.0 - pow(1.0 - min(slab_rgba.a, 1.0 - 1e-6), D / preint_length_mm);
+    slab_rgba = vec4(slab_rgba.rgb * (a / slab_rgba.a), a);
   }
 #ifdef SHADING
   float s = texture(scalar_volume, p).r;
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
-  slab.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir) * S;
+  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir) * S;
 #endif
-  out_color = slab;
+  out_color = slab_rgba;
 
 #elif defined(MODE_MIP)
   // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
@@ -135,7 +166,6 @@ void main() {
 
 #elif defined(MODE_ISO)
   // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
-  vec3 front = world_mm - 0.5 * D * dir, back = world_mm + 0.5 * D * dir;
   float df = texture(scalar_volume, texcoord(front)).r - iso_value;
   float db = texture(scalar_volume, texcoord(back)).r - iso_value;
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
