@@ -17,12 +17,14 @@ Volume load_volume(const std::string& spec, const LoadOptions& options) {
   if (spec.rfind("synthetic:", 0) == 0) return make_synthetic(spec);
   if (options.raw) return read_raw(spec, *options.raw);
   if (ends_with(spec, ".nrrd") || ends_with(spec, ".nhdr")) return read_nrrd(spec);
-  if (ends_with(spec, ".nii") || ends_with(spec, ".nii.gz")) return read_nifti(spec);
+  if (ends_with(spec, ".nii") || ends_with(spec, ".nii.gz") || ends_with(spec, ".hdr") ||
+      ends_with(spec, ".hdr.gz") || ends_with(spec, ".img") || ends_with(spec, ".img.gz"))
+    return read_nifti(spec);
   if (ends_with(spec, ".mhd") || ends_with(spec, ".mha")) return read_metaimage(spec);
   if (ends_with(spec, ".raw"))
     throw Error(spec, "", "a raw file needs --dims and --type (and usually --spacing and --endian)");
   throw Error(spec, "",
-              "unknown volume format; expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .raw or synthetic:NAME");
+              "unknown volume format; expected .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .mhd, .mha, .raw or synthetic:NAME");
 }
 
 }  // namespace tfwb
