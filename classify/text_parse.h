@@ -1,0 +1,32 @@
+#pragma once
+// Small, strict text helpers for the readers of text headers: trimming, splitting into words,
+// case-insensitive comparison, and number parsing where the whole token must be the number
+// (no trailing characters, no locale) so "12abc" or "1,5" is an error rather than 12 or 1.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tfwb {
+
+// Removes spaces, tabs, CR and LF at both ends.
+std::string_view trim(std::string_view text);
+
+// Splits at runs of spaces and tabs; no empty words.
+std::vector<std::string_view> split_words(std::string_view text);
+
+bool iequals(std::string_view a, std::string_view b);
+
+// A decimal or exponent number ("4", "-0.5", "4.000000e+000", "+2"); also inf and nan,
+// which callers that need finite values must reject themselves.
+std::optional<double> parse_double(std::string_view token);
+
+// A decimal integer ("42", "-1", "+7") that fits into int64.
+std::optional<std::int64_t> parse_int64(std::string_view token);
+
+// Puts a token into single quotes for messages: bytes outside printable ASCII as \xNN, and
+// shortened to 60 characters.
+std::string quote_token(std::string_view token);
+
+}  // namespace tfwb
