@@ -44,7 +44,7 @@ std::vector<std::byte> zlib_compress(const std::vector<std::byte>& data) {
 
 std::vector<std::byte> concat(const std::string& text, const std::vector<std::byte>& data = {}) {
   std::vector<std::byte> out(text.size());
-  std::memcpy(out.data(), text.data(), text.size());
+  if (!text.empty()) std::memcpy(out.data(), text.data(), text.size());
   out.insert(out.end(), data.begin(), data.end());
   return out;
 }
@@ -93,9 +93,8 @@ class MetaImageTest : public ::testing::Test {
 };
 
 template <class T>
-void check_local_type(MetaImageTest& t, const char* met, ScalarType type,
+void check_local_type(const char* met, ScalarType type,
                       const std::function<std::string(const std::string&, const std::vector<std::byte>&)>& write) {
-  (void)t;
   std::vector<T> values = {T(0), T(1), std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest(), T(9), T(10)};
   if constexpr (std::is_floating_point_v<T>) values[5] = T(2.5);
   for (bool msb : {false, true}) {
@@ -113,17 +112,17 @@ void check_local_type(MetaImageTest& t, const char* met, ScalarType type,
 
 TEST_F(MetaImageTest, LocalDataInEveryElementTypeAndByteOrder) {
   auto w = [this](const std::string& n, const std::vector<std::byte>& b) { return write(n, b); };
-  check_local_type<std::uint8_t>(*this, "MET_UCHAR", ScalarType::U8, w);
-  check_local_type<std::int8_t>(*this, "MET_CHAR", ScalarType::I8, w);
-  check_local_type<std::uint16_t>(*this, "MET_USHORT", ScalarType::U16, w);
-  check_local_type<std::int16_t>(*this, "MET_SHORT", ScalarType::I16, w);
-  check_local_type<std::uint32_t>(*this, "MET_UINT", ScalarType::U32, w);
-  check_local_type<std::int32_t>(*this, "MET_INT", ScalarType::I32, w);
-  check_local_type<float>(*this, "MET_FLOAT", ScalarType::F32, w);
-  check_local_type<double>(*this, "MET_DOUBLE", ScalarType::F64, w);
+  check_local_type<std::uint8_t>("MET_UCHAR", ScalarType::U8, w);
+  check_local_type<std::int8_t>("MET_CHAR", ScalarType::I8, w);
+  check_local_type<std::uint16_t>("MET_USHORT", ScalarType::U16, w);
+  check_local_type<std::int16_t>("MET_SHORT", ScalarType::I16, w);
+  check_local_type<std::uint32_t>("MET_UINT", ScalarType::U32, w);
+  check_local_type<std::int32_t>("MET_INT", ScalarType::I32, w);
+  check_local_type<float>("MET_FLOAT", ScalarType::F32, w);
+  check_local_type<double>("MET_DOUBLE", ScalarType::F64, w);
   // metaTypes.h: MET_LONG and MET_ULONG are 32-bit.
-  check_local_type<std::int32_t>(*this, "MET_LONG", ScalarType::I32, w);
-  check_local_type<std::uint32_t>(*this, "MET_ULONG", ScalarType::U32, w);
+  check_local_type<std::int32_t>("MET_LONG", ScalarType::I32, w);
+  check_local_type<std::uint32_t>("MET_ULONG", ScalarType::U32, w);
 }
 
 TEST_F(MetaImageTest, DetachedDataWithSpacingOriginAndUnknownFieldsSkipped) {
@@ -423,4 +422,20 @@ TEST_F(MetaImageTest, ZeroAndOverflowingDimSize) {
                       "not a positive integer");
   expect_header_error("NDims = 3\nDimSize = 4000000 4000000 4000000\nElementType = MET_DOUBLE\nElementDataFile = bad.raw\n",
                       0, "overflows");
+}
+
+TEST_F(MetaImageTest, HeaderSizeAndCompressionApplyToEachListedFile) {
+  const auto values = ramp(24);
+  std::string names;
+  for (int z = 0; z < 2; ++z) {
+    std::vector<std::byte> slice(reinterpret_cast<const std::byte*>(values.data()) + 12 * z,
+                                 reinterpret_cast<const std::byte*>(values.data()) + 12 * (z + 1));
+    auto with_header = slice;
+    with_header.insert(with_header.begin(), 7, std::byte{0xcd});
+    write("hz" + std::to_string(z) + ".raw", with_header);
+    write("cz" + std::to_string(z) + ".zraw", zlib_compress(slice));
+  }
+  expect_ramp(read_metaimage(write("lh.mhd", kHeader3 + "HeaderSize = 7\nElementDataFile = LIST\nhz0.raw\nhz1.raw\n")));
+  expect_ramp(read_metaimage(write("lt.mhd", kHeader3 + "HeaderSize = -1\nElementDataFile = LIST\nhz0.raw\nhz1.raw\n")));
+  expect_ramp(read_metaimage(write("lc.mhd", kHeader3 + "CompressedData = True\nElementDataFile = LIST\ncz0.zraw\ncz1.zraw\n")));
 }

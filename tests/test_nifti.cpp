@@ -143,9 +143,8 @@ TEST_F(NiftiTest, ReadsDimsTypeSpacingAndValues) {
 
 // All eight scalar datatypes, written little- and big-endian, read back to the same values.
 template <class T>
-void check_type_both_orders(NiftiTest& fixture, std::int16_t code, std::int16_t bits, ScalarType type,
+void check_type_both_orders(std::int16_t code, std::int16_t bits, ScalarType type,
                             const std::function<std::string(const std::string&, const std::vector<std::byte>&)>& write) {
-  (void)fixture;
   std::vector<T> values = {T(0), T(1), std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest(), T(42), T(7)};
   if constexpr (std::is_floating_point_v<T>) values[5] = T(-1.25);
   for (bool big : {false, true}) {
@@ -164,14 +163,14 @@ void check_type_both_orders(NiftiTest& fixture, std::int16_t code, std::int16_t 
 
 TEST_F(NiftiTest, AllScalarDatatypesInBothByteOrders) {
   auto w = [this](const std::string& n, const std::vector<std::byte>& b) { return write(n, b); };
-  check_type_both_orders<std::uint8_t>(*this, 2, 8, ScalarType::U8, w);
-  check_type_both_orders<std::int16_t>(*this, 4, 16, ScalarType::I16, w);
-  check_type_both_orders<std::int32_t>(*this, 8, 32, ScalarType::I32, w);
-  check_type_both_orders<float>(*this, 16, 32, ScalarType::F32, w);
-  check_type_both_orders<double>(*this, 64, 64, ScalarType::F64, w);
-  check_type_both_orders<std::int8_t>(*this, 256, 8, ScalarType::I8, w);
-  check_type_both_orders<std::uint16_t>(*this, 512, 16, ScalarType::U16, w);
-  check_type_both_orders<std::uint32_t>(*this, 768, 32, ScalarType::U32, w);
+  check_type_both_orders<std::uint8_t>(2, 8, ScalarType::U8, w);
+  check_type_both_orders<std::int16_t>(4, 16, ScalarType::I16, w);
+  check_type_both_orders<std::int32_t>(8, 32, ScalarType::I32, w);
+  check_type_both_orders<float>(16, 32, ScalarType::F32, w);
+  check_type_both_orders<double>(64, 64, ScalarType::F64, w);
+  check_type_both_orders<std::int8_t>(256, 8, ScalarType::I8, w);
+  check_type_both_orders<std::uint16_t>(512, 16, ScalarType::U16, w);
+  check_type_both_orders<std::uint32_t>(768, 32, ScalarType::U32, w);
 }
 
 TEST_F(NiftiTest, BigEndianHeaderFieldsAreSwapped) {
