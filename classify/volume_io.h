@@ -21,7 +21,7 @@ struct LoadOptions {
   std::optional<RawOptions> raw;  // set: read `spec` as raw whatever its extension
 };
 
-// .nrrd .nhdr -> NRRD, .nii .nii.gz -> NIfTI-1, .mhd .mha -> MetaImage, .raw -> raw (needs
+// .nrrd .nhdr -> NRRD, .nii .nii.gz .hdr .img (optionally .gz) -> NIfTI-1, .mhd .mha -> MetaImage, .raw -> raw (needs
 // options.raw), synthetic:NAME[:N] -> a synthetic volume. Throws Error naming the file.
 Volume load_volume(const std::string& spec, const LoadOptions& options = {});
 
