@@ -38,9 +38,12 @@ std::vector<std::string_view> split_words(std::string_view text) {
   return words;
 }
 
+// Quoted for a message; bytes that are not printable ASCII (binary data read as a header line)
+// show as '?'.
 std::string in_quotes(std::string_view text) {
   std::string out(1, '"');
-  out.append(text).push_back('"');
+  for (char c : text) out.push_back(c >= 0x20 && c < 0x7f ? c : '?');
+  out.push_back('"');
   return out;
 }
 

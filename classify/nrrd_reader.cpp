@@ -52,6 +52,7 @@ std::string read_header_bytes(std::FILE* file, const std::string& path) {
   while (true) {
     const std::size_t n = std::fread(chunk, 1, sizeof chunk, file);
     bytes.append(chunk, n);
+    if (bytes.compare(0, 4, "NRRD") != 0) return bytes;  // not a NRRD: the magic check says so
     for (; scanned < bytes.size(); ++scanned) {
       if (bytes[scanned] != '\n') continue;
       std::size_t length = scanned - line_start;
@@ -245,7 +246,16 @@ std::optional<T> parse_ascii_value(std::string_view word) {
     T value{};
     const auto r = std::from_chars(word.data(), end, value);
     if (r.ptr != end || word.empty()) return std::nullopt;
-    if (r.ec == std::errc::result_out_of_range) return std::nullopt;
+    if (r.ec == std::errc::result_out_of_range) {
+      // Too small for T rounds to a denormal or zero (as strtod does); too large is an error.
+      double wide = 0.0;
+      const auto d = std::from_chars(word.data(), end, wide);
+      if (d.ec == std::errc() && std::fabs(wide) <= static_cast<double>(std::numeric_limits<T>::max()))
+        return static_cast<T>(wide);
+      const bool tiny_exponent = word.find("e-") != std::string_view::npos || word.find("E-") != std::string_view::npos;
+      if (d.ec == std::errc::result_out_of_range && tiny_exponent) return word.front() == '-' ? T(-0.0) : T(0.0);
+      return std::nullopt;
+    }
     if (r.ec != std::errc()) return std::nullopt;
     return value;
   } else {

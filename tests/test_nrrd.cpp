@@ -253,6 +253,15 @@ TEST(NrrdReader, AsciiAcceptsCommasIntegralFloatsNanAndInf) {
   EXPECT_EQ(f.voxels<double>()[1], std::numeric_limits<double>::infinity());
   EXPECT_EQ(f.voxels<double>()[2], -std::numeric_limits<double>::infinity());
   EXPECT_EQ(f.voxels<double>()[3], 0.1);
+  // Values below the type's range round to zero or a denormal, as C's strtod does; above it, an error.
+  write_bytes(dir / "u.nrrd", attached("type: float\ndimension: 2\nsizes: 2 2\nencoding: ascii\n", "1e-50 -1e-42 1e-400 3e38"));
+  const Volume u = read_nrrd((dir / "u.nrrd").string());
+  EXPECT_EQ(u.voxels<float>()[0], 0.0f);
+  EXPECT_EQ(u.voxels<float>()[1], static_cast<float>(-1e-42));
+  EXPECT_EQ(u.voxels<float>()[2], 0.0f);
+  EXPECT_EQ(u.voxels<float>()[3], 3e38f);
+  const Error e = read_error(dir, "o.nrrd", attached("type: float\ndimension: 2\nsizes: 2 1\nencoding: ascii\n", "1 1e39"));
+  EXPECT_TRUE(contains(e.message(), "\"1e39\", is not a value of type float")) << e.what();
 }
 
 TEST(NrrdReader, SwapsBigEndianData) {

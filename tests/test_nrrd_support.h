@@ -3,6 +3,7 @@
 // capturing tfwb::Error to check what it names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
