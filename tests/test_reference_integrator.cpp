@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "render/reference_integrator.h"
 #include "render_test_scenes.h"
@@ -56,6 +57,7 @@ TEST(ReferenceIntegrator, HalvingTheStepChangesTheImageByLessThan1e4) {
     const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 16.0});
     const RgbaImage fine = render_reference(scene, s, {.step_voxels = 1.0 / 32.0});
     const ImageError e = compare_images(coarse, fine);
+    std::printf("  halving the step (shading %d): RMSE %.3g, max abs %.3g\n", shading, e.rmse, e.max_abs);
     EXPECT_LT(e.rmse, 1e-4) << "shading " << shading;
     // ... while a step of a whole voxel is measurably off: the test can see a bad integrator.
     const RgbaImage rough = render_reference(scene, s, {.step_voxels = 2.0});
@@ -74,7 +76,9 @@ TEST(ReferenceIntegrator, TwoDimensionalTfConverges) {
   s.shading = true;
   const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 16.0});
   const RgbaImage fine = render_reference(scene, s, {.step_voxels = 1.0 / 32.0});
-  EXPECT_LT(compare_images(coarse, fine).rmse, 1e-4);
+  const ImageError e = compare_images(coarse, fine);
+  std::printf("  halving the step (2D TF, shaded): RMSE %.3g, max abs %.3g\n", e.rmse, e.max_abs);
+  EXPECT_LT(e.rmse, 1e-4);
   EXPECT_GT(fine.at(24, 24)[3], 0.05f);
 }
 
