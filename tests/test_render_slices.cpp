@@ -137,5 +137,39 @@ TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {
   EXPECT_GT(longest, 1.01) << longest;
 }
 
+TEST_F(SliceRendererTest, ASceneLoadsOnlyWhatItsModeNeeds) {
+  RenderSettings post;
+  EXPECT_FALSE(scene_needs(post, false).gradients);
+  EXPECT_TRUE(scene_needs(post, true).gradients);  // the g axis of a 2D TF
+  RenderSettings shaded;
+  shaded.shading = true;
+  EXPECT_TRUE(scene_needs(shaded, false).gradients);
+  RenderSettings iso;
+  iso.mode = RenderMode::Iso;
+  EXPECT_TRUE(scene_needs(iso, false).gradients);
+  RenderSettings mip;
+  mip.mode = RenderMode::Mip;
+  mip.shading = true;  // MIP is never shaded
+  EXPECT_FALSE(scene_needs(mip, false).gradients);
+  RenderSettings preint;
+  preint.mode = RenderMode::Preint;
+  EXPECT_TRUE(scene_needs(preint, false).preintegration_table);
+  EXPECT_FALSE(scene_needs(post, false).preintegration_table);
+
+  // Post without shading renders from the volume and the TF alone ...
+  const ScalarField field = test::blob_field(16);
+  const TfTable1D tf = test::ramp_tf(0.2, 0.9, 0.4);
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, post);
+  post.width = post.height = 16;
+  EXPECT_GT(renderer.render(post).at(8, 8)[3], 0.1f);
+  // ... and a mode that needs more refuses to draw without it.
+  shaded.width = shaded.height = 16;
+  EXPECT_THROW(renderer.draw(shaded), std::invalid_argument);
+  EXPECT_THROW(load_scene(renderer, {.volume = &field, .tf_1d = &tf}, shaded), std::invalid_argument);
+  preint.width = preint.height = 16;
+  EXPECT_THROW(renderer.draw(preint), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace tfwb

@@ -158,6 +158,21 @@ TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
   EXPECT_LT(rmse[2], rmse[0]);
 }
 
+TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
+  // Perspective rays see slabs longer than the table's; their optical depth is rescaled.
+  const BlobScene b;
+  RenderSettings s = oblique();
+  s.mode = RenderMode::Preint;
+  s.camera.projection = Projection::Perspective;
+  s.camera.fov_deg = 50.0;
+  s.camera.zoom = 1.4;
+  s.slices_per_voxel = 2.0;
+  const PreintegrationTexture table =
+      test::brute_force_preintegration(b.tf, 128, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 64);
+  const SceneData scene{.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table};
+  EXPECT_LT(errors(scene, s, {2.0})[0], 1.5e-4);
+}
+
 TEST_F(RenderVsReference, PreintRefusesATableForAnotherSlabLength) {
   const BlobScene b;
   RenderSettings s = oblique();
