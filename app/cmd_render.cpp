@@ -141,9 +141,9 @@ void run_render(const RenderArgs& a) {
 
   RgbaImage image;
   std::optional<RgbaImage> reference;
-  const ReferenceOptions ref_options{.step_voxels = a.reference_step};
   if (a.reference || a.error_vs_reference) {
     ProgressLine progress("reference integration");
+    const ReferenceOptions ref_options{.step_voxels = a.reference_step, .progress = progress.callback()};
     reference = render_reference(scene, settings, ref_options);
   }
   double frame_ms = 0.0;

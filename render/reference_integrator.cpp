@@ -1,6 +1,7 @@
 #include "render/reference_integrator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -182,12 +183,17 @@ struct Integrator {
 RgbaImage render_reference(const SceneData& scene, const RenderSettings& settings, const ReferenceOptions& options) {
   const Integrator integrator(scene, settings, options);
   RgbaImage image(settings.width, settings.height);
-  parallel_for(0, static_cast<std::size_t>(settings.height), [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t y = lo; y < hi; ++y)
+  std::atomic<std::size_t> rows_done{0};
+  const auto height = static_cast<std::size_t>(settings.height);
+  parallel_for(0, height, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t y = lo; y < hi; ++y) {
       for (int x = 0; x < settings.width; ++x) {
         const Rgba c = integrator.pixel(x, static_cast<int>(y));
         std::copy(c.begin(), c.end(), image.pixel(x, static_cast<int>(y)));
       }
+      const std::size_t done = ++rows_done;
+      if (options.progress) options.progress(static_cast<double>(done) / static_cast<double>(height));
+    }
   });
   return image;
 }

@@ -8,6 +8,8 @@
 // alpha = 1 - exp(-tau h), C = c' alpha, composited front to back (seed eq. 2.3-2.13). This is
 // the midpoint rule for the optical depth and the emission, so the image error falls as h^2;
 // docs/rendering.md and test_reference_integrator show halving h changes the image by < 1e-4 RMSE.
+#include <functional>
+
 #include "render/image.h"
 #include "render/render_settings.h"
 #include "render/scene_data.h"
@@ -19,6 +21,8 @@ struct ReferenceOptions {
   // Preclass: integrate the pre-classified field (interpolated voxel RGBA) instead of the true
   // one, to check the slice renderer's preclass mode against its own limit.
   bool integrate_preclassified = false;
+  // Called with the fraction of rows done (0..1), possibly from worker threads.
+  std::function<void(double)> progress = nullptr;
 };
 
 // Post and Preint give the exact post-classified volume rendering integral (pre-integration

@@ -59,6 +59,7 @@ void RenderTarget::clear(const Rgba& rgba) const {
   bind();
   gl.ClearColor(rgba[0], rgba[1], rgba[2], rgba[3]);
   gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 RgbaImage RenderTarget::read() const {
@@ -67,6 +68,7 @@ RgbaImage RenderTarget::read() const {
   gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
   RgbaImage bottom_up(impl_->width, impl_->height);
   gl.ReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_FLOAT, bottom_up.pixels.data());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl_error(gl, "reading the render target back");
   // GL's row 0 is the bottom one; images keep row 0 at the top.
   RgbaImage image(impl_->width, impl_->height);

@@ -274,6 +274,7 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.UseProgram(0);
   gl.Disable(GL_BLEND);
   gl.BlendEquation(GL_FUNC_ADD);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl_error(gl, "drawing the slices");
   return {static_cast<int>(stack.depths.size()), spacing};
 }

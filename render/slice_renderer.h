@@ -34,7 +34,8 @@ class SliceRenderer {
   // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
-  // Draws one frame into the renderer's target (sized to the settings). Throws
+  // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0
+  // is bound again and blending is off, the viewport is the target's. Throws
   // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
   // a pre-integration table for another slab length, preint with a 2D TF).
   FrameInfo draw(const RenderSettings& settings);
