@@ -1,0 +1,84 @@
+#include "widgets/dual_domain.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfwb {
+namespace {
+
+// The inverted triangle over a boundary's samples.
+Triangle2D triangle_for(const ProbeResult& probe, const PlacementOptions& o) {
+  const auto& smp = probe.samples;
+  const ProbeFeature& b = probe.boundary;
+  const float peak = smp[b.index].g;
+  // The materials on either side: where g has fallen to a tenth of the peak.
+  std::size_t left = b.begin, right = b.end - 1;
+  while (left > 0 && smp[left].g > 0.1f * peak) --left;
+  while (right + 1 < smp.size() && smp[right].g > 0.1f * peak) ++right;
+  Triangle2D t;
+  t.apex_s = 0.5 * (static_cast<double>(smp[left].s) + static_cast<double>(smp[right].s));
+  double g_min = 1.0, g_max = 0.0;
+  for (std::size_t i = b.begin; i < b.end; ++i) g_min = std::min(g_min, double(smp[i].g)), g_max = std::max(g_max, double(smp[i].g));
+  t.g_lo = std::clamp(o.g_margin * g_min, 0.0, 1.0);
+  t.g_hi = std::clamp(g_max / o.g_margin, std::max(t.g_lo, kMinWidgetExtent), 1.0);
+  // Wide enough that every boundary sample lies inside: |s - apex| <= width/2 * g / g_hi.
+  double width = o.min_top_width;
+  for (std::size_t i = b.begin; i < b.end; ++i)
+    if (smp[i].g > 0.f)
+      width = std::max(width, o.width_margin * 2.0 * std::abs(smp[i].s - t.apex_s) * t.g_hi / smp[i].g);
+  t.top_width = std::min(width, 2.0);
+  t.softness = 0.5;
+  return t;
+}
+
+Gaussian2D gaussian_for(const ProbeResult& probe, const ProbeFeature& m, const PlacementOptions& o) {
+  const auto& smp = probe.samples;
+  double n = 0, ms = 0, mg = 0;
+  for (std::size_t i = m.begin; i < m.end; ++i)
+    if (std::isfinite(smp[i].s)) n += 1, ms += smp[i].s, mg += smp[i].g;
+  Gaussian2D g;
+  if (n == 0) {
+    g.center_s = smp[m.index].s, g.center_g = smp[m.index].g;
+    g.radius_s = o.min_radius_s, g.radius_g = o.min_radius_g;
+    return g;
+  }
+  ms /= n, mg /= n;
+  double vs = 0, vg = 0;
+  for (std::size_t i = m.begin; i < m.end; ++i)
+    if (std::isfinite(smp[i].s)) vs += (smp[i].s - ms) * (smp[i].s - ms), vg += (smp[i].g - mg) * (smp[i].g - mg);
+  g.center_s = ms, g.center_g = mg;
+  g.radius_s = std::max(o.min_radius_s, o.spread * std::sqrt(vs / n));
+  g.radius_g = std::max(o.min_radius_g, o.spread * std::sqrt(vg / n));
+  g.rotation_rad = 0.0;
+  return g;
+}
+
+}  // namespace
+
+std::optional<WidgetShape> shape_for_feature(const ProbeResult& probe, FeatureChoice choice, const PlacementOptions& o) {
+  const bool boundary = probe.boundary.found() && (choice == FeatureChoice::boundary || choice == FeatureChoice::first);
+  if (boundary) return triangle_for(probe, o);
+  if (choice == FeatureChoice::boundary) return std::nullopt;
+  if (probe.material.found()) return gaussian_for(probe, probe.material, o);
+  return std::nullopt;
+}
+
+std::optional<EditAction> dual_domain_edit(const TfDocument& doc, const ProbeResult& probe, FeatureChoice choice,
+                                           std::optional<WidgetId> target, const WidgetStyle& style,
+                                           const PlacementOptions& o) {
+  auto shape = shape_for_feature(probe, choice, o);
+  if (!shape) return std::nullopt;
+  if (target) {
+    const Widget* w = doc.find(*target);
+    if (!w) throw std::invalid_argument("dual_domain_edit: no widget with id " + std::to_string(*target));
+    Widget moved = *w;
+    // Moving a triangle onto a boundary keeps its edge softness.
+    if (const auto* old = std::get_if<Triangle2D>(&w->shape))
+      if (auto* t = std::get_if<Triangle2D>(&*shape)) t->softness = old->softness;
+    moved.shape = *shape;
+    return SetWidget{sanitized(moved)};
+  }
+  return AddWidget{sanitized(Widget{0, *shape, style})};
+}
+
+}  // namespace tfwb

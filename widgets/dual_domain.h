@@ -1,0 +1,42 @@
+#pragma once
+// Dual-domain interaction (seed 17.2, Fig. 17.5; Kniss et al.): point at a feature in the
+// rendering, probe the ray there (classify/probe.h), and let the TF follow: a widget is created
+// on, or moved to, the feature the ray hit.
+//   boundary -> inverted triangle: apex at the boundary's mid value (halfway between the s of
+//               the materials on either side), g range and top width from the boundary samples;
+//   material -> 2D Gaussian at the mean (s, g) of the material samples, radii from their
+//               standard deviations.
+#include <optional>
+
+#include "classify/probe.h"
+#include "widgets/edit_action.h"
+
+namespace tfwb {
+
+enum class FeatureChoice {
+  first,     // the first feature along the ray (its first boundary, else a material change)
+  boundary,  // the first boundary
+  material,  // the material behind the first boundary
+};
+
+struct PlacementOptions {
+  double spread = 2.0;           // Gaussian radii = spread * standard deviation
+  double min_radius_s = 0.02;    // smallest Gaussian radii
+  double min_radius_g = 0.04;
+  double min_top_width = 0.04;   // smallest triangle top width
+  double width_margin = 1.25;    // the triangle is this much wider than its samples need
+  double g_margin = 0.8;         // g_lo = g_margin * lowest boundary sample g, g_hi = highest / g_margin
+};
+
+// The shape covering the chosen feature, or nullopt when the probe found none.
+std::optional<WidgetShape> shape_for_feature(const ProbeResult& probe, FeatureChoice choice,
+                                             const PlacementOptions& options = {});
+
+// The edit that makes the TF cover the feature: with `target` (an existing widget id), a
+// SetWidget moving that widget onto it (kind adapted, id and style kept); without, an AddWidget
+// of a new widget with `style`. nullopt when the probe found no such feature.
+std::optional<EditAction> dual_domain_edit(const TfDocument& doc, const ProbeResult& probe, FeatureChoice choice,
+                                           std::optional<WidgetId> target = std::nullopt,
+                                           const WidgetStyle& style = {}, const PlacementOptions& options = {});
+
+}  // namespace tfwb

@@ -1,0 +1,43 @@
+#pragma once
+// Render settings a transfer function is designed for, as plain data: they travel with the TF
+// document (and its presets) so that a TF looks the way it was made. The renderer reads them;
+// the widgets layer only stores them.
+#include <array>
+
+namespace tfwb {
+
+enum class RenderMode {
+  post,     // post-classification: interpolate, then look up the TF (seed 15)
+  preint,   // pre-integrated classification (seed 19-20)
+  preclass, // pre-classification: classify voxels, then interpolate (seed Fig. 15.2, for comparison)
+  mip,      // maximum intensity projection
+  iso,      // shaded isosurface at iso_value
+};
+
+enum class Lighting {
+  none,         // emission/absorption with optional local shading only
+  shadows,      // half-angle slicing with direct attenuation (seed 16.4)
+  translucent,  // shadows + blurred indirect attenuation (seed 16.5)
+};
+
+struct RenderSettings {
+  RenderMode mode = RenderMode::preint;
+  double slices_per_voxel = 2.0;  // sampling rate along the slicing axis, > 0
+  bool shading = true;            // Blinn-Phong with the surface scalar (seed eq. 16.5-16.6)
+  std::array<double, 3> light_direction{0.0, 0.0, 1.0};  // towards the light, eye space; unit length
+  std::array<double, 3> light_color{1.0, 1.0, 1.0};
+  Lighting lighting = Lighting::none;
+  double blur_angle_deg = 30.0;  // theta of the indirect-light blur cone (seed eq. 16.13), in [0, 90]
+  double phase_g = 0.0;          // Henyey-Greenstein asymmetry of the phase function, in (-1, 1)
+  std::array<double, 4> background{0.0, 0.0, 0.0, 1.0};  // linear RGBA
+  double iso_value = 0.5;        // s of the isosurface in iso mode
+
+  bool operator==(const RenderSettings&) const = default;
+};
+
+// Settings brought into range: light direction normalized, slices_per_voxel in [0.01, 64],
+// colours in [0, 1], blur angle in [0, 90], phase_g in [-0.99, 0.99], iso_value in [0, 1].
+// Throws std::invalid_argument for a non-finite number or a zero light direction.
+RenderSettings sanitized(const RenderSettings& settings);
+
+}  // namespace tfwb
