@@ -52,25 +52,47 @@ double interpolate(const Volume& v, const Trilinear& t, Fetch&& fetch) {
   return acc;
 }
 
-// First significant boundary: the first local maximum of g at or above `threshold`; its run
-// is where g stays >= half that peak, its centre the g-weighted centroid of the run (robust to
-// the flat tops trilinear interpolation gives a peak between two voxels).
-ProbeFeature find_boundary(const std::vector<ProbeSample>& samples, double threshold) {
+// A material's (s, g): the mean over its run (finite samples).
+void set_mean(ProbeFeature& f, const std::vector<ProbeSample>& samples) {
+  double n = 0.0, s = 0.0, g = 0.0;
+  for (std::size_t k = f.begin; k < f.end; ++k)
+    if (std::isfinite(samples[k].s)) n += 1.0, s += samples[k].s, g += samples[k].g;
+  f.s = n > 0.0 ? static_cast<float>(s / n) : samples[f.index].s;
+  f.g = n > 0.0 ? static_cast<float>(g / n) : samples[f.index].g;
+}
+
+// First significant boundary: the first local maximum of g at or above `threshold`. Its run
+// extends from the peak while g stays >= half the peak and keeps falling (so a neighbouring
+// boundary behind a shallow valley is not merged in). Its centre is the peak refined to a
+// fraction of a sample by a parabola through g one voxel before, at and one voxel after it,
+// where s is interpolated: for a blurred step, the mid value.
+ProbeFeature find_boundary(const std::vector<ProbeSample>& samples, double threshold, std::size_t k) {
   ProbeFeature f;
   const std::size_t n = samples.size();
   std::size_t i = 0;
   while (i < n && !(samples[i].g >= threshold)) ++i;
   if (i == n) return f;
-  while (i + 1 < n && samples[i + 1].g >= samples[i].g) ++i;  // climb to the peak
+  while (i + 1 < n && samples[i + 1].g >= samples[i].g) ++i;  // climb to the (last sample of the) peak
   f.kind = FeatureKind::boundary;
-  const float half = 0.5f * samples[i].g;
+  const float peak = samples[i].g, half = 0.5f * peak;
   f.begin = i;
-  while (f.begin > 0 && samples[f.begin - 1].g >= half) --f.begin;
+  while (f.begin > 0 && samples[f.begin - 1].g >= half && samples[f.begin - 1].g <= samples[f.begin].g) --f.begin;
   f.end = i + 1;
-  while (f.end < n && samples[f.end].g >= half) ++f.end;
-  double sum_w = 0.0, sum_wk = 0.0;
-  for (std::size_t k = f.begin; k < f.end; ++k) sum_w += samples[k].g, sum_wk += samples[k].g * static_cast<double>(k);
-  f.index = std::clamp(static_cast<std::size_t>(std::lround(sum_wk / sum_w)), f.begin, f.end - 1);
+  while (f.end < n && samples[f.end].g >= half && samples[f.end].g <= samples[f.end - 1].g) ++f.end;
+  // Parabola through the samples about one voxel (k samples) either side: trilinear g is linear
+  // between voxels, so closer samples would only see straight lines.
+  double offset = 0.0;  // of the refined peak from sample i, in samples
+  if (i >= k && i + k < n) {
+    const double gm = samples[i - k].g, g0 = samples[i].g, gp = samples[i + k].g;
+    const double curvature = gm - 2.0 * g0 + gp;
+    if (curvature < 0.0) offset = std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5) * static_cast<double>(k);
+  }
+  const double at = static_cast<double>(i) + offset;
+  const std::size_t a = std::min(static_cast<std::size_t>(std::floor(at)), n - 1), b = std::min(a + 1, n - 1);
+  const double w = at - static_cast<double>(a);
+  f.s = static_cast<float>((1.0 - w) * samples[a].s + w * samples[b].s);
+  f.g = peak;
+  f.index = std::clamp(static_cast<std::size_t>(std::lround(at)), f.begin, f.end - 1);
   return f;
 }
 
@@ -88,6 +110,7 @@ ProbeFeature find_material_behind(const std::vector<ProbeSample>& samples, const
   f.begin = i;
   f.end = e;
   f.index = i + (e - i) / 2;
+  set_mean(f, samples);
   return f;
 }
 
@@ -114,6 +137,7 @@ ProbeFeature find_material_change(const std::vector<ProbeSample>& samples, doubl
   f.begin = b;
   f.end = std::max(e, b + 1);
   f.index = b + (f.end - b) / 2;
+  set_mean(f, samples);
   return f;
 }
 
@@ -175,7 +199,9 @@ ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, std::span
   }
 
   const double threshold = std::max(options.boundary_relative * result.g_peak, options.min_boundary_g);
-  if (result.g_peak > 0.0) result.boundary = find_boundary(result.samples, threshold);
+  const std::size_t samples_per_voxel =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(std::min({sp[0], sp[1], sp[2]}) / step)));
+  if (result.g_peak > 0.0) result.boundary = find_boundary(result.samples, threshold, samples_per_voxel);
   if (result.boundary.found()) {
     result.material = find_material_behind(result.samples, result.boundary);
     result.first_feature = result.boundary.index;

@@ -45,17 +45,22 @@ struct ProbeSample {
 
 enum class FeatureKind { none, boundary, material };
 
-// A run [begin, end) of samples making up one feature, and its centre sample `index`.
-// Boundary: the run around the first significant local maximum of g where g >= half that
-// peak; centre: the run's g-weighted centroid. Material: the low-g stretch (g < a quarter of
-// the boundary's peak) right behind the first boundary, or, where the ray met no boundary,
-// the stretch after the first change of s where s has settled (within material_delta_s);
-// centre: the run's middle.
+// A run [begin, end) of samples making up one feature, its centre sample `index` and its
+// place (s, g) in the TF domain.
+// Boundary: the first local maximum of g at or above the threshold; the run extends from it
+// while g stays >= half the peak and keeps falling (a neighbouring boundary behind a valley is
+// not merged in). (s, g): the peak, refined between samples by a parabola; for a blurred step
+// edge that s is the mid value between the two materials.
+// Material: the low-g stretch (g < a quarter of the boundary's peak) right behind the first
+// boundary, or, where the ray met no boundary, the stretch after the first change of s where s
+// has settled (within material_delta_s). (s, g): the run's mean; index its middle.
 struct ProbeFeature {
   FeatureKind kind = FeatureKind::none;
   std::size_t index = 0;
   std::size_t begin = 0;
   std::size_t end = 0;
+  float s = 0.f;
+  float g = 0.f;
   bool found() const { return kind != FeatureKind::none; }
 };
 

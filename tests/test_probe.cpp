@@ -121,12 +121,15 @@ TEST(Probe, FindsTheFirstBoundaryAndTheMaterialBehindIt) {
   EXPECT_LT(r.boundary.begin, r.boundary.index);
   EXPECT_GT(r.boundary.end, r.boundary.index + 1);
   for (std::size_t i = r.boundary.begin; i < r.boundary.end; ++i) EXPECT_GE(r.samples[i].g, 0.5f * b.g);
+  EXPECT_NEAR(r.boundary.s, 0.2, 0.01);  // refined between samples: the mid value
+  EXPECT_GE(r.boundary.g, b.g);  // the peak sample
   // Not the stronger soft/bone boundary further in.
   EXPECT_GT(c[0] - b.position_mm[0], sh.r_inner + 4.0);
 
   ASSERT_TRUE(r.material.found());
   EXPECT_EQ(r.material.kind, FeatureKind::material);
   EXPECT_GE(r.material.begin, r.boundary.end);
+  EXPECT_NEAR(r.material.s, 0.4, 0.01);
   for (std::size_t i = r.material.begin; i < r.material.end; ++i) {
     EXPECT_NEAR(r.samples[i].s, 0.4, 0.03);
     const double radius = c[0] - r.samples[i].position_mm[0];

@@ -10,13 +10,8 @@ namespace {
 Triangle2D triangle_for(const ProbeResult& probe, const PlacementOptions& o) {
   const auto& smp = probe.samples;
   const ProbeFeature& b = probe.boundary;
-  const float peak = smp[b.index].g;
-  // The materials on either side: where g has fallen to a tenth of the peak.
-  std::size_t left = b.begin, right = b.end - 1;
-  while (left > 0 && smp[left].g > 0.1f * peak) --left;
-  while (right + 1 < smp.size() && smp[right].g > 0.1f * peak) ++right;
   Triangle2D t;
-  t.apex_s = 0.5 * (static_cast<double>(smp[left].s) + static_cast<double>(smp[right].s));
+  t.apex_s = b.s;  // the refined peak of g: the boundary's mid value
   double g_min = 1.0, g_max = 0.0;
   for (std::size_t i = b.begin; i < b.end; ++i) g_min = std::min(g_min, double(smp[i].g)), g_max = std::max(g_max, double(smp[i].g));
   t.g_lo = std::clamp(o.g_margin * g_min, 0.0, 1.0);
@@ -38,7 +33,7 @@ Gaussian2D gaussian_for(const ProbeResult& probe, const ProbeFeature& m, const P
     if (std::isfinite(smp[i].s)) n += 1, ms += smp[i].s, mg += smp[i].g;
   Gaussian2D g;
   if (n == 0) {
-    g.center_s = smp[m.index].s, g.center_g = smp[m.index].g;
+    g.center_s = m.s, g.center_g = m.g;
     g.radius_s = o.min_radius_s, g.radius_g = o.min_radius_g;
     return g;
   }

@@ -2,8 +2,9 @@
 // Dual-domain interaction (seed 17.2, Fig. 17.5; Kniss et al.): point at a feature in the
 // rendering, probe the ray there (classify/probe.h), and let the TF follow: a widget is created
 // on, or moved to, the feature the ray hit.
-//   boundary -> inverted triangle: apex at the boundary's mid value (halfway between the s of
-//               the materials on either side), g range and top width from the boundary samples;
+//   boundary -> inverted triangle: apex at the boundary's mid value (the s where g peaks, which
+//               for a blurred step lies halfway between the two materials), g range from the
+//               boundary samples' g, top width such that every boundary sample lies inside;
 //   material -> 2D Gaussian at the mean (s, g) of the material samples, radii from their
 //               standard deviations.
 #include <optional>
