@@ -34,7 +34,9 @@ struct Drag {  // drags a handle (handles.h: dragged()); becomes a SetWidget whe
   Vec2 from, to;
   bool operator==(const Drag&) const = default;
 };
-struct SetZOrder {  // moves the widget to position z_index (clamped) in back-to-front order
+// Moves the widget to position z_index (clamped) in back-to-front order. Widgets combine order
+// independently (rasterize.h), so z-order changes no table entry: it only decides picking.
+struct SetZOrder {
   WidgetId id = 0;
   std::size_t z_index = kTop;
   bool operator==(const SetZOrder&) const = default;
