@@ -1,7 +1,15 @@
 #pragma once
 // Gradient of the data values in physical units (data units per mm): central differences,
 // one-sided at the borders, spacing-aware. Computed multi-threaded.
+//
+//   inside:   df/dx = (f(x+1) - f(x-1)) / (2 h_x)      (seed eq. 9.3, divided by the distance)
+//   borders:  df/dx = (f(1) - f(0)) / h_x,  (f(n-1) - f(n-2)) / h_x
+//   an axis of size 1 has df/dx = 0.
+// A non-finite voxel (NaN, +-Inf) has a NaN gradient, and the differences of its neighbours
+// that read it are NaN or infinite; users exclude non-finite magnitudes (percentile() ignores
+// them, the 2D histogram counts them apart).
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -11,13 +19,19 @@ namespace tfwb {
 
 class GradientField {
  public:
-  static GradientField compute(const Volume& volume);
+  // `progress`, when set, is called with the fraction done (0..1), possibly from worker threads.
+  static GradientField compute(const Volume& volume, const std::function<void(double)>& progress = {});
 
   const Dims& dims() const { return dims_; }
   std::span<const std::array<float, 3>> vectors() const { return vectors_; }
-  std::span<const float> magnitudes() const { return magnitudes_; }
+  std::span<const float> magnitudes() const { return magnitudes_; }  // |grad f| (seed eq. 9.2)
 
   // The p-th percentile (0..100) of the finite gradient magnitudes; 0 when there is none.
+  // Rule: linear interpolation between order statistics (Hyndman & Fan type 7, numpy's default):
+  // with the n finite magnitudes sorted, x_0 <= ... <= x_{n-1}, q = p/100 (n - 1), k = floor(q):
+  // result = x_k + (q - k) (x_{k+1} - x_k). So p = 0 is the minimum and p = 100 the maximum.
+  // Exact (no binning error), found without a full sort. Throws std::invalid_argument unless
+  // 0 <= p <= 100.
   double percentile(double p) const;
 
  private:
