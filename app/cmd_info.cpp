@@ -1,8 +1,80 @@
+// tfwb info VOLUME: what the volume is (dims, type, spacing, origin, value range, memory) and
+// its gradient-magnitude scale g_max.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
 #include "app/commands.h"
-#include "classify/error.h"
+#include "app/progress.h"
+#include "app/volume_args.h"
+#include "classify/volume_analysis.h"
+
 namespace tfwb::app {
+namespace {
+
+std::string number(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+std::string human_bytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 4) bytes /= 1024.0, ++u;
+  char text[64];
+  std::snprintf(text, sizeof text, u == 0 ? "%.0f %s" : "%.1f %s", bytes, units[u]);
+  return text;
+}
+
+void line(const std::string& key, const std::string& value) {
+  char label[32];
+  std::snprintf(label, sizeof label, "%-13s", key.c_str());
+  std::cout << label << value << "\n";
+}
+
+void run_info(const VolumeArgs& args) {
+  VolumeAnalysis analysis(args.load());
+  const Volume& v = analysis.volume();
+  const Dims& d = v.dims();
+  const Vec3d& h = v.spacing_mm();
+  const Vec3d& o = v.origin_mm();
+  const ValueRange& range = v.range();
+
+  double g_max = 0.0;
+  {
+    ProgressLine progress("computing gradients");
+    analysis.gradient(progress.callback());
+  }
+  {
+    ProgressLine progress("finding g_max");
+    g_max = analysis.gradient_max(kDefaultGradientPercentile);
+  }
+
+  line("volume", v.source().empty() ? args.spec : v.source());
+  line("dims", std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " + std::to_string(d[2]) + "  (" +
+                   std::to_string(v.voxel_count()) + " voxels)");
+  line("type", std::string(scalar_name(v.type())));
+  line("spacing", number(h[0]) + " x " + number(h[1]) + " x " + number(h[2]) + " mm");
+  line("origin", number(o[0]) + ", " + number(o[1]) + ", " + number(o[2]) + " mm");
+  if (v.scale() != 1.0 || v.offset() != 0.0)
+    line("value map", "data = stored * " + number(v.scale()) + " + " + number(v.offset()));
+  line("value range", number(range.min) + " .. " + number(range.max));
+  if (range.nonfinite_count > 0)
+    line("non-finite", std::to_string(range.nonfinite_count) + " voxels (NaN or Inf, not in the range)");
+  line("memory", human_bytes(static_cast<double>(v.byte_size())) + "  (" + std::to_string(scalar_size(v.type())) +
+                     " bytes per voxel)");
+  line("g_max", number(g_max) + " per mm  (" + number(kDefaultGradientPercentile) + "th percentile of |grad f|)");
+}
+
+}  // namespace
+
 void add_info_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "Print dims, type, spacing, value range, memory size and g_max");
-  cmd->callback([] { throw Error("", "", "info is not built yet"); });
+  auto args = std::make_shared<VolumeArgs>();
+  args->add_to(*cmd);
+  cmd->callback([args] { run_info(*args); });
 }
+
 }  // namespace tfwb::app
