@@ -69,7 +69,7 @@ void run_histogram(const HistogramArgs& args) {
   } else {
     {
       ProgressLine progress("computing gradients");
-      analysis.gradient(progress.callback());
+      analysis.gradient_magnitudes(progress.callback());
     }
     double g_max = 0.0;
     {

@@ -45,7 +45,7 @@ void run_info(const VolumeArgs& args) {
   double g_max = 0.0;
   {
     ProgressLine progress("computing gradients");
-    analysis.gradient(progress.callback());
+    analysis.gradient_magnitudes(progress.callback());
   }
   {
     ProgressLine progress("finding g_max");

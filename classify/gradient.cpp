@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include "classify/parallel.h"
 
@@ -30,7 +33,7 @@ Stencil stencil(std::size_t i, std::size_t n, double spacing_mm, double scale) {
   return {i - 1, i + 1, scale / (2.0 * spacing_mm)};
 }
 
-template <class T>
+template <class T, bool kVectors>
 void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale, std::size_t row_begin,
                    std::size_t row_end, std::array<float, 3>* vectors, float* magnitudes,
                    std::atomic<std::size_t>* rows_done, const std::function<void(double)>& progress) {
@@ -47,7 +50,7 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
     const T* fzm = voxels + nx * (y + ny * sz.minus);
     const T* fzp = voxels + nx * (y + ny * sz.plus);
     const A fy = static_cast<A>(sy.factor), fz = static_cast<A>(sz.factor);
-    std::array<float, 3>* out = vectors + nx * row;
+    std::array<float, 3>* out = kVectors ? vectors + nx * row : nullptr;
     float* mag = magnitudes + nx * row;
 
     auto emit = [&](std::size_t x, A gx) {
@@ -59,7 +62,7 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
         const A own = static_cast<A>(f[x]) - static_cast<A>(f[x]);
         gx += own, gy += own, gz += own;
       }
-      out[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
+      if constexpr (kVectors) out[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
       mag[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
     };
     if (nx == 1) {
@@ -78,12 +81,14 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
 
 }  // namespace
 
-GradientField GradientField::compute(const Volume& volume, const std::function<void(double)>& progress) {
+GradientField GradientField::compute(const Volume& volume, GradientParts parts,
+                                     const std::function<void(double)>& progress) {
   GradientField field;
   field.dims_ = volume.dims();
   const std::size_t n = volume.voxel_count();
-  field.vectors_.resize(n);
-  field.magnitudes_.resize(n);
+  const bool with_vectors = parts == GradientParts::VectorsAndMagnitudes;
+  if (with_vectors) field.vectors_ = LargeArray<std::array<float, 3>>(n);  // every element written below
+  field.magnitudes_ = LargeArray<float>(n);
   const std::size_t rows = field.dims_[1] * field.dims_[2];
   std::atomic<std::size_t> rows_done{0};
   visit_scalar(volume.type(), [&](auto tag) {
@@ -92,8 +97,12 @@ GradientField GradientField::compute(const Volume& volume, const std::function<v
     parallel_for(
         0, rows,
         [&](std::size_t r0, std::size_t r1) {
-          gradient_rows(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1, field.vectors_.data(),
-                        field.magnitudes_.data(), &rows_done, progress);
+          if (with_vectors)
+            gradient_rows<T, true>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1,
+                                   field.vectors_.data(), field.magnitudes_.data(), &rows_done, progress);
+          else
+            gradient_rows<T, false>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1, nullptr,
+                                    field.magnitudes_.data(), &rows_done, progress);
         },
         std::max<std::size_t>(1, 4096 / field.dims_[0]));
   });
@@ -108,64 +117,47 @@ double GradientField::percentile(double p) const {
   constexpr std::size_t kMinChunk = 1 << 16;
   std::mutex merge;
 
-  // Pass 1: how many finite magnitudes, and the largest.
-  std::size_t finite = 0;
-  float largest = 0.0f;
+  // Pass 1: a coarse histogram of the magnitudes by the top 16 bits of their float bit pattern.
+  // For floats >= 0 the bit pattern is monotonic in the value, so ranks stay ordered across
+  // buckets; each bucket spans 1/128 of an octave. NaN and +Inf fall at kNonFiniteBucket and above.
+  constexpr std::uint32_t kNonFiniteBucket = 0x7F800000u >> 16;
+  auto bucket_of = [](float v) { return std::bit_cast<std::uint32_t>(v) >> 16; };
+  std::vector<std::size_t> buckets(std::size_t{1} << 16, 0);
   parallel_for(
       0, n,
       [&](std::size_t i0, std::size_t i1) {
-        std::size_t count = 0;
-        float hi = 0.0f;
-        for (std::size_t i = i0; i < i1; ++i)
-          if (std::isfinite(m[i])) ++count, hi = std::max(hi, m[i]);
+        std::vector<std::size_t> local(buckets.size(), 0);
+        for (std::size_t i = i0; i < i1; ++i) ++local[bucket_of(m[i])];
         std::lock_guard lock(merge);
-        finite += count;
-        largest = std::max(largest, hi);
+        for (std::size_t b = 0; b < local.size(); ++b) buckets[b] += local[b];
       },
       kMinChunk);
+  std::size_t finite = 0;
+  for (std::size_t b = 0; b < kNonFiniteBucket; ++b) finite += buckets[b];
   if (finite == 0) return 0.0;
-  if (largest == 0.0f) return 0.0;  // magnitudes are >= 0: all finite ones are 0
 
   const double q = p / 100.0 * static_cast<double>(finite - 1);
   const std::size_t k = std::min(static_cast<std::size_t>(q), finite - 1);
   const double frac = q - static_cast<double>(k);
   const std::size_t k_next = std::min(k + 1, finite - 1);
-
-  // Pass 2: a coarse histogram over [0, largest] finds the buckets holding ranks k and k+1.
-  // The bucket index is monotonic in the magnitude, so ranks stay ordered across buckets.
-  constexpr std::size_t kBuckets = 1 << 14;
-  const double to_bucket = static_cast<double>(kBuckets) / static_cast<double>(largest);
-  auto bucket_of = [&](float v) { return std::min(static_cast<std::size_t>(v * to_bucket), kBuckets - 1); };
-  std::vector<std::size_t> buckets(kBuckets, 0);
-  parallel_for(
-      0, n,
-      [&](std::size_t i0, std::size_t i1) {
-        std::vector<std::size_t> local(kBuckets, 0);
-        for (std::size_t i = i0; i < i1; ++i)
-          if (std::isfinite(m[i])) ++local[bucket_of(m[i])];
-        std::lock_guard lock(merge);
-        for (std::size_t b = 0; b < kBuckets; ++b) buckets[b] += local[b];
-      },
-      kMinChunk);
   auto locate = [&](std::size_t rank, std::size_t& before) {
     before = 0;
-    std::size_t b = 0;
+    std::uint32_t b = 0;
     while (before + buckets[b] <= rank) before += buckets[b++];
     return b;
   };
   std::size_t before_k = 0, before_next = 0;
-  const std::size_t bucket_k = locate(k, before_k);
-  const std::size_t bucket_next = locate(k_next, before_next);
+  const std::uint32_t bucket_k = locate(k, before_k);
+  const std::uint32_t bucket_next = locate(k_next, before_next);
 
-  // Pass 3: gather those buckets and select inside them.
+  // Pass 2: gather those buckets and select inside them.
   std::vector<float> in_k, in_next;
   parallel_for(
       0, n,
       [&](std::size_t i0, std::size_t i1) {
         std::vector<float> a, b;
         for (std::size_t i = i0; i < i1; ++i) {
-          if (!std::isfinite(m[i])) continue;
-          const std::size_t bucket = bucket_of(m[i]);
+          const std::uint32_t bucket = bucket_of(m[i]);
           if (bucket == bucket_k) a.push_back(m[i]);
           else if (bucket == bucket_next) b.push_back(m[i]);
         }

@@ -8,21 +8,28 @@
 // A non-finite voxel (NaN, +-Inf) has a NaN gradient, and the differences of its neighbours
 // that read it are NaN or infinite; users exclude non-finite magnitudes (percentile() ignores
 // them, the 2D histogram counts them apart).
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <span>
-#include <vector>
 
+#include "classify/large_array.h"
 #include "classify/volume.h"
 
 namespace tfwb {
 
+// Histograms and g_max need only the magnitudes; shading needs the vectors (three times the memory).
+enum class GradientParts { VectorsAndMagnitudes, MagnitudesOnly };
+
 class GradientField {
  public:
   // `progress`, when set, is called with the fraction done (0..1), possibly from worker threads.
-  static GradientField compute(const Volume& volume, const std::function<void(double)>& progress = {});
+  static GradientField compute(const Volume& volume, GradientParts parts = GradientParts::VectorsAndMagnitudes,
+                               const std::function<void(double)>& progress = {});
 
   const Dims& dims() const { return dims_; }
+  bool has_vectors() const { return vectors_.size() != 0; }
+  // Empty when computed with GradientParts::MagnitudesOnly.
   std::span<const std::array<float, 3>> vectors() const { return vectors_; }
   std::span<const float> magnitudes() const { return magnitudes_; }  // |grad f| (seed eq. 9.2)
 
@@ -36,11 +43,26 @@ class GradientField {
 
  private:
   Dims dims_{};
-  std::vector<std::array<float, 3>> vectors_;
-  std::vector<float> magnitudes_;
+  LargeArray<std::array<float, 3>> vectors_;
+  LargeArray<float> magnitudes_;
 };
 
 // g_max default of DESIGN.md.
 inline constexpr double kDefaultGradientPercentile = 99.9;
+
+// DESIGN.md's gradient-magnitude domain: g = min(|grad f| / g_max, 1). NaN stays NaN; g_max == 0
+// gives g = 0 (also for an infinite magnitude). The one definition the 2D histogram and
+// VolumeAnalysis::normalized_gradient share, so that both bin the same g.
+class GradientNormalizer {
+ public:
+  explicit GradientNormalizer(double g_max) : inverse_(g_max > 0.0 ? static_cast<float>(1.0 / g_max) : 0.0f) {}
+  float operator()(float magnitude) const {
+    if (magnitude != magnitude) return magnitude;  // NaN
+    return inverse_ > 0.0f ? std::min(magnitude * inverse_, 1.0f) : 0.0f;
+  }
+
+ private:
+  float inverse_;
+};
 
 }  // namespace tfwb

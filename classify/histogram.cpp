@@ -12,6 +12,7 @@
 #include <string>
 #include <type_traits>
 
+#include "classify/large_array.h"
 #include "classify/parallel.h"
 
 // How the counting works. cv::calcHist counts 8/16-bit images fastest, so nothing is counted in
@@ -38,21 +39,38 @@ std::size_t piece_voxels(std::size_t histogram_size) {
   return std::clamp<std::size_t>(4 * histogram_size, kMinPieceVoxels, kMaxPieceVoxels);
 }
 
-// Sums body(begin, end, local) over pieces of [0, n), each worker into its own local counts of
-// `size` entries, merged at the end.
-template <class Body>
+// Sums body(begin, end, local, scratch) over pieces of [0, n). Each worker counts into its own
+// local counts of `size` entries, merged at the end, and reuses one Scratch(piece) for its pieces.
+struct NoScratch {
+  explicit NoScratch(std::size_t) {}
+};
+
+template <class Scratch, class Body>
 std::vector<double> count_pieces(std::size_t n, std::size_t size, std::size_t piece, Body&& body) {
   std::vector<double> total(size, 0.0);
   std::mutex merge;
   const std::size_t pieces = (n + piece - 1) / piece;
   parallel_for(0, pieces, [&](std::size_t p0, std::size_t p1) {
     std::vector<double> local(size, 0.0);
-    for (std::size_t p = p0; p < p1; ++p) body(p * piece, std::min(n, (p + 1) * piece), local);
+    Scratch scratch(std::min(n, piece));
+    for (std::size_t p = p0; p < p1; ++p) body(p * piece, std::min(n, (p + 1) * piece), local, scratch);
     std::lock_guard lock(merge);
     for (std::size_t i = 0; i < size; ++i) total[i] += local[i];
   });
   return total;
 }
+
+// Per-worker code images for the pieces.
+template <class Code>
+struct CodeScratch {
+  explicit CodeScratch(std::size_t piece) : codes(piece) {}
+  LargeArray<Code> codes;
+};
+template <class Code>
+struct PairScratch {
+  explicit PairScratch(std::size_t piece) : g(piece), value(piece) {}
+  LargeArray<Code> g, value;
+};
 
 // Adds cv::calcHist of `images` (channels 0..images.size()-1, each counted over [0, sizes[c])
 // with one bin per code) to `counts`, row-major by the first image.
@@ -106,7 +124,7 @@ class ValueBinner {
   double n_, width_;  // a degenerate window gets width 1: its one value lands in bin 0
 };
 
-// The normalized gradient magnitude's code: 0..bins-1 its bin, bins for NaN.
+// The code of a normalized gradient magnitude g: 0..bins-1 its bin, bins for NaN.
 inline std::uint16_t gradient_code(float g, std::size_t bins) {
   if (std::isnan(g)) return static_cast<std::uint16_t>(bins);
   if (!(g > 0.0f)) return 0;
@@ -154,7 +172,8 @@ Histogram1D histogram_1d(const Volume& volume, std::size_t bins, const ValueWind
   if constexpr (kCountsStoredValues<T>) {
     const std::size_t stored_values = std::size_t{1} << (8 * sizeof(T));
     const std::vector<double> per_stored =
-        count_pieces(n, stored_values, piece_voxels(stored_values), [&](std::size_t i0, std::size_t i1, auto& local) {
+        count_pieces<NoScratch>(n, stored_values, piece_voxels(stored_values),
+                                [&](std::size_t i0, std::size_t i1, auto& local, auto&) {
           add_calc_hist({wrap(reinterpret_cast<const Bits<T>*>(voxels) + i0, i1 - i0)}, {static_cast<int>(stored_values)},
                         cv::Mat(), local);
         });
@@ -163,11 +182,12 @@ Histogram1D histogram_1d(const Volume& volume, std::size_t bins, const ValueWind
     for (std::size_t b = 0; b < stored_values; ++b) codes[table[b]] += per_stored[b];
   } else {
     const double scale = volume.scale(), offset = volume.offset();
-    codes = count_pieces(n, binner.codes(), piece_voxels(binner.codes()), [&](std::size_t i0, std::size_t i1, auto& local) {
-      std::vector<std::uint16_t> code(i1 - i0);
-      for (std::size_t i = i0; i < i1; ++i) code[i - i0] = binner.code(static_cast<double>(voxels[i]) * scale + offset);
-      add_calc_hist({wrap(code.data(), code.size())}, {static_cast<int>(binner.codes())}, cv::Mat(), local);
-    });
+    codes = count_pieces<CodeScratch<std::uint16_t>>(
+        n, binner.codes(), piece_voxels(binner.codes()), [&](std::size_t i0, std::size_t i1, auto& local, auto& scratch) {
+          std::uint16_t* code = scratch.codes.data();
+          for (std::size_t i = i0; i < i1; ++i) code[i - i0] = binner.code(static_cast<double>(voxels[i]) * scale + offset);
+          add_calc_hist({wrap(code, i1 - i0)}, {static_cast<int>(binner.codes())}, cv::Mat(), local);
+        });
   }
   Histogram1D h;
   h.window = window;
@@ -196,19 +216,20 @@ struct Histogram2DSink {
 // 8-bit volumes with at most 256 gradient bins: calcHist counts (g code, stored value) pairs of
 // two 8-bit images; voxels with a NaN g are masked out and tallied here.
 template <class T>
-void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> g, const ValueBinner& binner,
-                              Histogram2DSink& sink) {
+void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> magnitudes, const GradientNormalizer& normalize,
+                              const ValueBinner& binner, Histogram2DSink& sink) {
   const auto* bits = reinterpret_cast<const std::uint8_t*>(volume.voxels<T>().data());
   const std::size_t n = volume.voxel_count(), gbins = sink.h.gradient_bins;
   const auto table = value_code_table<T>(volume, binner);
   const std::size_t pairs = gbins * 256;
   // Tail slots of the local counts: the NaN-g voxels by their value code.
   const std::vector<double> counts =
-      count_pieces(n, pairs + binner.codes(), piece_voxels(pairs), [&](std::size_t i0, std::size_t i1, auto& local) {
-        std::vector<std::uint8_t> code(i1 - i0);
+      count_pieces<CodeScratch<std::uint8_t>>(n, pairs + binner.codes(), piece_voxels(pairs), [&](std::size_t i0, std::size_t i1,
+                                                                                             auto& local, auto& scratch) {
+        std::uint8_t* code = scratch.codes.data();
         bool any_nan = false;
         for (std::size_t i = i0; i < i1; ++i) {
-          const std::uint16_t c = gradient_code(g[i], gbins);
+          const std::uint16_t c = gradient_code(normalize(magnitudes[i]), gbins);
           any_nan |= c == gbins;
           code[i - i0] = static_cast<std::uint8_t>(c);
         }
@@ -216,13 +237,12 @@ void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> g, co
         if (any_nan) {
           mask.create(1, static_cast<int>(i1 - i0), CV_8U);
           for (std::size_t i = i0; i < i1; ++i) {
-            const bool nan = std::isnan(g[i]);
+            const bool nan = std::isnan(magnitudes[i]);
             mask.data[i - i0] = nan ? 0 : 255;
             if (nan) local[pairs + table[bits[i]]] += 1.0;
           }
         }
-        add_calc_hist({wrap(code.data(), code.size()), wrap(bits + i0, i1 - i0)}, {static_cast<int>(gbins), 256}, mask,
-                      local);
+        add_calc_hist({wrap(code, i1 - i0), wrap(bits + i0, i1 - i0)}, {static_cast<int>(gbins), 256}, mask, local);
       });
   for (std::size_t gc = 0; gc < gbins; ++gc)
     for (std::size_t b = 0; b < 256; ++b) sink.add(table[b], gc, counts[gc * 256 + b]);
@@ -231,8 +251,8 @@ void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> g, co
 
 // Any volume: calcHist counts (g code, value code) pairs of two 16-bit code images.
 template <class T>
-void histogram_2d_codes(const Volume& volume, std::span<const float> g, const ValueBinner& binner,
-                        Histogram2DSink& sink) {
+void histogram_2d_codes(const Volume& volume, std::span<const float> magnitudes, const GradientNormalizer& normalize,
+                        const ValueBinner& binner, Histogram2DSink& sink) {
   const T* voxels = volume.voxels<T>().data();
   const std::size_t n = volume.voxel_count(), gbins = sink.h.gradient_bins;
   std::vector<std::uint16_t> table;
@@ -240,16 +260,18 @@ void histogram_2d_codes(const Volume& volume, std::span<const float> g, const Va
   const double scale = volume.scale(), offset = volume.offset();
   const std::size_t gcodes = gbins + 1, vcodes = binner.codes();
   const std::vector<double> counts =
-      count_pieces(n, gcodes * vcodes, piece_voxels(gcodes * vcodes), [&](std::size_t i0, std::size_t i1, auto& local) {
-        std::vector<std::uint16_t> gcode(i1 - i0), vcode(i1 - i0);
+      count_pieces<PairScratch<std::uint16_t>>(n, gcodes * vcodes, piece_voxels(gcodes * vcodes),
+                                               [&](std::size_t i0, std::size_t i1, auto& local, auto& scratch) {
+        std::uint16_t* gcode = scratch.g.data();
+        std::uint16_t* vcode = scratch.value.data();
         for (std::size_t i = i0; i < i1; ++i) {
-          gcode[i - i0] = gradient_code(g[i], gbins);
+          gcode[i - i0] = gradient_code(normalize(magnitudes[i]), gbins);
           if constexpr (kCountsStoredValues<T>)
             vcode[i - i0] = table[std::bit_cast<Bits<T>>(voxels[i])];
           else
             vcode[i - i0] = binner.code(static_cast<double>(voxels[i]) * scale + offset);
         }
-        add_calc_hist({wrap(gcode.data(), gcode.size()), wrap(vcode.data(), vcode.size())},
+        add_calc_hist({wrap(gcode, i1 - i0), wrap(vcode, i1 - i0)},
                       {static_cast<int>(gcodes), static_cast<int>(vcodes)}, cv::Mat(), local);
       });
   for (std::size_t gc = 0; gc < gcodes; ++gc)
@@ -296,27 +318,31 @@ Histogram1D compute_histogram_1d(const Volume& volume, std::size_t bins, const V
   return visit_scalar(volume.type(), [&](auto tag) { return histogram_1d<decltype(tag)>(volume, bins, window); });
 }
 
-Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> g, std::size_t value_bins,
-                                 std::size_t gradient_bins, const ValueWindow& window) {
+Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> gradient_magnitudes, double g_max,
+                                 std::size_t value_bins, std::size_t gradient_bins, const ValueWindow& window) {
   check_bins(value_bins, kMaxHistogram2DBins, "2D histogram value bins");
   check_bins(gradient_bins, kMaxHistogram2DBins, "2D histogram gradient bins");
   check_window(window);
-  if (g.size() != volume.voxel_count())
-    throw std::invalid_argument("2D histogram: " + std::to_string(g.size()) + " gradient magnitudes for " +
-                                std::to_string(volume.voxel_count()) + " voxels");
+  if (gradient_magnitudes.size() != volume.voxel_count())
+    throw std::invalid_argument("2D histogram: " + std::to_string(gradient_magnitudes.size()) +
+                                " gradient magnitudes for " + std::to_string(volume.voxel_count()) + " voxels");
+  if (!(std::isfinite(g_max) && g_max >= 0.0))
+    throw std::invalid_argument("g_max must be finite and >= 0, got " + std::to_string(g_max));
   Histogram2D h;
   h.window = window;
+  h.gradient_max = g_max;
   h.value_bins = value_bins;
   h.gradient_bins = gradient_bins;
   h.counts.assign(value_bins * gradient_bins, 0.0);
   const ValueBinner binner(window, value_bins);
+  const GradientNormalizer normalize(g_max);
   Histogram2DSink sink{h, binner};
   visit_scalar(volume.type(), [&](auto tag) {
     using T = decltype(tag);
     if constexpr (std::is_integral_v<T> && sizeof(T) == 1) {
-      if (gradient_bins <= 256) return histogram_2d_stored_8bit<T>(volume, g, binner, sink);
+      if (gradient_bins <= 256) return histogram_2d_stored_8bit<T>(volume, gradient_magnitudes, normalize, binner, sink);
     }
-    histogram_2d_codes<T>(volume, g, binner, sink);
+    histogram_2d_codes<T>(volume, gradient_magnitudes, normalize, binner, sink);
   });
   h.outside_window = static_cast<std::size_t>(sink.outside);
   h.nonfinite_value = static_cast<std::size_t>(sink.nonfinite_value);

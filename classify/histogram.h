@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "classify/gradient.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -44,6 +45,7 @@ struct Histogram1D {
 
 struct Histogram2D {
   ValueWindow window;
+  double gradient_max = 0.0;  // the g_max that normalized |grad f|
   std::size_t value_bins = 0, gradient_bins = 0;
   std::vector<double> counts;           // row-major by gradient bin: counts[g * value_bins + v]
   std::size_t outside_window = 0;       // finite values outside the window
@@ -60,12 +62,13 @@ struct Histogram2D {
 };
 
 // Throw std::invalid_argument for bins outside [1, kMaxHistogram1DBins] (1D) or
-// [1, kMaxHistogram2DBins] (2D, per axis), a non-finite window or hi < lo, or (2D) a g span
-// whose size is not the voxel count.
+// [1, kMaxHistogram2DBins] (2D, per axis), a non-finite window or hi < lo, or (2D) a span of
+// magnitudes whose size is not the voxel count.
 Histogram1D compute_histogram_1d(const Volume& volume, std::size_t bins, const ValueWindow& window);
-// `g`: the normalized gradient magnitude per voxel (VolumeAnalysis::normalized_gradient);
-// values outside [0, 1] are clamped.
-Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> g, std::size_t value_bins,
-                                 std::size_t gradient_bins, const ValueWindow& window);
+// `gradient_magnitudes`: |grad f| per voxel (GradientField::magnitudes); each becomes
+// g = GradientNormalizer(g_max)(|grad f|) before binning. Also throws for a negative or
+// non-finite g_max.
+Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> gradient_magnitudes, double g_max,
+                                 std::size_t value_bins, std::size_t gradient_bins, const ValueWindow& window);
 
 }  // namespace tfwb

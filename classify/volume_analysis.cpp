@@ -21,6 +21,11 @@ const GradientField& VolumeAnalysis::gradient(const std::function<void(double)>&
   return gradient_locked(progress);
 }
 
+std::span<const float> VolumeAnalysis::gradient_magnitudes(const std::function<void(double)>& progress) {
+  std::lock_guard lock(mutex_);
+  return magnitude_field_locked(progress).magnitudes();
+}
+
 double VolumeAnalysis::gradient_max(double percentile) {
   std::lock_guard lock(mutex_);
   return gradient_max_locked(percentile);
@@ -47,8 +52,8 @@ const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params)
   const double g_max = params.gradient_max ? *params.gradient_max : gradient_max_locked(kDefaultGradientPercentile);
   const auto key = std::make_tuple(params.value_bins, params.gradient_bins, window.lo, window.hi, g_max);
   if (auto it = histogram_2d_.find(key); it != histogram_2d_.end()) return it->second;
-  const std::vector<float>& g = normalized_gradient_locked(g_max);
-  Histogram2D h = compute_histogram_2d(*volume_, g, params.value_bins, params.gradient_bins, window);
+  Histogram2D h = compute_histogram_2d(*volume_, magnitude_field_locked({}).magnitudes(), g_max, params.value_bins,
+                                       params.gradient_bins, window);
   ++counts_.histogram_2d;
   return histogram_2d_.emplace(key, std::move(h)).first->second;
 }
@@ -60,37 +65,42 @@ VolumeAnalysis::ComputeCounts VolumeAnalysis::compute_counts() const {
 
 const GradientField& VolumeAnalysis::gradient_locked(const std::function<void(double)>& progress) {
   if (!gradient_) {
-    gradient_ = std::make_unique<GradientField>(GradientField::compute(*volume_, progress));
+    gradient_ = std::make_unique<GradientField>(
+        GradientField::compute(*volume_, GradientParts::VectorsAndMagnitudes, progress));
     ++counts_.gradient;
   }
   return *gradient_;
 }
 
+const GradientField& VolumeAnalysis::magnitude_field_locked(const std::function<void(double)>& progress) {
+  if (gradient_) return *gradient_;
+  if (!magnitudes_only_) {
+    magnitudes_only_ = std::make_unique<GradientField>(
+        GradientField::compute(*volume_, GradientParts::MagnitudesOnly, progress));
+    ++counts_.gradient_magnitudes;
+  }
+  return *magnitudes_only_;
+}
+
 double VolumeAnalysis::gradient_max_locked(double percentile) {
   if (auto it = gradient_max_.find(percentile); it != gradient_max_.end()) return it->second;
-  const double g_max = gradient_locked({}).percentile(percentile);
+  const double g_max = magnitude_field_locked({}).percentile(percentile);
   ++counts_.gradient_max;
   gradient_max_.emplace(percentile, g_max);
   return g_max;
 }
 
-const std::vector<float>& VolumeAnalysis::normalized_gradient_locked(double g_max) {
+const LargeArray<float>& VolumeAnalysis::normalized_gradient_locked(double g_max) {
   if (!(std::isfinite(g_max) && g_max >= 0.0))
     throw std::invalid_argument("g_max must be finite and >= 0, got " + std::to_string(g_max));
   if (auto it = normalized_gradient_.find(g_max); it != normalized_gradient_.end()) return it->second;
-  const std::span<const float> m = gradient_locked({}).magnitudes();
-  std::vector<float> g(m.size());
-  const float inv = g_max > 0.0 ? static_cast<float>(1.0 / g_max) : 0.0f;
-  // DESIGN.md's gradient-magnitude domain: g = min(|grad f| / g_max, 1), NaN stays NaN, and
-  // g_max == 0 gives g = 0 (also for an infinite magnitude, where Inf * 0 would be NaN).
+  const std::span<const float> m = magnitude_field_locked({}).magnitudes();
+  LargeArray<float> g(m.size());
+  const GradientNormalizer normalize(g_max);
   parallel_for(
       0, m.size(),
       [&](std::size_t i0, std::size_t i1) {
-        if (g_max > 0.0) {
-          for (std::size_t i = i0; i < i1; ++i) g[i] = std::isnan(m[i]) ? m[i] : std::min(m[i] * inv, 1.0f);
-        } else {
-          for (std::size_t i = i0; i < i1; ++i) g[i] = std::isnan(m[i]) ? m[i] : 0.0f;
-        }
+        for (std::size_t i = i0; i < i1; ++i) g[i] = normalize(m[i]);
       },
       1 << 16);
   ++counts_.normalized_gradient;

@@ -15,6 +15,7 @@
 
 #include "classify/gradient.h"
 #include "classify/histogram.h"
+#include "classify/large_array.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -40,11 +41,16 @@ class VolumeAnalysis {
   const std::shared_ptr<const Volume>& shared_volume() const { return volume_; }
   ValueWindow default_window() const { return volume_->default_window(); }
 
-  // `progress` (fraction 0..1) is only called when this call computes the field.
+  // The full field (vectors and magnitudes), for shading. `progress` (fraction 0..1) is only
+  // called when this call computes the field.
   const GradientField& gradient(const std::function<void(double)>& progress = {});
+  // |grad f| per voxel: the full field's when it exists, else a magnitudes-only field (a quarter
+  // of the memory), which is all that g_max and the histograms need.
+  std::span<const float> gradient_magnitudes(const std::function<void(double)>& progress = {});
   // g_max: the `percentile`-th percentile of |grad f| (see GradientField::percentile).
   double gradient_max(double percentile = kDefaultGradientPercentile);
-  // g = min(|grad f| / g_max, 1) per voxel, NaN where |grad f| is NaN; all 0 when g_max == 0.
+  // g = GradientNormalizer(g_max)(|grad f|) per voxel: min(|grad f| / g_max, 1), NaN where
+  // |grad f| is NaN, 0 when g_max == 0. Each distinct g_max keeps one float per voxel.
   // Throws std::invalid_argument for a negative or non-finite g_max.
   std::span<const float> normalized_gradient(double g_max);
   std::span<const float> normalized_gradient() { return normalized_gradient(gradient_max()); }
@@ -54,20 +60,23 @@ class VolumeAnalysis {
 
   // How many times each derived quantity was computed (for tests of the cache).
   struct ComputeCounts {
-    int gradient = 0, gradient_max = 0, normalized_gradient = 0, histogram_1d = 0, histogram_2d = 0;
+    int gradient = 0, gradient_magnitudes = 0, gradient_max = 0, normalized_gradient = 0, histogram_1d = 0,
+        histogram_2d = 0;
   };
   ComputeCounts compute_counts() const;
 
  private:
   const GradientField& gradient_locked(const std::function<void(double)>& progress);
+  const GradientField& magnitude_field_locked(const std::function<void(double)>& progress);
   double gradient_max_locked(double percentile);
-  const std::vector<float>& normalized_gradient_locked(double g_max);
+  const LargeArray<float>& normalized_gradient_locked(double g_max);
 
   std::shared_ptr<const Volume> volume_;
   mutable std::mutex mutex_;
-  std::unique_ptr<GradientField> gradient_;
+  std::unique_ptr<GradientField> gradient_;            // vectors and magnitudes
+  std::unique_ptr<GradientField> magnitudes_only_;    // when magnitudes were needed first
   std::map<double, double> gradient_max_;                            // by percentile
-  std::map<double, std::vector<float>> normalized_gradient_;         // by g_max
+  std::map<double, LargeArray<float>> normalized_gradient_;          // by g_max
   std::map<std::tuple<std::size_t, double, double>, Histogram1D> histogram_1d_;  // bins, lo, hi
   std::map<std::tuple<std::size_t, std::size_t, double, double, double>, Histogram2D>
       histogram_2d_;  // value bins, gradient bins, lo, hi, g_max

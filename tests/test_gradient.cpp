@@ -138,6 +138,20 @@ TEST(Gradient, NonFiniteVoxelsGiveNaNGradientsAndAreIgnoredByPercentile) {
   EXPECT_TRUE(std::isfinite(g.percentile(100.0)));
 }
 
+TEST(Gradient, MagnitudesOnlyMatchTheFullField) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> u(0, 255);
+  const Volume v = make_volume<std::uint8_t>({17, 9, 5}, {0.5, 1.0, 2.0}, [&](auto, auto, auto) { return u(rng); });
+  const GradientField full = GradientField::compute(v);
+  const GradientField only = GradientField::compute(v, GradientParts::MagnitudesOnly);
+  EXPECT_TRUE(full.has_vectors());
+  EXPECT_FALSE(only.has_vectors());
+  EXPECT_TRUE(only.vectors().empty());
+  ASSERT_EQ(only.magnitudes().size(), v.voxel_count());
+  EXPECT_TRUE(std::equal(full.magnitudes().begin(), full.magnitudes().end(), only.magnitudes().begin()));
+  EXPECT_EQ(full.percentile(99.9), only.percentile(99.9));
+}
+
 TEST(Gradient, MagnitudeIsTheNormOfTheVector) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-5.0f, 5.0f);
@@ -197,7 +211,7 @@ TEST(GradientPercentile, EmptyConstantAndBadArguments) {
 TEST(Gradient, ReportsProgressUpToOne) {
   const Volume v = make_volume<std::uint8_t>({16, 16, 16}, {1, 1, 1}, [](std::size_t x, auto, auto) { return x; });
   std::atomic<double> last{-1.0};
-  GradientField::compute(v, [&](double f) {
+  GradientField::compute(v, GradientParts::VectorsAndMagnitudes, [&](double f) {
     EXPECT_GE(f, 0.0);
     EXPECT_LE(f, 1.0);
     last = f;

@@ -3,6 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -55,8 +56,9 @@ Histogram1D reference_1d(const Volume& volume, std::size_t bins, const ValueWind
   return h;
 }
 
-Histogram2D reference_2d(const Volume& volume, std::span<const float> g, std::size_t nv, std::size_t ng,
-                         const ValueWindow& w) {
+Histogram2D reference_2d(const Volume& volume, std::span<const float> magnitudes, double g_max, std::size_t nv,
+                         std::size_t ng, const ValueWindow& w) {
+  const GradientNormalizer normalize(g_max);
   Histogram2D h;
   h.window = w;
   h.value_bins = nv;
@@ -66,9 +68,9 @@ Histogram2D reference_2d(const Volume& volume, std::span<const float> g, std::si
     const double v = volume.value(i);
     if (!std::isfinite(v)) ++h.nonfinite_value;
     else if (v < w.lo || v > w.hi) ++h.outside_window;
-    else if (std::isnan(g[i])) ++h.nonfinite_gradient;
+    else if (std::isnan(magnitudes[i])) ++h.nonfinite_gradient;
     else {
-      const double gc = std::clamp(static_cast<double>(g[i]), 0.0, 1.0);
+      const double gc = normalize(magnitudes[i]);
       const std::size_t gb = std::min(static_cast<std::size_t>(gc * static_cast<double>(ng)), ng - 1);
       h.counts[gb * nv + reference_bin(v, w, nv)] += 1.0;
     }
@@ -234,32 +236,42 @@ TEST(Histogram2D, HandCheckedSmallVolume) {
 
 TEST(Histogram2D, MatchesTheReferenceForEveryTypeAndBothCountingPaths) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(-0.2f, 1.2f);  // clamped to [0, 1]
+  const double g_max = 2.5;
+  std::uniform_real_distribution<float> u(0.0f, 3.0f);  // g = m / 2.5, clamped to 1 above 2.5
   for (ScalarType type : kAllTypes) {
     const Volume v = random_volume(type, {19, 13, 9}, 8);
-    std::vector<float> g(v.voxel_count());
-    for (float& x : g) x = u(rng);
-    g[3] = kNaN;
-    g[100] = 1.0f;
-    g[101] = 0.0f;
+    std::vector<float> m(v.voxel_count());
+    for (float& x : m) x = u(rng);
+    m[3] = kNaN;
+    m[100] = 2.5f;
+    m[101] = 0.0f;
+    m[102] = std::numeric_limits<float>::infinity();
     for (const ValueWindow w : {v.default_window(), ValueWindow{-3.0, 17.0}}) {
       for (auto [nv, ng] : {std::pair{256u, 256u}, std::pair{10u, 300u}, std::pair{33u, 1u}, std::pair{1024u, 1024u}}) {
         SCOPED_TRACE(std::string(scalar_name(type)) + " " + std::to_string(nv) + "x" + std::to_string(ng));
-        const Histogram2D h = compute_histogram_2d(v, g, nv, ng, w);
-        expect_same(h, reference_2d(v, g, nv, ng, w));
+        const Histogram2D h = compute_histogram_2d(v, m, g_max, nv, ng, w);
+        expect_same(h, reference_2d(v, m, g_max, nv, ng, w));
         EXPECT_EQ(h.total(), v.voxel_count());
       }
     }
+    // g_max = 0 puts every voxel with a non-NaN magnitude into gradient bin 0.
+    const Histogram2D zero = compute_histogram_2d(v, m, 0.0, 8, 8, v.default_window());
+    double in_row_0 = 0;
+    for (std::size_t b = 0; b < 8; ++b) in_row_0 += zero.count(b, 0);
+    EXPECT_EQ(in_row_0, zero.binned());
+    EXPECT_EQ(zero.nonfinite_gradient, 1u);
   }
 }
 
 TEST(Histogram2D, RejectsBadParameters) {
   const Volume v = volume_of<std::uint8_t>({2, 1, 1}, {0, 1});
-  const std::vector<float> g(2, 0.5f), short_g(1, 0.5f);
-  EXPECT_THROW(compute_histogram_2d(v, g, 0, 4, {0, 1}), std::invalid_argument);
-  EXPECT_THROW(compute_histogram_2d(v, g, 4, kMaxHistogram2DBins + 1, {0, 1}), std::invalid_argument);
-  EXPECT_THROW(compute_histogram_2d(v, short_g, 4, 4, {0, 1}), std::invalid_argument);
-  EXPECT_THROW(compute_histogram_2d(v, g, 4, 4, {2, 1}), std::invalid_argument);
+  const std::vector<float> m(2, 0.5f), short_m(1, 0.5f);
+  EXPECT_THROW(compute_histogram_2d(v, m, 1.0, 0, 4, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(compute_histogram_2d(v, m, 1.0, 4, kMaxHistogram2DBins + 1, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(compute_histogram_2d(v, short_m, 1.0, 4, 4, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(compute_histogram_2d(v, m, 1.0, 4, 4, {2, 1}), std::invalid_argument);
+  EXPECT_THROW(compute_histogram_2d(v, m, -1.0, 4, 4, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(compute_histogram_2d(v, m, std::numeric_limits<double>::infinity(), 4, 4, {0, 1}), std::invalid_argument);
 }
 
 TEST(VolumeAnalysis, ConstantVolumeIsOneBinWithZeroGradientMax) {
@@ -327,12 +339,14 @@ TEST(VolumeAnalysis, NormalizedGradientIsClampedRatio) {
 
 TEST(VolumeAnalysis, ComputesEachDerivedQuantityOnce) {
   VolumeAnalysis a(random_volume(ScalarType::U16, {16, 16, 16}, 2));
-  const GradientField* field = &a.gradient();
-  EXPECT_EQ(&a.gradient(), field);
-
+  // g_max and the histograms need only the magnitudes: no gradient vectors are computed.
   const double g_max = a.gradient_max();
   EXPECT_EQ(a.gradient_max(kDefaultGradientPercentile), g_max);
+  const float* magnitudes = a.gradient_magnitudes().data();
+  EXPECT_EQ(a.gradient_magnitudes().data(), magnitudes);
   EXPECT_EQ(a.compute_counts().gradient_max, 1);
+  EXPECT_EQ(a.compute_counts().gradient_magnitudes, 1);
+  EXPECT_EQ(a.compute_counts().gradient, 0);
 
   const Histogram1D* h1 = &a.histogram_1d();
   EXPECT_EQ(&a.histogram_1d({.bins = 256, .window = a.default_window()}), h1);  // same key, spelled out
@@ -342,20 +356,38 @@ TEST(VolumeAnalysis, ComputesEachDerivedQuantityOnce) {
   EXPECT_EQ(a.compute_counts().histogram_1d, 3);
 
   const Histogram2D* h2 = &a.histogram_2d();
+  EXPECT_EQ(h2->gradient_max, g_max);
   EXPECT_EQ(&a.histogram_2d({.gradient_max = g_max}), h2);
+  EXPECT_EQ(a.compute_counts().histogram_2d, 1);
   const float* g = a.normalized_gradient().data();
   EXPECT_EQ(a.normalized_gradient(g_max).data(), g);
-  EXPECT_EQ(a.compute_counts().histogram_2d, 1);
   EXPECT_EQ(a.compute_counts().normalized_gradient, 1);
 
-  a.histogram_2d({.gradient_max = 2.0 * g_max});  // a new g_max: new g and a new histogram
+  a.histogram_2d({.gradient_max = 2.0 * g_max});  // a new g_max: a new histogram
   a.histogram_2d({.gradient_max = 2.0 * g_max});
+  a.normalized_gradient(2.0 * g_max);
   a.gradient_max(50.0);
+  // The full field, once; its magnitudes equal the magnitudes-only field's.
+  const GradientField* field = &a.gradient();
+  EXPECT_EQ(&a.gradient(), field);
+  ASSERT_TRUE(field->has_vectors());
   const auto counts = a.compute_counts();
   EXPECT_EQ(counts.gradient, 1);
+  EXPECT_EQ(counts.gradient_magnitudes, 1);
   EXPECT_EQ(counts.gradient_max, 2);
   EXPECT_EQ(counts.normalized_gradient, 2);
   EXPECT_EQ(counts.histogram_2d, 2);
+  EXPECT_TRUE(std::equal(field->magnitudes().begin(), field->magnitudes().end(), magnitudes));
+}
+
+TEST(VolumeAnalysis, NormalizedGradientBinsLikeTheHistogram) {
+  // The 2D histogram's gradient bins count exactly the g that normalized_gradient returns.
+  VolumeAnalysis a(random_volume(ScalarType::I16, {12, 11, 10}, 9));
+  const double g_max = a.gradient_max(90.0);
+  const Histogram2D& h = a.histogram_2d({.value_bins = 1, .gradient_bins = 7, .gradient_max = g_max});
+  std::vector<double> per_bin(7, 0.0);
+  for (float g : a.normalized_gradient(g_max)) per_bin[std::min<std::size_t>(static_cast<std::size_t>(g * 7.0), 6)] += 1;
+  for (std::size_t b = 0; b < 7; ++b) EXPECT_EQ(h.count(0, b), per_bin[b]) << b;
 }
 
 TEST(VolumeAnalysis, SharesItsVolume) {
