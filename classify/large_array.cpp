@@ -33,7 +33,7 @@ void* allocate_large(std::size_t bytes, std::size_t& mapped_bytes) {
   return ::operator new(bytes);
 }
 
-void free_large(void* data, std::size_t mapped_bytes) {
+void free_large(void* data, [[maybe_unused]] std::size_t mapped_bytes) {
 #ifdef TFWB_HUGE_PAGES
   if (mapped_bytes) {
     munmap(data, mapped_bytes);

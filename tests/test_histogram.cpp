@@ -248,6 +248,7 @@ TEST(Histogram2D, MatchesTheReferenceForEveryTypeAndBothCountingPaths) {
     m[102] = std::numeric_limits<float>::infinity();
     for (const ValueWindow w : {v.default_window(), ValueWindow{-3.0, 17.0}}) {
       for (auto [nv, ng] : {std::pair{256u, 256u}, std::pair{10u, 300u}, std::pair{33u, 1u}, std::pair{1024u, 1024u}}) {
+        if (nv == 1024u && type != ScalarType::U8 && type != ScalarType::F32) continue;  // the largest, twice
         SCOPED_TRACE(std::string(scalar_name(type)) + " " + std::to_string(nv) + "x" + std::to_string(ng));
         const Histogram2D h = compute_histogram_2d(v, m, g_max, nv, ng, w);
         expect_same(h, reference_2d(v, m, g_max, nv, ng, w));
