@@ -28,6 +28,10 @@ std::string human_bytes(double bytes) {
   return text;
 }
 
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 void line(const std::string& key, const std::string& value) {
   char label[32];
   std::snprintf(label, sizeof label, "%-13s", key.c_str());
@@ -62,9 +66,9 @@ void run_info(const VolumeArgs& args) {
     line("value map", "data = stored * " + number(v.scale()) + " + " + number(v.offset()));
   line("value range", number(range.min) + " .. " + number(range.max));
   if (range.nonfinite_count > 0)
-    line("non-finite", std::to_string(range.nonfinite_count) + " voxels (NaN or Inf, not in the range)");
-  line("memory", human_bytes(static_cast<double>(v.byte_size())) + "  (" + std::to_string(scalar_size(v.type())) +
-                     " bytes per voxel)");
+    line("non-finite", count_of(range.nonfinite_count, "voxel", "voxels") + " (NaN or Inf, not in the range)");
+  line("memory", human_bytes(static_cast<double>(v.byte_size())) + "  (" +
+                     count_of(scalar_size(v.type()), "byte", "bytes") + " per voxel)");
   line("g_max", number(g_max) + " per mm  (" + number(kDefaultGradientPercentile) + "th percentile of |grad f|)");
 }
 

@@ -4,7 +4,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -43,7 +45,56 @@ double csv_count_sum(const std::string& text, bool two_d) {
   return sum;
 }
 
+template <class T>
+void write_raw(const std::filesystem::path& path, const std::vector<T>& voxels) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(voxels.data()), static_cast<std::streamsize>(voxels.size() * sizeof(T)));
+}
+
 }  // namespace
+
+TEST(CliInfo, RawFileShowsItsLayoutAndNonFiniteVoxels) {
+  tfwb::test::TempDir dir;
+  const auto raw = dir / "field.raw";
+  std::vector<float> voxels(5 * 4 * 3, 1.5f);
+  voxels[7] = std::numeric_limits<float>::quiet_NaN();
+  voxels[8] = -2.0f;
+  write_raw(raw, voxels);
+  const auto r = run_command(tfwb_exe() + " info " + raw.string() + " --dims 5,4,3 --type f32 --spacing 0.5,1,2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("dims         5 x 4 x 3  (60 voxels)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("type         f32"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("spacing      0.5 x 1 x 2 mm"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("value range  -2 .. 1.5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("non-finite   1 voxel (NaN or Inf"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("memory       240 B  (4 bytes per voxel)"), std::string::npos) << r.output;
+}
+
+TEST(CliHistogram, RawFileHandCheckedCsv) {
+  // 0 0 1 2 2 2 3 4 4 5 over the default window [0, 5] in 5 bins of 1: the closed last bin gets 4, 4, 5.
+  tfwb::test::TempDir dir;
+  const auto raw = dir / "ramp.raw", csv = dir / "ramp.csv";
+  write_raw(raw, std::vector<std::uint8_t>{0, 0, 1, 2, 2, 2, 3, 4, 4, 5});
+  const auto r = run_command(tfwb_exe() + " histogram " + raw.string() + " --dims 10,1,1 --type u8 --bins 5 -o " +
+                             (dir / "ramp.png").string() + " --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(csv), "bin,value_lo,value_hi,count\n0,0,1,2\n1,1,2,1\n2,2,3,3\n3,3,4,1\n4,4,5,3\n");
+}
+
+TEST(CliHistogram, EngineCt) {
+  TFWB_REQUIRE_SHARED_DATA();
+  const auto engine = tfwb::test::shared_data_dir() / "engine" / "engine.nii.gz";
+  if (!std::filesystem::exists(engine)) GTEST_SKIP() << engine << " not found";
+  tfwb::test::TempDir dir;
+  const auto png = dir / "engine.png", csv = dir / "engine.csv";
+  const auto r = run_command(tfwb_exe() + " histogram " + engine.string() + " --2d -o " + png.string() + " --csv " +
+                             csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(image.cols, 256);
+  EXPECT_EQ(image.rows, 256);
+  EXPECT_EQ(csv_count_sum(read_text(csv), true), 256.0 * 256.0 * 128.0);
+}
 
 TEST(CliInfo, PrintsDimsTypeSpacingAndGradientMax) {
   const auto r = run_command(tfwb_exe() + " info synthetic:phantom:24");
