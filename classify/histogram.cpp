@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "classify/large_array.h"
 #include "classify/parallel.h"
@@ -39,12 +41,12 @@ std::size_t piece_voxels(std::size_t histogram_size) {
   return std::clamp<std::size_t>(4 * histogram_size, kMinPieceVoxels, kMaxPieceVoxels);
 }
 
-// Sums body(begin, end, local, scratch) over pieces of [0, n). Each worker counts into its own
-// local counts of `size` entries, merged at the end, and reuses one Scratch(piece) for its pieces.
 struct NoScratch {
   explicit NoScratch(std::size_t) {}
 };
 
+// Sums body(begin, end, local, scratch) over pieces of [0, n). Each worker counts into its own
+// local counts of `size` entries, merged at the end, and reuses one Scratch(piece) for its pieces.
 template <class Scratch, class Body>
 std::vector<double> count_pieces(std::size_t n, std::size_t size, std::size_t piece, Body&& body) {
   std::vector<double> total(size, 0.0);
