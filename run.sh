@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds Release, and runs the main job on the built-in default volume
+# (synthetic:phantom): its info, and its 1D and 2D histograms written into out/.
+#   ./run.sh [VOLUME]
+set -euo pipefail
+source "$(dirname "$0")/scripts/setup.sh"
+tfwb_install_packages
+tfwb_build "$TFWB_ROOT/build"
+
+volume=${1:-synthetic:phantom}
+tfwb="$TFWB_ROOT/build/app/tfwb"
+out="$TFWB_ROOT/out"
+mkdir -p "$out"
+"$tfwb" info "$volume"
+"$tfwb" histogram "$volume" -o "$out/histogram_1d.png" --csv "$out/histogram_1d.csv"
+"$tfwb" histogram "$volume" --2d -o "$out/histogram_2d.png" --csv "$out/histogram_2d.csv"
+echo "wrote $out/histogram_1d.png and $out/histogram_2d.png (and their CSV counts)"
