@@ -1,0 +1,118 @@
+// Exact pre-integration in O(N^2) (seed eqs. 19.1 and 19.3, attenuation inside the segment kept).
+//
+// The segment from node i to node i + k (k > 0) runs linearly through bins i .. i+k-1, spending
+// length L = D / k in each, so entry (i, i+k) is the front-to-back composite of the k bin slabs
+// at length L, and entry (i+k, i) the composite of the same bins traversed backward (Lum, Wilson
+// and Ma 2004 compose along diagonals). On diagonal k every entry is a window of k consecutive
+// slabs. The windows are composed without subtraction or division, so nothing cancels or
+// overflows: the bins are cut into blocks of k; each block gets its suffix composites (bin m to
+// the block's end) and prefix composites (block start to bin m), and window [i, i+k) is
+// suffix(i) over prefix(i+k-1) (just suffix(i) when i starts a block). That is per diagonal
+// N-1 slab evaluations, <= 2 (N-1) compositions for the blocks and one per window and
+// direction: O(N^2) in total, about 3 N^2 compositions and N^2 slab evaluations for the table.
+// The over operator is associative, so the blocking changes only rounding (<= 1e-15), and it is
+// the same blocking in a local update, which therefore reproduces a full build bitwise.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "classify/parallel.h"
+#include "classify/preintegration_bins.h"
+#include "classify/preintegration_methods.h"
+
+namespace tfwb::preint {
+namespace {
+
+// A composite of consecutive bin slabs, kept for both traversal directions.
+struct Piece {
+  double transmittance;    // product of the slabs' transmittances (either order)
+  double forward[3];       // associated colour seen from the low-s end
+  double backward[3];      // associated colour seen from the high-s end
+  double tau[4];           // summed mean extinctions: direct, indirect R, G, B
+};
+
+Piece bin_piece(const BinSlab& bin, double length) {
+  const SlabWeights w = slab_weights(bin, length);
+  Piece p;
+  p.transmittance = w.transmittance;
+  for (int c = 0; c < 3; ++c) {
+    // Forward: front node c0 weighs A - R_f, back node c1 weighs R_f (and the mirror image).
+    p.forward[c] = bin.c0[c] * w.alpha + (bin.c1[c] - bin.c0[c]) * w.r_forward;
+    p.backward[c] = bin.c1[c] * w.alpha + (bin.c0[c] - bin.c1[c]) * w.r_backward;
+    p.tau[1 + c] = bin.tau_indirect[c];
+  }
+  p.tau[0] = bin.tau;
+  return p;
+}
+
+// `low` covers lower bins than `high`. Forward the low piece is in front, backward the high one:
+// C = C_front + T_front C_back (premultiplied front-to-back over).
+Piece join(const Piece& low, const Piece& high) {
+  Piece r;
+  r.transmittance = low.transmittance * high.transmittance;
+  for (int c = 0; c < 3; ++c) {
+    r.forward[c] = low.forward[c] + low.transmittance * high.forward[c];
+    r.backward[c] = high.backward[c] + high.transmittance * low.backward[c];
+  }
+  for (int c = 0; c < 4; ++c) r.tau[c] = low.tau[c] + high.tau[c];
+  return r;
+}
+
+struct Scratch {
+  std::vector<Piece> slab, suffix, prefix;
+  explicit Scratch(std::size_t bins) : slab(bins), suffix(bins), prefix(bins) {}
+};
+
+void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const Piece& w, double length) {
+  const double alpha = opacity_from_depth(w.tau[0] * length);
+  const double indirect[3] = {opacity_from_depth(w.tau[1] * length), opacity_from_depth(w.tau[2] * length),
+                              opacity_from_depth(w.tau[3] * length)};
+  store(table, i, i + k, w.forward, alpha, indirect);
+  store(table, i + k, i, w.backward, alpha, indirect);
+}
+
+// Windows i in [w_lo, w_hi] of diagonal k.
+void diagonal(const std::vector<BinSlab>& bins, std::size_t k, std::size_t w_lo, std::size_t w_hi, Scratch& s,
+              PreintegrationTable& table) {
+  const double length = table.length / static_cast<double>(k);  // k = 1: exactly D
+  const std::size_t first = w_lo / k * k, end = w_hi + k;          // bins [first, end)
+  for (std::size_t m = first; m < end; ++m) s.slab[m] = bin_piece(bins[m], length);
+  for (std::size_t start = first; start < end; start += k) {
+    const std::size_t stop = std::min(start + k, end);
+    s.prefix[start] = s.slab[start];
+    for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], s.slab[m]);
+    if (start > w_hi) continue;  // no window starts here: only its prefixes are needed
+    s.suffix[stop - 1] = s.slab[stop - 1];
+    for (std::size_t m = stop - 1; m-- > start;) s.suffix[m] = join(s.slab[m], s.suffix[m + 1]);
+  }
+  for (std::size_t i = w_lo; i <= w_hi; ++i) {
+    if (i % k == 0)
+      write_window(table, i, k, s.suffix[i], length);
+    else
+      write_window(table, i, k, join(s.suffix[i], s.prefix[i + k - 1]), length);
+  }
+}
+
+}  // namespace
+
+void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel) {
+  if (sel.bin_lo > sel.bin_hi) return;
+  const std::vector<BinSlab> bins = make_bin_slabs(tf, table.length);
+  const std::size_t nb = bins.size();
+  const auto run = [&](std::size_t k, Scratch& s) {
+    // Windows [i, i+k) that contain a selected bin.
+    const std::size_t w_lo = sel.bin_lo + 1 > k ? sel.bin_lo + 1 - k : 0;
+    const std::size_t w_hi = std::min(nb - k, sel.bin_hi);
+    if (w_lo <= w_hi) diagonal(bins, k, w_lo, w_hi, s, table);
+  };
+  // Diagonals k and N - k together hold N entries: equal work per index.
+  parallel_for(0, (nb + 1) / 2, [&](std::size_t lo, std::size_t hi) {
+    Scratch s(nb);
+    for (std::size_t p = lo; p < hi; ++p) {
+      run(p + 1, s);
+      if (nb - p != p + 1) run(nb - p, s);
+    }
+  });
+}
+
+}  // namespace tfwb::preint
