@@ -47,37 +47,45 @@ void fill_approximate(PreintegrationTable& table, const TfTable1D& tf, const Ent
     return static_cast<double>(prefix[ch * n + hi] - prefix[ch * n + lo]);
   };
 
-  parallel_for(0, n, [&](std::size_t row_lo, std::size_t row_hi) {
-    for (std::size_t back = row_lo; back < row_hi; ++back) {
-      for (std::size_t front = 0; front < n; ++front) {
-        if (front == back) continue;
-        const std::size_t lo = std::min(front, back), hi = std::max(front, back), k = hi - lo;
-        if (!sel.segment(lo, hi)) continue;
-        const double length = table.length / static_cast<double>(k);
-        double tau, color[3], indirect[3];
-        if (k == 1) {
-          const double* v = &bin_value[kChannels * lo];
-          tau = v[0];
-          for (int c = 0; c < 3; ++c) {
-            color[c] = v[1 + c];
-            indirect[c] = v[4 + c];
-          }
-        } else {
-          tau = diff(0, lo, hi);
-          for (int c = 0; c < 3; ++c) {
-            color[c] = tau > 0.0 ? std::clamp(diff(1 + c, lo, hi) / tau, 0.0, 1.0) : 0.0;
-            indirect[c] = diff(4 + c, lo, hi);
-          }
-        }
-        const double alpha = opacity_from_depth(tau * length);
-        for (int c = 0; c < 3; ++c) {
-          color[c] *= alpha;
-          indirect[c] = opacity_from_depth(indirect[c] * length);
-        }
-        store(table, front, back, color, alpha, indirect);
+  // The approximation is the same for both directions: one evaluation per unordered pair.
+  const auto entry = [&](std::size_t lo, std::size_t hi) {
+    const std::size_t k = hi - lo;
+    const double length = table.length / static_cast<double>(k);
+    double tau, color[3], indirect[3];
+    if (k == 1) {
+      const double* v = &bin_value[kChannels * lo];
+      tau = v[0];
+      for (int c = 0; c < 3; ++c) {
+        color[c] = v[1 + c];
+        indirect[c] = v[4 + c];
+      }
+    } else {
+      tau = diff(0, lo, hi);
+      for (int c = 0; c < 3; ++c) {
+        color[c] = tau > 0.0 ? std::clamp(diff(1 + c, lo, hi) / tau, 0.0, 1.0) : 0.0;
+        indirect[c] = diff(4 + c, lo, hi);
       }
     }
+    const double alpha = opacity_from_depth(tau * length);
+    for (int c = 0; c < 3; ++c) {
+      color[c] *= alpha;
+      indirect[c] = opacity_from_depth(indirect[c] * length);
+    }
+    store(table, lo, hi, color, alpha, indirect);
+    store(table, hi, lo, color, alpha, indirect);
+  };
+  // Rows hi and n - 1 - hi together hold n - 1 pairs: equal work per index.
+  const auto row = [&](std::size_t hi) {
+    for (std::size_t lo = 0; lo < hi; ++lo)
+      if (sel.segment(lo, hi)) entry(lo, hi);
+  };
+  parallel_for(0, n / 2, [&](std::size_t p_lo, std::size_t p_hi) {
+    for (std::size_t p = p_lo; p < p_hi; ++p) {
+      row(p);
+      row(n - 1 - p);
+    }
   });
+  if (n % 2 == 1) row(n / 2);
 }
 
 }  // namespace tfwb::preint

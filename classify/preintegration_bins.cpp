@@ -18,6 +18,7 @@ constexpr std::array<double, 5> kGaussWeight = {0.2955242247147528701738930, 0.2
                                                 0.2190863625159820439955349, 0.1494513491505805931457763,
                                                 0.0666713443086881375935688};
 constexpr int kMaxGrading = 45;  // finest panel 2^-45 of a bin
+constexpr double kRuleLadderStep = 8.0;  // depth limits of the thick rules: 16, 128, 1024, ...
 
 // Moments of phi(w) = w: int w^n dw / n! = 1 / (n + 1)!.
 std::array<double, kSeriesTerms> constant_coefficients() {
@@ -31,10 +32,26 @@ std::array<double, kSeriesTerms> constant_coefficients() {
 }
 const std::array<double, kSeriesTerms> kConstantCoefficients = constant_coefficients();
 
-// sum_{n=1}^{20} c_n z^n by Horner.
+// kDegreeLimit[d - 1] is the largest z for which the terms beyond z^d are below 1e-17 z (the
+// coefficients are at most 1/n!): z^d / (d + 1)! <= 1e-17.
+std::array<double, kSeriesTerms> degree_limits() {
+  std::array<double, kSeriesTerms> limit{};
+  double factorial = 1.0;
+  for (int d = 1; d <= kSeriesTerms; ++d) {
+    factorial *= static_cast<double>(d + 1);
+    limit[d - 1] = std::pow(1e-17 * factorial, 1.0 / d);
+  }
+  limit[kSeriesTerms - 1] = std::numeric_limits<double>::infinity();  // up to kThinDepth: 4e-14
+  return limit;
+}
+const std::array<double, kSeriesTerms> kDegreeLimit = degree_limits();
+
+// sum_{n=1}^{d} c_n z^n by Horner, d as small as the truncation allows for this z.
 double series(const std::array<double, kSeriesTerms>& c, double z) {
-  double s = c[kSeriesTerms - 1];
-  for (int n = kSeriesTerms - 2; n >= 0; --n) s = s * z + c[n];
+  int d = 1;
+  while (z > kDegreeLimit[d - 1]) ++d;
+  double s = c[d - 1];
+  for (int n = d - 2; n >= 0; --n) s = s * z + c[n];
   return s * z;
 }
 
@@ -104,27 +121,12 @@ double OpacityRamp::depth(double wa, double wb) const {
   return d;
 }
 
-BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, double max_length) {
-  BinSlab bin;
-  for (int c = 0; c < 3; ++c) {
-    bin.c0[c] = front.color[c];
-    bin.c1[c] = back.color[c];
-    bin.tau_indirect[c] = OpacityRamp(front.indirect[c], back.indirect[c]).total() / l0;
-  }
-  const OpacityRamp ramp(front.alpha, back.alpha);
-  const double psi = ramp.total();
-  bin.tau = psi / l0;
-  bin.constant = ramp.constant() || psi == 0.0;
-  if (bin.constant) {
-    bin.fwd = bin.bwd = kConstantCoefficients;
-    return bin;
-  }
+namespace {
 
-  // The bin's quadrature rule: Gauss-Legendre panels, graded geometrically toward the ends of
-  // the unclamped and clamped parts (seed eq. 19.3 is integrated through these moments).
-  const double z_max = bin.tau * max_length;  // the same product slab_weights forms, so z <= z_max
-  const bool thick = z_max > kThinDepth;
-  const double depth_scale = thick ? max_length / l0 : 0.0;  // z_max / psi
+// The bin's quadrature rule: 10-point Gauss-Legendre panels, graded geometrically toward the
+// ends of the unclamped and the clamped part; depth_scale = z_limit / psi (0: no thick slabs).
+std::vector<RuleNode> make_rule(const OpacityRamp& ramp, double depth_scale) {
+  const double psi = ramp.total();
   std::vector<double> breaks = {0.0};
   if (ramp.unclamped_lo() > 0.0 && ramp.unclamped_lo() < 1.0) breaks.push_back(ramp.unclamped_lo());
   if (ramp.unclamped_hi() > 0.0 && ramp.unclamped_hi() < 1.0) breaks.push_back(ramp.unclamped_hi());
@@ -150,15 +152,37 @@ BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, do
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
       const double mid = 0.5 * (points[k] + points[k + 1]), half = 0.5 * (points[k + 1] - points[k]);
       for (int g = 0; g < 5; ++g) {
-        for (const double w : {mid - half * kGaussNode[g], mid + half * kGaussNode[g]}) {
+        for (const double w : {mid - half * kGaussNode[g], mid + half * kGaussNode[g]})
           rule.push_back({half * kGaussWeight[g], ramp.depth(0.0, w) / psi, ramp.depth(w, 1.0) / psi});
-        }
       }
     }
   }
+  // Ascending phi (= ascending w): a thick slab's sums stop where exp(-z phi) < 4e-18.
+  std::sort(rule.begin(), rule.end(), [](const RuleNode& a, const RuleNode& b) { return a.phi < b.phi; });
+  return rule;
+}
 
+}  // namespace
+
+BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, double max_length) {
+  BinSlab bin;
+  for (int c = 0; c < 3; ++c) {
+    bin.c0[c] = front.color[c];
+    bin.c1[c] = back.color[c];
+    bin.tau_indirect[c] = OpacityRamp(front.indirect[c], back.indirect[c]).total() / l0;
+  }
+  const OpacityRamp ramp(front.alpha, back.alpha);
+  const double psi = ramp.total();
+  bin.tau = psi / l0;
+  bin.constant = ramp.constant() || psi == 0.0;
+  if (bin.constant) {
+    bin.fwd = bin.bwd = kConstantCoefficients;
+    return bin;
+  }
+
+  // Moments int phi^n, int (1 - phi)^n (seed eq. 19.3 is integrated through them).
   std::array<double, kSeriesTerms> m_fwd{}, m_bwd{};
-  for (const RuleNode& node : rule) {
+  for (const RuleNode& node : make_rule(ramp, 0.0)) {
     double p = node.weight, pb = node.weight;
     for (int n = 0; n < kSeriesTerms; ++n) {
       p *= node.phi;
@@ -173,7 +197,15 @@ BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, do
     bin.fwd[n] = m_fwd[n] / factorial;
     bin.bwd[n] = m_bwd[n] / factorial;
   }
-  if (thick) bin.rule = std::move(rule);
+
+  // Thick slabs: a ladder of rules, each graded just enough for depths up to its limit, so a
+  // slab of depth z sums over no more nodes than its boundary layer needs.
+  const double z_max = bin.tau * max_length;  // the same product slab_weights forms, so z <= z_max
+  for (double limit = kThinDepth * kRuleLadderStep; z_max > kThinDepth; limit *= kRuleLadderStep) {
+    const double z = std::min(limit, z_max);
+    bin.thick.push_back({z, make_rule(ramp, z / psi)});
+    if (z == z_max) break;
+  }
   return bin;
 }
 
@@ -195,17 +227,20 @@ SlabWeights slab_weights(const BinSlab& bin, double length) {
   s.alpha = -std::expm1(-z);
   // 1 - A is exact to an ulp of 1: enough, since T only ever multiplies what lies behind.
   s.transmittance = z <= kThinDepth ? 1.0 - s.alpha : std::exp(-z);
-  if (z <= kThinDepth || (!bin.constant && bin.rule.empty())) {
+  if (z <= kThinDepth || (!bin.constant && bin.thick.empty())) {
     s.r_forward = s.transmittance * series(bin.fwd, z);
     s.r_backward = bin.constant ? s.r_forward : s.transmittance * series(bin.bwd, z);
   } else if (bin.constant) {
     s.r_forward = s.r_backward = s.alpha / z - s.transmittance;  // (1 - e^-z) / z - e^-z
   } else {
+    // Terms behind optical depth 40 weigh < exp(-40) = 4e-18 in all: skipped.
+    std::size_t r = 0;
+    while (r + 1 < bin.thick.size() && z > bin.thick[r].z_limit) ++r;
+    const std::vector<RuleNode>& rule = bin.thick[r].rule;
     double sum_f = 0.0, sum_b = 0.0;
-    for (const RuleNode& node : bin.rule) {
-      sum_f += node.weight * std::exp(-z * node.phi);
-      sum_b += node.weight * std::exp(-z * node.phi_bar);
-    }
+    for (auto q = rule.begin(); q != rule.end() && z * q->phi <= 40.0; ++q) sum_f += q->weight * std::exp(-z * q->phi);
+    for (auto q = rule.rbegin(); q != rule.rend() && z * q->phi_bar <= 40.0; ++q)
+      sum_b += q->weight * std::exp(-z * q->phi_bar);
     s.r_forward = sum_f - s.transmittance;
     s.r_backward = sum_b - s.transmittance;
   }

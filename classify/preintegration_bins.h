@@ -59,7 +59,11 @@ struct BinSlab {
   std::array<double, kSeriesTerms> bwd{};       // int phi^n dw / n!
   std::array<double, 3> c0{}, c1{};             // node colours
   std::array<double, 3> tau_indirect{};         // mean extinction of the indirect channels
-  std::vector<RuleNode> rule;                   // only for bins that can be thick
+  struct ThickRule {
+    double z_limit;               // for slabs of depth z <= z_limit (and above the previous limit)
+    std::vector<RuleNode> rule;   // ascending phi
+  };
+  std::vector<ThickRule> thick;   // only for bins that can be thicker than kThinDepth
 };
 
 // Bins 0..N-2 of `tf` for slabs no longer than max_length (parallel; deterministic).

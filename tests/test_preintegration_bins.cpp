@@ -75,7 +75,7 @@ TfTable1D one_bin(float a0, float a1) {
 
 TEST(PreintegrationBins, SlabMatchesReferenceInDoublePrecision) {
   const float alphas[] = {0.0f, 1e-7f, 0.01f, 0.3f, 0.9f, 0.999f, 0.9999995f, 1.0f};
-  const double lengths[] = {1e-4, 0.05, 1.0, 1.9, 2.1, 30.0, 1e3, 1e5};
+  const double lengths[] = {1e-4, 0.05, 1.0, 1.9, 2.1, 5.0, 12.0, 30.0, 100.0, 1e3, 1e4, 1e5};
   double worst = 0.0;
   for (const float a0 : alphas) {
     for (const float a1 : alphas) {
@@ -107,7 +107,7 @@ TEST(PreintegrationBins, SeriesAndQuadratureAgreeWhereTheyMeet) {
   const TfSample front{{0.0f, 0.0f, 0.0f}, 0.05f, {0.0f, 0.0f, 0.0f}, 1.0f};
   const TfSample back{{0.0f, 0.0f, 0.0f}, 0.97f, {0.0f, 0.0f, 0.0f}, 1.0f};
   const BinSlab bin = make_bin_slab(front, back, 1.0, 100.0);
-  ASSERT_FALSE(bin.rule.empty());
+  ASSERT_FALSE(bin.thick.empty());
   const double l_edge = kThinDepth / bin.tau;  // z = kThinDepth exactly there
   const SlabWeights below = slab_weights(bin, l_edge * (1 - 1e-12)), above = slab_weights(bin, l_edge * (1 + 1e-12));
   EXPECT_NEAR(below.r_forward, above.r_forward, 1e-11);
