@@ -1,11 +1,15 @@
 #pragma once
-// The hard transfer functions the pre-integration tests and benchmark share.
+// The hard transfer functions and the table checks the pre-integration tests share.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "classify/preintegration_table.h"
 #include "classify/tf_table.h"
 
 namespace tfwb::test {
@@ -109,6 +113,36 @@ inline std::vector<HardCase> hard_cases(std::size_t n) {
 inline const std::vector<double>& hard_lengths() {
   static const std::vector<double> d = {1e-3, 0.1, 1.0, 10.0, 1e3};
   return d;
+}
+
+// Largest difference over every stored float (colour, alpha, indirect).
+inline double max_difference(const PreintegrationTable& a, const PreintegrationTable& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a.rgba.size(); ++k) d = std::max(d, std::abs(double(a.rgba[k]) - b.rgba[k]));
+  for (std::size_t k = 0; k < a.indirect.size(); ++k) d = std::max(d, std::abs(double(a.indirect[k]) - b.indirect[k]));
+  return d;
+}
+
+// What every table must satisfy (DESIGN.md): finite, opacities in [0, 1], C <= alpha for colours
+// <= 1, alpha symmetric in (s_front, s_back) bit for bit.
+inline void expect_invariants(const PreintegrationTable& t, const std::string& what) {
+  const std::size_t n = t.size;
+  ASSERT_EQ(t.rgba.size(), 4 * n * n) << what;
+  ASSERT_EQ(t.indirect.size(), 3 * n * n) << what;
+  std::size_t bad = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    for (std::size_t f = 0; f < n; ++f) {
+      const float* e = &t.rgba[4 * t.index(f, b)];
+      const float* ind = &t.indirect[3 * t.index(f, b)];
+      bool ok = std::isfinite(e[3]) && e[3] >= 0.0f && e[3] <= 1.0f && e[3] == t.rgba[4 * t.index(b, f) + 3];
+      for (int c = 0; c < 3; ++c) {
+        ok = ok && std::isfinite(e[c]) && e[c] >= 0.0f && e[c] <= e[3];
+        ok = ok && std::isfinite(ind[c]) && ind[c] >= 0.0f && ind[c] <= 1.0f && ind[c] == t.indirect[3 * t.index(b, f) + c];
+      }
+      if (!ok && bad++ < 3) ADD_FAILURE() << what << ": entry (" << f << ", " << b << ") breaks an invariant";
+    }
+  }
+  EXPECT_EQ(bad, 0u) << what;
 }
 
 }  // namespace tfwb::test
