@@ -25,6 +25,11 @@ using test::max_difference;
 constexpr PreintegrationMethod kMethods[] = {PreintegrationMethod::Exact, PreintegrationMethod::Approximate,
                                              PreintegrationMethod::Reference};
 
+// Exact against the reference, max abs over every float of a table. The requirement is 1e-5;
+// in double precision the two agree to ~1e-13 (test_preintegration_bins), so the float tables
+// differ by rounding only and a tenth of the requirement leaves ample margin.
+constexpr double kExactTolerance = 1e-6;
+
 const char* name(PreintegrationMethod m) {
   switch (m) {
     case PreintegrationMethod::Exact: return "exact";
@@ -148,7 +153,7 @@ TEST(Preintegration, ExactMatchesReferenceOnHardCases) {
       const PreintegrationTable approx = build_preintegration_table(hc.tf, d, PreintegrationMethod::Approximate);
       const double e = max_difference(exact, ref), a = max_difference(approx, ref);
       std::printf("%-8s %8g %14.3g %14.3g\n", hc.name.c_str(), d, e, a);
-      EXPECT_LE(e, 1e-5) << hc.name << " D=" << d;
+      EXPECT_LE(e, kExactTolerance) << hc.name << " D=" << d;
       expect_invariants(ref, hc.name + " reference");
     }
   }
@@ -157,7 +162,7 @@ TEST(Preintegration, ExactMatchesReferenceOnHardCases) {
 TEST(Preintegration, ExactMatchesReferenceOnALargerTable) {
   for (const TfTable1D& tf : {test::random_tf(48), test::plateau_tf(48)}) {
     const PreintegrationTable ref = build_preintegration_table(tf, 1.0, PreintegrationMethod::Reference);
-    EXPECT_LE(max_difference(build_preintegration_table(tf, 1.0, PreintegrationMethod::Exact), ref), 1e-5);
+    EXPECT_LE(max_difference(build_preintegration_table(tf, 1.0, PreintegrationMethod::Exact), ref), kExactTolerance);
   }
 }
 
@@ -168,7 +173,7 @@ TEST(Preintegration, ExactMatchesReferenceWithOtherReferenceLengths) {
     for (const double d : {0.1 * l0, 2.5 * l0, 40.0 * l0}) {
       const PreintegrationTable ref = build_preintegration_table(tf, d, PreintegrationMethod::Reference);
       const PreintegrationTable exact = build_preintegration_table(tf, d, PreintegrationMethod::Exact);
-      EXPECT_LE(max_difference(exact, ref), 1e-5) << "l0=" << l0 << " D=" << d;
+      EXPECT_LE(max_difference(exact, ref), kExactTolerance) << "l0=" << l0 << " D=" << d;
     }
   }
 }
