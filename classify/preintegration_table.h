@@ -3,14 +3,16 @@
 // (s_f, s_b) on the TF's own nodes, the slab value of DESIGN.md's optical model for one slab
 // length D. No GL here; the renderer uploads `rgba` as an RGBA32F/RGBA16F 2D texture.
 //
-// Public API (everything else in classify/preintegration_*.h is internal):
+// Public API (with classify/preintegration_2d.h for 2D TFs; preintegration_bins.h and
+// preintegration_methods.h are internal):
 //   PreintegrationTable t = build_preintegration_table(tf, length_D, PreintegrationMethod::Exact);
 //   t.rgba            N*N*4 floats: associated (premultiplied) R, G, B and opacity A.
 //   t.indirect        N*N*3 floats: indirect (shadow) opacity per channel; t.indirect_rgba() for GL.
 //   Layout: entry (i_front, i_back) at index i_front + N * i_back (FRONT INDEX FASTEST), i.e.
 //   texture x = s_front, y = s_back. Nodes s_i = i / (N - 1), N = tf.size(): texel centres are
 //   the nodes, so sample at ((s (N - 1) + 0.5) / N) with linear filtering.
-//   update_preintegration_table(t, edited_tf, s_lo, s_hi)   after an edit confined to [s_lo, s_hi].
+//   update_preintegration_table(t, edited_tf, s_lo, s_hi)   after an edit confined to [s_lo, s_hi]
+//                                                             ([0, 1]: a full rebuild in place).
 //   changed_value_range(before, after)                        the [s_lo, s_hi] of an edit.
 //   preintegrate_segment_reference(tf, s_f, s_b, D)           one segment, adaptive quadrature.
 //
