@@ -56,7 +56,7 @@ void BM_LocalUpdate(benchmark::State& state) {
   tfwb::TfTable1D b = a;
   const std::size_t node = static_cast<std::size_t>(static_cast<double>(state.range(2)) / 100.0 * static_cast<double>(n - 1));
   b.entries[node].alpha = 0.5f * (b.entries[node].alpha + 1.0f);
-  const tfwb::ValueRange r = *tfwb::changed_value_range(a, b);
+  const tfwb::ScalarInterval r = *tfwb::changed_value_range(a, b);
   tfwb::PreintegrationTable t = tfwb::build_preintegration_table(a, 1.0, method_of(state.range(1)));
   bool flip = false;
   for (auto _ : state) {

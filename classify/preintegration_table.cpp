@@ -120,8 +120,8 @@ void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf
   fill(table, tf, sel);
 }
 
-std::optional<ValueRange> changed_value_range(const TfTable1D& before, const TfTable1D& after) {
-  if (before.size() != after.size() || before.size() < 2 || before.l0 != after.l0) return ValueRange{0.0, 1.0};
+std::optional<ScalarInterval> changed_value_range(const TfTable1D& before, const TfTable1D& after) {
+  if (before.size() != after.size() || before.size() < 2 || before.l0 != after.l0) return ScalarInterval{0.0, 1.0};
   const auto same = [](const TfSample& a, const TfSample& b) {
     return a.color == b.color && a.alpha == b.alpha && a.indirect == b.indirect;
   };
@@ -133,7 +133,7 @@ std::optional<ValueRange> changed_value_range(const TfTable1D& before, const TfT
   }
   if (first == before.size()) return std::nullopt;
   const double scale = static_cast<double>(before.size() - 1);
-  return ValueRange{static_cast<double>(first == 0 ? 0 : first - 1) / scale,
+  return ScalarInterval{static_cast<double>(first == 0 ? 0 : first - 1) / scale,
                     static_cast<double>(std::min(before.size() - 1, last + 1)) / scale};
 }
 

@@ -75,10 +75,11 @@ void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf
 
 // The value range in which two TFs of the same size differ as continuous functions:
 // [s_(first changed node - 1), s_(last changed node + 1)]; nullopt when they are identical.
-struct ValueRange {
+// (Not named ValueRange: classify/volume.h has that name for a volume's min and max.)
+struct ScalarInterval {
   double lo = 0.0, hi = 1.0;
 };
-std::optional<ValueRange> changed_value_range(const TfTable1D& before, const TfTable1D& after);
+std::optional<ScalarInterval> changed_value_range(const TfTable1D& before, const TfTable1D& after);
 
 // The slab value of one segment by adaptive quadrature in double precision (the Reference
 // method), for any s_front, s_back in [0, 1] (clamped) and length >= 0.

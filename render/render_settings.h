@@ -12,7 +12,7 @@ namespace tfwb {
 
 enum class RenderMode {
   Post,      // post-classification: interpolate s, then look up the TF (1D or 2D)
-  Preint,    // pre-integrated slabs: (front s, back s) -> pre-integrated table (1D TF only)
+  Preint,    // pre-integrated slabs: (front s, back s[, mean g]) -> pre-integrated table
   Preclass,  // pre-classification: TF at the voxels, then interpolate RGBA (for comparison)
   Mip,       // maximum intensity projection m of s, premultiplied grey (m, m, m, m)
   Iso,       // shaded opaque iso-surface s = iso_value, found in slabs between slices

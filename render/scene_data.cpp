@@ -45,4 +45,13 @@ GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const st
   return out;
 }
 
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table) {
+  return {table.size, 1, table.length, table.rgba};
+}
+
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table) {
+  const double length = table.slices.empty() ? 0.0 : table.slices.front().length;
+  return {table.size, table.gradient_bins(), length, table.rgba()};
+}
+
 }  // namespace tfwb

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "classify/gradient.h"
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
 #include "classify/tf_table.h"
 #include "classify/volume.h"
 
@@ -42,12 +44,19 @@ struct GradientVolume {
   }
 };
 
-// Pre-integrated slabs of one length: entry (i_front, i_back) at rgba[4 (i_front + size i_back)],
-// s_i = i / (size - 1) as in TfTable1D; colour associated (premultiplied), alpha for the slab.
+// Pre-integrated slabs of one length (classify/preintegration_table.h): entry (i_front, i_back,
+// j_gradient) at rgba[4 (i_front + size (i_back + size j_gradient))], s_i = i / (size - 1) as in
+// TfTable1D, g_j = j / (gradient_bins - 1); colour associated (premultiplied), alpha for the slab.
+// gradient_bins == 1 for a 1D TF (a 2D texture), > 1 for a 2D TF (a 3D texture, one table per
+// gradient node, classify/preintegration_2d.h).
 struct PreintegrationTexture {
   std::size_t size = 0;
+  std::size_t gradient_bins = 1;
   double segment_length_mm = 1.0;
   std::vector<float> rgba;
+
+  static PreintegrationTexture from_table(const PreintegrationTable& table);
+  static PreintegrationTexture from_table(const PreintegrationTable3D& table);
 };
 
 // What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of

@@ -22,7 +22,9 @@ namespace tfwb {
 namespace {
 
 // Texture units, as slice.frag binds them.
-enum Unit : GLuint { kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit };
+enum Unit : GLuint {
+  kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit
+};
 
 void set_linear_clamped(const GlApi& gl, GLuint texture) {
   gl.TextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -102,6 +104,7 @@ struct SliceRenderer::Impl {
   TfTextures tf;
   bool has_tf = false;
   std::size_t preint_size = 0;
+  std::size_t preint_gradient_bins = 0;  // 1: table for a 1D TF, > 1: for a 2D TF
   double preint_length_mm = 0.0;
 
   const GlProgram& program(const std::vector<std::string>& defines) {
@@ -166,16 +169,23 @@ void SliceRenderer::set_transfer_function(const TfTable2D& tf) {
 }
 
 void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
-  if (table.size < 2 || table.rgba.size() != table.size * table.size * 4 || !(table.segment_length_mm > 0.0))
-    throw std::invalid_argument("a pre-integration table needs size >= 2, size^2 RGBA entries and a positive length");
+  const std::size_t g = table.gradient_bins;
+  if (table.size < 2 || g < 1 || table.rgba.size() != table.size * table.size * g * 4 || !(table.segment_length_mm > 0.0))
+    throw std::invalid_argument(
+        "a pre-integration table needs size >= 2, size^2 x gradient_bins RGBA entries and a positive length");
   const GlApi& gl = *impl_->gl;
-  impl_->preint = make_texture(gl, GL_TEXTURE_2D);
   const auto n = static_cast<GLsizei>(table.size);
-  gl.TextureStorage2D(impl_->preint.id(), 1, GL_RGBA32F, n, n);
-  gl.TextureSubImage2D(impl_->preint.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, table.rgba.data());
-  set_linear_clamped(gl, impl_->preint.id());
-  check_gl_error(gl, "uploading the pre-integration table");
+  if (g == 1) {
+    impl_->preint = make_texture(gl, GL_TEXTURE_2D);
+    gl.TextureStorage2D(impl_->preint.id(), 1, GL_RGBA32F, n, n);
+    gl.TextureSubImage2D(impl_->preint.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, table.rgba.data());
+    set_linear_clamped(gl, impl_->preint.id());
+    check_gl_error(gl, "uploading the pre-integration table");
+  } else {
+    impl_->preint = make_volume_texture(gl, {table.size, table.size, g}, GL_RGBA32F, GL_RGBA, table.rgba.data());
+  }
   impl_->preint_size = table.size;
+  impl_->preint_gradient_bins = g;
   impl_->preint_length_mm = table.segment_length_mm;
 }
 
@@ -188,8 +198,6 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   if (classifies && !m.has_tf) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " needs a transfer function");
   const SceneNeeds needs = scene_needs(settings, m.has_tf && m.tf.two_d);
   if (needs.gradients && !m.gradient) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
-  if (settings.mode == RenderMode::Preint && m.tf.two_d)
-    throw std::invalid_argument("pre-integration works on 1D TFs only");
   if (settings.mode == RenderMode::Preclass && (!m.classified || m.classified_dims != m.dims))
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
 
@@ -198,6 +206,9 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   const double spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
   if (settings.mode == RenderMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
+    if ((m.preint_gradient_bins > 1) != m.tf.two_d)
+      throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
+                                             : "preint with a 1D TF needs a 2D pre-integration table");
     if (std::abs(m.preint_length_mm - spacing) > 1e-6 * spacing)
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
                                   " mm but the slices are " + std::to_string(spacing) + " mm apart");
@@ -238,6 +249,7 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.ProgramUniform1f(program, loc("front_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
   gl.ProgramUniform1f(program, loc("tf_l0_mm"), float(m.tf.l0));
   gl.ProgramUniform1f(program, loc("preint_size"), float(m.preint_size));
+  gl.ProgramUniform1f(program, loc("preint_gradient_bins"), float(m.preint_gradient_bins));
   gl.ProgramUniform1f(program, loc("preint_length_mm"), float(m.preint_length_mm));
   gl.ProgramUniform1f(program, loc("iso_value"), float(settings.iso_value));
   gl.ProgramUniform3f(program, loc("iso_color"), float(settings.iso_color.x), float(settings.iso_color.y), float(settings.iso_color.z));
@@ -251,7 +263,9 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.BindTextureUnit(kGradientUnit, m.gradient.id());
   gl.BindTextureUnit(kTfColorUnit, m.tf.color.id());
   gl.BindTextureUnit(kTfExtraUnit, m.tf.extra.id());
-  gl.BindTextureUnit(kPreintUnit, m.preint.id());
+  const bool preint_3d = m.preint_gradient_bins > 1;
+  gl.BindTextureUnit(kPreintUnit, preint_3d ? 0 : m.preint.id());
+  gl.BindTextureUnit(kPreint3DUnit, preint_3d ? m.preint.id() : 0);
   gl.BindTextureUnit(kClassifiedUnit, m.classified.id());
 
   gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),

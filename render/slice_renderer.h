@@ -37,7 +37,7 @@ class SliceRenderer {
   // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0
   // is bound again and blending is off, the viewport is the target's. Throws
   // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
-  // a pre-integration table for another slab length, preint with a 2D TF).
+  // a pre-integration table for another slab length or of the other TF dimension).
   FrameInfo draw(const RenderSettings& settings);
   // Waits until the GL has finished drawing (glFinish), for timing.
   void finish();

@@ -97,37 +97,8 @@ inline TfTable2D boundary_tf_2d(std::size_t ns = 64, std::size_t ng = 32, float 
 
 }  // namespace tfwb::test
 
-#include "classify/optical_model.h"
 
 namespace tfwb::test {
-
-// A brute-force pre-integration table straight from DESIGN.md's slab formula (midpoint rule in
-// `steps` sub-steps), a test fixture for the renderer's preint plumbing; classify builds the
-// production tables.
-inline PreintegrationTexture brute_force_preintegration(const TfTable1D& tf, std::size_t size, double length_mm,
-                                                        int steps = 256) {
-  PreintegrationTexture t;
-  t.size = size;
-  t.segment_length_mm = length_mm;
-  t.rgba.resize(size * size * 4);
-  const double h = length_mm / steps;
-  for (std::size_t b = 0; b < size; ++b)
-    for (std::size_t f = 0; f < size; ++f) {
-      const double sf = static_cast<double>(f) / (size - 1), sb = static_cast<double>(b) / (size - 1);
-      double T = 1.0, C[3] = {0, 0, 0};
-      for (int k = 0; k < steps; ++k) {
-        const double w = (k + 0.5) / steps;
-        const TfSample e = tf.lookup((1.0 - w) * sf + w * sb);
-        const double a = alpha_from_extinction(extinction_from_alpha(e.alpha, tf.l0), h);
-        for (int c = 0; c < 3; ++c) C[c] += T * a * e.color[c];
-        T *= 1.0 - a;
-      }
-      float* out = t.rgba.data() + 4 * (f + size * b);
-      for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(C[c]);
-      out[3] = static_cast<float>(1.0 - T);
-    }
-  return t;
-}
 
 // A TF with a narrow opacity peak around s = centre: what post-classification undersamples.
 inline TfTable1D peak_tf(double centre, double width, float alpha, std::size_t n = 512) {

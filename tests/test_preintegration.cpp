@@ -272,7 +272,7 @@ TEST(Preintegration, LocalUpdateEqualsAFullRebuild) {
     for (const Edit edit : {Edit{n / 2, n / 2}, Edit{0, 0}, Edit{n - 1, n - 1}, Edit{3, 9}, Edit{n - 8, n - 2}}) {
       const double d = 2.0;
       const TfTable1D after = edited(before, edit.from, edit.to, 11 + static_cast<unsigned>(edit.from));
-      const std::optional<ValueRange> range = changed_value_range(before, after);
+      const std::optional<ScalarInterval> range = changed_value_range(before, after);
       ASSERT_TRUE(range.has_value());
       PreintegrationTable updated = build_preintegration_table(before, d, m);
       const PreintegrationTable old = updated;

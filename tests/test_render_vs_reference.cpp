@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
@@ -130,7 +132,7 @@ TEST_F(RenderVsReference, PreIntegrationBeatsPostClassificationOnASharpTf) {
   const TfTable1D tf = test::peak_tf(0.6, 0.015, 0.8);
   RenderSettings s = oblique();
   const double spacing = slice_spacing_mm(s, field.extent_mm(), field.spacing_mm);
-  const PreintegrationTexture table = test::brute_force_preintegration(tf, 256, spacing);
+  const auto table = PreintegrationTexture::from_table(build_preintegration_table(tf, spacing));
   const SceneData scene{.volume = &field, .tf_1d = &tf, .preintegration = &table};
   const double post = errors(scene, s, {1})[0];
   s.mode = RenderMode::Preint;
@@ -148,14 +150,14 @@ TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
   SliceRenderer renderer(*context_);
   for (double r : {1.0, 2.0, 4.0}) {
     s.slices_per_voxel = r;
-    const PreintegrationTexture table =
-        test::brute_force_preintegration(b.tf, 128, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 64);
+    const auto table = PreintegrationTexture::from_table(
+        build_preintegration_table(b.tf, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm)));
     load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);
     rmse.push_back(compare_images(renderer.render(s), reference).rmse);
     std::printf("  preint r=%g: RMSE %.3g\n", r, rmse.back());
   }
-  for (double e : rmse) EXPECT_LT(e, kPostBounds[0]);
-  EXPECT_LT(rmse[2], rmse[0]);
+  // Measured 3.4e-4, 8.0e-5, 1.9e-5.
+  expect_converging(rmse, {5e-4, 1.2e-4, 3e-5});
 }
 
 TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
@@ -167,17 +169,45 @@ TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
   s.camera.fov_deg = 50.0;
   s.camera.zoom = 1.4;
   s.slices_per_voxel = 2.0;
-  const PreintegrationTexture table =
-      test::brute_force_preintegration(b.tf, 128, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 64);
+  const auto table = PreintegrationTexture::from_table(
+      build_preintegration_table(b.tf, slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm)));
   const SceneData scene{.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table};
   EXPECT_LT(errors(scene, s, {2.0})[0], 1.5e-4);
+}
+
+TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
+  // One table per gradient node; g is the mean of the slab's ends.
+  const BlobScene b;
+  RenderSettings s = oblique();
+  s.mode = RenderMode::Preint;
+  s.shading = true;
+  std::vector<double> rmse;
+  const RgbaImage reference = render_reference(b.scene_2d(), s);
+  SliceRenderer renderer(*context_);
+  for (double r : {1.0, 2.0, 4.0}) {
+    s.slices_per_voxel = r;
+    const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
+    const auto table = PreintegrationTexture::from_table(build_preintegration_table_2d(b.tf_2d, spacing, b.tf_2d.gradient_bins));
+    SceneData scene = b.scene_2d();
+    scene.preintegration = &table;
+    load_scene(renderer, scene, s);
+    rmse.push_back(compare_images(renderer.render(s), reference).rmse);
+    std::printf("  preint 2D shaded r=%g: RMSE %.3g\n", r, rmse.back());
+  }
+  // The slab's g is the mean of its ends and the tables are linear between gradient nodes:
+  // a larger constant than post's, the same order (measured 5.3e-4, 1.2e-4, 2.3e-5).
+  expect_converging(rmse, {8e-4, 2e-4, 5e-5});
+  // A 1D table does not serve a 2D TF.
+  const auto flat = PreintegrationTexture::from_table(build_preintegration_table(b.tf, 0.25));
+  renderer.set_preintegration(flat);
+  EXPECT_THROW(renderer.draw(s), std::invalid_argument);
 }
 
 TEST_F(RenderVsReference, PreintRefusesATableForAnotherSlabLength) {
   const BlobScene b;
   RenderSettings s = oblique();
   s.mode = RenderMode::Preint;
-  const PreintegrationTexture table = test::brute_force_preintegration(b.tf, 16, 0.5, 4);
+  const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, 0.5));
   SliceRenderer renderer(*context_);
   load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);
   EXPECT_THROW(renderer.draw(s), std::invalid_argument);  // 1 slice per voxel is 1 mm

@@ -19,6 +19,7 @@ layout(binding = 3) uniform sampler1D tf_extra;
 #endif
 layout(binding = 4) uniform sampler2D preint_table;     // (C, alpha) over (s_front, s_back)
 layout(binding = 5) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
+layout(binding = 6) uniform sampler3D preint_table_3d;    // 2D TF: (C, alpha) over (s_front, s_back, g)
 
 uniform vec3 box_extent_mm;
 uniform vec3 eye_mm;
@@ -30,6 +31,7 @@ uniform float front_slice_depth;  // ... and of the front-most one
 uniform float tf_l0_mm;
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
+uniform float preint_gradient_bins;
 uniform float preint_length_mm;
 uniform float iso_value;
 uniform vec3 iso_color;
@@ -145,7 +147,14 @@ void main() {
   // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
   float sf = texture(scalar_volume, texcoord(front)).r;
   float sb = texture(scalar_volume, texcoord(back)).r;
+#ifdef TF_2D
+  // g is taken as constant over the slab, the mean of its ends (classify/preintegration_2d.h).
+  float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
+  vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
+                                                 node_coordinate(g_slab, preint_gradient_bins)));
+#else
   vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+#endif
   if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab_rgba.a > 0.0) {
     // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
     // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
