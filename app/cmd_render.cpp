@@ -13,6 +13,10 @@
 #include "app/progress.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
+#include "classify/tf_builders.h"
+#include "classify/volume_analysis.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/reference_integrator.h"
@@ -40,6 +44,7 @@ struct RenderArgs {
   double iso = 0.5;
   double reference_step = 1.0 / 16.0;
   int frames = 5;
+  std::string tf = "default";
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -72,9 +77,9 @@ Rgb parse_background(const std::string& text) {
   return c;
 }
 
-// Until presets and the classify TF builders exist: a ramp over the upper 70% of the value
-// window, cool to warm, opacity 0.6 t^4 per voxel of the smallest spacing.
-TfTable1D built_in_tf(double l0_mm) {
+// `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
+// per voxel of the smallest spacing (until presets exist).
+TfTable1D ramp_tf(double l0_mm) {
   TfTable1D tf;
   tf.l0 = l0_mm;
   tf.entries.resize(256);
@@ -127,17 +132,41 @@ void run_render(const RenderArgs& a) {
   const Rgb background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
 
-  const Volume volume = a.volume.load();
+  if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
+
+  VolumeAnalysis analysis(a.volume.load());
+  const Volume& volume = analysis.volume();
   const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
-  const TfTable1D tf = built_in_tf(field.min_spacing_mm());
-  const SceneNeeds needs = scene_needs(settings, false);
-  if (needs.gradients)
-    throw Error(volume.source(), "",
-                std::string(settings.mode == RenderMode::Iso ? "--mode iso" : "--shade") +
-                    " needs the gradient field, which this build does not compute yet");
-  if (needs.preintegration_table)
-    throw Error(volume.source(), "", "--mode preint needs the pre-integration table, which this build does not compute yet");
-  const SceneData scene{.volume = &field, .tf_1d = &tf};
+  // The TF: classify's default 2D TF (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the
+  // smallest spacing (DESIGN.md's l0).
+  std::optional<TfTable1D> tf_1d;
+  std::optional<TfTable2D> tf_2d;
+  if (a.tf == "ramp") {
+    tf_1d = ramp_tf(field.min_spacing_mm());
+  } else {
+    tf_2d = make_default_tf_2d();
+    tf_2d->l0 = field.min_spacing_mm();
+  }
+  SceneData scene{.volume = &field, .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr};
+
+  // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
+  const SceneNeeds needs = scene_needs(settings, tf_2d.has_value());
+  std::optional<GradientVolume> gradients;
+  if (needs.gradients) {
+    ProgressLine progress("gradients");
+    const GradientField& field_gradient = analysis.gradient(progress.callback());
+    const double g_max = analysis.gradient_max();
+    gradients = GradientVolume::from_field(field_gradient, g_max > 0.0 ? g_max : 1.0);
+    scene.gradients = &*gradients;
+  }
+  std::optional<PreintegrationTexture> table;
+  if (needs.preintegration_table) {
+    ProgressLine progress("pre-integration table");
+    const double length = slice_spacing_mm(settings, field.extent_mm(), field.spacing_mm);
+    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins))
+                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length));
+    scene.preintegration = &*table;
+  }
 
   RgbaImage image;
   std::optional<RgbaImage> reference;
@@ -214,6 +243,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
+  cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -134,7 +134,8 @@ struct Integrator {
     best = std::max(before, here);
     for (std::size_t i = 1; i <= n; ++i) {
       const double after = i < n ? at(t0 + h * static_cast<double>(i + 1)) : -1.0;
-      if (here >= before && here >= after) {
+      // A local maximum (not a plateau, where the samples already hold the value).
+      if (here >= before && here >= after && (here > before || here > after)) {
         const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
         double a = t0 + h * static_cast<double>(i - 1), b = std::min(t0 + h * static_cast<double>(i + 1), t0 + h * n);
         double c = b - phi * (b - a), d = a + phi * (b - a), fc = at(c), fd = at(d);

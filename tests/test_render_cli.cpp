@@ -50,11 +50,30 @@ TEST(RenderCli, ReferenceImageMatchesTheGlImageClosely) {
   EXPECT_LT(compare_images(read_pfm(dir / "gl.pfm"), read_pfm(dir / "ref.pfm")).rmse, 2e-3);
 }
 
+// Every mode with the data it needs computed by the command (gradients, tables), against the
+// reference: shaded default 2D TF, iso, preint with the 2D and the 1D TF.
+TEST(RenderCli, EveryModeRendersCloseToItsReference) {
+  test::TempDir dir;
+  // Measured 1.3e-4, 1.3e-4, 1.4e-4, 2.1e-4 and (pre-classification error) 1.2e-3.
+  const std::pair<const char*, double> cases[] = {
+      {"--mode post --shade", 5e-4},       {"--mode iso --iso 0.6", 5e-4}, {"--mode preint", 5e-4},
+      {"--mode preint --tf ramp --shade", 5e-4}, {"--mode preclass --tf ramp", 3e-3}};
+  for (const auto& [options, bound] : cases) {
+    const auto r = test::run_command(render_cmd(std::string("--size 32x32 --frames 1 --error-vs-reference ") + options +
+                                                " -o " + (dir / "a.png").string()));
+    ASSERT_EQ(r.exit_code, 0) << options << ": " << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("RMSE ([0-9.e+-]+)"))) << r.output;
+    EXPECT_LT(std::stod(m[1]), bound) << options;
+    EXPECT_GT(read_png(dir / "a.png").at(16, 16)[0], 0.02f) << options << ": the centre shows something";
+  }
+}
+
 TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   test::TempDir dir;
   const std::string out = " -o " + (dir / "a.png").string();
   for (const std::string bad : {"--size 0x10", "--size 64", "--mode dvr", "--view +w", "--background 1,2,3",
-                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0"}) {
+                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0", "--tf rainbow"}) {
     const auto r = test::run_command(render_cmd(bad + out));
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.output.find("error"), std::string::npos) << bad << ": " << r.output;
