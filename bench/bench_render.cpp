@@ -1,5 +1,6 @@
 // Frame time against error: the slice renderer in each mode and at several slice rates, on a
-// synthetic volume, with the RMSE of each image against the CPU reference as a counter.
+// synthetic volume, with the RMSE of each image against the CPU reference as a counter. Iso uses
+// s = 0.5 (the default iso value).
 //   build/bench/bench_render --benchmark_counters_tabular=true
 // Also measures the reference's own convergence (halving its step) on the same scenes.
 #include <benchmark/benchmark.h>
@@ -8,7 +9,10 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 
+#include "classify/gradient.h"
+#include "classify/preintegration_table.h"
 #include "classify/synthetic_volumes.h"
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
@@ -18,17 +22,17 @@ namespace tfwb {
 namespace {
 
 constexpr int kImageSize = 256;
-constexpr const char* kVolume = "synthetic:marschner-lobb:64";
 
-// The scene: Marschner-Lobb (values in [0, 1]) through a TF with a soft shell at s = 0.5 and a
-// ramp above it, so both slice-rate error and classification error show.
-TfTable1D bench_tf(double l0) {
+// The TF: a narrow shell at s = 0.5 (Gaussian of `width` in s, `peak` opacity per voxel) and a
+// ramp above 0.6 (opacity up to 0.1), on `n` nodes, so both slice-rate and classification
+// error show.
+TfTable1D bench_tf(double l0, double width, double peak, std::size_t n) {
   TfTable1D tf;
   tf.l0 = l0;
-  tf.entries.resize(256);
+  tf.entries.resize(n);
   for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = i / 255.0;
-    const double shell = 0.5 * std::exp(-0.5 * std::pow((s - 0.5) / 0.04, 2));
+    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
+    const double shell = peak * std::exp(-0.5 * std::pow((s - 0.5) / width, 2));
     const double ramp = 0.1 * std::clamp((s - 0.6) / 0.4, 0.0, 1.0);
     tf.entries[i].alpha = static_cast<float>(std::min(1.0, shell + ramp));
     tf.entries[i].color = {static_cast<float>(0.3 + 0.7 * s), static_cast<float>(0.8 - 0.5 * s), static_cast<float>(1.0 - s)};
@@ -37,48 +41,72 @@ TfTable1D bench_tf(double l0) {
 }
 
 struct BenchScene {
-  Volume volume = make_synthetic(kVolume);
+  BenchScene(const char* name, double shell_width, double shell_peak, std::size_t tf_nodes)
+      : volume(make_synthetic(name)), tf(bench_tf(field.min_spacing_mm(), shell_width, shell_peak, tf_nodes)) {}
+  Volume volume;
   ScalarField field = ScalarField::from_volume(volume, volume.default_window());
-  TfTable1D tf = bench_tf(field.min_spacing_mm());
+  TfTable1D tf;
+  GradientField gradient_field = GradientField::compute(volume);
+  GradientVolume gradients = GradientVolume::from_field(gradient_field, gradient_field.percentile(kDefaultGradientPercentile));
   std::unique_ptr<GlContext> context = create_osmesa_context();
-  std::map<RenderMode, RgbaImage> references;
+  std::map<std::pair<RenderMode, bool>, RgbaImage> references;
 
-  SceneData scene() const { return {.volume = &field, .tf_1d = &tf}; }
-  RenderSettings settings(RenderMode mode, double rate) const {
+  SceneData scene() const { return {.volume = &field, .gradients = &gradients, .tf_1d = &tf}; }
+  RenderSettings settings(RenderMode mode, double rate, bool shading = false) const {
     RenderSettings s;
     s.mode = mode;
+    s.shading = shading;
     s.width = s.height = kImageSize;
     s.slices_per_voxel = rate;
     return s;
   }
-  // The true image of the mode: post-classified for post and preclass, its own for MIP.
-  const RgbaImage& reference(RenderMode mode) {
-    const RenderMode truth = mode == RenderMode::Mip ? RenderMode::Mip : RenderMode::Post;
-    auto it = references.find(truth);
-    if (it == references.end()) it = references.emplace(truth, render_reference(scene(), settings(truth, 1.0))).first;
+  // The true image of the mode: the post-classified integral for post, preint and preclass; its
+  // own for MIP and iso.
+  const RgbaImage& reference(RenderMode mode, bool shading) {
+    const RenderMode truth = mode == RenderMode::Mip || mode == RenderMode::Iso ? mode : RenderMode::Post;
+    const auto key = std::pair{truth, shading && truth == RenderMode::Post};
+    auto it = references.find(key);
+    if (it == references.end())
+      it = references.emplace(key, render_reference(scene(), settings(truth, 1.0, key.second))).first;
     return it->second;
   }
 };
 
-BenchScene& bench_scene() {
-  static BenchScene scene;
-  return scene;
+// Marschner-Lobb (shell width 0.04, peak 0.5, 256 nodes): a field with detail at the voxel
+// scale. The sphere distance field (shell width 0.004, peak 0.8, 1024 nodes): smooth, s changes
+// by 0.018 per voxel, so only the TF's shell, a fifth of a voxel thick, is hard: the case
+// pre-integration is made for.
+enum class SceneName { MarschnerLobb, Sphere };
+BenchScene& bench_scene(SceneName name) {
+  if (name == SceneName::Sphere) {
+    static BenchScene sphere("synthetic:sphere:64", 0.004, 0.8, 1024);
+    return sphere;
+  }
+  static BenchScene ml("synthetic:marschner-lobb:64", 0.04, 0.5, 256);
+  return ml;
 }
 
-void BM_SliceRenderer(benchmark::State& state, RenderMode mode) {
-  BenchScene& b = bench_scene();
+void BM_SliceRenderer(benchmark::State& state, SceneName name, RenderMode mode, bool shading) {
+  BenchScene& b = bench_scene(name);
   const double rate = static_cast<double>(state.range(0)) / 4.0;
-  const RenderSettings settings = b.settings(mode, rate);
+  const RenderSettings settings = b.settings(mode, rate, shading);
   b.context->make_current();
   SliceRenderer renderer(*b.context);
-  load_scene(renderer, b.scene(), settings);
+  SceneData scene = b.scene();
+  std::optional<PreintegrationTexture> table;
+  if (mode == RenderMode::Preint) {
+    table = PreintegrationTexture::from_table(
+        build_preintegration_table(b.tf, slice_spacing_mm(settings, b.field.extent_mm(), b.field.spacing_mm)));
+    scene.preintegration = &*table;
+  }
+  load_scene(renderer, scene, settings);
   FrameInfo info = renderer.draw(settings);  // compiles the shader variant
   renderer.finish();
   for (auto _ : state) {
     info = renderer.draw(settings);
     renderer.finish();
   }
-  const ImageError e = compare_images(renderer.read(), b.reference(mode));
+  const ImageError e = compare_images(renderer.read(), b.reference(mode, shading));
   state.counters["slices_per_voxel"] = rate;
   state.counters["slices"] = info.slice_count;
   state.counters["rmse"] = e.rmse;
@@ -86,9 +114,9 @@ void BM_SliceRenderer(benchmark::State& state, RenderMode mode) {
   state.counters["psnr_db"] = e.psnr_db;
 }
 
-void BM_ReferenceConvergence(benchmark::State& state, RenderMode mode) {
-  BenchScene& b = bench_scene();
-  const RenderSettings settings = b.settings(mode, 1.0);
+void BM_ReferenceConvergence(benchmark::State& state, SceneName name, RenderMode mode, bool shading) {
+  BenchScene& b = bench_scene(name);
+  const RenderSettings settings = b.settings(mode, 1.0, shading);
   ImageError e;
   for (auto _ : state) {
     const RgbaImage coarse = render_reference(b.scene(), settings, {.step_voxels = 1.0 / 16.0});
@@ -104,11 +132,21 @@ void rates(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
 }
 
-BENCHMARK_CAPTURE(BM_SliceRenderer, post, RenderMode::Post)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, preclass, RenderMode::Preclass)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, mip, RenderMode::Mip)->Apply(rates);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, post, RenderMode::Post)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, mip, RenderMode::Mip)->Unit(benchmark::kSecond)->Iterations(1);
+constexpr auto kML = SceneName::MarschnerLobb;
+constexpr auto kSphere = SceneName::Sphere;
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post, kML, RenderMode::Post, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post_shaded, kML, RenderMode::Post, true)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preint, kML, RenderMode::Preint, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preclass, kML, RenderMode::Preclass, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_mip, kML, RenderMode::Mip, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_iso, kML, RenderMode::Iso, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_post, kSphere, RenderMode::Post, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_preint, kSphere, RenderMode::Preint, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post, kML, RenderMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post_shaded, kML, RenderMode::Post, true)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_mip, kML, RenderMode::Mip, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_iso, kML, RenderMode::Iso, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, sphere_post, kSphere, RenderMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace tfwb

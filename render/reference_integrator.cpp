@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -152,22 +153,55 @@ struct Integrator {
     return {m, m, m, m};
   }
 
+  // A bound on |ds/dt| along dir in the trilinear cell around p: each partial derivative of a
+  // trilinear interpolant is a bilinear blend of the cell's edge differences along that axis.
+  double slope_bound(const glm::dvec3& p, const glm::dvec3& dir) const {
+    const ScalarField& f = *scene.volume;
+    const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
+    double bound = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double edge = 0.0;
+      for (int k = 0; k < 8; ++k)
+        if (!(k & (1 << a))) edge = std::max(edge, std::abs(double(f.s[cell.index[k | (1 << a)]]) - f.s[cell.index[k]]));
+      bound += std::abs(dir[a]) * edge / f.spacing_mm[a];
+    }
+    return bound;
+  }
+
+  // The first t in [ta, tb] where s - iso changes sign. Between samples a crossing pair can hide
+  // only where |d_a| + |d_b| <= slope (t_b - t_a); such intervals are split down to 1e-4 of a
+  // step, so no crossing deeper than that is missed (seed 2.4: the surface is s = iso exactly).
+  template <class F>
+  std::optional<double> first_crossing(const F& at, double ta, double da, double tb, double db, double slope,
+                                       double min_length) const {
+    const bool crosses = !((da > 0 && db > 0) || (da < 0 && db < 0) || da == db);
+    if (crosses) {
+      double lo = ta, hi = tb, dlo = da;
+      for (int k = 0; k < 48 && hi - lo > 1e-12 * (1.0 + std::abs(hi)); ++k) {
+        const double mid = 0.5 * (lo + hi), dm = at(mid);
+        if ((dm > 0) == (dlo > 0) && dm != 0.0) lo = mid, dlo = dm;
+        else hi = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+    if (std::abs(da) + std::abs(db) > slope * (tb - ta) || tb - ta < min_length) return std::nullopt;
+    const double mid = 0.5 * (ta + tb), dm = at(mid);
+    if (auto t = first_crossing(at, ta, da, mid, dm, slope, min_length)) return t;
+    return first_crossing(at, mid, dm, tb, db, slope, min_length);
+  }
+
   Rgba iso(const Ray& ray, double t0, double h, std::size_t n) const {
     const double iso_value = settings.iso_value;
     auto at = [&](double t) { return scalar(ray.origin + t * ray.direction) - iso_value; };
     double ta = t0, da = at(ta);
     for (std::size_t i = 1; i <= n; ++i) {
       const double tb = t0 + h * static_cast<double>(i), db = at(tb);
-      const bool crosses = !((da > 0 && db > 0) || (da < 0 && db < 0) || da == db);
-      if (crosses) {
-        // Bisection to the crossing of the trilinear field.
-        double lo = ta, hi = tb, dlo = da;
-        for (int k = 0; k < 40; ++k) {
-          const double mid = 0.5 * (lo + hi), dm = at(mid);
-          if ((dm > 0) == (dlo > 0) && dm != 0.0) lo = mid, dlo = dm;
-          else hi = mid;
-        }
-        const glm::dvec3 hit = ray.origin + 0.5 * (lo + hi) * ray.direction;
+      // The step lies in at most a few cells; bound the slope by those at its ends and middle.
+      const double slope = std::max({slope_bound(ray.origin + ta * ray.direction, ray.direction),
+                                     slope_bound(ray.origin + (0.5 * (ta + tb)) * ray.direction, ray.direction),
+                                     slope_bound(ray.origin + tb * ray.direction, ray.direction)});
+      if (const auto t = first_crossing(at, ta, da, tb, db, slope, 1e-4 * h)) {
+        const glm::dvec3 hit = ray.origin + *t * ray.direction;
         const ScalarField& f = *scene.volume;
         const auto g = trilinear_cell(f.dims, f.spacing_mm, hit).sample(scene.gradients->texels.data());
         const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.lighting);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "classify/synthetic_volumes.h"
 #include "render/reference_integrator.h"
 #include "render_test_scenes.h"
 
@@ -114,6 +115,22 @@ TEST(ReferenceIntegrator, IsoSurfaceOfTheBlobIsASphereOfTheRightRadius) {
     }
   // Facing the viewer and the head light, the centre is lit brighter than the silhouette.
   EXPECT_GT(image.at(32, 32)[0], 0.6f);
+}
+
+TEST(ReferenceIntegrator, IsoSurfaceOfADetailedFieldDoesNotDependOnTheStep) {
+  // Marschner-Lobb has thin features: a fixed-step search would miss crossing pairs between
+  // samples; the slope-bounded search does not, so halving the step changes nothing.
+  const Volume volume = make_synthetic("synthetic:marschner-lobb:24");
+  const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
+  const GradientField g = GradientField::compute(volume);
+  const GradientVolume gradients = GradientVolume::from_field(g, g.percentile(kDefaultGradientPercentile));
+  RenderSettings s = small_settings(64);
+  s.mode = RenderMode::Iso;
+  s.iso_value = 0.5;
+  const SceneData scene{.volume = &field, .gradients = &gradients};
+  const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 4.0});
+  const RgbaImage fine = render_reference(scene, s, {.step_voxels = 1.0 / 16.0});
+  EXPECT_LT(compare_images(coarse, fine).max_abs, 1e-5);
 }
 
 TEST(ReferenceIntegrator, RejectsScenesWithoutWhatTheModeNeeds) {
