@@ -1,14 +1,27 @@
 // `tfwb render`: files written, the error report, and clear failures for bad options.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
-#include <regex>
+#include <optional>
 
 #include "render/image_io.h"
 #include "support/test_support.h"
 
 namespace tfwb {
 namespace {
+
+// The number after `label` in `text` (like "RMSE 1.2e-4,"), if any. (No std::regex: GCC 12 warns
+// inside it under the sanitizers.)
+std::optional<double> number_after(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return std::nullopt;
+  try {
+    return std::stod(text.substr(at + label.size()));
+  } catch (const std::logic_error&) {
+    return std::nullopt;
+  }
+}
 
 std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
 
@@ -30,11 +43,13 @@ TEST(RenderCli, ReportsTheErrorAgainstTheReference) {
   test::TempDir dir;
   const auto r = test::run_command(render_cmd("--size 32x32 --frames 2 --error-vs-reference -o " + (dir / "a.png").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("RMSE ([0-9.e+-]+), max abs ([0-9.e+-]+), PSNR ([0-9.e+-]+) dB"))) << r.output;
-  const double rmse = std::stod(m[1]);
-  EXPECT_GT(rmse, 0.0);
-  EXPECT_LT(rmse, 5e-3);
+  const auto rmse = number_after(r.output, "RMSE "), max_abs = number_after(r.output, "max abs "),
+             psnr = number_after(r.output, "PSNR ");
+  ASSERT_TRUE(rmse && max_abs && psnr) << r.output;
+  EXPECT_GT(*rmse, 0.0);
+  EXPECT_LT(*rmse, 5e-3);
+  EXPECT_GE(*max_abs, *rmse);
+  EXPECT_NEAR(*psnr, 20.0 * std::log10(1.0 / *rmse), 0.01);
   EXPECT_NE(r.output.find("GPU frame time"), std::string::npos);
 }
 
@@ -62,9 +77,9 @@ TEST(RenderCli, EveryModeRendersCloseToItsReference) {
     const auto r = test::run_command(render_cmd(std::string("--size 32x32 --frames 1 --error-vs-reference ") + options +
                                                 " -o " + (dir / "a.png").string()));
     ASSERT_EQ(r.exit_code, 0) << options << ": " << r.output;
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("RMSE ([0-9.e+-]+)"))) << r.output;
-    EXPECT_LT(std::stod(m[1]), bound) << options;
+    const auto rmse = number_after(r.output, "RMSE ");
+    ASSERT_TRUE(rmse) << r.output;
+    EXPECT_LT(*rmse, bound) << options;
     EXPECT_GT(read_png(dir / "a.png").at(16, 16)[0], 0.02f) << options << ": the centre shows something";
   }
 }
