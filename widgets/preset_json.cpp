@@ -1,0 +1,558 @@
+#include "widgets/preset_json.h"
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <set>
+#include <type_traits>
+#include <variant>
+
+#include "classify/byte_io.h"
+#include "classify/error.h"
+#include "widgets/strict_json.h"
+
+namespace tfwb {
+namespace {
+
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+constexpr const char* kPaintEncoding = "base64-float32le";
+constexpr std::size_t kFloatsPerCell = 8;
+constexpr std::size_t kMaxNameBytes = 200;
+constexpr std::size_t kMaxDescriptionBytes = 1000;
+
+// ---- base64 (RFC 4648, padded) ------------------------------------------------------------
+constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64_encode(const std::vector<std::uint8_t>& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0,
+                        b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const std::uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
+    out += kBase64[(triple >> 18) & 63];
+    out += kBase64[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? kBase64[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kBase64[triple & 63] : '=';
+  }
+  return out;
+}
+
+int base64_value(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+// Strict: length a multiple of 4, only the alphabet, '=' only as the last one or two characters.
+std::vector<std::uint8_t> base64_decode(const std::string& text, const JsonNode& where) {
+  if (text.size() % 4 != 0) where.fail("base64 text length " + std::to_string(text.size()) + " is not a multiple of 4");
+  std::vector<std::uint8_t> out;
+  out.reserve(text.size() / 4 * 3);
+  for (std::size_t i = 0; i < text.size(); i += 4) {
+    int v[4];
+    int padding = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char c = text[i + k];
+      if (c == '=' && i + 4 == text.size() && k >= 2) {
+        v[k] = 0;
+        ++padding;
+        continue;
+      }
+      v[k] = base64_value(c);
+      if (v[k] < 0 || padding > 0)
+        where.fail("invalid base64 character at offset " + std::to_string(i + k));
+    }
+    const std::uint32_t triple = (std::uint32_t(v[0]) << 18) | (std::uint32_t(v[1]) << 12) |
+                                 (std::uint32_t(v[2]) << 6) | std::uint32_t(v[3]);
+    out.push_back(std::uint8_t(triple >> 16));
+    if (padding < 2) out.push_back(std::uint8_t(triple >> 8));
+    if (padding < 1) out.push_back(std::uint8_t(triple));
+  }
+  return out;
+}
+
+// ---- float32 little endian ----------------------------------------------------------------
+void put_float_le(std::vector<std::uint8_t>& out, float f) {
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  for (int k = 0; k < 4; ++k) out.push_back(std::uint8_t(u >> (8 * k)));
+}
+float get_float_le(const std::uint8_t* p) {
+  const std::uint32_t u = std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) |
+                          (std::uint32_t(p[3]) << 24);
+  return std::bit_cast<float>(u);
+}
+
+std::array<float, kFloatsPerCell> cell_floats(const PaintCell& c) {
+  return {c.color[0], c.color[1], c.color[2], c.alpha, c.indirect[0], c.indirect[1], c.indirect[2], c.shading};
+}
+constexpr const char* kCellFloatNames[kFloatsPerCell] = {"color r", "color g",    "color b",    "alpha",
+                                                          "indirect r", "indirect g", "indirect b", "shading"};
+
+// ---- names of enumerations ------------------------------------------------------------------
+const char* mode_name(RenderMode m) {
+  switch (m) {
+    case RenderMode::post: return "post";
+    case RenderMode::preint: return "preint";
+    case RenderMode::preclass: return "preclass";
+    case RenderMode::mip: return "mip";
+    case RenderMode::iso: return "iso";
+  }
+  return "preint";
+}
+const char* lighting_name(Lighting l) {
+  switch (l) {
+    case Lighting::none: return "none";
+    case Lighting::shadows: return "shadows";
+    case Lighting::translucent: return "translucent";
+  }
+  return "none";
+}
+RenderMode mode_from(const std::string& s) {
+  if (s == "post") return RenderMode::post;
+  if (s == "preclass") return RenderMode::preclass;
+  if (s == "mip") return RenderMode::mip;
+  if (s == "iso") return RenderMode::iso;
+  return RenderMode::preint;
+}
+Lighting lighting_from(const std::string& s) {
+  if (s == "shadows") return Lighting::shadows;
+  if (s == "translucent") return Lighting::translucent;
+  return Lighting::none;
+}
+
+// Every shape parameter with its name in the file (the same names widget.h and widget_problem use).
+// Shape is WidgetShape or const WidgetShape; visit(name, double&) or visit(name, double).
+template <class Shape, class Visit>
+void shape_fields(Shape& shape, Visit&& visit) {
+  std::visit(
+      [&](auto& w) {
+        using T = std::remove_cvref_t<decltype(w)>;
+        if constexpr (std::is_same_v<T, Gaussian1D>) {
+          visit("center", w.center), visit("radius", w.radius);
+        } else if constexpr (std::is_same_v<T, Box1D>) {
+          visit("lo", w.lo), visit("hi", w.hi), visit("softness", w.softness);
+        } else if constexpr (std::is_same_v<T, Ramp1D>) {
+          visit("start", w.start), visit("end", w.end);
+        } else if constexpr (std::is_same_v<T, Gaussian2D>) {
+          visit("center_s", w.center_s), visit("center_g", w.center_g), visit("radius_s", w.radius_s);
+          visit("radius_g", w.radius_g), visit("rotation_rad", w.rotation_rad);
+        } else if constexpr (std::is_same_v<T, Triangle2D>) {
+          visit("apex_s", w.apex_s), visit("top_width", w.top_width), visit("g_lo", w.g_lo);
+          visit("g_hi", w.g_hi), visit("softness", w.softness);
+        } else if constexpr (std::is_same_v<T, Ramp2D>) {
+          visit("s_lo", w.s_lo), visit("s_hi", w.s_hi), visit("g_lo", w.g_lo), visit("g_hi", w.g_hi);
+        } else {
+          static_assert(std::is_same_v<T, Box2D>, "a shape kind is missing here");
+          visit("s_lo", w.s_lo), visit("s_hi", w.s_hi), visit("g_lo", w.g_lo), visit("g_hi", w.g_hi);
+          visit("softness", w.softness);
+        }
+      },
+      shape);
+}
+
+// A default-constructed shape of the kind named `kind` (one of shape_name()'s names).
+WidgetShape shape_of_kind(const std::string& kind) {
+  const WidgetShape kinds[] = {Gaussian1D{}, Box1D{}, Ramp1D{}, Gaussian2D{}, Triangle2D{}, Ramp2D{}, Box2D{}};
+  static_assert(std::size(kinds) == std::variant_size_v<WidgetShape>);
+  for (const WidgetShape& k : kinds)
+    if (kind == shape_name(k)) return k;
+  return kinds[0];  // not reached: the caller checked the name
+}
+
+std::string format_number(double v) { return json(v).dump(); }
+
+// ---- the checks that need no JSON text --------------------------------------------------------
+bool has_control_character(const std::string& s) {
+  for (unsigned char c : s)
+    if (c < 0x20 || c == 0x7f) return true;
+  return false;
+}
+
+PresetProblem range_problem(const std::string& path, const char* what, double v, double lo, double hi) {
+  if (!std::isfinite(v)) return {path, std::string(what) + " is not a finite number"};
+  if (v < lo || v > hi)
+    return {path, std::string(what) + " = " + format_number(v) + " is outside [" + format_number(lo) + ", " +
+                      format_number(hi) + "]"};
+  return {};
+}
+
+// widget_problem() names the parameter in quotes ('g_lo', 'color[1]'): its place in the file.
+std::string widget_field_path(const std::string& widget_path, const std::string& message) {
+  const auto a = message.find('\'');
+  const auto b = a == std::string::npos ? a : message.find('\'', a + 1);
+  if (b == std::string::npos) return widget_path;
+  const std::string name = message.substr(a + 1, b - a - 1);
+  for (const char* vec : {"color", "indirect"}) {
+    const std::string prefix = std::string(vec) + "[";
+    if (name.rfind(prefix, 0) == 0 && name.size() == prefix.size() + 2)
+      return widget_path + "/style/" + vec + "/" + name.substr(prefix.size(), 1);
+  }
+  if (name == "opacity" || name == "shading") return widget_path + "/style/" + name;
+  return widget_path + "/shape/" + name;
+}
+
+PresetProblem render_problem(const RenderSettings& r) {
+  if (auto p = range_problem("/render/slices_per_voxel", "slices_per_voxel", r.slices_per_voxel, 0.01, 64.0)) return p;
+  const double len = std::hypot(r.light_direction[0], r.light_direction[1], r.light_direction[2]);
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(r.light_direction[k]))
+      return {"/render/light_direction/" + std::to_string(k), "light_direction is not a finite number"};
+  if (!(std::abs(len - 1.0) <= 1e-9))
+    return {"/render/light_direction", "light_direction must be a unit vector (its length is " + format_number(len) + ")"};
+  for (int k = 0; k < 3; ++k)
+    if (auto p = range_problem("/render/light_color/" + std::to_string(k), "light_color", r.light_color[k], 0.0, 1.0)) return p;
+  if (auto p = range_problem("/render/blur_angle_deg", "blur_angle_deg", r.blur_angle_deg, 0.0, 90.0)) return p;
+  if (auto p = range_problem("/render/phase_g", "phase_g", r.phase_g, -0.99, 0.99)) return p;
+  for (int k = 0; k < 4; ++k)
+    if (auto p = range_problem("/render/background/" + std::to_string(k), "background", r.background[k], 0.0, 1.0)) return p;
+  if (auto p = range_problem("/render/iso_value", "iso_value", r.iso_value, 0.0, 1.0)) return p;
+  return {};
+}
+
+PresetProblem channels_problem(const TfChannels1D& channels) {
+  for (Channel c : kAllChannels) {
+    const std::vector<ControlPoint>& points = channels.points(c);
+    const std::string base = std::string("/channels/") + channel_name(c);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ControlPoint& p = points[i];
+      const std::string at = base + "/" + std::to_string(i);
+      if (auto q = range_problem(at + "/0", "control point position s", p.s, 0.0, 1.0)) return q;
+      const int values = is_scalar(c) ? 1 : 3;
+      for (int k = 0; k < values; ++k)
+        if (auto q = range_problem(at + "/" + std::to_string(k + 1), "control point value", p.value[k], 0.0, 1.0)) return q;
+      if (is_scalar(c) && (p.value[1] != p.value[0] || p.value[2] != p.value[0]))
+        return {at + "/1", std::string("a ") + channel_name(c) + " point keeps one number (value = {v, v, v})"};
+      if (i > 0 && p.s < points[i - 1].s)
+        return {at + "/0", "control points must be sorted by position: s = " + format_number(p.s) +
+                               " comes after s = " + format_number(points[i - 1].s)};
+    }
+    if (std::string p = channel_problem(points, c); !p.empty()) return {base, p};  // backstop
+  }
+  return {};
+}
+
+PresetProblem widgets_problem(const std::vector<Widget>& widgets) {
+  std::set<WidgetId> ids;
+  for (std::size_t i = 0; i < widgets.size(); ++i) {
+    const Widget& w = widgets[i];
+    const std::string at = "/widgets/" + std::to_string(i);
+    if (w.id == 0) return {at + "/id", "widget id 0 is reserved; ids start at 1"};
+    if (!ids.insert(w.id).second) return {at + "/id", "widget id " + std::to_string(w.id) + " is used twice"};
+    if (std::string p = widget_problem(w); !p.empty()) return {widget_field_path(at, p), p};
+  }
+  return {};
+}
+
+PresetProblem paint_problem(const PaintLayer& paint) {
+  if (paint.width == 0 && paint.height == 0 && paint.cells.empty()) return {};
+  for (auto [name, n] : {std::pair{"width", paint.width}, std::pair{"height", paint.height}})
+    if (n < kMinTableSize || n > kMaxTableSize)
+      return {std::string("/paint/") + name, std::string("paint layer ") + name + " " + std::to_string(n) +
+                                                  " is outside [2, 4096]"};
+  if (paint.cells.size() != paint.width * paint.height)
+    return {"/paint/cells", "the paint layer holds " + std::to_string(paint.cells.size()) + " cells, not width x height = " +
+                                std::to_string(paint.width * paint.height)};
+  for (std::size_t k = 0; k < paint.cells.size(); ++k) {
+    const auto f = cell_floats(paint.cells[k]);
+    for (std::size_t c = 0; c < kFloatsPerCell; ++c)
+      if (!(f[c] >= 0.f && f[c] <= 1.f))
+        return {"/paint/cells", "paint cell (" + std::to_string(k % paint.width) + ", " + std::to_string(k / paint.width) +
+                                    ") " + kCellFloatNames[c] +
+                                    (std::isfinite(f[c]) ? " = " + format_number(f[c]) + " is outside [0, 1]"
+                                                         : " is not a finite number")};
+  }
+  return {};
+}
+
+// ---- writing -------------------------------------------------------------------------------
+ojson rgb_json(const Rgb& c) { return ojson::array({c[0], c[1], c[2]}); }
+
+ojson to_json(const Preset& preset) {
+  const TfDocument& d = preset.document;
+  ojson root = ojson::object();
+  root["format"] = kPresetFormat;
+  root["version"] = kPresetVersion;
+  root["name"] = preset.name;
+  root["description"] = preset.description;
+  root["window"] = d.window ? ojson{{"lo", d.window->lo}, {"hi", d.window->hi}} : ojson(nullptr);
+  root["resolution"] = ojson{{"entries_1d", d.resolution.entries_1d},
+                             {"value_bins", d.resolution.value_bins},
+                             {"gradient_bins", d.resolution.gradient_bins}};
+  root["faux_shading"] = d.faux_shading;
+  const RenderSettings& r = d.render;
+  ojson render = ojson::object();
+  render["mode"] = mode_name(r.mode);
+  render["slices_per_voxel"] = r.slices_per_voxel;
+  render["shading"] = r.shading;
+  render["light_direction"] = ojson::array({r.light_direction[0], r.light_direction[1], r.light_direction[2]});
+  render["light_color"] = ojson::array({r.light_color[0], r.light_color[1], r.light_color[2]});
+  render["lighting"] = lighting_name(r.lighting);
+  render["blur_angle_deg"] = r.blur_angle_deg;
+  render["phase_g"] = r.phase_g;
+  render["background"] = ojson::array({r.background[0], r.background[1], r.background[2], r.background[3]});
+  render["iso_value"] = r.iso_value;
+  root["render"] = render;
+  ojson channels = ojson::object();
+  for (Channel c : kAllChannels) {
+    ojson points = ojson::array();
+    for (const ControlPoint& p : d.channels.points(c))
+      points.push_back(is_scalar(c) ? ojson::array({p.s, p.value[0]}) : ojson::array({p.s, p.value[0], p.value[1], p.value[2]}));
+    channels[channel_name(c)] = points;
+  }
+  root["channels"] = channels;
+  ojson widgets = ojson::array();
+  for (const Widget& w : d.widgets) {
+    ojson shape = ojson::object();
+    shape["kind"] = shape_name(w.shape);
+    shape_fields(w.shape, [&](const char* name, double v) { shape[name] = v; });
+    if (const auto* ramp = std::get_if<Ramp2D>(&w.shape)) {
+      shape["axis"] = ramp->axis == RampAxis::value ? "value" : "gradient";
+      shape["descending"] = ramp->descending;
+    }
+    ojson style = ojson::object();
+    style["color"] = rgb_json(w.style.color);
+    style["opacity"] = w.style.opacity;
+    style["indirect"] = rgb_json(w.style.indirect);
+    style["shading"] = w.style.shading;
+    style["use_color_map"] = w.style.use_color_map;
+    ojson widget = ojson::object();
+    widget["id"] = w.id;
+    widget["shape"] = shape;
+    widget["style"] = style;
+    widgets.push_back(widget);
+  }
+  root["widgets"] = widgets;
+  if (d.paint.empty()) {
+    root["paint"] = nullptr;
+  } else {
+    ojson paint = ojson::object();
+    paint["width"] = d.paint.width;
+    paint["height"] = d.paint.height;
+    paint["encoding"] = kPaintEncoding;
+    paint["cells"] = encode_paint_cells(d.paint);
+    root["paint"] = paint;
+  }
+  return root;
+}
+
+// ---- reading -------------------------------------------------------------------------------
+Rgb read_rgb(const JsonNode& n) {
+  n.expect_array(3);
+  return {n.at(0).number(), n.at(1).number(), n.at(2).number()};
+}
+
+std::vector<ControlPoint> read_channel(const JsonNode& n, Channel c) {
+  n.expect_array();
+  std::vector<ControlPoint> points;
+  points.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const JsonNode p = n.at(i);
+    if (is_scalar(c)) {
+      p.expect_array(2);
+      const double v = p.at(1).number();
+      points.push_back({p.at(0).number(), {v, v, v}});
+    } else {
+      p.expect_array(4);
+      points.push_back({p.at(0).number(), {p.at(1).number(), p.at(2).number(), p.at(3).number()}});
+    }
+  }
+  return points;
+}
+
+Widget read_widget(const JsonNode& n) {
+  n.expect_object({"id", "shape", "style"});
+  Widget w;
+  w.id = static_cast<WidgetId>(n["id"].integer(1, 0xffffffffu));
+  const JsonNode shape = n["shape"];
+  shape.expect_member("kind");
+  const std::string kind =
+      shape["kind"].choice({"gaussian1d", "box1d", "ramp1d", "gaussian", "triangle", "ramp", "box"});
+  w.shape = shape_of_kind(kind);
+  std::vector<const char*> fields{"kind"};
+  shape_fields(w.shape, [&](const char* name, double) { fields.push_back(name); });
+  if (std::holds_alternative<Ramp2D>(w.shape)) fields.push_back("axis"), fields.push_back("descending");
+  shape.expect_object(fields, {});  // exactly the fields of this kind
+  shape_fields(w.shape, [&](const char* name, double& v) { v = shape[name].number(); });
+  if (auto* ramp = std::get_if<Ramp2D>(&w.shape)) {
+    ramp->axis = shape["axis"].choice({"value", "gradient"}) == "value" ? RampAxis::value : RampAxis::gradient;
+    ramp->descending = shape["descending"].boolean();
+  }
+  const JsonNode style = n["style"];
+  style.expect_object({"color", "opacity", "indirect", "shading", "use_color_map"});
+  w.style.color = read_rgb(style["color"]);
+  w.style.opacity = style["opacity"].number();
+  w.style.indirect = read_rgb(style["indirect"]);
+  w.style.shading = style["shading"].number();
+  w.style.use_color_map = style["use_color_map"].boolean();
+  return w;
+}
+
+PaintLayer read_paint(const JsonNode& n) {
+  PaintLayer layer;
+  if (n.is_null()) return layer;
+  n.expect_object({"width", "height", "encoding", "cells"});
+  layer.width = n["width"].integer(kMinTableSize, kMaxTableSize);
+  layer.height = n["height"].integer(kMinTableSize, kMaxTableSize);
+  n["encoding"].choice({kPaintEncoding});
+  const JsonNode cells = n["cells"];
+  const std::vector<std::uint8_t> bytes = base64_decode(cells.string(), cells);
+  const std::size_t expected = layer.width * layer.height * kFloatsPerCell * 4;
+  if (bytes.size() != expected)
+    cells.fail("the paint cells decode to " + std::to_string(bytes.size()) + " bytes, but a " +
+               std::to_string(layer.width) + " x " + std::to_string(layer.height) + " layer needs " +
+               std::to_string(expected) + " (8 float32 per cell)");
+  layer.cells.resize(layer.width * layer.height);
+  const std::uint8_t* p = bytes.data();
+  for (PaintCell& c : layer.cells) {
+    float f[kFloatsPerCell];
+    for (float& x : f) x = get_float_le(p), p += 4;
+    c.color = {f[0], f[1], f[2]};
+    c.alpha = f[3];
+    c.indirect = {f[4], f[5], f[6]};
+    c.shading = f[7];
+  }
+  return layer;
+}
+
+RenderSettings read_render(const JsonNode& n) {
+  n.expect_object({"mode", "slices_per_voxel", "shading", "light_direction", "light_color", "lighting",
+                   "blur_angle_deg", "phase_g", "background", "iso_value"});
+  RenderSettings r;
+  r.mode = mode_from(n["mode"].choice({"post", "preint", "preclass", "mip", "iso"}));
+  r.slices_per_voxel = n["slices_per_voxel"].number();
+  r.shading = n["shading"].boolean();
+  const JsonNode dir = n["light_direction"];
+  r.light_direction = read_rgb(dir);
+  const double len = std::hypot(r.light_direction[0], r.light_direction[1], r.light_direction[2]);
+  if (!(len > 0.0) || !std::isfinite(len)) dir.fail("light_direction must be a non-zero vector of finite length");
+  if (std::abs(len - 1.0) > 1e-12)  // as sanitized(): a unit vector stays bit-exact
+    for (double& v : r.light_direction) v /= len;
+  r.light_color = read_rgb(n["light_color"]);
+  r.lighting = lighting_from(n["lighting"].choice({"none", "shadows", "translucent"}));
+  r.blur_angle_deg = n["blur_angle_deg"].number();
+  r.phase_g = n["phase_g"].number();
+  const JsonNode bg = n["background"];
+  bg.expect_array(4);
+  r.background = {bg.at(0).number(), bg.at(1).number(), bg.at(2).number(), bg.at(3).number()};
+  r.iso_value = n["iso_value"].number();
+  return r;
+}
+
+Preset read_preset(const JsonNode& root) {
+  if (!root.value().is_object()) root.fail("a tfwb preset is a JSON object, got " + json_type_phrase(root.value()));
+  if (!root.has("format")) root.expect_object({"format"});  // "the required field 'format' is missing"
+  const JsonNode format = root["format"];
+  if (format.string() != kPresetFormat)
+    format.fail("\"" + format.string() + "\" is not a tfwb preset (expected \"format\": \"tfwb-preset\")");
+  if (!root.has("version")) root.expect_object({"format", "version"});
+  const std::uint64_t version = root["version"].integer(0, ~std::uint64_t(0));
+  if (version != kPresetVersion)
+    root["version"].fail("preset version " + std::to_string(version) + " is not supported (this tfwb reads version " +
+                         std::to_string(kPresetVersion) + ")");
+  root.expect_object({"format", "version", "name", "description", "window", "resolution", "faux_shading", "render",
+                      "channels", "widgets", "paint"});
+  Preset preset;
+  TfDocument& d = preset.document;
+  preset.name = root["name"].string();
+  preset.description = root["description"].string();
+  if (const JsonNode w = root["window"]; !w.is_null()) {
+    w.expect_object({"lo", "hi"});
+    d.window = ValueWindow{w["lo"].number(), w["hi"].number()};
+  }
+  const JsonNode res = root["resolution"];
+  res.expect_object({"entries_1d", "value_bins", "gradient_bins"});
+  d.resolution.entries_1d = res["entries_1d"].integer(kMinTableSize, kMaxTableSize);
+  d.resolution.value_bins = res["value_bins"].integer(kMinTableSize, kMaxTableSize);
+  d.resolution.gradient_bins = res["gradient_bins"].integer(kMinTableSize, kMaxTableSize);
+  d.faux_shading = root["faux_shading"].boolean();
+  d.render = read_render(root["render"]);
+  const JsonNode channels = root["channels"];
+  channels.expect_object({"color", "opacity", "indirect", "shading"});
+  for (Channel c : kAllChannels) d.channels.points(c) = read_channel(channels[channel_name(c)], c);
+  const JsonNode widgets = root["widgets"];
+  widgets.expect_array();
+  for (std::size_t i = 0; i < widgets.size(); ++i) d.widgets.push_back(read_widget(widgets.at(i)));
+  d.paint = read_paint(root["paint"]);
+  return preset;
+}
+
+}  // namespace
+
+std::string encode_paint_cells(const PaintLayer& layer) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(layer.cells.size() * kFloatsPerCell * 4);
+  for (const PaintCell& c : layer.cells)
+    for (float f : cell_floats(c)) put_float_le(bytes, f);
+  return base64_encode(bytes);
+}
+
+PresetProblem preset_problem(const Preset& preset) {
+  if (preset.name.empty()) return {"/name", "the preset needs a name"};
+  if (preset.name.size() > kMaxNameBytes || has_control_character(preset.name))
+    return {"/name", "the name must be one line of at most " + std::to_string(kMaxNameBytes) + " bytes"};
+  if (preset.description.size() > kMaxDescriptionBytes || has_control_character(preset.description))
+    return {"/description", "the description must be one line of at most " + std::to_string(kMaxDescriptionBytes) + " bytes"};
+  const TfDocument& d = preset.document;
+  if (d.window) {
+    if (auto p = range_problem("/window/lo", "window lo", d.window->lo, -HUGE_VAL, HUGE_VAL)) return p;
+    if (auto p = range_problem("/window/hi", "window hi", d.window->hi, -HUGE_VAL, HUGE_VAL)) return p;
+    if (!(d.window->hi > d.window->lo)) return {"/window/hi", "the window needs hi > lo"};
+    if (!std::isfinite(d.window->hi - d.window->lo)) return {"/window/hi", "the window's width hi - lo overflows"};
+  }
+  const TableResolution& r = d.resolution;
+  for (auto [name, n] : {std::pair{"entries_1d", r.entries_1d}, std::pair{"value_bins", r.value_bins},
+                         std::pair{"gradient_bins", r.gradient_bins}})
+    if (n < kMinTableSize || n > kMaxTableSize)
+      return {std::string("/resolution/") + name, std::string(name) + " " + std::to_string(n) + " is outside [2, 4096]"};
+  if (auto p = render_problem(d.render)) return p;
+  if (auto p = channels_problem(d.channels)) return p;
+  if (auto p = widgets_problem(d.widgets)) return p;
+  if (auto p = paint_problem(d.paint)) return p;
+  TfDocument saved = d;  // backstop: the document model's own consistency check
+  saved.selection.clear();
+  if (std::string p = document_problem(saved); !p.empty()) return {"", p};
+  return {};
+}
+
+std::string preset_to_json(const Preset& preset, const std::string& source) {
+  Preset p = preset;
+  p.document.selection.clear();
+  auto& dir = p.document.render.light_direction;
+  const double len = std::hypot(dir[0], dir[1], dir[2]);
+  if (std::isfinite(len) && len > 0.0 && std::abs(len - 1.0) > 1e-12)
+    for (double& v : dir) v /= len;
+  if (const PresetProblem problem = preset_problem(p))
+    throw Error(source, problem.path, "cannot save this preset: " + problem.message);
+  return format_json(to_json(p));
+}
+
+Preset preset_from_json(const std::string& text, const std::string& source) {
+  const json root = parse_strict_json(text, source);
+  Preset preset = read_preset(JsonNode(root, "", source));
+  if (const PresetProblem problem = preset_problem(preset)) throw Error(source, problem.path, problem.message);
+  return preset;
+}
+
+bool looks_like_tfwb_preset(const std::string& text) {
+  const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  return root.is_object() && root.contains("format") && root["format"] == kPresetFormat;
+}
+
+Preset load_preset(const std::filesystem::path& path) {
+  const std::vector<std::byte> bytes = read_file_bytes(path);
+  return preset_from_json(std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path.string());
+}
+
+void save_preset(const std::filesystem::path& path, const Preset& preset) {
+  write_file_atomic(path, preset_to_json(preset, path.string()));
+}
+
+}  // namespace tfwb
