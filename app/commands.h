@@ -6,5 +6,6 @@ namespace tfwb::app {
 
 void add_info_command(CLI::App& app);
 void add_histogram_command(CLI::App& app);
+void add_preset_command(CLI::App& app);
 
 }  // namespace tfwb::app

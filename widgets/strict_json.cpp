@@ -1,6 +1,7 @@
 #include "widgets/strict_json.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -42,7 +43,7 @@ class StrictSax : public nlohmann::json_sax<json> {
     return true;
   }
 
-  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
     // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1, column 2:
     // syntax error while parsing value - invalid literal; last read: 'x'": keep what follows the
     // position, which we state ourselves.
@@ -50,8 +51,7 @@ class StrictSax : public nlohmann::json_sax<json> {
     if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
     if (const auto colon = what.find(": "); colon != std::string::npos && what.rfind("parse error", 0) == 0)
       what = what.substr(colon + 2);
-    // `position` is just past the offending token: point at the token's first character.
-    syntax = std::pair{position >= last_token.size() ? position - last_token.size() : 0, what};
+    syntax = std::pair{position, what};
     return false;
   }
 
@@ -101,6 +101,25 @@ class StrictSax : public nlohmann::json_sax<json> {
   }
 };
 
+// nlohmann reports the offset just past the offending token; its first character is more useful.
+std::size_t token_start(const std::string& text, std::size_t past_end) {
+  if (text.empty()) return 0;
+  std::size_t p = std::min(past_end, text.size()) - (past_end > 0 ? 1 : 0);
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-'; };
+  if (text[p] == '"') {  // a string: back to its opening quote (one not escaped by a backslash)
+    for (std::size_t q = p; q-- > 0;) {
+      if (text[q] != '"') continue;
+      std::size_t slashes = 0;
+      while (q >= slashes + 1 && text[q - slashes - 1] == '\\') ++slashes;
+      if (slashes % 2 == 0) return q;
+    }
+    return p;
+  }
+  if (word(text[p]))  // a number or literal
+    while (p > 0 && word(text[p - 1])) --p;
+  return p;
+}
+
 }  // namespace
 
 std::string line_column_position(std::string_view text, std::size_t offset) {
@@ -132,7 +151,8 @@ json parse_strict_json(const std::string& text, const std::string& source) {
   const bool ok = json::sax_parse(text, &sax, json::input_format_t::json, /*strict=*/true);
   if (sax.duplicate) throw Error(source, sax.duplicate->first, "the key '" + sax.duplicate->second + "' appears twice");
   if (sax.syntax) {
-    throw Error(source, line_column_position(text, sax.syntax->first), "malformed JSON: " + sax.syntax->second);
+    throw Error(source, line_column_position(text, token_start(text, sax.syntax->first)),
+                "malformed JSON: " + sax.syntax->second);
   }
   if (!ok) throw Error(source, "", "malformed JSON");
   return std::move(sax.root);
