@@ -397,27 +397,49 @@ ParaViewImport import_paraview_preset(const std::string& text, const std::string
 
   TfDocument doc;
   doc.window = window;
+  // The largest difference between tfwb's channels and ParaView's functions, measured densely
+  // over the window (off the nodes themselves, where a step's side is a convention), for the notes.
+  const auto measured = [&](auto&& difference) {
+    constexpr int kSamples = 20011;
+    double worst = 0.0;
+    for (int i = 1; i < kSamples; ++i) {
+      const double s = double(i) / kSamples;
+      worst = std::max(worst, difference(s, window.lo + s * (window.hi - window.lo)));
+    }
+    return " (measured max deviation " + format_number(std::round(worst * 1e6) / 1e6) + ")";
+  };
   if (!pv.colors.empty()) {
     const Polyline color = color_polyline(pv);
     doc.channels.color = to_control_points(color, window, false);
     if (pv.space != PvColorSpace::rgb || pv.log_scale)
       result.notes.push_back(std::string(space_label(pv.space)) + (pv.log_scale ? " (log-scale)" : "") +
                              " colour interpolation sampled into " + std::to_string(doc.channels.color.size()) +
-                             " RGB points (within " + format_number(kPvColorTolerance) + " per channel)");
+                             " RGB points within " + format_number(kPvColorTolerance) + " per channel" +
+                             measured([&](double s, double x) {
+                               return max_difference(evaluate(doc.channels.color, Channel::color, s),
+                                                     pv_color_at(pv.colors, x, pv.space, pv.hsv_wrap, pv.log_scale));
+                             }));
   }
   if (!pv.opacities.empty()) {
     const Polyline opacity = opacity_polyline(pv, options.l0_mm, options.unit_distance_mm);
     doc.channels.opacity = to_control_points(opacity, window, true);
     const bool shaped = std::any_of(pv.opacities.begin(), pv.opacities.end() - 1,
                                     [](const PvOpacityNode& o) { return o.midpoint != 0.5 || o.sharpness != 0.0; });
-    if (shaped)
-      result.notes.push_back("opacity midpoint/sharpness curves sampled into " +
-                             std::to_string(doc.channels.opacity.size()) + " points (within " +
-                             format_number(kPvOpacityTolerance) + ")");
-    if (options.l0_mm != options.unit_distance_mm)
-      result.notes.push_back("opacity converted from ParaView's unit distance " + format_number(options.unit_distance_mm) +
-                             " mm to tfwb's l0 = " + format_number(options.l0_mm) + " mm: alpha = 1 - (1 - alpha_pv)^" +
-                             format_number(options.l0_mm / options.unit_distance_mm));
+    const bool converted = options.l0_mm != options.unit_distance_mm;
+    if (shaped || converted || pv.log_scale) {
+      std::string what = shaped ? "opacity midpoint/sharpness curves" : "opacity";
+      if (converted)
+        what += " converted from ParaView's unit distance " + format_number(options.unit_distance_mm) +
+                " mm to tfwb's l0 = " + format_number(options.l0_mm) + " mm (alpha = 1 - (1 - alpha_pv)^" +
+                format_number(options.l0_mm / options.unit_distance_mm) + ")";
+      result.notes.push_back(what + " sampled into " + std::to_string(doc.channels.opacity.size()) + " points within " +
+                             format_number(kPvOpacityTolerance) + measured([&](double s, double x) {
+                               const double pv_alpha = pv_opacity_at(pv.opacities, x, pv.log_scale);
+                               const double want = converted ? corrected_alpha(pv_alpha, options.unit_distance_mm, options.l0_mm)
+                                                             : pv_alpha;
+                               return std::abs(evaluate(doc.channels.opacity, Channel::opacity, s)[0] - want);
+                             }));
+    }
   } else {
     result.notes.push_back("the preset has no opacity Points: tfwb's opacity channel is left empty (transparent)");
   }
