@@ -36,7 +36,7 @@ std::string read_text(const std::string& path) {
 // The format from the content: a JSON object with "format": "tfwb-preset", or ParaView's layout.
 PresetFormat detect_format(const std::string& text, const std::string& path) {
   const nlohmann::json root = parse_strict_json(text, path);  // malformed JSON: line and column
-  if (root.is_object() && root.contains("format")) return PresetFormat::tfwb;
+  if (looks_like_tfwb_preset(root)) return PresetFormat::tfwb;
   if (looks_like_paraview_preset(root)) return PresetFormat::paraview;
   throw Error(path, "", "neither a tfwb preset (no \"format\": \"tfwb-preset\") nor a ParaView preset "
                         "(no RGBPoints, Points or IndexedColors)");

@@ -143,6 +143,13 @@ TEST(PresetRoundTrip, EditorStateIsNotSavedAndLightDirectionIsStoredNormalized) 
   EXPECT_EQ(preset_to_json(q), preset_to_json(p));
 }
 
+TEST(PresetRoundTrip, FormatDetection) {
+  EXPECT_TRUE(looks_like_tfwb_preset(json::parse(preset_to_json(default_preset()))));
+  EXPECT_TRUE(looks_like_tfwb_preset(json::parse(R"({"format": "other"})")));  // meant as one; loading says why not
+  EXPECT_FALSE(looks_like_tfwb_preset(json::parse(R"([{"Name": "x", "RGBPoints": [0, 1, 1, 1]}])")));
+  EXPECT_FALSE(looks_like_tfwb_preset(json::parse(R"({"RGBPoints": [0, 1, 1, 1]})")));
+}
+
 TEST(PresetRoundTrip, PaintCellsAreLittleEndianFloat32InBase64) {
   PaintLayer layer;
   layer.width = 2, layer.height = 2;

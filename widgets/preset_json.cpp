@@ -541,10 +541,7 @@ Preset preset_from_json(const std::string& text, const std::string& source) {
   return preset;
 }
 
-bool looks_like_tfwb_preset(const std::string& text) {
-  const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  return root.is_object() && root.contains("format") && root["format"] == kPresetFormat;
-}
+bool looks_like_tfwb_preset(const json& root) { return root.is_object() && root.contains("format"); }
 
 Preset load_preset(const std::filesystem::path& path) {
   const std::vector<std::byte> bytes = read_file_bytes(path);

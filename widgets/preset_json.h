@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "widgets/tf_document.h"
 
 namespace tfwb {
@@ -43,8 +45,9 @@ std::string preset_to_json(const Preset& preset, const std::string& source = "")
 // Throws Error(source, position, message); see the top of this file.
 Preset preset_from_json(const std::string& text, const std::string& source);
 
-// True when `text` is a JSON object with "format": "tfwb-preset" (format detection; never throws).
-bool looks_like_tfwb_preset(const std::string& text);
+// True when `root` is a JSON object with a "format" member: meant as a tfwb preset (format
+// detection; preset_from_json then says whether it is a valid one).
+bool looks_like_tfwb_preset(const nlohmann::json& root);
 
 Preset load_preset(const std::filesystem::path& path);
 void save_preset(const std::filesystem::path& path, const Preset& preset);
