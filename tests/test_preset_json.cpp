@@ -330,6 +330,23 @@ TEST(PresetRejects, NumbersBeyondDoubleAreAParseError) {
   }
 }
 
+TEST(PresetRejects, BareNanAndInfinityAreNotJson) {
+  // What some JSON writers (Python's json.dumps) emit for non-finite numbers.
+  for (const char* literal : {"NaN", "Infinity", "-Infinity"}) {
+    std::string text = valid_json().dump(2);
+    const std::string key = "\"iso_value\": ";
+    const auto at = text.find(key) + key.size();
+    text.replace(at, text.find_first_of(",\n}", at) - at, literal);
+    try {
+      preset_from_json(text, "nan.json");
+      FAIL() << literal;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.position().rfind("line ", 0), 0u) << e.what();
+      EXPECT_NE(e.message().find("malformed JSON"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PresetRejects, DuplicateKeysWithTheirPath) {
   std::string text = valid_json().dump(2);
   const std::string key = "\"iso_value\": ";

@@ -17,7 +17,8 @@
 //
 // Export writes the 1D part (colour and opacity, "ColorSpace": "RGB") as a one-preset array and
 // lists what ParaView cannot hold (2D widgets, paint, indirect and shading, render settings) in
-// `notes` and in a "Comment" member, which ParaView ignores like its presets' "Creator".
+// `notes` and in a "Comment" member (ParaView skips members that name no property, as it does
+// its own presets' "Creator").
 #include <cstddef>
 #include <filesystem>
 #include <optional>
