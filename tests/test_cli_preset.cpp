@@ -26,7 +26,14 @@ std::string read_text(const std::filesystem::path& p) {
 }
 void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+// The path in single quotes for the shell (appended piecewise: GCC 12 warns falsely about
+// "'" + std::string&& under -Wrestrict).
+std::string q(const std::filesystem::path& p) {
+  std::string quoted(1, '\'');
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
 
 test::CommandResult run_tfwb(const std::string& args) { return test::run_command(test::tfwb_exe() + " " + args); }
 
