@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "classify/error.h"
+#include "classify/text_parse.h"
 
 namespace tfwb {
 namespace {
@@ -20,24 +21,6 @@ std::string lower(std::string_view text) {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
 
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-  return text;
-}
-
-std::vector<std::string_view> split_words(std::string_view text) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && is_space(text[i])) ++i;
-    const std::size_t start = i;
-    while (i < text.size() && !is_space(text[i])) ++i;
-    if (i > start) words.push_back(text.substr(start, i - start));
-  }
-  return words;
-}
-
 // Quoted for a message; bytes that are not printable ASCII (binary data read as a header line)
 // show as '?'.
 std::string in_quotes(std::string_view text) {
@@ -45,23 +28,6 @@ std::string in_quotes(std::string_view text) {
   for (char c : text) out.push_back(c >= 0x20 && c < 0x7f ? c : '?');
   out.push_back('"');
   return out;
-}
-
-std::optional<long long> to_integer(std::string_view word) {
-  if (!word.empty() && word.front() == '+') word.remove_prefix(1);
-  long long value = 0;
-  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (ec != std::errc() || end != word.data() + word.size() || word.empty()) return std::nullopt;
-  return value;
-}
-
-// printf("%g")-style numbers, and nan / inf / -inf as teem writes them.
-std::optional<double> to_double(std::string_view word) {
-  if (!word.empty() && word.front() == '+') word.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (ec != std::errc() || end != word.data() + word.size() || word.empty()) return std::nullopt;
-  return value;
 }
 
 struct SpaceName {
@@ -327,13 +293,13 @@ class HeaderParser {
   }
 
   double number(const std::string& field, std::string_view word) {
-    const auto value = to_double(word);
+    const auto value = parse_double(word);
     if (!value) fail(field + ": " + in_quotes(word) + " is not a number");
     return *value;
   }
 
   long long integer(const std::string& field, std::string_view word) {
-    const auto value = to_integer(word);
+    const auto value = parse_int64(word);
     if (!value) fail(field + ": " + in_quotes(word) + " is not an integer");
     return *value;
   }
@@ -429,7 +395,7 @@ class HeaderParser {
     if (name == "sizes") {
       const auto words = axis_words(name, desc);
       for (std::size_t a = 0; a < words.size(); ++a) {
-        const auto size = to_integer(words[a]);
+        const auto size = parse_int64(words[a]);
         if (!size) fail("sizes: " + in_quotes(words[a]) + " is not an integer (or is too large)");
         if (*size <= 0) fail("sizes: axis " + std::to_string(a) + " has size " + std::string(words[a]) + "; sizes must be positive");
         header_.axes[a].size = static_cast<std::size_t>(*size);
@@ -572,13 +538,13 @@ class HeaderParser {
       return;
     }
     const bool numbered = (words.size() == 4 || words.size() == 5) && words[0].find('%') != std::string_view::npos &&
-                          to_integer(words[1]) && to_integer(words[2]) && to_integer(words[3]);
+                          parse_int64(words[1]) && parse_int64(words[2]) && parse_int64(words[3]);
     if (!numbered) {
       header_.data_files.emplace_back(desc);
       single_data_file_ = true;
       return;
     }
-    const long long first = *to_integer(words[1]), last = *to_integer(words[2]), step = *to_integer(words[3]);
+    const long long first = *parse_int64(words[1]), last = *parse_int64(words[2]), step = *parse_int64(words[3]);
     if (words.size() == 5) header_.data_file_dimension = subdimension(words[4]);
     if (step == 0) fail("data file: the file number step must not be zero");
     if ((last - first) != 0 && ((last - first) > 0) != (step > 0))
@@ -591,7 +557,7 @@ class HeaderParser {
   }
 
   std::size_t subdimension(std::string_view word) {
-    const auto d = to_integer(word);
+    const auto d = parse_int64(word);
     if (!d || *d < 1 || *d > static_cast<long long>(dimension()))
       fail("data file: the dimension of each file's piece, " + in_quotes(word) + ", must be between 1 and the dimension " +
            std::to_string(dimension()));
