@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tfwb::app::add_info_command(app);
   tfwb::app::add_histogram_command(app);
   tfwb::app::add_render_command(app);
+  tfwb::app::add_preset_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
