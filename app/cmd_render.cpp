@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "classify/preintegration_table.h"
 #include "classify/tf_builders.h"
 #include "classify/volume_analysis.h"
+#include "widgets/preset_json.h"
+#include "widgets/rasterize.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/reference_integrator.h"
@@ -45,6 +48,8 @@ struct RenderArgs {
   double reference_step = 1.0 / 16.0;
   int frames = 5;
   std::string tf = "default";
+  std::string preset;
+  std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -61,8 +66,8 @@ std::pair<int, int> parse_size(const std::string& text) {
   }
 }
 
-Rgb parse_background(const std::string& text) {
-  Rgb c{};
+Rgbf parse_background(const std::string& text) {
+  Rgbf c{};
   std::stringstream in(text);
   std::string item;
   int n = 0;
@@ -98,12 +103,55 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-void run_render(const RenderArgs& a) {
-  RenderSettings settings;
+FrameMode frame_mode(RenderMode mode) {
+  switch (mode) {
+    case RenderMode::post: return FrameMode::Post;
+    case RenderMode::preint: return FrameMode::Preint;
+    case RenderMode::preclass: return FrameMode::Preclass;
+    case RenderMode::mip: return FrameMode::Mip;
+    case RenderMode::iso: return FrameMode::Iso;
+  }
+  return FrameMode::Post;
+}
+
+// A document needs the 2D table when a 2D widget or the paint layer contributes.
+bool uses_gradient_axis(const TfDocument& doc) {
+  return !doc.paint.empty() ||
+         std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
+}
+
+void run_render(const RenderArgs& args) {
+  // A preset brings its TF, value window and render settings; options given on the command line
+  // win over the preset's settings.
+  RenderArgs a = args;
+  std::optional<Preset> preset;
+  if (!a.preset.empty()) {
+    preset = load_preset(a.preset);
+    const auto& r = preset->document.render;
+    const auto given = [&](const char* option) { return a.given.count(option) > 0; };
+    if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
+    if (!given("--shade")) a.shade = r.shading;
+    if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
+    if (!given("--iso")) a.iso = r.iso_value;
+    if (!given("--background")) {
+      std::ostringstream bg;
+      bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
+      a.background = bg.str();
+    }
+    if (r.lighting != Lighting::none)
+      std::cerr << "tfwb: note: " << a.preset << " asks for " << (r.lighting == Lighting::shadows ? "shadows" : "translucency")
+                << ", which tfwb render does not draw yet; rendering with local shading only\n";
+  }
+
+  FrameSettings settings;
   const auto mode = parse_mode(a.mode);
   if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
   settings.mode = *mode;
   settings.shading = a.shade;
+  if (preset) {
+    const auto& light = preset->document.render.light_direction;  // eye space, toward the light
+    settings.lighting.light_in_view = {light[0], light[1], light[2]};
+  }
   std::tie(settings.width, settings.height) = parse_size(a.size);
   if (!a.view.empty()) {
     const auto v = axis_view(a.view);
@@ -129,23 +177,31 @@ void run_render(const RenderArgs& a) {
   settings.iso_value = a.iso;
   if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
     throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
-  const Rgb background = parse_background(a.background);
+  const Rgbf background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
 
   if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
   const Volume& volume = analysis.volume();
-  const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
-  // The TF: classify's default 2D TF (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the
-  // smallest spacing (DESIGN.md's l0).
+  const ScalarField field = ScalarField::from_volume(
+      volume, preset && preset->document.window ? *preset->document.window : volume.default_window());
+  // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
+  // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
   std::optional<TfTable1D> tf_1d;
   std::optional<TfTable2D> tf_2d;
-  if (a.tf == "ramp") {
-    tf_1d = ramp_tf(field.min_spacing_mm());
+  const double l0 = field.min_spacing_mm();
+  if (preset) {
+    const TfDocument& doc = preset->document;
+    if (uses_gradient_axis(doc))
+      tf_2d = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
+    else
+      tf_1d = rasterize_1d(doc, doc.resolution.entries_1d, l0);
+  } else if (a.tf == "ramp") {
+    tf_1d = ramp_tf(l0);
   } else {
     tf_2d = make_default_tf_2d();
-    tf_2d->l0 = field.min_spacing_mm();
+    tf_2d->l0 = l0;
   }
   SceneData scene{.volume = &field, .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr};
 
@@ -221,7 +277,7 @@ void add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render an image with the slice renderer (or the CPU reference)");
   args->volume.add_to(*cmd, false);
   cmd->add_option("--mode", args->mode, "post | preint | preclass | mip | iso")->capture_default_str();
-  cmd->add_flag("--shade", args->shade, "Blinn-Phong shading weighted by the surface scalar");
+  cmd->add_flag("--shade,!--no-shade", args->shade, "Blinn-Phong shading weighted by the surface scalar (or not)");
   auto* rate = cmd->add_option("--slices-per-voxel", args->slices_per_voxel,
                                "Slice spacing = smallest voxel spacing / r")->capture_default_str();
   auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
@@ -243,8 +299,15 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
-  cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
-  cmd->callback([args] { run_render(*args); });
+  auto* tf = cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
+  cmd->add_option("--preset", args->preset,
+                  "A tfwb preset: its TF, value window and render settings (options given here win)")
+      ->excludes(tf);
+  cmd->callback([args, cmd] {
+    for (const char* option : {"--mode", "--shade", "--slices-per-voxel", "--slices", "--iso", "--background"})
+      if (cmd->count(option) > 0) args->given.insert(option);
+    run_render(*args);
+  });
 }
 
 }  // namespace tfwb::app

@@ -31,7 +31,7 @@ ImageError compare_images(const RgbaImage& image, const RgbaImage& reference) {
   return e;
 }
 
-RgbaImage composite_over(const RgbaImage& image, const Rgb& background) {
+RgbaImage composite_over(const RgbaImage& image, const Rgbf& background) {
   RgbaImage out = image;
   for (std::size_t i = 0; i < out.pixel_count(); ++i) {
     float* p = out.pixels.data() + 4 * i;

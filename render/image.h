@@ -8,8 +8,8 @@
 
 namespace tfwb {
 
-using Rgb = std::array<float, 3>;
-using Rgba = std::array<float, 4>;
+using Rgbf = std::array<float, 3>;
+using Rgbaf = std::array<float, 4>;
 
 struct RgbaImage {
   int width = 0;
@@ -22,7 +22,7 @@ struct RgbaImage {
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
   float* pixel(int x, int y) { return pixels.data() + 4 * (static_cast<std::size_t>(y) * width + x); }
   const float* pixel(int x, int y) const { return pixels.data() + 4 * (static_cast<std::size_t>(y) * width + x); }
-  Rgba at(int x, int y) const {
+  Rgbaf at(int x, int y) const {
     const float* p = pixel(x, y);
     return {p[0], p[1], p[2], p[3]};
   }
@@ -39,6 +39,6 @@ struct ImageError {
 ImageError compare_images(const RgbaImage& image, const RgbaImage& reference);
 
 // The image over an opaque background: C + (1 - alpha) background, alpha = 1.
-RgbaImage composite_over(const RgbaImage& image, const Rgb& background);
+RgbaImage composite_over(const RgbaImage& image, const Rgbf& background);
 
 }  // namespace tfwb

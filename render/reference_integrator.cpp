@@ -37,7 +37,7 @@ glm::dvec2 box_interval(const Ray& ray, const glm::dvec3& extent) {
 
 struct Integrator {
   const SceneData& scene;
-  const RenderSettings& settings;
+  const FrameSettings& settings;
   const ReferenceOptions& options;
   CameraFrame frame;
   glm::dvec3 extent{0.0};
@@ -48,11 +48,11 @@ struct Integrator {
   std::vector<std::array<float, 4>> classified;
   double l0 = 1.0;
 
-  Integrator(const SceneData& sc, const RenderSettings& se, const ReferenceOptions& op)
+  Integrator(const SceneData& sc, const FrameSettings& se, const ReferenceOptions& op)
       : scene(sc), settings(se), options(op) {
     if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
-    const RenderMode mode = settings.mode;
-    const bool classifies = mode == RenderMode::Post || mode == RenderMode::Preint || mode == RenderMode::Preclass;
+    const FrameMode mode = settings.mode;
+    const bool classifies = mode == FrameMode::Post || mode == FrameMode::Preint || mode == FrameMode::Preclass;
     if (classifies && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
     use_gradient = needs.gradients;
@@ -62,7 +62,7 @@ struct Integrator {
     frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
     light = light_direction(frame, settings.lighting);
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
-    preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
+    preclassified = mode == FrameMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
     l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
   }
@@ -97,7 +97,7 @@ struct Integrator {
     return trilinear_cell(f.dims, f.spacing_mm, p).sample(f.s.data());
   }
 
-  Rgba pixel(int x, int y) const {
+  Rgbaf pixel(int x, int y) const {
     const Ray ray = frame.ray(x + 0.5, y + 0.5);
     const glm::dvec2 range = box_interval(ray, extent);
     if (!(range.y > range.x)) return {0.f, 0.f, 0.f, 0.f};
@@ -105,13 +105,13 @@ struct Integrator {
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
     const double h = length / static_cast<double>(std::max<std::size_t>(n, 1));
     switch (settings.mode) {
-      case RenderMode::Mip: return mip(ray, range.x, h, n);
-      case RenderMode::Iso: return iso(ray, range.x, h, n);
+      case FrameMode::Mip: return mip(ray, range.x, h, n);
+      case FrameMode::Iso: return iso(ray, range.x, h, n);
       default: return dvr(ray, range.x, h, n);
     }
   }
 
-  Rgba dvr(const Ray& ray, double t0, double h, std::size_t n) const {
+  Rgbaf dvr(const Ray& ray, double t0, double h, std::size_t n) const {
     glm::dvec3 C(0.0);
     double T = 1.0;  // transmittance from the eye
     for (std::size_t i = 0; i < n && T > 1e-9; ++i) {
@@ -129,7 +129,7 @@ struct Integrator {
   // The maximum of s: samples every h, and each local maximum refined by golden-section search
   // over its two neighbouring steps, so the result does not depend on h once h resolves the
   // field's extrema.
-  Rgba mip(const Ray& ray, double t0, double h, std::size_t n) const {
+  Rgbaf mip(const Ray& ray, double t0, double h, std::size_t n) const {
     auto at = [&](double t) { return scalar(ray.origin + t * ray.direction); };
     double best = 0.0, before = at(t0), here = n > 0 ? at(t0 + h) : before;
     best = std::max(before, here);
@@ -190,7 +190,7 @@ struct Integrator {
     return first_crossing(at, mid, dm, tb, db, slope, min_length);
   }
 
-  Rgba iso(const Ray& ray, double t0, double h, std::size_t n) const {
+  Rgbaf iso(const Ray& ray, double t0, double h, std::size_t n) const {
     const double iso_value = settings.iso_value;
     auto at = [&](double t) { return scalar(ray.origin + t * ray.direction) - iso_value; };
     double ta = t0, da = at(ta);
@@ -215,7 +215,7 @@ struct Integrator {
 
 }  // namespace
 
-RgbaImage render_reference(const SceneData& scene, const RenderSettings& settings, const ReferenceOptions& options) {
+RgbaImage render_reference(const SceneData& scene, const FrameSettings& settings, const ReferenceOptions& options) {
   const Integrator integrator(scene, settings, options);
   RgbaImage image(settings.width, settings.height);
   std::atomic<std::size_t> rows_done{0};
@@ -223,7 +223,7 @@ RgbaImage render_reference(const SceneData& scene, const RenderSettings& setting
   parallel_for(0, height, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t y = lo; y < hi; ++y) {
       for (int x = 0; x < settings.width; ++x) {
-        const Rgba c = integrator.pixel(x, static_cast<int>(y));
+        const Rgbaf c = integrator.pixel(x, static_cast<int>(y));
         std::copy(c.begin(), c.end(), image.pixel(x, static_cast<int>(y)));
       }
       const std::size_t done = ++rows_done;

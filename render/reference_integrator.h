@@ -11,7 +11,7 @@
 #include <functional>
 
 #include "render/image.h"
-#include "render/render_settings.h"
+#include "render/frame_settings.h"
 #include "render/scene_data.h"
 
 namespace tfwb {
@@ -30,6 +30,6 @@ struct ReferenceOptions {
 // maximum m of s along the ray as premultiplied grey (m, m, m, m); Iso the first crossing of iso_value,
 // shaded. Multi-threaded over rows. Throws std::invalid_argument when the scene lacks what the
 // mode needs.
-RgbaImage render_reference(const SceneData& scene, const RenderSettings& settings, const ReferenceOptions& options = {});
+RgbaImage render_reference(const SceneData& scene, const FrameSettings& settings, const ReferenceOptions& options = {});
 
 }  // namespace tfwb

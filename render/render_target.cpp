@@ -54,7 +54,7 @@ void RenderTarget::bind() const {
   impl_->gl->Viewport(0, 0, impl_->width, impl_->height);
 }
 
-void RenderTarget::clear(const Rgba& rgba) const {
+void RenderTarget::clear(const Rgbaf& rgba) const {
   const GlApi& gl = *impl_->gl;
   bind();
   gl.ClearColor(rgba[0], rgba[1], rgba[2], rgba[3]);

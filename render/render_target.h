@@ -23,7 +23,7 @@ class RenderTarget {
   // Binds the framebuffer for drawing and sets the viewport to the whole target.
   void bind() const;
   // Clears to the given premultiplied RGBA.
-  void clear(const Rgba& rgba) const;
+  void clear(const Rgbaf& rgba) const;
   // Waits for drawing to finish and reads the target back, row 0 at the top.
   RgbaImage read() const;
   // The colour texture's GL name, for a view that wants to show it.

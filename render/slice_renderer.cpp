@@ -189,22 +189,22 @@ void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   impl_->preint_length_mm = table.segment_length_mm;
 }
 
-FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
+FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   Impl& m = *impl_;
   const GlApi& gl = *m.gl;
   if (!m.has_volume) throw std::invalid_argument("no volume loaded");
-  const bool classifies = settings.mode == RenderMode::Post || settings.mode == RenderMode::Preint ||
-                          settings.mode == RenderMode::Preclass;
+  const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||
+                          settings.mode == FrameMode::Preclass;
   if (classifies && !m.has_tf) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " needs a transfer function");
   const SceneNeeds needs = scene_needs(settings, m.has_tf && m.tf.two_d);
   if (needs.gradients && !m.gradient) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
-  if (settings.mode == RenderMode::Preclass && (!m.classified || m.classified_dims != m.dims))
+  if (settings.mode == FrameMode::Preclass && (!m.classified || m.classified_dims != m.dims))
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
 
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
   const CameraFrame frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
   const double spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
-  if (settings.mode == RenderMode::Preint) {
+  if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
       throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
@@ -226,11 +226,11 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
 
   std::vector<std::string> defines;
   switch (settings.mode) {
-    case RenderMode::Post: defines.push_back("MODE_POST"); break;
-    case RenderMode::Preint: defines.push_back("MODE_PREINT"); break;
-    case RenderMode::Preclass: defines.push_back("MODE_PRECLASS"); break;
-    case RenderMode::Mip: defines.push_back("MODE_MIP"); break;
-    case RenderMode::Iso: defines.push_back("MODE_ISO"); break;
+    case FrameMode::Post: defines.push_back("MODE_POST"); break;
+    case FrameMode::Preint: defines.push_back("MODE_PREINT"); break;
+    case FrameMode::Preclass: defines.push_back("MODE_PRECLASS"); break;
+    case FrameMode::Mip: defines.push_back("MODE_MIP"); break;
+    case FrameMode::Iso: defines.push_back("MODE_ISO"); break;
   }
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
@@ -255,7 +255,7 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.ProgramUniform3f(program, loc("iso_color"), float(settings.iso_color.x), float(settings.iso_color.y), float(settings.iso_color.z));
   const glm::dvec3 light = light_direction(frame, settings.lighting);
   gl.ProgramUniform3f(program, loc("light_dir"), float(light.x), float(light.y), float(light.z));
-  const Lighting& l = settings.lighting;
+  const BlinnPhong& l = settings.lighting;
   gl.ProgramUniform4f(program, loc("lighting"), float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
   gl.ProgramUniform2f(program, loc("tf_size"), m.tf.size.x, m.tf.size.y);
 
@@ -274,7 +274,7 @@ FrameInfo SliceRenderer::draw(const RenderSettings& settings) {
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.Enable(GL_BLEND);
-  if (settings.mode == RenderMode::Mip) {
+  if (settings.mode == FrameMode::Mip) {
     gl.BlendEquation(GL_MAX);
     gl.BlendFunc(GL_ONE, GL_ONE);
   } else {
@@ -297,7 +297,7 @@ void SliceRenderer::finish() { impl_->gl->Finish(); }
 
 RgbaImage SliceRenderer::read() const { return target().read(); }
 
-void load_scene(SliceRenderer& renderer, const SceneData& scene, const RenderSettings& settings) {
+void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings) {
   if (!scene.volume) throw std::invalid_argument("load_scene: the scene has no volume");
   renderer.set_volume(*scene.volume);
   if (scene.tf_2d) renderer.set_transfer_function(*scene.tf_2d);
@@ -311,7 +311,7 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const RenderSet
     if (!scene.preintegration) throw std::invalid_argument("preint needs a pre-integration table");
     renderer.set_preintegration(*scene.preintegration);
   }
-  if (settings.mode == RenderMode::Preclass) renderer.set_classified_volume(preclassify(scene));
+  if (settings.mode == FrameMode::Preclass) renderer.set_classified_volume(preclassify(scene));
 }
 
 }  // namespace tfwb

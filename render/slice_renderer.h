@@ -1,11 +1,11 @@
 #pragma once
 // The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
-// back to front into a float target (seed ch. 5-6), in the modes of RenderMode. Textures are
+// back to front into a float target (seed ch. 5-6), in the modes of FrameMode. Textures are
 // uploaded by the set_* calls and kept until replaced; a frame uploads only its slice polygons.
 #include <memory>
 
 #include "render/image.h"
-#include "render/render_settings.h"
+#include "render/frame_settings.h"
 #include "render/scene_data.h"
 
 namespace tfwb {
@@ -31,19 +31,19 @@ class SliceRenderer {
   void set_transfer_function(const TfTable1D& tf);
   void set_transfer_function(const TfTable2D& tf);
   void set_preintegration(const PreintegrationTexture& table);
-  // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
+  // (alpha c, alpha) per voxel, as preclassify() makes it; used by FrameMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
   // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0
   // is bound again and blending is off, the viewport is the target's. Throws
   // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
   // a pre-integration table for another slab length or of the other TF dimension).
-  FrameInfo draw(const RenderSettings& settings);
+  FrameInfo draw(const FrameSettings& settings);
   // Waits until the GL has finished drawing (glFinish), for timing.
   void finish();
   // The last frame, premultiplied RGBA over transparent black.
   RgbaImage read() const;
-  RgbaImage render(const RenderSettings& settings) {
+  RgbaImage render(const FrameSettings& settings) {
     draw(settings);
     return read();
   }
@@ -56,6 +56,6 @@ class SliceRenderer {
 
 // Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
 // pre-integration table and pre-classified voxels only where the mode uses them.
-void load_scene(SliceRenderer& renderer, const SceneData& scene, const RenderSettings& settings);
+void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings);
 
 }  // namespace tfwb

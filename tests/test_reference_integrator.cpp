@@ -11,8 +11,8 @@
 namespace tfwb {
 namespace {
 
-RenderSettings small_settings(int size = 48) {
-  RenderSettings s;
+FrameSettings small_settings(int size = 48) {
+  FrameSettings s;
   s.width = size;
   s.height = size;
   return s;
@@ -21,11 +21,11 @@ RenderSettings small_settings(int size = 48) {
 TEST(ReferenceIntegrator, HomogeneousSlabHasAnalyticOpacity) {
   const ScalarField field = test::homogeneous_field({16, 16, 16}, 0.5, {1.0, 1.0, 2.0});
   const TfTable1D tf = test::constant_tf(0.05f, {1.f, 0.5f, 0.25f});
-  RenderSettings s = small_settings(33);
+  FrameSettings s = small_settings(33);
   s.camera = *axis_view("+z");
   const RgbaImage image = render_reference({.volume = &field, .tf_1d = &tf}, s);
   const double expected = 1.0 - std::pow(0.95, 32.0);  // 16 voxels of 2 mm, alpha per 1 mm
-  const Rgba c = image.at(16, 16);
+  const Rgbaf c = image.at(16, 16);
   EXPECT_NEAR(c[3], expected, 1e-6);
   EXPECT_NEAR(c[1], 0.5 * expected, 1e-6);
   // Outside the box's footprint nothing is drawn.
@@ -35,7 +35,7 @@ TEST(ReferenceIntegrator, HomogeneousSlabHasAnalyticOpacity) {
 TEST(ReferenceIntegrator, PerspectiveRaysIntegrateTheirTrueLength) {
   const ScalarField field = test::homogeneous_field({20, 20, 20}, 0.5);
   const TfTable1D tf = test::constant_tf(0.04f, {1.f, 1.f, 1.f});
-  RenderSettings s = small_settings(40);
+  FrameSettings s = small_settings(40);
   s.camera = *axis_view("-z");
   s.camera.projection = Projection::Perspective;
   s.camera.fov_deg = 50.0;
@@ -52,7 +52,7 @@ TEST(ReferenceIntegrator, HalvingTheStepChangesTheImageByLessThan1e4) {
   const TfTable1D tf = test::ramp_tf(0.2, 0.9, 0.4);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(32), 0.1);
   for (const bool shading : {false, true}) {
-    RenderSettings s = small_settings(64);
+    FrameSettings s = small_settings(64);
     s.shading = shading;
     const SceneData scene{.volume = &field, .gradients = &gradients, .tf_1d = &tf};
     const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 16.0});
@@ -73,7 +73,7 @@ TEST(ReferenceIntegrator, TwoDimensionalTfConverges) {
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(32), 0.08);
   const TfTable2D tf = test::boundary_tf_2d();
   const SceneData scene{.volume = &field, .gradients = &gradients, .tf_2d = &tf};
-  RenderSettings s = small_settings(48);
+  FrameSettings s = small_settings(48);
   s.shading = true;
   const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 16.0});
   const RgbaImage fine = render_reference(scene, s, {.step_voxels = 1.0 / 32.0});
@@ -85,8 +85,8 @@ TEST(ReferenceIntegrator, TwoDimensionalTfConverges) {
 
 TEST(ReferenceIntegrator, MipFindsTheBlobsPeak) {
   const ScalarField field = test::blob_field(32);
-  RenderSettings s = small_settings(33);  // odd: pixel 16's ray passes through the centre
-  s.mode = RenderMode::Mip;
+  FrameSettings s = small_settings(33);  // odd: pixel 16's ray passes through the centre
+  s.mode = FrameMode::Mip;
   s.camera = *axis_view("+y");
   const RgbaImage image = render_reference({.volume = &field}, s);
   // The ray through the centre passes the 8 central voxels' shared corner: the trilinear maximum
@@ -99,8 +99,8 @@ TEST(ReferenceIntegrator, MipFindsTheBlobsPeak) {
 TEST(ReferenceIntegrator, IsoSurfaceOfTheBlobIsASphereOfTheRightRadius) {
   const ScalarField field = test::blob_field(48);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(48), 0.1);
-  RenderSettings s = small_settings(64);
-  s.mode = RenderMode::Iso;
+  FrameSettings s = small_settings(64);
+  s.mode = FrameMode::Iso;
   s.iso_value = 0.5;  // exp(-r^2 / (2 sigma^2)) = 1/2 at r = sigma sqrt(2 ln 2) in p units
   s.camera = *axis_view("+x");
   const RgbaImage image = render_reference({.volume = &field, .gradients = &gradients}, s);
@@ -124,8 +124,8 @@ TEST(ReferenceIntegrator, IsoSurfaceOfADetailedFieldDoesNotDependOnTheStep) {
   const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
   const GradientField g = GradientField::compute(volume);
   const GradientVolume gradients = GradientVolume::from_field(g, g.percentile(kDefaultGradientPercentile));
-  RenderSettings s = small_settings(64);
-  s.mode = RenderMode::Iso;
+  FrameSettings s = small_settings(64);
+  s.mode = FrameMode::Iso;
   s.iso_value = 0.5;
   const SceneData scene{.volume = &field, .gradients = &gradients};
   const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 4.0});
@@ -136,11 +136,11 @@ TEST(ReferenceIntegrator, IsoSurfaceOfADetailedFieldDoesNotDependOnTheStep) {
 TEST(ReferenceIntegrator, RejectsScenesWithoutWhatTheModeNeeds) {
   const ScalarField field = test::blob_field(8);
   const TfTable1D tf = test::constant_tf(0.1f, {1, 1, 1});
-  RenderSettings s = small_settings(8);
+  FrameSettings s = small_settings(8);
   EXPECT_THROW(render_reference({.volume = &field}, s), std::invalid_argument);
   s.shading = true;
   EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
-  s.mode = RenderMode::Iso;
+  s.mode = FrameMode::Iso;
   EXPECT_THROW(render_reference({.volume = &field}, s), std::invalid_argument);
 }
 

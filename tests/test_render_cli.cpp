@@ -84,6 +84,31 @@ TEST(RenderCli, EveryModeRendersCloseToItsReference) {
   }
 }
 
+TEST(RenderCli, PresetBringsItsTfWindowAndSettingsAndOptionsWin) {
+  TFWB_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const std::string engine = (test::shared_data_dir() / "engine" / "engine.nii.gz").string();
+  const std::string preset = std::string(TFWB_SOURCE_DIR) + "/presets/engine_block.json";
+  const std::string common = test::tfwb_exe() + " render " + engine + " --preset " + preset + " --size 48x48 -o " +
+                             (dir / "a.png").string();
+  // The preset asks for shaded preint at 2 slices per voxel (0.5 mm for 1 mm voxels).
+  const auto own = test::run_command(common + " 2>&1");
+  ASSERT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_NE(own.output.find("preint shaded"), std::string::npos) << own.output;
+  EXPECT_NE(own.output.find("0.5 mm apart"), std::string::npos) << own.output;
+  EXPECT_GT(read_png(dir / "a.png").at(24, 24)[0], 0.05f);
+  const auto overridden = test::run_command(common + " --mode post --no-shade --slices-per-voxel 1 2>&1");
+  ASSERT_EQ(overridden.exit_code, 0) << overridden.output;
+  EXPECT_NE(overridden.output.find("post,"), std::string::npos) << overridden.output;
+  EXPECT_NE(overridden.output.find("1 mm apart"), std::string::npos) << overridden.output;
+  // A missing preset is named.
+  const auto missing = test::run_command(test::tfwb_exe() + " render " + engine + " --preset " + (dir / "no.json").string() +
+                                         " -o " + (dir / "b.png").string() + " 2>&1");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("no.json"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+}
+
 TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   test::TempDir dir;
   const std::string out = " -o " + (dir / "a.png").string();

@@ -24,7 +24,7 @@ TEST(RenderTarget, ClearAndReadbackAreExact) {
   const auto context = create_osmesa_context();
   RenderTarget target(*context, 37, 19);
   // Values that are not representable in 8 or 16 bits survive an RGBA32F target unchanged.
-  const Rgba colour{0.123456789f, 0.5f + 1e-7f, 1.0f / 3.0f, 0.987654321f};
+  const Rgbaf colour{0.123456789f, 0.5f + 1e-7f, 1.0f / 3.0f, 0.987654321f};
   target.clear(colour);
   const RgbaImage image = target.read();
   ASSERT_EQ(image.width, 37);
@@ -67,7 +67,7 @@ TEST(GlfwWindow, OpensAnOpenGl45CoreWindowWhenADisplayExists) {
   EXPECT_TRUE(info.core_profile);
   RenderTarget target(*window, 8, 8);
   target.clear({0.25f, 0.5f, 0.75f, 1.0f});
-  EXPECT_EQ(target.read().at(3, 4), (Rgba{0.25f, 0.5f, 0.75f, 1.0f}));
+  EXPECT_EQ(target.read().at(3, 4), (Rgbaf{0.25f, 0.5f, 0.75f, 1.0f}));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "render/camera.h"
-#include "render/render_settings.h"
+#include "render/frame_settings.h"
 #include "render/slice_geometry.h"
 
 namespace tfwb {
@@ -169,8 +169,8 @@ TEST(Camera, ZoomOneFramesTheBoundingSphere) {
   EXPECT_THROW(make_camera_frame(CameraSpec{.zoom = 0.0}, extent, 10, 10), std::invalid_argument);
 }
 
-TEST(RenderSettings, SliceSpacingFromRateOrCount) {
-  RenderSettings s;
+TEST(FrameSettings, SliceSpacingFromRateOrCount) {
+  FrameSettings s;
   s.slices_per_voxel = 4.0;
   EXPECT_DOUBLE_EQ(slice_spacing_mm(s, {64, 64, 32}, {1.0, 1.0, 0.5}), 0.125);
   s.camera = *axis_view("+z");
@@ -179,7 +179,7 @@ TEST(RenderSettings, SliceSpacingFromRateOrCount) {
   s.slice_count = 0;
   s.slices_per_voxel = -1.0;
   EXPECT_THROW(slice_spacing_mm(s, {1, 1, 1}, {1, 1, 1}), std::invalid_argument);
-  EXPECT_EQ(parse_mode("preint"), RenderMode::Preint);
+  EXPECT_EQ(parse_mode("preint"), FrameMode::Preint);
   EXPECT_FALSE(parse_mode("dvr").has_value());
 }
 

@@ -42,7 +42,7 @@ TEST(CompositeOver, AddsTheBackgroundBehindTransparentPixels) {
   RgbaImage image(1, 1);
   float* p = image.pixel(0, 0);
   p[0] = 0.2f, p[1] = 0.1f, p[2] = 0.f, p[3] = 0.25f;
-  const Rgba out = composite_over(image, {1.f, 0.5f, 0.f}).at(0, 0);
+  const Rgbaf out = composite_over(image, {1.f, 0.5f, 0.f}).at(0, 0);
   EXPECT_FLOAT_EQ(out[0], 0.2f + 0.75f);
   EXPECT_FLOAT_EQ(out[1], 0.1f + 0.375f);
   EXPECT_FLOAT_EQ(out[2], 0.f);

@@ -24,8 +24,8 @@ class SliceRendererTest : public ::testing::Test {
 };
 GlContext* SliceRendererTest::context_ = nullptr;
 
-RenderSettings axis_settings(const char* view, int size = 64) {
-  RenderSettings s;
+FrameSettings axis_settings(const char* view, int size = 64) {
+  FrameSettings s;
   s.camera = *axis_view(view);
   s.width = size;
   s.height = size;
@@ -36,14 +36,14 @@ TEST_F(SliceRendererTest, EmptyTfLeavesEveryPixelTransparent) {
   const ScalarField field = test::blob_field(32);
   const TfTable1D tf = test::constant_tf(0.f, {1.f, 1.f, 1.f});
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
-  RenderSettings settings;
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
+  FrameSettings settings;
   settings.width = settings.height = 48;
   const RgbaImage image = renderer.render(settings);
   for (float v : image.pixels) ASSERT_EQ(v, 0.f);
   // ... so composited over any background it is that background exactly.
   const RgbaImage shown = composite_over(image, {0.2f, 0.4f, 0.6f});
-  EXPECT_EQ(shown.at(24, 24), (Rgba{0.2f, 0.4f, 0.6f, 1.f}));
+  EXPECT_EQ(shown.at(24, 24), (Rgbaf{0.2f, 0.4f, 0.6f, 1.f}));
 }
 
 TEST_F(SliceRendererTest, HomogeneousSlabHasAnalyticOpacityOrthographic) {
@@ -53,12 +53,12 @@ TEST_F(SliceRendererTest, HomogeneousSlabHasAnalyticOpacityOrthographic) {
   const double tau = -std::log(1.0 - 0.05);
   const double expected = 1.0 - std::exp(-tau * 32.0);
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
   for (double rate : {1.0, 2.0, 0.5}) {
-    RenderSettings settings = axis_settings("+z");
+    FrameSettings settings = axis_settings("+z");
     settings.slices_per_voxel = rate;
     const RgbaImage image = renderer.render(settings);
-    const Rgba c = image.at(32, 32);
+    const Rgbaf c = image.at(32, 32);
     EXPECT_NEAR(c[3], expected, 2e-5) << "slices per voxel " << rate;
     EXPECT_NEAR(c[0], 1.0 * expected, 2e-5);
     EXPECT_NEAR(c[1], 0.5 * expected, 2e-5);
@@ -71,7 +71,7 @@ TEST_F(SliceRendererTest, SlabThicknessFollowsTheVoxelSpacing) {
   const ScalarField field = test::homogeneous_field({16, 16, 16}, 0.5, {1.0, 1.0, 2.0});
   const TfTable1D tf = test::constant_tf(0.05f, {1.f, 1.f, 1.f});
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
   const double expected = 1.0 - std::exp(std::log(0.95) * 32.0);
   EXPECT_NEAR(renderer.render(axis_settings("-z")).at(32, 32)[3], expected, 2e-5);
   // Along x the box is 16 mm deep.
@@ -85,8 +85,8 @@ TEST_F(SliceRendererTest, DoublingTheSlicesLeavesAHomogeneousImageUnchanged) {
   const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
   const TfTable1D tf = test::constant_tf(0.03f, {0.8f, 0.6f, 0.4f});
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
-  RenderSettings settings;
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
+  FrameSettings settings;
   settings.width = settings.height = 64;
   settings.camera.azimuth_deg = 35.0;
   settings.camera.elevation_deg = 25.0;
@@ -107,8 +107,8 @@ TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {
   const ScalarField field = test::homogeneous_field({32, 32, 32}, 0.5);
   const TfTable1D tf = test::constant_tf(0.02f, {1.f, 1.f, 1.f});
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, RenderSettings{});
-  RenderSettings settings = axis_settings("+z", 96);
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
+  FrameSettings settings = axis_settings("+z", 96);
   settings.camera.projection = Projection::Perspective;
   settings.camera.fov_deg = 60.0;
   settings.camera.zoom = 1.0;
@@ -138,21 +138,21 @@ TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {
 }
 
 TEST_F(SliceRendererTest, ASceneLoadsOnlyWhatItsModeNeeds) {
-  RenderSettings post;
+  FrameSettings post;
   EXPECT_FALSE(scene_needs(post, false).gradients);
   EXPECT_TRUE(scene_needs(post, true).gradients);  // the g axis of a 2D TF
-  RenderSettings shaded;
+  FrameSettings shaded;
   shaded.shading = true;
   EXPECT_TRUE(scene_needs(shaded, false).gradients);
-  RenderSettings iso;
-  iso.mode = RenderMode::Iso;
+  FrameSettings iso;
+  iso.mode = FrameMode::Iso;
   EXPECT_TRUE(scene_needs(iso, false).gradients);
-  RenderSettings mip;
-  mip.mode = RenderMode::Mip;
+  FrameSettings mip;
+  mip.mode = FrameMode::Mip;
   mip.shading = true;  // MIP is never shaded
   EXPECT_FALSE(scene_needs(mip, false).gradients);
-  RenderSettings preint;
-  preint.mode = RenderMode::Preint;
+  FrameSettings preint;
+  preint.mode = FrameMode::Preint;
   EXPECT_TRUE(scene_needs(preint, false).preintegration_table);
   EXPECT_FALSE(scene_needs(post, false).preintegration_table);
 

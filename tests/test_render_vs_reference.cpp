@@ -24,7 +24,7 @@ class RenderVsReference : public ::testing::Test {
   }
   static GlContext* context_;
 
-  static std::vector<double> errors(const SceneData& scene, RenderSettings settings, const std::vector<double>& rates,
+  static std::vector<double> errors(const SceneData& scene, FrameSettings settings, const std::vector<double>& rates,
                                     const ReferenceOptions& ref_options = {}) {
     const RgbaImage reference = render_reference(scene, settings, ref_options);
     SliceRenderer renderer(*context_);
@@ -40,8 +40,8 @@ class RenderVsReference : public ::testing::Test {
 };
 GlContext* RenderVsReference::context_ = nullptr;
 
-RenderSettings oblique(int size = 64) {
-  RenderSettings s;
+FrameSettings oblique(int size = 64) {
+  FrameSettings s;
   s.width = s.height = size;
   s.camera.azimuth_deg = 30.0;
   s.camera.elevation_deg = 20.0;
@@ -75,21 +75,21 @@ TEST_F(RenderVsReference, PostClassified1DConvergesToTheReference) {
 
 TEST_F(RenderVsReference, ShadedPostClassifiedConverges) {
   const BlobScene b;
-  RenderSettings s = oblique();
+  FrameSettings s = oblique();
   s.shading = true;
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}), kPostBounds);
 }
 
 TEST_F(RenderVsReference, TwoDimensionalTfConverges) {
   const BlobScene b;
-  RenderSettings s = oblique();
+  FrameSettings s = oblique();
   s.shading = true;
   expect_converging(errors(b.scene_2d(), s, {1, 2, 4}), kPostBounds);
 }
 
 TEST_F(RenderVsReference, PerspectiveConverges) {
   const BlobScene b;
-  RenderSettings s = oblique();
+  FrameSettings s = oblique();
   s.camera.projection = Projection::Perspective;
   s.camera.fov_deg = 40.0;
   s.camera.zoom = 1.3;
@@ -98,8 +98,8 @@ TEST_F(RenderVsReference, PerspectiveConverges) {
 
 TEST_F(RenderVsReference, IsoSurfaceConverges) {
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Iso;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Iso;
   s.iso_value = 0.5;
   // Hits between slices are found by linear interpolation in the slab: O(spacing^2).
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}), {1e-3, 2.5e-4, 8e-5});
@@ -107,8 +107,8 @@ TEST_F(RenderVsReference, IsoSurfaceConverges) {
 
 TEST_F(RenderVsReference, MipConverges) {
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Mip;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Mip;
   const auto e = errors(b.scene_1d(), s, {1, 2, 4});
   for (double v : e) EXPECT_LT(v, 2e-3);
   EXPECT_LT(e[2], e[0]);
@@ -116,8 +116,8 @@ TEST_F(RenderVsReference, MipConverges) {
 
 TEST_F(RenderVsReference, PreclassConvergesToItsOwnLimitNotToTheTrueImage) {
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Preclass;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Preclass;
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}, {.integrate_preclassified = true}), kPostBounds);
   // Interpolating classified voxels is a different image: its error against the true integral
   // stays at a floor that more slices do not remove.
@@ -130,12 +130,12 @@ TEST_F(RenderVsReference, PreIntegrationBeatsPostClassificationOnASharpTf) {
   // A narrow opacity peak: one slice per voxel misses it between samples; slabs do not.
   const ScalarField field = test::blob_field(32);
   const TfTable1D tf = test::peak_tf(0.6, 0.015, 0.8);
-  RenderSettings s = oblique();
+  FrameSettings s = oblique();
   const double spacing = slice_spacing_mm(s, field.extent_mm(), field.spacing_mm);
   const auto table = PreintegrationTexture::from_table(build_preintegration_table(tf, spacing));
   const SceneData scene{.volume = &field, .tf_1d = &tf, .preintegration = &table};
   const double post = errors(scene, s, {1})[0];
-  s.mode = RenderMode::Preint;
+  s.mode = FrameMode::Preint;
   const double preint = errors(scene, s, {1})[0];
   EXPECT_LT(preint, 0.25 * post);
   EXPECT_LT(preint, 5e-3);
@@ -143,8 +143,8 @@ TEST_F(RenderVsReference, PreIntegrationBeatsPostClassificationOnASharpTf) {
 
 TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Preint;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Preint;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_1d(), s);
   SliceRenderer renderer(*context_);
@@ -163,8 +163,8 @@ TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
 TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
   // Perspective rays see slabs longer than the table's; their optical depth is rescaled.
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Preint;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Preint;
   s.camera.projection = Projection::Perspective;
   s.camera.fov_deg = 50.0;
   s.camera.zoom = 1.4;
@@ -178,8 +178,8 @@ TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
 TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
   // One table per gradient node; g is the mean of the slab's ends.
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Preint;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Preint;
   s.shading = true;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_2d(), s);
@@ -205,8 +205,8 @@ TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
 
 TEST_F(RenderVsReference, PreintRefusesATableForAnotherSlabLength) {
   const BlobScene b;
-  RenderSettings s = oblique();
-  s.mode = RenderMode::Preint;
+  FrameSettings s = oblique();
+  s.mode = FrameMode::Preint;
   const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, 0.5));
   SliceRenderer renderer(*context_);
   load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);

@@ -1,6 +1,8 @@
 #pragma once
 // What one image is made of besides the data: mode, shading, camera, image size, slice rate.
-// Shared by the slice renderer and the CPU reference integrator.
+// Shared by the slice renderer and the CPU reference integrator. (Frame*, not Render*: a TF
+// document's own RenderSettings and RenderMode live in widgets/render_settings.h; the app
+// translates them into these.)
 #include <glm/glm.hpp>
 
 #include <optional>
@@ -10,19 +12,19 @@
 
 namespace tfwb {
 
-enum class RenderMode {
+enum class FrameMode {
   Post,      // post-classification: interpolate s, then look up the TF (1D or 2D)
   Preint,    // pre-integrated slabs: (front s, back s[, mean g]) -> pre-integrated table
   Preclass,  // pre-classification: TF at the voxels, then interpolate RGBA (for comparison)
   Mip,       // maximum intensity projection m of s, premultiplied grey (m, m, m, m)
   Iso,       // shaded opaque iso-surface s = iso_value, found in slabs between slices
 };
-const char* mode_name(RenderMode mode);
-std::optional<RenderMode> parse_mode(const std::string& name);
+const char* mode_name(FrameMode mode);
+std::optional<FrameMode> parse_mode(const std::string& name);
 
 // Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
 // direction fixed relative to the camera (a head light from the upper left).
-struct Lighting {
+struct BlinnPhong {
   double ambient = 0.2;
   double diffuse = 0.6;
   double specular = 0.2;
@@ -30,8 +32,8 @@ struct Lighting {
   glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // x right, y up, z toward the viewer; normalized on use
 };
 
-struct RenderSettings {
-  RenderMode mode = RenderMode::Post;
+struct FrameSettings {
+  FrameMode mode = FrameMode::Post;
   bool shading = false;
   CameraSpec camera;
   int width = 256;
@@ -42,7 +44,7 @@ struct RenderSettings {
   int slice_count = 0;
   double iso_value = 0.5;                 // Iso: the surface s = iso_value (s in [0, 1])
   glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
-  Lighting lighting;
+  BlinnPhong lighting;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.
@@ -50,10 +52,10 @@ struct SceneNeeds {
   bool gradients = false;          // shading, 2D TF (g axis), iso normals
   bool preintegration_table = false;
 };
-SceneNeeds scene_needs(const RenderSettings& settings, bool tf_is_2d);
+SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
 
 // The slice spacing in mm for a box of `extent_mm`, voxels of `spacing_mm` and the camera of
 // `settings`. Throws std::invalid_argument for a slice rate or count that is not positive.
-double slice_spacing_mm(const RenderSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
+double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
 
 }  // namespace tfwb

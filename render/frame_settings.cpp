@@ -1,0 +1,49 @@
+#include "render/frame_settings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/slice_geometry.h"
+
+namespace tfwb {
+
+const char* mode_name(FrameMode mode) {
+  switch (mode) {
+    case FrameMode::Post: return "post";
+    case FrameMode::Preint: return "preint";
+    case FrameMode::Preclass: return "preclass";
+    case FrameMode::Mip: return "mip";
+    case FrameMode::Iso: return "iso";
+  }
+  return "?";
+}
+
+std::optional<FrameMode> parse_mode(const std::string& name) {
+  for (FrameMode m : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass, FrameMode::Mip, FrameMode::Iso})
+    if (name == mode_name(m)) return m;
+  return std::nullopt;
+}
+
+SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
+  SceneNeeds needs;
+  const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||
+                          settings.mode == FrameMode::Preclass;
+  needs.gradients = settings.mode == FrameMode::Iso || (classifies && (settings.shading || tf_is_2d));
+  needs.preintegration_table = settings.mode == FrameMode::Preint;
+  return needs;
+}
+
+double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  if (settings.slice_count > 0) {
+    const CameraFrame frame = make_camera_frame(settings.camera, extent_mm, settings.width, settings.height);
+    const glm::dvec2 range = box_depth_range(extent_mm, -frame.forward);
+    return (range.y - range.x) / settings.slice_count;
+  }
+  if (settings.slice_count < 0) throw std::invalid_argument("the slice count must be positive");
+  if (!(settings.slices_per_voxel > 0.0) || !std::isfinite(settings.slices_per_voxel))
+    throw std::invalid_argument("slices per voxel must be positive");
+  return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}) / settings.slices_per_voxel;
+}
+
+}  // namespace tfwb
