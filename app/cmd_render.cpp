@@ -1,0 +1,313 @@
+// tfwb render: one image of a volume with the slice renderer (or the CPU reference), written as
+// PNG (and PFM); --error-vs-reference measures it against the reference.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/progress.h"
+#include "app/volume_args.h"
+#include "classify/error.h"
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
+#include "classify/tf_builders.h"
+#include "classify/volume_analysis.h"
+#include "widgets/preset_json.h"
+#include "widgets/rasterize.h"
+#include "render/gl_context.h"
+#include "render/image_io.h"
+#include "render/reference_integrator.h"
+#include "render/slice_renderer.h"
+
+namespace tfwb::app {
+namespace {
+
+struct RenderArgs {
+  VolumeArgs volume;
+  std::string mode = "post";
+  bool shade = false;
+  double slices_per_voxel = 1.0;
+  int slices = 0;
+  std::string size = "512x512";
+  double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
+  std::string view;
+  double fov = 0.0;
+  std::string background = "0,0,0";
+  std::string output;
+  int bit_depth = 8;
+  std::string float_output;
+  bool reference = false;
+  bool error_vs_reference = false;
+  double iso = 0.5;
+  double reference_step = 1.0 / 16.0;
+  int frames = 5;
+  std::string tf = "default";
+  std::string preset;
+  std::set<std::string> given;  // options set on the command line (they override the preset's)
+};
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_w = 0, used_h = 0;
+    const int w = std::stoi(text.substr(0, x), &used_w), h = std::stoi(text.substr(x + 1), &used_h);
+    if (used_w != x || used_h != text.size() - x - 1 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+      throw std::invalid_argument(text);
+    return {w, h};
+  } catch (const std::logic_error&) {
+    throw Error("", "--size", "--size expects WIDTHxHEIGHT with both in 1..16384, got '" + text + "'");
+  }
+}
+
+Rgbf parse_background(const std::string& text) {
+  Rgbf c{};
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    std::stringstream one(item);
+    float v = -1.f;
+    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
+      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+    c[n++] = v;
+  }
+  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+  return c;
+}
+
+// `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
+// per voxel of the smallest spacing (until presets exist).
+TfTable1D ramp_tf(double l0_mm) {
+  TfTable1D tf;
+  tf.l0 = l0_mm;
+  tf.entries.resize(256);
+  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
+    const double s = static_cast<double>(i) / 255.0;
+    const double t = std::clamp((s - 0.3) / 0.7, 0.0, 1.0);
+    tf.entries[i].alpha = static_cast<float>(0.6 * t * t * t * t);
+    tf.entries[i].color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t),
+                           static_cast<float>(0.85 - 0.6 * t)};
+  }
+  return tf;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+FrameMode frame_mode(RenderMode mode) {
+  switch (mode) {
+    case RenderMode::post: return FrameMode::Post;
+    case RenderMode::preint: return FrameMode::Preint;
+    case RenderMode::preclass: return FrameMode::Preclass;
+    case RenderMode::mip: return FrameMode::Mip;
+    case RenderMode::iso: return FrameMode::Iso;
+  }
+  return FrameMode::Post;
+}
+
+// A document needs the 2D table when a 2D widget or the paint layer contributes.
+bool uses_gradient_axis(const TfDocument& doc) {
+  return !doc.paint.empty() ||
+         std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
+}
+
+void run_render(const RenderArgs& args) {
+  // A preset brings its TF, value window and render settings; options given on the command line
+  // win over the preset's settings.
+  RenderArgs a = args;
+  std::optional<Preset> preset;
+  if (!a.preset.empty()) {
+    preset = load_preset(a.preset);
+    const auto& r = preset->document.render;
+    const auto given = [&](const char* option) { return a.given.count(option) > 0; };
+    if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
+    if (!given("--shade")) a.shade = r.shading;
+    if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
+    if (!given("--iso")) a.iso = r.iso_value;
+    if (!given("--background")) {
+      std::ostringstream bg;
+      bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
+      a.background = bg.str();
+    }
+    if (r.lighting != Lighting::none)
+      std::cerr << "tfwb: note: " << a.preset << " asks for " << (r.lighting == Lighting::shadows ? "shadows" : "translucency")
+                << ", which tfwb render does not draw yet; rendering with local shading only\n";
+  }
+
+  FrameSettings settings;
+  const auto mode = parse_mode(a.mode);
+  if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
+  settings.mode = *mode;
+  settings.shading = a.shade;
+  if (preset) {
+    const auto& light = preset->document.render.light_direction;  // eye space, toward the light
+    settings.lighting.light_in_view = {light[0], light[1], light[2]};
+  }
+  std::tie(settings.width, settings.height) = parse_size(a.size);
+  if (!a.view.empty()) {
+    const auto v = axis_view(a.view);
+    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
+    settings.camera = *v;
+  } else {
+    settings.camera.azimuth_deg = a.azimuth;
+    settings.camera.elevation_deg = a.elevation;
+  }
+  if (!(a.zoom > 0.0)) throw Error("", "--zoom", "--zoom must be positive");
+  settings.camera.zoom = a.zoom;
+  if (a.fov != 0.0) {
+    if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");
+    settings.camera.projection = Projection::Perspective;
+    settings.camera.fov_deg = a.fov;
+  }
+  if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
+  if (!(a.slices_per_voxel > 0.0) || a.slices_per_voxel > 64.0)
+    throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
+  settings.slices_per_voxel = a.slices_per_voxel;
+  settings.slice_count = a.slices;
+  if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
+  settings.iso_value = a.iso;
+  if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
+    throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
+  const Rgbf background = parse_background(a.background);
+  if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
+
+  if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
+
+  VolumeAnalysis analysis(a.volume.load());
+  const Volume& volume = analysis.volume();
+  const ScalarField field = ScalarField::from_volume(
+      volume, preset && preset->document.window ? *preset->document.window : volume.default_window());
+  // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
+  // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
+  std::optional<TfTable1D> tf_1d;
+  std::optional<TfTable2D> tf_2d;
+  const double l0 = field.min_spacing_mm();
+  if (preset) {
+    const TfDocument& doc = preset->document;
+    if (uses_gradient_axis(doc))
+      tf_2d = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
+    else
+      tf_1d = rasterize_1d(doc, doc.resolution.entries_1d, l0);
+  } else if (a.tf == "ramp") {
+    tf_1d = ramp_tf(l0);
+  } else {
+    tf_2d = make_default_tf_2d();
+    tf_2d->l0 = l0;
+  }
+  SceneData scene{.volume = &field, .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr};
+
+  // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
+  const SceneNeeds needs = scene_needs(settings, tf_2d.has_value());
+  std::optional<GradientVolume> gradients;
+  if (needs.gradients) {
+    ProgressLine progress("gradients");
+    const GradientField& field_gradient = analysis.gradient(progress.callback());
+    const double g_max = analysis.gradient_max();
+    gradients = GradientVolume::from_field(field_gradient, g_max > 0.0 ? g_max : 1.0);
+    scene.gradients = &*gradients;
+  }
+  std::optional<PreintegrationTexture> table;
+  if (needs.preintegration_table) {
+    ProgressLine progress("pre-integration table");
+    const double length = slice_spacing_mm(settings, field.extent_mm(), field.spacing_mm);
+    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins))
+                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length));
+    scene.preintegration = &*table;
+  }
+
+  RgbaImage image;
+  std::optional<RgbaImage> reference;
+  if (a.reference || a.error_vs_reference) {
+    ProgressLine progress("reference integration");
+    const ReferenceOptions ref_options{.step_voxels = a.reference_step, .progress = progress.callback()};
+    reference = render_reference(scene, settings, ref_options);
+  }
+  double frame_ms = 0.0;
+  FrameInfo info;
+  if (!a.reference || a.error_vs_reference) {
+    const auto context = create_osmesa_context();
+    SliceRenderer renderer(*context);
+    load_scene(renderer, scene, settings);
+    info = renderer.draw(settings);  // first frame compiles the shader variant
+    renderer.finish();
+    std::vector<double> times;
+    if (a.error_vs_reference)
+      for (int i = 0; i < a.frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.draw(settings);
+        renderer.finish();
+        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      }
+    frame_ms = median(times);
+    if (!a.reference) image = renderer.read();
+  }
+  if (a.reference) image = *reference;
+
+  const RgbaImage shown = composite_over(image, background);
+  write_png(a.output, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
+  if (!a.float_output.empty()) write_pfm(a.float_output, shown);
+
+  std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
+            << (settings.shading ? " shaded" : "");
+  if (a.reference)
+    std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
+  else
+    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart\n";
+  if (a.error_vs_reference) {
+    const ImageError e = compare_images(image, *reference);
+    std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
+              << e.psnr_db << " dB\n"
+              << "GPU frame time: " << frame_ms << " ms (median of " << a.frames << " frames, glFinish)\n";
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Render an image with the slice renderer (or the CPU reference)");
+  args->volume.add_to(*cmd, false);
+  cmd->add_option("--mode", args->mode, "post | preint | preclass | mip | iso")->capture_default_str();
+  cmd->add_flag("--shade,!--no-shade", args->shade, "Blinn-Phong shading weighted by the surface scalar (or not)");
+  auto* rate = cmd->add_option("--slices-per-voxel", args->slices_per_voxel,
+                               "Slice spacing = smallest voxel spacing / r")->capture_default_str();
+  auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
+  rate->excludes(count);
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
+  auto* el = cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
+  cmd->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
+  auto* view = cmd->add_option("--view", args->view, "Axis view: +x -x +y -y +z -z (camera on that side)");
+  view->excludes(az)->excludes(el);
+  cmd->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
+  cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output PNG")->required();
+  cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  cmd->add_option("--float", args->float_output, "Also write the image as a float PFM");
+  cmd->add_flag("--reference", args->reference, "Render with the CPU reference integrator instead of OpenGL");
+  cmd->add_flag("--error-vs-reference", args->error_vs_reference,
+                "Print RMSE, max abs error and PSNR against the reference, and the GPU frame time");
+  cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
+  cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
+  auto* tf = cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
+  cmd->add_option("--preset", args->preset,
+                  "A tfwb preset: its TF, value window and render settings (options given here win)")
+      ->excludes(tf);
+  cmd->callback([args, cmd] {
+    for (const char* option : {"--mode", "--shade", "--slices-per-voxel", "--slices", "--iso", "--background"})
+      if (cmd->count(option) > 0) args->given.insert(option);
+    run_render(*args);
+  });
+}
+
+}  // namespace tfwb::app

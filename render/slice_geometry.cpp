@@ -1,0 +1,168 @@
+#include "render/slice_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace tfwb {
+namespace {
+
+std::array<glm::dvec3, 8> box_corners(const glm::dvec3& extent) {
+  const glm::dvec3 h = 0.5 * extent;
+  std::array<glm::dvec3, 8> c;
+  for (int i = 0; i < 8; ++i) c[i] = {(i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z};
+  return c;
+}
+
+// The 12 edges of the box as corner index pairs (corners differ in one bit).
+constexpr std::array<std::array<int, 2>, 12> kEdges{{{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                                      {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+
+}  // namespace
+
+glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis) {
+  // The box is centred at the origin, so the range is symmetric.
+  const double r = 0.5 * (std::abs(axis.x) * extent_mm.x + std::abs(axis.y) * extent_mm.y + std::abs(axis.z) * extent_mm.z);
+  return {-r, r};
+}
+
+std::vector<glm::dvec3> box_plane_polygon(const glm::dvec3& extent_mm, const glm::dvec3& axis, double depth) {
+  const auto corners = box_corners(extent_mm);
+  std::vector<glm::dvec3> points;
+  const double eps = 1e-12 * glm::length(extent_mm);
+  for (const auto& [a, b] : kEdges) {
+    const double da = glm::dot(corners[a], axis) - depth, db = glm::dot(corners[b], axis) - depth;
+    if ((da > 0 && db > 0) || (da < 0 && db < 0)) continue;
+    glm::dvec3 p;
+    if (da == db) continue;  // edge lies in the plane: its end points come from the other edges
+    p = corners[a] + (da / (da - db)) * (corners[b] - corners[a]);
+    const bool duplicate =
+        std::any_of(points.begin(), points.end(), [&](const glm::dvec3& q) { return glm::length(q - p) <= eps; });
+    if (!duplicate) points.push_back(p);
+  }
+  if (points.size() < 3) return {};
+  // Order the points by angle around their centroid, in a basis of the plane.
+  glm::dvec3 centre(0.0);
+  for (const auto& p : points) centre += p;
+  centre /= static_cast<double>(points.size());
+  const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
+  const glm::dvec3 v = glm::cross(axis, u);
+  std::sort(points.begin(), points.end(), [&](const glm::dvec3& p, const glm::dvec3& q) {
+    return std::atan2(glm::dot(p - centre, v), glm::dot(p - centre, u)) <
+           std::atan2(glm::dot(q - centre, v), glm::dot(q - centre, u));
+  });
+  return points;
+}
+
+SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm) {
+  if (!(spacing_mm > 0.0) || !std::isfinite(spacing_mm)) throw std::invalid_argument("slice spacing must be positive");
+  const glm::dvec2 range = box_depth_range(extent_mm, axis);
+  const double count = (range.y - range.x) / spacing_mm;
+  if (count > 100000.0) throw std::invalid_argument("more than 100000 slices; use a larger slice spacing");
+  SliceStack stack;
+  stack.axis = axis;
+  stack.spacing_mm = spacing_mm;
+  for (int k = 0;; ++k) {
+    const double d = range.x + (k + 0.5) * spacing_mm;
+    if (d >= range.y) break;
+    auto polygon = box_plane_polygon(extent_mm, axis, d);
+    if (polygon.empty()) continue;
+    stack.depths.push_back(d);
+    stack.polygons.push_back(std::move(polygon));
+  }
+  return stack;
+}
+
+namespace {
+
+// Convex hull of 2D points (Andrew's monotone chain), counter-clockwise, no repeated points.
+std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {
+  std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  auto cross = [](const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::vector<glm::dvec2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                           const SliceStack& stack, std::size_t k, double margin_mm) {
+  const glm::dvec3 axis = stack.axis;
+  const glm::dvec2 range = box_depth_range(extent_mm, axis);
+  const double d = stack.depths[k], half = 0.5 * stack.spacing_mm;
+  const double lo = k == 0 ? range.x : std::max(range.x, d - half);
+  const double hi = k + 1 == stack.depths.size() ? range.y : std::min(range.y, d + half);
+  // The cell's part of the box is a convex polyhedron: its vertices lie on the cuts at the
+  // cell's faces or are box corners inside the cell.
+  std::vector<glm::dvec3> points;
+  for (double cut : {lo, hi, d})
+    for (const auto& p : box_plane_polygon(extent_mm, axis, cut)) points.push_back(p);
+  for (const auto& c : box_corners(extent_mm)) {
+    const double dc = glm::dot(c, axis);
+    if (dc >= lo && dc <= hi) points.push_back(c);
+  }
+  if (points.empty()) return {};
+  // Project every point along its ray onto plane k.
+  const double eye_depth = glm::dot(frame.eye, axis);
+  const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
+  const glm::dvec3 v = glm::cross(axis, u);
+  const glm::dvec3 origin = d * axis;
+  std::vector<glm::dvec2> flat;
+  for (const auto& p : points) {
+    const double dp = glm::dot(p, axis);
+    const glm::dvec3 q = frame.projection == Projection::Orthographic
+                             ? p - (dp - d) * axis
+                             : frame.eye + (p - frame.eye) * ((d - eye_depth) / (dp - eye_depth));
+    flat.emplace_back(glm::dot(q - origin, u), glm::dot(q - origin, v));
+  }
+  const std::vector<glm::dvec2> hull = convex_hull(flat);
+  if (hull.size() < 3) return {};
+  // Grow the hull by margin_mm: move each vertex out along its corner's bisector far enough
+  // that every edge moves by at least the margin.
+  std::vector<glm::dvec3> out;
+  const std::size_t n = hull.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 a = hull[(i + n - 1) % n], b = hull[i], c = hull[(i + 1) % n];
+    const glm::dvec2 e0 = glm::normalize(b - a), e1 = glm::normalize(c - b);
+    const glm::dvec2 n0(e0.y, -e0.x), n1(e1.y, -e1.x);  // outward for a counter-clockwise hull
+    const glm::dvec2 bisector = glm::normalize(n0 + n1);
+    const double cos_half = std::max(glm::dot(bisector, n0), 0.05);
+    const glm::dvec2 q = b + bisector * (margin_mm / cos_half);
+    out.push_back(origin + q.x * u + q.y * v);
+  }
+  return out;
+}
+
+SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm) {
+  SliceStack stack = view_aligned_slices(extent_mm, -frame.forward, spacing_mm);
+  for (std::size_t k = 0; k < stack.depths.size(); ++k)
+    stack.polygons[k] = slab_cover_polygon(extent_mm, frame, stack, k, margin_mm);
+  return stack;
+}
+
+std::vector<float> slice_triangles(const SliceStack& stack) {
+  std::vector<float> out;
+  for (const auto& polygon : stack.polygons)
+    for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
+      for (const glm::dvec3* p : {&polygon[0], &polygon[i], &polygon[i + 1]})
+        for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>((*p)[c]));
+  return out;
+}
+
+}  // namespace tfwb

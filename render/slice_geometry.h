@@ -1,0 +1,48 @@
+#pragma once
+// View-aligned slice proxy geometry (seed ch. 5.4, 6.8): planes perpendicular to the viewing
+// axis at d_min + (k + 1/2) spacing, computed each frame, drawn back to front.
+//
+// Slice k stands for its depth cell [d_k - spacing/2, d_k + spacing/2] of the box (the back-most
+// cell reaches down to d_min, the front-most up to d_max), so the cells partition the box. The
+// polygon drawn for slice k is not only the plane's cut through the box but covers every ray
+// that passes through the box within that cell (plus a margin against rasterization rounding):
+// the fragment shader clips each fragment's slab to its ray's box interval and its cell, so
+// every ray's slabs tile its box interval exactly, at the silhouette too.
+#include <glm/glm.hpp>
+
+#include <vector>
+
+#include "render/camera.h"
+
+namespace tfwb {
+
+struct SliceStack {
+  glm::dvec3 axis{0.0, 0.0, 1.0};  // unit, pointing toward the viewer; depth d = dot(p, axis)
+  double spacing_mm = 1.0;
+  std::vector<double> depths;                       // back to front (increasing d)
+  std::vector<std::vector<glm::dvec3>> polygons;    // per depth: convex, vertices in order around it
+};
+
+// The box [-extent/2, extent/2] cut by the plane dot(p, axis) = depth: 3 to 6 vertices in order
+// around the polygon, or none when the plane misses the box.
+std::vector<glm::dvec3> box_plane_polygon(const glm::dvec3& extent_mm, const glm::dvec3& axis, double depth);
+
+// The box's depth range along `axis`: {d_min, d_max}.
+glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis);
+
+// All slices at d_min + (k + 1/2) spacing inside the box's depth range. Throws
+// std::invalid_argument for a spacing that is not positive or would give over 100000 slices.
+SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm);
+
+// The polygon for slice k of `stack` that covers, as seen from `frame`, the part of the box in
+// slice k's depth cell, grown by margin_mm in its plane. Empty when that part is empty.
+std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                           const SliceStack& stack, std::size_t k, double margin_mm);
+
+// view_aligned_slices with every polygon replaced by its slab_cover_polygon.
+SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm);
+
+// The stack as a triangle list (fans of each polygon, back to front), x y z per vertex.
+std::vector<float> slice_triangles(const SliceStack& stack);
+
+}  // namespace tfwb

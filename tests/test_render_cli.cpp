@@ -1,0 +1,128 @@
+// `tfwb render`: files written, the error report, and clear failures for bad options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "render/image_io.h"
+#include "support/test_support.h"
+
+namespace tfwb {
+namespace {
+
+// The number after `label` in `text` (like "RMSE 1.2e-4,"), if any. (No std::regex: GCC 12 warns
+// inside it under the sanitizers.)
+std::optional<double> number_after(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return std::nullopt;
+  try {
+    return std::stod(text.substr(at + label.size()));
+  } catch (const std::logic_error&) {
+    return std::nullopt;
+  }
+}
+
+std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
+
+TEST(RenderCli, WritesPngAndPfmOfTheSameImage) {
+  test::TempDir dir;
+  const auto r = test::run_command(render_cmd("--size 40x30 --slices-per-voxel 2 -o " + (dir / "a.png").string() +
+                                              " --float " + (dir / "a.pfm").string() + " --background 0.1,0.2,0.3"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const RgbaImage png = read_png(dir / "a.png"), pfm = read_pfm(dir / "a.pfm");
+  ASSERT_EQ(png.width, 40);
+  ASSERT_EQ(png.height, 30);
+  EXPECT_LE(compare_images(png, pfm).max_abs, 0.5 / 255.0 + 1e-6);
+  // The corner shows the background; the centre shows the sphere.
+  EXPECT_NEAR(pfm.at(0, 0)[2], 0.3f, 1e-6);
+  EXPECT_GT(std::abs(pfm.at(20, 15)[0] - 0.1f), 0.05f);
+}
+
+TEST(RenderCli, ReportsTheErrorAgainstTheReference) {
+  test::TempDir dir;
+  const auto r = test::run_command(render_cmd("--size 32x32 --frames 2 --error-vs-reference -o " + (dir / "a.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rmse = number_after(r.output, "RMSE "), max_abs = number_after(r.output, "max abs "),
+             psnr = number_after(r.output, "PSNR ");
+  ASSERT_TRUE(rmse && max_abs && psnr) << r.output;
+  EXPECT_GT(*rmse, 0.0);
+  EXPECT_LT(*rmse, 5e-3);
+  EXPECT_GE(*max_abs, *rmse);
+  EXPECT_NEAR(*psnr, 20.0 * std::log10(1.0 / *rmse), 0.01);
+  EXPECT_NE(r.output.find("GPU frame time"), std::string::npos);
+}
+
+TEST(RenderCli, ReferenceImageMatchesTheGlImageClosely) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_command(render_cmd("--size 32x32 --view -y --slices-per-voxel 4 --mode mip --float " +
+                                         (dir / "gl.pfm").string() + " -o " + (dir / "gl.png").string()))
+                .exit_code,
+            0);
+  const auto r = test::run_command(render_cmd("--size 32x32 --view -y --mode mip --reference --float " +
+                                              (dir / "ref.pfm").string() + " -o " + (dir / "ref.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LT(compare_images(read_pfm(dir / "gl.pfm"), read_pfm(dir / "ref.pfm")).rmse, 2e-3);
+}
+
+// Every mode with the data it needs computed by the command (gradients, tables), against the
+// reference: shaded default 2D TF, iso, preint with the 2D and the 1D TF.
+TEST(RenderCli, EveryModeRendersCloseToItsReference) {
+  test::TempDir dir;
+  // Measured 1.3e-4, 1.3e-4, 1.4e-4, 2.1e-4 and (pre-classification error) 1.2e-3.
+  const std::pair<const char*, double> cases[] = {
+      {"--mode post --shade", 5e-4},       {"--mode iso --iso 0.6", 5e-4}, {"--mode preint", 5e-4},
+      {"--mode preint --tf ramp --shade", 5e-4}, {"--mode preclass --tf ramp", 3e-3}};
+  for (const auto& [options, bound] : cases) {
+    const auto r = test::run_command(render_cmd(std::string("--size 32x32 --frames 1 --error-vs-reference ") + options +
+                                                " -o " + (dir / "a.png").string()));
+    ASSERT_EQ(r.exit_code, 0) << options << ": " << r.output;
+    const auto rmse = number_after(r.output, "RMSE ");
+    ASSERT_TRUE(rmse) << r.output;
+    EXPECT_LT(*rmse, bound) << options;
+    EXPECT_GT(read_png(dir / "a.png").at(16, 16)[0], 0.02f) << options << ": the centre shows something";
+  }
+}
+
+TEST(RenderCli, PresetBringsItsTfWindowAndSettingsAndOptionsWin) {
+  TFWB_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const std::string engine = (test::shared_data_dir() / "engine" / "engine.nii.gz").string();
+  const std::string preset = std::string(TFWB_SOURCE_DIR) + "/presets/engine_block.json";
+  const std::string common = test::tfwb_exe() + " render " + engine + " --preset " + preset + " --size 48x48 -o " +
+                             (dir / "a.png").string();
+  // The preset asks for shaded preint at 2 slices per voxel (0.5 mm for 1 mm voxels).
+  const auto own = test::run_command(common + " 2>&1");
+  ASSERT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_NE(own.output.find("preint shaded"), std::string::npos) << own.output;
+  EXPECT_NE(own.output.find("0.5 mm apart"), std::string::npos) << own.output;
+  EXPECT_GT(read_png(dir / "a.png").at(24, 24)[0], 0.05f);
+  const auto overridden = test::run_command(common + " --mode post --no-shade --slices-per-voxel 1 2>&1");
+  ASSERT_EQ(overridden.exit_code, 0) << overridden.output;
+  EXPECT_NE(overridden.output.find("post,"), std::string::npos) << overridden.output;
+  EXPECT_NE(overridden.output.find("1 mm apart"), std::string::npos) << overridden.output;
+  // A missing preset is named.
+  const auto missing = test::run_command(test::tfwb_exe() + " render " + engine + " --preset " + (dir / "no.json").string() +
+                                         " -o " + (dir / "b.png").string() + " 2>&1");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("no.json"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+}
+
+TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
+  test::TempDir dir;
+  const std::string out = " -o " + (dir / "a.png").string();
+  for (const std::string bad : {"--size 0x10", "--size 64", "--mode dvr", "--view +w", "--background 1,2,3",
+                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0", "--tf rainbow"}) {
+    const auto r = test::run_command(render_cmd(bad + out));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << bad << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.png")) << bad;
+  }
+  const auto missing = test::run_command(test::tfwb_exe() + " render " + (dir / "none.nrrd").string() + out + " 2>&1");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("none.nrrd"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace tfwb
