@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds Release, and runs the main job on the built-in default volume
-# (synthetic:phantom): its info, and its 1D and 2D histograms written into out/.
+# (synthetic:phantom): its info, its 1D and 2D histograms and a headless (OSMesa) rendering,
+# all written into out/.
 #   ./run.sh [VOLUME]
 set -euo pipefail
 source "$(dirname "$0")/scripts/setup.sh"
@@ -14,4 +15,5 @@ mkdir -p "$out"
 "$tfwb" info "$volume"
 "$tfwb" histogram "$volume" -o "$out/histogram_1d.png" --csv "$out/histogram_1d.csv"
 "$tfwb" histogram "$volume" --2d -o "$out/histogram_2d.png" --csv "$out/histogram_2d.csv"
-echo "wrote $out/histogram_1d.png and $out/histogram_2d.png (and their CSV counts)"
+"$tfwb" render "$volume" --mode preint --shade --size 512x512 -o "$out/render.png"
+echo "wrote $out/histogram_1d.png, $out/histogram_2d.png (and their CSV counts) and $out/render.png"
