@@ -103,8 +103,9 @@ void swap_byte_order(std::span<std::byte> data, std::size_t element_size) {
 void write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> data) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
   std::random_device rd;
-  const std::filesystem::path temp =
-      folder / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  std::string temp_name(".");  // appended, not concatenated: GCC 12 warns falsely on "." + string
+  temp_name.append(path.filename().string()).append(".tmp").append(std::to_string(rd()));
+  const std::filesystem::path temp = folder / temp_name;
   {
     std::FILE* f = std::fopen(temp.c_str(), "wb");
     if (!f) throw Error(path.string(), "", std::string("cannot write: ") + std::strerror(errno));
