@@ -51,20 +51,24 @@ constexpr std::array<std::array<float, 3>, 17> kViridis{{
 
 }  // namespace
 
-TfTable1D opacity_corrected(const TfTable1D& table, double step_length, bool correct_indirect) {
+namespace {
+// Both table kinds: every entry corrected from l0 to the step; the step becomes the new l0.
+template <class Table>
+Table opacity_corrected_table(const Table& table, double step_length, bool correct_indirect) {
   check_step(step_length);
-  TfTable1D out = table;
+  Table out = table;
   correct_entries(out.entries, table.l0, step_length, correct_indirect);
   out.l0 = step_length;
   return out;
 }
+}  // namespace
+
+TfTable1D opacity_corrected(const TfTable1D& table, double step_length, bool correct_indirect) {
+  return opacity_corrected_table(table, step_length, correct_indirect);
+}
 
 TfTable2D opacity_corrected(const TfTable2D& table, double step_length, bool correct_indirect) {
-  check_step(step_length);
-  TfTable2D out = table;
-  correct_entries(out.entries, table.l0, step_length, correct_indirect);
-  out.l0 = step_length;
-  return out;
+  return opacity_corrected_table(table, step_length, correct_indirect);
 }
 
 std::array<float, 3> perceptual_color(double t) {
