@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds Release, and runs the main job on the built-in default volume
-# (synthetic:phantom): its info, its 1D and 2D histograms and a headless (OSMesa) rendering,
-# all written into out/.
+# (synthetic:phantom): its info, its 1D and 2D histograms and a headless (OSMesa) rendering
+# with its default preset (presets/phantom_head.json), all written into out/.
 #   ./run.sh [VOLUME]
 set -euo pipefail
 source "$(dirname "$0")/scripts/setup.sh"
@@ -15,5 +15,9 @@ mkdir -p "$out"
 "$tfwb" info "$volume"
 "$tfwb" histogram "$volume" -o "$out/histogram_1d.png" --csv "$out/histogram_1d.csv"
 "$tfwb" histogram "$volume" --2d -o "$out/histogram_2d.png" --csv "$out/histogram_2d.csv"
-"$tfwb" render "$volume" --mode preint --shade --size 512x512 -o "$out/render.png"
+if [ "$volume" = synthetic:phantom ]; then
+  "$tfwb" render "$volume" --preset "$TFWB_ROOT/presets/phantom_head.json" --zoom 1.6 --size 512x512 -o "$out/render.png"
+else
+  "$tfwb" render "$volume" --mode preint --shade --size 512x512 -o "$out/render.png"
+fi
 echo "wrote $out/histogram_1d.png, $out/histogram_2d.png (and their CSV counts) and $out/render.png"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "classify/volume_analysis.h"
@@ -26,7 +27,7 @@ struct Check {
 
 struct Case {
   const char* preset;
-  const char* volume;  // under the shared data folder
+  const char* volume;  // under the shared data folder, or a synthetic volume
   std::vector<Check> checks;
 };
 
@@ -35,7 +36,9 @@ constexpr double kLowG = 0.1;  // material interiors: g below this
 void check_case(const Case& c) {
   SCOPED_TRACE(c.preset);
   const Preset p = load_preset(std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / c.preset);
-  VolumeAnalysis analysis(load_volume((test::shared_data_dir() / c.volume).string()));
+  const std::string volume = c.volume;
+  VolumeAnalysis analysis(
+      load_volume(volume.starts_with("synthetic:") ? volume : (test::shared_data_dir() / volume).string()));
   Histogram2DParams params;
   params.value_bins = 256;
   params.gradient_bins = 128;
@@ -67,6 +70,17 @@ TEST(ShippedPresetsOnTheirData, CtHeadBoneAndSkin) {
                {"soft-tissue interior", 0.55, 0.7, 0.0, kLowG, 0.0, 0.02},
                {"bone interior", 0.85, 1.0, 0.0, kLowG, 0.5, 1.0},
                {"air/tissue boundary (skin)", 0.22, 0.42, 0.2, 1.0, 0.2, 0.5}}});
+}
+
+TEST(ShippedPresetsOnTheirData, PhantomHead) {
+  check_case({"phantom_head.json",
+              "synthetic:phantom",
+              {{"air", 0.0, 0.02, 0.0, kLowG, 0.0, 0.0},
+               {"soft-tissue interior", 0.5, 0.54, 0.0, kLowG, 0.0, 0.01},
+               {"vessel interior", 0.63, 0.67, 0.0, kLowG, 0.4, 0.7},
+               {"bone interior", 0.97, 1.0, 0.0, kLowG, 0.0, 0.01},
+               {"air/tissue boundary (skin)", 0.2, 0.35, 0.2, 1.0, 0.05, 0.12},
+               {"tissue/bone boundary (skull)", 0.7, 0.82, 0.2, 1.0, 0.15, 0.35}}});
 }
 
 TEST(ShippedPresetsOnTheirData, EngineBlock) {
