@@ -286,7 +286,7 @@ void add_render_command(CLI::App& app) {
   auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
   auto* el = cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
   cmd->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
-  auto* view = cmd->add_option("--view", args->view, "Axis view: +x -x +y -y +z -z (camera on that side)");
+  auto* view = cmd->add_option("--view", args->view, "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");
   view->excludes(az)->excludes(el);
   cmd->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();

@@ -5,55 +5,87 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace tfwb {
 
 std::optional<CameraSpec> axis_view(const std::string& name) {
+  if (name.size() != 2 || (name[0] != '+' && name[0] != '-') || name[1] < 'x' || name[1] > 'z') return std::nullopt;
   CameraSpec spec;
-  spec.azimuth_deg = 0.0;
-  spec.elevation_deg = 0.0;
-  if (name == "+x") return spec;
-  if (name == "-x") spec.azimuth_deg = 180.0;
-  else if (name == "+y") spec.azimuth_deg = 90.0;
-  else if (name == "-y") spec.azimuth_deg = -90.0;
-  else if (name == "+z") spec.elevation_deg = 90.0;
-  else if (name == "-z") spec.elevation_deg = -90.0;
-  else return std::nullopt;
+  spec.axis = AxisView{.axis = name[1] - 'x', .sign = name[0] == '+' ? 1 : -1};
   return spec;
 }
 
-CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, int width, int height) {
+namespace {
+
+glm::dvec3 unit_axis(int axis, double sign) {
+  glm::dvec3 v(0.0);
+  v[axis] = sign;
+  return v;
+}
+
+// Forward and up of an axis view, as camera.h's table says (up = -down).
+std::pair<glm::dvec3, glm::dvec3> axis_view_directions(const AxisView& view) {
+  const glm::dvec3 forward = unit_axis(view.axis, view.sign);
+  if (view.axis != 2) return {forward, glm::dvec3(0.0, 0.0, 1.0)};
+  return {forward, glm::dvec3(0.0, -view.sign, 0.0)};
+}
+
+}  // namespace
+
+CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, const glm::dvec3& voxel_spacing_mm,
+                              int width, int height) {
   if (!(spec.zoom > 0.0) || !std::isfinite(spec.zoom)) throw std::invalid_argument("zoom must be positive");
   if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
   if (spec.projection == Projection::Perspective && !(spec.fov_deg > 0.0 && spec.fov_deg < 170.0))
     throw std::invalid_argument("perspective field of view must be in (0, 170) degrees");
   const double deg = std::numbers::pi / 180.0;
-  const double a = spec.azimuth_deg * deg, e = spec.elevation_deg * deg;
-  const glm::dvec3 to_eye(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
-  const glm::dvec3 up_hint = std::abs(to_eye.z) > 0.999 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
 
   CameraFrame f;
   f.projection = spec.projection;
   f.width = width;
   f.height = height;
-  f.forward = -glm::normalize(to_eye);
-  f.right = glm::normalize(glm::cross(f.forward, up_hint));
+  if (spec.axis) {
+    std::tie(f.forward, f.up) = axis_view_directions(*spec.axis);
+  } else {
+    const double a = spec.azimuth_deg * deg, e = spec.elevation_deg * deg;
+    const glm::dvec3 to_eye(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    const glm::dvec3 up_hint = std::abs(to_eye.z) > 0.999 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+    f.forward = -glm::normalize(to_eye);
+    f.up = up_hint;
+  }
+  f.right = glm::normalize(glm::cross(f.forward, f.up));
   f.up = glm::cross(f.right, f.forward);
 
   const double radius = 0.5 * glm::length(box_extent_mm);  // bounding sphere of the box
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  // Half extent of the smaller image side; the larger one follows the aspect ratio.
-  double half_small = 0.0, eye_distance = 0.0;
+  double eye_distance = 0.0;
   if (spec.projection == Projection::Orthographic) {
-    half_small = radius / spec.zoom;
     eye_distance = 2.0 * radius;
+    if (spec.axis) {
+      // The face's extent along the image axes; its size in voxels decides whether pixels sit
+      // on voxel centres (then they take the voxels' shape) or the face is fitted.
+      const double face_w = std::abs(glm::dot(box_extent_mm, f.right)), face_h = std::abs(glm::dot(box_extent_mm, f.up));
+      const double voxels_w = face_w / std::abs(glm::dot(voxel_spacing_mm, f.right));
+      const double voxels_h = face_h / std::abs(glm::dot(voxel_spacing_mm, f.up));
+      const bool on_voxels = std::abs(voxels_w - width) < 1e-6 * width && std::abs(voxels_h - height) < 1e-6 * height;
+      const double pixel_w = on_voxels ? face_w / width : std::max(face_w / width, face_h / height);
+      const double pixel_h = on_voxels ? face_h / height : pixel_w;
+      f.half_width = 0.5 * pixel_w * width / spec.zoom;
+      f.half_height = 0.5 * pixel_h * height / spec.zoom;
+    } else {
+      f.half_width = aspect >= 1.0 ? radius * aspect / spec.zoom : radius / spec.zoom;
+      f.half_height = aspect >= 1.0 ? radius / spec.zoom : radius / (aspect * spec.zoom);
+    }
   } else {
+    // Half extent of the smaller image side as a tangent; the larger one follows the aspect.
     const double half_angle = 0.5 * spec.fov_deg * deg;
-    half_small = std::tan(half_angle) / spec.zoom;
+    const double half_small = std::tan(half_angle) / spec.zoom;
     eye_distance = radius / std::sin(half_angle);  // the sphere touches the cone at zoom 1
+    f.half_width = aspect >= 1.0 ? half_small * aspect : half_small;
+    f.half_height = aspect >= 1.0 ? half_small : half_small / aspect;
   }
-  f.half_width = aspect >= 1.0 ? half_small * aspect : half_small;
-  f.half_height = aspect >= 1.0 ? half_small : half_small / aspect;
   f.eye = -f.forward * eye_distance;
   f.near_mm = std::max(eye_distance - 1.01 * radius, 1e-3 * radius);
   f.far_mm = eye_distance + 1.01 * radius;

@@ -3,9 +3,22 @@
 // volume's box centre, looks at it, and frames the box's bounding sphere. World space is the
 // volume's physical space in mm with the box centred at the origin.
 //
-// Direction to the eye: (cos E cos A, cos E sin A, sin E) for azimuth A and elevation E; the
-// image's up is world +z (world +y when looking along z). Zoom 1 fits the bounding sphere into
-// the smaller image side; zoom Z magnifies Z times.
+// Orbit: the direction to the eye is (cos E cos A, cos E sin A, sin E) for azimuth A and
+// elevation E; the image's up is world +z (world +y when looking along z). Zoom 1 fits the
+// bounding sphere into the smaller image side; zoom Z magnifies Z times.
+//
+// Axis views (ParaView's "+X".."-Z"): the view direction is the axis, the image axes are fixed
+// (table below), and zoom 1 fits the box's face with square pixels. When the image has as many
+// pixels as the face has voxels, pixel (i, j) is the ray through the voxel centres of the face's
+// row i, column j (non-square pixels if the face's two spacings differ): with `+z` and a size of
+// x dims by y dims, pixel (i, j) is the ray through voxel centres (i, j, *), entering at z = 0.
+//   view  looks along  image right  image down
+//   +x    +x           -y           -z
+//   -x    -x           +y           -z
+//   +y    +y           +x           -z
+//   -y    -y           -x           -z
+//   +z    +z           +x           +y
+//   -z    -z           +x           -y
 #include <glm/glm.hpp>
 
 #include <optional>
@@ -15,16 +28,24 @@ namespace tfwb {
 
 enum class Projection { Orthographic, Perspective };
 
+// An axis view: looking along +axis (sign > 0) or -axis.
+struct AxisView {
+  int axis = 2;  // 0 x, 1 y, 2 z
+  int sign = 1;  // +1 or -1
+  bool operator==(const AxisView&) const = default;
+};
+
 struct CameraSpec {
   double azimuth_deg = 30.0;
   double elevation_deg = 20.0;
   double zoom = 1.0;
   Projection projection = Projection::Orthographic;
   double fov_deg = 30.0;  // perspective: full opening angle across the smaller image side
+  std::optional<AxisView> axis = std::nullopt;  // when set, azimuth and elevation are not used
 };
 
-// "+x" "-x" "+y" "-y" "+z" "-z": the camera on that side of the volume looking at its centre
-// ("+x" is azimuth 0, elevation 0). Empty for anything else.
+// "+x" "-x" "+y" "-y" "+z" "-z": the axis view looking along that direction (orthographic,
+// zoom 1). Empty for anything else.
 std::optional<CameraSpec> axis_view(const std::string& name);
 
 struct Ray {
@@ -54,8 +75,10 @@ struct CameraFrame {
   Ray ray(double x, double y) const;
 };
 
-// Throws std::invalid_argument for a zoom that is not positive, a field of view outside
-// (0, 170) degrees, or a size that is not positive.
-CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, int width, int height);
+// The frame for a box of `box_extent_mm` made of voxels of `voxel_spacing_mm` (axis views need
+// it to put pixels on voxel centres). Throws std::invalid_argument for a zoom that is not
+// positive, a field of view outside (0, 170) degrees, or a size that is not positive.
+CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, const glm::dvec3& voxel_spacing_mm,
+                              int width, int height);
 
 }  // namespace tfwb

@@ -36,7 +36,7 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
 
 double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
   if (settings.slice_count > 0) {
-    const CameraFrame frame = make_camera_frame(settings.camera, extent_mm, settings.width, settings.height);
+    const CameraFrame frame = make_camera_frame(settings.camera, extent_mm, spacing_mm, settings.width, settings.height);
     const glm::dvec2 range = box_depth_range(extent_mm, -frame.forward);
     return (range.y - range.x) / settings.slice_count;
   }

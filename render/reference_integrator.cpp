@@ -59,7 +59,7 @@ struct Integrator {
     if (use_gradient && !scene.gradients) throw std::invalid_argument("reference: this mode needs gradients");
     if (!(options.step_voxels > 0.0)) throw std::invalid_argument("reference: the step must be positive");
     extent = scene.volume->extent_mm();
-    frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
+    frame = make_camera_frame(settings.camera, extent, scene.volume->spacing_mm, settings.width, settings.height);
     light = light_direction(frame, settings.lighting);
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
     preclassified = mode == FrameMode::Preclass && options.integrate_preclassified;

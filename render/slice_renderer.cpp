@@ -202,7 +202,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
 
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
-  const CameraFrame frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
+  const CameraFrame frame = make_camera_frame(settings.camera, extent, m.spacing_mm, settings.width, settings.height);
   const double spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");

@@ -23,6 +23,7 @@ TEST(ReferenceIntegrator, HomogeneousSlabHasAnalyticOpacity) {
   const TfTable1D tf = test::constant_tf(0.05f, {1.f, 0.5f, 0.25f});
   FrameSettings s = small_settings(33);
   s.camera = *axis_view("+z");
+  s.camera.zoom = 0.5;  // the box's face covers the middle half of the image
   const RgbaImage image = render_reference({.volume = &field, .tf_1d = &tf}, s);
   const double expected = 1.0 - std::pow(0.95, 32.0);  // 16 voxels of 2 mm, alpha per 1 mm
   const Rgbaf c = image.at(16, 16);
@@ -36,11 +37,11 @@ TEST(ReferenceIntegrator, PerspectiveRaysIntegrateTheirTrueLength) {
   const ScalarField field = test::homogeneous_field({20, 20, 20}, 0.5);
   const TfTable1D tf = test::constant_tf(0.04f, {1.f, 1.f, 1.f});
   FrameSettings s = small_settings(40);
-  s.camera = *axis_view("-z");
+  s.camera = *axis_view("+z");  // the eye on the -z side
   s.camera.projection = Projection::Perspective;
   s.camera.fov_deg = 50.0;
   const RgbaImage image = render_reference({.volume = &field, .tf_1d = &tf}, s);
-  const CameraFrame frame = make_camera_frame(s.camera, field.extent_mm(), 40, 40);
+  const CameraFrame frame = make_camera_frame(s.camera, field.extent_mm(), glm::dvec3(1.0), 40, 40);
   const double tau = -std::log(0.96);
   const Ray ray = frame.ray(17.5, 23.5);
   const double t_front = (-10.0 - ray.origin.z) / ray.direction.z, t_back = (10.0 - ray.origin.z) / ray.direction.z;
@@ -104,7 +105,7 @@ TEST(ReferenceIntegrator, IsoSurfaceOfTheBlobIsASphereOfTheRightRadius) {
   s.iso_value = 0.5;  // exp(-r^2 / (2 sigma^2)) = 1/2 at r = sigma sqrt(2 ln 2) in p units
   s.camera = *axis_view("+x");
   const RgbaImage image = render_reference({.volume = &field, .gradients = &gradients}, s);
-  const CameraFrame frame = make_camera_frame(s.camera, field.extent_mm(), 64, 64);
+  const CameraFrame frame = make_camera_frame(s.camera, field.extent_mm(), glm::dvec3(1.0), 64, 64);
   const double radius_mm = 0.35 * std::sqrt(2.0 * std::log(2.0)) * 24.0;  // p = 1 is 24 mm
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {

@@ -75,7 +75,7 @@ TEST(SliceGeometry, SliceVolumeMatchesTheBoxForAnyAxis) {
 // cover polygon containing the ray's point on that slice's plane (so a fragment exists there).
 void expect_cover_polygons_cover_every_ray(const CameraSpec& spec) {
   const glm::dvec3 extent(24.0, 16.0, 20.0);
-  const CameraFrame frame = make_camera_frame(spec, extent, 48, 48);
+  const CameraFrame frame = make_camera_frame(spec, extent, glm::dvec3(1.0), 48, 48);
   const double spacing = 0.7;
   const SliceStack stack = covering_slices(extent, frame, spacing, 0.0);
   const glm::dvec3 axis = stack.axis;
@@ -120,18 +120,49 @@ TEST(SliceGeometry, CoverPolygonsCoverEveryRayOfTheirCellPerspective) {
       CameraSpec{.azimuth_deg = -61.0, .elevation_deg = 12.0, .zoom = 1.2, .projection = Projection::Perspective, .fov_deg = 50.0});
 }
 
-TEST(Camera, AxisViewsLookAtTheCentreFromTheirSide) {
+TEST(Camera, AxisViewsLookAlongTheirAxisWithFixedImageAxes) {
   const glm::dvec3 extent(10.0, 10.0, 10.0);
-  const CameraFrame px = make_camera_frame(*axis_view("+x"), extent, 64, 64);
-  EXPECT_NEAR(px.forward.x, -1.0, 1e-12);
-  EXPECT_NEAR(px.up.z, 1.0, 1e-12);
-  const CameraFrame pz = make_camera_frame(*axis_view("+z"), extent, 64, 64);
-  EXPECT_NEAR(pz.forward.z, -1.0, 1e-12);
-  EXPECT_NEAR(pz.up.y, 1.0, 1e-9);
-  EXPECT_NEAR(pz.right.x, 1.0, 1e-9);
-  const CameraFrame my = make_camera_frame(*axis_view("-y"), extent, 64, 64);
-  EXPECT_NEAR(my.forward.y, 1.0, 1e-12);
+  struct Expected {
+    const char* name;
+    glm::dvec3 forward, right, down;
+  };
+  for (const Expected& e : {Expected{"+x", {1, 0, 0}, {0, -1, 0}, {0, 0, -1}}, Expected{"-x", {-1, 0, 0}, {0, 1, 0}, {0, 0, -1}},
+                            Expected{"+y", {0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, Expected{"-y", {0, -1, 0}, {-1, 0, 0}, {0, 0, -1}},
+                            Expected{"+z", {0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, Expected{"-z", {0, 0, -1}, {1, 0, 0}, {0, -1, 0}}}) {
+    SCOPED_TRACE(e.name);
+    const CameraFrame f = make_camera_frame(*axis_view(e.name), extent, glm::dvec3(1.0), 64, 64);
+    EXPECT_LT(glm::length(f.forward - e.forward), 1e-12);
+    EXPECT_LT(glm::length(f.right - e.right), 1e-12);
+    EXPECT_LT(glm::length(-f.up - e.down), 1e-12);
+    EXPECT_LT(glm::dot(f.eye, f.forward), 0.0) << "the eye is in front of the box";
+  }
   EXPECT_FALSE(axis_view("x").has_value());
+  EXPECT_FALSE(axis_view("+w").has_value());
+  EXPECT_FALSE(axis_view("+x ").has_value());
+}
+
+// --view +z with the image as large as the face in voxels: pixel (i, j) is the ray through voxel
+// centres (i, j, *), entering the box at z = 0 (voxel centres at (i + 1/2) spacing in box
+// coordinates, the box centred at the origin), also for anisotropic spacing.
+TEST(Camera, AxisViewPixelsAreRaysThroughVoxelCentres) {
+  const glm::dvec3 spacing(0.7, 1.3, 2.0);
+  const int nx = 12, ny = 9, nz = 5;
+  const glm::dvec3 extent = glm::dvec3(nx, ny, nz) * spacing;
+  const CameraFrame f = make_camera_frame(*axis_view("+z"), extent, spacing, nx, ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Ray r = f.ray(i + 0.5, j + 0.5);
+      const double t = (-0.5 * extent.z - r.origin.z) / r.direction.z;  // where it enters at z = 0
+      const glm::dvec3 hit = r.origin + t * r.direction + 0.5 * extent;  // box coordinates
+      EXPECT_NEAR(hit.x, (i + 0.5) * spacing.x, 1e-12);
+      EXPECT_NEAR(hit.y, (j + 0.5) * spacing.y, 1e-12);
+      EXPECT_NEAR(hit.z, 0.0, 1e-12);
+      EXPECT_GT(t, 0.0);
+    }
+  // Any other size fits the face with square pixels, centred.
+  const CameraFrame fitted = make_camera_frame(*axis_view("+z"), extent, spacing, 64, 64);
+  EXPECT_NEAR(fitted.half_width, fitted.half_height, 1e-12);
+  EXPECT_NEAR(fitted.half_height, 0.5 * std::max(extent.x, extent.y), 1e-12);
 }
 
 TEST(Camera, RaysMatchTheGlMatrices) {
@@ -141,7 +172,7 @@ TEST(Camera, RaysMatchTheGlMatrices) {
     CameraSpec spec;
     spec.projection = proj;
     spec.zoom = 1.7;
-    const CameraFrame f = make_camera_frame(spec, {30.0, 20.0, 10.0}, 80, 50);
+    const CameraFrame f = make_camera_frame(spec, {30.0, 20.0, 10.0}, glm::dvec3(1.0), 80, 50);
     const glm::dmat4 m = f.projection_matrix() * f.view();
     for (const auto& [x, y] : {std::pair{0.5, 0.5}, {79.5, 10.5}, {40.0, 25.0}, {12.5, 49.5}}) {
       const Ray r = f.ray(x, y);
@@ -156,17 +187,17 @@ TEST(Camera, RaysMatchTheGlMatrices) {
 TEST(Camera, ZoomOneFramesTheBoundingSphere) {
   const glm::dvec3 extent(10.0, 20.0, 30.0);
   const double radius = 0.5 * glm::length(extent);
-  const CameraFrame ortho = make_camera_frame(CameraSpec{}, extent, 100, 50);
+  const CameraFrame ortho = make_camera_frame(CameraSpec{}, extent, glm::dvec3(1.0), 100, 50);
   EXPECT_NEAR(ortho.half_height, radius, 1e-12);
   EXPECT_NEAR(ortho.half_width, 2.0 * radius, 1e-12);
   CameraSpec spec;
   spec.projection = Projection::Perspective;
   spec.fov_deg = 40.0;
-  const CameraFrame persp = make_camera_frame(spec, extent, 50, 100);
+  const CameraFrame persp = make_camera_frame(spec, extent, glm::dvec3(1.0), 50, 100);
   // The eye sits where the sphere touches the 40 degree cone, outside the box.
   EXPECT_NEAR(glm::length(persp.eye), radius / std::sin(20.0 * std::numbers::pi / 180.0), 1e-9);
   EXPECT_GT(persp.near_mm, 0.0);
-  EXPECT_THROW(make_camera_frame(CameraSpec{.zoom = 0.0}, extent, 10, 10), std::invalid_argument);
+  EXPECT_THROW(make_camera_frame(CameraSpec{.zoom = 0.0}, extent, glm::dvec3(1.0), 10, 10), std::invalid_argument);
 }
 
 TEST(FrameSettings, SliceSpacingFromRateOrCount) {

@@ -108,12 +108,12 @@ TEST_F(SliceRendererTest, PerspectiveCorrectsEveryRaysStepLength) {
   const TfTable1D tf = test::constant_tf(0.02f, {1.f, 1.f, 1.f});
   SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
-  FrameSettings settings = axis_settings("+z", 96);
+  FrameSettings settings = axis_settings("-z", 96);
   settings.camera.projection = Projection::Perspective;
   settings.camera.fov_deg = 60.0;
   settings.camera.zoom = 1.0;
   const RgbaImage image = renderer.render(settings);
-  const CameraFrame frame = make_camera_frame(settings.camera, field.extent_mm(), 96, 96);
+  const CameraFrame frame = make_camera_frame(settings.camera, field.extent_mm(), glm::dvec3(1.0), 96, 96);
   const double tau = -std::log(1.0 - 0.02);
   int checked = 0;
   double longest = 1.0;
