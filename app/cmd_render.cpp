@@ -38,6 +38,7 @@ struct RenderArgs {
   double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
   std::string view;
   double fov = 0.0;
+  double eye_distance = 0.0;
   std::string background = "0,0,0";
   std::string output;
   int bit_depth = 8;
@@ -168,6 +169,12 @@ void run_render(const RenderArgs& args) {
     settings.camera.projection = Projection::Perspective;
     settings.camera.fov_deg = a.fov;
   }
+  if (a.eye_distance != 0.0) {
+    if (a.fov == 0.0) throw Error("", "--eye-distance", "--eye-distance needs --perspective");
+    if (!(a.eye_distance > 0.0) || !std::isfinite(a.eye_distance))
+      throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
+    settings.camera.eye_distance_mm = a.eye_distance;
+  }
   if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
   if (!(a.slices_per_voxel > 0.0) || a.slices_per_voxel > 64.0)
     throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
@@ -289,6 +296,8 @@ void add_render_command(CLI::App& app) {
   auto* view = cmd->add_option("--view", args->view, "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");
   view->excludes(az)->excludes(el);
   cmd->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
+  cmd->add_option("--eye-distance", args->eye_distance,
+                  "Perspective: the eye this many mm from the box centre (inside the box when small)");
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output PNG")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();

@@ -40,6 +40,8 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
   if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
   if (spec.projection == Projection::Perspective && !(spec.fov_deg > 0.0 && spec.fov_deg < 170.0))
     throw std::invalid_argument("perspective field of view must be in (0, 170) degrees");
+  if (!(spec.eye_distance_mm >= 0.0) || !std::isfinite(spec.eye_distance_mm))
+    throw std::invalid_argument("the eye distance must be zero (automatic) or positive");
   const double deg = std::numbers::pi / 180.0;
 
   CameraFrame f;
@@ -82,7 +84,8 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
     // Half extent of the smaller image side as a tangent; the larger one follows the aspect.
     const double half_angle = 0.5 * spec.fov_deg * deg;
     const double half_small = std::tan(half_angle) / spec.zoom;
-    eye_distance = radius / std::sin(half_angle);  // the sphere touches the cone at zoom 1
+    eye_distance = spec.eye_distance_mm > 0.0 ? spec.eye_distance_mm
+                                              : radius / std::sin(half_angle);  // the sphere touches the cone
     f.half_width = aspect >= 1.0 ? half_small * aspect : half_small;
     f.half_height = aspect >= 1.0 ? half_small : half_small / aspect;
   }

@@ -41,6 +41,9 @@ struct CameraSpec {
   double zoom = 1.0;
   Projection projection = Projection::Orthographic;
   double fov_deg = 30.0;  // perspective: full opening angle across the smaller image side
+  // Perspective: the eye this far from the box centre, inside the box when small enough (a
+  // fly-through); 0 puts it where the bounding sphere touches the view cone.
+  double eye_distance_mm = 0.0;
   std::optional<AxisView> axis = std::nullopt;  // when set, azimuth and elevation are not used
 };
 
@@ -77,7 +80,8 @@ struct CameraFrame {
 
 // The frame for a box of `box_extent_mm` made of voxels of `voxel_spacing_mm` (axis views need
 // it to put pixels on voxel centres). Throws std::invalid_argument for a zoom that is not
-// positive, a field of view outside (0, 170) degrees, or a size that is not positive.
+// positive, a field of view outside (0, 170) degrees, an eye distance that is negative or not
+// finite, or a size that is not positive.
 CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, const glm::dvec3& voxel_spacing_mm,
                               int width, int height);
 

@@ -99,7 +99,8 @@ struct Integrator {
 
   Rgbaf pixel(int x, int y) const {
     const Ray ray = frame.ray(x + 0.5, y + 0.5);
-    const glm::dvec2 range = box_interval(ray, extent);
+    glm::dvec2 range = box_interval(ray, extent);
+    range.x = std::max(range.x, 0.0);  // the ray starts at the eye, which may be inside the box
     if (!(range.y > range.x)) return {0.f, 0.f, 0.f, 0.f};
     const double length = range.y - range.x;
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));

@@ -149,10 +149,38 @@ std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const Ca
   return out;
 }
 
+namespace {
+
+// The view frustum's cross-section with the plane at `depth` (d = dot(p, axis)), grown by
+// margin_mm: it covers every pixel's ray. For an eye inside the box.
+std::vector<glm::dvec3> frustum_section(const CameraFrame& frame, const glm::dvec3& axis, double depth, double margin_mm) {
+  const double distance = glm::dot(frame.eye, axis) - depth;  // from the eye along forward
+  const glm::dvec3 centre = frame.eye + frame.forward * distance;
+  const double hw = frame.half_width * distance + margin_mm, hh = frame.half_height * distance + margin_mm;
+  return {centre - frame.right * hw - frame.up * hh, centre + frame.right * hw - frame.up * hh,
+          centre + frame.right * hw + frame.up * hh, centre - frame.right * hw + frame.up * hh};
+}
+
+}  // namespace
+
 SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm) {
   SliceStack stack = view_aligned_slices(extent_mm, -frame.forward, spacing_mm);
+  // Under perspective the eye may be inside the box: slices at or behind the near plane are
+  // dropped, and the front-most one left covers the whole view (the shader starts its slab at
+  // the eye, so the rays' first stretch inside the box is not lost).
+  bool eye_cuts_box = false;
+  if (frame.projection == Projection::Perspective) {
+    const double near_depth = glm::dot(frame.eye, stack.axis) - frame.near_mm;
+    eye_cuts_box = near_depth < box_depth_range(extent_mm, stack.axis).y;
+    std::size_t kept = 0;
+    while (kept < stack.depths.size() && stack.depths[kept] < near_depth) ++kept;
+    stack.depths.resize(kept);
+    stack.polygons.resize(kept);
+  }
   for (std::size_t k = 0; k < stack.depths.size(); ++k)
-    stack.polygons[k] = slab_cover_polygon(extent_mm, frame, stack, k, margin_mm);
+    stack.polygons[k] = eye_cuts_box && k + 1 == stack.depths.size()
+                            ? frustum_section(frame, stack.axis, stack.depths[k], margin_mm)
+                            : slab_cover_polygon(extent_mm, frame, stack, k, margin_mm);
   return stack;
 }
 

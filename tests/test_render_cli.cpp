@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "render/image_io.h"
@@ -113,7 +114,8 @@ TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   test::TempDir dir;
   const std::string out = " -o " + (dir / "a.png").string();
   for (const std::string bad : {"--size 0x10", "--size 64", "--mode dvr", "--view +w", "--background 1,2,3",
-                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0", "--tf rainbow"}) {
+                                 "--zoom -1", "--perspective 200", "--slices-per-voxel 0", "--tf rainbow",
+                                 "--eye-distance 5", "--perspective 40 --eye-distance -2"}) {
     const auto r = test::run_command(render_cmd(bad + out));
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.output.find("error"), std::string::npos) << bad << ": " << r.output;
@@ -122,6 +124,47 @@ TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   const auto missing = test::run_command(test::tfwb_exe() + " render " + (dir / "none.nrrd").string() + out + " 2>&1");
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.output.find("none.nrrd"), std::string::npos) << missing.output;
+}
+
+// A volume one voxel thick through the whole command: gradients (one-sided along z), the default
+// 2D TF, shading and a pre-integration table per gradient node; every pixel finite.
+TEST(RenderCli, OneVoxelThickVolumeRendersInEveryClassifyingMode) {
+  test::TempDir dir;
+  {
+    std::ofstream raw(dir / "thin.raw", std::ios::binary);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) raw.put(static_cast<char>((x * 16 + y * 7) % 256));
+  }
+  for (const std::string mode : {"post --shade", "preint --shade", "preclass", "iso", "mip"}) {
+    const auto pfm = dir / "thin.pfm";
+    const auto r = test::run_command(test::tfwb_exe() + " render " + (dir / "thin.raw").string() +
+                                     " --dims 16,16,1 --type u8 --size 24x24 --mode " + mode + " --float " + pfm.string() +
+                                     " -o " + (dir / "thin.png").string() + " 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << mode << ": " << r.output;
+    const RgbaImage image = read_pfm(pfm);
+    for (float v : image.pixels) ASSERT_TRUE(std::isfinite(v)) << mode;
+  }
+}
+
+// A preset whose TF is transparent everywhere renders exactly its background.
+TEST(RenderCli, TransparentPresetRendersTheBackgroundExactly) {
+  test::TempDir dir;
+  {
+    std::ofstream preset(dir / "empty.json");
+    preset << R"({"format": "tfwb-preset", "version": 1, "name": "empty", "description": "", "window": null,
+      "resolution": {"entries_1d": 256, "value_bins": 256, "gradient_bins": 128}, "faux_shading": false,
+      "render": {"mode": "preint", "slices_per_voxel": 1.0, "shading": true, "light_direction": [0, 0, 1],
+        "light_color": [1, 1, 1], "lighting": "none", "blur_angle_deg": 30, "phase_g": 0,
+        "background": [0.25, 0.5, 0.75, 1], "iso_value": 0.5},
+      "channels": {"color": [], "opacity": [], "indirect": [], "shading": []}, "widgets": [], "paint": null})";
+  }
+  const auto pfm = dir / "empty.pfm";
+  const auto r = test::run_command(render_cmd("--preset " + (dir / "empty.json").string() + " --size 20x20 --float " +
+                                              pfm.string() + " -o " + (dir / "empty.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const RgbaImage image = read_pfm(pfm);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) ASSERT_EQ(image.at(x, y), (Rgbaf{0.25f, 0.5f, 0.75f, 1.f})) << x << "," << y;
 }
 
 }  // namespace

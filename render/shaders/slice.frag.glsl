@@ -59,8 +59,9 @@ vec2 box_interval(vec3 dir) {
 
 // This fragment's slab [t_start, t_end] on its ray: its slice's depth cell, half a step to
 // either side (the back-most cell reaches to the box's back, the front-most to its front),
-// clipped to the ray's box interval. Cells partition the box, so a ray's slabs tile its box
-// interval exactly (render/slice_geometry.h); an empty slab means this ray misses the cell.
+// clipped to the ray's box interval (and, under perspective, to the part in front of the eye).
+// Cells partition the box, so a ray's slabs tile its box interval exactly
+// (render/slice_geometry.h); an empty slab means this ray misses the cell.
 vec2 slab_interval(vec3 dir) {
   float L = step_length(dir);
   vec2 box = box_interval(dir);
@@ -69,6 +70,7 @@ vec2 slab_interval(vec3 dir) {
   bool front_most = depth > front_slice_depth - 0.25 * slice_spacing_mm;
   float t_start = front_most ? box.x : max(box.x, -0.5 * L);
   float t_end = back_most ? box.y : min(box.y, 0.5 * L);
+  if (perspective) t_start = max(t_start, -distance(world_mm, eye_mm));  // rays start at the eye
   return vec2(t_start, t_end);
 }
 
