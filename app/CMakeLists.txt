@@ -2,4 +2,7 @@
 file(GLOB TFWB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(tfwb ${TFWB_APP_SOURCES})
 target_link_libraries(tfwb PRIVATE tfwb_options tfwb_render tfwb_widgets tfwb_classify CLI11::CLI11
-  opencv_imgcodecs)
+  opencv_imgcodecs opencv_imgproc)
+# Where `tfwb bench render` finds its volumes and presets when run from the build tree.
+target_compile_definitions(tfwb PRIVATE TFWB_SHARED_DATA_DIR="${TFWB_SHARED_DATA_DIR}"
+  TFWB_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

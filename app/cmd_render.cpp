@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/volume_args.h"
@@ -53,20 +54,6 @@ struct RenderArgs {
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
-std::pair<int, int> parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(text);
-    std::size_t used_w = 0, used_h = 0;
-    const int w = std::stoi(text.substr(0, x), &used_w), h = std::stoi(text.substr(x + 1), &used_h);
-    if (used_w != x || used_h != text.size() - x - 1 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
-      throw std::invalid_argument(text);
-    return {w, h};
-  } catch (const std::logic_error&) {
-    throw Error("", "--size", "--size expects WIDTHxHEIGHT with both in 1..16384, got '" + text + "'");
-  }
-}
-
 Rgbf parse_background(const std::string& text) {
   Rgbf c{};
   std::stringstream in(text);
@@ -99,11 +86,6 @@ TfTable1D ramp_tf(double l0_mm) {
   return tf;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 FrameMode frame_mode(RenderMode mode) {
   switch (mode) {
     case RenderMode::post: return FrameMode::Post;
@@ -113,12 +95,6 @@ FrameMode frame_mode(RenderMode mode) {
     case RenderMode::iso: return FrameMode::Iso;
   }
   return FrameMode::Post;
-}
-
-// A document needs the 2D table when a 2D widget or the paint layer contributes.
-bool uses_gradient_axis(const TfDocument& doc) {
-  return !doc.paint.empty() ||
-         std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
 }
 
 void run_render(const RenderArgs& args) {
@@ -200,7 +176,7 @@ void run_render(const RenderArgs& args) {
   const double l0 = field.min_spacing_mm();
   if (preset) {
     const TfDocument& doc = preset->document;
-    if (uses_gradient_axis(doc))
+    if (needs_2d_table(doc))
       tf_2d = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
     else
       tf_1d = rasterize_1d(doc, doc.resolution.entries_1d, l0);

@@ -4,9 +4,10 @@ namespace tfwb {
 namespace {
 std::string format_error(const std::string& file, const std::string& position,
                          const std::string& message) {
-  std::string text = file.empty() ? std::string("tfwb") : file;
-  if (!position.empty()) text.append(": ").append(position);
-  text.append(": ").append(message);
+  // "file: position: message"; without a file (a command-line option, say) "position: message".
+  std::string text = file;
+  if (!position.empty()) text.append(text.empty() ? "" : ": ").append(position);
+  text.append(text.empty() ? "" : ": ").append(message);
   return text;
 }
 }  // namespace

@@ -282,4 +282,8 @@ TfTable2D rasterize_2d(const TfDocument& doc, std::size_t ns, std::size_t ng, do
   return table;
 }
 
+bool needs_2d_table(const TfDocument& doc) {
+  return !doc.paint.empty() || std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
+}
+
 }  // namespace tfwb

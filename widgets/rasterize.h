@@ -28,6 +28,10 @@ namespace tfwb {
 TfTable1D rasterize_1d(const TfDocument& doc, std::size_t entries, double l0 = 1.0);
 TfTable2D rasterize_2d(const TfDocument& doc, std::size_t value_bins, std::size_t gradient_bins, double l0 = 1.0);
 
+// Whether the document classifies by gradient magnitude too: a 2D widget or the paint layer
+// contributes. Otherwise its 2D table is its 1D table repeated along g, and the 1D table serves.
+bool needs_2d_table(const TfDocument& doc);
+
 // At the document's own resolution, for l0 = 1.
 inline TfTable1D rasterize_1d(const TfDocument& doc) { return rasterize_1d(doc, doc.resolution.entries_1d); }
 inline TfTable2D rasterize_2d(const TfDocument& doc) {

@@ -1,0 +1,62 @@
+#include "app/cli_parse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "classify/error.h"
+
+namespace tfwb::app {
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_w = 0, used_h = 0;
+    const int w = std::stoi(text.substr(0, x), &used_w), h = std::stoi(text.substr(x + 1), &used_h);
+    if (used_w != x || used_h != text.size() - x - 1 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+      throw std::invalid_argument(text);
+    return {w, h};
+  } catch (const std::logic_error&) {
+    throw Error("", option, option + " expects WIDTHxHEIGHT with both in 1..16384, got '" + text + "'");
+  }
+}
+
+std::vector<std::string> split_list(const std::string& text, const std::string& option) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty() || item.find(' ') != std::string::npos)
+      throw Error("", option, option + " expects a comma-separated list without spaces or empty items, got '" + text + "'");
+    items.push_back(item);
+  }
+  if (items.empty()) throw Error("", option, option + " needs at least one item");
+  return items;
+}
+
+std::vector<double> parse_positive_numbers(const std::string& text, const std::string& option) {
+  std::vector<double> numbers;
+  for (const std::string& item : split_list(text, option)) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (used != item.size() || !(v > 0.0) || !std::isfinite(v))
+      throw Error("", option, option + " expects positive numbers, got '" + item + "'");
+    numbers.push_back(v);
+  }
+  return numbers;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace tfwb::app

@@ -1,0 +1,20 @@
+#pragma once
+// Parsing shared by the commands: option values that are not plain numbers. Each throws
+// tfwb::Error naming the option and what it expected.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tfwb::app {
+
+// "WIDTHxHEIGHT", both in 1..16384.
+std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
+// "a,b,c": non-empty items, without surrounding spaces.
+std::vector<std::string> split_list(const std::string& text, const std::string& option);
+// "0.25,1,4": positive finite numbers.
+std::vector<double> parse_positive_numbers(const std::string& text, const std::string& option);
+
+// The median (upper median for an even count); 0 for none.
+double median(std::vector<double> values);
+
+}  // namespace tfwb::app
