@@ -154,9 +154,12 @@ void write_error_plot(const std::filesystem::path& path, const std::vector<Bench
   write_png_atomic(path, sheet);
 }
 
-void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows) {
+void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows, int tile_px) {
   if (rows.empty() || rows[0].tiles.empty()) throw Error(path.string(), "", "no images for the montage");
-  const int tile_w = rows[0].tiles[0].image.width, tile_h = rows[0].tiles[0].image.height, title_h = 24;
+  const int image_w = rows[0].tiles[0].image.width, image_h = rows[0].tiles[0].image.height, title_h = 24;
+  const double scale = std::min(1.0, static_cast<double>(tile_px) / std::max(image_w, image_h));
+  const int tile_w = std::max(1, static_cast<int>(std::lround(image_w * scale)));
+  const int tile_h = std::max(1, static_cast<int>(std::lround(image_h * scale)));
   std::size_t columns = 0;
   for (const auto& row : rows) columns = std::max(columns, row.tiles.size());
   cv::Mat sheet(static_cast<int>(rows.size()) * (tile_h + title_h), static_cast<int>(columns) * tile_w, CV_8UC3,
@@ -166,9 +169,10 @@ void write_montage(const std::filesystem::path& path, const std::vector<MontageR
     label(sheet, rows[r].title, {6, y0 + 17}, 0.5, cv::Scalar(255, 255, 255), false);
     for (std::size_t c = 0; c < rows[r].tiles.size(); ++c) {
       const MontageTile& tile = rows[r].tiles[c];
-      if (tile.image.width != tile_w || tile.image.height != tile_h)
+      if (tile.image.width != image_w || tile.image.height != image_h)
         throw std::invalid_argument("montage tiles must all have the same size");
       cv::Mat bgr = to_bgr8(tile.image);
+      if (scale < 1.0) cv::resize(bgr, bgr, cv::Size(tile_w, tile_h), 0, 0, cv::INTER_AREA);
       label(bgr, tile.label, {5, 16}, 0.42, cv::Scalar(255, 255, 255), true);
       bgr.copyTo(sheet(cv::Rect(static_cast<int>(c) * tile_w, y0 + title_h, tile_w, tile_h)));
     }

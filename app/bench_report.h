@@ -37,6 +37,7 @@ struct MontageRow {
   std::string title;
   std::vector<MontageTile> tiles;
 };
-void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows);
+// Tiles are scaled (area averaging) to `tile_px` on their longer side when they are larger.
+void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows, int tile_px = 192);
 
 }  // namespace tfwb::app
