@@ -16,9 +16,13 @@
 namespace tfwb::app {
 namespace {
 
-void write_png_atomic(const std::filesystem::path& path, const cv::Mat& bgr) {
+// PNG, or JPEG (quality 92) when the path ends in .jpg: photographs of renderings compress
+// badly as PNG.
+void write_image_atomic(const std::filesystem::path& path, const cv::Mat& bgr) {
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", bgr, bytes)) throw Error(path.string(), "", "could not encode the PNG");
+  const bool jpeg = path.extension() == ".jpg";
+  const std::vector<int> params = jpeg ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 92} : std::vector<int>{};
+  if (!cv::imencode(jpeg ? ".jpg" : ".png", bgr, bytes, params)) throw Error(path.string(), "", "could not encode the image");
   write_file_atomic(path, std::span(reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()));
 }
 
@@ -151,7 +155,7 @@ void write_error_plot(const std::filesystem::path& path, const std::vector<Bench
     const int c = static_cast<int>(i) % columns, r = static_cast<int>(i) / columns;
     panels[i].copyTo(sheet(cv::Rect(c * panels[i].cols, r * panels[i].rows, panels[i].cols, panels[i].rows)));
   }
-  write_png_atomic(path, sheet);
+  write_image_atomic(path, sheet);
 }
 
 void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows, int tile_px) {
@@ -177,7 +181,7 @@ void write_montage(const std::filesystem::path& path, const std::vector<MontageR
       bgr.copyTo(sheet(cv::Rect(static_cast<int>(c) * tile_w, y0 + title_h, tile_w, tile_h)));
     }
   }
-  write_png_atomic(path, sheet);
+  write_image_atomic(path, sheet);
 }
 
 }  // namespace tfwb::app

@@ -38,6 +38,7 @@ struct MontageRow {
   std::vector<MontageTile> tiles;
 };
 // Tiles are scaled (area averaging) to `tile_px` on their longer side when they are larger.
+// PNG, or JPEG when `path` ends in .jpg.
 void write_montage(const std::filesystem::path& path, const std::vector<MontageRow>& rows, int tile_px = 192);
 
 }  // namespace tfwb::app

@@ -216,9 +216,9 @@ void run_bench(const BenchArgs& args) {
   if (rows.empty()) throw Error("", "--scenes", "no scene could be measured");
   write_file_atomic(out_dir / "render_bench.csv", bench_csv(rows));
   write_error_plot(out_dir / "render_bench_plot.png", rows);
-  write_montage(out_dir / "render_bench_montage.png", montage);
+  write_montage(out_dir / "render_bench_montage.jpg", montage);
   std::cout << "wrote " << (out_dir / "render_bench.csv").string() << ", " << (out_dir / "render_bench_plot.png").string()
-            << " and " << (out_dir / "render_bench_montage.png").string() << "\n";
+            << " and " << (out_dir / "render_bench_montage.jpg").string() << "\n";
 }
 
 }  // namespace

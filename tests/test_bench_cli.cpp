@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "render/image_io.h"
 #include "support/test_support.h"
 
@@ -78,9 +80,9 @@ TEST(BenchRenderCli, MeasuresEveryModeAndRateAndWritesCsvPlotAndMontage) {
   EXPECT_EQ(plot.height, 420);
   // The montage: the reference, then each mode at 1 slice per voxel if measured (not here) and
   // at the lowest rate: 1 + 3 tiles of 32 pixels.
-  const RgbaImage montage = read_png(dir / "render_bench_montage.png");
-  EXPECT_EQ(montage.width, 4 * 32);
-  EXPECT_EQ(montage.height, 24 + 32);
+  const cv::Mat montage = cv::imread((dir / "render_bench_montage.jpg").string());
+  EXPECT_EQ(montage.cols, 4 * 32);
+  EXPECT_EQ(montage.rows, 24 + 32);
 }
 
 TEST(BenchRenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
