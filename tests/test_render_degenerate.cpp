@@ -12,21 +12,14 @@
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
+#include "gl_test_fixture.h"
 #include "render_test_scenes.h"
 
 namespace tfwb {
 namespace {
 
-class DegenerateRenderTest : public ::testing::Test {
+class DegenerateRenderTest : public test::GlContextTest {
  protected:
-  static void SetUpTestSuite() { context_ = create_osmesa_context().release(); }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  static GlContext& context() { return *context_; }
-  static GlContext* context_;
-
   // The slice renderer's image of `scene` with `settings`; loads what the mode needs, building
   // the pre-integration table for preint.
   static RgbaImage render(SceneData scene, const FrameSettings& settings) {
@@ -41,7 +34,6 @@ class DegenerateRenderTest : public ::testing::Test {
     return renderer.render(settings);
   }
 };
-GlContext* DegenerateRenderTest::context_ = nullptr;
 
 void expect_all_finite(const RgbaImage& image) {
   std::size_t bad = 0;

@@ -7,22 +7,13 @@
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
+#include "gl_test_fixture.h"
 #include "render_test_scenes.h"
 
 namespace tfwb {
 namespace {
 
-class SliceRendererTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { context_ = create_osmesa_context().release(); }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  static GlContext& context() { return *context_; }
-  static GlContext* context_;
-};
-GlContext* SliceRendererTest::context_ = nullptr;
+class SliceRendererTest : public test::GlContextTest {};
 
 FrameSettings axis_settings(const char* view, int size = 64) {
   FrameSettings s;

@@ -10,24 +10,18 @@
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
+#include "gl_test_fixture.h"
 #include "render_test_scenes.h"
 
 namespace tfwb {
 namespace {
 
-class RenderVsReference : public ::testing::Test {
+class RenderVsReference : public test::GlContextTest {
  protected:
-  static void SetUpTestSuite() { context_ = create_osmesa_context().release(); }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  static GlContext* context_;
-
   static std::vector<double> errors(const SceneData& scene, FrameSettings settings, const std::vector<double>& rates,
                                     const ReferenceOptions& ref_options = {}) {
     const RgbaImage reference = render_reference(scene, settings, ref_options);
-    SliceRenderer renderer(*context_);
+    SliceRenderer renderer(context());
     load_scene(renderer, scene, settings);
     std::vector<double> out;
     for (double r : rates) {
@@ -38,7 +32,6 @@ class RenderVsReference : public ::testing::Test {
     return out;
   }
 };
-GlContext* RenderVsReference::context_ = nullptr;
 
 FrameSettings oblique(int size = 64) {
   FrameSettings s;
@@ -147,7 +140,7 @@ TEST_F(RenderVsReference, PreIntegrationConvergesWithTheSlabLength) {
   s.mode = FrameMode::Preint;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_1d(), s);
-  SliceRenderer renderer(*context_);
+  SliceRenderer renderer(context());
   for (double r : {1.0, 2.0, 4.0}) {
     s.slices_per_voxel = r;
     const auto table = PreintegrationTexture::from_table(
@@ -183,7 +176,7 @@ TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
   s.shading = true;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_2d(), s);
-  SliceRenderer renderer(*context_);
+  SliceRenderer renderer(context());
   for (double r : {1.0, 2.0, 4.0}) {
     s.slices_per_voxel = r;
     const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
@@ -208,7 +201,7 @@ TEST_F(RenderVsReference, PreintRefusesATableForAnotherSlabLength) {
   FrameSettings s = oblique();
   s.mode = FrameMode::Preint;
   const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, 0.5));
-  SliceRenderer renderer(*context_);
+  SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);
   EXPECT_THROW(renderer.draw(s), std::invalid_argument);  // 1 slice per voxel is 1 mm
 }
