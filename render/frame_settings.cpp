@@ -25,12 +25,28 @@ std::optional<FrameMode> parse_mode(const std::string& name) {
   return std::nullopt;
 }
 
+const char* lighting_model_name(LightingModel model) {
+  switch (model) {
+    case LightingModel::None: return "none";
+    case LightingModel::Shadows: return "shadows";
+    case LightingModel::Translucent: return "translucent";
+  }
+  return "?";
+}
+
+std::optional<LightingModel> parse_lighting_model(const std::string& name) {
+  for (LightingModel m : {LightingModel::None, LightingModel::Shadows, LightingModel::Translucent})
+    if (name == lighting_model_name(m)) return m;
+  return std::nullopt;
+}
+
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   SceneNeeds needs;
   const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||
                           settings.mode == FrameMode::Preclass;
   needs.gradients = settings.mode == FrameMode::Iso || (classifies && (settings.shading || tf_is_2d));
   needs.preintegration_table = settings.mode == FrameMode::Preint;
+  needs.preintegration_indirect = needs.preintegration_table && settings.light.model == LightingModel::Translucent;
   return needs;
 }
 

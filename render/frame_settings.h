@@ -5,10 +5,12 @@
 // translates them into these.)
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "render/camera.h"
+#include "render/image.h"
 
 namespace tfwb {
 
@@ -32,6 +34,34 @@ struct BlinnPhong {
   glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // x right, y up, z toward the viewer; normalized on use
 };
 
+// Volumetric lighting by half-angle slicing (seed ch. 16.4-16.5, docs/rendering.md "Lighting").
+// The light shines from BlinnPhong::light_in_view (eye space, toward the light), which local
+// shading uses too.
+enum class LightingModel {
+  None,         // emission and absorption, optional local shading: no light buffer
+  Shadows,      // direct light attenuated by the TF opacity toward the light: one light buffer
+  Translucent,  // shadows plus blurred indirect light through the TF's indirect channel: two
+};
+const char* lighting_model_name(LightingModel model);
+std::optional<LightingModel> parse_lighting_model(const std::string& name);
+
+struct LightingSettings {
+  LightingModel model = LightingModel::None;
+  glm::dvec3 color{1.0, 1.0, 1.0};  // linear RGB intensity of the light
+  // Spotlight mask: the light's intensity across its view (row 0 at the light view's top,
+  // premultiplied RGB used, alpha ignored) multiplies the colour; null for a uniform light.
+  std::shared_ptr<const RgbaImage> light_map;
+  // 0: a directional light. > 0: a point light at this distance (mm) from the box centre along
+  // the light direction; it must see the whole box (outside its bounding sphere).
+  double point_distance_mm = 0.0;
+  double blur_angle_deg = 30.0;  // Translucent: apex angle theta of the indirect light's blur cone, [0, 90]
+  double phase_g = 0.0;          // Translucent: Henyey-Greenstein asymmetry in [-0.99, 0.99]
+  // The light buffer is square, light_buffer_scale * max(image width, height) texels across.
+  double light_buffer_scale = 1.0;
+
+  bool enabled() const { return model != LightingModel::None; }
+};
+
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
@@ -45,12 +75,14 @@ struct FrameSettings {
   double iso_value = 0.5;                 // Iso: the surface s = iso_value (s in [0, 1])
   glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
   BlinnPhong lighting;
+  LightingSettings light;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.
 struct SceneNeeds {
   bool gradients = false;          // shading, 2D TF (g axis), iso normals
   bool preintegration_table = false;
+  bool preintegration_indirect = false;  // preint + translucent: the table's indirect channels
 };
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
 

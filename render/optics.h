@@ -1,9 +1,10 @@
 #pragma once
 // The per-sample optics both renderers evaluate (render/shaders/slice.frag holds the GLSL twin):
-// Blinn-Phong shading and the light direction. Extinction, opacity correction and the surface
+// Blinn-Phong shading, the light direction and the phase function of translucent lighting. Extinction, opacity correction and the surface
 // scalar come from classify/optical_model.h.
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/camera.h"
@@ -23,9 +24,20 @@ inline double blinn_phong(const glm::dvec3& gradient, const glm::dvec3& ray_dire
                           const BlinnPhong& lighting) {
   const double len = glm::length(gradient);
   const glm::dvec3 n = len > 1e-20 ? -gradient / len : -ray_direction;
-  const glm::dvec3 h = glm::normalize(light - ray_direction);
+  // The light straight behind the volume has no half vector; its highlight is taken along l.
+  const glm::dvec3 half = light - ray_direction;
+  const glm::dvec3 h = glm::dot(half, half) > 1e-12 ? glm::normalize(half) : light;
   return lighting.ambient + lighting.diffuse * std::abs(glm::dot(n, light)) +
          lighting.specular * std::pow(std::abs(glm::dot(n, h)), lighting.shininess);
+}
+
+// Henyey-Greenstein phase function of the angle between the light's travel (-l) and the view
+// (-ray direction), cos_angle = dot(l, ray direction), scaled to peak 1 so that a sample never
+// receives more light than arrives there: P = ((1 - |g|)^2 / (1 + g^2 - 2 g cos))^(3/2).
+// g = 0 gives 1 everywhere; g > 0 favours light scattered forward (the light behind the volume).
+inline double henyey_greenstein_peak1(double cos_angle, double g) {
+  const double a = (1.0 - std::abs(g)) * (1.0 - std::abs(g));
+  return std::pow(a / std::max(1.0 + g * g - 2.0 * g * cos_angle, 1e-12), 1.5);
 }
 
 }  // namespace tfwb

@@ -10,6 +10,7 @@
 
 #include "classify/optical_model.h"
 #include "classify/parallel.h"
+#include "render/half_angle.h"
 #include "render/optics.h"
 #include "render/preclassification.h"
 #include "render/trilinear_sampler.h"
@@ -47,6 +48,12 @@ struct Integrator {
   bool preclassified = false;
   std::vector<std::array<float, 4>> classified;
   double l0 = 1.0;
+  // Lighting: the light's view (where the light map lies) and the point light's position.
+  bool lit = false;
+  bool translucent = false;
+  bool point_light = false;
+  glm::dvec3 light_position{0.0};
+  CameraFrame light_frame;
 
   Integrator(const SceneData& sc, const FrameSettings& se, const ReferenceOptions& op)
       : scene(sc), settings(se), options(op) {
@@ -65,6 +72,74 @@ struct Integrator {
     preclassified = mode == FrameMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
     l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
+    lit = settings.light.enabled();
+    if (lit) {
+      if (mode != FrameMode::Post && mode != FrameMode::Preint)
+        throw std::invalid_argument(std::string("reference: lighting works in the post and preint modes, not in ") +
+                                    mode_name(mode));
+      translucent = settings.light.model == LightingModel::Translucent;
+      point_light = settings.light.point_distance_mm > 0.0;
+      light_position = light * settings.light.point_distance_mm;
+      light_frame = light_camera_frame(light, settings.light.point_distance_mm, extent, light_buffer_size(settings));
+    }
+  }
+
+  // The TF's extinction and the indirect light's per-channel extinction at p.
+  void extinctions(const glm::dvec3& p, double& tau, glm::dvec3& tau_indirect) const {
+    const ScalarField& f = *scene.volume;
+    const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
+    const double s = cell.sample(f.s.data());
+    const double g = scene.tf_2d ? cell.sample(scene.gradients->texels.data())[3] : 0.0;
+    const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
+    tau = extinction_from_alpha(t.alpha, l0);
+    if (translucent)
+      for (int c = 0; c < 3; ++c) tau_indirect[c] = extinction_from_alpha(t.indirect[c], l0);
+  }
+
+  // The light map's value where p falls in the light's view, bilinear on its pixel centres and
+  // clamped at its edges as GL_LINEAR + GL_CLAMP_TO_EDGE samples it (row 0 at the view's top).
+  glm::dvec3 light_map_at(const glm::dvec3& p) const {
+    const RgbaImage& map = *settings.light.light_map;
+    const glm::dvec4 clip = light_frame.projection_matrix() * light_frame.view() * glm::dvec4(p, 1.0);
+    const double u = 0.5 * clip.x / clip.w + 0.5, v = 0.5 * clip.y / clip.w + 0.5;
+    const double x = std::clamp(u * map.width - 0.5, 0.0, map.width - 1.0);
+    const double y = std::clamp((1.0 - v) * map.height - 0.5, 0.0, map.height - 1.0);
+    const int x0 = std::min(static_cast<int>(x), std::max(map.width - 2, 0)), y0 = std::min(static_cast<int>(y), std::max(map.height - 2, 0));
+    const int x1 = std::min(x0 + 1, map.width - 1), y1 = std::min(y0 + 1, map.height - 1);
+    const double fx = x - x0, fy = y - y0;
+    glm::dvec3 out(0.0);
+    for (int c = 0; c < 3; ++c)
+      out[c] = (1 - fy) * ((1 - fx) * map.pixel(x0, y0)[c] + fx * map.pixel(x1, y0)[c]) +
+               fy * ((1 - fx) * map.pixel(x0, y1)[c] + fx * map.pixel(x1, y1)[c]);
+    return out;
+  }
+
+  // The light reaching p (single scattering toward the light, docs/rendering.md "Lighting"): the
+  // shadow ray from p to where it leaves the box, integrated with the same midpoint sub-steps
+  // as the eye's rays. Shadows: I_d = L T. Translucent: P I_d + max(I_i - I_d, 0) with
+  // I_i = L T_i through the indirect extinction, unblurred (the renderer's blur is not modelled).
+  glm::dvec3 light_at(const glm::dvec3& p, const glm::dvec3& l, const glm::dvec3& view_dir) const {
+    const glm::dvec2 range = box_interval({p, l}, extent);
+    const double length = std::max(range.y, 0.0);
+    const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
+    const double h = n > 0 ? length / static_cast<double>(n) : 0.0;
+    double depth = 0.0;
+    glm::dvec3 depth_indirect(0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      double tau = 0.0;
+      glm::dvec3 tau_i(0.0);
+      extinctions(p + (static_cast<double>(i) + 0.5) * h * l, tau, tau_i);
+      depth += tau * h;
+      depth_indirect += tau_i * h;
+      if (depth > 30.0 && (!translucent || std::min({depth_indirect.x, depth_indirect.y, depth_indirect.z}) > 30.0)) break;
+    }
+    glm::dvec3 source = settings.light.color;
+    if (settings.light.light_map) source *= light_map_at(p);
+    const glm::dvec3 direct = source * std::exp(-depth);
+    if (!translucent) return direct;
+    const glm::dvec3 indirect = source * glm::exp(-depth_indirect);
+    return henyey_greenstein_peak1(glm::dot(l, view_dir), settings.light.phase_g) * direct +
+           glm::max(indirect - direct, glm::dvec3(0.0));
   }
 
   // Emission (non-associated colour after shading) and extinction at p for direction dir.
@@ -88,8 +163,13 @@ struct Integrator {
     tau = extinction_from_alpha(alpha, l0);
     if (settings.shading) {
       const double S = shading_weight * surface_scalar(grad[3]);
-      color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light, settings.lighting) * S;
+      color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light_toward(p), settings.lighting) * S;
     }
+    if (lit && tau > 0.0) color *= light_at(p, light_toward(p), dir);
+  }
+
+  glm::dvec3 light_toward(const glm::dvec3& p) const {
+    return point_light ? glm::normalize(light_position - p) : light;
   }
 
   double scalar(const glm::dvec3& p) const {

@@ -45,13 +45,14 @@ GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const st
   return out;
 }
 
-PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table) {
-  return {table.size, 1, table.length, table.rgba};
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table, bool with_indirect) {
+  return {table.size, 1, table.length, table.rgba, with_indirect ? table.indirect_rgba() : std::vector<float>{}};
 }
 
-PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table) {
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect) {
   const double length = table.slices.empty() ? 0.0 : table.slices.front().length;
-  return {table.size, table.gradient_bins(), length, table.rgba()};
+  return {table.size, table.gradient_bins(), length, table.rgba(),
+          with_indirect ? table.indirect_rgba() : std::vector<float>{}};
 }
 
 }  // namespace tfwb

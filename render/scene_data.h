@@ -54,9 +54,12 @@ struct PreintegrationTexture {
   std::size_t gradient_bins = 1;
   double segment_length_mm = 1.0;
   std::vector<float> rgba;
+  // Same layout: the slab's indirect opacity R, G, B and its opacity as A (the light pass of
+  // translucent lighting reads it); empty unless asked for.
+  std::vector<float> indirect_rgba;
 
-  static PreintegrationTexture from_table(const PreintegrationTable& table);
-  static PreintegrationTexture from_table(const PreintegrationTable3D& table);
+  static PreintegrationTexture from_table(const PreintegrationTable& table, bool with_indirect = false);
+  static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect = false);
 };
 
 // What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of

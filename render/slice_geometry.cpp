@@ -127,7 +127,7 @@ std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const Ca
   for (const auto& p : points) {
     const double dp = glm::dot(p, axis);
     const glm::dvec3 q = frame.projection == Projection::Orthographic
-                             ? p - (dp - d) * axis
+                             ? p + frame.forward * ((d - dp) / glm::dot(frame.forward, axis))
                              : frame.eye + (p - frame.eye) * ((d - eye_depth) / (dp - eye_depth));
     flat.emplace_back(glm::dot(q - origin, u), glm::dot(q - origin, v));
   }
@@ -150,7 +150,12 @@ std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const Ca
 }
 
 SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm) {
-  SliceStack stack = view_aligned_slices(extent_mm, -frame.forward, spacing_mm);
+  return covering_slices_along(extent_mm, frame, -frame.forward, spacing_mm, margin_mm);
+}
+
+SliceStack covering_slices_along(const glm::dvec3& extent_mm, const CameraFrame& frame, const glm::dvec3& axis,
+                                 double spacing_mm, double margin_mm) {
+  SliceStack stack = view_aligned_slices(extent_mm, axis, spacing_mm);
   for (std::size_t k = 0; k < stack.depths.size(); ++k)
     stack.polygons[k] = slab_cover_polygon(extent_mm, frame, stack, k, margin_mm);
   return stack;
@@ -162,6 +167,25 @@ std::vector<float> slice_triangles(const SliceStack& stack) {
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
       for (const glm::dvec3* p : {&polygon[0], &polygon[i], &polygon[i + 1]})
         for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>((*p)[c]));
+  return out;
+}
+
+SliceTriangles slice_triangle_ranges(const SliceStack& stack) {
+  SliceTriangles out;
+  for (const auto& polygon : stack.polygons) {
+    out.first.push_back(static_cast<int>(out.xyz.size() / 3));
+    // Fans of the polygon without its zero-area triangles (nearly collinear vertices): Mesa's
+    // llvmpipe (22.3) drops a whole small draw whose triangle list holds a collinear one.
+    double size = 0.0;
+    for (const auto& p : polygon) size = std::max(size, glm::length(p - polygon[0]));
+    for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+      const double area2 = glm::length(glm::cross(polygon[i] - polygon[0], polygon[i + 1] - polygon[0]));
+      if (area2 <= 1e-9 * size * size) continue;
+      for (const glm::dvec3* p : {&polygon[0], &polygon[i], &polygon[i + 1]})
+        for (int c = 0; c < 3; ++c) out.xyz.push_back(static_cast<float>((*p)[c]));
+    }
+    out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
+  }
   return out;
 }
 

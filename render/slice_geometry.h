@@ -35,14 +35,31 @@ glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis);
 SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm);
 
 // The polygon for slice k of `stack` that covers, as seen from `frame`, the part of the box in
-// slice k's depth cell, grown by margin_mm in its plane. Empty when that part is empty.
+// slice k's depth cell, grown by margin_mm in its plane. Empty when that part is empty. The
+// stack's axis may be any direction the frame's rays cross (half-angle slicing): the box's part
+// is projected along the rays onto plane k. Under perspective the eye must lie outside the
+// box's depth range along the axis.
 std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
                                            const SliceStack& stack, std::size_t k, double margin_mm);
 
 // view_aligned_slices with every polygon replaced by its slab_cover_polygon.
 SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame, double spacing_mm, double margin_mm);
 
+// covering_slices for slices perpendicular to an arbitrary unit `axis` (half-angle slicing): the
+// polygons cover the cells as `frame` sees them.
+SliceStack covering_slices_along(const glm::dvec3& extent_mm, const CameraFrame& frame, const glm::dvec3& axis,
+                                 double spacing_mm, double margin_mm);
+
 // The stack as a triangle list (fans of each polygon, back to front), x y z per vertex.
 std::vector<float> slice_triangles(const SliceStack& stack);
+
+// The stack as one triangle list with the vertex range of each slice, so that a multi-pass
+// renderer can draw slice k alone: slice k's vertices are [first[k], first[k] + count[k]).
+struct SliceTriangles {
+  std::vector<float> xyz;  // x y z per vertex
+  std::vector<int> first;  // per slice, in the stack's order
+  std::vector<int> count;
+};
+SliceTriangles slice_triangle_ranges(const SliceStack& stack);
 
 }  // namespace tfwb

@@ -2,8 +2,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,6 +14,8 @@
 #include "render/gl_context.h"
 #include "render/gl_error.h"
 #include "render/gl_objects.h"
+#include "render/half_angle.h"
+#include "render/light_buffer.h"
 #include "render/optics.h"
 #include "render/preclassification.h"
 #include "render/render_target.h"
@@ -23,7 +27,8 @@ namespace {
 
 // Texture units, as slice.frag binds them.
 enum Unit : GLuint {
-  kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit
+  kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
+  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit
 };
 
 void set_linear_clamped(const GlApi& gl, GLuint texture) {
@@ -96,7 +101,7 @@ struct SliceRenderer::Impl {
   GlBuffer vertex_buffer;
   std::map<std::string, GlProgram> programs;
 
-  GlTexture scalar, gradient, preint, classified;
+  GlTexture scalar, gradient, preint, preint_indirect, classified;
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   bool has_volume = false;
@@ -106,6 +111,13 @@ struct SliceRenderer::Impl {
   std::size_t preint_size = 0;
   std::size_t preint_gradient_bins = 0;  // 1: table for a 1D TF, > 1: for a 2D TF
   double preint_length_mm = 0.0;
+
+  // Lighting: as many light buffers as the last frame's model needed (0, 1 or 2), the light map
+  // as a texture (the image it came from kept alive to recognise it) and a white one without.
+  std::vector<LightBuffer> light_buffers;
+  std::size_t last_light_buffer = 0;  // the one holding the last frame's final light
+  std::shared_ptr<const RgbaImage> light_map_image;
+  GlTexture light_map, white_map;
 
   const GlProgram& program(const std::vector<std::string>& defines) {
     std::string key;
@@ -131,6 +143,26 @@ SliceRenderer::SliceRenderer(GlContext& context) : impl_(std::make_unique<Impl>(
 }
 
 SliceRenderer::~SliceRenderer() = default;
+
+int SliceRenderer::light_buffer_count() const { return static_cast<int>(impl_->light_buffers.size()); }
+
+RgbaImage SliceRenderer::read_light_buffer() const {
+  const Impl& m = *impl_;
+  if (m.light_buffers.empty()) throw std::logic_error("SliceRenderer::read_light_buffer: the last frame was unlit");
+  const GlApi& gl = *m.gl;
+  const LightBuffer& b = m.light_buffers[m.last_light_buffer];
+  b.bind();
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  RgbaImage bottom_up(b.size(), b.size());
+  gl.ReadPixels(0, 0, b.size(), b.size(), GL_RGBA, GL_FLOAT, bottom_up.pixels.data());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl_error(gl, "reading the light buffer back");
+  RgbaImage image(b.size(), b.size());
+  const std::size_t row = static_cast<std::size_t>(b.size()) * 4;
+  for (int y = 0; y < b.size(); ++y)
+    std::copy_n(bottom_up.pixels.data() + row * (b.size() - 1 - y), row, image.pixels.data() + row * y);
+  return image;
+}
 
 const RenderTarget& SliceRenderer::target() const {
   if (!impl_->target) throw std::logic_error("SliceRenderer::target: nothing drawn yet");
@@ -173,21 +205,54 @@ void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   if (table.size < 2 || g < 1 || table.rgba.size() != table.size * table.size * g * 4 || !(table.segment_length_mm > 0.0))
     throw std::invalid_argument(
         "a pre-integration table needs size >= 2, size^2 x gradient_bins RGBA entries and a positive length");
+  if (!table.indirect_rgba.empty() && table.indirect_rgba.size() != table.rgba.size())
+    throw std::invalid_argument("a pre-integration table's indirect channels must have as many entries as its RGBA");
   const GlApi& gl = *impl_->gl;
   const auto n = static_cast<GLsizei>(table.size);
-  if (g == 1) {
-    impl_->preint = make_texture(gl, GL_TEXTURE_2D);
-    gl.TextureStorage2D(impl_->preint.id(), 1, GL_RGBA32F, n, n);
-    gl.TextureSubImage2D(impl_->preint.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, table.rgba.data());
-    set_linear_clamped(gl, impl_->preint.id());
+  auto upload = [&](const std::vector<float>& data) {
+    if (g > 1) return make_volume_texture(gl, {table.size, table.size, g}, GL_RGBA32F, GL_RGBA, data.data());
+    GlTexture t = make_texture(gl, GL_TEXTURE_2D);
+    gl.TextureStorage2D(t.id(), 1, GL_RGBA32F, n, n);
+    gl.TextureSubImage2D(t.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, data.data());
+    set_linear_clamped(gl, t.id());
     check_gl_error(gl, "uploading the pre-integration table");
-  } else {
-    impl_->preint = make_volume_texture(gl, {table.size, table.size, g}, GL_RGBA32F, GL_RGBA, table.rgba.data());
-  }
+    return t;
+  };
+  impl_->preint = upload(table.rgba);
+  impl_->preint_indirect = table.indirect_rgba.empty() ? GlTexture{} : upload(table.indirect_rgba);
   impl_->preint_size = table.size;
   impl_->preint_gradient_bins = g;
   impl_->preint_length_mm = table.segment_length_mm;
 }
+
+namespace {
+
+// The light map as a texture: rows flipped so that the image's row 0 is the top (largest v) of
+// the light's view, premultiplied RGB, linear and clamped like the light buffer.
+GlTexture make_light_map_texture(const GlApi& gl, const RgbaImage& image) {
+  if (image.width <= 0 || image.height <= 0) throw std::invalid_argument("the light map is empty");
+  GlTexture t = make_texture(gl, GL_TEXTURE_2D);
+  gl.TextureStorage2D(t.id(), 1, GL_RGBA32F, image.width, image.height);
+  RgbaImage bottom_up(image.width, image.height);
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(image.pixels.data() + row * (image.height - 1 - y), row, bottom_up.pixels.data() + row * y);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.TextureSubImage2D(t.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, bottom_up.pixels.data());
+  gl.TextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  check_gl_error(gl, "uploading the light map");
+  return t;
+}
+
+// The side of one pixel in mm at the far side of the box (perspective) or anywhere (orthographic).
+double pixel_size_mm(const CameraFrame& frame) {
+  return 2.0 * frame.half_width / frame.width * (frame.projection == Projection::Perspective ? frame.far_mm : 1.0);
+}
+
+}  // namespace
 
 FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   Impl& m = *impl_;
@@ -200,25 +265,32 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (needs.gradients && !m.gradient) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
   if (settings.mode == FrameMode::Preclass && (!m.classified || m.classified_dims != m.dims))
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
+  const bool lit = settings.light.enabled();
+  const bool translucent = settings.light.model == LightingModel::Translucent;
+  if (lit && settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint)
+    throw std::invalid_argument(std::string("lighting works in the post and preint modes, not in ") + mode_name(settings.mode));
 
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
   const CameraFrame frame = make_camera_frame(settings.camera, extent, settings.width, settings.height);
-  const double spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
+  const double view_spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
       throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
                                              : "preint with a 1D TF needs a 2D pre-integration table");
-    if (std::abs(m.preint_length_mm - spacing) > 1e-6 * spacing)
+    if (std::abs(m.preint_length_mm - view_spacing) > 1e-6 * view_spacing)
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
-                                  " mm but the slices are " + std::to_string(spacing) + " mm apart");
+                                  " mm but the slices are " + std::to_string(view_spacing) + " mm apart");
+    if (translucent && !m.preint_indirect)
+      throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
   }
+  std::optional<HalfAngleSlicing> half_angle;
+  if (lit) half_angle = half_angle_slicing(settings, frame, extent, view_spacing);
+  const double spacing = lit ? half_angle->slice_spacing_mm : view_spacing;
+  const glm::dvec3 axis = lit ? half_angle->axis : -frame.forward;
   // One pixel of margin around each slab's cover polygon (at the far side of the box under
   // perspective) absorbs the rasterizer's sub-pixel rounding; the shader clips exactly.
-  const double pixel_mm = 2.0 * frame.half_width / frame.width *
-                          (frame.projection == Projection::Perspective ? frame.far_mm : 1.0);
-  const SliceStack stack = covering_slices(extent, frame, spacing, pixel_mm);
-  const std::vector<float> triangles = slice_triangles(stack);
+  const SliceStack stack = covering_slices_along(extent, frame, axis, spacing, pixel_size_mm(frame));
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
@@ -235,29 +307,55 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
-  const GLuint program = m.program(defines).id();
+  if (lit) {
+    if (translucent) defines.push_back("TRANSLUCENT");
+    if (half_angle->point_light) defines.push_back("POINT_LIGHT");
+  }
+  std::vector<std::string> eye_defines = defines;
+  if (lit) eye_defines.push_back("EYE_LIT");
+  const GLuint program = m.program(eye_defines).id();
 
-  auto loc = [&](const char* name) { return gl.GetUniformLocation(program, name); };
-  const glm::mat4 world_to_clip = glm::mat4(frame.projection_matrix() * frame.view());
-  gl.ProgramUniformMatrix4fv(program, loc("world_to_clip"), 1, GL_FALSE, glm::value_ptr(world_to_clip));
-  gl.ProgramUniform3f(program, loc("box_extent_mm"), float(extent.x), float(extent.y), float(extent.z));
-  gl.ProgramUniform3f(program, loc("eye_mm"), float(frame.eye.x), float(frame.eye.y), float(frame.eye.z));
-  gl.ProgramUniform3f(program, loc("view_forward"), float(frame.forward.x), float(frame.forward.y), float(frame.forward.z));
-  gl.ProgramUniform1i(program, loc("perspective"), frame.projection == Projection::Perspective);
-  gl.ProgramUniform1f(program, loc("slice_spacing_mm"), float(spacing));
-  gl.ProgramUniform1f(program, loc("back_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.front()));
-  gl.ProgramUniform1f(program, loc("front_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
-  gl.ProgramUniform1f(program, loc("tf_l0_mm"), float(m.tf.l0));
-  gl.ProgramUniform1f(program, loc("preint_size"), float(m.preint_size));
-  gl.ProgramUniform1f(program, loc("preint_gradient_bins"), float(m.preint_gradient_bins));
-  gl.ProgramUniform1f(program, loc("preint_length_mm"), float(m.preint_length_mm));
-  gl.ProgramUniform1f(program, loc("iso_value"), float(settings.iso_value));
-  gl.ProgramUniform3f(program, loc("iso_color"), float(settings.iso_color.x), float(settings.iso_color.y), float(settings.iso_color.z));
-  const glm::dvec3 light = light_direction(frame, settings.lighting);
-  gl.ProgramUniform3f(program, loc("light_dir"), float(light.x), float(light.y), float(light.z));
-  const BlinnPhong& l = settings.lighting;
-  gl.ProgramUniform4f(program, loc("lighting"), float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
-  gl.ProgramUniform2f(program, loc("tf_size"), m.tf.size.x, m.tf.size.y);
+  // The uniforms every pass shares; `rays` is the frame whose rays the pass follows (the eye's,
+  // or the light's in the light pass).
+  const glm::dvec3 light = lit ? half_angle->light_direction : light_direction(frame, settings.lighting);
+  const glm::mat4 light_world_to_clip =
+      lit ? glm::mat4(half_angle->light_frame.projection_matrix() * half_angle->light_frame.view()) : glm::mat4(1.f);
+  auto set_uniforms = [&](GLuint prog, const CameraFrame& rays) {
+    auto loc = [&](const char* name) { return gl.GetUniformLocation(prog, name); };
+    const glm::mat4 world_to_clip = glm::mat4(rays.projection_matrix() * rays.view());
+    gl.ProgramUniformMatrix4fv(prog, loc("world_to_clip"), 1, GL_FALSE, glm::value_ptr(world_to_clip));
+    gl.ProgramUniform3f(prog, loc("box_extent_mm"), float(extent.x), float(extent.y), float(extent.z));
+    gl.ProgramUniform3f(prog, loc("eye_mm"), float(rays.eye.x), float(rays.eye.y), float(rays.eye.z));
+    gl.ProgramUniform3f(prog, loc("view_forward"), float(rays.forward.x), float(rays.forward.y), float(rays.forward.z));
+    gl.ProgramUniform1i(prog, loc("perspective"), rays.projection == Projection::Perspective);
+    gl.ProgramUniform3f(prog, loc("slice_axis"), float(axis.x), float(axis.y), float(axis.z));
+    gl.ProgramUniform1f(prog, loc("slice_spacing_mm"), float(spacing));
+    gl.ProgramUniform1f(prog, loc("min_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.front()));
+    gl.ProgramUniform1f(prog, loc("max_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
+    gl.ProgramUniform1f(prog, loc("tf_l0_mm"), float(m.tf.l0));
+    gl.ProgramUniform1f(prog, loc("preint_size"), float(m.preint_size));
+    gl.ProgramUniform1f(prog, loc("preint_gradient_bins"), float(m.preint_gradient_bins));
+    gl.ProgramUniform1f(prog, loc("preint_length_mm"), float(m.preint_length_mm));
+    gl.ProgramUniform1f(prog, loc("iso_value"), float(settings.iso_value));
+    gl.ProgramUniform3f(prog, loc("iso_color"), float(settings.iso_color.x), float(settings.iso_color.y), float(settings.iso_color.z));
+    gl.ProgramUniform3f(prog, loc("light_dir"), float(light.x), float(light.y), float(light.z));
+    const BlinnPhong& l = settings.lighting;
+    gl.ProgramUniform4f(prog, loc("lighting"), float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
+    gl.ProgramUniform2f(prog, loc("tf_size"), m.tf.size.x, m.tf.size.y);
+    if (!lit) return;
+    const HalfAngleSlicing& h = *half_angle;
+    const LightingSettings& ls = settings.light;
+    gl.ProgramUniformMatrix4fv(prog, loc("light_world_to_clip"), 1, GL_FALSE, glm::value_ptr(light_world_to_clip));
+    gl.ProgramUniform3f(prog, loc("light_pos_mm"), float(h.light_position_mm.x), float(h.light_position_mm.y),
+                        float(h.light_position_mm.z));
+    gl.ProgramUniform3f(prog, loc("light_color"), float(ls.color.x), float(ls.color.y), float(ls.color.z));
+    const float texel = 1.f / static_cast<float>(h.light_frame.width);
+    gl.ProgramUniform2f(prog, loc("light_buffer_texel"), texel, texel);
+    gl.ProgramUniform1f(prog, loc("light_half_extent"), float(h.light_frame.half_width));
+    gl.ProgramUniform1f(prog, loc("blur_tan_half"), float(std::tan(0.5 * ls.blur_angle_deg * std::numbers::pi / 180.0)));
+    gl.ProgramUniform1f(prog, loc("phase_g"), float(ls.phase_g));
+  };
+  set_uniforms(program, frame);
 
   gl.BindTextureUnit(kScalarUnit, m.scalar.id());
   gl.BindTextureUnit(kGradientUnit, m.gradient.id());
@@ -266,24 +364,140 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool preint_3d = m.preint_gradient_bins > 1;
   gl.BindTextureUnit(kPreintUnit, preint_3d ? 0 : m.preint.id());
   gl.BindTextureUnit(kPreint3DUnit, preint_3d ? m.preint.id() : 0);
+  gl.BindTextureUnit(kPreintIndirectUnit, preint_3d ? 0 : m.preint_indirect.id());
+  gl.BindTextureUnit(kPreintIndirect3DUnit, preint_3d ? m.preint_indirect.id() : 0);
   gl.BindTextureUnit(kClassifiedUnit, m.classified.id());
 
-  gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
-                     GL_STREAM_DRAW);
-  m.target->bind();
+  // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.
+  const std::size_t buffer_count = !lit ? 0 : translucent ? 2 : 1;
+  const int buffer_size = lit ? half_angle->light_frame.width : 0;
+  if (m.light_buffers.size() != buffer_count || (buffer_count > 0 && m.light_buffers.front().size() != buffer_size)) {
+    m.light_buffers.clear();
+    for (std::size_t i = 0; i < buffer_count; ++i) m.light_buffers.emplace_back(gl, buffer_size);
+  }
+
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
-  gl.Enable(GL_BLEND);
-  if (settings.mode == FrameMode::Mip) {
-    gl.BlendEquation(GL_MAX);
-    gl.BlendFunc(GL_ONE, GL_ONE);
-  } else {
-    gl.BlendEquation(GL_FUNC_ADD);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back to front, seed eq. 2.11
-  }
-  gl.UseProgram(program);
   gl.BindVertexArray(m.vertex_array.id());
-  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size() / 3));
+  if (!lit) {
+    const std::vector<float> triangles = slice_triangles(stack);
+    gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
+                       GL_STREAM_DRAW);
+    m.target->bind();
+    gl.Enable(GL_BLEND);
+    if (settings.mode == FrameMode::Mip) {
+      gl.BlendEquation(GL_MAX);
+      gl.BlendFunc(GL_ONE, GL_ONE);
+    } else {
+      gl.BlendEquation(GL_FUNC_ADD);
+      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back to front, seed eq. 2.11
+    }
+    gl.UseProgram(program);
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size() / 3));
+  } else {
+    // Half-angle slicing (seed 16.4): per slice from the light's side, the eye pass lit by the
+    // light buffer, then the light pass attenuating it for the next slice.
+    const HalfAngleSlicing& h = *half_angle;
+    const SliceStack light_stack = covering_slices_along(extent, h.light_frame, axis, spacing, pixel_size_mm(h.light_frame));
+    SliceTriangles eye = slice_triangle_ranges(stack);
+    const SliceTriangles light_slices = slice_triangle_ranges(light_stack);
+    // One vertex buffer: the eye's slices, the light's slices, and a clip-space triangle that
+    // covers the light buffer (for initialising it from a light map).
+    const int light_base = static_cast<int>(eye.xyz.size() / 3);
+    eye.xyz.insert(eye.xyz.end(), light_slices.xyz.begin(), light_slices.xyz.end());
+    const int init_first = static_cast<int>(eye.xyz.size() / 3);
+    for (float v : {-1.f, -1.f, 0.f, 3.f, -1.f, 0.f, -1.f, 3.f, 0.f}) eye.xyz.push_back(v);
+    gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(eye.xyz.size() * sizeof(float)), eye.xyz.data(),
+                       GL_STREAM_DRAW);
+
+    const LightingSettings& ls = settings.light;
+    if (ls.light_map && m.light_map_image != ls.light_map) {
+      m.light_map = make_light_map_texture(gl, *ls.light_map);
+      m.light_map_image = ls.light_map;
+    }
+    if (!m.white_map) m.white_map = make_light_map_texture(gl, [] {
+      RgbaImage white(1, 1);
+      std::fill(white.pixels.begin(), white.pixels.end(), 1.f);
+      return white;
+    }());
+    gl.BindTextureUnit(kLightMapUnit, ls.light_map ? m.light_map.id() : m.white_map.id());
+
+    // The light buffers start as the light: its colour (times the map), direct transmittance 1.
+    if (ls.light_map) {
+      std::vector<std::string> init_defines{"LIGHT_INIT"};
+      const GLuint init = m.program(init_defines).id();
+      const glm::mat4 identity(1.f);
+      gl.ProgramUniformMatrix4fv(init, gl.GetUniformLocation(init, "world_to_clip"), 1, GL_FALSE, glm::value_ptr(identity));
+      gl.ProgramUniform3f(init, gl.GetUniformLocation(init, "light_color"), float(ls.color.x), float(ls.color.y),
+                          float(ls.color.z));
+      const float texel = 1.f / static_cast<float>(buffer_size);
+      gl.ProgramUniform2f(init, gl.GetUniformLocation(init, "light_buffer_texel"), texel, texel);
+      gl.Disable(GL_BLEND);
+      gl.UseProgram(init);
+      for (const LightBuffer& b : m.light_buffers) {
+        b.bind();
+        gl.DrawArrays(GL_TRIANGLES, init_first, 3);
+      }
+    } else {
+      for (const LightBuffer& b : m.light_buffers) {
+        b.bind();
+        gl.ClearColor(float(ls.color.x), float(ls.color.y), float(ls.color.z), 1.f);
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+      }
+    }
+
+    std::vector<std::string> light_defines = defines;
+    light_defines.push_back("LIGHT_PASS");
+    const GLuint light_program = m.program(light_defines).id();
+    set_uniforms(light_program, h.light_frame);
+    const GLint slice_index_location = gl.GetUniformLocation(light_program, "slice_index");
+    const GLint copy_only_location = gl.GetUniformLocation(light_program, "copy_only");
+    gl.ProgramUniform1i(light_program, copy_only_location, 0);
+    gl.BlendEquation(GL_FUNC_ADD);
+    std::size_t current = 0;
+    const std::size_t n = stack.depths.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = n - 1 - i;  // the light's front to back: largest depth first
+      m.target->bind();
+      gl.Enable(GL_BLEND);
+      if (h.eye_front_to_back)
+        gl.BlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // under: C += (1 - A) C_i, A += (1 - A) alpha_i
+      else
+        gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // over, back to front
+      gl.UseProgram(program);
+      gl.BindTextureUnit(kLightBufferUnit, m.light_buffers[current].texture());
+      if (eye.count[k] > 0) gl.DrawArrays(GL_TRIANGLES, eye.first[k], eye.count[k]);
+      if (i + 1 == n) break;  // no slice left to light
+
+      gl.UseProgram(light_program);
+      gl.ProgramUniform1i(light_program, slice_index_location, static_cast<GLint>(k));
+      const int first = light_base + light_slices.first[k], count = light_slices.count[k];
+      if (!translucent) {
+        // dst *= 1 - alpha of the slab along each light ray.
+        m.light_buffers[0].bind();
+        gl.BindTextureUnit(kLightBufferUnit, 0);
+        gl.BlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+        if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
+      } else {
+        // Ping-pong: read the current buffer, write the next. The next one still holds the state
+        // before the previous slice, which changed only under that slice's polygon: copying the
+        // current buffer there first, then drawing this slice, makes the next buffer whole.
+        const std::size_t next = 1 - current;
+        m.light_buffers[next].bind();
+        gl.Disable(GL_BLEND);
+        gl.BindTextureUnit(kLightBufferUnit, m.light_buffers[current].texture());
+        if (i > 0 && light_slices.count[k + 1] > 0) {
+          gl.ProgramUniform1i(light_program, copy_only_location, 1);
+          gl.DrawArrays(GL_TRIANGLES, light_base + light_slices.first[k + 1], light_slices.count[k + 1]);
+          gl.ProgramUniform1i(light_program, copy_only_location, 0);
+        }
+        if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
+        current = next;
+      }
+    }
+    gl.BindTextureUnit(kLightBufferUnit, 0);
+    m.last_light_buffer = current;
+  }
   gl.BindVertexArray(0);
   gl.UseProgram(0);
   gl.Disable(GL_BLEND);
@@ -309,6 +523,8 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
   }
   if (needs.preintegration_table) {
     if (!scene.preintegration) throw std::invalid_argument("preint needs a pre-integration table");
+    if (needs.preintegration_indirect && scene.preintegration->indirect_rgba.empty())
+      throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
     renderer.set_preintegration(*scene.preintegration);
   }
   if (settings.mode == FrameMode::Preclass) renderer.set_classified_volume(preclassify(scene));

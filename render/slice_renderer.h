@@ -1,7 +1,9 @@
 #pragma once
 // The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
-// back to front into a float target (seed ch. 5-6), in the modes of FrameMode. Textures are
-// uploaded by the set_* calls and kept until replaced; a frame uploads only its slice polygons.
+// back to front into a float target (seed ch. 5-6), in the modes of FrameMode; with lighting
+// (FrameSettings::light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
+// Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
+// slice polygons.
 #include <memory>
 
 #include "render/image.h"
@@ -48,6 +50,13 @@ class SliceRenderer {
     return read();
   }
   const RenderTarget& target() const;
+  // Light buffers the renderer holds after the last frame: 0 unlit, 1 for shadows, 2 for
+  // translucency (settings.light.model).
+  int light_buffer_count() const;
+  // The light buffer the last lit frame ended with (premultiplied RGBA, row 0 at the top of the
+  // light's view): shadows (direct light, T), translucency (indirect light, T). Throws
+  // std::logic_error when the last frame was unlit.
+  RgbaImage read_light_buffer() const;
 
  private:
   struct Impl;

@@ -1,10 +1,14 @@
-// One fragment of one view-aligned slice: the contribution of the slab of thickness
-// slice_spacing_mm (along the viewing axis) centred on the slice, composited back to front with
-// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA): C = C_i + (1 - alpha_i) C_behind (seed eq. 2.11).
-// The first and last slab on each ray reach exactly to where the ray enters and leaves the box,
-// so the slabs of a ray tile its box interval with no gap and no overlap.
+// One fragment of one slice: the contribution of the slab of thickness slice_spacing_mm (along
+// the slice axis) centred on the slice. Unlit, the axis is the viewing axis and slices are
+// composited back to front with glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA):
+// C = C_i + (1 - alpha_i) C_behind (seed eq. 2.11). The first and last slab on each ray reach
+// exactly to where the ray enters and leaves the box, so the slabs of a ray tile its box
+// interval with no gap and no overlap.
 // Variants by #define: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D;
-// SHADING; NEEDS_GRADIENT. The C++ mirror of every formula is render/optics.h.
+// SHADING; NEEDS_GRADIENT. Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): EYE_LIT
+// (the eye pass, lit by the light buffer), LIGHT_PASS (the same slice seen from the light,
+// attenuating the light buffer), LIGHT_INIT (a light map into the light buffer); TRANSLUCENT;
+// POINT_LIGHT. The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
 
@@ -20,14 +24,19 @@ layout(binding = 3) uniform sampler1D tf_extra;
 layout(binding = 4) uniform sampler2D preint_table;     // (C, alpha) over (s_front, s_back)
 layout(binding = 5) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
 layout(binding = 6) uniform sampler3D preint_table_3d;    // 2D TF: (C, alpha) over (s_front, s_back, g)
+layout(binding = 7) uniform sampler2D light_buffer;       // shadows: (direct light, T); translucent: (indirect light, T)
+layout(binding = 8) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
+layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
+layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
 
 uniform vec3 box_extent_mm;
-uniform vec3 eye_mm;
+uniform vec3 eye_mm;         // the rays' origin under perspective (the light's, in the light pass)
 uniform vec3 view_forward;   // unit, into the scene
 uniform bool perspective;
+uniform vec3 slice_axis;     // unit; depth = dot(p, slice_axis). Unlit: -view_forward
 uniform float slice_spacing_mm;
-uniform float back_slice_depth;   // depth dot(p, -view_forward) of the back-most slice
-uniform float front_slice_depth;  // ... and of the front-most one
+uniform float min_slice_depth;  // depth of the slice with the smallest depth
+uniform float max_slice_depth;  // ... and of the one with the largest
 uniform float tf_l0_mm;
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
@@ -37,6 +46,15 @@ uniform float iso_value;
 uniform vec3 iso_color;
 uniform vec3 light_dir;      // unit, toward the light, world space
 uniform vec4 lighting;       // ambient, diffuse, specular, shininess
+uniform mat4 light_world_to_clip;  // the light's view (orthographic or perspective)
+uniform vec3 light_pos_mm;         // POINT_LIGHT: where the light is
+uniform vec3 light_color;
+uniform vec2 light_buffer_texel;   // 1 / light buffer size
+uniform float light_half_extent;   // the light view's half width: mm (orthographic) or tan (perspective)
+uniform float blur_tan_half;       // tan(theta / 2) of the blur cone
+uniform float phase_g;             // Henyey-Greenstein asymmetry
+uniform int slice_index;           // the light pass's slice, seeds the blur's jitter
+uniform bool copy_only;            // translucent light pass: copy the current buffer (ping-pong upkeep)
 
 vec3 texcoord(vec3 p_mm) { return p_mm / box_extent_mm + 0.5; }
 
@@ -46,29 +64,33 @@ float node_coordinate(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0)
 vec3 ray_direction() { return perspective ? normalize(world_mm - eye_mm) : view_forward; }
 
 // The slab's length along this fragment's ray: the slice spacing over the cosine between the
-// ray and the viewing axis (exact for planar slices under perspective, seed 5.4/5.5).
-float step_length(vec3 dir) { return slice_spacing_mm / dot(dir, view_forward); }
+// ray and the slice axis (exact for planar slices under perspective, seed 5.4/5.5).
+float step_length(vec3 dir) { return slice_spacing_mm / abs(dot(dir, slice_axis)); }
 
-// The ray interval [t_in, t_out] inside the box, t measured from this fragment along dir.
-vec2 box_interval(vec3 dir) {
+// The ray interval [t_in, t_out] inside the box, t measured from `origin` along dir.
+vec2 box_interval_from(vec3 origin, vec3 dir) {
   vec3 safe = mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20)));
-  vec3 a = (-0.5 * box_extent_mm - world_mm) / safe, b = (0.5 * box_extent_mm - world_mm) / safe;
+  vec3 a = (-0.5 * box_extent_mm - origin) / safe, b = (0.5 * box_extent_mm - origin) / safe;
   vec3 lo = min(a, b), hi = max(a, b);
   return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
 }
+vec2 box_interval(vec3 dir) { return box_interval_from(world_mm, dir); }
 
 // This fragment's slab [t_start, t_end] on its ray: its slice's depth cell, half a step to
-// either side (the back-most cell reaches to the box's back, the front-most to its front),
-// clipped to the ray's box interval. Cells partition the box, so a ray's slabs tile its box
-// interval exactly (render/slice_geometry.h); an empty slab means this ray misses the cell.
+// either side (the cells of the extreme slices reach to the box's faces), clipped to the ray's
+// box interval. Cells partition the box, so a ray's slabs tile its box interval exactly
+// (render/slice_geometry.h); an empty slab means this ray misses the cell.
 vec2 slab_interval(vec3 dir) {
   float L = step_length(dir);
   vec2 box = box_interval(dir);
-  float depth = dot(world_mm, -view_forward);
-  bool back_most = depth < back_slice_depth + 0.25 * slice_spacing_mm;
-  bool front_most = depth > front_slice_depth - 0.25 * slice_spacing_mm;
-  float t_start = front_most ? box.x : max(box.x, -0.5 * L);
-  float t_end = back_most ? box.y : min(box.y, 0.5 * L);
+  float depth = dot(world_mm, slice_axis);
+  bool min_cell = depth < min_slice_depth + 0.25 * slice_spacing_mm;
+  bool max_cell = depth > max_slice_depth - 0.25 * slice_spacing_mm;
+  // Along the ray depth falls (toward the back, unlit) or rises: which extreme cell extends
+  // toward the ray's start and which toward its end.
+  bool falling = dot(dir, slice_axis) < 0.0;
+  float t_start = (falling ? max_cell : min_cell) ? box.x : max(box.x, -0.5 * L);
+  float t_end = (falling ? min_cell : max_cell) ? box.y : min(box.y, 0.5 * L);
   return vec2(t_start, t_end);
 }
 
@@ -98,17 +120,180 @@ float shading_weight(float s, float g) {
 #endif
 }
 
-// Two-sided Blinn-Phong factor f_s for the normal n = -grad f / |grad f| (seed ch. 8).
-float blinn_phong(vec3 gradient, vec3 dir) {
+// Two-sided Blinn-Phong factor f_s for the normal n = -grad f / |grad f| and the light l
+// (seed ch. 8).
+float blinn_phong(vec3 gradient, vec3 dir, vec3 l) {
   float len = length(gradient);
   vec3 n = len > 1e-20 ? -gradient / len : -dir;
-  vec3 h = normalize(light_dir - dir);
-  return lighting.x + lighting.y * abs(dot(n, light_dir)) + lighting.z * pow(abs(dot(n, h)), lighting.w);
+  vec3 half_vector = l - dir;  // the light straight behind has no half vector: take l
+  vec3 h = dot(half_vector, half_vector) > 1e-12 ? normalize(half_vector) : l;
+  return lighting.x + lighting.y * abs(dot(n, l)) + lighting.z * pow(abs(dot(n, h)), lighting.w);
 }
+
+// The direction toward the light at p (unit, world space).
+vec3 light_direction_at(vec3 p) {
+#ifdef POINT_LIGHT
+  return normalize(light_pos_mm - p);
+#else
+  return light_dir;
+#endif
+}
+
+// Per-channel extinction of the indirect light from the TF's indirect attenuation (for l0).
+vec3 extinction3(vec3 alpha) { return vec3(extinction(alpha.r), extinction(alpha.g), extinction(alpha.b)); }
+
+vec4 tf_extra_lookup(float s, float g) {
+#ifdef TF_2D
+  return texture(tf_extra, vec2(node_coordinate(s, tf_size.x), node_coordinate(g, tf_size.y)));
+#else
+  return texture(tf_extra, node_coordinate(s, tf_size.x));
+#endif
+}
+
+// A pre-integrated table entry for a slab of length D (the table is for preint_length_mm):
+// scaling the optical depth keeps the colour per opacity (seed 19.1).
+vec4 preint_rescaled(vec4 slab_rgba, float D) {
+  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab_rgba.a > 0.0) {
+    float a = 1.0 - pow(1.0 - min(slab_rgba.a, 1.0 - 1e-6), D / preint_length_mm);
+    slab_rgba = vec4(slab_rgba.rgb * (a / slab_rgba.a), a);
+  }
+  return slab_rgba;
+}
+
+#if defined(EYE_LIT) || defined(LIGHT_PASS)
+// Where p falls in the light buffer (and in the light map): [0, 1]^2.
+vec2 light_uv(vec3 p) {
+  vec4 c = light_world_to_clip * vec4(p, 1.0);
+  return 0.5 * c.xy / c.w + 0.5;
+}
+
+// Henyey-Greenstein phase function of the angle between the light's travel (-l) and the eye's
+// view (-dir), scaled to peak 1 so that no sample receives more light than arrives there:
+// P = ((1 - |g|)^2 / (1 + g^2 - 2 g cos))^(3/2), cos = dot(l, dir); P = 1 for g = 0.
+float phase(vec3 l, vec3 dir) {
+  float c = dot(l, dir);
+  return pow((1.0 - abs(phase_g)) * (1.0 - abs(phase_g)) / max(1.0 + phase_g * phase_g - 2.0 * phase_g * c, 1e-12), 1.5);
+}
+#endif
+
+#ifdef EYE_LIT
+// The light reaching p, a point of this fragment's slab in slice k's cell. The light buffer
+// holds the light after the cells nearer the light than k; the light has then crossed k's cell
+// from its light-side face (the box, for the cell nearest the light) to p, with p's optics:
+// extinction tau (direct) and tau_i (indirect, per channel).
+vec3 light_at(vec3 p, vec3 dir, float tau, vec3 tau_i) {
+  vec3 l = light_direction_at(p);
+  float t_box = box_interval_from(p, l).y;
+  float depth = dot(world_mm, slice_axis);  // slice k's plane
+  bool nearest_light = depth > max_slice_depth - 0.25 * slice_spacing_mm;
+  float t_face = nearest_light ? t_box : min(t_box, (depth + 0.5 * slice_spacing_mm - dot(p, slice_axis)) / dot(l, slice_axis));
+  t_face = max(t_face, 0.0);
+  vec2 uv = light_uv(p);
+  vec4 stored = texture(light_buffer, uv);
+#ifdef TRANSLUCENT
+  // Direct light: the light's colour (and map) through the direct transmittance; indirect: the
+  // blurred light through the indirect attenuation, of which the direct light is a part.
+  vec3 direct = light_color * texture(light_map, uv).rgb * (stored.a * exp(-tau * t_face));
+  vec3 indirect = stored.rgb * exp(-tau_i * t_face);
+  return phase(l, dir) * direct + max(indirect - direct, vec3(0.0));
+#else
+  return stored.rgb * exp(-tau * t_face);
+#endif
+}
+#endif
+
+#ifdef LIGHT_PASS
+float hash(vec2 v) { return fract(sin(dot(v, vec2(12.9898, 78.233))) * 43758.5453); }
+
+// The indirect light entering this light-buffer texel: the current buffer averaged over the
+// disc of radius D tan(theta / 2) around it (the blur cone's cross-section one step back,
+// seed eq. 16.13), with BLUR_SAMPLES points of a golden-angle spiral rotated and scaled at random
+// per texel and slice. theta = 0 reads the texel itself.
+#define BLUR_SAMPLES 8
+vec3 blurred_light(vec2 uv, vec3 p, float D) {
+  float half_mm = perspective ? light_half_extent * dot(p - eye_mm, view_forward) : light_half_extent;
+  float radius_uv = 0.5 * D * blur_tan_half / half_mm;
+  vec2 seed = gl_FragCoord.xy + vec2(17.0, 59.0) * float(slice_index);
+  float turn = 6.2831853 * hash(seed), jitter = hash(seed + vec2(3.1, 7.7));
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < BLUR_SAMPLES; ++i) {
+    float r = radius_uv * sqrt((float(i) + jitter) / float(BLUR_SAMPLES));
+    float a = turn + 2.3999632 * float(i);
+    sum += texture(light_buffer, uv + r * vec2(cos(a), sin(a))).rgb;
+  }
+  return sum / float(BLUR_SAMPLES);
+}
+#endif
 
 // Surface scalar S = 1 - (1 - g)^2 (DESIGN.md), scaled by the TF's shading weight.
 float surface_scalar(float g) { return 1.0 - (1.0 - g) * (1.0 - g); }
 
+#if defined(LIGHT_INIT)
+// The light buffer's initial value: the light's colour times its map, direct transmittance 1.
+void main() { out_color = vec4(light_color * texture(light_map, gl_FragCoord.xy * light_buffer_texel).rgb, 1.0); }
+
+#elif defined(LIGHT_PASS)
+// Slice k seen from the light: the light crossing k's cell along its own ray is attenuated by
+// the slab's opacity there. Shadows blend dst * (1 - alpha) (glBlendFunc(GL_ZERO,
+// GL_ONE_MINUS_SRC_ALPHA)); translucency reads the current buffer and writes the next one.
+void main() {
+  vec3 dir = ray_direction();
+  vec2 slab = slab_interval(dir);
+#ifdef TRANSLUCENT
+  vec2 uv = gl_FragCoord.xy * light_buffer_texel;
+  vec4 current = texture(light_buffer, uv);
+  if (copy_only || slab.y <= slab.x) {  // outside this cell: the light passes unchanged
+    out_color = current;
+    return;
+  }
+#else
+  if (slab.y <= slab.x) discard;
+#endif
+  float D = slab.y - slab.x;
+  vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
+  vec3 p = texcoord(0.5 * (front + back));
+#if defined(NEEDS_GRADIENT) || defined(TF_2D)
+  float g_mid = texture(gradient_volume, p).a;
+#else
+  float g_mid = 0.0;
+#endif
+#if defined(MODE_PREINT)
+  float sf = texture(scalar_volume, texcoord(front)).r;
+  float sb = texture(scalar_volume, texcoord(back)).r;
+#ifdef TF_2D
+  float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
+  vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
+                          node_coordinate(g_slab, preint_gradient_bins));
+  float alpha = preint_rescaled(texture(preint_table_3d, table_coord), D).a;
+#ifdef TRANSLUCENT
+  vec3 indirect_alpha = texture(preint_indirect_3d, table_coord).rgb;
+#endif
+#else
+  vec2 table_coord = vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size));
+  float alpha = preint_rescaled(texture(preint_table, table_coord), D).a;
+#ifdef TRANSLUCENT
+  vec3 indirect_alpha = texture(preint_indirect, table_coord).rgb;
+#endif
+#endif
+#ifdef TRANSLUCENT
+  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm)
+    indirect_alpha = 1.0 - pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(D / preint_length_mm));
+#endif
+#else
+  float s = texture(scalar_volume, p).r;
+  float alpha = corrected_alpha(tf_lookup(s, g_mid).a, D);
+#ifdef TRANSLUCENT
+  vec3 indirect_alpha = 1.0 - exp(-extinction3(tf_extra_lookup(s, g_mid).rgb) * D);
+#endif
+#endif
+#ifdef TRANSLUCENT
+  out_color = vec4(blurred_light(uv, 0.5 * (front + back), D) * (1.0 - indirect_alpha), current.a * (1.0 - alpha));
+#else
+  out_color = vec4(0.0, 0.0, 0.0, alpha);
+#endif
+}
+
+#else
 void main() {
   vec3 dir = ray_direction();
   vec2 slab = slab_interval(dir);
@@ -121,6 +306,12 @@ void main() {
 #else
   vec4 grad = vec4(0.0);
 #endif
+#ifdef EYE_LIT
+  vec3 p_mm = 0.5 * (front + back);
+  vec3 shade_light = light_direction_at(p_mm);
+#else
+  vec3 shade_light = light_dir;
+#endif
 
 #if defined(MODE_POST)
   float s = texture(scalar_volume, p).r;
@@ -129,7 +320,15 @@ void main() {
   vec3 c = tf.rgb;
 #ifdef SHADING
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir) * S;
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+#ifdef TRANSLUCENT
+  vec3 tau_i = extinction3(tf_extra_lookup(s, grad.a).rgb);
+#else
+  vec3 tau_i = vec3(0.0);
+#endif
+  c *= light_at(p_mm, dir, extinction(tf.a), tau_i);
 #endif
   out_color = vec4(c * alpha, alpha);
 
@@ -139,7 +338,7 @@ void main() {
   vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
 #ifdef SHADING
   float S = surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir) * S;
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
   out_color = vec4(c * alpha, alpha);
 
@@ -155,16 +354,24 @@ void main() {
 #else
   vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
 #endif
-  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab_rgba.a > 0.0) {
-    // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
-    // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
-    float a = 1.0 - pow(1.0 - min(slab_rgba.a, 1.0 - 1e-6), D / preint_length_mm);
-    slab_rgba = vec4(slab_rgba.rgb * (a / slab_rgba.a), a);
-  }
-#ifdef SHADING
+  // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
+  // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
+  slab_rgba = preint_rescaled(slab_rgba, D);
+#if defined(SHADING) || defined(EYE_LIT)
   float s = texture(scalar_volume, p).r;
+#endif
+#ifdef SHADING
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
-  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir) * S;
+  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+  // The slab's light: that reaching its midpoint, attenuated within the cell by the midpoint's TF.
+#ifdef TRANSLUCENT
+  vec3 tau_i = extinction3(tf_extra_lookup(s, grad.a).rgb);
+#else
+  vec3 tau_i = vec3(0.0);
+#endif
+  slab_rgba.rgb *= light_at(p_mm, dir, extinction(tf_lookup(s, grad.a).a), tau_i);
 #endif
   out_color = slab_rgba;
 
@@ -180,6 +387,7 @@ void main() {
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
   vec3 hit = mix(front, back, df / (df - db));
   vec4 g = texture(gradient_volume, texcoord(hit));
-  out_color = vec4(iso_color * blinn_phong(g.rgb, dir), 1.0);
+  out_color = vec4(iso_color * blinn_phong(g.rgb, dir, shade_light), 1.0);
 #endif
 }
+#endif
