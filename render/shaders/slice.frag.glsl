@@ -177,27 +177,71 @@ float phase(vec3 l, vec3 dir) {
 #endif
 
 #ifdef EYE_LIT
+// The direct transmittance (and the indirect one per channel) of the segment [a, b] of length
+// len_mm along a light ray: post samples its midpoint, preint looks its ends up in the
+// pre-integrated tables.
+void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out vec3 T_indirect) {
+#if defined(MODE_PREINT)
+  float sa = texture(scalar_volume, texcoord(a_mm)).r, sb = texture(scalar_volume, texcoord(b_mm)).r;
+#ifdef TF_2D
+  float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
+  vec3 c = vec3(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size), node_coordinate(g, preint_gradient_bins));
+  T = 1.0 - preint_rescaled(texture(preint_table_3d, c), len_mm).a;
+#ifdef TRANSLUCENT
+  vec3 indirect_alpha = texture(preint_indirect_3d, c).rgb;
+#endif
+#else
+  vec2 c = vec2(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size));
+  T = 1.0 - preint_rescaled(texture(preint_table, c), len_mm).a;
+#ifdef TRANSLUCENT
+  vec3 indirect_alpha = texture(preint_indirect, c).rgb;
+#endif
+#endif
+#ifdef TRANSLUCENT
+  T_indirect = pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(len_mm / preint_length_mm));
+#else
+  T_indirect = vec3(1.0);
+#endif
+#else
+  vec3 m = texcoord(0.5 * (a_mm + b_mm));
+  float s = texture(scalar_volume, m).r;
+#ifdef TF_2D
+  float g = texture(gradient_volume, m).a;
+#else
+  float g = 0.0;
+#endif
+  T = exp(-extinction(tf_lookup(s, g).a) * len_mm);
+#ifdef TRANSLUCENT
+  T_indirect = exp(-extinction3(tf_extra_lookup(s, g).rgb) * len_mm);
+#else
+  T_indirect = vec3(1.0);
+#endif
+#endif
+}
+
 // The light reaching p, a point of this fragment's slab in slice k's cell. The light buffer
 // holds the light after the cells nearer the light than k; the light has then crossed k's cell
-// from its light-side face (the box, for the cell nearest the light) to p, with p's optics:
-// extinction tau (direct) and tau_i (indirect, per channel).
-vec3 light_at(vec3 p, vec3 dir, float tau, vec3 tau_i) {
+// from its light-side face (the box, for the cell nearest the light) to p.
+vec3 light_at(vec3 p, vec3 dir) {
   vec3 l = light_direction_at(p);
   float t_box = box_interval_from(p, l).y;
   float depth = dot(world_mm, slice_axis);  // slice k's plane
   bool nearest_light = depth > max_slice_depth - 0.25 * slice_spacing_mm;
   float t_face = nearest_light ? t_box : min(t_box, (depth + 0.5 * slice_spacing_mm - dot(p, slice_axis)) / dot(l, slice_axis));
   t_face = max(t_face, 0.0);
+  float T;
+  vec3 T_indirect;
+  segment_transmittance(p + t_face * l, p, t_face, T, T_indirect);
   vec2 uv = light_uv(p);
   vec4 stored = texture(light_buffer, uv);
 #ifdef TRANSLUCENT
   // Direct light: the light's colour (and map) through the direct transmittance; indirect: the
   // blurred light through the indirect attenuation, of which the direct light is a part.
-  vec3 direct = light_color * texture(light_map, uv).rgb * (stored.a * exp(-tau * t_face));
-  vec3 indirect = stored.rgb * exp(-tau_i * t_face);
+  vec3 direct = light_color * texture(light_map, uv).rgb * (stored.a * T);
+  vec3 indirect = stored.rgb * T_indirect;
   return phase(l, dir) * direct + max(indirect - direct, vec3(0.0));
 #else
-  return stored.rgb * exp(-tau * t_face);
+  return stored.rgb * T;
 #endif
 }
 #endif
@@ -323,12 +367,7 @@ void main() {
   c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
 #ifdef EYE_LIT
-#ifdef TRANSLUCENT
-  vec3 tau_i = extinction3(tf_extra_lookup(s, grad.a).rgb);
-#else
-  vec3 tau_i = vec3(0.0);
-#endif
-  c *= light_at(p_mm, dir, extinction(tf.a), tau_i);
+  c *= light_at(p_mm, dir);
 #endif
   out_color = vec4(c * alpha, alpha);
 
@@ -357,7 +396,7 @@ void main() {
   // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
   slab_rgba = preint_rescaled(slab_rgba, D);
-#if defined(SHADING) || defined(EYE_LIT)
+#ifdef SHADING
   float s = texture(scalar_volume, p).r;
 #endif
 #ifdef SHADING
@@ -365,13 +404,7 @@ void main() {
   slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
 #ifdef EYE_LIT
-  // The slab's light: that reaching its midpoint, attenuated within the cell by the midpoint's TF.
-#ifdef TRANSLUCENT
-  vec3 tau_i = extinction3(tf_extra_lookup(s, grad.a).rgb);
-#else
-  vec3 tau_i = vec3(0.0);
-#endif
-  slab_rgba.rgb *= light_at(p_mm, dir, extinction(tf_lookup(s, grad.a).a), tau_i);
+  slab_rgba.rgb *= light_at(p_mm, dir);  // the light reaching the slab's midpoint
 #endif
   out_color = slab_rgba;
 
