@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/lighting_args.h"
 #include "app/progress.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
@@ -49,6 +50,7 @@ struct RenderArgs {
   int frames = 5;
   std::string tf = "default";
   std::string preset;
+  LightingArgs lighting;
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -138,9 +140,6 @@ void run_render(const RenderArgs& args) {
       bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
       a.background = bg.str();
     }
-    if (r.lighting != Lighting::none)
-      std::cerr << "tfwb: note: " << a.preset << " asks for " << (r.lighting == Lighting::shadows ? "shadows" : "translucency")
-                << ", which tfwb render does not draw yet; rendering with local shading only\n";
   }
 
   FrameSettings settings;
@@ -148,9 +147,16 @@ void run_render(const RenderArgs& args) {
   if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
   settings.mode = *mode;
   settings.shading = a.shade;
-  if (preset) {
-    const auto& light = preset->document.render.light_direction;  // eye space, toward the light
-    settings.lighting.light_in_view = {light[0], light[1], light[2]};
+  // The lighting: the preset's, then the options given here.
+  if (preset) apply_render_lighting(preset->document.render, settings);
+  apply_lighting_args(a.lighting, settings);
+  if (settings.light.enabled() && settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint) {
+    if (a.lighting.given.count("--lighting") > 0)
+      throw Error("", "--lighting", std::string("--lighting ") + lighting_model_name(settings.light.model) +
+                                        " works with --mode post or preint, not " + mode_name(settings.mode));
+    std::cerr << "tfwb: note: " << a.preset << " asks for " << lighting_model_name(settings.light.model)
+              << " lighting, which works in the post and preint modes; rendering " << mode_name(settings.mode) << " unlit\n";
+    settings.light.model = LightingModel::None;
   }
   std::tie(settings.width, settings.height) = parse_size(a.size);
   if (!a.view.empty()) {
@@ -219,8 +225,9 @@ void run_render(const RenderArgs& args) {
   if (needs.preintegration_table) {
     ProgressLine progress("pre-integration table");
     const double length = slice_spacing_mm(settings, field.extent_mm(), field.spacing_mm);
-    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins))
-                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length));
+    const bool indirect = needs.preintegration_indirect;  // translucency reads the indirect channels
+    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins), indirect)
+                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length), indirect);
     scene.preintegration = &*table;
   }
 
@@ -257,7 +264,8 @@ void run_render(const RenderArgs& args) {
   if (!a.float_output.empty()) write_pfm(a.float_output, shown);
 
   std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
-            << (settings.shading ? " shaded" : "");
+            << (settings.shading ? " shaded" : "")
+            << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string());
   if (a.reference)
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   else
@@ -303,7 +311,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--preset", args->preset,
                   "A tfwb preset: its TF, value window and render settings (options given here win)")
       ->excludes(tf);
+  add_lighting_options(*cmd, args->lighting);
   cmd->callback([args, cmd] {
+    note_given_lighting_options(*cmd, args->lighting);
     for (const char* option : {"--mode", "--shade", "--slices-per-voxel", "--slices", "--iso", "--background"})
       if (cmd->count(option) > 0) args->given.insert(option);
     run_render(*args);

@@ -422,9 +422,10 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     }());
     gl.BindTextureUnit(kLightMapUnit, ls.light_map ? m.light_map.id() : m.white_map.id());
 
-    // The light buffers start as the light: its colour (times the map), direct transmittance 1.
+    // The light buffers start as the light: its colour (times the map), optical depth 0.
     if (ls.light_map) {
       std::vector<std::string> init_defines{"LIGHT_INIT"};
+      if (translucent) init_defines.push_back("TRANSLUCENT");
       const GLuint init = m.program(init_defines).id();
       const glm::mat4 identity(1.f);
       gl.ProgramUniformMatrix4fv(init, gl.GetUniformLocation(init, "world_to_clip"), 1, GL_FALSE, glm::value_ptr(identity));
@@ -441,7 +442,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     } else {
       for (const LightBuffer& b : m.light_buffers) {
         b.bind();
-        gl.ClearColor(float(ls.color.x), float(ls.color.y), float(ls.color.z), 1.f);
+        // Translucent: the indirect light as optical depth, -ln of its intensity.
+        auto channel = [&](double c) { return translucent ? float(-std::log(std::max(c, 1e-30))) : float(c); };
+        gl.ClearColor(channel(ls.color.x), channel(ls.color.y), channel(ls.color.z), 0.f);
         gl.Clear(GL_COLOR_BUFFER_BIT);
       }
     }
@@ -473,10 +476,10 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.ProgramUniform1i(light_program, slice_index_location, static_cast<GLint>(k));
       const int first = light_base + light_slices.first[k], count = light_slices.count[k];
       if (!translucent) {
-        // dst *= 1 - alpha of the slab along each light ray.
+        // The slab's optical depth along each light ray adds to the buffer's; the colour stays.
         m.light_buffers[0].bind();
         gl.BindTextureUnit(kLightBufferUnit, 0);
-        gl.BlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+        gl.BlendFuncSeparate(GL_ZERO, GL_ONE, GL_ONE, GL_ONE);
         if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
       } else {
         // Ping-pong: read the current buffer, write the next. The next one still holds the state

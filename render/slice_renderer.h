@@ -53,9 +53,10 @@ class SliceRenderer {
   // Light buffers the renderer holds after the last frame: 0 unlit, 1 for shadows, 2 for
   // translucency (settings.light.model).
   int light_buffer_count() const;
-  // The light buffer the last lit frame ended with (premultiplied RGBA, row 0 at the top of the
-  // light's view): shadows (direct light, T), translucency (indirect light, T). Throws
-  // std::logic_error when the last frame was unlit.
+  // The light buffer the last lit frame ended with (row 0 at the top of the light's view): RGB
+  // the light's colour times its map (shadows) or the indirect light's optical depth, -ln of its
+  // intensity (translucency); A the optical depth toward the light. Throws std::logic_error when
+  // the last frame was unlit.
   RgbaImage read_light_buffer() const;
 
  private:

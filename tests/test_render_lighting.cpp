@@ -122,9 +122,9 @@ TEST_F(RenderLighting, OnlyWhatTheFrameNeedsNoLightBufferUnlitOneForShadowsTwoFo
   EXPECT_LT(compare_images(renderer.read(), render_reference(b.scene_1d(), s)).rmse, 4e-4);
 }
 
-TEST_F(RenderLighting, TheLightBufferHoldsTheTransmittanceTowardTheLight) {
-  // After the frame the buffer holds, per light ray, the light after all but the slice farthest
-  // from the light: exp(-optical depth) from the box to that slice's cell, integrated here.
+TEST_F(RenderLighting, TheLightBufferHoldsTheOpticalDepthTowardTheLight) {
+  // After the frame the buffer holds, per light ray, the optical depth of all but the slice
+  // farthest from the light: from the box to that slice's cell, integrated here.
   const BlobScene b;
   for (double rate : {1.0, 4.0}) {
     FrameSettings s = lit(LightingModel::Shadows, kPerpendicular);
@@ -156,9 +156,9 @@ TEST_F(RenderLighting, TheLightBufferHoldsTheTransmittanceTowardTheLight) {
           const glm::dvec3 p = ray.origin + (t0 + (q + 0.5) * (t1 - t0) / 1000) * ray.direction;
           depth += extinction_from_alpha(b.tf.lookup(test::sample(b.field, p)).alpha, 1.0) * (t1 - t0) / 1000;
         }
-        const double e = buffer.at(i, j)[3] - std::exp(-depth);
+        const double e = std::exp(-buffer.at(i, j)[3]) - std::exp(-depth);
         err2 += e * e;
-        EXPECT_NEAR(buffer.at(i, j)[0], 0.5 * buffer.at(i, j)[3], 1e-6);  // the light's colour, attenuated
+        EXPECT_EQ(buffer.at(i, j)[0], 0.5f);  // the light's colour
       }
     const double rmse = std::sqrt(err2 / (64.0 * 64.0));
     std::printf("  light buffer at %g slices per voxel: RMSE %.3g\n", rate, rmse);

@@ -24,7 +24,7 @@ layout(binding = 3) uniform sampler1D tf_extra;
 layout(binding = 4) uniform sampler2D preint_table;     // (C, alpha) over (s_front, s_back)
 layout(binding = 5) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
 layout(binding = 6) uniform sampler3D preint_table_3d;    // 2D TF: (C, alpha) over (s_front, s_back, g)
-layout(binding = 7) uniform sampler2D light_buffer;       // shadows: (direct light, T); translucent: (indirect light, T)
+layout(binding = 7) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
 layout(binding = 8) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
 layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
 layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
@@ -76,14 +76,14 @@ vec2 box_interval_from(vec3 origin, vec3 dir) {
 }
 vec2 box_interval(vec3 dir) { return box_interval_from(world_mm, dir); }
 
-// This fragment's slab [t_start, t_end] on its ray: its slice's depth cell, half a step to
+// The slab [t_start, t_end] on the ray from `origin` (a point of the slice's plane) whose box
+// interval is `box`: its depth cell, half a step to
 // either side (the cells of the extreme slices reach to the box's faces), clipped to the ray's
 // box interval. Cells partition the box, so a ray's slabs tile its box interval exactly
 // (render/slice_geometry.h); an empty slab means this ray misses the cell.
-vec2 slab_interval(vec3 dir) {
+vec2 slab_in_box(vec3 origin, vec3 dir, vec2 box) {
   float L = step_length(dir);
-  vec2 box = box_interval(dir);
-  float depth = dot(world_mm, slice_axis);
+  float depth = dot(origin, slice_axis);
   bool min_cell = depth < min_slice_depth + 0.25 * slice_spacing_mm;
   bool max_cell = depth > max_slice_depth - 0.25 * slice_spacing_mm;
   // Along the ray depth falls (toward the back, unlit) or rises: which extreme cell extends
@@ -93,6 +93,7 @@ vec2 slab_interval(vec3 dir) {
   float t_end = (falling ? min_cell : max_cell) ? box.y : min(box.y, 0.5 * L);
   return vec2(t_start, t_end);
 }
+vec2 slab_interval(vec3 dir) { return slab_in_box(world_mm, dir, box_interval(dir)); }
 
 // tau = -ln(1 - min(alpha, 1 - 1e-6)) / l0 (optical_model.h); a series keeps small alphas exact.
 float extinction(float alpha) {
@@ -220,8 +221,9 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 }
 
 // The light reaching p, a point of this fragment's slab in slice k's cell. The light buffer
-// holds the light after the cells nearer the light than k; the light has then crossed k's cell
-// from its light-side face (the box, for the cell nearest the light) to p.
+// holds the optical depth of the cells nearer the light than k (and, translucent, the indirect
+// light after them); the light has then crossed k's cell from its light-side face (the box, for
+// the cell nearest the light) to p.
 vec3 light_at(vec3 p, vec3 dir) {
   vec3 l = light_direction_at(p);
   float t_box = box_interval_from(p, l).y;
@@ -237,11 +239,11 @@ vec3 light_at(vec3 p, vec3 dir) {
 #ifdef TRANSLUCENT
   // Direct light: the light's colour (and map) through the direct transmittance; indirect: the
   // blurred light through the indirect attenuation, of which the direct light is a part.
-  vec3 direct = light_color * texture(light_map, uv).rgb * (stored.a * T);
-  vec3 indirect = stored.rgb * T_indirect;
+  vec3 direct = light_color * texture(light_map, uv).rgb * (exp(-stored.a) * T);
+  vec3 indirect = exp(-stored.rgb) * T_indirect;
   return phase(l, dir) * direct + max(indirect - direct, vec3(0.0));
 #else
-  return stored.rgb * T;
+  return stored.rgb * (exp(-stored.a) * T);  // the light's colour (and map), its optical depth
 #endif
 }
 #endif
@@ -249,7 +251,7 @@ vec3 light_at(vec3 p, vec3 dir) {
 #ifdef LIGHT_PASS
 float hash(vec2 v) { return fract(sin(dot(v, vec2(12.9898, 78.233))) * 43758.5453); }
 
-// The indirect light entering this light-buffer texel: the current buffer averaged over the
+// The indirect light entering this light-buffer texel: the current buffer's light averaged over the
 // disc of radius D tan(theta / 2) around it (the blur cone's cross-section one step back,
 // seed eq. 16.13), with BLUR_SAMPLES points of a golden-angle spiral rotated and scaled at random
 // per texel and slice. theta = 0 reads the texel itself.
@@ -263,7 +265,7 @@ vec3 blurred_light(vec2 uv, vec3 p, float D) {
   for (int i = 0; i < BLUR_SAMPLES; ++i) {
     float r = radius_uv * sqrt((float(i) + jitter) / float(BLUR_SAMPLES));
     float a = turn + 2.3999632 * float(i);
-    sum += texture(light_buffer, uv + r * vec2(cos(a), sin(a))).rgb;
+    sum += exp(-texture(light_buffer, uv + r * vec2(cos(a), sin(a))).rgb);
   }
   return sum / float(BLUR_SAMPLES);
 }
@@ -273,16 +275,41 @@ vec3 blurred_light(vec2 uv, vec3 p, float D) {
 float surface_scalar(float g) { return 1.0 - (1.0 - g) * (1.0 - g); }
 
 #if defined(LIGHT_INIT)
-// The light buffer's initial value: the light's colour times its map, direct transmittance 1.
-void main() { out_color = vec4(light_color * texture(light_map, gl_FragCoord.xy * light_buffer_texel).rgb, 1.0); }
+// The light buffer's initial value: the light's colour times its map (translucent: as the
+// indirect light's optical depth), optical depth 0.
+void main() {
+  vec3 light = light_color * texture(light_map, gl_FragCoord.xy * light_buffer_texel).rgb;
+#ifdef TRANSLUCENT
+  light = -log(max(light, vec3(1e-30)));
+#endif
+  out_color = vec4(light, 0.0);
+}
 
 #elif defined(LIGHT_PASS)
-// Slice k seen from the light: the light crossing k's cell along its own ray is attenuated by
-// the slab's opacity there. Shadows blend dst * (1 - alpha) (glBlendFunc(GL_ZERO,
-// GL_ONE_MINUS_SRC_ALPHA)); translucency reads the current buffer and writes the next one.
+// Slice k seen from the light: the light crossing k's cell along its own ray meets the slab's
+// optical depth there. The buffer's alpha accumulates the optical depth toward the light
+// (additive blending for shadows), which the eye pass reads between texels: linear
+// interpolation of the depth is exact where the light fades exponentially across the view.
+// Translucency reads the current buffer and writes the next one, blurring the indirect light,
+// which it keeps as optical depth too (-ln of its intensity, per channel).
 void main() {
   vec3 dir = ray_direction();
-  vec2 slab = slab_interval(dir);
+  vec2 box = box_interval(dir);
+  // Faces along the light's rays (to 1e-3), which this slice's point lies beyond.
+  bvec3 outside = bvec3(vec3(greaterThan(abs(world_mm), 0.5 * box_extent_mm)) * vec3(lessThan(abs(dir), vec3(1e-3))));
+  if (box.y <= box.x && any(outside)) {
+    // A texel whose ray misses the box just beyond a face that runs along the light (a
+    // silhouette in the light's view behind which the rays inside travel far through the
+    // volume): the box is taken as reaching on past that face and the volume is sampled
+    // clamped there, so that the texel's optical depth continues the inside's and samples
+    // inside the box next to the face do not read unattenuated light between texels (bilinear
+    // reads reach half a texel out; the cover polygons one).
+    vec3 safe = mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20)));
+    vec3 a = (-0.5 * box_extent_mm - world_mm) / safe, b = (0.5 * box_extent_mm - world_mm) / safe;
+    vec3 lo = mix(min(a, b), vec3(-1e30), outside), hi = mix(max(a, b), vec3(1e30), outside);
+    box = vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+  }
+  vec2 slab = slab_in_box(world_mm, dir, box);
 #ifdef TRANSLUCENT
   vec2 uv = gl_FragCoord.xy * light_buffer_texel;
   vec4 current = texture(light_buffer, uv);
@@ -296,44 +323,46 @@ void main() {
   float D = slab.y - slab.x;
   vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
   vec3 p = texcoord(0.5 * (front + back));
-#if defined(NEEDS_GRADIENT) || defined(TF_2D)
+#ifdef NEEDS_GRADIENT
   float g_mid = texture(gradient_volume, p).a;
 #else
   float g_mid = 0.0;
 #endif
 #if defined(MODE_PREINT)
+  // The table's slab opacity for its length, as optical depth scaled to this slab's length.
   float sf = texture(scalar_volume, texcoord(front)).r;
   float sb = texture(scalar_volume, texcoord(back)).r;
 #ifdef TF_2D
   float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
   vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
                           node_coordinate(g_slab, preint_gradient_bins));
-  float alpha = preint_rescaled(texture(preint_table_3d, table_coord), D).a;
+  float table_alpha = texture(preint_table_3d, table_coord).a;
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect_3d, table_coord).rgb;
 #endif
 #else
   vec2 table_coord = vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size));
-  float alpha = preint_rescaled(texture(preint_table, table_coord), D).a;
+  float table_alpha = texture(preint_table, table_coord).a;
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect, table_coord).rgb;
 #endif
 #endif
+  float depth = -log(1.0 - min(table_alpha, 1.0 - 1e-6)) * (D / preint_length_mm);
 #ifdef TRANSLUCENT
-  if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm)
-    indirect_alpha = 1.0 - pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(D / preint_length_mm));
+  vec3 indirect_transmittance = pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(D / preint_length_mm));
 #endif
 #else
   float s = texture(scalar_volume, p).r;
-  float alpha = corrected_alpha(tf_lookup(s, g_mid).a, D);
+  float depth = extinction(tf_lookup(s, g_mid).a) * D;
 #ifdef TRANSLUCENT
-  vec3 indirect_alpha = 1.0 - exp(-extinction3(tf_extra_lookup(s, g_mid).rgb) * D);
+  vec3 indirect_transmittance = exp(-extinction3(tf_extra_lookup(s, g_mid).rgb) * D);
 #endif
 #endif
 #ifdef TRANSLUCENT
-  out_color = vec4(blurred_light(uv, 0.5 * (front + back), D) * (1.0 - indirect_alpha), current.a * (1.0 - alpha));
+  vec3 indirect = blurred_light(uv, 0.5 * (front + back), D) * indirect_transmittance;
+  out_color = vec4(-log(max(indirect, vec3(1e-30))), current.a + depth);
 #else
-  out_color = vec4(0.0, 0.0, 0.0, alpha);
+  out_color = vec4(0.0, 0.0, 0.0, depth);  // glBlendFuncSeparate(GL_ZERO, GL_ONE, GL_ONE, GL_ONE)
 #endif
 }
 

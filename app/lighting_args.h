@@ -1,0 +1,42 @@
+#pragma once
+// The lighting options of `tfwb render` (half-angle shadows and translucency, docs/rendering.md
+// "Lighting") and the translation of a TF document's lighting settings into a frame's, which
+// the command line and the workbench share.
+#include <CLI/CLI.hpp>
+
+#include <set>
+#include <string>
+
+#include "render/frame_settings.h"
+#include "widgets/render_settings.h"
+
+namespace tfwb::app {
+
+struct LightingArgs {
+  std::string lighting = "none";  // none | shadows | translucent
+  std::string light_dir;          // "x,y,z" in eye space, toward the light
+  std::string light_color;        // "r,g,b"
+  std::string light_map;          // PNG
+  double blur_angle_deg = 30.0;
+  double phase_g = 0.0;
+  double light_buffer_scale = 1.0;
+  double light_distance_mm = 0.0;  // > 0: a point light
+  std::set<std::string> given;     // the options set on the command line
+};
+
+// Adds --lighting, --light-dir, --light-color, --light-map, --blur-angle, --phase-g,
+// --light-buffer-scale and --light-distance to `command`.
+void add_lighting_options(CLI::App& command, LightingArgs& args);
+// Records which of them the command line set (call from the command's callback).
+void note_given_lighting_options(const CLI::App& command, LightingArgs& args);
+
+// The lighting of a TF document's render settings (presets, the workbench): model, light
+// direction (eye space), colour, blur angle and phase asymmetry, sanitized as
+// widgets/render_settings.h says.
+void apply_render_lighting(const RenderSettings& render, FrameSettings& settings);
+
+// The options given on the command line, over what `settings` holds. Reads the light map.
+// Throws tfwb::Error naming the option (or the light map's file) and what is wrong.
+void apply_lighting_args(const LightingArgs& args, FrameSettings& settings);
+
+}  // namespace tfwb::app
