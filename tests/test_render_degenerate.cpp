@@ -174,6 +174,12 @@ TEST_F(DegenerateRenderTest, EyeInsideTheVolume) {
   const RgbaImage reference = render_reference(b.scene(), s);
   EXPECT_GT(reference.at(24, 24)[3], 0.05f) << "the view from inside must show something";
   EXPECT_LT(compare_images(image, reference).rmse, 4e-4);  // 2.3e-4 measured at 2 slices per voxel
+  // Half-angle slices cannot start at an eye inside the box: the renderer says so.
+  FrameSettings lit = s;
+  lit.light.model = LightingModel::Shadows;
+  SliceRenderer renderer(context());
+  load_scene(renderer, b.scene(), lit);
+  EXPECT_THROW(renderer.draw(lit), std::invalid_argument);
 }
 
 TEST_F(DegenerateRenderTest, AllTransparentTfGivesExactlyTheBackgroundInEveryMode) {
