@@ -1,5 +1,7 @@
-# app: the tfwb executable. Glue only: parses the command line and calls the layers.
-file(GLOB TFWB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# app: the tfwb executable. Glue only: parses the command line and calls the layers; app/gui/
+# holds the workbench window (GLFW + Dear ImGui), the only place that knows the GUI toolkit.
+file(GLOB TFWB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 add_executable(tfwb ${TFWB_APP_SOURCES})
 target_link_libraries(tfwb PRIVATE tfwb_options tfwb_render tfwb_widgets tfwb_classify CLI11::CLI11
-  opencv_imgcodecs)
+  opencv_imgcodecs PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})

@@ -11,15 +11,13 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/document_scene.h"
 #include "app/progress.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
-#include "classify/preintegration_2d.h"
-#include "classify/preintegration_table.h"
 #include "classify/tf_builders.h"
 #include "classify/volume_analysis.h"
 #include "widgets/preset_json.h"
-#include "widgets/rasterize.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/reference_integrator.h"
@@ -103,23 +101,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-FrameMode frame_mode(RenderMode mode) {
-  switch (mode) {
-    case RenderMode::post: return FrameMode::Post;
-    case RenderMode::preint: return FrameMode::Preint;
-    case RenderMode::preclass: return FrameMode::Preclass;
-    case RenderMode::mip: return FrameMode::Mip;
-    case RenderMode::iso: return FrameMode::Iso;
-  }
-  return FrameMode::Post;
-}
-
-// A document needs the 2D table when a 2D widget or the paint layer contributes.
-bool uses_gradient_axis(const TfDocument& doc) {
-  return !doc.paint.empty() ||
-         std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
-}
-
 void run_render(const RenderArgs& args) {
   // A preset brings its TF, value window and render settings; options given on the command line
   // win over the preset's settings.
@@ -148,10 +129,7 @@ void run_render(const RenderArgs& args) {
   if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
   settings.mode = *mode;
   settings.shading = a.shade;
-  if (preset) {
-    const auto& light = preset->document.render.light_direction;  // eye space, toward the light
-    settings.lighting.light_in_view = {light[0], light[1], light[2]};
-  }
+  if (preset) settings.lighting = frame_settings_for(preset->document.render).lighting;
   std::tie(settings.width, settings.height) = parse_size(a.size);
   if (!a.view.empty()) {
     const auto v = axis_view(a.view);
@@ -183,46 +161,21 @@ void run_render(const RenderArgs& args) {
   if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
-  const Volume& volume = analysis.volume();
-  const ScalarField field = ScalarField::from_volume(
-      volume, preset && preset->document.window ? *preset->document.window : volume.default_window());
+  DocumentScene document_scene(analysis, /*progress_lines=*/true);
   // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
   // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
-  std::optional<TfTable1D> tf_1d;
-  std::optional<TfTable2D> tf_2d;
-  const double l0 = field.min_spacing_mm();
+  const double l0 = document_scene.l0_mm();
   if (preset) {
-    const TfDocument& doc = preset->document;
-    if (uses_gradient_axis(doc))
-      tf_2d = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
-    else
-      tf_1d = rasterize_1d(doc, doc.resolution.entries_1d, l0);
+    document_scene.set_document(preset->document);
   } else if (a.tf == "ramp") {
-    tf_1d = ramp_tf(l0);
+    document_scene.set_table(ramp_tf(l0));
   } else {
-    tf_2d = make_default_tf_2d();
-    tf_2d->l0 = l0;
+    TfTable2D tf_2d = make_default_tf_2d();
+    tf_2d.l0 = l0;
+    document_scene.set_table(std::move(tf_2d));
   }
-  SceneData scene{.volume = &field, .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr};
-
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
-  const SceneNeeds needs = scene_needs(settings, tf_2d.has_value());
-  std::optional<GradientVolume> gradients;
-  if (needs.gradients) {
-    ProgressLine progress("gradients");
-    const GradientField& field_gradient = analysis.gradient(progress.callback());
-    const double g_max = analysis.gradient_max();
-    gradients = GradientVolume::from_field(field_gradient, g_max > 0.0 ? g_max : 1.0);
-    scene.gradients = &*gradients;
-  }
-  std::optional<PreintegrationTexture> table;
-  if (needs.preintegration_table) {
-    ProgressLine progress("pre-integration table");
-    const double length = slice_spacing_mm(settings, field.extent_mm(), field.spacing_mm);
-    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins))
-                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length));
-    scene.preintegration = &*table;
-  }
+  const SceneData& scene = document_scene.prepare(settings);
 
   RgbaImage image;
   std::optional<RgbaImage> reference;
@@ -236,7 +189,7 @@ void run_render(const RenderArgs& args) {
   if (!a.reference || a.error_vs_reference) {
     const auto context = create_osmesa_context();
     SliceRenderer renderer(*context);
-    load_scene(renderer, scene, settings);
+    document_scene.upload(renderer, settings);
     info = renderer.draw(settings);  // first frame compiles the shader variant
     renderer.finish();
     std::vector<double> times;

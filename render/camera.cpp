@@ -54,13 +54,15 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
   }
   f.half_width = aspect >= 1.0 ? half_small * aspect : half_small;
   f.half_height = aspect >= 1.0 ? half_small : half_small / aspect;
-  f.eye = -f.forward * eye_distance;
+  if (!std::isfinite(spec.pan_mm.x) || !std::isfinite(spec.pan_mm.y)) throw std::invalid_argument("pan must be finite");
+  f.target = f.right * spec.pan_mm.x + f.up * spec.pan_mm.y;
+  f.eye = f.target - f.forward * eye_distance;
   f.near_mm = std::max(eye_distance - 1.01 * radius, 1e-3 * radius);
   f.far_mm = eye_distance + 1.01 * radius;
   return f;
 }
 
-glm::dmat4 CameraFrame::view() const { return glm::lookAt(eye, glm::dvec3(0.0), up); }
+glm::dmat4 CameraFrame::view() const { return glm::lookAt(eye, target, up); }
 
 glm::dmat4 CameraFrame::projection_matrix() const {
   if (projection == Projection::Orthographic)

@@ -5,7 +5,8 @@
 //
 // Direction to the eye: (cos E cos A, cos E sin A, sin E) for azimuth A and elevation E; the
 // image's up is world +z (world +y when looking along z). Zoom 1 fits the bounding sphere into
-// the smaller image side; zoom Z magnifies Z times.
+// the smaller image side; zoom Z magnifies Z times. Pan moves the camera (eye and look-at point
+// together) by pan_mm along the image's right and up axes, so the box moves the other way.
 #include <glm/glm.hpp>
 
 #include <optional>
@@ -21,6 +22,7 @@ struct CameraSpec {
   double zoom = 1.0;
   Projection projection = Projection::Orthographic;
   double fov_deg = 30.0;  // perspective: full opening angle across the smaller image side
+  glm::dvec2 pan_mm{0.0, 0.0};  // offset of the look-at point from the box centre, image right/up
 };
 
 // "+x" "-x" "+y" "-y" "+z" "-z": the camera on that side of the volume looking at its centre
@@ -36,6 +38,7 @@ struct Ray {
 struct CameraFrame {
   Projection projection = Projection::Orthographic;
   glm::dvec3 eye{0.0};
+  glm::dvec3 target{0.0};  // the look-at point: the box centre moved by the pan
   glm::dvec3 forward{0.0, 0.0, -1.0};  // unit, from the eye into the scene
   glm::dvec3 right{1.0, 0.0, 0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};

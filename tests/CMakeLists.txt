@@ -17,3 +17,7 @@ foreach(src IN LISTS TFWB_TEST_SOURCES)
   add_dependencies(${name} tfwb)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The app's scene cache has no window: its test compiles it in from app/.
+target_sources(test_document_scene PRIVATE ${PROJECT_SOURCE_DIR}/app/document_scene.cpp
+  ${PROJECT_SOURCE_DIR}/app/progress.cpp)

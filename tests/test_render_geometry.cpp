@@ -169,6 +169,29 @@ TEST(Camera, ZoomOneFramesTheBoundingSphere) {
   EXPECT_THROW(make_camera_frame(CameraSpec{.zoom = 0.0}, extent, 10, 10), std::invalid_argument);
 }
 
+TEST(Camera, PanMovesTheBoxCentreByThePanInTheImage) {
+  // Orthographic: the box centre projects pan_mm / (mm per pixel) pixels left and down of the
+  // image centre; perspective: the camera translates, so the centre leaves the optical axis.
+  const glm::dvec3 extent(10.0, 20.0, 30.0);
+  CameraSpec spec;
+  spec.pan_mm = {3.0, -2.0};
+  const CameraFrame f = make_camera_frame(spec, extent, 100, 50);
+  const glm::dvec4 clip = f.projection_matrix() * f.view() * glm::dvec4(0.0, 0.0, 0.0, 1.0);
+  const double px = (clip.x / clip.w + 1.0) * 0.5 * 100.0, py = (1.0 - clip.y / clip.w) * 0.5 * 50.0;
+  const double mm_per_pixel = 2.0 * f.half_width / 100.0;
+  EXPECT_NEAR(px, 50.0 - 3.0 / mm_per_pixel, 1e-9);
+  EXPECT_NEAR(py, 25.0 - 2.0 / mm_per_pixel, 1e-9);  // pan down: the box moves up (smaller y)
+  // The pixel rays agree with the panned matrices, and the view direction does not change.
+  const CameraFrame unpanned = make_camera_frame(CameraSpec{}, extent, 100, 50);
+  EXPECT_NEAR(glm::length(f.forward - unpanned.forward), 0.0, 1e-12);
+  const Ray r = f.ray(px, py);
+  EXPECT_NEAR(glm::length(glm::cross(r.origin, r.direction)), 0.0, 1e-9) << "the centre pixel's ray meets the origin";
+  spec.projection = Projection::Perspective;
+  const CameraFrame p = make_camera_frame(spec, extent, 100, 50);
+  EXPECT_NEAR(glm::length(p.eye - p.target), glm::length(make_camera_frame(CameraSpec{.projection = Projection::Perspective}, extent, 100, 50).eye), 1e-9);
+  EXPECT_THROW(make_camera_frame(CameraSpec{.pan_mm = {NAN, 0.0}}, extent, 10, 10), std::invalid_argument);
+}
+
 TEST(FrameSettings, SliceSpacingFromRateOrCount) {
   FrameSettings s;
   s.slices_per_voxel = 4.0;

@@ -1,0 +1,208 @@
+#include "app/document_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "app/progress.h"
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
+#include "render/preclassification.h"
+#include "render/slice_renderer.h"
+#include "widgets/rasterize.h"
+
+namespace tfwb::app {
+namespace {
+
+// The parts of a document its TF tables depend on (not the window: the tables are over s).
+TfDocument tf_content(const TfDocument& doc) {
+  TfDocument content;
+  content.channels = doc.channels;
+  content.widgets = doc.widgets;
+  content.paint = doc.paint;
+  content.resolution = doc.resolution;
+  content.faux_shading = doc.faux_shading;
+  return content;
+}
+
+bool same_window(const ValueWindow& a, const ValueWindow& b) { return a.lo == b.lo && a.hi == b.hi; }
+
+}  // namespace
+
+FrameMode frame_mode(RenderMode mode) {
+  switch (mode) {
+    case RenderMode::post: return FrameMode::Post;
+    case RenderMode::preint: return FrameMode::Preint;
+    case RenderMode::preclass: return FrameMode::Preclass;
+    case RenderMode::mip: return FrameMode::Mip;
+    case RenderMode::iso: return FrameMode::Iso;
+  }
+  return FrameMode::Post;
+}
+
+FrameSettings frame_settings_for(const RenderSettings& render) {
+  FrameSettings settings;
+  settings.mode = frame_mode(render.mode);
+  settings.shading = render.shading;
+  settings.slices_per_voxel = render.slices_per_voxel;
+  settings.iso_value = render.iso_value;
+  const auto& light = render.light_direction;  // eye space, toward the light
+  settings.lighting.light_in_view = {light[0], light[1], light[2]};
+  // render.lighting, blur_angle_deg, phase_g, light_color: not drawn yet (see the header).
+  return settings;
+}
+
+bool uses_gradient_axis(const TfDocument& doc) {
+  return !doc.paint.empty() ||
+         std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
+}
+
+DocumentScene::DocumentScene(VolumeAnalysis& analysis, bool progress_lines)
+    : analysis_(analysis), progress_lines_(progress_lines), window_(analysis.default_window()) {}
+
+double DocumentScene::l0_mm() const {
+  const auto& sp = analysis_.volume().spacing_mm();
+  return std::min({sp[0], sp[1], sp[2]});
+}
+
+const ScalarField& DocumentScene::field() const {
+  if (!field_) throw std::logic_error("DocumentScene::field: prepare() first");
+  return *field_;
+}
+
+void DocumentScene::set_window(const std::optional<ValueWindow>& window) {
+  const ValueWindow w = window ? *window : analysis_.default_window();
+  if (field_ && same_window(w, window_)) return;
+  window_ = w;
+  field_.reset();
+}
+
+void DocumentScene::tf_changed() {
+  ++counts_.tf;
+  versions_.tf = versions_.tf + 1;
+}
+
+void DocumentScene::set_document(const TfDocument& doc) {
+  set_window(doc.window);
+  if (tf_source_ && source_address_ == &doc && source_revision_ == doc.revision) return;
+  source_address_ = &doc;
+  source_revision_ = doc.revision;
+  TfDocument content = tf_content(doc);
+  if (tf_source_ && *tf_source_ == content) return;
+  const double l0 = l0_mm();
+  if (uses_gradient_axis(doc)) {
+    tf_2d_ = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
+    tf_1d_.reset();
+  } else {
+    tf_1d_ = rasterize_1d(doc, doc.resolution.entries_1d, l0);
+    tf_2d_.reset();
+  }
+  tf_source_ = std::move(content);
+  tf_changed();
+}
+
+void DocumentScene::set_table(TfTable1D tf, std::optional<ValueWindow> window) {
+  set_window(window);
+  tf_1d_ = std::move(tf);
+  tf_2d_.reset();
+  tf_source_.reset();
+  tf_changed();
+}
+
+void DocumentScene::set_table(TfTable2D tf, std::optional<ValueWindow> window) {
+  set_window(window);
+  tf_2d_ = std::move(tf);
+  tf_1d_.reset();
+  tf_source_.reset();
+  tf_changed();
+}
+
+const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
+  if (!tf_1d_ && !tf_2d_) throw std::logic_error("DocumentScene::prepare: no transfer function set");
+  if (!field_) {
+    field_ = ScalarField::from_volume(analysis_.volume(), window_);
+    ++counts_.field;
+    versions_.field = versions_.field + 1;
+  }
+  scene_ = SceneData{.volume = &*field_, .tf_1d = tf_1d_ ? &*tf_1d_ : nullptr, .tf_2d = tf_2d_ ? &*tf_2d_ : nullptr};
+
+  // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
+  const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
+  if (needs.gradients && !gradients_) {
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
+    const GradientField& gradient = analysis_.gradient(progress ? progress->callback() : std::function<void(double)>{});
+    const double g_max = analysis_.gradient_max();
+    gradients_ = GradientVolume::from_field(gradient, g_max > 0.0 ? g_max : 1.0);
+    ++counts_.gradients;
+    versions_.gradients = 1;
+  }
+  if (gradients_) scene_.gradients = &*gradients_;
+
+  if (needs.preintegration_table) {
+    const double length = slice_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm);
+    if (!preintegration_ || preint_made_from_.tf != versions_.tf || preint_length_mm_ != length) {
+      std::unique_ptr<ProgressLine> progress;
+      if (progress_lines_) progress = std::make_unique<ProgressLine>("pre-integration table");
+      preintegration_ =
+          tf_2d_ ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d_, length, tf_2d_->gradient_bins))
+                 : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d_, length));
+      preint_made_from_.tf = versions_.tf;
+      preint_length_mm_ = length;
+      ++counts_.preintegration;
+      versions_.preintegration = versions_.preintegration + 1;
+    }
+  }
+  if (preintegration_ && preint_made_from_.tf == versions_.tf) scene_.preintegration = &*preintegration_;
+
+  if (settings.mode == FrameMode::Preclass) {
+    if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||
+        preclass_made_from_.gradients != versions_.gradients) {
+      preclassified_ = preclassify(scene_);
+      preclass_made_from_ = versions_;
+      ++counts_.preclassified;
+      versions_.preclassified = versions_.preclassified + 1;
+    }
+  }
+  return scene_;
+}
+
+void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& settings) {
+  if (!field_) throw std::logic_error("DocumentScene::upload: prepare() first");
+  if (uploaded_to_ != &renderer) {
+    uploaded_to_ = &renderer;
+    uploaded_ = Versions{};
+  }
+  if (uploaded_.field != versions_.field) {
+    renderer.set_volume(*field_);
+    uploaded_.field = versions_.field;
+    uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
+  }
+  if (uploaded_.tf != versions_.tf) {
+    if (tf_2d_) renderer.set_transfer_function(*tf_2d_);
+    else renderer.set_transfer_function(*tf_1d_);
+    uploaded_.tf = versions_.tf;
+  }
+  const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
+  if (needs.gradients) {
+    if (!gradients_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+    if (uploaded_.gradients != versions_.gradients) {
+      renderer.set_gradients(*gradients_);
+      uploaded_.gradients = versions_.gradients;
+    }
+  }
+  if (needs.preintegration_table) {
+    if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+    if (uploaded_.preintegration != versions_.preintegration) {
+      renderer.set_preintegration(*preintegration_);
+      uploaded_.preintegration = versions_.preintegration;
+    }
+  }
+  if (settings.mode == FrameMode::Preclass && uploaded_.preclassified != versions_.preclassified) {
+    renderer.set_classified_volume(*preclassified_);
+    uploaded_.preclassified = versions_.preclassified;
+  }
+}
+
+}  // namespace tfwb::app

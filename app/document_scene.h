@@ -1,0 +1,111 @@
+#pragma once
+// The scene a transfer function makes on one volume, for the slice renderer and the CPU
+// reference: the scalar field through the value window, the TF table for l0 = the smallest voxel
+// spacing (DESIGN.md), gradients when the mode needs them, the pre-integration table for preint
+// and the pre-classified voxels for preclass. `tfwb render` and the workbench share it.
+//
+// Each part is computed lazily and cached by what it depends on:
+//   field            <- value window
+//   TF table         <- the document's TF content (channels, widgets, paint, resolution, faux
+//                       shading; not its render settings or selection); 2D when a 2D widget or
+//                       the paint layer contributes, else 1D
+//   gradients        <- computed once, the first time a mode needs them
+//   pre-integration  <- TF table and slab length (the slice spacing)
+//   pre-classified   <- TF table, field and gradients
+// upload() sends a renderer only the parts that changed since its last upload.
+#include <cstdint>
+#include <optional>
+
+#include "classify/tf_table.h"
+#include "classify/volume_analysis.h"
+#include "render/frame_settings.h"
+#include "render/scene_data.h"
+#include "widgets/render_settings.h"
+#include "widgets/tf_document.h"
+
+namespace tfwb {
+class SliceRenderer;
+}
+
+namespace tfwb::app {
+
+FrameMode frame_mode(RenderMode mode);
+
+// The frame settings a document's render settings ask for: mode, local shading, slice rate, iso
+// value and the light direction (eye space, towards the light). Camera and image size stay the
+// caller's. RenderSettings::lighting (shadows, translucent), blur_angle_deg, phase_g and
+// light_color are not mapped: the renderer draws local shading only, and this is the function
+// that must pass them on once FrameSettings can hold them.
+FrameSettings frame_settings_for(const RenderSettings& render);
+
+// A document needs the 2D table when a 2D widget or the paint layer contributes.
+bool uses_gradient_axis(const TfDocument& doc);
+
+class DocumentScene {
+ public:
+  // `analysis` must outlive the scene.
+  explicit DocumentScene(VolumeAnalysis& analysis, bool progress_lines = false);
+  DocumentScene(const DocumentScene&) = delete;
+  DocumentScene& operator=(const DocumentScene&) = delete;
+
+  // The TF and window come from a document (rasterized when its TF content changed)...
+  void set_document(const TfDocument& doc);
+  // ...or are given as a table for l0_mm() (window: `window`, else the volume's min..max).
+  void set_table(TfTable1D tf, std::optional<ValueWindow> window = std::nullopt);
+  void set_table(TfTable2D tf, std::optional<ValueWindow> window = std::nullopt);
+
+  // Brings every part `settings` needs up to date and returns the scene (valid until the next
+  // set_* or prepare). Throws std::logic_error when no TF was set.
+  const SceneData& prepare(const FrameSettings& settings);
+  // Uploads to `renderer` what `settings` needs and the renderer does not hold yet; prepare()
+  // with the same settings first.
+  void upload(SliceRenderer& renderer, const FrameSettings& settings);
+
+  double l0_mm() const;  // the volume's smallest spacing: the TF tables' reference length
+  bool tf_is_2d() const { return tf_2d_.has_value(); }
+  const ScalarField& field() const;
+  ValueWindow window() const { return window_; }
+
+  // How often each part was computed (for tests of the cache).
+  struct BuildCounts {
+    int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
+  };
+  BuildCounts build_counts() const { return counts_; }
+
+ private:
+  void set_window(const std::optional<ValueWindow>& window);
+  void tf_changed();
+
+  VolumeAnalysis& analysis_;
+  bool progress_lines_ = false;
+
+  ValueWindow window_{};
+  std::optional<ScalarField> field_;
+
+  // The document's TF content when the table was rasterized from it, and the document's
+  // address and revision then (a quick test that nothing changed).
+  std::optional<TfDocument> tf_source_;
+  const TfDocument* source_address_ = nullptr;
+  std::uint64_t source_revision_ = 0;
+  std::optional<TfTable1D> tf_1d_;
+  std::optional<TfTable2D> tf_2d_;
+
+  std::optional<GradientVolume> gradients_;
+  std::optional<PreintegrationTexture> preintegration_;
+  std::optional<std::vector<std::array<float, 4>>> preclassified_;
+
+  // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.
+  struct Versions {
+    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
+  };
+  Versions versions_;
+  Versions preint_made_from_, preclass_made_from_;  // inputs of the cached derived parts
+  double preint_length_mm_ = 0.0;
+  const SliceRenderer* uploaded_to_ = nullptr;
+  Versions uploaded_;
+
+  SceneData scene_;
+  BuildCounts counts_;
+};
+
+}  // namespace tfwb::app
