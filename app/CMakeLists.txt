@@ -5,3 +5,5 @@ file(GLOB TFWB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(tfwb ${TFWB_APP_SOURCES})
 target_link_libraries(tfwb PRIVATE tfwb_options tfwb_render tfwb_widgets tfwb_classify CLI11::CLI11
   opencv_imgcodecs PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+# The workbench lists the shipped presets from the source tree when run from elsewhere.
+target_compile_definitions(tfwb PRIVATE TFWB_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

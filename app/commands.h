@@ -8,5 +8,6 @@ void add_info_command(CLI::App& app);
 void add_histogram_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_preset_command(CLI::App& app);
+void add_gui_command(CLI::App& app);
 
 }  // namespace tfwb::app

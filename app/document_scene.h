@@ -66,6 +66,11 @@ class DocumentScene {
   const ScalarField& field() const;
   ValueWindow window() const { return window_; }
 
+  // Changes whenever any part changed (a view redraws when it differs from the one it drew).
+  std::uint64_t generation() const {
+    return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.preclassified;
+  }
+
   // How often each part was computed (for tests of the cache).
   struct BuildCounts {
     int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;

@@ -1,0 +1,63 @@
+#pragma once
+// A TF editor's drawing area: the map between a domain point (x = s, y = g or opacity, both
+// over [0, 1], y up) and window pixels (y down), and the drawing helpers both editors share.
+#include <imgui.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "app/gui/workbench.h"
+#include "classify/probe.h"
+#include "widgets/widget.h"
+
+namespace tfwb::app::gui {
+
+struct DomainCanvas {
+  PixelRect rect;
+
+  ImVec2 to_screen(Vec2 p) const {
+    return {rect.x0 + static_cast<float>(p.x) * rect.width(), rect.y1 - static_cast<float>(p.y) * rect.height()};
+  }
+  Vec2 to_domain(ImVec2 q) const {
+    return {(q.x - rect.x0) / rect.width(), (rect.y1 - q.y) / rect.height()};
+  }
+  // A pick radius of `pixels` in domain units along each axis.
+  Vec2 pick_radius(float pixels) const { return {pixels / rect.width(), pixels / rect.height()}; }
+};
+
+inline constexpr float kPickRadiusPx = 7.f;
+inline constexpr float kHandleHalfPx = 3.5f;
+
+// Draws a handle square (filled when `selected`).
+void draw_handle(ImDrawList* draw, ImVec2 at, bool selected);
+// Draws the polyline of domain points (closed: back to the first).
+void draw_domain_polyline(ImDrawList* draw, const DomainCanvas& canvas, const std::vector<Vec2>& points, ImU32 colour,
+                          float thickness, bool closed);
+// The probe's samples as a trail of points at (s, y_of(sample index)), front to back from light to
+// dark, with the first feature ringed and labelled.
+template <class YOf>
+void draw_probe_trail(ImDrawList* draw, const DomainCanvas& canvas, const ProbeResult& probe, YOf y_of) {
+  const std::size_t n = probe.samples.size();
+  if (n == 0) return;
+  ImVec2 previous{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImVec2 p = canvas.to_screen({probe.samples[i].s, y_of(i)});
+    const float t = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.f;
+    const ImU32 c = IM_COL32(255, static_cast<int>(220 - 170 * t), static_cast<int>(40 + 40 * t), 230);
+    if (i > 0) draw->AddLine(previous, p, IM_COL32(255, 140, 0, 110), 1.f);
+    draw->AddCircleFilled(p, 2.2f, c, 8);
+    previous = p;
+  }
+  if (probe.first_feature) {
+    const std::size_t i = *probe.first_feature;
+    const ImVec2 p = canvas.to_screen({probe.samples[i].s, y_of(i)});
+    draw->AddCircle(p, 8.f, IM_COL32(0, 0, 0, 255), 20, 3.f);
+    draw->AddCircle(p, 8.f, IM_COL32(255, 220, 0, 255), 20, 1.5f);
+    draw->AddText(ImVec2(p.x + 10.f, p.y - 7.f), IM_COL32(200, 60, 0, 255), "first feature");
+  }
+}
+
+// An RGBA8 picture of a CV_8UC1 grey image (the histogram images), opaque.
+std::vector<std::uint8_t> grey_to_rgba(const unsigned char* grey, int width, int height);
+
+}  // namespace tfwb::app::gui

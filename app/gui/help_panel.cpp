@@ -1,0 +1,108 @@
+// Keyboard shortcuts and mouse use: handled here and listed in the help panel from one table.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <span>
+
+#include "app/gui/panels.h"
+#include "app/gui/workbench_actions.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+struct Shortcut {
+  const char* keys;
+  const char* what;
+};
+
+constexpr Shortcut kKeys[] = {
+    {"Ctrl+Z", "undo"},
+    {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"Delete, Backspace", "delete the selected widget (or 1D control point)"},
+    {"Ctrl+O", "open a preset"},
+    {"Ctrl+S", "save the preset (Ctrl+Shift+S: save as)"},
+    {"Ctrl+I", "import a ParaView preset"},
+    {"R", "reset the view"},
+    {"C", "classify here: a widget on the probed feature (moves the selected 2D widget)"},
+    {"P (hold)", "probe the ray under the pointer in the render view"},
+    {"1 2 3 4 5 6", "2D tools: select, Gaussian, triangle, ramp, box, brush"},
+    {"Escape", "back to the select tool"},
+    {"F1", "this help"},
+    {"Ctrl+Q", "quit"},
+};
+
+constexpr Shortcut kMouse[] = {
+    {"render view: left drag", "orbit"},
+    {"render view: middle or Shift+left drag", "pan"},
+    {"render view: wheel", "zoom"},
+    {"render view: click", "probe the ray through that pixel"},
+    {"2D editor, select tool: drag", "move a widget (body) or reshape it (handles)"},
+    {"2D editor, shape tool: click or drag", "create that shape (dragging sizes it)"},
+    {"2D editor, brush: drag", "paint into the TF domain (erase: tick erase)"},
+    {"1D editor: click / drag", "add / move a control point of the chosen channel, or drag a 1D widget"},
+    {"1D editor: right click", "remove a control point"},
+    {"editors: right click a widget", "raise, lower, move onto the probed feature, delete"},
+};
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
+
+}  // namespace
+
+void draw_help(Workbench& wb) {
+  if (!wb.show_help) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(620.f, 0.f));
+  if (ImGui::Begin("Help: keys and mouse", &wb.show_help, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      for (const auto& table : {std::span<const Shortcut>(kKeys), std::span<const Shortcut>(kMouse)})
+        for (const Shortcut& s : table) {
+          ImGui::TableNextRow();
+          ImGui::TableSetColumnIndex(0);
+          ImGui::TextUnformatted(s.keys);
+          ImGui::TableSetColumnIndex(1);
+          ImGui::TextUnformatted(s.what);
+        }
+      ImGui::EndTable();
+    }
+    ImGui::TextDisabled("Scripts (tfwb gui --script FILE) and every panel: docs/gui.md");
+  }
+  ImGui::End();
+}
+
+void handle_shortcuts(Workbench& wb) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || wb.dialog.kind != PresetDialogState::Kind::none) return;
+  if (ImGui::IsAnyMouseDown()) return;  // not in the middle of a drag
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  if (ctrl) {
+    if (pressed(GLFW_KEY_Z) && shift) redo(wb);
+    else if (pressed(GLFW_KEY_Z)) undo(wb);
+    else if (pressed(GLFW_KEY_Y)) redo(wb);
+    else if (pressed(GLFW_KEY_O)) open_preset_dialog(wb, PresetDialogState::Kind::open);
+    else if (pressed(GLFW_KEY_S) && (shift || wb.preset_path.empty())) open_preset_dialog(wb, PresetDialogState::Kind::save);
+    else if (pressed(GLFW_KEY_S)) {
+      try {
+        save_preset_file(wb, wb.preset_path);
+      } catch (const std::exception& e) {
+        set_status(wb, e.what(), true);
+      }
+    } else if (pressed(GLFW_KEY_I)) open_preset_dialog(wb, PresetDialogState::Kind::import_paraview);
+    else if (pressed(GLFW_KEY_Q)) wb.quit = true;
+    return;
+  }
+  if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) {
+    if (!wb.doc().selection.empty()) delete_selection(wb);
+    else if (wb.selected_point && apply_edit(wb, RemoveControlPoint{wb.channel, *wb.selected_point})) wb.selected_point.reset();
+  }
+  if (pressed(GLFW_KEY_R)) reset_view(wb);
+  if (pressed(GLFW_KEY_C)) classify_here(wb);
+  if (pressed(GLFW_KEY_F1)) wb.show_help = !wb.show_help;
+  if (pressed(GLFW_KEY_ESCAPE)) wb.tool = Tool::select;
+  const Tool tools[] = {Tool::select, Tool::gaussian, Tool::triangle, Tool::ramp, Tool::box, Tool::brush};
+  for (int i = 0; i < 6; ++i)
+    if (pressed(GLFW_KEY_1 + i)) wb.tool = tools[i];
+}
+
+}  // namespace tfwb::app::gui

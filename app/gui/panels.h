@@ -1,0 +1,28 @@
+#pragma once
+// The workbench's panels. Each draws one part of the state into its rectangle of the window and
+// turns the input it receives into edits (workbench_actions.h); none holds state of its own.
+#include "app/gui/workbench.h"
+
+namespace tfwb::app::gui {
+
+// The render view (render_view.cpp): draws the volume into the view's texture when anything it
+// shows changed (call once a frame, before the panels), and the panel with camera and probing.
+void update_render(Workbench& wb);
+void draw_render_view(Workbench& wb, const PixelRect& rect);
+
+void draw_editor_2d(Workbench& wb, const PixelRect& rect);   // tf_editor_2d.cpp
+void draw_editor_1d(Workbench& wb, const PixelRect& rect);   // tf_editor_1d.cpp
+void draw_inspector(Workbench& wb, const PixelRect& rect);   // inspector_panel.cpp
+void draw_settings_and_probe(Workbench& wb, const PixelRect& rect);  // settings_panel.cpp, probe_panel.cpp
+void draw_render_settings(Workbench& wb);                    // settings_panel.cpp (inside a tab)
+void draw_probe_panel(Workbench& wb);                        // probe_panel.cpp (inside a tab)
+void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
+void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
+void draw_help(Workbench& wb);                               // help_panel.cpp
+// The keyboard shortcuts the help panel lists (help_panel.cpp), handled after the panels.
+void handle_shortcuts(Workbench& wb);
+
+// An ImGui item that edits the document is one undo step from activation to deactivation.
+void track_item_gesture(Workbench& wb);
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,100 @@
+// The preset dialogs: open, save as, and import a ParaView preset. A path field with the shipped
+// presets (presets/) and the recent files to pick from; errors are shown in the dialog and
+// nothing changes.
+#include <imgui.h>
+
+#include <cstring>
+
+#include "app/gui/panels.h"
+#include "app/gui/workbench_actions.h"
+#include "classify/error.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+const char* title(PresetDialogState::Kind kind) {
+  switch (kind) {
+    case PresetDialogState::Kind::open: return "Open preset";
+    case PresetDialogState::Kind::save: return "Save preset as";
+    case PresetDialogState::Kind::import_paraview: return "Import ParaView preset";
+    case PresetDialogState::Kind::none: break;
+  }
+  return "Preset";
+}
+
+void set_path(PresetDialogState& d, const std::string& path) {
+  std::strncpy(d.path, path.c_str(), sizeof d.path - 1);
+  d.path[sizeof d.path - 1] = '\0';
+}
+
+bool run(Workbench& wb) {
+  PresetDialogState& d = wb.dialog;
+  try {
+    switch (d.kind) {
+      case PresetDialogState::Kind::open: load_preset_file(wb, d.path); break;
+      case PresetDialogState::Kind::save: save_preset_file(wb, d.path); break;
+      case PresetDialogState::Kind::import_paraview: import_paraview_file(wb, d.path); break;
+      case PresetDialogState::Kind::none: break;
+    }
+    return true;
+  } catch (const Error& e) {
+    d.error = e.what();
+  } catch (const std::exception& e) {
+    d.error = e.what();
+  }
+  return false;
+}
+
+}  // namespace
+
+void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind) {
+  wb.dialog.kind = kind;
+  wb.dialog.just_opened = true;
+  wb.dialog.error.clear();
+  if (kind == PresetDialogState::Kind::save && !wb.preset_path.empty()) set_path(wb.dialog, wb.preset_path);
+  else if (kind == PresetDialogState::Kind::save) set_path(wb.dialog, wb.preset_name + ".json");
+}
+
+void draw_preset_dialog(Workbench& wb) {
+  PresetDialogState& d = wb.dialog;
+  if (d.kind == PresetDialogState::Kind::none) return;
+  const char* name = title(d.kind);
+  if (d.just_opened) {
+    ImGui::OpenPopup(name);
+    d.just_opened = false;
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
+  if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    d.kind = PresetDialogState::Kind::none;
+    return;
+  }
+  ImGui::SetNextItemWidth(-1.f);
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  const bool enter = ImGui::InputText("##path", d.path, sizeof d.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (d.kind != PresetDialogState::Kind::import_paraview) {
+    ImGui::TextDisabled("shipped presets:");
+    for (const std::string& p : shipped_presets())
+      if (ImGui::Selectable(p.c_str(), p == d.path)) set_path(d, p);
+  }
+  if (!wb.recent_presets.empty()) {
+    ImGui::TextDisabled("recent:");
+    for (const std::string& p : wb.recent_presets)
+      if (ImGui::Selectable((p + "##recent").c_str(), p == d.path)) set_path(d, p);
+  }
+  if (!d.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.4f, 0.4f, 1.f), "%s", d.error.c_str());
+  const char* verb = d.kind == PresetDialogState::Kind::save ? "Save" : d.kind == PresetDialogState::Kind::open ? "Open" : "Import";
+  if ((ImGui::Button(verb) || enter) && std::strlen(d.path) > 0 && run(wb)) {
+    d.kind = PresetDialogState::Kind::none;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    d.kind = PresetDialogState::Kind::none;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace tfwb::app::gui

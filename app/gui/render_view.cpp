@@ -1,0 +1,187 @@
+// The render view: the volume as the slice renderer draws it with the document's TF and render
+// settings, camera interaction (orbit, zoom, pan, reset) and probing. Progressive: while a drag
+// is in progress (camera or TF) frames are drawn at half the size and a quarter of the slice
+// rate (at most 0.5 slices per voxel), and preint is drawn as post (its table is for the full
+// rate's slab length and would have to be rebuilt for each changed TF); the first frame after
+// the drag is drawn in full.
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui/panels.h"
+#include "app/gui/view_camera.h"
+#include "app/gui/workbench_actions.h"
+#include "render/gl_context.h"
+#include "render/gl_error.h"
+#include "render/render_target.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+bool same_frame(const FrameSettings& a, const FrameSettings& b) {
+  const CameraSpec &ca = a.camera, &cb = b.camera;
+  const BlinnPhong &la = a.lighting, &lb = b.lighting;
+  return a.mode == b.mode && a.shading == b.shading && a.width == b.width && a.height == b.height &&
+         a.slices_per_voxel == b.slices_per_voxel && a.slice_count == b.slice_count && a.iso_value == b.iso_value &&
+         a.iso_color == b.iso_color && ca.azimuth_deg == cb.azimuth_deg && ca.elevation_deg == cb.elevation_deg &&
+         ca.zoom == cb.zoom && ca.projection == cb.projection && ca.fov_deg == cb.fov_deg && ca.pan_mm == cb.pan_mm &&
+         la.ambient == lb.ambient && la.diffuse == lb.diffuse && la.specular == lb.specular &&
+         la.shininess == lb.shininess && la.light_in_view == lb.light_in_view;
+}
+
+glm::dvec3 box_extent_mm(const Volume& v) {
+  const auto& d = v.dims();
+  const auto& s = v.spacing_mm();
+  return {d[0] * s[0], d[1] * s[1], d[2] * s[2]};
+}
+
+// The frame settings of the view now: full quality, or the reduced ones while interacting.
+FrameSettings view_settings(const Workbench& wb, int width, int height, bool interactive) {
+  FrameSettings s = frame_settings_for(wb.doc().render);
+  s.camera = wb.view.camera;
+  s.width = width;
+  s.height = height;
+  if (interactive) {
+    s.width = std::max(1, width / 2);
+    s.height = std::max(1, height / 2);
+    s.slices_per_voxel = std::min(s.slices_per_voxel / 4.0, 0.5);
+    if (s.mode == FrameMode::Preint) s.mode = FrameMode::Post;
+  }
+  return s;
+}
+
+void draw_premultiplied(const ImDrawList*, const ImDrawCmd* cmd) {
+  blend_premultiplied(*static_cast<const GlContext*>(cmd->UserCallbackData));
+}
+
+// Where a point of the volume's physical frame appears in the view (pixels from its top left).
+std::optional<ImVec2> project(const Workbench& wb, const Vec3d& p_mm, const PixelRect& rect) {
+  const Volume& v = wb.analysis->volume();
+  const glm::dvec3 extent = box_extent_mm(v);
+  const int w = std::max(1, static_cast<int>(rect.width())), h = std::max(1, static_cast<int>(rect.height()));
+  const CameraFrame f = make_camera_frame(wb.view.camera, extent, w, h);
+  glm::dvec3 world;
+  for (int a = 0; a < 3; ++a) world[a] = p_mm[a] - v.origin_mm()[a] - 0.5 * extent[a] + 0.5 * v.spacing_mm()[a];
+  const glm::dvec4 clip = f.projection_matrix() * f.view() * glm::dvec4(world, 1.0);
+  if (!(clip.w > 0.0)) return std::nullopt;
+  return ImVec2(static_cast<float>((clip.x / clip.w + 1.0) * 0.5 * w), static_cast<float>((1.0 - clip.y / clip.w) * 0.5 * h));
+}
+
+}  // namespace
+
+void update_render(Workbench& wb) {
+  RenderViewState& view = wb.view;
+  const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
+  if (width < 8 || height < 8 || !view.renderer) return;
+  const bool interactive = view.interacting;
+  const FrameSettings settings = view_settings(wb, width, height, interactive);
+  try {
+    wb.scene->set_document(wb.doc());
+    if (view.has_image && wb.scene->generation() == view.last_scene_generation && same_frame(settings, view.last_settings))
+      return;
+    const auto start = std::chrono::steady_clock::now();
+    wb.scene->prepare(settings);
+    wb.scene->upload(*view.renderer, settings);
+    view.info = view.renderer->draw(settings);
+    view.renderer->finish();
+    view.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    view.error.clear();
+  } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
+    view.error = e.what();
+  }
+  view.last_settings = settings;
+  view.last_scene_generation = wb.scene->generation();
+  view.has_image = view.error.empty();
+  view.full_quality = !interactive;
+  ++view.renders;
+}
+
+void draw_render_view(Workbench& wb, const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
+  ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.f, 0.f));
+  ImGui::Begin("Render view", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PopStyleVar();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  wb.render_view_rect = {origin.x, origin.y, origin.x + std::max(size.x, 1.f), origin.y + std::max(size.y, 1.f)};
+  const PixelRect& r = wb.render_view_rect;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+
+  // Background, then the premultiplied image over it.
+  const auto& bg = wb.doc().render.background;
+  draw->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1),
+                      ImGui::GetColorU32(ImVec4(float(bg[0]), float(bg[1]), float(bg[2]), 1.f)));
+  RenderViewState& view = wb.view;
+  if (view.has_image && view.renderer) {
+    const RenderTarget& target = view.renderer->target();
+    draw->AddCallback(draw_premultiplied, const_cast<void*>(static_cast<const void*>(wb.window)));
+    // GL's row 0 is the bottom one: flip the texture vertically.
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(target.texture_name())), ImVec2(r.x0, r.y0),
+                   ImVec2(r.x1, r.y1), ImVec2(0.f, 1.f), ImVec2(1.f, 0.f));
+    draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  }
+
+  // Input: left drag orbits (shift: pans), middle drag pans, the wheel zooms, a click probes,
+  // and P held probes under the pointer.
+  ImGui::InvisibleButton("##view", ImVec2(r.width(), r.height()),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = ImGui::IsItemHovered();
+  const bool active = ImGui::IsItemActive();
+  const glm::dvec3 extent = box_extent_mm(wb.analysis->volume());
+  const int w = static_cast<int>(r.width()), h = static_cast<int>(r.height());
+  bool dragging = false;
+  if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    dragging = true;
+    if (io.KeyShift) pan(view.camera, io.MouseDelta.x, io.MouseDelta.y, extent, w, h);
+    else orbit(view.camera, io.MouseDelta.x, io.MouseDelta.y);
+  }
+  if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+    dragging = true;
+    pan(view.camera, io.MouseDelta.x, io.MouseDelta.y, extent, w, h);
+  }
+  if (hovered && io.MouseWheel != 0.f) zoom(view.camera, io.MouseWheel);
+  const double mx = io.MousePos.x - r.x0, my = io.MousePos.y - r.y0;
+  const float threshold = io.MouseDragThreshold;
+  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < threshold * threshold)
+    probe_view_pixel(wb, mx, my);  // a click, not a drag
+  const int probe_key = 'P';
+  if (hovered && !io.WantTextInput && ImGui::IsKeyDown(probe_key) &&
+      (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f || ImGui::IsKeyPressed(probe_key, false)))
+    probe_view_pixel(wb, mx, my);
+  if (dragging) view.interacting = true;
+
+  // The probed feature, where it is in the current view.
+  if (wb.probe && wb.probe->result.first_feature) {
+    const auto& sample = wb.probe->result.samples[*wb.probe->result.first_feature];
+    if (const auto p = project(wb, sample.position_mm, r)) {
+      const ImVec2 c(r.x0 + p->x, r.y0 + p->y);
+      draw->AddCircle(c, 7.f, IM_COL32(255, 210, 0, 255), 20, 2.f);
+      draw->AddLine(ImVec2(c.x - 12.f, c.y), ImVec2(c.x - 4.f, c.y), IM_COL32(255, 210, 0, 255), 2.f);
+      draw->AddLine(ImVec2(c.x + 4.f, c.y), ImVec2(c.x + 12.f, c.y), IM_COL32(255, 210, 0, 255), 2.f);
+    }
+  }
+
+  // Frame time, slice rate and quality in the corner.
+  char line[256];
+  const FrameSettings& s = view.last_settings;
+  std::snprintf(line, sizeof line, "%s%s  %.0f ms  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s", mode_name(s.mode),
+                s.shading ? " shaded" : "", view.frame_ms, view.info.slice_count, s.slices_per_voxel,
+                view.info.slice_spacing_mm, s.width, s.height, view.full_quality ? "" : "  (interactive)");
+  draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
+  draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
+  if (wb.doc().render.lighting != Lighting::none)
+    draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255),
+                  "lighting: shadows/translucency not drawn yet (local shading)");
+  if (!view.error.empty()) draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 20.f), IM_COL32(255, 90, 90, 255), view.error.c_str());
+  ImGui::End();
+}
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,295 @@
+#include "app/gui/script.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "classify/error.h"
+#include "classify/text_parse.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+struct KeyChord {
+  int key = -1;
+  bool ctrl = false, shift = false, alt = false;
+};
+
+// What a named action takes: how many words after the name, and what each must be.
+enum class Arg { number, integer, word, path, text };
+struct ActionSpec {
+  std::size_t min_args, max_args;
+  Arg arg;                     // the type of every argument
+  std::set<std::string> words;  // for Arg::word: the allowed words (empty: any)
+};
+
+const std::map<std::string, ActionSpec>& action_specs() {
+  static const std::map<std::string, ActionSpec> specs = {
+      {"create_widget", {1, 3, Arg::text, {}}},
+      {"select", {1, 64, Arg::text, {}}},
+      {"delete", {0, 0, Arg::word, {}}},
+      {"tool", {1, 1, Arg::word, {"select", "gaussian", "triangle", "ramp", "box", "brush"}}},
+      {"probe", {2, 2, Arg::number, {}}},
+      {"classify_here", {0, 1, Arg::word, {"first", "boundary", "material"}}},
+      {"save_preset", {1, 1, Arg::path, {}}},
+      {"load_preset", {1, 1, Arg::path, {}}},
+      {"import_paraview", {1, 1, Arg::path, {}}},
+      {"undo", {0, 0, Arg::word, {}}},
+      {"redo", {0, 0, Arg::word, {}}},
+      {"set", {2, 2, Arg::text, {}}},
+      {"view", {2, 3, Arg::number, {}}},
+      {"reset_view", {0, 0, Arg::word, {}}},
+      {"screenshot", {1, 1, Arg::path, {}}},
+      {"dump_state", {1, 1, Arg::path, {}}},
+      {"quit", {0, 0, Arg::word, {}}},
+  };
+  return specs;
+}
+
+const std::set<std::string> kWidgetKinds = {"gaussian", "triangle", "ramp", "box", "gaussian1d", "box1d", "ramp1d"};
+const std::map<std::string, std::set<std::string>> kSettings = {
+    {"mode", {"post", "preint", "preclass", "mip", "iso"}},
+    {"shading", {"on", "off"}},
+    {"lighting", {"none", "shadows", "translucent"}},
+    {"slices_per_voxel", {}},
+    {"blur_angle_deg", {}},
+    {"phase_g", {}},
+    {"iso_value", {}},
+};
+
+class Parser {
+ public:
+  Parser(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw Error(source_, line_position(line_), message); }
+
+  double number(std::string_view word) const {
+    const auto v = parse_double(word);
+    if (!v || !std::isfinite(*v)) fail("expected a number, got " + quote_token(word));
+    return *v;
+  }
+  int count(std::string_view word, const char* what) const {
+    const auto v = parse_int64(word);
+    if (!v || *v < 1 || *v > 100000) fail(std::string(what) + " must be a whole number in 1..100000, got " + quote_token(word));
+    return static_cast<int>(*v);
+  }
+  int button(std::string_view word) const {
+    if (word == "left") return 0;
+    if (word == "right") return 1;
+    if (word == "middle") return 2;
+    fail("expected a mouse button (left, right or middle), got " + quote_token(word));
+  }
+  KeyChord chord(std::string_view word) const {
+    KeyChord c;
+    std::string rest(word);
+    for (;;) {
+      const auto plus = rest.find('+');
+      if (plus == std::string::npos || plus + 1 == rest.size()) break;
+      const std::string mod = rest.substr(0, plus);
+      if (mod == "ctrl") c.ctrl = true;
+      else if (mod == "shift") c.shift = true;
+      else if (mod == "alt") c.alt = true;
+      else fail("unknown modifier " + quote_token(mod) + " in " + quote_token(word) + "; use ctrl+, shift+ or alt+");
+      rest = rest.substr(plus + 1);
+    }
+    c.key = key_code(rest);
+    if (c.key < 0) fail("unknown key " + quote_token(rest) + " (see docs/gui.md for the key names)");
+    return c;
+  }
+  void args(const std::vector<std::string_view>& w, std::size_t lo, std::size_t hi) const {
+    const std::size_t n = w.size() - 1;
+    if (n < lo || n > hi)
+      fail(std::string(w[0]) + " takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) +
+           " argument" + (hi == 1 ? "" : "s") + ", got " + std::to_string(n));
+  }
+
+  // The frame that follows the current state.
+  ScriptFrame& next_frame() {
+    ScriptFrame f = state_;
+    f.line = line_;
+    script_.frames.push_back(std::move(f));
+    state_.wheel = 0.f;
+    state_.text.clear();
+    return script_.frames.back();
+  }
+  void move_to(const ScriptPoint& to, int frames) {
+    const ScriptPoint from = state_.pointer && state_.pointer->space == to.space ? *state_.pointer : to;
+    for (int i = 1; i <= frames; ++i) {
+      const double t = static_cast<double>(i) / frames;
+      state_.pointer = ScriptPoint{to.space, from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+      next_frame();
+    }
+  }
+  void drag(const ScriptPoint& from, const ScriptPoint& to, int button, int frames) {
+    state_.pointer = from;
+    next_frame();
+    state_.buttons[button] = true;
+    next_frame();
+    move_to(to, frames);
+    state_.buttons[button] = false;
+    next_frame();
+  }
+
+  void command(const std::vector<std::string_view>& w) {
+    const std::string name(w[0]);
+    if (name == "wait") {
+      args(w, 0, 1);
+      const int n = w.size() > 1 ? count(w[1], "wait") : 1;
+      for (int i = 0; i < n; ++i) next_frame();
+    } else if (name == "move") {
+      args(w, 2, 3);
+      move_to({ScriptPoint::Space::window, number(w[1]), number(w[2])}, w.size() > 3 ? count(w[3], "frames") : 1);
+    } else if (name == "press" || name == "release") {
+      args(w, 0, 1);
+      state_.buttons[w.size() > 1 ? button(w[1]) : 0] = name == "press";
+      next_frame();
+    } else if (name == "click") {
+      args(w, 2, 3);
+      const int b = w.size() > 3 ? button(w[3]) : 0;
+      state_.pointer = ScriptPoint{ScriptPoint::Space::window, number(w[1]), number(w[2])};
+      next_frame();
+      state_.buttons[b] = true;
+      next_frame();
+      state_.buttons[b] = false;
+      next_frame();
+    } else if (name == "drag") {
+      args(w, 4, 6);
+      int b = 0, frames = 10;
+      if (w.size() > 5) {
+        if (parse_int64(w[5])) frames = count(w[5], "frames");
+        else b = button(w[5]);
+      }
+      if (w.size() > 6) frames = count(w[6], "frames");
+      drag({ScriptPoint::Space::window, number(w[1]), number(w[2])}, {ScriptPoint::Space::window, number(w[3]), number(w[4])},
+           b, frames);
+    } else if (name == "tf_drag" || name == "tf1d_drag") {
+      args(w, 4, 5);
+      const auto space = name == "tf_drag" ? ScriptPoint::Space::editor_2d : ScriptPoint::Space::editor_1d;
+      drag({space, number(w[1]), number(w[2])}, {space, number(w[3]), number(w[4])}, 0,
+           w.size() > 5 ? count(w[5], "frames") : 10);
+    } else if (name == "scroll") {
+      args(w, 3, 3);
+      state_.pointer = ScriptPoint{ScriptPoint::Space::window, number(w[1]), number(w[2])};
+      state_.wheel = static_cast<float>(number(w[3]));
+      next_frame();
+    } else if (name == "key") {
+      args(w, 1, 1);
+      const KeyChord c = chord(w[1]);
+      ScriptFrame& down = next_frame();
+      down.keys.push_back(c.key);
+      down.ctrl = down.ctrl || c.ctrl, down.shift = down.shift || c.shift, down.alt = down.alt || c.alt;
+      next_frame();
+    } else if (name == "key_down" || name == "key_up") {
+      args(w, 1, 1);
+      const KeyChord c = chord(w[1]);
+      auto& keys = state_.keys;
+      keys.erase(std::remove(keys.begin(), keys.end(), c.key), keys.end());
+      if (name == "key_down") keys.push_back(c.key);
+      state_.ctrl = c.ctrl && name == "key_down", state_.shift = c.shift && name == "key_down",
+      state_.alt = c.alt && name == "key_down";
+      next_frame();
+    } else if (name == "type") {
+      if (w.size() < 2) fail("type takes the text to type");
+      std::string text;
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        if (i > 1) text.push_back(' ');
+        text.append(w[i]);
+      }
+      state_.text = text;
+      next_frame();
+    } else {
+      action(w);
+    }
+  }
+
+  void action(const std::vector<std::string_view>& w) {
+    const std::string name(w[0]);
+    const auto spec = action_specs().find(name);
+    if (spec == action_specs().end()) fail("unknown command " + quote_token(name) + " (docs/gui.md lists the commands)");
+    args(w, spec->second.min_args, spec->second.max_args);
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      if (spec->second.arg == Arg::number) number(w[i]);
+      if (spec->second.arg == Arg::word && !spec->second.words.count(std::string(w[i])))
+        fail(name + " does not take " + quote_token(w[i]));
+    }
+    if (name == "create_widget") {
+      if (!kWidgetKinds.count(std::string(w[1])))
+        fail("unknown widget kind " + quote_token(w[1]) + "; use gaussian, triangle, ramp, box, gaussian1d, box1d or ramp1d");
+      for (std::size_t i = 2; i < w.size(); ++i) number(w[i]);
+    }
+    if (name == "select" && !(w.size() == 2 && w[1] == "none"))
+      for (std::size_t i = 1; i < w.size(); ++i) count(w[i], "a widget id");
+    if (name == "set") {
+      const auto setting = kSettings.find(std::string(w[1]));
+      if (setting == kSettings.end()) fail("set: unknown setting " + quote_token(w[1]) + " (docs/gui.md lists them)");
+      if (setting->second.empty()) number(w[2]);
+      else if (!setting->second.count(std::string(w[2]))) fail("set " + setting->first + " does not take " + quote_token(w[2]));
+    }
+    ScriptAction a;
+    a.line = line_;
+    for (const auto& word : w) a.words.emplace_back(word);
+    next_frame().actions.push_back(std::move(a));
+    if (name == "quit") script_.quits = true;
+  }
+
+  Script run(const std::string& text) {
+    script_.source = source_;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      ++line_;
+      if (script_.quits) {
+        const auto rest = trim(line.substr(0, line.find('#')));
+        if (!rest.empty()) fail("nothing may follow quit");
+        continue;
+      }
+      const std::string_view content = trim(std::string_view(line).substr(0, line.find('#')));
+      if (content.empty()) continue;
+      command(split_words(content));
+    }
+    return std::move(script_);
+  }
+
+ private:
+  std::string source_;
+  std::size_t line_ = 0;
+  ScriptFrame state_;
+  Script script_;
+};
+
+}  // namespace
+
+int key_code(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  if (name.size() >= 2 && name.size() <= 3 && name[0] == 'f') {
+    const auto n = parse_int64(std::string_view(name).substr(1));
+    if (n && *n >= 1 && *n <= 12) return GLFW_KEY_F1 + static_cast<int>(*n - 1);
+  }
+  static const std::map<std::string, int> named = {
+      {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"escape", GLFW_KEY_ESCAPE},
+      {"enter", GLFW_KEY_ENTER},   {"tab", GLFW_KEY_TAB},             {"space", GLFW_KEY_SPACE},
+      {"left", GLFW_KEY_LEFT},     {"right", GLFW_KEY_RIGHT},         {"up", GLFW_KEY_UP},
+      {"down", GLFW_KEY_DOWN},     {"home", GLFW_KEY_HOME},           {"end", GLFW_KEY_END},
+  };
+  const auto it = named.find(name);
+  return it == named.end() ? -1 : it->second;
+}
+
+Script parse_script(const std::string& text, const std::string& source) { return Parser(source).run(text); }
+
+Script load_script(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "", "cannot open the script");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_script(text.str(), path);
+}
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,85 @@
+#pragma once
+// Workbench scripts (`tfwb gui --script FILE`): recorded input and named actions, replayed one
+// frame at a time at a fixed window size, so a script gives the same pictures on every run.
+// The format (docs/gui.md has it with examples): one command per line, words separated by
+// blanks, `#` starts a comment; coordinates X Y are window pixels from the top left.
+//
+//   wait [N]                           let N frames pass (1)
+//   move X Y [FRAMES]                  move the pointer there, in FRAMES steps (1)
+//   press [BUTTON] / release [BUTTON]  left (default), right or middle
+//   click X Y [BUTTON]                 move, press, release
+//   drag X0 Y0 X1 Y1 [BUTTON] [FRAMES] press at (X0, Y0), move to (X1, Y1) in FRAMES steps (10), release
+//   scroll X Y STEPS                   mouse wheel at (X, Y); positive zooms in
+//   key KEY                            press and release, e.g. r, delete, ctrl+z, ctrl+shift+z, f1
+//   key_down KEY / key_up KEY          hold a key (e.g. p to probe while moving) / let it go
+//   type TEXT                          text into the field that has the keyboard
+// Named actions (independent of the layout):
+//   create_widget KIND [S [G]]         gaussian triangle ramp box (2D) or gaussian1d box1d ramp1d,
+//                                      centred at (S, G) (default: the middle), selected
+//   select ID... / select none         select widgets by id
+//   delete                             remove the selected widgets
+//   tool NAME                          select gaussian triangle ramp box brush (the 2D editor's tool)
+//   tf_drag S0 G0 S1 G1 [FRAMES]       a left-button drag in the 2D editor between TF points
+//   tf1d_drag S0 A0 S1 A1 [FRAMES]     the same in the 1D editor (A = opacity)
+//   probe X Y                          probe the ray through window pixel (X, Y) of the render view
+//   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
+//   save_preset PATH / load_preset PATH / import_paraview PATH
+//   undo / redo
+//   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
+//                                      lighting none|shadows|translucent, slices_per_voxel R,
+//                                      blur_angle_deg A, phase_g G, iso_value S
+//   view AZIMUTH ELEVATION [ZOOM] / reset_view
+//   screenshot PATH                    the whole window as PNG, after this frame is drawn
+//   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)
+//   quit                               leave (the session ends cleanly)
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tfwb::app::gui {
+
+// Where the pointer is: window pixels, or a point of one of the TF editors' domains (resolved
+// through that editor's placement in the frame it is used).
+struct ScriptPoint {
+  enum class Space { window, editor_2d, editor_1d };
+  Space space = Space::window;
+  double x = 0.0, y = 0.0;
+};
+
+// A named action with its words (the name first), and the script line it came from.
+struct ScriptAction {
+  std::vector<std::string> words;
+  std::size_t line = 0;
+  const std::string& name() const { return words.front(); }
+};
+
+// The input of one frame: everything held in this frame, not only what changed.
+struct ScriptFrame {
+  std::optional<ScriptPoint> pointer;  // nullopt: outside the window
+  std::array<bool, 3> buttons{};       // left, right, middle
+  float wheel = 0.f;
+  std::vector<int> keys;               // GLFW key codes held
+  bool ctrl = false, shift = false, alt = false;
+  std::string text;
+  std::vector<ScriptAction> actions;   // run at the start of the frame, in order
+  std::size_t line = 0;
+};
+
+struct Script {
+  std::string source;
+  std::vector<ScriptFrame> frames;
+  bool quits = false;  // ends with quit
+};
+
+// Parses the text into frames. Throws tfwb::Error(source, "line N", ...) naming the first bad
+// command, argument or key.
+Script parse_script(const std::string& text, const std::string& source);
+Script load_script(const std::string& path);
+
+// The GLFW key code of a key name ("a".."z", "0".."9", "f1".."f12", "delete", "backspace",
+// "escape", "enter", "tab", "space", "left", "right", "up", "down", "home", "end"); -1 if none.
+int key_code(const std::string& name);
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,240 @@
+#include "app/gui/script_player.h"
+
+#include <imgui.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cfloat>
+
+#include "app/gui/workbench_actions.h"
+#include "classify/byte_io.h"
+#include "classify/error.h"
+#include "classify/text_parse.h"
+#include "render/gl_context.h"
+#include "render/image_io.h"
+#include "widgets/preset_json.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+double number(const std::string& word) { return *parse_double(word); }
+
+nlohmann::json rect_json(const PixelRect& r) { return {r.x0, r.y0, r.x1, r.y1}; }
+
+nlohmann::json sample_json(const ProbeSample& s) {
+  return {{"position_mm", {s.position_mm[0], s.position_mm[1], s.position_mm[2]}},
+          {"value", s.value},
+          {"s", s.s},
+          {"g", s.g},
+          {"t_mm", s.t_mm}};
+}
+
+nlohmann::json feature_json(const ProbeResult& r, const ProbeFeature& f) {
+  if (!f.found()) return nullptr;
+  nlohmann::json j = {{"s", f.s}, {"g", f.g}, {"index", f.index}, {"begin", f.begin}, {"end", f.end}};
+  std::vector<double> g;
+  for (std::size_t i = f.begin; i < f.end && i < r.samples.size(); ++i) g.push_back(r.samples[i].g);
+  j["samples_g"] = g;
+  return j;
+}
+
+}  // namespace
+
+std::string state_json(Workbench& wb) {
+  const ImGuiIO& io = ImGui::GetIO();
+  nlohmann::json j;
+  j["frame"] = wb.frame;
+  j["display"] = {io.DisplaySize.x, io.DisplaySize.y};
+  j["panels"] = {{"render_view", rect_json(wb.render_view_rect)},
+                 {"editor_2d", rect_json(wb.editor_2d_rect)},
+                 {"editor_1d", rect_json(wb.editor_1d_rect)}};
+  j["title"] = window_title(wb);
+  j["unsaved"] = has_unsaved_changes(wb);
+  j["preset_path"] = wb.preset_path;
+  j["restored"] = wb.restored;
+  j["tool"] = tool_name(wb.tool);
+  j["undo_steps"] = wb.editor.history().undo_steps();
+  j["redo_steps"] = wb.editor.history().redo_steps();
+  j["selection"] = wb.doc().selection;
+  j["revision"] = wb.doc().revision;
+  j["document"] = nlohmann::json::parse(preset_to_json(current_preset(wb)));
+  const RenderViewState& v = wb.view;
+  j["render"] = {{"renders", v.renders},
+                 {"width", v.last_settings.width},
+                 {"height", v.last_settings.height},
+                 {"mode", mode_name(v.last_settings.mode)},
+                 {"slices", v.info.slice_count},
+                 {"slice_spacing_mm", v.info.slice_spacing_mm},
+                 {"slices_per_voxel", v.last_settings.slices_per_voxel},
+                 {"full_quality", v.full_quality},
+                 {"frame_ms", v.frame_ms},
+                 {"error", v.error}};
+  j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
+                 {"elevation_deg", v.camera.elevation_deg},
+                 {"zoom", v.camera.zoom},
+                 {"pan_mm", {v.camera.pan_mm.x, v.camera.pan_mm.y}}};
+  if (wb.probe) {
+    const ProbeResult& r = wb.probe->result;
+    nlohmann::json p = {{"view_px", {wb.probe->view_x, wb.probe->view_y}}, {"samples", r.samples.size()}};
+    p["first_feature"] = r.first_feature ? sample_json(r.samples[*r.first_feature]) : nlohmann::json(nullptr);
+    p["boundary"] = feature_json(r, r.boundary);
+    p["material"] = feature_json(r, r.material);
+    j["probe"] = p;
+  } else {
+    j["probe"] = nullptr;
+  }
+  j["autosave"] = {{"enabled", wb.autosave.enabled()},
+                   {"path", wb.autosave.autosave_path().string()},
+                   {"saves", wb.autosave.saves()},
+                   {"message", wb.autosave.message()}};
+  j["status"] = wb.status;
+  return j.dump(2) + "\n";
+}
+
+void write_screenshot(Workbench& wb, const std::string& path) {
+  int width = 0, height = 0;
+  wb.window->framebuffer_size(width, height);
+  write_png(path, read_window_pixels(*wb.window, width, height));
+}
+
+void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
+  const auto fail = [&](const std::string& message) -> void {
+    throw Error(script_.source, line_position(a.line), a.name() + ": " + message);
+  };
+  const std::vector<std::string>& w = a.words;
+  const std::string& name = a.name();
+  try {
+    if (name == "create_widget") {
+      const Vec2 at{w.size() > 2 ? number(w[2]) : 0.5, w.size() > 3 ? number(w[3]) : 0.5};
+      if (create_widget(wb, w[1], at) == 0) fail(wb.status);
+    } else if (name == "select") {
+      Select select;
+      if (w[1] != "none")
+        for (std::size_t i = 1; i < w.size(); ++i) select.ids.push_back(static_cast<WidgetId>(*parse_int64(w[i])));
+      if (!apply_edit(wb, select)) fail(wb.status);
+    } else if (name == "delete") {
+      if (wb.doc().selection.empty()) fail("nothing is selected");
+      delete_selection(wb);
+    } else if (name == "tool") {
+      const std::pair<const char*, Tool> tools[] = {{"select", Tool::select}, {"gaussian", Tool::gaussian},
+                                                    {"triangle", Tool::triangle}, {"ramp", Tool::ramp},
+                                                    {"box", Tool::box}, {"brush", Tool::brush}};
+      for (const auto& [n, t] : tools)
+        if (w[1] == n) wb.tool = t;
+    } else if (name == "probe") {
+      const double x = number(w[1]), y = number(w[2]);
+      const PixelRect& r = wb.render_view_rect;
+      if (!r.contains(static_cast<float>(x), static_cast<float>(y)))
+        fail("(" + w[1] + ", " + w[2] + ") is not inside the render view (" + std::to_string(r.x0) + ", " +
+             std::to_string(r.y0) + ") .. (" + std::to_string(r.x1) + ", " + std::to_string(r.y1) + ")");
+      if (!probe_view_pixel(wb, x - r.x0, y - r.y0)) fail(wb.status);
+    } else if (name == "classify_here") {
+      const std::string choice = w.size() > 1 ? w[1] : "first";
+      const FeatureChoice c = choice == "boundary" ? FeatureChoice::boundary
+                              : choice == "material" ? FeatureChoice::material
+                                                     : FeatureChoice::first;
+      if (!classify_here(wb, c)) fail(wb.status);
+    } else if (name == "save_preset") {
+      save_preset_file(wb, w[1]);
+    } else if (name == "load_preset") {
+      load_preset_file(wb, w[1]);
+    } else if (name == "import_paraview") {
+      import_paraview_file(wb, w[1]);
+    } else if (name == "undo") {
+      if (!undo(wb)) fail("nothing to undo");
+    } else if (name == "redo") {
+      if (!redo(wb)) fail("nothing to redo");
+    } else if (name == "set") {
+      const std::string& key = w[1];
+      const std::string& value = w[2];
+      change_render_settings(wb, [&](RenderSettings& r) {
+        if (key == "mode") {
+          const std::pair<const char*, RenderMode> modes[] = {{"post", RenderMode::post}, {"preint", RenderMode::preint},
+                                                              {"preclass", RenderMode::preclass}, {"mip", RenderMode::mip},
+                                                              {"iso", RenderMode::iso}};
+          for (const auto& [n, m] : modes)
+            if (value == n) r.mode = m;
+        } else if (key == "shading") {
+          r.shading = value == "on";
+        } else if (key == "lighting") {
+          r.lighting = value == "shadows" ? Lighting::shadows : value == "translucent" ? Lighting::translucent : Lighting::none;
+        } else if (key == "slices_per_voxel") {
+          r.slices_per_voxel = number(value);
+        } else if (key == "blur_angle_deg") {
+          r.blur_angle_deg = number(value);
+        } else if (key == "phase_g") {
+          r.phase_g = number(value);
+        } else if (key == "iso_value") {
+          r.iso_value = number(value);
+        }
+      });
+      if (wb.status_is_error) fail(wb.status);
+    } else if (name == "view") {
+      wb.view.camera.azimuth_deg = number(w[1]);
+      wb.view.camera.elevation_deg = number(w[2]);
+      if (w.size() > 3) {
+        if (!(number(w[3]) > 0.0)) fail("the zoom must be positive");
+        wb.view.camera.zoom = number(w[3]);
+      }
+    } else if (name == "reset_view") {
+      reset_view(wb);
+    } else if (name == "screenshot") {
+      request_screenshot(w[1]);
+    } else if (name == "dump_state") {
+      write_file_atomic(w[1], state_json(wb));
+    } else if (name == "quit") {
+      wb.quit = true;
+    }
+  } catch (const Error& e) {
+    if (e.file() == script_.source) throw;
+    fail(e.what());
+  }
+}
+
+void ScriptPlayer::begin_frame(Workbench& wb) {
+  if (done()) return;
+  const ScriptFrame& f = script_.frames[next_++];
+  wb.status_is_error = false;
+  for (const ScriptAction& a : f.actions) run(wb, a);
+
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+  if (f.pointer) {
+    const ScriptPoint& p = *f.pointer;
+    const PixelRect* editor = p.space == ScriptPoint::Space::editor_2d   ? &wb.editor_2d_rect
+                              : p.space == ScriptPoint::Space::editor_1d ? &wb.editor_1d_rect
+                                                                         : nullptr;
+    if (editor)
+      io.MousePos = ImVec2(editor->x0 + static_cast<float>(p.x) * editor->width(),
+                           editor->y1 - static_cast<float>(p.y) * editor->height());
+    else
+      io.MousePos = ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
+  }
+  std::fill(std::begin(io.MouseDown), std::end(io.MouseDown), false);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = f.buttons[b];
+  io.MouseWheel = f.wheel;
+  io.MouseWheelH = 0.f;
+  std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+  for (const int key : f.keys)
+    if (key >= 0 && key < static_cast<int>(std::size(io.KeysDown))) io.KeysDown[key] = true;
+  io.KeyCtrl = f.ctrl;
+  io.KeyShift = f.shift;
+  io.KeyAlt = f.alt;
+  io.KeySuper = false;
+  if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
+  io.DeltaTime = 1.f / 60.f;  // the same timing on every run (double clicks, key repeat)
+}
+
+void ScriptPlayer::end_frame(Workbench& wb) {
+  for (const std::string& path : screenshots_) {
+    try {
+      write_screenshot(wb, path);
+    } catch (const Error& e) {
+      throw Error(script_.source, "", std::string("screenshot: ") + e.what());
+    }
+  }
+  screenshots_.clear();
+}
+
+}  // namespace tfwb::app::gui

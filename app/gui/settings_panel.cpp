@@ -1,0 +1,146 @@
+// Render settings, bound to the document's RenderSettings (saved with presets): mode, shading
+// (Blinn-Phong weighted by the surface scalar), lighting with its light direction arcball, blur
+// angle and phase g, slice rate, background, iso value; and the value window and the camera.
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/gui/arcball.h"
+#include "app/gui/panels.h"
+#include "app/gui/workbench_actions.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+void settings_item(Workbench& wb, bool changed, const RenderSettings& r) {
+  if (changed) apply_edit(wb, SetRenderSettings{r});
+  track_item_gesture(wb);
+}
+
+}  // namespace
+
+void draw_render_settings(Workbench& wb) {
+  RenderSettings r = wb.doc().render;
+  ImGui::PushItemWidth(170.f);
+  int mode = static_cast<int>(r.mode);
+  if (ImGui::Combo("mode", &mode, "post-classification\0pre-integrated\0pre-classification\0MIP\0isosurface\0")) {
+    r.mode = static_cast<RenderMode>(mode);
+    apply_edit(wb, SetRenderSettings{r});
+  }
+  ImGui::SameLine();
+  bool shading = r.shading;
+  if (ImGui::Checkbox("shading", &shading)) {
+    r.shading = shading;
+    apply_edit(wb, SetRenderSettings{r});
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Blinn-Phong, weighted by the surface scalar S = 1 - (1 - g)^2 and each widget's shading weight");
+  ImGui::SameLine();
+  bool faux = wb.doc().faux_shading;
+  if (ImGui::Checkbox("faux shading", &faux)) apply_edit(wb, SetFauxShading{faux});
+  if (r.mode == RenderMode::iso) {
+    float iso = static_cast<float>(r.iso_value);
+    const bool changed = ImGui::SliderFloat("iso value s", &iso, 0.f, 1.f, "%.3f");
+    r.iso_value = iso;
+    settings_item(wb, changed, r);
+  }
+  float rate = static_cast<float>(r.slices_per_voxel);
+  {
+    const bool changed = ImGui::SliderFloat("slices per voxel", &rate, 0.25f, 8.f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    r.slices_per_voxel = std::clamp(static_cast<double>(rate), 0.01, 64.0);
+    settings_item(wb, changed, r);
+  }
+  float bg[3] = {float(r.background[0]), float(r.background[1]), float(r.background[2])};
+  {
+    const bool changed = ImGui::ColorEdit3("background", bg);
+    r.background = {bg[0], bg[1], bg[2], 1.0};
+    settings_item(wb, changed, r);
+  }
+
+  ImGui::Separator();
+  int lighting = static_cast<int>(r.lighting);
+  if (ImGui::Combo("lighting", &lighting, "none (local shading)\0shadows\0translucent\0")) {
+    r.lighting = static_cast<Lighting>(lighting);
+    apply_edit(wb, SetRenderSettings{r});
+  }
+  if (r.lighting != Lighting::none)
+    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.45f, 1.f), "stored with the TF; the renderer draws local shading for now");
+  ImGui::BeginGroup();
+  {
+    const bool changed = light_arcball("##light", r.light_direction, 42.f);
+    settings_item(wb, changed, r);
+  }
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::Text("light toward (%.2f, %.2f, %.2f)", r.light_direction[0], r.light_direction[1], r.light_direction[2]);
+  ImGui::TextDisabled("eye space; drag the ball to turn it");
+  float blur = static_cast<float>(r.blur_angle_deg), phase = static_cast<float>(r.phase_g);
+  {
+    const bool changed = ImGui::SliderFloat("blur angle", &blur, 0.f, 90.f, "%.1f deg");
+    r.blur_angle_deg = blur;
+    settings_item(wb, changed, r);
+  }
+  {
+    const bool changed = ImGui::SliderFloat("phase g", &phase, -0.99f, 0.99f, "%.2f");
+    r.phase_g = phase;
+    settings_item(wb, changed, r);
+  }
+  float light[3] = {float(r.light_color[0]), float(r.light_color[1]), float(r.light_color[2])};
+  {
+    const bool changed = ImGui::ColorEdit3("light colour", light, ImGuiColorEditFlags_NoInputs);
+    r.light_color = {light[0], light[1], light[2]};
+    settings_item(wb, changed, r);
+  }
+  ImGui::EndGroup();
+
+  ImGui::Separator();
+  // The value window (data units) the TF's s axis spans.
+  const ValueWindow full = wb.analysis->default_window();
+  const ValueWindow window = wb.value_window();
+  float lo_hi[2] = {static_cast<float>(window.lo), static_cast<float>(window.hi)};
+  const float speed = static_cast<float>((full.hi - full.lo) / 500.0);
+  if (ImGui::DragFloat2("value window", lo_hi, speed > 0.f ? speed : 0.01f, 0.f, 0.f, "%.4g")) {
+    if (lo_hi[1] > lo_hi[0]) apply_edit(wb, SetWindow{ValueWindow{lo_hi[0], lo_hi[1]}});
+  }
+  track_item_gesture(wb);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
+
+  bool perspective = wb.view.camera.projection == Projection::Perspective;
+  if (ImGui::Checkbox("perspective", &perspective))
+    wb.view.camera.projection = perspective ? Projection::Perspective : Projection::Orthographic;
+  if (perspective) {
+    ImGui::SameLine();
+    float fov = static_cast<float>(wb.view.camera.fov_deg);
+    ImGui::SetNextItemWidth(120.f);
+    if (ImGui::SliderFloat("field of view", &fov, 5.f, 120.f, "%.0f deg")) wb.view.camera.fov_deg = fov;
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("reset view (R)")) reset_view(wb);
+  ImGui::PopItemWidth();
+}
+
+void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
+  ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
+  ImGui::Begin("Settings and probe", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoTitleBar);
+  if (ImGui::BeginTabBar("settings tabs")) {
+    const bool probe_new = wb.probe && wb.probe->count != wb.probe_tab_shown_for;
+    if (ImGui::BeginTabItem("Probe", nullptr, probe_new ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_probe_panel(wb);
+      ImGui::EndTabItem();
+    }
+    if (probe_new) wb.probe_tab_shown_for = wb.probe->count;
+    if (ImGui::BeginTabItem("Render settings")) {
+      draw_render_settings(wb);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,235 @@
+// The 1D TF editor (seed Fig. 15.3, 17.4a): the 1D histogram (linear counts dark over log counts
+// light), the opacity the 1D table holds, the control points of one channel (click to add, drag
+// to move, right click or Delete to remove) and the 1D widgets with their handles. The colour and
+// transport colour (1 - indirect) channels show as strips below.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui/domain_canvas.h"
+#include "app/gui/panels.h"
+#include "app/gui/widget_outline.h"
+#include "app/gui/workbench_actions.h"
+#include "classify/histogram_image.h"
+#include "render/gl_context.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+constexpr float kStripPx = 12.f;
+
+ImU32 colour_u32(const Rgb& c, float alpha = 1.f) {
+  return ImGui::GetColorU32(ImVec4(float(c[0]), float(c[1]), float(c[2]), alpha));
+}
+
+void update_histogram_texture(Workbench& wb) {
+  EditorTextures& t = wb.textures;
+  if (t.histogram_1d) return;
+  t.histogram_1d = std::make_unique<ImageTexture>(*wb.window);
+  const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = wb.value_window()});
+  const cv::Mat image = histogram_1d_image(h, Histogram1DView::LinearAndLog);
+  t.histogram_1d->upload(image.cols, image.rows, grey_to_rgba(image.ptr<unsigned char>(), image.cols, image.rows));
+}
+
+// Where the channel's points are drawn and picked: scalar channels at (s, value), colour channels
+// on their strip.
+double point_y(Channel channel, const ControlPoint& p) { return is_scalar(channel) ? p.value[0] : 0.0; }
+
+void toolbar(Workbench& wb) {
+  const std::pair<Channel, const char*> channels[] = {{Channel::opacity, "opacity"},
+                                                      {Channel::color, "colour"},
+                                                      {Channel::indirect, "transport"},
+                                                      {Channel::shading, "shading"}};
+  ImGui::TextUnformatted("points:");
+  for (const auto& [channel, label] : channels) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(label, wb.channel == channel)) {
+      wb.channel = channel;
+      wb.selected_point.reset();
+    }
+  }
+  ImGui::SameLine();
+  ImGui::TextUnformatted("  1D widget:");
+  for (const auto& [kind, label] : {std::pair{"gaussian1d", "Gaussian##1d"}, {"box1d", "Box##1d"}, {"ramp1d", "Ramp##1d"}}) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton(label)) create_widget(wb, kind, {0.5, 0.5});
+  }
+  // The selected point's value.
+  const auto& points = wb.doc().channels.points(wb.channel);
+  if (wb.selected_point && *wb.selected_point < points.size()) {
+    ControlPoint p = points[*wb.selected_point];
+    ImGui::SameLine();
+    bool changed = false;
+    if (is_scalar(wb.channel)) {
+      float v = static_cast<float>(p.value[0]);
+      ImGui::SetNextItemWidth(80.f);
+      if (ImGui::DragFloat("##pointvalue", &v, 0.005f, 0.f, 1.f, "%.3f")) p.value = {v, v, v}, changed = true;
+    } else {
+      // The indirect channel is shown (and edited) as its transport colour 1 - indirect.
+      const bool transport = wb.channel == Channel::indirect;
+      float c[3];
+      for (int i = 0; i < 3; ++i) c[i] = static_cast<float>(transport ? 1.0 - p.value[i] : p.value[i]);
+      if (ImGui::ColorEdit3("##pointcolour", c, ImGuiColorEditFlags_NoInputs)) {
+        for (int i = 0; i < 3; ++i) p.value[i] = transport ? 1.0 - c[i] : c[i];
+        changed = true;
+      }
+    }
+    if (changed) apply_edit(wb, MoveControlPoint{wb.channel, *wb.selected_point, p});
+    track_item_gesture(wb);
+  }
+}
+
+void remove_point(Workbench& wb, std::size_t index) {
+  if (apply_edit(wb, RemoveControlPoint{wb.channel, index})) wb.selected_point.reset();
+}
+
+void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
+  const ImGuiIO& io = ImGui::GetIO();
+  EditorDrag& drag = wb.drag_1d;
+  const Vec2 p = canvas.to_domain(io.MousePos);
+  const Vec2 clamped{std::clamp(p.x, 0.0, 1.0), std::clamp(p.y, 0.0, 1.0)};
+  const Vec2 radius = canvas.pick_radius(kPickRadiusPx);
+  const auto& points = wb.doc().channels.points(wb.channel);
+  if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    drag = EditorDrag{};
+    drag.from = p;
+    wb.editor.begin_gesture();
+    if (const auto hit = hit_test(wb.doc(), EditorDomain::value_opacity, p, radius)) {
+      drag.kind = EditorDrag::Kind::widget;
+      drag.widget = hit->widget;
+      drag.handle = hit->handle;
+      drag.original = *wb.doc().find(hit->widget);
+      wb.selected_point.reset();
+      if (!(wb.doc().selection.size() == 1 && wb.doc().selection.front() == hit->widget)) apply_edit(wb, Select{{hit->widget}});
+    } else {
+      std::optional<std::size_t> index = hit_control_point(wb.doc().channels, wb.channel, p, radius);
+      if (!index) {
+        ControlPoint point{clamped.x, {clamped.y, clamped.y, clamped.y}};
+        if (!is_scalar(wb.channel)) point.value = evaluate(points, wb.channel, clamped.x);
+        const std::size_t at = sorted_insert_index(points, point.s);
+        if (apply_edit(wb, AddControlPoint{wb.channel, point, at})) index = at;
+      }
+      if (index) {
+        drag.kind = EditorDrag::Kind::point;
+        drag.point = *index;
+        wb.selected_point = index;
+        if (!wb.doc().selection.empty()) apply_edit(wb, Select{});
+      }
+    }
+  }
+  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::none) {
+    const ImVec2 total = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
+    if (std::abs(total.x) + std::abs(total.y) >= 3.f) drag.moved = true;
+    if (drag.moved) wb.view.interacting = true;
+    if (drag.moved && (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f)) {
+      if (drag.kind == EditorDrag::Kind::widget) {
+        apply_edit(wb, SetWidget{dragged(drag.original, drag.handle, drag.from, p)});
+      } else if (drag.kind == EditorDrag::Kind::point && drag.point < points.size()) {
+        ControlPoint point = points[drag.point];
+        point.s = clamped.x;
+        if (is_scalar(wb.channel)) point.value = {clamped.y, clamped.y, clamped.y};
+        apply_edit(wb, MoveControlPoint{wb.channel, drag.point, point});
+      }
+    }
+  }
+  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::none) {
+    wb.editor.end_gesture();
+    drag = EditorDrag{};
+  }
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+    if (const auto index = hit_control_point(wb.doc().channels, wb.channel, p, radius)) remove_point(wb, *index);
+}
+
+void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& strips) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const PixelRect& r = canvas.rect;
+  draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(wb.textures.histogram_1d->name())),
+                 ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1));
+  draw->AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(90, 90, 90, 255));
+
+  // The 1D table: colour and transport strips, the opacity (and shading) curves.
+  const TfTable1D& tf = wb.editor.table_1d(wb.scene->l0_mm());
+  const std::size_t n = tf.entries.size();
+  const float strip_h = strips.height() / 2.f;
+  std::vector<Vec2> alpha, shading;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
+    const TfSample& e = tf.entries[i];
+    const float x0 = r.x0 + static_cast<float>(i) / n * r.width(), x1 = r.x0 + static_cast<float>(i + 1) / n * r.width();
+    draw->AddRectFilled(ImVec2(x0, strips.y0), ImVec2(x1 + 0.5f, strips.y0 + strip_h),
+                        colour_u32({e.color[0], e.color[1], e.color[2]}));
+    draw->AddRectFilled(ImVec2(x0, strips.y0 + strip_h), ImVec2(x1 + 0.5f, strips.y1),
+                        colour_u32({1.0 - e.indirect[0], 1.0 - e.indirect[1], 1.0 - e.indirect[2]}));
+    alpha.push_back({s, e.alpha});
+    shading.push_back({s, e.shading});
+  }
+  draw->PushClipRect(ImVec2(r.x0 - 6.f, r.y0 - 6.f), ImVec2(r.x1 + 6.f, strips.y1 + 6.f), true);
+  if (wb.channel == Channel::shading) draw_domain_polyline(draw, canvas, shading, IM_COL32(20, 150, 40, 255), 1.5f, false);
+  draw_domain_polyline(draw, canvas, alpha, IM_COL32(20, 60, 220, 255), 2.f, false);
+
+  // 1D widgets.
+  for (const Widget& w : wb.doc().widgets) {
+    if (!is_1d(w.shape)) continue;
+    const bool selected = wb.doc().is_selected(w.id);
+    for (const Outline& o : widget_outline(w))
+      draw_domain_polyline(draw, canvas, o.points, selected ? IM_COL32(255, 140, 0, 255) : IM_COL32(120, 0, 160, 255),
+                           selected ? 2.5f : 1.5f, o.closed);
+    for (const Handle& h : handles(w)) draw_handle(draw, canvas.to_screen(h.position), selected);
+  }
+
+  // The active channel's points.
+  const auto& points = wb.doc().channels.points(wb.channel);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ControlPoint& p = points[i];
+    const bool selected = wb.selected_point == i;
+    if (is_scalar(wb.channel)) {
+      const ImVec2 at = canvas.to_screen({p.s, point_y(wb.channel, p)});
+      draw->AddCircleFilled(at, selected ? 5.5f : 4.f, selected ? IM_COL32(255, 170, 0, 255) : IM_COL32(255, 255, 255, 255));
+      draw->AddCircle(at, selected ? 5.5f : 4.f, IM_COL32(0, 0, 0, 255));
+    } else {
+      const float x = r.x0 + static_cast<float>(p.s) * r.width();
+      const float y = wb.channel == Channel::color ? strips.y0 + 0.5f * strip_h : strips.y0 + 1.5f * strip_h;
+      const Rgb shown = wb.channel == Channel::indirect ? Rgb{1.0 - p.value[0], 1.0 - p.value[1], 1.0 - p.value[2]} : p.value;
+      const ImVec2 lo(x - 4.f, y - 6.f), hi(x + 4.f, y + 6.f);
+      draw->AddRectFilled(lo, hi, colour_u32(shown));
+      draw->AddRect(lo, hi, selected ? IM_COL32(255, 170, 0, 255) : IM_COL32(0, 0, 0, 255), 0.f, 0, selected ? 2.5f : 1.f);
+      draw->AddLine(ImVec2(x, r.y0), ImVec2(x, r.y1), IM_COL32(0, 0, 0, 50));
+    }
+  }
+
+  // The probe's samples over s, front of the ray at the top.
+  if (wb.probe && !wb.probe->result.samples.empty()) {
+    const double count = static_cast<double>(wb.probe->result.samples.size());
+    draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return 1.0 - (static_cast<double>(i) + 0.5) / count; });
+  }
+  draw->PopClipRect();
+  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "opacity");
+  if (wb.probe && !wb.probe->result.samples.empty())
+    draw->AddText(ImVec2(r.x1 - 150.f, r.y0 + 2.f), IM_COL32(200, 90, 0, 255), "probe: ray depth downward");
+}
+
+}  // namespace
+
+void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
+  ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
+  ImGui::Begin("1D transfer function (value)", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  toolbar(wb);
+  update_histogram_texture(wb);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const ImVec2 size(std::max(avail.x, 16.f), std::max(avail.y, 2.f * kStripPx + 16.f));
+  ImGui::InvisibleButton("##canvas1d", size);
+  const DomainCanvas canvas{{origin.x, origin.y, origin.x + size.x, origin.y + size.y - 2.f * kStripPx - 2.f}};
+  const PixelRect strips{origin.x, origin.y + size.y - 2.f * kStripPx, origin.x + size.x, origin.y + size.y};
+  wb.editor_1d_rect = canvas.rect;
+  handle_canvas_input(wb, canvas);
+  draw_canvas(wb, canvas, strips);
+  ImGui::End();
+}
+
+}  // namespace tfwb::app::gui

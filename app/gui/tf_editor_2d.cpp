@@ -1,0 +1,270 @@
+// The 2D TF editor (seed Fig. 17.4b, 17.6): the log-scaled joint histogram of value and gradient
+// magnitude, the TF over it as a colour overlay, every 2D widget as an outline with its handles,
+// and the probe's trail. Tools: select (pick, move, resize and reshape by handles), create a
+// Gaussian, triangle, ramp or box (click, or drag to size it), and a paint brush.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui/domain_canvas.h"
+#include "app/gui/panels.h"
+#include "app/gui/widget_outline.h"
+#include "app/gui/workbench_actions.h"
+#include "classify/histogram_image.h"
+#include "render/gl_context.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+constexpr std::size_t kHistogramValueBins = 256;
+constexpr std::size_t kHistogramGradientBins = 256;
+
+ImTextureID texture_id(const ImageTexture& t) {
+  return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t.name()));
+}
+
+void update_textures(Workbench& wb) {
+  EditorTextures& t = wb.textures;
+  const ValueWindow window = wb.value_window();
+  if (!t.histogram_2d) t.histogram_2d = std::make_unique<ImageTexture>(*wb.window);
+  if (!t.overlay_2d) t.overlay_2d = std::make_unique<ImageTexture>(*wb.window);
+  if (!t.window || t.window->lo != window.lo || t.window->hi != window.hi || t.histogram_2d->name() == 0) {
+    const Histogram2D& h = wb.analysis->histogram_2d(
+        {.value_bins = kHistogramValueBins, .gradient_bins = kHistogramGradientBins, .window = window, .gradient_max = wb.g_max()});
+    const cv::Mat image = histogram_2d_image(h, CountScale::Log);
+    t.histogram_2d->upload(image.cols, image.rows, grey_to_rgba(image.ptr<unsigned char>(), image.cols, image.rows));
+    t.window = window;
+    t.histogram_1d.reset();  // the 1D editor rebuilds its histogram for the new window
+  }
+  if (t.overlay_revision != wb.doc().revision) {
+    const TfTable2D& tf = wb.editor.table_2d(wb.scene->l0_mm());
+    const int ns = static_cast<int>(tf.value_bins), ng = static_cast<int>(tf.gradient_bins);
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(ns) * ng * 4);
+    for (int j = 0; j < ng; ++j)
+      for (int i = 0; i < ns; ++i) {
+        const TfSample& e = tf.at(i, j);
+        std::uint8_t* p = rgba.data() + 4 * (static_cast<std::size_t>(ng - 1 - j) * ns + i);  // g up
+        for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::lround(255.f * std::clamp(e.color[c], 0.f, 1.f)));
+        p[3] = static_cast<std::uint8_t>(std::lround(255.f * std::sqrt(std::clamp(e.alpha, 0.f, 1.f))));
+      }
+    t.overlay_2d->upload(ns, ng, rgba);
+    t.overlay_revision = wb.doc().revision;
+  }
+}
+
+// The shape a create drag from `a` to `b` makes (the default one around `a` for a short drag).
+WidgetShape sized_shape(const std::string& kind, Vec2 a, Vec2 b) {
+  const double ds = std::abs(b.x - a.x), dg = std::abs(b.y - a.y);
+  const double lo = 2.0 * kMinWidgetExtent;
+  if (kind == "gaussian")
+    return Gaussian2D{.center_s = a.x, .center_g = a.y, .radius_s = std::max(ds, lo), .radius_g = std::max(dg, lo)};
+  if (kind == "triangle") {
+    const double g_hi = std::clamp(b.y, 0.05, 1.0);
+    return Triangle2D{.apex_s = a.x, .top_width = std::max(2.0 * ds, lo), .g_lo = std::min(0.1, 0.5 * g_hi), .g_hi = g_hi,
+                      .softness = 0.5};
+  }
+  const double s_lo = std::min(a.x, b.x), s_hi = std::max(std::max(a.x, b.x), s_lo + lo);
+  const double g_lo = std::min(a.y, b.y), g_hi = std::max(std::max(a.y, b.y), g_lo + lo);
+  if (kind == "ramp") return Ramp2D{.s_lo = s_lo, .s_hi = s_hi, .g_lo = g_lo, .g_hi = g_hi};
+  return Box2D{.s_lo = s_lo, .s_hi = s_hi, .g_lo = g_lo, .g_hi = g_hi, .softness = 0.2};
+}
+
+const char* create_kind(Tool tool) {
+  switch (tool) {
+    case Tool::gaussian: return "gaussian";
+    case Tool::triangle: return "triangle";
+    case Tool::ramp: return "ramp";
+    case Tool::box: return "box";
+    default: return nullptr;
+  }
+}
+
+void toolbar(Workbench& wb) {
+  const std::pair<Tool, const char*> tools[] = {{Tool::select, "Select"},     {Tool::gaussian, "Gaussian"},
+                                                {Tool::triangle, "Triangle"}, {Tool::ramp, "Ramp"},
+                                                {Tool::box, "Box"},           {Tool::brush, "Brush"}};
+  for (const auto& [tool, label] : tools) {
+    if (ImGui::RadioButton(label, wb.tool == tool)) wb.tool = tool;
+    ImGui::SameLine();
+  }
+  ImGui::SetNextItemWidth(90.f);
+  ImGui::SliderFloat("overlay", &wb.textures.overlay_strength, 0.f, 1.f, "%.2f");
+  if (wb.tool == Tool::brush) {
+    float radius = static_cast<float>(wb.brush.radius), opacity = static_cast<float>(wb.brush.opacity);
+    float color[3] = {float(wb.brush.color[0]), float(wb.brush.color[1]), float(wb.brush.color[2])};
+    ImGui::SetNextItemWidth(110.f);
+    if (ImGui::SliderFloat("radius", &radius, 0.005f, 0.2f, "%.3f")) wb.brush.radius = radius;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110.f);
+    if (ImGui::SliderFloat("opacity##brush", &opacity, 0.f, 1.f, "%.2f")) wb.brush.opacity = opacity;
+    ImGui::SameLine();
+    if (ImGui::ColorEdit3("colour##brush", color, ImGuiColorEditFlags_NoInputs))
+      wb.brush.color = {color[0], color[1], color[2]};
+    ImGui::SameLine();
+    ImGui::Checkbox("erase", &wb.brush.erase);
+    ImGui::SameLine();
+    if (ImGui::Button("clear paint") && !wb.doc().paint.empty()) apply_edit(wb, SetPaintLayer{PaintLayer{}});
+  }
+}
+
+void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
+  const ImGuiIO& io = ImGui::GetIO();
+  EditorDrag& drag = wb.drag_2d;
+  const Vec2 p = canvas.to_domain(io.MousePos);
+  const Vec2 clamped{std::clamp(p.x, 0.0, 1.0), std::clamp(p.y, 0.0, 1.0)};
+  const bool hovered = ImGui::IsItemHovered();
+
+  if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    drag = EditorDrag{};
+    drag.from = clamped;
+    wb.editor.begin_gesture();
+    if (const char* kind = create_kind(wb.tool)) {
+      drag.kind = EditorDrag::Kind::create;
+      drag.create_kind = kind;
+      drag.widget = create_widget(wb, kind, clamped);
+      if (const Widget* w = wb.doc().find(drag.widget)) drag.original = *w;
+    } else if (wb.tool == Tool::brush) {
+      drag.kind = EditorDrag::Kind::paint;
+      drag.stroke.push_back(clamped);
+    } else if (const auto hit = hit_test(wb.doc(), EditorDomain::value_gradient, p, canvas.pick_radius(kPickRadiusPx))) {
+      drag.kind = EditorDrag::Kind::widget;
+      drag.widget = hit->widget;
+      drag.handle = hit->handle;
+      drag.original = *wb.doc().find(hit->widget);
+      drag.from = p;
+      if (!(wb.doc().selection.size() == 1 && wb.doc().selection.front() == hit->widget)) apply_edit(wb, Select{{hit->widget}});
+    } else if (!wb.doc().selection.empty()) {
+      apply_edit(wb, Select{});
+    }
+  }
+  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::none) {
+    const ImVec2 total = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
+    if (std::abs(total.x) + std::abs(total.y) >= 3.f) drag.moved = true;
+    if (drag.moved) wb.view.interacting = true;
+    if (drag.moved && (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f)) {
+      switch (drag.kind) {
+        case EditorDrag::Kind::widget:
+          apply_edit(wb, SetWidget{dragged(drag.original, drag.handle, drag.from, p)});
+          break;
+        case EditorDrag::Kind::create: {
+          Widget w = drag.original;
+          w.shape = sized_shape(drag.create_kind, drag.from, clamped);
+          apply_edit(wb, SetWidget{w});
+          break;
+        }
+        case EditorDrag::Kind::paint:
+          if (std::hypot(clamped.x - drag.stroke.back().x, clamped.y - drag.stroke.back().y) > 0.25 * wb.brush.radius)
+            drag.stroke.push_back(clamped);
+          break;
+        default: break;
+      }
+    }
+  }
+  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::none) {
+    if (drag.kind == EditorDrag::Kind::paint) {
+      if (drag.stroke.back().x != clamped.x || drag.stroke.back().y != clamped.y) drag.stroke.push_back(clamped);
+      apply_edit(wb, PaintStroke{wb.brush, drag.stroke});
+    }
+    if (drag.kind == EditorDrag::Kind::create) wb.tool = Tool::select;
+    wb.editor.end_gesture();
+    drag = EditorDrag{};
+  }
+
+  // Right click on a widget: its menu.
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+    if (const auto hit = hit_test(wb.doc(), EditorDomain::value_gradient, p, canvas.pick_radius(kPickRadiusPx))) {
+      if (!(wb.doc().selection.size() == 1 && wb.doc().selection.front() == hit->widget)) apply_edit(wb, Select{{hit->widget}});
+      ImGui::OpenPopup("widget menu 2d");
+    }
+  }
+  if (ImGui::BeginPopup("widget menu 2d")) {
+    if (const Widget* w = selected_widget(wb)) {
+      ImGui::TextDisabled("%s widget %u", shape_name(w->shape), w->id);
+      if (ImGui::MenuItem("Raise")) apply_edit(wb, raise(wb.doc(), w->id));
+      else if (ImGui::MenuItem("Lower")) apply_edit(wb, lower(wb.doc(), w->id));
+      else if (ImGui::MenuItem("Move onto the probed feature", nullptr, false, wb.probe.has_value())) classify_here(wb);
+      else if (ImGui::MenuItem("Delete", "Del")) delete_selection(wb);
+    }
+    ImGui::EndPopup();
+  }
+}
+
+void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const PixelRect& r = canvas.rect;
+  const ImVec2 lo(r.x0, r.y0), hi(r.x1, r.y1);
+  draw->AddImage(texture_id(*wb.textures.histogram_2d), lo, hi);
+  const int strength = static_cast<int>(std::lround(255.f * wb.textures.overlay_strength));
+  draw->AddImage(texture_id(*wb.textures.overlay_2d), lo, hi, ImVec2(0, 0), ImVec2(1, 1), IM_COL32(255, 255, 255, strength));
+  draw->AddRect(lo, hi, IM_COL32(90, 90, 90, 255));
+
+  draw->PushClipRect(ImVec2(lo.x - 8.f, lo.y - 8.f), ImVec2(hi.x + 8.f, hi.y + 8.f), true);
+  for (const Widget& w : wb.doc().widgets) {
+    if (is_1d(w.shape)) continue;
+    const bool selected = wb.doc().is_selected(w.id);
+    for (const Outline& o : widget_outline(w)) {
+      if (o.faint) {
+        draw_domain_polyline(draw, canvas, o.points, IM_COL32(40, 40, 40, 160), 1.f, o.closed);
+        continue;
+      }
+      draw_domain_polyline(draw, canvas, o.points, IM_COL32(0, 0, 0, 255), selected ? 4.f : 3.f, o.closed);
+      draw_domain_polyline(draw, canvas, o.points, selected ? IM_COL32(255, 170, 0, 255) : IM_COL32(255, 255, 255, 255),
+                           selected ? 2.f : 1.f, o.closed);
+    }
+    for (const Handle& h : handles(w)) draw_handle(draw, canvas.to_screen(h.position), selected);
+  }
+  if (wb.probe)
+    draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return static_cast<double>(wb.probe->result.samples[i].g); });
+  const ImGuiIO& io = ImGui::GetIO();
+  if (wb.tool == Tool::brush) {
+    const float rx = static_cast<float>(wb.brush.radius) * r.width(), ry = static_cast<float>(wb.brush.radius) * r.height();
+    if (r.contains(io.MousePos.x, io.MousePos.y)) {
+      // The brush is round in (s, g): an ellipse on the stretched canvas.
+      std::vector<ImVec2> ring;
+      for (int i = 0; i < 32; ++i) {
+        const float t = 6.2831853f * i / 32.f;
+        ring.emplace_back(io.MousePos.x + rx * std::cos(t), io.MousePos.y + ry * std::sin(t));
+      }
+      draw->AddPolyline(ring.data(), static_cast<int>(ring.size()), IM_COL32(255, 60, 160, 255), ImDrawFlags_Closed, 1.5f);
+    }
+    if (wb.drag_2d.kind == EditorDrag::Kind::paint)
+      draw_domain_polyline(draw, canvas, wb.drag_2d.stroke, IM_COL32(255, 60, 160, 150), std::max(2.f, 2.f * rx), false);
+  }
+  draw->PopClipRect();
+
+  // Axes.
+  draw->AddText(ImVec2(r.x1 - 60.f, r.y1 - 16.f), IM_COL32(60, 60, 60, 255), "value s");
+  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "|grad| g");
+  if (r.contains(io.MousePos.x, io.MousePos.y)) {
+    const Vec2 p = canvas.to_domain(io.MousePos);
+    const ValueWindow window = wb.value_window();
+    char text[96];
+    std::snprintf(text, sizeof text, "s %.3f (value %.4g)  g %.3f", p.x, window.lo + p.x * (window.hi - window.lo), p.y);
+    draw->AddText(ImVec2(r.x0 + 4.f, r.y1 - 16.f), IM_COL32(30, 30, 30, 255), text);
+  }
+}
+
+}  // namespace
+
+void draw_editor_2d(Workbench& wb, const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
+  ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
+  ImGui::Begin("2D transfer function (value x gradient magnitude)", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  toolbar(wb);
+  update_textures(wb);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const ImVec2 size(std::max(avail.x, 16.f), std::max(avail.y, 16.f));
+  ImGui::InvisibleButton("##canvas2d", size);
+  const DomainCanvas canvas{{origin.x, origin.y, origin.x + size.x, origin.y + size.y}};
+  wb.editor_2d_rect = canvas.rect;
+  handle_canvas_input(wb, canvas);
+  draw_canvas(wb, canvas);
+  ImGui::End();
+}
+
+}  // namespace tfwb::app::gui

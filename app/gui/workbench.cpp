@@ -1,0 +1,278 @@
+// The workbench's window and frame loop: GLFW + Dear ImGui, the panels in a layout computed from
+// the window size each frame (so it survives a resize), the menu and status bars, the script
+// player and the autosave.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "app/gui/panels.h"
+#include "app/gui/script_player.h"
+#include "app/gui/view_camera.h"
+#include "app/gui/workbench_actions.h"
+#include "classify/error.h"
+#include "render/gl_context.h"
+#include "render/gl_error.h"
+#include "widgets/preset_json.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+struct Layout {
+  PixelRect render_view, editor_2d, editor_1d, inspector, settings, status;
+};
+
+// Render view on the left; on the right the 2D editor over the 1D editor over the inspector and
+// the settings/probe tabs. Proportions of the window, so any size works.
+Layout compute_layout(float width, float height, float menu_h) {
+  const float status_h = std::round(ImGui::GetFrameHeight() + 4.f);
+  const float top = menu_h, bottom = height - status_h;
+  const float split = std::round(width * 0.45f);
+  const float avail = bottom - top;
+  const float y_1d = top + std::round(avail * 0.44f), y_panels = top + std::round(avail * 0.70f);
+  const float mid = std::round(split + (width - split) * 0.45f);
+  Layout l;
+  l.render_view = {0.f, top, split, bottom};
+  l.editor_2d = {split, top, width, y_1d};
+  l.editor_1d = {split, y_1d, width, y_panels};
+  l.inspector = {split, y_panels, mid, bottom};
+  l.settings = {mid, y_panels, width, bottom};
+  l.status = {0.f, bottom, width, height};
+  return l;
+}
+
+float draw_menu(Workbench& wb) {
+  float height = 0.f;
+  if (!ImGui::BeginMainMenuBar()) return height;
+  height = ImGui::GetWindowSize().y;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open preset...", "Ctrl+O")) open_preset_dialog(wb, PresetDialogState::Kind::open);
+    if (ImGui::MenuItem("Save preset", "Ctrl+S", false, !wb.preset_path.empty())) {
+      try {
+        save_preset_file(wb, wb.preset_path);
+      } catch (const std::exception& e) {
+        set_status(wb, e.what(), true);
+      }
+    }
+    if (ImGui::MenuItem("Save preset as...", "Ctrl+Shift+S")) open_preset_dialog(wb, PresetDialogState::Kind::save);
+    if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::import_paraview);
+    if (!wb.recent_presets.empty() && ImGui::BeginMenu("Recent presets")) {
+      for (const std::string& p : std::vector<std::string>(wb.recent_presets))
+        if (ImGui::MenuItem(p.c_str())) {
+          try {
+            load_preset_file(wb, p);
+          } catch (const std::exception& e) {
+            set_status(wb, e.what(), true);
+          }
+        }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) wb.quit = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, wb.editor.can_undo())) undo(wb);
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, wb.editor.can_redo())) redo(wb);
+    if (ImGui::MenuItem("Delete widget", "Del", false, !wb.doc().selection.empty())) delete_selection(wb);
+    if (ImGui::MenuItem("Classify here", "C", false, wb.probe.has_value())) classify_here(wb);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Reset view", "R")) reset_view(wb);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Keys and mouse", "F1")) wb.show_help = true;
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+  return height;
+}
+
+void draw_status(Workbench& wb, const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
+  ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.f, 3.f));
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PopStyleVar();
+  if (wb.status_is_error) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.45f, 1.f), "%s", wb.status.c_str());
+  else ImGui::TextUnformatted(wb.status.c_str());
+  char right[256];
+  std::snprintf(right, sizeof right, "%s%s  |  undo %zu  redo %zu  |  %s", has_unsaved_changes(wb) ? "unsaved changes  |  " : "",
+                wb.autosave.enabled() ? "autosaved" : "no autosave", wb.editor.history().undo_steps(),
+                wb.editor.history().redo_steps(), wb.options.volume.c_str());
+  const float w = ImGui::CalcTextSize(right).x;
+  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.f, 0.f));
+  ImGui::TextDisabled("%s", right);
+  ImGui::End();
+}
+
+void draw_workbench(Workbench& wb) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float menu_h = draw_menu(wb);
+  const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y, menu_h);
+  draw_render_view(wb, layout.render_view);
+  draw_editor_2d(wb, layout.editor_2d);
+  draw_editor_1d(wb, layout.editor_1d);
+  draw_inspector(wb, layout.inspector);
+  draw_settings_and_probe(wb, layout.settings);
+  draw_status(wb, layout.status);
+  draw_preset_dialog(wb);
+  draw_help(wb);
+}
+
+// Owns the ImGui context and its backends for the window's lifetime.
+class ImGuiSession {
+ public:
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout comes from the window size, not from a file
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().WindowRounding = 0.f;
+    if (!ImGui_ImplGlfw_InitForOpenGL(window, true) || !ImGui_ImplOpenGL3_Init("#version 410 core")) {
+      ImGui::DestroyContext();
+      throw GlError("cannot set up Dear ImGui on the OpenGL 4.5 window");
+    }
+  }
+  ~ImGuiSession() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+void close_dangling_gestures(Workbench& wb) {
+  if (ImGui::IsAnyItemActive()) return;
+  for (int i = 0; i < 16 && wb.editor.history().in_group(); ++i) wb.editor.end_gesture();
+}
+
+}  // namespace
+
+const char* tool_name(Tool tool) {
+  switch (tool) {
+    case Tool::select: return "select";
+    case Tool::gaussian: return "gaussian";
+    case Tool::triangle: return "triangle";
+    case Tool::ramp: return "ramp";
+    case Tool::box: return "box";
+    case Tool::brush: return "brush";
+  }
+  return "select";
+}
+
+Workbench::Workbench(WorkbenchOptions o)
+    : options(std::move(o)), autosave(options.state_dir.empty() ? default_state_dir() : options.state_dir) {}
+
+ValueWindow Workbench::value_window() const { return doc().window ? *doc().window : analysis->default_window(); }
+
+double Workbench::g_max() {
+  const double g = analysis->gradient_max();
+  return g > 0.0 ? g : 1.0;
+}
+
+int run_workbench(const WorkbenchOptions& options, Volume volume) {
+  // Everything that can be wrong with the input is found before a window opens.
+  std::optional<ScriptPlayer> player;
+  if (!options.script.empty()) player.emplace(load_script(options.script));
+  Workbench wb(options);
+  wb.analysis = std::make_unique<VolumeAnalysis>(std::move(volume));
+  if (!options.preset.empty()) {
+    const Preset preset = load_preset(options.preset);
+    wb.editor = TfEditor(preset.document);
+    wb.preset_path = options.preset;
+    wb.preset_name = preset.name;
+    wb.preset_description = preset.description;
+    wb.recent_presets.push_back(options.preset);
+  }
+  wb.saved_document = wb.doc();
+  wb.saved_document.selection.clear();
+  if (const auto recovered = wb.autosave.begin_session(options.volume)) {
+    wb.editor = TfEditor(recovered->preset.document);
+    wb.restored = true;
+    std::cout << "tfwb gui: " << wb.autosave.message() << " (it was made on " << recovered->volume << ")\n";
+  } else if (!wb.autosave.message().empty()) {
+    std::cerr << "tfwb gui: " << wb.autosave.message() << "\n";
+  }
+  set_status(wb, wb.restored ? wb.autosave.message() : "F1: keys and mouse");
+  wb.view.camera = default_view_camera();
+  wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
+
+  WindowOptions window_options;
+  window_options.width = options.width;
+  window_options.height = options.height;
+  window_options.title = window_title(wb);
+  window_options.vsync = !wb.scripted();
+  const auto window = create_glfw_window(window_options);
+  wb.window = window.get();
+  int exit_code = 0;
+  {
+    ImGuiSession imgui(window->window());
+    // GL objects go before the window's context does, however the loop ends.
+    struct GlResources {
+      Workbench& wb;
+      ~GlResources() {
+        wb.view.renderer.reset();
+        wb.textures = EditorTextures{};
+      }
+    } gl_resources{wb};
+    wb.view.renderer = std::make_unique<SliceRenderer>(*window);
+    std::string title = window_options.title;
+    bool final_screenshot_due = false;
+    try {
+      while (!wb.quit) {
+        const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting;
+        if (busy) glfwPollEvents();
+        else glfwWaitEventsTimeout(0.05);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        const bool script_running = player && !player->done();
+        if (script_running) player->begin_frame(wb);
+        if (player && player->done() && !options.screenshot.empty() && !script_running) final_screenshot_due = true;
+        update_render(wb);
+        ImGui::NewFrame();
+        wb.view.was_interacting = wb.view.interacting;
+        wb.view.interacting = false;
+        draw_workbench(wb);
+        handle_shortcuts(wb);
+        close_dangling_gestures(wb);
+        ImGui::Render();
+        int fb_w = 0, fb_h = 0;
+        window->framebuffer_size(fb_w, fb_h);
+        clear_window(*window, fb_w, fb_h, {0.1f, 0.1f, 0.11f});
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (player) player->end_frame(wb);
+        if (final_screenshot_due || (wb.quit && player && !options.screenshot.empty())) {
+          write_screenshot(wb, options.screenshot);
+          wb.quit = true;
+        }
+        window->swap_buffers();
+        if (const std::string t = window_title(wb); t != title) {
+          glfwSetWindowTitle(window->window(), t.c_str());
+          title = t;
+        }
+        autosave_if_changed(wb);
+        ++wb.frame;
+        if (window->should_close()) wb.quit = true;
+      }
+    } catch (const Error& e) {
+      std::cerr << "tfwb: error: " << e.what() << "\n";
+      exit_code = 1;
+    }
+    autosave_if_changed(wb);
+  }
+  wb.autosave.end_session();
+  return exit_code;
+}
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,162 @@
+#pragma once
+// The workbench's state: one volume, the TF editing session (widgets/tf_editor.h) and what the
+// panels show of it. The document and its history live in the editor; this holds only view
+// state (camera, tool, probe, dialogs) and the caches the views draw from. Panels read it and
+// turn input into editing actions (app/gui/workbench_actions.h).
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/document_scene.h"
+#include "app/gui/autosave.h"
+#include "classify/probe.h"
+#include "classify/volume.h"
+#include "classify/volume_analysis.h"
+#include "render/camera.h"
+#include "render/slice_renderer.h"
+#include "render/window_display.h"
+#include "widgets/control_points.h"
+#include "widgets/handles.h"
+#include "widgets/paint_layer.h"
+#include "widgets/tf_editor.h"
+
+namespace tfwb {
+class GlfwWindowContext;
+}
+
+namespace tfwb::app::gui {
+
+struct WorkbenchOptions {
+  std::string volume = "synthetic:phantom";
+  std::string preset;             // "" = the default document
+  std::string script;             // "" = interactive
+  std::string screenshot;         // written when the script ends (then the workbench quits)
+  int width = 1280, height = 800;
+  std::filesystem::path state_dir;  // "" = default_state_dir()
+};
+
+// A rectangle in window pixels (y down).
+struct PixelRect {
+  float x0 = 0.f, y0 = 0.f, x1 = 0.f, y1 = 0.f;
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+  bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
+enum class Tool { select, gaussian, triangle, ramp, box, brush };
+const char* tool_name(Tool tool);
+
+// The last probe: where in the render view (pixels of the full-size view) and what the ray met.
+struct ProbeState {
+  double view_x = 0.0, view_y = 0.0;
+  ProbeRay ray;           // in the volume's physical frame (mm)
+  ProbeResult result;
+  int count = 0;          // probes so far
+};
+
+// The render view: its renderer, the camera and what the last frame was.
+struct RenderViewState {
+  CameraSpec camera;
+  std::unique_ptr<SliceRenderer> renderer;
+  bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
+  bool was_interacting = false;  // the previous frame's
+  bool full_quality = false;     // the shown image
+  bool was_dragging_left = false;
+  FrameSettings last_settings;
+  std::uint64_t last_scene_generation = ~std::uint64_t{0};
+  bool has_image = false;
+  FrameInfo info;
+  double frame_ms = 0.0;
+  int renders = 0;
+  std::string error;             // why the last frame could not be drawn
+};
+
+// Textures of the histogram views and the TF overlay, rebuilt when what they show changed.
+struct EditorTextures {
+  std::unique_ptr<ImageTexture> histogram_1d, histogram_2d, overlay_2d;
+  std::optional<ValueWindow> window;  // the histograms' window
+  std::uint64_t overlay_revision = ~std::uint64_t{0};
+  float overlay_strength = 0.75f;
+};
+
+// A drag in one of the TF editors, from mouse down to mouse up (one undo step).
+struct EditorDrag {
+  enum class Kind { none, widget, create, point, paint };
+  Kind kind = Kind::none;
+  WidgetId widget = 0;
+  HandleKind handle = HandleKind::body;
+  Widget original;       // the widget when the drag began: each frame applies dragged(original, ...)
+  Vec2 from;             // where the drag began (domain)
+  std::string create_kind;
+  std::size_t point = 0;  // control point index
+  std::vector<Vec2> stroke;
+  bool moved = false;
+};
+
+struct PresetDialogState {
+  enum class Kind { none, open, save, import_paraview };
+  Kind kind = Kind::none;
+  bool just_opened = false;
+  char path[1024] = {};
+  std::string error;
+};
+
+struct Workbench {
+  WorkbenchOptions options;
+  GlfwWindowContext* window = nullptr;
+  std::unique_ptr<VolumeAnalysis> analysis;
+  TfEditor editor;
+  std::unique_ptr<DocumentScene> scene;
+  Autosave autosave;
+  bool restored = false;  // the document came from a crashed session's autosave
+
+  // The document's file and its saved state.
+  std::string preset_path;
+  std::string preset_name = "untitled";
+  std::string preset_description;
+  TfDocument saved_document;  // as last loaded or saved (selection cleared)
+  std::uint64_t unsaved_checked_revision = ~std::uint64_t{0};
+  bool unsaved = false;
+  std::vector<std::string> recent_presets;
+  std::uint64_t autosaved_revision = ~std::uint64_t{0};
+  std::chrono::steady_clock::time_point last_autosave{};
+
+  // View state.
+  Tool tool = Tool::select;
+  Brush brush;
+  Channel channel = Channel::opacity;  // the 1D editor's channel
+  std::optional<std::size_t> selected_point;
+  EditorDrag drag_2d, drag_1d;
+  std::optional<ProbeState> probe;
+  RenderViewState view;
+  EditorTextures textures;
+  PresetDialogState dialog;
+  bool show_help = false;
+  int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
+
+  // Placement of the views in the last frame (what scripts resolve TF points through).
+  PixelRect render_view_rect, editor_2d_rect, editor_1d_rect;
+
+  std::string status;  // the last message shown in the status bar
+  bool status_is_error = false;
+  std::uint64_t frame = 0;
+  bool quit = false;
+
+  explicit Workbench(WorkbenchOptions o);
+  bool scripted() const { return !options.script.empty(); }
+  const TfDocument& doc() const { return editor.document(); }
+  ValueWindow value_window() const;
+  double g_max();
+};
+
+// Opens the window on `volume` and runs the workbench until it is closed (or the script quits).
+// Returns the exit status (1 when a script action failed; the message is on stderr). Throws
+// tfwb::Error for bad input (preset, script) before opening a window, GlError when no window can
+// be opened.
+int run_workbench(const WorkbenchOptions& options, Volume volume);
+
+}  // namespace tfwb::app::gui

@@ -1,0 +1,62 @@
+#pragma once
+// What the workbench does, as functions the menus, the shortcuts, the panels and scripts share:
+// edits through the editor (undoable), presets, probing and dual-domain placement, the view.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "app/gui/workbench.h"
+#include "widgets/dual_domain.h"
+#include "widgets/edit_action.h"
+
+namespace tfwb::app::gui {
+
+void set_status(Workbench& wb, std::string message, bool error = false);
+
+// Applies an edit through the editor (recorded for undo); an edit the document refuses is shown
+// in the status bar and changes nothing. Returns whether it applied.
+bool apply_edit(Workbench& wb, const EditAction& action);
+bool undo(Workbench& wb);
+bool redo(Workbench& wb);
+
+// A new widget of `kind` ("gaussian", "triangle", "ramp", "box", "gaussian1d", "box1d", "ramp1d")
+// with its default size, its centre moved to `at` (x = s; y = g, or opacity for 1D kinds), added
+// on top and selected; its colour is the colour channel at its centre. Returns its id.
+WidgetId create_widget(Workbench& wb, const std::string& kind, Vec2 at);
+std::optional<WidgetShape> default_shape(const std::string& kind);
+void delete_selection(Workbench& wb);
+// The selected widget, if exactly one is selected.
+const Widget* selected_widget(const Workbench& wb);
+
+// Presets. Loading replaces the document in one undoable step (none when nothing changes) and
+// remembers the file; errors throw tfwb::Error naming the file.
+void load_preset_file(Workbench& wb, const std::filesystem::path& path);
+void save_preset_file(Workbench& wb, const std::filesystem::path& path);
+void import_paraview_file(Workbench& wb, const std::filesystem::path& path);
+Preset current_preset(const Workbench& wb);
+std::vector<std::string> shipped_presets();  // the .json files of the presets/ folder
+
+// Probes the ray through pixel (x, y) of the render view at its full size (view pixels, y down).
+// False (and the status says why) when the ray misses the volume.
+bool probe_view_pixel(Workbench& wb, double x, double y);
+// Places a widget on the probed feature, or moves the selected 2D widget there (dual_domain.h).
+bool classify_here(Workbench& wb, FeatureChoice choice = FeatureChoice::first);
+
+void reset_view(Workbench& wb);
+// Applies `change` to a copy of the document's render settings as one edit.
+template <class Change>
+bool change_render_settings(Workbench& wb, Change change) {
+  RenderSettings r = wb.doc().render;
+  change(r);
+  if (r == wb.doc().render) return false;
+  return apply_edit(wb, SetRenderSettings{r});
+}
+
+// Whether the document differs from the saved one (cached per revision), the window title with
+// the unsaved marker, and the autosave (after each change, at most once a second when
+// interactive, never inside a gesture).
+bool has_unsaved_changes(Workbench& wb);
+std::string window_title(Workbench& wb);
+void autosave_if_changed(Workbench& wb);
+
+}  // namespace tfwb::app::gui
