@@ -8,6 +8,7 @@
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "render/gl_error.h"
+#include "widgets/preset_json.h"
 
 namespace tfwb::app {
 namespace {
@@ -21,6 +22,11 @@ constexpr const char* kNoWindowHint =
     "tfwb gui needs a display; for images without one use `tfwb render VOLUME [--preset P] -o out.png`";
 
 int run_gui(GuiArgs& args) {
+  // Bad input is reported first, with or without a display.
+  std::optional<gui::Script> script;
+  std::optional<Preset> preset;
+  if (!args.options.script.empty()) script = gui::load_script(args.options.script);
+  if (!args.options.preset.empty()) preset = load_preset(args.options.preset);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -29,9 +35,9 @@ int run_gui(GuiArgs& args) {
     return 2;
   }
   args.options.volume = args.volume.spec;
-  Volume volume = args.volume.load();
+  gui::WorkbenchInput input{args.volume.load(), std::move(preset), std::move(script)};
   try {
-    return gui::run_workbench(args.options, std::move(volume));
+    return gui::run_workbench(args.options, std::move(input));
   } catch (const GlError& e) {
     std::cerr << "tfwb gui: no window can be opened: " << e.what() << ". " << kNoWindowHint << "\n";
     return 2;

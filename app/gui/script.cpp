@@ -113,6 +113,12 @@ class Parser {
   ScriptFrame& next_frame() {
     ScriptFrame f = state_;
     f.line = line_;
+    // Held modifier keys count as modifiers.
+    for (const int key : f.keys) {
+      f.shift = f.shift || key == GLFW_KEY_LEFT_SHIFT;
+      f.ctrl = f.ctrl || key == GLFW_KEY_LEFT_CONTROL;
+      f.alt = f.alt || key == GLFW_KEY_LEFT_ALT;
+    }
     script_.frames.push_back(std::move(f));
     state_.wheel = 0.f;
     state_.text.clear();
@@ -191,9 +197,12 @@ class Parser {
       auto& keys = state_.keys;
       keys.erase(std::remove(keys.begin(), keys.end(), c.key), keys.end());
       if (name == "key_down") keys.push_back(c.key);
-      state_.ctrl = c.ctrl && name == "key_down", state_.shift = c.shift && name == "key_down",
-      state_.alt = c.alt && name == "key_down";
       next_frame();
+    } else if (name == "resize") {
+      args(w, 2, 2);
+      const int width = count(w[1], "the width"), height = count(w[2], "the height");
+      if (width < 320 || height < 240 || width > 8192 || height > 8192) fail("resize expects a size from 320x240 to 8192x8192");
+      next_frame().resize = std::array<int, 2>{width, height};
     } else if (name == "type") {
       if (w.size() < 2) fail("type takes the text to type");
       std::string text;
@@ -277,6 +286,7 @@ int key_code(const std::string& name) {
       {"enter", GLFW_KEY_ENTER},   {"tab", GLFW_KEY_TAB},             {"space", GLFW_KEY_SPACE},
       {"left", GLFW_KEY_LEFT},     {"right", GLFW_KEY_RIGHT},         {"up", GLFW_KEY_UP},
       {"down", GLFW_KEY_DOWN},     {"home", GLFW_KEY_HOME},           {"end", GLFW_KEY_END},
+      {"shift", GLFW_KEY_LEFT_SHIFT}, {"ctrl", GLFW_KEY_LEFT_CONTROL},   {"alt", GLFW_KEY_LEFT_ALT},
   };
   const auto it = named.find(name);
   return it == named.end() ? -1 : it->second;

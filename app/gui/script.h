@@ -11,7 +11,8 @@
 //   drag X0 Y0 X1 Y1 [BUTTON] [FRAMES] press at (X0, Y0), move to (X1, Y1) in FRAMES steps (10), release
 //   scroll X Y STEPS                   mouse wheel at (X, Y); positive zooms in
 //   key KEY                            press and release, e.g. r, delete, ctrl+z, ctrl+shift+z, f1
-//   key_down KEY / key_up KEY          hold a key (e.g. p to probe while moving) / let it go
+//   key_down KEY / key_up KEY          hold a key (p to probe while moving, shift to pan) / let it go
+//   resize WIDTH HEIGHT                resize the window (the layout follows)
 //   type TEXT                          text into the field that has the keyboard
 // Named actions (independent of the layout):
 //   create_widget KIND [S [G]]         gaussian triangle ramp box (2D) or gaussian1d box1d ramp1d,
@@ -64,6 +65,7 @@ struct ScriptFrame {
   bool ctrl = false, shift = false, alt = false;
   std::string text;
   std::vector<ScriptAction> actions;   // run at the start of the frame, in order
+  std::optional<std::array<int, 2>> resize;  // window size asked for at the start of the frame
   std::size_t line = 0;
 };
 
@@ -79,7 +81,8 @@ Script parse_script(const std::string& text, const std::string& source);
 Script load_script(const std::string& path);
 
 // The GLFW key code of a key name ("a".."z", "0".."9", "f1".."f12", "delete", "backspace",
-// "escape", "enter", "tab", "space", "left", "right", "up", "down", "home", "end"); -1 if none.
+// "escape", "enter", "tab", "space", "left", "right", "up", "down", "home", "end", and the
+// modifiers "shift", "ctrl", "alt"); -1 if none.
 int key_code(const std::string& name);
 
 }  // namespace tfwb::app::gui

@@ -1,5 +1,7 @@
 #include "app/gui/script_player.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <nlohmann/json.hpp>
@@ -196,6 +198,7 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   if (done()) return;
   const ScriptFrame& f = script_.frames[next_++];
   wb.status_is_error = false;
+  if (f.resize) glfwSetWindowSize(wb.window->window(), (*f.resize)[0], (*f.resize)[1]);
   for (const ScriptAction& a : f.actions) run(wb, a);
 
   ImGuiIO& io = ImGui::GetIO();

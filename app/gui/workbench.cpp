@@ -181,14 +181,13 @@ double Workbench::g_max() {
   return g > 0.0 ? g : 1.0;
 }
 
-int run_workbench(const WorkbenchOptions& options, Volume volume) {
-  // Everything that can be wrong with the input is found before a window opens.
+int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   std::optional<ScriptPlayer> player;
-  if (!options.script.empty()) player.emplace(load_script(options.script));
+  if (input.script) player.emplace(std::move(*input.script));
   Workbench wb(options);
-  wb.analysis = std::make_unique<VolumeAnalysis>(std::move(volume));
-  if (!options.preset.empty()) {
-    const Preset preset = load_preset(options.preset);
+  wb.analysis = std::make_unique<VolumeAnalysis>(std::move(input.volume));
+  if (input.preset) {
+    const Preset& preset = *input.preset;
     wb.editor = TfEditor(preset.document);
     wb.preset_path = options.preset;
     wb.preset_name = preset.name;

@@ -13,6 +13,7 @@
 
 #include "app/document_scene.h"
 #include "app/gui/autosave.h"
+#include "app/gui/script.h"
 #include "classify/probe.h"
 #include "classify/volume.h"
 #include "classify/volume_analysis.h"
@@ -153,10 +154,16 @@ struct Workbench {
   double g_max();
 };
 
-// Opens the window on `volume` and runs the workbench until it is closed (or the script quits).
-// Returns the exit status (1 when a script action failed; the message is on stderr). Throws
-// tfwb::Error for bad input (preset, script) before opening a window, GlError when no window can
-// be opened.
-int run_workbench(const WorkbenchOptions& options, Volume volume);
+// What the workbench opens, read and checked before any window exists.
+struct WorkbenchInput {
+  Volume volume;
+  std::optional<Preset> preset;  // options.preset, loaded
+  std::optional<Script> script;  // options.script, parsed
+};
+
+// Opens the window and runs the workbench until it is closed (or the script quits). Returns the
+// exit status (1 when a script action failed; the message is on stderr). Throws GlError when no
+// window can be opened.
+int run_workbench(const WorkbenchOptions& options, WorkbenchInput input);
 
 }  // namespace tfwb::app::gui
