@@ -268,6 +268,12 @@ dump_state panned.json
 key r
 wait 1
 dump_state reset.json
+move 280 400
+key_down p
+move 300 390 2
+key_up p
+wait 1
+dump_state held_probe.json
 resize 1000 700
 wait 3
 dump_state resized.json
@@ -297,6 +303,12 @@ quit
   EXPECT_EQ(reset["camera"]["azimuth_deg"], 30.0);
   EXPECT_EQ(reset["camera"]["zoom"], 1.0);
   EXPECT_EQ(reset["camera"]["pan_mm"][1], 0.0);
+  // Holding P probes under the pointer as it moves.
+  const nlohmann::json held = read_json(dir / "held_probe.json");
+  ASSERT_FALSE(held["probe"].is_null());
+  EXPECT_EQ(held["probe"]["view_px"][0], 300.0);
+  EXPECT_EQ(held["probe"]["view_px"][1], 390.0 - panel(held, "render_view").y0);
+  EXPECT_GT(held["probe"]["samples"].get<int>(), 10);
   // A resized window keeps every panel inside it, the render view left of the editors.
   const nlohmann::json resized = read_json(dir / "resized.json");
   EXPECT_EQ(resized["display"][0], 1000.0);
@@ -310,9 +322,11 @@ quit
   EXPECT_EQ(resized["render"]["width"], view.x1 - view.x0) << "the render follows the view's new size";
 }
 
-TEST(Gui, MouseAndKeysPaintAddPointsUndoRedoDeleteAndSetLighting) {
+TEST(Gui, MouseAndKeysPaintAddPointsUndoRedoDeleteSetLightingOpenAndImport) {
   TFWB_REQUIRE_XVFB();
   test::TempDir dir;
+  write_text(dir / "pv.json", R"([{"Name": "two points", "ColorSpace": "RGB", "RGBPoints": [-1000, 0, 0, 1, 1000, 1, 0, 0],
+                                  "Points": [-1000, 0, 0.5, 0, 1000, 0.8, 0.5, 0]}])");
   const auto r = run_gui(dir, R"(set mode post
 set shading off
 wait 2
@@ -337,6 +351,21 @@ set phase_g 0.3
 wait 1
 save_preset final.json
 dump_state final_state.json
+save_preset resaved.json
+create_widget gaussian1d 0.3
+tf1d_drag 0.3 0.25 0.4 0.25
+wait 1
+key ctrl+s
+wait 1
+key ctrl+o
+wait 2
+type painted.json
+key enter
+wait 2
+dump_state opened.json
+import_paraview pv.json
+wait 1
+save_preset imported.json
 quit
 )");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -367,6 +396,22 @@ quit
   EXPECT_DOUBLE_EQ(final_doc.render.phase_g, 0.3);
   EXPECT_EQ(final_doc.render.mode, RenderMode::post);
   EXPECT_EQ(read_json(dir / "final_state.json")["tool"], "brush");
+  // Ctrl+S saved the current file (resaved.json) with the 1D Gaussian dragged by its body to 0.4.
+  const TfDocument resaved = load_preset(dir / "resaved.json").document;
+  const Widget* g1 = find_kind(resaved, "gaussian1d");
+  ASSERT_NE(g1, nullptr);
+  const double pixel_s = 1.0 / (panel(read_json(dir / "final_state.json"), "editor_1d").x1 -
+                                panel(read_json(dir / "final_state.json"), "editor_1d").x0);
+  EXPECT_NEAR(std::get<Gaussian1D>(g1->shape).center, 0.4, 2.0 * pixel_s);
+  // Ctrl+O, the path typed into the dialog, Enter: painted.json is open.
+  const nlohmann::json opened = read_json(dir / "opened.json");
+  EXPECT_EQ(opened["preset_path"], "painted.json") << opened["status"];
+  EXPECT_EQ(preset_from_json(opened["document"].dump(), "opened.json").document, painted);
+  // The ParaView preset's two points over the phantom's window, kept render settings.
+  const Preset imported = load_preset(dir / "imported.json");
+  EXPECT_EQ(imported.name, "two points");
+  EXPECT_EQ(imported.document.channels.opacity.size(), 2u);
+  EXPECT_EQ(imported.document.render.mode, RenderMode::post);
 }
 
 TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {

@@ -114,7 +114,7 @@ void draw_inspector(Workbench& wb, const PixelRect& rect) {
       const std::string label = std::string(shape_name(it->shape)) + " widget " + std::to_string(it->id);
       if (ImGui::Selectable(label.c_str(), false)) apply_edit(wb, Select{{it->id}});
     }
-    if (wb.doc().widgets.empty()) ImGui::TextDisabled("(no widgets: create one with the 2D editor's tools)");
+    if (wb.doc().widgets.empty()) ImGui::TextWrapped("(no widgets yet: create one with the editors' tools, or probe the view and classify here)");
   }
   ImGui::End();
 }

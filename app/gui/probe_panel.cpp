@@ -2,6 +2,7 @@
 // values are, the boundary and material the ray met, s and g along the ray, and "classify here".
 #include <imgui.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "app/gui/panels.h"
@@ -10,31 +11,18 @@
 namespace tfwb::app::gui {
 namespace {
 
-const char* kind_name(FeatureKind kind) {
-  switch (kind) {
-    case FeatureKind::boundary: return "boundary";
-    case FeatureKind::material: return "material";
-    case FeatureKind::none: break;
-  }
-  return "none";
-}
-
 void sample_line(const char* label, const ProbeSample& s) {
-  ImGui::Text("%s: (%.2f, %.2f, %.2f) mm, value %.5g, s %.3f, g %.3f, %.2f mm along the ray", label, s.position_mm[0],
+  ImGui::TextWrapped("%s: (%.2f, %.2f, %.2f) mm, value %.5g, s %.3f, g %.3f, %.2f mm along the ray", label, s.position_mm[0],
               s.position_mm[1], s.position_mm[2], s.value, s.s, s.g, s.t_mm);
 }
 
 void feature_line(const ProbeResult& r, const ProbeFeature& f) {
   if (!f.found()) {
-    ImGui::Text("%s: none", f.kind == FeatureKind::none ? "feature" : kind_name(f.kind));
+    ImGui::TextDisabled("none");
     return;
   }
-  ImGui::Text("%s at s %.3f, g %.3f (samples %zu..%zu)", kind_name(f.kind), f.s, f.g, f.begin, f.end);
-  if (f.index < r.samples.size()) {
-    ImGui::SameLine();
-    const auto& p = r.samples[f.index].position_mm;
-    ImGui::Text("at (%.1f, %.1f, %.1f) mm", p[0], p[1], p[2]);
-  }
+  const auto& p = r.samples[std::min(f.index, r.samples.size() - 1)].position_mm;
+  ImGui::TextWrapped("s %.3f, g %.3f at (%.1f, %.1f, %.1f) mm (samples %zu..%zu)", f.s, f.g, p[0], p[1], p[2], f.begin, f.end);
 }
 
 }  // namespace
@@ -55,10 +43,10 @@ void draw_probe_panel(Workbench& wb) {
   }
   if (r.first_feature) sample_line("first feature", r.samples[*r.first_feature]);
   else ImGui::TextDisabled("no feature along the ray");
-  ImGui::Text("boundary: ");
+  ImGui::TextUnformatted("boundary:");
   ImGui::SameLine();
   feature_line(r, r.boundary);
-  ImGui::Text("material: ");
+  ImGui::TextUnformatted("material:");
   ImGui::SameLine();
   feature_line(r, r.material);
 

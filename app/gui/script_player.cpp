@@ -14,7 +14,10 @@
 #include "classify/error.h"
 #include "classify/text_parse.h"
 #include "render/gl_context.h"
-#include "render/image_io.h"
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <span>
 #include "widgets/preset_json.h"
 
 namespace tfwb::app::gui {
@@ -97,7 +100,19 @@ std::string state_json(Workbench& wb) {
 void write_screenshot(Workbench& wb, const std::string& path) {
   int width = 0, height = 0;
   wb.window->framebuffer_size(width, height);
-  write_png(path, read_window_pixels(*wb.window, width, height));
+  const RgbaImage pixels = read_window_pixels(*wb.window, width, height);
+  // Opaque 8-bit RGB (what the window shows), compressed hard: screenshots go into docs.
+  cv::Mat bgr(height, width, CV_8UC3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float* p = pixels.pixel(x, y);
+      auto* q = bgr.ptr<unsigned char>(y) + 3 * x;
+      for (int c = 0; c < 3; ++c) q[2 - c] = static_cast<unsigned char>(std::lround(255.f * p[c]));
+    }
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+    throw Error(path, "", "cannot encode the screenshot as PNG");
+  write_file_atomic(path, std::span<const std::byte>(reinterpret_cast<const std::byte*>(png.data()), png.size()));
 }
 
 void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {

@@ -150,7 +150,7 @@ void load_preset_file(Workbench& wb, const std::filesystem::path& path) {
 
 void save_preset_file(Workbench& wb, const std::filesystem::path& path) {
   Preset p = current_preset(wb);
-  if (wb.preset_path.empty() || p.name == "untitled") p.name = path.stem().string().empty() ? "untitled" : path.stem().string();
+  if (p.name == "untitled" && !path.stem().empty()) p.name = path.stem().string();  // a new TF is named after its file
   save_preset(path, p);
   mark_saved(wb, path, p.name, p.description);
   set_status(wb, "saved " + path.string());
