@@ -124,6 +124,13 @@ TEST(Gui, WithoutADisplaySaysSoPointsToRenderAndFails) {
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("tfwb render"), std::string::npos) << r.output;
+  // A display that cannot be opened: the same advice, exit status 2, no session left behind.
+  test::TempDir dir;
+  const auto unreachable = test::run_command("env -u WAYLAND_DISPLAY DISPLAY=:987 XDG_STATE_HOME=" + quoted(dir / "state") +
+                                             " " + test::tfwb_exe() + " gui synthetic:phantom:16 2>&1");
+  EXPECT_EQ(unreachable.exit_code, 2) << unreachable.output;
+  EXPECT_NE(unreachable.output.find("tfwb render"), std::string::npos) << unreachable.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "state" / "tfwb" / "session.txt"));
 }
 
 TEST(Gui, ABadScriptOrPresetIsNamedBeforeAnyWindowOpens) {

@@ -196,17 +196,6 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   }
   wb.saved_document = wb.doc();
   wb.saved_document.selection.clear();
-  if (const auto recovered = wb.autosave.begin_session(options.volume)) {
-    wb.editor = TfEditor(recovered->preset.document);
-    wb.restored = true;
-    std::cout << "tfwb gui: " << wb.autosave.message() << " (it was made on " << recovered->volume << ")\n";
-  } else if (!wb.autosave.message().empty()) {
-    std::cerr << "tfwb gui: " << wb.autosave.message() << "\n";
-  }
-  set_status(wb, wb.restored ? wb.autosave.message() : "F1: keys and mouse");
-  wb.view.camera = default_view_camera();
-  wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
-
   WindowOptions window_options;
   window_options.width = options.width;
   window_options.height = options.height;
@@ -214,6 +203,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   window_options.vsync = !wb.scripted();
   const auto window = create_glfw_window(window_options);
   wb.window = window.get();
+  wb.view.camera = default_view_camera();
+  wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
+
   int exit_code = 0;
   {
     ImGuiSession imgui(window->window());
@@ -226,6 +218,16 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
       }
     } gl_resources{wb};
     wb.view.renderer = std::make_unique<SliceRenderer>(*window);
+    // The session starts (and may restore a crashed one's work) once its window and GL objects exist.
+    if (const auto recovered = wb.autosave.begin_session(options.volume)) {
+      wb.editor = TfEditor(recovered->preset.document);
+      wb.unsaved_checked_revision = ~std::uint64_t{0};  // a new editor counts revisions from 0 again
+      wb.restored = true;
+      std::cout << "tfwb gui: " << wb.autosave.message() << " (it was made on " << recovered->volume << ")\n";
+    } else if (!wb.autosave.message().empty()) {
+      std::cerr << "tfwb gui: " << wb.autosave.message() << "\n";
+    }
+    set_status(wb, wb.restored ? wb.autosave.message() : "F1: keys and mouse");
     std::string title = window_options.title;
     bool final_screenshot_due = false;
     try {
