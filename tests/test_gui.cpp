@@ -358,6 +358,9 @@ set phase_g 0.3
 wait 1
 save_preset final.json
 dump_state final_state.json
+tool select
+create_widget box 0.5 0.5
+tf_drag 0.55 0.6 0.65 0.7
 save_preset resaved.json
 create_widget gaussian1d 0.3
 tf1d_drag 0.3 0.25 0.4 0.25
@@ -410,6 +413,14 @@ quit
   const double pixel_s = 1.0 / (panel(read_json(dir / "final_state.json"), "editor_1d").x1 -
                                 panel(read_json(dir / "final_state.json"), "editor_1d").x0);
   EXPECT_NEAR(std::get<Gaussian1D>(g1->shape).center, 0.4, 2.0 * pixel_s);
+  // The box's top right corner handle, dragged from (0.55, 0.6) to (0.65, 0.7), resized it.
+  const Widget* box = find_kind(resaved, "box");
+  ASSERT_NE(box, nullptr);
+  const auto& b = std::get<Box2D>(box->shape);
+  EXPECT_NEAR(b.s_hi, 0.65, 0.005);
+  EXPECT_NEAR(b.g_hi, 0.7, 0.01);
+  EXPECT_NEAR(b.s_lo, 0.45, 1e-9);
+  EXPECT_NEAR(b.g_lo, 0.4, 1e-9);
   // Ctrl+O, the path typed into the dialog, Enter: painted.json is open.
   const nlohmann::json opened = read_json(dir / "opened.json");
   EXPECT_EQ(opened["preset_path"], "painted.json") << opened["status"];
@@ -466,6 +477,15 @@ TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   EXPECT_EQ(r.output.find("restored"), std::string::npos) << r.output;
   EXPECT_FALSE(read_json(dir / "clean.json")["restored"].get<bool>());
   EXPECT_EQ(find_kind(preset_from_json(read_json(dir / "clean.json")["document"].dump(), "clean.json").document, "box"), nullptr);
+
+  // A marker of a live process (this test) is another running session: no restore, no autosave.
+  write_text(state / "session.txt", "pid " + std::to_string(::getpid()) + "\nvolume synthetic:phantom\n");
+  r = run_gui(dir, "dump_state shared.json\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json shared = read_json(dir / "shared.json");
+  EXPECT_FALSE(shared["autosave"]["enabled"].get<bool>());
+  EXPECT_NE(shared["autosave"]["message"].get<std::string>().find("another"), std::string::npos) << shared["autosave"];
+  EXPECT_TRUE(std::filesystem::exists(state / "session.txt")) << "the other session's marker stays";
 }
 
 TEST(Gui, AFailingScriptActionNamesItsLineAndEndsCleanly) {
