@@ -82,12 +82,15 @@ void update_render(Workbench& wb) {
     wb.scene->set_document(wb.doc());
     if (view.has_image && wb.scene->generation() == view.last_scene_generation && same_frame(settings, view.last_settings))
       return;
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
     wb.scene->prepare(settings);
     wb.scene->upload(*view.renderer, settings);
+    const auto drawn = Clock::now();
     view.info = view.renderer->draw(settings);
     view.renderer->finish();
-    view.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    view.prepare_ms = std::chrono::duration<double, std::milli>(drawn - start).count();
+    view.frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - drawn).count();
     view.error.clear();
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
     view.error = e.what();
@@ -170,10 +173,11 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
   }
 
   // Frame time, slice rate and quality in the corner.
-  char line[256];
+  char line[256], tables[64] = "";
   const FrameSettings& s = view.last_settings;
-  std::snprintf(line, sizeof line, "%s%s  %.0f ms  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s", mode_name(s.mode),
-                s.shading ? " shaded" : "", view.frame_ms, view.info.slice_count, s.slices_per_voxel,
+  if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, " (+ %.0f ms for tables)", view.prepare_ms);
+  std::snprintf(line, sizeof line, "%s%s  frame %.0f ms%s  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s", mode_name(s.mode),
+                s.shading ? " shaded" : "", view.frame_ms, tables, view.info.slice_count, s.slices_per_voxel,
                 view.info.slice_spacing_mm, s.width, s.height, view.full_quality ? "" : "  (interactive)");
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);

@@ -74,6 +74,7 @@ std::string state_json(Workbench& wb) {
                  {"slices_per_voxel", v.last_settings.slices_per_voxel},
                  {"full_quality", v.full_quality},
                  {"frame_ms", v.frame_ms},
+                 {"prepare_ms", v.prepare_ms},
                  {"error", v.error}};
   j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
                  {"elevation_deg", v.camera.elevation_deg},

@@ -71,7 +71,8 @@ struct RenderViewState {
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
   FrameInfo info;
-  double frame_ms = 0.0;
+  double frame_ms = 0.0;    // drawing the slices (glFinish)
+  double prepare_ms = 0.0;  // bringing the scene's tables up to date and uploading them
   int renders = 0;
   std::string error;             // why the last frame could not be drawn
 };
