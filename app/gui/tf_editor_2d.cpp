@@ -30,7 +30,10 @@ void update_textures(Workbench& wb) {
   const ValueWindow window = wb.value_window();
   if (!t.histogram_2d) t.histogram_2d = std::make_unique<ImageTexture>(*wb.window);
   if (!t.overlay_2d) t.overlay_2d = std::make_unique<ImageTexture>(*wb.window);
-  if (!t.window || t.window->lo != window.lo || t.window->hi != window.hi || t.histogram_2d->name() == 0) {
+  // The histograms follow the window once a drag of it has ended (each window's histograms are
+  // computed and cached by the analysis).
+  const bool window_changed = !t.window || t.window->lo != window.lo || t.window->hi != window.hi;
+  if (t.histogram_2d->name() == 0 || (window_changed && !ImGui::IsAnyItemActive())) {
     const Histogram2D& h = wb.analysis->histogram_2d(
         {.value_bins = kHistogramValueBins, .gradient_bins = kHistogramGradientBins, .window = window, .gradient_max = wb.g_max()});
     const cv::Mat image = histogram_2d_image(h, CountScale::Log);

@@ -245,6 +245,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         wb.view.was_interacting = wb.view.interacting;
         wb.view.interacting = false;
         draw_workbench(wb);
+        // A slider or field being dragged counts as interaction too (reduced frames).
+        if (ImGui::IsAnyItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) wb.view.interacting = true;
         handle_shortcuts(wb);
         close_dangling_gestures(wb);
         ImGui::Render();
