@@ -123,7 +123,8 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
   RenderViewState& view = wb.view;
   if (view.has_image && view.renderer) {
     const RenderTarget& target = view.renderer->target();
-    draw->AddCallback(draw_premultiplied, const_cast<void*>(static_cast<const void*>(wb.window)));
+    const GlContext* context = wb.window;
+    draw->AddCallback(draw_premultiplied, const_cast<GlContext*>(context));
     // GL's row 0 is the bottom one: flip the texture vertically.
     draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(target.texture_name())), ImVec2(r.x0, r.y0),
                    ImVec2(r.x1, r.y1), ImVec2(0.f, 1.f), ImVec2(1.f, 0.f));

@@ -17,6 +17,7 @@
 #include "classify/error.h"
 #include "render/gl_context.h"
 #include "render/gl_error.h"
+#include "render/leak_check_support.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb::app::gui {
@@ -152,6 +153,7 @@ class ImGuiSession {
   ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
+// Ends the gestures of items that are no longer active.
 void close_dangling_gestures(Workbench& wb) {
   if (ImGui::IsAnyItemActive()) return;
   for (int i = 0; i < 16 && wb.editor.history().in_group(); ++i) wb.editor.end_gesture();
@@ -203,6 +205,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   window_options.vsync = !wb.scripted();
   const auto window = create_glfw_window(window_options);
   wb.window = window.get();
+  keep_gl_drivers_loaded_for_leak_checks();
   wb.view.camera = default_view_camera();
   wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
 
@@ -244,6 +247,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         ImGui::NewFrame();
         wb.view.was_interacting = wb.view.interacting;
         wb.view.interacting = false;
+        // Whatever an active item edits until it is let go is one undo step (a colour picker's
+        // drag, a slider); close_dangling_gestures ends it.
+        if (ImGui::IsAnyItemActive() && !wb.editor.history().in_group()) wb.editor.begin_gesture();
         draw_workbench(wb);
         // A slider or field being dragged counts as interaction too (reduced frames).
         if (ImGui::IsAnyItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) wb.view.interacting = true;
