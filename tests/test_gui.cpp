@@ -373,6 +373,12 @@ type painted.json
 key enter
 wait 2
 dump_state opened.json
+tf1d_click 0.6 0.4 right
+wait 1
+save_preset removed.json
+tf_click 0.1 0.9
+wait 1
+dump_state clicked.json
 import_paraview pv.json
 wait 1
 save_preset imported.json
@@ -425,6 +431,9 @@ quit
   const nlohmann::json opened = read_json(dir / "opened.json");
   EXPECT_EQ(opened["preset_path"], "painted.json") << opened["status"];
   EXPECT_EQ(preset_from_json(opened["document"].dump(), "opened.json").document, painted);
+  // A right click on the 1D point removes it; a click on the default ramp's body selects it.
+  EXPECT_EQ(load_preset(dir / "removed.json").document.channels.opacity.size(), painted.channels.opacity.size() - 1);
+  EXPECT_EQ(read_json(dir / "clicked.json")["selection"], nlohmann::json::array({1}));
   // The ParaView preset's two points over the phantom's window, kept render settings.
   const Preset imported = load_preset(dir / "imported.json");
   EXPECT_EQ(imported.name, "two points");

@@ -179,6 +179,16 @@ class Parser {
       const auto space = name == "tf_drag" ? ScriptPoint::Space::editor_2d : ScriptPoint::Space::editor_1d;
       drag({space, number(w[1]), number(w[2])}, {space, number(w[3]), number(w[4])}, 0,
            w.size() > 5 ? count(w[5], "frames") : 10);
+    } else if (name == "tf_click" || name == "tf1d_click") {
+      args(w, 2, 3);
+      const auto space = name == "tf_click" ? ScriptPoint::Space::editor_2d : ScriptPoint::Space::editor_1d;
+      const int b = w.size() > 3 ? button(w[3]) : 0;
+      state_.pointer = ScriptPoint{space, number(w[1]), number(w[2])};
+      next_frame();
+      state_.buttons[b] = true;
+      next_frame();
+      state_.buttons[b] = false;
+      next_frame();
     } else if (name == "scroll") {
       args(w, 3, 3);
       state_.pointer = ScriptPoint{ScriptPoint::Space::window, number(w[1]), number(w[2])};

@@ -22,6 +22,7 @@
 //   tool NAME                          select gaussian triangle ramp box brush (the 2D editor's tool)
 //   tf_drag S0 G0 S1 G1 [FRAMES]       a left-button drag in the 2D editor between TF points
 //   tf1d_drag S0 A0 S1 A1 [FRAMES]     the same in the 1D editor (A = opacity)
+//   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor
 //   probe X Y                          probe the ray through window pixel (X, Y) of the render view
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
 //   save_preset PATH / load_preset PATH / import_paraview PATH
