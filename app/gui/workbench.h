@@ -66,7 +66,6 @@ struct RenderViewState {
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
-  bool was_dragging_left = false;
   FrameSettings last_settings;
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
