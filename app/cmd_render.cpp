@@ -13,15 +13,13 @@
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
+#include "app/document_scene.h"
 #include "app/progress.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
-#include "classify/preintegration_2d.h"
-#include "classify/preintegration_table.h"
 #include "classify/tf_builders.h"
 #include "classify/volume_analysis.h"
 #include "widgets/preset_json.h"
-#include "widgets/rasterize.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/reference_integrator.h"
@@ -73,7 +71,7 @@ Rgbf parse_background(const std::string& text) {
 }
 
 // `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
-// per voxel of the smallest spacing (until presets exist).
+// per voxel of the smallest spacing.
 TfTable1D ramp_tf(double l0_mm) {
   TfTable1D tf;
   tf.l0 = l0_mm;
@@ -86,17 +84,6 @@ TfTable1D ramp_tf(double l0_mm) {
                            static_cast<float>(0.85 - 0.6 * t)};
   }
   return tf;
-}
-
-FrameMode frame_mode(RenderMode mode) {
-  switch (mode) {
-    case RenderMode::post: return FrameMode::Post;
-    case RenderMode::preint: return FrameMode::Preint;
-    case RenderMode::preclass: return FrameMode::Preclass;
-    case RenderMode::mip: return FrameMode::Mip;
-    case RenderMode::iso: return FrameMode::Iso;
-  }
-  return FrameMode::Post;
 }
 
 void run_render(const RenderArgs& args) {
@@ -172,47 +159,21 @@ void run_render(const RenderArgs& args) {
   if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
-  const Volume& volume = analysis.volume();
-  const ScalarField field = ScalarField::from_volume(
-      volume, preset && preset->document.window ? *preset->document.window : volume.default_window());
+  DocumentScene document_scene(analysis, /*progress_lines=*/true);
   // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
   // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
-  std::optional<TfTable1D> tf_1d;
-  std::optional<TfTable2D> tf_2d;
-  const double l0 = field.min_spacing_mm();
+  const double l0 = document_scene.l0_mm();
   if (preset) {
-    const TfDocument& doc = preset->document;
-    if (needs_2d_table(doc))
-      tf_2d = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, l0);
-    else
-      tf_1d = rasterize_1d(doc, doc.resolution.entries_1d, l0);
+    document_scene.set_document(preset->document);
   } else if (a.tf == "ramp") {
-    tf_1d = ramp_tf(l0);
+    document_scene.set_table(ramp_tf(l0));
   } else {
-    tf_2d = make_default_tf_2d();
-    tf_2d->l0 = l0;
+    TfTable2D tf_2d = make_default_tf_2d();
+    tf_2d.l0 = l0;
+    document_scene.set_table(std::move(tf_2d));
   }
-  SceneData scene{.volume = &field, .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr};
-
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
-  const SceneNeeds needs = scene_needs(settings, tf_2d.has_value());
-  std::optional<GradientVolume> gradients;
-  if (needs.gradients) {
-    ProgressLine progress("gradients");
-    const GradientField& field_gradient = analysis.gradient(progress.callback());
-    const double g_max = analysis.gradient_max();
-    gradients = GradientVolume::from_field(field_gradient, g_max > 0.0 ? g_max : 1.0);
-    scene.gradients = &*gradients;
-  }
-  std::optional<PreintegrationTexture> table;
-  if (needs.preintegration_table) {
-    ProgressLine progress("pre-integration table");
-    const double length = slice_spacing_mm(settings, field.extent_mm(), field.spacing_mm);
-    const bool indirect = needs.preintegration_indirect;  // translucency reads the indirect channels
-    table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins), indirect)
-                  : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length), indirect);
-    scene.preintegration = &*table;
-  }
+  const SceneData& scene = document_scene.prepare(settings);
 
   RgbaImage image;
   std::optional<RgbaImage> reference;
@@ -226,7 +187,7 @@ void run_render(const RenderArgs& args) {
   if (!a.reference || a.error_vs_reference) {
     const auto context = create_osmesa_context();
     SliceRenderer renderer(*context);
-    load_scene(renderer, scene, settings);
+    document_scene.upload(renderer, settings);
     info = renderer.draw(settings);  // first frame compiles the shader variant
     renderer.finish();
     std::vector<double> times;

@@ -5,7 +5,9 @@
 //
 // Orbit: the direction to the eye is (cos E cos A, cos E sin A, sin E) for azimuth A and
 // elevation E; the image's up is world +z (world +y when looking along z). Zoom 1 fits the
-// bounding sphere into the smaller image side; zoom Z magnifies Z times.
+// bounding sphere into the smaller image side; zoom Z magnifies Z times. Pan moves the camera
+// (eye and look-at point together) by pan_mm along the image's right and up axes, so the box
+// moves the other way.
 //
 // Axis views (ParaView's "+X".."-Z"): the view direction is the axis, the image axes are fixed
 // (table below), and zoom 1 fits the box's face with square pixels. When the image has as many
@@ -45,6 +47,7 @@ struct CameraSpec {
   // fly-through); 0 puts it where the bounding sphere touches the view cone.
   double eye_distance_mm = 0.0;
   std::optional<AxisView> axis = std::nullopt;  // when set, azimuth and elevation are not used
+  glm::dvec2 pan_mm{0.0, 0.0};  // offset of the look-at point from the box centre, image right/up
 };
 
 // "+x" "-x" "+y" "-y" "+z" "-z": the axis view looking along that direction (orthographic,
@@ -60,6 +63,7 @@ struct Ray {
 struct CameraFrame {
   Projection projection = Projection::Orthographic;
   glm::dvec3 eye{0.0};
+  glm::dvec3 target{0.0};  // the look-at point: the box centre moved by the pan
   glm::dvec3 forward{0.0, 0.0, -1.0};  // unit, from the eye into the scene
   glm::dvec3 right{1.0, 0.0, 0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
