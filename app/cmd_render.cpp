@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "classify/volume_analysis.h"
 #include "widgets/preset_json.h"
 #include "render/gl_context.h"
+#include "render/gl_error.h"
 #include "render/image_io.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
@@ -51,6 +53,7 @@ struct RenderArgs {
   std::string tf = "default";
   std::string preset;
   LightingArgs lighting;
+  std::string backend = "auto";
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -156,6 +159,8 @@ void run_render(const RenderArgs& args) {
   const Rgbf background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
 
+  const auto backend = parse_headless_backend(a.backend);
+  if (!backend) throw Error("", "--backend", "--backend expects osmesa, egl or auto, got '" + a.backend + "'");
   if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
@@ -184,8 +189,15 @@ void run_render(const RenderArgs& args) {
   }
   double frame_ms = 0.0;
   FrameInfo info;
+  std::string gl_name;
   if (!a.reference || a.error_vs_reference) {
-    const auto context = create_osmesa_context();
+    std::unique_ptr<GlContext> context;
+    try {
+      context = create_headless_context(*backend);
+    } catch (const GlError& e) {
+      throw Error("", "--backend", std::string("no OpenGL context through ") + a.backend + ": " + e.what());
+    }
+    gl_name = context->backend_name() + ", " + context->info().renderer;
     SliceRenderer renderer(*context);
     document_scene.upload(renderer, settings);
     info = renderer.draw(settings);  // first frame compiles the shader variant
@@ -213,7 +225,8 @@ void run_render(const RenderArgs& args) {
   if (a.reference)
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   else
-    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart\n";
+    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart\n"
+              << "GL: " << gl_name << "\n";
   if (a.error_vs_reference) {
     const ImageError e = compare_images(image, *reference);
     std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
@@ -253,6 +266,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
+  cmd->add_option("--backend", args->backend,
+                  "Headless OpenGL: osmesa | egl | auto (EGL on a hardware GPU, else OSMesa)")->capture_default_str();
   auto* tf = cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
   cmd->add_option("--preset", args->preset,
                   "A tfwb preset: its TF, value window and render settings (options given here win)")

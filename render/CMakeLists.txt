@@ -23,4 +23,4 @@ add_library(tfwb_render STATIC ${TFWB_RENDER_SOURCES} ${TFWB_SHADER_CPP}
   ${CMAKE_CURRENT_BINARY_DIR}/lsan_suppressions.cpp)
 target_link_libraries(tfwb_render PUBLIC tfwb_classify
   PUBLIC glm::glm
-  PRIVATE tfwb_options PkgConfig::OSMESA glfw opencv_imgcodecs)
+  PRIVATE tfwb_options PkgConfig::OSMESA OpenGL::EGL glfw opencv_imgcodecs)

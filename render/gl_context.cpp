@@ -1,6 +1,7 @@
 #include "render/gl_context.h"
 
 #include "render/gl_api.h"
+#include "render/gl_error.h"
 
 namespace tfwb {
 
@@ -23,6 +24,27 @@ GlContextInfo GlContext::info() const {
   api.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &value);
   info.core_profile = (value & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
   return info;
+}
+
+std::optional<HeadlessBackend> parse_headless_backend(const std::string& name) {
+  if (name == "osmesa") return HeadlessBackend::OSMesa;
+  if (name == "egl") return HeadlessBackend::Egl;
+  if (name == "auto") return HeadlessBackend::Auto;
+  return std::nullopt;
+}
+
+std::unique_ptr<GlContext> create_headless_context(HeadlessBackend backend) {
+  switch (backend) {
+    case HeadlessBackend::OSMesa: return create_osmesa_context();
+    case HeadlessBackend::Egl: return create_egl_context();
+    case HeadlessBackend::Auto:
+      try {
+        return create_egl_context(true);
+      } catch (const GlError&) {
+        return create_osmesa_context();
+      }
+  }
+  return create_osmesa_context();
 }
 
 }  // namespace tfwb

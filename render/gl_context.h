@@ -1,8 +1,10 @@
 #pragma once
 // An OpenGL 4.5 core context, behind one interface for every backend: OSMesa (offscreen, for
-// batch images, tests and benchmarks) and GLFW (a window, for the workbench). The renderer only
+// batch images, tests and benchmarks), EGL (headless on a GPU server, or Mesa's surfaceless
+// platform) and GLFW (a window, for the workbench). The renderer only
 // needs `gl()` and `make_current()`; it always draws into its own framebuffer object.
 #include <memory>
+#include <optional>
 #include <string>
 
 struct GLFWwindow;
@@ -38,6 +40,20 @@ class GlContext {
 // An offscreen OSMesa context (llvmpipe here). Throws GlError when no 4.5 core context can be
 // made. The context is current on the calling thread when this returns.
 std::unique_ptr<GlContext> create_osmesa_context();
+
+// A headless EGL context: the device platform (EGL_EXT_platform_device, a GPU without a display
+// server, preferring hardware devices) when the EGL library offers it, otherwise Mesa's
+// surfaceless platform (EGL_MESA_platform_surfaceless). backend_name() says which: "EGL (device
+// N)" or "EGL (surfaceless)". With hardware_only, only hardware devices of the device platform
+// are tried (no software rasterizer). Throws GlError with every platform's reason when none
+// gives a 4.5 core context. The context is current on the calling thread when this returns.
+std::unique_ptr<GlContext> create_egl_context(bool hardware_only = false);
+
+// The headless backends tfwb render and the benchmarks choose from. Auto: EGL on a hardware
+// device where there is one (a GPU server), else OSMesa (llvmpipe either way without a GPU).
+enum class HeadlessBackend { OSMesa, Egl, Auto };
+std::optional<HeadlessBackend> parse_headless_backend(const std::string& name);  // osmesa | egl | auto
+std::unique_ptr<GlContext> create_headless_context(HeadlessBackend backend);
 
 // A GLFW window with its own 4.5 core context, for the interactive workbench.
 class GlfwWindowContext : public GlContext {

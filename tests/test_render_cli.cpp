@@ -54,6 +54,22 @@ TEST(RenderCli, ReportsTheErrorAgainstTheReference) {
   EXPECT_NE(r.output.find("GPU frame time"), std::string::npos);
 }
 
+// The EGL backend gives the same image as OSMesa (both llvmpipe here) and says so.
+TEST(RenderCli, EglAndOsmesaBackendsGiveTheSameImage) {
+  test::TempDir dir;
+  const auto osmesa = test::run_command(render_cmd("--size 32x24 --backend osmesa --float " + (dir / "o.pfm").string() +
+                                                   " -o " + (dir / "o.png").string()));
+  ASSERT_EQ(osmesa.exit_code, 0) << osmesa.output;
+  EXPECT_NE(osmesa.output.find("GL: OSMesa"), std::string::npos) << osmesa.output;
+  const auto egl = test::run_command(render_cmd("--size 32x24 --backend egl --float " + (dir / "e.pfm").string() +
+                                                " -o " + (dir / "e.png").string()));
+  if (egl.exit_code != 0 && egl.output.find("no OpenGL context through egl") != std::string::npos)
+    GTEST_SKIP() << "EGL initialisation failed here: " << egl.output;
+  ASSERT_EQ(egl.exit_code, 0) << egl.output;
+  EXPECT_NE(egl.output.find("GL: EGL ("), std::string::npos) << egl.output;
+  EXPECT_LT(compare_images(read_pfm(dir / "o.pfm"), read_pfm(dir / "e.pfm")).max_abs, 1e-5);
+}
+
 TEST(RenderCli, ReferenceImageMatchesTheGlImageClosely) {
   test::TempDir dir;
   ASSERT_EQ(test::run_command(render_cmd("--size 32x32 --view -y --slices-per-voxel 4 --mode mip --float " +
@@ -115,7 +131,8 @@ TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   const std::string out = " -o " + (dir / "a.png").string();
   for (const std::string bad : {"--size 0x10", "--size 64", "--mode dvr", "--view +w", "--background 1,2,3",
                                  "--zoom -1", "--perspective 200", "--slices-per-voxel 0", "--tf rainbow",
-                                 "--eye-distance 5", "--perspective 40 --eye-distance -2"}) {
+                                 "--eye-distance 5", "--perspective 40 --eye-distance -2",
+                                 "--backend glx"}) {
     const auto r = test::run_command(render_cmd(bad + out));
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.output.find("error"), std::string::npos) << bad << ": " << r.output;
