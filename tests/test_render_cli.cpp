@@ -12,18 +12,6 @@
 namespace tfwb {
 namespace {
 
-// The number after `label` in `text` (like "RMSE 1.2e-4,"), if any. (No std::regex: GCC 12 warns
-// inside it under the sanitizers.)
-std::optional<double> number_after(const std::string& text, const std::string& label) {
-  const auto at = text.find(label);
-  if (at == std::string::npos) return std::nullopt;
-  try {
-    return std::stod(text.substr(at + label.size()));
-  } catch (const std::logic_error&) {
-    return std::nullopt;
-  }
-}
-
 std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
 
 TEST(RenderCli, WritesPngAndPfmOfTheSameImage) {
@@ -44,8 +32,8 @@ TEST(RenderCli, ReportsTheErrorAgainstTheReference) {
   test::TempDir dir;
   const auto r = test::run_command(render_cmd("--size 32x32 --frames 2 --error-vs-reference -o " + (dir / "a.png").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto rmse = number_after(r.output, "RMSE "), max_abs = number_after(r.output, "max abs "),
-             psnr = number_after(r.output, "PSNR ");
+  const auto rmse = test::number_after(r.output, "RMSE "), max_abs = test::number_after(r.output, "max abs "),
+             psnr = test::number_after(r.output, "PSNR ");
   ASSERT_TRUE(rmse && max_abs && psnr) << r.output;
   EXPECT_GT(*rmse, 0.0);
   EXPECT_LT(*rmse, 5e-3);
@@ -94,7 +82,7 @@ TEST(RenderCli, EveryModeRendersCloseToItsReference) {
     const auto r = test::run_command(render_cmd(std::string("--size 32x32 --frames 1 --error-vs-reference ") + options +
                                                 " -o " + (dir / "a.png").string()));
     ASSERT_EQ(r.exit_code, 0) << options << ": " << r.output;
-    const auto rmse = number_after(r.output, "RMSE ");
+    const auto rmse = test::number_after(r.output, "RMSE ");
     ASSERT_TRUE(rmse) << r.output;
     EXPECT_LT(*rmse, bound) << options;
     EXPECT_GT(read_png(dir / "a.png").at(16, 16)[0], 0.02f) << options << ": the centre shows something";

@@ -15,16 +15,6 @@
 namespace tfwb {
 namespace {
 
-std::optional<double> number_after(const std::string& text, const std::string& label) {
-  const auto at = text.find(label);
-  if (at == std::string::npos) return std::nullopt;
-  try {
-    return std::stod(text.substr(at + label.size()));
-  } catch (const std::logic_error&) {
-    return std::nullopt;
-  }
-}
-
 std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
 
 TEST(RenderLightingCli, LitImagesRenderCloseToTheirReference) {
@@ -46,7 +36,7 @@ TEST(RenderLightingCli, LitImagesRenderCloseToTheirReference) {
     EXPECT_NE(r.output.find(options.find("translucent") != std::string::npos ? ", translucent" : ", shadows"),
               std::string::npos)
         << r.output;
-    const auto rmse = number_after(r.output, "RMSE ");
+    const auto rmse = test::number_after(r.output, "RMSE ");
     ASSERT_TRUE(rmse) << r.output;
     std::printf("  %s: RMSE %.3g\n", options.c_str(), *rmse);
     EXPECT_LT(*rmse, bound) << options;

@@ -10,7 +10,6 @@
 namespace tfwb {
 namespace {
 
-using widget_math::Overloaded;
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 

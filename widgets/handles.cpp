@@ -10,7 +10,6 @@
 namespace tfwb {
 namespace {
 
-using widget_math::Overloaded;
 constexpr double kMin = kMinWidgetExtent;
 const double kInvE = std::exp(-1.0);
 

@@ -11,7 +11,6 @@
 namespace tfwb {
 namespace {
 
-using widget_math::Overloaded;
 
 void check_size(std::size_t n, const char* what) {
   if (n < kMinTableSize || n > kMaxTableSize)

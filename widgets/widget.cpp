@@ -9,7 +9,6 @@
 namespace tfwb {
 namespace {
 
-using widget_math::Overloaded;
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 

@@ -8,13 +8,6 @@
 
 namespace tfwb::widget_math {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
 // A Gaussian is cut to zero where it falls below 1e-4: beyond sqrt(ln 1e4) = 3.03 radii.
 inline constexpr double kGaussianCutoff = 1e-4;
 inline const double kGaussianCutoffRadius = std::sqrt(-std::log(kGaussianCutoff));

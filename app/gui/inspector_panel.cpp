@@ -11,13 +11,6 @@
 namespace tfwb::app::gui {
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
 // A slider over a double parameter; true when it changed.
 bool slider(Workbench& wb, const char* label, double& value, double lo, double hi) {
   float v = static_cast<float>(value);

@@ -6,13 +6,6 @@
 namespace tfwb::app::gui {
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
 Outline rectangle(double s_lo, double s_hi, double g_lo, double g_hi) {
   return {{{s_lo, g_lo}, {s_hi, g_lo}, {s_hi, g_hi}, {s_lo, g_hi}}, true, false};
 }

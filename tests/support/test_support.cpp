@@ -1,5 +1,7 @@
 #include "support/test_support.h"
 
+#include <stdexcept>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +45,16 @@ std::string tfwb_exe() { return TFWB_TFWB_EXE; }
 std::string teem_unu() {
   const std::string path = TFWB_TEEM_UNU;
   return path.find("NOTFOUND") == std::string::npos ? path : std::string();
+}
+
+std::optional<double> number_after(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return std::nullopt;
+  try {
+    return std::stod(text.substr(at + label.size()));
+  } catch (const std::logic_error&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace tfwb::test

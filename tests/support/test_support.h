@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers for tfwb's tests: where the real data lives, temporary folders, running the CLI.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace tfwb::test {
@@ -31,6 +32,9 @@ CommandResult run_command(const std::string& command_line);
 // Path of the built tfwb executable, and of teem's unu ("" when not installed).
 std::string tfwb_exe();
 std::string teem_unu();
+
+// The number after `label` in `text` (like "RMSE 1.2e-4," in a command's report), if any.
+std::optional<double> number_after(const std::string& text, const std::string& label);
 
 }  // namespace tfwb::test
 
