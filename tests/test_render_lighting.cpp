@@ -253,7 +253,7 @@ TEST_F(RenderLighting, LightPerpendicularEqualAndOppositeToTheViewMatchTheRefere
       EXPECT_GT(total_rgb(image), 30.0);  // not black: 53 for light from behind, up to 174
       const std::string what = std::string(lighting_model_name(model)) + " l=(" + std::to_string(int(l.x)) + "," +
                                std::to_string(int(l.y)) + "," + std::to_string(int(l.z)) + ")";
-      EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, what.c_str()), 3e-4);  // measured 3e-5 to 1.7e-4
+      EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, what.c_str()), 3e-4);  // measured 3.0e-5 to 8.7e-5
     }
 }
 
@@ -276,7 +276,7 @@ TEST_F(RenderLighting, ShadowsConvergeWithTheSliceRateAndTheLightBuffer) {
   const double coarse = rmse_vs_reference(b.scene_1d(), s, "perpendicular, light buffer scale 1");
   s.light.light_buffer_scale = 4.0;
   const double fine = rmse_vs_reference(b.scene_1d(), s, "perpendicular, light buffer scale 4");
-  EXPECT_LT(fine, 0.3 * coarse);  // measured 1.7e-4 -> 2.3e-5 (shaded: 1.4e-5)
+  EXPECT_LT(fine, 0.3 * coarse);  // measured 8.8e-5 -> 1.2e-5
 }
 
 TEST_F(RenderLighting, TranslucencyWithoutBlurAndIndirectAttenuationEqualToTheDirectIsShadows) {
