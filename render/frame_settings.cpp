@@ -40,6 +40,21 @@ std::optional<LightingModel> parse_lighting_model(const std::string& name) {
   return std::nullopt;
 }
 
+const char* skipping_name(EmptySpaceSkipping skipping) {
+  switch (skipping) {
+    case EmptySpaceSkipping::Auto: return "auto";
+    case EmptySpaceSkipping::On: return "on";
+    case EmptySpaceSkipping::Off: return "off";
+  }
+  return "?";
+}
+
+std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name) {
+  for (EmptySpaceSkipping k : {EmptySpaceSkipping::Auto, EmptySpaceSkipping::On, EmptySpaceSkipping::Off})
+    if (name == skipping_name(k)) return k;
+  return std::nullopt;
+}
+
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   SceneNeeds needs;
   const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||

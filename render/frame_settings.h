@@ -62,6 +62,16 @@ struct LightingSettings {
   bool enabled() const { return model != LightingModel::None; }
 };
 
+// Empty-space skipping (docs/speed.md): slices drawn only over the bricks of the volume where the
+// TF's opacity can be non-zero. The image is the same either way (to float rounding).
+enum class EmptySpaceSkipping {
+  Auto,  // on when at most 90 % of the bricks are visible (else the bricks cost more than they save)
+  On,
+  Off,
+};
+const char* skipping_name(EmptySpaceSkipping skipping);
+std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name);
+
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
@@ -76,6 +86,9 @@ struct FrameSettings {
   glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
   BlinnPhong lighting;
   LightingSettings light;
+  // Used by unlit post, preint and preclass frames with the eye outside the box; other frames
+  // draw whole slices whatever it says.
+  EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.

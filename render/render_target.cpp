@@ -14,6 +14,7 @@ struct RenderTarget::Impl {
   const GlApi* gl = nullptr;
   int width = 0, height = 0;
   GlTexture color;
+  GlTexture depth;  // one depth value per slice orders empty-space skipping's overlapping polygons
   GlFramebuffer framebuffer;
 };
 
@@ -31,13 +32,16 @@ RenderTarget::RenderTarget(const GlContext& context, int width, int height) : im
   gl.TextureStorage2D(impl_->color.id(), 1, GL_RGBA32F, width, height);
   gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  impl_->depth = make_texture(gl, GL_TEXTURE_2D);
+  gl.TextureStorage2D(impl_->depth.id(), 1, GL_DEPTH_COMPONENT24, width, height);
   impl_->framebuffer = make_framebuffer(gl);
   gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0, impl_->color.id(), 0);
+  gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
   gl.NamedFramebufferDrawBuffer(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0);
   gl.NamedFramebufferReadBuffer(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0);
   const GLenum status = gl.CheckNamedFramebufferStatus(impl_->framebuffer.id(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw GlError("the RGBA32F framebuffer is incomplete (status " + std::to_string(status) + ")");
+    throw GlError("the RGBA32F + depth framebuffer is incomplete (status " + std::to_string(status) + ")");
   check_gl_error(gl, "creating the render target");
 }
 
@@ -58,7 +62,8 @@ void RenderTarget::clear(const Rgbaf& rgba) const {
   const GlApi& gl = *impl_->gl;
   bind();
   gl.ClearColor(rgba[0], rgba[1], rgba[2], rgba[3]);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.DepthMask(GL_TRUE);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // depth clears to 1, the far end
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A float offscreen render target (an RGBA32F texture in a framebuffer object) and its readback
+// A float offscreen render target (an RGBA32F texture and a depth texture in a framebuffer
+// object) and its readback
 // into a linear premultiplied RgbaImage.
 #include <memory>
 
@@ -22,7 +23,7 @@ class RenderTarget {
   int height() const;
   // Binds the framebuffer for drawing and sets the viewport to the whole target.
   void bind() const;
-  // Clears to the given premultiplied RGBA.
+  // Clears the colour to the given premultiplied RGBA and the depth to 1.
   void clear(const Rgbaf& rgba) const;
   // Waits for drawing to finish and reads the target back, row 0 at the top.
   RgbaImage read() const;

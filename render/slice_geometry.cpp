@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tfwb {
@@ -100,35 +101,69 @@ std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {
 
 }  // namespace
 
-std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
-                                           const SliceStack& stack, std::size_t k, double margin_mm) {
-  const glm::dvec3 axis = stack.axis;
-  const glm::dvec2 range = box_depth_range(extent_mm, axis);
+namespace {
+
+// The corners of an axis-aligned box, corner i having bit 0/1/2 set for the high x/y/z face.
+std::array<glm::dvec3, 8> box_corners(const Box& box) {
+  std::array<glm::dvec3, 8> c;
+  for (int i = 0; i < 8; ++i)
+    c[i] = {(i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z};
+  return c;
+}
+
+// The points where the plane dot(p, axis) = depth cuts the box's edges (unordered, maybe repeated).
+void append_plane_cut(const std::array<glm::dvec3, 8>& corners, const std::array<double, 8>& corner_depths, double depth,
+                      std::vector<glm::dvec3>& points) {
+  for (const auto& [a, b] : kEdges) {
+    const double da = corner_depths[a] - depth, db = corner_depths[b] - depth;
+    if ((da > 0 && db > 0) || (da < 0 && db < 0) || da == db) continue;
+    points.push_back(corners[a] + (da / (da - db)) * (corners[b] - corners[a]));
+  }
+}
+
+// The depth cell [lo, hi] of slice k: half a spacing to either side, the extreme slices' cells
+// reaching to the box's depth range.
+glm::dvec2 cell_bounds(const SliceStack& stack, std::size_t k, const glm::dvec2& range) {
   const double d = stack.depths[k], half = 0.5 * stack.spacing_mm;
-  const double lo = k == 0 ? range.x : std::max(range.x, d - half);
-  const double hi = k + 1 == stack.depths.size() ? range.y : std::min(range.y, d + half);
+  return {k == 0 ? range.x : std::max(range.x, d - half), k + 1 == stack.depths.size() ? range.y : std::min(range.y, d + half)};
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> box_cell_cover_polygon(const Box& box, const CameraFrame& frame, const glm::dvec3& axis,
+                                               double depth, double cell_lo, double cell_hi, double margin_mm) {
+  const auto corners = box_corners(box);
+  std::array<double, 8> corner_depths{};
+  double box_lo = std::numeric_limits<double>::infinity(), box_hi = -box_lo;
+  for (int i = 0; i < 8; ++i) {
+    corner_depths[i] = glm::dot(corners[i], axis);
+    box_lo = std::min(box_lo, corner_depths[i]);
+    box_hi = std::max(box_hi, corner_depths[i]);
+  }
+  const double lo = std::max(cell_lo, box_lo), hi = std::min(cell_hi, box_hi);
+  if (lo > hi) return {};
   // The cell's part of the box is a convex polyhedron: its vertices lie on the cuts at the
   // cell's faces or are box corners inside the cell.
   std::vector<glm::dvec3> points;
-  for (double cut : {lo, hi, d})
-    for (const auto& p : box_plane_polygon(extent_mm, axis, cut)) points.push_back(p);
-  for (const auto& c : box_corners(extent_mm)) {
-    const double dc = glm::dot(c, axis);
-    if (dc >= lo && dc <= hi) points.push_back(c);
-  }
+  points.reserve(32);
+  for (double cut : {lo, hi, std::clamp(depth, lo, hi)}) append_plane_cut(corners, corner_depths, cut, points);
+  for (int i = 0; i < 8; ++i)
+    if (corner_depths[i] >= lo && corner_depths[i] <= hi) points.push_back(corners[i]);
   if (points.empty()) return {};
-  // Project every point along its ray onto plane k.
+  // Project every point along its ray onto the plane at `depth`.
   const double eye_depth = glm::dot(frame.eye, axis);
   const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
   const glm::dvec3 v = glm::cross(axis, u);
-  const glm::dvec3 origin = d * axis;
+  const glm::dvec3 origin = depth * axis;
   std::vector<glm::dvec2> flat;
+  flat.reserve(points.size());
+  const double forward_along_axis = glm::dot(frame.forward, axis);
   for (const auto& p : points) {
     const double dp = glm::dot(p, axis);
     const glm::dvec3 q = frame.projection == Projection::Orthographic
-                             ? p + frame.forward * ((d - dp) / glm::dot(frame.forward, axis))
-                             : frame.eye + (p - frame.eye) * ((d - eye_depth) / (dp - eye_depth));
+                             ? p + frame.forward * ((depth - dp) / forward_along_axis)
+                             : frame.eye + (p - frame.eye) * ((depth - eye_depth) / (dp - eye_depth));
     flat.emplace_back(glm::dot(q - origin, u), glm::dot(q - origin, v));
   }
   const std::vector<glm::dvec2> hull = convex_hull(flat);
@@ -147,6 +182,13 @@ std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const Ca
     out.push_back(origin + q.x * u + q.y * v);
   }
   return out;
+}
+
+std::vector<glm::dvec3> slab_cover_polygon(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                           const SliceStack& stack, std::size_t k, double margin_mm) {
+  const glm::dvec2 cell = cell_bounds(stack, k, box_depth_range(extent_mm, stack.axis));
+  return box_cell_cover_polygon({-0.5 * extent_mm, 0.5 * extent_mm}, frame, stack.axis, stack.depths[k], cell.x, cell.y,
+                                margin_mm);
 }
 
 namespace {
@@ -199,20 +241,62 @@ std::vector<float> slice_triangles(const SliceStack& stack) {
   return out;
 }
 
+namespace {
+
+// Appends the fans of `polygon` without its zero-area triangles (nearly collinear vertices):
+// Mesa's llvmpipe (22.3) drops a whole small draw whose triangle list holds a collinear one.
+void append_fan(const std::vector<glm::dvec3>& polygon, std::vector<float>& xyz) {
+  double size = 0.0;
+  for (const auto& p : polygon) size = std::max(size, glm::length(p - polygon[0]));
+  for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+    const double area2 = glm::length(glm::cross(polygon[i] - polygon[0], polygon[i + 1] - polygon[0]));
+    if (area2 <= 1e-9 * size * size) continue;
+    for (const glm::dvec3* p : {&polygon[0], &polygon[i], &polygon[i + 1]})
+      for (int c = 0; c < 3; ++c) xyz.push_back(static_cast<float>((*p)[c]));
+  }
+}
+
+}  // namespace
+
 SliceTriangles slice_triangle_ranges(const SliceStack& stack) {
   SliceTriangles out;
   for (const auto& polygon : stack.polygons) {
     out.first.push_back(static_cast<int>(out.xyz.size() / 3));
-    // Fans of the polygon without its zero-area triangles (nearly collinear vertices): Mesa's
-    // llvmpipe (22.3) drops a whole small draw whose triangle list holds a collinear one.
-    double size = 0.0;
-    for (const auto& p : polygon) size = std::max(size, glm::length(p - polygon[0]));
-    for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
-      const double area2 = glm::length(glm::cross(polygon[i] - polygon[0], polygon[i + 1] - polygon[0]));
-      if (area2 <= 1e-9 * size * size) continue;
-      for (const glm::dvec3* p : {&polygon[0], &polygon[i], &polygon[i + 1]})
-        for (int c = 0; c < 3; ++c) out.xyz.push_back(static_cast<float>((*p)[c]));
+    append_fan(polygon, out.xyz);
+    out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
+  }
+  return out;
+}
+
+SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
+                                   const std::vector<Box>& boxes, double margin_mm) {
+  const std::size_t n = stack.depths.size();
+  const glm::dvec2 range = box_depth_range(extent_mm, stack.axis);
+  // Per slice, the polygons of the boxes whose depth range meets its cell.
+  std::vector<std::vector<std::vector<glm::dvec3>>> per_slice(n);
+  for (const Box& box : boxes) {
+    const glm::dvec3 centre = 0.5 * (box.lo + box.hi), half = 0.5 * (box.hi - box.lo);
+    const double c = glm::dot(centre, stack.axis);
+    const double r = std::abs(stack.axis.x) * half.x + std::abs(stack.axis.y) * half.y + std::abs(stack.axis.z) * half.z;
+    // The slices whose cells can meet [c - r, c + r]: depths within half a spacing of it, and
+    // at least the nearest one (the extreme cells reach the range's ends; an empty part is
+    // dropped by the cover polygon).
+    if (n == 0) break;
+    const double half_spacing = 0.5 * stack.spacing_mm;
+    const auto begin = stack.depths.begin(), end = stack.depths.end();
+    const std::size_t first = std::min<std::size_t>(std::lower_bound(begin, end, c - r - half_spacing) - begin, n - 1);
+    const std::size_t last =
+        std::max<std::size_t>(std::upper_bound(begin, end, c + r + half_spacing) - begin, first + 1);
+    for (std::size_t k = first; k < last; ++k) {
+      const glm::dvec2 cell = cell_bounds(stack, k, range);
+      auto polygon = box_cell_cover_polygon(box, frame, stack.axis, stack.depths[k], cell.x, cell.y, margin_mm);
+      if (!polygon.empty()) per_slice[k].push_back(std::move(polygon));
     }
+  }
+  SliceTriangles out;
+  for (std::size_t k = 0; k < n; ++k) {
+    out.first.push_back(static_cast<int>(out.xyz.size() / 3));
+    for (const auto& polygon : per_slice[k]) append_fan(polygon, out.xyz);
     out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
   }
   return out;

@@ -34,6 +34,18 @@ glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis);
 // std::invalid_argument for a spacing that is not positive or would give over 100000 slices.
 SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm);
 
+// An axis-aligned box in world space (mm).
+struct Box {
+  glm::dvec3 lo{0.0};
+  glm::dvec3 hi{0.0};
+};
+
+// The polygon in the plane dot(p, axis) = depth that covers, as seen from `frame`, the part of
+// `box` with depth in [cell_lo, cell_hi], grown by margin_mm in its plane (projected along the
+// rays, as slab_cover_polygon). Empty when that part is empty.
+std::vector<glm::dvec3> box_cell_cover_polygon(const Box& box, const CameraFrame& frame, const glm::dvec3& axis,
+                                               double depth, double cell_lo, double cell_hi, double margin_mm);
+
 // The polygon for slice k of `stack` that covers, as seen from `frame`, the part of the box in
 // slice k's depth cell, grown by margin_mm in its plane. Empty when that part is empty. The
 // stack's axis may be any direction the frame's rays cross (half-angle slicing): the box's part
@@ -61,5 +73,13 @@ struct SliceTriangles {
   std::vector<int> count;
 };
 SliceTriangles slice_triangle_ranges(const SliceStack& stack);
+
+// Empty-space skipping: the slices of `stack` (covering_slices_along's, for the box of
+// `extent_mm`) drawn only where `boxes` are: slice k as the cover polygons of each box's part in
+// k's depth cell. Polygons of one slice may overlap; the renderer draws each pixel at most once
+// per slice (a depth value per slice). A ray's slab in cell k is drawn wherever the ray meets a
+// box inside that cell.
+SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
+                                   const std::vector<Box>& boxes, double margin_mm);
 
 }  // namespace tfwb

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "classify/brick_occupancy.h"
+#include "render/brick_boxes.h"
 #include "render/gl_api.h"
 #include "render/gl_context.h"
 #include "render/gl_error.h"
@@ -112,6 +115,46 @@ struct SliceRenderer::Impl {
   std::size_t preint_gradient_bins = 0;  // 1: table for a 1D TF, > 1: for a 2D TF
   double preint_length_mm = 0.0;
 
+  // Empty-space skipping: the volume's brick ranges, the TF it tests them against (a copy), and
+  // the visible boxes for the last TF and mode asked for.
+  std::optional<BrickRanges> bricks;
+  std::optional<TfTable1D> tf_1d;
+  std::optional<TfTable2D> tf_2d;
+  std::uint64_t tables_version = 0;  // bumped by every TF or pre-integration table change
+  struct Occupancy {
+    std::uint64_t tables_version = 0;
+    FrameMode mode = FrameMode::Post;
+    std::vector<Box> boxes;
+    double visible_fraction = 1.0;
+  };
+  std::optional<Occupancy> occupancy;
+
+  // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
+  // bricks' gradient ranges).
+  const Occupancy* occupancy_for(FrameMode mode) {
+    if (!bricks || (!tf_1d && !tf_2d)) return nullptr;
+    if (occupancy && occupancy->tables_version == tables_version && occupancy->mode == mode) return &*occupancy;
+    OccupancyOptions options;
+    if (mode == FrameMode::Preint && preint_size >= 2) {
+      // The table is read with linear filtering between its nodes, each integrating the TF from
+      // its front to its back value; a 2D table's g is the mean of the slab's ends.
+      options.s_margin = 1.0 / static_cast<double>(preint_size - 1);
+      if (preint_gradient_bins > 1) {
+        options.g_margin = 1.0 / static_cast<double>(preint_gradient_bins - 1);
+        options.g_from_neighbours = true;
+      }
+    }
+    if (tf_2d && bricks->g_min.empty()) return nullptr;
+    const std::vector<std::uint8_t> visible = tf_2d ? visible_bricks(*bricks, *tf_2d, options) : visible_bricks(*bricks, *tf_1d, options);
+    Occupancy o;
+    o.tables_version = tables_version;
+    o.mode = mode;
+    o.boxes = visible_boxes(*bricks, visible, spacing_mm);
+    o.visible_fraction = static_cast<double>(std::count(visible.begin(), visible.end(), 1)) / static_cast<double>(visible.size());
+    occupancy = std::move(o);
+    return &*occupancy;
+  }
+
   // Lighting: as many light buffers as the last frame's model needed (0, 1 or 2), the light map
   // as a texture (the image it came from kept alive to recognise it) and a white one without.
   std::vector<LightBuffer> light_buffers;
@@ -174,10 +217,14 @@ void SliceRenderer::set_volume(const ScalarField& volume) {
   impl_->dims = volume.dims;
   impl_->spacing_mm = volume.spacing_mm;
   impl_->has_volume = true;
+  impl_->bricks = brick_ranges(volume.dims, volume.s);
+  impl_->occupancy.reset();
 }
 
 void SliceRenderer::set_gradients(const GradientVolume& gradients) {
   impl_->gradient = make_volume_texture(*impl_->gl, gradients.dims, GL_RGBA32F, GL_RGBA, gradients.texels.data()->data());
+  if (impl_->bricks && impl_->bricks->volume_dims == gradients.dims) add_gradient_ranges(*impl_->bricks, gradients.texels);
+  impl_->occupancy.reset();
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
@@ -191,6 +238,9 @@ void SliceRenderer::set_transfer_function(const TfTable1D& tf) {
   if (tf.size() < 2) throw std::invalid_argument("a 1D TF needs at least 2 entries");
   impl_->tf = make_tf_textures(*impl_->gl, tf, false, tf.size(), 1);
   impl_->has_tf = true;
+  impl_->tf_1d = tf;
+  impl_->tf_2d.reset();
+  ++impl_->tables_version;
 }
 
 void SliceRenderer::set_transfer_function(const TfTable2D& tf) {
@@ -198,6 +248,9 @@ void SliceRenderer::set_transfer_function(const TfTable2D& tf) {
     throw std::invalid_argument("a 2D TF needs at least 2 x 2 entries and value_bins * gradient_bins of them");
   impl_->tf = make_tf_textures(*impl_->gl, tf, true, tf.value_bins, tf.gradient_bins);
   impl_->has_tf = true;
+  impl_->tf_2d = tf;
+  impl_->tf_1d.reset();
+  ++impl_->tables_version;
 }
 
 void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
@@ -223,6 +276,7 @@ void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   impl_->preint_size = table.size;
   impl_->preint_gradient_bins = g;
   impl_->preint_length_mm = table.segment_length_mm;
+  ++impl_->tables_version;
 }
 
 namespace {
@@ -296,6 +350,22 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // perspective) absorbs the rasterizer's sub-pixel rounding; the shader clips exactly.
   const SliceStack stack = covering_slices_along(extent, frame, axis, spacing, pixel_size_mm(frame));
 
+  // Empty-space skipping: unlit post / preint / preclass frames whose slices all stand in front
+  // of the eye (an eye inside the box has a frustum-wide last slice).
+  FrameInfo info{static_cast<int>(stack.depths.size()), spacing};
+  std::optional<SliceTriangles> skipped;
+  const bool eye_cuts_box = frame.projection == Projection::Perspective &&
+                            glm::dot(frame.eye, axis) - frame.near_mm < box_depth_range(extent, axis).y;
+  if (!lit && classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
+    if (const Impl::Occupancy* occupancy = m.occupancy_for(settings.mode)) {
+      info.visible_brick_fraction = occupancy->visible_fraction;
+      if (settings.skipping == EmptySpaceSkipping::On || occupancy->visible_fraction <= 0.9) {
+        skipped = box_slice_triangles(extent, frame, stack, occupancy->boxes, pixel_size_mm(frame));
+        info.skipped_empty_space = true;
+      }
+    }
+  }
+
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
   m.target->clear({0.f, 0.f, 0.f, 0.f});
@@ -311,6 +381,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
+  if (skipped) defines.push_back("SLICE_DEPTH_ORDER");
   if (lit) {
     if (translucent) defines.push_back("TRANSLUCENT");
     if (half_angle->point_light) defines.push_back("POINT_LIGHT");
@@ -384,10 +455,17 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.Disable(GL_CULL_FACE);
   gl.BindVertexArray(m.vertex_array.id());
   if (!lit) {
-    const std::vector<float> triangles = slice_triangles(stack);
+    const std::vector<float> triangles = skipped ? std::move(skipped->xyz) : slice_triangles(stack);
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
                        GL_STREAM_DRAW);
     m.target->bind();
+    if (skipped) {
+      // The polygons of one slice overlap; each slice has its own depth value (slice.vert), nearer
+      // for later slices, so a pixel takes each slice's slab once.
+      gl.Enable(GL_DEPTH_TEST);
+      gl.DepthFunc(GL_LESS);
+      gl.DepthMask(GL_TRUE);
+    }
     gl.Enable(GL_BLEND);
     if (settings.mode == FrameMode::Mip) {
       gl.BlendEquation(GL_MAX);
@@ -507,11 +585,12 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   }
   gl.BindVertexArray(0);
   gl.UseProgram(0);
+  gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_BLEND);
   gl.BlendEquation(GL_FUNC_ADD);
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl_error(gl, "drawing the slices");
-  return {static_cast<int>(stack.depths.size()), spacing};
+  return info;
 }
 
 void SliceRenderer::finish() { impl_->gl->Finish(); }

@@ -3,7 +3,9 @@
 // back to front into a float target (seed ch. 5-6), in the modes of FrameMode; with lighting
 // (FrameSettings::light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
 // Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
-// slice polygons.
+// slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
+// ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
+// and mode.
 #include <memory>
 
 #include "render/image.h"
@@ -18,6 +20,10 @@ class RenderTarget;
 struct FrameInfo {
   int slice_count = 0;
   double slice_spacing_mm = 0.0;
+  // Empty-space skipping: whether this frame drew only the visible bricks, and the fraction of
+  // bricks the TF leaves visible for its mode (1 where that was not computed).
+  bool skipped_empty_space = false;
+  double visible_brick_fraction = 1.0;
 };
 
 class SliceRenderer {

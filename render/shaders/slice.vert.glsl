@@ -3,7 +3,22 @@ layout(location = 0) in vec3 position_mm;
 uniform mat4 world_to_clip;
 out vec3 world_mm;
 
+#ifdef SLICE_DEPTH_ORDER
+// Empty-space skipping draws several, overlapping polygons per slice. Every polygon of slice k
+// gets one depth value, nearer for later (nearer) slices: with GL_LESS a pixel takes slice k's
+// slab once, however many of its polygons cover it. All of a slice's vertices lie in its plane.
+uniform vec3 slice_axis;
+uniform float slice_spacing_mm;
+uniform float min_slice_depth;
+uniform float max_slice_depth;
+#endif
+
 void main() {
   world_mm = position_mm;
   gl_Position = world_to_clip * vec4(position_mm, 1.0);
+#ifdef SLICE_DEPTH_ORDER
+  float k = floor((dot(position_mm, slice_axis) - min_slice_depth) / slice_spacing_mm + 0.5);
+  float n = floor((max_slice_depth - min_slice_depth) / slice_spacing_mm + 0.5) + 1.0;
+  gl_Position.z = (1.0 - 2.0 * (k + 1.0) / (n + 1.0)) * gl_Position.w;
+#endif
 }
