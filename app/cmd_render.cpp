@@ -54,6 +54,8 @@ struct RenderArgs {
   std::string preset;
   LightingArgs lighting;
   std::string backend = "auto";
+  std::string skipping = "auto";
+  bool early_termination = false;
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -161,6 +163,10 @@ void run_render(const RenderArgs& args) {
 
   const auto backend = parse_headless_backend(a.backend);
   if (!backend) throw Error("", "--backend", "--backend expects osmesa, egl or auto, got '" + a.backend + "'");
+  const auto skipping = parse_skipping(a.skipping);
+  if (!skipping) throw Error("", "--skipping", "--skipping expects auto, on or off, got '" + a.skipping + "'");
+  settings.skipping = *skipping;
+  settings.early_termination.enabled = a.early_termination;
   if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
@@ -225,7 +231,10 @@ void run_render(const RenderArgs& args) {
   if (a.reference)
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   else
-    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart\n"
+    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart"
+              << (info.skipped_empty_space ? ", empty space skipped" : "") << " (visible bricks "
+              << std::lround(100.0 * info.visible_brick_fraction) << " %)"
+              << (info.termination_checks > 0 ? ", front to back with early ray termination" : "") << "\n"
               << "GL: " << gl_name << "\n";
   if (a.error_vs_reference) {
     const ImageError e = compare_images(image, *reference);
@@ -266,6 +275,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
+  cmd->add_option("--skipping", args->skipping,
+                  "Empty-space skipping: auto (when at most 90 % of the bricks are visible) | on | off")
+      ->capture_default_str();
+  cmd->add_flag("--early-termination", args->early_termination,
+                "Front-to-back slices that stop at pixels of opacity 0.99 (changes each channel by at most 0.01)");
   cmd->add_option("--backend", args->backend,
                   "Headless OpenGL: osmesa | egl | auto (EGL on a hardware GPU, else OSMesa)")->capture_default_str();
   auto* tf = cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();

@@ -72,6 +72,17 @@ enum class EmptySpaceSkipping {
 const char* skipping_name(EmptySpaceSkipping skipping);
 std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name);
 
+// Early ray termination for slicing (docs/speed.md): slices drawn front to back, and after
+// every check_every_slices slices the pixels whose opacity reached `opacity` are masked in the
+// depth buffer, so later slices' fragments there are not shaded. What it leaves out is at most
+// 1 - opacity per channel of a pixel (premultiplied colours behind it are at most 1). Used by
+// unlit post, preint and preclass frames; others ignore it.
+struct EarlyRayTermination {
+  bool enabled = false;
+  double opacity = 0.99;
+  int check_every_slices = 16;
+};
+
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
@@ -89,6 +100,7 @@ struct FrameSettings {
   // Used by unlit post, preint and preclass frames with the eye outside the box; other frames
   // draw whole slices whatever it says.
   EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;
+  EarlyRayTermination early_termination;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.

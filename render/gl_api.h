@@ -14,7 +14,7 @@ namespace tfwb {
   X(GetError, GETERROR) X(GetString, GETSTRING) X(GetIntegerv, GETINTEGERV) X(Finish, FINISH)         \
   X(Flush, FLUSH) X(Viewport, VIEWPORT) X(ClearColor, CLEARCOLOR) X(Clear, CLEAR)                    \
   X(Enable, ENABLE) X(Disable, DISABLE) X(BlendFunc, BLENDFUNC) X(BlendFuncSeparate, BLENDFUNCSEPARATE) X(BlendEquation, BLENDEQUATION)      \
-  X(DepthMask, DEPTHMASK) X(DepthFunc, DEPTHFUNC) X(PixelStorei, PIXELSTOREI) X(ReadPixels, READPIXELS)                      \
+  X(DepthMask, DEPTHMASK) X(DepthFunc, DEPTHFUNC) X(ClearDepth, CLEARDEPTH) X(ColorMask, COLORMASK) X(PixelStorei, PIXELSTOREI) X(ReadPixels, READPIXELS)                      \
   X(CreateTextures, CREATETEXTURES) X(DeleteTextures, DELETETEXTURES)                                \
   X(TextureStorage1D, TEXTURESTORAGE1D) X(TextureStorage2D, TEXTURESTORAGE2D)                        \
   X(TextureStorage3D, TEXTURESTORAGE3D) X(TextureSubImage1D, TEXTURESUBIMAGE1D)                      \

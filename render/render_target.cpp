@@ -16,6 +16,7 @@ struct RenderTarget::Impl {
   GlTexture color;
   GlTexture depth;  // one depth value per slice orders empty-space skipping's overlapping polygons
   GlFramebuffer framebuffer;
+  GlFramebuffer depth_only;  // the depth texture alone: a pass may then sample the colour
 };
 
 RenderTarget::RenderTarget(const GlContext& context, int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -42,6 +43,12 @@ RenderTarget::RenderTarget(const GlContext& context, int width, int height) : im
   const GLenum status = gl.CheckNamedFramebufferStatus(impl_->framebuffer.id(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw GlError("the RGBA32F + depth framebuffer is incomplete (status " + std::to_string(status) + ")");
+  impl_->depth_only = make_framebuffer(gl);
+  gl.NamedFramebufferTexture(impl_->depth_only.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
+  gl.NamedFramebufferDrawBuffer(impl_->depth_only.id(), GL_NONE);
+  gl.NamedFramebufferReadBuffer(impl_->depth_only.id(), GL_NONE);
+  if (gl.CheckNamedFramebufferStatus(impl_->depth_only.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw GlError("the depth-only framebuffer is incomplete");
   check_gl_error(gl, "creating the render target");
 }
 
@@ -55,6 +62,11 @@ unsigned RenderTarget::texture_name() const { return impl_->color.id(); }
 
 void RenderTarget::bind() const {
   impl_->gl->BindFramebuffer(GL_FRAMEBUFFER, impl_->framebuffer.id());
+  impl_->gl->Viewport(0, 0, impl_->width, impl_->height);
+}
+
+void RenderTarget::bind_depth_only() const {
+  impl_->gl->BindFramebuffer(GL_FRAMEBUFFER, impl_->depth_only.id());
   impl_->gl->Viewport(0, 0, impl_->width, impl_->height);
 }
 

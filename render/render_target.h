@@ -23,6 +23,9 @@ class RenderTarget {
   int height() const;
   // Binds the framebuffer for drawing and sets the viewport to the whole target.
   void bind() const;
+  // Binds a framebuffer of the depth texture alone (no colour), so that a pass can write depth
+  // from the colour drawn so far, sampled as a texture (texture_name()).
+  void bind_depth_only() const;
   // Clears the colour to the given premultiplied RGBA and the depth to 1.
   void clear(const Rgbaf& rgba) const;
   // Waits for drawing to finish and reads the target back, row 0 at the top.

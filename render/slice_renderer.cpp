@@ -31,7 +31,7 @@ namespace {
 // Texture units, as slice.frag binds them.
 enum Unit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
-  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit
+  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit
 };
 
 void set_linear_clamped(const GlApi& gl, GLuint texture) {
@@ -129,6 +129,9 @@ struct SliceRenderer::Impl {
   };
   std::optional<Occupancy> occupancy;
 
+  int draw_front_to_back(const FrameSettings& settings, unsigned program, SliceTriangles slices,
+                         const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip);
+
   // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
   // bricks' gradient ranges).
   const Occupancy* occupancy_for(FrameMode mode) {
@@ -162,11 +165,11 @@ struct SliceRenderer::Impl {
   std::shared_ptr<const RgbaImage> light_map_image;
   GlTexture light_map, white_map;
 
-  const GlProgram& program(const std::vector<std::string>& defines) {
-    std::string key;
+  const GlProgram& program(const std::vector<std::string>& defines, const std::string& fragment = "slice.frag.glsl") {
+    std::string key = fragment + ":";
     for (const auto& d : defines) key += d + ";";
     auto it = programs.find(key);
-    if (it == programs.end()) it = programs.emplace(key, build_program(*gl, "slice.vert.glsl", "slice.frag.glsl", defines)).first;
+    if (it == programs.end()) it = programs.emplace(key, build_program(*gl, "slice.vert.glsl", fragment, defines)).first;
     return it->second;
   }
 };
@@ -306,7 +309,88 @@ double pixel_size_mm(const CameraFrame& frame) {
   return 2.0 * frame.half_width / frame.width * (frame.projection == Projection::Perspective ? frame.far_mm : 1.0);
 }
 
+// The polygon covering every ray through the box, in the plane of the front-most slice: where
+// early ray termination's mask is drawn.
+std::vector<glm::dvec3> whole_box_cover(const glm::dvec3& extent, const CameraFrame& frame, const SliceStack& stack,
+                                        double margin_mm) {
+  if (stack.depths.empty()) return {};
+  const glm::dvec2 range = box_depth_range(extent, stack.axis);
+  return box_cell_cover_polygon({-0.5 * extent, 0.5 * extent}, frame, stack.axis, stack.depths.back(), range.x, range.y,
+                                margin_mm);
+}
+
 }  // namespace
+
+// Early ray termination: the slices front to back under the "under" operator
+// (C += (1 - A) C_i, A += (1 - A) alpha_i), each slice at its own depth with GL_GREATER (depth
+// cleared to 0; slice.vert gives nearer slices smaller depths), and after every chunk of slices
+// a mask pass into the depth buffer alone sets saturated pixels to depth 1, where no later slice
+// passes. `mask` is the polygon the mask is drawn over (empty: the whole viewport). Returns the
+// number of mask passes. `world_to_clip` is the eye's, for the mask polygon.
+int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, unsigned program, SliceTriangles slices,
+                                             const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip) {
+  Impl& m = *this;
+  const GlApi& gl = *m.gl;
+  // One vertex buffer: the slices in front-to-back order, then the mask's triangles.
+  std::vector<float> xyz;
+  xyz.reserve(slices.xyz.size() + 3 * 3 * std::max<std::size_t>(mask.size(), 3));
+  std::vector<int> first, count;
+  for (std::size_t i = slices.first.size(); i-- > 0;) {
+    first.push_back(static_cast<int>(xyz.size() / 3));
+    count.push_back(slices.count[i]);
+    xyz.insert(xyz.end(), slices.xyz.begin() + 3 * slices.first[i], slices.xyz.begin() + 3 * (slices.first[i] + slices.count[i]));
+  }
+  const int mask_first = static_cast<int>(xyz.size() / 3);
+  const bool clip_space_mask = mask.empty();  // a clip-space triangle over the viewport
+  if (clip_space_mask) {
+    for (float v : {-1.f, -1.f, 0.f, 3.f, -1.f, 0.f, -1.f, 3.f, 0.f}) xyz.push_back(v);
+  } else {
+    for (std::size_t i = 1; i + 1 < mask.size(); ++i)
+      for (const glm::dvec3* p : {&mask[0], &mask[i], &mask[i + 1]})
+        for (int c = 0; c < 3; ++c) xyz.push_back(static_cast<float>((*p)[c]));
+  }
+  const int mask_count = static_cast<int>(xyz.size() / 3) - mask_first;
+  gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(xyz.size() * sizeof(float)), xyz.data(), GL_STREAM_DRAW);
+
+  const GLuint mask_program = m.program({}, "saturated_mask.frag.glsl").id();
+  const glm::mat4 mask_to_clip = clip_space_mask ? glm::mat4(1.f) : world_to_clip;
+  gl.ProgramUniformMatrix4fv(mask_program, gl.GetUniformLocation(mask_program, "world_to_clip"), 1, GL_FALSE,
+                             glm::value_ptr(mask_to_clip));
+  gl.ProgramUniform1f(mask_program, gl.GetUniformLocation(mask_program, "saturated_opacity"),
+                      static_cast<float>(settings.early_termination.opacity));
+
+  m.target->bind();
+  gl.ClearDepth(0.0);
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+  gl.ClearDepth(1.0);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_TRUE);
+  int checks = 0;
+  const std::size_t n = first.size(), chunk = static_cast<std::size_t>(settings.early_termination.check_every_slices);
+  for (std::size_t i = 0; i < n; i += chunk) {
+    const std::size_t end = std::min(n, i + chunk);
+    m.target->bind();
+    gl.DepthFunc(GL_GREATER);
+    gl.Enable(GL_BLEND);
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.BlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    gl.UseProgram(program);
+    const int vertices = first[end - 1] + count[end - 1] - first[i];
+    if (vertices > 0) gl.DrawArrays(GL_TRIANGLES, first[i], vertices);
+    if (end == n) break;
+    // The mask: the colour so far is sampled, the depth alone is written.
+    m.target->bind_depth_only();
+    gl.Disable(GL_BLEND);
+    gl.DepthFunc(GL_ALWAYS);
+    gl.BindTextureUnit(kCompositedUnit, m.target->texture_name());
+    gl.UseProgram(mask_program);
+    gl.DrawArrays(GL_TRIANGLES, mask_first, mask_count);
+    gl.BindTextureUnit(kCompositedUnit, 0);
+    ++checks;
+  }
+  gl.DepthFunc(GL_LESS);
+  return checks;
+}
 
 FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   Impl& m = *impl_;
@@ -381,7 +465,11 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
-  if (skipped) defines.push_back("SLICE_DEPTH_ORDER");
+  const EarlyRayTermination& termination = settings.early_termination;
+  const bool front_to_back = !lit && classifies && termination.enabled;
+  if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_slices < 1))
+    throw std::invalid_argument("early ray termination needs an opacity in (0, 1] and checks every >= 1 slices");
+  if (skipped || front_to_back) defines.push_back("SLICE_DEPTH_ORDER");
   if (lit) {
     if (translucent) defines.push_back("TRANSLUCENT");
     if (half_angle->point_light) defines.push_back("POINT_LIGHT");
@@ -454,7 +542,12 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.BindVertexArray(m.vertex_array.id());
-  if (!lit) {
+  if (!lit && front_to_back) {
+    info.termination_checks = m.draw_front_to_back(
+        settings, program, skipped ? std::move(*skipped) : slice_triangle_ranges(stack),
+        eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(extent, frame, stack, pixel_size_mm(frame)),
+        glm::mat4(frame.projection_matrix() * frame.view()));
+  } else if (!lit) {
     const std::vector<float> triangles = skipped ? std::move(skipped->xyz) : slice_triangles(stack);
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
                        GL_STREAM_DRAW);

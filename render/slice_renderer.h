@@ -24,6 +24,8 @@ struct FrameInfo {
   // bricks the TF leaves visible for its mode (1 where that was not computed).
   bool skipped_empty_space = false;
   double visible_brick_fraction = 1.0;
+  // Early ray termination: how many times saturated pixels were masked (0 when it was off).
+  int termination_checks = 0;
 };
 
 class SliceRenderer {

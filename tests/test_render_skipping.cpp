@@ -324,6 +324,64 @@ TEST_F(SkippingRender, AutoSkipsSparseTfsOnlyAndNeverLitOrFromInside) {
   EXPECT_FALSE(renderer.draw(inside).skipped_empty_space);
 }
 
+// Early ray termination: front to back under the "under" operator, masked every few slices.
+struct EarlyScene {
+  // A dense blob: rays through the middle saturate.
+  ScalarField field = test::blob_field(64);
+  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(64), 0.05);
+  TfTable1D tf = test::ramp_tf(0.3, 0.6, 0.35, 256);
+};
+
+TEST_F(SkippingRender, FrontToBackWithoutSaturationEqualsBackToFront) {
+  // Opacity 1 is never reached by these slabs: nothing is masked, so only the order changes.
+  const EarlyScene b;
+  SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
+  for (bool skipping : {false, true}) {
+    FrameSettings s = view(FrameMode::Post, true, Projection::Perspective);
+    s.skipping = skipping ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
+    SliceRenderer renderer(context());
+    load_scene(renderer, scene, s);
+    const RgbaImage back_to_front = renderer.render(s);
+    s.early_termination = {.enabled = true, .opacity = 1.0, .check_every_slices = 4};
+    const FrameInfo info = renderer.draw(s);
+    EXPECT_GT(info.termination_checks, 5);
+    const ImageError e = compare_images(renderer.read(), back_to_front);
+    EXPECT_LT(e.max_abs, 2e-5) << "skipping " << skipping;
+  }
+}
+
+TEST_F(SkippingRender, SaturatedPixelsStopAndTheErrorStaysWithinTheThreshold) {
+  const EarlyScene b;
+  SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
+  FrameSettings s = view(FrameMode::Post, false, Projection::Orthographic, 2.0);
+  SliceRenderer renderer(context());
+  load_scene(renderer, scene, s);
+  const RgbaImage full = renderer.render(s);
+  float full_alpha = 0.f;
+  for (std::size_t i = 3; i < full.pixels.size(); i += 4) full_alpha = std::max(full_alpha, full.pixels[i]);
+  ASSERT_GT(full_alpha, 0.999f);  // the middle saturates
+  // Checked after every slice at opacity 0.5: a masked pixel takes no more slabs, so its
+  // opacity ends below 0.5 plus one slab's (a slab of half a voxel has opacity <= 0.2 here).
+  s.early_termination = {.enabled = true, .opacity = 0.5, .check_every_slices = 1};
+  const RgbaImage stopped = renderer.render(s);
+  float stopped_alpha = 0.f;
+  for (std::size_t i = 3; i < stopped.pixels.size(); i += 4) stopped_alpha = std::max(stopped_alpha, stopped.pixels[i]);
+  EXPECT_GT(stopped_alpha, 0.5f);
+  EXPECT_LT(stopped_alpha, 0.5f + 0.2f);
+  // The default: at opacity 0.99 every channel is within 0.01 of the full image.
+  for (bool skipping : {false, true}) {
+    s.skipping = skipping ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
+    s.early_termination = {.enabled = true};
+    const ImageError e = compare_images(renderer.render(s), full);
+    std::printf("  early termination at 0.99 (skipping %d): RMSE %.2g, max abs %.2g\n", skipping, e.rmse, e.max_abs);
+    EXPECT_LE(e.max_abs, 0.01 + 1e-5);
+    EXPECT_GT(e.max_abs, 0.0);  // something was left out
+  }
+  // Invalid settings are refused.
+  s.early_termination = {.enabled = true, .opacity = 0.0};
+  EXPECT_THROW(renderer.draw(s), std::invalid_argument);
+}
+
 TEST(EmptySpaceSkipping, NamesRoundTrip) {
   for (EmptySpaceSkipping k : {EmptySpaceSkipping::Auto, EmptySpaceSkipping::On, EmptySpaceSkipping::Off})
     EXPECT_EQ(parse_skipping(skipping_name(k)), k);

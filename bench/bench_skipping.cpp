@@ -1,0 +1,173 @@
+// Empty-space skipping: what a TF change costs (brick visibility + boxes), what a frame's
+// geometry costs, and frame time with skipping off and on, at 512 x 512 on the engine CT
+// (presets/engine_block.json, 1D) and on synthetic:phantom at 256^3 (presets/phantom_head.json,
+// its 2D TF), with and without early ray termination. Frames are medians of 5 (glFinish).
+//   build/bench/bench_skipping --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "classify/brick_occupancy.h"
+#include "classify/gradient.h"
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
+#include "classify/synthetic_volumes.h"
+#include "classify/volume_io.h"
+#include "render/brick_boxes.h"
+#include "render/gl_context.h"
+#include "render/slice_geometry.h"
+#include "render/slice_renderer.h"
+#include "widgets/preset_json.h"
+#include "widgets/rasterize.h"
+
+namespace tfwb {
+namespace {
+
+constexpr int kImageSize = 512;
+
+struct SkipScene {
+  std::string skip;  // why the scene is missing, if it is
+  std::optional<Volume> volume;
+  ScalarField field;
+  GradientVolume gradients;
+  std::optional<TfTable1D> tf_1d;
+  std::optional<TfTable2D> tf_2d;
+  std::optional<BrickRanges> bricks;
+
+  SceneData scene(const PreintegrationTexture* table = nullptr) const {
+    return {.volume = &field, .gradients = &gradients, .tf_1d = tf_1d ? &*tf_1d : nullptr,
+            .tf_2d = tf_2d ? &*tf_2d : nullptr, .preintegration = table};
+  }
+  FrameSettings settings(FrameMode mode, bool shading, double rate, EmptySpaceSkipping skipping) const {
+    FrameSettings s;
+    s.mode = mode;
+    s.shading = shading;
+    s.width = s.height = kImageSize;
+    s.slices_per_voxel = rate;
+    s.skipping = skipping;
+    return s;
+  }
+};
+
+SkipScene load_scene_from(const std::string& volume_spec, const char* preset_name, bool two_d) {
+  SkipScene s;
+  if (volume_spec.rfind("synthetic:", 0) != 0 && !std::filesystem::exists(volume_spec)) {
+    s.skip = volume_spec + " not found";
+    return s;
+  }
+  s.volume = load_volume(volume_spec);
+  const Preset preset = load_preset(std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / preset_name);
+  s.field = ScalarField::from_volume(*s.volume, preset.document.window ? *preset.document.window : s.volume->default_window());
+  const double l0 = s.field.min_spacing_mm();
+  const auto& r = preset.document.resolution;
+  if (two_d) s.tf_2d = rasterize_2d(preset.document, r.value_bins, r.gradient_bins, l0);
+  else s.tf_1d = rasterize_1d(preset.document, r.entries_1d, l0);
+  const GradientField g = GradientField::compute(*s.volume);
+  s.gradients = GradientVolume::from_field(g, g.percentile(kDefaultGradientPercentile));
+  s.bricks = brick_ranges(s.field.dims, s.field.s);
+  add_gradient_ranges(*s.bricks, s.gradients.texels);
+  return s;
+}
+
+SkipScene& engine() {
+  static SkipScene s =
+      load_scene_from((std::filesystem::path(TFWB_SHARED_DATA_DIR) / "engine" / "engine.nii.gz").string(), "engine_block.json", false);
+  return s;
+}
+SkipScene& phantom() {
+  static SkipScene s = load_scene_from("synthetic:phantom:256", "phantom_head.json", true);
+  return s;
+}
+SkipScene& scene_of(int index) { return index == 0 ? engine() : phantom(); }
+const char* scene_label(int index) { return index == 0 ? "engine" : "phantom256-2d"; }
+
+// A TF change: the bricks' visibility and the boxes made of them.
+void BM_VisibilityAfterTfChange(benchmark::State& state) {
+  SkipScene& s = scene_of(static_cast<int>(state.range(0)));
+  if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
+  std::size_t boxes = 0;
+  double fraction = 0.0;
+  for (auto _ : state) {
+    const auto visible = s.tf_2d ? visible_bricks(*s.bricks, *s.tf_2d) : visible_bricks(*s.bricks, *s.tf_1d);
+    const auto b = visible_boxes(*s.bricks, visible, s.field.spacing_mm);
+    boxes = b.size();
+    fraction = double(std::count(visible.begin(), visible.end(), 1)) / double(visible.size());
+    benchmark::DoNotOptimize(b.data());
+  }
+  state.SetLabel(scene_label(static_cast<int>(state.range(0))));
+  state.counters["bricks"] = double(s.bricks->brick_count());
+  state.counters["visible"] = fraction;
+  state.counters["boxes"] = double(boxes);
+}
+BENCHMARK(BM_VisibilityAfterTfChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// A frame's slice polygons: whole slices, and cut to the visible boxes (1 slice per voxel).
+void BM_FrameGeometry(benchmark::State& state) {
+  SkipScene& s = scene_of(static_cast<int>(state.range(0)));
+  if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
+  const bool boxed = state.range(1) != 0;
+  const FrameSettings settings = s.settings(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On);
+  const glm::dvec3 extent = s.field.extent_mm();
+  const CameraFrame frame = make_camera_frame(settings.camera, extent, s.field.spacing_mm, kImageSize, kImageSize);
+  const double spacing = slice_spacing_mm(settings, extent, s.field.spacing_mm);
+  const auto visible = s.tf_2d ? visible_bricks(*s.bricks, *s.tf_2d) : visible_bricks(*s.bricks, *s.tf_1d);
+  const auto boxes = visible_boxes(*s.bricks, visible, s.field.spacing_mm);
+  const double margin = 2.0 * frame.half_width / frame.width;
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const SliceStack stack = covering_slices(extent, frame, spacing, margin);
+    vertices = boxed ? box_slice_triangles(extent, frame, stack, boxes, margin).xyz.size() / 3 : slice_triangles(stack).size() / 3;
+    benchmark::DoNotOptimize(vertices);
+  }
+  state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + (boxed ? " boxes" : " whole"));
+  state.counters["vertices"] = double(vertices);
+}
+BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+// Frame time at 1 slice per voxel, post and preint, unshaded and shaded, skipping off and on,
+// early ray termination off and on. "CPU" is the whole process's CPU time (llvmpipe's threads
+// included): steadier than wall time on a loaded machine.
+void BM_Frame(benchmark::State& state) {
+  SkipScene& s = scene_of(static_cast<int>(state.range(0)));
+  if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
+  const auto mode = state.range(1) == 0 ? FrameMode::Post : FrameMode::Preint;
+  const bool shading = state.range(2) != 0;
+  const auto skipping = state.range(3) != 0 ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
+  FrameSettings settings = s.settings(mode, shading, 1.0, skipping);
+  settings.early_termination.enabled = state.range(4) != 0;
+  const double spacing = slice_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
+  std::optional<PreintegrationTexture> table;
+  if (mode == FrameMode::Preint)
+    table = s.tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*s.tf_2d, spacing, 32))
+                    : PreintegrationTexture::from_table(build_preintegration_table(*s.tf_1d, spacing));
+  const auto context = create_osmesa_context();
+  SliceRenderer renderer(*context);
+  load_scene(renderer, s.scene(table ? &*table : nullptr), settings);
+  FrameInfo info = renderer.draw(settings);  // compiles the shader variant
+  renderer.finish();
+  for (auto _ : state) {
+    info = renderer.draw(settings);
+    renderer.finish();
+  }
+  state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + " " + mode_name(mode) +
+                 (shading ? " shaded" : "") + (info.skipped_empty_space ? " skipping" : " whole") +
+                 (info.termination_checks > 0 ? " early-termination" : ""));
+  state.counters["slices"] = info.slice_count;
+  state.counters["visible"] = info.visible_brick_fraction;
+}
+BENCHMARK(BM_Frame)
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}})
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tfwb
+
+BENCHMARK_MAIN();

@@ -1,0 +1,68 @@
+// tfwb render's speed options: --skipping and --early-termination change how a frame is drawn,
+// say so in the report, and leave the image as their contracts say.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "render/image_io.h"
+#include "support/test_support.h"
+
+namespace tfwb {
+namespace {
+
+// synthetic:phantom with the phantom's 2D preset: most bricks hold no feature.
+std::string phantom_render(const std::string& args) {
+  const std::string preset = (std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / "phantom_head.json").string();
+  return test::tfwb_exe() + " render synthetic:phantom:64 --preset " + preset + " --size 64x56 " + args + " 2>&1";
+}
+
+TEST(RenderSpeedCli, SkippingIsReportedAndLeavesTheImageAlone) {
+  const test::TempDir dir;
+  const auto off = test::run_command(phantom_render("--skipping off -o " + (dir / "off.png").string() + " --float " +
+                                                    (dir / "off.pfm").string()));
+  ASSERT_EQ(off.exit_code, 0) << off.output;
+  EXPECT_EQ(off.output.find("empty space skipped"), std::string::npos) << off.output;
+  const auto on = test::run_command(phantom_render("--skipping on -o " + (dir / "on.png").string() + " --float " +
+                                                   (dir / "on.pfm").string()));
+  ASSERT_EQ(on.exit_code, 0) << on.output;
+  EXPECT_NE(on.output.find("empty space skipped"), std::string::npos) << on.output;
+  const auto visible = test::number_after(on.output, "visible bricks");
+  ASSERT_TRUE(visible) << on.output;
+  EXPECT_GT(*visible, 0.0);
+  EXPECT_LT(*visible, 90.0);
+  const RgbaImage a = read_pfm(dir / "off.pfm"), b = read_pfm(dir / "on.pfm");
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  double peak = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    peak = std::max(peak, double(a.pixels[i]));
+    difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
+  }
+  EXPECT_GT(peak, 0.1);
+  EXPECT_LT(difference, 2e-5);
+}
+
+TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
+  const test::TempDir dir;
+  const auto plain = test::run_command(phantom_render("-o " + (dir / "a.png").string() + " --float " + (dir / "a.pfm").string()));
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const auto early = test::run_command(phantom_render("--early-termination -o " + (dir / "b.png").string() + " --float " +
+                                                      (dir / "b.pfm").string()));
+  ASSERT_EQ(early.exit_code, 0) << early.output;
+  EXPECT_NE(early.output.find("early ray termination"), std::string::npos) << early.output;
+  const RgbaImage a = read_pfm(dir / "a.pfm"), b = read_pfm(dir / "b.pfm");
+  double difference = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
+  EXPECT_LE(difference, 0.01 + 1e-5);
+}
+
+TEST(RenderSpeedCli, ABadSkippingValueIsRefused) {
+  const test::TempDir dir;
+  const auto r = test::run_command(phantom_render("--skipping sometimes -o " + (dir / "a.png").string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--skipping"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
+}
+
+}  // namespace
+}  // namespace tfwb
