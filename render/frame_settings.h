@@ -62,6 +62,27 @@ struct LightingSettings {
   bool enabled() const { return model != LightingModel::None; }
 };
 
+// Empty-space skipping (docs/speed.md): slices drawn only over the bricks of the volume where the
+// TF's opacity can be non-zero. The image is the same either way (to float rounding).
+enum class EmptySpaceSkipping {
+  Auto,  // on when at most 90 % of the bricks are visible (else the bricks cost more than they save)
+  On,
+  Off,
+};
+const char* skipping_name(EmptySpaceSkipping skipping);
+std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name);
+
+// Early ray termination for slicing (docs/speed.md): slices drawn front to back, and after
+// every check_every_slices slices the pixels whose opacity reached `opacity` are masked in the
+// depth buffer, so later slices' fragments there are not shaded. What it leaves out is at most
+// 1 - opacity per channel of a pixel (premultiplied colours behind it are at most 1). Used by
+// unlit post, preint and preclass frames; others ignore it.
+struct EarlyRayTermination {
+  bool enabled = false;
+  double opacity = 0.99;
+  int check_every_slices = 16;
+};
+
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
@@ -76,6 +97,10 @@ struct FrameSettings {
   glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
   BlinnPhong lighting;
   LightingSettings light;
+  // Used by unlit post, preint and preclass frames with the eye outside the box; other frames
+  // draw whole slices whatever it says.
+  EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;
+  EarlyRayTermination early_termination;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.
