@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "classify/preintegration_table.h"
 
@@ -19,6 +20,16 @@ struct EntrySelection {
   bool segment(std::size_t lo, std::size_t hi) const { return lo <= bin_hi && hi - 1 >= bin_lo && bin_lo <= bin_hi; }
   bool node(std::size_t i) const { return node_lo <= i && i <= node_hi; }
 };
+
+// The first and last node (of the first min(size) nodes) at which two TFs differ in a
+// pre-integrated channel (colour, alpha, indirect; not shading); nullopt when they do not.
+struct NodeRange {
+  std::size_t first = 0, last = 0;
+};
+std::optional<NodeRange> changed_nodes(const TfTable1D& before, const TfTable1D& after);
+
+// Throws tfwb::Error for a TF pre-integration cannot take (see build_preintegration_table).
+void check_tf(const TfTable1D& tf);
 
 // 1 - exp(-depth), skipping the call for the common transparent channel.
 inline double opacity_from_depth(double depth) { return depth > 0.0 ? -std::expm1(-depth) : 0.0; }
@@ -42,6 +53,9 @@ inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i
   store(table, i_front, i_back, v.color.data(), v.alpha, v.indirect.data());
 }
 void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
+// The selected entries by the table's method (diagonal included): what a build and an update run.
+// `tf` must be valid and of the table's size and l0.
+void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 
 void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 void fill_approximate(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);

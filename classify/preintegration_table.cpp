@@ -27,38 +27,10 @@ void check_unit(double v, std::size_t entry, const char* channel) {
                 std::string(channel) + " is " + number(v) + "; it must lie in [0, 1]");
 }
 
-void check_tf(const TfTable1D& tf) {
-  if (tf.size() < 2)
-    throw Error("transfer function", "", "has " + std::to_string(tf.size()) +
-                                              " entries; pre-integration needs at least 2");
-  if (tf.size() > kMaxTableSize)
-    throw Error("transfer function", "", "has " + std::to_string(tf.size()) + " entries; pre-integration tables are limited to " +
-                                              std::to_string(kMaxTableSize) + " (the table has N^2 entries)");
-  if (!(std::isfinite(tf.l0) && tf.l0 > 0.0))
-    throw Error("transfer function", "l0", "reference length is " + number(tf.l0) + "; it must be positive and finite");
-  for (std::size_t i = 0; i < tf.size(); ++i) {
-    const TfSample& e = tf.entries[i];
-    check_unit(e.alpha, i, "alpha");
-    for (int c = 0; c < 3; ++c) {
-      check_unit(e.color[c], i, "colour");
-      check_unit(e.indirect[c], i, "indirect attenuation");
-    }
-  }
-}
-
 void check_length(double length, double l0) {
   if (!(std::isfinite(length) && length >= 0.0 && length <= kMaxLengthOverL0 * l0))
     throw Error("pre-integration", "slab length",
                 "is " + number(length) + "; it must be finite, >= 0 and at most 1e6 times l0 (" + number(l0) + ")");
-}
-
-void fill(PreintegrationTable& table, const TfTable1D& tf, const preint::EntrySelection& sel) {
-  preint::fill_diagonal(table, tf, sel);
-  switch (table.method) {
-    case PreintegrationMethod::Exact: preint::fill_exact(table, tf, sel); break;
-    case PreintegrationMethod::Approximate: preint::fill_approximate(table, tf, sel); break;
-    case PreintegrationMethod::Reference: preint::fill_reference(table, tf, sel); break;
-  }
 }
 
 }  // namespace
@@ -84,7 +56,7 @@ std::vector<float> PreintegrationTable::indirect_rgba() const {
 }
 
 PreintegrationTable build_preintegration_table(const TfTable1D& tf, double length, PreintegrationMethod method) {
-  check_tf(tf);
+  preint::check_tf(tf);
   check_length(length, tf.l0);
   PreintegrationTable table;
   table.size = tf.size();
@@ -93,12 +65,12 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
   table.method = method;
   table.rgba.assign(4 * table.size * table.size, 0.0f);
   table.indirect.assign(3 * table.size * table.size, 0.0f);
-  fill(table, tf, preint::EntrySelection::all(table.size));
+  preint::fill(table, tf, preint::EntrySelection::all(table.size));
   return table;
 }
 
 void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf, double s_lo, double s_hi) {
-  check_tf(tf);
+  preint::check_tf(tf);
   if (tf.size() != table.size || tf.l0 != table.l0 || table.rgba.size() != 4 * table.size * table.size ||
       table.indirect.size() != 3 * table.size * table.size)
     throw Error("pre-integration", "update",
@@ -117,29 +89,21 @@ void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf
   sel.node_hi = std::min(n - 1, floor_index(u_hi + 1e-9));
   sel.bin_lo = ceil_index(u_lo - 1.0 - 1e-9);
   sel.bin_hi = std::min(n - 2, floor_index(u_hi + 1e-9));
-  fill(table, tf, sel);
+  preint::fill(table, tf, sel);
 }
 
 std::optional<ScalarInterval> changed_value_range(const TfTable1D& before, const TfTable1D& after) {
   if (before.size() != after.size() || before.size() < 2 || before.l0 != after.l0) return ScalarInterval{0.0, 1.0};
-  const auto same = [](const TfSample& a, const TfSample& b) {
-    return a.color == b.color && a.alpha == b.alpha && a.indirect == b.indirect;
-  };
-  std::size_t first = before.size(), last = 0;
-  for (std::size_t i = 0; i < before.size(); ++i) {
-    if (same(before.entries[i], after.entries[i])) continue;
-    first = std::min(first, i);
-    last = i;
-  }
-  if (first == before.size()) return std::nullopt;
+  const auto nodes = preint::changed_nodes(before, after);
+  if (!nodes) return std::nullopt;
   const double scale = static_cast<double>(before.size() - 1);
-  return ScalarInterval{static_cast<double>(first == 0 ? 0 : first - 1) / scale,
-                    static_cast<double>(std::min(before.size() - 1, last + 1)) / scale};
+  return ScalarInterval{static_cast<double>(nodes->first == 0 ? 0 : nodes->first - 1) / scale,
+                        static_cast<double>(std::min(before.size() - 1, nodes->last + 1)) / scale};
 }
 
 PreintegratedSample preintegrate_segment_reference(const TfTable1D& tf, double s_front, double s_back,
                                                    double length) {
-  check_tf(tf);
+  preint::check_tf(tf);
   check_length(length, tf.l0);
   const double scale = static_cast<double>(tf.size() - 1);
   const auto u = [&](double s) { return (std::isnan(s) ? 0.0 : std::clamp(s, 0.0, 1.0)) * scale; };
@@ -147,6 +111,25 @@ PreintegratedSample preintegrate_segment_reference(const TfTable1D& tf, double s
 }
 
 namespace preint {
+
+void check_tf(const TfTable1D& tf) {
+  if (tf.size() < 2)
+    throw Error("transfer function", "", "has " + std::to_string(tf.size()) +
+                                              " entries; pre-integration needs at least 2");
+  if (tf.size() > kMaxTableSize)
+    throw Error("transfer function", "", "has " + std::to_string(tf.size()) + " entries; pre-integration tables are limited to " +
+                                              std::to_string(kMaxTableSize) + " (the table has N^2 entries)");
+  if (!(std::isfinite(tf.l0) && tf.l0 > 0.0))
+    throw Error("transfer function", "l0", "reference length is " + number(tf.l0) + "; it must be positive and finite");
+  for (std::size_t i = 0; i < tf.size(); ++i) {
+    const TfSample& e = tf.entries[i];
+    check_unit(e.alpha, i, "alpha");
+    for (int c = 0; c < 3; ++c) {
+      check_unit(e.color[c], i, "colour");
+      check_unit(e.indirect[c], i, "indirect attenuation");
+    }
+  }
+}
 
 PreintegratedSample single_value(const TfSample& sample, double l0, double length) {
   PreintegratedSample v;
@@ -158,9 +141,33 @@ PreintegratedSample single_value(const TfSample& sample, double l0, double lengt
   return v;
 }
 
+std::optional<NodeRange> changed_nodes(const TfTable1D& before, const TfTable1D& after) {
+  const auto same = [](const TfSample& a, const TfSample& b) {
+    return a.color == b.color && a.alpha == b.alpha && a.indirect == b.indirect;
+  };
+  const std::size_t n = std::min(before.size(), after.size());
+  std::size_t first = n, last = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (same(before.entries[i], after.entries[i])) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  if (first == n) return std::nullopt;
+  return NodeRange{first, last};
+}
+
 void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel) {
   for (std::size_t i = sel.node_lo; i <= sel.node_hi && i < table.size; ++i)
     store(table, i, i, single_value(tf.entries[i], tf.l0, table.length));
+}
+
+void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel) {
+  fill_diagonal(table, tf, sel);
+  switch (table.method) {
+    case PreintegrationMethod::Exact: fill_exact(table, tf, sel); break;
+    case PreintegrationMethod::Approximate: fill_approximate(table, tf, sel); break;
+    case PreintegrationMethod::Reference: fill_reference(table, tf, sel); break;
+  }
 }
 
 }  // namespace preint

@@ -1,0 +1,95 @@
+#include "classify/preintegration_update.h"
+
+#include <algorithm>
+#include <string>
+
+#include "classify/error.h"
+#include "classify/preintegration_methods.h"
+
+namespace tfwb {
+
+PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after) {
+  preint::check_tf(after);
+  const std::size_t n = after.size();
+  if (before.size() != n || before.l0 != after.l0 || table.size != n || table.l0 != after.l0 ||
+      table.rgba.size() != 4 * n * n || table.indirect.size() != 3 * n * n) {
+    table = build_preintegration_table(after, table.length, table.method);
+    return {.rebuilt = true, .tables_updated = 1};
+  }
+  const std::optional<preint::NodeRange> nodes = preint::changed_nodes(before, after);
+  if (!nodes) return {};
+  // Bins first-1 .. last changed (the TF is linear between nodes), and the changed nodes' own
+  // single-value entries (see the header).
+  preint::EntrySelection sel;
+  sel.node_lo = nodes->first;
+  sel.node_hi = nodes->last;
+  sel.bin_lo = nodes->first == 0 ? 0 : nodes->first - 1;
+  sel.bin_hi = std::min(nodes->last, n - 2);
+  preint::fill(table, after, sel);
+  return {.rebuilt = false, .tables_updated = 1};
+}
+
+PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const TfTable2D& before, const TfTable2D& after) {
+  const std::size_t g = table.gradient_bins();
+  if (g < 2)
+    throw Error("pre-integration", "update",
+                "the 2D TF's table has " + std::to_string(g) + " gradient nodes; build it with build_preintegration_table_2d first");
+  const PreintegrationTable& front = table.slices.front();
+  if (before.value_bins != after.value_bins || before.gradient_bins != after.gradient_bins ||
+      before.entries.size() != after.entries.size() || before.l0 != after.l0 || table.size != after.value_bins ||
+      front.l0 != after.l0) {
+    table = build_preintegration_table_2d(after, front.length, g, front.method);
+    return {.rebuilt = true, .tables_updated = g};
+  }
+  PreintegrationUpdate update;
+  for (std::size_t j = 0; j < g; ++j) {
+    const double g_j = static_cast<double>(j) / static_cast<double>(g - 1);
+    if (update_preintegration(table.slices[j], gradient_slice(before, g_j), gradient_slice(after, g_j)).tables_updated > 0)
+      ++update.tables_updated;
+  }
+  return update;
+}
+
+const PreintegrationTable& PreintegrationCache::table(const TfTable1D& tf, double length, PreintegrationMethod method) {
+  try {
+    if (!tf_1d_ || length != length_ || method != method_) {
+      tf_2d_.reset();
+      table_2d_ = {};
+      table_1d_ = build_preintegration_table(tf, length, method);
+      last_ = {.rebuilt = true, .tables_updated = 1};
+    } else {
+      last_ = update_preintegration(table_1d_, *tf_1d_, tf);
+    }
+  } catch (...) {
+    tf_1d_.reset();  // the table may not match any TF now: the next call rebuilds
+    throw;
+  }
+  // Unchanged pre-integrated channels: the TF held stands for this one (no copy needed).
+  if (last_.rebuilt || last_.tables_updated > 0) tf_1d_ = tf;
+  length_ = length;
+  method_ = method;
+  return table_1d_;
+}
+
+const PreintegrationTable3D& PreintegrationCache::table(const TfTable2D& tf, double length, std::size_t gradient_bins,
+                                                        PreintegrationMethod method) {
+  try {
+    if (!tf_2d_ || length != length_ || method != method_ || gradient_bins != table_2d_.gradient_bins()) {
+      tf_1d_.reset();
+      table_1d_ = {};
+      table_2d_ = build_preintegration_table_2d(tf, length, gradient_bins, method);
+      last_ = {.rebuilt = true, .tables_updated = gradient_bins};
+    } else {
+      last_ = update_preintegration(table_2d_, *tf_2d_, tf);
+    }
+  } catch (...) {
+    tf_2d_.reset();
+    throw;
+  }
+  if (last_.rebuilt || last_.tables_updated > 0) tf_2d_ = tf;
+  length_ = length;
+  method_ = method;
+  return table_2d_;
+}
+
+}  // namespace tfwb

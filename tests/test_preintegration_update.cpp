@@ -1,0 +1,258 @@
+// Incremental pre-integration (classify/preintegration_update.h): after a TF edit the table
+// equals a full build bit for bit, only the entries the edit can change are recomputed, and
+// a change of size, l0, slab length, method or gradient nodes rebuilds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+
+#include "classify/error.h"
+#include "classify/preintegration_update.h"
+#include "test_preintegration_support.h"
+
+namespace tfwb {
+namespace {
+
+constexpr double kLength = 1.5;  // slab length in units of l0
+
+using NodeSpan = std::pair<std::size_t, std::size_t>;  // first and last edited node
+
+// `tf` with nodes from..to replaced by random values.
+TfTable1D edited(TfTable1D tf, std::size_t from, std::size_t to, unsigned seed) {
+  const TfTable1D noise = test::random_tf(tf.size(), seed);
+  for (std::size_t i = from; i <= to; ++i) tf.entries[i] = noise.entries[i];
+  return tf;
+}
+
+void expect_bitwise_equal(const PreintegrationTable& a, const PreintegrationTable& b, const std::string& what) {
+  ASSERT_EQ(a.size, b.size) << what;
+  EXPECT_EQ(a.rgba, b.rgba) << what;
+  EXPECT_EQ(a.indirect, b.indirect) << what;
+}
+
+// Can entry (f, b) change when nodes first..last change? (The rule of preintegration_update.h.)
+bool can_change(std::size_t f, std::size_t b, std::size_t first, std::size_t last) {
+  if (f == b) return first <= f && f <= last;
+  return std::min(f, b) <= last && std::max(f, b) >= first;
+}
+
+// Random local edits, one after another through the cache, against a full build each time.
+TEST(PreintegrationUpdate, RandomLocalEditsEqualAFullRebuild) {
+  for (const PreintegrationMethod method : {PreintegrationMethod::Exact, PreintegrationMethod::Reference}) {
+    const std::size_t n = method == PreintegrationMethod::Reference ? 12 : 64;  // the reference is O(N^3)
+    const int edits = method == PreintegrationMethod::Reference ? 6 : 40;
+    std::mt19937 rng(3);
+    TfTable1D tf = test::plateau_tf(n);
+    PreintegrationCache cache;
+    cache.table(tf, kLength, method);
+    for (int e = 0; e < edits; ++e) {
+      std::uniform_int_distribution<std::size_t> node(0, n - 1), width(0, n / 6);
+      const std::size_t from = node(rng), to = std::min(n - 1, from + width(rng));
+      tf = edited(tf, from, to, 100 + static_cast<unsigned>(e));
+      const PreintegrationTable& t = cache.table(tf, kLength, method);
+      EXPECT_FALSE(cache.last_update().rebuilt);
+      EXPECT_EQ(cache.last_update().tables_updated, 1u);
+      expect_bitwise_equal(t, build_preintegration_table(tf, kLength, method),
+                           "edit " + std::to_string(e) + ": nodes " + std::to_string(from) + ".." + std::to_string(to));
+    }
+  }
+}
+
+// Edits at s = 0 and s = 1, over the whole range, of two neighbours, and a hard TF.
+TEST(PreintegrationUpdate, EditsAtTheEndsAndOverTheWholeRangeEqualAFullRebuild) {
+  constexpr std::size_t n = 40;
+  for (const TfTable1D& before : {test::plateau_tf(n), test::comb_tf(n), test::spike_tf(n)}) {
+    const NodeSpan spans[] = {{0, 0}, {n - 1, n - 1}, {0, n - 1}, {0, 1}, {n - 2, n - 1}, {17, 18}};
+    for (const auto& [from, to] : spans) {
+      const TfTable1D after = edited(before, from, to, 7 + static_cast<unsigned>(from + to));
+      PreintegrationTable t = build_preintegration_table(before, kLength);
+      const PreintegrationUpdate u = update_preintegration(t, before, after);
+      EXPECT_FALSE(u.rebuilt);
+      expect_bitwise_equal(t, build_preintegration_table(after, kLength), std::to_string(from) + ".." + std::to_string(to));
+    }
+  }
+}
+
+TEST(PreintegrationUpdate, NoOpAndShadingOnlyEditsRecomputeNothing) {
+  const TfTable1D tf = test::random_tf(30);
+  PreintegrationCache cache;
+  const PreintegrationTable before = cache.table(tf, kLength);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+  cache.table(tf, kLength);
+  EXPECT_FALSE(cache.last_update().rebuilt);
+  EXPECT_EQ(cache.last_update().tables_updated, 0u);
+  // The shading weight is not pre-integrated.
+  TfTable1D shaded = tf;
+  shaded.entries[12].shading = 0.25f;
+  const PreintegrationTable& t = cache.table(shaded, kLength);
+  EXPECT_EQ(cache.last_update().tables_updated, 0u);
+  expect_bitwise_equal(t, before, "shading only");
+  expect_bitwise_equal(t, build_preintegration_table(shaded, kLength), "shading only, fresh");
+}
+
+// Entries the edit cannot change are not even recomputed: they keep a NaN planted before.
+TEST(PreintegrationUpdate, OnlyTheEntriesAnEditCanChangeAreRecomputed) {
+  constexpr std::size_t n = 32;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const PreintegrationMethod method : {PreintegrationMethod::Exact, PreintegrationMethod::Approximate}) {
+    const NodeSpan spans[] = {{0, 0}, {n - 1, n - 1}, {10, 10}, {5, 12}};
+    for (const auto& [first, last] : spans) {
+      const TfTable1D before = test::ramp_tf(n), after = edited(before, first, last, 21);
+      PreintegrationTable t = build_preintegration_table(before, kLength, method);
+      for (std::size_t b = 0; b < n; ++b)
+        for (std::size_t f = 0; f < n; ++f)
+          if (!can_change(f, b, first, last)) t.rgba[4 * t.index(f, b)] = nan;
+      update_preintegration(t, before, after);
+      const PreintegrationTable fresh = build_preintegration_table(after, kLength, method);
+      std::size_t kept = 0;
+      for (std::size_t b = 0; b < n; ++b) {
+        for (std::size_t f = 0; f < n; ++f) {
+          const float v = t.rgba[4 * t.index(f, b)];
+          if (!can_change(f, b, first, last)) {
+            ASSERT_TRUE(std::isnan(v)) << "entry (" << f << ", " << b << ") was recomputed; edit " << first << ".." << last;
+            ++kept;
+          } else {
+            ASSERT_NEAR(v, fresh.rgba[4 * fresh.index(f, b)], method == PreintegrationMethod::Exact ? 0.0 : 1e-7)
+                << "entry (" << f << ", " << b << ")";
+          }
+        }
+      }
+      EXPECT_GT(kept, n) << "edit " << first << ".." << last;  // a local edit leaves most of the table alone
+    }
+  }
+}
+
+TEST(PreintegrationUpdate, OtherSizeL0LengthOrMethodRebuilds) {
+  const TfTable1D tf = test::random_tf(24);
+  PreintegrationCache cache;
+  cache.table(tf, kLength);
+  const auto expect_rebuilt = [&](const TfTable1D& next, double length, PreintegrationMethod method, const char* what) {
+    const PreintegrationTable& t = cache.table(next, length, method);
+    EXPECT_TRUE(cache.last_update().rebuilt) << what;
+    expect_bitwise_equal(t, build_preintegration_table(next, length, method), what);
+  };
+  expect_rebuilt(test::random_tf(31), kLength, PreintegrationMethod::Exact, "size");
+  TfTable1D other_l0 = test::random_tf(31);
+  other_l0.l0 = 0.5;
+  expect_rebuilt(other_l0, kLength, PreintegrationMethod::Exact, "l0");
+  expect_rebuilt(other_l0, 2.0 * kLength, PreintegrationMethod::Exact, "length");
+  expect_rebuilt(other_l0, 2.0 * kLength, PreintegrationMethod::Approximate, "method");
+  // The free function rebuilds on a size change too.
+  PreintegrationTable t = build_preintegration_table(tf, kLength);
+  EXPECT_TRUE(update_preintegration(t, tf, test::ramp_tf(9)).rebuilt);
+  expect_bitwise_equal(t, build_preintegration_table(test::ramp_tf(9), kLength), "free function, size");
+}
+
+TEST(PreintegrationUpdate, MalformedTfIsAnErrorAndTheNextCallRebuilds) {
+  const TfTable1D tf = test::random_tf(20);
+  PreintegrationCache cache;
+  cache.table(tf, kLength);
+  TfTable1D bad = tf;
+  bad.entries[4].alpha = 1.5f;
+  EXPECT_THROW(cache.table(bad, kLength), Error);
+  PreintegrationTable t = build_preintegration_table(tf, kLength);
+  EXPECT_THROW(update_preintegration(t, tf, bad), Error);
+  expect_bitwise_equal(t, build_preintegration_table(tf, kLength), "left as it was");
+  const TfTable1D next = edited(tf, 3, 5, 9);
+  cache.table(next, kLength);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+}
+
+// --- 2D TFs: one table per gradient node ---
+
+TfTable2D random_tf_2d(std::size_t value_bins, std::size_t gradient_bins, unsigned seed) {
+  TfTable2D tf;
+  tf.value_bins = value_bins;
+  tf.gradient_bins = gradient_bins;
+  tf.entries = test::random_tf(value_bins * gradient_bins, seed).entries;
+  return tf;
+}
+
+// Rows j0..j1, nodes i0..i1 replaced by random values.
+TfTable2D edited_2d(TfTable2D tf, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, unsigned seed) {
+  const TfTable2D noise = random_tf_2d(tf.value_bins, tf.gradient_bins, seed);
+  for (std::size_t j = j0; j <= j1; ++j)
+    for (std::size_t i = i0; i <= i1; ++i) tf.at(i, j) = noise.at(i, j);
+  return tf;
+}
+
+void expect_bitwise_equal(const PreintegrationTable3D& a, const PreintegrationTable3D& b, const std::string& what) {
+  ASSERT_EQ(a.gradient_bins(), b.gradient_bins()) << what;
+  for (std::size_t j = 0; j < a.gradient_bins(); ++j) expect_bitwise_equal(a.slices[j], b.slices[j], what + ", node " + std::to_string(j));
+}
+
+TEST(PreintegrationUpdate2D, RandomLocalEditsEqualAFullRebuild) {
+  constexpr std::size_t ns = 24, ng = 6;
+  std::mt19937 rng(5);
+  // G = the TF's rows (what the renderer uses), fewer and more nodes (slices blend rows).
+  for (const std::size_t g : {ng, std::size_t{4}, std::size_t{11}}) {
+    TfTable2D tf = random_tf_2d(ns, ng, 1);
+    PreintegrationCache cache;
+    cache.table(tf, kLength, g);
+    for (int e = 0; e < 12; ++e) {
+      std::uniform_int_distribution<std::size_t> node(0, ns - 1), row(0, ng - 1);
+      const std::size_t i0 = node(rng), i1 = std::min(ns - 1, i0 + 4), j0 = row(rng), j1 = std::min(ng - 1, j0 + e % 3);
+      tf = edited_2d(tf, i0, i1, j0, j1, 50 + static_cast<unsigned>(e));
+      const PreintegrationTable3D& t = cache.table(tf, kLength, g);
+      const std::string what = "G " + std::to_string(g) + ", edit " + std::to_string(e);
+      EXPECT_FALSE(cache.last_update().rebuilt) << what;
+      if (g == ng) {
+        EXPECT_EQ(cache.last_update().tables_updated, j1 - j0 + 1) << what;  // the edited rows only
+      }
+      expect_bitwise_equal(t, build_preintegration_table_2d(tf, kLength, g), what);
+    }
+  }
+}
+
+TEST(PreintegrationUpdate2D, UnchangedNodesAndEntriesAreNotRecomputed) {
+  constexpr std::size_t ns = 20, ng = 5, first = 8, last = 10, row = 3;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const TfTable2D before = random_tf_2d(ns, ng, 2), after = edited_2d(before, first, last, row, row, 3);
+  PreintegrationTable3D t = build_preintegration_table_2d(before, kLength, ng);
+  for (std::size_t j = 0; j < ng; ++j)
+    for (std::size_t b = 0; b < ns; ++b)
+      for (std::size_t f = 0; f < ns; ++f)
+        if (j != row || !can_change(f, b, first, last)) t.slices[j].rgba[4 * t.slices[j].index(f, b)] = nan;
+  const PreintegrationUpdate u = update_preintegration(t, before, after);
+  EXPECT_FALSE(u.rebuilt);
+  EXPECT_EQ(u.tables_updated, 1u);
+  const PreintegrationTable3D fresh = build_preintegration_table_2d(after, kLength, ng);
+  for (std::size_t j = 0; j < ng; ++j)
+    for (std::size_t b = 0; b < ns; ++b)
+      for (std::size_t f = 0; f < ns; ++f) {
+        const float v = t.slices[j].rgba[4 * t.slices[j].index(f, b)];
+        if (j != row || !can_change(f, b, first, last)) {
+          ASSERT_TRUE(std::isnan(v)) << "node " << j << " entry (" << f << ", " << b << ") was recomputed";
+        } else {
+          ASSERT_EQ(v, fresh.slices[j].rgba[4 * fresh.slices[j].index(f, b)]) << "node " << j << " entry (" << f << ", " << b << ")";
+        }
+      }
+}
+
+TEST(PreintegrationUpdate2D, OtherSizeL0LengthOrGradientNodesRebuild) {
+  PreintegrationCache cache;
+  cache.table(random_tf_2d(16, 4, 1), kLength, 4);
+  const auto expect_rebuilt = [&](const TfTable2D& tf, double length, std::size_t g, const char* what) {
+    const PreintegrationTable3D& t = cache.table(tf, length, g);
+    EXPECT_TRUE(cache.last_update().rebuilt) << what;
+    expect_bitwise_equal(t, build_preintegration_table_2d(tf, length, g), what);
+  };
+  expect_rebuilt(random_tf_2d(18, 4, 2), kLength, 4, "value bins");
+  expect_rebuilt(random_tf_2d(18, 5, 2), kLength, 5, "gradient bins");
+  TfTable2D other_l0 = random_tf_2d(18, 5, 2);
+  other_l0.l0 = 2.0;
+  expect_rebuilt(other_l0, kLength, 5, "l0");
+  expect_rebuilt(other_l0, 0.5 * kLength, 5, "length");
+  expect_rebuilt(other_l0, 0.5 * kLength, 3, "gradient nodes");
+  // From a 1D table to a 2D one and back.
+  cache.table(test::random_tf(16), kLength);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+  cache.table(other_l0, 0.5 * kLength, 3);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+}
+
+}  // namespace
+}  // namespace tfwb
