@@ -80,4 +80,14 @@ inline GlVertexArray make_vertex_array(const GlApi& gl) {
   return {&gl, id};
 }
 
+// Linear filtering, clamped to the edge texels: how every volume and table texture is sampled
+// (texel centres are the samples, DESIGN.md's clamp at the outermost voxel centres).
+inline void set_linear_clamped(const GlApi& gl, GLuint texture) {
+  gl.TextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+}
+
 }  // namespace tfwb

@@ -21,6 +21,7 @@
 #include "render/render_target.h"
 #include "render/shader_program.h"
 #include "render/slice_geometry.h"
+#include "render/table_texture.h"
 
 namespace tfwb {
 namespace {
@@ -30,14 +31,6 @@ enum Unit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit
 };
-
-void set_linear_clamped(const GlApi& gl, GLuint texture) {
-  gl.TextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.TextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl.TextureParameteri(texture, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-}
 
 GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, const float* data) {
   GLint max_size = 0;
@@ -56,39 +49,29 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
   return t;
 }
 
+// The TF as two RGBA tables (colour and alpha; indirect and shading weight), 1D or 2D.
 struct TfTextures {
-  GlTexture color, extra;
+  TableTexture color, extra;
   bool two_d = false;
   double l0 = 1.0;
   glm::vec2 size{0.f};
 };
 
 template <class Table>
-TfTextures make_tf_textures(const GlApi& gl, const Table& tf, bool two_d, std::size_t ns, std::size_t ng) {
+TableUpload upload_tf_textures(const GlApi& gl, TfTextures& t, const Table& tf, bool two_d, std::size_t ns, std::size_t ng) {
   std::vector<float> color(tf.entries.size() * 4), extra(tf.entries.size() * 4);
   for (std::size_t i = 0; i < tf.entries.size(); ++i) {
     const TfSample& e = tf.entries[i];
     color[4 * i + 0] = e.color[0], color[4 * i + 1] = e.color[1], color[4 * i + 2] = e.color[2], color[4 * i + 3] = e.alpha;
     extra[4 * i + 0] = e.indirect[0], extra[4 * i + 1] = e.indirect[1], extra[4 * i + 2] = e.indirect[2], extra[4 * i + 3] = e.shading;
   }
-  TfTextures t;
   t.two_d = two_d;
   t.l0 = tf.l0;
   t.size = {static_cast<float>(ns), static_cast<float>(ng)};
-  for (auto [texture, data] : {std::pair{&t.color, &color}, std::pair{&t.extra, &extra}}) {
-    *texture = make_texture(gl, two_d ? GL_TEXTURE_2D : GL_TEXTURE_1D);
-    if (two_d) {
-      gl.TextureStorage2D(texture->id(), 1, GL_RGBA32F, static_cast<GLsizei>(ns), static_cast<GLsizei>(ng));
-      gl.TextureSubImage2D(texture->id(), 0, 0, 0, static_cast<GLsizei>(ns), static_cast<GLsizei>(ng), GL_RGBA, GL_FLOAT,
-                           data->data());
-    } else {
-      gl.TextureStorage1D(texture->id(), 1, GL_RGBA32F, static_cast<GLsizei>(ns));
-      gl.TextureSubImage1D(texture->id(), 0, 0, static_cast<GLsizei>(ns), GL_RGBA, GL_FLOAT, data->data());
-    }
-    set_linear_clamped(gl, texture->id());
-  }
-  check_gl_error(gl, "uploading the transfer function");
-  return t;
+  const TexelExtent extent{.x = ns, .y = two_d ? ng : 1};
+  const TableUpload a = t.color.assign(gl, two_d ? 2 : 1, extent, color);
+  const TableUpload b = t.extra.assign(gl, two_d ? 2 : 1, extent, extra);
+  return {.texels = a.texels + b.texels, .reallocated = a.reallocated || b.reallocated};
 }
 
 }  // namespace
@@ -101,7 +84,8 @@ struct SliceRenderer::Impl {
   GlBuffer vertex_buffer;
   std::map<std::string, GlProgram> programs;
 
-  GlTexture scalar, gradient, preint, preint_indirect, classified;
+  GlTexture scalar, gradient, classified;
+  TableTexture preint, preint_indirect;  // the pre-integration table: 2D for a 1D TF, 3D for a 2D TF
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   bool has_volume = false;
@@ -187,20 +171,22 @@ void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>
   impl_->classified_dims = impl_->dims;
 }
 
-void SliceRenderer::set_transfer_function(const TfTable1D& tf) {
+TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
   if (tf.size() < 2) throw std::invalid_argument("a 1D TF needs at least 2 entries");
-  impl_->tf = make_tf_textures(*impl_->gl, tf, false, tf.size(), 1);
+  const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, false, tf.size(), 1);
   impl_->has_tf = true;
+  return upload;
 }
 
-void SliceRenderer::set_transfer_function(const TfTable2D& tf) {
+TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
   if (tf.value_bins < 2 || tf.gradient_bins < 2 || tf.entries.size() != tf.value_bins * tf.gradient_bins)
     throw std::invalid_argument("a 2D TF needs at least 2 x 2 entries and value_bins * gradient_bins of them");
-  impl_->tf = make_tf_textures(*impl_->gl, tf, true, tf.value_bins, tf.gradient_bins);
+  const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, true, tf.value_bins, tf.gradient_bins);
   impl_->has_tf = true;
+  return upload;
 }
 
-void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
+TableUpload SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   const std::size_t g = table.gradient_bins;
   if (table.size < 2 || g < 1 || table.rgba.size() != table.size * table.size * g * 4 || !(table.segment_length_mm > 0.0))
     throw std::invalid_argument(
@@ -208,21 +194,21 @@ void SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   if (!table.indirect_rgba.empty() && table.indirect_rgba.size() != table.rgba.size())
     throw std::invalid_argument("a pre-integration table's indirect channels must have as many entries as its RGBA");
   const GlApi& gl = *impl_->gl;
-  const auto n = static_cast<GLsizei>(table.size);
-  auto upload = [&](const std::vector<float>& data) {
-    if (g > 1) return make_volume_texture(gl, {table.size, table.size, g}, GL_RGBA32F, GL_RGBA, data.data());
-    GlTexture t = make_texture(gl, GL_TEXTURE_2D);
-    gl.TextureStorage2D(t.id(), 1, GL_RGBA32F, n, n);
-    gl.TextureSubImage2D(t.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, data.data());
-    set_linear_clamped(gl, t.id());
-    check_gl_error(gl, "uploading the pre-integration table");
-    return t;
-  };
-  impl_->preint = upload(table.rgba);
-  impl_->preint_indirect = table.indirect_rgba.empty() ? GlTexture{} : upload(table.indirect_rgba);
+  // x = s_front, y = s_back (and z = the gradient node for a 2D TF).
+  const int dimensions = g > 1 ? 3 : 2;
+  const TexelExtent extent{.x = table.size, .y = table.size, .z = g};
+  TableUpload upload = impl_->preint.assign(gl, dimensions, extent, table.rgba);
+  if (table.indirect_rgba.empty()) {
+    impl_->preint_indirect.reset();
+  } else {
+    const TableUpload indirect = impl_->preint_indirect.assign(gl, dimensions, extent, table.indirect_rgba);
+    upload.texels += indirect.texels;
+    upload.reallocated = upload.reallocated || indirect.reallocated;
+  }
   impl_->preint_size = table.size;
   impl_->preint_gradient_bins = g;
   impl_->preint_length_mm = table.segment_length_mm;
+  return upload;
 }
 
 namespace {

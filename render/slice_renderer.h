@@ -9,6 +9,7 @@
 #include "render/image.h"
 #include "render/frame_settings.h"
 #include "render/scene_data.h"
+#include "render/table_upload.h"
 
 namespace tfwb {
 
@@ -30,9 +31,11 @@ class SliceRenderer {
 
   void set_volume(const ScalarField& volume);
   void set_gradients(const GradientVolume& gradients);
-  void set_transfer_function(const TfTable1D& tf);
-  void set_transfer_function(const TfTable2D& tf);
-  void set_preintegration(const PreintegrationTexture& table);
+  // The tables: a first upload or one of another size or kind allocates the textures; after
+  // that only the box of texels that differ from the last upload is sent (none: no GL call).
+  TableUpload set_transfer_function(const TfTable1D& tf);
+  TableUpload set_transfer_function(const TfTable2D& tf);
+  TableUpload set_preintegration(const PreintegrationTexture& table);
   // (alpha c, alpha) per voxel, as preclassify() makes it; used by FrameMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
