@@ -144,9 +144,10 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
         preint_indirect_ != indirect) {
       std::unique_ptr<ProgressLine> progress;
       if (progress_lines_) progress = std::make_unique<ProgressLine>("pre-integration table");
+      // The cache recomputes only what a TF edit changed (a new length or size rebuilds).
       preintegration_ =
-          tf_2d_ ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d_, length, tf_2d_->gradient_bins), indirect)
-                 : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d_, length), indirect);
+          tf_2d_ ? PreintegrationTexture::from_table(preintegration_cache_.table(*tf_2d_, length, tf_2d_->gradient_bins), indirect)
+                 : PreintegrationTexture::from_table(preintegration_cache_.table(*tf_1d_, length), indirect);
       preint_made_from_.tf = versions_.tf;
       preint_length_mm_ = length;
       preint_indirect_ = indirect;

@@ -10,12 +10,14 @@
 //                       shading; not its render settings or selection); 2D when a 2D widget or
 //                       the paint layer contributes, else 1D
 //   gradients        <- computed once, the first time a mode needs them
-//   pre-integration  <- TF table and slab length (the slice spacing)
+//   pre-integration  <- TF table and slab length (the slice spacing); after a TF edit only the
+//                       entries the edit can change are recomputed (classify/preintegration_update.h)
 //   pre-classified   <- TF table, field and gradients
 // upload() sends a renderer only the parts that changed since its last upload.
 #include <cstdint>
 #include <optional>
 
+#include "classify/preintegration_update.h"
 #include "classify/tf_table.h"
 #include "classify/volume_analysis.h"
 #include "render/frame_settings.h"
@@ -93,6 +95,7 @@ class DocumentScene {
 
   std::optional<GradientVolume> gradients_;
   std::optional<PreintegrationTexture> preintegration_;
+  PreintegrationCache preintegration_cache_;  // the table(s) preintegration_ was made from, and their TF
   std::optional<std::vector<std::array<float, 4>>> preclassified_;
 
   // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.
