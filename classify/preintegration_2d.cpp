@@ -20,8 +20,13 @@ std::vector<float> interleave(const PreintegrationTable3D& t, bool indirect) {
   const std::size_t per_slice = 4 * t.size * t.size;
   std::vector<float> out(per_slice * t.slices.size());
   for (std::size_t j = 0; j < t.slices.size(); ++j) {
-    const std::vector<float> slice = indirect ? t.slices[j].indirect_rgba() : t.slices[j].rgba;
-    std::copy(slice.begin(), slice.end(), out.begin() + static_cast<std::ptrdiff_t>(per_slice * j));
+    const auto at = out.begin() + static_cast<std::ptrdiff_t>(per_slice * j);
+    if (indirect) {
+      const std::vector<float> slice = t.slices[j].indirect_rgba();
+      std::copy(slice.begin(), slice.end(), at);
+    } else {
+      std::copy(t.slices[j].rgba.begin(), t.slices[j].rgba.end(), at);  // no copy of the slice first
+    }
   }
   return out;
 }
