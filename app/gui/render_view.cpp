@@ -1,8 +1,7 @@
 // The render view: the volume as the slice renderer draws it with the document's TF and render
 // settings, camera interaction (orbit, zoom, pan, reset) and probing. Progressive: while a drag
-// is in progress (camera or TF) frames are drawn at half the size and a quarter of the slice
-// rate (at most 0.5 slices per voxel), and preint is drawn as post (its table is for the full
-// rate's slab length and would have to be rebuilt for each changed TF); the first frame after
+// is in progress (camera or TF) frames are drawn with render/interactive_settings.h's reduced
+// settings (half the size, a quarter of the slice rate, preint as post); the first frame after
 // the drag is drawn in full.
 #include <imgui.h>
 
@@ -16,6 +15,7 @@
 #include "app/gui/workbench_actions.h"
 #include "render/gl_context.h"
 #include "render/gl_error.h"
+#include "render/interactive_settings.h"
 #include "render/render_target.h"
 
 namespace tfwb::app::gui {
@@ -44,13 +44,7 @@ FrameSettings view_settings(const Workbench& wb, int width, int height, bool int
   s.camera = wb.view.camera;
   s.width = width;
   s.height = height;
-  if (interactive) {
-    s.width = std::max(1, width / 2);
-    s.height = std::max(1, height / 2);
-    s.slices_per_voxel = std::min(s.slices_per_voxel / 4.0, 0.5);
-    if (s.mode == FrameMode::Preint) s.mode = FrameMode::Post;
-  }
-  return s;
+  return interactive ? interactive_settings(s) : s;
 }
 
 void draw_premultiplied(const ImDrawList*, const ImDrawCmd* cmd) {
