@@ -42,4 +42,38 @@ RgbaImage composite_over(const RgbaImage& image, const Rgbf& background) {
   return out;
 }
 
+RgbaImage resize_bilinear(const RgbaImage& image, int width, int height) {
+  if (image.width <= 0 || image.height <= 0) throw std::invalid_argument("resize_bilinear: the image is empty");
+  RgbaImage out(width, height);
+  // Per output column (and row): the two source columns and the weight of the second.
+  struct Tap {
+    int i0, i1;
+    float t;
+  };
+  const auto taps = [](int from, int to) {
+    std::vector<Tap> result(static_cast<std::size_t>(to));
+    for (int x = 0; x < to; ++x) {
+      const double u = std::clamp((x + 0.5) * from / to - 0.5, 0.0, static_cast<double>(from - 1));
+      const int i0 = std::min(static_cast<int>(u), from - 1);
+      result[static_cast<std::size_t>(x)] = {i0, std::min(i0 + 1, from - 1), static_cast<float>(u - i0)};
+    }
+    return result;
+  };
+  const std::vector<Tap> columns = taps(image.width, width), rows = taps(image.height, height);
+  for (int y = 0; y < height; ++y) {
+    const Tap& r = rows[static_cast<std::size_t>(y)];
+    for (int x = 0; x < width; ++x) {
+      const Tap& c = columns[static_cast<std::size_t>(x)];
+      const float *p00 = image.pixel(c.i0, r.i0), *p10 = image.pixel(c.i1, r.i0), *p01 = image.pixel(c.i0, r.i1),
+                  *p11 = image.pixel(c.i1, r.i1);
+      float* q = out.pixel(x, y);
+      for (int k = 0; k < 4; ++k) {
+        const float top = p00[k] + c.t * (p10[k] - p00[k]), bottom = p01[k] + c.t * (p11[k] - p01[k]);
+        q[k] = top + r.t * (bottom - top);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace tfwb

@@ -41,4 +41,10 @@ ImageError compare_images(const RgbaImage& image, const RgbaImage& reference);
 // The image over an opaque background: C + (1 - alpha) background, alpha = 1.
 RgbaImage composite_over(const RgbaImage& image, const Rgbf& background);
 
+// The image resampled to width x height by bilinear interpolation of its premultiplied RGBA,
+// pixel centres aligned (pixel (x, y) of the result samples the source at
+// ((x + 1/2) w / width - 1/2, (y + 1/2) h / height - 1/2), clamped to the edge pixels): how a
+// reduced frame is shown at full size and measured there.
+RgbaImage resize_bilinear(const RgbaImage& image, int width, int height);
+
 }  // namespace tfwb

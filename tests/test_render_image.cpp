@@ -1,6 +1,7 @@
 // Image type, error metrics and the PNG/PFM writers and readers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -47,6 +48,35 @@ TEST(CompositeOver, AddsTheBackgroundBehindTransparentPixels) {
   EXPECT_FLOAT_EQ(out[1], 0.1f + 0.375f);
   EXPECT_FLOAT_EQ(out[2], 0.f);
   EXPECT_FLOAT_EQ(out[3], 1.f);
+}
+
+// Bilinear interpolation reproduces a linear image exactly where the taps lie inside it, keeps
+// a constant, and clamps at the edges; doubling puts the taps at 1/4 and 3/4 between pixels.
+TEST(ResizeBilinear, DoublingIsExactOnALinearImageAndClampsAtTheEdges) {
+  RgbaImage small(4, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      float* p = small.pixel(x, y);
+      p[0] = 0.1f * static_cast<float>(x);
+      p[1] = 0.2f * static_cast<float>(y);
+      p[2] = 0.5f;
+      p[3] = 0.05f * static_cast<float>(x + y);
+    }
+  const RgbaImage big = resize_bilinear(small, 8, 6);
+  ASSERT_EQ(big.width, 8);
+  ASSERT_EQ(big.height, 6);
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 8; ++x) {
+      // Source coordinate (x + 1/2) / 2 - 1/2, clamped to the outermost pixel centres.
+      const float u = std::clamp((x + 0.5f) / 2.f - 0.5f, 0.f, 3.f), v = std::clamp((y + 0.5f) / 2.f - 0.5f, 0.f, 2.f);
+      const Rgbaf p = big.at(x, y);
+      EXPECT_NEAR(p[0], 0.1f * u, 1e-6) << x << "," << y;
+      EXPECT_NEAR(p[1], 0.2f * v, 1e-6) << x << "," << y;
+      EXPECT_FLOAT_EQ(p[2], 0.5f);
+      EXPECT_NEAR(p[3], 0.05f * (u + v), 1e-6) << x << "," << y;
+    }
+  // The same size is the identity.
+  EXPECT_EQ(compare_images(resize_bilinear(small, 4, 3), small).max_abs, 0.0);
 }
 
 TEST(Pfm, RoundTripIsExact) {
