@@ -16,6 +16,7 @@
 #include "app/lighting_args.h"
 #include "app/document_scene.h"
 #include "app/progress.h"
+#include "app/progressive_render.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/tf_builders.h"
@@ -54,6 +55,7 @@ struct RenderArgs {
   std::string preset;
   LightingArgs lighting;
   std::string backend = "auto";
+  bool progressive = false;
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -177,6 +179,13 @@ void run_render(const RenderArgs& args) {
     tf_2d.l0 = l0;
     document_scene.set_table(std::move(tf_2d));
   }
+  if (a.progressive) {
+    render_progressive(document_scene, settings,
+                       {.output = a.output, .float_output = a.float_output, .bit_depth = a.bit_depth,
+                        .background = background, .frames = a.frames, .reference_step_voxels = a.reference_step,
+                        .backend = *backend, .backend_name = a.backend});
+    return;
+  }
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneData& scene = document_scene.prepare(settings);
 
@@ -272,6 +281,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--preset", args->preset,
                   "A tfwb preset: its TF, value window and render settings (options given here win)")
       ->excludes(tf);
+  cmd->add_flag("--progressive", args->progressive,
+                "Also render the workbench's interactive frame (half size, a quarter of the slice rate, preint as "
+                "post): both timed and measured against the reference, OUTPUT and OUTPUT_interactive written")
+      ->excludes("--reference");
   add_lighting_options(*cmd, args->lighting);
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);

@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "render/image_io.h"
+#include "render/interactive_settings.h"
 #include "support/test_support.h"
 
 namespace tfwb {
@@ -170,6 +173,107 @@ TEST(RenderCli, TransparentPresetRendersTheBackgroundExactly) {
   const RgbaImage image = read_pfm(pfm);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) ASSERT_EQ(image.at(x, y), (Rgbaf{0.25f, 0.5f, 0.75f, 1.f})) << x << "," << y;
+}
+
+// The reduced frame the workbench draws while dragging, which --progressive measures.
+TEST(InteractiveSettings, HalveTheSizeQuarterTheSliceRateAndDrawPreintAsPost) {
+  FrameSettings full;
+  full.mode = FrameMode::Preint;
+  full.shading = true;
+  full.width = 577;
+  full.height = 300;
+  full.slices_per_voxel = 1.0;
+  const FrameSettings reduced = interactive_settings(full);
+  EXPECT_EQ(reduced.width, 288);
+  EXPECT_EQ(reduced.height, 150);
+  EXPECT_EQ(reduced.slices_per_voxel, 0.25);
+  EXPECT_EQ(reduced.mode, FrameMode::Post);
+  EXPECT_TRUE(reduced.shading);
+  full.slices_per_voxel = 8.0;  // a quarter, but at most 0.5 slices per voxel
+  EXPECT_EQ(interactive_settings(full).slices_per_voxel, 0.5);
+  full.slice_count = 40;
+  full.mode = FrameMode::Mip;
+  full.width = full.height = 1;
+  const FrameSettings counted = interactive_settings(full);
+  EXPECT_EQ(counted.slice_count, 10);
+  EXPECT_EQ(counted.mode, FrameMode::Mip);
+  EXPECT_EQ(counted.width, 1);
+}
+
+// The line of `output` that starts with `label`.
+std::string line_starting(const std::string& output, const std::string& label) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(label, 0) == 0) return line;
+  return "";
+}
+
+// --progressive on a white TF (premultiplied R = G = B = A, so the PFMs over black hold every
+// channel): both frames written at their sizes, both measured, and the interactive frame's
+// error lies between the full frame's and the triangle inequality's bound
+//   RMSE(up(I), ref) <= RMSE(F, ref) + RMSE(up(I), F),
+// the last term measured here on the written images (RMSE is a norm of the difference).
+TEST(RenderCli, ProgressiveRendersAndMeasuresTheInteractiveAndTheFullFrame) {
+  test::TempDir dir;
+  {
+    std::ofstream preset(dir / "white.json");
+    preset << R"({"format": "tfwb-preset", "version": 1, "name": "white", "description": "", "window": null,
+      "resolution": {"entries_1d": 256, "value_bins": 256, "gradient_bins": 128}, "faux_shading": false,
+      "render": {"mode": "preint", "slices_per_voxel": 2.0, "shading": false, "light_direction": [0, 0, 1],
+        "light_color": [1, 1, 1], "lighting": "none", "blur_angle_deg": 30, "phase_g": 0,
+        "background": [0, 0, 0, 1], "iso_value": 0.5},
+      "channels": {"color": [], "opacity": [[0.3, 0.0], [0.7, 0.3], [1.0, 0.05]], "indirect": [], "shading": []},
+      "widgets": [], "paint": null})";
+  }
+  const auto r = test::run_command(render_cmd("--preset " + (dir / "white.json").string() +
+                                              " --size 48x40 --frames 2 --progressive --float " + (dir / "a.pfm").string() +
+                                              " -o " + (dir / "a.png").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_png(dir / "a.png").width, 48);
+  const RgbaImage full = read_pfm(dir / "a.pfm"), interactive = read_pfm(dir / "a_interactive.pfm");
+  const RgbaImage interactive_png = read_png(dir / "a_interactive.png");
+  EXPECT_EQ(interactive_png.width, 24);
+  EXPECT_EQ(interactive_png.height, 20);
+  ASSERT_EQ(interactive.width, 24);
+  ASSERT_EQ(full.height, 40);
+
+  const std::string full_line = line_starting(r.output, "full quality: "), fast_line = line_starting(r.output, "interactive: ");
+  ASSERT_FALSE(full_line.empty()) << r.output;
+  ASSERT_FALSE(fast_line.empty()) << r.output;
+  EXPECT_NE(full_line.find(" 48x40 preint"), std::string::npos) << full_line;
+  EXPECT_NE(fast_line.find(" 24x20 post"), std::string::npos) << fast_line;
+  const auto full_ms = test::number_after(full_line, "full quality: "), fast_ms = test::number_after(fast_line, "interactive: ");
+  const auto full_slices = test::number_after(full_line, " ms, "), fast_slices = test::number_after(fast_line, " ms, ");
+  const auto full_rmse = test::number_after(full_line, "RMSE "), fast_rmse = test::number_after(fast_line, "RMSE ");
+  const auto full_psnr = test::number_after(full_line, "PSNR "), fast_psnr = test::number_after(fast_line, "PSNR ");
+  ASSERT_TRUE(full_ms && fast_ms && full_slices && fast_slices && full_rmse && fast_rmse && full_psnr && fast_psnr) << r.output;
+  EXPECT_GT(*full_ms, 0.0);
+  EXPECT_GT(*fast_ms, 0.0);
+  // A quarter of 2 slices per voxel: a quarter of the slices (give or take the box's rounding).
+  EXPECT_NEAR(*fast_slices, *full_slices / 4.0, 2.0) << r.output;
+  EXPECT_NEAR(*fast_psnr, 20.0 * std::log10(1.0 / *fast_rmse), 0.01);
+  EXPECT_NEAR(*full_psnr, 20.0 * std::log10(1.0 / *full_rmse), 0.01);
+
+  // RMSE between the written frames, the interactive one upscaled as the command measures it;
+  // one channel stands for all four (white TF, black background).
+  const RgbaImage upscaled = resize_bilinear(interactive, full.width, full.height);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < full.pixel_count(); ++i) {
+    const double d = double(upscaled.pixels[4 * i]) - double(full.pixels[4 * i]);
+    sum += d * d;
+  }
+  const double between = std::sqrt(sum / static_cast<double>(full.pixel_count()));
+  EXPECT_GT(*fast_rmse, *full_rmse) << r.output;
+  EXPECT_LE(*fast_rmse, (*full_rmse + between) * (1.0 + 1e-5)) << r.output << "between the frames: " << between;
+  EXPECT_GE(*fast_rmse, (between - *full_rmse) * (1.0 - 1e-5)) << r.output << "between the frames: " << between;
+}
+
+TEST(RenderCli, ProgressiveAndReferenceExcludeEachOther) {
+  test::TempDir dir;
+  const auto r = test::run_command(render_cmd("--progressive --reference -o " + (dir / "a.png").string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--reference"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
 }
 
 }  // namespace
