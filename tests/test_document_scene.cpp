@@ -127,6 +127,26 @@ TEST(DocumentScene, UploadingOnlyTheChangesDrawsWhatAFreshSceneDraws) {
   }
 }
 
+// After a control point moves, the table the scene updates in place equals one built from scratch.
+TEST(DocumentScene, PreintegrationTableAfterATfEditEqualsAFullBuild) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
+  DocumentScene scene(analysis);
+  TfDocument doc;
+  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.5, {0.4, 0.4, 0.4}}, {0.9, {0.7, 0.7, 0.7}}};
+  doc.channels.color = {{0.0, {0.2, 0.4, 1.0}}, {1.0, {1.0, 0.6, 0.1}}};
+  const FrameSettings preint = small_frame(FrameMode::Preint);
+  scene.set_document(doc);
+  scene.prepare(preint);
+  apply(doc, MoveControlPoint{.channel = Channel::opacity, .index = 1, .point = {0.55, {0.9, 0.9, 0.9}}});
+  scene.set_document(doc);
+  const SceneData& data = scene.prepare(preint);
+  ASSERT_NE(data.preintegration, nullptr);
+  const double length = slice_spacing_mm(preint, scene.field().extent_mm(), scene.field().spacing_mm);
+  const PreintegrationTable full = build_preintegration_table(rasterize_1d(doc, doc.resolution.entries_1d, scene.l0_mm()), length);
+  EXPECT_EQ(data.preintegration->rgba, full.rgba);
+  EXPECT_EQ(scene.build_counts().preintegration, 2);
+}
+
 TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   RenderSettings r;
   r.mode = RenderMode::iso;
