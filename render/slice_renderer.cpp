@@ -65,12 +65,12 @@ TableUpload upload_tf_textures(const GlApi& gl, TfTextures& t, const Table& tf, 
     color[4 * i + 0] = e.color[0], color[4 * i + 1] = e.color[1], color[4 * i + 2] = e.color[2], color[4 * i + 3] = e.alpha;
     extra[4 * i + 0] = e.indirect[0], extra[4 * i + 1] = e.indirect[1], extra[4 * i + 2] = e.indirect[2], extra[4 * i + 3] = e.shading;
   }
-  t.two_d = two_d;
-  t.l0 = tf.l0;
-  t.size = {static_cast<float>(ns), static_cast<float>(ng)};
   const TexelExtent extent{.x = ns, .y = two_d ? ng : 1};
   const TableUpload a = t.color.assign(gl, two_d ? 2 : 1, extent, color);
   const TableUpload b = t.extra.assign(gl, two_d ? 2 : 1, extent, extra);
+  t.two_d = two_d;
+  t.l0 = tf.l0;
+  t.size = {static_cast<float>(ns), static_cast<float>(ng)};
   return {.texels = a.texels + b.texels, .reallocated = a.reallocated || b.reallocated};
 }
 
