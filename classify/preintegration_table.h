@@ -14,6 +14,8 @@
 //   update_preintegration_table(t, edited_tf, s_lo, s_hi)   after an edit confined to [s_lo, s_hi]
 //                                                             ([0, 1]: a full rebuild in place).
 //   changed_value_range(before, after)                        the [s_lo, s_hi] of an edit.
+//   (classify/preintegration_update.h compares the TFs itself and recomputes exactly the
+//   entries an edit can change; PreintegrationCache keeps the last TF and table.)
 //   preintegrate_segment_reference(tf, s_f, s_b, D)           one segment, adaptive quadrature.
 //
 // The continuous TF: every channel (alpha, colour, indirect) is linear between nodes, exactly
