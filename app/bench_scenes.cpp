@@ -15,24 +15,6 @@
 namespace tfwb::app {
 namespace {
 
-// Six narrow opacity peaks over s (width 0.012 in s, peak 0.6 per voxel), colour by s: a TF of
-// much higher frequency than the data, which post-classification at low slice rates misses.
-TfTable1D high_frequency_tf(double l0) {
-  TfTable1D tf;
-  tf.l0 = l0;
-  tf.entries.resize(1024);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / 1023.0;
-    double alpha = 0.0;
-    for (int k = 0; k < 6; ++k) alpha += 0.6 * std::exp(-0.5 * std::pow((s - (0.15 + 0.14 * k)) / 0.012, 2));
-    tf.entries[i].alpha = static_cast<float>(std::min(alpha, 1.0));
-    tf.entries[i].color = {static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * s)),
-                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 1.0 / 3))),
-                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 2.0 / 3)))};
-  }
-  return tf;
-}
-
 // A random piecewise-linear TF (seed Fig. 21.5): 12 control points at random s with random
 // opacity (squared, so a few are strong) and random colour, on 256 nodes.
 TfTable1D random_tf(unsigned seed, double l0) {
@@ -83,6 +65,22 @@ void apply_preset(BenchScene& scene, const Volume& volume, const std::filesystem
 
 }  // namespace
 
+TfTable1D narrow_peaks_tf(double l0) {
+  TfTable1D tf;
+  tf.l0 = l0;
+  tf.entries.resize(1024);
+  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
+    const double s = static_cast<double>(i) / 1023.0;
+    double alpha = 0.0;
+    for (int k = 0; k < 6; ++k) alpha += 0.6 * std::exp(-0.5 * std::pow((s - (0.15 + 0.14 * k)) / 0.012, 2));
+    tf.entries[i].alpha = static_cast<float>(std::min(alpha, 1.0));
+    tf.entries[i].color = {static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * s)),
+                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 1.0 / 3))),
+                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 2.0 / 3)))};
+  }
+  return tf;
+}
+
 const std::vector<BenchSceneSpec>& bench_scene_specs() {
   static const std::vector<BenchSceneSpec> specs{
       {"ml", "synthetic:marschner-lobb (41^3, f32) with six narrow TF peaks (width 0.012 in s)"},
@@ -110,7 +108,7 @@ std::unique_ptr<BenchScene> load_bench_scene(const std::string& name, const std:
     scene->volume_name = "synthetic:marschner-lobb";
     const Volume volume = make_synthetic("synthetic:marschner-lobb");
     set_fields(*scene, volume, volume.default_window());
-    scene->tf_1d = high_frequency_tf(scene->field.min_spacing_mm());
+    scene->tf_1d = narrow_peaks_tf(scene->field.min_spacing_mm());
   } else if (name == "legendre-1" || name == "legendre-2") {
     scene->volume_name = "synthetic:legendre";
     const Volume volume = make_synthetic("synthetic:legendre");

@@ -41,6 +41,11 @@ struct BenchScene {
   }
 };
 
+// The ml scene's TF: six narrow opacity peaks over s (width 0.012 in s, peak 0.6 per l0_mm),
+// colour by s, on 1024 nodes; of much higher frequency than the data, so post-classification at
+// low slice rates misses it. `tfwb render --tf ml-peaks` uses it too.
+TfTable1D narrow_peaks_tf(double l0_mm);
+
 // Loads scene `name`: volumes of the shared data from `data_dir`, presets from `presets_dir`.
 // Throws tfwb::Error for an unknown name or a missing file (naming it).
 std::unique_ptr<BenchScene> load_bench_scene(const std::string& name, const std::filesystem::path& data_dir,
