@@ -79,23 +79,36 @@ RgbaImage read_png(const std::filesystem::path& path) {
   return image;
 }
 
-void write_pfm(const std::filesystem::path& path, const RgbaImage& image) {
+namespace {
+
+// A PFM of `channels` (3: colour "PF" of RGB; 1: grey "Pf" of alpha), little-endian, rows bottom to top.
+void write_pfm_channels(const std::filesystem::path& path, const RgbaImage& image, int channels) {
   std::ostringstream header;
   // A negative scale marks little-endian samples.
-  header << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
+  header << (channels == 3 ? "PF" : "Pf") << "\n" << image.width << " " << image.height << "\n-1.0\n";
   const std::string head = header.str();
-  std::vector<std::byte> out(head.size() + image.pixel_count() * 3 * sizeof(float));
+  const std::size_t pixel_bytes = static_cast<std::size_t>(channels) * sizeof(float);
+  std::vector<std::byte> out(head.size() + image.pixel_count() * pixel_bytes);
   std::memcpy(out.data(), head.data(), head.size());
   std::byte* dst = out.data() + head.size();
   for (int y = image.height - 1; y >= 0; --y)
     for (int x = 0; x < image.width; ++x) {
-      float rgb[3] = {image.pixel(x, y)[0], image.pixel(x, y)[1], image.pixel(x, y)[2]};
-      if (host_endian() == Endian::Big) swap_byte_order(std::as_writable_bytes(std::span(rgb)), sizeof(float));
-      std::memcpy(dst, rgb, sizeof rgb);
-      dst += sizeof rgb;
+      const float* p = image.pixel(x, y);
+      float samples[3] = {p[0], p[1], p[2]};
+      if (channels == 1) samples[0] = p[3];
+      const auto bytes = std::as_writable_bytes(std::span(samples, static_cast<std::size_t>(channels)));
+      if (host_endian() == Endian::Big) swap_byte_order(bytes, sizeof(float));
+      std::memcpy(dst, bytes.data(), pixel_bytes);
+      dst += pixel_bytes;
     }
   write_file_atomic(path, out);
 }
+
+}  // namespace
+
+void write_pfm(const std::filesystem::path& path, const RgbaImage& image) { write_pfm_channels(path, image, 3); }
+
+void write_pfm_alpha(const std::filesystem::path& path, const RgbaImage& image) { write_pfm_channels(path, image, 1); }
 
 RgbaImage read_pfm(const std::filesystem::path& path) {
   const std::vector<std::byte> bytes = read_file_bytes(path);

@@ -19,6 +19,8 @@ RgbaImage read_png(const std::filesystem::path& path);
 // Colour PFM ("PF", little-endian, rows bottom to top) of the premultiplied RGB channels; alpha
 // is not stored (write an image composited over its background to keep what people see).
 void write_pfm(const std::filesystem::path& path, const RgbaImage& image);
+// Grey PFM ("Pf", same layout) of the alpha channel: with write_pfm, the whole premultiplied image.
+void write_pfm_alpha(const std::filesystem::path& path, const RgbaImage& image);
 // Reads a colour ("PF") or grey ("Pf") PFM of either byte order; alpha is 1. Throws tfwb::Error.
 RgbaImage read_pfm(const std::filesystem::path& path);
 
