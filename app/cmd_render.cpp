@@ -11,11 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_scenes.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
 #include "app/document_scene.h"
 #include "app/progress.h"
+#include "app/scene_export.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/tf_builders.h"
@@ -54,6 +56,8 @@ struct RenderArgs {
   std::string preset;
   LightingArgs lighting;
   std::string backend = "auto";
+  std::string export_scene;    // folder for a peer renderer's copy of the scene (app/scene_export.h)
+  std::string reference_from;  // an export whose reference replaces the integration
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -161,7 +165,8 @@ void run_render(const RenderArgs& args) {
 
   const auto backend = parse_headless_backend(a.backend);
   if (!backend) throw Error("", "--backend", "--backend expects osmesa, egl or auto, got '" + a.backend + "'");
-  if (a.tf != "default" && a.tf != "ramp") throw Error("", "--tf", "--tf expects default or ramp, got '" + a.tf + "'");
+  if (a.tf != "default" && a.tf != "ramp" && a.tf != "ml-peaks")
+    throw Error("", "--tf", "--tf expects default, ramp or ml-peaks, got '" + a.tf + "'");
 
   VolumeAnalysis analysis(a.volume.load());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
@@ -172,6 +177,8 @@ void run_render(const RenderArgs& args) {
     document_scene.set_document(preset->document);
   } else if (a.tf == "ramp") {
     document_scene.set_table(ramp_tf(l0));
+  } else if (a.tf == "ml-peaks") {
+    document_scene.set_table(narrow_peaks_tf(l0));
   } else {
     TfTable2D tf_2d = make_default_tf_2d();
     tf_2d.l0 = l0;
@@ -179,14 +186,18 @@ void run_render(const RenderArgs& args) {
   }
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneData& scene = document_scene.prepare(settings);
+  if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
 
   RgbaImage image;
   std::optional<RgbaImage> reference;
-  if (a.reference || a.error_vs_reference) {
+  if (!a.reference_from.empty()) {
+    reference = load_exported_reference(a.reference_from, scene, settings, a.reference_step);
+  } else if (a.reference || a.error_vs_reference || !a.export_scene.empty()) {
     ProgressLine progress("reference integration");
     const ReferenceOptions ref_options{.step_voxels = a.reference_step, .progress = progress.callback()};
     reference = render_reference(scene, settings, ref_options);
   }
+  if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.reference_step);
   double frame_ms = 0.0;
   FrameInfo info;
   std::string gl_name;
@@ -268,11 +279,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
   cmd->add_option("--backend", args->backend,
                   "Headless OpenGL: osmesa | egl | auto (EGL on a hardware GPU, else OSMesa)")->capture_default_str();
-  auto* tf = cmd->add_option("--tf", args->tf, "default (classify's 2D default TF) | ramp (a 1D ramp)")->capture_default_str();
+  auto* tf = cmd->add_option("--tf", args->tf,
+                             "default (classify's 2D default TF) | ramp (a 1D ramp) | ml-peaks (six narrow peaks, 1D)")
+                 ->capture_default_str();
   cmd->add_option("--preset", args->preset,
                   "A tfwb preset: its TF, value window and render settings (options given here win)")
       ->excludes(tf);
   add_lighting_options(*cmd, args->lighting);
+  cmd->add_option("--export-scene", args->export_scene,
+                  "Also write field, TF, camera and CPU reference into this folder for another renderer (1D TFs)");
+  cmd->add_option("--reference-from", args->reference_from,
+                  "Use the reference an --export-scene run wrote into this folder instead of integrating it");
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);
     for (const char* option : {"--mode", "--shade", "--slices-per-voxel", "--slices", "--iso", "--background"})

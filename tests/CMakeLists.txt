@@ -22,3 +22,5 @@ endforeach()
 target_sources(test_document_scene PRIVATE ${PROJECT_SOURCE_DIR}/app/document_scene.cpp
   ${PROJECT_SOURCE_DIR}/app/progress.cpp ${PROJECT_SOURCE_DIR}/app/lighting_args.cpp)
 target_link_libraries(test_document_scene PRIVATE CLI11::CLI11)
+# The scene export's test compares the exported TF with the bench scenes' (app/bench_scenes.h).
+target_sources(test_scene_export PRIVATE ${PROJECT_SOURCE_DIR}/app/bench_scenes.cpp)
