@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "classify/error.h"
@@ -57,6 +58,24 @@ TEST(Pfm, RoundTripIsExact) {
   ASSERT_EQ(back.width, 13);
   ASSERT_EQ(back.height, 7);
   EXPECT_EQ(compare_images(back, image).max_abs, 0.0);
+}
+
+// write_pfm and write_pfm_alpha together hold a premultiplied image whole: RGB, then alpha as a
+// grey PFM (read back into every colour channel).
+TEST(Pfm, AlphaGoesIntoAGreyPfmExactly) {
+  test::TempDir dir;
+  RgbaImage image = gradient_image(9, 5, true);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) image.pixel(x, y)[3] = 0.1f * static_cast<float>(x) + 0.013f * static_cast<float>(y);
+  write_pfm_alpha(dir / "alpha.pfm", image);
+  const RgbaImage back = read_pfm(dir / "alpha.pfm");
+  ASSERT_EQ(back.width, 9);
+  ASSERT_EQ(back.height, 5);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(back.at(x, y)[c], image.at(x, y)[3]) << x << "," << y;
+  // The header "Pf\n9 5\n-1.0\n" (12 bytes) and one float per pixel: a single channel.
+  EXPECT_EQ(std::filesystem::file_size(dir / "alpha.pfm"), 12u + 9u * 5u * sizeof(float));
 }
 
 TEST(Pfm, RejectsBrokenFilesWithAReason) {
