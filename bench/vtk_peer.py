@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """tfwb against VTK 9's two volume ray casters on the same scenes.
 
-    xvfb-run -a /usr/bin/python3 bench/vtk_peer.py [--tfwb build/app/tfwb] [-o bench/results]
+    xvfb-run -a /usr/bin/python3 bench/vtk_peer.py [--tfwb build/app/tfwb] [-o bench/results] [--tfwb-args "..."]
 
 For each scene, `tfwb render --export-scene` writes the field, the 1D TF, the camera and the CPU
 reference (app/scene_export.h, docs/formats.md "Scene export"). This script builds VTK's pipeline
@@ -113,9 +113,9 @@ def number_after(text, label):
     return float(m.group(1))
 
 
-def tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch):
+def tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra):
     """One `tfwb render --error-vs-reference` against the exported reference."""
-    out = run_tfwb(tfwb, scene_args(scene, data_dir, mode) + [
+    out = run_tfwb(tfwb, scene_args(scene, data_dir, mode) + extra + [
         "--slices-per-voxel", repr(rate), "--error-vs-reference", "--frames", str(frames),
         "--reference-from", folder, "-o", os.path.join(scratch, "tfwb.png")])
     # tfwb prints the median of `frames` timed frames, each draw + glFinish, after one untimed frame.
@@ -415,13 +415,13 @@ def gl_renderer(window):
 
 # ---- tfwb's match for each VTK setting --------------------------------------------------------------
 
-def tfwb_runs(tfwb, scene, data_dir, folder, target_rmse, frames, scratch):
+def tfwb_runs(tfwb, scene, data_dir, folder, target_rmse, frames, scratch, extra):
     """Per mode, rising slice rates until the RMSE is at most the lowest of VTK's (or the rates
     run out): the runs that bracket every VTK setting's error."""
     runs = []
     for mode in TFWB_MODES:
         for rate in TFWB_RATES:
-            run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch)
+            run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra)
             log("  tfwb %-6s %5.2f slices/voxel: %8.1f ms, RMSE %.2e" % (mode, rate, run["time_ms"], run["rmse"]))
             runs.append(run)
             if run["rmse"] <= target_rmse:
@@ -577,6 +577,7 @@ def main():
     parser.add_argument("--results-md", default=os.path.join(REPO, "bench", "RESULTS.md"),
                         help="the file whose vtk-peer section gets the tables ('' for none)")
     parser.add_argument("--keep-scenes", default="", help="keep the exported scenes in this folder")
+    parser.add_argument("--tfwb-args", default="", help="more options for tfwb's timed renders, e.g. speed options")
     args = parser.parse_args()
     if not os.path.exists(args.tfwb):
         raise SystemExit("no tfwb at %s: build it (cmake --build build --target tfwb) or pass --tfwb" % args.tfwb)
@@ -596,7 +597,8 @@ def main():
     report = {"frames": args.frames, "vtk_version": vtkVersion.GetVTKVersion(), "scenes": [],
               "command": "xvfb-run -a /usr/bin/python3 bench/vtk_peer.py" +
                          ("" if args.tfwb == parser.get_default("tfwb") else " --tfwb " + args.tfwb) +
-                         ("" if args.output == parser.get_default("output") else " -o " + args.output)}
+                         ("" if args.output == parser.get_default("output") else " -o " + args.output) +
+                         (" --tfwb-args '%s'" % args.tfwb_args if args.tfwb_args else "")}
     try:
         for scene in [s for s in SCENES if s["name"] in names]:
             log("%s: exporting the scene and its reference" % scene["name"])
@@ -633,7 +635,7 @@ def main():
                 plain.close()
 
             target = min(v["rmse"] for v in entry["vtk"])
-            entry["tfwb"] = tfwb_runs(tfwb, scene, data_dir, folder, target, args.frames, scratch)
+            entry["tfwb"] = tfwb_runs(tfwb, scene, data_dir, folder, target, args.frames, scratch, args.tfwb_args.split())
             report["tfwb_gl"] = entry["tfwb"][0]["gl"]
             for v in entry["vtk"]:
                 v["match"] = best_match(entry["tfwb"], v["rmse"])
