@@ -65,6 +65,10 @@ struct LightingSettings {
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
+  // With shading: the shading weight is scaled by the surface scalar S = 1 - (1 - g)^2, so that
+  // homogeneous regions (g near 0) stay unshaded. Off: the TF's shading weight alone blends in
+  // Blinn-Phong, whatever g (seed ch. 16). Iso shades its surface fully either way.
+  bool surface_scalar = true;
   CameraSpec camera;
   int width = 256;
   int height = 256;
@@ -80,7 +84,7 @@ struct FrameSettings {
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.
 struct SceneNeeds {
-  bool gradients = false;          // shading, 2D TF (g axis), iso normals
+  bool gradients = false;          // shading (normals, surface scalar or not), 2D TF (g axis), iso normals
   bool preintegration_table = false;
   bool preintegration_indirect = false;  // preint + translucent: the table's indirect channels
 };

@@ -162,7 +162,7 @@ struct Integrator {
     }
     tau = extinction_from_alpha(alpha, l0);
     if (settings.shading) {
-      const double S = shading_weight * surface_scalar(grad[3]);
+      const double S = shading_weight * (settings.surface_scalar ? surface_scalar(grad[3]) : 1.0);
       color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light_toward(p), settings.lighting) * S;
     }
     if (lit && tau > 0.0) color *= light_at(p, light_toward(p), dir);

@@ -310,6 +310,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   }
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
+  if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
   if (lit) {
     if (translucent) defines.push_back("TRANSLUCENT");

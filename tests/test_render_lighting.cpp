@@ -257,6 +257,27 @@ TEST_F(RenderLighting, LightPerpendicularEqualAndOppositeToTheViewMatchTheRefere
     }
 }
 
+// The surface scalar switched off reaches the lit eye pass: shading by the weight alone, as in
+// the reference, within the bound of the shaded lit images above.
+TEST_F(RenderLighting, LitWithoutTheSurfaceScalarMatchesTheReference) {
+  const BlobScene b;
+  for (const LightingModel model : {LightingModel::Shadows, LightingModel::Translucent}) {
+    FrameSettings s = lit(model, kPerpendicular);
+    s.shading = true;
+    s.surface_scalar = false;
+    s.slices_per_voxel = 2.0;
+    s.light.blur_angle_deg = 0.0;  // the reference does not blur
+    FrameSettings with_surface_scalar = s;
+    with_surface_scalar.surface_scalar = true;
+    const std::string what = std::string(lighting_model_name(model)) + " without the surface scalar";
+    EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, what.c_str()), 3e-4);
+    // The switch changes the image by more than that bound: ignoring it would fail.
+    const double change = compare_images(render(b.scene_1d(), s), render(b.scene_1d(), with_surface_scalar)).rmse;
+    std::printf("  the switch changes the lit image by RMSE %.3g\n", change);
+    EXPECT_GT(change, 3e-4);
+  }
+}
+
 TEST_F(RenderLighting, ShadowsConvergeWithTheSliceRateAndTheLightBuffer) {
   // Slabs are a midpoint rule along both rays: about 4x per doubling of the slice rate until the
   // light buffer's resolution (bilinear between its texels) sets the floor.

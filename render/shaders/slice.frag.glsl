@@ -5,8 +5,9 @@
 // exactly to where the ray enters and leaves the box, so the slabs of a ray tile its box
 // interval with no gap and no overlap.
 // Variants by #define: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D;
-// SHADING; NEEDS_GRADIENT. Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): EYE_LIT
-// (the eye pass, lit by the light buffer), LIGHT_PASS (the same slice seen from the light,
+// SHADING (with SURFACE_SCALAR unless the surface scalar is switched off); NEEDS_GRADIENT.
+// Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): EYE_LIT (the eye pass, lit by the
+// light buffer), LIGHT_PASS (the same slice seen from the light,
 // attenuating the light buffer), LIGHT_INIT (a light map into the light buffer); TRANSLUCENT;
 // POINT_LIGHT. The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
@@ -277,8 +278,13 @@ vec3 blurred_light(vec2 uv, vec3 p, float D) {
 }
 #endif
 
-// Surface scalar S = 1 - (1 - g)^2 (DESIGN.md), scaled by the TF's shading weight.
+// Surface scalar S = 1 - (1 - g)^2 (DESIGN.md), scaled by the TF's shading weight; switched
+// off, S = 1 and the shading weight alone blends (a variant, not a branch per fragment).
+#ifdef SURFACE_SCALAR
 float surface_scalar(float g) { return 1.0 - (1.0 - g) * (1.0 - g); }
+#else
+float surface_scalar(float g) { return 1.0; }
+#endif
 
 #if defined(LIGHT_INIT)
 // The light buffer's initial value: the light's colour times its map (translucent: as the
