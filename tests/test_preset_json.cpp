@@ -74,6 +74,7 @@ Preset everything_preset() {
   d.render.mode = RenderMode::iso;
   d.render.slices_per_voxel = 3.7;
   d.render.shading = false;
+  d.render.surface_scalar = false;
   const double n = std::sqrt(1.0 + 4.0 + 9.0);
   d.render.light_direction = {1.0 / n, -2.0 / n, 3.0 / n};
   d.render.light_color = {1.0, 0.9, 0.8};
@@ -141,6 +142,26 @@ TEST(PresetRoundTrip, EditorStateIsNotSavedAndLightDirectionIsStoredNormalized) 
   EXPECT_DOUBLE_EQ(q.document.render.light_direction[1], 0.6);
   EXPECT_DOUBLE_EQ(q.document.render.light_direction[2], 0.8);
   EXPECT_EQ(preset_to_json(q), preset_to_json(p));
+}
+
+// The surface scalar switch is saved under /render/surface_scalar; presets written before it
+// existed have no such key and mean the surface scalar on.
+TEST(PresetRoundTrip, SurfaceScalarIsKeptAndAnOlderPresetWithoutItLoadsAsOn) {
+  for (const bool on : {false, true}) {
+    Preset p = default_preset();
+    p.document.render.surface_scalar = on;
+    const std::string text = preset_to_json(p);
+    EXPECT_EQ(json::parse(text)["render"]["surface_scalar"], json(on));
+    EXPECT_EQ(preset_from_json(text, "mem.json").document.render.surface_scalar, on);
+  }
+  json old = json::parse(preset_to_json(everything_preset()));
+  ASSERT_FALSE(old["render"]["surface_scalar"].get<bool>());
+  old["render"].erase("surface_scalar");
+  const Preset loaded = preset_from_json(old.dump(2), "old.json");
+  EXPECT_TRUE(loaded.document.render.surface_scalar);
+  Preset expected = everything_preset();
+  expected.document.render.surface_scalar = true;
+  EXPECT_EQ(loaded, expected) << "nothing else changes";
 }
 
 TEST(PresetRoundTrip, FormatDetection) {
@@ -217,6 +238,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"Infinity as text", [](json& j) { j["window"]["hi"] = "Infinity"; }, "/window/hi", "expected a number"},
         BadCase{"null number", [](json& j) { j["render"]["phase_g"] = nullptr; }, "/render/phase_g", "expected a number"},
         BadCase{"bool as number", [](json& j) { j["faux_shading"] = 1; }, "/faux_shading", "true or false"},
+        BadCase{"surface scalar as number", [](json& j) { j["render"]["surface_scalar"] = 0; }, "/render/surface_scalar",
+                "true or false"},
+        BadCase{"surface scalar as text", [](json& j) { j["render"]["surface_scalar"] = "off"; }, "/render/surface_scalar",
+                "true or false"},
+        BadCase{"surface scalar null", [](json& j) { j["render"]["surface_scalar"] = nullptr; }, "/render/surface_scalar",
+                "true or false"},
         BadCase{"point as object", [](json& j) { j["channels"]["color"][0] = json::object(); },
                 "/channels/color/0", "expected an array"},
         BadCase{"colour point too short", [](json& j) { j["channels"]["color"][1] = {0.5, 1.0, 0.0}; },

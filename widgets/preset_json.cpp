@@ -292,6 +292,7 @@ ojson to_json(const Preset& preset) {
   render["mode"] = mode_name(r.mode);
   render["slices_per_voxel"] = r.slices_per_voxel;
   render["shading"] = r.shading;
+  render["surface_scalar"] = r.surface_scalar;
   render["light_direction"] = ojson::array({r.light_direction[0], r.light_direction[1], r.light_direction[2]});
   render["light_color"] = ojson::array({r.light_color[0], r.light_color[1], r.light_color[2]});
   render["lighting"] = lighting_name(r.lighting);
@@ -423,12 +424,15 @@ PaintLayer read_paint(const JsonNode& n) {
 }
 
 RenderSettings read_render(const JsonNode& n) {
+  // surface_scalar came later: a preset without it is one made with the surface scalar on.
   n.expect_object({"mode", "slices_per_voxel", "shading", "light_direction", "light_color", "lighting",
-                   "blur_angle_deg", "phase_g", "background", "iso_value"});
+                   "blur_angle_deg", "phase_g", "background", "iso_value"},
+                  {"surface_scalar"});
   RenderSettings r;
   r.mode = mode_from(n["mode"].choice({"post", "preint", "preclass", "mip", "iso"}));
   r.slices_per_voxel = n["slices_per_voxel"].number();
   r.shading = n["shading"].boolean();
+  if (n.has("surface_scalar")) r.surface_scalar = n["surface_scalar"].boolean();
   const JsonNode dir = n["light_direction"];
   r.light_direction = read_rgb(dir);
   const double len = std::hypot(r.light_direction[0], r.light_direction[1], r.light_direction[2]);
