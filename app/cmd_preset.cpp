@@ -111,7 +111,8 @@ std::string summary(const Preset& p) {
   static const char* modes[] = {"post", "preint", "preclass", "mip", "iso"};
   static const char* lightings[] = {"none", "shadows", "translucent"};
   out << "  render: " << modes[static_cast<int>(d.render.mode)] << ", " << d.render.slices_per_voxel
-      << " slices per voxel, shading " << (d.render.shading ? "on" : "off") << ", lighting "
+      << " slices per voxel, shading " << (d.render.shading ? "on" : "off")
+      << (d.render.shading && !d.render.surface_scalar ? " without the surface scalar" : "") << ", lighting "
       << lightings[static_cast<int>(d.render.lighting)] << "\n";
   return out.str();
 }

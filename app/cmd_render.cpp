@@ -34,6 +34,7 @@ struct RenderArgs {
   VolumeArgs volume;
   std::string mode = "post";
   bool shade = false;
+  bool surface_scalar = true;
   double slices_per_voxel = 1.0;
   int slices = 0;
   std::string size = "512x512";
@@ -100,6 +101,7 @@ void run_render(const RenderArgs& args) {
     const auto given = [&](const char* option) { return a.given.count(option) > 0; };
     if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
     if (!given("--shade")) a.shade = r.shading;
+    if (!given("--surface-scalar")) a.surface_scalar = r.surface_scalar;
     if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
     if (!given("--iso")) a.iso = r.iso_value;
     if (!given("--background")) {
@@ -114,6 +116,7 @@ void run_render(const RenderArgs& args) {
   if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
   settings.mode = *mode;
   settings.shading = a.shade;
+  settings.surface_scalar = a.surface_scalar;
   // The lighting: the preset's, then the options given here.
   if (preset) apply_render_lighting(preset->document.render, settings);
   apply_lighting_args(a.lighting, settings);
@@ -221,6 +224,7 @@ void run_render(const RenderArgs& args) {
 
   std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
+            << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
             << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string());
   if (a.reference)
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
@@ -243,6 +247,8 @@ void add_render_command(CLI::App& app) {
   args->volume.add_to(*cmd, false);
   cmd->add_option("--mode", args->mode, "post | preint | preclass | mip | iso")->capture_default_str();
   cmd->add_flag("--shade,!--no-shade", args->shade, "Blinn-Phong shading weighted by the surface scalar (or not)");
+  cmd->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar,
+                "With --shade: scale the shading weight by S = 1 - (1 - g)^2 (default), or shade by the weight alone");
   auto* rate = cmd->add_option("--slices-per-voxel", args->slices_per_voxel,
                                "Slice spacing = smallest voxel spacing / r")->capture_default_str();
   auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
@@ -275,7 +281,8 @@ void add_render_command(CLI::App& app) {
   add_lighting_options(*cmd, args->lighting);
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);
-    for (const char* option : {"--mode", "--shade", "--slices-per-voxel", "--slices", "--iso", "--background"})
+    for (const char* option :
+         {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso", "--background"})
       if (cmd->count(option) > 0) args->given.insert(option);
     run_render(*args);
   });

@@ -47,6 +47,7 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
   FrameSettings settings;
   settings.mode = frame_mode(render.mode);
   settings.shading = render.shading;
+  settings.surface_scalar = render.surface_scalar;
   settings.slices_per_voxel = render.slices_per_voxel;
   settings.iso_value = render.iso_value;
   apply_render_lighting(render, settings);  // the light: direction, colour, model, blur, phase

@@ -131,12 +131,14 @@ TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   RenderSettings r;
   r.mode = RenderMode::iso;
   r.shading = false;
+  r.surface_scalar = false;
   r.slices_per_voxel = 3.0;
   r.iso_value = 0.25;
   r.light_direction = {0.0, 1.0, 0.0};
   const FrameSettings f = frame_settings_for(r);
   EXPECT_EQ(f.mode, FrameMode::Iso);
   EXPECT_FALSE(f.shading);
+  EXPECT_FALSE(f.surface_scalar);
   EXPECT_EQ(f.slices_per_voxel, 3.0);
   EXPECT_EQ(f.iso_value, 0.25);
   EXPECT_EQ(f.lighting.light_in_view, glm::dvec3(0.0, 1.0, 0.0));

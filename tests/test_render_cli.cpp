@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 
 #include "render/image_io.h"
 #include "support/test_support.h"
+#include "widgets/preset_json.h"
 
 namespace tfwb {
 namespace {
@@ -149,6 +151,45 @@ TEST(RenderCli, OneVoxelThickVolumeRendersInEveryClassifyingMode) {
     const RgbaImage image = read_pfm(pfm);
     for (float v : image.pixels) ASSERT_TRUE(std::isfinite(v)) << mode;
   }
+}
+
+// --no-surface-scalar shades by the TF's shading weight alone: on the phantom with the 1D ramp
+// the bone's homogeneous inside (g near 0) gets Blinn-Phong, which the surface scalar kept off it.
+// Unshaded the switch changes nothing; a preset's value holds unless the option is given.
+TEST(RenderCli, NoSurfaceScalarChangesAShadedRenderAndPresetsCarryIt) {
+  test::TempDir dir;
+  const auto render = [&](const std::string& name, const std::string& options) {
+    const auto pfm = dir / (name + ".pfm");
+    const auto r = test::run_command(test::tfwb_exe() + " render synthetic:phantom:32 --size 32x32 " + options + " --float " +
+                                     pfm.string() + " -o " + (dir / (name + ".png")).string() + " 2>&1");
+    EXPECT_EQ(r.exit_code, 0) << options << ": " << r.output;
+    return std::pair{read_pfm(pfm), r.output};
+  };
+  const auto [shaded, shaded_says] = render("shaded", "--tf ramp --shade");
+  const auto [no_scalar, no_scalar_says] = render("no_scalar", "--tf ramp --shade --no-surface-scalar");
+  EXPECT_EQ(shaded_says.find("without the surface scalar"), std::string::npos) << shaded_says;
+  EXPECT_NE(no_scalar_says.find("post shaded without the surface scalar"), std::string::npos) << no_scalar_says;
+  const ImageError change = compare_images(shaded, no_scalar);
+  std::printf("  --no-surface-scalar against the surface scalar: RMSE %.3g, max abs %.3g\n", change.rmse, change.max_abs);
+  EXPECT_GT(change.max_abs, 0.05);
+  EXPECT_GT(change.rmse, 0.005);
+  EXPECT_EQ(compare_images(render("plain", "--tf ramp").first, render("plain_off", "--tf ramp --no-surface-scalar").first)
+                .max_abs,
+            0.0);
+
+  // The phantom's preset (shaded preint, surface scalar on) saved with it off.
+  const std::string shipped = std::string(TFWB_SOURCE_DIR) + "/presets/phantom_head.json";
+  Preset off = load_preset(shipped);
+  ASSERT_TRUE(off.document.render.shading && off.document.render.surface_scalar);
+  off.document.render.surface_scalar = false;
+  save_preset(dir / "off.json", off);
+  const RgbaImage preset_on = render("preset_on", "--preset " + shipped).first;
+  const RgbaImage preset_off = render("preset_off", "--preset " + (dir / "off.json").string()).first;
+  EXPECT_GT(compare_images(preset_on, preset_off).max_abs, 0.01) << "the preset's switch is used";
+  EXPECT_EQ(compare_images(render("flag_off", "--preset " + shipped + " --no-surface-scalar").first, preset_off).max_abs, 0.0);
+  EXPECT_EQ(compare_images(render("flag_on", "--preset " + (dir / "off.json").string() + " --surface-scalar").first,
+                           preset_on).max_abs,
+            0.0);
 }
 
 // A preset whose TF is transparent everywhere renders exactly its background.
