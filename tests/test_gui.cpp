@@ -514,5 +514,40 @@ TEST(Gui, AFailingScriptActionNamesItsLineAndEndsCleanly) {
   EXPECT_NE(missing.output.find("nothere.json"), std::string::npos) << missing.output;
 }
 
+// The surface scalar switch through the script's set action: the view redraws without it, the
+// saved preset holds false, and undo brings it back.
+TEST(Gui, SetSurfaceScalarOffRedrawsSavesFalseAndUndoes) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  const auto r = run_gui(dir, R"(set mode post
+set slices_per_voxel 1
+wait 2
+screenshot on.png
+dump_state on.json
+set surface_scalar off
+wait 2
+screenshot off.png
+dump_state off.json
+save_preset off_preset.json
+undo
+save_preset undone.json
+quit
+)");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json on = read_json(dir / "on.json"), off = read_json(dir / "off.json");
+  EXPECT_TRUE(on["render"]["shading"].get<bool>()) << "the phantom's preset shades";
+  EXPECT_TRUE(on["render"]["surface_scalar"].get<bool>());
+  EXPECT_FALSE(off["render"]["surface_scalar"].get<bool>()) << "the view drew a frame without it";
+  EXPECT_TRUE(on["render"]["full_quality"].get<bool>() && off["render"]["full_quality"].get<bool>());
+  EXPECT_GT(off["render"]["renders"].get<int>(), on["render"]["renders"].get<int>());
+  Rect view = panel(off, "render_view");
+  view.y1 -= 22;  // not the status line along its bottom (frame time, "shaded (no surface scalar)")
+  const auto [max_change, mean_change] = difference(read_png(dir / "on.png"), read_png(dir / "off.png"), view);
+  EXPECT_GT(max_change, 0.05);  // measured 0.16
+  EXPECT_GT(mean_change, 1e-3);  // measured 4.2e-3, over a view mostly background
+  EXPECT_FALSE(load_preset(dir / "off_preset.json").document.render.surface_scalar);
+  EXPECT_TRUE(load_preset(dir / "undone.json").document.render.surface_scalar);
+}
+
 }  // namespace
 }  // namespace tfwb

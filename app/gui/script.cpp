@@ -56,6 +56,7 @@ const std::set<std::string> kWidgetKinds = {"gaussian", "triangle", "ramp", "box
 const std::map<std::string, std::set<std::string>> kSettings = {
     {"mode", {"post", "preint", "preclass", "mip", "iso"}},
     {"shading", {"on", "off"}},
+    {"surface_scalar", {"on", "off"}},
     {"lighting", {"none", "shadows", "translucent"}},
     {"slices_per_voxel", {}},
     {"blur_angle_deg", {}},

@@ -28,8 +28,8 @@
 //   save_preset PATH / load_preset PATH / import_paraview PATH
 //   undo / redo
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
-//                                      lighting none|shadows|translucent, slices_per_voxel R,
-//                                      blur_angle_deg A, phase_g G, iso_value S
+//                                      surface_scalar on|off, lighting none|shadows|translucent,
+//                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
 //   screenshot PATH                    the whole window as PNG, after this frame is drawn
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)

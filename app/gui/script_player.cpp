@@ -69,6 +69,8 @@ std::string state_json(Workbench& wb) {
                  {"width", v.last_settings.width},
                  {"height", v.last_settings.height},
                  {"mode", mode_name(v.last_settings.mode)},
+                 {"shading", v.last_settings.shading},
+                 {"surface_scalar", v.last_settings.surface_scalar},
                  {"slices", v.info.slice_count},
                  {"slice_spacing_mm", v.info.slice_spacing_mm},
                  {"slices_per_voxel", v.last_settings.slices_per_voxel},
@@ -175,6 +177,8 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
             if (value == n) r.mode = m;
         } else if (key == "shading") {
           r.shading = value == "on";
+        } else if (key == "surface_scalar") {
+          r.surface_scalar = value == "on";
         } else if (key == "lighting") {
           r.lighting = value == "shadows" ? Lighting::shadows : value == "translucent" ? Lighting::translucent : Lighting::none;
         } else if (key == "slices_per_voxel") {

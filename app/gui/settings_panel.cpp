@@ -1,6 +1,7 @@
 // Render settings, bound to the document's RenderSettings (saved with presets): mode, shading
-// (Blinn-Phong weighted by the surface scalar), lighting with its light direction arcball, blur
-// angle and phase g, slice rate, background, iso value; and the value window and the camera.
+// (Blinn-Phong weighted by the surface scalar, which can be switched off), lighting with its
+// light direction arcball, blur angle and phase g, slice rate, background, iso value; and the
+// value window and the camera.
 #include <imgui.h>
 
 #include <algorithm>
@@ -38,6 +39,19 @@ void draw_render_settings(Workbench& wb) {
   ImGui::SameLine();
   bool faux = wb.doc().faux_shading;
   if (ImGui::Checkbox("faux shading", &faux)) apply_edit(wb, SetFauxShading{faux});
+  // Under "shading", greyed while shading is off (it changes nothing then).
+  ImGui::Indent();
+  ImGui::BeginDisabled(!r.shading);
+  bool surface = r.surface_scalar;
+  if (ImGui::Checkbox("surface scalar", &surface)) {
+    r.surface_scalar = surface;
+    apply_edit(wb, SetRenderSettings{r});
+  }
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("On: shading weight x S = 1 - (1 - g)^2, homogeneous regions stay unshaded.\n"
+                      "Off: the shading weight alone, fully shaded wherever it is 1 (iso always shades fully)");
+  ImGui::EndDisabled();
+  ImGui::Unindent();
   if (r.mode == RenderMode::iso) {
     float iso = static_cast<float>(r.iso_value);
     const bool changed = ImGui::SliderFloat("iso value s", &iso, 0.f, 1.f, "%.3f");
