@@ -455,6 +455,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   }
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
   if (classifies && settings.shading) defines.push_back("SHADING");
+  if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
   const EarlyRayTermination& termination = settings.early_termination;
   const bool front_to_back = !lit && classifies && termination.enabled;
