@@ -50,6 +50,12 @@ TfTable1D gradient_slice(const TfTable2D& tf, double g) {
 
 PreintegrationTable3D build_preintegration_table_2d(const TfTable2D& tf, double length, std::size_t gradient_bins,
                                                     PreintegrationMethod method) {
+  return *build_preintegration_table_2d(tf, length, gradient_bins, std::stop_token{}, method);  // never stops
+}
+
+std::optional<PreintegrationTable3D> build_preintegration_table_2d(const TfTable2D& tf, double length,
+                                                                   std::size_t gradient_bins, std::stop_token stop,
+                                                                   PreintegrationMethod method) {
   check_2d(tf);
   if (gradient_bins < 2)
     throw Error("pre-integration", "gradient bins",
@@ -58,6 +64,7 @@ PreintegrationTable3D build_preintegration_table_2d(const TfTable2D& tf, double 
   table.size = tf.value_bins;
   table.slices.reserve(gradient_bins);
   for (std::size_t j = 0; j < gradient_bins; ++j) {
+    if (stop.stop_requested()) return std::nullopt;
     const double g = static_cast<double>(j) / static_cast<double>(gradient_bins - 1);
     table.slices.push_back(build_preintegration_table(gradient_slice(tf, g), length, method));
   }

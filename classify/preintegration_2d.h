@@ -11,6 +11,8 @@
 // GL layout of rgba(): RGBA interleaved, index 4 * (i_front + N * (i_back + N * j)), front index
 // fastest, then back, then gradient node: a 3D texture (x = s_front, y = s_back, z = g).
 #include <cstddef>
+#include <optional>
+#include <stop_token>
 #include <vector>
 
 #include "classify/preintegration_table.h"
@@ -34,5 +36,10 @@ TfTable1D gradient_slice(const TfTable2D& tf, double g);
 // G = gradient_bins >= 2 tables of tf's slices, each as build_preintegration_table would.
 PreintegrationTable3D build_preintegration_table_2d(const TfTable2D& tf, double length, std::size_t gradient_bins,
                                                     PreintegrationMethod method = PreintegrationMethod::Exact);
+// The same, checked against `stop` before each gradient node: nullopt once a stop is requested
+// (a build on a worker thread whose TF went stale ends early); otherwise the identical table.
+std::optional<PreintegrationTable3D> build_preintegration_table_2d(const TfTable2D& tf, double length,
+                                                                   std::size_t gradient_bins, std::stop_token stop,
+                                                                   PreintegrationMethod method = PreintegrationMethod::Exact);
 
 }  // namespace tfwb

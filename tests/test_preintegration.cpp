@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stop_token>
 #include <string>
 
 #include "classify/error.h"
@@ -363,6 +364,18 @@ TEST(Preintegration2D, SlicesEqualThe1DTableOfTheSameTfSlice) {
   // Between rows it is the linear blend.
   const TfTable1D between = gradient_slice(tf, 0.125);
   EXPECT_NEAR(between.entries[7].alpha, 0.5f * (tf.at(7, 0).alpha + tf.at(7, 1).alpha), 1e-6);
+}
+
+TEST(Preintegration2D, AStopTokenEndsTheBuildAndANeverStoppedOneGivesTheSameTable) {
+  const TfTable2D tf = two_d_tf(16, 5);
+  std::stop_source stopped;
+  stopped.request_stop();
+  EXPECT_FALSE(build_preintegration_table_2d(tf, 1.5, 5, stopped.get_token()).has_value());
+  const std::stop_source running;
+  const auto table = build_preintegration_table_2d(tf, 1.5, 5, running.get_token());
+  ASSERT_TRUE(table.has_value());
+  EXPECT_EQ(table->rgba(), build_preintegration_table_2d(tf, 1.5, 5).rgba());
+  EXPECT_EQ(table->indirect_rgba(), build_preintegration_table_2d(tf, 1.5, 5).indirect_rgba());
 }
 
 // --- bad input ---
