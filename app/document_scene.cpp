@@ -30,6 +30,19 @@ TfDocument tf_content(const TfDocument& doc) {
 
 bool same_window(const ValueWindow& a, const ValueWindow& b) { return a.lo == b.lo && a.hi == b.hi; }
 
+// The pre-integration table of the 1D or the 2D TF as the renderer holds it, for slabs of
+// `length_mm`; nullopt when `stop` was requested before it was done. The synchronous and the
+// background builds both come here, so their tables are the same.
+std::optional<PreintegrationTexture> preintegration_texture(const TfTable1D* tf_1d, const TfTable2D* tf_2d, double length_mm,
+                                                            bool indirect, std::stop_token stop = {}) {
+  if (tf_2d) {
+    const auto table = build_preintegration_table_2d(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
+    if (!table) return std::nullopt;
+    return PreintegrationTexture::from_table(*table, indirect);
+  }
+  return PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length_mm), indirect);
+}
+
 }  // namespace
 
 FrameMode frame_mode(RenderMode mode) {
@@ -57,6 +70,69 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
 
 DocumentScene::DocumentScene(VolumeAnalysis& analysis, bool progress_lines)
     : analysis_(analysis), progress_lines_(progress_lines), window_(analysis.default_window()) {}
+
+DocumentScene::~DocumentScene() = default;
+
+void DocumentScene::set_background_tables(bool on) {
+  if (on == static_cast<bool>(worker_)) return;
+  worker_ = on ? std::make_unique<LatestJobWorker<PreintegrationBuild>>() : nullptr;
+  requested_.reset();
+  requested_error_ = nullptr;
+  preintegration_pending_ = false;
+}
+
+void DocumentScene::wait_for_tables() {
+  if (worker_) worker_->wait_idle();
+}
+
+DocumentScene::BuildCounts DocumentScene::build_counts() const {
+  BuildCounts counts = counts_;
+  counts.background_builds = worker_ ? worker_->started() : 0;
+  return counts;
+}
+
+bool DocumentScene::preintegration_is(const PreintegrationInputs& inputs) const {
+  return preintegration_ && preint_made_from_ == inputs;
+}
+
+void DocumentScene::install(PreintegrationBuild build) {
+  preintegration_ = std::move(build.texture);
+  preint_made_from_ = build.inputs;
+  ++counts_.preintegration;
+  versions_.preintegration = versions_.preintegration + 1;
+}
+
+void DocumentScene::request_background_build(const PreintegrationInputs& inputs) {
+  if (requested_ == inputs) {  // being built already, or its build failed
+    if (requested_error_) std::rethrow_exception(requested_error_);
+    return;
+  }
+  requested_ = inputs;
+  requested_error_ = nullptr;
+  // The job gets copies: the scene replaces its tables when the TF changes during the build.
+  std::optional<TfTable1D> tf_1d = tf_2d_ ? std::nullopt : tf_1d_;
+  std::optional<TfTable2D> tf_2d = tf_2d_;
+  worker_->submit([tf_1d = std::move(tf_1d), tf_2d = std::move(tf_2d),
+                   inputs](std::stop_token stop) -> std::optional<PreintegrationBuild> {
+    auto texture = preintegration_texture(tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
+                                          inputs.indirect, stop);
+    if (!texture) return std::nullopt;
+    return PreintegrationBuild{inputs, std::move(*texture)};
+  });
+}
+
+void DocumentScene::install_finished_background_build() {
+  if (!worker_) return;
+  std::optional<PreintegrationBuild> build;
+  try {
+    build = worker_->take();
+  } catch (...) {
+    requested_error_ = std::current_exception();  // thrown by prepare() while these inputs are asked for
+    return;
+  }
+  // A TF edited after the request (without asking for a table since) makes the result stale.
+  if (build && build->inputs.tf_version == versions_.tf) install(std::move(*build));
+}
 
 double DocumentScene::l0_mm() const {
   const auto& sp = analysis_.volume().spacing_mm();
@@ -117,6 +193,8 @@ void DocumentScene::set_table(TfTable2D tf, std::optional<ValueWindow> window) {
 
 const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (!tf_1d_ && !tf_2d_) throw std::logic_error("DocumentScene::prepare: no transfer function set");
+  preintegration_pending_ = false;
+  install_finished_background_build();
   if (!field_) {
     field_ = ScalarField::from_volume(analysis_.volume(), window_);
     ++counts_.field;
@@ -138,23 +216,24 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (gradients_) scene_.gradients = &*gradients_;
 
   if (needs.preintegration_table) {
-    const double length = slice_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm);
-    const bool indirect = needs.preintegration_indirect;  // translucency reads the indirect channels
-    if (!preintegration_ || preint_made_from_.tf != versions_.tf || preint_length_mm_ != length ||
-        preint_indirect_ != indirect) {
-      std::unique_ptr<ProgressLine> progress;
-      if (progress_lines_) progress = std::make_unique<ProgressLine>("pre-integration table");
-      preintegration_ =
-          tf_2d_ ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d_, length, tf_2d_->gradient_bins), indirect)
-                 : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d_, length), indirect);
-      preint_made_from_.tf = versions_.tf;
-      preint_length_mm_ = length;
-      preint_indirect_ = indirect;
-      ++counts_.preintegration;
-      versions_.preintegration = versions_.preintegration + 1;
+    // Translucency reads the indirect channels.
+    const PreintegrationInputs inputs{versions_.tf, slice_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
+                                      needs.preintegration_indirect};
+    if (!preintegration_is(inputs)) {
+      if (worker_) {
+        request_background_build(inputs);
+      } else {
+        std::unique_ptr<ProgressLine> progress;
+        if (progress_lines_) progress = std::make_unique<ProgressLine>("pre-integration table");
+        install({inputs, *preintegration_texture(tf_1d_ ? &*tf_1d_ : nullptr, tf_2d_ ? &*tf_2d_ : nullptr, inputs.length_mm,
+                                                 inputs.indirect)});
+      }
     }
+    if (preintegration_is(inputs)) scene_.preintegration = &*preintegration_;
+    else preintegration_pending_ = true;
+  } else if (preintegration_ && preint_made_from_.tf_version == versions_.tf) {
+    scene_.preintegration = &*preintegration_;
   }
-  if (preintegration_ && preint_made_from_.tf == versions_.tf) scene_.preintegration = &*preintegration_;
 
   if (settings.mode == FrameMode::Preclass) {
     if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||

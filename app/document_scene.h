@@ -13,9 +13,22 @@
 //   pre-integration  <- TF table and slab length (the slice spacing)
 //   pre-classified   <- TF table, field and gradients
 // upload() sends a renderer only the parts that changed since its last upload.
+//
+// Background tables (set_background_tables, the workbench's mode): a 2D TF's pre-integration
+// table takes seconds, so it is then built on a worker thread from copies of its inputs (the TF
+// table and the slab length) while prepare() returns at once without it (preintegration_pending;
+// the caller draws the TF another way meanwhile). A later prepare() installs the finished table
+// (generation() changes). A TF edit during a build asks that build to stop and drops its result;
+// at most one build runs and the newest inputs are built next. No GL is involved off the
+// caller's thread: upload() stays on it. Off by default (`tfwb render`, tests): prepare() builds
+// every part before it returns. The other parts are always built in prepare() (pre-classified
+// voxels take a tenth of a 2D table's time; docs/gui.md has the numbers).
 #include <cstdint>
+#include <exception>
+#include <memory>
 #include <optional>
 
+#include "app/latest_job_worker.h"
 #include "classify/tf_table.h"
 #include "classify/volume_analysis.h"
 #include "render/frame_settings.h"
@@ -43,6 +56,10 @@ class DocumentScene {
   explicit DocumentScene(VolumeAnalysis& analysis, bool progress_lines = false);
   DocumentScene(const DocumentScene&) = delete;
   DocumentScene& operator=(const DocumentScene&) = delete;
+  ~DocumentScene();  // a background build still running is stopped and joined
+
+  // Builds the pre-integration table on a worker thread (above); off stops a running build.
+  void set_background_tables(bool on);
 
   // The TF and window come from a document (rasterized when its TF content changed)...
   void set_document(const TfDocument& doc);
@@ -51,8 +68,14 @@ class DocumentScene {
   void set_table(TfTable2D tf, std::optional<ValueWindow> window = std::nullopt);
 
   // Brings every part `settings` needs up to date and returns the scene (valid until the next
-  // set_* or prepare). Throws std::logic_error when no TF was set.
+  // set_* or prepare). Throws std::logic_error when no TF was set. With background tables, the
+  // scene has no pre-integration table while it is built (preintegration_pending()), and what
+  // its build threw is thrown here.
   const SceneData& prepare(const FrameSettings& settings);
+  // Whether the last prepare() needed a pre-integration table that is still being built.
+  bool preintegration_pending() const { return preintegration_pending_; }
+  // Blocks until the background build (if any) has finished; the next prepare() installs it.
+  void wait_for_tables();
   // Uploads to `renderer` what `settings` needs and the renderer does not hold yet; prepare()
   // with the same settings first.
   void upload(SliceRenderer& renderer, const FrameSettings& settings);
@@ -67,15 +90,33 @@ class DocumentScene {
     return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.preclassified;
   }
 
-  // How often each part was computed (for tests of the cache).
+  // How often each part was computed (for tests of the cache); background tables count when
+  // they are installed, and background_builds counts the builds started on the worker.
   struct BuildCounts {
     int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
+    std::uint64_t background_builds = 0;
   };
-  BuildCounts build_counts() const { return counts_; }
+  BuildCounts build_counts() const;
 
  private:
+  // What a pre-integration table is made from (besides the TF's content, named by its version).
+  struct PreintegrationInputs {
+    std::uint64_t tf_version = 0;
+    double length_mm = 0.0;
+    bool indirect = false;  // with the indirect channels (translucency)
+    bool operator==(const PreintegrationInputs&) const = default;
+  };
+  struct PreintegrationBuild {
+    PreintegrationInputs inputs;
+    PreintegrationTexture texture;
+  };
+
   void set_window(const std::optional<ValueWindow>& window);
   void tf_changed();
+  bool preintegration_is(const PreintegrationInputs& inputs) const;
+  void install(PreintegrationBuild build);
+  void request_background_build(const PreintegrationInputs& inputs);
+  void install_finished_background_build();
 
   VolumeAnalysis& analysis_;
   bool progress_lines_ = false;
@@ -100,14 +141,20 @@ class DocumentScene {
     std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
   };
   Versions versions_;
-  Versions preint_made_from_, preclass_made_from_;  // inputs of the cached derived parts
-  double preint_length_mm_ = 0.0;
-  bool preint_indirect_ = false;  // the table holds the indirect channels (translucency)
+  PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts
+  Versions preclass_made_from_;
   const SliceRenderer* uploaded_to_ = nullptr;
   Versions uploaded_;
 
   SceneData scene_;
   BuildCounts counts_;
+
+  // Background tables: the inputs of the last build asked for, what it threw, and the worker
+  // (last, so that it is stopped and joined before the rest goes).
+  bool preintegration_pending_ = false;
+  std::optional<PreintegrationInputs> requested_;
+  std::exception_ptr requested_error_;
+  std::unique_ptr<LatestJobWorker<PreintegrationBuild>> worker_;
 };
 
 }  // namespace tfwb::app

@@ -1,9 +1,18 @@
 // The scene a TF document makes (app/document_scene.h): each part is computed once and again only
 // when what it depends on changed, and what the renderer draws from it equals a scene loaded
-// from scratch.
+// from scratch. With background tables, the table built on the worker is the synchronous one,
+// and an edit during a build never lets the stale table through.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <future>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
 #include "app/document_scene.h"
+#include "app/latest_job_worker.h"
 #include "classify/synthetic_volumes.h"
 #include "render/gl_context.h"
 #include "render/slice_renderer.h"
@@ -140,6 +149,197 @@ TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   EXPECT_EQ(f.slices_per_voxel, 3.0);
   EXPECT_EQ(f.iso_value, 0.25);
   EXPECT_EQ(f.lighting.light_in_view, glm::dvec3(0.0, 1.0, 0.0));
+}
+
+// The table a synchronous scene makes for `doc` and `settings`.
+PreintegrationTexture synchronous_table(VolumeAnalysis& analysis, const TfDocument& doc, const FrameSettings& settings) {
+  DocumentScene scene(analysis);
+  scene.set_document(doc);
+  return *scene.prepare(settings).preintegration;
+}
+
+void expect_same_table(const PreintegrationTexture& a, const PreintegrationTexture& b) {
+  EXPECT_EQ(a.size, b.size);
+  EXPECT_EQ(a.gradient_bins, b.gradient_bins);
+  EXPECT_EQ(a.segment_length_mm, b.segment_length_mm);
+  EXPECT_TRUE(a.rgba == b.rgba) << "the tables differ";
+  EXPECT_TRUE(a.indirect_rgba == b.indirect_rgba) << "the indirect tables differ";
+}
+
+// Moves the document's triangle: a 2D TF edit.
+void move_triangle(TfDocument& doc, double apex_s) {
+  Widget w = doc.widgets.back();
+  std::get<Triangle2D>(w.shape).apex_s = apex_s;
+  apply(doc, SetWidget{w});
+}
+
+TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchronousOne) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  TfDocument doc_1d;
+  doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  FrameSettings translucent = small_frame(FrameMode::Preint);
+  translucent.light.model = LightingModel::Translucent;  // the table with its indirect channels
+  const struct {
+    const char* name;
+    TfDocument doc;
+    FrameSettings settings;
+  } cases[] = {{"2D TF", triangle_document(), small_frame(FrameMode::Preint)},
+               {"2D TF, translucent", triangle_document(), translucent},
+               {"1D TF", doc_1d, small_frame(FrameMode::Preint)}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    DocumentScene scene(analysis);
+    scene.set_background_tables(true);
+    scene.set_document(c.doc);
+    const SceneData& pending = scene.prepare(c.settings);
+    EXPECT_TRUE(scene.preintegration_pending());
+    EXPECT_EQ(pending.preintegration, nullptr);
+    EXPECT_TRUE(pending.tf_1d || pending.tf_2d) << "the TF is there to draw post meanwhile";
+    const std::uint64_t before = scene.generation();
+
+    scene.wait_for_tables();
+    const SceneData& built = scene.prepare(c.settings);
+    EXPECT_FALSE(scene.preintegration_pending());
+    ASSERT_NE(built.preintegration, nullptr);
+    EXPECT_NE(scene.generation(), before) << "the installed table makes the view redraw";
+    expect_same_table(*built.preintegration, synchronous_table(analysis, c.doc, c.settings));
+    EXPECT_EQ(scene.build_counts().preintegration, 1);
+    EXPECT_EQ(scene.build_counts().background_builds, 1u);
+
+    // Nothing changed: nothing is built again; post needs no table and waits for none.
+    scene.prepare(c.settings);
+    scene.prepare(small_frame(FrameMode::Post));
+    EXPECT_FALSE(scene.preintegration_pending());
+    EXPECT_EQ(scene.build_counts().background_builds, 1u);
+  }
+}
+
+TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  const FrameSettings preint = small_frame(FrameMode::Preint);
+  TfDocument doc = triangle_document();
+  DocumentScene scene(analysis);
+  scene.set_background_tables(true);
+  scene.set_document(doc);
+  scene.prepare(preint);
+  scene.wait_for_tables();  // the first TF's table is done but not installed yet
+
+  // Two quick edits: the finished table and the one of the middle TF are stale.
+  move_triangle(doc, 0.6);
+  scene.set_document(doc);
+  EXPECT_EQ(scene.prepare(preint).preintegration, nullptr) << "the table of the TF before the edit";
+  EXPECT_TRUE(scene.preintegration_pending());
+  move_triangle(doc, 0.5);
+  scene.set_document(doc);
+  EXPECT_EQ(scene.prepare(preint).preintegration, nullptr);
+  EXPECT_TRUE(scene.preintegration_pending());
+
+  scene.wait_for_tables();
+  const SceneData& built = scene.prepare(preint);
+  ASSERT_NE(built.preintegration, nullptr);
+  expect_same_table(*built.preintegration, synchronous_table(analysis, doc, preint));
+  const auto counts = scene.build_counts();
+  EXPECT_EQ(counts.preintegration, 1) << "only the last TF's table was installed";
+  // The first build ran to its end; the middle one ran only if the worker took it before the
+  // last edit came.
+  EXPECT_GE(counts.background_builds, 2u);
+  EXPECT_LE(counts.background_builds, 3u);
+
+  // A new slice rate while in post: the table is asked for when preint draws again.
+  FrameSettings finer = preint;
+  finer.slices_per_voxel = 2.0;
+  scene.prepare(small_frame(FrameMode::Post));
+  EXPECT_EQ(scene.prepare(finer).preintegration, nullptr);
+  scene.wait_for_tables();
+  expect_same_table(*scene.prepare(finer).preintegration, synchronous_table(analysis, doc, finer));
+}
+
+TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  TfDocument doc = triangle_document();
+  apply(doc, SetResolution{TableResolution{.entries_1d = 256, .value_bins = 256, .gradient_bins = 64}});  // a slow table
+  const FrameSettings preint = small_frame(FrameMode::Preint);
+  for (int edits = 0; edits < 3; ++edits) {
+    DocumentScene scene(analysis);
+    scene.set_background_tables(true);
+    scene.set_document(doc);
+    scene.prepare(preint);
+    for (int i = 0; i < edits; ++i) {  // with a stopped build and a waiting one too
+      move_triangle(doc, 0.5 + 0.05 * i);
+      scene.set_document(doc);
+      scene.prepare(preint);
+    }
+    EXPECT_TRUE(scene.preintegration_pending());
+  }  // each scene goes with its build running: stopped and joined (ASan, valgrind: no error)
+  // Switching background tables off stops a build too, and the scene builds synchronously again.
+  DocumentScene scene(analysis);
+  scene.set_background_tables(true);
+  scene.set_document(doc);
+  scene.prepare(preint);
+  scene.set_background_tables(false);
+  const SceneData& built = scene.prepare(preint);
+  EXPECT_FALSE(scene.preintegration_pending());
+  ASSERT_NE(built.preintegration, nullptr);
+  expect_same_table(*built.preintegration, synchronous_table(analysis, doc, preint));
+}
+
+TEST(LatestJobWorker, RunsOnlyTheNewestOfTheJobsSubmittedWhileOneRuns) {
+  LatestJobWorker<int> worker;
+  std::mutex mutex;
+  std::vector<int> ran;
+  const auto record = [&](int job) {
+    std::lock_guard lock(mutex);
+    ran.push_back(job);
+  };
+  std::promise<void> first_started, release_first;
+  std::future<void> started = first_started.get_future();
+  std::shared_future<void> release = release_first.get_future().share();
+  std::atomic<bool> first_asked_to_stop{false};
+  worker.submit([&](std::stop_token stop) -> std::optional<int> {
+    first_started.set_value();
+    release.wait();  // ignores the stop: a build that cannot be interrupted
+    first_asked_to_stop = stop.stop_requested();
+    record(1);
+    return 1;
+  });
+  started.wait();
+  worker.submit([&](std::stop_token) -> std::optional<int> { record(2); return 2; });
+  worker.submit([&](std::stop_token) -> std::optional<int> { record(3); return 3; });
+  release_first.set_value();
+  worker.wait_idle();
+  EXPECT_TRUE(first_asked_to_stop) << "a newer job asks the running one to stop";
+  EXPECT_EQ(ran, (std::vector<int>{1, 3})) << "the waiting job 2 was replaced by 3";
+  EXPECT_EQ(worker.started(), 2u);
+  EXPECT_EQ(worker.take(), std::optional<int>(3)) << "the superseded job's result is dropped";
+  EXPECT_EQ(worker.take(), std::nullopt) << "a result is handed over once";
+
+  // What a job throws comes out of take().
+  worker.submit([](std::stop_token) -> std::optional<int> { throw std::runtime_error("cannot build"); });
+  worker.wait_idle();
+  EXPECT_THROW(worker.take(), std::runtime_error);
+  EXPECT_EQ(worker.take(), std::nullopt);
+}
+
+TEST(LatestJobWorker, DestructionStopsTheRunningJobAndWaitsForIt) {
+  std::promise<void> job_started;
+  std::future<void> started = job_started.get_future();
+  std::atomic<bool> stopped{false}, returned{false};
+  {
+    LatestJobWorker<int> worker;
+    worker.submit([&](std::stop_token stop) -> std::optional<int> {
+      job_started.set_value();
+      std::mutex m;
+      std::condition_variable_any cv;
+      std::unique_lock lock(m);
+      cv.wait(lock, stop, [] { return false; });  // runs until asked to stop
+      stopped = stop.stop_requested();
+      returned = true;
+      return std::nullopt;
+    });
+    started.wait();
+  }
+  EXPECT_TRUE(stopped);
+  EXPECT_TRUE(returned) << "the destructor joined the worker after its job returned";
 }
 
 }  // namespace
