@@ -7,7 +7,9 @@ namespace tfwb::app::gui {
 
 // The render view (render_view.cpp): draws the volume into the view's texture when anything it
 // shows changed (call once a frame, before the panels), and the panel with camera and probing.
-void update_render(Workbench& wb);
+// `wait_for_tables`: wait for a table built in the background instead of drawing without it
+// (scripts, before what reads the render).
+void update_render(Workbench& wb, bool wait_for_tables = false);
 void draw_render_view(Workbench& wb, const PixelRect& rect);
 
 void draw_editor_2d(Workbench& wb, const PixelRect& rect);   // tf_editor_2d.cpp

@@ -3,7 +3,8 @@
 // is in progress (camera or TF) frames are drawn at half the size and a quarter of the slice
 // rate (at most 0.5 slices per voxel), and preint is drawn as post (its table is for the full
 // rate's slab length and would have to be rebuilt for each changed TF); the first frame after
-// the drag is drawn in full.
+// the drag is drawn in full. While a pre-integration table is built in the background
+// (DocumentScene), preint is drawn as post at the same rate and the corner says so.
 #include <imgui.h>
 
 #include <algorithm>
@@ -72,30 +73,44 @@ std::optional<ImVec2> project(const Workbench& wb, const Vec3d& p_mm, const Pixe
 
 }  // namespace
 
-void update_render(Workbench& wb) {
+void update_render(Workbench& wb, bool wait_for_tables) {
   RenderViewState& view = wb.view;
   const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
   if (width < 8 || height < 8 || !view.renderer) return;
   const bool interactive = view.interacting;
   const FrameSettings settings = view_settings(wb, width, height, interactive);
+  FrameSettings drawn = settings;
   try {
     wb.scene->set_document(wb.doc());
-    if (view.has_image && wb.scene->generation() == view.last_scene_generation && same_frame(settings, view.last_settings))
-      return;
+    if (wait_for_tables) {
+      wb.scene->prepare(settings);
+      wb.scene->wait_for_tables();
+    }
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    // Cheap when nothing changed; installs a table finished in the background (the scene's
+    // generation changes, so the view redraws).
     wb.scene->prepare(settings);
-    wb.scene->upload(*view.renderer, settings);
-    const auto drawn = Clock::now();
-    view.info = view.renderer->draw(settings);
+    if (view.has_image && wb.scene->generation() == view.last_scene_generation && same_frame(settings, view.last_settings))
+      return;
+    // While the table is built, preint is drawn as post at the same rate: the closest correct image.
+    view.table_pending = wb.scene->preintegration_pending();
+    if (view.table_pending) {
+      drawn.mode = FrameMode::Post;
+      wb.scene->prepare(drawn);
+    }
+    wb.scene->upload(*view.renderer, drawn);
+    const auto drawn_at = Clock::now();
+    view.info = view.renderer->draw(drawn);
     view.renderer->finish();
-    view.prepare_ms = std::chrono::duration<double, std::milli>(drawn - start).count();
-    view.frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - drawn).count();
+    view.prepare_ms = std::chrono::duration<double, std::milli>(drawn_at - start).count();
+    view.frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - drawn_at).count();
     view.error.clear();
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
     view.error = e.what();
   }
   view.last_settings = settings;
+  view.drawn_mode = drawn.mode;
   view.last_scene_generation = wb.scene->generation();
   view.has_image = view.error.empty();
   view.full_quality = !interactive;
@@ -177,12 +192,13 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
   char line[256], tables[64] = "";
   const FrameSettings& s = view.last_settings;
   if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, " (+ %.0f ms for tables)", view.prepare_ms);
-  std::snprintf(line, sizeof line, "%s%s  frame %.0f ms%s  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s", mode_name(s.mode),
-                s.shading ? " shaded" : "", view.frame_ms, tables, view.info.slice_count, s.slices_per_voxel,
-                view.info.slice_spacing_mm, s.width, s.height, view.full_quality ? "" : "  (interactive)");
+  std::snprintf(line, sizeof line, "%s%s%s  frame %.0f ms%s  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s",
+                mode_name(view.drawn_mode), s.shading ? " shaded" : "", view.table_pending ? "  pre-integrating..." : "",
+                view.frame_ms, tables, view.info.slice_count, s.slices_per_voxel, view.info.slice_spacing_mm, s.width,
+                s.height, view.full_quality ? "" : "  (interactive)");
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
-  if (wb.doc().render.lighting != Lighting::none && s.mode != FrameMode::Post && s.mode != FrameMode::Preint)
+  if (wb.doc().render.lighting != Lighting::none && view.drawn_mode != FrameMode::Post && view.drawn_mode != FrameMode::Preint)
     draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255),
                   "lighting: shadows and translucency are drawn in post and preint; this mode is unlit");
   if (!view.error.empty()) draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 20.f), IM_COL32(255, 90, 90, 255), view.error.c_str());

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cfloat>
 
+#include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/byte_io.h"
 #include "classify/error.h"
@@ -68,7 +69,8 @@ std::string state_json(Workbench& wb) {
   j["render"] = {{"renders", v.renders},
                  {"width", v.last_settings.width},
                  {"height", v.last_settings.height},
-                 {"mode", mode_name(v.last_settings.mode)},
+                 {"mode", mode_name(v.drawn_mode)},
+                 {"table_pending", v.table_pending},
                  {"slices", v.info.slice_count},
                  {"slice_spacing_mm", v.info.slice_spacing_mm},
                  {"slices_per_voxel", v.last_settings.slices_per_voxel},
@@ -214,6 +216,11 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   if (done()) return;
   const ScriptFrame& f = script_.frames[next_++];
   wb.status_is_error = false;
+  reads_render_ = std::any_of(f.actions.begin(), f.actions.end(), [](const ScriptAction& a) {
+    return a.name() == "screenshot" || a.name() == "dump_state" || a.name() == "probe" || a.name() == "quit";
+  });
+  // The last frame was drawn while a table was built: draw it again with the table first.
+  if (reads_render_ && wb.view.table_pending) update_render(wb, /*wait_for_tables=*/true);
   if (f.resize) glfwSetWindowSize(wb.window->window(), (*f.resize)[0], (*f.resize)[1]);
   for (const ScriptAction& a : f.actions) run(wb, a);
 

@@ -14,6 +14,10 @@ class ScriptPlayer {
   explicit ScriptPlayer(Script script) : script_(std::move(script)) {}
 
   bool done() const { return next_ >= script_.frames.size(); }
+  // Whether the frame begun last reads the render (screenshot, dump_state, probe, quit): the
+  // view then waits for tables built in the background, so scripts give the same result on every
+  // run.
+  bool frame_reads_render() const { return reads_render_; }
   // After the platform backend's new frame and before ImGui::NewFrame: runs this frame's actions
   // and writes its input into ImGui's IO. Throws tfwb::Error naming the script line of an action
   // that fails (a file that cannot be read, classify_here without a probe, ...).
@@ -28,6 +32,7 @@ class ScriptPlayer {
 
   Script script_;
   std::size_t next_ = 0;
+  bool reads_render_ = false;
   std::vector<std::string> screenshots_;
 };
 

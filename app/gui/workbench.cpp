@@ -208,6 +208,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   keep_gl_drivers_loaded_for_leak_checks();
   wb.view.camera = default_view_camera();
   wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
+  wb.scene->set_background_tables(true);  // a 2D TF's pre-integration takes seconds: the window stays responsive
 
   int exit_code = 0;
   {
@@ -243,7 +244,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         const bool script_running = player && !player->done();
         if (script_running) player->begin_frame(wb);
         if (player && player->done() && !options.screenshot.empty() && !script_running) final_screenshot_due = true;
-        update_render(wb);
+        // A script's screenshots and state see the render a synchronous table build would give.
+        update_render(wb, final_screenshot_due || (script_running && player->frame_reads_render()));
         ImGui::NewFrame();
         wb.view.was_interacting = wb.view.interacting;
         wb.view.interacting = false;

@@ -66,7 +66,9 @@ struct RenderViewState {
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
-  FrameSettings last_settings;
+  FrameSettings last_settings;   // asked for
+  FrameMode drawn_mode = FrameMode::Post;  // the mode drawn: post while preint's table is built
+  bool table_pending = false;    // the pre-integration table is being built (in the background)
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
   FrameInfo info;
