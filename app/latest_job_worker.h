@@ -64,6 +64,20 @@ class LatestJobWorker {
   }
 
  private:
+  struct Outcome {
+    std::optional<Result> result;
+    std::exception_ptr error;
+  };
+  // The job's result or what it threw, returned together: GCC 12 (-O1, -O2) kept a loop's
+  // optional engaged from the iteration before when it was assigned inside a try that threw.
+  static Outcome run_job(Job& job, std::stop_token stop) {
+    try {
+      return {job(std::move(stop)), nullptr};
+    } catch (...) {
+      return {std::nullopt, std::current_exception()};
+    }
+  }
+
   void run(std::stop_token thread_stop) {
     std::unique_lock lock(mutex_);
     for (;;) {
@@ -78,24 +92,19 @@ class LatestJobWorker {
       ++started_;
       lock.unlock();
 
-      std::optional<Result> result;
-      std::exception_ptr error;
+      Outcome outcome;
       {
         // The worker's own stop (destruction) stops the job too.
         std::stop_callback forward(thread_stop, [stop]() mutable { stop.request_stop(); });
-        try {
-          result = job(stop.get_token());
-        } catch (...) {
-          error = std::current_exception();
-        }
+        outcome = run_job(job, stop.get_token());
         job = nullptr;  // its copies of the inputs go here, not under the lock
       }
 
       lock.lock();
       running_ = false;
       if (ticket == submitted_ && !stop.stop_requested()) {
-        finished_ = std::move(result);
-        error_ = error;
+        finished_ = std::move(outcome.result);
+        error_ = outcome.error;
       }
       idle_.notify_all();
     }
