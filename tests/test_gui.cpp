@@ -445,6 +445,113 @@ quit
   EXPECT_EQ(imported.document.render.mode, RenderMode::post);
 }
 
+// The light direction arcball and the render settings' sliders driven by the mouse, at the
+// places the panels drew them (move_to ITEM, the rectangles in dump_state's "items"): a drag
+// turns the light the way the arcball predicts and keeps it unit length, a slider follows the
+// drag's direction, and undo takes back each drag (its click included) as one step.
+TEST(Gui, MouseDragsTurnTheLightArcballAndMoveTheRenderSettingsSliders) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  const auto r = run_gui(dir, R"(set mode mip
+set shading off
+wait 2
+move_to render_settings
+press
+release
+wait 2
+dump_state tab.json
+move_to light_direction
+press
+move_to light_direction 20 0 5
+release
+wait 1
+save_preset light_right.json
+press
+move_to light_direction 20 -20 5
+release
+wait 1
+save_preset light_up.json
+undo
+save_preset light_undone.json
+move_to slices_per_voxel -40 0
+press
+wait 1
+save_preset rate_pressed.json
+move_to slices_per_voxel 40 0 6
+release
+wait 1
+save_preset rate_right.json
+press
+move_to slices_per_voxel -60 0 6
+release
+wait 1
+save_preset rate_left.json
+undo
+save_preset rate_undone_once.json
+undo
+save_preset rate_undone.json
+move_to blur_angle_deg -30 0
+press
+move_to blur_angle_deg 30 0 6
+release
+wait 1
+save_preset blur.json
+set mode preint
+wait 1
+dump_state preint.json
+quit
+)");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json tab = read_json(dir / "tab.json");
+  for (const char* item : {"light_direction", "slices_per_voxel", "blur_angle_deg", "phase_g"})
+    EXPECT_TRUE(tab["items"].contains(item)) << item << " is drawn once its tab is open: " << tab["items"];
+  const auto ball = tab["items"]["light_direction"].get<std::vector<double>>();
+  ASSERT_EQ(ball.size(), 4u);
+  ASSERT_EQ(ball[2] - ball[0], ball[3] - ball[1]) << "the arcball's disc is wholly visible";
+  const double radius_px = 0.5 * (ball[2] - ball[0]);
+
+  // Pressed at the disc's centre (the sphere's pole, where the light points: +z) and dragged 20
+  // px right, the light turns to the sphere point under the pointer: toward +x, in the x-z plane.
+  const auto light = [&](const char* file) { return load_preset(dir / file).document.render.light_direction; };
+  const auto length = [](const std::array<double, 3>& d) { return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]); };
+  const double u = 20.0 / radius_px, w = std::sqrt(1.0 - u * u);
+  const std::array<double, 3> right = light("light_right.json");
+  EXPECT_GT(right[0], 0.3);
+  EXPECT_NEAR(right[0], u, 1e-4);
+  EXPECT_NEAR(right[1], 0.0, 1e-4);
+  EXPECT_NEAR(right[2], w, 1e-4);
+  EXPECT_NEAR(length(right), 1.0, 1e-9);
+  // Pressed there again (the sphere point (u, 0) is where the light points now) and dragged 20 px
+  // up, it turns on to the sphere point (u, u): toward +y.
+  const std::array<double, 3> up = light("light_up.json");
+  EXPECT_GT(up[1], 0.3);
+  EXPECT_NEAR(up[0], u, 1e-4);
+  EXPECT_NEAR(up[1], u, 1e-4);
+  EXPECT_NEAR(up[2], std::sqrt(1.0 - 2.0 * u * u), 1e-4);
+  EXPECT_NEAR(length(up), 1.0, 1e-9);
+  EXPECT_EQ(light("light_undone.json"), right) << "undo takes back the whole drag";
+
+  // The slice-rate slider (logarithmic, 0.25 to 8): left of its middle below sqrt(0.25 * 8),
+  // right of it above; each drag moves the value its way; one undo per drag, click included.
+  const auto rate = [&](const char* file) { return load_preset(dir / file).document.render.slices_per_voxel; };
+  const double middle = std::sqrt(0.25 * 8.0);
+  EXPECT_LT(rate("rate_pressed.json"), middle);
+  EXPECT_GT(rate("rate_right.json"), middle);
+  EXPECT_LT(rate("rate_left.json"), rate("rate_pressed.json")) << "dragged further left than it was pressed";
+  EXPECT_EQ(rate("rate_undone_once.json"), rate("rate_right.json"));
+  EXPECT_EQ(rate("rate_undone.json"), 2.0) << "the default rate, before the first drag";
+  // The blur angle (linear, 0 to 90 degrees), dragged right of its middle; phase g untouched.
+  const RenderSettings blurred = load_preset(dir / "blur.json").document.render;
+  EXPECT_GT(blurred.blur_angle_deg, 45.0);
+  EXPECT_EQ(blurred.phase_g, 0.0);
+
+  // A state dump waits for the pre-integration table built in the background: the view shows preint.
+  const nlohmann::json preint = read_json(dir / "preint.json");
+  EXPECT_EQ(preint["render"]["mode"], "preint");
+  EXPECT_FALSE(preint["render"]["table_pending"].get<bool>());
+  EXPECT_TRUE(preint["render"]["full_quality"].get<bool>());
+}
+
 TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   TFWB_REQUIRE_XVFB();
   test::TempDir dir;

@@ -27,4 +27,9 @@ void handle_shortcuts(Workbench& wb);
 // An ImGui item that edits the document is one undo step from activation to deactivation.
 void track_item_gesture(Workbench& wb);
 
+// Records the last ImGui item's rectangle, as far as it is visible, under `name` for scripts
+// (move_to NAME; workbench.cpp). `width` > 0: only the item's first `width` pixels, for items
+// with their label on the right (sliders: ImGui::CalcItemWidth()).
+void record_item(Workbench& wb, const char* name, float width = 0.f);
+
 }  // namespace tfwb::app::gui

@@ -125,10 +125,11 @@ class Parser {
     return script_.frames.back();
   }
   void move_to(const ScriptPoint& to, int frames) {
-    const ScriptPoint from = state_.pointer && state_.pointer->space == to.space ? *state_.pointer : to;
+    const ScriptPoint from =
+        state_.pointer && state_.pointer->space == to.space && state_.pointer->item == to.item ? *state_.pointer : to;
     for (int i = 1; i <= frames; ++i) {
       const double t = static_cast<double>(i) / frames;
-      state_.pointer = ScriptPoint{to.space, from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+      state_.pointer = ScriptPoint{to.space, from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), to.item};
       next_frame();
     }
   }
@@ -151,6 +152,11 @@ class Parser {
     } else if (name == "move") {
       args(w, 2, 3);
       move_to({ScriptPoint::Space::window, number(w[1]), number(w[2])}, w.size() > 3 ? count(w[3], "frames") : 1);
+    } else if (name == "move_to") {
+      args(w, 1, 4);
+      if (w.size() == 3) fail("move_to takes an item, or an item and DX DY [FRAMES]");
+      const double dx = w.size() > 2 ? number(w[2]) : 0.0, dy = w.size() > 3 ? number(w[3]) : 0.0;
+      move_to({ScriptPoint::Space::item, dx, dy, std::string(w[1])}, w.size() > 4 ? count(w[4], "frames") : 1);
     } else if (name == "press" || name == "release") {
       args(w, 0, 1);
       state_.buttons[w.size() > 1 ? button(w[1]) : 0] = name == "press";

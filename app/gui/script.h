@@ -6,6 +6,8 @@
 //
 //   wait [N]                           let N frames pass (1)
 //   move X Y [FRAMES]                  move the pointer there, in FRAMES steps (1)
+//   move_to ITEM [DX DY [FRAMES]]      move it to the centre of a named panel item (as drawn in
+//                                      the frame before), DX DY pixels off it (right, down)
 //   press [BUTTON] / release [BUTTON]  left (default), right or middle
 //   click X Y [BUTTON]                 move, press, release
 //   drag X0 Y0 X1 Y1 [BUTTON] [FRAMES] press at (X0, Y0), move to (X1, Y1) in FRAMES steps (10), release
@@ -38,16 +40,24 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tfwb::app::gui {
 
-// Where the pointer is: window pixels, or a point of one of the TF editors' domains (resolved
-// through that editor's placement in the frame it is used).
+// Where the pointer is: window pixels, a point of one of the TF editors' domains, or pixels off
+// the centre of a named item (resolved through that editor's or item's placement in the frame
+// it is used).
 struct ScriptPoint {
-  enum class Space { window, editor_2d, editor_1d };
+  enum class Space { window, editor_2d, editor_1d, item };
   Space space = Space::window;
   double x = 0.0, y = 0.0;
+  std::string item;  // Space::item: the name the panel recorded it under (panels.h, record_item)
+
+  ScriptPoint() = default;
+  ScriptPoint(Space space_, double x_, double y_, std::string item_ = {})
+      : space(space_), x(x_), y(y_), item(std::move(item_)) {}
+  bool operator==(const ScriptPoint&) const = default;
 };
 
 // A named action with its words (the name first), and the script line it came from.

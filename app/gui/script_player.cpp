@@ -55,6 +55,9 @@ std::string state_json(Workbench& wb) {
   j["panels"] = {{"render_view", rect_json(wb.render_view_rect)},
                  {"editor_2d", rect_json(wb.editor_2d_rect)},
                  {"editor_1d", rect_json(wb.editor_1d_rect)}};
+  nlohmann::json items = nlohmann::json::object();
+  for (const auto& [name, rect] : wb.item_rects) items[name] = rect_json(rect);
+  j["items"] = items;
   j["title"] = window_title(wb);
   j["unsaved"] = has_unsaved_changes(wb);
   j["preset_path"] = wb.preset_path;
@@ -231,11 +234,28 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
     const PixelRect* editor = p.space == ScriptPoint::Space::editor_2d   ? &wb.editor_2d_rect
                               : p.space == ScriptPoint::Space::editor_1d ? &wb.editor_1d_rect
                                                                          : nullptr;
-    if (editor)
+    if (editor) {
       io.MousePos = ImVec2(editor->x0 + static_cast<float>(p.x) * editor->width(),
                            editor->y1 - static_cast<float>(p.y) * editor->height());
-    else
+    } else if (p.space == ScriptPoint::Space::item) {
+      const auto item = wb.item_rects.find(p.item);
+      if (item != wb.item_rects.end()) {
+        const PixelRect& r = item->second;
+        io.MousePos = ImVec2(0.5f * (r.x0 + r.x1) + static_cast<float>(p.x), 0.5f * (r.y0 + r.y1) + static_cast<float>(p.y));
+      } else if (p == last_point_) {
+        io.MousePos = last_mouse_;  // held where move_to left it, though the item is gone (a tab changed)
+      } else {
+        std::string drawn;
+        for (const auto& [name, rect] : wb.item_rects) drawn += (drawn.empty() ? "" : ", ") + name;
+        throw Error(script_.source, line_position(f.line),
+                    "move_to: no item '" + p.item + "' was drawn in the frame before (drawn: " +
+                        (drawn.empty() ? "none" : drawn) + "; the render settings' items show while their tab is open)");
+      }
+    } else {
       io.MousePos = ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
+    }
+    last_point_ = p;
+    last_mouse_ = io.MousePos;
   }
   std::fill(std::begin(io.MouseDown), std::end(io.MouseDown), false);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = f.buttons[b];

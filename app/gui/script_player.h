@@ -1,6 +1,8 @@
 #pragma once
 // Replays a parsed script (script.h) into the workbench, one ScriptFrame per frame: its named
 // actions run through workbench_actions.h, its input replaces the window system's in ImGui's IO.
+#include <imgui.h>
+
 #include <string>
 #include <vector>
 
@@ -33,6 +35,8 @@ class ScriptPlayer {
   Script script_;
   std::size_t next_ = 0;
   bool reads_render_ = false;
+  ScriptPoint last_point_;  // the pointer of the frame before and where it was resolved to
+  ImVec2 last_mouse_;
   std::vector<std::string> screenshots_;
 };
 

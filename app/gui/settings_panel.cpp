@@ -12,9 +12,12 @@
 namespace tfwb::app::gui {
 namespace {
 
+// The gesture opens before the edit: a slider's click already sets a value, one undo step with
+// the drag that follows.
 void settings_item(Workbench& wb, bool changed, const RenderSettings& r) {
+  if (ImGui::IsItemActivated()) wb.editor.begin_gesture();
   if (changed) apply_edit(wb, SetRenderSettings{r});
-  track_item_gesture(wb);
+  if (ImGui::IsItemDeactivated()) wb.editor.end_gesture();
 }
 
 }  // namespace
@@ -47,6 +50,7 @@ void draw_render_settings(Workbench& wb) {
   float rate = static_cast<float>(r.slices_per_voxel);
   {
     const bool changed = ImGui::SliderFloat("slices per voxel", &rate, 0.25f, 8.f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    record_item(wb, "slices_per_voxel", ImGui::CalcItemWidth());
     r.slices_per_voxel = std::clamp(static_cast<double>(rate), 0.01, 64.0);
     settings_item(wb, changed, r);
   }
@@ -68,6 +72,7 @@ void draw_render_settings(Workbench& wb) {
   ImGui::BeginGroup();
   {
     const bool changed = light_arcball("##light", r.light_direction, 42.f);
+    record_item(wb, "light_direction");
     settings_item(wb, changed, r);
   }
   ImGui::EndGroup();
@@ -78,11 +83,13 @@ void draw_render_settings(Workbench& wb) {
   float blur = static_cast<float>(r.blur_angle_deg), phase = static_cast<float>(r.phase_g);
   {
     const bool changed = ImGui::SliderFloat("blur angle", &blur, 0.f, 90.f, "%.1f deg");
+    record_item(wb, "blur_angle_deg", ImGui::CalcItemWidth());
     r.blur_angle_deg = blur;
     settings_item(wb, changed, r);
   }
   {
     const bool changed = ImGui::SliderFloat("phase g", &phase, -0.99f, 0.99f, "%.2f");
+    record_item(wb, "phase_g", ImGui::CalcItemWidth());
     r.phase_g = phase;
     settings_item(wb, changed, r);
   }
@@ -134,7 +141,9 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
       ImGui::EndTabItem();
     }
     if (probe_new) wb.probe_tab_shown_for = wb.probe->count;
-    if (ImGui::BeginTabItem("Render settings")) {
+    const bool settings_shown = ImGui::BeginTabItem("Render settings");
+    record_item(wb, "render_settings");
+    if (settings_shown) {
       draw_render_settings(wb);
       ImGui::EndTabItem();
     }

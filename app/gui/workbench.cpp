@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -117,6 +118,7 @@ void draw_status(Workbench& wb, const PixelRect& rect) {
 
 void draw_workbench(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
+  wb.item_rects.clear();
   const float menu_h = draw_menu(wb);
   const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y, menu_h);
   draw_render_view(wb, layout.render_view);
@@ -160,6 +162,16 @@ void close_dangling_gestures(Workbench& wb) {
 }
 
 }  // namespace
+
+void record_item(Workbench& wb, const char* name, float width) {
+  ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  if (width > 0.f) hi.x = std::min(hi.x, lo.x + width);
+  // Clipped to what the window shows (a scrolled panel may hide part of it).
+  const ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 clip_lo = draw->GetClipRectMin(), clip_hi = draw->GetClipRectMax();
+  const PixelRect r{std::max(lo.x, clip_lo.x), std::max(lo.y, clip_lo.y), std::min(hi.x, clip_hi.x), std::min(hi.y, clip_hi.y)};
+  if (r.width() > 0.f && r.height() > 0.f) wb.item_rects[name] = r;
+}
 
 const char* tool_name(Tool tool) {
   switch (tool) {

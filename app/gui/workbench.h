@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -141,8 +142,10 @@ struct Workbench {
   bool show_help = false;
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
 
-  // Placement of the views in the last frame (what scripts resolve TF points through).
+  // Placement of the views in the last frame (what scripts resolve TF points through), and of
+  // the named items the panels recorded (record_item; what scripts' move_to aims at).
   PixelRect render_view_rect, editor_2d_rect, editor_1d_rect;
+  std::map<std::string, PixelRect> item_rects;
 
   std::string status;  // the last message shown in the status bar
   bool status_is_error = false;
