@@ -22,7 +22,7 @@
 // at most one build runs and the newest inputs are built next. No GL is involved off the
 // caller's thread: upload() stays on it. Off by default (`tfwb render`, tests): prepare() builds
 // every part before it returns. The other parts are always built in prepare() (pre-classified
-// voxels take a tenth of a 2D table's time; docs/gui.md has the numbers).
+// voxels take a seventh of a 2D table's time; docs/gui.md has the numbers).
 #include <cstdint>
 #include <exception>
 #include <memory>
