@@ -231,8 +231,14 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     }
     if (preintegration_is(inputs)) scene_.preintegration = &*preintegration_;
     else preintegration_pending_ = true;
-  } else if (preintegration_ && preint_made_from_.tf_version == versions_.tf) {
-    scene_.preintegration = &*preintegration_;
+  } else {
+    // Nothing asks for the table of a TF edited since (a drag draws post): stop its build.
+    if (worker_ && requested_ && requested_->tf_version != versions_.tf) {
+      worker_->cancel();
+      requested_.reset();
+      requested_error_ = nullptr;
+    }
+    if (preintegration_ && preint_made_from_.tf_version == versions_.tf) scene_.preintegration = &*preintegration_;
   }
 
   if (settings.mode == FrameMode::Preclass) {

@@ -36,12 +36,15 @@ class LatestJobWorker {
   // one is asked to stop, and no older result can be taken any more.
   void submit(Job job) {
     std::lock_guard lock(mutex_);
-    ++submitted_;
+    supersede();
     waiting_ = std::move(job);
-    finished_.reset();
-    error_ = nullptr;
-    if (running_) running_stop_.request_stop();
     wake_.notify_all();
+  }
+
+  // Drops a waiting job and asks a running one to stop: no result is left to take.
+  void cancel() {
+    std::lock_guard lock(mutex_);
+    supersede();
   }
 
   // The latest job's result once it finished, handed over once (what it threw is rethrown).
@@ -64,6 +67,15 @@ class LatestJobWorker {
   }
 
  private:
+  // Under the lock: what was submitted before is stale from now on.
+  void supersede() {
+    ++submitted_;
+    waiting_ = nullptr;
+    finished_.reset();
+    error_ = nullptr;
+    if (running_) running_stop_.request_stop();
+  }
+
   struct Outcome {
     std::optional<Result> result;
     std::exception_ptr error;

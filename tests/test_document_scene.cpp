@@ -320,26 +320,45 @@ TEST(LatestJobWorker, RunsOnlyTheNewestOfTheJobsSubmittedWhileOneRuns) {
   EXPECT_EQ(worker.take(), std::nullopt);
 }
 
+// A job that runs until it is asked to stop, then returns `value`; `started` is set when it runs.
+LatestJobWorker<int>::Job job_until_stopped(std::promise<void>& started, std::atomic<bool>& stopped, int value = 0) {
+  return [&started, &stopped, value](std::stop_token stop) -> std::optional<int> {
+    started.set_value();
+    std::mutex m;
+    std::condition_variable_any cv;
+    std::unique_lock lock(m);
+    cv.wait(lock, stop, [] { return false; });
+    stopped = stop.stop_requested();
+    return value;
+  };
+}
+
+TEST(LatestJobWorker, CancelStopsTheRunningJobAndLeavesNoResult) {
+  LatestJobWorker<int> worker;
+  std::promise<void> job_started;
+  std::future<void> started = job_started.get_future();
+  std::atomic<bool> stopped{false};
+  worker.submit(job_until_stopped(job_started, stopped, 7));
+  started.wait();
+  worker.cancel();
+  worker.wait_idle();
+  EXPECT_TRUE(stopped);
+  EXPECT_EQ(worker.take(), std::nullopt) << "the cancelled job's result is dropped";
+  worker.submit([](std::stop_token) -> std::optional<int> { return 8; });
+  worker.wait_idle();
+  EXPECT_EQ(worker.take(), std::optional<int>(8)) << "the worker goes on with the next job";
+}
+
 TEST(LatestJobWorker, DestructionStopsTheRunningJobAndWaitsForIt) {
   std::promise<void> job_started;
   std::future<void> started = job_started.get_future();
-  std::atomic<bool> stopped{false}, returned{false};
+  std::atomic<bool> stopped{false};
   {
     LatestJobWorker<int> worker;
-    worker.submit([&](std::stop_token stop) -> std::optional<int> {
-      job_started.set_value();
-      std::mutex m;
-      std::condition_variable_any cv;
-      std::unique_lock lock(m);
-      cv.wait(lock, stop, [] { return false; });  // runs until asked to stop
-      stopped = stop.stop_requested();
-      returned = true;
-      return std::nullopt;
-    });
+    worker.submit(job_until_stopped(job_started, stopped));
     started.wait();
   }
-  EXPECT_TRUE(stopped);
-  EXPECT_TRUE(returned) << "the destructor joined the worker after its job returned";
+  EXPECT_TRUE(stopped) << "the destructor asked the job to stop and joined the worker after it returned";
 }
 
 }  // namespace
