@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,7 +67,9 @@ struct RenderViewState {
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
-  FrameSettings last_settings;
+  FrameSettings last_settings;   // asked for
+  FrameMode drawn_mode = FrameMode::Post;  // the mode drawn: post while preint's table is built
+  bool table_pending = false;    // the pre-integration table is being built (in the background)
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
   FrameInfo info;
@@ -139,8 +142,10 @@ struct Workbench {
   bool show_help = false;
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
 
-  // Placement of the views in the last frame (what scripts resolve TF points through).
+  // Placement of the views in the last frame (what scripts resolve TF points through), and of
+  // the named items the panels recorded (record_item; what scripts' move_to aims at).
   PixelRect render_view_rect, editor_2d_rect, editor_1d_rect;
+  std::map<std::string, PixelRect> item_rects;
 
   std::string status;  // the last message shown in the status bar
   bool status_is_error = false;
