@@ -35,7 +35,7 @@ Layout compute_layout(float width, float height, float menu_h) {
   const float top = menu_h, bottom = height - status_h;
   const float split = std::round(width * 0.45f);
   const float avail = bottom - top;
-  const float y_1d = top + std::round(avail * 0.44f), y_panels = top + std::round(avail * 0.70f);
+  const float y_1d = top + std::round(avail * 0.43f), y_panels = top + std::round(avail * 0.66f);
   const float mid = std::round(split + (width - split) * 0.45f);
   Layout l;
   l.render_view = {0.f, top, split, bottom};
