@@ -105,6 +105,9 @@ struct SliceRenderer::Impl {
   std::optional<TfTable1D> tf_1d;
   std::optional<TfTable2D> tf_2d;
   std::uint64_t tables_version = 0;  // bumped by every TF or pre-integration table change
+  // The TF's shading weight when all its entries have the same one: the shader then needs no
+  // lookup for it (and preint no fetch of s at the slab's midpoint).
+  std::optional<float> uniform_shading_weight;
   struct Occupancy {
     std::uint64_t tables_version = 0;
     FrameMode mode = FrameMode::Post;
@@ -221,10 +224,22 @@ void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>
   impl_->classified_dims = impl_->dims;
 }
 
+namespace {
+
+std::optional<float> uniform_shading_weight(const std::vector<TfSample>& entries) {
+  if (entries.empty()) return std::nullopt;
+  for (const TfSample& e : entries)
+    if (e.shading != entries.front().shading) return std::nullopt;
+  return entries.front().shading;
+}
+
+}  // namespace
+
 TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
   if (tf.size() < 2) throw std::invalid_argument("a 1D TF needs at least 2 entries");
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, false, tf.size(), 1);
   impl_->has_tf = true;
+  impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
   if (upload.texels > 0 || upload.reallocated || impl_->tf_2d) {  // the bricks' visibility may change
     impl_->tf_1d = tf;
     impl_->tf_2d.reset();
@@ -238,6 +253,7 @@ TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
     throw std::invalid_argument("a 2D TF needs at least 2 x 2 entries and value_bins * gradient_bins of them");
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, true, tf.value_bins, tf.gradient_bins);
   impl_->has_tf = true;
+  impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
   if (upload.texels > 0 || upload.reallocated || impl_->tf_1d) {
     impl_->tf_2d = tf;
     impl_->tf_1d.reset();
@@ -457,6 +473,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
+  if (classifies && settings.shading && m.uniform_shading_weight) defines.push_back("UNIFORM_SHADING_WEIGHT");
   const EarlyRayTermination& termination = settings.early_termination;
   const bool front_to_back = !lit && classifies && termination.enabled;
   if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_slices < 1))
@@ -497,6 +514,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     const BlinnPhong& l = settings.lighting;
     gl.ProgramUniform4f(prog, loc("lighting"), float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
     gl.ProgramUniform2f(prog, loc("tf_size"), m.tf.size.x, m.tf.size.y);
+    gl.ProgramUniform1f(prog, loc("tf_shading_weight"), m.uniform_shading_weight.value_or(1.f));
     if (!lit) return;
     const HalfAngleSlicing& h = *half_angle;
     const LightingSettings& ls = settings.light;

@@ -106,6 +106,25 @@ TEST_F(RenderVsReference, ShadedPostClassifiedConverges) {
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}), kPostBounds);
 }
 
+// The TF's shading weight, varying along s or the same everywhere (then the shader reads it from
+// a uniform instead of the table): shaded post and preint converge under the same bounds.
+TEST_F(RenderVsReference, VaryingAndUniformShadingWeightsConverge) {
+  for (bool varying : {true, false}) {
+    BlobScene b;
+    for (std::size_t i = 0; i < b.tf.entries.size(); ++i)
+      b.tf.entries[i].shading = varying ? static_cast<float>(i) / static_cast<float>(b.tf.entries.size() - 1) : 0.4f;
+    FrameSettings s = oblique();
+    s.shading = true;
+    std::printf(" shading weight %s\n", varying ? "along s" : "0.4 everywhere");
+    expect_converging(errors(b.scene_1d(), s, {1, 2, 4}), kPostBounds);
+    expect_converging(preint_1d_errors(context(), b, s), {5e-4, 1.2e-4, 3e-5});
+    // The weight matters: these images differ from fully weighted shading by more than the bounds.
+    BlobScene full;
+    const double apart = compare_images(render_reference(b.scene_1d(), s), render_reference(full.scene_1d(), s)).rmse;
+    EXPECT_GT(apart, 5e-4);
+  }
+}
+
 // The surface scalar switched off: the shading weight alone blends in Blinn-Phong, in the
 // renderer and the reference alike, so the shaded bounds hold unchanged.
 TEST_F(RenderVsReference, ShadedPostWithoutTheSurfaceScalarConverges) {

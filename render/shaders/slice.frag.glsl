@@ -5,7 +5,8 @@
 // exactly to where the ray enters and leaves the box, so the slabs of a ray tile its box
 // interval with no gap and no overlap.
 // Variants by #define: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D;
-// SHADING (with SURFACE_SCALAR unless the surface scalar is switched off); NEEDS_GRADIENT.
+// SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
+// when every TF entry has the same shading weight); NEEDS_GRADIENT.
 // Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): EYE_LIT (the eye pass, lit by the
 // light buffer), LIGHT_PASS (the same slice seen from the light,
 // attenuating the light buffer), LIGHT_INIT (a light map into the light buffer); TRANSLUCENT;
@@ -120,6 +121,11 @@ vec4 tf_lookup(float s, float g) {
 #endif
 }
 
+#ifdef UNIFORM_SHADING_WEIGHT
+// Every TF entry has this shading weight: no lookup, and (preint) no fetch of s for it.
+uniform float tf_shading_weight;
+float shading_weight(float s, float g) { return tf_shading_weight; }
+#else
 float shading_weight(float s, float g) {
 #ifdef TF_2D
   return texture(tf_extra, vec2(node_coordinate(s, tf_size.x), node_coordinate(g, tf_size.y))).a;
@@ -127,6 +133,7 @@ float shading_weight(float s, float g) {
   return texture(tf_extra, node_coordinate(s, tf_size.x)).a;
 #endif
 }
+#endif
 
 // Two-sided Blinn-Phong factor f_s for the normal n = -grad f / |grad f| and the light l
 // (seed ch. 8).
