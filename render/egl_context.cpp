@@ -15,6 +15,7 @@
 
 #include "render/gl_context.h"
 #include "render/gl_error.h"
+#include "render/leak_check_support.h"
 
 namespace tfwb {
 namespace {
@@ -56,6 +57,9 @@ bool acquire_display(EGLDisplay display) {
       display_users.erase(display);
       return false;
     }
+    // eglTerminate unloads the DRI driver, whose static allocations would then be reported
+    // by LeakSanitizer from an unknown module (render/leak_check_support.h).
+    keep_gl_drivers_loaded_for_leak_checks();
   }
   ++users;
   return true;
