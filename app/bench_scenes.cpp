@@ -7,6 +7,7 @@
 
 #include "classify/error.h"
 #include "classify/synthetic_volumes.h"
+#include "classify/tf_builders.h"
 #include "classify/volume_analysis.h"
 #include "classify/volume_io.h"
 #include "widgets/preset_json.h"
@@ -28,20 +29,17 @@ TfTable1D random_tf(unsigned seed, double l0) {
   points.push_back({0.0, 0.0, 0.5, 0.5, 0.5});
   points.push_back({1.0, 0.0, 0.5, 0.5, 0.5});
   std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.s < b.s; });
-  TfTable1D tf;
-  tf.l0 = l0;
-  tf.entries.resize(256);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / 255.0;
+  return sampled_tf(256, l0, [&](double s) {
     std::size_t k = 1;
     while (k + 1 < points.size() && points[k].s < s) ++k;
     const Point &a = points[k - 1], &b = points[k];
     const double w = b.s > a.s ? std::clamp((s - a.s) / (b.s - a.s), 0.0, 1.0) : 1.0;
     auto mix = [w](double x, double y) { return static_cast<float>(x + w * (y - x)); };
-    tf.entries[i].alpha = mix(a.alpha, b.alpha);
-    tf.entries[i].color = {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
-  }
-  return tf;
+    TfSample e;
+    e.alpha = mix(a.alpha, b.alpha);
+    e.color = {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
+    return e;
+  });
 }
 
 // Fields and gradients of `volume` through `window`; g_max the 99.9th percentile.
@@ -66,19 +64,16 @@ void apply_preset(BenchScene& scene, const Volume& volume, const std::filesystem
 }  // namespace
 
 TfTable1D narrow_peaks_tf(double l0) {
-  TfTable1D tf;
-  tf.l0 = l0;
-  tf.entries.resize(1024);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / 1023.0;
+  return sampled_tf(1024, l0, [](double s) {
     double alpha = 0.0;
     for (int k = 0; k < 6; ++k) alpha += 0.6 * std::exp(-0.5 * std::pow((s - (0.15 + 0.14 * k)) / 0.012, 2));
-    tf.entries[i].alpha = static_cast<float>(std::min(alpha, 1.0));
-    tf.entries[i].color = {static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * s)),
-                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 1.0 / 3))),
-                           static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 2.0 / 3)))};
-  }
-  return tf;
+    TfSample e;
+    e.alpha = static_cast<float>(std::min(alpha, 1.0));
+    e.color = {static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * s)),
+               static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 1.0 / 3))),
+               static_cast<float>(0.5 + 0.5 * std::cos(2 * std::numbers::pi * (s - 2.0 / 3)))};
+    return e;
+  });
 }
 
 const std::vector<BenchSceneSpec>& bench_scene_specs() {

@@ -85,17 +85,13 @@ Rgbf parse_background(const std::string& text) {
 // `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
 // per voxel of the smallest spacing.
 TfTable1D ramp_tf(double l0_mm) {
-  TfTable1D tf;
-  tf.l0 = l0_mm;
-  tf.entries.resize(256);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / 255.0;
+  return sampled_tf(256, l0_mm, [](double s) {
     const double t = std::clamp((s - 0.3) / 0.7, 0.0, 1.0);
-    tf.entries[i].alpha = static_cast<float>(0.6 * t * t * t * t);
-    tf.entries[i].color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t),
-                           static_cast<float>(0.85 - 0.6 * t)};
-  }
-  return tf;
+    TfSample e;
+    e.alpha = static_cast<float>(0.6 * t * t * t * t);
+    e.color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t), static_cast<float>(0.85 - 0.6 * t)};
+    return e;
+  });
 }
 
 void run_render(const RenderArgs& args) {

@@ -17,6 +17,7 @@
 #include "classify/gradient.h"
 #include "classify/preintegration_table.h"
 #include "classify/synthetic_volumes.h"
+#include "classify/tf_builders.h"
 #include "classify/volume_io.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
@@ -39,16 +40,14 @@ void add_transport_colour(TfTable1D& tf) {
 
 // A narrow shell at s = 0.5 and a ramp above 0.6, as bench_render's scenes.
 TfTable1D shell_tf(double l0) {
-  TfTable1D tf;
-  tf.l0 = l0;
-  tf.entries.resize(256);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / 255.0;
+  TfTable1D tf = sampled_tf(256, l0, [](double s) {
     const double shell = 0.5 * std::exp(-0.5 * std::pow((s - 0.5) / 0.04, 2));
     const double ramp = 0.1 * std::clamp((s - 0.6) / 0.4, 0.0, 1.0);
-    tf.entries[i].alpha = static_cast<float>(std::min(1.0, shell + ramp));
-    tf.entries[i].color = {static_cast<float>(0.3 + 0.7 * s), static_cast<float>(0.8 - 0.5 * s), static_cast<float>(1.0 - s)};
-  }
+    TfSample e;
+    e.alpha = static_cast<float>(std::min(1.0, shell + ramp));
+    e.color = {static_cast<float>(0.3 + 0.7 * s), static_cast<float>(0.8 - 0.5 * s), static_cast<float>(1.0 - s)};
+    return e;
+  });
   add_transport_colour(tf);
   return tf;
 }

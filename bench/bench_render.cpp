@@ -14,6 +14,7 @@
 #include "classify/gradient.h"
 #include "classify/preintegration_table.h"
 #include "classify/synthetic_volumes.h"
+#include "classify/tf_builders.h"
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
 #include "render/slice_renderer.h"
@@ -27,17 +28,14 @@ constexpr int kImageSize = 256;
 // ramp above 0.6 (opacity up to 0.1), on `n` nodes, so both slice-rate and classification
 // error show.
 TfTable1D bench_tf(double l0, double width, double peak, std::size_t n) {
-  TfTable1D tf;
-  tf.l0 = l0;
-  tf.entries.resize(n);
-  for (std::size_t i = 0; i < tf.entries.size(); ++i) {
-    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
+  return sampled_tf(n, l0, [&](double s) {
     const double shell = peak * std::exp(-0.5 * std::pow((s - 0.5) / width, 2));
     const double ramp = 0.1 * std::clamp((s - 0.6) / 0.4, 0.0, 1.0);
-    tf.entries[i].alpha = static_cast<float>(std::min(1.0, shell + ramp));
-    tf.entries[i].color = {static_cast<float>(0.3 + 0.7 * s), static_cast<float>(0.8 - 0.5 * s), static_cast<float>(1.0 - s)};
-  }
-  return tf;
+    TfSample e;
+    e.alpha = static_cast<float>(std::min(1.0, shell + ramp));
+    e.color = {static_cast<float>(0.3 + 0.7 * s), static_cast<float>(0.8 - 0.5 * s), static_cast<float>(1.0 - s)};
+    return e;
+  });
 }
 
 struct BenchScene {

@@ -19,6 +19,19 @@ namespace tfwb {
 TfTable1D opacity_corrected(const TfTable1D& table, double step_length, bool correct_indirect = true);
 TfTable2D opacity_corrected(const TfTable2D& table, double step_length, bool correct_indirect = true);
 
+// ---- A table from a function --------------------------------------------------------------
+// n >= 2 nodes at s_i = i / (n - 1), node i being sample(s_i) (a TfSample), with reference length
+// l0: the TFs that code makes (tests, benchmarks, the CLI's built-in ones) without repeating
+// the loop.
+template <class Sample>
+TfTable1D sampled_tf(std::size_t n, double l0, Sample&& sample) {
+  TfTable1D tf;
+  tf.l0 = l0;
+  tf.entries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) tf.entries[i] = sample(static_cast<double>(i) / static_cast<double>(n - 1));
+  return tf;
+}
+
 // ---- Perceptual colour map ----------------------------------------------------------------
 // A perceptually uniform sequential map (viridis, sampled at 17 nodes, linear in between)
 // over t in [0, 1], clamped.

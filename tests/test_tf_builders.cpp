@@ -163,3 +163,26 @@ TEST(FauxShading, ColourRampsToBlackAsAlphaRampsToZero) {
   EXPECT_EQ(d.at(8, 0).color[1], 0.f);
   EXPECT_GT(d.at(8, 15).color[1], 0.3f);
 }
+
+namespace tfwb {
+namespace {
+
+TEST(SampledTf, NodesSitAtIOverNMinusOneAndKeepL0) {
+  const TfTable1D tf = sampled_tf(5, 0.7, [](double s) {
+    TfSample e;
+    e.alpha = static_cast<float>(s * s);
+    e.color = {static_cast<float>(s), 0.f, 1.f};
+    return e;
+  });
+  ASSERT_EQ(tf.size(), 5u);
+  EXPECT_DOUBLE_EQ(tf.l0, 0.7);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const float s = static_cast<float>(i) / 4.f;
+    EXPECT_FLOAT_EQ(tf.entries[i].alpha, s * s);
+    EXPECT_FLOAT_EQ(tf.entries[i].color[0], s);
+  }
+  EXPECT_FLOAT_EQ(tf.lookup(0.375).alpha, 0.5f * (0.25f * 0.25f + 0.5f * 0.5f));  // linear between nodes 1 and 2
+}
+
+}  // namespace
+}  // namespace tfwb
