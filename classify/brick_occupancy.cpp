@@ -79,38 +79,43 @@ void add_gradient_ranges(BrickRanges& r, std::span<const std::array<float, 4>> t
   brick_min_max(r, [&](std::size_t i) { return texels[i][3]; }, r.g_min, r.g_max);
 }
 
-std::vector<std::uint8_t> visible_bricks(const BrickRanges& r, const TfTable1D& tf, const OccupancyOptions& options) {
-  const std::size_t n = tf.size();
-  if (n < 2) throw std::invalid_argument("visible_bricks: a 1D TF needs at least 2 entries");
-  // nonzero[i] = number of entries before i with non-zero opacity.
-  std::vector<std::size_t> nonzero(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) nonzero[i + 1] = nonzero[i] + (tf.entries[i].alpha > 0.f ? 1 : 0);
-  std::vector<std::uint8_t> visible(r.brick_count(), 0);
-  for (std::size_t b = 0; b < visible.size(); ++b) {
-    const auto [first, last] = node_range(r.s_min[b] - options.s_margin, r.s_max[b] + options.s_margin, n);
-    visible[b] = nonzero[last + 1] > nonzero[first];
-  }
-  return visible;
+OpacityMask opacity_mask(const TfTable1D& tf) {
+  if (tf.size() < 2) throw std::invalid_argument("opacity_mask: a 1D TF needs at least 2 entries");
+  OpacityMask mask{.value_bins = tf.size(), .gradient_bins = 1, .nonzero = {}};
+  mask.nonzero.reserve(tf.size());
+  for (const TfSample& e : tf.entries) mask.nonzero.push_back(e.alpha > 0.f);
+  return mask;
 }
 
-std::vector<std::uint8_t> visible_bricks(const BrickRanges& r, const TfTable2D& tf, const OccupancyOptions& options) {
-  const std::size_t ns = tf.value_bins, ng = tf.gradient_bins;
-  if (ns < 2 || ng < 2 || tf.entries.size() != ns * ng)
-    throw std::invalid_argument("visible_bricks: a 2D TF needs at least 2 x 2 entries");
-  if (r.g_min.size() != r.brick_count())
+OpacityMask opacity_mask(const TfTable2D& tf) {
+  if (tf.value_bins < 2 || tf.gradient_bins < 2 || tf.entries.size() != tf.value_bins * tf.gradient_bins)
+    throw std::invalid_argument("opacity_mask: a 2D TF needs at least 2 x 2 entries");
+  OpacityMask mask{.value_bins = tf.value_bins, .gradient_bins = tf.gradient_bins, .nonzero = {}};
+  mask.nonzero.reserve(tf.entries.size());
+  for (const TfSample& e : tf.entries) mask.nonzero.push_back(e.alpha > 0.f);
+  return mask;
+}
+
+std::vector<std::uint8_t> visible_bricks(const BrickRanges& r, const OpacityMask& mask, const OccupancyOptions& options) {
+  const std::size_t ns = mask.value_bins, ng = mask.gradient_bins;
+  const bool two_d = ng > 1;
+  if (ns < 2 || ng < 1 || mask.nonzero.size() != ns * ng)
+    throw std::invalid_argument("visible_bricks: the opacity mask needs value_bins * gradient_bins entries");
+  if (two_d && r.g_min.size() != r.brick_count())
     throw std::invalid_argument("visible_bricks: a 2D TF needs the bricks' gradient ranges (add_gradient_ranges)");
-  // Summed-area table of the non-zero entries: sat[i + (ns + 1) j] counts those below (i, j).
+  // Summed-area table of the non-zero nodes: sat[i + (ns + 1) j] counts those below (i, j); a
+  // 1D TF is one row of it.
   std::vector<std::size_t> sat((ns + 1) * (ng + 1), 0);
   for (std::size_t j = 0; j < ng; ++j)
     for (std::size_t i = 0; i < ns; ++i)
-      sat[(i + 1) + (ns + 1) * (j + 1)] = (tf.at(i, j).alpha > 0.f ? 1 : 0) + sat[i + (ns + 1) * (j + 1)] +
+      sat[(i + 1) + (ns + 1) * (j + 1)] = mask.nonzero[i + ns * j] + sat[i + (ns + 1) * (j + 1)] +
                                           sat[(i + 1) + (ns + 1) * j] - sat[i + (ns + 1) * j];
   auto count = [&](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1) {  // inclusive ranges
     return sat[(i1 + 1) + (ns + 1) * (j1 + 1)] - sat[i0 + (ns + 1) * (j1 + 1)] - sat[(i1 + 1) + (ns + 1) * j0] +
            sat[i0 + (ns + 1) * j0];
   };
   std::vector<float> g_lo = r.g_min, g_hi = r.g_max;
-  if (options.g_from_neighbours) {
+  if (two_d && options.g_from_neighbours) {
     const Dims& nb = r.bricks;
     for (std::size_t bz = 0; bz < nb[2]; ++bz)
       for (std::size_t by = 0; by < nb[1]; ++by)
@@ -127,7 +132,8 @@ std::vector<std::uint8_t> visible_bricks(const BrickRanges& r, const TfTable2D& 
   std::vector<std::uint8_t> visible(r.brick_count(), 0);
   for (std::size_t b = 0; b < visible.size(); ++b) {
     const auto [i0, i1] = node_range(r.s_min[b] - options.s_margin, r.s_max[b] + options.s_margin, ns);
-    const auto [j0, j1] = node_range(g_lo[b] - options.g_margin, g_hi[b] + options.g_margin, ng);
+    const auto [j0, j1] = two_d ? node_range(g_lo[b] - options.g_margin, g_hi[b] + options.g_margin, ng)
+                                : std::pair<std::size_t, std::size_t>{0, 0};
     visible[b] = count(i0, i1, j0, j1) > 0;
   }
   return visible;

@@ -51,10 +51,26 @@ struct OccupancyOptions {
   bool g_from_neighbours = false;
 };
 
+// Where a TF's opacity is non-zero, node by node: all that the bricks' visibility depends on
+// (a TF edit that keeps it leaves the visible bricks as they are).
+struct OpacityMask {
+  std::size_t value_bins = 0;
+  std::size_t gradient_bins = 1;      // 1 for a 1D TF
+  std::vector<std::uint8_t> nonzero;  // value_bins * gradient_bins, value fastest
+  bool operator==(const OpacityMask&) const = default;
+};
+OpacityMask opacity_mask(const TfTable1D& tf);
+OpacityMask opacity_mask(const TfTable2D& tf);
+
 // 1 for each brick where the TF's opacity (linear between its nodes) is non-zero somewhere over
 // the brick's s range (and g range, for a 2D TF; that needs add_gradient_ranges first, else
 // std::invalid_argument). Conservative: a brick marked 0 contributes nothing to any image.
-std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable1D& tf, const OccupancyOptions& options = {});
-std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable2D& tf, const OccupancyOptions& options = {});
+std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const OpacityMask& mask, const OccupancyOptions& options = {});
+inline std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable1D& tf, const OccupancyOptions& options = {}) {
+  return visible_bricks(ranges, opacity_mask(tf), options);
+}
+inline std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable2D& tf, const OccupancyOptions& options = {}) {
+  return visible_bricks(ranges, opacity_mask(tf), options);
+}
 
 }  // namespace tfwb

@@ -99,12 +99,11 @@ struct SliceRenderer::Impl {
   std::size_t preint_gradient_bins = 0;  // 1: table for a 1D TF, > 1: for a 2D TF
   double preint_length_mm = 0.0;
 
-  // Empty-space skipping: the volume's brick ranges, the TF it tests them against (a copy), and
-  // the visible boxes for the last TF and mode asked for.
+  // Empty-space skipping: the volume's brick ranges, where the TF's opacity is non-zero, and the
+  // visible boxes for the last TF and mode asked for.
   std::optional<BrickRanges> bricks;
-  std::optional<TfTable1D> tf_1d;
-  std::optional<TfTable2D> tf_2d;
-  std::uint64_t tables_version = 0;  // bumped by every TF or pre-integration table change
+  std::optional<OpacityMask> tf_opacity;
+  std::uint64_t tables_version = 0;  // bumped when the opacity mask or the preint table's nodes change
   // The TF's shading weight when all its entries have the same one: the shader then needs no
   // lookup for it (and preint no fetch of s at the slab's midpoint).
   std::optional<float> uniform_shading_weight;
@@ -119,10 +118,17 @@ struct SliceRenderer::Impl {
   int draw_front_to_back(const FrameSettings& settings, unsigned program, SliceTriangles slices,
                          const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip);
 
+  // The bricks' visibility changes only with the TF's mask of non-zero opacity.
+  void set_tf_opacity(OpacityMask mask) {
+    if (tf_opacity == mask) return;
+    tf_opacity = std::move(mask);
+    ++tables_version;
+  }
+
   // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
   // bricks' gradient ranges).
   const Occupancy* occupancy_for(FrameMode mode) {
-    if (!bricks || (!tf_1d && !tf_2d)) return nullptr;
+    if (!bricks || !tf_opacity) return nullptr;
     if (occupancy && occupancy->tables_version == tables_version && occupancy->mode == mode) return &*occupancy;
     OccupancyOptions options;
     if (mode == FrameMode::Preint && preint_size >= 2) {
@@ -134,8 +140,8 @@ struct SliceRenderer::Impl {
         options.g_from_neighbours = true;
       }
     }
-    if (tf_2d && bricks->g_min.empty()) return nullptr;
-    const std::vector<std::uint8_t> visible = tf_2d ? visible_bricks(*bricks, *tf_2d, options) : visible_bricks(*bricks, *tf_1d, options);
+    if (tf_opacity->gradient_bins > 1 && bricks->g_min.empty()) return nullptr;
+    const std::vector<std::uint8_t> visible = visible_bricks(*bricks, *tf_opacity, options);
     Occupancy o;
     o.tables_version = tables_version;
     o.mode = mode;
@@ -240,11 +246,7 @@ TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, false, tf.size(), 1);
   impl_->has_tf = true;
   impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
-  if (upload.texels > 0 || upload.reallocated || impl_->tf_2d) {  // the bricks' visibility may change
-    impl_->tf_1d = tf;
-    impl_->tf_2d.reset();
-    ++impl_->tables_version;
-  }
+  impl_->set_tf_opacity(opacity_mask(tf));
   return upload;
 }
 
@@ -254,11 +256,7 @@ TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, true, tf.value_bins, tf.gradient_bins);
   impl_->has_tf = true;
   impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
-  if (upload.texels > 0 || upload.reallocated || impl_->tf_1d) {
-    impl_->tf_2d = tf;
-    impl_->tf_1d.reset();
-    ++impl_->tables_version;
-  }
+  impl_->set_tf_opacity(opacity_mask(tf));
   return upload;
 }
 
