@@ -225,6 +225,7 @@ SliceStack covering_slices_along(const glm::dvec3& extent_mm, const CameraFrame&
     stack.depths.resize(kept);
     stack.polygons.resize(kept);
   }
+  stack.last_is_frustum_section = eye_cuts_box && !stack.depths.empty();
   for (std::size_t k = 0; k < stack.depths.size(); ++k)
     stack.polygons[k] = eye_cuts_box && k + 1 == stack.depths.size()
                             ? frustum_section(frame, stack.axis, stack.depths[k], margin_mm)

@@ -21,6 +21,9 @@ struct SliceStack {
   double spacing_mm = 1.0;
   std::vector<double> depths;                       // back to front (increasing d)
   std::vector<std::vector<glm::dvec3>> polygons;    // per depth: convex, vertices in order around it
+  // covering_slices_along under perspective with the eye's near plane inside the box: the last
+  // polygon is the view frustum's section, not a cover of the box's part.
+  bool last_is_frustum_section = false;
 };
 
 // The box [-extent/2, extent/2] cut by the plane dot(p, axis) = depth: 3 to 6 vertices in order

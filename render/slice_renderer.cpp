@@ -443,8 +443,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // of the eye (an eye inside the box has a frustum-wide last slice).
   FrameInfo info{static_cast<int>(stack.depths.size()), spacing};
   std::optional<SliceTriangles> skipped;
-  const bool eye_cuts_box = frame.projection == Projection::Perspective &&
-                            glm::dot(frame.eye, axis) - frame.near_mm < box_depth_range(extent, axis).y;
+  const bool eye_cuts_box = stack.last_is_frustum_section;
   if (!lit && classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
     if (const Impl::Occupancy* occupancy = m.occupancy_for(settings.mode)) {
       info.visible_brick_fraction = occupancy->visible_fraction;
