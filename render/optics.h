@@ -18,15 +18,20 @@ inline glm::dvec3 light_direction(const CameraFrame& frame, const BlinnPhong& li
   return glm::normalize(frame.right * v.x + frame.up * v.y - frame.forward * v.z);
 }
 
+// Blinn-Phong's half vector h = normalize(l + v), v = -ray direction. The light straight behind
+// the volume has no half vector; its highlight is taken along l.
+inline glm::dvec3 blinn_phong_half_vector(const glm::dvec3& light, const glm::dvec3& ray_direction) {
+  const glm::dvec3 half = light - ray_direction;
+  return glm::dot(half, half) > 1e-12 ? glm::normalize(half) : light;
+}
+
 // Two-sided Blinn-Phong factor f_s = ka + kd |n.l| + ks |n.h|^p with n = -grad f / |grad f|,
 // h = normalize(l + v), v = -ray direction (seed ch. 8). A zero gradient faces the viewer.
 inline double blinn_phong(const glm::dvec3& gradient, const glm::dvec3& ray_direction, const glm::dvec3& light,
                           const BlinnPhong& lighting) {
   const double len = glm::length(gradient);
   const glm::dvec3 n = len > 1e-20 ? -gradient / len : -ray_direction;
-  // The light straight behind the volume has no half vector; its highlight is taken along l.
-  const glm::dvec3 half = light - ray_direction;
-  const glm::dvec3 h = glm::dot(half, half) > 1e-12 ? glm::normalize(half) : light;
+  const glm::dvec3 h = blinn_phong_half_vector(light, ray_direction);
   return lighting.ambient + lighting.diffuse * std::abs(glm::dot(n, light)) +
          lighting.specular * std::pow(std::abs(glm::dot(n, h)), lighting.shininess);
 }

@@ -1,6 +1,7 @@
 #include "render/scene_data.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,17 +9,40 @@
 
 namespace tfwb {
 
+namespace {
+
+// The number of stored steps the window spans when the volume holds integers and the window
+// runs from a whole stored value over a whole number N <= 65535 of steps: then s = k / N with
+// k = clamp(stored - window start, 0, N). 0 otherwise.
+int window_levels(const Volume& volume, const ValueWindow& window) {
+  if (is_floating(volume.type()) || !(volume.scale() != 0.0)) return 0;
+  const double steps = (window.hi - window.lo) / volume.scale();
+  const double start = (window.lo - volume.offset()) / volume.scale();
+  const auto whole = [](double x) { return std::abs(x - std::round(x)) <= 1e-9 * std::max(1.0, std::abs(x)); };
+  if (!(steps >= 1.0 && steps <= 65535.0) || !whole(steps) || !whole(start)) return 0;
+  return static_cast<int>(std::round(steps));
+}
+
+}  // namespace
+
 ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {
   ScalarField field;
   field.dims = volume.dims();
   field.spacing_mm = {volume.spacing_mm()[0], volume.spacing_mm()[1], volume.spacing_mm()[2]};
   field.s.resize(volume.voxel_count());
+  const int levels = window_levels(volume, window);
+  std::atomic<bool> on_levels{levels > 0};
   parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) {
+    bool confirmed = true;
     for (std::size_t i = lo; i < hi; ++i) {
       const float s = window.normalize(volume.value(i));
       field.s[i] = std::isnan(s) ? 0.f : s;  // a NaN voxel is treated as empty space
+      const float k = field.s[i] * static_cast<float>(levels);
+      confirmed = confirmed && std::abs(k - std::round(k)) <= 1e-2f;
     }
+    if (!confirmed) on_levels = false;
   }, 1 << 16);
+  field.levels = on_levels ? levels : 0;
   return field;
 }
 

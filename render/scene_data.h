@@ -1,7 +1,8 @@
 #pragma once
 // The sampled fields both renderers read, in the exact form the GL textures hold, so the slice
 // renderer and the CPU reference see the same numbers:
-//   ScalarField    s in [0, 1] per voxel (the volume through its value window)
+//   ScalarField    s in [0, 1] per voxel (the volume through its value window); for integer
+//                  volumes often exactly k / levels, which the textures store in 16 bits
 //   GradientVolume per voxel grad f / g_max (physical units) and g = min(|grad f| / g_max, 1)
 //   PreintegrationTexture  pre-integrated (C, alpha) per (s_front, s_back) for one slab length
 // Voxel centres sit at (i + 1/2) spacing inside the box [0, dims * spacing]; world space centres
@@ -24,7 +25,14 @@ struct ScalarField {
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   std::vector<float> s;  // x fastest
+  // When > 0, every s is k / levels for a whole k in [0, levels] (to float rounding): an
+  // integer volume through a window of a whole number <= 65535 of its steps. The slice renderer
+  // then stores k in a 16-bit texture, which is exact and cheaper to sample than float; 0 makes
+  // no such claim (a float texture).
+  int levels = 0;
 
+  // Sets `levels` when the volume's type, value mapping and window allow it and every voxel
+  // confirms it.
   static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
   glm::dvec3 extent_mm() const {
     return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z};

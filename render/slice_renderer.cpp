@@ -12,6 +12,7 @@
 #include <string>
 
 #include "classify/brick_occupancy.h"
+#include "classify/parallel.h"
 #include "render/brick_boxes.h"
 #include "render/gl_api.h"
 #include "render/gl_context.h"
@@ -35,7 +36,8 @@ enum Unit : GLuint {
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit
 };
 
-GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, const float* data) {
+GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
+                             const void* data) {
   GLint max_size = 0;
   gl.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
   for (std::size_t d : dims)
@@ -46,7 +48,7 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
   const auto x = static_cast<GLsizei>(dims[0]), y = static_cast<GLsizei>(dims[1]), z = static_cast<GLsizei>(dims[2]);
   gl.TextureStorage3D(t.id(), 1, internal, x, y, z);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  gl.TextureSubImage3D(t.id(), 0, 0, 0, 0, x, y, z, format, GL_FLOAT, data);
+  gl.TextureSubImage3D(t.id(), 0, 0, 0, 0, x, y, z, format, type, data);
   set_linear_clamped(gl, t.id());
   check_gl_error(gl, "uploading a volume texture");
   return t;
@@ -92,6 +94,7 @@ struct SliceRenderer::Impl {
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   bool has_volume = false;
+  double scalar_scale = 1.0;  // s per unit of the scalar texture (65535 / levels for a 16-bit one)
   Dims classified_dims{};
   TfTextures tf;
   bool has_tf = false;
@@ -209,7 +212,21 @@ const RenderTarget& SliceRenderer::target() const {
 }
 
 void SliceRenderer::set_volume(const ScalarField& volume) {
-  impl_->scalar = make_volume_texture(*impl_->gl, volume.dims, GL_R32F, GL_RED, volume.s.data());
+  const GlApi& gl = *impl_->gl;
+  if (volume.levels > 0 && volume.levels <= 65535) {
+    // Exactly k / levels: k in 16 bits, which the shader scales back (scalar_scale).
+    std::vector<std::uint16_t> k(volume.s.size());
+    const float levels = static_cast<float>(volume.levels);
+    parallel_for(0, k.size(), [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i)
+        k[i] = static_cast<std::uint16_t>(std::clamp(volume.s[i] * levels + 0.5f, 0.f, levels));
+    }, 1 << 16);
+    impl_->scalar = make_volume_texture(gl, volume.dims, GL_R16, GL_RED, GL_UNSIGNED_SHORT, k.data());
+    impl_->scalar_scale = 65535.0 / volume.levels;
+  } else {
+    impl_->scalar = make_volume_texture(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
+    impl_->scalar_scale = 1.0;
+  }
   impl_->dims = volume.dims;
   impl_->spacing_mm = volume.spacing_mm;
   impl_->has_volume = true;
@@ -218,7 +235,8 @@ void SliceRenderer::set_volume(const ScalarField& volume) {
 }
 
 void SliceRenderer::set_gradients(const GradientVolume& gradients) {
-  impl_->gradient = make_volume_texture(*impl_->gl, gradients.dims, GL_RGBA32F, GL_RGBA, gradients.texels.data()->data());
+  impl_->gradient =
+      make_volume_texture(*impl_->gl, gradients.dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, gradients.texels.data()->data());
   if (impl_->bricks && impl_->bricks->volume_dims == gradients.dims) add_gradient_ranges(*impl_->bricks, gradients.texels);
   impl_->occupancy.reset();
 }
@@ -226,7 +244,7 @@ void SliceRenderer::set_gradients(const GradientVolume& gradients) {
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
   if (!impl_->has_volume || rgba.size() != impl_->dims[0] * impl_->dims[1] * impl_->dims[2])
     throw std::invalid_argument("set_classified_volume: set the volume first; the voxel counts must agree");
-  impl_->classified = make_volume_texture(*impl_->gl, impl_->dims, GL_RGBA32F, GL_RGBA, rgba.data()->data());
+  impl_->classified = make_volume_texture(*impl_->gl, impl_->dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, rgba.data()->data());
   impl_->classified_dims = impl_->dims;
 }
 
@@ -482,6 +500,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   }
   std::vector<std::string> eye_defines = defines;
   if (lit) eye_defines.push_back("EYE_LIT");
+  if (frame.projection == Projection::Perspective) eye_defines.push_back("PERSPECTIVE");
   const GLuint program = m.program(eye_defines).id();
 
   // The uniforms every pass shares; `rays` is the frame whose rays the pass follows (the eye's,
@@ -494,14 +513,23 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     const glm::mat4 world_to_clip = glm::mat4(rays.projection_matrix() * rays.view());
     gl.ProgramUniformMatrix4fv(prog, loc("world_to_clip"), 1, GL_FALSE, glm::value_ptr(world_to_clip));
     gl.ProgramUniform3f(prog, loc("box_extent_mm"), float(extent.x), float(extent.y), float(extent.z));
+    gl.ProgramUniform3f(prog, loc("inv_box_extent_mm"), float(1.0 / extent.x), float(1.0 / extent.y), float(1.0 / extent.z));
     gl.ProgramUniform3f(prog, loc("eye_mm"), float(rays.eye.x), float(rays.eye.y), float(rays.eye.z));
-    gl.ProgramUniform3f(prog, loc("view_forward"), float(rays.forward.x), float(rays.forward.y), float(rays.forward.z));
-    gl.ProgramUniform1i(prog, loc("perspective"), rays.projection == Projection::Perspective);
+    const glm::dvec3& f = rays.forward;
+    gl.ProgramUniform3f(prog, loc("view_forward"), float(f.x), float(f.y), float(f.z));
+    // The shader's inverse_direction() and step_length() for the orthographic rays, once per pass.
+    auto inverse = [](double c) { return float(1.0 / (std::abs(c) > 1e-20 ? c : 1e-20)); };
+    gl.ProgramUniform3f(prog, loc("view_forward_inv"), inverse(f.x), inverse(f.y), inverse(f.z));
+    gl.ProgramUniform1f(prog, loc("view_step_length_mm"), float(spacing / std::abs(glm::dot(f, axis))));
+    const glm::dvec3 half_vector = blinn_phong_half_vector(light, f);
+    gl.ProgramUniform3f(prog, loc("view_half_vector"), float(half_vector.x), float(half_vector.y), float(half_vector.z));
+    gl.ProgramUniform1f(prog, loc("scalar_scale"), float(m.scalar_scale));
     gl.ProgramUniform3f(prog, loc("slice_axis"), float(axis.x), float(axis.y), float(axis.z));
     gl.ProgramUniform1f(prog, loc("slice_spacing_mm"), float(spacing));
     gl.ProgramUniform1f(prog, loc("min_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.front()));
     gl.ProgramUniform1f(prog, loc("max_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
     gl.ProgramUniform1f(prog, loc("tf_l0_mm"), float(m.tf.l0));
+    gl.ProgramUniform1f(prog, loc("inv_tf_l0_mm"), float(1.0 / m.tf.l0));
     gl.ProgramUniform1f(prog, loc("preint_size"), float(m.preint_size));
     gl.ProgramUniform1f(prog, loc("preint_gradient_bins"), float(m.preint_gradient_bins));
     gl.ProgramUniform1f(prog, loc("preint_length_mm"), float(m.preint_length_mm));
@@ -633,6 +661,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
 
     std::vector<std::string> light_defines = defines;
     light_defines.push_back("LIGHT_PASS");
+    if (h.light_frame.projection == Projection::Perspective) light_defines.push_back("PERSPECTIVE");
     const GLuint light_program = m.program(light_defines).id();
     set_uniforms(light_program, h.light_frame);
     const GLint slice_index_location = gl.GetUniformLocation(light_program, "slice_index");

@@ -10,7 +10,10 @@
 // Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): EYE_LIT (the eye pass, lit by the
 // light buffer), LIGHT_PASS (the same slice seen from the light,
 // attenuating the light buffer), LIGHT_INIT (a light map into the light buffer); TRANSLUCENT;
-// POINT_LIGHT. The C++ mirror of every formula is render/optics.h.
+// POINT_LIGHT. PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass)
+// start at a point; orthographic passes take their ray's direction, its reciprocal and the slab
+// length from uniforms, so that a fragment does no division for them.
+// The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
 
@@ -32,14 +35,17 @@ layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB
 layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
 
 uniform vec3 box_extent_mm;
+uniform vec3 inv_box_extent_mm;  // 1 / box_extent_mm
 uniform vec3 eye_mm;         // the rays' origin under perspective (the light's, in the light pass)
 uniform vec3 view_forward;   // unit, into the scene
-uniform bool perspective;
+uniform vec3 view_forward_inv;  // orthographic: 1 / view_forward (components near 0 taken as 1e-20)
+uniform float view_step_length_mm;  // orthographic: step_length(view_forward)
 uniform vec3 slice_axis;     // unit; depth = dot(p, slice_axis). Unlit: -view_forward
 uniform float slice_spacing_mm;
 uniform float min_slice_depth;  // depth of the slice with the smallest depth
 uniform float max_slice_depth;  // ... and of the one with the largest
 uniform float tf_l0_mm;
+uniform float inv_tf_l0_mm;  // 1 / tf_l0_mm
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
 uniform float preint_gradient_bins;
@@ -47,6 +53,8 @@ uniform float preint_length_mm;
 uniform float iso_value;
 uniform vec3 iso_color;
 uniform vec3 light_dir;      // unit, toward the light, world space
+uniform vec3 view_half_vector;  // orthographic, directional light: Blinn-Phong's h for every fragment
+uniform float scalar_scale;  // s = the scalar texture's value * scalar_scale (1 for a float texture)
 uniform vec4 lighting;       // ambient, diffuse, specular, shininess
 uniform mat4 light_world_to_clip;  // the light's view (orthographic or perspective)
 uniform vec3 light_pos_mm;         // POINT_LIGHT: where the light is
@@ -58,25 +66,41 @@ uniform float phase_g;             // Henyey-Greenstein asymmetry
 uniform int slice_index;           // the light pass's slice, seeds the blur's jitter
 uniform bool copy_only;            // translucent light pass: copy the current buffer (ping-pong upkeep)
 
-vec3 texcoord(vec3 p_mm) { return p_mm / box_extent_mm + 0.5; }
+vec3 texcoord(vec3 p_mm) { return p_mm * inv_box_extent_mm + 0.5; }
+
+// s at texture coordinate t. A 16-bit volume holds k / 65535 for s = k / levels (scene_data.h).
+float scalar_at(vec3 t) { return texture(scalar_volume, t).r * scalar_scale; }
 
 // Texture coordinate of x in [0, 1] on a table of n nodes at i / (n - 1) (tf_table.h).
 float node_coordinate(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0) + 0.5) / n; }
-
-vec3 ray_direction() { return perspective ? normalize(world_mm - eye_mm) : view_forward; }
 
 // The slab's length along this fragment's ray: the slice spacing over the cosine between the
 // ray and the slice axis (exact for planar slices under perspective, seed 5.4/5.5).
 float step_length(vec3 dir) { return slice_spacing_mm / abs(dot(dir, slice_axis)); }
 
-// The ray interval [t_in, t_out] inside the box, t measured from `origin` along dir.
-vec2 box_interval_from(vec3 origin, vec3 dir) {
-  vec3 safe = mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20)));
-  vec3 a = (-0.5 * box_extent_mm - origin) / safe, b = (0.5 * box_extent_mm - origin) / safe;
+// 1 / dir, components within 1e-20 of 0 taken as 1e-20 (the box's faces along the ray are then
+// at +-infinity).
+vec3 inverse_direction(vec3 dir) { return 1.0 / mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20))); }
+
+#ifdef PERSPECTIVE
+vec3 ray_direction() { return normalize(world_mm - eye_mm); }
+vec3 ray_inverse_direction(vec3 dir) { return inverse_direction(dir); }
+float ray_step_length(vec3 dir) { return step_length(dir); }
+#else
+vec3 ray_direction() { return view_forward; }
+vec3 ray_inverse_direction(vec3 dir) { return view_forward_inv; }
+float ray_step_length(vec3 dir) { return view_step_length_mm; }
+#endif
+
+// The ray interval [t_in, t_out] inside the box, t measured from `origin` along the direction
+// whose reciprocal is inv_dir.
+vec2 box_interval_inv(vec3 origin, vec3 inv_dir) {
+  vec3 a = (-0.5 * box_extent_mm - origin) * inv_dir, b = (0.5 * box_extent_mm - origin) * inv_dir;
   vec3 lo = min(a, b), hi = max(a, b);
   return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
 }
-vec2 box_interval(vec3 dir) { return box_interval_from(world_mm, dir); }
+vec2 box_interval_from(vec3 origin, vec3 dir) { return box_interval_inv(origin, inverse_direction(dir)); }
+vec2 box_interval(vec3 dir) { return box_interval_inv(world_mm, ray_inverse_direction(dir)); }
 
 // The slab [t_start, t_end] on the ray from `origin` (a point of the slice's plane) whose box
 // interval is `box`: its depth cell, half a step to
@@ -84,7 +108,7 @@ vec2 box_interval(vec3 dir) { return box_interval_from(world_mm, dir); }
 // box interval. Cells partition the box, so a ray's slabs tile its box interval exactly
 // (render/slice_geometry.h); an empty slab means this ray misses the cell.
 vec2 slab_in_box(vec3 origin, vec3 dir, vec2 box) {
-  float L = step_length(dir);
+  float L = ray_step_length(dir);
   float depth = dot(origin, slice_axis);
   bool min_cell = depth < min_slice_depth + 0.25 * slice_spacing_mm;
   bool max_cell = depth > max_slice_depth - 0.25 * slice_spacing_mm;
@@ -99,7 +123,9 @@ vec2 slab_in_box(vec3 origin, vec3 dir, vec2 box) {
 // (which may be inside the box).
 vec2 slab_interval(vec3 dir) {
   vec2 slab = slab_in_box(world_mm, dir, box_interval(dir));
-  if (perspective) slab.x = max(slab.x, -distance(world_mm, eye_mm));
+#ifdef PERSPECTIVE
+  slab.x = max(slab.x, -distance(world_mm, eye_mm));
+#endif
   return slab;
 }
 
@@ -107,7 +133,7 @@ vec2 slab_interval(vec3 dir) {
 float extinction(float alpha) {
   float a = clamp(alpha, 0.0, 1.0 - 1e-6);
   float optical_depth = a < 0.01 ? a * (1.0 + a * (0.5 + a * (1.0 / 3.0 + a * 0.25))) : -log(1.0 - a);
-  return optical_depth / tf_l0_mm;
+  return optical_depth * inv_tf_l0_mm;
 }
 
 // alpha_D = 1 - exp(-tau D) (opacity correction).
@@ -137,11 +163,18 @@ float shading_weight(float s, float g) {
 
 // Two-sided Blinn-Phong factor f_s for the normal n = -grad f / |grad f| and the light l
 // (seed ch. 8).
+#if defined(PERSPECTIVE) || defined(POINT_LIGHT)
+vec3 half_vector(vec3 dir, vec3 l) {
+  vec3 v = l - dir;  // the light straight behind has no half vector: take l
+  return dot(v, v) > 1e-12 ? normalize(v) : l;
+}
+#else
+vec3 half_vector(vec3 dir, vec3 l) { return view_half_vector; }  // the same for every fragment
+#endif
 float blinn_phong(vec3 gradient, vec3 dir, vec3 l) {
   float len = length(gradient);
   vec3 n = len > 1e-20 ? -gradient / len : -dir;
-  vec3 half_vector = l - dir;  // the light straight behind has no half vector: take l
-  vec3 h = dot(half_vector, half_vector) > 1e-12 ? normalize(half_vector) : l;
+  vec3 h = half_vector(dir, l);
   return lighting.x + lighting.y * abs(dot(n, l)) + lighting.z * pow(abs(dot(n, h)), lighting.w);
 }
 
@@ -197,7 +230,7 @@ float phase(vec3 l, vec3 dir) {
 // pre-integrated tables.
 void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out vec3 T_indirect) {
 #if defined(MODE_PREINT)
-  float sa = texture(scalar_volume, texcoord(a_mm)).r, sb = texture(scalar_volume, texcoord(b_mm)).r;
+  float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
   float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
   vec3 c = vec3(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size), node_coordinate(g, preint_gradient_bins));
@@ -219,7 +252,7 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 #endif
 #else
   vec3 m = texcoord(0.5 * (a_mm + b_mm));
-  float s = texture(scalar_volume, m).r;
+  float s = scalar_at(m);
 #ifdef TF_2D
   float g = texture(gradient_volume, m).a;
 #else
@@ -271,7 +304,11 @@ float hash(vec2 v) { return fract(sin(dot(v, vec2(12.9898, 78.233))) * 43758.545
 // per texel and slice. theta = 0 reads the texel itself.
 #define BLUR_SAMPLES 8
 vec3 blurred_light(vec2 uv, vec3 p, float D) {
-  float half_mm = perspective ? light_half_extent * dot(p - eye_mm, view_forward) : light_half_extent;
+#ifdef PERSPECTIVE
+  float half_mm = light_half_extent * dot(p - eye_mm, view_forward);
+#else
+  float half_mm = light_half_extent;
+#endif
   float radius_uv = 0.5 * D * blur_tan_half / half_mm;
   vec2 seed = gl_FragCoord.xy + vec2(17.0, 59.0) * float(slice_index);
   float turn = 6.2831853 * hash(seed), jitter = hash(seed + vec2(3.1, 7.7));
@@ -349,8 +386,8 @@ void main() {
 #endif
 #if defined(MODE_PREINT)
   // The table's slab opacity for its length, as optical depth scaled to this slab's length.
-  float sf = texture(scalar_volume, texcoord(front)).r;
-  float sb = texture(scalar_volume, texcoord(back)).r;
+  float sf = scalar_at(texcoord(front));
+  float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
   float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
   vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
@@ -371,7 +408,7 @@ void main() {
   vec3 indirect_transmittance = pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(D / preint_length_mm));
 #endif
 #else
-  float s = texture(scalar_volume, p).r;
+  float s = scalar_at(p);
   float depth = extinction(tf_lookup(s, g_mid).a) * D;
 #ifdef TRANSLUCENT
   vec3 indirect_transmittance = exp(-extinction3(tf_extra_lookup(s, g_mid).rgb) * D);
@@ -406,7 +443,7 @@ void main() {
 #endif
 
 #if defined(MODE_POST)
-  float s = texture(scalar_volume, p).r;
+  float s = scalar_at(p);
   vec4 tf = tf_lookup(s, grad.a);
   float alpha = corrected_alpha(tf.a, D);
   vec3 c = tf.rgb;
@@ -431,8 +468,8 @@ void main() {
 
 #elif defined(MODE_PREINT)
   // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
-  float sf = texture(scalar_volume, texcoord(front)).r;
-  float sb = texture(scalar_volume, texcoord(back)).r;
+  float sf = scalar_at(texcoord(front));
+  float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
   // g is taken as constant over the slab, the mean of its ends (classify/preintegration_2d.h).
   float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
@@ -445,7 +482,7 @@ void main() {
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
   slab_rgba = preint_rescaled(slab_rgba, D);
 #ifdef SHADING
-  float s = texture(scalar_volume, p).r;
+  float s = scalar_at(p);
 #endif
 #ifdef SHADING
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
@@ -458,13 +495,13 @@ void main() {
 
 #elif defined(MODE_MIP)
   // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
-  float s = texture(scalar_volume, p).r;
+  float s = scalar_at(p);
   out_color = vec4(s);
 
 #elif defined(MODE_ISO)
   // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
-  float df = texture(scalar_volume, texcoord(front)).r - iso_value;
-  float db = texture(scalar_volume, texcoord(back)).r - iso_value;
+  float df = scalar_at(texcoord(front)) - iso_value;
+  float db = scalar_at(texcoord(back)) - iso_value;
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
   vec3 hit = mix(front, back, df / (df - db));
   vec4 g = texture(gradient_volume, texcoord(hit));
