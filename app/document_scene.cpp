@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "app/progress.h"
@@ -31,19 +32,54 @@ TfDocument tf_content(const TfDocument& doc) {
 bool same_window(const ValueWindow& a, const ValueWindow& b) { return a.lo == b.lo && a.hi == b.hi; }
 
 // The pre-integration table of the 1D or the 2D TF as the renderer holds it, for slabs of
-// `length_mm`; nullopt when `stop` was requested before it was done. The synchronous and the
-// background builds both come here, so their tables are the same.
-std::optional<PreintegrationTexture> preintegration_texture(const TfTable1D* tf_1d, const TfTable2D* tf_2d, double length_mm,
-                                                            bool indirect, std::stop_token stop = {}) {
+// `length_mm`, brought up to date in `cache` (only what changed since its last table is
+// recomputed); nullopt when `stop` was requested before it was done (the cache then holds no
+// table). The synchronous and the background builds both come here, so their tables are the same.
+std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache& cache, const TfTable1D* tf_1d,
+                                                            const TfTable2D* tf_2d, double length_mm, bool indirect,
+                                                            std::stop_token stop = {}) {
   if (tf_2d) {
-    const auto table = build_preintegration_table_2d(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
+    const PreintegrationTable3D* table = cache.table(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
     if (!table) return std::nullopt;
     return PreintegrationTexture::from_table(*table, indirect);
   }
-  return PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length_mm), indirect);
+  return PreintegrationTexture::from_table(cache.table(*tf_1d, length_mm), indirect);
 }
 
 }  // namespace
+
+// The scene's PreintegrationCache, lent to one build at a time: a background job takes it on the
+// worker and gives it back when it ends, stopped or not (a stopped build leaves it empty, a
+// throw leaves it rebuilding: it never holds a table that does not match its TF). Whoever finds
+// it lent (never expected) builds with a fresh one.
+class DocumentScene::CacheLender {
+ public:
+  class Loan {
+   public:
+    Loan(std::shared_ptr<CacheLender> lender) : lender_(std::move(lender)), cache_(lender_->take()) {}
+    Loan(const Loan&) = delete;
+    Loan& operator=(const Loan&) = delete;
+    ~Loan() { lender_->give_back(std::move(cache_)); }
+    PreintegrationCache& operator*() { return *cache_; }
+
+   private:
+    std::shared_ptr<CacheLender> lender_;
+    std::unique_ptr<PreintegrationCache> cache_;
+  };
+
+ private:
+  std::unique_ptr<PreintegrationCache> take() {
+    std::lock_guard lock(mutex_);
+    return cache_ ? std::move(cache_) : std::make_unique<PreintegrationCache>();
+  }
+  void give_back(std::unique_ptr<PreintegrationCache> cache) {
+    std::lock_guard lock(mutex_);
+    cache_ = std::move(cache);
+  }
+
+  std::mutex mutex_;
+  std::unique_ptr<PreintegrationCache> cache_ = std::make_unique<PreintegrationCache>();
+};
 
 FrameMode frame_mode(RenderMode mode) {
   switch (mode) {
@@ -70,7 +106,10 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
 }
 
 DocumentScene::DocumentScene(VolumeAnalysis& analysis, bool progress_lines)
-    : analysis_(analysis), progress_lines_(progress_lines), window_(analysis.default_window()) {}
+    : analysis_(analysis),
+      progress_lines_(progress_lines),
+      window_(analysis.default_window()),
+      preintegration_cache_(std::make_shared<CacheLender>()) {}
 
 DocumentScene::~DocumentScene() = default;
 
@@ -99,6 +138,7 @@ bool DocumentScene::preintegration_is(const PreintegrationInputs& inputs) const 
 void DocumentScene::install(PreintegrationBuild build) {
   preintegration_ = std::move(build.texture);
   preint_made_from_ = build.inputs;
+  counts_.last_preintegration = build.update;
   ++counts_.preintegration;
   versions_.preintegration = versions_.preintegration + 1;
 }
@@ -113,12 +153,13 @@ void DocumentScene::request_background_build(const PreintegrationInputs& inputs)
   // The job gets copies: the scene replaces its tables when the TF changes during the build.
   std::optional<TfTable1D> tf_1d = tf_2d_ ? std::nullopt : tf_1d_;
   std::optional<TfTable2D> tf_2d = tf_2d_;
-  worker_->submit([tf_1d = std::move(tf_1d), tf_2d = std::move(tf_2d),
-                   inputs](std::stop_token stop) -> std::optional<PreintegrationBuild> {
-    auto texture = preintegration_texture(tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
+  worker_->submit([tf_1d = std::move(tf_1d), tf_2d = std::move(tf_2d), inputs,
+                   lender = preintegration_cache_](std::stop_token stop) -> std::optional<PreintegrationBuild> {
+    CacheLender::Loan cache(lender);
+    auto texture = preintegration_texture(*cache, tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
                                           inputs.indirect, stop);
     if (!texture) return std::nullopt;
-    return PreintegrationBuild{inputs, std::move(*texture)};
+    return PreintegrationBuild{inputs, std::move(*texture), (*cache).last_update()};
   });
 }
 
@@ -227,10 +268,11 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
         std::unique_ptr<ProgressLine> progress;
         if (progress_lines_) progress = std::make_unique<ProgressLine>("pre-integration table");
         // The cache recomputes only what a TF edit changed (a new length or size rebuilds).
-        const double length = inputs.length_mm;
-        install({inputs, tf_2d_ ? PreintegrationTexture::from_table(
-                                      preintegration_cache_.table(*tf_2d_, length, tf_2d_->gradient_bins), inputs.indirect)
-                                : PreintegrationTexture::from_table(preintegration_cache_.table(*tf_1d_, length), inputs.indirect)});
+        CacheLender::Loan cache(preintegration_cache_);
+        install({inputs,
+                 *preintegration_texture(*cache, tf_1d_ ? &*tf_1d_ : nullptr, tf_2d_ ? &*tf_2d_ : nullptr, inputs.length_mm,
+                                         inputs.indirect),
+                 (*cache).last_update()});
       }
     }
     if (preintegration_is(inputs)) scene_.preintegration = &*preintegration_;

@@ -20,7 +20,9 @@
 // table and the slab length) while prepare() returns at once without it (preintegration_pending;
 // the caller draws the TF another way meanwhile). A later prepare() installs the finished table
 // (generation() changes). A TF edit during a build asks that build to stop and drops its result;
-// at most one build runs and the newest inputs are built next. No GL is involved off the
+// at most one build runs and the newest inputs are built next. Builds update the same
+// PreintegrationCache as the synchronous path (lent to the running build), so a build after an
+// edit recomputes only what the edit changed since the last build that ran to its end. No GL is involved off the
 // caller's thread: upload() stays on it. Off by default (`tfwb render`, tests): prepare() builds
 // every part before it returns. The other parts are always built in prepare() (pre-classified
 // voxels take a seventh of a 2D table's time; docs/gui.md has the numbers).
@@ -97,6 +99,7 @@ class DocumentScene {
   struct BuildCounts {
     int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
     std::uint64_t background_builds = 0;
+    PreintegrationUpdate last_preintegration;  // what the installed table's build recomputed
   };
   BuildCounts build_counts() const;
 
@@ -111,7 +114,9 @@ class DocumentScene {
   struct PreintegrationBuild {
     PreintegrationInputs inputs;
     PreintegrationTexture texture;
+    PreintegrationUpdate update;
   };
+  class CacheLender;
 
   void set_window(const std::optional<ValueWindow>& window);
   void tf_changed();
@@ -136,9 +141,9 @@ class DocumentScene {
 
   std::optional<GradientVolume> gradients_;
   std::optional<PreintegrationTexture> preintegration_;
-  // The table(s) the synchronous path made preintegration_ from, and their TF: a TF edit
-  // recomputes only what it changed. Background builds (their own copies, stoppable) build whole.
-  PreintegrationCache preintegration_cache_;
+  // The table(s) preintegration_ was made from, and their TF: a TF edit recomputes only what it
+  // changed. Lent to the build that uses it (the synchronous path, or the background job).
+  std::shared_ptr<CacheLender> preintegration_cache_;
   std::optional<std::vector<std::array<float, 4>>> preclassified_;
 
   // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.

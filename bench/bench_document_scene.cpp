@@ -4,7 +4,9 @@
 //   build/bench/bench_document_scene --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // preint_synchronous builds the pre-integration table inside prepare(); preint_background hands
 // it to the worker and returns (the wait for the worker is not timed; install_ms is the later
-// prepare() that installs the table); preclass_synchronous pre-classifies the 128^3 voxels.
+// prepare() that installs the table; ready_ms the wall time from the edit's prepare() until the
+// worker's table is ready, incremental since the last build); preclass_synchronous pre-classifies
+// the 128^3 voxels.
 // Fixed iterations: the untimed wait for the worker would make the default iteration search run
 // for hours.
 #include <benchmark/benchmark.h>
@@ -42,7 +44,7 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
   scene.wait_for_tables();
   scene.prepare(settings);
 
-  double install_ms = 0.0;
+  double install_ms = 0.0, ready_ms = 0.0;
   int step = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -51,18 +53,22 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
     apply(doc, SetWidget{w});
     scene.set_document(doc);  // rasterizes the 2D TF (not timed: the same in every case)
     state.ResumeTiming();
+    const auto edited = std::chrono::steady_clock::now();
     const SceneData* scene_data = &scene.prepare(settings);
     benchmark::DoNotOptimize(scene_data);
     state.PauseTiming();
     if (scene.preintegration_pending()) {
       scene.wait_for_tables();
       const auto start = std::chrono::steady_clock::now();
+      ready_ms += std::chrono::duration<double, std::milli>(start - edited).count();
       scene.prepare(settings);
       install_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
     state.ResumeTiming();
   }
   state.counters["install_ms"] = benchmark::Counter(install_ms / static_cast<double>(state.iterations()));
+  state.counters["ready_ms"] = benchmark::Counter(ready_ms / static_cast<double>(state.iterations()));
+  state.counters["nodes_updated"] = benchmark::Counter(double(scene.build_counts().last_preintegration.tables_updated));
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfT
   return {.rebuilt = false, .tables_updated = 1};
 }
 
-PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const TfTable2D& before, const TfTable2D& after) {
+PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const TfTable2D& before, const TfTable2D& after,
+                                           std::stop_token stop) {
   const std::size_t g = table.gradient_bins();
   if (g < 2)
     throw Error("pre-integration", "update",
@@ -38,11 +39,17 @@ PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const T
   if (before.value_bins != after.value_bins || before.gradient_bins != after.gradient_bins ||
       before.entries.size() != after.entries.size() || before.l0 != after.l0 || table.size != after.value_bins ||
       front.l0 != after.l0) {
-    table = build_preintegration_table_2d(after, front.length, g, front.method);
+    std::optional<PreintegrationTable3D> rebuilt = build_preintegration_table_2d(after, front.length, g, stop, front.method);
+    if (!rebuilt) return {.rebuilt = true, .stopped = true};
+    table = std::move(*rebuilt);
     return {.rebuilt = true, .tables_updated = g};
   }
   PreintegrationUpdate update;
   for (std::size_t j = 0; j < g; ++j) {
+    if (stop.stop_requested()) {
+      update.stopped = true;
+      return update;
+    }
     const double g_j = static_cast<double>(j) / static_cast<double>(g - 1);
     if (update_preintegration(table.slices[j], gradient_slice(before, g_j), gradient_slice(after, g_j)).tables_updated > 0)
       ++update.tables_updated;
@@ -73,14 +80,31 @@ const PreintegrationTable& PreintegrationCache::table(const TfTable1D& tf, doubl
 
 const PreintegrationTable3D& PreintegrationCache::table(const TfTable2D& tf, double length, std::size_t gradient_bins,
                                                         PreintegrationMethod method) {
+  return *table(tf, length, gradient_bins, std::stop_token{}, method);  // never stops
+}
+
+const PreintegrationTable3D* PreintegrationCache::table(const TfTable2D& tf, double length, std::size_t gradient_bins,
+                                                        std::stop_token stop, PreintegrationMethod method) {
   try {
     if (!tf_2d_ || length != length_ || method != method_ || gradient_bins != table_2d_.gradient_bins()) {
       tf_1d_.reset();
       table_1d_ = {};
-      table_2d_ = build_preintegration_table_2d(tf, length, gradient_bins, method);
+      tf_2d_.reset();
+      std::optional<PreintegrationTable3D> built = build_preintegration_table_2d(tf, length, gradient_bins, stop, method);
+      if (!built) {
+        table_2d_ = {};
+        last_ = {.rebuilt = true, .stopped = true};
+        return nullptr;
+      }
+      table_2d_ = std::move(*built);
       last_ = {.rebuilt = true, .tables_updated = gradient_bins};
     } else {
-      last_ = update_preintegration(table_2d_, *tf_2d_, tf);
+      last_ = update_preintegration(table_2d_, *tf_2d_, tf, stop);
+      if (last_.stopped) {
+        tf_2d_.reset();  // partly updated: the next call rebuilds
+        table_2d_ = {};
+        return nullptr;
+      }
     }
   } catch (...) {
     tf_2d_.reset();
@@ -89,7 +113,7 @@ const PreintegrationTable3D& PreintegrationCache::table(const TfTable2D& tf, dou
   if (last_.rebuilt || last_.tables_updated > 0) tf_2d_ = tf;
   length_ = length;
   method_ = method;
-  return table_2d_;
+  return &table_2d_;
 }
 
 }  // namespace tfwb

@@ -17,6 +17,7 @@
 //   cache.last_update()                                       // what that call did
 #include <cstddef>
 #include <optional>
+#include <stop_token>
 
 #include "classify/preintegration_2d.h"
 #include "classify/preintegration_table.h"
@@ -27,6 +28,7 @@ namespace tfwb {
 struct PreintegrationUpdate {
   bool rebuilt = false;            // built from scratch (first table; other size, l0, length, method or G)
   std::size_t tables_updated = 0;  // tables in which entries were recomputed (2D: gradient nodes)
+  bool stopped = false;            // a stop was requested partway: the table matches neither TF
 };
 
 // `table` holds build_preintegration_table(before, table.length, table.method); afterwards it
@@ -36,9 +38,12 @@ struct PreintegrationUpdate {
 PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after);
 
 // The same for a table of build_preintegration_table_2d(before, length, G, method), per
-// gradient node: a node whose slice TF (gradient_slice) did not change is left alone. Throws
-// tfwb::Error for a malformed `after`; the table may then be partly updated (rebuild it).
-PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const TfTable2D& before, const TfTable2D& after);
+// gradient node: a node whose slice TF (gradient_slice) did not change is left alone. `stop` is
+// checked before each gradient node; once it is requested the update ends with `stopped` set.
+// Throws tfwb::Error for a malformed `after`. After a stop or a throw the table may be partly
+// updated (rebuild it).
+PreintegrationUpdate update_preintegration(PreintegrationTable3D& table, const TfTable2D& before, const TfTable2D& after,
+                                           std::stop_token stop = {});
 
 // The last TF and its table; each call brings the table up to date with the TF it is given.
 // Holds one table, 1D or 2D: asking for the other kind rebuilds.
@@ -47,6 +52,10 @@ class PreintegrationCache {
   const PreintegrationTable& table(const TfTable1D& tf, double length,
                                    PreintegrationMethod method = PreintegrationMethod::Exact);
   const PreintegrationTable3D& table(const TfTable2D& tf, double length, std::size_t gradient_bins,
+                                     PreintegrationMethod method = PreintegrationMethod::Exact);
+  // The same, stoppable between gradient nodes: nullptr once `stop` is requested, and the cache
+  // then holds no table (the next call builds one).
+  const PreintegrationTable3D* table(const TfTable2D& tf, double length, std::size_t gradient_bins, std::stop_token stop,
                                      PreintegrationMethod method = PreintegrationMethod::Exact);
   // What the last call did.
   PreintegrationUpdate last_update() const { return last_; }

@@ -276,6 +276,38 @@ TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
   expect_same_table(*scene.prepare(finer).preintegration, synchronous_table(analysis, doc, finer));
 }
 
+// Background builds update the scene's cache: after an edit that reaches a few gradient nodes,
+// only those are recomputed, and the table is still the synchronous one bit for bit.
+TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItReaches) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  const FrameSettings preint = small_frame(FrameMode::Preint);
+  TfDocument doc = triangle_document();
+  apply(doc, AddWidget{Widget{.shape = Box2D{.s_lo = 0.3, .s_hi = 0.5, .g_lo = 0.6, .g_hi = 0.8, .softness = 0.1},
+                              .style = {.opacity = 0.5}}});
+  DocumentScene scene(analysis);
+  scene.set_background_tables(true);
+  scene.set_document(doc);
+  scene.prepare(preint);
+  scene.wait_for_tables();
+  ASSERT_NE(scene.prepare(preint).preintegration, nullptr);
+  EXPECT_TRUE(scene.build_counts().last_preintegration.rebuilt) << "the first table is built whole";
+
+  Widget box = doc.widgets.back();
+  box.style.opacity = 0.3;
+  apply(doc, SetWidget{box});
+  scene.set_document(doc);
+  scene.prepare(preint);
+  scene.wait_for_tables();
+  const SceneData& built = scene.prepare(preint);
+  ASSERT_NE(built.preintegration, nullptr);
+  const PreintegrationUpdate update = scene.build_counts().last_preintegration;
+  EXPECT_FALSE(update.rebuilt);
+  EXPECT_GT(update.tables_updated, 0u);
+  EXPECT_LT(update.tables_updated, 12u) << "of 16 gradient nodes; the box spans g 0.6..0.8";
+  expect_same_table(*built.preintegration, synchronous_table(analysis, doc, preint));
+  EXPECT_EQ(scene.build_counts().background_builds, 2u);
+}
+
 TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   TfDocument doc = triangle_document();

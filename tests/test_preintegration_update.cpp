@@ -254,5 +254,32 @@ TEST(PreintegrationUpdate2D, OtherSizeL0LengthOrGradientNodesRebuild) {
   EXPECT_TRUE(cache.last_update().rebuilt);
 }
 
+// A stop between gradient nodes leaves the cache without a table; the next call builds the
+// edited TF's table whole and equals a full build.
+TEST(PreintegrationUpdate2D, AStopMidwayLeavesNoTableAndTheNextCallRebuilds) {
+  TfTable2D tf = random_tf_2d(16, 6, 1);
+  PreintegrationCache cache;
+  cache.table(tf, kLength, 6);
+  tf = edited_2d(tf, 2, 12, 0, 5, 9);  // every row
+  std::stop_source stop;
+  stop.request_stop();
+  EXPECT_EQ(cache.table(tf, kLength, 6, stop.get_token()), nullptr);
+  EXPECT_TRUE(cache.last_update().stopped);
+  const PreintegrationTable3D* t = cache.table(tf, kLength, 6, std::stop_source().get_token());
+  ASSERT_NE(t, nullptr);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+  EXPECT_FALSE(cache.last_update().stopped);
+  expect_bitwise_equal(*t, build_preintegration_table_2d(tf, kLength, 6), "after the stop");
+
+  // A stop before the first table: none, then a whole one.
+  PreintegrationCache fresh;
+  EXPECT_EQ(fresh.table(tf, kLength, 6, stop.get_token()), nullptr);
+  expect_bitwise_equal(fresh.table(tf, kLength, 6), build_preintegration_table_2d(tf, kLength, 6), "fresh");
+
+  // update_preintegration itself says it stopped.
+  PreintegrationTable3D table = build_preintegration_table_2d(tf, kLength, 6);
+  EXPECT_TRUE(update_preintegration(table, tf, edited_2d(tf, 0, 3, 0, 5, 10), stop.get_token()).stopped);
+}
+
 }  // namespace
 }  // namespace tfwb
