@@ -195,18 +195,23 @@ TEST(RenderCli, NoSurfaceScalarChangesAShadedRenderAndPresetsCarryIt) {
             0.0);
 }
 
+// A preset of no widgets with these render fields (mode, slices_per_voxel, shading,
+// background) and TF channels; the rest of its render settings unlit defaults.
+void write_preset(const std::filesystem::path& path, const std::string& render_fields, const std::string& channels) {
+  std::ofstream(path) << R"({"format": "tfwb-preset", "version": 1, "name": "test", "description": "", "window": null,
+    "resolution": {"entries_1d": 256, "value_bins": 256, "gradient_bins": 128}, "faux_shading": false,
+    "render": {)" << render_fields
+                      << R"(, "light_direction": [0, 0, 1], "light_color": [1, 1, 1], "lighting": "none",
+      "blur_angle_deg": 30, "phase_g": 0, "iso_value": 0.5},
+    "channels": )" << channels
+                      << R"(, "widgets": [], "paint": null})";
+}
+
 // A preset whose TF is transparent everywhere renders exactly its background.
 TEST(RenderCli, TransparentPresetRendersTheBackgroundExactly) {
   test::TempDir dir;
-  {
-    std::ofstream preset(dir / "empty.json");
-    preset << R"({"format": "tfwb-preset", "version": 1, "name": "empty", "description": "", "window": null,
-      "resolution": {"entries_1d": 256, "value_bins": 256, "gradient_bins": 128}, "faux_shading": false,
-      "render": {"mode": "preint", "slices_per_voxel": 1.0, "shading": true, "light_direction": [0, 0, 1],
-        "light_color": [1, 1, 1], "lighting": "none", "blur_angle_deg": 30, "phase_g": 0,
-        "background": [0.25, 0.5, 0.75, 1], "iso_value": 0.5},
-      "channels": {"color": [], "opacity": [], "indirect": [], "shading": []}, "widgets": [], "paint": null})";
-  }
+  write_preset(dir / "empty.json", R"("mode": "preint", "slices_per_voxel": 1.0, "shading": true, "background": [0.25, 0.5, 0.75, 1])",
+               R"({"color": [], "opacity": [], "indirect": [], "shading": []})");
   const auto pfm = dir / "empty.pfm";
   const auto r = test::run_command(render_cmd("--preset " + (dir / "empty.json").string() + " --size 20x20 --float " +
                                               pfm.string() + " -o " + (dir / "empty.png").string()));
@@ -256,16 +261,8 @@ std::string line_starting(const std::string& output, const std::string& label) {
 // the last term measured here on the written images (RMSE is a norm of the difference).
 TEST(RenderCli, ProgressiveRendersAndMeasuresTheInteractiveAndTheFullFrame) {
   test::TempDir dir;
-  {
-    std::ofstream preset(dir / "white.json");
-    preset << R"({"format": "tfwb-preset", "version": 1, "name": "white", "description": "", "window": null,
-      "resolution": {"entries_1d": 256, "value_bins": 256, "gradient_bins": 128}, "faux_shading": false,
-      "render": {"mode": "preint", "slices_per_voxel": 2.0, "shading": false, "light_direction": [0, 0, 1],
-        "light_color": [1, 1, 1], "lighting": "none", "blur_angle_deg": 30, "phase_g": 0,
-        "background": [0, 0, 0, 1], "iso_value": 0.5},
-      "channels": {"color": [], "opacity": [[0.3, 0.0], [0.7, 0.3], [1.0, 0.05]], "indirect": [], "shading": []},
-      "widgets": [], "paint": null})";
-  }
+  write_preset(dir / "white.json", R"("mode": "preint", "slices_per_voxel": 2.0, "shading": false, "background": [0, 0, 0, 1])",
+               R"({"color": [], "opacity": [[0.3, 0.0], [0.7, 0.3], [1.0, 0.05]], "indirect": [], "shading": []})");
   const auto r = test::run_command(render_cmd("--preset " + (dir / "white.json").string() +
                                               " --size 48x40 --frames 2 --progressive --float " + (dir / "a.pfm").string() +
                                               " -o " + (dir / "a.png").string()));

@@ -34,6 +34,10 @@ class TableUploadTest : public test::GlContextTest {
     load_scene(fresh, scene, settings(mode));
     return fresh.render(settings(mode));
   }
+  // How far `renderer`'s image is from that of a renderer loaded from scratch with `scene`.
+  double difference_from_fresh(SliceRenderer& renderer, SceneData scene, FrameMode mode) {
+    return compare_images(renderer.render(settings(mode)), fresh_image(scene, mode)).max_abs;
+  }
   void load(SliceRenderer& r) {
     r.set_volume(field);
     r.set_gradients(gradients);
@@ -53,14 +57,14 @@ TEST_F(TableUploadTest, OneNodeEditOfA1DTfUploadsOneTexel) {
   const TableUpload edit = renderer.set_transfer_function(tf);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 1u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Post)), fresh_image({.tf_1d = &tf}, FrameMode::Post)).max_abs, 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, FrameMode::Post), 0.0);
 
   for (std::size_t i = 100; i <= 119; ++i) tf.entries[i].alpha *= 0.5f;  // a range of 20 nodes
   EXPECT_EQ(renderer.set_transfer_function(tf).texels, 20u);
   tf.entries[7].shading = 0.5f;
   tf.entries[9].indirect = {0.1f, 0.2f, 0.3f};  // the other texture: texels 7..9 of it
   EXPECT_EQ(renderer.set_transfer_function(tf).texels, 3u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Post)), fresh_image({.tf_1d = &tf}, FrameMode::Post)).max_abs, 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, FrameMode::Post), 0.0);
 }
 
 TEST_F(TableUploadTest, NoOpEditUploadsNothing) {
@@ -84,7 +88,7 @@ TEST_F(TableUploadTest, AnotherSizeOrKindReallocates) {
   const TableUpload resized = renderer.set_transfer_function(smaller);
   EXPECT_TRUE(resized.reallocated);
   EXPECT_EQ(resized.texels, 2 * 128u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Post)), fresh_image({.tf_1d = &smaller}, FrameMode::Post)).max_abs, 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &smaller}, FrameMode::Post), 0.0);
   const TfTable2D tf_2d = test::boundary_tf_2d(64, 32);
   EXPECT_TRUE(renderer.set_transfer_function(tf_2d).reallocated);  // 1D -> 2D
   const TableUpload other_2d = renderer.set_transfer_function(test::boundary_tf_2d(64, 16));
@@ -103,7 +107,7 @@ TEST_F(TableUploadTest, RectangleEditOfA2DTfUploadsItsSubRectangle) {
   const TableUpload edit = renderer.set_transfer_function(tf);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 31u * 16u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Post)), fresh_image({.tf_2d = &tf}, FrameMode::Post)).max_abs, 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf}, FrameMode::Post), 0.0);
 }
 
 // A 1D TF's table: entry (f, b) changes when f and b lie on either side of an edited node, so
@@ -135,10 +139,7 @@ TEST_F(TableUploadTest, PreintegrationTableOfA1DTfUpdatesAfterAnEdit) {
   const TableUpload edit = renderer.set_preintegration(edited);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 2u * 64u * 64u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Preint)),
-                           fresh_image({.tf_1d = &tf, .preintegration = &edited}, FrameMode::Preint))
-                .max_abs,
-            0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf, .preintegration = &edited}, FrameMode::Preint), 0.0);
   EXPECT_EQ(renderer.set_preintegration(edited).texels, 0u);
 }
 
@@ -158,10 +159,7 @@ TEST_F(TableUploadTest, PreintegrationTableOfA2DTfUploadsTheChangedGradientNodes
   const TableUpload edit = renderer.set_preintegration(edited);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 32u * 32u * 3u);
-  EXPECT_EQ(compare_images(renderer.render(settings(FrameMode::Preint)),
-                           fresh_image({.tf_2d = &tf, .preintegration = &edited}, FrameMode::Preint))
-                .max_abs,
-            0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf, .preintegration = &edited}, FrameMode::Preint), 0.0);
   // Another slab length: the cache rebuilds, the texture keeps its size (no new storage).
   const PreintegrationTexture longer = PreintegrationTexture::from_table(cache.table(tf, 2.0 * slab_mm(), tf.gradient_bins));
   EXPECT_FALSE(renderer.set_preintegration(longer).reallocated);
