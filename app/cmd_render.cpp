@@ -16,9 +16,11 @@
 #include "app/commands.h"
 #include "app/lighting_args.h"
 #include "app/document_scene.h"
+#include "app/error_target.h"
 #include "app/progress.h"
 #include "app/progressive_render.h"
 #include "app/scene_export.h"
+#include "app/timed_frame.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/tf_builders.h"
@@ -61,6 +63,7 @@ struct RenderArgs {
   std::string skipping = "auto";
   bool early_termination = false;
   bool progressive = false;
+  double max_error = 0.0;  // > 0: choose mode and rate for this estimated RMSE
   std::string export_scene;    // folder for a peer renderer's copy of the scene (app/scene_export.h)
   std::string reference_from;  // an export whose reference replaces the integration
   std::set<std::string> given;  // options set on the command line (they override the preset's)
@@ -92,6 +95,23 @@ TfTable1D ramp_tf(double l0_mm) {
     e.color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t), static_cast<float>(0.85 - 0.6 * t)};
     return e;
   });
+}
+
+// --max-error: the cheapest of post and preint (or the mode given) at the slice rate whose
+// estimated error meets the target (app/error_target.h), reported on stdout.
+FrameSettings choose_mode_and_rate(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings,
+                                   const RenderArgs& a) {
+  ErrorTarget target{.max_rmse = a.max_error, .frames = a.frames};
+  if (a.given.count("--mode") > 0) target.modes = {settings.mode};
+  const ErrorTargetChoice choice = choose_for_error(scene, renderer, settings, target);
+  std::cout << "max error " << a.max_error << " (estimated RMSE, premultiplied RGBA):";
+  for (const ErrorTargetRun& run : choice.runs)
+    if (run.frame_ms > 0.0)
+      std::cout << " " << mode_name(run.mode) << " needs " << run.slices_per_voxel << " slices/voxel (estimate "
+                << run.estimated_rmse << ", " << run.frame_ms << " ms);";
+  std::cout << " chose " << mode_name(choice.chosen.mode) << " at " << choice.chosen.slices_per_voxel
+            << " slices/voxel, estimated RMSE " << choice.chosen.estimated_rmse << "\n";
+  return choice.settings;
 }
 
 void run_render(const RenderArgs& args) {
@@ -198,6 +218,17 @@ void run_render(const RenderArgs& args) {
                         .backend = *backend, .backend_name = a.backend});
     return;
   }
+  std::unique_ptr<GlContext> context;
+  std::optional<SliceRenderer> renderer;
+  if (!a.reference || a.error_vs_reference) {
+    try {
+      context = create_headless_context(*backend);
+    } catch (const GlError& e) {
+      throw Error("", "--backend", std::string("no OpenGL context through ") + a.backend + ": " + e.what());
+    }
+    renderer.emplace(*context);
+  }
+  if (a.max_error > 0.0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneData& scene = document_scene.prepare(settings);
   if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
@@ -215,28 +246,12 @@ void run_render(const RenderArgs& args) {
   double frame_ms = 0.0;
   FrameInfo info;
   std::string gl_name;
-  if (!a.reference || a.error_vs_reference) {
-    std::unique_ptr<GlContext> context;
-    try {
-      context = create_headless_context(*backend);
-    } catch (const GlError& e) {
-      throw Error("", "--backend", std::string("no OpenGL context through ") + a.backend + ": " + e.what());
-    }
+  if (renderer) {
     gl_name = context->backend_name() + ", " + context->info().renderer;
-    SliceRenderer renderer(*context);
-    document_scene.upload(renderer, settings);
-    info = renderer.draw(settings);  // first frame compiles the shader variant
-    renderer.finish();
-    std::vector<double> times;
-    if (a.error_vs_reference)
-      for (int i = 0; i < a.frames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        renderer.draw(settings);
-        renderer.finish();
-        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      }
-    frame_ms = median(times);
-    if (!a.reference) image = renderer.read();
+    const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.error_vs_reference ? a.frames : 0);
+    info = frame.info;
+    frame_ms = frame.frame_ms;
+    if (!a.reference) image = frame.image;
   }
   if (a.reference) image = *reference;
 
@@ -314,6 +329,14 @@ void add_render_command(CLI::App& app) {
                 "Also render the workbench's interactive frame (half size, a quarter of the slice rate, preint as "
                 "post): both timed and measured against the reference, OUTPUT and OUTPUT_interactive written")
       ->excludes("--reference");
+  cmd->add_option("--max-error", args->max_error,
+                  "Choose the cheapest of post and preint (or --mode's) and the slice rate whose estimated RMSE "
+                  "(premultiplied RGBA, from the frame at twice the rate) is at most this")
+      ->check(CLI::PositiveNumber)
+      ->excludes(rate)
+      ->excludes(count)
+      ->excludes("--reference")
+      ->excludes("--progressive");
   add_lighting_options(*cmd, args->lighting);
   cmd->add_option("--export-scene", args->export_scene,
                   "Also write field, TF, camera and CPU reference into this folder for another renderer (1D TFs)");

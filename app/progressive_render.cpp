@@ -9,6 +9,7 @@
 #include "app/cli_parse.h"
 #include "app/document_scene.h"
 #include "app/progress.h"
+#include "app/timed_frame.h"
 #include "classify/error.h"
 #include "render/gl_error.h"
 #include "render/image_io.h"
@@ -18,30 +19,6 @@
 
 namespace tfwb::app {
 namespace {
-
-struct TimedFrame {
-  RgbaImage image;
-  FrameInfo info;
-  double frame_ms = 0.0;
-};
-
-TimedFrame draw_timed(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings, int frames) {
-  scene.prepare(settings);
-  scene.upload(renderer, settings);
-  TimedFrame t;
-  t.info = renderer.draw(settings);  // the first frame compiles the shader variant
-  renderer.finish();
-  std::vector<double> times;
-  for (int i = 0; i < frames; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    renderer.draw(settings);
-    renderer.finish();
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  t.frame_ms = median(times);
-  t.image = renderer.read();
-  return t;
-}
 
 std::string describe(const FrameSettings& s) {
   std::string text = std::string(mode_name(s.mode)) + (s.shading ? " shaded" : "");

@@ -24,3 +24,8 @@ target_sources(test_document_scene PRIVATE ${PROJECT_SOURCE_DIR}/app/document_sc
 target_link_libraries(test_document_scene PRIVATE CLI11::CLI11)
 # The scene export's test compares the exported TF with the bench scenes' (app/bench_scenes.h).
 target_sources(test_scene_export PRIVATE ${PROJECT_SOURCE_DIR}/app/bench_scenes.cpp)
+# Choosing mode and rate for an error target runs the app's scene and frame timing.
+target_sources(test_error_target PRIVATE ${PROJECT_SOURCE_DIR}/app/error_target.cpp ${PROJECT_SOURCE_DIR}/app/timed_frame.cpp
+  ${PROJECT_SOURCE_DIR}/app/cli_parse.cpp ${PROJECT_SOURCE_DIR}/app/document_scene.cpp ${PROJECT_SOURCE_DIR}/app/progress.cpp
+  ${PROJECT_SOURCE_DIR}/app/lighting_args.cpp)
+target_link_libraries(test_error_target PRIVATE CLI11::CLI11)
