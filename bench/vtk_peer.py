@@ -11,8 +11,9 @@ Mesa's llvmpipe under Xvfb), and measures frame time (median of --frames renders
 warm-up: Render() and glFinish) and the error against tfwb's reference (RMSE and max abs over
 premultiplied RGBA). First it shows that the matching works: VTK at a fine sample distance
 against the reference. Then tfwb renders the same scene with `--error-vs-reference` (post and
-preint at rising slice rates), and for each VTK setting the script picks tfwb's fastest mode and
-rate whose RMSE is at most VTK's.
+preint at rising slice rates, then bisected between the two rates that bracket each VTK error),
+and for each VTK setting the script picks tfwb's fastest mode and rate whose RMSE is at most
+VTK's.
 
 Writes OUT/vtk_peer.json (every number) and OUT/vtk_peer.md (the tables), and puts the tables
 into bench/RESULTS.md between its "vtk-peer" markers.
@@ -24,6 +25,7 @@ and an X display for VTK's OpenGL window (xvfb-run -a).
 import argparse
 import ctypes
 import json
+import math
 import os
 import re
 import shutil
@@ -73,7 +75,8 @@ CAMERA_ARGS = ["--azimuth", "30", "--elevation", "20", "--zoom", "1"]
 VTK_SAMPLE_VOXELS = [1.0, 0.5]     # VTK's usual sample distances, in voxels of the smallest spacing
 CHECK_SAMPLE_VOXELS = 0.1          # the matching check
 TFWB_MODES = ["post", "preint"]
-TFWB_RATES = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
+TFWB_RATES = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
+REFINE_STEPS = 3                   # geometric bisections between the rates that bracket a VTK error
 MAPPERS = {"fixed-point": vtkFixedPointVolumeRayCastMapper, "gpu": vtkGPUVolumeRayCastMapper}
 VTK_THREADS = 2
 
@@ -429,6 +432,29 @@ def tfwb_runs(tfwb, scene, data_dir, folder, target_rmse, frames, scratch, extra
     return runs
 
 
+def refine_runs(runs, targets, run_at):
+    """For each VTK error and mode, bisects the slice rate (geometrically, REFINE_STEPS times)
+    between the highest rate above the error and the lowest at or below it, below which tfwb's
+    error rises, so that the match is within 2^(1/8) of the lowest rate that meets the error."""
+    for target in sorted(set(targets)):
+        for mode in TFWB_MODES:
+            for _ in range(REFINE_STEPS):
+                mine = [r for r in runs if r["mode"] == mode]
+                passing = [r for r in mine if r["rmse"] <= target]
+                if not passing:
+                    break
+                low_pass = min(passing, key=lambda r: r["rate"])
+                failing = [r for r in mine if r["rmse"] > target and r["rate"] < low_pass["rate"]]
+                if not failing:
+                    break
+                high_fail = max(failing, key=lambda r: r["rate"])
+                rate = round(math.sqrt(high_fail["rate"] * low_pass["rate"]), 4)
+                if any(r["rate"] == rate for r in mine):
+                    break
+                runs.append(run_at(mode, rate))
+    return runs
+
+
 def best_match(runs, rmse):
     fits = [r for r in runs if r["rmse"] <= rmse]
     return min(fits, key=lambda r: r["time_ms"]) if fits else None
@@ -499,8 +525,9 @@ def markdown(report):
                  "abs over premultiplied RGBA against tfwb's CPU reference (step 1/16 voxel). VTK's fixed-point "
                  "mapper runs on %d threads with its space leaping and early ray termination; both VTK mappers at a "
                  "fixed sample distance (automatic adjustment off). tfwb: post and preint at rising slice rates "
-                 "until its RMSE is at most VTK's lowest; the matched run is the fastest with RMSE <= VTK's. The "
-                 "whole run took %.0f s." % (report["frames"], VTK_THREADS, report["total_s"]))
+                 "until its RMSE is at most VTK's lowest, then %d geometric bisections of the rate between the two "
+                 "runs that bracket each VTK error; the matched run is the fastest with RMSE <= VTK's. The "
+                 "whole run took %.0f s." % (report["frames"], VTK_THREADS, REFINE_STEPS, report["total_s"]))
     lines.append("")
     lines.append(NOTES)
     lines.append("**The matching check**: VTK at %g voxel against tfwb's reference (`tf nodes`: the largest "
@@ -635,7 +662,15 @@ def main():
                 plain.close()
 
             target = min(v["rmse"] for v in entry["vtk"])
-            entry["tfwb"] = tfwb_runs(tfwb, scene, data_dir, folder, target, args.frames, scratch, args.tfwb_args.split())
+            extra = args.tfwb_args.split()
+            entry["tfwb"] = tfwb_runs(tfwb, scene, data_dir, folder, target, args.frames, scratch, extra)
+
+            def run_at(mode, rate):
+                run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, args.frames, scratch, extra)
+                log("  tfwb %-6s %6.3f slices/voxel: %8.1f ms, RMSE %.2e" % (mode, rate, run["time_ms"], run["rmse"]))
+                return run
+            refine_runs(entry["tfwb"], [v["rmse"] for v in entry["vtk"]], run_at)
+            entry["tfwb"].sort(key=lambda r: (TFWB_MODES.index(r["mode"]), r["rate"]))
             report["tfwb_gl"] = entry["tfwb"][0]["gl"]
             for v in entry["vtk"]:
                 v["match"] = best_match(entry["tfwb"], v["rmse"])
