@@ -56,7 +56,7 @@ class DocumentScene::CacheLender {
  public:
   class Loan {
    public:
-    Loan(std::shared_ptr<CacheLender> lender) : lender_(std::move(lender)), cache_(lender_->take()) {}
+    explicit Loan(std::shared_ptr<CacheLender> lender) : lender_(std::move(lender)), cache_(lender_->take()) {}
     Loan(const Loan&) = delete;
     Loan& operator=(const Loan&) = delete;
     ~Loan() { lender_->give_back(std::move(cache_)); }

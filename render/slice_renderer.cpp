@@ -47,7 +47,7 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
   GlTexture t = make_texture(gl, GL_TEXTURE_3D);
   const auto x = static_cast<GLsizei>(dims[0]), y = static_cast<GLsizei>(dims[1]), z = static_cast<GLsizei>(dims[2]);
   gl.TextureStorage3D(t.id(), 1, internal, x, y, z);
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows are packed (16-bit rows of odd length are not 4-byte multiples)
   gl.TextureSubImage3D(t.id(), 0, 0, 0, 0, x, y, z, format, type, data);
   set_linear_clamped(gl, t.id());
   check_gl_error(gl, "uploading a volume texture");

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "classify/preintegration_table.h"
 #include "render/scene_data.h"
@@ -70,14 +72,26 @@ TEST(VolumePrecision, OtherVolumesAndWindowsStayFloat) {
 
 class VolumePrecisionRender : public test::GlContextTest {};
 
-// The blob put on 1000 levels, drawn from a 16-bit texture and from a float one.
+// A blob on 1000 levels, drawn from a 16-bit texture and from a float one; an odd number of
+// voxels per row, so that the 16-bit rows are not 4-byte multiples.
 TEST_F(VolumePrecisionRender, SixteenBitAndFloatTexturesGiveTheSameImage) {
-  ScalarField on_levels = test::blob_field(40);
-  for (float& s : on_levels.s) s = static_cast<float>(std::round(double(s) * 1000.0) / 1000.0);
+  const ScalarField blob = test::blob_field(41);
+  ScalarField on_levels = blob;
+  on_levels.dims = {41, 37, 33};
+  on_levels.s.clear();
+  for (std::size_t z = 0; z < 33; ++z)
+    for (std::size_t y = 0; y < 37; ++y)
+      for (std::size_t x = 0; x < 41; ++x)
+        on_levels.s.push_back(static_cast<float>(std::round(double(blob.s[x + 41 * (y + 41 * z)]) * 1000.0) / 1000.0));
   on_levels.levels = 1000;
   ScalarField as_float = on_levels;
   as_float.levels = 0;
-  const GradientVolume gradients = GradientVolume::from_vectors(on_levels.dims, test::blob_gradient(40), 0.05);
+  std::vector<std::array<float, 3>> vectors(on_levels.s.size(), {0.01f, 0.02f, -0.03f});
+  const auto full = test::blob_gradient(41);
+  for (std::size_t z = 0, i = 0; z < 33; ++z)
+    for (std::size_t y = 0; y < 37; ++y)
+      for (std::size_t x = 0; x < 41; ++x, ++i) vectors[i] = full[x + 41 * (y + 41 * z)];
+  const GradientVolume gradients = GradientVolume::from_vectors(on_levels.dims, vectors, 0.05);
   const TfTable1D tf = test::peak_tf(0.55, 0.05, 0.5, 256);
   for (FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Mip}) {
     FrameSettings s;
