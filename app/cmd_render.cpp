@@ -63,7 +63,7 @@ struct RenderArgs {
   std::string skipping = "auto";
   bool early_termination = false;
   bool progressive = false;
-  double max_error = 0.0;  // > 0: choose mode and rate for this estimated RMSE
+  double max_error = 0.0;  // with --max-error given: choose mode and rate for this estimated RMSE
   std::string export_scene;    // folder for a peer renderer's copy of the scene (app/scene_export.h)
   std::string reference_from;  // an export whose reference replaces the integration
   std::set<std::string> given;  // options set on the command line (they override the preset's)
@@ -185,6 +185,8 @@ void run_render(const RenderArgs& args) {
     throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
   const Rgbf background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
+  if (a.given.count("--max-error") > 0 && !(a.max_error > 0.0 && std::isfinite(a.max_error)))
+    throw Error("", "--max-error", "--max-error expects a positive RMSE, got " + std::to_string(a.max_error));
 
   const auto backend = parse_headless_backend(a.backend);
   if (!backend) throw Error("", "--backend", "--backend expects osmesa, egl or auto, got '" + a.backend + "'");
@@ -228,7 +230,7 @@ void run_render(const RenderArgs& args) {
     }
     renderer.emplace(*context);
   }
-  if (a.max_error > 0.0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
+  if (a.given.count("--max-error") > 0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneData& scene = document_scene.prepare(settings);
   if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
@@ -332,7 +334,6 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-error", args->max_error,
                   "Choose the cheapest of post and preint (or --mode's) and the slice rate whose estimated RMSE "
                   "(premultiplied RGBA, from the frame at twice the rate) is at most this")
-      ->check(CLI::PositiveNumber)
       ->excludes(rate)
       ->excludes(count)
       ->excludes("--reference")
@@ -344,8 +345,8 @@ void add_render_command(CLI::App& app) {
                   "Use the reference an --export-scene run wrote into this folder instead of integrating it");
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);
-    for (const char* option :
-         {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso", "--background"})
+    for (const char* option : {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso",
+                               "--background", "--max-error"})
       if (cmd->count(option) > 0) args->given.insert(option);
     run_render(*args);
   });

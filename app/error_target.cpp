@@ -25,7 +25,7 @@ ErrorTargetChoice choose_for_error(DocumentScene& scene, SliceRenderer& renderer
     throw Error("", "--max-error", "the rate search needs 0 < min_rate <= max_rate / 2");
   ErrorTargetChoice choice;
   bool have_choice = false;
-  std::ostringstream misses;
+  std::string misses;
   for (const FrameMode mode : target.modes) {
     if (mode != FrameMode::Post && mode != FrameMode::Preint)
       throw Error("", "--max-error", std::string("--max-error chooses between post and preint, not ") + mode_name(mode));
@@ -54,7 +54,9 @@ ErrorTargetChoice choose_for_error(DocumentScene& scene, SliceRenderer& renderer
       }
     }
     if (!met) {
-      misses << " " << mode_name(mode) << ": best estimate " << best << ";";
+      std::ostringstream miss;
+      miss << (misses.empty() ? "" : "; ") << mode_name(mode) << ": best estimate " << best;
+      misses += miss.str();
       continue;
     }
     settings.slices_per_voxel = met->slices_per_voxel;
@@ -69,7 +71,7 @@ ErrorTargetChoice choose_for_error(DocumentScene& scene, SliceRenderer& renderer
   if (!have_choice) {
     std::ostringstream text;
     text << "no slice rate up to " << target.max_rate / 2.0 << " per voxel reaches an estimated RMSE of "
-         << target.max_rmse << " (" << misses.str() << " )";
+         << target.max_rmse << " (" << misses << ")";
     throw Error("", "--max-error", text.str());
   }
   return choice;

@@ -3,6 +3,7 @@
 // whose estimate meets it, and impossible or malformed targets are clear errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "app/document_scene.h"
@@ -119,6 +120,16 @@ TEST(ErrorTargetCli, RendersTheChoiceAndRefusesAFixedRate) {
   const auto mip = test::run_command(base + " --max-error 5e-3 --mode mip 2>&1");
   EXPECT_NE(mip.exit_code, 0);
   EXPECT_NE(mip.output.find("post and preint"), std::string::npos) << mip.output;
+  // Failures write nothing.
+  const std::string other = test::tfwb_exe() + " render synthetic:marschner-lobb:32 --tf ramp --size 48x40 -o " +
+                            (dir / "b.png").string();
+  const auto negative = test::run_command(other + " --max-error -1 2>&1");
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_NE(negative.output.find("--max-error expects a positive RMSE"), std::string::npos) << negative.output;
+  const auto unreachable = test::run_command(other + " --max-error 1e-12 --mode post 2>&1");
+  EXPECT_NE(unreachable.exit_code, 0);
+  EXPECT_NE(unreachable.output.find("best estimate"), std::string::npos) << unreachable.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
 }
 
 }  // namespace
