@@ -44,8 +44,7 @@ uniform vec3 slice_axis;     // unit; depth = dot(p, slice_axis). Unlit: -view_f
 uniform float slice_spacing_mm;
 uniform float min_slice_depth;  // depth of the slice with the smallest depth
 uniform float max_slice_depth;  // ... and of the one with the largest
-uniform float tf_l0_mm;
-uniform float inv_tf_l0_mm;  // 1 / tf_l0_mm
+uniform float inv_tf_l0_mm;  // 1 / the TF's l0 (the length its opacities are for)
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
 uniform float preint_gradient_bins;
@@ -360,8 +359,8 @@ void main() {
     // clamped there, so that the texel's optical depth continues the inside's and samples
     // inside the box next to the face do not read unattenuated light between texels (bilinear
     // reads reach half a texel out; the cover polygons one).
-    vec3 safe = mix(vec3(1e-20), dir, greaterThan(abs(dir), vec3(1e-20)));
-    vec3 a = (-0.5 * box_extent_mm - world_mm) / safe, b = (0.5 * box_extent_mm - world_mm) / safe;
+    vec3 inv_dir = inverse_direction(dir);
+    vec3 a = (-0.5 * box_extent_mm - world_mm) * inv_dir, b = (0.5 * box_extent_mm - world_mm) * inv_dir;
     vec3 lo = mix(min(a, b), vec3(-1e30), outside), hi = mix(max(a, b), vec3(1e30), outside);
     box = vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
   }
