@@ -33,14 +33,18 @@ ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& wi
   const int levels = window_levels(volume, window);
   std::atomic<bool> on_levels{levels > 0};
   parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) {
-    bool confirmed = true;
     for (std::size_t i = lo; i < hi; ++i) {
       const float s = window.normalize(volume.value(i));
       field.s[i] = std::isnan(s) ? 0.f : s;  // a NaN voxel is treated as empty space
-      const float k = field.s[i] * static_cast<float>(levels);
-      confirmed = confirmed && std::abs(k - std::round(k)) <= 1e-2f;
     }
-    if (!confirmed) on_levels = false;
+    if (levels == 0) return;  // nothing to confirm
+    for (std::size_t i = lo; i < hi; ++i) {
+      const float k = field.s[i] * static_cast<float>(levels);
+      if (std::abs(k - std::round(k)) > 1e-2f) {
+        on_levels = false;
+        return;
+      }
+    }
   }, 1 << 16);
   field.levels = on_levels ? levels : 0;
   return field;
