@@ -13,6 +13,7 @@
 #include "classify/synthetic_volumes.h"
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
+#include "support/refusal.h"
 #include "support/test_support.h"
 #include "widgets/edit_action.h"
 
@@ -107,29 +108,20 @@ TEST_F(ErrorTargetTest, MalformedAndUnreachableTargetsAreErrors) {
 
 TEST(ErrorTargetCli, RendersTheChoiceAndRefusesAFixedRate) {
   test::TempDir dir;
-  const std::string base = test::tfwb_exe() + " render synthetic:marschner-lobb:32 --tf ramp --size 48x40 -o " +
-                           (dir / "a.png").string();
-  const auto r = test::run_command(base + " --max-error 5e-3 --error-vs-reference --frames 1 2>&1");
+  const auto render = [&](const std::string& out, const std::string& options) {
+    return test::tfwb_exe() + " render synthetic:marschner-lobb:32 --tf ramp --size 48x40 -o " + (dir / out).string() +
+           " " + options + " 2>&1";
+  };
+  const auto r = test::run_command(render("a.png", "--max-error 5e-3 --error-vs-reference --frames 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("chose "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("error vs reference"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
-  const auto fixed = test::run_command(base + " --max-error 5e-3 --slices-per-voxel 2 2>&1");
-  EXPECT_NE(fixed.exit_code, 0);
-  EXPECT_NE(fixed.output.find("--max-error"), std::string::npos) << fixed.output;
-  const auto mip = test::run_command(base + " --max-error 5e-3 --mode mip 2>&1");
-  EXPECT_NE(mip.exit_code, 0);
-  EXPECT_NE(mip.output.find("post and preint"), std::string::npos) << mip.output;
-  // Failures write nothing.
-  const std::string other = test::tfwb_exe() + " render synthetic:marschner-lobb:32 --tf ramp --size 48x40 -o " +
-                            (dir / "b.png").string();
-  const auto negative = test::run_command(other + " --max-error -1 2>&1");
-  EXPECT_NE(negative.exit_code, 0);
-  EXPECT_NE(negative.output.find("--max-error expects a positive RMSE"), std::string::npos) << negative.output;
-  const auto unreachable = test::run_command(other + " --max-error 1e-12 --mode post 2>&1");
-  EXPECT_NE(unreachable.exit_code, 0);
-  EXPECT_NE(unreachable.output.find("best estimate"), std::string::npos) << unreachable.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+  // Refusals write nothing.
+  test::expect_refused(render("b.png", "--max-error 5e-3 --slices-per-voxel 2"), "--max-error", dir / "b.png");
+  test::expect_refused(render("b.png", "--max-error 5e-3 --mode mip"), "post and preint", dir / "b.png");
+  test::expect_refused(render("b.png", "--max-error -1"), "--max-error expects a positive RMSE", dir / "b.png");
+  test::expect_refused(render("b.png", "--max-error 1e-12 --mode post"), "best estimate", dir / "b.png");
 }
 
 }  // namespace

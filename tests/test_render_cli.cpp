@@ -11,6 +11,7 @@
 
 #include "render/image_io.h"
 #include "render/interactive_settings.h"
+#include "support/refusal.h"
 #include "support/test_support.h"
 #include "widgets/preset_json.h"
 
@@ -308,10 +309,7 @@ TEST(RenderCli, ProgressiveRendersAndMeasuresTheInteractiveAndTheFullFrame) {
 
 TEST(RenderCli, ProgressiveAndReferenceExcludeEachOther) {
   test::TempDir dir;
-  const auto r = test::run_command(render_cmd("--progressive --reference -o " + (dir / "a.png").string()));
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("--reference"), std::string::npos) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
+  test::expect_refused(render_cmd("--progressive --reference -o " + (dir / "a.png").string()), "--reference", dir / "a.png");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/image_io.h"
+#include "support/refusal.h"
 #include "support/test_support.h"
 
 namespace tfwb {
@@ -58,10 +59,7 @@ TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
 
 TEST(RenderSpeedCli, ABadSkippingValueIsRefused) {
   const test::TempDir dir;
-  const auto r = test::run_command(phantom_render("--skipping sometimes -o " + (dir / "a.png").string()));
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("--skipping"), std::string::npos) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
+  test::expect_refused(phantom_render("--skipping sometimes -o " + (dir / "a.png").string()), "--skipping", dir / "a.png");
 }
 
 }  // namespace
