@@ -209,15 +209,19 @@ BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, do
   return bin;
 }
 
-std::vector<BinSlab> make_bin_slabs(const TfTable1D& tf, double max_length) {
+std::vector<BinSlab> make_bin_slabs(const TfTable1D& tf, double max_length, std::size_t lo, std::size_t hi) {
   std::vector<BinSlab> bins(tf.size() - 1);
   parallel_for(
-      0, bins.size(),
-      [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t m = lo; m < hi; ++m) bins[m] = make_bin_slab(tf.entries[m], tf.entries[m + 1], tf.l0, max_length);
+      lo, std::min(hi + 1, bins.size()),
+      [&](std::size_t a, std::size_t b) {
+        for (std::size_t m = a; m < b; ++m) bins[m] = make_bin_slab(tf.entries[m], tf.entries[m + 1], tf.l0, max_length);
       },
       64);
   return bins;
+}
+
+std::vector<BinSlab> make_bin_slabs(const TfTable1D& tf, double max_length) {
+  return make_bin_slabs(tf, max_length, 0, tf.size() - 2);
 }
 
 SlabWeights slab_weights(const BinSlab& bin, double length) {

@@ -68,6 +68,9 @@ struct BinSlab {
 
 // Bins 0..N-2 of `tf` for slabs no longer than max_length (parallel; deterministic).
 std::vector<BinSlab> make_bin_slabs(const TfTable1D& tf, double max_length);
+// Only bins lo .. hi (of N-1); the others are left default (transparent), for callers that read
+// only these.
+std::vector<BinSlab> make_bin_slabs(const TfTable1D& tf, double max_length, std::size_t lo, std::size_t hi);
 BinSlab make_bin_slab(const TfSample& front, const TfSample& back, double l0, double max_length);
 
 // The slab of one bin at length L: transmittance, opacity and the back-node colour weights.

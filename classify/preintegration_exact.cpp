@@ -11,7 +11,9 @@
 // N-1 slab evaluations, <= 2 (N-1) compositions for the blocks and one per window and
 // direction: O(N^2) in total, about 3 N^2 compositions and N^2 slab evaluations for the table.
 // The over operator is associative, so the blocking changes only rounding (<= 1e-15), and it is
-// the same blocking in a local update, which therefore reproduces a full build bitwise.
+// the same blocking in a local update, which therefore reproduces a full build bitwise. Given
+// the slabs kept from the last fill (ExactSlabCache), an update evaluates only the changed bins'
+// slabs; opacities are composed as A_low + T_low A_high, so windows need no exp of their own.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -19,91 +21,106 @@
 #include "classify/parallel.h"
 #include "classify/preintegration_bins.h"
 #include "classify/preintegration_methods.h"
+#include "classify/preintegration_slabs.h"
 
 namespace tfwb::preint {
 namespace {
 
-// A composite of consecutive bin slabs, kept for both traversal directions.
-struct Piece {
-  double transmittance;    // product of the slabs' transmittances (either order)
-  double forward[3];       // associated colour seen from the low-s end
-  double backward[3];      // associated colour seen from the high-s end
-  double tau[4];           // summed mean extinctions: direct, indirect R, G, B
-};
-
-Piece bin_piece(const BinSlab& bin, double length) {
+SlabComposite bin_piece(const BinSlab& bin, double length) {
   const SlabWeights w = slab_weights(bin, length);
-  Piece p;
+  SlabComposite p;
   p.transmittance = w.transmittance;
   for (int c = 0; c < 3; ++c) {
     // Forward: front node c0 weighs A - R_f, back node c1 weighs R_f (and the mirror image).
     p.forward[c] = bin.c0[c] * w.alpha + (bin.c1[c] - bin.c0[c]) * w.r_forward;
     p.backward[c] = bin.c1[c] * w.alpha + (bin.c0[c] - bin.c1[c]) * w.r_backward;
-    p.tau[1 + c] = bin.tau_indirect[c];
+    p.alpha[1 + c] = opacity_from_depth(bin.tau_indirect[c] * length);
   }
-  p.tau[0] = bin.tau;
+  p.alpha[0] = w.alpha;
   return p;
 }
 
 // `low` covers lower bins than `high`. Forward the low piece is in front, backward the high one:
 // C = C_front + T_front C_back (premultiplied front-to-back over).
-Piece join(const Piece& low, const Piece& high) {
-  Piece r;
+SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
+  SlabComposite r;
   r.transmittance = low.transmittance * high.transmittance;
   for (int c = 0; c < 3; ++c) {
     r.forward[c] = low.forward[c] + low.transmittance * high.forward[c];
     r.backward[c] = high.backward[c] + high.transmittance * low.backward[c];
   }
-  for (int c = 0; c < 4; ++c) r.tau[c] = low.tau[c] + high.tau[c];
+  // Opacities compose as 1 - T_low T_high = A_low + T_low A_high: a sum of non-negative terms,
+  // so a thin window's opacity keeps its relative precision (no 1 - T cancellation).
+  r.alpha[0] = low.alpha[0] + low.transmittance * high.alpha[0];
+  for (int c = 1; c < 4; ++c) r.alpha[c] = low.alpha[c] + (1.0 - low.alpha[c]) * high.alpha[c];
   return r;
 }
 
 struct Scratch {
-  std::vector<Piece> slab, suffix, prefix;
+  std::vector<SlabComposite> slab, suffix, prefix;
   explicit Scratch(std::size_t bins) : slab(bins), suffix(bins), prefix(bins) {}
 };
 
-void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const Piece& w, double length) {
-  const double alpha = opacity_from_depth(w.tau[0] * length);
-  const double indirect[3] = {opacity_from_depth(w.tau[1] * length), opacity_from_depth(w.tau[2] * length),
-                              opacity_from_depth(w.tau[3] * length)};
-  store(table, i, i + k, w.forward, alpha, indirect);
-  store(table, i + k, i, w.backward, alpha, indirect);
+void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
+  store(table, i, i + k, w.forward, w.alpha[0], w.alpha + 1);
+  store(table, i + k, i, w.backward, w.alpha[0], w.alpha + 1);
 }
 
-// Windows i in [w_lo, w_hi] of diagonal k.
-void diagonal(const std::vector<BinSlab>& bins, std::size_t k, std::size_t w_lo, std::size_t w_hi, Scratch& s,
+// Windows i in [w_lo, w_hi] of diagonal k, from the bin slabs at its length (`slab`, by bin).
+void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::size_t w_hi, Scratch& s,
               PreintegrationTable& table) {
-  const double length = table.length / static_cast<double>(k);  // k = 1: exactly D
-  const std::size_t first = w_lo / k * k, end = w_hi + k;          // bins [first, end)
-  for (std::size_t m = first; m < end; ++m) s.slab[m] = bin_piece(bins[m], length);
+  const std::size_t first = w_lo / k * k, end = w_hi + k;  // bins [first, end)
   for (std::size_t start = first; start < end; start += k) {
     const std::size_t stop = std::min(start + k, end);
-    s.prefix[start] = s.slab[start];
-    for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], s.slab[m]);
+    s.prefix[start] = slab[start];
+    for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], slab[m]);
     if (start > w_hi) continue;  // no window starts here: only its prefixes are needed
-    s.suffix[stop - 1] = s.slab[stop - 1];
-    for (std::size_t m = stop - 1; m-- > start;) s.suffix[m] = join(s.slab[m], s.suffix[m + 1]);
+    s.suffix[stop - 1] = slab[stop - 1];
+    for (std::size_t m = stop - 1; m-- > start;) s.suffix[m] = join(slab[m], s.suffix[m + 1]);
   }
   for (std::size_t i = w_lo; i <= w_hi; ++i) {
     if (i % k == 0)
-      write_window(table, i, k, s.suffix[i], length);
+      write_window(table, i, k, s.suffix[i]);
     else
-      write_window(table, i, k, join(s.suffix[i], s.prefix[i + k - 1]), length);
+      write_window(table, i, k, join(s.suffix[i], s.prefix[i + k - 1]));
   }
 }
 
 }  // namespace
 
-void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel) {
+void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel, ExactSlabCache* cache) {
   if (sel.bin_lo > sel.bin_hi) return;
-  const std::vector<BinSlab> bins = make_bin_slabs(tf, table.length);
-  const std::size_t nb = bins.size();
+  const std::size_t nb = table.size - 1;
+  if (cache && !ExactSlabCache::fits(nb)) cache = nullptr;
+  // The cache holds the slabs of the TF before this edit: those of the bins outside the
+  // selection are this TF's too. Otherwise it is filled anew, every bin at every length.
+  const bool reuse = cache && cache->valid && cache->bins == nb && cache->length == table.length;
+  const std::vector<BinSlab> bins = reuse ? make_bin_slabs(tf, table.length, sel.bin_lo, sel.bin_hi) : make_bin_slabs(tf, table.length);
+  if (cache) {
+    cache->valid = false;  // until this fill is complete
+    if (!reuse) {
+      cache->bins = nb;
+      cache->length = table.length;
+      cache->slabs.resize(nb * nb);
+    }
+  }
   const auto run = [&](std::size_t k, Scratch& s) {
-    // Windows [i, i+k) that contain a selected bin.
+    // Windows [i, i+k) that contain a selected bin; they read bins [first, end).
     const std::size_t w_lo = sel.bin_lo + 1 > k ? sel.bin_lo + 1 - k : 0;
     const std::size_t w_hi = std::min(nb - k, sel.bin_hi);
-    if (w_lo <= w_hi) diagonal(bins, k, w_lo, w_hi, s, table);
+    const double length = table.length / static_cast<double>(k);  // k = 1: exactly D
+    SlabComposite* slab = cache ? cache->diagonal(k) : s.slab.data();
+    std::size_t lo = w_lo / k * k, hi = w_hi + k;
+    if (reuse) {
+      lo = sel.bin_lo;
+      hi = sel.bin_hi + 1;
+    } else if (cache) {
+      lo = 0;
+      hi = nb;
+    }
+    if (w_lo > w_hi && !cache) return;
+    for (std::size_t m = lo; m < hi; ++m) slab[m] = bin_piece(bins[m], length);
+    if (w_lo <= w_hi) diagonal(slab, k, w_lo, w_hi, s, table);
   };
   // Diagonals k and N - k together hold N entries: equal work per index.
   parallel_for(0, (nb + 1) / 2, [&](std::size_t lo, std::size_t hi) {
@@ -113,6 +130,7 @@ void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySele
       if (nb - p != p + 1) run(nb - p, s);
     }
   });
+  if (cache) cache->valid = true;
 }
 
 }  // namespace tfwb::preint

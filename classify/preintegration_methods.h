@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "classify/preintegration_slabs.h"
 #include "classify/preintegration_table.h"
 
 namespace tfwb::preint {
@@ -54,10 +55,11 @@ inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i
 }
 void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 // The selected entries by the table's method (diagonal included): what a build and an update run.
-// `tf` must be valid and of the table's size and l0.
-void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
+// `tf` must be valid and of the table's size and l0. `slabs` (Exact only; may be null) holds the
+// slabs of the TF the table was filled from last, or is not valid; afterwards it holds `tf`'s.
+void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel, ExactSlabCache* slabs = nullptr);
 
-void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
+void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel, ExactSlabCache* slabs);
 void fill_approximate(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 void fill_reference(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 

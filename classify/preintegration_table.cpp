@@ -161,10 +161,10 @@ void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntryS
     store(table, i, i, single_value(tf.entries[i], tf.l0, table.length));
 }
 
-void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel) {
+void fill(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel, ExactSlabCache* slabs) {
   fill_diagonal(table, tf, sel);
   switch (table.method) {
-    case PreintegrationMethod::Exact: fill_exact(table, tf, sel); break;
+    case PreintegrationMethod::Exact: fill_exact(table, tf, sel, slabs); break;
     case PreintegrationMethod::Approximate: fill_approximate(table, tf, sel); break;
     case PreintegrationMethod::Reference: fill_reference(table, tf, sel); break;
   }

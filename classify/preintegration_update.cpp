@@ -8,11 +8,13 @@
 
 namespace tfwb {
 
-PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after) {
+PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after,
+                                           preint::ExactSlabCache* slabs) {
   preint::check_tf(after);
   const std::size_t n = after.size();
   if (before.size() != n || before.l0 != after.l0 || table.size != n || table.l0 != after.l0 ||
       table.rgba.size() != 4 * n * n || table.indirect.size() != 3 * n * n) {
+    if (slabs) slabs->valid = false;
     table = build_preintegration_table(after, table.length, table.method);
     return {.rebuilt = true, .tables_updated = 1};
   }
@@ -25,7 +27,7 @@ PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfT
   sel.node_hi = nodes->last;
   sel.bin_lo = nodes->first == 0 ? 0 : nodes->first - 1;
   sel.bin_hi = std::min(nodes->last, n - 2);
-  preint::fill(table, after, sel);
+  preint::fill(table, after, sel, slabs);
   return {.rebuilt = false, .tables_updated = 1};
 }
 
@@ -62,10 +64,11 @@ const PreintegrationTable& PreintegrationCache::table(const TfTable1D& tf, doubl
     if (!tf_1d_ || length != length_ || method != method_) {
       tf_2d_.reset();
       table_2d_ = {};
+      slabs_.valid = false;  // the first update fills it
       table_1d_ = build_preintegration_table(tf, length, method);
       last_ = {.rebuilt = true, .tables_updated = 1};
     } else {
-      last_ = update_preintegration(table_1d_, *tf_1d_, tf);
+      last_ = update_preintegration(table_1d_, *tf_1d_, tf, &slabs_);
     }
   } catch (...) {
     tf_1d_.reset();  // the table may not match any TF now: the next call rebuilds
@@ -89,6 +92,7 @@ const PreintegrationTable3D* PreintegrationCache::table(const TfTable2D& tf, dou
     if (!tf_2d_ || length != length_ || method != method_ || gradient_bins != table_2d_.gradient_bins()) {
       tf_1d_.reset();
       table_1d_ = {};
+      slabs_ = {};
       tf_2d_.reset();
       std::optional<PreintegrationTable3D> built = build_preintegration_table_2d(tf, length, gradient_bins, stop, method);
       if (!built) {

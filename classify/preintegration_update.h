@@ -20,6 +20,7 @@
 #include <stop_token>
 
 #include "classify/preintegration_2d.h"
+#include "classify/preintegration_slabs.h"
 #include "classify/preintegration_table.h"
 #include "classify/tf_table.h"
 
@@ -35,7 +36,10 @@ struct PreintegrationUpdate {
 // holds that of `after`. Only the entries the edit can change are recomputed; when `after`
 // differs from `before` (or the table) in size or l0 the table is rebuilt. Throws tfwb::Error
 // for a malformed `after`, leaving the table as it was.
-PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after);
+// `slabs` (optional): the Exact method's slabs kept for this table (PreintegrationCache's), so
+// that only the changed bins' slabs are evaluated; invalid ones are filled anew.
+PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfTable1D& before, const TfTable1D& after,
+                                           preint::ExactSlabCache* slabs = nullptr);
 
 // The same for a table of build_preintegration_table_2d(before, length, G, method), per
 // gradient node: a node whose slice TF (gradient_slice) did not change is left alone. `stop` is
@@ -63,6 +67,7 @@ class PreintegrationCache {
  private:
   std::optional<TfTable1D> tf_1d_;
   PreintegrationTable table_1d_;
+  preint::ExactSlabCache slabs_;  // table_1d_'s bin slabs (Exact)
   std::optional<TfTable2D> tf_2d_;
   PreintegrationTable3D table_2d_;
   double length_ = 0.0;

@@ -161,6 +161,43 @@ TEST(PreintegrationUpdate, MalformedTfIsAnErrorAndTheNextCallRebuilds) {
   EXPECT_TRUE(cache.last_update().rebuilt);
 }
 
+// The cache keeps the Exact method's bin slabs between edits (classify/preintegration_slabs.h);
+// whatever came between (a rebuild for another length, a refused TF, a 2D table), the next
+// edit's table is still the full build's.
+TEST(PreintegrationUpdate, KeptSlabsFollowRebuildsRefusalsAndTwoDimensionalTables) {
+  constexpr std::size_t n = 48;
+  PreintegrationCache cache;
+  TfTable1D tf = test::plateau_tf(n);
+  double length = kLength;
+  unsigned seed = 50;
+  const auto edit_and_check = [&](const char* what) {
+    for (int e = 0; e < 3; ++e) {
+      tf = edited(tf, 5 + 7 * e, 9 + 7 * e, ++seed);
+      const PreintegrationTable& t = cache.table(tf, length);
+      expect_bitwise_equal(t, build_preintegration_table(tf, length), std::string(what) + ", edit " + std::to_string(e));
+    }
+  };
+  cache.table(tf, length);
+  edit_and_check("first edits");
+  length = 0.25 * kLength;
+  cache.table(tf, length);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+  edit_and_check("after a rebuild for another length");
+  TfTable1D bad = tf;
+  bad.entries[3].alpha = -0.5f;
+  EXPECT_THROW(cache.table(bad, length), Error);
+  cache.table(tf, length);
+  edit_and_check("after a refused TF");
+  TfTable2D two_d;
+  two_d.value_bins = n;
+  two_d.gradient_bins = 2;
+  two_d.entries = test::random_tf(2 * n, 77).entries;
+  cache.table(two_d, length, 2);
+  cache.table(tf, length);
+  EXPECT_TRUE(cache.last_update().rebuilt);
+  edit_and_check("after a 2D table");
+}
+
 // --- 2D TFs: one table per gradient node ---
 
 TfTable2D random_tf_2d(std::size_t value_bins, std::size_t gradient_bins, unsigned seed) {
