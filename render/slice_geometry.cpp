@@ -242,11 +242,7 @@ std::vector<float> slice_triangles(const SliceStack& stack) {
   return out;
 }
 
-namespace {
-
-// Appends the fans of `polygon` without its zero-area triangles (nearly collinear vertices):
-// Mesa's llvmpipe (22.3) drops a whole small draw whose triangle list holds a collinear one.
-void append_fan(const std::vector<glm::dvec3>& polygon, std::vector<float>& xyz) {
+void append_polygon_fan(const std::vector<glm::dvec3>& polygon, std::vector<float>& xyz) {
   double size = 0.0;
   for (const auto& p : polygon) size = std::max(size, glm::length(p - polygon[0]));
   for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
@@ -257,13 +253,11 @@ void append_fan(const std::vector<glm::dvec3>& polygon, std::vector<float>& xyz)
   }
 }
 
-}  // namespace
-
 SliceTriangles slice_triangle_ranges(const SliceStack& stack) {
   SliceTriangles out;
   for (const auto& polygon : stack.polygons) {
     out.first.push_back(static_cast<int>(out.xyz.size() / 3));
-    append_fan(polygon, out.xyz);
+    append_polygon_fan(polygon, out.xyz);
     out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
   }
   return out;
@@ -271,6 +265,18 @@ SliceTriangles slice_triangle_ranges(const SliceStack& stack) {
 
 SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
                                    const std::vector<Box>& boxes, double margin_mm) {
+  SliceTriangles out;
+  for (const auto& polygons : box_slice_polygons(extent_mm, frame, stack, boxes, margin_mm)) {
+    out.first.push_back(static_cast<int>(out.xyz.size() / 3));
+    for (const auto& polygon : polygons) append_polygon_fan(polygon, out.xyz);
+    out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
+  }
+  return out;
+}
+
+std::vector<std::vector<std::vector<glm::dvec3>>> box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                                                     const SliceStack& stack, const std::vector<Box>& boxes,
+                                                                     double margin_mm) {
   const std::size_t n = stack.depths.size();
   const glm::dvec2 range = box_depth_range(extent_mm, stack.axis);
   // Per slice, the polygons of the boxes whose depth range meets its cell.
@@ -294,13 +300,7 @@ SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFram
       if (!polygon.empty()) per_slice[k].push_back(std::move(polygon));
     }
   }
-  SliceTriangles out;
-  for (std::size_t k = 0; k < n; ++k) {
-    out.first.push_back(static_cast<int>(out.xyz.size() / 3));
-    for (const auto& polygon : per_slice[k]) append_fan(polygon, out.xyz);
-    out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
-  }
-  return out;
+  return per_slice;
 }
 
 }  // namespace tfwb

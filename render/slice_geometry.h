@@ -65,6 +65,11 @@ SliceStack covering_slices(const glm::dvec3& extent_mm, const CameraFrame& frame
 SliceStack covering_slices_along(const glm::dvec3& extent_mm, const CameraFrame& frame, const glm::dvec3& axis,
                                  double spacing_mm, double margin_mm);
 
+// Appends the fans of the convex `polygon` (x y z per vertex) without its zero-area triangles
+// (nearly collinear vertices): Mesa's llvmpipe (22.3) drops a whole small draw whose triangle
+// list holds a collinear one.
+void append_polygon_fan(const std::vector<glm::dvec3>& polygon, std::vector<float>& xyz);
+
 // The stack as a triangle list (fans of each polygon, back to front), x y z per vertex.
 std::vector<float> slice_triangles(const SliceStack& stack);
 
@@ -84,5 +89,9 @@ SliceTriangles slice_triangle_ranges(const SliceStack& stack);
 // box inside that cell.
 SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
                                    const std::vector<Box>& boxes, double margin_mm);
+// The same polygons per slice (slice k's in [k]), before they become triangles.
+std::vector<std::vector<std::vector<glm::dvec3>>> box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame,
+                                                                     const SliceStack& stack, const std::vector<Box>& boxes,
+                                                                     double margin_mm);
 
 }  // namespace tfwb

@@ -24,6 +24,7 @@
 #include "render/preclassification.h"
 #include "render/render_target.h"
 #include "render/shader_program.h"
+#include "render/slab_passes.h"
 #include "render/slice_geometry.h"
 #include "render/table_texture.h"
 
@@ -460,17 +461,32 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // Empty-space skipping: unlit post / preint / preclass frames whose slices all stand in front
   // of the eye (an eye inside the box has a frustum-wide last slice).
   FrameInfo info{static_cast<int>(stack.depths.size()), spacing};
-  std::optional<SliceTriangles> skipped;
+  std::optional<SlicePolygons> skipped;
   const bool eye_cuts_box = stack.last_is_frustum_section;
   if (!lit && classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
     if (const Impl::Occupancy* occupancy = m.occupancy_for(settings.mode)) {
       info.visible_brick_fraction = occupancy->visible_fraction;
       if (settings.skipping == EmptySpaceSkipping::On || occupancy->visible_fraction <= 0.9) {
-        skipped = box_slice_triangles(extent, frame, stack, occupancy->boxes, pixel_size_mm(frame));
+        skipped = box_slice_polygons(extent, frame, stack, occupancy->boxes, pixel_size_mm(frame));
         info.skipped_empty_space = true;
       }
     }
   }
+  const EarlyRayTermination& termination = settings.early_termination;
+  const bool front_to_back = !lit && classifies && termination.enabled;
+  const bool slab_passes = settings.interior_slabs && !lit && classifies && !front_to_back &&
+                           frame.projection == Projection::Orthographic;
+  // The slices as triangles (back to front, slice k's in the ranges' k-th).
+  const auto slice_ranges = [&] {
+    if (!skipped) return slice_triangle_ranges(stack);
+    SliceTriangles t;
+    for (const auto& polygons : *skipped) {
+      t.first.push_back(static_cast<int>(t.xyz.size() / 3));
+      for (const auto& polygon : polygons) append_polygon_fan(polygon, t.xyz);
+      t.count.push_back(static_cast<int>(t.xyz.size() / 3) - t.first.back());
+    }
+    return t;
+  };
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
@@ -489,11 +505,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
   if (classifies && settings.shading && m.uniform_shading_weight) defines.push_back("UNIFORM_SHADING_WEIGHT");
-  const EarlyRayTermination& termination = settings.early_termination;
-  const bool front_to_back = !lit && classifies && termination.enabled;
   if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_slices < 1))
     throw std::invalid_argument("early ray termination needs an opacity in (0, 1] and checks every >= 1 slices");
-  if (skipped || front_to_back) defines.push_back("SLICE_DEPTH_ORDER");
+  if (skipped || front_to_back || slab_passes) defines.push_back("SLICE_DEPTH_ORDER");
   if (lit) {
     if (translucent) defines.push_back("TRANSLUCENT");
     if (half_angle->point_light) defines.push_back("POINT_LIGHT");
@@ -578,11 +592,40 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.BindVertexArray(m.vertex_array.id());
   if (!lit && front_to_back) {
     info.termination_checks = m.draw_front_to_back(
-        settings, program, skipped ? std::move(*skipped) : slice_triangle_ranges(stack),
+        settings, program, slice_ranges(),
         eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(extent, frame, stack, pixel_size_mm(frame)),
         glm::mat4(frame.projection_matrix() * frame.view()));
+  } else if (slab_passes) {
+    info.interior_slab_passes = true;
+    SlicePolygons whole;
+    if (!skipped)
+      for (const auto& polygon : stack.polygons) whole.push_back({polygon});
+    // The ring reaches an eighth of a pixel into the interior: far more than the rasterizer's rounding.
+    SlabPassTriangles passes = split_slab_passes(extent, stack, skipped ? *skipped : whole, pixel_size_mm(frame) / 8.0);
+    const int ring_count = static_cast<int>(passes.ring.size() / 3), interior_count = static_cast<int>(passes.interior.size() / 3);
+    passes.ring.insert(passes.ring.end(), passes.interior.begin(), passes.interior.end());
+    gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(passes.ring.size() * sizeof(float)), passes.ring.data(),
+                       GL_STREAM_DRAW);
+    m.target->bind();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Enable(GL_BLEND);
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back to front, seed eq. 2.11
+    const auto pass = [&](const char* define, int first, int count) {
+      std::vector<std::string> d = eye_defines;
+      d.push_back(define);
+      const GLuint p = m.program(d).id();
+      set_uniforms(p, frame);
+      gl.UseProgram(p);
+      if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
+    };
+    pass("SLAB_EXIT", 0, ring_count);
+    pass("SLAB_INTERIOR", ring_count, interior_count);
+    pass("SLAB_ENTRY", 0, ring_count);
   } else if (!lit) {
-    const std::vector<float> triangles = skipped ? std::move(skipped->xyz) : slice_triangles(stack);
+    const std::vector<float> triangles = skipped ? std::move(slice_ranges().xyz) : slice_triangles(stack);
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
                        GL_STREAM_DRAW);
     m.target->bind();

@@ -24,6 +24,7 @@ struct FrameInfo {
   // Empty-space skipping: whether this frame drew only the visible bricks, and the fraction of
   // bricks the TF leaves visible for its mode (1 where that was not computed).
   bool skipped_empty_space = false;
+  bool interior_slab_passes = false;  // drawn in render/slab_passes.h's three passes
   double visible_brick_fraction = 1.0;
   // Early ray termination: how many times saturated pixels were masked (0 when it was off).
   int termination_checks = 0;

@@ -13,6 +13,9 @@
 // POINT_LIGHT. PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass)
 // start at a point; orthographic passes take their ray's direction, its reciprocal and the slab
 // length from uniforms, so that a fragment does no division for them.
+// Unlit orthographic frames in three passes (render/slab_passes.h): SLAB_EXIT draws only each
+// ray's last slab, SLAB_INTERIOR slabs that are whole cells (no clipping, no rescaling),
+// SLAB_ENTRY only each ray's first slab.
 // The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
@@ -117,15 +120,6 @@ vec2 slab_in_box(vec3 origin, vec3 dir, vec2 box) {
   float t_start = (falling ? max_cell : min_cell) ? box.x : max(box.x, -0.5 * L);
   float t_end = (falling ? min_cell : max_cell) ? box.y : min(box.y, 0.5 * L);
   return vec2(t_start, t_end);
-}
-// This fragment's slab on its eye ray; under perspective only the part in front of the eye
-// (which may be inside the box).
-vec2 slab_interval(vec3 dir) {
-  vec2 slab = slab_in_box(world_mm, dir, box_interval(dir));
-#ifdef PERSPECTIVE
-  slab.x = max(slab.x, -distance(world_mm, eye_mm));
-#endif
-  return slab;
 }
 
 // tau = -ln(1 - min(alpha, 1 - 1e-6)) / l0 (optical_model.h); a series keeps small alphas exact.
@@ -424,8 +418,26 @@ void main() {
 #else
 void main() {
   vec3 dir = ray_direction();
-  vec2 slab = slab_interval(dir);
+#ifdef SLAB_INTERIOR
+  // Inside the slice's interior the slab is the whole cell (render/slab_passes.h).
+  float L = ray_step_length(dir);
+  vec2 slab = vec2(-0.5 * L, 0.5 * L);
+  // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
+  vec3 half_box = 0.5 * box_extent_mm;
+  if (any(greaterThan(abs(world_mm + slab.x * dir), half_box)) || any(greaterThan(abs(world_mm + slab.y * dir), half_box))) discard;
+#else
+  vec2 box = box_interval(dir);
+  vec2 slab = slab_in_box(world_mm, dir, box);
+#ifdef PERSPECTIVE
+  slab.x = max(slab.x, -distance(world_mm, eye_mm));  // only the part in front of the eye (which may be inside the box)
+#endif
   if (slab.y <= slab.x) discard;
+#if defined(SLAB_EXIT)
+  if (slab.y < box.y) discard;  // not the ray's last slab
+#elif defined(SLAB_ENTRY)
+  if (slab.x > box.x || slab.y >= box.y) discard;  // not its first, or also its last (the exit pass drew it)
+#endif
+#endif
   float D = slab.y - slab.x;                                  // this slab's length along the ray
   vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
   vec3 p = texcoord(0.5 * (front + back));                    // its midpoint
@@ -479,7 +491,9 @@ void main() {
 #endif
   // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
+#ifndef SLAB_INTERIOR
   slab_rgba = preint_rescaled(slab_rgba, D);
+#endif
 #ifdef SHADING
   float s = scalar_at(p);
 #endif

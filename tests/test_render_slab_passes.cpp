@@ -1,0 +1,266 @@
+// Orthographic frames in three passes (render/slab_passes.h): the interior of each slice holds
+// exactly the rays whose slab is the whole cell, the ring and the interior cover every polygon,
+// and the image equals that of the shader that clips every slab, with skipping and without, in
+// every mode that uses the passes; frames the passes do not fit draw as before.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "classify/preintegration_2d.h"
+#include "classify/preintegration_table.h"
+#include "render/camera.h"
+#include "render/reference_integrator.h"
+#include "render/slab_passes.h"
+#include "render/slice_renderer.h"
+#include "gl_test_fixture.h"
+#include "render_test_scenes.h"
+
+namespace tfwb {
+namespace {
+
+const glm::dvec3 kExtent{32.0, 24.0, 40.0};
+
+bool inside_box(const glm::dvec3& p, double slack = 0.0) {
+  return glm::all(glm::lessThanEqual(glm::abs(p), 0.5 * kExtent + slack));
+}
+
+// Is p (in the plane of the convex polygon, seen along `axis`) inside it, by more than `margin`
+// (margin < 0: within -margin outside it)?
+bool in_convex(const std::vector<glm::dvec3>& polygon, const glm::dvec3& axis, const glm::dvec3& p, double margin = 0.0) {
+  if (polygon.size() < 3) return false;
+  glm::dvec3 centre(0.0);
+  for (const auto& q : polygon) centre += q;
+  centre /= static_cast<double>(polygon.size());
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    glm::dvec3 inward = glm::normalize(glm::cross(axis, b - a));
+    if (glm::dot(inward, centre - a) < 0.0) inward = -inward;
+    if (glm::dot(inward, p - a) < margin) return false;
+  }
+  return true;
+}
+
+// Triangles (x y z per vertex) covering p, seen along `axis`.
+int covering_triangles(const std::vector<float>& xyz, const glm::dvec3& axis, const glm::dvec3& p) {
+  int n = 0;
+  for (std::size_t t = 0; t + 9 <= xyz.size(); t += 9) {
+    const std::vector<glm::dvec3> tri{{xyz[t], xyz[t + 1], xyz[t + 2]}, {xyz[t + 3], xyz[t + 4], xyz[t + 5]},
+                                      {xyz[t + 6], xyz[t + 7], xyz[t + 8]}};
+    if (std::abs(glm::dot(tri[0], axis) - glm::dot(p, axis)) < 1e-3 && in_convex(tri, axis, p)) ++n;
+  }
+  return n;
+}
+
+glm::dvec3 random_axis(std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  return glm::normalize(glm::dvec3(g(rng), g(rng), g(rng)));
+}
+
+// A basis of the plane perpendicular to `axis`.
+std::pair<glm::dvec3, glm::dvec3> plane_basis(const glm::dvec3& axis) {
+  const glm::dvec3 u = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  return {u, glm::cross(axis, u)};
+}
+
+TEST(SlabPasses, TheInteriorHoldsExactlyTheRaysWhoseSlabIsTheWholeCell) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int view = 0; view < 12; ++view) {
+    const glm::dvec3 axis = random_axis(rng);
+    const SliceStack stack = view_aligned_slices(kExtent, axis, 1.7);
+    const auto [u, v] = plane_basis(axis);
+    ASSERT_GT(stack.depths.size(), 4u);
+    EXPECT_TRUE(slab_interior(kExtent, stack, 0).empty()) << "the extreme cells reach to the faces";
+    EXPECT_TRUE(slab_interior(kExtent, stack, stack.depths.size() - 1).empty());
+    for (std::size_t k = 1; k + 1 < stack.depths.size(); ++k) {
+      const std::vector<glm::dvec3> interior = slab_interior(kExtent, stack, k);
+      const double h = 0.5 * stack.spacing_mm;
+      for (int i = 0; i < 60; ++i) {
+        const glm::dvec3 p = stack.depths[k] * axis + 30.0 * (unit(rng) * u + unit(rng) * v);
+        const bool whole = inside_box(p - h * axis) && inside_box(p + h * axis);
+        // Points within 1e-9 mm of the interior's edge may go either way.
+        if (in_convex(interior, axis, p, 1e-9)) {
+          EXPECT_TRUE(whole) << "view " << view << " slice " << k;
+          ++inside;
+        } else if (!in_convex(interior, axis, p, -1e-9)) {
+          EXPECT_FALSE(whole) << "view " << view << " slice " << k;
+          ++outside;
+        }
+      }
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
+TEST(SlabPasses, RingAndInteriorCoverEveryPolygonAndMeetOnlyAlongTheInteriorsEdge) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  constexpr double kOverlap = 0.05;
+  for (int view = 0; view < 6; ++view) {
+    const glm::dvec3 axis = random_axis(rng);
+    const SliceStack stack = view_aligned_slices(kExtent, axis, 2.3);
+    const auto [u, v] = plane_basis(axis);
+    // Each slice: its own cross-section and a smaller square overlapping its edge (as skipping's
+    // brick polygons do).
+    SlicePolygons slices(stack.depths.size());
+    for (std::size_t k = 0; k < slices.size(); ++k) {
+      slices[k].push_back(stack.polygons[k]);
+      const glm::dvec3 c = stack.depths[k] * axis + 9.0 * u;
+      slices[k].push_back({c - 6.0 * u - 6.0 * v, c + 6.0 * u - 6.0 * v, c + 6.0 * u + 6.0 * v, c - 6.0 * u + 6.0 * v});
+    }
+    const std::size_t k = slices.size() / 2;
+    SlicePolygons only_k(slices.size());
+    only_k[k] = slices[k];
+    const SlabPassTriangles passes = split_slab_passes(kExtent, stack, only_k, kOverlap);
+    const std::vector<glm::dvec3> interior = slab_interior(kExtent, stack, k);
+    ASSERT_FALSE(interior.empty());
+    for (int i = 0; i < 400; ++i) {
+      const glm::dvec3 p = stack.depths[k] * axis + 30.0 * (unit(rng) * u + unit(rng) * v);
+      int in_polygons = 0;
+      for (const auto& polygon : only_k[k]) in_polygons += in_convex(polygon, axis, p, 1e-6) ? 1 : 0;
+      if (!in_polygons) continue;
+      const int ring = covering_triangles(passes.ring, axis, p), inner = covering_triangles(passes.interior, axis, p);
+      // Away from the interior's edge (by more than the overlap), one pass and as often as
+      // polygons cover the point; near it the two passes may both.
+      if (in_convex(interior, axis, p, kOverlap + 1e-6)) {
+        EXPECT_EQ(ring, 0);
+        EXPECT_EQ(inner, in_polygons);
+      } else if (!in_convex(interior, axis, p, -kOverlap - 1e-6)) {
+        EXPECT_EQ(inner, 0);
+        EXPECT_GE(ring, in_polygons);
+      } else {
+        EXPECT_GE(ring + inner, in_polygons);
+      }
+    }
+  }
+}
+
+class SlabPassRender : public test::GlContextTest {};
+
+// The largest difference between the three passes and the clipping shader for `settings`,
+// which must use the passes.
+double passes_difference(SliceRenderer& renderer, FrameSettings settings) {
+  settings.interior_slabs = false;
+  EXPECT_FALSE(renderer.draw(settings).interior_slab_passes);
+  const RgbaImage clipped = renderer.read();
+  settings.interior_slabs = true;
+  EXPECT_TRUE(renderer.draw(settings).interior_slab_passes);
+  const RgbaImage passes = renderer.read();
+  double peak = 0.0;
+  for (float v : clipped.pixels) peak = std::max(peak, double(v));
+  EXPECT_GT(peak, 0.05) << "the frame must show something";
+  return compare_images(passes, clipped).max_abs;
+}
+
+// Float rounding of the same slabs: the image is the same.
+constexpr double kSameImage = 2e-5;
+
+TEST_F(SlabPassRender, AHomogeneousBoxFromEveryDirectionEqualsClippingEverySlab) {
+  // Every pixel of the box's silhouette and its faces seen at grazing angles: the cases where
+  // rays enter or leave the box near a cell's face.
+  const ScalarField field = test::homogeneous_field({32, 24, 40}, 0.5);
+  const TfTable1D tf = test::constant_tf(0.03f, {0.8f, 0.6f, 0.4f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
+  for (double azimuth : {0.0, 35.0, 90.0, 12.5, 271.0})
+    for (double elevation : {0.0, 25.0, -60.0, 89.0, 7.0})
+      for (double rate : {1.0, 0.7, 2.0}) {
+        FrameSettings s;
+        s.width = s.height = 64;
+        s.camera.azimuth_deg = azimuth;
+        s.camera.elevation_deg = elevation;
+        s.slices_per_voxel = rate;
+        EXPECT_LT(passes_difference(renderer, s), kSameImage)
+            << "azimuth " << azimuth << " elevation " << elevation << " rate " << rate;
+      }
+  // ... and the reference's image of the box.
+  FrameSettings s;
+  s.width = s.height = 64;
+  s.camera.azimuth_deg = 35.0;
+  s.camera.elevation_deg = 25.0;
+  EXPECT_LT(compare_images(renderer.render(s), render_reference({.volume = &field, .tf_1d = &tf}, s)).max_abs, kSameImage);
+}
+
+struct BlobScene {
+  ScalarField field = test::blob_field(64);
+  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(64), 0.05);
+  TfTable1D tf = [] {
+    TfTable1D t = test::peak_tf(0.55, 0.08, 0.5, 256);
+    for (auto& e : t.entries) e.alpha = e.alpha < 1e-3f ? 0.f : e.alpha;
+    return t;
+  }();
+};
+
+FrameSettings blob_view(FrameMode mode, bool shading, double rate, EmptySpaceSkipping skipping) {
+  FrameSettings s;
+  s.mode = mode;
+  s.shading = shading;
+  s.width = 96;
+  s.height = 80;
+  s.camera.azimuth_deg = 37.0;
+  s.camera.elevation_deg = -23.0;
+  s.slices_per_voxel = rate;
+  s.skipping = skipping;
+  return s;
+}
+
+TEST_F(SlabPassRender, PostPreintAndPreclassEqualClippingEverySlabWithAndWithoutSkipping) {
+  const BlobScene b;
+  for (const EmptySpaceSkipping skipping : {EmptySpaceSkipping::Off, EmptySpaceSkipping::On}) {
+    const std::string what = std::string("skipping ") + skipping_name(skipping);
+    SliceRenderer renderer(context());
+    load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf},
+               blob_view(FrameMode::Preclass, true, 1.0, skipping));
+    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, false, 1.0, skipping)), kSameImage) << what;
+    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 0.6, skipping)), kSameImage) << what;
+    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Preclass, true, 1.0, skipping)), kSameImage) << what;
+    for (double rate : {0.4, 1.0, 2.5}) {
+      const FrameSettings s = blob_view(FrameMode::Preint, rate > 1.0, rate, skipping);
+      const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
+      renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
+      EXPECT_LT(passes_difference(renderer, s), kSameImage) << what << ", preint at rate " << rate;
+    }
+  }
+}
+
+TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
+  const BlobScene b;
+  const TfTable2D tf = test::boundary_tf_2d(128, 32, 0.5f);
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &tf},
+             blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto));
+  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto)), kSameImage);
+  const FrameSettings s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::Auto);
+  const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
+  renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table_2d(tf, spacing, 16)));
+  // The 2D table is steep in s at this rate: the last float bits of a fragment's position show
+  // up to twice as much here (as for skipping, test_render_skipping.cpp).
+  EXPECT_LT(passes_difference(renderer, s), 2 * kSameImage);
+}
+
+TEST_F(SlabPassRender, PerspectiveLitAndEarlyTerminatedFramesClipEverySlab) {
+  const BlobScene b;
+  SliceRenderer renderer(context());
+  const FrameSettings base = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto);
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, base);
+  EXPECT_TRUE(renderer.draw(base).interior_slab_passes);
+  FrameSettings perspective = base;
+  perspective.camera.projection = Projection::Perspective;
+  EXPECT_FALSE(renderer.draw(perspective).interior_slab_passes);
+  FrameSettings lit = base;
+  lit.light.model = LightingModel::Shadows;
+  EXPECT_FALSE(renderer.draw(lit).interior_slab_passes);
+  FrameSettings early = base;
+  early.early_termination.enabled = true;
+  EXPECT_FALSE(renderer.draw(early).interior_slab_passes);
+  FrameSettings mip = base;
+  mip.mode = FrameMode::Mip;
+  EXPECT_FALSE(renderer.draw(mip).interior_slab_passes);
+}
+
+}  // namespace
+}  // namespace tfwb
