@@ -67,16 +67,20 @@ void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, cons
 }
 
 // Windows i in [w_lo, w_hi] of diagonal k, from the bin slabs at its length (`slab`, by bin).
+// A window starting inside a block is the block's suffix over the next block's prefix, so the
+// first block's prefixes and its suffixes below w_lo are never read.
 void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::size_t w_hi, Scratch& s,
               PreintegrationTable& table) {
   const std::size_t first = w_lo / k * k, end = w_hi + k;  // bins [first, end)
   for (std::size_t start = first; start < end; start += k) {
     const std::size_t stop = std::min(start + k, end);
-    s.prefix[start] = slab[start];
-    for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], slab[m]);
+    if (start != first) {
+      s.prefix[start] = slab[start];
+      for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], slab[m]);
+    }
     if (start > w_hi) continue;  // no window starts here: only its prefixes are needed
     s.suffix[stop - 1] = slab[stop - 1];
-    for (std::size_t m = stop - 1; m-- > start;) s.suffix[m] = join(slab[m], s.suffix[m + 1]);
+    for (std::size_t m = stop - 1, low = std::max(start, w_lo); m-- > low;) s.suffix[m] = join(slab[m], s.suffix[m + 1]);
   }
   for (std::size_t i = w_lo; i <= w_hi; ++i) {
     if (i % k == 0)
