@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/frame_settings.h"
 #include "render/scene_data.h"
 
 namespace tfwb::test {
@@ -109,6 +110,27 @@ inline TfTable1D peak_tf(double centre, double width, float alpha, std::size_t n
     tf.entries[i].alpha = static_cast<float>(alpha * std::exp(-0.5 * std::pow((s - centre) / width, 2)));
     tf.entries[i].color = {1.f, static_cast<float>(s), 0.2f};
   }
+  return tf;
+}
+
+// An oblique view (azimuth 37, elevation -23, orthographic) at 96 x 80.
+inline FrameSettings oblique_view(FrameMode mode, bool shading, double rate = 1.0) {
+  FrameSettings s;
+  s.mode = mode;
+  s.shading = shading;
+  s.width = 96;
+  s.height = 80;
+  s.camera.azimuth_deg = 37.0;
+  s.camera.elevation_deg = -23.0;
+  s.slices_per_voxel = rate;
+  return s;
+}
+
+// peak_tf with the opacities below 1e-3 set to 0: the bricks away from the peak's values are
+// empty (for skipping).
+inline TfTable1D sparse_peak_tf(double centre, double width, float alpha, std::size_t n) {
+  TfTable1D tf = peak_tf(centre, width, alpha, n);
+  for (auto& e : tf.entries) e.alpha = e.alpha < 1e-3f ? 0.f : e.alpha;
   return tf;
 }
 

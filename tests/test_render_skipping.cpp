@@ -201,11 +201,7 @@ struct ShellScene {
   // A blob of 80^3 with a TF of one narrow shell: most bricks are empty.
   ScalarField field = test::blob_field(80);
   GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(80), 0.05);
-  TfTable1D tf = [] {
-    TfTable1D t = test::peak_tf(0.55, 0.04, 0.6, 256);
-    for (auto& e : t.entries) e.alpha = e.alpha < 1e-3f ? 0.f : e.alpha;
-    return t;
-  }();
+  TfTable1D tf = test::sparse_peak_tf(0.55, 0.04, 0.6f, 256);
   TfTable2D tf_2d = [] {
     TfTable2D t = test::boundary_tf_2d(128, 32, 0.5f);
     for (std::size_t j = 0; j < t.gradient_bins; ++j)
@@ -243,15 +239,8 @@ double skipping_difference(GlContext& context, const SceneData& scene, FrameSett
 }
 
 FrameSettings view(FrameMode mode, bool shading, Projection projection, double rate = 1.0) {
-  FrameSettings s;
-  s.mode = mode;
-  s.shading = shading;
-  s.width = 96;
-  s.height = 80;
-  s.camera.azimuth_deg = 37.0;
-  s.camera.elevation_deg = -23.0;
+  FrameSettings s = test::oblique_view(mode, shading, rate);
   s.camera.projection = projection;
-  s.slices_per_voxel = rate;
   return s;
 }
 

@@ -188,22 +188,11 @@ TEST_F(SlabPassRender, AHomogeneousBoxFromEveryDirectionEqualsClippingEverySlab)
 struct BlobScene {
   ScalarField field = test::blob_field(64);
   GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(64), 0.05);
-  TfTable1D tf = [] {
-    TfTable1D t = test::peak_tf(0.55, 0.08, 0.5, 256);
-    for (auto& e : t.entries) e.alpha = e.alpha < 1e-3f ? 0.f : e.alpha;
-    return t;
-  }();
+  TfTable1D tf = test::sparse_peak_tf(0.55, 0.08, 0.5f, 256);
 };
 
 FrameSettings blob_view(FrameMode mode, bool shading, double rate, EmptySpaceSkipping skipping) {
-  FrameSettings s;
-  s.mode = mode;
-  s.shading = shading;
-  s.width = 96;
-  s.height = 80;
-  s.camera.azimuth_deg = 37.0;
-  s.camera.elevation_deg = -23.0;
-  s.slices_per_voxel = rate;
+  FrameSettings s = test::oblique_view(mode, shading, rate);
   s.skipping = skipping;
   return s;
 }
