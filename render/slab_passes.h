@@ -27,9 +27,6 @@
 
 namespace tfwb {
 
-// Slice k's polygons (the cover polygons of skipping's boxes, or the slice's own polygon).
-using SlicePolygons = std::vector<std::vector<std::vector<glm::dvec3>>>;
-
 struct SlabPassTriangles {
   std::vector<float> ring;      // triangles, x y z per vertex, back to front
   std::vector<float> interior;  // the same

@@ -253,20 +253,15 @@ void append_polygon_fan(const std::vector<glm::dvec3>& polygon, std::vector<floa
   }
 }
 
-SliceTriangles slice_triangle_ranges(const SliceStack& stack) {
-  SliceTriangles out;
-  for (const auto& polygon : stack.polygons) {
-    out.first.push_back(static_cast<int>(out.xyz.size() / 3));
-    append_polygon_fan(polygon, out.xyz);
-    out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
-  }
-  return out;
+SlicePolygons per_slice_polygons(const SliceStack& stack) {
+  SlicePolygons slices;
+  for (const auto& polygon : stack.polygons) slices.push_back({polygon});
+  return slices;
 }
 
-SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
-                                   const std::vector<Box>& boxes, double margin_mm) {
+SliceTriangles slice_triangle_ranges(const SlicePolygons& slices) {
   SliceTriangles out;
-  for (const auto& polygons : box_slice_polygons(extent_mm, frame, stack, boxes, margin_mm)) {
+  for (const auto& polygons : slices) {
     out.first.push_back(static_cast<int>(out.xyz.size() / 3));
     for (const auto& polygon : polygons) append_polygon_fan(polygon, out.xyz);
     out.count.push_back(static_cast<int>(out.xyz.size() / 3) - out.first.back());
@@ -274,13 +269,19 @@ SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFram
   return out;
 }
 
-std::vector<std::vector<std::vector<glm::dvec3>>> box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame,
-                                                                     const SliceStack& stack, const std::vector<Box>& boxes,
-                                                                     double margin_mm) {
+SliceTriangles slice_triangle_ranges(const SliceStack& stack) { return slice_triangle_ranges(per_slice_polygons(stack)); }
+
+SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
+                                   const std::vector<Box>& boxes, double margin_mm) {
+  return slice_triangle_ranges(box_slice_polygons(extent_mm, frame, stack, boxes, margin_mm));
+}
+
+SlicePolygons box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
+                                 const std::vector<Box>& boxes, double margin_mm) {
   const std::size_t n = stack.depths.size();
   const glm::dvec2 range = box_depth_range(extent_mm, stack.axis);
   // Per slice, the polygons of the boxes whose depth range meets its cell.
-  std::vector<std::vector<std::vector<glm::dvec3>>> per_slice(n);
+  SlicePolygons per_slice(n);
   for (const Box& box : boxes) {
     const glm::dvec3 centre = 0.5 * (box.lo + box.hi), half = 0.5 * (box.hi - box.lo);
     const double c = glm::dot(centre, stack.axis);

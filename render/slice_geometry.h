@@ -73,6 +73,10 @@ void append_polygon_fan(const std::vector<glm::dvec3>& polygon, std::vector<floa
 // The stack as a triangle list (fans of each polygon, back to front), x y z per vertex.
 std::vector<float> slice_triangles(const SliceStack& stack);
 
+// Slice k's polygons in [k] (skipping's box polygons, or the slice's own polygon alone).
+using SlicePolygons = std::vector<std::vector<std::vector<glm::dvec3>>>;
+SlicePolygons per_slice_polygons(const SliceStack& stack);
+
 // The stack as one triangle list with the vertex range of each slice, so that a multi-pass
 // renderer can draw slice k alone: slice k's vertices are [first[k], first[k] + count[k]).
 struct SliceTriangles {
@@ -81,6 +85,7 @@ struct SliceTriangles {
   std::vector<int> count;
 };
 SliceTriangles slice_triangle_ranges(const SliceStack& stack);
+SliceTriangles slice_triangle_ranges(const SlicePolygons& slices);
 
 // Empty-space skipping: the slices of `stack` (covering_slices_along's, for the box of
 // `extent_mm`) drawn only where `boxes` are: slice k as the cover polygons of each box's part in
@@ -89,9 +94,8 @@ SliceTriangles slice_triangle_ranges(const SliceStack& stack);
 // box inside that cell.
 SliceTriangles box_slice_triangles(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
                                    const std::vector<Box>& boxes, double margin_mm);
-// The same polygons per slice (slice k's in [k]), before they become triangles.
-std::vector<std::vector<std::vector<glm::dvec3>>> box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame,
-                                                                     const SliceStack& stack, const std::vector<Box>& boxes,
-                                                                     double margin_mm);
+// The same polygons per slice, before they become triangles.
+SlicePolygons box_slice_polygons(const glm::dvec3& extent_mm, const CameraFrame& frame, const SliceStack& stack,
+                                 const std::vector<Box>& boxes, double margin_mm);
 
 }  // namespace tfwb

@@ -476,17 +476,6 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool front_to_back = !lit && classifies && termination.enabled;
   const bool slab_passes = settings.interior_slabs && !lit && classifies && !front_to_back &&
                            frame.projection == Projection::Orthographic;
-  // The slices as triangles (back to front, slice k's in the ranges' k-th).
-  const auto slice_ranges = [&] {
-    if (!skipped) return slice_triangle_ranges(stack);
-    SliceTriangles t;
-    for (const auto& polygons : *skipped) {
-      t.first.push_back(static_cast<int>(t.xyz.size() / 3));
-      for (const auto& polygon : polygons) append_polygon_fan(polygon, t.xyz);
-      t.count.push_back(static_cast<int>(t.xyz.size() / 3) - t.first.back());
-    }
-    return t;
-  };
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
@@ -592,15 +581,13 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.BindVertexArray(m.vertex_array.id());
   if (!lit && front_to_back) {
     info.termination_checks = m.draw_front_to_back(
-        settings, program, slice_ranges(),
+        settings, program, skipped ? slice_triangle_ranges(*skipped) : slice_triangle_ranges(stack),
         eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(extent, frame, stack, pixel_size_mm(frame)),
         glm::mat4(frame.projection_matrix() * frame.view()));
   } else if (slab_passes) {
     info.interior_slab_passes = true;
-    SlicePolygons whole;
-    if (!skipped)
-      for (const auto& polygon : stack.polygons) whole.push_back({polygon});
-    // The ring reaches an eighth of a pixel into the interior: far more than the rasterizer's rounding.
+    const SlicePolygons whole = skipped ? SlicePolygons{} : per_slice_polygons(stack);
+    // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
     SlabPassTriangles passes = split_slab_passes(extent, stack, skipped ? *skipped : whole, pixel_size_mm(frame) / 8.0);
     const int ring_count = static_cast<int>(passes.ring.size() / 3), interior_count = static_cast<int>(passes.interior.size() / 3);
     passes.ring.insert(passes.ring.end(), passes.interior.begin(), passes.interior.end());
@@ -625,7 +612,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     pass("SLAB_INTERIOR", ring_count, interior_count);
     pass("SLAB_ENTRY", 0, ring_count);
   } else if (!lit) {
-    const std::vector<float> triangles = skipped ? std::move(slice_ranges().xyz) : slice_triangles(stack);
+    const std::vector<float> triangles = skipped ? slice_triangle_ranges(*skipped).xyz : slice_triangles(stack);
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
                        GL_STREAM_DRAW);
     m.target->bind();
