@@ -18,6 +18,7 @@
 #include "classify/volume_io.h"
 #include "render/brick_boxes.h"
 #include "render/gl_context.h"
+#include "render/slab_passes.h"
 #include "render/slice_geometry.h"
 #include "render/slice_renderer.h"
 #include "widgets/preset_json.h"
@@ -104,11 +105,12 @@ void BM_VisibilityAfterTfChange(benchmark::State& state) {
 }
 BENCHMARK(BM_VisibilityAfterTfChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// A frame's slice polygons: whole slices, and cut to the visible boxes (1 slice per voxel).
+// A frame's slice polygons: whole slices, and cut to the visible boxes (1 slice per voxel);
+// range(2) 1: also split into the three passes' ring and interior (render/slab_passes.h).
 void BM_FrameGeometry(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
-  const bool boxed = state.range(1) != 0;
+  const bool boxed = state.range(1) != 0, passes = state.range(2) != 0;
   const FrameSettings settings = s.settings(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On);
   const glm::dvec3 extent = s.field.extent_mm();
   const CameraFrame frame = make_camera_frame(settings.camera, extent, s.field.spacing_mm, kImageSize, kImageSize);
@@ -119,13 +121,20 @@ void BM_FrameGeometry(benchmark::State& state) {
   std::size_t vertices = 0;
   for (auto _ : state) {
     const SliceStack stack = covering_slices(extent, frame, spacing, margin);
-    vertices = boxed ? box_slice_triangles(extent, frame, stack, boxes, margin).xyz.size() / 3 : slice_triangles(stack).size() / 3;
+    if (passes) {
+      const SlabPassTriangles split = split_slab_passes(
+          extent, stack, boxed ? box_slice_polygons(extent, frame, stack, boxes, margin) : per_slice_polygons(stack), margin / 8.0);
+      vertices = (split.ring.size() + split.interior.size()) / 3;
+    } else {
+      vertices = boxed ? box_slice_triangles(extent, frame, stack, boxes, margin).xyz.size() / 3 : slice_triangles(stack).size() / 3;
+    }
     benchmark::DoNotOptimize(vertices);
   }
-  state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + (boxed ? " boxes" : " whole"));
+  state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + (boxed ? " boxes" : " whole") +
+                 (passes ? ", three passes" : ""));
   state.counters["vertices"] = double(vertices);
 }
-BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // Frame time at 1 slice per voxel, post and preint, unshaded and shaded, skipping off and on,
 // early ray termination off and on. "CPU" is the whole process's CPU time (llvmpipe's threads

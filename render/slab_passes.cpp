@@ -1,5 +1,8 @@
 #include "render/slab_passes.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace tfwb {
 
 std::vector<glm::dvec3> clip_polygon(const std::vector<glm::dvec3>& polygon, const glm::dvec3& normal, double offset) {
@@ -64,6 +67,19 @@ SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStac
       }
       std::vector<glm::dvec3> rest = polygon;
       for (const auto& [normal, offset] : edges) {
+        // Most polygons lie wholly on one side of an edge's band: no clipping then.
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto& p : rest) {
+          const double d = glm::dot(normal, p) - offset;
+          lo = std::min(lo, d);
+          hi = std::max(hi, d);
+        }
+        if (hi <= -overlap_mm) continue;  // inside this edge: nothing of it in the ring here
+        if (lo >= overlap_mm) {            // beyond it: all ring
+          append_polygon_fan(rest, out.ring);
+          rest.clear();
+          break;
+        }
         const std::vector<glm::dvec3> beyond = clip_polygon(rest, -normal, overlap_mm - offset);
         if (!beyond.empty()) append_polygon_fan(beyond, out.ring);
         rest = clip_polygon(rest, normal, offset + overlap_mm);
