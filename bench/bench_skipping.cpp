@@ -137,8 +137,9 @@ void BM_FrameGeometry(benchmark::State& state) {
 BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // Frame time at 1 slice per voxel, post and preint, unshaded and shaded, skipping off and on,
-// early ray termination off and on. "CPU" is the whole process's CPU time (llvmpipe's threads
-// included): steadier than wall time on a loaded machine.
+// early ray termination off and on; range(5) 0 turns the three passes of whole-cell slabs off
+// (FrameSettings::interior_slabs, registered for the A/B only). "CPU" is the whole process's CPU
+// time (llvmpipe's threads included): steadier than wall time on a loaded machine.
 void BM_Frame(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
@@ -147,6 +148,7 @@ void BM_Frame(benchmark::State& state) {
   const auto skipping = state.range(3) != 0 ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
   FrameSettings settings = s.settings(mode, shading, 1.0, skipping);
   settings.early_termination.enabled = state.range(4) != 0;
+  settings.interior_slabs = state.range(5) != 0;
   const double spacing = slice_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
   std::optional<PreintegrationTexture> table;
   if (mode == FrameMode::Preint)
@@ -163,18 +165,18 @@ void BM_Frame(benchmark::State& state) {
   }
   state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + " " + mode_name(mode) +
                  (shading ? " shaded" : "") + (info.skipped_empty_space ? " skipping" : " whole") +
-                 (info.termination_checks > 0 ? " early-termination" : ""));
+                 (info.termination_checks > 0 ? " early-termination" : "") +
+                 (info.interior_slab_passes ? "" : " clipping every slab"));
   state.counters["slices"] = info.slice_count;
   state.counters["visible"] = info.visible_brick_fraction;
 }
-BENCHMARK(BM_Frame)
-    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}})
-    ->Iterations(1)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+void frame_options(benchmark::internal::Benchmark* b) {
+  b->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->MeasureProcessCPUTime()->UseRealTime()->Unit(
+      benchmark::kMillisecond);
+}
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {1}})->Apply(frame_options);
+// The three passes off, for the A/B: both scenes, post and preint shaded, whole and skipping.
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0}, {0}})->Apply(frame_options);
 
 }  // namespace
 }  // namespace tfwb

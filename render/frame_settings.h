@@ -105,10 +105,10 @@ struct FrameSettings {
   // draw whole slices whatever it says.
   EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;
   EarlyRayTermination early_termination;
-  // Unlit orthographic post, preint and preclass frames without early termination: the slabs
-  // wholly inside the box drawn by a shader that neither clips them nor rescales table entries,
-  // each ray's first and last slab in passes of their own (render/slab_passes.h). The image is
-  // the same (to float rounding); off draws every slab with the clipping shader.
+  // Orthographic frames drawn with empty-space skipping and without early termination: the
+  // slabs wholly inside the box drawn by a shader that neither clips them nor rescales table
+  // entries, each ray's first and last slab in passes of their own (render/slab_passes.h). The
+  // image is the same (to float rounding); off draws every slab with the clipping shader.
   bool interior_slabs = true;
 };
 

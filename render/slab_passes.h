@@ -1,6 +1,7 @@
 #pragma once
-// Orthographic, unlit frames in three passes, so that most slabs skip the shader's clipping to
-// the box (and preint's rescaling of table entries to another slab length).
+// Orthographic, unlit frames with empty-space skipping in three passes, so that most slabs skip
+// the shader's clipping to the box (and preint's rescaling of table entries to another slab
+// length).
 //
 // With parallel rays along the slice axis, pixel x's ray is inside the box at depth d exactly
 // when x lies in the box's cross-section P(d) (every plane seen straight on). Slice k's slab is

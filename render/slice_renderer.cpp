@@ -474,8 +474,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   }
   const EarlyRayTermination& termination = settings.early_termination;
   const bool front_to_back = !lit && classifies && termination.enabled;
-  const bool slab_passes = settings.interior_slabs && !lit && classifies && !front_to_back &&
-                           frame.projection == Projection::Orthographic;
+  // Only with skipping: whole slices, which need no depth test otherwise, were measured to lose
+  // 1-4 % with the passes (docs/speed.md).
+  const bool slab_passes = settings.interior_slabs && skipped && !front_to_back && frame.projection == Projection::Orthographic;
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);

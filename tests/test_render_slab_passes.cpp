@@ -1,7 +1,7 @@
 // Orthographic frames in three passes (render/slab_passes.h): the interior of each slice holds
 // exactly the rays whose slab is the whole cell, the ring and the interior cover every polygon,
-// and the image equals that of the shader that clips every slab, with skipping and without, in
-// every mode that uses the passes; frames the passes do not fit draw as before.
+// and the image equals that of the shader that clips every slab, in every mode that uses the
+// passes; frames the passes do not fit (or whole slices) draw as before.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -174,6 +174,7 @@ TEST_F(SlabPassRender, AHomogeneousBoxFromEveryDirectionEqualsClippingEverySlab)
         s.camera.azimuth_deg = azimuth;
         s.camera.elevation_deg = elevation;
         s.slices_per_voxel = rate;
+        s.skipping = EmptySpaceSkipping::On;  // every brick visible: the box drawn as one
         EXPECT_LT(passes_difference(renderer, s), kSameImage)
             << "azimuth " << azimuth << " elevation " << elevation << " rate " << rate;
       }
@@ -197,22 +198,19 @@ FrameSettings blob_view(FrameMode mode, bool shading, double rate, EmptySpaceSki
   return s;
 }
 
-TEST_F(SlabPassRender, PostPreintAndPreclassEqualClippingEverySlabWithAndWithoutSkipping) {
+TEST_F(SlabPassRender, PostPreintAndPreclassEqualClippingEverySlab) {
   const BlobScene b;
-  for (const EmptySpaceSkipping skipping : {EmptySpaceSkipping::Off, EmptySpaceSkipping::On}) {
-    const std::string what = std::string("skipping ") + skipping_name(skipping);
-    SliceRenderer renderer(context());
-    load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf},
-               blob_view(FrameMode::Preclass, true, 1.0, skipping));
-    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, false, 1.0, skipping)), kSameImage) << what;
-    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 0.6, skipping)), kSameImage) << what;
-    EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Preclass, true, 1.0, skipping)), kSameImage) << what;
-    for (double rate : {0.4, 1.0, 2.5}) {
-      const FrameSettings s = blob_view(FrameMode::Preint, rate > 1.0, rate, skipping);
-      const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
-      renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
-      EXPECT_LT(passes_difference(renderer, s), kSameImage) << what << ", preint at rate " << rate;
-    }
+  const EmptySpaceSkipping on = EmptySpaceSkipping::On;
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, blob_view(FrameMode::Preclass, true, 1.0, on));
+  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, false, 1.0, on)), kSameImage);
+  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 0.6, on)), kSameImage);
+  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Preclass, true, 1.0, on)), kSameImage);
+  for (double rate : {0.4, 1.0, 2.5}) {
+    const FrameSettings s = blob_view(FrameMode::Preint, rate > 1.0, rate, on);
+    const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
+    renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
+    EXPECT_LT(passes_difference(renderer, s), kSameImage) << "preint at rate " << rate;
   }
 }
 
@@ -221,9 +219,9 @@ TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
   const TfTable2D tf = test::boundary_tf_2d(128, 32, 0.5f);
   SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &tf},
-             blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto));
-  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto)), kSameImage);
-  const FrameSettings s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::Auto);
+             blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On));
+  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On)), kSameImage);
+  const FrameSettings s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::On);
   const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
   renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table_2d(tf, spacing, 16)));
   // The 2D table is steep in s at this rate: the last float bits of a fragment's position show
@@ -231,7 +229,7 @@ TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
   EXPECT_LT(passes_difference(renderer, s), 2 * kSameImage);
 }
 
-TEST_F(SlabPassRender, PerspectiveLitAndEarlyTerminatedFramesClipEverySlab) {
+TEST_F(SlabPassRender, PerspectiveLitEarlyTerminatedAndWholeSliceFramesClipEverySlab) {
   const BlobScene b;
   SliceRenderer renderer(context());
   const FrameSettings base = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto);
@@ -249,6 +247,9 @@ TEST_F(SlabPassRender, PerspectiveLitAndEarlyTerminatedFramesClipEverySlab) {
   FrameSettings mip = base;
   mip.mode = FrameMode::Mip;
   EXPECT_FALSE(renderer.draw(mip).interior_slab_passes);
+  FrameSettings whole = base;
+  whole.skipping = EmptySpaceSkipping::Off;
+  EXPECT_FALSE(renderer.draw(whole).interior_slab_passes);
 }
 
 }  // namespace
