@@ -106,7 +106,8 @@ void BM_VisibilityAfterTfChange(benchmark::State& state) {
 BENCHMARK(BM_VisibilityAfterTfChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // A frame's slice polygons: whole slices, and cut to the visible boxes (1 slice per voxel);
-// range(2) 1: also split into the three passes' ring and interior (render/slab_passes.h).
+// range(2) 1: the boxes' polygons split into the three passes' ring and interior
+// (render/slab_passes.h).
 void BM_FrameGeometry(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
@@ -122,8 +123,7 @@ void BM_FrameGeometry(benchmark::State& state) {
   for (auto _ : state) {
     const SliceStack stack = covering_slices(extent, frame, spacing, margin);
     if (passes) {
-      const SlabPassTriangles split = split_slab_passes(
-          extent, stack, boxed ? box_slice_polygons(extent, frame, stack, boxes, margin) : per_slice_polygons(stack), margin / 8.0);
+      const SlabPassTriangles split = split_slab_passes(extent, stack, box_slice_polygons(extent, frame, stack, boxes, margin), margin / 8.0);
       vertices = (split.ring.size() + split.interior.size()) / 3;
     } else {
       vertices = boxed ? box_slice_triangles(extent, frame, stack, boxes, margin).xyz.size() / 3 : slice_triangles(stack).size() / 3;
@@ -134,7 +134,8 @@ void BM_FrameGeometry(benchmark::State& state) {
                  (passes ? ", three passes" : ""));
   state.counters["vertices"] = double(vertices);
 }
-BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+// The passes split only skipping frames' polygons (boxed).
+BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0}})->Args({0, 1, 1})->Args({1, 1, 1})->Unit(benchmark::kMillisecond);
 
 // Frame time at 1 slice per voxel, post and preint, unshaded and shaded, skipping off and on,
 // early ray termination off and on; range(5) 0 turns the three passes of whole-cell slabs off

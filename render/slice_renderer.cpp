@@ -587,9 +587,8 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
         glm::mat4(frame.projection_matrix() * frame.view()));
   } else if (slab_passes) {
     info.interior_slab_passes = true;
-    const SlicePolygons whole = skipped ? SlicePolygons{} : per_slice_polygons(stack);
     // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
-    SlabPassTriangles passes = split_slab_passes(extent, stack, skipped ? *skipped : whole, pixel_size_mm(frame) / 8.0);
+    SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
     const int ring_count = static_cast<int>(passes.ring.size() / 3), interior_count = static_cast<int>(passes.interior.size() / 3);
     passes.ring.insert(passes.ring.end(), passes.interior.begin(), passes.interior.end());
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(passes.ring.size() * sizeof(float)), passes.ring.data(),
