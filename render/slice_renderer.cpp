@@ -505,7 +505,8 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   std::vector<std::string> eye_defines = defines;
   if (lit) eye_defines.push_back("EYE_LIT");
   if (frame.projection == Projection::Perspective) eye_defines.push_back("PERSPECTIVE");
-  const GLuint program = m.program(eye_defines).id();
+  // The eye's program (the three passes use variants of their own).
+  const GLuint program = slab_passes ? 0 : m.program(eye_defines).id();
 
   // The uniforms every pass shares; `rays` is the frame whose rays the pass follows (the eye's,
   // or the light's in the light pass).
@@ -556,7 +557,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     gl.ProgramUniform1f(prog, loc("blur_tan_half"), float(std::tan(0.5 * ls.blur_angle_deg * std::numbers::pi / 180.0)));
     gl.ProgramUniform1f(prog, loc("phase_g"), float(ls.phase_g));
   };
-  set_uniforms(program, frame);
+  if (program) set_uniforms(program, frame);
 
   gl.BindTextureUnit(kScalarUnit, m.scalar.id());
   gl.BindTextureUnit(kGradientUnit, m.gradient.id());
