@@ -178,6 +178,16 @@ TEST_F(SlabPassRender, AHomogeneousBoxFromEveryDirectionEqualsClippingEverySlab)
         EXPECT_LT(passes_difference(renderer, s), kSameImage)
             << "azimuth " << azimuth << " elevation " << elevation << " rate " << rate;
       }
+  // One to three slices: the extreme cells, all ring, hold every slab or nearly.
+  for (int slices : {1, 2, 3}) {
+    FrameSettings s;
+    s.width = s.height = 64;
+    s.camera.azimuth_deg = 35.0;
+    s.camera.elevation_deg = 25.0;
+    s.slice_count = slices;
+    s.skipping = EmptySpaceSkipping::On;
+    EXPECT_LT(passes_difference(renderer, s), kSameImage) << slices << " slices";
+  }
   // ... and the reference's image of the box.
   FrameSettings s;
   s.width = s.height = 64;
