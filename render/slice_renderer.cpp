@@ -586,40 +586,29 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
         settings, program, skipped ? slice_triangle_ranges(*skipped) : slice_triangle_ranges(stack),
         eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(extent, frame, stack, pixel_size_mm(frame)),
         glm::mat4(frame.projection_matrix() * frame.view()));
-  } else if (slab_passes) {
-    info.interior_slab_passes = true;
-    // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
-    SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
-    const int ring_count = static_cast<int>(passes.ring.size() / 3), interior_count = static_cast<int>(passes.interior.size() / 3);
-    passes.ring.insert(passes.ring.end(), passes.interior.begin(), passes.interior.end());
-    gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(passes.ring.size() * sizeof(float)), passes.ring.data(),
-                       GL_STREAM_DRAW);
-    m.target->bind();
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    gl.Enable(GL_BLEND);
-    gl.BlendEquation(GL_FUNC_ADD);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back to front, seed eq. 2.11
-    const auto pass = [&](const char* define, int first, int count) {
-      std::vector<std::string> d = eye_defines;
-      d.push_back(define);
-      const GLuint p = m.program(d).id();
-      set_uniforms(p, frame);
-      gl.UseProgram(p);
-      if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
-    };
-    pass("SLAB_EXIT", 0, ring_count);
-    pass("SLAB_INTERIOR", ring_count, interior_count);
-    pass("SLAB_ENTRY", 0, ring_count);
   } else if (!lit) {
-    const std::vector<float> triangles = skipped ? slice_triangle_ranges(*skipped).xyz : slice_triangles(stack);
+    // Back to front: whole slices, skipping's polygons, or those cut for the three passes
+    // (render/slab_passes.h: the ring's triangles, then the interior's).
+    std::vector<float> triangles;
+    int ring_vertices = 0;
+    if (slab_passes) {
+      // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
+      SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
+      ring_vertices = static_cast<int>(passes.ring.size() / 3);
+      triangles = std::move(passes.ring);
+      triangles.insert(triangles.end(), passes.interior.begin(), passes.interior.end());
+      info.interior_slab_passes = true;
+    } else {
+      triangles = skipped ? slice_triangle_ranges(*skipped).xyz : slice_triangles(stack);
+    }
+    const int vertices = static_cast<int>(triangles.size() / 3);
     gl.NamedBufferData(m.vertex_buffer.id(), static_cast<GLsizeiptr>(triangles.size() * sizeof(float)), triangles.data(),
                        GL_STREAM_DRAW);
     m.target->bind();
     if (skipped) {
       // The polygons of one slice overlap; each slice has its own depth value (slice.vert), nearer
-      // for later slices, so a pixel takes each slice's slab once.
+      // for later slices, so a pixel takes each slice's slab once (in the three passes: in the
+      // first pass that reaches it).
       gl.Enable(GL_DEPTH_TEST);
       gl.DepthFunc(GL_LESS);
       gl.DepthMask(GL_TRUE);
@@ -632,8 +621,22 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.BlendEquation(GL_FUNC_ADD);
       gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back to front, seed eq. 2.11
     }
-    gl.UseProgram(program);
-    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size() / 3));
+    if (!slab_passes) {
+      gl.UseProgram(program);
+      gl.DrawArrays(GL_TRIANGLES, 0, vertices);
+    } else {
+      const auto pass = [&](const char* define, int first, int count) {
+        std::vector<std::string> d = eye_defines;
+        d.push_back(define);
+        const GLuint p = m.program(d).id();
+        set_uniforms(p, frame);
+        gl.UseProgram(p);
+        if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
+      };
+      pass("SLAB_EXIT", 0, ring_vertices);
+      pass("SLAB_INTERIOR", ring_vertices, vertices - ring_vertices);
+      pass("SLAB_ENTRY", 0, ring_vertices);
+    }
   } else {
     // Half-angle slicing (seed 16.4): per slice from the light's side, the eye pass lit by the
     // light buffer, then the light pass attenuating it for the next slice.
