@@ -1,7 +1,6 @@
 // tfwb render: one image of a volume with the slice renderer (or the CPU reference), written as
 // PNG (and PFM); --error-vs-reference measures it against the reference.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,7 +8,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <vector>
 
 #include "app/bench_scenes.h"
 #include "app/cli_parse.h"

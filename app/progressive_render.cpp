@@ -1,10 +1,8 @@
 #include "app/progressive_render.h"
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <vector>
 
 #include "app/cli_parse.h"
 #include "app/document_scene.h"

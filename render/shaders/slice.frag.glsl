@@ -13,9 +13,9 @@
 // POINT_LIGHT. PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass)
 // start at a point; orthographic passes take their ray's direction, its reciprocal and the slab
 // length from uniforms, so that a fragment does no division for them.
-// Unlit orthographic frames in three passes (render/slab_passes.h): SLAB_EXIT draws only each
-// ray's last slab, SLAB_INTERIOR slabs that are whole cells (no clipping, no rescaling),
-// SLAB_ENTRY only each ray's first slab.
+// Orthographic frames with empty-space skipping in three passes (render/slab_passes.h):
+// SLAB_EXIT draws only each ray's last slab, SLAB_INTERIOR slabs that are whole cells (no
+// clipping, no rescaling), SLAB_ENTRY only each ray's first slab.
 // The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
