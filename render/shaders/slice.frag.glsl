@@ -422,9 +422,6 @@ void main() {
   // Inside the slice's interior the slab is the whole cell (render/slab_passes.h).
   float L = ray_step_length(dir);
   vec2 slab = vec2(-0.5 * L, 0.5 * L);
-  // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
-  vec3 half_box = 0.5 * box_extent_mm;
-  if (any(greaterThan(abs(world_mm + slab.x * dir), half_box)) || any(greaterThan(abs(world_mm + slab.y * dir), half_box))) discard;
 #else
   vec2 box = box_interval(dir);
   vec2 slab = slab_in_box(world_mm, dir, box);
@@ -440,6 +437,11 @@ void main() {
 #endif
   float D = slab.y - slab.x;                                  // this slab's length along the ray
   vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
+#ifdef SLAB_INTERIOR
+  // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
+  vec3 half_box = 0.5 * box_extent_mm;
+  if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
+#endif
   vec3 p = texcoord(0.5 * (front + back));                    // its midpoint
 #ifdef NEEDS_GRADIENT
   vec4 grad = texture(gradient_volume, p);
