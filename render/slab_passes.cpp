@@ -18,23 +18,44 @@ std::vector<glm::dvec3> clip_polygon(const std::vector<glm::dvec3>& polygon, con
   return out.size() >= 3 ? out : std::vector<glm::dvec3>{};
 }
 
+namespace {
+
+// The convex polygon's edges as half-planes of its plane (seen along `axis`): the unit outward
+// normal n and offset c of each edge, the polygon lying where dot(n, p) <= c. Zero-length edges
+// are left out.
+std::vector<std::pair<glm::dvec3, double>> outward_edges(const std::vector<glm::dvec3>& polygon, const glm::dvec3& axis) {
+  std::vector<std::pair<glm::dvec3, double>> edges;
+  if (polygon.empty()) return edges;
+  glm::dvec3 centre(0.0);
+  for (const auto& p : polygon) centre += p;
+  centre /= static_cast<double>(polygon.size());
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    glm::dvec3 outward = glm::cross(b - a, axis);
+    if (glm::dot(outward, centre - a) > 0.0) outward = -outward;
+    const double length = glm::length(outward);
+    if (length <= 0.0) continue;
+    outward /= length;
+    edges.emplace_back(outward, glm::dot(outward, a));
+  }
+  return edges;
+}
+
+}  // namespace
+
 std::vector<glm::dvec3> slab_interior(const glm::dvec3& extent_mm, const SliceStack& stack, std::size_t k) {
   if (k == 0 || k + 1 >= stack.depths.size()) return {};
   const double d = stack.depths[k], h = 0.5 * stack.spacing_mm;
   std::vector<glm::dvec3> back = box_plane_polygon(extent_mm, stack.axis, d - h);
-  const std::vector<glm::dvec3> front = box_plane_polygon(extent_mm, stack.axis, d + h);
+  std::vector<glm::dvec3> front = box_plane_polygon(extent_mm, stack.axis, d + h);
   if (back.empty() || front.empty()) return {};
   // Both cross-sections seen along the axis, in slice k's plane; `front` as half-planes.
   for (auto& p : back) p += h * stack.axis;
-  glm::dvec3 centre(0.0);
-  for (const auto& p : front) centre += p - h * stack.axis;
-  centre /= static_cast<double>(front.size());
+  for (auto& p : front) p -= h * stack.axis;
   std::vector<glm::dvec3> interior = std::move(back);
-  for (std::size_t i = 0; i < front.size() && !interior.empty(); ++i) {
-    const glm::dvec3 a = front[i] - h * stack.axis, b = front[(i + 1) % front.size()] - h * stack.axis;
-    glm::dvec3 outward = glm::cross(b - a, stack.axis);
-    if (glm::dot(outward, centre - a) > 0.0) outward = -outward;
-    interior = clip_polygon(interior, outward, glm::dot(outward, a));
+  for (const auto& [normal, offset] : outward_edges(front, stack.axis)) {
+    interior = clip_polygon(interior, normal, offset);
+    if (interior.empty()) break;
   }
   return interior;
 }
@@ -47,19 +68,7 @@ SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStac
     // The interior's edges as outward half-planes: each polygon's part beyond edge i (and inside
     // edges 0 .. i-1) is one convex piece of the ring; what is left after all edges is the
     // interior's part. Both reach overlap_mm across the edge.
-    std::vector<std::pair<glm::dvec3, double>> edges;
-    glm::dvec3 centre(0.0);
-    for (const auto& p : interior) centre += p;
-    if (!interior.empty()) centre /= static_cast<double>(interior.size());
-    for (std::size_t i = 0; i < interior.size(); ++i) {
-      const glm::dvec3 &a = interior[i], &b = interior[(i + 1) % interior.size()];
-      glm::dvec3 outward = glm::cross(b - a, stack.axis);
-      if (glm::dot(outward, centre - a) > 0.0) outward = -outward;
-      const double length = glm::length(outward);
-      if (length <= 0.0) continue;
-      outward /= length;
-      edges.emplace_back(outward, glm::dot(outward, a));
-    }
+    const std::vector<std::pair<glm::dvec3, double>> edges = outward_edges(interior, stack.axis);
     for (const auto& polygon : slices[k]) {
       if (edges.empty()) {
         append_polygon_fan(polygon, out.ring);
