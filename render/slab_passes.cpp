@@ -64,6 +64,7 @@ SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStac
                                     double overlap_mm) {
   SlabPassTriangles out;
   for (std::size_t k = 0; k < slices.size(); ++k) {
+    if (slices[k].empty()) continue;  // skipping left nothing of this slice
     const std::vector<glm::dvec3> interior = slab_interior(extent_mm, stack, k);
     // The interior's edges as outward half-planes: each polygon's part beyond edge i (and inside
     // edges 0 .. i-1) is one convex piece of the ring; what is left after all edges is the
