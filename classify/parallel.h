@@ -10,8 +10,9 @@ namespace tfwb {
 
 inline unsigned worker_count() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-// Calls body(begin_i, end_i) on disjoint chunks covering [begin, end). Exceptions thrown by a
-// chunk are rethrown (the first one) after all chunks finished.
+// Calls body(begin_i, end_i) on disjoint chunks covering [begin, end), the last one on the
+// calling thread. Exceptions thrown by a chunk are rethrown (the first one) after all chunks
+// finished.
 template <class Body>
 void parallel_for(std::size_t begin, std::size_t end, Body&& body, std::size_t min_chunk = 1) {
   const std::size_t n = end > begin ? end - begin : 0;
@@ -20,18 +21,18 @@ void parallel_for(std::size_t begin, std::size_t end, Body&& body, std::size_t m
     if (n) body(begin, end);
     return;
   }
-  std::vector<std::thread> threads;
   std::vector<std::exception_ptr> errors(workers);
-  for (std::size_t w = 0; w < workers; ++w) {
-    const std::size_t lo = begin + n * w / workers, hi = begin + n * (w + 1) / workers;
-    threads.emplace_back([&, w, lo, hi] {
-      try {
-        body(lo, hi);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  }
+  const auto chunk = [&](std::size_t w) {
+    try {
+      body(begin + n * w / workers, begin + n * (w + 1) / workers);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  // The calling thread takes the last chunk: one thread fewer to start.
+  std::vector<std::thread> threads;
+  for (std::size_t w = 0; w + 1 < workers; ++w) threads.emplace_back(chunk, w);
+  chunk(workers - 1);
   for (auto& t : threads) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
