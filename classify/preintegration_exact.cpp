@@ -41,7 +41,9 @@ SlabComposite bin_piece(const BinSlab& bin, double length) {
 }
 
 // `low` covers lower bins than `high`. Forward the low piece is in front, backward the high one:
-// C = C_front + T_front C_back (premultiplied front-to-back over).
+// C = C_front + T_front C_back (premultiplied front-to-back over). Without kIndirect the
+// indirect opacities are left zero (the TF has none).
+template <bool kIndirect>
 SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   SlabComposite r;
   r.transmittance = low.transmittance * high.transmittance;
@@ -52,7 +54,7 @@ SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   // Opacities compose as 1 - T_low T_high = A_low + T_low A_high: a sum of non-negative terms,
   // so a thin window's opacity keeps its relative precision (no 1 - T cancellation).
   r.alpha[0] = low.alpha[0] + low.transmittance * high.alpha[0];
-  for (int c = 1; c < 4; ++c) r.alpha[c] = low.alpha[c] + (1.0 - low.alpha[c]) * high.alpha[c];
+  for (int c = 1; c < 4; ++c) r.alpha[c] = kIndirect ? low.alpha[c] + (1.0 - low.alpha[c]) * high.alpha[c] : 0.0;
   return r;
 }
 
@@ -61,14 +63,21 @@ struct Scratch {
   explicit Scratch(std::size_t bins) : slab(bins), suffix(bins), prefix(bins) {}
 };
 
+template <bool kIndirect>
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
-  store(table, i, i + k, w.forward, w.alpha[0], w.alpha + 1);
-  store(table, i + k, i, w.backward, w.alpha[0], w.alpha + 1);
+  if constexpr (kIndirect) {
+    store(table, i, i + k, w.forward, w.alpha[0], w.alpha + 1);
+    store(table, i + k, i, w.backward, w.alpha[0], w.alpha + 1);
+  } else {
+    store_direct(table, i, i + k, w.forward, w.alpha[0]);
+    store_direct(table, i + k, i, w.backward, w.alpha[0]);
+  }
 }
 
 // Windows i in [w_lo, w_hi] of diagonal k, from the bin slabs at its length (`slab`, by bin).
 // A window starting inside a block is the block's suffix over the next block's prefix, so the
 // first block's prefixes and its suffixes below w_lo are never read.
+template <bool kIndirect>
 void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::size_t w_hi, Scratch& s,
               PreintegrationTable& table) {
   const std::size_t first = w_lo / k * k, end = w_hi + k;  // bins [first, end)
@@ -76,17 +85,17 @@ void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::s
     const std::size_t stop = std::min(start + k, end);
     if (start != first) {
       s.prefix[start] = slab[start];
-      for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join(s.prefix[m - 1], slab[m]);
+      for (std::size_t m = start + 1; m < stop; ++m) s.prefix[m] = join<kIndirect>(s.prefix[m - 1], slab[m]);
     }
     if (start > w_hi) continue;  // no window starts here: only its prefixes are needed
     s.suffix[stop - 1] = slab[stop - 1];
-    for (std::size_t m = stop - 1, low = std::max(start, w_lo); m-- > low;) s.suffix[m] = join(slab[m], s.suffix[m + 1]);
+    for (std::size_t m = stop - 1, low = std::max(start, w_lo); m-- > low;) s.suffix[m] = join<kIndirect>(slab[m], s.suffix[m + 1]);
   }
   for (std::size_t i = w_lo; i <= w_hi; ++i) {
     if (i % k == 0)
-      write_window(table, i, k, s.suffix[i]);
+      write_window<kIndirect>(table, i, k, s.suffix[i]);
     else
-      write_window(table, i, k, join(s.suffix[i], s.prefix[i + k - 1]));
+      write_window<kIndirect>(table, i, k, join<kIndirect>(s.suffix[i], s.prefix[i + k - 1]));
   }
 }
 
@@ -124,7 +133,11 @@ void fill_exact(PreintegrationTable& table, const TfTable1D& tf, const EntrySele
     }
     if (w_lo > w_hi && !cache) return;
     for (std::size_t m = lo; m < hi; ++m) slab[m] = bin_piece(bins[m], length);
-    if (w_lo <= w_hi) diagonal(slab, k, w_lo, w_hi, s, table);
+    if (w_lo > w_hi) return;
+    if (sel.indirect)
+      diagonal<true>(slab, k, w_lo, w_hi, s, table);
+    else
+      diagonal<false>(slab, k, w_lo, w_hi, s, table);
   };
   // Diagonals k and N - k together hold N entries: equal work per index.
   parallel_for(0, (nb + 1) / 2, [&](std::size_t lo, std::size_t hi) {

@@ -13,8 +13,11 @@ namespace tfwb::preint {
 
 // Off-diagonal entries whose segment crosses a bin in [bin_lo, bin_hi] and diagonal entries of
 // the nodes [node_lo, node_hi] (bin m joins node m and m + 1). Empty ranges have lo > hi.
+// `indirect` false: the TF's indirect channels are zero and so are the selected entries', so
+// a method may leave them as they are (the Exact method then neither composes nor stores them).
 struct EntrySelection {
   std::size_t bin_lo = 1, bin_hi = 0, node_lo = 1, node_hi = 0;
+  bool indirect = true;
 
   static EntrySelection all(std::size_t n) { return {0, n - 2, 0, n - 1}; }
   // Does the segment between nodes lo < hi (bins lo .. hi-1) cross a selected bin?
@@ -28,6 +31,9 @@ struct NodeRange {
   std::size_t first = 0, last = 0;
 };
 std::optional<NodeRange> changed_nodes(const TfTable1D& before, const TfTable1D& after);
+
+// Does any entry of `tf` have a non-zero indirect attenuation?
+bool has_indirect(const TfTable1D& tf);
 
 // Throws tfwb::Error for a TF pre-integration cannot take (see build_preintegration_table).
 void check_tf(const TfTable1D& tf);
@@ -48,6 +54,14 @@ inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i
     rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
     ind[c] = static_cast<float>(std::clamp(indirect[c], 0.0, 1.0));
   }
+  rgba[3] = static_cast<float>(alpha);
+}
+// The same, leaving the entry's indirect opacities as they are.
+inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
+                         double alpha) {
+  alpha = std::clamp(alpha, 0.0, 1.0);
+  float* rgba = &table.rgba[4 * table.index(i_front, i_back)];
+  for (int c = 0; c < 3; ++c) rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
   rgba[3] = static_cast<float>(alpha);
 }
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const PreintegratedSample& v) {

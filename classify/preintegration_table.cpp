@@ -65,7 +65,9 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
   table.method = method;
   table.rgba.assign(4 * table.size * table.size, 0.0f);
   table.indirect.assign(3 * table.size * table.size, 0.0f);
-  preint::fill(table, tf, preint::EntrySelection::all(table.size));
+  preint::EntrySelection all = preint::EntrySelection::all(table.size);
+  all.indirect = preint::has_indirect(tf);  // the entries start at zero
+  preint::fill(table, tf, all);
   return table;
 }
 
@@ -139,6 +141,12 @@ PreintegratedSample single_value(const TfSample& sample, double l0, double lengt
     v.indirect[c] = corrected_alpha(sample.indirect[c], l0, length);
   }
   return v;
+}
+
+bool has_indirect(const TfTable1D& tf) {
+  return std::any_of(tf.entries.begin(), tf.entries.end(), [](const TfSample& e) {
+    return e.indirect[0] != 0.f || e.indirect[1] != 0.f || e.indirect[2] != 0.f;
+  });
 }
 
 std::optional<NodeRange> changed_nodes(const TfTable1D& before, const TfTable1D& after) {

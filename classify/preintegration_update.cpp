@@ -27,6 +27,8 @@ PreintegrationUpdate update_preintegration(PreintegrationTable& table, const TfT
   sel.node_hi = nodes->last;
   sel.bin_lo = nodes->first == 0 ? 0 : nodes->first - 1;
   sel.bin_hi = std::min(nodes->last, n - 2);
+  // The table holds `before`'s entries: zero indirect opacities where `before` has none.
+  sel.indirect = preint::has_indirect(before) || preint::has_indirect(after);
   preint::fill(table, after, sel, slabs);
   return {.rebuilt = false, .tables_updated = 1};
 }

@@ -3,6 +3,7 @@
 // a change of size, l0, slab length, method or gradient nodes rebuilds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -74,6 +75,36 @@ TEST(PreintegrationUpdate, EditsAtTheEndsAndOverTheWholeRangeEqualAFullRebuild) 
       expect_bitwise_equal(t, build_preintegration_table(after, kLength), std::to_string(from) + ".." + std::to_string(to));
     }
   }
+}
+
+// A TF without indirect channels leaves them out of the compositions (preint::EntrySelection);
+// edits that give some nodes indirect attenuation and take it away again must still give the
+// full build's table, zeros included, with the kept slabs and without.
+TEST(PreintegrationUpdate, IndirectChannelsAddedAndRemovedEqualAFullRebuild) {
+  constexpr std::size_t n = 48;
+  const TfTable1D without = test::comb_tf(n);  // no indirect attenuation anywhere
+  TfTable1D with = without;
+  for (std::size_t i = 20; i <= 23; ++i) with.entries[i].indirect = {0.6f, 0.0f, 0.25f};
+  TfTable1D elsewhere = without;
+  elsewhere.entries[40].alpha = 0.3f;  // an edit away from the nodes that had indirect
+  const TfTable1D steps[] = {without, with, without, with, elsewhere, without};
+  PreintegrationCache cache;
+  PreintegrationTable uncached = build_preintegration_table(steps[0], kLength);
+  cache.table(steps[0], kLength);
+  for (std::size_t e = 1; e < std::size(steps); ++e) {
+    const PreintegrationTable full = build_preintegration_table(steps[e], kLength);
+    const PreintegrationTable& t = cache.table(steps[e], kLength);
+    EXPECT_FALSE(cache.last_update().rebuilt);
+    expect_bitwise_equal(t, full, "kept slabs, step " + std::to_string(e));
+    update_preintegration(uncached, steps[e - 1], steps[e]);
+    expect_bitwise_equal(uncached, full, "step " + std::to_string(e));
+  }
+  // The steps without indirect attenuation have a table of zero indirect opacities; with it, not.
+  const auto any_indirect = [](const PreintegrationTable& t) {
+    return std::any_of(t.indirect.begin(), t.indirect.end(), [](float v) { return v != 0.f; });
+  };
+  EXPECT_FALSE(any_indirect(build_preintegration_table(without, kLength)));
+  EXPECT_TRUE(any_indirect(build_preintegration_table(with, kLength)));
 }
 
 TEST(PreintegrationUpdate, NoOpAndShadingOnlyEditsRecomputeNothing) {
