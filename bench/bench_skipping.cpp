@@ -139,7 +139,9 @@ BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0}})->Args({0, 1, 1})
 
 // Frame time at 1 slice per voxel, post and preint, unshaded and shaded, skipping off and on,
 // early ray termination off and on; range(5) 0 turns the three passes of whole-cell slabs off
-// (FrameSettings::interior_slabs, registered for the A/B only). "CPU" is the whole process's CPU
+// (FrameSettings::interior_slabs), 2 keeps them but corrects every interior post fragment's
+// opacity instead of reading it from the corrected table (FrameSettings::corrected_tf_table);
+// both registered for the A/B only. "CPU" is the whole process's CPU
 // time (llvmpipe's threads included): steadier than wall time on a loaded machine.
 void BM_Frame(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
@@ -150,6 +152,7 @@ void BM_Frame(benchmark::State& state) {
   FrameSettings settings = s.settings(mode, shading, 1.0, skipping);
   settings.early_termination.enabled = state.range(4) != 0;
   settings.interior_slabs = state.range(5) != 0;
+  settings.corrected_tf_table = state.range(5) != 2;
   const double spacing = slice_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
   std::optional<PreintegrationTexture> table;
   if (mode == FrameMode::Preint)
@@ -167,7 +170,8 @@ void BM_Frame(benchmark::State& state) {
   state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + " " + mode_name(mode) +
                  (shading ? " shaded" : "") + (info.skipped_empty_space ? " skipping" : " whole") +
                  (info.termination_checks > 0 ? " early-termination" : "") +
-                 (info.interior_slab_passes ? "" : " clipping every slab"));
+                 (info.interior_slab_passes ? "" : " clipping every slab") +
+                 (info.corrected_tf_entries > 0 ? " corrected TF table" : ""));
   state.counters["slices"] = info.slice_count;
   state.counters["visible"] = info.visible_brick_fraction;
 }
@@ -178,6 +182,8 @@ void frame_options(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {1}})->Apply(frame_options);
 // The three passes off, for the A/B: both scenes, post and preint shaded, whole and skipping.
 BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0}, {0}})->Apply(frame_options);
+// Post with the passes but per-fragment opacity correction, for the A/B.
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0}, {0, 1}, {1}, {0}, {2}})->Apply(frame_options);
 
 }  // namespace
 }  // namespace tfwb

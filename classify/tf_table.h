@@ -17,6 +17,8 @@ struct TfSample {
   float alpha = 0.f;                             // opacity for the reference length l0
   std::array<float, 3> indirect{0.f, 0.f, 0.f};  // indirect attenuation per channel; transport colour = 1 - indirect
   float shading = 1.f;                           // shading weight in [0,1]: how much of the surface scalar applies
+
+  bool operator==(const TfSample&) const = default;
 };
 
 // A 1D table over s in [0, 1].

@@ -110,6 +110,11 @@ struct FrameSettings {
   // entries, each ray's first and last slab in passes of their own (render/slab_passes.h). The
   // image is the same (to float rounding); off draws every slab with the clipping shader.
   bool interior_slabs = true;
+  // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length from a
+  // table on a grid fine enough to stay within 1e-5 of correcting per fragment
+  // (classify/corrected_tf_table.h), instead of a log and an exp per fragment. A TF that would
+  // need more than 4096 entries (an opacity ramp into 1 at thin slabs) is corrected per fragment.
+  bool corrected_tf_table = true;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.

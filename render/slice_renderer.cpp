@@ -10,8 +10,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "classify/brick_occupancy.h"
+#include "classify/corrected_tf_table.h"
 #include "classify/parallel.h"
 #include "render/brick_boxes.h"
 #include "render/gl_api.h"
@@ -34,8 +36,14 @@ namespace {
 // Texture units, as slice.frag binds them.
 enum Unit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
-  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit
+  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit
 };
+
+// Interior post slabs of a 1D TF read their opacity corrected to the slab length from a table
+// within this much of the optical model (classify/corrected_tf_table.h), of at most this many
+// entries (16 per bin of a 256-entry TF); a TF that needs more is corrected per fragment.
+constexpr double kCorrectedTfTolerance = 1e-5;
+constexpr std::size_t kCorrectedTfMaxEntries = 4096;
 
 GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
                              const void* data) {
@@ -111,6 +119,34 @@ struct SliceRenderer::Impl {
   // The TF's shading weight when all its entries have the same one: the shader then needs no
   // lookup for it (and preint no fetch of s at the slab's midpoint).
   std::optional<float> uniform_shading_weight;
+
+  // The last 1D TF, for the table of its opacities corrected to the interior slabs' length,
+  // built for the first frame that needs it and kept while the TF and the length stay.
+  std::optional<TfTable1D> tf_1d;
+  std::uint64_t tf_1d_version = 0;
+  struct CorrectedTf {
+    std::uint64_t tf_version = 0;
+    double length_mm = 0.0;
+    std::size_t entries = 0;  // 0: no table within the limits (the shader corrects per fragment)
+    TableTexture texture;
+  };
+  std::optional<CorrectedTf> corrected_tf;
+
+  // The corrected table's entries for slabs of length_mm (0: none; correct per fragment).
+  std::size_t corrected_tf_for(double length_mm) {
+    if (!tf_1d) return 0;
+    if (corrected_tf && corrected_tf->tf_version == tf_1d_version && corrected_tf->length_mm == length_mm)
+      return corrected_tf->entries;
+    if (!corrected_tf) corrected_tf.emplace();
+    corrected_tf->tf_version = tf_1d_version;
+    corrected_tf->length_mm = length_mm;
+    corrected_tf->entries = 0;
+    const std::optional<CorrectedTfTable> t = corrected_tf_table(*tf_1d, length_mm, kCorrectedTfTolerance, kCorrectedTfMaxEntries);
+    if (!t) return 0;
+    corrected_tf->texture.assign(*gl, 1, TexelExtent{.x = t->size()}, t->rgba);
+    corrected_tf->entries = t->size();
+    return corrected_tf->entries;
+  }
   struct Occupancy {
     std::uint64_t tables_version = 0;
     FrameMode mode = FrameMode::Post;
@@ -263,6 +299,10 @@ std::optional<float> uniform_shading_weight(const std::vector<TfSample>& entries
 TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
   if (tf.size() < 2) throw std::invalid_argument("a 1D TF needs at least 2 entries");
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, false, tf.size(), 1);
+  if (!impl_->tf_1d || impl_->tf_1d->entries != tf.entries || impl_->tf_1d->l0 != tf.l0) {
+    impl_->tf_1d = tf;
+    ++impl_->tf_1d_version;
+  }
   impl_->has_tf = true;
   impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
   impl_->set_tf_opacity(opacity_mask(tf));
@@ -273,6 +313,7 @@ TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
   if (tf.value_bins < 2 || tf.gradient_bins < 2 || tf.entries.size() != tf.value_bins * tf.gradient_bins)
     throw std::invalid_argument("a 2D TF needs at least 2 x 2 entries and value_bins * gradient_bins of them");
   const TableUpload upload = upload_tf_textures(*impl_->gl, impl_->tf, tf, true, tf.value_bins, tf.gradient_bins);
+  impl_->tf_1d.reset();
   impl_->has_tf = true;
   impl_->uniform_shading_weight = uniform_shading_weight(tf.entries);
   impl_->set_tf_opacity(opacity_mask(tf));
@@ -625,11 +666,23 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.UseProgram(program);
       gl.DrawArrays(GL_TRIANGLES, 0, vertices);
     } else {
+      // Post interior slabs of a 1D TF all have the slab length L: their opacities can come
+      // corrected to L from a table (FrameSettings::corrected_tf_table).
+      const double interior_length = spacing / std::abs(glm::dot(frame.forward, axis));
+      const std::size_t corrected_entries =
+          settings.corrected_tf_table && settings.mode == FrameMode::Post && !m.tf.two_d ? m.corrected_tf_for(interior_length) : 0;
+      info.corrected_tf_entries = corrected_entries;
       const auto pass = [&](const char* define, int first, int count) {
         std::vector<std::string> d = eye_defines;
         d.push_back(define);
+        const bool corrected = corrected_entries > 0 && std::string_view(define) == "SLAB_INTERIOR";
+        if (corrected) d.push_back("CORRECTED_TF");
         const GLuint p = m.program(d).id();
         set_uniforms(p, frame);
+        if (corrected) {
+          gl.ProgramUniform1f(p, gl.GetUniformLocation(p, "corrected_tf_size"), static_cast<float>(corrected_entries));
+          gl.BindTextureUnit(kCorrectedTfUnit, m.corrected_tf->texture.id());
+        }
         gl.UseProgram(p);
         if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
       };

@@ -25,6 +25,9 @@ struct FrameInfo {
   // bricks the TF leaves visible for its mode (1 where that was not computed).
   bool skipped_empty_space = false;
   bool interior_slab_passes = false;  // drawn in render/slab_passes.h's three passes
+  // Entries of the table the interior post slabs read opacities corrected to their length
+  // from (FrameSettings::corrected_tf_table); 0 when they corrected them per fragment.
+  std::size_t corrected_tf_entries = 0;
   double visible_brick_fraction = 1.0;
   // Early ray termination: how many times saturated pixels were masked (0 when it was off).
   int termination_checks = 0;

@@ -15,7 +15,8 @@
 // length from uniforms, so that a fragment does no division for them.
 // Orthographic frames with empty-space skipping in three passes (render/slab_passes.h):
 // SLAB_EXIT draws only each ray's last slab, SLAB_INTERIOR slabs that are whole cells (no
-// clipping, no rescaling), SLAB_ENTRY only each ray's first slab.
+// clipping, no rescaling), SLAB_ENTRY only each ray's first slab. CORRECTED_TF (post, 1D TF,
+// interior slabs): the TF's opacity comes already corrected to the slab length.
 // The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
@@ -36,6 +37,7 @@ layout(binding = 7) uniform sampler2D light_buffer;       // (light colour | ind
 layout(binding = 8) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
 layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
 layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
+layout(binding = 12) uniform sampler1D corrected_tf;  // (c, alpha for the slab length) on a finer grid
 
 uniform vec3 box_extent_mm;
 uniform vec3 inv_box_extent_mm;  // 1 / box_extent_mm
@@ -50,6 +52,7 @@ uniform float max_slice_depth;  // ... and of the one with the largest
 uniform float inv_tf_l0_mm;  // 1 / the TF's l0 (the length its opacities are for)
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
+uniform float corrected_tf_size;  // entries of corrected_tf
 uniform float preint_gradient_bins;
 uniform float preint_length_mm;
 uniform float iso_value;
@@ -457,8 +460,14 @@ void main() {
 
 #if defined(MODE_POST)
   float s = scalar_at(p);
+#ifdef CORRECTED_TF
+  // Within 1e-5 of correcting the interpolated opacity (classify/corrected_tf_table.h).
+  vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
+  float alpha = tf.a;
+#else
   vec4 tf = tf_lookup(s, grad.a);
   float alpha = corrected_alpha(tf.a, D);
+#endif
   vec3 c = tf.rgb;
 #ifdef SHADING
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);

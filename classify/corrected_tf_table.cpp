@@ -1,0 +1,73 @@
+#include "classify/corrected_tf_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "classify/optical_model.h"
+
+namespace tfwb {
+namespace {
+
+// The subdivision one bin with (clamped) end opacities a0, a1 needs for f(a) = 1 - (1 - a)^r
+// to interpolate within `tol` (see the header), or +inf.
+double bin_subdivisions(double a0, double a1, double r, double tol) {
+  const double step = std::abs(a1 - a0);
+  if (step == 0.0) return 1.0;
+  const auto f2 = [r](double a) { return r * std::abs(r - 1.0) * std::pow(1.0 - a, r - 2.0); };
+  const double curvature = std::max(f2(a0), f2(a1));  // |f''| is monotone in a
+  // A ramp into the clamp: f is constant beyond it, a kink of slope f'(clamp) that interpolation
+  // over a sub-bin of width x misses by at most x f' / 4, and by no more than f's smooth
+  // continuation rises beyond the clamp, (1 - clamp)^r.
+  double kink = 0.0;
+  if (std::max(a0, a1) >= kMaxOpacity) {
+    if (std::pow(1.0 - kMaxOpacity, r) <= 0.5 * tol)
+      tol *= 0.5;
+    else
+      kink = r * std::pow(1.0 - kMaxOpacity, r - 1.0);
+  }
+  if (curvature == 0.0 && kink == 0.0) return 1.0;
+  // The widest sub-bin x (in opacity) with curvature x^2 / 8 + kink x / 4 <= tol.
+  const double x = curvature > 0.0 ? (std::sqrt(kink * kink / 16.0 + curvature * tol / 2.0) - kink / 4.0) / (curvature / 4.0)
+                                   : 4.0 * tol / kink;
+  if (!(x > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::max(1.0, std::ceil(step / x));
+}
+
+}  // namespace
+
+std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double length, double max_alpha_error,
+                                                   std::size_t max_entries) {
+  const std::size_t n = tf.size();
+  if (n < 2) throw std::invalid_argument("corrected_tf_table: the TF needs at least 2 entries");
+  if (!(length > 0.0 && std::isfinite(length)) || !(tf.l0 > 0.0 && std::isfinite(tf.l0)))
+    throw std::invalid_argument("corrected_tf_table: the sample length and the TF's l0 must be positive");
+  if (!(max_alpha_error > 0.0)) throw std::invalid_argument("corrected_tf_table: the tolerance must be positive");
+  const double r = length / tf.l0;
+  const auto clamped = [](float a) { return std::clamp(static_cast<double>(a), 0.0, kMaxOpacity); };
+  double subdivisions = 1.0;
+  for (std::size_t m = 0; m + 1 < n; ++m)
+    subdivisions = std::max(subdivisions, bin_subdivisions(clamped(tf.entries[m].alpha), clamped(tf.entries[m + 1].alpha), r,
+                                                           max_alpha_error));
+  if (!(subdivisions * static_cast<double>(n - 1) + 1.0 <= static_cast<double>(max_entries))) return std::nullopt;
+
+  CorrectedTfTable table;
+  table.subdivisions = static_cast<std::size_t>(subdivisions);
+  table.length = length;
+  const std::size_t R = table.subdivisions, entries = R * (n - 1) + 1;
+  table.rgba.resize(4 * entries);
+  for (std::size_t j = 0; j < entries; ++j) {
+    const std::size_t m = std::min(j / R, n - 2);
+    const double w = static_cast<double>(j - m * R) / static_cast<double>(R);
+    const TfSample& a = tf.entries[m];
+    const TfSample& b = tf.entries[m + 1];
+    float* out = &table.rgba[4 * j];
+    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(a.color[c] + (b.color[c] - a.color[c]) * w);
+    const double alpha = a.alpha + (static_cast<double>(b.alpha) - a.alpha) * w;
+    out[3] = static_cast<float>(corrected_alpha(alpha, tf.l0, length));
+  }
+  return table;
+}
+
+}  // namespace tfwb

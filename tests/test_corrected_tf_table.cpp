@@ -1,0 +1,152 @@
+// The opacity-corrected TF table (classify/corrected_tf_table.h): read with linear
+// interpolation it stays within its tolerance of the optical model (interpolate alpha between
+// nodes, then correct), its colours are the TF's, it subdivides only where correction bends the
+// opacity, and it refuses what it cannot bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "classify/corrected_tf_table.h"
+#include "classify/optical_model.h"
+#include "test_preintegration_support.h"
+
+namespace tfwb {
+namespace {
+
+constexpr double kTolerance = 1e-5;
+
+// The table read at s as a linear-filtering lookup does (in double: the test measures the
+// table, not float rounding).
+std::array<double, 4> read(const CorrectedTfTable& t, double s) {
+  const double u = std::clamp(s, 0.0, 1.0) * static_cast<double>(t.size() - 1);
+  const std::size_t j = std::min(static_cast<std::size_t>(u), t.size() - 2);
+  const double w = u - static_cast<double>(j);
+  std::array<double, 4> v{};
+  for (int c = 0; c < 4; ++c) v[c] = t.rgba[4 * j + c] + (t.rgba[4 * (j + 1) + c] - static_cast<double>(t.rgba[4 * j + c])) * w;
+  return v;
+}
+
+// The model at s: alpha and colour linear between the TF's nodes, alpha corrected to `length`.
+std::array<double, 4> model(const TfTable1D& tf, double s, double length) {
+  const double u = s * static_cast<double>(tf.size() - 1);
+  const std::size_t m = std::min(static_cast<std::size_t>(u), tf.size() - 2);
+  const double w = u - static_cast<double>(m);
+  const TfSample& a = tf.entries[m];
+  const TfSample& b = tf.entries[m + 1];
+  std::array<double, 4> v{};
+  for (int c = 0; c < 3; ++c) v[c] = a.color[c] + (static_cast<double>(b.color[c]) - a.color[c]) * w;
+  v[3] = corrected_alpha(a.alpha + (static_cast<double>(b.alpha) - a.alpha) * w, tf.l0, length);
+  return v;
+}
+
+// The largest deviation from the model over s, 16 points per table entry.
+double max_alpha_error(const CorrectedTfTable& t, const TfTable1D& tf, double length, double* max_colour_error) {
+  double worst = 0.0, colour = 0.0;
+  const std::size_t points = 16 * t.size();
+  for (std::size_t i = 0; i <= points; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(points);
+    const std::array<double, 4> got = read(t, s), want = model(tf, s, length);
+    worst = std::max(worst, std::abs(got[3] - want[3]));
+    for (int c = 0; c < 3; ++c) colour = std::max(colour, std::abs(got[c] - want[c]));
+  }
+  if (max_colour_error) *max_colour_error = colour;
+  return worst;
+}
+
+TfTable1D steep_ramp_tf() {  // the engine preset's kind: 0 -> 0.85 over 20 of 256 nodes, then 0.95
+  TfTable1D tf;
+  tf.entries.resize(256);
+  for (std::size_t i = 0; i < 256; ++i) {
+    const double s = static_cast<double>(i) / 255.0;
+    tf.entries[i].alpha = static_cast<float>(s < 0.74 ? 0.0 : s < 0.82 ? 0.85 * (s - 0.74) / 0.08 : 0.85 + 0.1 * (s - 0.82) / 0.18);
+    tf.entries[i].color = {static_cast<float>(s), 0.5f, static_cast<float>(1.0 - s)};
+  }
+  return tf;
+}
+
+TEST(CorrectedTfTable, StaysWithinItsToleranceOfTheModelAndKeepsTheColours) {
+  const TfTable1D tfs[] = {steep_ramp_tf(), test::random_tf(64, 5), test::stripes_tf(32), test::ramp_tf(48)};
+  int tables = 0;
+  for (const TfTable1D& tf : tfs) {
+    for (const double r : {0.25, 0.5, 0.58, 1.0, 1.72, 2.0, 3.5}) {
+      const double length = r * tf.l0;
+      const std::optional<CorrectedTfTable> t = corrected_tf_table(tf, length, kTolerance, 1 << 16);
+      if (!t) continue;  // an opacity ramp into the clamp (ramp_tf's last bin)
+      ++tables;
+      double colour = 0.0;
+      EXPECT_LE(max_alpha_error(*t, tf, length, &colour), kTolerance) << "r = " << r << ", R = " << t->subdivisions;
+      EXPECT_LT(colour, 1e-6) << "r = " << r;
+      EXPECT_EQ(t->size(), t->subdivisions * (tf.size() - 1) + 1);
+      // Every R-th entry is a node, its opacity corrected exactly.
+      for (std::size_t i = 0; i < tf.size(); ++i)
+        ASSERT_FLOAT_EQ(t->rgba[4 * i * t->subdivisions + 3], static_cast<float>(corrected_alpha(tf.entries[i].alpha, tf.l0, length)));
+    }
+  }
+  EXPECT_GE(tables, 20);
+}
+
+// The subdivision is what the bound asks for, not more: the table at R - 1 would miss the
+// tolerance somewhere (for the steep ramp, whose bins curve most), and the node grid alone
+// misses it by far.
+TEST(CorrectedTfTable, SubdividesOnlyAsMuchAsTheToleranceNeeds) {
+  const TfTable1D tf = steep_ramp_tf();
+  for (const double r : {0.5, 1.72}) {
+    const std::optional<CorrectedTfTable> t = corrected_tf_table(tf, r, kTolerance, 1 << 16);
+    ASSERT_TRUE(t);
+    EXPECT_GT(t->subdivisions, 2u) << r;
+    EXPECT_LE(t->subdivisions, 16u) << r;  // 4081 entries: what the renderer allows
+    const std::optional<CorrectedTfTable> coarse = corrected_tf_table(tf, r, kTolerance * 100.0, 1 << 16);
+    ASSERT_TRUE(coarse);
+    EXPECT_LT(coarse->subdivisions, t->subdivisions);
+    EXPECT_GT(max_alpha_error(*coarse, tf, r, nullptr), kTolerance) << r;
+  }
+}
+
+TEST(CorrectedTfTable, LinearCorrectionAndConstantOpacityNeedNoSubdivision) {
+  const TfTable1D steep = steep_ramp_tf();
+  const std::optional<CorrectedTfTable> unit = corrected_tf_table(steep, steep.l0, kTolerance, 256);
+  ASSERT_TRUE(unit);  // D = l0: alpha_D = alpha
+  EXPECT_EQ(unit->subdivisions, 1u);
+  TfTable1D flat = test::stripes_tf(32);  // alpha 0.95 everywhere, colours alternating
+  const std::optional<CorrectedTfTable> t = corrected_tf_table(flat, 0.3, kTolerance, 32);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->subdivisions, 1u);
+}
+
+// An opacity ramp into the clamp: |f''| grows as (1 - a)^(r - 2) toward it, so for r < 2 the
+// grid gets very fine (more entries than a renderer allows), while r >= 2 flattens it; the
+// entry limit is kept.
+TEST(CorrectedTfTable, RefusesWhatItCannotBoundOrWouldMakeTooLarge) {
+  TfTable1D opaque;
+  opaque.entries.resize(8);
+  for (std::size_t i = 0; i < 8; ++i) opaque.entries[i].alpha = static_cast<float>(i) / 7.0f;  // to 1
+  EXPECT_FALSE(corrected_tf_table(opaque, 0.5, kTolerance, 1 << 20));
+  EXPECT_FALSE(corrected_tf_table(opaque, 1.5, kTolerance, 4096));
+  for (const double r : {1.5, 3.0}) {
+    const std::optional<CorrectedTfTable> t = corrected_tf_table(opaque, r, kTolerance, 1 << 20);
+    ASSERT_TRUE(t) << r;
+    EXPECT_LE(max_alpha_error(*t, opaque, r, nullptr), kTolerance) << r;
+  }
+
+  const TfTable1D steep = steep_ramp_tf();
+  const std::size_t needed = corrected_tf_table(steep, 0.5, kTolerance, 1 << 20)->size();
+  EXPECT_TRUE(corrected_tf_table(steep, 0.5, kTolerance, needed));
+  EXPECT_FALSE(corrected_tf_table(steep, 0.5, kTolerance, needed - 1));
+}
+
+TEST(CorrectedTfTable, RejectsArgumentsOutsideTheirRanges) {
+  const TfTable1D tf = test::random_tf(8, 1);
+  EXPECT_THROW(corrected_tf_table(tf, 0.0, kTolerance, 100), std::invalid_argument);
+  EXPECT_THROW(corrected_tf_table(tf, std::nan(""), kTolerance, 100), std::invalid_argument);
+  EXPECT_THROW(corrected_tf_table(tf, 1.0, 0.0, 100), std::invalid_argument);
+  TfTable1D one;
+  one.entries.resize(1);
+  EXPECT_THROW(corrected_tf_table(one, 1.0, kTolerance, 100), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tfwb

@@ -1,0 +1,143 @@
+// Interior post slabs reading their opacity already corrected to the slab length
+// (FrameSettings::corrected_tf_table, classify/corrected_tf_table.h): the image stays within
+// the table's tolerance of correcting every fragment, and as close to the reference; the table
+// follows TF and rate changes; frames and TFs it does not fit correct per fragment.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "classify/preintegration_table.h"
+#include "render/reference_integrator.h"
+#include "render/slice_renderer.h"
+#include "gl_test_fixture.h"
+#include "render_test_scenes.h"
+
+namespace tfwb {
+namespace {
+
+class CorrectedTfRender : public test::GlContextTest {};
+
+struct Blob {
+  ScalarField field = test::blob_field(64);
+  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(64), 0.05);
+};
+
+// A steep opacity ramp (0 -> 0.9 over 10 % of s): correction bends it most.
+const TfTable1D kSteep = test::ramp_tf(0.45, 0.55, 0.9f);
+
+FrameSettings view(double rate, bool shading, bool corrected) {
+  FrameSettings s = test::oblique_view(FrameMode::Post, shading, rate);
+  s.skipping = EmptySpaceSkipping::On;  // the three passes
+  s.corrected_tf_table = corrected;
+  return s;
+}
+
+struct Pair {
+  RgbaImage table, per_fragment;
+  FrameInfo info;
+};
+Pair draw_both(SliceRenderer& renderer, double rate, bool shading) {
+  Pair p;
+  p.info = renderer.draw(view(rate, shading, true));
+  p.table = renderer.read();
+  EXPECT_EQ(renderer.draw(view(rate, shading, false)).corrected_tf_entries, 0u);
+  p.per_fragment = renderer.read();
+  return p;
+}
+
+// Each slab's opacity is within 1e-5 of the model's, and a pixel changes by at most the sum of
+// its slabs' opacity errors (|d C / d alpha_k| = |c_k - C_behind| <= 1), plus float rounding:
+// the worst case. On this scene the images differ by 2e-6 to 7e-6; a table on the TF's own nodes
+// (correcting the nodes only, R = 1) differs by 1.6e-4 to 2.9e-4, which the second bound misses.
+double worst_case(const FrameInfo& info) { return 2e-5 + 1e-5 * info.slice_count; }
+constexpr double kObserved = 3e-5;
+
+TEST_F(CorrectedTfRender, StaysWithinTheTablesToleranceOfCorrectingEveryFragment) {
+  const Blob b;
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &kSteep}, view(1.0, true, true));
+  for (const double rate : {0.6, 1.0, 1.7, 2.0})
+    for (const bool shading : {false, true}) {
+      const Pair p = draw_both(renderer, rate, shading);
+      ASSERT_TRUE(p.info.interior_slab_passes);
+      ASSERT_GT(p.info.corrected_tf_entries, 0u) << rate;
+      const double r = p.info.slice_spacing_mm / kSteep.l0;  // orthographic, unlit: D = spacing
+      if (rate == 1.0) {
+        EXPECT_EQ(p.info.corrected_tf_entries, kSteep.size()) << "D = l0 corrects nothing";
+      } else {
+        EXPECT_GT(p.info.corrected_tf_entries, 2 * kSteep.size()) << "r = " << r;
+      }
+      const ImageError d = compare_images(p.table, p.per_fragment);
+      EXPECT_LT(d.max_abs, worst_case(p.info)) << "rate " << rate << (shading ? " shaded" : "");
+      EXPECT_LT(d.max_abs, kObserved) << "rate " << rate << (shading ? " shaded" : "");
+      if (rate != 1.0) {
+        EXPECT_GT(d.max_abs, 0.0) << "the table must be what the interior read";
+      }
+    }
+  // Against the reference, the two are equally close.
+  for (const double rate : {0.6, 2.0}) {
+    const FrameSettings s = view(rate, false, true);
+    const RgbaImage reference = render_reference({.volume = &b.field, .tf_1d = &kSteep}, s);
+    const Pair p = draw_both(renderer, rate, false);
+    const double with = compare_images(p.table, reference).rmse, without = compare_images(p.per_fragment, reference).rmse;
+    EXPECT_NEAR(with, without, 1e-5 + 0.01 * without) << "rate " << rate;
+  }
+}
+
+// The table is kept by what it depends on: the TF and the slab length.
+TEST_F(CorrectedTfRender, FollowsTfAndRateChanges) {
+  const Blob b;
+  const TfTable1D other = test::ramp_tf(0.2, 0.35, 0.7f);
+  SliceRenderer kept(context());
+  load_scene(kept, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &kSteep}, view(0.6, false, true));
+  kept.draw(view(0.6, false, true));  // builds kSteep's table for rate 0.6
+  const auto fresh = [&](const TfTable1D& tf, double rate) {
+    SliceRenderer renderer(context());
+    load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &tf}, view(rate, false, true));
+    renderer.draw(view(rate, false, true));
+    return renderer.read();
+  };
+  kept.set_transfer_function(other);
+  EXPECT_GT(kept.draw(view(0.6, false, true)).corrected_tf_entries, 0u);
+  EXPECT_EQ(compare_images(kept.read(), fresh(other, 0.6)).max_abs, 0.0) << "after a TF change";
+  EXPECT_GT(kept.draw(view(1.7, false, true)).corrected_tf_entries, 0u);
+  EXPECT_EQ(compare_images(kept.read(), fresh(other, 1.7)).max_abs, 0.0) << "after a rate change";
+  kept.set_transfer_function(kSteep);
+  kept.draw(view(1.7, false, true));
+  EXPECT_EQ(compare_images(kept.read(), fresh(kSteep, 1.7)).max_abs, 0.0) << "back to the first TF";
+}
+
+TEST_F(CorrectedTfRender, FramesAndTfsItDoesNotFitCorrectEveryFragment) {
+  const Blob b;
+  SliceRenderer renderer(context());
+  // An opacity ramp into 1 at thin slabs would need a grid far finer than the renderer takes.
+  const TfTable1D opaque = test::ramp_tf(0.3, 0.6, 1.0f);
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &opaque}, view(2.0, false, true));
+  FrameInfo info = renderer.draw(view(2.0, false, true));
+  EXPECT_TRUE(info.interior_slab_passes);
+  EXPECT_EQ(info.corrected_tf_entries, 0u);
+  const RgbaImage refused = renderer.read();
+  renderer.draw(view(2.0, false, false));
+  EXPECT_EQ(compare_images(refused, renderer.read()).max_abs, 0.0);
+  // At D = 3 l0 the same ramp is flat enough near 1.
+  EXPECT_GT(renderer.draw(view(1.0 / 3.0, false, true)).corrected_tf_entries, 0u);
+
+  renderer.set_transfer_function(kSteep);
+  FrameSettings perspective = view(0.6, false, true);
+  perspective.camera.projection = Projection::Perspective;
+  EXPECT_EQ(renderer.draw(perspective).corrected_tf_entries, 0u);  // no interior slabs
+  FrameSettings preint = view(0.6, false, true);
+  preint.mode = FrameMode::Preint;
+  renderer.set_preintegration(PreintegrationTexture::from_table(
+      build_preintegration_table(kSteep, slice_spacing_mm(preint, b.field.extent_mm(), b.field.spacing_mm))));
+  EXPECT_EQ(renderer.draw(preint).corrected_tf_entries, 0u);  // its table is corrected already
+  const TfTable2D two_d = test::boundary_tf_2d(128, 32, 0.5f);
+  renderer.set_gradients(b.gradients);
+  renderer.set_transfer_function(two_d);
+  info = renderer.draw(view(0.6, false, true));
+  EXPECT_TRUE(info.interior_slab_passes);
+  EXPECT_EQ(info.corrected_tf_entries, 0u);  // 1D TFs only
+}
+
+}  // namespace
+}  // namespace tfwb
