@@ -269,7 +269,11 @@ void run_render(const RenderArgs& args) {
     std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart"
               << (info.skipped_empty_space ? ", empty space skipped" : "") << " (visible bricks "
               << std::lround(100.0 * info.visible_brick_fraction) << " %)"
-              << (info.termination_checks > 0 ? ", front to back with early ray termination" : "") << "\n"
+              << (info.termination_checks > 0 ? ", front to back with early ray termination" : "")
+              << (info.corrected_tf_entries > 0
+                      ? ", interior opacities from a corrected TF table of " + std::to_string(info.corrected_tf_entries) + " entries"
+                      : std::string())
+              << "\n"
               << "GL: " << gl_name << "\n";
   if (a.error_vs_reference) {
     const ImageError e = compare_images(image, *reference);
@@ -313,7 +317,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
   cmd->add_option("--skipping", args->skipping,
-                  "Empty-space skipping: auto (when at most 90 % of the bricks are visible) | on | off")
+                  "Empty-space skipping: auto (when at most 90 % of the bricks are visible, or unshaded post with a 1D TF) | on | off")
       ->capture_default_str();
   cmd->add_flag("--early-termination", args->early_termination,
                 "Front-to-back slices that stop at pixels of opacity 0.99 (changes each channel by at most 0.01)");

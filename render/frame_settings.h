@@ -65,7 +65,9 @@ struct LightingSettings {
 // Empty-space skipping (docs/speed.md): slices drawn only over the bricks of the volume where the
 // TF's opacity can be non-zero. The image is the same either way (to float rounding).
 enum class EmptySpaceSkipping {
-  Auto,  // on when at most 90 % of the bricks are visible (else the bricks cost more than they save)
+  // On when at most 90 % of the bricks are visible (else the bricks cost more than they save),
+  // or for unshaded post frames whose interior slabs read the corrected TF table (corrected_tf_table).
+  Auto,
   On,
   Off,
 };

@@ -499,25 +499,37 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // perspective) absorbs the rasterizer's sub-pixel rounding; the shader clips exactly.
   const SliceStack stack = covering_slices_along(extent, frame, axis, spacing, pixel_size_mm(frame));
 
+  const EarlyRayTermination& termination = settings.early_termination;
+  const bool front_to_back = !lit && classifies && termination.enabled;
+  // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
+  // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
+  const bool passes_fit = !lit && settings.interior_slabs && !front_to_back && frame.projection == Projection::Orthographic;
+  const std::size_t corrected_entries =
+      passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d
+          ? m.corrected_tf_for(spacing / std::abs(glm::dot(frame.forward, axis)))
+          : 0;
+
   // Empty-space skipping: unlit post / preint / preclass frames whose slices all stand in front
-  // of the eye (an eye inside the box has a frustum-wide last slice).
+  // of the eye (an eye inside the box has a frustum-wide last slice). Above 90 % of the bricks
+  // visible, only unshaded frames with the corrected table: their passes pay even then (6-8 %
+  // on Marschner-Lobb, all visible), where shaded ones and whole slices lost (docs/speed.md).
   FrameInfo info{static_cast<int>(stack.depths.size()), spacing};
   std::optional<SlicePolygons> skipped;
   const bool eye_cuts_box = stack.last_is_frustum_section;
   if (!lit && classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
     if (const Impl::Occupancy* occupancy = m.occupancy_for(settings.mode)) {
       info.visible_brick_fraction = occupancy->visible_fraction;
-      if (settings.skipping == EmptySpaceSkipping::On || occupancy->visible_fraction <= 0.9) {
+      if (settings.skipping == EmptySpaceSkipping::On || occupancy->visible_fraction <= 0.9 ||
+          (corrected_entries > 0 && !settings.shading)) {
         skipped = box_slice_polygons(extent, frame, stack, occupancy->boxes, pixel_size_mm(frame));
         info.skipped_empty_space = true;
       }
     }
   }
-  const EarlyRayTermination& termination = settings.early_termination;
-  const bool front_to_back = !lit && classifies && termination.enabled;
   // Only with skipping: whole slices, which need no depth test otherwise, were measured to lose
   // 1-4 % with the passes (docs/speed.md).
-  const bool slab_passes = settings.interior_slabs && skipped && !front_to_back && frame.projection == Projection::Orthographic;
+  const bool slab_passes = passes_fit && skipped.has_value();
+  if (slab_passes) info.corrected_tf_entries = corrected_entries;
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
@@ -666,12 +678,6 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.UseProgram(program);
       gl.DrawArrays(GL_TRIANGLES, 0, vertices);
     } else {
-      // Post interior slabs of a 1D TF all have the slab length L: their opacities can come
-      // corrected to L from a table (FrameSettings::corrected_tf_table).
-      const double interior_length = spacing / std::abs(glm::dot(frame.forward, axis));
-      const std::size_t corrected_entries =
-          settings.corrected_tf_table && settings.mode == FrameMode::Post && !m.tf.two_d ? m.corrected_tf_for(interior_length) : 0;
-      info.corrected_tf_entries = corrected_entries;
       const auto pass = [&](const char* define, int first, int count) {
         std::vector<std::string> d = eye_defines;
         d.push_back(define);

@@ -139,5 +139,32 @@ TEST_F(CorrectedTfRender, FramesAndTfsItDoesNotFitCorrectEveryFragment) {
   EXPECT_EQ(info.corrected_tf_entries, 0u);  // 1D TFs only
 }
 
+// With every brick visible, `auto` still draws the visible box in the three passes for
+// unshaded post with a 1D TF (the corrected table makes them pay), not without the table or for
+// shaded post; the image is that of whole slices.
+TEST_F(CorrectedTfRender, AutoSkippingTakesThePassesForUnshadedPostWithEveryBrickVisible) {
+  const ScalarField field = test::homogeneous_field({24, 20, 28}, 0.5);
+  const TfTable1D tf = test::ramp_tf(0.3, 0.7, 0.4f, 64);
+  SliceRenderer renderer(context());
+  FrameSettings s = test::oblique_view(FrameMode::Post, false, 0.8);
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, s);
+  const FrameInfo automatic = renderer.draw(s);
+  EXPECT_EQ(automatic.visible_brick_fraction, 1.0);
+  EXPECT_TRUE(automatic.skipped_empty_space);
+  EXPECT_TRUE(automatic.interior_slab_passes);
+  EXPECT_GT(automatic.corrected_tf_entries, 0u);
+  const RgbaImage passes = renderer.read();
+  s.skipping = EmptySpaceSkipping::Off;
+  EXPECT_FALSE(renderer.draw(s).skipped_empty_space);
+  EXPECT_LT(compare_images(passes, renderer.read()).max_abs, 3e-5);
+
+  FrameSettings other = test::oblique_view(FrameMode::Post, false, 0.8);
+  other.corrected_tf_table = false;
+  EXPECT_FALSE(renderer.draw(other).skipped_empty_space);
+  const GradientVolume gradients = GradientVolume::from_vectors(field.dims, std::vector<std::array<float, 3>>(field.s.size()), 0.05);
+  renderer.set_gradients(gradients);
+  EXPECT_FALSE(renderer.draw(test::oblique_view(FrameMode::Post, true, 0.8)).skipped_empty_space);
+}
+
 }  // namespace
 }  // namespace tfwb

@@ -287,13 +287,15 @@ TEST_F(SkippingRender, AutoSkipsSparseTfsOnlyAndNeverLitOrFromInside) {
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
   FrameSettings s = view(FrameMode::Post, false, Projection::Orthographic);
   SliceRenderer renderer(context());
-  load_scene(renderer, scene, s);
+  load_scene(renderer, scene, view(FrameMode::Post, true, Projection::Orthographic));  // gradients too
   EXPECT_TRUE(renderer.draw(s).skipped_empty_space);  // Auto on a sparse TF
-  // A TF visible everywhere: every brick visible, Auto draws whole slices.
+  // A TF visible everywhere: every brick visible, Auto draws whole slices, except for unshaded
+  // post with a 1D TF, whose passes read the corrected TF table (test_render_corrected_tf.cpp).
   renderer.set_transfer_function(test::constant_tf(0.05f, {1.f, 1.f, 1.f}, 1.0, 256));
-  FrameInfo dense = renderer.draw(s);
+  FrameInfo dense = renderer.draw(view(FrameMode::Post, true, Projection::Orthographic));
   EXPECT_FALSE(dense.skipped_empty_space);
   EXPECT_DOUBLE_EQ(dense.visible_brick_fraction, 1.0);
+  EXPECT_TRUE(renderer.draw(s).skipped_empty_space);
   // An empty TF: nothing to draw, an empty image.
   renderer.set_transfer_function(test::constant_tf(0.f, {1.f, 1.f, 1.f}, 1.0, 256));
   const FrameInfo empty = renderer.draw(s);

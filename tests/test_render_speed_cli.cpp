@@ -57,6 +57,28 @@ TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
   EXPECT_LE(difference, 0.01 + 1e-5);
 }
 
+// Interior post slabs of a 1D TF read their opacity from a corrected table: as many entries as
+// the TF has at D = l0 (1 slice per voxel), more at other rates; not for a 2D TF.
+TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
+  const test::TempDir dir;
+  const std::string one_d = (std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / "phantom_head_1d.json").string();
+  const auto entries_at = [&](const std::string& preset, double rate) {
+    const auto r = test::run_command(test::tfwb_exe() + " render synthetic:phantom:64 --preset " + preset +
+                                     " --mode post --no-shade --skipping on --size 64x56 --slices-per-voxel " + std::to_string(rate) +
+                                     " -o " + (dir / "a.png").string() + " 2>&1");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return test::number_after(r.output, "corrected TF table of");
+  };
+  const auto unit = entries_at(one_d, 1.0);
+  ASSERT_TRUE(unit);
+  EXPECT_EQ(*unit, 256.0);  // the preset's 256 entries
+  const auto thin = entries_at(one_d, 2.0);
+  ASSERT_TRUE(thin);
+  EXPECT_GT(*thin, 256.0);
+  const std::string two_d = (std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / "phantom_head.json").string();
+  EXPECT_FALSE(entries_at(two_d, 2.0));
+}
+
 TEST(RenderSpeedCli, ABadSkippingValueIsRefused) {
   const test::TempDir dir;
   test::expect_refused(phantom_render("--skipping sometimes -o " + (dir / "a.png").string()), "--skipping", dir / "a.png");
