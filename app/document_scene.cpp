@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "app/progress.h"
 #include "classify/preintegration_2d.h"
@@ -35,13 +36,14 @@ bool same_window(const ValueWindow& a, const ValueWindow& b) { return a.lo == b.
 // `length_mm`, brought up to date in `cache` (only what changed since its last table is
 // recomputed); nullopt when `stop` was requested before it was done (the cache then holds no
 // table). The synchronous and the background builds both come here, so their tables are the same.
+// A 2D TF's texture is filled in `recycled`'s memory (the texture the scene showed before).
 std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache& cache, const TfTable1D* tf_1d,
                                                             const TfTable2D* tf_2d, double length_mm, bool indirect,
-                                                            std::stop_token stop = {}) {
+                                                            PreintegrationTexture&& recycled, std::stop_token stop = {}) {
   if (tf_2d) {
     const PreintegrationTable3D* table = cache.table(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
     if (!table) return std::nullopt;
-    return PreintegrationTexture::from_table(*table, indirect);
+    return PreintegrationTexture::from_table(*table, indirect, std::move(recycled));
   }
   return PreintegrationTexture::from_table(cache.table(*tf_1d, length_mm), indirect);
 }
@@ -51,9 +53,19 @@ std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache&
 // The scene's PreintegrationCache, lent to one build at a time: a background job takes it on the
 // worker and gives it back when it ends, stopped or not (a stopped build leaves it empty, a
 // throw leaves it rebuilding: it never holds a table that does not match its TF). Whoever finds
-// it lent (never expected) builds with a fresh one.
+// it lent (never expected) builds with a fresh one. It also keeps the texture the scene last
+// replaced, whose memory the next build fills (2D TFs: 128 MiB that need no new pages).
 class DocumentScene::CacheLender {
  public:
+  void recycle(PreintegrationTexture texture) {
+    std::lock_guard lock(mutex_);
+    spare_ = std::move(texture);
+  }
+  PreintegrationTexture take_spare() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(spare_, PreintegrationTexture{});
+  }
+
   class Loan {
    public:
     explicit Loan(std::shared_ptr<CacheLender> lender) : lender_(std::move(lender)), cache_(lender_->take()) {}
@@ -79,6 +91,7 @@ class DocumentScene::CacheLender {
 
   std::mutex mutex_;
   std::unique_ptr<PreintegrationCache> cache_ = std::make_unique<PreintegrationCache>();
+  PreintegrationTexture spare_;
 };
 
 FrameMode frame_mode(RenderMode mode) {
@@ -136,6 +149,7 @@ bool DocumentScene::preintegration_is(const PreintegrationInputs& inputs) const 
 }
 
 void DocumentScene::install(PreintegrationBuild build) {
+  if (preintegration_) preintegration_cache_->recycle(std::move(*preintegration_));
   preintegration_ = std::move(build.texture);
   preint_made_from_ = build.inputs;
   counts_.last_preintegration = build.update;
@@ -157,7 +171,7 @@ void DocumentScene::request_background_build(const PreintegrationInputs& inputs)
                    lender = preintegration_cache_](std::stop_token stop) -> std::optional<PreintegrationBuild> {
     CacheLender::Loan cache(lender);
     auto texture = preintegration_texture(*cache, tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
-                                          inputs.indirect, stop);
+                                          inputs.indirect, lender->take_spare(), stop);
     if (!texture) return std::nullopt;
     return PreintegrationBuild{inputs, std::move(*texture), (*cache).last_update()};
   });
@@ -173,7 +187,11 @@ void DocumentScene::install_finished_background_build() {
     return;
   }
   // A TF edited after the request (without asking for a table since) makes the result stale.
-  if (build && build->inputs.tf_version == versions_.tf) install(std::move(*build));
+  if (!build) return;
+  if (build->inputs.tf_version == versions_.tf)
+    install(std::move(*build));
+  else
+    preintegration_cache_->recycle(std::move(build->texture));
 }
 
 double DocumentScene::l0_mm() const {
@@ -271,7 +289,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
         CacheLender::Loan cache(preintegration_cache_);
         install({inputs,
                  *preintegration_texture(*cache, tf_1d_ ? &*tf_1d_ : nullptr, tf_2d_ ? &*tf_2d_ : nullptr, inputs.length_mm,
-                                         inputs.indirect),
+                                         inputs.indirect, preintegration_cache_->take_spare()),
                  (*cache).last_update()});
       }
     }

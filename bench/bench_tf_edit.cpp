@@ -17,6 +17,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "classify/preintegration_update.h"
 #include "render/gl_context.h"
@@ -96,6 +97,9 @@ void BM_Edit2D(benchmark::State& state, Table table) {
   WidgetStyle& style = doc.widgets.at(static_cast<std::size_t>(state.range(0))).style;
   const double a = style.opacity, b = 0.8 * a;
   PreintegrationCache cache;
+  // As the workbench (app/document_scene.cpp): the texture it showed before the last one is
+  // filled again (its memory recycled), the last one kept while the new one is made.
+  PreintegrationTexture shown, spare;
   const auto upload = [&](std::size_t& texels, std::size_t& tables) {
     const TfTable2D tf = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, kL0);
     texels += g.renderer.set_transfer_function(tf).texels;
@@ -110,7 +114,9 @@ void BM_Edit2D(benchmark::State& state, Table table) {
       t = &rebuilt;
       tables += tf.gradient_bins;
     }
-    texels += g.renderer.set_preintegration(PreintegrationTexture::from_table(*t)).texels;
+    PreintegrationTexture texture = PreintegrationTexture::from_table(*t, false, std::move(spare));
+    texels += g.renderer.set_preintegration(texture).texels;
+    spare = std::exchange(shown, std::move(texture));
   };
   std::size_t texels = 0, tables = 0;
   upload(texels, tables);

@@ -16,9 +16,9 @@ void check_2d(const TfTable2D& tf) {
                     std::to_string(tf.gradient_bins) + " bins; pre-integration needs at least 2 x 2 and a full table");
 }
 
-std::vector<float> interleave(const PreintegrationTable3D& t, bool indirect) {
+void interleave(const PreintegrationTable3D& t, bool indirect, std::vector<float>& out) {
   const std::size_t per_slice = 4 * t.size * t.size;
-  std::vector<float> out(per_slice * t.slices.size());
+  out.resize(per_slice * t.slices.size());  // every element is overwritten below
   for (std::size_t j = 0; j < t.slices.size(); ++j) {
     const auto at = out.begin() + static_cast<std::ptrdiff_t>(per_slice * j);
     if (indirect) {
@@ -28,13 +28,22 @@ std::vector<float> interleave(const PreintegrationTable3D& t, bool indirect) {
       std::copy(t.slices[j].rgba.begin(), t.slices[j].rgba.end(), at);  // no copy of the slice first
     }
   }
-  return out;
 }
 
 }  // namespace
 
-std::vector<float> PreintegrationTable3D::rgba() const { return interleave(*this, false); }
-std::vector<float> PreintegrationTable3D::indirect_rgba() const { return interleave(*this, true); }
+void PreintegrationTable3D::rgba(std::vector<float>& out) const { interleave(*this, false, out); }
+void PreintegrationTable3D::indirect_rgba(std::vector<float>& out) const { interleave(*this, true, out); }
+std::vector<float> PreintegrationTable3D::rgba() const {
+  std::vector<float> out;
+  rgba(out);
+  return out;
+}
+std::vector<float> PreintegrationTable3D::indirect_rgba() const {
+  std::vector<float> out;
+  indirect_rgba(out);
+  return out;
+}
 
 TfTable1D gradient_slice(const TfTable2D& tf, double g) {
   check_2d(tf);

@@ -27,6 +27,10 @@ struct PreintegrationTable3D {
   std::size_t gradient_bins() const { return slices.size(); }
   std::vector<float> rgba() const;           // associated RGB + alpha, layout above
   std::vector<float> indirect_rgba() const;  // indirect RGB + alpha, layout above
+  // The same into `out`, reusing its memory: for a 256^2 x 128 table 128 MiB, which copied into
+  // pages already mapped costs a fraction of a fresh allocation's page faults.
+  void rgba(std::vector<float>& out) const;
+  void indirect_rgba(std::vector<float>& out) const;
 };
 
 // The 1D TF at gradient magnitude g in [0, 1]: the value columns of `tf`, linear in g between

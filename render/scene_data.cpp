@@ -78,9 +78,21 @@ PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTabl
 }
 
 PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect) {
-  const double length = table.slices.empty() ? 0.0 : table.slices.front().length;
-  return {table.size, table.gradient_bins(), length, table.rgba(),
-          with_indirect ? table.indirect_rgba() : std::vector<float>{}};
+  return from_table(table, with_indirect, PreintegrationTexture{});
+}
+
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect,
+                                                        PreintegrationTexture&& recycled) {
+  PreintegrationTexture t = std::move(recycled);
+  t.size = table.size;
+  t.gradient_bins = table.gradient_bins();
+  t.segment_length_mm = table.slices.empty() ? 0.0 : table.slices.front().length;
+  table.rgba(t.rgba);
+  if (with_indirect)
+    table.indirect_rgba(t.indirect_rgba);
+  else
+    t.indirect_rgba = {};
+  return t;
 }
 
 }  // namespace tfwb

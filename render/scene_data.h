@@ -68,6 +68,10 @@ struct PreintegrationTexture {
 
   static PreintegrationTexture from_table(const PreintegrationTable& table, bool with_indirect = false);
   static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect = false);
+  // The same in `recycled`'s memory (a texture no longer needed): a 2D TF's table is 128 MiB per
+  // channel set, and filling pages already mapped saves most of the copy's cost.
+  static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect,
+                                          PreintegrationTexture&& recycled);
 };
 
 // What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of

@@ -9,6 +9,7 @@
 #include <future>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "app/document_scene.h"
@@ -306,6 +307,36 @@ TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItR
   EXPECT_LT(update.tables_updated, 12u) << "of 16 gradient nodes; the box spans g 0.6..0.8";
   expect_same_table(*built.preintegration, synchronous_table(analysis, doc, preint));
   EXPECT_EQ(scene.build_counts().background_builds, 2u);
+}
+
+// Each installed table's texture memory is recycled for the build after the next: tables built
+// into it, 2D with and without the indirect channels and then 1D, equal a fresh scene's.
+TEST(DocumentScene, TablesBuiltIntoRecycledTextureMemoryEqualFreshOnes) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  FrameSettings translucent = small_frame(FrameMode::Preint);
+  translucent.light.model = LightingModel::Translucent;
+  TfDocument doc = triangle_document();
+  TfDocument doc_1d;
+  doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  DocumentScene scene(analysis);
+  scene.set_background_tables(true);
+  const auto build = [&](const TfDocument& d, const FrameSettings& settings, const std::string& what) {
+    SCOPED_TRACE(what);
+    scene.set_document(d);
+    scene.prepare(settings);
+    scene.wait_for_tables();
+    const SceneData& built = scene.prepare(settings);
+    ASSERT_NE(built.preintegration, nullptr);
+    expect_same_table(*built.preintegration, synchronous_table(analysis, d, settings));
+  };
+  for (int edit = 0; edit < 4; ++edit) {
+    Widget w = doc.widgets.back();
+    w.style.opacity = 0.2 + 0.15 * edit;
+    apply(doc, SetWidget{w});
+    build(doc, edit % 2 ? translucent : small_frame(FrameMode::Preint), "2D edit " + std::to_string(edit));
+  }
+  build(doc_1d, small_frame(FrameMode::Preint), "1D");
+  build(doc, small_frame(FrameMode::Preint), "2D again");
 }
 
 TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {

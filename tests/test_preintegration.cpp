@@ -366,6 +366,19 @@ TEST(Preintegration2D, SlicesEqualThe1DTableOfTheSameTfSlice) {
   EXPECT_NEAR(between.entries[7].alpha, 0.5f * (tf.at(7, 0).alpha + tf.at(7, 1).alpha), 1e-6);
 }
 
+// The GL layout filled into memory a texture no longer needs (app/document_scene.cpp recycles
+// the last one): the same floats whatever the buffer held or how large it was.
+TEST(Preintegration2D, TheLayoutFilledIntoRecycledMemoryIsTheSame) {
+  const PreintegrationTable3D table = build_preintegration_table_2d(two_d_tf(16, 5), 1.5, 5);
+  for (const std::size_t held : {std::size_t{0}, table.rgba().size(), 3 * table.rgba().size()}) {
+    std::vector<float> rgba(held, std::nanf("")), indirect(held / 2, -1.f);
+    table.rgba(rgba);
+    table.indirect_rgba(indirect);
+    EXPECT_EQ(rgba, table.rgba()) << held;
+    EXPECT_EQ(indirect, table.indirect_rgba()) << held;
+  }
+}
+
 TEST(Preintegration2D, AStopTokenEndsTheBuildAndANeverStoppedOneGivesTheSameTable) {
   const TfTable2D tf = two_d_tf(16, 5);
   std::stop_source stopped;

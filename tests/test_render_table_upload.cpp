@@ -3,6 +3,7 @@
 // kind, and the image equals that of a renderer given the new table from scratch.
 #include <gtest/gtest.h>
 
+#include "classify/preintegration_2d.h"
 #include "classify/preintegration_update.h"
 #include "gl_test_fixture.h"
 #include "render/slice_renderer.h"
@@ -164,6 +165,25 @@ TEST_F(TableUploadTest, PreintegrationTableOfA2DTfUploadsTheChangedGradientNodes
   const PreintegrationTexture longer = PreintegrationTexture::from_table(cache.table(tf, 2.0 * slab_mm(), tf.gradient_bins));
   EXPECT_FALSE(renderer.set_preintegration(longer).reallocated);
   EXPECT_TRUE(renderer.set_preintegration(PreintegrationTexture::from_table(cache.table(tf, slab_mm(), 8))).reallocated);
+}
+
+// A texture filled into another texture's memory (the workbench recycles the one it showed
+// before) is the texture made fresh: sizes, length and every float, the indirect channels only
+// when asked for.
+TEST(PreintegrationTextureTest, FilledIntoARecycledTextureItIsTheFreshOne) {
+  const PreintegrationTable3D table = build_preintegration_table_2d(test::boundary_tf_2d(16, 5), 1.5, 5);
+  const PreintegrationTable3D other = build_preintegration_table_2d(test::boundary_tf_2d(12, 4), 0.7, 4);
+  const PreintegrationTexture first = PreintegrationTexture::from_table(other, true);
+  const PreintegrationTexture plain = PreintegrationTexture::from_table(table, false);
+  const PreintegrationTexture recycled = PreintegrationTexture::from_table(table, false, PreintegrationTexture(first));
+  EXPECT_EQ(recycled.size, plain.size);
+  EXPECT_EQ(recycled.gradient_bins, plain.gradient_bins);
+  EXPECT_EQ(recycled.segment_length_mm, plain.segment_length_mm);
+  EXPECT_EQ(recycled.rgba, plain.rgba);
+  EXPECT_TRUE(recycled.indirect_rgba.empty()) << "not asked for: the recycled texture's are dropped";
+  const PreintegrationTexture with = PreintegrationTexture::from_table(table, true, PreintegrationTexture(plain));
+  EXPECT_EQ(with.rgba, plain.rgba);
+  EXPECT_EQ(with.indirect_rgba, table.indirect_rgba());
 }
 
 }  // namespace
