@@ -120,6 +120,12 @@ void BM_Edit2D(benchmark::State& state, Table table) {
   };
   std::size_t texels = 0, tables = 0;
   upload(texels, tables);
+  // One edit there and back, untimed: as in a workbench session, a texture is shown and one
+  // waits to be refilled (the first two have none to recycle).
+  for (const double opacity : {b, a}) {
+    style.opacity = opacity;
+    upload(texels, tables);
+  }
   g.renderer.finish();
   texels = tables = 0;
   bool flip = false;
