@@ -170,9 +170,13 @@ void DocumentScene::request_background_build(const PreintegrationInputs& inputs)
   worker_->submit([tf_1d = std::move(tf_1d), tf_2d = std::move(tf_2d), inputs,
                    lender = preintegration_cache_](std::stop_token stop) -> std::optional<PreintegrationBuild> {
     CacheLender::Loan cache(lender);
+    PreintegrationTexture spare = lender->take_spare();
     auto texture = preintegration_texture(*cache, tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
-                                          inputs.indirect, lender->take_spare(), stop);
-    if (!texture) return std::nullopt;
+                                          inputs.indirect, std::move(spare), stop);
+    if (!texture) {  // stopped before the texture was made: `spare` was not used
+      lender->recycle(std::move(spare));
+      return std::nullopt;
+    }
     return PreintegrationBuild{inputs, std::move(*texture), (*cache).last_update()};
   });
 }

@@ -504,10 +504,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
   // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
   const bool passes_fit = !lit && settings.interior_slabs && !front_to_back && frame.projection == Projection::Orthographic;
-  const std::size_t corrected_entries =
-      passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d
-          ? m.corrected_tf_for(spacing / std::abs(glm::dot(frame.forward, axis)))
-          : 0;
+  const bool table_fits = passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d;
+  // The table's entries (0: none), built only for a frame that asks (it is kept).
+  const auto corrected_table = [&] { return m.corrected_tf_for(spacing / std::abs(glm::dot(frame.forward, axis))); };
 
   // Empty-space skipping: unlit post / preint / preclass frames whose slices all stand in front
   // of the eye (an eye inside the box has a frustum-wide last slice). Above 90 % of the bricks
@@ -520,7 +519,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     if (const Impl::Occupancy* occupancy = m.occupancy_for(settings.mode)) {
       info.visible_brick_fraction = occupancy->visible_fraction;
       if (settings.skipping == EmptySpaceSkipping::On || occupancy->visible_fraction <= 0.9 ||
-          (corrected_entries > 0 && !settings.shading)) {
+          (table_fits && !settings.shading && corrected_table() > 0)) {
         skipped = box_slice_polygons(extent, frame, stack, occupancy->boxes, pixel_size_mm(frame));
         info.skipped_empty_space = true;
       }
@@ -529,7 +528,8 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // Only with skipping: whole slices, which need no depth test otherwise, were measured to lose
   // 1-4 % with the passes (docs/speed.md).
   const bool slab_passes = passes_fit && skipped.has_value();
-  if (slab_passes) info.corrected_tf_entries = corrected_entries;
+  const std::size_t corrected_entries = slab_passes && table_fits ? corrected_table() : 0;
+  info.corrected_tf_entries = corrected_entries;
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
