@@ -43,26 +43,21 @@ inline double opacity_from_depth(double depth) { return depth > 0.0 ? -std::expm
 
 // The single-value slab (s_f == s_b): alpha = 1 - exp(-tau D), C = c alpha, via optical_model.h.
 PreintegratedSample single_value(const TfSample& sample, double l0, double length);
-// Stores one entry as floats, clamping away rounding (C to [0, alpha], opacities to [0, 1]).
-inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                  double alpha, const double* indirect) {
-  const std::size_t k = table.index(i_front, i_back);
-  alpha = std::clamp(alpha, 0.0, 1.0);
-  float* rgba = &table.rgba[4 * k];
-  float* ind = &table.indirect[3 * k];
-  for (int c = 0; c < 3; ++c) {
-    rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
-    ind[c] = static_cast<float>(std::clamp(indirect[c], 0.0, 1.0));
-  }
-  rgba[3] = static_cast<float>(alpha);
-}
-// The same, leaving the entry's indirect opacities as they are.
+// Stores one entry's colour and opacity as floats, clamping away rounding (C to [0, alpha],
+// alpha to [0, 1]), leaving its indirect opacities as they are.
 inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
                          double alpha) {
   alpha = std::clamp(alpha, 0.0, 1.0);
   float* rgba = &table.rgba[4 * table.index(i_front, i_back)];
   for (int c = 0; c < 3; ++c) rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
   rgba[3] = static_cast<float>(alpha);
+}
+// The same with the indirect opacities (clamped to [0, 1]).
+inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
+                  double alpha, const double* indirect) {
+  store_direct(table, i_front, i_back, color, alpha);
+  float* ind = &table.indirect[3 * table.index(i_front, i_back)];
+  for (int c = 0; c < 3; ++c) ind[c] = static_cast<float>(std::clamp(indirect[c], 0.0, 1.0));
 }
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const PreintegratedSample& v) {
   store(table, i_front, i_back, v.color.data(), v.alpha, v.indirect.data());
