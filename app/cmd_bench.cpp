@@ -54,7 +54,7 @@ std::filesystem::path default_data_dir() {
 
 // The pre-integration table for the slabs of `settings` (1D TF: 2D table; 2D TF: one per g node).
 PreintegrationTexture preintegration_for(const BenchScene& scene, const FrameSettings& settings) {
-  const double length = slice_spacing_mm(settings, scene.field.extent_mm(), scene.field.spacing_mm);
+  const double length = sample_spacing_mm(settings, scene.field.extent_mm(), scene.field.spacing_mm);
   return scene.tf_2d ? PreintegrationTexture::from_table(
                            build_preintegration_table_2d(*scene.tf_2d, length, scene.tf_2d->gradient_bins))
                      : PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));

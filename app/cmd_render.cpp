@@ -40,6 +40,7 @@ struct RenderArgs {
   bool surface_scalar = true;
   double slices_per_voxel = 1.0;
   int slices = 0;
+  int samples_per_slab = 1;
   std::string size = "512x512";
   double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
   std::string view;
@@ -177,6 +178,10 @@ void run_render(const RenderArgs& args) {
     throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
   settings.slices_per_voxel = a.slices_per_voxel;
   settings.slice_count = a.slices;
+  if (a.samples_per_slab < 1 || a.samples_per_slab > kMaxSamplesPerSlab)
+    throw Error("", "--samples-per-slab",
+                "--samples-per-slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got " + std::to_string(a.samples_per_slab));
+  settings.samples_per_slab = a.samples_per_slab;
   if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
   settings.iso_value = a.iso;
   if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
@@ -267,6 +272,7 @@ void run_render(const RenderArgs& args) {
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   else
     std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart"
+              << (info.samples_per_slab > 1 ? ", " + std::to_string(info.samples_per_slab) + " samples per slab" : std::string())
               << (info.skipped_empty_space ? ", empty space skipped" : "") << " (visible bricks "
               << std::lround(100.0 * info.visible_brick_fraction) << " %)"
               << (info.termination_checks > 0 ? ", front to back with early ray termination" : "")
@@ -297,6 +303,10 @@ void add_render_command(CLI::App& app) {
                                "Slice spacing = smallest voxel spacing / r")->capture_default_str();
   auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
   rate->excludes(count);
+  cmd->add_option("--samples-per-slab", args->samples_per_slab,
+                  "Unlit post, preint and preclass: sample each slice's slab M times (the rays sampled as by M times the "
+                  "slices, for the rasterization and blending of these slices)")
+      ->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
   auto* el = cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();

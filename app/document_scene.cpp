@@ -281,7 +281,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
 
   if (needs.preintegration_table) {
     // Translucency reads the indirect channels.
-    const PreintegrationInputs inputs{versions_.tf, slice_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
+    const PreintegrationInputs inputs{versions_.tf, sample_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
                                       needs.preintegration_indirect};
     if (!preintegration_is(inputs)) {
       if (worker_) {

@@ -94,7 +94,7 @@ void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, b
   std::optional<PreintegrationTexture> table;
   if (mode == FrameMode::Preint) {
     table = PreintegrationTexture::from_table(
-        build_preintegration_table(b.tf, slice_spacing_mm(settings, b.field.extent_mm(), b.field.spacing_mm)));
+        build_preintegration_table(b.tf, sample_spacing_mm(settings, b.field.extent_mm(), b.field.spacing_mm)));
     scene.preintegration = &*table;
   }
   load_scene(renderer, scene, settings);

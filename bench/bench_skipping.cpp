@@ -153,7 +153,7 @@ void BM_Frame(benchmark::State& state) {
   settings.early_termination.enabled = state.range(4) != 0;
   settings.interior_slabs = state.range(5) != 0;
   settings.corrected_tf_table = state.range(5) != 2;
-  const double spacing = slice_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
+  const double spacing = sample_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
   std::optional<PreintegrationTexture> table;
   if (mode == FrameMode::Preint)
     table = s.tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*s.tf_2d, spacing, 32))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "render/slice_geometry.h"
 
@@ -23,6 +24,10 @@ std::optional<FrameMode> parse_mode(const std::string& name) {
   for (FrameMode m : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass, FrameMode::Mip, FrameMode::Iso})
     if (name == mode_name(m)) return m;
   return std::nullopt;
+}
+
+bool classifies(FrameMode mode) {
+  return mode == FrameMode::Post || mode == FrameMode::Preint || mode == FrameMode::Preclass;
 }
 
 const char* lighting_model_name(LightingModel model) {
@@ -57,9 +62,7 @@ std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name) {
 
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   SceneNeeds needs;
-  const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||
-                          settings.mode == FrameMode::Preclass;
-  needs.gradients = settings.mode == FrameMode::Iso || (classifies && (settings.shading || tf_is_2d));
+  needs.gradients = settings.mode == FrameMode::Iso || (classifies(settings.mode) && (settings.shading || tf_is_2d));
   needs.preintegration_table = settings.mode == FrameMode::Preint;
   needs.preintegration_indirect = needs.preintegration_table && settings.light.model == LightingModel::Translucent;
   return needs;
@@ -75,6 +78,17 @@ double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_
   if (!(settings.slices_per_voxel > 0.0) || !std::isfinite(settings.slices_per_voxel))
     throw std::invalid_argument("slices per voxel must be positive");
   return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}) / settings.slices_per_voxel;
+}
+
+int effective_samples_per_slab(const FrameSettings& settings) {
+  if (settings.samples_per_slab < 1 || settings.samples_per_slab > kMaxSamplesPerSlab)
+    throw std::invalid_argument("samples per slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + ", not " +
+                                std::to_string(settings.samples_per_slab));
+  return classifies(settings.mode) && !settings.light.enabled() ? settings.samples_per_slab : 1;
+}
+
+double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  return slice_spacing_mm(settings, extent_mm, spacing_mm) / effective_samples_per_slab(settings);
 }
 
 }  // namespace tfwb

@@ -22,6 +22,8 @@ enum class FrameMode {
   Iso,       // shaded opaque iso-surface s = iso_value, found in slabs between slices
 };
 const char* mode_name(FrameMode mode);
+// Post, preint and preclass: the modes that classify s through a TF.
+bool classifies(FrameMode mode);
 std::optional<FrameMode> parse_mode(const std::string& name);
 
 // Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
@@ -85,6 +87,8 @@ struct EarlyRayTermination {
   int check_every_slices = 16;
 };
 
+inline constexpr int kMaxSamplesPerSlab = 8;  // FrameSettings::samples_per_slab
+
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
   bool shading = false;
@@ -117,6 +121,13 @@ struct FrameSettings {
   // (classify/corrected_tf_table.h), instead of a log and an exp per fragment. A TF that would
   // need more than 4096 entries (an opacity ramp into 1 at thin slabs) is corrected per fragment.
   bool corrected_tf_table = true;
+  // Unlit post, preint and preclass frames: each slice's slab taken in this many equal sub-slabs
+  // (1 to 8), each classified as a slab of its own and composited front to back in the fragment,
+  // so that the rays are sampled as slices_per_voxel * samples_per_slab slices would sample them
+  // while only slices_per_voxel's slices are rasterized and blended (on llvmpipe about half of an
+  // unshaded post frame; docs/speed.md). The sub-slabs fall where the finer slices' slabs would.
+  // Lit, MIP and iso frames take one sample per slab whatever it says.
+  int samples_per_slab = 1;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.
@@ -130,5 +141,13 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
 // The slice spacing in mm for a box of `extent_mm`, voxels of `spacing_mm` and the camera of
 // `settings`. Throws std::invalid_argument for a slice rate or count that is not positive.
 double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
+
+// The sub-slabs per slab a frame of `settings` draws: FrameSettings::samples_per_slab where it
+// applies, else 1. Throws std::invalid_argument when samples_per_slab is outside 1..8.
+int effective_samples_per_slab(const FrameSettings& settings);
+
+// The length along the view of one sub-slab: slice_spacing_mm / effective_samples_per_slab, the
+// slab length a pre-integration table for these settings is built for.
+double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
 
 }  // namespace tfwb

@@ -461,8 +461,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   Impl& m = *impl_;
   const GlApi& gl = *m.gl;
   if (!m.has_volume) throw std::invalid_argument("no volume loaded");
-  const bool classifies = settings.mode == FrameMode::Post || settings.mode == FrameMode::Preint ||
-                          settings.mode == FrameMode::Preclass;
+  const bool classifies = tfwb::classifies(settings.mode);
   if (classifies && !m.has_tf) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " needs a transfer function");
   const SceneNeeds needs = scene_needs(settings, m.has_tf && m.tf.two_d);
   if (needs.gradients && !m.gradient) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
@@ -476,14 +475,18 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
   const CameraFrame frame = make_camera_frame(settings.camera, extent, m.spacing_mm, settings.width, settings.height);
   const double view_spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
+  const int samples_per_slab = effective_samples_per_slab(settings);
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
       throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
                                              : "preint with a 1D TF needs a 2D pre-integration table");
-    if (std::abs(m.preint_length_mm - view_spacing) > 1e-6 * view_spacing)
+    const double sample_spacing = view_spacing / samples_per_slab;
+    if (std::abs(m.preint_length_mm - sample_spacing) > 1e-6 * sample_spacing)
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
-                                  " mm but the slices are " + std::to_string(view_spacing) + " mm apart");
+                                  " mm but the samples are " + std::to_string(sample_spacing) + " mm apart (slices " +
+                                  std::to_string(view_spacing) + " mm apart, " + std::to_string(samples_per_slab) +
+                                  " per slab)");
     if (translucent && !m.preint_indirect)
       throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
   }
@@ -506,13 +509,16 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool passes_fit = !lit && settings.interior_slabs && !front_to_back && frame.projection == Projection::Orthographic;
   const bool table_fits = passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d;
   // The table's entries (0: none), built only for a frame that asks (it is kept).
-  const auto corrected_table = [&] { return m.corrected_tf_for(spacing / std::abs(glm::dot(frame.forward, axis))); };
+  const auto corrected_table = [&] {
+    return m.corrected_tf_for(spacing / samples_per_slab / std::abs(glm::dot(frame.forward, axis)));
+  };
 
   // Empty-space skipping: unlit post / preint / preclass frames whose slices all stand in front
   // of the eye (an eye inside the box has a frustum-wide last slice). Above 90 % of the bricks
   // visible, only unshaded frames with the corrected table: their passes pay even then (6-8 %
   // on Marschner-Lobb, all visible), where shaded ones and whole slices lost (docs/speed.md).
   FrameInfo info{static_cast<int>(stack.depths.size()), spacing};
+  info.samples_per_slab = samples_per_slab;
   std::optional<SlicePolygons> skipped;
   const bool eye_cuts_box = stack.last_is_frustum_section;
   if (!lit && classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
@@ -551,6 +557,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_slices < 1))
     throw std::invalid_argument("early ray termination needs an opacity in (0, 1] and checks every >= 1 slices");
   if (skipped || front_to_back || slab_passes) defines.push_back("SLICE_DEPTH_ORDER");
+  if (samples_per_slab > 1) defines.push_back("SLAB_SAMPLES " + std::to_string(samples_per_slab));
   if (lit) {
     if (translucent) defines.push_back("TRANSLUCENT");
     if (half_angle->point_light) defines.push_back("POINT_LIGHT");

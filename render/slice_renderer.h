@@ -21,6 +21,7 @@ class RenderTarget;
 struct FrameInfo {
   int slice_count = 0;
   double slice_spacing_mm = 0.0;
+  int samples_per_slab = 1;  // sub-slabs per slab (FrameSettings::samples_per_slab where it applies)
   // Empty-space skipping: whether this frame drew only the visible bricks, and the fraction of
   // bricks the TF leaves visible for its mode (1 where that was not computed).
   bool skipped_empty_space = false;

@@ -79,6 +79,34 @@ TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
   EXPECT_FALSE(entries_at(two_d, 2.0));
 }
 
+// --samples-per-slab M (the preset's preint shaded): a quarter of the slices with four samples
+// each gives the image of the slices alone (to float rounding), and says so.
+TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
+  const test::TempDir dir;
+  const auto fine = test::run_command(phantom_render("--slices-per-voxel 2 -o " + (dir / "a.png").string() + " --float " +
+                                                     (dir / "a.pfm").string()));
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  EXPECT_EQ(fine.output.find("samples per slab"), std::string::npos) << fine.output;
+  const auto grouped = test::run_command(phantom_render("--slices-per-voxel 0.5 --samples-per-slab 4 -o " +
+                                                        (dir / "b.png").string() + " --float " + (dir / "b.pfm").string()));
+  ASSERT_EQ(grouped.exit_code, 0) << grouped.output;
+  EXPECT_NE(grouped.output.find("4 samples per slab"), std::string::npos) << grouped.output;
+  const auto slices_fine = test::number_after(fine.output, "shaded,"), slices_grouped = test::number_after(grouped.output, "shaded,");
+  ASSERT_TRUE(slices_fine && slices_grouped) << fine.output << grouped.output;
+  EXPECT_NEAR(*slices_grouped, *slices_fine / 4, 1.0);
+  const RgbaImage a = read_pfm(dir / "a.pfm"), b = read_pfm(dir / "b.pfm");
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  double peak = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    peak = std::max(peak, double(a.pixels[i]));
+    difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
+  }
+  EXPECT_GT(peak, 0.1);
+  EXPECT_LT(difference, 1e-4);
+  test::expect_refused(phantom_render("--samples-per-slab 9 -o " + (dir / "c.png").string()), "--samples-per-slab must be 1 to 8",
+                       dir / "c.png");
+}
+
 TEST(RenderSpeedCli, ABadSkippingValueIsRefused) {
   const test::TempDir dir;
   test::expect_refused(phantom_render("--skipping sometimes -o " + (dir / "a.png").string()), "--skipping", dir / "a.png");

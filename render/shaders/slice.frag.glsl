@@ -419,6 +419,107 @@ void main() {
 }
 
 #else
+// The eye's slabs, each in SLAB_SAMPLES equal sub-slabs (FrameSettings::samples_per_slab):
+// classified as a slab of its own, composited front to back within the fragment. m sub-slabs
+// of one slice sample the ray as m slices would, for one slice's rasterization and blending.
+// The sub-slabs are written out by the preprocessor, not looped over: llvmpipe runs a loop's
+// texture fetches through a far slower path.
+#ifndef SLAB_SAMPLES
+#define SLAB_SAMPLES 1
+#endif
+
+// The end of sub-slab i - 1 (the start of sub-slab i) of the slab [front, back].
+vec3 sub_slab_end(vec3 front, vec3 back, int i) { return mix(front, back, float(i) / float(SLAB_SAMPLES)); }
+
+// What a pre-integrated sub-slab reads at one of its ends: (s, g for a 2D TF, 0, 0).
+vec4 scalar_gradient_at(vec3 p_mm) {
+  vec3 t = texcoord(p_mm);
+#ifdef TF_2D
+  return vec4(scalar_at(t), texture(gradient_volume, t).a, 0.0, 0.0);
+#else
+  return vec4(scalar_at(t), 0.0, 0.0, 0.0);
+#endif
+}
+
+#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+// Composites the sub-slab [a, b] of length d behind `acc` (premultiplied, front to back:
+// acc += (1 - acc.a) slab). Preint: `front_sg` holds what a reads (scalar_gradient_at) and
+// becomes b's, the next sub-slab's front.
+void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, vec3 dir) {
+  vec3 mid_mm = 0.5 * (a + b);
+  vec3 p = texcoord(mid_mm);
+#ifdef NEEDS_GRADIENT
+  vec4 grad = texture(gradient_volume, p);
+#else
+  vec4 grad = vec4(0.0);
+#endif
+#ifdef EYE_LIT
+  vec3 shade_light = light_direction_at(mid_mm);
+#else
+  vec3 shade_light = light_dir;
+#endif
+
+#if defined(MODE_POST)
+  float s = scalar_at(p);
+#ifdef CORRECTED_TF
+  // Within 1e-5 of correcting the interpolated opacity (classify/corrected_tf_table.h).
+  vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
+  float alpha = tf.a;
+#else
+  vec4 tf = tf_lookup(s, grad.a);
+  float alpha = corrected_alpha(tf.a, d);
+#endif
+  vec3 c = tf.rgb;
+#ifdef SHADING
+  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+  c *= light_at(mid_mm, dir);
+#endif
+  vec4 slab_rgba = vec4(c * alpha, alpha);
+
+#elif defined(MODE_PRECLASS)
+  vec4 v = texture(classified_volume, p);
+  float alpha = corrected_alpha(v.a, d);
+  vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
+#ifdef SHADING
+  float S = surface_scalar(grad.a);
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+  vec4 slab_rgba = vec4(c * alpha, alpha);
+
+#elif defined(MODE_PREINT)
+  // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
+  vec4 back_sg = scalar_gradient_at(b);
+  float sf = front_sg.x, sb = back_sg.x;
+#ifdef TF_2D
+  // g is taken as constant over the slab, the mean of its ends (classify/preintegration_2d.h).
+  float g_slab = 0.5 * (front_sg.y + back_sg.y);
+  vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
+                                                 node_coordinate(g_slab, preint_gradient_bins)));
+#else
+  vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+#endif
+  front_sg = back_sg;
+  // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
+  // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
+#ifndef SLAB_INTERIOR
+  slab_rgba = preint_rescaled(slab_rgba, d);
+#endif
+#ifdef SHADING
+  float s = scalar_at(p);
+  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+  slab_rgba.rgb *= light_at(mid_mm, dir);  // the light reaching the slab's midpoint
+#endif
+#endif
+  acc += (1.0 - acc.a) * slab_rgba;
+}
+#endif
+
 void main() {
   vec3 dir = ray_direction();
 #ifdef SLAB_INTERIOR
@@ -445,81 +546,42 @@ void main() {
   vec3 half_box = 0.5 * box_extent_mm;
   if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
 #endif
-  vec3 p = texcoord(0.5 * (front + back));                    // its midpoint
-#ifdef NEEDS_GRADIENT
-  vec4 grad = texture(gradient_volume, p);
+#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+  // The slab in SLAB_SAMPLES equal parts, composited front to back (sub_slab above).
+  float d = D / float(SLAB_SAMPLES);
+#ifdef MODE_PREINT
+  vec4 front_sg = scalar_gradient_at(front);
 #else
-  vec4 grad = vec4(0.0);
+  vec4 front_sg = vec4(0.0);
 #endif
-#ifdef EYE_LIT
-  vec3 p_mm = 0.5 * (front + back);
-  vec3 shade_light = light_direction_at(p_mm);
-#else
-  vec3 shade_light = light_dir;
+  vec4 acc = vec4(0.0);
+  add_sub_slab(acc, front_sg, front, SLAB_SAMPLES == 1 ? back : sub_slab_end(front, back, 1), d, dir);
+#if SLAB_SAMPLES > 1
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 1), SLAB_SAMPLES == 2 ? back : sub_slab_end(front, back, 2), d, dir);
 #endif
-
-#if defined(MODE_POST)
-  float s = scalar_at(p);
-#ifdef CORRECTED_TF
-  // Within 1e-5 of correcting the interpolated opacity (classify/corrected_tf_table.h).
-  vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
-  float alpha = tf.a;
-#else
-  vec4 tf = tf_lookup(s, grad.a);
-  float alpha = corrected_alpha(tf.a, D);
+#if SLAB_SAMPLES > 2
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 2), SLAB_SAMPLES == 3 ? back : sub_slab_end(front, back, 3), d, dir);
 #endif
-  vec3 c = tf.rgb;
-#ifdef SHADING
-  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#if SLAB_SAMPLES > 3
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 3), SLAB_SAMPLES == 4 ? back : sub_slab_end(front, back, 4), d, dir);
 #endif
-#ifdef EYE_LIT
-  c *= light_at(p_mm, dir);
+#if SLAB_SAMPLES > 4
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 4), SLAB_SAMPLES == 5 ? back : sub_slab_end(front, back, 5), d, dir);
 #endif
-  out_color = vec4(c * alpha, alpha);
-
-#elif defined(MODE_PRECLASS)
-  vec4 v = texture(classified_volume, p);
-  float alpha = corrected_alpha(v.a, D);
-  vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
-#ifdef SHADING
-  float S = surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#if SLAB_SAMPLES > 5
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 5), SLAB_SAMPLES == 6 ? back : sub_slab_end(front, back, 6), d, dir);
 #endif
-  out_color = vec4(c * alpha, alpha);
-
-#elif defined(MODE_PREINT)
-  // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
-  float sf = scalar_at(texcoord(front));
-  float sb = scalar_at(texcoord(back));
-#ifdef TF_2D
-  // g is taken as constant over the slab, the mean of its ends (classify/preintegration_2d.h).
-  float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
-  vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
-                                                 node_coordinate(g_slab, preint_gradient_bins)));
-#else
-  vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+#if SLAB_SAMPLES > 6
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 6), SLAB_SAMPLES == 7 ? back : sub_slab_end(front, back, 7), d, dir);
 #endif
-  // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
-  // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
-#ifndef SLAB_INTERIOR
-  slab_rgba = preint_rescaled(slab_rgba, D);
+#if SLAB_SAMPLES > 7
+  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 7), back, d, dir);
 #endif
-#ifdef SHADING
-  float s = scalar_at(p);
-#endif
-#ifdef SHADING
-  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
-  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
-#endif
-#ifdef EYE_LIT
-  slab_rgba.rgb *= light_at(p_mm, dir);  // the light reaching the slab's midpoint
-#endif
-  out_color = slab_rgba;
+  out_color = acc;
 
 #elif defined(MODE_MIP)
   // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
-  float s = scalar_at(p);
+  float s = scalar_at(texcoord(0.5 * (front + back)));
   out_color = vec4(s);
 
 #elif defined(MODE_ISO)
@@ -529,7 +591,7 @@ void main() {
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
   vec3 hit = mix(front, back, df / (df - db));
   vec4 g = texture(gradient_volume, texcoord(hit));
-  out_color = vec4(iso_color * blinn_phong(g.rgb, dir, shade_light), 1.0);
+  out_color = vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
 #endif
 }
 #endif
