@@ -1,6 +1,7 @@
 // tfwb render: one image of a volume with the slice renderer (or the CPU reference), written as
 // PNG (and PFM); --error-vs-reference measures it against the reference.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -40,7 +41,7 @@ struct RenderArgs {
   bool surface_scalar = true;
   double slices_per_voxel = 1.0;
   int slices = 0;
-  int samples_per_slab = 1;
+  std::string samples_per_slab = "auto";
   std::string size = "512x512";
   double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
   std::string view;
@@ -67,6 +68,17 @@ struct RenderArgs {
   std::string reference_from;  // an export whose reference replaces the integration
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
+
+// auto, or a count of 1 to kMaxSamplesPerSlab.
+int parse_samples_per_slab(const std::string& text) {
+  if (text == "auto") return kAutomaticSamplesPerSlab;
+  int m = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), m);
+  if (ec != std::errc() || end != text.data() + text.size() || m < 1 || m > kMaxSamplesPerSlab)
+    throw Error("", "--samples-per-slab",
+                "--samples-per-slab expects auto or 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got '" + text + "'");
+  return m;
+}
 
 Rgbf parse_background(const std::string& text) {
   Rgbf c{};
@@ -178,10 +190,7 @@ void run_render(const RenderArgs& args) {
     throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
   settings.slices_per_voxel = a.slices_per_voxel;
   settings.slice_count = a.slices;
-  if (a.samples_per_slab < 1 || a.samples_per_slab > kMaxSamplesPerSlab)
-    throw Error("", "--samples-per-slab",
-                "--samples-per-slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got " + std::to_string(a.samples_per_slab));
-  settings.samples_per_slab = a.samples_per_slab;
+  settings.samples_per_slab = parse_samples_per_slab(a.samples_per_slab);
   if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
   settings.iso_value = a.iso;
   if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
@@ -268,11 +277,13 @@ void run_render(const RenderArgs& args) {
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
             << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string());
-  if (a.reference)
+  if (a.reference) {
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
-  else
-    std::cout << ", " << info.slice_count << " slices " << info.slice_spacing_mm << " mm apart"
-              << (info.samples_per_slab > 1 ? ", " + std::to_string(info.samples_per_slab) + " samples per slab" : std::string())
+  } else {
+    std::ostringstream samples;
+    if (info.samples_per_slab > 1)
+      samples << " (samples " << info.slice_spacing_mm / info.samples_per_slab << " mm apart)";
+    std::cout << ", " << slices_phrase(info) << " " << info.slice_spacing_mm << " mm apart" << samples.str()
               << (info.skipped_empty_space ? ", empty space skipped" : "") << " (visible bricks "
               << std::lround(100.0 * info.visible_brick_fraction) << " %)"
               << (info.termination_checks > 0 ? ", front to back with early ray termination" : "")
@@ -281,6 +292,7 @@ void run_render(const RenderArgs& args) {
                       : std::string())
               << "\n"
               << "GL: " << gl_name << "\n";
+  }
   if (a.error_vs_reference) {
     const ImageError e = compare_images(image, *reference);
     std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
@@ -300,12 +312,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar,
                 "With --shade: scale the shading weight by S = 1 - (1 - g)^2 (default), or shade by the weight alone");
   auto* rate = cmd->add_option("--slices-per-voxel", args->slices_per_voxel,
-                               "Slice spacing = smallest voxel spacing / r")->capture_default_str();
-  auto* count = cmd->add_option("--slices", args->slices, "Number of slices over the box's depth instead");
+                               "Samples along the view: spacing = smallest voxel spacing / r (one per slice, or --samples-per-slab)")->capture_default_str();
+  auto* count = cmd->add_option("--slices", args->slices, "Number of samples over the box's depth instead");
   rate->excludes(count);
   cmd->add_option("--samples-per-slab", args->samples_per_slab,
-                  "Unlit post, preint and preclass: sample each slice's slab M times (the rays sampled as by M times the "
-                  "slices, for the rasterization and blending of these slices)")
+                  "auto | 1 to 8. Unlit post, preint and preclass: the samples of --slices-per-voxel drawn M to a slice "
+                  "(the same image from 1/M of the slices); auto: the most that leave 16 slices")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();

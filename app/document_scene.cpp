@@ -111,6 +111,7 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
   settings.shading = render.shading;
   settings.surface_scalar = render.surface_scalar;
   settings.slices_per_voxel = render.slices_per_voxel;
+  settings.samples_per_slab = kAutomaticSamplesPerSlab;  // the document's rate is of samples
   settings.iso_value = render.iso_value;
   apply_render_lighting(render, settings);  // the light: direction, colour, model, blur, phase
   // Half-angle lighting exists for the classifying slab modes; the others are drawn unlit.

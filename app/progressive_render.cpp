@@ -26,7 +26,7 @@ std::string describe(const FrameSettings& s) {
 
 void print_frame(const char* label, const FrameSettings& s, const TimedFrame& frame, const ImageError& error,
                  const std::string& measured_at) {
-  std::cout << label << frame.frame_ms << " ms, " << frame.info.slice_count << " slices, " << s.width << "x" << s.height
+  std::cout << label << frame.frame_ms << " ms, " << slices_phrase(frame.info) << ", " << s.width << "x" << s.height
             << " " << describe(s) << measured_at << "; RMSE " << error.rmse << ", max abs " << error.max_abs << ", PSNR "
             << error.psnr_db << " dB\n";
 }

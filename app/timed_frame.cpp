@@ -25,4 +25,10 @@ TimedFrame draw_timed(DocumentScene& scene, SliceRenderer& renderer, const Frame
   return t;
 }
 
+std::string slices_phrase(const FrameInfo& info) {
+  std::string text = std::to_string(info.slice_count) + " slices";
+  if (info.samples_per_slab > 1) text += " of " + std::to_string(info.samples_per_slab) + " samples";
+  return text;
+}
+
 }  // namespace tfwb::app

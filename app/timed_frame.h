@@ -2,6 +2,8 @@
 // A frame drawn from a DocumentScene and timed as tfwb's reports time frames: the first draw
 // compiles the shader variant and is not timed, then the median of `frames` draws, each followed
 // by glFinish (0 frames: not timed).
+#include <string>
+
 #include "app/document_scene.h"
 #include "render/image.h"
 #include "render/slice_renderer.h"
@@ -15,5 +17,8 @@ struct TimedFrame {
 };
 
 TimedFrame draw_timed(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings, int frames);
+
+// How a report names a frame's slices: "93 slices", or "93 slices of 8 samples".
+std::string slices_phrase(const FrameInfo& info);
 
 }  // namespace tfwb::app

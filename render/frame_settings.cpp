@@ -68,27 +68,38 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   return needs;
 }
 
-double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
-  if (settings.slice_count > 0) {
-    const CameraFrame frame = make_camera_frame(settings.camera, extent_mm, spacing_mm, settings.width, settings.height);
-    const glm::dvec2 range = box_depth_range(extent_mm, -frame.forward);
-    return (range.y - range.x) / settings.slice_count;
-  }
+namespace {
+
+// The depth range of the box along the viewing axis.
+double view_depth_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  const CameraFrame frame = make_camera_frame(settings.camera, extent_mm, spacing_mm, settings.width, settings.height);
+  const glm::dvec2 range = box_depth_range(extent_mm, -frame.forward);
+  return range.y - range.x;
+}
+
+}  // namespace
+
+double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  if (settings.slice_count > 0) return view_depth_mm(settings, extent_mm, spacing_mm) / settings.slice_count;
   if (settings.slice_count < 0) throw std::invalid_argument("the slice count must be positive");
   if (!(settings.slices_per_voxel > 0.0) || !std::isfinite(settings.slices_per_voxel))
     throw std::invalid_argument("slices per voxel must be positive");
   return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}) / settings.slices_per_voxel;
 }
 
-int effective_samples_per_slab(const FrameSettings& settings) {
-  if (settings.samples_per_slab < 1 || settings.samples_per_slab > kMaxSamplesPerSlab)
-    throw std::invalid_argument("samples per slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + ", not " +
+int effective_samples_per_slab(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  if (settings.samples_per_slab < 0 || settings.samples_per_slab > kMaxSamplesPerSlab)
+    throw std::invalid_argument("samples per slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + " (or " +
+                                std::to_string(kAutomaticSamplesPerSlab) + ", automatic), not " +
                                 std::to_string(settings.samples_per_slab));
-  return classifies(settings.mode) && !settings.light.enabled() ? settings.samples_per_slab : 1;
+  if (!classifies(settings.mode) || settings.light.enabled()) return 1;
+  if (settings.samples_per_slab != kAutomaticSamplesPerSlab) return settings.samples_per_slab;
+  const double samples = view_depth_mm(settings, extent_mm, spacing_mm) / sample_spacing_mm(settings, extent_mm, spacing_mm);
+  return static_cast<int>(std::clamp(std::floor(samples / kMinAutomaticSlices), 1.0, double(kMaxSamplesPerSlab)));
 }
 
-double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
-  return slice_spacing_mm(settings, extent_mm, spacing_mm) / effective_samples_per_slab(settings);
+double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
+  return sample_spacing_mm(settings, extent_mm, spacing_mm) * effective_samples_per_slab(settings, extent_mm, spacing_mm);
 }
 
 }  // namespace tfwb

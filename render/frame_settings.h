@@ -87,7 +87,10 @@ struct EarlyRayTermination {
   int check_every_slices = 16;
 };
 
-inline constexpr int kMaxSamplesPerSlab = 8;  // FrameSettings::samples_per_slab
+// FrameSettings::samples_per_slab: at most 8; 0 chooses, keeping at least 16 slices.
+inline constexpr int kMaxSamplesPerSlab = 8;
+inline constexpr int kAutomaticSamplesPerSlab = 0;
+inline constexpr int kMinAutomaticSlices = 16;
 
 struct FrameSettings {
   FrameMode mode = FrameMode::Post;
@@ -99,8 +102,9 @@ struct FrameSettings {
   CameraSpec camera;
   int width = 256;
   int height = 256;
-  // Slice spacing = smallest voxel spacing / slices_per_voxel, unless slice_count > 0, which
-  // spreads that many slices over the box's depth range along the viewing axis.
+  // The sampling along the view: samples spaced smallest voxel spacing / slices_per_voxel, or,
+  // when slice_count > 0, that many over the box's depth range along the viewing axis. Each
+  // slice's slab holds samples_per_slab of them (the slices are that many samples apart).
   double slices_per_voxel = 1.0;
   int slice_count = 0;
   double iso_value = 0.5;                 // Iso: the surface s = iso_value (s in [0, 1])
@@ -123,10 +127,12 @@ struct FrameSettings {
   bool corrected_tf_table = true;
   // Unlit post, preint and preclass frames: each slice's slab taken in this many equal sub-slabs
   // (1 to 8), each classified as a slab of its own and composited front to back in the fragment,
-  // so that the rays are sampled as slices_per_voxel * samples_per_slab slices would sample them
-  // while only slices_per_voxel's slices are rasterized and blended (on llvmpipe about half of an
-  // unshaded post frame; docs/speed.md). The sub-slabs fall where the finer slices' slabs would.
-  // Lit, MIP and iso frames take one sample per slab whatever it says.
+  // so that the rays are sampled as before from a stack of 1/samples_per_slab the slices: the
+  // sub-slabs fall where the slabs of one sample each would (the image differs by float rounding),
+  // and rasterizing and blending, on llvmpipe about half of an unshaded post frame, are paid per
+  // slice (docs/speed.md). kAutomaticSamplesPerSlab: the most (up to 8) that leave at least
+  // kMinAutomaticSlices slices over the box's depth. Lit, MIP and iso frames take one sample per
+  // slab whatever it says.
   int samples_per_slab = 1;
 };
 
@@ -138,16 +144,17 @@ struct SceneNeeds {
 };
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
 
-// The slice spacing in mm for a box of `extent_mm`, voxels of `spacing_mm` and the camera of
-// `settings`. Throws std::invalid_argument for a slice rate or count that is not positive.
-double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
+// The spacing in mm of the samples along the view for a box of `extent_mm`, voxels of
+// `spacing_mm` and the camera of `settings`: the slab length a pre-integration table for these
+// settings is built for. Throws std::invalid_argument for a rate or count that is not positive.
+double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
 
 // The sub-slabs per slab a frame of `settings` draws: FrameSettings::samples_per_slab where it
-// applies, else 1. Throws std::invalid_argument when samples_per_slab is outside 1..8.
-int effective_samples_per_slab(const FrameSettings& settings);
+// applies (chosen for kAutomaticSamplesPerSlab), else 1. Throws std::invalid_argument when
+// samples_per_slab is outside 0..8.
+int effective_samples_per_slab(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
 
-// The length along the view of one sub-slab: slice_spacing_mm / effective_samples_per_slab, the
-// slab length a pre-integration table for these settings is built for.
-double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
+// The slice spacing in mm: sample_spacing_mm * effective_samples_per_slab.
+double slice_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm);
 
 }  // namespace tfwb

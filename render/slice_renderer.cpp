@@ -475,7 +475,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
   const CameraFrame frame = make_camera_frame(settings.camera, extent, m.spacing_mm, settings.width, settings.height);
   const double view_spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
-  const int samples_per_slab = effective_samples_per_slab(settings);
+  const int samples_per_slab = effective_samples_per_slab(settings, extent, m.spacing_mm);
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)

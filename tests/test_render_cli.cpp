@@ -102,16 +102,17 @@ TEST(RenderCli, PresetBringsItsTfWindowAndSettingsAndOptionsWin) {
   const std::string preset = std::string(TFWB_SOURCE_DIR) + "/presets/engine_block.json";
   const std::string common = test::tfwb_exe() + " render " + engine + " --preset " + preset + " --size 48x48 -o " +
                              (dir / "a.png").string();
-  // The preset asks for shaded preint at 2 slices per voxel (0.5 mm for 1 mm voxels).
+  // The preset asks for shaded preint at 2 samples per voxel (0.5 mm for 1 mm voxels), drawn
+  // several to a slice.
   const auto own = test::run_command(common + " 2>&1");
   ASSERT_EQ(own.exit_code, 0) << own.output;
   EXPECT_NE(own.output.find("preint shaded"), std::string::npos) << own.output;
-  EXPECT_NE(own.output.find("0.5 mm apart"), std::string::npos) << own.output;
+  EXPECT_NE(own.output.find("(samples 0.5 mm apart)"), std::string::npos) << own.output;
   EXPECT_GT(read_png(dir / "a.png").at(24, 24)[0], 0.05f);
   const auto overridden = test::run_command(common + " --mode post --no-shade --slices-per-voxel 1 2>&1");
   ASSERT_EQ(overridden.exit_code, 0) << overridden.output;
   EXPECT_NE(overridden.output.find("post,"), std::string::npos) << overridden.output;
-  EXPECT_NE(overridden.output.find("1 mm apart"), std::string::npos) << overridden.output;
+  EXPECT_NE(overridden.output.find("(samples 1 mm apart)"), std::string::npos) << overridden.output;
   // A missing preset is named.
   const auto missing = test::run_command(test::tfwb_exe() + " render " + engine + " --preset " + (dir / "no.json").string() +
                                          " -o " + (dir / "b.png").string() + " 2>&1");
@@ -288,8 +289,11 @@ TEST(RenderCli, ProgressiveRendersAndMeasuresTheInteractiveAndTheFullFrame) {
   ASSERT_TRUE(full_ms && fast_ms && full_slices && fast_slices && full_rmse && fast_rmse && full_psnr && fast_psnr) << r.output;
   EXPECT_GT(*full_ms, 0.0);
   EXPECT_GT(*fast_ms, 0.0);
-  // A quarter of 2 slices per voxel: a quarter of the slices (give or take the box's rounding).
-  EXPECT_NEAR(*fast_slices, *full_slices / 4.0, 2.0) << r.output;
+  // A quarter of 2 samples per voxel: a quarter of the samples (give or take the box's rounding
+  // by a slice of each frame).
+  const double full_m = test::number_after(full_line, "slices of ").value_or(1.0);
+  const double fast_m = test::number_after(fast_line, "slices of ").value_or(1.0);
+  EXPECT_NEAR(*fast_slices * fast_m, *full_slices * full_m / 4.0, 2.0 * std::max(full_m / 4.0, fast_m)) << r.output;
   EXPECT_NEAR(*fast_psnr, 20.0 * std::log10(1.0 / *fast_rmse), 0.01);
   EXPECT_NEAR(*full_psnr, 20.0 * std::log10(1.0 / *full_rmse), 0.01);
 

@@ -1,9 +1,9 @@
-// Slabs taken in several samples (FrameSettings::samples_per_slab): a frame at r slices per voxel
-// with m samples per slab samples the rays where r * m slices would, so its image is that of
-// r * m slices (to float rounding where the two stacks' extreme cells differ) and as close to the
-// reference, in every classifying mode, with skipping's passes, whole slices, front to back and
-// under perspective; lit, MIP and iso frames take one sample per slab; bad counts and a
-// pre-integration table of the wrong length are refused.
+// Slabs taken in several samples (FrameSettings::samples_per_slab): a frame of r samples per
+// voxel drawn m to a slab from r / m slices per voxel samples the rays where r slices would, so
+// its image is theirs (to float rounding where the two stacks' extreme cells differ) and as close
+// to the reference, in every classifying mode, with skipping's passes, whole slices, front to back
+// and under perspective; the automatic count keeps 16 slices; lit, MIP and iso frames take one
+// sample per slab; bad counts and a pre-integration table of the wrong length are refused.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -84,7 +84,7 @@ TEST_F(SlabSamplesRender, SamplesAsThatManyTimesTheSlicesWould) {
     for (const int m : {2, 4, 8}) {
       FrameInfo info;
       const RgbaImage sampled = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25 * m, 1));
-      const RgbaImage grouped = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25, m), &info);
+      const RgbaImage grouped = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25 * m, m), &info);
       EXPECT_EQ(info.samples_per_slab, m) << c.name;
       const double fine_error = compare_images(sampled, reference).rmse;
       const double grouped_error = compare_images(grouped, reference).rmse;
@@ -93,7 +93,7 @@ TEST_F(SlabSamplesRender, SamplesAsThatManyTimesTheSlicesWould) {
       // images differ by 2e-6 to 3e-5 (float rounding) where the errors are 1e-5 to 3e-2.
       EXPECT_LT(compare_images(grouped, sampled).max_abs, 5e-5) << c.name << ", " << m << " samples";
       EXPECT_NEAR(grouped_error, fine_error, 0.05 * fine_error) << c.name << ", " << m << " samples";
-      // ... and far better than the slices alone.
+      // ... and far better than the slices of one sample each.
       EXPECT_LT(grouped_error, 0.7 * coarse_error) << c.name << ", " << m << " samples";
     }
   }
@@ -105,7 +105,7 @@ TEST_F(SlabSamplesRender, PassesWholeSlicesFrontToBackAndPerspectiveAgree) {
   const TfTable1D sparse = test::sparse_peak_tf(0.75, 0.05, 0.9f, 256);
   SliceRenderer renderer(context());
   for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint}) {
-    FrameSettings s = view(mode, false, 0.5, 4);
+    FrameSettings s = view(mode, false, 2.0, 4);
     s.skipping = EmptySpaceSkipping::On;
     FrameInfo info;
     const RgbaImage passes = draw(renderer, b, &sparse, nullptr, s, &info);
@@ -122,13 +122,12 @@ TEST_F(SlabSamplesRender, PassesWholeSlicesFrontToBackAndPerspectiveAgree) {
     EXPECT_GT(info.termination_checks, 0);
     EXPECT_LE(compare_images(front_to_back, whole).max_abs, 0.01 + 1e-4) << mode_name(mode);
 
-    FrameSettings p = view(mode, false, 0.5, 4);
+    FrameSettings p = view(mode, false, 2.0, 4);
     p.camera.projection = Projection::Perspective;
     const RgbaImage reference = render_reference({.volume = &b.field, .tf_1d = &sparse}, p);
     const RgbaImage grouped = draw(renderer, b, &sparse, nullptr, p, &info);
     EXPECT_EQ(info.samples_per_slab, 4);
     p.samples_per_slab = 1;
-    p.slices_per_voxel = 2.0;
     const RgbaImage sampled = draw(renderer, b, &sparse, nullptr, p);
     EXPECT_NEAR(compare_images(grouped, reference).rmse, compare_images(sampled, reference).rmse,
                 0.05 * compare_images(sampled, reference).rmse)
@@ -146,7 +145,7 @@ TEST_F(SlabSamplesRender, LitMipAndIsoFramesTakeOneSamplePerSlab) {
   for (FrameSettings s : {lit, mip, iso}) {
     const RgbaImage one = draw(renderer, b, &kPeaks, nullptr, s);
     s.samples_per_slab = 4;
-    EXPECT_EQ(effective_samples_per_slab(s), 1);
+    EXPECT_EQ(effective_samples_per_slab(s, b.field.extent_mm(), b.field.spacing_mm), 1);
     EXPECT_EQ(sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm),
               slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm));
     FrameInfo info;
@@ -156,13 +155,36 @@ TEST_F(SlabSamplesRender, LitMipAndIsoFramesTakeOneSamplePerSlab) {
   }
 }
 
+// kAutomaticSamplesPerSlab: the most samples per slab, up to 8, that leave 16 slices.
+TEST_F(SlabSamplesRender, TheAutomaticCountKeepsSixteenSlices) {
+  const Blob b;
+  SliceRenderer renderer(context());
+  const glm::dvec3 extent = b.field.extent_mm(), spacing = b.field.spacing_mm;
+  for (const double rate : {0.25, 0.5, 1.0, 2.0, 4.0}) {
+    FrameSettings s = view(FrameMode::Post, false, rate, kAutomaticSamplesPerSlab);
+    FrameSettings one = view(FrameMode::Post, false, rate, 1);
+    const RgbaImage single = draw(renderer, b, &kPeaks, nullptr, one);
+    const int samples = renderer.draw(one).slice_count;  // one per slice
+    FrameInfo info;
+    const RgbaImage automatic = draw(renderer, b, &kPeaks, nullptr, s, &info);
+    const int m = effective_samples_per_slab(s, extent, spacing);
+    EXPECT_EQ(info.samples_per_slab, m) << rate;
+    EXPECT_EQ(m, std::clamp(samples / kMinAutomaticSlices, 1, kMaxSamplesPerSlab)) << rate << ": " << samples << " samples";
+    EXPECT_GE(info.slice_count, std::min(samples, kMinAutomaticSlices)) << rate;
+    EXPECT_LT(compare_images(automatic, single).max_abs, 5e-5) << rate;
+    if (rate >= 1.0) {
+      EXPECT_GT(m, 1) << rate;
+    }
+  }
+}
+
 TEST_F(SlabSamplesRender, RefusesCountsOutsideOneToEightAndATableForTheSlices) {
   const Blob b;
   SliceRenderer renderer(context());
-  FrameSettings s = view(FrameMode::Post, false, 0.5, 0);
-  EXPECT_THROW(effective_samples_per_slab(s), std::invalid_argument);
+  FrameSettings s = view(FrameMode::Post, false, 0.5, kMaxSamplesPerSlab + 1);
+  EXPECT_THROW(effective_samples_per_slab(s, b.field.extent_mm(), b.field.spacing_mm), std::invalid_argument);
   load_scene(renderer, {.volume = &b.field, .tf_1d = &kPeaks}, view(FrameMode::Post, false, 0.5, 1));
-  for (const int m : {0, -1, kMaxSamplesPerSlab + 1}) {
+  for (const int m : {-1, kMaxSamplesPerSlab + 1}) {
     s.samples_per_slab = m;
     try {
       renderer.draw(s);
@@ -172,9 +194,10 @@ TEST_F(SlabSamplesRender, RefusesCountsOutsideOneToEightAndATableForTheSlices) {
     }
   }
   // Pre-integrated sub-slabs need a table for their own length, not the slices'.
-  s = view(FrameMode::Preint, false, 0.5, 4);
+  s = view(FrameMode::Preint, false, 2.0, 4);
   const double slices = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
-  EXPECT_DOUBLE_EQ(sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), slices / 4);
+  EXPECT_DOUBLE_EQ(slices, 2.0);  // 4 samples of 0.5 mm
+  EXPECT_DOUBLE_EQ(sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 0.5);
   renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(kPeaks, slices)));
   try {
     renderer.draw(s);

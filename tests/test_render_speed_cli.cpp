@@ -79,18 +79,19 @@ TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
   EXPECT_FALSE(entries_at(two_d, 2.0));
 }
 
-// --samples-per-slab M (the preset's preint shaded): a quarter of the slices with four samples
-// each gives the image of the slices alone (to float rounding), and says so.
+// --samples-per-slab M (the preset's preint shaded): the samples of --slices-per-voxel four to a
+// slice give the image of one slice per sample (to float rounding) from a quarter of the slices,
+// and say so; auto chooses a count (the phantom's 64^3 at 2 per voxel: 8).
 TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
   const test::TempDir dir;
-  const auto fine = test::run_command(phantom_render("--slices-per-voxel 2 -o " + (dir / "a.png").string() + " --float " +
+  const auto fine = test::run_command(phantom_render("--slices-per-voxel 2 --samples-per-slab 1 -o " + (dir / "a.png").string() + " --float " +
                                                      (dir / "a.pfm").string()));
   ASSERT_EQ(fine.exit_code, 0) << fine.output;
-  EXPECT_EQ(fine.output.find("samples per slab"), std::string::npos) << fine.output;
-  const auto grouped = test::run_command(phantom_render("--slices-per-voxel 0.5 --samples-per-slab 4 -o " +
+  EXPECT_EQ(fine.output.find("samples"), std::string::npos) << fine.output;
+  const auto grouped = test::run_command(phantom_render("--slices-per-voxel 2 --samples-per-slab 4 -o " +
                                                         (dir / "b.png").string() + " --float " + (dir / "b.pfm").string()));
   ASSERT_EQ(grouped.exit_code, 0) << grouped.output;
-  EXPECT_NE(grouped.output.find("4 samples per slab"), std::string::npos) << grouped.output;
+  EXPECT_NE(grouped.output.find("slices of 4 samples"), std::string::npos) << grouped.output;
   const auto slices_fine = test::number_after(fine.output, "shaded,"), slices_grouped = test::number_after(grouped.output, "shaded,");
   ASSERT_TRUE(slices_fine && slices_grouped) << fine.output << grouped.output;
   EXPECT_NEAR(*slices_grouped, *slices_fine / 4, 1.0);
@@ -103,8 +104,12 @@ TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
   }
   EXPECT_GT(peak, 0.1);
   EXPECT_LT(difference, 1e-4);
-  test::expect_refused(phantom_render("--samples-per-slab 9 -o " + (dir / "c.png").string()), "--samples-per-slab must be 1 to 8",
-                       dir / "c.png");
+  const auto automatic = test::run_command(phantom_render("--slices-per-voxel 2 -o " + (dir / "c.png").string()));
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.output;
+  EXPECT_NE(automatic.output.find("slices of 8 samples"), std::string::npos) << automatic.output;
+  for (const char* bad : {"9", "0", "four", "2x"})
+    test::expect_refused(phantom_render(std::string("--samples-per-slab ") + bad + " -o " + (dir / "d.png").string()),
+                         "--samples-per-slab expects auto or 1 to 8", dir / "d.png");
 }
 
 TEST(RenderSpeedCli, ABadSkippingValueIsRefused) {

@@ -27,6 +27,7 @@ bool same_frame(const FrameSettings& a, const FrameSettings& b) {
   const BlinnPhong &la = a.lighting, &lb = b.lighting;
   return a.mode == b.mode && a.shading == b.shading && a.surface_scalar == b.surface_scalar && a.width == b.width &&
          a.height == b.height && a.slices_per_voxel == b.slices_per_voxel && a.slice_count == b.slice_count &&
+         a.samples_per_slab == b.samples_per_slab &&
          a.iso_value == b.iso_value && a.iso_color == b.iso_color && ca.azimuth_deg == cb.azimuth_deg &&
          ca.elevation_deg == cb.elevation_deg && ca.zoom == cb.zoom && ca.projection == cb.projection &&
          ca.fov_deg == cb.fov_deg && ca.pan_mm == cb.pan_mm && la.ambient == lb.ambient && la.diffuse == lb.diffuse &&
@@ -182,14 +183,15 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
     }
   }
 
-  // Frame time, slice rate and quality in the corner.
+  // Frame time, slices and samples (rate and spacing) and quality in the corner.
   char line[256], tables[64] = "";
   const FrameSettings& s = view.last_settings;
   if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, " (+ %.0f ms for tables)", view.prepare_ms);
-  std::snprintf(line, sizeof line, "%s%s%s  frame %.0f ms%s  %d slices (%.2f / voxel, %.3f mm)  %dx%d%s",
+  std::snprintf(line, sizeof line, "%s%s%s  frame %.0f ms%s  %d slices x %d samples (%.2f / voxel, %.3f mm)  %dx%d%s",
                 mode_name(view.drawn_mode), !s.shading ? "" : s.surface_scalar ? " shaded" : " shaded (no surface scalar)",
                 view.table_pending ? "  pre-integrating..." : "", view.frame_ms, tables, view.info.slice_count,
-                s.slices_per_voxel, view.info.slice_spacing_mm, s.width, s.height, view.full_quality ? "" : "  (interactive)");
+                view.info.samples_per_slab, s.slices_per_voxel, view.info.slice_spacing_mm / view.info.samples_per_slab,
+                s.width, s.height, view.full_quality ? "" : "  (interactive)");
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
   if (wb.doc().render.lighting != Lighting::none && view.drawn_mode != FrameMode::Post && view.drawn_mode != FrameMode::Preint)

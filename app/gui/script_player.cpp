@@ -78,6 +78,7 @@ std::string state_json(Workbench& wb) {
                  {"surface_scalar", v.last_settings.surface_scalar},
                  {"slices", v.info.slice_count},
                  {"slice_spacing_mm", v.info.slice_spacing_mm},
+                 {"samples_per_slab", v.info.samples_per_slab},
                  {"slices_per_voxel", v.last_settings.slices_per_voxel},
                  {"full_quality", v.full_quality},
                  {"frame_ms", v.frame_ms},

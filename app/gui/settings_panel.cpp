@@ -63,7 +63,7 @@ void draw_render_settings(Workbench& wb) {
   }
   float rate = static_cast<float>(r.slices_per_voxel);
   {
-    const bool changed = ImGui::SliderFloat("slices per voxel", &rate, 0.25f, 8.f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    const bool changed = ImGui::SliderFloat("samples per voxel", &rate, 0.25f, 8.f, "%.2f", ImGuiSliderFlags_Logarithmic);
     record_item(wb, "slices_per_voxel", ImGui::CalcItemWidth());
     r.slices_per_voxel = std::clamp(static_cast<double>(rate), 0.01, 64.0);
     settings_item(wb, changed, r);
