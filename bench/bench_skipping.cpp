@@ -141,7 +141,8 @@ BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0}})->Args({0, 1, 1})
 // early ray termination off and on; range(5) 0 turns the three passes of whole-cell slabs off
 // (FrameSettings::interior_slabs), 2 keeps them but corrects every interior post fragment's
 // opacity instead of reading it from the corrected table (FrameSettings::corrected_tf_table);
-// both registered for the A/B only. "CPU" is the whole process's CPU
+// both registered for the A/B only; range(6) 0 draws several samples per slab
+// (kAutomaticSamplesPerSlab, at 1 sample per voxel), 1 one. "CPU" is the whole process's CPU
 // time (llvmpipe's threads included): steadier than wall time on a loaded machine.
 void BM_Frame(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
@@ -153,6 +154,7 @@ void BM_Frame(benchmark::State& state) {
   settings.early_termination.enabled = state.range(4) != 0;
   settings.interior_slabs = state.range(5) != 0;
   settings.corrected_tf_table = state.range(5) != 2;
+  settings.samples_per_slab = state.range(6) == 0 ? kAutomaticSamplesPerSlab : 1;
   const double spacing = sample_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
   std::optional<PreintegrationTexture> table;
   if (mode == FrameMode::Preint)
@@ -171,19 +173,23 @@ void BM_Frame(benchmark::State& state) {
                  (shading ? " shaded" : "") + (info.skipped_empty_space ? " skipping" : " whole") +
                  (info.termination_checks > 0 ? " early-termination" : "") +
                  (info.interior_slab_passes ? "" : " clipping every slab") +
-                 (info.corrected_tf_entries > 0 ? " corrected TF table" : ""));
+                 (info.corrected_tf_entries > 0 ? " corrected TF table" : "") +
+                 (info.samples_per_slab > 1 ? " " + std::to_string(info.samples_per_slab) + " samples per slab" : ""));
   state.counters["slices"] = info.slice_count;
+  state.counters["samples_per_slab"] = info.samples_per_slab;
   state.counters["visible"] = info.visible_brick_fraction;
 }
 void frame_options(benchmark::internal::Benchmark* b) {
   b->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->MeasureProcessCPUTime()->UseRealTime()->Unit(
       benchmark::kMillisecond);
 }
-BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {1}})->Apply(frame_options);
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {1}, {1}})->Apply(frame_options);
 // The three passes off, for the A/B: both scenes, post and preint shaded, whole and skipping.
-BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0}, {0}})->Apply(frame_options);
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0}, {0}, {1}})->Apply(frame_options);
 // Post with the passes but per-fragment opacity correction, for the A/B.
-BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0}, {0, 1}, {1}, {0}, {2}})->Apply(frame_options);
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0}, {0, 1}, {1}, {0}, {2}, {1}})->Apply(frame_options);
+// Several samples per slab against one, skipping on, for the A/B (with the rows of range(6) 1).
+BENCHMARK(BM_Frame)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0}, {1}, {0}})->Apply(frame_options);
 
 }  // namespace
 }  // namespace tfwb

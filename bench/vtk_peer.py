@@ -125,8 +125,13 @@ def tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra
     if "median of %d frames, glFinish" % frames not in out:
         raise SystemExit("tfwb's frame time is not the median of the frames with glFinish:\n" + out)
     gl = re.search(r"^GL: (.*)$", out, re.M)
+    # "N slices of M samples" when tfwb drew several samples to a slice (--samples-per-slab).
+    grouped = re.search(r"(\d+) slices of (\d+) samples", out)
+    slices = re.search(r"(\d+) slices", out)
     return {"mode": mode, "rate": rate, "time_ms": number_after(out, "GPU frame time:"),
             "rmse": number_after(out, "RMSE "), "max_abs": number_after(out, "max abs "),
+            "slices": int(slices.group(1)) if slices else 0,
+            "samples_per_slab": int(grouped.group(2)) if grouped else 1,
             "gl": gl.group(1) if gl else ""}
 
 
@@ -425,7 +430,7 @@ def tfwb_runs(tfwb, scene, data_dir, folder, target_rmse, frames, scratch, extra
     for mode in TFWB_MODES:
         for rate in TFWB_RATES:
             run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra)
-            log("  tfwb %-6s %5.2f slices/voxel: %8.1f ms, RMSE %.2e" % (mode, rate, run["time_ms"], run["rmse"]))
+            log("  tfwb %-6s %5.2f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (mode, rate, run["samples_per_slab"], run["time_ms"], run["rmse"]))
             runs.append(run)
             if run["rmse"] <= target_rmse:
                 break
@@ -524,8 +529,8 @@ def markdown(report):
                  "tfwb: draw + `glFinish`), 512x512, azimuth 30, elevation 20, orthographic; errors are RMSE / max "
                  "abs over premultiplied RGBA against tfwb's CPU reference (step 1/16 voxel). VTK's fixed-point "
                  "mapper runs on %d threads with its space leaping and early ray termination; both VTK mappers at a "
-                 "fixed sample distance (automatic adjustment off). tfwb: post and preint at rising slice rates "
-                 "until its RMSE is at most VTK's lowest, then %d geometric bisections of the rate between the two "
+                 "fixed sample distance (automatic adjustment off). tfwb: post and preint at rising sample rates "
+                 "(tfwb render's default samples per slab unless the command says otherwise) until its RMSE is at most VTK's lowest, then %d geometric bisections of the rate between the two "
                  "runs that bracket each VTK error; the matched run is the fastest with RMSE <= VTK's. The "
                  "whole run took %.0f s." % (report["frames"], VTK_THREADS, REFINE_STEPS, report["total_s"]))
     lines.append("")
@@ -553,10 +558,11 @@ def markdown(report):
         for v in s["vtk"]:
             m = v["match"]
             if m:
-                tfwb_cells = "%s, %g slices/voxel | %s | %.1e / %.3f | %.2f" % (
-                    m["mode"], m["rate"], fmt_ms(m["time_ms"]), m["rmse"], m["max_abs"], m["time_ms"] / v["time_ms"])
+                tfwb_cells = "%s, %g samples/voxel (%d slices of %d) | %s | %.1e / %.3f | %.2f" % (
+                    m["mode"], m["rate"], m.get("slices", 0), m.get("samples_per_slab", 1), fmt_ms(m["time_ms"]),
+                    m["rmse"], m["max_abs"], m["time_ms"] / v["time_ms"])
             else:
-                tfwb_cells = "none up to %g slices/voxel | | |" % TFWB_RATES[-1]
+                tfwb_cells = "none up to %g samples/voxel | | |" % TFWB_RATES[-1]
             lines.append("| %s, %g voxel | %s | %.1e / %.3f | %s |" % (
                 v["mapper"], v["sample_voxels"], fmt_ms(v["time_ms"]), v["rmse"], v["max_abs"], tfwb_cells))
         lines.append("")
@@ -564,8 +570,9 @@ def markdown(report):
             lines.append("Against VTK's faster mapper at each sample distance, tfwb / VTK time: %s." %
                          ", ".join("%g voxel %.2f" % (k, r) for k, r in s["best_ratio"]))
             lines.append("")
-        lines.append("tfwb's runs (mode rate: time, RMSE): " +
-                     "; ".join("%s %g: %s, %.1e" % (r["mode"], r["rate"], fmt_ms(r["time_ms"]), r["rmse"])
+        lines.append("tfwb's runs (mode rate, samples per slab: time, RMSE): " +
+                     "; ".join("%s %g x%d: %s, %.1e" % (r["mode"], r["rate"], r.get("samples_per_slab", 1),
+                                                       fmt_ms(r["time_ms"]), r["rmse"])
                                for r in s["tfwb"]) + ".")
         lines.append("")
     return "\n".join(lines) + "\n"
@@ -667,7 +674,7 @@ def main():
 
             def run_at(mode, rate):
                 run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, args.frames, scratch, extra)
-                log("  tfwb %-6s %6.3f slices/voxel: %8.1f ms, RMSE %.2e" % (mode, rate, run["time_ms"], run["rmse"]))
+                log("  tfwb %-6s %6.3f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (mode, rate, run["samples_per_slab"], run["time_ms"], run["rmse"]))
                 return run
             refine_runs(entry["tfwb"], [v["rmse"] for v in entry["vtk"]], run_at)
             entry["tfwb"].sort(key=lambda r: (TFWB_MODES.index(r["mode"]), r["rate"]))
