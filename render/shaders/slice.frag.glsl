@@ -547,7 +547,7 @@ void main() {
   if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
 #endif
 #if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
-  // The slab in SLAB_SAMPLES equal parts, composited front to back (sub_slab above).
+  // The slab in SLAB_SAMPLES equal parts, composited front to back (add_sub_slab above).
   float d = D / float(SLAB_SAMPLES);
 #ifdef MODE_PREINT
   vec4 front_sg = scalar_gradient_at(front);
@@ -555,27 +555,29 @@ void main() {
   vec4 front_sg = vec4(0.0);
 #endif
   vec4 acc = vec4(0.0);
-  add_sub_slab(acc, front_sg, front, SLAB_SAMPLES == 1 ? back : sub_slab_end(front, back, 1), d, dir);
+  // Sub-slab i (the first starts at front, the last ends at back exactly); up to kMaxSamplesPerSlab.
+#define SUB_SLAB(i) add_sub_slab(acc, front_sg, i == 0 ? front : sub_slab_end(front, back, i), i + 1 == SLAB_SAMPLES ? back : sub_slab_end(front, back, i + 1), d, dir)
+  SUB_SLAB(0);
 #if SLAB_SAMPLES > 1
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 1), SLAB_SAMPLES == 2 ? back : sub_slab_end(front, back, 2), d, dir);
+  SUB_SLAB(1);
 #endif
 #if SLAB_SAMPLES > 2
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 2), SLAB_SAMPLES == 3 ? back : sub_slab_end(front, back, 3), d, dir);
+  SUB_SLAB(2);
 #endif
 #if SLAB_SAMPLES > 3
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 3), SLAB_SAMPLES == 4 ? back : sub_slab_end(front, back, 4), d, dir);
+  SUB_SLAB(3);
 #endif
 #if SLAB_SAMPLES > 4
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 4), SLAB_SAMPLES == 5 ? back : sub_slab_end(front, back, 5), d, dir);
+  SUB_SLAB(4);
 #endif
 #if SLAB_SAMPLES > 5
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 5), SLAB_SAMPLES == 6 ? back : sub_slab_end(front, back, 6), d, dir);
+  SUB_SLAB(5);
 #endif
 #if SLAB_SAMPLES > 6
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 6), SLAB_SAMPLES == 7 ? back : sub_slab_end(front, back, 7), d, dir);
+  SUB_SLAB(6);
 #endif
 #if SLAB_SAMPLES > 7
-  add_sub_slab(acc, front_sg, sub_slab_end(front, back, 7), back, d, dir);
+  SUB_SLAB(7);
 #endif
   out_color = acc;
 
