@@ -1,6 +1,7 @@
-// Frame time against error: the slice renderer in each mode and at several slice rates, on a
-// synthetic volume, with the RMSE of each image against the CPU reference as a counter. Iso uses
-// s = 0.5 (the default iso value).
+// Frame time against error: the slice renderer in each mode and at several sample rates (one
+// sample per slice, or several per slab: FrameSettings::samples_per_slab), on a synthetic volume,
+// with the RMSE of each image against the CPU reference as a counter. Iso uses s = 0.5 (the
+// default iso value).
 //   build/bench/bench_render --benchmark_counters_tabular=true
 // Also measures the reference's own convergence (halving its step) on the same scenes.
 #include <benchmark/benchmark.h>
@@ -87,7 +88,8 @@ BenchScene& bench_scene(SceneName name) {
 void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, bool shading) {
   BenchScene& b = bench_scene(name);
   const double rate = static_cast<double>(state.range(0)) / 4.0;
-  const FrameSettings settings = b.settings(mode, rate, shading);
+  FrameSettings settings = b.settings(mode, rate, shading);
+  settings.samples_per_slab = state.range(1) == 0 ? kAutomaticSamplesPerSlab : 1;
   b.context->make_current();
   SliceRenderer renderer(*b.context);
   SceneData scene = b.scene();
@@ -105,8 +107,9 @@ void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, b
     renderer.finish();
   }
   const ImageError e = compare_images(renderer.read(), b.reference(mode, shading));
-  state.counters["slices_per_voxel"] = rate;
+  state.counters["samples_per_voxel"] = rate;
   state.counters["slices"] = info.slice_count;
+  state.counters["samples_per_slab"] = info.samples_per_slab;
   state.counters["rmse"] = e.rmse;
   state.counters["max_abs"] = e.max_abs;
   state.counters["psnr_db"] = e.psnr_db;
@@ -125,8 +128,9 @@ void BM_ReferenceConvergence(benchmark::State& state, SceneName name, FrameMode 
   state.counters["max_abs"] = e.max_abs;
 }
 
+// Samples per voxel 0.5, 1, 2, 4; one sample per slice (1) or kAutomaticSamplesPerSlab (0).
 void rates(benchmark::internal::Benchmark* b) {
-  for (int quarter : {2, 4, 8, 16}) b->Arg(quarter);  // 0.5, 1, 2, 4 slices per voxel
+  b->ArgsProduct({{2, 4, 8, 16}, {1, 0}});
   b->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
 }
 
