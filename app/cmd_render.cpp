@@ -118,10 +118,10 @@ FrameSettings choose_mode_and_rate(DocumentScene& scene, SliceRenderer& renderer
   std::cout << "max error " << a.max_error << " (estimated RMSE, premultiplied RGBA):";
   for (const ErrorTargetRun& run : choice.runs)
     if (run.frame_ms > 0.0)
-      std::cout << " " << mode_name(run.mode) << " needs " << run.slices_per_voxel << " slices/voxel (estimate "
+      std::cout << " " << mode_name(run.mode) << " needs " << run.slices_per_voxel << " samples/voxel (estimate "
                 << run.estimated_rmse << ", " << run.frame_ms << " ms);";
   std::cout << " chose " << mode_name(choice.chosen.mode) << " at " << choice.chosen.slices_per_voxel
-            << " slices/voxel, estimated RMSE " << choice.chosen.estimated_rmse << "\n";
+            << " samples/voxel, estimated RMSE " << choice.chosen.estimated_rmse << "\n";
   return choice.settings;
 }
 

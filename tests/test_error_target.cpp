@@ -67,7 +67,7 @@ TEST_F(ErrorTargetTest, TheChosenFrameMeetsTheTargetAtTheLowestRateWhoseEstimate
     EXPECT_EQ(choice.settings.slices_per_voxel, choice.chosen.slices_per_voxel);
     EXPECT_EQ(choice.settings.mode, choice.chosen.mode);
     const double error = true_error(choice);
-    std::printf("  target %.0e: %s at %.3g slices/voxel, estimate %.2e, true RMSE %.2e\n", target,
+    std::printf("  target %.0e: %s at %.3g samples/voxel, estimate %.2e, true RMSE %.2e\n", target,
                 mode_name(choice.chosen.mode), choice.chosen.slices_per_voxel, choice.chosen.estimated_rmse, error);
     EXPECT_LE(error, target) << "the estimate let an error above the target through";
     EXPECT_GT(error, 0.05 * target) << "the estimate is far too cautious";

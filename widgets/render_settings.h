@@ -22,7 +22,7 @@ enum class Lighting {
 
 struct RenderSettings {
   RenderMode mode = RenderMode::preint;
-  double slices_per_voxel = 2.0;  // sampling rate along the slicing axis, > 0
+  double slices_per_voxel = 2.0;  // sampling rate along the view (samples per voxel), > 0
   bool shading = true;            // Blinn-Phong with the surface scalar (seed eq. 16.5-16.6)
   bool surface_scalar = true;     // shading weight times S = 1 - (1 - g)^2; off: the weight alone
   std::array<double, 3> light_direction{0.0, 0.0, 1.0};  // towards the light, eye space; unit length
