@@ -172,6 +172,23 @@ TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   EXPECT_EQ(f.slices_per_voxel, 3.0);
   EXPECT_EQ(f.iso_value, 0.25);
   EXPECT_EQ(f.lighting.light_in_view, glm::dvec3(0.0, 1.0, 0.0));
+  EXPECT_EQ(f.samples_per_slab, kAutomaticSamplesPerSlab);  // the document's rate is of samples
+}
+
+// With several samples per slab the table is for one sample's length, not the slices'.
+TEST(DocumentScene, ThePreintegrationTableIsForTheSampleSpacing) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
+  DocumentScene scene(analysis);
+  TfDocument doc;
+  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  scene.set_document(doc);
+  FrameSettings preint = small_frame(FrameMode::Preint);
+  preint.samples_per_slab = 4;
+  const SceneData& data = scene.prepare(preint);
+  ASSERT_NE(data.preintegration, nullptr);
+  const glm::dvec3 extent = scene.field().extent_mm(), spacing = scene.field().spacing_mm;
+  EXPECT_DOUBLE_EQ(data.preintegration->segment_length_mm, sample_spacing_mm(preint, extent, spacing));
+  EXPECT_DOUBLE_EQ(4.0 * data.preintegration->segment_length_mm, slice_spacing_mm(preint, extent, spacing));
 }
 
 // The table a synchronous scene makes for `doc` and `settings`.
