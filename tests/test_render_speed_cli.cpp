@@ -1,5 +1,7 @@
-// tfwb render's speed options: --skipping and --early-termination change how a frame is drawn,
-// say so in the report, and leave the image as their contracts say.
+// tfwb render's speed options: --skipping, --early-termination and --samples-per-slab change
+// how a frame is drawn, say so in the report, and leave the image as their contracts say.
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,6 +20,21 @@ std::string phantom_render(const std::string& args) {
   return test::tfwb_exe() + " render synthetic:phantom:64 --preset " + preset + " --size 64x56 " + args + " 2>&1";
 }
 
+// The largest value of the PFM at `a` and the largest difference between it and the one at `b`.
+struct PfmComparison {
+  double peak = 0.0, max_difference = 0.0;
+};
+PfmComparison compare_pfms(const std::filesystem::path& a_path, const std::filesystem::path& b_path) {
+  const RgbaImage a = read_pfm(a_path), b = read_pfm(b_path);
+  EXPECT_EQ(a.pixels.size(), b.pixels.size());
+  PfmComparison c;
+  for (std::size_t i = 0; i < std::min(a.pixels.size(), b.pixels.size()); ++i) {
+    c.peak = std::max(c.peak, double(a.pixels[i]));
+    c.max_difference = std::max(c.max_difference, double(std::abs(a.pixels[i] - b.pixels[i])));
+  }
+  return c;
+}
+
 TEST(RenderSpeedCli, SkippingIsReportedAndLeavesTheImageAlone) {
   const test::TempDir dir;
   const auto off = test::run_command(phantom_render("--skipping off -o " + (dir / "off.png").string() + " --float " +
@@ -32,15 +49,9 @@ TEST(RenderSpeedCli, SkippingIsReportedAndLeavesTheImageAlone) {
   ASSERT_TRUE(visible) << on.output;
   EXPECT_GT(*visible, 0.0);
   EXPECT_LT(*visible, 90.0);
-  const RgbaImage a = read_pfm(dir / "off.pfm"), b = read_pfm(dir / "on.pfm");
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  double peak = 0.0, difference = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    peak = std::max(peak, double(a.pixels[i]));
-    difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
-  }
-  EXPECT_GT(peak, 0.1);
-  EXPECT_LT(difference, 2e-5);
+  const PfmComparison c = compare_pfms(dir / "off.pfm", dir / "on.pfm");
+  EXPECT_GT(c.peak, 0.1);
+  EXPECT_LT(c.max_difference, 2e-5);
 }
 
 TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
@@ -51,10 +62,7 @@ TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
                                                       (dir / "b.pfm").string()));
   ASSERT_EQ(early.exit_code, 0) << early.output;
   EXPECT_NE(early.output.find("early ray termination"), std::string::npos) << early.output;
-  const RgbaImage a = read_pfm(dir / "a.pfm"), b = read_pfm(dir / "b.pfm");
-  double difference = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
-  EXPECT_LE(difference, 0.01 + 1e-5);
+  EXPECT_LE(compare_pfms(dir / "a.pfm", dir / "b.pfm").max_difference, 0.01 + 1e-5);
 }
 
 // Interior post slabs of a 1D TF read their opacity from a corrected table: as many entries as
@@ -84,8 +92,8 @@ TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
 // and say so; auto chooses a count (the phantom's 64^3 at 2 per voxel: 8).
 TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
   const test::TempDir dir;
-  const auto fine = test::run_command(phantom_render("--slices-per-voxel 2 --samples-per-slab 1 -o " + (dir / "a.png").string() + " --float " +
-                                                     (dir / "a.pfm").string()));
+  const auto fine = test::run_command(phantom_render("--slices-per-voxel 2 --samples-per-slab 1 -o " +
+                                                     (dir / "a.png").string() + " --float " + (dir / "a.pfm").string()));
   ASSERT_EQ(fine.exit_code, 0) << fine.output;
   EXPECT_EQ(fine.output.find("samples"), std::string::npos) << fine.output;
   const auto grouped = test::run_command(phantom_render("--slices-per-voxel 2 --samples-per-slab 4 -o " +
@@ -95,15 +103,9 @@ TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
   const auto slices_fine = test::number_after(fine.output, "shaded,"), slices_grouped = test::number_after(grouped.output, "shaded,");
   ASSERT_TRUE(slices_fine && slices_grouped) << fine.output << grouped.output;
   EXPECT_NEAR(*slices_grouped, *slices_fine / 4, 1.0);
-  const RgbaImage a = read_pfm(dir / "a.pfm"), b = read_pfm(dir / "b.pfm");
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  double peak = 0.0, difference = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    peak = std::max(peak, double(a.pixels[i]));
-    difference = std::max(difference, double(std::abs(a.pixels[i] - b.pixels[i])));
-  }
-  EXPECT_GT(peak, 0.1);
-  EXPECT_LT(difference, 1e-4);
+  const PfmComparison c = compare_pfms(dir / "a.pfm", dir / "b.pfm");
+  EXPECT_GT(c.peak, 0.1);
+  EXPECT_LT(c.max_difference, 1e-4);
   const auto automatic = test::run_command(phantom_render("--slices-per-voxel 2 -o " + (dir / "c.png").string()));
   ASSERT_EQ(automatic.exit_code, 0) << automatic.output;
   EXPECT_NE(automatic.output.find("slices of 8 samples"), std::string::npos) << automatic.output;
