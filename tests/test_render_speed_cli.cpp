@@ -1,9 +1,9 @@
 // tfwb render's speed options: --skipping, --early-termination and --samples-per-slab change
 // how a frame is drawn, say so in the report, and leave the image as their contracts say.
-#include <algorithm>
-#include <cmath>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
