@@ -16,7 +16,8 @@
 // Orthographic frames with empty-space skipping in three passes (render/slab_passes.h):
 // SLAB_EXIT draws only each ray's last slab, SLAB_INTERIOR slabs that are whole cells (no
 // clipping, no rescaling), SLAB_ENTRY only each ray's first slab. CORRECTED_TF (post, 1D TF,
-// interior slabs): the TF's opacity comes already corrected to the slab length.
+// interior slabs): the TF's opacity comes already corrected to the (sub-)slab length. SLAB_SAMPLES m
+// (post, preint, preclass, unlit): each slab in m sub-slabs composited in the fragment.
 // The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
