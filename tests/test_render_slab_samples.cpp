@@ -132,6 +132,21 @@ TEST_F(SlabSamplesRender, PassesWholeSlicesFrontToBackAndPerspectiveAgree) {
     EXPECT_NEAR(compare_images(grouped, reference).rmse, compare_images(sampled, reference).rmse,
                 0.05 * compare_images(sampled, reference).rmse)
         << mode_name(mode) << " perspective";
+
+    // The eye inside the box: each ray's first slab starts at the eye.
+    p.camera.fov_deg = 70.0;
+    p.camera.eye_distance_mm = 12.0;
+    p.samples_per_slab = 4;
+    const RgbaImage inside_reference = render_reference({.volume = &b.field, .tf_1d = &sparse}, p);
+    ASSERT_GT(inside_reference.at(48, 40)[3], 0.01f) << "the view from inside must show something";
+    const RgbaImage inside_grouped = draw(renderer, b, &sparse, nullptr, p, &info);
+    EXPECT_EQ(info.samples_per_slab, 4);
+    p.samples_per_slab = 1;
+    const RgbaImage inside_sampled = draw(renderer, b, &sparse, nullptr, p);
+    EXPECT_LT(compare_images(inside_grouped, inside_sampled).max_abs, 5e-5) << mode_name(mode) << " from inside";
+    EXPECT_NEAR(compare_images(inside_grouped, inside_reference).rmse, compare_images(inside_sampled, inside_reference).rmse,
+                0.05 * compare_images(inside_sampled, inside_reference).rmse + 1e-5)
+        << mode_name(mode) << " from inside";
   }
 }
 
