@@ -356,7 +356,7 @@ void add_render_command(CLI::App& app) {
                 "post): both timed and measured against the reference, OUTPUT and OUTPUT_interactive written")
       ->excludes("--reference");
   cmd->add_option("--max-error", args->max_error,
-                  "Choose the cheapest of post and preint (or --mode's) and the slice rate whose estimated RMSE "
+                  "Choose the cheapest of post and preint (or --mode's) and the sample rate whose estimated RMSE "
                   "(premultiplied RGBA, from the frame at twice the rate) is at most this")
       ->excludes(rate)
       ->excludes(count)
