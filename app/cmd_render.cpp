@@ -352,7 +352,7 @@ void add_render_command(CLI::App& app) {
                   "A tfwb preset: its TF, value window and render settings (options given here win)")
       ->excludes(tf);
   cmd->add_flag("--progressive", args->progressive,
-                "Also render the workbench's interactive frame (half size, a quarter of the slice rate, preint as "
+                "Also render the workbench's interactive frame (half size, a quarter of the sample rate, preint as "
                 "post): both timed and measured against the reference, OUTPUT and OUTPUT_interactive written")
       ->excludes("--reference");
   cmd->add_option("--max-error", args->max_error,

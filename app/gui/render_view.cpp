@@ -1,7 +1,7 @@
 // The render view: the volume as the slice renderer draws it with the document's TF and render
 // settings, camera interaction (orbit, zoom, pan, reset) and probing. Progressive: while a drag
 // is in progress (camera or TF) frames are drawn with render/interactive_settings.h's reduced
-// settings (half the size, a quarter of the slice rate, preint as post); the first frame after
+// settings (half the size, a quarter of the sample rate, preint as post); the first frame after
 // the drag is drawn in full. While a pre-integration table is built in the background
 // (DocumentScene), preint is drawn as post at the same rate and the corner says so.
 #include <imgui.h>
