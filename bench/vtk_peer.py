@@ -74,7 +74,11 @@ SIZE = (512, 512)
 CAMERA_ARGS = ["--azimuth", "30", "--elevation", "20", "--zoom", "1"]
 VTK_SAMPLE_VOXELS = [1.0, 0.5]     # VTK's usual sample distances, in voxels of the smallest spacing
 CHECK_SAMPLE_VOXELS = 0.1          # the matching check
-TFWB_MODES = ["post", "preint"]
+# tfwb's variants, each a mode and options: tfwb render's automatic samples per slab, and 8 per
+# slab, which also samples each ray's clipped first and last slab eight times (what scenes with
+# features at the box's faces gain from).
+TFWB_VARIANTS = {"post": ("post", []), "preint": ("preint", []),
+                 "post x8": ("post", ["--samples-per-slab", "8"]), "preint x8": ("preint", ["--samples-per-slab", "8"])}
 TFWB_RATES = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
 REFINE_STEPS = 3                   # geometric bisections between the rates that bracket a VTK error
 MAPPERS = {"fixed-point": vtkFixedPointVolumeRayCastMapper, "gpu": vtkGPUVolumeRayCastMapper}
@@ -116,9 +120,11 @@ def number_after(text, label):
     return float(m.group(1))
 
 
-def tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra):
-    """One `tfwb render --error-vs-reference` against the exported reference."""
-    out = run_tfwb(tfwb, scene_args(scene, data_dir, mode) + extra + [
+def tfwb_frame(tfwb, scene, data_dir, folder, variant, rate, frames, scratch, extra):
+    """One `tfwb render --error-vs-reference` of a variant (TFWB_VARIANTS) against the exported
+    reference."""
+    mode, options = TFWB_VARIANTS[variant]
+    out = run_tfwb(tfwb, scene_args(scene, data_dir, mode) + options + extra + [
         "--slices-per-voxel", repr(rate), "--error-vs-reference", "--frames", str(frames),
         "--reference-from", folder, "-o", os.path.join(scratch, "tfwb.png")])
     # tfwb prints the median of `frames` timed frames, each draw + glFinish, after one untimed frame.
@@ -128,7 +134,7 @@ def tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra
     # "N slices of M samples" when tfwb drew several samples to a slice (--samples-per-slab).
     grouped = re.search(r"(\d+) slices of (\d+) samples", out)
     slices = re.search(r"(\d+) slices", out)
-    return {"mode": mode, "rate": rate, "time_ms": number_after(out, "GPU frame time:"),
+    return {"mode": mode, "variant": variant, "rate": rate, "time_ms": number_after(out, "GPU frame time:"),
             "rmse": number_after(out, "RMSE "), "max_abs": number_after(out, "max abs "),
             "slices": int(slices.group(1)) if slices else 0,
             "samples_per_slab": int(grouped.group(2)) if grouped else 1,
@@ -427,10 +433,11 @@ def tfwb_runs(tfwb, scene, data_dir, folder, target_rmse, frames, scratch, extra
     """Per mode, rising slice rates until the RMSE is at most the lowest of VTK's (or the rates
     run out): the runs that bracket every VTK setting's error."""
     runs = []
-    for mode in TFWB_MODES:
+    for variant in TFWB_VARIANTS:
         for rate in TFWB_RATES:
-            run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, frames, scratch, extra)
-            log("  tfwb %-6s %5.2f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (mode, rate, run["samples_per_slab"], run["time_ms"], run["rmse"]))
+            run = tfwb_frame(tfwb, scene, data_dir, folder, variant, rate, frames, scratch, extra)
+            log("  tfwb %-9s %5.2f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (variant, rate, run["samples_per_slab"],
+                                                                           run["time_ms"], run["rmse"]))
             runs.append(run)
             if run["rmse"] <= target_rmse:
                 break
@@ -442,9 +449,9 @@ def refine_runs(runs, targets, run_at):
     between the highest rate above the error and the lowest at or below it, below which tfwb's
     error rises, so that the match is within 2^(1/8) of the lowest rate that meets the error."""
     for target in sorted(set(targets)):
-        for mode in TFWB_MODES:
+        for variant in TFWB_VARIANTS:
             for _ in range(REFINE_STEPS):
-                mine = [r for r in runs if r["mode"] == mode]
+                mine = [r for r in runs if r["variant"] == variant]
                 passing = [r for r in mine if r["rmse"] <= target]
                 if not passing:
                     break
@@ -456,7 +463,7 @@ def refine_runs(runs, targets, run_at):
                 rate = round(math.sqrt(high_fail["rate"] * low_pass["rate"]), 4)
                 if any(r["rate"] == rate for r in mine):
                     break
-                runs.append(run_at(mode, rate))
+                runs.append(run_at(variant, rate))
     return runs
 
 
@@ -529,9 +536,10 @@ def markdown(report):
                  "tfwb: draw + `glFinish`), 512x512, azimuth 30, elevation 20, orthographic; errors are RMSE / max "
                  "abs over premultiplied RGBA against tfwb's CPU reference (step 1/16 voxel). VTK's fixed-point "
                  "mapper runs on %d threads with its space leaping and early ray termination; both VTK mappers at a "
-                 "fixed sample distance (automatic adjustment off). tfwb: post and preint at rising sample rates "
-                 "(tfwb render's default samples per slab unless the command says otherwise) until its RMSE is at most VTK's lowest, then %d geometric bisections of the rate between the two "
-                 "runs that bracket each VTK error; the matched run is the fastest with RMSE <= VTK's. The "
+                 "fixed sample distance (automatic adjustment off). tfwb: post and preint, each with tfwb "
+                 "render's automatic samples per slab and with 8 per slab, at rising sample rates until its RMSE "
+                 "is at most VTK's lowest, then %d geometric bisections of the rate between the two runs that "
+                 "bracket each VTK error; the matched run is the fastest with RMSE <= VTK's. The "
                  "whole run took %.0f s." % (report["frames"], VTK_THREADS, REFINE_STEPS, report["total_s"]))
     lines.append("")
     lines.append(NOTES)
@@ -672,12 +680,13 @@ def main():
             extra = args.tfwb_args.split()
             entry["tfwb"] = tfwb_runs(tfwb, scene, data_dir, folder, target, args.frames, scratch, extra)
 
-            def run_at(mode, rate):
-                run = tfwb_frame(tfwb, scene, data_dir, folder, mode, rate, args.frames, scratch, extra)
-                log("  tfwb %-6s %6.3f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (mode, rate, run["samples_per_slab"], run["time_ms"], run["rmse"]))
+            def run_at(variant, rate):
+                run = tfwb_frame(tfwb, scene, data_dir, folder, variant, rate, args.frames, scratch, extra)
+                log("  tfwb %-9s %6.3f samples/voxel x%d: %8.1f ms, RMSE %.2e" % (variant, rate, run["samples_per_slab"],
+                                                                            run["time_ms"], run["rmse"]))
                 return run
             refine_runs(entry["tfwb"], [v["rmse"] for v in entry["vtk"]], run_at)
-            entry["tfwb"].sort(key=lambda r: (TFWB_MODES.index(r["mode"]), r["rate"]))
+            entry["tfwb"].sort(key=lambda r: (list(TFWB_VARIANTS).index(r["variant"]), r["rate"]))
             report["tfwb_gl"] = entry["tfwb"][0]["gl"]
             for v in entry["vtk"]:
                 v["match"] = best_match(entry["tfwb"], v["rmse"])
