@@ -81,6 +81,7 @@ TFWB_VARIANTS = {"post": ("post", []), "preint": ("preint", []),
                  "post x8": ("post", ["--samples-per-slab", "8"]), "preint x8": ("preint", ["--samples-per-slab", "8"])}
 TFWB_RATES = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
 REFINE_STEPS = 3                   # geometric bisections between the rates that bracket a VTK error
+PAIRED_ROUNDS = 3                  # VTK's faster mapper and tfwb's match timed back to back, for the ratio
 MAPPERS = {"fixed-point": vtkFixedPointVolumeRayCastMapper, "gpu": vtkGPUVolumeRayCastMapper}
 VTK_THREADS = 2
 
@@ -575,8 +576,11 @@ def markdown(report):
                 v["mapper"], v["sample_voxels"], fmt_ms(v["time_ms"]), v["rmse"], v["max_abs"], tfwb_cells))
         lines.append("")
         if s["best_ratio"]:
-            lines.append("Against VTK's faster mapper at each sample distance, tfwb / VTK time: %s." %
-                         ", ".join("%g voxel %.2f" % (k, r) for k, r in s["best_ratio"]))
+            lines.append("Against VTK's faster mapper at each sample distance, tfwb / VTK time, the median of %d "
+                         "rounds that time that mapper and tfwb's match back to back (range): %s; in the search "
+                         "above: %s." % (PAIRED_ROUNDS,
+                                         ", ".join("%g voxel %.2f (%.2f-%.2f)" % r for r in s["best_ratio"]),
+                                         ", ".join("%g voxel %.2f" % r for r in s["search_ratio"] or [])))
             lines.append("")
         lines.append("tfwb's runs (mode rate, samples per slab: time, RMSE): " +
                      "; ".join("%s %g x%d: %s, %.1e" % (r["mode"], r["rate"], r.get("samples_per_slab", 1),
@@ -667,7 +671,6 @@ def main():
                     log("  vtk %-11s %.1f voxel: %8.1f ms, RMSE %.2e" % (kind, sample, result["time_ms"], result["rmse"]))
                     entry["vtk"].append(result)
             report["vtk_gl"] = gl_renderer(vtk_scene.window)  # once the window has a context
-            vtk_scene.close()
             # ... and VTK's own box, which ends at the outer voxel centres (no padding, no cropping).
             if scene["diagnose"]:
                 plain = VtkScene(camera, tf, field, exact_box=False)
@@ -690,13 +693,30 @@ def main():
             report["tfwb_gl"] = entry["tfwb"][0]["gl"]
             for v in entry["vtk"]:
                 v["match"] = best_match(entry["tfwb"], v["rmse"])
-            ratios = []
+            # The ratio: VTK's faster mapper and tfwb's match timed again, back to back, a few
+            # rounds, so that both see the machine of the same minutes (its speed drifts).
+            ratios, search_ratios = [], []
             for sample in VTK_SAMPLE_VOXELS:
                 at = [v for v in entry["vtk"] if v["sample_voxels"] == sample]
                 fastest = min(at, key=lambda v: v["time_ms"])
-                if fastest["match"]:
-                    ratios.append((sample, fastest["match"]["time_ms"] / fastest["time_ms"]))
+                match = fastest["match"]
+                if not match:
+                    continue
+                search_ratios.append((sample, match["time_ms"] / fastest["time_ms"]))
+                pairs = []
+                for _ in range(PAIRED_ROUNDS):
+                    again, _ = vtk_scene.measure(fastest["mapper"], sample, args.frames, reference)
+                    mine = tfwb_frame(tfwb, scene, data_dir, folder, match["variant"], match["rate"], args.frames,
+                                      scratch, extra)
+                    pairs.append({"vtk_ms": again["time_ms"], "tfwb_ms": mine["time_ms"]})
+                    log("  paired %.1f voxel: vtk %s %.1f ms, tfwb %s %.4g %.1f ms" % (
+                        sample, fastest["mapper"], again["time_ms"], match["variant"], match["rate"], mine["time_ms"]))
+                fastest["paired"] = pairs
+                each = sorted(p["tfwb_ms"] / p["vtk_ms"] for p in pairs)
+                ratios.append((sample, statistics.median(each), each[0], each[-1]))
+            vtk_scene.close()
             entry["best_ratio"] = ratios or None
+            entry["search_ratio"] = search_ratios or None
             report["scenes"].append(entry)
     finally:
         if not args.keep_scenes:
