@@ -94,7 +94,9 @@ int effective_samples_per_slab(const FrameSettings& settings, const glm::dvec3& 
                                 std::to_string(settings.samples_per_slab));
   if (!classifies(settings.mode) || settings.light.enabled()) return 1;
   if (settings.samples_per_slab != kAutomaticSamplesPerSlab) return settings.samples_per_slab;
-  const double samples = view_depth_mm(settings, extent_mm, spacing_mm) / sample_spacing_mm(settings, extent_mm, spacing_mm);
+  const double samples = settings.slice_count > 0
+                             ? settings.slice_count
+                             : view_depth_mm(settings, extent_mm, spacing_mm) / sample_spacing_mm(settings, extent_mm, spacing_mm);
   return static_cast<int>(std::clamp(std::floor(samples / kMinAutomaticSlices), 1.0, double(kMaxSamplesPerSlab)));
 }
 

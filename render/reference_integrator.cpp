@@ -59,8 +59,7 @@ struct Integrator {
       : scene(sc), settings(se), options(op) {
     if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
     const FrameMode mode = settings.mode;
-    const bool classifies = mode == FrameMode::Post || mode == FrameMode::Preint || mode == FrameMode::Preclass;
-    if (classifies && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
+    if (classifies(mode) && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
     use_gradient = needs.gradients;
     if (use_gradient && !scene.gradients) throw std::invalid_argument("reference: this mode needs gradients");

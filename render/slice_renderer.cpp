@@ -474,14 +474,14 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
 
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
   const CameraFrame frame = make_camera_frame(settings.camera, extent, m.spacing_mm, settings.width, settings.height);
-  const double view_spacing = slice_spacing_mm(settings, extent, m.spacing_mm);
+  const double sample_spacing = sample_spacing_mm(settings, extent, m.spacing_mm);
   const int samples_per_slab = effective_samples_per_slab(settings, extent, m.spacing_mm);
+  const double view_spacing = sample_spacing * samples_per_slab;  // slice_spacing_mm
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
       throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
                                              : "preint with a 1D TF needs a 2D pre-integration table");
-    const double sample_spacing = view_spacing / samples_per_slab;
     if (std::abs(m.preint_length_mm - sample_spacing) > 1e-6 * sample_spacing)
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
                                   " mm but the samples are " + std::to_string(sample_spacing) + " mm apart (slices " +

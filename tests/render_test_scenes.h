@@ -80,6 +80,14 @@ inline std::vector<std::array<float, 3>> blob_gradient(std::size_t n, double sig
   return g;
 }
 
+// blob_field(n) with its analytic gradients (g_max 0.05), for shaded and 2D-TF frames.
+struct GradientBlob {
+  explicit GradientBlob(std::size_t n)
+      : field(blob_field(n)), gradients(GradientVolume::from_vectors(field.dims, blob_gradient(n), 0.05)) {}
+  ScalarField field;
+  GradientVolume gradients;
+};
+
 // A 2D TF over (s, g): opacity where s is mid-range and g is high (a boundary), colour by g.
 inline TfTable2D boundary_tf_2d(std::size_t ns = 64, std::size_t ng = 32, float alpha = 0.3f) {
   TfTable2D tf;

@@ -23,6 +23,13 @@
 namespace tfwb::app {
 namespace {
 
+// A plain 1D opacity ramp from s = 0.2 to 0.9.
+TfDocument ramp_document() {
+  TfDocument doc;
+  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  return doc;
+}
+
 TfDocument triangle_document() {
   TfDocument doc = default_document();
   apply(doc, SetResolution{TableResolution{.entries_1d = 64, .value_bins = 64, .gradient_bins = 16}});  // quick tables
@@ -94,8 +101,7 @@ TEST(DocumentScene, GradientsOnceAndThePreintegrationTableOnlyWhenTheTfOrTheSpac
 TEST(DocumentScene, TheTableFollowsTheDocumentAndIsOneDimensionalWithoutTwoDimensionalWidgets) {
   VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
   DocumentScene scene(analysis);
-  TfDocument doc;
-  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  TfDocument doc = ramp_document();
   scene.set_document(doc);
   const SceneData& data = scene.prepare(small_frame(FrameMode::Post));
   ASSERT_NE(data.tf_1d, nullptr);
@@ -179,8 +185,7 @@ TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
 TEST(DocumentScene, ThePreintegrationTableIsForTheSampleSpacing) {
   VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
   DocumentScene scene(analysis);
-  TfDocument doc;
-  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
+  TfDocument doc = ramp_document();
   scene.set_document(doc);
   FrameSettings preint = small_frame(FrameMode::Preint);
   preint.samples_per_slab = 4;

@@ -17,9 +17,9 @@ namespace {
 
 class CorrectedTfRender : public test::GlContextTest {};
 
-struct Blob {
-  ScalarField field = test::blob_field(64);
-  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(64), 0.05);
+// The blob of 64^3 with its gradients.
+struct Blob : test::GradientBlob {
+  Blob() : GradientBlob(64) {}
 };
 
 // A steep opacity ramp (0 -> 0.9 over 10 % of s): correction bends it most.

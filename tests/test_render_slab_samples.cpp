@@ -20,9 +20,9 @@ namespace {
 
 class SlabSamplesRender : public test::GlContextTest {};
 
-struct Blob {
-  ScalarField field = test::blob_field(48);
-  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(48), 0.05);
+// The blob of 48^3 with its gradients.
+struct Blob : test::GradientBlob {
+  Blob() : GradientBlob(48) {}
 };
 
 // Narrow opacity peaks: what a coarse slice rate misses, so that more samples show.
