@@ -42,6 +42,7 @@ struct RenderArgs {
   double slices_per_voxel = 1.0;
   int slices = 0;
   std::string samples_per_slab = "auto";
+  std::string preint_source = "auto";
   std::string size = "512x512";
   double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
   std::string view;
@@ -209,8 +210,18 @@ void run_render(const RenderArgs& args) {
   if (a.tf != "default" && a.tf != "ramp" && a.tf != "ml-peaks")
     throw Error("", "--tf", "--tf expects default, ramp or ml-peaks, got '" + a.tf + "'");
 
+  PreintegrationSources sources;  // auto: a table for a 1D TF, integrals for a 2D one
+  if (a.preint_source == "table" || a.preint_source == "integrals") {
+    const PreintegrationSource source =
+        a.preint_source == "table" ? PreintegrationSource::Table : PreintegrationSource::Integrals;
+    sources = {.tf_1d = source, .tf_2d = source};
+  } else if (a.preint_source != "auto") {
+    throw Error("", "--preint-source", "--preint-source expects auto, table or integrals, got '" + a.preint_source + "'");
+  }
+
   VolumeAnalysis analysis(a.volume.load());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
+  document_scene.set_preintegration_sources(sources);
   // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
   // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
   const double l0 = document_scene.l0_mm();
@@ -276,7 +287,13 @@ void run_render(const RenderArgs& args) {
   std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
-            << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string());
+            << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string())
+            << (settings.mode == FrameMode::Preint && !a.reference
+                    ? std::string(", slabs from ") +
+                          ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
+                               ? "the TF's integrals"
+                               : "a table")
+                    : std::string());
   if (a.reference) {
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   } else {
@@ -318,6 +335,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--samples-per-slab", args->samples_per_slab,
                   "auto | 1 to 8. Unlit post, preint and preclass: the samples of --slices-per-voxel drawn M to a slice "
                   "(the same image from 1/M of the slices); auto: the most that leave 16 slices")
+      ->capture_default_str();
+  cmd->add_option("--preint-source", args->preint_source,
+                  "auto | table | integrals. preint's slabs from a table per slab length or from the TF's integrals "
+                  "evaluated per slab; auto: a table for a 1D TF, integrals for a 2D one")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();

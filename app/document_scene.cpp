@@ -33,13 +33,17 @@ TfDocument tf_content(const TfDocument& doc) {
 bool same_window(const ValueWindow& a, const ValueWindow& b) { return a.lo == b.lo && a.hi == b.hi; }
 
 // The pre-integration table of the 1D or the 2D TF as the renderer holds it, for slabs of
-// `length_mm`, brought up to date in `cache` (only what changed since its last table is
-// recomputed); nullopt when `stop` was requested before it was done (the cache then holds no
-// table). The synchronous and the background builds both come here, so their tables are the same.
+// `length_mm`, or its integrals (`source`), brought up to date in `cache` (only what changed
+// since its last table is recomputed); nullopt when `stop` was requested before it was done (the
+// cache then holds no table). The synchronous and the background builds both come here, so their tables are the same.
 // A 2D TF's texture is filled in `recycled`'s memory (the texture the scene showed before).
 std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache& cache, const TfTable1D* tf_1d,
                                                             const TfTable2D* tf_2d, double length_mm, bool indirect,
-                                                            PreintegrationTexture&& recycled, std::stop_token stop = {}) {
+                                                            PreintegrationSource source, PreintegrationTexture&& recycled,
+                                                            std::stop_token stop = {}) {
+  if (source == PreintegrationSource::Integrals)
+    return PreintegrationTexture::from_integrals(
+        tf_2d ? cache.integrals(*tf_2d, indirect) : cache.integrals(*tf_1d, indirect), std::move(recycled));
   if (tf_2d) {
     const PreintegrationTable3D* table = cache.table(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
     if (!table) return std::nullopt;
@@ -173,7 +177,7 @@ void DocumentScene::request_background_build(const PreintegrationInputs& inputs)
     CacheLender::Loan cache(lender);
     PreintegrationTexture spare = lender->take_spare();
     auto texture = preintegration_texture(*cache, tf_1d ? &*tf_1d : nullptr, tf_2d ? &*tf_2d : nullptr, inputs.length_mm,
-                                          inputs.indirect, std::move(spare), stop);
+                                          inputs.indirect, inputs.source, std::move(spare), stop);
     if (!texture) {  // stopped before the texture was made: `spare` was not used
       lender->recycle(std::move(spare));
       return std::nullopt;
@@ -282,10 +286,14 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
 
   if (needs.preintegration_table) {
     // Translucency reads the indirect channels.
-    const PreintegrationInputs inputs{versions_.tf, sample_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
-                                      needs.preintegration_indirect};
+    // Integrals serve every slab length: only the TF (and the indirect channels) make them.
+    const PreintegrationSource source = tf_2d_ ? sources_.tf_2d : sources_.tf_1d;
+    const bool integrals = source == PreintegrationSource::Integrals;
+    const PreintegrationInputs inputs{
+        versions_.tf, integrals ? 0.0 : sample_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
+        needs.preintegration_indirect, source};
     if (!preintegration_is(inputs)) {
-      if (worker_) {
+      if (worker_ && !integrals) {  // integrals take well under a millisecond: no worker
         request_background_build(inputs);
       } else {
         std::unique_ptr<ProgressLine> progress;
@@ -294,7 +302,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
         CacheLender::Loan cache(preintegration_cache_);
         install({inputs,
                  *preintegration_texture(*cache, tf_1d_ ? &*tf_1d_ : nullptr, tf_2d_ ? &*tf_2d_ : nullptr, inputs.length_mm,
-                                         inputs.indirect, preintegration_cache_->take_spare()),
+                                         inputs.indirect, inputs.source, preintegration_cache_->take_spare()),
                  (*cache).last_update()});
       }
     }

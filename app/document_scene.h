@@ -48,6 +48,17 @@ namespace tfwb::app {
 
 FrameMode frame_mode(RenderMode mode);
 
+// Where preint's slabs come from: a table per slab length (classify/preintegration_table.h,
+// preintegration_2d.h), or the TF's integrals evaluated per slab by the renderer
+// (classify/preintegration_integrals.h), which a TF edit updates in well under a millisecond.
+enum class PreintegrationSource { Table, Integrals };
+struct PreintegrationSources {
+  PreintegrationSource tf_1d = PreintegrationSource::Table;
+  PreintegrationSource tf_2d = PreintegrationSource::Integrals;
+  bool operator==(const PreintegrationSources&) const = default;
+};
+
+
 // The frame settings a document's render settings ask for: mode, local shading, slice rate, iso
 // value and the lighting (model, light direction in eye space, colour, blur angle, phase g; the
 // model only in post and preint, which half-angle slicing serves). Camera and image size stay
@@ -64,6 +75,9 @@ class DocumentScene {
 
   // Builds the pre-integration table on a worker thread (above); off stops a running build.
   void set_background_tables(bool on);
+  // Table or integrals, per TF kind (default: a table for 1D TFs, integrals for 2D ones).
+  void set_preintegration_sources(PreintegrationSources sources) { sources_ = sources; }
+  PreintegrationSources preintegration_sources() const { return sources_; }
 
   // The TF and window come from a document (rasterized when its TF content changed)...
   void set_document(const TfDocument& doc);
@@ -109,6 +123,7 @@ class DocumentScene {
     std::uint64_t tf_version = 0;
     double length_mm = 0.0;
     bool indirect = false;  // with the indirect channels (translucency)
+    PreintegrationSource source = PreintegrationSource::Table;
     bool operator==(const PreintegrationInputs&) const = default;
   };
   struct PreintegrationBuild {
@@ -127,6 +142,7 @@ class DocumentScene {
 
   VolumeAnalysis& analysis_;
   bool progress_lines_ = false;
+  PreintegrationSources sources_;
 
   ValueWindow window_{};
   std::optional<ScalarField> field_;

@@ -45,7 +45,10 @@ Gl& gl() {
   return g;
 }
 
-enum class Table { Post, Preint, PreintFullRebuild };
+// Post: the TF table only; Preint: the pre-integration table kept up to date (PreintegrationCache);
+// PreintFullRebuild: the table built anew; Integrals: the TF's integrals kept up to date
+// (classify/preintegration_integrals.h), the workbench's default for 2D TFs.
+enum class Table { Post, Preint, PreintFullRebuild, Integrals };
 
 void report(benchmark::State& state, std::size_t texels, std::size_t tables, bool reallocated) {
   state.counters["texels_uploaded"] = benchmark::Counter(static_cast<double>(texels), benchmark::Counter::kAvgIterations);
@@ -64,6 +67,11 @@ void BM_Edit1D(benchmark::State& state, Table table) {
     const TfTable1D tf = rasterize_1d(doc, doc.resolution.entries_1d, kL0);
     texels += g.renderer.set_transfer_function(tf).texels;
     if (table == Table::Post) return;
+    if (table == Table::Integrals) {
+      texels += g.renderer.set_preintegration(PreintegrationTexture::from_integrals(cache.integrals(tf, false))).texels;
+      tables += cache.last_update().tables_updated;
+      return;
+    }
     const PreintegrationTable* t = nullptr;
     PreintegrationTable rebuilt;
     if (table == Table::Preint) {
@@ -104,6 +112,13 @@ void BM_Edit2D(benchmark::State& state, Table table) {
     const TfTable2D tf = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, kL0);
     texels += g.renderer.set_transfer_function(tf).texels;
     if (table == Table::Post) return;
+    if (table == Table::Integrals) {
+      PreintegrationTexture texture = PreintegrationTexture::from_integrals(cache.integrals(tf, false), std::move(spare));
+      tables += cache.last_update().tables_updated;
+      texels += g.renderer.set_preintegration(texture).texels;
+      spare = std::exchange(shown, std::move(texture));
+      return;
+    }
     const PreintegrationTable3D* t = nullptr;
     PreintegrationTable3D rebuilt;
     if (table == Table::Preint) {
@@ -184,6 +199,8 @@ BENCHMARK_CAPTURE(BM_Edit1D, post, Table::Post)->Arg(2)->Arg(6)->MeasureProcessC
 BENCHMARK_CAPTURE(BM_Edit1D, preint, Table::Preint)->Arg(2)->Arg(6)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit1D, preint_full_rebuild, Table::PreintFullRebuild)->Arg(2)->Arg(6)->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Edit1D, integrals, Table::Integrals)->Arg(2)->Arg(6)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Edit2D, integrals, Table::Integrals)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit2D, post, Table::Post)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit2D, preint, Table::Preint)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_Edit2D, preint_full_rebuild, Table::PreintFullRebuild)->Arg(1)->MeasureProcessCPUTime()

@@ -122,4 +122,37 @@ const PreintegrationTable3D* PreintegrationCache::table(const TfTable2D& tf, dou
   return &table_2d_;
 }
 
+const PreintegrationIntegrals& PreintegrationCache::integrals(const TfTable2D& tf, bool indirect,
+                                                              std::size_t subdivision) {
+  if (!integrals_tf_ || integrals_.subdivision != (subdivision == kAutomaticIntegralSubdivision
+                                                       ? integral_subdivision(tf.value_bins)
+                                                       : subdivision) ||
+      integrals_tf_->value_bins != tf.value_bins ||
+      integrals_tf_->gradient_bins != tf.gradient_bins || integrals_tf_->l0 != tf.l0 ||
+      integrals_.indirect.empty() == indirect) {
+    integrals_tf_.reset();
+    integrals_ = build_preintegration_integrals(tf, indirect, subdivision);
+    last_ = {.rebuilt = true, .tables_updated = tf.gradient_bins};
+  } else {
+    try {
+      const std::size_t rows = update_preintegration_integrals(integrals_, *integrals_tf_, tf, indirect);
+      last_ = {.rebuilt = false, .tables_updated = rows};
+      if (rows == 0) return integrals_;
+    } catch (...) {
+      integrals_tf_.reset();  // the integrals may be partly updated: the next call rebuilds
+      throw;
+    }
+  }
+  integrals_tf_ = tf;
+  return integrals_;
+}
+
+const PreintegrationIntegrals& PreintegrationCache::integrals(const TfTable1D& tf, bool indirect,
+                                                              std::size_t subdivision) {
+  integrals_tf_.reset();
+  integrals_ = build_preintegration_integrals(tf, indirect, subdivision);
+  last_ = {.rebuilt = true, .tables_updated = 1};
+  return integrals_;
+}
+
 }  // namespace tfwb

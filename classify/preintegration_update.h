@@ -20,6 +20,7 @@
 #include <stop_token>
 
 #include "classify/preintegration_2d.h"
+#include "classify/preintegration_integrals.h"
 #include "classify/preintegration_slabs.h"
 #include "classify/preintegration_table.h"
 #include "classify/tf_table.h"
@@ -61,6 +62,13 @@ class PreintegrationCache {
   // then holds no table (the next call builds one).
   const PreintegrationTable3D* table(const TfTable2D& tf, double length, std::size_t gradient_bins, std::stop_token stop,
                                      PreintegrationMethod method = PreintegrationMethod::Exact);
+  // A TF's integrals (preintegration_integrals.h), kept apart from the table: after an edit of a
+  // 2D TF only the rows it changed are recomputed (tables_updated counts them); a 1D TF's one
+  // row is always recomputed.
+  const PreintegrationIntegrals& integrals(const TfTable2D& tf, bool indirect,
+                                           std::size_t subdivision = kAutomaticIntegralSubdivision);
+  const PreintegrationIntegrals& integrals(const TfTable1D& tf, bool indirect,
+                                           std::size_t subdivision = kAutomaticIntegralSubdivision);
   // What the last call did.
   PreintegrationUpdate last_update() const { return last_; }
 
@@ -72,6 +80,8 @@ class PreintegrationCache {
   PreintegrationTable3D table_2d_;
   double length_ = 0.0;
   PreintegrationMethod method_ = PreintegrationMethod::Exact;
+  std::optional<TfTable2D> integrals_tf_;  // the 2D TF integrals_ were made from
+  PreintegrationIntegrals integrals_;
   PreintegrationUpdate last_;
 };
 

@@ -77,6 +77,23 @@ PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTabl
   return {table.size, 1, table.length, table.rgba, with_indirect ? table.indirect_rgba() : std::vector<float>{}};
 }
 
+PreintegrationTexture PreintegrationTexture::from_integrals(const PreintegrationIntegrals& integrals) {
+  return from_integrals(integrals, PreintegrationTexture{});
+}
+
+PreintegrationTexture PreintegrationTexture::from_integrals(const PreintegrationIntegrals& integrals,
+                                                            PreintegrationTexture&& recycled) {
+  PreintegrationTexture t = std::move(recycled);
+  t.size = integrals.size;
+  t.gradient_bins = integrals.rows;
+  t.segment_length_mm = 0.0;
+  t.rgba.assign(integrals.rgba.begin(), integrals.rgba.end());
+  t.indirect_rgba.assign(integrals.indirect.begin(), integrals.indirect.end());
+  t.integrals = true;
+  t.l0_mm = integrals.l0;
+  return t;
+}
+
 PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect) {
   return from_table(table, with_indirect, PreintegrationTexture{});
 }
@@ -84,6 +101,8 @@ PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTabl
 PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect,
                                                         PreintegrationTexture&& recycled) {
   PreintegrationTexture t = std::move(recycled);
+  t.integrals = false;  // whatever the recycled texture held
+  t.l0_mm = 0.0;
   t.size = table.size;
   t.gradient_bins = table.gradient_bins();
   t.segment_length_mm = table.slices.empty() ? 0.0 : table.slices.front().length;

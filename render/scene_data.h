@@ -15,6 +15,7 @@
 
 #include "classify/gradient.h"
 #include "classify/preintegration_2d.h"
+#include "classify/preintegration_integrals.h"
 #include "classify/preintegration_table.h"
 #include "classify/tf_table.h"
 #include "classify/volume.h"
@@ -52,7 +53,9 @@ struct GradientVolume {
   }
 };
 
-// Pre-integrated slabs of one length (classify/preintegration_table.h): entry (i_front, i_back,
+// Pre-integrated slabs of one length (classify/preintegration_table.h), or the integrals the
+// renderer evaluates each slab from (`integrals`, classify/preintegration_integrals.h). A table:
+// entry (i_front, i_back,
 // j_gradient) at rgba[4 (i_front + size (i_back + size j_gradient))], s_i = i / (size - 1) as in
 // TfTable1D, g_j = j / (gradient_bins - 1); colour associated (premultiplied), alpha for the slab.
 // gradient_bins == 1 for a 1D TF (a 2D texture), > 1 for a 2D TF (a 3D texture, one table per
@@ -65,8 +68,16 @@ struct PreintegrationTexture {
   // Same layout: the slab's indirect opacity R, G, B and its opacity as A (the light pass of
   // translucent lighting reads it); empty unless asked for.
   std::vector<float> indirect_rgba;
+  // Integrals instead of a table: `size` nodes along s by `gradient_bins` rows (1 for a 1D TF),
+  // rgba (T, K) and indirect_rgba (T of the indirect channels) in a 2D texture's layout, for
+  // slabs of any length (segment_length_mm 0) of a TF whose l0 is l0_mm.
+  bool integrals = false;
+  double l0_mm = 0.0;
 
   static PreintegrationTexture from_table(const PreintegrationTable& table, bool with_indirect = false);
+  static PreintegrationTexture from_integrals(const PreintegrationIntegrals& integrals);
+  // The same in `recycled`'s memory: no fresh pages for the copy.
+  static PreintegrationTexture from_integrals(const PreintegrationIntegrals& integrals, PreintegrationTexture&& recycled);
   static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect = false);
   // The same in `recycled`'s memory (a texture no longer needed): a 2D TF's table is 128 MiB per
   // channel set, and filling pages already mapped saves most of the copy's cost.

@@ -36,7 +36,8 @@ namespace {
 // Texture units, as slice.frag binds them.
 enum Unit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
-  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit
+  kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit, kPreintIntegralsUnit,
+  kPreintIntegralsIndirectUnit
 };
 
 // Interior post slabs of a 1D TF read their opacity corrected to the slab length from a table
@@ -99,7 +100,8 @@ struct SliceRenderer::Impl {
   std::map<std::string, GlProgram> programs;
 
   GlTexture scalar, gradient, classified;
-  TableTexture preint, preint_indirect;  // the pre-integration table: 2D for a 1D TF, 3D for a 2D TF
+  // The pre-integration table (2D for a 1D TF, 3D for a 2D TF) or the integrals (2D).
+  TableTexture preint, preint_indirect;
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   bool has_volume = false;
@@ -110,6 +112,8 @@ struct SliceRenderer::Impl {
   std::size_t preint_size = 0;
   std::size_t preint_gradient_bins = 0;  // 1: table for a 1D TF, > 1: for a 2D TF
   double preint_length_mm = 0.0;
+  bool preint_integrals = false;  // PreintegrationTexture::integrals
+  double preint_l0_mm = 0.0;
 
   // Empty-space skipping: the volume's brick ranges, where the TF's opacity is non-zero, and the
   // visible boxes for the last TF and mode asked for.
@@ -174,7 +178,9 @@ struct SliceRenderer::Impl {
     if (mode == FrameMode::Preint && preint_size >= 2) {
       // The table is read with linear filtering between its nodes, each integrating the TF from
       // its front to its back value; a 2D table's g is the mean of the slab's ends.
-      options.s_margin = 1.0 / static_cast<double>(preint_size - 1);
+      // Integrals: the slab's window reaches up to a node spacing beyond its values, and the
+      // interpolated integral one more into the bin it ends in.
+      options.s_margin = (preint_integrals ? 2.0 : 1.0) / static_cast<double>(preint_size - 1);
       if (preint_gradient_bins > 1) {
         options.g_margin = 1.0 / static_cast<double>(preint_gradient_bins - 1);
         options.g_from_neighbours = true;
@@ -322,15 +328,22 @@ TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
 
 TableUpload SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
   const std::size_t g = table.gradient_bins;
-  if (table.size < 2 || g < 1 || table.rgba.size() != table.size * table.size * g * 4 || !(table.segment_length_mm > 0.0))
+  if (table.integrals) {
+    if (table.size < 2 || g < 1 || table.rgba.size() != table.size * g * 4 || !(table.l0_mm > 0.0))
+      throw std::invalid_argument("pre-integration integrals need size >= 2, size x gradient_bins RGBA entries and a positive l0");
+  } else if (table.size < 2 || g < 1 || table.rgba.size() != table.size * table.size * g * 4 ||
+             !(table.segment_length_mm > 0.0)) {
     throw std::invalid_argument(
         "a pre-integration table needs size >= 2, size^2 x gradient_bins RGBA entries and a positive length");
+  }
   if (!table.indirect_rgba.empty() && table.indirect_rgba.size() != table.rgba.size())
     throw std::invalid_argument("a pre-integration table's indirect channels must have as many entries as its RGBA");
   const GlApi& gl = *impl_->gl;
-  // x = s_front, y = s_back (and z = the gradient node for a 2D TF).
-  const int dimensions = g > 1 ? 3 : 2;
-  const TexelExtent extent{.x = table.size, .y = table.size, .z = g};
+  // Table: x = s_front, y = s_back (and z = the gradient node for a 2D TF). Integrals: x = s,
+  // y = the gradient node.
+  const int dimensions = table.integrals || g == 1 ? 2 : 3;
+  const TexelExtent extent = table.integrals ? TexelExtent{.x = table.size, .y = g, .z = 1}
+                                             : TexelExtent{.x = table.size, .y = table.size, .z = g};
   TableUpload upload = impl_->preint.assign(gl, dimensions, extent, table.rgba);
   if (table.indirect_rgba.empty()) {
     impl_->preint_indirect.reset();
@@ -340,7 +353,10 @@ TableUpload SliceRenderer::set_preintegration(const PreintegrationTexture& table
     upload.reallocated = upload.reallocated || indirect.reallocated;
   }
   // The bricks' visibility in preint depends on the table's node spacing only.
-  if (impl_->preint_size != table.size || impl_->preint_gradient_bins != g) ++impl_->tables_version;
+  if (impl_->preint_size != table.size || impl_->preint_gradient_bins != g || impl_->preint_integrals != table.integrals)
+    ++impl_->tables_version;
+  impl_->preint_integrals = table.integrals;
+  impl_->preint_l0_mm = table.l0_mm;
   impl_->preint_size = table.size;
   impl_->preint_gradient_bins = g;
   impl_->preint_length_mm = table.segment_length_mm;
@@ -480,9 +496,13 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (settings.mode == FrameMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
-      throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table per gradient node (PreintegrationTable3D)"
-                                             : "preint with a 1D TF needs a 2D pre-integration table");
-    if (std::abs(m.preint_length_mm - sample_spacing) > 1e-6 * sample_spacing)
+      throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table or integrals per gradient node"
+                                             : "preint with a 1D TF needs a 2D pre-integration table or one row of integrals");
+    if (m.preint_integrals) {
+      if (std::abs(m.preint_l0_mm - m.tf.l0) > 1e-9 * m.tf.l0)
+        throw std::invalid_argument("the pre-integration integrals are for l0 = " + std::to_string(m.preint_l0_mm) +
+                                    " mm but the TF's l0 is " + std::to_string(m.tf.l0) + " mm");
+    } else if (std::abs(m.preint_length_mm - sample_spacing) > 1e-6 * sample_spacing)
       throw std::invalid_argument("the pre-integration table is for slabs of " + std::to_string(m.preint_length_mm) +
                                   " mm but the samples are " + std::to_string(sample_spacing) + " mm apart (slices " +
                                   std::to_string(view_spacing) + " mm apart, " + std::to_string(samples_per_slab) +
@@ -550,6 +570,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     case FrameMode::Iso: defines.push_back("MODE_ISO"); break;
   }
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
+  if (settings.mode == FrameMode::Preint && m.preint_integrals) defines.push_back("PREINT_INTEGRALS");
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
@@ -597,6 +618,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     gl.ProgramUniform1f(prog, loc("preint_size"), float(m.preint_size));
     gl.ProgramUniform1f(prog, loc("preint_gradient_bins"), float(m.preint_gradient_bins));
     gl.ProgramUniform1f(prog, loc("preint_length_mm"), float(m.preint_length_mm));
+    gl.ProgramUniform1f(prog, loc("preint_node_spacing"), m.preint_size > 1 ? float(1.0 / double(m.preint_size - 1)) : 0.f);
     gl.ProgramUniform1f(prog, loc("iso_value"), float(settings.iso_value));
     gl.ProgramUniform3f(prog, loc("iso_color"), float(settings.iso_color.x), float(settings.iso_color.y), float(settings.iso_color.z));
     gl.ProgramUniform3f(prog, loc("light_dir"), float(light.x), float(light.y), float(light.z));
@@ -623,11 +645,15 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.BindTextureUnit(kGradientUnit, m.gradient.id());
   gl.BindTextureUnit(kTfColorUnit, m.tf.color.id());
   gl.BindTextureUnit(kTfExtraUnit, m.tf.extra.id());
-  const bool preint_3d = m.preint_gradient_bins > 1;
-  gl.BindTextureUnit(kPreintUnit, preint_3d ? 0 : m.preint.id());
+  const bool integrals = m.preint_integrals;
+  const bool preint_3d = !integrals && m.preint_gradient_bins > 1;
+  const bool preint_2d = !integrals && m.preint_gradient_bins == 1;
+  gl.BindTextureUnit(kPreintUnit, preint_2d ? m.preint.id() : 0);
   gl.BindTextureUnit(kPreint3DUnit, preint_3d ? m.preint.id() : 0);
-  gl.BindTextureUnit(kPreintIndirectUnit, preint_3d ? 0 : m.preint_indirect.id());
+  gl.BindTextureUnit(kPreintIndirectUnit, preint_2d ? m.preint_indirect.id() : 0);
   gl.BindTextureUnit(kPreintIndirect3DUnit, preint_3d ? m.preint_indirect.id() : 0);
+  gl.BindTextureUnit(kPreintIntegralsUnit, integrals ? m.preint.id() : 0);
+  gl.BindTextureUnit(kPreintIntegralsIndirectUnit, integrals ? m.preint_indirect.id() : 0);
   gl.BindTextureUnit(kClassifiedUnit, m.classified.id());
 
   // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.

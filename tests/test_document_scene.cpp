@@ -23,6 +23,10 @@
 namespace tfwb::app {
 namespace {
 
+// Tables for both TF kinds: what the tests of the table's background builds ask for (2D TFs
+// default to integrals, which need no worker).
+const PreintegrationSources kTables{.tf_1d = PreintegrationSource::Table, .tf_2d = PreintegrationSource::Table};
+
 // A plain 1D opacity ramp from s = 0.2 to 0.9.
 TfDocument ramp_document() {
   TfDocument doc;
@@ -47,6 +51,7 @@ FrameSettings small_frame(FrameMode mode) {
 TEST(DocumentScene, GradientsOnceAndThePreintegrationTableOnlyWhenTheTfOrTheSpacingChanged) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(kTables);
   TfDocument doc = triangle_document();
   scene.set_document(doc);
   FrameSettings preint = small_frame(FrameMode::Preint);
@@ -197,13 +202,16 @@ TEST(DocumentScene, ThePreintegrationTableIsForTheSampleSpacing) {
 }
 
 // The table a synchronous scene makes for `doc` and `settings`.
-PreintegrationTexture synchronous_table(VolumeAnalysis& analysis, const TfDocument& doc, const FrameSettings& settings) {
+PreintegrationTexture synchronous_table(VolumeAnalysis& analysis, const TfDocument& doc, const FrameSettings& settings,
+                                        PreintegrationSources sources = kTables) {
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(sources);
   scene.set_document(doc);
   return *scene.prepare(settings).preintegration;
 }
 
 void expect_same_table(const PreintegrationTexture& a, const PreintegrationTexture& b) {
+  EXPECT_EQ(a.integrals, b.integrals);
   EXPECT_EQ(a.size, b.size);
   EXPECT_EQ(a.gradient_bins, b.gradient_bins);
   EXPECT_EQ(a.segment_length_mm, b.segment_length_mm);
@@ -234,6 +242,7 @@ TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchrono
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
     DocumentScene scene(analysis);
+    scene.set_preintegration_sources(kTables);
     scene.set_background_tables(true);
     scene.set_document(c.doc);
     const SceneData& pending = scene.prepare(c.settings);
@@ -264,6 +273,7 @@ TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
   const FrameSettings preint = small_frame(FrameMode::Preint);
   TfDocument doc = triangle_document();
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(kTables);
   scene.set_background_tables(true);
   scene.set_document(doc);
   scene.prepare(preint);
@@ -308,6 +318,7 @@ TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItR
   apply(doc, AddWidget{Widget{.shape = Box2D{.s_lo = 0.3, .s_hi = 0.5, .g_lo = 0.6, .g_hi = 0.8, .softness = 0.1},
                               .style = {.opacity = 0.5}}});
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(kTables);
   scene.set_background_tables(true);
   scene.set_document(doc);
   scene.prepare(preint);
@@ -341,6 +352,7 @@ TEST(DocumentScene, TablesBuiltIntoRecycledTextureMemoryEqualFreshOnes) {
   TfDocument doc_1d;
   doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(kTables);
   scene.set_background_tables(true);
   const auto build = [&](const TfDocument& d, const FrameSettings& settings, const std::string& what) {
     SCOPED_TRACE(what);
@@ -368,6 +380,7 @@ TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
   const FrameSettings preint = small_frame(FrameMode::Preint);
   for (int edits = 0; edits < 3; ++edits) {
     DocumentScene scene(analysis);
+    scene.set_preintegration_sources(kTables);
     scene.set_background_tables(true);
     scene.set_document(doc);
     scene.prepare(preint);
@@ -380,6 +393,7 @@ TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
   }  // each scene goes with its build running: stopped and joined (ASan, valgrind: no error)
   // Switching background tables off stops a build too, and the scene builds synchronously again.
   DocumentScene scene(analysis);
+  scene.set_preintegration_sources(kTables);
   scene.set_background_tables(true);
   scene.set_document(doc);
   scene.prepare(preint);
@@ -388,6 +402,86 @@ TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
   EXPECT_FALSE(scene.preintegration_pending());
   ASSERT_NE(built.preintegration, nullptr);
   expect_same_table(*built.preintegration, synchronous_table(analysis, doc, preint));
+}
+
+TEST(DocumentScene, TwoDimensionalTfsTakeIntegralsAtOnceForEveryRateAndAnEditRecomputesOnlyItsRows) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  DocumentScene scene(analysis);
+  EXPECT_EQ(scene.preintegration_sources().tf_2d, PreintegrationSource::Integrals);
+  EXPECT_EQ(scene.preintegration_sources().tf_1d, PreintegrationSource::Table);
+  scene.set_background_tables(true);  // the workbench's mode: integrals are still built at once
+  TfDocument doc = triangle_document();
+  scene.set_document(doc);
+  FrameSettings preint = small_frame(FrameMode::Preint);
+  const SceneData& data = scene.prepare(preint);
+  EXPECT_FALSE(scene.preintegration_pending());
+  ASSERT_NE(data.preintegration, nullptr);
+  EXPECT_TRUE(data.preintegration->integrals);
+  EXPECT_EQ(data.preintegration->size, (64u - 1) * integral_subdivision(64) + 1);
+  EXPECT_EQ(data.preintegration->gradient_bins, 16u);
+  EXPECT_TRUE(data.preintegration->indirect_rgba.empty());
+  EXPECT_EQ(scene.build_counts().background_builds, 0u);
+  EXPECT_EQ(scene.build_counts().preintegration, 1);
+
+  // Another sample rate: the same integrals serve it.
+  preint.slices_per_voxel = 0.5;
+  scene.prepare(preint);
+  EXPECT_EQ(scene.build_counts().preintegration, 1);
+
+  // A TF edit recomputes the rows it reaches and equals integrals built from scratch.
+  Widget w = doc.widgets.back();
+  w.style.opacity = 0.4;
+  apply(doc, SetWidget{w});
+  scene.set_document(doc);
+  const SceneData& edited = scene.prepare(preint);
+  const auto counts = scene.build_counts();
+  EXPECT_EQ(counts.preintegration, 2);
+  EXPECT_FALSE(counts.last_preintegration.rebuilt);
+  EXPECT_GT(counts.last_preintegration.tables_updated, 0u);
+  EXPECT_LT(counts.last_preintegration.tables_updated, 16u) << "the triangle does not reach every gradient row";
+  expect_same_table(*edited.preintegration, synchronous_table(analysis, doc, preint, PreintegrationSources{}));
+
+  // Translucency asks for the indirect channels: integrals with them.
+  FrameSettings translucent = preint;
+  translucent.light.model = LightingModel::Translucent;
+  const SceneData& lit = scene.prepare(translucent);
+  ASSERT_NE(lit.preintegration, nullptr);
+  EXPECT_EQ(lit.preintegration->indirect_rgba.size(), lit.preintegration->rgba.size());
+
+  // Tables asked for instead: the table for the sample spacing, on the worker.
+  scene.set_preintegration_sources(kTables);
+  scene.prepare(preint);
+  EXPECT_TRUE(scene.preintegration_pending());
+  scene.wait_for_tables();
+  const SceneData& table = scene.prepare(preint);
+  ASSERT_NE(table.preintegration, nullptr);
+  EXPECT_FALSE(table.preintegration->integrals);
+}
+
+TEST(DocumentScene, OneDimensionalTfsTakeIntegralsWhenAskedAndDrawWhatTheTableDraws) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  const TfDocument doc = ramp_document();
+  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const PreintegrationSources integrals{.tf_1d = PreintegrationSource::Integrals};
+  const PreintegrationTexture t = synchronous_table(analysis, doc, preint, integrals);
+  EXPECT_TRUE(t.integrals);
+  EXPECT_EQ(t.gradient_bins, 1u);
+  // The same frame from the table and from the integrals: the same image to the method's error.
+  auto context = create_osmesa_context();
+  const auto draw = [&](PreintegrationSources sources) {
+    DocumentScene scene(analysis);
+    scene.set_preintegration_sources(sources);
+    scene.set_document(doc);
+    scene.prepare(preint);
+    SliceRenderer renderer(*context);
+    scene.upload(renderer, preint);
+    return renderer.render(preint);
+  };
+  const RgbaImage from_table = draw(kTables), from_integrals = draw(integrals);
+  double peak = 0.0;
+  for (float v : from_table.pixels) peak = std::max(peak, double(v));
+  EXPECT_GT(peak, 0.05);
+  EXPECT_LT(compare_images(from_integrals, from_table).max_abs, 2e-3);
 }
 
 TEST(LatestJobWorker, RunsOnlyTheNewestOfTheJobsSubmittedWhileOneRuns) {

@@ -9,6 +9,7 @@
 
 #include "classify/brick_occupancy.h"
 #include "classify/preintegration_2d.h"
+#include "classify/preintegration_integrals.h"
 #include "classify/preintegration_table.h"
 #include "render/brick_boxes.h"
 #include "render/preclassification.h"
@@ -280,6 +281,21 @@ TEST_F(SkippingRender, TwoDimensionalTfPostAndPreintEqualWholeSlices) {
   // at 0.5 slices per voxel the 2D table is steep in s, which turns that into up to 1.6e-5 here
   // (wider margins than the lookup needs change nothing: no brick is missing).
   EXPECT_LT(skipping_difference(context(), scene, s), 2 * kSameImage);
+}
+
+// Integrals: the slab's window reaches a node spacing beyond its values (two margins' worth
+// in the bricks' test), so no brick with a visible slab is left out.
+TEST_F(SkippingRender, PreintFromIntegralsEqualsWholeSlices) {
+  const ShellScene b;
+  const auto integrals_2d = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf_2d, false));
+  const auto integrals_1d = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf, false));
+  for (double rate : {0.5, 2.0}) {
+    const FrameSettings s = view(FrameMode::Preint, rate > 1.0, Projection::Orthographic, rate);
+    EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d,
+                                              .preintegration = &integrals_2d}, s), 2 * kSameImage) << "rate " << rate;
+    EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf,
+                                              .preintegration = &integrals_1d}, s), 2 * kSameImage) << "rate " << rate;
+  }
 }
 
 TEST_F(SkippingRender, AutoSkipsSparseTfsOnlyAndNeverLitOrFromInside) {

@@ -87,6 +87,24 @@ TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
   EXPECT_FALSE(entries_at(two_d, 2.0));
 }
 
+// --preint-source: a 2D TF's slabs from its integrals by default, from a table when asked, the
+// same image to the methods' difference; a wrong word is refused and writes nothing.
+TEST(RenderSpeedCli, ThePreintSourceIsChosenAndReported) {
+  const test::TempDir dir;
+  const auto integrals = test::run_command(phantom_render("-o " + (dir / "a.png").string() + " --float " + (dir / "a.pfm").string()));
+  ASSERT_EQ(integrals.exit_code, 0) << integrals.output;
+  EXPECT_NE(integrals.output.find("slabs from the TF's integrals"), std::string::npos) << integrals.output;
+  const auto table = test::run_command(phantom_render("--preint-source table -o " + (dir / "b.png").string() + " --float " +
+                                                      (dir / "b.pfm").string()));
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_NE(table.output.find("slabs from a table"), std::string::npos) << table.output;
+  const PfmComparison c = compare_pfms(dir / "a.pfm", dir / "b.pfm");
+  EXPECT_GT(c.peak, 0.1);
+  EXPECT_LT(c.max_difference, 0.02);
+  test::expect_refused(phantom_render("--preint-source sometimes -o " + (dir / "c.png").string()), "--preint-source",
+                       dir / "c.png");
+}
+
 // --samples-per-slab M (the preset's preint shaded): the samples of --slices-per-voxel four to a
 // slice give the image of one slice per sample (to float rounding) from a quarter of the slices,
 // and say so; auto chooses a count (the phantom's 64^3 at 2 per voxel: 8).
@@ -100,7 +118,9 @@ TEST(RenderSpeedCli, SamplesPerSlabAreReportedAndSampleAsTheFinerSlicesWould) {
                                                         (dir / "b.png").string() + " --float " + (dir / "b.pfm").string()));
   ASSERT_EQ(grouped.exit_code, 0) << grouped.output;
   EXPECT_NE(grouped.output.find("slices of 4 samples"), std::string::npos) << grouped.output;
-  const auto slices_fine = test::number_after(fine.output, "shaded,"), slices_grouped = test::number_after(grouped.output, "shaded,");
+  // The preset's TF is 2D: its slabs come from the TF's integrals (app/document_scene.h).
+  const char* source = "slabs from the TF's integrals,";
+  const auto slices_fine = test::number_after(fine.output, source), slices_grouped = test::number_after(grouped.output, source);
   ASSERT_TRUE(slices_fine && slices_grouped) << fine.output << grouped.output;
   EXPECT_NEAR(*slices_grouped, *slices_fine / 4, 1.0);
   const PfmComparison c = compare_pfms(dir / "a.pfm", dir / "b.pfm");

@@ -18,6 +18,8 @@
 // clipping, no rescaling), SLAB_ENTRY only each ray's first slab. CORRECTED_TF (post, 1D TF,
 // interior slabs): the TF's opacity comes already corrected to the (sub-)slab length. SLAB_SAMPLES m
 // (post, preint, preclass, unlit): each slab in m sub-slabs composited in the fragment.
+// PREINT_INTEGRALS (preint): the slab is evaluated from the TF's integral functions along s
+// (classify/preintegration_integrals.h) instead of looked up in a table per slab length.
 // The C++ mirror of every formula is render/optics.h.
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
@@ -39,6 +41,8 @@ layout(binding = 8) uniform sampler2D light_map;          // the light's intensi
 layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
 layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
 layout(binding = 12) uniform sampler1D corrected_tf;  // (c, alpha for the slab length) on a finer grid
+layout(binding = 13) uniform sampler2D preint_integrals;           // (T, K_rgb) over (s, g)
+layout(binding = 14) uniform sampler2D preint_integrals_indirect;  // (T of the indirect RGB, 0) over (s, g)
 
 uniform vec3 box_extent_mm;
 uniform vec3 inv_box_extent_mm;  // 1 / box_extent_mm
@@ -56,6 +60,7 @@ uniform float preint_size;
 uniform float corrected_tf_size;  // entries of corrected_tf
 uniform float preint_gradient_bins;
 uniform float preint_length_mm;
+uniform float preint_node_spacing;  // PREINT_INTEGRALS: 1 / (preint_size - 1), the narrowest window
 uniform float iso_value;
 uniform vec3 iso_color;
 uniform vec3 light_dir;      // unit, toward the light, world space
@@ -205,6 +210,35 @@ vec4 preint_rescaled(vec4 slab_rgba, float D) {
   return slab_rgba;
 }
 
+#ifdef PREINT_INTEGRALS
+// The window [x, y] over which the slab from sf to sb takes the TF's mean: the two ordered, at
+// least one node spacing wide (no cancellation), inside [0, 1]; z = D / (l0 (y - x)) turns the
+// integral over it into the slab's optical depth.
+vec3 integral_window(float sf, float sb, float D) {
+  float lo = clamp(min(sf, sb), 0.0, 1.0), hi = clamp(max(sf, sb), 0.0, 1.0);
+  float w = max(hi - lo, preint_node_spacing);
+  float a = clamp(0.5 * (lo + hi) - 0.5 * w, 0.0, 1.0 - w);
+  return vec3(node_coordinate(a, preint_size), node_coordinate(a + w, preint_size), D * inv_tf_l0_mm / w);
+}
+
+// The slab's extinction-weighted mean colour and its optical depth (seed 19.4-19.6).
+vec4 integral_slab(float sf, float sb, float g, float D) {
+  vec3 win = integral_window(sf, sb, D);
+  float y = node_coordinate(g, preint_gradient_bins);
+  vec4 d = max(texture(preint_integrals, vec2(win.y, y)) - texture(preint_integrals, vec2(win.x, y)), vec4(0.0));
+  vec3 c = d.x > 0.0 ? min(d.yzw / d.x, vec3(1.0)) : vec3(0.0);
+  return vec4(c, d.x * win.z);
+}
+
+// The slab's optical depth for the indirect light, per channel.
+vec3 integral_indirect_depth(float sf, float sb, float g, float D) {
+  vec3 win = integral_window(sf, sb, D);
+  float y = node_coordinate(g, preint_gradient_bins);
+  vec3 d = texture(preint_integrals_indirect, vec2(win.y, y)).rgb - texture(preint_integrals_indirect, vec2(win.x, y)).rgb;
+  return max(d, vec3(0.0)) * win.z;
+}
+#endif
+
 #if defined(EYE_LIT) || defined(LIGHT_PASS)
 // Where p falls in the light buffer (and in the light map): [0, 1]^2.
 vec2 light_uv(vec3 p) {
@@ -226,7 +260,20 @@ float phase(vec3 l, vec3 dir) {
 // len_mm along a light ray: post samples its midpoint, preint looks its ends up in the
 // pre-integrated tables.
 void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out vec3 T_indirect) {
-#if defined(MODE_PREINT)
+#if defined(MODE_PREINT) && defined(PREINT_INTEGRALS)
+  float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
+#ifdef TF_2D
+  float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
+#else
+  float g = 0.0;
+#endif
+  T = exp(-integral_slab(sa, sb, g, len_mm).a);
+#ifdef TRANSLUCENT
+  T_indirect = exp(-integral_indirect_depth(sa, sb, g, len_mm));
+#else
+  T_indirect = vec3(1.0);
+#endif
+#elif defined(MODE_PREINT)
   float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
   float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
@@ -381,7 +428,19 @@ void main() {
 #else
   float g_mid = 0.0;
 #endif
-#if defined(MODE_PREINT)
+#if defined(MODE_PREINT) && defined(PREINT_INTEGRALS)
+  float sf = scalar_at(texcoord(front));
+  float sb = scalar_at(texcoord(back));
+#ifdef TF_2D
+  float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
+#else
+  float g_slab = 0.0;
+#endif
+  float depth = integral_slab(sf, sb, g_slab, D).a;
+#ifdef TRANSLUCENT
+  vec3 indirect_transmittance = exp(-integral_indirect_depth(sf, sb, g_slab, D));
+#endif
+#elif defined(MODE_PREINT)
   // The table's slab opacity for its length, as optical depth scaled to this slab's length.
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
@@ -494,7 +553,12 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
   vec4 back_sg = scalar_gradient_at(b);
   float sf = front_sg.x, sb = back_sg.x;
-#ifdef TF_2D
+#ifdef PREINT_INTEGRALS
+  // Any slab length: the integrals scale with it (no table for one length to rescale).
+  vec4 slab_cd = integral_slab(sf, sb, 0.5 * (front_sg.y + back_sg.y), d);
+  float slab_alpha = 1.0 - exp(-slab_cd.a);
+  vec4 slab_rgba = vec4(slab_cd.rgb * slab_alpha, slab_alpha);
+#elif defined(TF_2D)
   // g is taken as constant over the slab, the mean of its ends (classify/preintegration_2d.h).
   float g_slab = 0.5 * (front_sg.y + back_sg.y);
   vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
@@ -505,7 +569,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   front_sg = back_sg;
   // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
-#ifndef SLAB_INTERIOR
+#if !defined(SLAB_INTERIOR) && !defined(PREINT_INTEGRALS)
   slab_rgba = preint_rescaled(slab_rgba, d);
 #endif
 #ifdef SHADING
