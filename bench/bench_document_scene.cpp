@@ -2,7 +2,8 @@
 // the phantom with presets/phantom_head.json (a 2D TF, 256 x 128 table) at its 2 slices per
 // voxel, one widget moved per iteration, prepare() timed (wall clock: the builds use every core).
 //   build/bench/bench_document_scene --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// preint_synchronous builds the pre-integration table inside prepare(); preint_background hands
+// preint_integrals brings the 2D TF's integrals up to date inside prepare() (the default for 2D
+// TFs); preint_synchronous builds the pre-integration table inside prepare(); preint_background hands
 // it to the worker and returns (the wait for the worker is not timed; install_ms is the later
 // prepare() that installs the table; ready_ms the wall time from the edit's prepare() until the
 // worker's table is ready, incremental since the last build); preclass_synchronous pre-classifies
@@ -23,7 +24,7 @@ namespace {
 
 using namespace tfwb;
 
-enum class Case { preint_synchronous, preint_background, preclass_synchronous };
+enum class Case { preint_integrals, preint_synchronous, preint_background, preclass_synchronous };
 
 // The phantom and its gradients, made once for every run.
 VolumeAnalysis& phantom() {
@@ -39,6 +40,8 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
   settings.width = 576, settings.height = 739;  // the workbench's render view at 1280x800
   app::DocumentScene scene(analysis);
   scene.set_background_tables(which == Case::preint_background);
+  if (which != Case::preint_integrals)
+    scene.set_preintegration_sources({.tf_1d = app::PreintegrationSource::Table, .tf_2d = app::PreintegrationSource::Table});
   scene.set_document(doc);
   scene.prepare(settings);
   scene.wait_for_tables();
@@ -73,6 +76,10 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_integrals, Case::preint_integrals)
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_synchronous, Case::preint_synchronous)
     ->Iterations(4)
     ->Unit(benchmark::kMillisecond)

@@ -105,31 +105,35 @@ void check_subdivision(std::size_t subdivision) {
                 "is " + std::to_string(subdivision) + "; it must be 1 to " + std::to_string(kMaxSubdivision));
 }
 
-// Row `row` of the integrals from the TF nodes `nodes[0 .. n-1]` (one gradient row). Each fine
-// bin adds its exact optical depth to T and its depth times the colour at its psi'-weighted
-// centroid to K (c is linear in the bin, so that is its exact psi'-weighted mean): K / T is a
-// mean colour in [0, 1]. Prefix sums in double, stored as float.
-void fill_row(PreintegrationIntegrals& out, std::size_t row, const TfSample* nodes, std::size_t n, bool indirect) {
+bool in_unit(float v) { return (v >= 0.0f) & (v <= 1.0f); }  // false for NaN
+bool valid_node(const TfSample& e) {
+  return in_unit(e.alpha) & in_unit(e.color[0]) & in_unit(e.color[1]) & in_unit(e.color[2]) & in_unit(e.indirect[0]) &
+         in_unit(e.indirect[1]) & in_unit(e.indirect[2]);
+}
+
+// Values per fine bin in PreintegrationIntegrals::contributions.
+std::size_t contribution_channels(bool indirect) { return indirect ? 7 : 4; }
+
+// The contributions of TF bins bin_lo .. bin_hi of row `row` (nodes[0 .. n-1] its TF nodes),
+// checking the nodes they read (preint::check_tf's message for a bad one). Each fine bin adds its
+// exact optical depth to T and its depth times the colour at its psi'-weighted centroid to K (c
+// is linear in the bin, so that is its exact psi'-weighted mean): K / T is a mean colour in [0, 1].
+void compute_bins(PreintegrationIntegrals& out, std::size_t row, const TfSample* nodes, std::size_t n, std::size_t bin_lo,
+                  std::size_t bin_hi, bool indirect) {
   const std::size_t k = out.subdivision;
+  const std::size_t channels = contribution_channels(indirect);
   const double bin_width = static_cast<double>(k) * out.node_spacing();  // a TF bin in s
-  float* rgba = &out.rgba[4 * out.size * row];
-  float* ind = indirect ? &out.indirect[4 * out.size * row] : nullptr;
-  double T = 0.0, K[3] = {0.0, 0.0, 0.0}, TI[3] = {0.0, 0.0, 0.0};
-  const auto store = [&](std::size_t i) {
-    rgba[4 * i] = static_cast<float>(T);
-    for (int c = 0; c < 3; ++c) rgba[4 * i + 1 + c] = static_cast<float>(K[c]);
-    if (ind) {
-      for (int c = 0; c < 3; ++c) ind[4 * i + c] = static_cast<float>(TI[c]);
-      ind[4 * i + 3] = 0.0f;
-    }
-  };
-  store(0);
+  double* row_values = &out.contributions[channels * (out.size - 1) * row];
+  bool valid = true;
+  for (std::size_t i = bin_lo; i <= bin_hi + 1; ++i) valid &= valid_node(nodes[i]);
+  if (!valid) preint::check_tf(TfTable1D{.entries = {nodes, nodes + n}, .l0 = out.l0});
   constexpr std::array<float, 3> kNone{0.0f, 0.0f, 0.0f};
-  for (std::size_t m = 0; m + 1 < n; ++m) {
+  for (std::size_t m = bin_lo; m <= bin_hi; ++m) {
     const TfSample& a = nodes[m];
     const TfSample& b = nodes[m + 1];
-    if (a.alpha == 0.0f && b.alpha == 0.0f && (!ind || (a.indirect == kNone && b.indirect == kNone))) {
-      for (std::size_t q = 1; q <= k; ++q) store(m * k + q);  // transparent: nothing to add
+    double* v = &row_values[channels * m * k];
+    if (a.alpha == 0.0f && b.alpha == 0.0f && (!indirect || (a.indirect == kNone && b.indirect == kNone))) {
+      std::fill(v, v + channels * k, 0.0);  // transparent: nothing to add
       continue;
     }
     // Below the clamp and not constant (the common case): the fine nodes' logarithms, shared.
@@ -137,11 +141,11 @@ void fill_row(PreintegrationIntegrals& out, std::size_t row, const TfSample* nod
     std::optional<preint::OpacityRamp> ramp;
     if (!unclamped) ramp.emplace(a.alpha, b.alpha);
     std::optional<preint::OpacityRamp> ramps_indirect[3];
-    if (ind)
+    if (indirect)
       for (int c = 0; c < 3; ++c) ramps_indirect[c].emplace(a.indirect[c], b.indirect[c]);
     const double a0 = a.alpha, a1 = b.alpha;
     double alpha_lo = a0, log_lo = unclamped ? std::log1p(-a0) : 0.0;
-    for (std::size_t q = 0; q < k; ++q) {
+    for (std::size_t q = 0; q < k; ++q, v += channels) {
       const double w0 = static_cast<double>(q) / static_cast<double>(k);
       const double w1 = static_cast<double>(q + 1) / static_cast<double>(k);
       Moments mom;
@@ -154,18 +158,56 @@ void fill_row(PreintegrationIntegrals& out, std::size_t row, const TfSample* nod
       } else {
         mom = bin_moments(*ramp, w0, w1);
       }
+      std::fill(v, v + 4, 0.0);
       if (mom.depth > 0.0) {
         const double centroid = std::clamp(mom.first / mom.depth, w0, w1);
         const double depth = mom.depth * bin_width;
-        for (int c = 0; c < 3; ++c)
-          K[c] += depth * std::clamp(a.color[c] + (b.color[c] - a.color[c]) * centroid, 0.0, 1.0);
-        T += depth;
+        v[0] = depth;
+        for (int c = 0; c < 3; ++c) v[1 + c] = depth * std::clamp(a.color[c] + (b.color[c] - a.color[c]) * centroid, 0.0, 1.0);
       }
-      if (ind)
-        for (int c = 0; c < 3; ++c) TI[c] += ramps_indirect[c]->depth(w0, w1) * bin_width;
-      store(m * k + q + 1);
+      if (indirect)
+        for (int c = 0; c < 3; ++c) v[4 + c] = ramps_indirect[c]->depth(w0, w1) * bin_width;
     }
   }
+}
+
+// Row `row`'s integrals: the prefix sums of its contributions (in double, in order: the same
+// sums whichever bins were recomputed), stored as float.
+void accumulate_row(PreintegrationIntegrals& out, std::size_t row, bool indirect) {
+  const std::size_t channels = contribution_channels(indirect);
+  const double* v = &out.contributions[channels * (out.size - 1) * row];
+  float* rgba = &out.rgba[4 * out.size * row];
+  float* ind = indirect ? &out.indirect[4 * out.size * row] : nullptr;
+  double T = 0.0, K[3] = {0.0, 0.0, 0.0}, TI[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0;; ++i, v += channels) {
+    rgba[4 * i] = static_cast<float>(T);
+    for (int c = 0; c < 3; ++c) rgba[4 * i + 1 + c] = static_cast<float>(K[c]);
+    if (ind) {
+      for (int c = 0; c < 3; ++c) ind[4 * i + c] = static_cast<float>(TI[c]);
+      ind[4 * i + 3] = 0.0f;
+    }
+    if (i + 1 == out.size) break;
+    T += v[0];
+    for (int c = 0; c < 3; ++c) K[c] += v[1 + c];
+    if (ind)
+      for (int c = 0; c < 3; ++c) TI[c] += v[4 + c];
+  }
+}
+
+// Which TF bins of a row to recompute: first .. last of its nodes changed.
+struct BinRange {
+  std::size_t row, lo, hi;
+};
+
+void fill_ranges(PreintegrationIntegrals& out, const TfSample* entries, std::size_t nodes, const std::vector<BinRange>& ranges,
+                 bool indirect) {
+  parallel_for(0, ranges.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t r = lo; r < hi; ++r) {
+      const BinRange& b = ranges[r];
+      compute_bins(out, b.row, entries + b.row * nodes, nodes, b.lo, b.hi, indirect);
+      accumulate_row(out, b.row, indirect);
+    }
+  }, 8);
 }
 
 PreintegrationIntegrals empty_integrals(std::size_t nodes, std::size_t rows, double l0, bool indirect,
@@ -178,24 +220,8 @@ PreintegrationIntegrals empty_integrals(std::size_t nodes, std::size_t rows, dou
   out.l0 = l0;
   out.rgba.assign(4 * out.size * rows, 0.0f);
   if (indirect) out.indirect.assign(4 * out.size * rows, 0.0f);
+  out.contributions.assign(contribution_channels(indirect) * (out.size - 1) * rows, 0.0);
   return out;
-}
-
-bool in_unit(float v) { return (v >= 0.0f) & (v <= 1.0f); }  // false for NaN
-
-// Rows `rows` of tf checked as 1D TFs (values in [0, 1]): a plain scan, and preint::check_tf's
-// message for the first row that fails it.
-void check_rows(const TfTable2D& tf, const std::vector<std::size_t>& rows) {
-  for (std::size_t j : rows) {
-    const TfSample* row = &tf.entries[j * tf.value_bins];
-    bool bad = false;  // without branches, so that the scan vectorizes
-    for (std::size_t i = 0; i < tf.value_bins; ++i) {
-      const TfSample& e = row[i];
-      bad |= !in_unit(e.alpha) | !in_unit(e.color[0]) | !in_unit(e.color[1]) | !in_unit(e.color[2]) |
-             !in_unit(e.indirect[0]) | !in_unit(e.indirect[1]) | !in_unit(e.indirect[2]);
-    }
-    if (bad) preint::check_tf(TfTable1D{.entries = {row, row + tf.value_bins}, .l0 = tf.l0});
-  }
 }
 
 void check_2d_shape(const TfTable2D& tf) {
@@ -205,19 +231,6 @@ void check_2d_shape(const TfTable2D& tf) {
                     std::to_string(tf.gradient_bins) + " bins; pre-integration needs at least 2 x 2 and a full table");
   if (!(std::isfinite(tf.l0) && tf.l0 > 0.0))
     throw Error("2D transfer function", "l0", "reference length is " + std::to_string(tf.l0) + "; it must be positive and finite");
-}
-
-std::vector<std::size_t> all_rows(std::size_t n) {
-  std::vector<std::size_t> rows(n);
-  for (std::size_t j = 0; j < n; ++j) rows[j] = j;
-  return rows;
-}
-
-void fill_rows(PreintegrationIntegrals& out, const TfTable2D& tf, const std::vector<std::size_t>& rows, bool indirect) {
-  parallel_for(0, rows.size(), [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t r = lo; r < hi; ++r)
-      fill_row(out, rows[r], &tf.entries[rows[r] * tf.value_bins], tf.value_bins, indirect);
-  }, 8);
 }
 
 // Linear interpolation between nodes as GL_LINEAR does between texel centres, clamped at the ends.
@@ -242,17 +255,17 @@ std::size_t integral_subdivision(std::size_t nodes) {
 PreintegrationIntegrals build_preintegration_integrals(const TfTable1D& tf, bool indirect, std::size_t subdivision) {
   preint::check_tf(tf);
   PreintegrationIntegrals out = empty_integrals(tf.size(), 1, tf.l0, indirect, resolve_subdivision(subdivision, tf.size()));
-  fill_row(out, 0, tf.entries.data(), tf.size(), indirect);
+  fill_ranges(out, tf.entries.data(), tf.size(), {{0, 0, tf.size() - 2}}, indirect);
   return out;
 }
 
 PreintegrationIntegrals build_preintegration_integrals(const TfTable2D& tf, bool indirect, std::size_t subdivision) {
   check_2d_shape(tf);
-  const std::vector<std::size_t> rows = all_rows(tf.gradient_bins);
-  check_rows(tf, rows);
   PreintegrationIntegrals out =
       empty_integrals(tf.value_bins, tf.gradient_bins, tf.l0, indirect, resolve_subdivision(subdivision, tf.value_bins));
-  fill_rows(out, tf, rows, indirect);
+  std::vector<BinRange> ranges;
+  for (std::size_t j = 0; j < tf.gradient_bins; ++j) ranges.push_back({j, 0, tf.value_bins - 2});
+  fill_ranges(out, tf.entries.data(), tf.value_bins, ranges, indirect);
   return out;
 }
 
@@ -268,21 +281,24 @@ std::size_t update_preintegration_integrals(PreintegrationIntegrals& integrals, 
     integrals = build_preintegration_integrals(after, indirect, integrals.subdivision);
     return after.gradient_bins;
   }
-  // A row changes when any of its nodes changed in a pre-integrated channel (not shading).
-  const auto row_changed = [&](std::size_t j) {
-    for (std::size_t i = 0; i < after.value_bins; ++i) {
-      const TfSample& x = before.at(i, j);
-      const TfSample& y = after.at(i, j);
-      if (x.alpha != y.alpha || x.color != y.color || (indirect && x.indirect != y.indirect)) return true;
-    }
-    return false;
+  // A row's bins change where its nodes changed in a pre-integrated channel (not shading):
+  // nodes first .. last reach bins first - 1 .. last.
+  const auto same = [&](const TfSample& x, const TfSample& y) {
+    return x.alpha == y.alpha && x.color == y.color && (!indirect || x.indirect == y.indirect);
   };
-  std::vector<std::size_t> rows;
-  for (std::size_t j = 0; j < after.gradient_bins; ++j)
-    if (row_changed(j)) rows.push_back(j);
-  check_rows(after, rows);  // the others are `before`'s, which was built
-  fill_rows(integrals, after, rows, indirect);
-  return rows.size();
+  const std::size_t n = after.value_bins;
+  std::vector<BinRange> ranges;
+  for (std::size_t j = 0; j < after.gradient_bins; ++j) {
+    std::size_t first = n, last = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!same(before.at(i, j), after.at(i, j))) {
+        first = std::min(first, i);
+        last = i;
+      }
+    if (first < n) ranges.push_back({j, first == 0 ? 0 : first - 1, std::min(last, n - 2)});
+  }
+  fill_ranges(integrals, after.entries.data(), n, ranges, indirect);
+  return ranges.size();
 }
 
 PreintegratedSample integral_slab(const PreintegrationIntegrals& t, double s_front, double s_back, double g,

@@ -44,6 +44,9 @@ struct PreintegrationIntegrals {
   double l0 = 1.0;                // the TF's reference length
   std::vector<float> rgba;        // (T, K_r, K_g, K_b), layout above
   std::vector<float> indirect;    // (T_indirect R, G, B, 0), or empty
+  // What each fine bin adds (its depth, depth times colour R, G, B, and the indirect depths when
+  // kept), rows x (size - 1) bins: an edit recomputes only the bins it reaches and sums again.
+  std::vector<double> contributions;
 
   double node_spacing() const { return 1.0 / static_cast<double>(size - 1); }
 };
@@ -57,8 +60,9 @@ PreintegrationIntegrals build_preintegration_integrals(const TfTable2D& tf, bool
                                                        std::size_t subdivision = kAutomaticIntegralSubdivision);
 
 // `integrals` holds build_preintegration_integrals(before, ...); afterwards it holds that of
-// `after`, recomputing only the rows whose TF row changed (all of them when the sizes, l0 or
-// the indirect channels differ). Returns the number of rows recomputed.
+// `after` bit for bit, recomputing only the bins an edit reaches in the rows it reaches (all of
+// them when the sizes, l0 or the indirect channels differ). Returns the number of rows
+// recomputed. After a throw (a malformed `after`) the integrals may be partly updated.
 std::size_t update_preintegration_integrals(PreintegrationIntegrals& integrals, const TfTable2D& before,
                                             const TfTable2D& after, bool indirect);
 

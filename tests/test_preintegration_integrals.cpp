@@ -195,7 +195,9 @@ TEST(PreintegrationIntegrals, AnEditRecomputesOnlyItsRowsAndEqualsAFullBuild) {
   after.at(20, 2).alpha = 0.125f;
   after.at(40, 2).color[1] = 0.75f;
   after.at(3, 0).shading = 0.0f;  // not pre-integrated: no row to recompute for it
-  EXPECT_EQ(update_preintegration_integrals(t, before, after, true), 1u);
+  after.at(0, 3).alpha = 0.5f;     // the first and the last node: the bins at the row's ends
+  after.at(64, 3).color[2] = 0.25f;
+  EXPECT_EQ(update_preintegration_integrals(t, before, after, true), 2u);
   const PreintegrationIntegrals full = build_preintegration_integrals(after, true);
   EXPECT_EQ(t.rgba, full.rgba);
   EXPECT_EQ(t.indirect, full.indirect);
