@@ -35,10 +35,6 @@ double first_moment(double aa, double ab, double m0) {
   return 0.5 * m0 - 0.25 * j;
 }
 
-// The same moments over [wa, wb] where alpha runs linearly from aa to ab below the clamp, from
-// la = ln(1 - aa) and lb = ln(1 - ab), which neighbouring fine bins share: no logarithm at all
-// unless the interval is narrow in 1 - alpha (the series of mean_neg_log1m and first_moment,
-// whose closed forms are written here in la and lb: atanh(e) = (lb - la) / 2).
 // int psi' dw and int w psi' dw over [wa, wb] of one TF bin (w in [0, 1] from node to node):
 // the bin's optical depth there and its first moment, exact (closed forms) on each piece where
 // alpha is below the clamp or at it.
@@ -276,7 +272,9 @@ std::size_t update_preintegration_integrals(PreintegrationIntegrals& integrals, 
                           before.entries.size() == after.entries.size() && before.l0 == after.l0 &&
                           integrals.rows == after.gradient_bins &&
                           integrals.size == (after.value_bins - 1) * integrals.subdivision + 1 &&
-                          integrals.l0 == after.l0 && integrals.indirect.empty() != indirect;
+                          integrals.l0 == after.l0 && integrals.indirect.empty() != indirect &&
+                          integrals.contributions.size() ==
+                              contribution_channels(indirect) * (integrals.size - 1) * integrals.rows;
   if (!same_shape) {
     integrals = build_preintegration_integrals(after, indirect, integrals.subdivision);
     return after.gradient_bins;

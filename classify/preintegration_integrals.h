@@ -40,7 +40,7 @@ inline constexpr std::size_t kAutomaticIntegralSubdivision = 0;
 struct PreintegrationIntegrals {
   std::size_t size = 0;           // nodes along s: (tf nodes - 1) * subdivision + 1
   std::size_t rows = 0;           // gradient nodes: 1 for a 1D TF, the 2D TF's gradient_bins
-  std::size_t subdivision = 1;
+  std::size_t subdivision = kAutomaticIntegralSubdivision;  // fine bins per TF bin (once built)
   double l0 = 1.0;                // the TF's reference length
   std::vector<float> rgba;        // (T, K_r, K_g, K_b), layout above
   std::vector<float> indirect;    // (T_indirect R, G, B, 0), or empty
