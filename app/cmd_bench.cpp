@@ -21,7 +21,7 @@
 #include "app/progress.h"
 #include "classify/byte_io.h"
 #include "classify/error.h"
-#include "classify/preintegration_2d.h"
+#include "classify/preintegration_integrals.h"
 #include "classify/preintegration_table.h"
 #include "render/gl_context.h"
 #include "render/reference_integrator.h"
@@ -52,12 +52,12 @@ std::filesystem::path default_data_dir() {
   return env && *env ? env : TFWB_SHARED_DATA_DIR;
 }
 
-// The pre-integration table for the slabs of `settings` (1D TF: 2D table; 2D TF: one per g node).
+// What tfwb render's preint reads for the slabs of `settings` (app/document_scene.h's default
+// sources): a 1D TF's table for the sample spacing, a 2D TF's integrals.
 PreintegrationTexture preintegration_for(const BenchScene& scene, const FrameSettings& settings) {
+  if (scene.tf_2d) return PreintegrationTexture::from_integrals(build_preintegration_integrals(*scene.tf_2d, false));
   const double length = sample_spacing_mm(settings, scene.field.extent_mm(), scene.field.spacing_mm);
-  return scene.tf_2d ? PreintegrationTexture::from_table(
-                           build_preintegration_table_2d(*scene.tf_2d, length, scene.tf_2d->gradient_bins))
-                     : PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));
+  return PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));
 }
 
 struct Plan {
