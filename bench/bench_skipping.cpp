@@ -124,7 +124,7 @@ void BM_FrameGeometry(benchmark::State& state) {
     const SliceStack stack = covering_slices(extent, frame, spacing, margin);
     if (passes) {
       const SlabPassTriangles split = split_slab_passes(extent, stack, box_slice_polygons(extent, frame, stack, boxes, margin), margin / 8.0);
-      vertices = (split.ring.size() + split.interior.size()) / 3;
+      vertices = (split.exit_ring.size() + split.interior.size() + split.entry_ring.size()) / 3;
     } else {
       vertices = boxed ? box_slice_triangles(extent, frame, stack, boxes, margin).xyz.size() / 3 : slice_triangles(stack).size() / 3;
     }

@@ -41,18 +41,47 @@ std::vector<std::pair<glm::dvec3, double>> outward_edges(const std::vector<glm::
   return edges;
 }
 
+// Moves the parts of the convex polygon `rest` outside the convex polygon `keep` (its edges as
+// outward half-planes) into `outside` as convex pieces, and leaves in `rest` its part inside
+// `keep`; both reach overlap_mm across keep's edges. An empty `keep` takes nothing.
+void split_off_outside(std::vector<glm::dvec3>& rest, const std::vector<std::pair<glm::dvec3, double>>& keep,
+                       double overlap_mm, std::vector<float>& outside) {
+  for (const auto& [normal, offset] : keep) {
+    // Most polygons lie wholly on one side of an edge's band: no clipping then.
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : rest) {
+      const double d = glm::dot(normal, p) - offset;
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    if (hi <= -overlap_mm) continue;  // inside this edge: nothing of it outside here
+    if (lo >= overlap_mm) {            // beyond it: all outside
+      append_polygon_fan(rest, outside);
+      rest.clear();
+      return;
+    }
+    const std::vector<glm::dvec3> beyond = clip_polygon(rest, -normal, overlap_mm - offset);
+    if (!beyond.empty()) append_polygon_fan(beyond, outside);
+    rest = clip_polygon(rest, normal, offset + overlap_mm);
+    if (rest.empty()) return;
+  }
+}
+
 }  // namespace
+
+std::vector<glm::dvec3> cell_cross_section(const glm::dvec3& extent_mm, const SliceStack& stack, std::size_t k,
+                                           double offset_mm) {
+  std::vector<glm::dvec3> section = box_plane_polygon(extent_mm, stack.axis, stack.depths[k] + offset_mm);
+  for (auto& p : section) p -= offset_mm * stack.axis;
+  return section;
+}
 
 std::vector<glm::dvec3> slab_interior(const glm::dvec3& extent_mm, const SliceStack& stack, std::size_t k) {
   if (k == 0 || k + 1 >= stack.depths.size()) return {};
-  const double d = stack.depths[k], h = 0.5 * stack.spacing_mm;
-  std::vector<glm::dvec3> back = box_plane_polygon(extent_mm, stack.axis, d - h);
-  std::vector<glm::dvec3> front = box_plane_polygon(extent_mm, stack.axis, d + h);
-  if (back.empty() || front.empty()) return {};
-  // Both cross-sections seen along the axis, in slice k's plane; `front` as half-planes.
-  for (auto& p : back) p += h * stack.axis;
-  for (auto& p : front) p -= h * stack.axis;
-  std::vector<glm::dvec3> interior = std::move(back);
+  const double h = 0.5 * stack.spacing_mm;
+  std::vector<glm::dvec3> interior = cell_cross_section(extent_mm, stack, k, -h);
+  const std::vector<glm::dvec3> front = cell_cross_section(extent_mm, stack, k, h);
+  if (interior.empty() || front.empty()) return {};
   for (const auto& [normal, offset] : outward_edges(front, stack.axis)) {
     interior = clip_polygon(interior, normal, offset);
     if (interior.empty()) break;
@@ -63,38 +92,29 @@ std::vector<glm::dvec3> slab_interior(const glm::dvec3& extent_mm, const SliceSt
 SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStack& stack, const SlicePolygons& slices,
                                     double overlap_mm) {
   SlabPassTriangles out;
-  for (std::size_t k = 0; k < slices.size(); ++k) {
+  const std::size_t n = slices.size();
+  const double h = 0.5 * stack.spacing_mm;
+  for (std::size_t k = 0; k < n; ++k) {
     if (slices[k].empty()) continue;  // skipping left nothing of this slice
-    const std::vector<glm::dvec3> interior = slab_interior(extent_mm, stack, k);
-    // The interior's edges as outward half-planes: each polygon's part beyond edge i (and inside
-    // edges 0 .. i-1) is one convex piece of the ring; what is left after all edges is the
-    // interior's part. Both reach overlap_mm across the edge.
-    const std::vector<std::pair<glm::dvec3, double>> edges = outward_edges(interior, stack.axis);
+    // The back-most cell reaches to the box's back face: every ray in it leaves the box there.
+    // The front-most reaches to the front face: every ray in it that stays enters there.
+    const std::vector<std::pair<glm::dvec3, double>> back =
+        k == 0 ? std::vector<std::pair<glm::dvec3, double>>{} : outward_edges(cell_cross_section(extent_mm, stack, k, -h), stack.axis);
+    const std::vector<std::pair<glm::dvec3, double>> front =
+        k + 1 >= n ? std::vector<std::pair<glm::dvec3, double>>{} : outward_edges(cell_cross_section(extent_mm, stack, k, h), stack.axis);
     for (const auto& polygon : slices[k]) {
-      if (edges.empty()) {
-        append_polygon_fan(polygon, out.ring);
+      if (back.empty()) {  // P(d_k - h) empty (or the back-most cell): all exit
+        append_polygon_fan(polygon, out.exit_ring);
         continue;
       }
       std::vector<glm::dvec3> rest = polygon;
-      for (const auto& [normal, offset] : edges) {
-        // Most polygons lie wholly on one side of an edge's band: no clipping then.
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (const auto& p : rest) {
-          const double d = glm::dot(normal, p) - offset;
-          lo = std::min(lo, d);
-          hi = std::max(hi, d);
-        }
-        if (hi <= -overlap_mm) continue;  // inside this edge: nothing of it in the ring here
-        if (lo >= overlap_mm) {            // beyond it: all ring
-          append_polygon_fan(rest, out.ring);
-          rest.clear();
-          break;
-        }
-        const std::vector<glm::dvec3> beyond = clip_polygon(rest, -normal, overlap_mm - offset);
-        if (!beyond.empty()) append_polygon_fan(beyond, out.ring);
-        rest = clip_polygon(rest, normal, offset + overlap_mm);
-        if (rest.empty()) break;
+      split_off_outside(rest, back, overlap_mm, out.exit_ring);
+      if (rest.empty()) continue;
+      if (front.empty()) {  // P(d_k + h) empty (or the front-most cell): the rest enters here
+        append_polygon_fan(rest, out.entry_ring);
+        continue;
       }
+      split_off_outside(rest, front, overlap_mm, out.entry_ring);
       if (!rest.empty()) append_polygon_fan(rest, out.interior);
     }
   }

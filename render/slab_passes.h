@@ -7,19 +7,25 @@
 // when x lies in the box's cross-section P(d) (every plane seen straight on). Slice k's slab is
 // then the whole cell [d_k - h, d_k + h] (h = half the spacing) exactly on the interior
 // I_k = P(d_k - h) n P(d_k + h) (convex: the box is); the rest of slice k, its ring, holds rays
-// that enter or leave the box inside the cell. The extreme cells, which reach to the box's
-// faces, are all ring. A ray's exit slab is its back-most and its entry slab its front-most, so
-//   1. the ring, drawing only exit slabs,
+// that enter or leave the box inside the cell. Rays run toward falling depth, so a ray leaves the
+// box inside cell k exactly where x is outside P(d_k - h) (the exit ring), and enters it there
+// where x is inside P(d_k - h) but outside P(d_k + h) (the entry ring); the extreme cells, which
+// reach to the box's faces, are all ring (the back-most all exit). A ray's exit slab is its
+// back-most and its entry slab its front-most, so
+//   1. the exit ring, drawing only exit slabs,
 //   2. the interior, back to front,
-//   3. the ring, drawing only entry slabs (not those that are also the exit),
-// composites every ray's slabs back to front as the slices do. All three passes keep the
-// per-slice depth test of skipping (slice.vert.glsl's SLICE_DEPTH_ORDER): a pixel takes each
-// slice once, whichever pass reaches it first.
+//   3. the entry ring, drawing only entry slabs (not those that are also the exit),
+// composites every ray's slabs back to front as the slices do. Each ring piece is drawn in one
+// pass only: the rasterizer shades a fragment that the shader then discards at nearly the full
+// cost. All three passes keep the per-slice depth test of skipping (slice.vert.glsl's
+// SLICE_DEPTH_ORDER): a pixel takes each slice once, whichever pass reaches it first.
 //
-// Rounding: the interior's and the ring's triangles overlap by a fraction of a pixel across
-// I_k's edge, so that no pixel falls between them, and the interior's shader discards a slab
-// whose front or back end lies outside the box, which the ring then draws. Where two passes
-// draw the same slab, the depth test keeps the first.
+// Rounding: neighbouring pieces overlap by a fraction of a pixel across the edges between them,
+// so that no pixel falls between them, and each pass's shader discards a slab that is not its
+// own (the interior's one whose front or back end lies outside the box, the exit ring's one that
+// is not the ray's last, the entry ring's one that is not the first or is also the last), which
+// the pass it belongs to then draws. Where two passes draw the same slab, the depth test keeps
+// the first.
 #include <glm/glm.hpp>
 
 #include <vector>
@@ -29,15 +35,22 @@
 namespace tfwb {
 
 struct SlabPassTriangles {
-  std::vector<float> ring;      // triangles, x y z per vertex, back to front
-  std::vector<float> interior;  // the same
+  std::vector<float> exit_ring;   // triangles, x y z per vertex, back to front
+  std::vector<float> interior;    // the same
+  std::vector<float> entry_ring;  // the same
 };
 
-// Splits slice k's polygons of `slices` into their parts inside I_k (interior) and outside it
-// (ring; convex pieces), both reaching overlap_mm across I_k's edges. `stack` must be covering_slices_along's
-// for the box of extent_mm with orthographic rays along its axis.
+// Splits slice k's polygons of `slices` into convex pieces: outside P(d_k - h) (the exit ring),
+// inside it but outside P(d_k + h) (the entry ring), and inside both, I_k (the interior); each
+// piece reaches overlap_mm across the edges it was cut along. `stack` must be
+// covering_slices_along's for the box of extent_mm with orthographic rays along its axis.
 SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStack& stack, const SlicePolygons& slices,
                                     double overlap_mm);
+
+// The box's cross-section P(d_k + offset) seen along the axis in slice k's plane (empty where
+// the plane misses the box).
+std::vector<glm::dvec3> cell_cross_section(const glm::dvec3& extent_mm, const SliceStack& stack, std::size_t k,
+                                           double offset_mm);
 
 // Slice k's interior I_k in slice k's plane: empty for the extreme cells and wherever the cell
 // leaves the box.

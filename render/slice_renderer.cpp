@@ -674,15 +674,17 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
         glm::mat4(frame.projection_matrix() * frame.view()));
   } else if (!lit) {
     // Back to front: whole slices, skipping's polygons, or those cut for the three passes
-    // (render/slab_passes.h: the ring's triangles, then the interior's).
+    // (render/slab_passes.h: the exit ring's triangles, the interior's, the entry ring's).
     std::vector<float> triangles;
-    int ring_vertices = 0;
+    int exit_vertices = 0, interior_vertices = 0;
     if (slab_passes) {
       // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
       SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
-      ring_vertices = static_cast<int>(passes.ring.size() / 3);
-      triangles = std::move(passes.ring);
+      exit_vertices = static_cast<int>(passes.exit_ring.size() / 3);
+      interior_vertices = static_cast<int>(passes.interior.size() / 3);
+      triangles = std::move(passes.exit_ring);
       triangles.insert(triangles.end(), passes.interior.begin(), passes.interior.end());
+      triangles.insert(triangles.end(), passes.entry_ring.begin(), passes.entry_ring.end());
       info.interior_slab_passes = true;
     } else {
       triangles = skipped ? slice_triangle_ranges(*skipped).xyz : slice_triangles(stack);
@@ -725,9 +727,10 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
         gl.UseProgram(p);
         if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
       };
-      pass("SLAB_EXIT", 0, ring_vertices);
-      pass("SLAB_INTERIOR", ring_vertices, vertices - ring_vertices);
-      pass("SLAB_ENTRY", 0, ring_vertices);
+      const int entry_first = exit_vertices + interior_vertices;
+      pass("SLAB_EXIT", 0, exit_vertices);
+      pass("SLAB_INTERIOR", exit_vertices, interior_vertices);
+      pass("SLAB_ENTRY", entry_first, vertices - entry_first);
     }
   } else {
     // Half-angle slicing (seed 16.4): per slice from the light's side, the eye pass lit by the

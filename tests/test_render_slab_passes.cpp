@@ -1,5 +1,6 @@
 // Orthographic frames in three passes (render/slab_passes.h): the interior of each slice holds
-// exactly the rays whose slab is the whole cell, the ring and the interior cover every polygon,
+// exactly the rays whose slab is the whole cell, the exit ring, the entry ring and the interior
+// each cover their part of every polygon,
 // and the image equals that of the shader that clips every slab, in every mode that uses the
 // passes; frames the passes do not fit (or whole slices) draw as before.
 #include <gtest/gtest.h>
@@ -96,47 +97,94 @@ TEST(SlabPasses, TheInteriorHoldsExactlyTheRaysWhoseSlabIsTheWholeCell) {
   EXPECT_GT(outside, 1000);
 }
 
-TEST(SlabPasses, RingAndInteriorCoverEveryPolygonAndMeetOnlyAlongTheInteriorsEdge) {
+TEST(SlabPasses, CellCrossSectionsAreWhereTheRaysAreInTheBox) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int view = 0; view < 8; ++view) {
+    const glm::dvec3 axis = random_axis(rng);
+    const SliceStack stack = view_aligned_slices(kExtent, axis, 2.9);
+    const auto [u, v] = plane_basis(axis);
+    for (std::size_t k = 0; k < stack.depths.size(); ++k)
+      for (const double offset : {-0.5 * stack.spacing_mm, 0.5 * stack.spacing_mm}) {
+        const std::vector<glm::dvec3> section = cell_cross_section(kExtent, stack, k, offset);
+        for (int i = 0; i < 40; ++i) {
+          const glm::dvec3 p = stack.depths[k] * axis + 30.0 * (unit(rng) * u + unit(rng) * v);
+          if (in_convex(section, axis, p, 1e-9)) {
+            EXPECT_TRUE(inside_box(p + offset * axis, 1e-9)) << "view " << view << " slice " << k;
+            ++inside;
+          } else if (!in_convex(section, axis, p, -1e-9)) {
+            EXPECT_FALSE(inside_box(p + offset * axis, -1e-9)) << "view " << view << " slice " << k;
+            ++outside;
+          }
+        }
+      }
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_GT(outside, 500);
+}
+
+TEST(SlabPasses, ExitRingEntryRingAndInteriorEachCoverTheirPartOfEveryPolygonOnce) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   constexpr double kOverlap = 0.05;
+  int counted[3] = {0, 0, 0};
   for (int view = 0; view < 6; ++view) {
     const glm::dvec3 axis = random_axis(rng);
     const SliceStack stack = view_aligned_slices(kExtent, axis, 2.3);
     const auto [u, v] = plane_basis(axis);
+    const std::size_t n = stack.depths.size();
+    const double h = 0.5 * stack.spacing_mm;
     // Each slice: its own cross-section and a smaller square overlapping its edge (as skipping's
     // brick polygons do).
-    SlicePolygons slices(stack.depths.size());
-    for (std::size_t k = 0; k < slices.size(); ++k) {
+    SlicePolygons slices(n);
+    for (std::size_t k = 0; k < n; ++k) {
       slices[k].push_back(stack.polygons[k]);
       const glm::dvec3 c = stack.depths[k] * axis + 9.0 * u;
       slices[k].push_back({c - 6.0 * u - 6.0 * v, c + 6.0 * u - 6.0 * v, c + 6.0 * u + 6.0 * v, c - 6.0 * u + 6.0 * v});
     }
-    const std::size_t k = slices.size() / 2;
-    SlicePolygons only_k(slices.size());
-    only_k[k] = slices[k];
-    const SlabPassTriangles passes = split_slab_passes(kExtent, stack, only_k, kOverlap);
-    const std::vector<glm::dvec3> interior = slab_interior(kExtent, stack, k);
-    ASSERT_FALSE(interior.empty());
-    for (int i = 0; i < 400; ++i) {
-      const glm::dvec3 p = stack.depths[k] * axis + 30.0 * (unit(rng) * u + unit(rng) * v);
-      int in_polygons = 0;
-      for (const auto& polygon : only_k[k]) in_polygons += in_convex(polygon, axis, p, 1e-6) ? 1 : 0;
-      if (!in_polygons) continue;
-      const int ring = covering_triangles(passes.ring, axis, p), inner = covering_triangles(passes.interior, axis, p);
-      // Away from the interior's edge (by more than the overlap), one pass and as often as
-      // polygons cover the point; near it the two passes may both.
-      if (in_convex(interior, axis, p, kOverlap + 1e-6)) {
-        EXPECT_EQ(ring, 0);
-        EXPECT_EQ(inner, in_polygons);
-      } else if (!in_convex(interior, axis, p, -kOverlap - 1e-6)) {
-        EXPECT_EQ(inner, 0);
-        EXPECT_GE(ring, in_polygons);
-      } else {
-        EXPECT_GE(ring + inner, in_polygons);
+    for (const std::size_t k : {std::size_t{0}, std::size_t{1}, n / 2, n - 2, n - 1}) {
+      SlicePolygons only_k(n);
+      only_k[k] = slices[k];
+      const SlabPassTriangles passes = split_slab_passes(kExtent, stack, only_k, kOverlap);
+      // The extreme cells reach to the faces: the back-most is all exit, the front-most has no
+      // interior.
+      const std::vector<glm::dvec3> back = k == 0 ? std::vector<glm::dvec3>{} : cell_cross_section(kExtent, stack, k, -h);
+      const std::vector<glm::dvec3> front = k + 1 == n ? std::vector<glm::dvec3>{} : cell_cross_section(kExtent, stack, k, h);
+      for (int i = 0; i < 1000; ++i) {
+        const glm::dvec3 p = stack.depths[k] * axis + 30.0 * (unit(rng) * u + unit(rng) * v);
+        int in_polygons = 0;
+        for (const auto& polygon : only_k[k]) in_polygons += in_convex(polygon, axis, p, 1e-6) ? 1 : 0;
+        if (!in_polygons) continue;
+        const int exit = covering_triangles(passes.exit_ring, axis, p);
+        const int entry = covering_triangles(passes.entry_ring, axis, p);
+        const int inner = covering_triangles(passes.interior, axis, p);
+        const double band = kOverlap + 1e-6;
+        // Away from the edges the pieces were cut along (by more than the overlap), one pass
+        // only, the interior as often as polygons cover the point, a ring at least that often
+        // (its pieces, cut along successive edges, overlap near the section's corners); near
+        // the edges, at least one.
+        const bool outside_back = !in_convex(back, axis, p, -band), inside_back = in_convex(back, axis, p, band);
+        const bool outside_front = !in_convex(front, axis, p, -band), inside_front = in_convex(front, axis, p, band);
+        if (outside_back) {
+          EXPECT_GE(exit, in_polygons) << "slice " << k;
+          EXPECT_EQ(entry + inner, 0) << "slice " << k;
+          ++counted[0];
+        } else if (inside_back && outside_front) {
+          EXPECT_GE(entry, in_polygons) << "slice " << k;
+          EXPECT_EQ(exit + inner, 0) << "slice " << k;
+          ++counted[1];
+        } else if (inside_back && inside_front) {
+          EXPECT_EQ(inner, in_polygons) << "slice " << k;
+          EXPECT_EQ(exit + entry, 0) << "slice " << k;
+          ++counted[2];
+        } else {
+          EXPECT_GE(exit + entry + inner, in_polygons) << "slice " << k;
+        }
       }
     }
   }
+  for (int c : counted) EXPECT_GT(c, 200);
 }
 
 class SlabPassRender : public test::GlContextTest {};
