@@ -76,15 +76,16 @@ enum class EmptySpaceSkipping {
 const char* skipping_name(EmptySpaceSkipping skipping);
 std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name);
 
-// Early ray termination for slicing (docs/speed.md): slices drawn front to back, and after
-// every check_every_slices slices the pixels whose opacity reached `opacity` are masked in the
-// depth buffer, so later slices' fragments there are not shaded. What it leaves out is at most
-// 1 - opacity per channel of a pixel (premultiplied colours behind it are at most 1). Used by
-// unlit post, preint and preclass frames; others ignore it.
+// Early ray termination for slicing (docs/speed.md): slices drawn front to back, and whenever
+// the slices drawn since the last check hold check_every_samples samples along the rays (at
+// least one slice) the pixels whose opacity reached `opacity` are masked in the depth buffer, so
+// later slices' fragments there are not shaded. What it leaves out is at most 1 - opacity per
+// channel of a pixel (premultiplied colours behind it are at most 1). Used by unlit post, preint
+// and preclass frames; others ignore it.
 struct EarlyRayTermination {
   bool enabled = false;
   double opacity = 0.99;
-  int check_every_slices = 16;
+  int check_every_samples = 16;
 };
 
 // FrameSettings::samples_per_slab: at most 8; 0 chooses, keeping at least 16 slices.
@@ -115,9 +116,10 @@ struct FrameSettings {
   // draw whole slices whatever it says.
   EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;
   EarlyRayTermination early_termination;
-  // Orthographic frames drawn with empty-space skipping and without early termination: the
-  // slabs wholly inside the box drawn by a shader that neither clips them nor rescales table
-  // entries, each ray's first and last slab in passes of their own (render/slab_passes.h). The
+  // Orthographic frames drawn with empty-space skipping (back to front, or front to back with
+  // early termination): the slabs wholly inside the box drawn by a shader that neither clips
+  // them nor rescales table entries, each ray's first and last slab in passes of their own
+  // (render/slab_passes.h). The
   // image is the same (to float rounding); off draws every slab with the clipping shader.
   bool interior_slabs = true;
   // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length from a

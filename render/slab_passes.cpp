@@ -95,6 +95,7 @@ SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStac
   const std::size_t n = slices.size();
   const double h = 0.5 * stack.spacing_mm;
   for (std::size_t k = 0; k < n; ++k) {
+    out.interior_first.push_back(static_cast<int>(out.interior.size() / 3));
     if (slices[k].empty()) continue;  // skipping left nothing of this slice
     // The back-most cell reaches to the box's back face: every ray in it leaves the box there.
     // The front-most reaches to the front face: every ray in it that stays enters there.
@@ -118,6 +119,7 @@ SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStac
       if (!rest.empty()) append_polygon_fan(rest, out.interior);
     }
   }
+  out.interior_first.push_back(static_cast<int>(out.interior.size() / 3));
   return out;
 }
 

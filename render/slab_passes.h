@@ -38,6 +38,9 @@ struct SlabPassTriangles {
   std::vector<float> exit_ring;   // triangles, x y z per vertex, back to front
   std::vector<float> interior;    // the same
   std::vector<float> entry_ring;  // the same
+  // Slice k's interior triangles are vertices [interior_first[k], interior_first[k + 1]) of
+  // `interior` (one entry per slice and one more).
+  std::vector<int> interior_first;
 };
 
 // Splits slice k's polygons of `slices` into convex pieces: outside P(d_k - h) (the exit ring),

@@ -159,7 +159,14 @@ struct SliceRenderer::Impl {
   };
   std::optional<Occupancy> occupancy;
 
-  int draw_front_to_back(const FrameSettings& settings, unsigned program, SliceTriangles slices,
+  // One draw of a front-to-back frame: `count` vertices from `first` with `program`, the slabs
+  // of one slice (or of a ring pass): `samples` along each ray it reaches.
+  struct FrontToBackDraw {
+    unsigned program = 0;
+    int first = 0, count = 0;
+    int samples = 1;
+  };
+  int draw_front_to_back(const FrameSettings& settings, std::vector<float> xyz, const std::vector<FrontToBackDraw>& draws,
                          const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip);
 
   // The bricks' visibility changes only with the TF's mask of non-zero opacity.
@@ -404,23 +411,17 @@ std::vector<glm::dvec3> whole_box_cover(const glm::dvec3& extent, const CameraFr
 
 // Early ray termination: the slices front to back under the "under" operator
 // (C += (1 - A) C_i, A += (1 - A) alpha_i), each slice at its own depth with GL_GREATER (depth
-// cleared to 0; slice.vert gives nearer slices smaller depths), and after every chunk of slices
-// a mask pass into the depth buffer alone sets saturated pixels to depth 1, where no later slice
-// passes. `mask` is the polygon the mask is drawn over (empty: the whole viewport). Returns the
-// number of mask passes. `world_to_clip` is the eye's, for the mask polygon.
-int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, unsigned program, SliceTriangles slices,
+// cleared to 0; slice.vert gives nearer slices smaller depths), and whenever the draws since the
+// last check hold check_every_samples samples, a mask pass into the depth buffer alone sets
+// saturated pixels to depth 1, where no later slice passes. `xyz` holds the draws' vertices;
+// `mask` is the polygon the mask is drawn over (empty: the whole viewport). Returns the number
+// of mask passes. `world_to_clip` is the eye's, for the mask polygon.
+int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, std::vector<float> xyz,
+                                             const std::vector<FrontToBackDraw>& draws,
                                              const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip) {
   Impl& m = *this;
   const GlApi& gl = *m.gl;
-  // One vertex buffer: the slices in front-to-back order, then the mask's triangles.
-  std::vector<float> xyz;
-  xyz.reserve(slices.xyz.size() + 3 * 3 * std::max<std::size_t>(mask.size(), 3));
-  std::vector<int> first, count;
-  for (std::size_t i = slices.first.size(); i-- > 0;) {
-    first.push_back(static_cast<int>(xyz.size() / 3));
-    count.push_back(slices.count[i]);
-    xyz.insert(xyz.end(), slices.xyz.begin() + 3 * slices.first[i], slices.xyz.begin() + 3 * (slices.first[i] + slices.count[i]));
-  }
+  // One vertex buffer: the draws', then the mask's triangles.
   const int mask_first = static_cast<int>(xyz.size() / 3);
   const bool clip_space_mask = mask.empty();  // a clip-space triangle over the viewport
   if (clip_space_mask) {
@@ -446,19 +447,31 @@ int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, unsig
   gl.ClearDepth(1.0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthMask(GL_TRUE);
-  int checks = 0;
-  const std::size_t n = first.size(), chunk = static_cast<std::size_t>(settings.early_termination.check_every_slices);
-  for (std::size_t i = 0; i < n; i += chunk) {
-    const std::size_t end = std::min(n, i + chunk);
+  int checks = 0, samples_since_check = 0;
+  // Consecutive draws of one program and adjacent vertices go out as one.
+  FrontToBackDraw pending;
+  const auto flush = [&] {
+    if (pending.count == 0) return;
     m.target->bind();
     gl.DepthFunc(GL_GREATER);
     gl.Enable(GL_BLEND);
     gl.BlendEquation(GL_FUNC_ADD);
     gl.BlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-    gl.UseProgram(program);
-    const int vertices = first[end - 1] + count[end - 1] - first[i];
-    if (vertices > 0) gl.DrawArrays(GL_TRIANGLES, first[i], vertices);
-    if (end == n) break;
+    gl.UseProgram(pending.program);
+    gl.DrawArrays(GL_TRIANGLES, pending.first, pending.count);
+    pending.count = 0;
+  };
+  for (std::size_t i = 0; i < draws.size(); ++i) {
+    const FrontToBackDraw& d = draws[i];
+    if (pending.count > 0 && (d.program != pending.program || d.first != pending.first + pending.count)) flush();
+    if (d.count > 0) {
+      if (pending.count == 0) pending = d;
+      else pending.count += d.count;
+    }
+    samples_since_check += d.samples;
+    if (samples_since_check < settings.early_termination.check_every_samples || i + 1 == draws.size()) continue;
+    flush();
+    samples_since_check = 0;
     // The mask: the colour so far is sampled, the depth alone is written.
     m.target->bind_depth_only();
     gl.Disable(GL_BLEND);
@@ -469,6 +482,7 @@ int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, unsig
     gl.BindTextureUnit(kCompositedUnit, 0);
     ++checks;
   }
+  flush();
   gl.DepthFunc(GL_LESS);
   return checks;
 }
@@ -526,7 +540,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool front_to_back = !lit && classifies && termination.enabled;
   // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
   // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
-  const bool passes_fit = !lit && settings.interior_slabs && !front_to_back && frame.projection == Projection::Orthographic;
+  const bool passes_fit = !lit && settings.interior_slabs && frame.projection == Projection::Orthographic;
   const bool table_fits = passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d;
   // The table's entries (0: none), built only for a frame that asks (it is kept).
   const auto corrected_table = [&] {
@@ -575,8 +589,8 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
   if (classifies && settings.shading && m.uniform_shading_weight) defines.push_back("UNIFORM_SHADING_WEIGHT");
-  if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_slices < 1))
-    throw std::invalid_argument("early ray termination needs an opacity in (0, 1] and checks every >= 1 slices");
+  if (front_to_back && (!(termination.opacity > 0.0 && termination.opacity <= 1.0) || termination.check_every_samples < 1))
+    throw std::invalid_argument("early ray termination needs an opacity in (0, 1] and checks every >= 1 samples");
   if (skipped || front_to_back || slab_passes) defines.push_back("SLICE_DEPTH_ORDER");
   if (samples_per_slab > 1) defines.push_back("SLAB_SAMPLES " + std::to_string(samples_per_slab));
   if (lit) {
@@ -667,9 +681,46 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.BindVertexArray(m.vertex_array.id());
+  // The three passes' programs (render/slab_passes.h), each with the uniforms set.
+  const auto pass_program = [&](const char* define) {
+    std::vector<std::string> d = eye_defines;
+    d.push_back(define);
+    const bool corrected = corrected_entries > 0 && std::string_view(define) == "SLAB_INTERIOR";
+    if (corrected) d.push_back("CORRECTED_TF");
+    const GLuint p = m.program(d).id();
+    set_uniforms(p, frame);
+    if (corrected) {
+      gl.ProgramUniform1f(p, gl.GetUniformLocation(p, "corrected_tf_size"), static_cast<float>(corrected_entries));
+      gl.BindTextureUnit(kCorrectedTfUnit, m.corrected_tf->texture.id());
+    }
+    return p;
+  };
+  // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
+  const auto split_passes = [&] { return split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0); };
   if (!lit && front_to_back) {
+    // Front to back: the slices nearest first, or the three passes in reverse (the entry ring,
+    // the interiors nearest first, the exit ring).
+    std::vector<float> xyz;
+    std::vector<Impl::FrontToBackDraw> draws;
+    const auto add = [&](GLuint p, const std::vector<float>& from, std::size_t first_vertex, std::size_t end_vertex) {
+      draws.push_back({p, static_cast<int>(xyz.size() / 3), static_cast<int>(end_vertex - first_vertex), samples_per_slab});
+      xyz.insert(xyz.end(), from.begin() + 3 * first_vertex, from.begin() + 3 * end_vertex);
+    };
+    if (slab_passes) {
+      const SlabPassTriangles passes = split_passes();
+      add(pass_program("SLAB_ENTRY"), passes.entry_ring, 0, passes.entry_ring.size() / 3);
+      const GLuint interior = pass_program("SLAB_INTERIOR");
+      for (std::size_t k = passes.interior_first.size() - 1; k-- > 0;)
+        add(interior, passes.interior, passes.interior_first[k], passes.interior_first[k + 1]);
+      add(pass_program("SLAB_EXIT"), passes.exit_ring, 0, passes.exit_ring.size() / 3);
+      info.interior_slab_passes = true;
+    } else {
+      const SliceTriangles slices = skipped ? slice_triangle_ranges(*skipped) : slice_triangle_ranges(stack);
+      for (std::size_t i = slices.first.size(); i-- > 0;)
+        add(program, slices.xyz, slices.first[i], slices.first[i] + slices.count[i]);
+    }
     info.termination_checks = m.draw_front_to_back(
-        settings, program, skipped ? slice_triangle_ranges(*skipped) : slice_triangle_ranges(stack),
+        settings, std::move(xyz), draws,
         eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(extent, frame, stack, pixel_size_mm(frame)),
         glm::mat4(frame.projection_matrix() * frame.view()));
   } else if (!lit) {
@@ -678,8 +729,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     std::vector<float> triangles;
     int exit_vertices = 0, interior_vertices = 0;
     if (slab_passes) {
-      // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
-      SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
+      SlabPassTriangles passes = split_passes();
       exit_vertices = static_cast<int>(passes.exit_ring.size() / 3);
       interior_vertices = static_cast<int>(passes.interior.size() / 3);
       triangles = std::move(passes.exit_ring);
@@ -714,17 +764,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.DrawArrays(GL_TRIANGLES, 0, vertices);
     } else {
       const auto pass = [&](const char* define, int first, int count) {
-        std::vector<std::string> d = eye_defines;
-        d.push_back(define);
-        const bool corrected = corrected_entries > 0 && std::string_view(define) == "SLAB_INTERIOR";
-        if (corrected) d.push_back("CORRECTED_TF");
-        const GLuint p = m.program(d).id();
-        set_uniforms(p, frame);
-        if (corrected) {
-          gl.ProgramUniform1f(p, gl.GetUniformLocation(p, "corrected_tf_size"), static_cast<float>(corrected_entries));
-          gl.BindTextureUnit(kCorrectedTfUnit, m.corrected_tf->texture.id());
-        }
-        gl.UseProgram(p);
+        gl.UseProgram(pass_program(define));
         if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
       };
       const int entry_first = exit_vertices + interior_vertices;

@@ -349,7 +349,7 @@ TEST_F(SkippingRender, FrontToBackWithoutSaturationEqualsBackToFront) {
     SliceRenderer renderer(context());
     load_scene(renderer, scene, s);
     const RgbaImage back_to_front = renderer.render(s);
-    s.early_termination = {.enabled = true, .opacity = 1.0, .check_every_slices = 4};
+    s.early_termination = {.enabled = true, .opacity = 1.0, .check_every_samples = 4};
     const FrameInfo info = renderer.draw(s);
     EXPECT_GT(info.termination_checks, 5);
     const ImageError e = compare_images(renderer.read(), back_to_front);
@@ -369,7 +369,7 @@ TEST_F(SkippingRender, SaturatedPixelsStopAndTheErrorStaysWithinTheThreshold) {
   ASSERT_GT(full_alpha, 0.999f);  // the middle saturates
   // Checked after every slice at opacity 0.5: a masked pixel takes no more slabs, so its
   // opacity ends below 0.5 plus one slab's (a slab of half a voxel has opacity <= 0.2 here).
-  s.early_termination = {.enabled = true, .opacity = 0.5, .check_every_slices = 1};
+  s.early_termination = {.enabled = true, .opacity = 0.5, .check_every_samples = 1};
   const RgbaImage stopped = renderer.render(s);
   float stopped_alpha = 0.f;
   for (std::size_t i = 3; i < stopped.pixels.size(); i += 4) stopped_alpha = std::max(stopped_alpha, stopped.pixels[i]);

@@ -1,8 +1,8 @@
 // Orthographic frames in three passes (render/slab_passes.h): the interior of each slice holds
 // exactly the rays whose slab is the whole cell, the exit ring, the entry ring and the interior
-// each cover their part of every polygon,
-// and the image equals that of the shader that clips every slab, in every mode that uses the
-// passes; frames the passes do not fit (or whole slices) draw as before.
+// each cover their part of every polygon, and the image equals that of the shader that clips
+// every slab, in every mode that uses the passes, back to front and front to back (early ray
+// termination); frames the passes do not fit (or whole slices) draw as before.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -287,7 +287,56 @@ TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
   EXPECT_LT(passes_difference(renderer, s), 2 * kSameImage);
 }
 
-TEST_F(SlabPassRender, PerspectiveLitEarlyTerminatedAndWholeSliceFramesClipEverySlab) {
+TEST_F(SlabPassRender, EarlyTerminatedFramesDrawThePassesFrontToBack) {
+  // Opacity 1 is never reached here: nothing is masked, so the entry ring, the interiors nearest
+  // first and the exit ring under the "under" operator give the back-to-front passes' image, and
+  // that of front-to-back slices clipping every slab.
+  const ScalarField field = test::homogeneous_field({32, 24, 40}, 0.5);
+  const TfTable1D tf = test::constant_tf(0.03f, {0.8f, 0.6f, 0.4f});
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &field, .tf_1d = &tf}, FrameSettings{});
+  for (double azimuth : {0.0, 35.0, 271.0})
+    for (double elevation : {0.0, 25.0, -60.0})
+      for (int samples_per_slab : {1, 3}) {
+        FrameSettings s;
+        s.width = s.height = 64;
+        s.camera.azimuth_deg = azimuth;
+        s.camera.elevation_deg = elevation;
+        s.slices_per_voxel = 0.7 * samples_per_slab;
+        s.samples_per_slab = samples_per_slab;
+        s.skipping = EmptySpaceSkipping::On;
+        const RgbaImage back_to_front = renderer.render(s);
+        s.early_termination = {.enabled = true, .opacity = 1.0, .check_every_samples = 2};
+        const FrameInfo info = renderer.draw(s);
+        EXPECT_TRUE(info.interior_slab_passes);
+        EXPECT_GT(info.termination_checks, 3);
+        EXPECT_LT(compare_images(renderer.read(), back_to_front).max_abs, kSameImage)
+            << "azimuth " << azimuth << " elevation " << elevation << " samples per slab " << samples_per_slab;
+        EXPECT_LT(passes_difference(renderer, s), kSameImage);
+      }
+  // The blob in post (the interiors' corrected table), preint and with a 2D TF.
+  const BlobScene b;
+  const TfTable2D tf_2d = test::boundary_tf_2d(128, 32, 0.5f);
+  const FrameSettings post = blob_view(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On);
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, post);
+  const EarlyRayTermination never{.enabled = true, .opacity = 1.0, .check_every_samples = 4};
+  FrameSettings s = post;
+  s.early_termination = never;
+  EXPECT_GT(renderer.draw(s).corrected_tf_entries, 0u);
+  EXPECT_LT(passes_difference(renderer, s), kSameImage);
+  s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::On);
+  s.samples_per_slab = 4;
+  s.early_termination = never;
+  const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm) / s.samples_per_slab;
+  renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
+  EXPECT_LT(passes_difference(renderer, s), kSameImage);
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &tf_2d}, post);
+  s = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On);
+  s.early_termination = never;
+  EXPECT_LT(passes_difference(renderer, s), kSameImage);
+}
+
+TEST_F(SlabPassRender, PerspectiveLitAndWholeSliceFramesClipEverySlab) {
   const BlobScene b;
   SliceRenderer renderer(context());
   const FrameSettings base = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto);
@@ -299,9 +348,6 @@ TEST_F(SlabPassRender, PerspectiveLitEarlyTerminatedAndWholeSliceFramesClipEvery
   FrameSettings lit = base;
   lit.light.model = LightingModel::Shadows;
   EXPECT_FALSE(renderer.draw(lit).interior_slab_passes);
-  FrameSettings early = base;
-  early.early_termination.enabled = true;
-  EXPECT_FALSE(renderer.draw(early).interior_slab_passes);
   FrameSettings mip = base;
   mip.mode = FrameMode::Mip;
   EXPECT_FALSE(renderer.draw(mip).interior_slab_passes);
