@@ -74,11 +74,19 @@ SIZE = (512, 512)
 CAMERA_ARGS = ["--azimuth", "30", "--elevation", "20", "--zoom", "1"]
 VTK_SAMPLE_VOXELS = [1.0, 0.5]     # VTK's usual sample distances, in voxels of the smallest spacing
 CHECK_SAMPLE_VOXELS = 0.1          # the matching check
-# tfwb's variants, each a mode and options: tfwb render's automatic samples per slab, and 8 per
-# slab, which also samples each ray's clipped first and last slab eight times (what scenes with
-# features at the box's faces gain from).
+# tfwb's variants, each a mode and options: tfwb render's automatic samples per slab, 8 per slab,
+# which also samples each ray's clipped first and last slab eight times (what scenes with
+# features at the box's faces gain from), and 8 per slab with early ray termination (opt-in in
+# tfwb: it changes the image by up to 0.01 per channel; VTK's fixed-point mapper ends its rays too).
+ET = ["--samples-per-slab", "8", "--early-termination"]
 TFWB_VARIANTS = {"post": ("post", []), "preint": ("preint", []),
-                 "post x8": ("post", ["--samples-per-slab", "8"]), "preint x8": ("preint", ["--samples-per-slab", "8"])}
+                 "post x8": ("post", ["--samples-per-slab", "8"]), "preint x8": ("preint", ["--samples-per-slab", "8"]),
+                 "post x8 et": ("post", ET), "preint x8 et": ("preint", ET)}
+
+
+def variant_label(run):
+    """A run's mode, and whether it terminated rays early."""
+    return run["mode"] + (" with early termination" if "--early-termination" in TFWB_VARIANTS[run["variant"]][1] else "")
 TFWB_RATES = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
 REFINE_STEPS = 3                   # geometric bisections between the rates that bracket a VTK error
 PAIRED_ROUNDS = 3                  # VTK's faster mapper and tfwb's match timed back to back, for the ratio
@@ -538,7 +546,8 @@ def markdown(report):
                  "abs over premultiplied RGBA against tfwb's CPU reference (step 1/16 voxel). VTK's fixed-point "
                  "mapper runs on %d threads with its space leaping and early ray termination; both VTK mappers at a "
                  "fixed sample distance (automatic adjustment off). tfwb: post and preint, each with tfwb "
-                 "render's automatic samples per slab and with 8 per slab, at rising sample rates until its RMSE "
+                 "render's automatic samples per slab, with 8 per slab, and with 8 per slab and early ray "
+                 "termination (`--early-termination`), at rising sample rates until its RMSE "
                  "is at most VTK's lowest, then %d geometric bisections of the rate between the two runs that "
                  "bracket each VTK error; the matched run is the fastest with RMSE <= VTK's. The "
                  "whole run took %.0f s." % (report["frames"], VTK_THREADS, REFINE_STEPS, report["total_s"]))
@@ -568,7 +577,7 @@ def markdown(report):
             m = v["match"]
             if m:
                 tfwb_cells = "%s, %g samples/voxel (%d slices of %d) | %s | %.1e / %.3f | %.2f" % (
-                    m["mode"], m["rate"], m.get("slices", 0), m.get("samples_per_slab", 1), fmt_ms(m["time_ms"]),
+                    variant_label(m), m["rate"], m.get("slices", 0), m.get("samples_per_slab", 1), fmt_ms(m["time_ms"]),
                     m["rmse"], m["max_abs"], m["time_ms"] / v["time_ms"])
             else:
                 tfwb_cells = "none up to %g samples/voxel | | |" % TFWB_RATES[-1]
@@ -582,9 +591,10 @@ def markdown(report):
                                          ", ".join("%g voxel %.2f (%.2f-%.2f)" % r for r in s["best_ratio"]),
                                          ", ".join("%g voxel %.2f" % r for r in s["search_ratio"] or [])))
             lines.append("")
-        lines.append("tfwb's runs (mode rate, samples per slab: time, RMSE): " +
-                     "; ".join("%s %g x%d: %s, %.1e" % (r["mode"], r["rate"], r.get("samples_per_slab", 1),
-                                                       fmt_ms(r["time_ms"]), r["rmse"])
+        lines.append("tfwb's runs (mode rate, samples per slab: time, RMSE; et: early ray termination): " +
+                     "; ".join("%s %g x%d%s: %s, %.1e" % (r["mode"], r["rate"], r.get("samples_per_slab", 1),
+                                                         " et" if variant_label(r) != r["mode"] else "",
+                                                         fmt_ms(r["time_ms"]), r["rmse"])
                                for r in s["tfwb"]) + ".")
         lines.append("")
     return "\n".join(lines) + "\n"

@@ -119,8 +119,8 @@ struct FrameSettings {
   // Orthographic frames drawn with empty-space skipping (back to front, or front to back with
   // early termination): the slabs wholly inside the box drawn by a shader that neither clips
   // them nor rescales table entries, each ray's first and last slab in passes of their own
-  // (render/slab_passes.h). The
-  // image is the same (to float rounding); off draws every slab with the clipping shader.
+  // (render/slab_passes.h). The image is the same (to float rounding); off draws every slab
+  // with the clipping shader.
   bool interior_slabs = true;
   // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length from a
   // table on a grid fine enough to stay within 1e-5 of correcting per fragment
