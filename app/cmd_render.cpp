@@ -305,7 +305,8 @@ void run_render(const RenderArgs& args) {
               << std::lround(100.0 * info.visible_brick_fraction) << " %)"
               << (info.termination_checks > 0 ? ", front to back with early ray termination" : "")
               << (info.corrected_tf_entries > 0
-                      ? ", interior opacities from a corrected TF table of " + std::to_string(info.corrected_tf_entries) + " entries"
+                      ? ", interior opacities from a corrected TF table of " + std::to_string(info.corrected_tf_entries) + " entries" +
+                            (info.corrected_tf_nearest ? " (nearest)" : " (interpolated)")
                       : std::string())
               << "\n"
               << "GL: " << gl_name << "\n";

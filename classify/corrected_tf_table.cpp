@@ -12,7 +12,7 @@ namespace {
 
 // The subdivision one bin with (clamped) end opacities a0, a1 needs for f(a) = 1 - (1 - a)^r
 // to interpolate within `tol` (see the header), or +inf.
-double bin_subdivisions(double a0, double a1, double r, double tol) {
+double linear_bin_subdivisions(double a0, double a1, double r, double tol) {
   const double step = std::abs(a1 - a0);
   if (step == 0.0) return 1.0;
   const auto f2 = [r](double a) { return r * std::abs(r - 1.0) * std::pow(1.0 - a, r - 2.0); };
@@ -35,26 +35,56 @@ double bin_subdivisions(double a0, double a1, double r, double tol) {
   return std::max(1.0, std::ceil(step / x));
 }
 
+// The subdivision R one bin needs to be read at its nearest entry within `tol` (see the
+// header): its (clamped) end opacities a0, a1, its largest colour step, r = D / l0; +inf where
+// no R bounds it.
+double nearest_bin_subdivisions(double a0, double a1, double colour_step, double r, double tol) {
+  double subdivisions = 1.0;
+  if (a0 != a1) {
+    // delta: the widest opacity interval at the steeper end over which f changes by <= tol.
+    double delta = tol;  // r = 1: f(a) = a
+    if (r < 1.0) {
+      const double q = 1.0 - std::max(a0, a1);  // f(1 - q) - f(1 - q - delta) = (q + delta)^r - q^r
+      delta = std::pow(std::pow(q, r) + tol, 1.0 / r) - q;
+    } else if (r > 1.0) {
+      // f(1 - q + delta) - f(1 - q) = q^r - (q - delta)^r
+      const double q = 1.0 - std::min(a0, a1), rest = std::pow(q, r) - tol;
+      delta = rest > 0.0 ? q - std::pow(rest, 1.0 / r) : q;
+    }
+    if (!(delta > 0.0)) return std::numeric_limits<double>::infinity();
+    subdivisions = std::ceil(std::abs(a1 - a0) / (2.0 * delta));
+  }
+  const double largest_alpha = 1.0 - std::pow(1.0 - std::max(a0, a1), r);
+  return std::max({1.0, subdivisions, std::ceil(colour_step * largest_alpha / (2.0 * tol))});
+}
+
 }  // namespace
 
-std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double length, double max_alpha_error,
-                                                   std::size_t max_entries) {
+std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double length, double max_error,
+                                                   std::size_t max_entries, TableRead read) {
   const std::size_t n = tf.size();
   if (n < 2) throw std::invalid_argument("corrected_tf_table: the TF needs at least 2 entries");
   if (!(length > 0.0 && std::isfinite(length)) || !(tf.l0 > 0.0 && std::isfinite(tf.l0)))
     throw std::invalid_argument("corrected_tf_table: the sample length and the TF's l0 must be positive");
-  if (!(max_alpha_error > 0.0)) throw std::invalid_argument("corrected_tf_table: the tolerance must be positive");
+  if (!(max_error > 0.0)) throw std::invalid_argument("corrected_tf_table: the tolerance must be positive");
   const double r = length / tf.l0;
   const auto clamped = [](float a) { return std::clamp(static_cast<double>(a), 0.0, kMaxOpacity); };
   double subdivisions = 1.0;
-  for (std::size_t m = 0; m + 1 < n; ++m)
-    subdivisions = std::max(subdivisions, bin_subdivisions(clamped(tf.entries[m].alpha), clamped(tf.entries[m + 1].alpha), r,
-                                                           max_alpha_error));
+  for (std::size_t m = 0; m + 1 < n; ++m) {
+    const TfSample& a = tf.entries[m];
+    const TfSample& b = tf.entries[m + 1];
+    double colour_step = 0.0;
+    for (int c = 0; c < 3; ++c) colour_step = std::max(colour_step, std::abs(static_cast<double>(b.color[c]) - a.color[c]));
+    subdivisions = std::max(subdivisions, read == TableRead::Nearest
+                                              ? nearest_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), colour_step, r, max_error)
+                                              : linear_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), r, max_error));
+  }
   if (!(subdivisions * static_cast<double>(n - 1) + 1.0 <= static_cast<double>(max_entries))) return std::nullopt;
 
   CorrectedTfTable table;
   table.subdivisions = static_cast<std::size_t>(subdivisions);
   table.length = length;
+  table.read = read;
   const std::size_t R = table.subdivisions, entries = R * (n - 1) + 1;
   table.rgba.resize(4 * entries);
   for (std::size_t j = 0; j < entries; ++j) {

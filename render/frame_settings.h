@@ -122,10 +122,11 @@ struct FrameSettings {
   // (render/slab_passes.h). The image is the same (to float rounding); off draws every slab
   // with the clipping shader.
   bool interior_slabs = true;
-  // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length from a
-  // table on a grid fine enough to stay within 1e-5 of correcting per fragment
-  // (classify/corrected_tf_table.h), instead of a log and an exp per fragment. A TF that would
-  // need more than 4096 entries (an opacity ramp into 1 at thin slabs) is corrected per fragment.
+  // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length D from
+  // a table instead of a log and an exp per sample (classify/corrected_tf_table.h): at the
+  // entry nearest s within 1e-3 min(1, (D / l0)^3) of correcting per sample where that fits in
+  // 16384 entries, else interpolated within 1e-5 where that fits in 4096; a TF that needs more
+  // (an opacity ramp into 1 at thin slabs) is corrected per fragment.
   bool corrected_tf_table = true;
   // Unlit post, preint and preclass frames: each slice's slab taken in this many equal sub-slabs
   // (1 to 8), each classified as a slab of its own and composited front to back in the fragment,

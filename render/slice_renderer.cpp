@@ -40,11 +40,20 @@ enum Unit : GLuint {
   kPreintIntegralsIndirectUnit
 };
 
-// Interior post slabs of a 1D TF read their opacity corrected to the slab length from a table
-// within this much of the optical model (classify/corrected_tf_table.h), of at most this many
-// entries (16 per bin of a 256-entry TF); a TF that needs more is corrected per fragment.
-constexpr double kCorrectedTfTolerance = 1e-5;
-constexpr std::size_t kCorrectedTfMaxEntries = 4096;
+// Interior post slabs of a 1D TF read their opacity corrected to the slab length D from a
+// table (classify/corrected_tf_table.h). At the entry nearest s where one of at most
+// kNearestTfMaxEntries (the smallest largest 1D texture GL 4.5 allows) keeps every sample
+// within kNearestTfTolerance min(1, (D / l0)^3) of the model: on llvmpipe one texel fetch
+// fewer per sample, 17 % of a post frame. The tolerance falls as the midpoint rule's error per
+// sample does, so the table's share of a ray's error shrinks as D^2 like the rule's and
+// refining the rate still converges; at the rates where tfwb meets VTK's error it moved the
+// RMSE of the engine, phantom and Marschner-Lobb scenes against their references by
+// 0.0003-0.005 % (docs/speed.md). Otherwise with linear interpolation within 1e-5, in at most
+// 4096 entries (16 per bin of a 256-entry TF); a TF that needs more is corrected per fragment.
+constexpr double kNearestTfTolerance = 1e-3;
+constexpr std::size_t kNearestTfMaxEntries = 16384;
+constexpr double kLinearTfTolerance = 1e-5;
+constexpr std::size_t kLinearTfMaxEntries = 4096;
 
 GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
                              const void* data) {
@@ -132,6 +141,7 @@ struct SliceRenderer::Impl {
     std::uint64_t tf_version = 0;
     double length_mm = 0.0;
     std::size_t entries = 0;  // 0: no table within the limits (the shader corrects per fragment)
+    TableRead read = TableRead::Linear;
     TableTexture texture;
   };
   std::optional<CorrectedTf> corrected_tf;
@@ -145,10 +155,14 @@ struct SliceRenderer::Impl {
     corrected_tf->tf_version = tf_1d_version;
     corrected_tf->length_mm = length_mm;
     corrected_tf->entries = 0;
-    const std::optional<CorrectedTfTable> t = corrected_tf_table(*tf_1d, length_mm, kCorrectedTfTolerance, kCorrectedTfMaxEntries);
+    const double r = length_mm / tf_1d->l0;
+    std::optional<CorrectedTfTable> t = corrected_tf_table(*tf_1d, length_mm, kNearestTfTolerance * std::min(1.0, r * r * r),
+                                                           kNearestTfMaxEntries, TableRead::Nearest);
+    if (!t) t = corrected_tf_table(*tf_1d, length_mm, kLinearTfTolerance, kLinearTfMaxEntries, TableRead::Linear);
     if (!t) return 0;
     corrected_tf->texture.assign(*gl, 1, TexelExtent{.x = t->size()}, t->rgba);
     corrected_tf->entries = t->size();
+    corrected_tf->read = t->read;
     return corrected_tf->entries;
   }
   struct Occupancy {
@@ -570,6 +584,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool slab_passes = passes_fit && skipped.has_value();
   const std::size_t corrected_entries = slab_passes && table_fits ? corrected_table() : 0;
   info.corrected_tf_entries = corrected_entries;
+  info.corrected_tf_nearest = corrected_entries > 0 && m.corrected_tf->read == TableRead::Nearest;
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
     m.target.emplace(*m.context, settings.width, settings.height);
@@ -687,6 +702,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     d.push_back(define);
     const bool corrected = corrected_entries > 0 && std::string_view(define) == "SLAB_INTERIOR";
     if (corrected) d.push_back("CORRECTED_TF");
+    if (corrected && m.corrected_tf->read == TableRead::Nearest) d.push_back("CORRECTED_TF_NEAREST");
     const GLuint p = m.program(d).id();
     set_uniforms(p, frame);
     if (corrected) {

@@ -29,6 +29,7 @@ struct FrameInfo {
   // Entries of the table the interior post slabs read opacities corrected to their length
   // from (FrameSettings::corrected_tf_table); 0 when they corrected them per fragment.
   std::size_t corrected_tf_entries = 0;
+  bool corrected_tf_nearest = false;  // read at the entry nearest s (else interpolated)
   double visible_brick_fraction = 1.0;
   // Early ray termination: how many times saturated pixels were masked (0 when it was off).
   int termination_checks = 0;

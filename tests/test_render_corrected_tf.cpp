@@ -1,7 +1,8 @@
 // Interior post slabs reading their opacity already corrected to the slab length
 // (FrameSettings::corrected_tf_table, classify/corrected_tf_table.h): the image stays within
-// the table's tolerance of correcting every fragment, and as close to the reference; the table
-// follows TF and rate changes; frames and TFs it does not fit correct per fragment.
+// what the table's tolerance allows of correcting every fragment, and as close to the
+// reference; the table follows TF and rate changes; frames and TFs it does not fit correct per
+// fragment.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -45,12 +46,18 @@ Pair draw_both(SliceRenderer& renderer, double rate, bool shading) {
   return p;
 }
 
-// Each slab's opacity is within 1e-5 of the model's, and a pixel changes by at most the sum of
-// its slabs' opacity errors (|d C / d alpha_k| = |c_k - C_behind| <= 1), plus float rounding:
-// the worst case. On this scene the images differ by 2e-6 to 7e-6; a table on the TF's own nodes
-// (correcting the nodes only, R = 1) differs by 1.6e-4 to 2.9e-4, which the second bound misses.
-double worst_case(const FrameInfo& info) { return 2e-5 + 1e-5 * info.slice_count; }
-constexpr double kObserved = 3e-5;
+// Each sample's opacity is within the table's tolerance of the model's (nearest reads: 1e-3
+// at D >= l0, falling as (D / l0)^3 below; interpolated: 1e-5) and, read nearest, its colour
+// premultiplied within it too; a pixel changes by at most |c_k - C_behind| <= 1 times the two
+// in full per sample, plus float rounding: the worst case. On this scene the images differ by
+// 1.1e-3 to 2.1e-3 at most read nearest (the steep ramp's pixels; half a level of 8 bits), by
+// 2e-6 to 7e-6 interpolated; a table on the TF's own nodes (correcting the nodes only, R = 1)
+// differs by 1.6e-4 to 2.9e-4.
+double worst_case(const FrameInfo& info) {
+  const double per_sample = info.corrected_tf_nearest ? 2e-3 : 1e-5;
+  return 2e-5 + per_sample * info.slice_count * info.samples_per_slab;
+}
+double observed(const FrameInfo& info) { return info.corrected_tf_nearest ? 3e-3 : 3e-5; }
 
 TEST_F(CorrectedTfRender, StaysWithinTheTablesToleranceOfCorrectingEveryFragment) {
   const Blob b;
@@ -62,17 +69,14 @@ TEST_F(CorrectedTfRender, StaysWithinTheTablesToleranceOfCorrectingEveryFragment
       ASSERT_TRUE(p.info.interior_slab_passes);
       ASSERT_GT(p.info.corrected_tf_entries, 0u) << rate;
       const double r = p.info.slice_spacing_mm / kSteep.l0;  // orthographic, unlit: D = spacing
-      if (rate == 1.0) {
-        EXPECT_EQ(p.info.corrected_tf_entries, kSteep.size()) << "D = l0 corrects nothing";
-      } else {
-        EXPECT_GT(p.info.corrected_tf_entries, 2 * kSteep.size()) << "r = " << r;
-      }
+      // Nearest at 0.6 and 1 slices per voxel; at 1.7 and 2 the nearest read's tolerance, fallen
+      // with (D / l0)^3, would need more than 16384 entries on this ramp: interpolated.
+      EXPECT_EQ(p.info.corrected_tf_nearest, rate < 1.5) << "rate " << rate;
+      EXPECT_GT(p.info.corrected_tf_entries, 2 * kSteep.size()) << "r = " << r;  // at D = l0 for the colours
       const ImageError d = compare_images(p.table, p.per_fragment);
       EXPECT_LT(d.max_abs, worst_case(p.info)) << "rate " << rate << (shading ? " shaded" : "");
-      EXPECT_LT(d.max_abs, kObserved) << "rate " << rate << (shading ? " shaded" : "");
-      if (rate != 1.0) {
-        EXPECT_GT(d.max_abs, 0.0) << "the table must be what the interior read";
-      }
+      EXPECT_LT(d.max_abs, observed(p.info)) << "rate " << rate << (shading ? " shaded" : "");
+      EXPECT_GT(d.max_abs, p.info.corrected_tf_nearest ? 1e-4 : 0.0) << "the table must be what the interior read";
     }
   // Against the reference, the two are equally close.
   for (const double rate : {0.6, 2.0}) {

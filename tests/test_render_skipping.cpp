@@ -217,6 +217,9 @@ struct ShellScene {
 // Renders `settings` with skipping off and on; returns the largest difference, checking that
 // skipping was used and left some bricks out.
 double skipping_difference(GlContext& context, const SceneData& scene, FrameSettings settings) {
+  // Every slab corrected per fragment: the corrected TF table, which only skipping's interior
+  // slabs read, errs by its own tolerance (test_render_corrected_tf.cpp).
+  settings.corrected_tf_table = false;
   SliceRenderer renderer(context);
   load_scene(renderer, scene, settings);
   settings.skipping = EmptySpaceSkipping::Off;

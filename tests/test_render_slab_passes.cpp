@@ -192,6 +192,9 @@ class SlabPassRender : public test::GlContextTest {};
 // The largest difference between the three passes and the clipping shader for `settings`,
 // which must use the passes.
 double passes_difference(SliceRenderer& renderer, FrameSettings settings) {
+  // The same slabs, each corrected per fragment: the corrected TF table, which the interiors
+  // alone read, errs by its own tolerance (test_render_corrected_tf.cpp).
+  settings.corrected_tf_table = false;
   settings.interior_slabs = false;
   EXPECT_FALSE(renderer.draw(settings).interior_slab_passes);
   const RgbaImage clipped = renderer.read();

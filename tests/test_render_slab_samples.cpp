@@ -80,11 +80,18 @@ TEST_F(SlabSamplesRender, SamplesAsThatManyTimesTheSlicesWould) {
     const TfTable2D* two_d = c.two_d ? &tf_2d : nullptr;
     const RgbaImage reference = render_reference({.volume = &b.field, .gradients = &b.gradients, .tf_1d = tf_1d, .tf_2d = two_d},
                                                  view(c.mode, c.shading, 1.0, 1));
-    const RgbaImage coarse = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25, 1));
+    // Every sample corrected per fragment: the corrected TF table errs by its own tolerance
+    // (test_render_corrected_tf.cpp), and the two stacks' extreme cells take it differently.
+    const auto at = [&](double rate, int samples) {
+      FrameSettings s = view(c.mode, c.shading, rate, samples);
+      s.corrected_tf_table = false;
+      return s;
+    };
+    const RgbaImage coarse = draw(renderer, b, tf_1d, two_d, at(0.25, 1));
     for (const int m : {2, 4, 8}) {
       FrameInfo info;
-      const RgbaImage sampled = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25 * m, 1));
-      const RgbaImage grouped = draw(renderer, b, tf_1d, two_d, view(c.mode, c.shading, 0.25 * m, m), &info);
+      const RgbaImage sampled = draw(renderer, b, tf_1d, two_d, at(0.25 * m, 1));
+      const RgbaImage grouped = draw(renderer, b, tf_1d, two_d, at(0.25 * m, m), &info);
       EXPECT_EQ(info.samples_per_slab, m) << c.name;
       const double fine_error = compare_images(sampled, reference).rmse;
       const double grouped_error = compare_images(grouped, reference).rmse;
@@ -178,6 +185,7 @@ TEST_F(SlabSamplesRender, TheAutomaticCountKeepsSixteenSlices) {
   for (const double rate : {0.25, 0.5, 1.0, 2.0, 4.0}) {
     FrameSettings s = view(FrameMode::Post, false, rate, kAutomaticSamplesPerSlab);
     FrameSettings one = view(FrameMode::Post, false, rate, 1);
+    s.corrected_tf_table = one.corrected_tf_table = false;  // as in SamplesAsThatManyTimesTheSlicesWould
     const RgbaImage single = draw(renderer, b, &kPeaks, nullptr, one);
     const int samples = renderer.draw(one).slice_count;  // one per slice
     FrameInfo info;

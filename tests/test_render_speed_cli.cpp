@@ -65,26 +65,32 @@ TEST(RenderSpeedCli, EarlyTerminationIsReportedAndStaysWithinItsBound) {
   EXPECT_LE(compare_pfms(dir / "a.pfm", dir / "b.pfm").max_difference, 0.01 + 1e-5);
 }
 
-// Interior post slabs of a 1D TF read their opacity from a corrected table: as many entries as
-// the TF has at D = l0 (1 slice per voxel), more at other rates; not for a 2D TF.
+// Interior post slabs of a 1D TF read their opacity from a corrected table: at 1 slice per
+// voxel (D = l0) its nearest entry, on a grid finer than the preset's 256 entries; at 4 per
+// voxel, where the nearest read's tolerance has fallen 64-fold, interpolated on a coarser one;
+// not for a 2D TF.
 TEST(RenderSpeedCli, TheCorrectedTfTableIsReported) {
   const test::TempDir dir;
   const std::string one_d = (std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / "phantom_head_1d.json").string();
-  const auto entries_at = [&](const std::string& preset, double rate) {
+  const auto render = [&](const std::string& preset, double rate) {
     const auto r = test::run_command(test::tfwb_exe() + " render synthetic:phantom:64 --preset " + preset +
                                      " --mode post --no-shade --skipping on --size 64x56 --slices-per-voxel " + std::to_string(rate) +
                                      " -o " + (dir / "a.png").string() + " 2>&1");
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    return test::number_after(r.output, "corrected TF table of");
+    return r.output;
   };
-  const auto unit = entries_at(one_d, 1.0);
-  ASSERT_TRUE(unit);
-  EXPECT_EQ(*unit, 256.0);  // the preset's 256 entries
-  const auto thin = entries_at(one_d, 2.0);
-  ASSERT_TRUE(thin);
-  EXPECT_GT(*thin, 256.0);
+  const std::string unit = render(one_d, 1.0);
+  const auto nearest = test::number_after(unit, "corrected TF table of");
+  ASSERT_TRUE(nearest) << unit;
+  EXPECT_GT(*nearest, 256.0);
+  EXPECT_NE(unit.find("entries (nearest)"), std::string::npos) << unit;
+  const std::string thin = render(one_d, 4.0);
+  const auto interpolated = test::number_after(thin, "corrected TF table of");
+  ASSERT_TRUE(interpolated) << thin;
+  EXPECT_LT(*interpolated, *nearest);
+  EXPECT_NE(thin.find("entries (interpolated)"), std::string::npos) << thin;
   const std::string two_d = (std::filesystem::path(TFWB_SOURCE_DIR) / "presets" / "phantom_head.json").string();
-  EXPECT_FALSE(entries_at(two_d, 2.0));
+  EXPECT_FALSE(test::number_after(render(two_d, 2.0), "corrected TF table of"));
 }
 
 // --preint-source: a 2D TF's slabs from its integrals by default, from a table when asked, the

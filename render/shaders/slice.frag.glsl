@@ -522,8 +522,13 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #if defined(MODE_POST)
   float s = scalar_at(p);
 #ifdef CORRECTED_TF
-  // Within 1e-5 of correcting the interpolated opacity (classify/corrected_tf_table.h).
+  // Within the table's tolerance of correcting the interpolated opacity
+  // (classify/corrected_tf_table.h); the entry nearest s is one texel where interpolation reads two.
+#ifdef CORRECTED_TF_NEAREST
+  vec4 tf = texelFetch(corrected_tf, int(clamp(s, 0.0, 1.0) * (corrected_tf_size - 1.0) + 0.5), 0);
+#else
   vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
+#endif
   float alpha = tf.a;
 #else
   vec4 tf = tf_lookup(s, grad.a);
