@@ -100,4 +100,14 @@ std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double l
   return table;
 }
 
+std::optional<CorrectedTfTable> slab_corrected_tf_table(const TfTable1D& tf, double length) {
+  constexpr double kNearestTolerance = 1e-3, kLinearTolerance = 1e-5;
+  constexpr std::size_t kNearestMaxEntries = 16384, kLinearMaxEntries = 4096;
+  const double r = length / tf.l0;
+  std::optional<CorrectedTfTable> t =
+      corrected_tf_table(tf, length, kNearestTolerance * std::min(1.0, r * r * r), kNearestMaxEntries, TableRead::Nearest);
+  if (!t) t = corrected_tf_table(tf, length, kLinearTolerance, kLinearMaxEntries, TableRead::Linear);
+  return t;
+}
+
 }  // namespace tfwb

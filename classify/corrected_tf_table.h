@@ -56,4 +56,15 @@ struct CorrectedTfTable {
 std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double length, double max_error,
                                                    std::size_t max_entries, TableRead read = TableRead::Linear);
 
+// The renderer's table for interior slabs of `length` (its choice, here so that it can be
+// measured without GL): read at the entry nearest s where one of at most 16384 entries (the
+// smallest largest 1D texture GL 4.5 allows) keeps every sample within
+// 1e-3 min(1, (D / l0)^3) of the model. The tolerance falls as the midpoint rule's error per
+// sample does, so the table's share of a ray's error shrinks as D^2 like the rule's and refining
+// the rate still converges. Otherwise interpolated within 1e-5, in at most 4096 entries (16 per
+// bin of a 256-entry TF); nullopt when neither fits (the renderer then corrects per fragment).
+// At the rates where tfwb meets VTK's error the nearest read moved the RMSE of the engine,
+// phantom and Marschner-Lobb scenes against their references by 0.0003-0.005 % (docs/speed.md).
+std::optional<CorrectedTfTable> slab_corrected_tf_table(const TfTable1D& tf, double length);
+
 }  // namespace tfwb

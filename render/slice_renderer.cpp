@@ -40,21 +40,6 @@ enum Unit : GLuint {
   kPreintIntegralsIndirectUnit
 };
 
-// Interior post slabs of a 1D TF read their opacity corrected to the slab length D from a
-// table (classify/corrected_tf_table.h). At the entry nearest s where one of at most
-// kNearestTfMaxEntries (the smallest largest 1D texture GL 4.5 allows) keeps every sample
-// within kNearestTfTolerance min(1, (D / l0)^3) of the model: on llvmpipe one texel fetch
-// fewer per sample, 17 % of a post frame. The tolerance falls as the midpoint rule's error per
-// sample does, so the table's share of a ray's error shrinks as D^2 like the rule's and
-// refining the rate still converges; at the rates where tfwb meets VTK's error it moved the
-// RMSE of the engine, phantom and Marschner-Lobb scenes against their references by
-// 0.0003-0.005 % (docs/speed.md). Otherwise with linear interpolation within 1e-5, in at most
-// 4096 entries (16 per bin of a 256-entry TF); a TF that needs more is corrected per fragment.
-constexpr double kNearestTfTolerance = 1e-3;
-constexpr std::size_t kNearestTfMaxEntries = 16384;
-constexpr double kLinearTfTolerance = 1e-5;
-constexpr std::size_t kLinearTfMaxEntries = 4096;
-
 GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
                              const void* data) {
   GLint max_size = 0;
@@ -155,10 +140,7 @@ struct SliceRenderer::Impl {
     corrected_tf->tf_version = tf_1d_version;
     corrected_tf->length_mm = length_mm;
     corrected_tf->entries = 0;
-    const double r = length_mm / tf_1d->l0;
-    std::optional<CorrectedTfTable> t = corrected_tf_table(*tf_1d, length_mm, kNearestTfTolerance * std::min(1.0, r * r * r),
-                                                           kNearestTfMaxEntries, TableRead::Nearest);
-    if (!t) t = corrected_tf_table(*tf_1d, length_mm, kLinearTfTolerance, kLinearTfMaxEntries, TableRead::Linear);
+    const std::optional<CorrectedTfTable> t = slab_corrected_tf_table(*tf_1d, length_mm);
     if (!t) return 0;
     corrected_tf->texture.assign(*gl, 1, TexelExtent{.x = t->size()}, t->rgba);
     corrected_tf->entries = t->size();

@@ -265,6 +265,30 @@ TEST(NearestCorrectedTfTable, RefusesWhatWouldBeTooLarge) {
   EXPECT_FALSE(corrected_tf_table(steep, 0.5, kNearestTolerance, needed - 1, TableRead::Nearest));
 }
 
+// The renderer's choice: nearest within 1e-3 at D >= l0 and within 1e-3 (D / l0)^3 below, where
+// that fits in 16384 entries; else interpolated within 1e-5 in 4096; else none.
+TEST(SlabCorrectedTfTable, ReadsNearestWhereItFitsAndInterpolatesOrRefusesElse) {
+  const TfTable1D steep = steep_ramp_tf();
+  for (const double r : {1.75, 1.0, 0.8}) {
+    const std::optional<CorrectedTfTable> t = slab_corrected_tf_table(steep, r * steep.l0);
+    ASSERT_TRUE(t) << r;
+    EXPECT_EQ(t->read, TableRead::Nearest) << r;
+    EXPECT_LE(t->size(), 16384u) << r;
+    const double tolerance = kNearestTolerance * std::min(1.0, r * r * r);
+    const Deviation d = deviation(*t, steep, r * steep.l0);
+    EXPECT_LE(d.alpha, tolerance + kFloat) << r;
+    EXPECT_GT(d.alpha, 0.9 * tolerance) << r << ": the tolerance the renderer asks for, not a finer one";
+  }
+  const std::optional<CorrectedTfTable> thin = slab_corrected_tf_table(steep, 0.25 * steep.l0);
+  ASSERT_TRUE(thin);
+  EXPECT_EQ(thin->read, TableRead::Linear);
+  EXPECT_LE(max_alpha_error(*thin, steep, 0.25 * steep.l0, nullptr), kTolerance);
+  TfTable1D opaque;
+  opaque.entries.resize(8);
+  for (std::size_t i = 0; i < 8; ++i) opaque.entries[i].alpha = static_cast<float>(i) / 7.0f;  // to 1
+  EXPECT_FALSE(slab_corrected_tf_table(opaque, 0.5));
+}
+
 TEST(CorrectedTfTable, RejectsArgumentsOutsideTheirRanges) {
   const TfTable1D tf = test::random_tf(8, 1);
   EXPECT_THROW(corrected_tf_table(tf, 0.0, kTolerance, 100), std::invalid_argument);
