@@ -89,6 +89,26 @@ std::vector<glm::dvec3> slab_interior(const glm::dvec3& extent_mm, const SliceSt
   return interior;
 }
 
+std::vector<float> box_face_triangles(const glm::dvec3& extent_mm, const glm::dvec3& forward, bool toward_eye) {
+  std::vector<float> xyz;
+  const glm::dvec3 h = 0.5 * extent_mm;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-1.0, 1.0}) {
+      // The face at side * h[axis]: its outward normal is side along `axis`.
+      const double facing = side * forward[axis];
+      if (toward_eye ? !(facing < 0.0) : !(facing > 0.0)) continue;  // seen edge-on or from the other side
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      std::vector<glm::dvec3> quad(4);
+      for (int c = 0; c < 4; ++c) {
+        quad[c][axis] = side * h[axis];
+        quad[c][u] = (c == 1 || c == 2) ? h[u] : -h[u];
+        quad[c][v] = (c >= 2) ? h[v] : -h[v];
+      }
+      append_polygon_fan(quad, xyz);
+    }
+  return xyz;
+}
+
 SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStack& stack, const SlicePolygons& slices,
                                     double overlap_mm) {
   SlabPassTriangles out;

@@ -20,6 +20,9 @@
 // cost. All three passes keep the per-slice depth test of skipping (slice.vert.glsl's
 // SLICE_DEPTH_ORDER): a pixel takes each slice once, whichever pass reaches it first.
 //
+// With every brick visible the rings may come from the box's faces instead (box_face_triangles
+// below): the same slabs, each pixel's entry and exit once.
+//
 // Rounding: neighbouring pieces overlap by a fraction of a pixel across the edges between them,
 // so that no pixel falls between them, and each pass's shader discards a slab that is not its
 // own (the interior's one whose front or back end lies outside the box, the exit ring's one that
@@ -49,6 +52,16 @@ struct SlabPassTriangles {
 // covering_slices_along's for the box of extent_mm with orthographic rays along its axis.
 SlabPassTriangles split_slab_passes(const glm::dvec3& extent_mm, const SliceStack& stack, const SlicePolygons& slices,
                                     double overlap_mm);
+
+// The rings from the box's faces instead, for frames that draw the whole box (every brick
+// visible): a ray enters the box on a face that faces the eye and leaves it on one that faces
+// away, once each, so the faces toward the eye (`toward_eye`; else those away from it) cover
+// every ray's entry (exit) exactly once, in as many fragments as the box's silhouette has pixels
+// and with no edges but the faces' own. The slices' rings cover the same pixels once per cell
+// boundary they cross, in thin pieces whose many edges llvmpipe shades as whole SIMD groups:
+// on Marschner-Lobb 0.42 M ring fragments shaded for 0.27 M drawn. Triangles of the faces whose
+// outward normal points against (toward_eye) or along `forward`, x y z per vertex.
+std::vector<float> box_face_triangles(const glm::dvec3& extent_mm, const glm::dvec3& forward, bool toward_eye);
 
 // The box's cross-section P(d_k + offset) seen along the axis in slice k's plane (empty where
 // the plane misses the box).

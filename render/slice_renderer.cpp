@@ -161,6 +161,7 @@ struct SliceRenderer::Impl {
     unsigned program = 0;
     int first = 0, count = 0;
     int samples = 1;
+    bool writes_depth = true;  // false: the box's faces (render/slab_passes.h box_face_triangles)
   };
   int draw_front_to_back(const FrameSettings& settings, std::vector<float> xyz, const std::vector<FrontToBackDraw>& draws,
                          const std::vector<glm::dvec3>& mask, const glm::mat4& world_to_clip);
@@ -450,11 +451,13 @@ int SliceRenderer::Impl::draw_front_to_back(const FrameSettings& settings, std::
     if (pending.count == 0) return;
     m.target->bind();
     gl.DepthFunc(GL_GREATER);
+    gl.DepthMask(pending.writes_depth ? GL_TRUE : GL_FALSE);
     gl.Enable(GL_BLEND);
     gl.BlendEquation(GL_FUNC_ADD);
     gl.BlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     gl.UseProgram(pending.program);
     gl.DrawArrays(GL_TRIANGLES, pending.first, pending.count);
+    gl.DepthMask(GL_TRUE);
     pending.count = 0;
   };
   for (std::size_t i = 0; i < draws.size(); ++i) {
@@ -566,6 +569,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const bool slab_passes = passes_fit && skipped.has_value();
   const std::size_t corrected_entries = slab_passes && table_fits ? corrected_table() : 0;
   info.corrected_tf_entries = corrected_entries;
+  // With every brick visible the rings come from the box's faces (render/slab_passes.h).
+  const bool ring_faces = slab_passes && info.visible_brick_fraction >= 1.0;
+  info.rings_from_box_faces = ring_faces;
   info.corrected_tf_nearest = corrected_entries > 0 && m.corrected_tf->read == TableRead::Nearest;
 
   if (!m.target || m.target->width() != settings.width || m.target->height() != settings.height)
@@ -682,6 +688,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const auto pass_program = [&](const char* define) {
     std::vector<std::string> d = eye_defines;
     d.push_back(define);
+    if (ring_faces && std::string_view(define) != "SLAB_INTERIOR") d.push_back("RING_FACES");
     const bool corrected = corrected_entries > 0 && std::string_view(define) == "SLAB_INTERIOR";
     if (corrected) d.push_back("CORRECTED_TF");
     if (corrected && m.corrected_tf->read == TableRead::Nearest) d.push_back("CORRECTED_TF_NEAREST");
@@ -705,12 +712,18 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       xyz.insert(xyz.end(), from.begin() + 3 * first_vertex, from.begin() + 3 * end_vertex);
     };
     if (slab_passes) {
-      const SlabPassTriangles passes = split_passes();
+      SlabPassTriangles passes = split_passes();
+      if (ring_faces) {
+        passes.entry_ring = box_face_triangles(extent, frame.forward, true);
+        passes.exit_ring = box_face_triangles(extent, frame.forward, false);
+      }
       add(pass_program("SLAB_ENTRY"), passes.entry_ring, 0, passes.entry_ring.size() / 3);
+      if (ring_faces) draws.back().writes_depth = false;
       const GLuint interior = pass_program("SLAB_INTERIOR");
       for (std::size_t k = passes.interior_first.size() - 1; k-- > 0;)
         add(interior, passes.interior, passes.interior_first[k], passes.interior_first[k + 1]);
       add(pass_program("SLAB_EXIT"), passes.exit_ring, 0, passes.exit_ring.size() / 3);
+      if (ring_faces) draws.back().writes_depth = false;
       info.interior_slab_passes = true;
     } else {
       const SliceTriangles slices = skipped ? slice_triangle_ranges(*skipped) : slice_triangle_ranges(stack);
@@ -728,6 +741,10 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     int exit_vertices = 0, interior_vertices = 0;
     if (slab_passes) {
       SlabPassTriangles passes = split_passes();
+      if (ring_faces) {
+        passes.entry_ring = box_face_triangles(extent, frame.forward, true);
+        passes.exit_ring = box_face_triangles(extent, frame.forward, false);
+      }
       exit_vertices = static_cast<int>(passes.exit_ring.size() / 3);
       interior_vertices = static_cast<int>(passes.interior.size() / 3);
       triangles = std::move(passes.exit_ring);
@@ -763,7 +780,11 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     } else {
       const auto pass = [&](const char* define, int first, int count) {
         gl.UseProgram(pass_program(define));
+        // The faces draw each pixel's entry or exit slab once, at no slice's depth.
+        const bool faces = ring_faces && std::string_view(define) != "SLAB_INTERIOR";
+        if (faces) gl.Disable(GL_DEPTH_TEST);
         if (count > 0) gl.DrawArrays(GL_TRIANGLES, first, count);
+        if (faces) gl.Enable(GL_DEPTH_TEST);
       };
       const int entry_first = exit_vertices + interior_vertices;
       pass("SLAB_EXIT", 0, exit_vertices);

@@ -26,6 +26,7 @@ struct FrameInfo {
   // bricks the TF leaves visible for its mode (1 where that was not computed).
   bool skipped_empty_space = false;
   bool interior_slab_passes = false;  // drawn in render/slab_passes.h's three passes
+  bool rings_from_box_faces = false;  // their rings from the box's faces (every brick visible)
   // Entries of the table the interior post slabs read opacities corrected to their length
   // from (FrameSettings::corrected_tf_table); 0 when they corrected them per fragment.
   std::size_t corrected_tf_entries = 0;

@@ -275,6 +275,50 @@ TEST_F(SlabPassRender, PostPreintAndPreclassEqualClippingEverySlab) {
   }
 }
 
+// With every brick visible the rings come from the box's faces (render/slab_passes.h
+// box_face_triangles): each ray's entry and exit slab found from the face point, over a field
+// that varies, from oblique, grazing and axis-aligned directions, back to front and front to
+// back; a TF that leaves bricks out keeps the slices' rings.
+TEST_F(SlabPassRender, RingsFromTheBoxFacesEqualClippingEverySlab) {
+  const BlobScene b;
+  TfTable1D everywhere;  // no brick without opacity: 0.05 + 0.4 s, colour along s
+  everywhere.entries.resize(64);
+  for (std::size_t i = 0; i < everywhere.entries.size(); ++i) {
+    const float x = static_cast<float>(i) / 63.0f;
+    everywhere.entries[i].alpha = 0.05f + 0.4f * x;
+    everywhere.entries[i].color = {x, 1.0f - x, 0.5f};
+  }
+  SliceRenderer renderer(context());
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &everywhere},
+             blob_view(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On));
+  for (const double azimuth : {30.0, 0.0, 90.0, 12.5})
+    for (const double elevation : {20.0, 0.0, -60.0, 89.0})
+      for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint})
+        for (const bool early : {false, true}) {
+          FrameSettings s = blob_view(mode, false, 0.7, EmptySpaceSkipping::On);
+          s.camera.azimuth_deg = azimuth;
+          s.camera.elevation_deg = elevation;
+          s.samples_per_slab = 4;
+          // Front to back, masking at opacity 1, which these rays never reach: the same image.
+          if (early) s.early_termination = EarlyRayTermination{.enabled = true, .opacity = 1.0, .check_every_samples = 4};
+          if (mode == FrameMode::Preint) {
+            const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm) / s.samples_per_slab;
+            renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(everywhere, spacing)));
+          }
+          const FrameInfo info = renderer.draw(s);
+          ASSERT_EQ(info.visible_brick_fraction, 1.0);
+          EXPECT_TRUE(info.rings_from_box_faces);
+          EXPECT_EQ(info.termination_checks > 0, early);
+          EXPECT_LT(passes_difference(renderer, s), kSameImage)
+              << mode_name(mode) << (early ? " early" : "") << " azimuth " << azimuth << " elevation " << elevation;
+        }
+  renderer.set_transfer_function(b.tf);  // a peak: most bricks out
+  const FrameInfo sparse = renderer.draw(blob_view(FrameMode::Post, false, 0.7, EmptySpaceSkipping::On));
+  EXPECT_TRUE(sparse.interior_slab_passes);
+  EXPECT_LT(sparse.visible_brick_fraction, 1.0);
+  EXPECT_FALSE(sparse.rings_from_box_faces);
+}
+
 TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
   const BlobScene b;
   const TfTable2D tf = test::boundary_tf_2d(128, 32, 0.5f);

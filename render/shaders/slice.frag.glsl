@@ -592,13 +592,31 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 
 void main() {
   vec3 dir = ray_direction();
+#ifdef RING_FACES
+  // world_mm is where the ray enters (SLAB_ENTRY) or leaves (SLAB_EXIT) the box
+  // (render/slab_passes.h box_face_triangles): its slab is that of the slice whose cell holds
+  // that point, taken from the ray's point on that slice's plane.
+  float slice_count = floor((max_slice_depth - min_slice_depth) / slice_spacing_mm + 0.5) + 1.0;
+  float face_depth = dot(world_mm, slice_axis);
+  // A point on the boundary of two cells goes to the one whose slab it leaves empty (the one
+  // in front for an entry, behind for an exit): the other's slab, whole, is the interior's.
+  float x = (face_depth - min_slice_depth) / slice_spacing_mm;
+#ifdef SLAB_EXIT
+  float k = clamp(ceil(x - 0.5), 0.0, slice_count - 1.0);
+#else
+  float k = clamp(floor(x + 0.5), 0.0, slice_count - 1.0);
+#endif
+  vec3 origin = world_mm + ((min_slice_depth + k * slice_spacing_mm - face_depth) / dot(dir, slice_axis)) * dir;
+#else
+  vec3 origin = world_mm;
+#endif
 #ifdef SLAB_INTERIOR
   // Inside the slice's interior the slab is the whole cell (render/slab_passes.h).
   float L = ray_step_length(dir);
   vec2 slab = vec2(-0.5 * L, 0.5 * L);
 #else
-  vec2 box = box_interval(dir);
-  vec2 slab = slab_in_box(world_mm, dir, box);
+  vec2 box = box_interval_inv(origin, ray_inverse_direction(dir));
+  vec2 slab = slab_in_box(origin, dir, box);
 #ifdef PERSPECTIVE
   slab.x = max(slab.x, -distance(world_mm, eye_mm));  // only the part in front of the eye (which may be inside the box)
 #endif
@@ -610,7 +628,7 @@ void main() {
 #endif
 #endif
   float D = slab.y - slab.x;                                  // this slab's length along the ray
-  vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
+  vec3 front = origin + slab.x * dir, back = origin + slab.y * dir;
 #ifdef SLAB_INTERIOR
   // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
   vec3 half_box = 0.5 * box_extent_mm;

@@ -16,7 +16,11 @@ uniform float max_slice_depth;
 void main() {
   world_mm = position_mm;
   gl_Position = world_to_clip * vec4(position_mm, 1.0);
-#ifdef SLICE_DEPTH_ORDER
+#if defined(RING_FACES)
+  // The box's faces (render/slab_passes.h): behind every slice's depth value, in front of the
+  // saturated pixels' 1 of early ray termination, written by none.
+  gl_Position.z = (1.0 - 2e-6) * gl_Position.w;
+#elif defined(SLICE_DEPTH_ORDER)
   float k = floor((dot(position_mm, slice_axis) - min_slice_depth) / slice_spacing_mm + 0.5);
   float n = floor((max_slice_depth - min_slice_depth) / slice_spacing_mm + 0.5) + 1.0;
   gl_Position.z = (1.0 - 2.0 * (k + 1.0) / (n + 1.0)) * gl_Position.w;
