@@ -701,7 +701,15 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     return p;
   };
   // The pieces overlap by an eighth of a pixel: far more than the rasterizer's rounding.
-  const auto split_passes = [&] { return split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0); };
+  // With ring_faces, the rings are the box's faces (render/slab_passes.h box_face_triangles).
+  const auto split_passes = [&] {
+    SlabPassTriangles passes = split_slab_passes(extent, stack, *skipped, pixel_size_mm(frame) / 8.0);
+    if (ring_faces) {
+      passes.entry_ring = box_face_triangles(extent, frame.forward, true);
+      passes.exit_ring = box_face_triangles(extent, frame.forward, false);
+    }
+    return passes;
+  };
   if (!lit && front_to_back) {
     // Front to back: the slices nearest first, or the three passes in reverse (the entry ring,
     // the interiors nearest first, the exit ring).
@@ -713,10 +721,6 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     };
     if (slab_passes) {
       SlabPassTriangles passes = split_passes();
-      if (ring_faces) {
-        passes.entry_ring = box_face_triangles(extent, frame.forward, true);
-        passes.exit_ring = box_face_triangles(extent, frame.forward, false);
-      }
       add(pass_program("SLAB_ENTRY"), passes.entry_ring, 0, passes.entry_ring.size() / 3);
       if (ring_faces) draws.back().writes_depth = false;
       const GLuint interior = pass_program("SLAB_INTERIOR");
@@ -741,10 +745,6 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     int exit_vertices = 0, interior_vertices = 0;
     if (slab_passes) {
       SlabPassTriangles passes = split_passes();
-      if (ring_faces) {
-        passes.entry_ring = box_face_triangles(extent, frame.forward, true);
-        passes.exit_ring = box_face_triangles(extent, frame.forward, false);
-      }
       exit_vertices = static_cast<int>(passes.exit_ring.size() / 3);
       interior_vertices = static_cast<int>(passes.interior.size() / 3);
       triangles = std::move(passes.exit_ring);

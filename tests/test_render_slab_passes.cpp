@@ -124,6 +124,40 @@ TEST(SlabPasses, CellCrossSectionsAreWhereTheRaysAreInTheBox) {
   EXPECT_GT(outside, 500);
 }
 
+// The faces toward the eye and those away from it each cover the box's silhouette once: their
+// triangles' areas seen along the rays add up to the silhouette's (|forward . n| per face), all
+// facing one way; seen along an axis, one face each.
+TEST(SlabPasses, TheBoxFacesTowardAndAwayFromTheEyeEachCoverItsSilhouetteOnce) {
+  const glm::dvec3 extent{32.0, 24.0, 40.0};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<glm::dvec3> directions{{0.0, 0.0, -1.0}, {1.0, 0.0, 0.0}};
+  for (int i = 0; i < 20; ++i) directions.push_back(glm::normalize(glm::dvec3(n(rng), n(rng), n(rng))));
+  for (const glm::dvec3& forward : directions) {
+    const glm::dvec3 a = glm::abs(forward);
+    const double silhouette = a.x * extent.y * extent.z + a.y * extent.x * extent.z + a.z * extent.x * extent.y;
+    for (const bool toward : {true, false}) {
+      const std::vector<float> xyz = box_face_triangles(extent, forward, toward);
+      double area = 0.0;
+      for (std::size_t t = 0; t + 9 <= xyz.size(); t += 9) {
+        const glm::dvec3 p0(xyz[t], xyz[t + 1], xyz[t + 2]), p1(xyz[t + 3], xyz[t + 4], xyz[t + 5]),
+            p2(xyz[t + 6], xyz[t + 7], xyz[t + 8]);
+        const glm::dvec3 normal = glm::cross(p1 - p0, p2 - p0);
+        const double seen = glm::dot(normal, forward);
+        area += 0.5 * std::abs(seen);
+        // The triangle's face, whose outward normal points against the rays (toward) or along them.
+        const glm::dvec3 centre = (p0 + p1 + p2) / 3.0;
+        const glm::dvec3 outward = glm::dvec3(glm::greaterThan(glm::abs(centre), 0.5 * extent - 1e-3)) * glm::sign(centre);
+        EXPECT_EQ(glm::dot(outward, forward) < 0.0, toward);
+      }
+      EXPECT_NEAR(area, silhouette, 1e-3 * silhouette) << toward;
+      if (forward == directions[0] || forward == directions[1]) {
+        EXPECT_EQ(xyz.size(), 18u) << "seen along an axis: one face, two triangles";
+      }
+    }
+  }
+}
+
 TEST(SlabPasses, ExitRingEntryRingAndInteriorEachCoverTheirPartOfEveryPolygonOnce) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
