@@ -169,12 +169,20 @@ void BM_Frame(benchmark::State& state) {
     info = renderer.draw(settings);
     renderer.finish();
   }
-  state.SetLabel(std::string(scene_label(static_cast<int>(state.range(0)))) + " " + mode_name(mode) +
-                 (shading ? " shaded" : "") + (info.skipped_empty_space ? " skipping" : " whole") +
-                 (info.termination_checks > 0 ? " early-termination" : "") +
-                 (info.interior_slab_passes ? "" : " clipping every slab") +
-                 (info.corrected_tf_entries > 0 ? " corrected TF table" : "") +
-                 (info.samples_per_slab > 1 ? " " + std::to_string(info.samples_per_slab) + " samples per slab" : ""));
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on a literal + a temporary string.
+  std::string label = scene_label(static_cast<int>(state.range(0)));
+  label += std::string(" ") + mode_name(mode);
+  if (shading) label += " shaded";
+  label += info.skipped_empty_space ? " skipping" : " whole";
+  if (info.termination_checks > 0) label += " early-termination";
+  if (!info.interior_slab_passes) label += " clipping every slab";
+  if (info.corrected_tf_entries > 0) label += " corrected TF table";
+  if (info.samples_per_slab > 1) {
+    label += ' ';
+    label += std::to_string(info.samples_per_slab);
+    label += " samples per slab";
+  }
+  state.SetLabel(label);
   state.counters["slices"] = info.slice_count;
   state.counters["samples_per_slab"] = info.samples_per_slab;
   state.counters["visible"] = info.visible_brick_fraction;
