@@ -90,7 +90,9 @@ TEST(PreintegrationIntegrals, ASingleValueSlabIsTheTfToSecondOrderInTheNodeSpaci
       const double curvature = std::max(1.0 / ((1.0 - s - h) * (1.0 - s - h)), 1.0 / (s * (1.0 - s)));
       EXPECT_LT(err, 0.25 * h * h * curvature) << "s " << s << " k " << k;
       if (k == 1) coarse = err;
-      if (k == 4) EXPECT_LT(err, 0.1 * coarse + 1e-7) << "s " << s;  // 1/16 for second order
+      if (k == 4) {
+        EXPECT_LT(err, 0.1 * coarse + 1e-7) << "s " << s;  // 1/16 for second order
+      }
     }
   }
 }
