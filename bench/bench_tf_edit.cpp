@@ -47,10 +47,14 @@ Gl& gl() {
   return g;
 }
 
-// Post: the TF table only; Preint: the pre-integration table kept up to date (PreintegrationCache);
-// PreintFullRebuild: the table built anew; Integrals: the TF's integrals kept up to date
-// (classify/preintegration_integrals.h), the workbench's default for 2D TFs.
-enum class Table { Post, Preint, PreintFullRebuild, Integrals };
+// Post: the TF table only; PostCorrected: and the corrected TF table the renderer builds for
+// the first frame after the edit (slab_corrected_tf_table, for the engine's slabs at VTK's
+// 1-voxel error, D = 1.75 l0, read at its nearest entry; its upload of at most 256 KiB, in the
+// renderer's draw, is not timed); Preint: the pre-integration table kept up to date
+// (PreintegrationCache); PreintFullRebuild: the table built anew; Integrals: the TF's integrals
+// kept up to date (classify/preintegration_integrals.h), the workbench's default for 2D TFs.
+enum class Table { Post, PostCorrected, Preint, PreintFullRebuild, Integrals };
+constexpr double kCorrectedSlabLength = 1.75 * kL0;
 
 void report(benchmark::State& state, std::size_t texels, std::size_t tables, bool reallocated) {
   state.counters["texels_uploaded"] = benchmark::Counter(static_cast<double>(texels), benchmark::Counter::kAvgIterations);
@@ -69,6 +73,12 @@ void BM_Edit1D(benchmark::State& state, Table table) {
     const TfTable1D tf = rasterize_1d(doc, doc.resolution.entries_1d, kL0);
     texels += g.renderer.set_transfer_function(tf).texels;
     if (table == Table::Post) return;
+    if (table == Table::PostCorrected) {
+      const std::optional<CorrectedTfTable> corrected = slab_corrected_tf_table(tf, kCorrectedSlabLength);
+      if (corrected) ++tables;
+      benchmark::DoNotOptimize(corrected);
+      return;
+    }
     if (table == Table::Integrals) {
       texels += g.renderer.set_preintegration(PreintegrationTexture::from_integrals(cache.integrals(tf, false))).texels;
       tables += cache.last_update().tables_updated;
@@ -155,33 +165,6 @@ void BM_Edit2D(benchmark::State& state, Table table) {
   report(state, texels, tables, false);
 }
 
-// Post with the corrected TF table the interior slabs read (classify/corrected_tf_table.h):
-// the edit as BM_Edit1D's post, then the table the renderer builds for the first frame after
-// it, for slabs of range(0) / 100 l0 (175: the engine's rate at VTK's 1-voxel error, read
-// nearest; 50: the presets' rate, interpolated). Its upload (at most 16384 RGBA32F texels, 256
-// KiB, in the renderer's draw) is not timed here.
-void BM_Edit1DCorrected(benchmark::State& state) {
-  Gl& g = gl();
-  TfDocument doc = preset_document("engine_block.json");
-  auto& point = doc.channels.opacity.at(2);
-  const double a = point.value[0], b = 0.5 * (a + 1.0);
-  const double length = static_cast<double>(state.range(0)) / 100.0 * kL0;
-  std::size_t texels = 0, entries = 0;
-  bool flip = false;
-  for (auto _ : state) {
-    flip = !flip;
-    point.value = {flip ? b : a, flip ? b : a, flip ? b : a};
-    const TfTable1D tf = rasterize_1d(doc, doc.resolution.entries_1d, kL0);
-    texels += g.renderer.set_transfer_function(tf).texels;
-    const std::optional<CorrectedTfTable> table = slab_corrected_tf_table(tf, length);
-    if (table) entries += table->size();
-    benchmark::DoNotOptimize(table);
-    g.renderer.finish();
-  }
-  report(state, texels, 0, false);
-  state.counters["corrected_entries"] = benchmark::Counter(static_cast<double>(entries), benchmark::Counter::kAvgIterations);
-}
-
 // The upload alone: two pre-integration textures (before and after the edit) sent in turn, so
 // only the comparison with the renderer's copy and the GL upload of the changed box are timed.
 void BM_UploadPreint(benchmark::State& state, bool two_d) {
@@ -221,7 +204,6 @@ void BM_UploadPreint(benchmark::State& state, bool two_d) {
 }  // namespace tfwb
 
 using tfwb::BM_Edit1D;
-using tfwb::BM_Edit1DCorrected;
 using tfwb::BM_Edit2D;
 using tfwb::BM_UploadPreint;
 using tfwb::Table;
@@ -230,7 +212,8 @@ BENCHMARK_CAPTURE(BM_Edit1D, preint, Table::Preint)->Arg(2)->Arg(6)->MeasureProc
 BENCHMARK_CAPTURE(BM_Edit1D, preint_full_rebuild, Table::PreintFullRebuild)->Arg(2)->Arg(6)->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit1D, integrals, Table::Integrals)->Arg(2)->Arg(6)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Edit1DCorrected)->Arg(175)->Arg(50)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Edit1D, post_corrected, Table::PostCorrected)->Arg(2)->Arg(6)->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit2D, integrals, Table::Integrals)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit2D, post, Table::Post)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Edit2D, preint, Table::Preint)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(4);

@@ -73,11 +73,15 @@ std::optional<CorrectedTfTable> corrected_tf_table(const TfTable1D& tf, double l
   for (std::size_t m = 0; m + 1 < n; ++m) {
     const TfSample& a = tf.entries[m];
     const TfSample& b = tf.entries[m + 1];
-    double colour_step = 0.0;
-    for (int c = 0; c < 3; ++c) colour_step = std::max(colour_step, std::abs(static_cast<double>(b.color[c]) - a.color[c]));
-    subdivisions = std::max(subdivisions, read == TableRead::Nearest
-                                              ? nearest_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), colour_step, r, max_error)
-                                              : linear_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), r, max_error));
+    double bin = 0.0;
+    if (read == TableRead::Nearest) {
+      double colour_step = 0.0;
+      for (int c = 0; c < 3; ++c) colour_step = std::max(colour_step, std::abs(static_cast<double>(b.color[c]) - a.color[c]));
+      bin = nearest_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), colour_step, r, max_error);
+    } else {
+      bin = linear_bin_subdivisions(clamped(a.alpha), clamped(b.alpha), r, max_error);
+    }
+    subdivisions = std::max(subdivisions, bin);
   }
   if (!(subdivisions * static_cast<double>(n - 1) + 1.0 <= static_cast<double>(max_entries))) return std::nullopt;
 

@@ -631,6 +631,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     gl.ProgramUniform1f(prog, loc("slice_spacing_mm"), float(spacing));
     gl.ProgramUniform1f(prog, loc("min_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.front()));
     gl.ProgramUniform1f(prog, loc("max_slice_depth"), stack.depths.empty() ? 0.f : float(stack.depths.back()));
+    gl.ProgramUniform1f(prog, loc("slice_count"), float(stack.depths.size()));
     gl.ProgramUniform1f(prog, loc("inv_tf_l0_mm"), float(1.0 / m.tf.l0));
     gl.ProgramUniform1f(prog, loc("preint_size"), float(m.preint_size));
     gl.ProgramUniform1f(prog, loc("preint_gradient_bins"), float(m.preint_gradient_bins));

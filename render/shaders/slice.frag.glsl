@@ -54,6 +54,7 @@ uniform vec3 slice_axis;     // unit; depth = dot(p, slice_axis). Unlit: -view_f
 uniform float slice_spacing_mm;
 uniform float min_slice_depth;  // depth of the slice with the smallest depth
 uniform float max_slice_depth;  // ... and of the one with the largest
+uniform float slice_count;      // slices in the stack
 uniform float inv_tf_l0_mm;  // 1 / the TF's l0 (the length its opacities are for)
 uniform vec2 tf_size;        // entries along s (and g)
 uniform float preint_size;
@@ -596,7 +597,6 @@ void main() {
   // world_mm is where the ray enters (SLAB_ENTRY) or leaves (SLAB_EXIT) the box
   // (render/slab_passes.h box_face_triangles): its slab is that of the slice whose cell holds
   // that point, taken from the ray's point on that slice's plane.
-  float slice_count = floor((max_slice_depth - min_slice_depth) / slice_spacing_mm + 0.5) + 1.0;
   float face_depth = dot(world_mm, slice_axis);
   // A point on the boundary of two cells goes to the one whose slab it leaves empty (the one
   // in front for an entry, behind for an exit): the other's slab, whole, is the interior's.

@@ -10,7 +10,7 @@ out vec3 world_mm;
 uniform vec3 slice_axis;
 uniform float slice_spacing_mm;
 uniform float min_slice_depth;
-uniform float max_slice_depth;
+uniform float slice_count;
 #endif
 
 void main() {
@@ -22,7 +22,6 @@ void main() {
   gl_Position.z = (1.0 - 2e-6) * gl_Position.w;
 #elif defined(SLICE_DEPTH_ORDER)
   float k = floor((dot(position_mm, slice_axis) - min_slice_depth) / slice_spacing_mm + 0.5);
-  float n = floor((max_slice_depth - min_slice_depth) / slice_spacing_mm + 0.5) + 1.0;
-  gl_Position.z = (1.0 - 2.0 * (k + 1.0) / (n + 1.0)) * gl_Position.w;
+  gl_Position.z = (1.0 - 2.0 * (k + 1.0) / (slice_count + 1.0)) * gl_Position.w;
 #endif
 }
