@@ -23,6 +23,7 @@ set(TFWB_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 add_subdirectory(classify)
 add_subdirectory(widgets)
 add_subdirectory(render)
+add_subdirectory(scene)
 add_subdirectory(app)
 
 if(TFWB_BUILD_TESTS)

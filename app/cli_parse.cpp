@@ -53,10 +53,4 @@ std::vector<double> parse_positive_numbers(const std::string& text, const std::s
   return numbers;
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
 }  // namespace tfwb::app

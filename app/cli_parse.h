@@ -14,7 +14,4 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
 // "0.25,1,4": positive finite numbers.
 std::vector<double> parse_positive_numbers(const std::string& text, const std::string& option);
 
-// The median (upper median for an even count); 0 for none.
-double median(std::vector<double> values);
-
 }  // namespace tfwb::app

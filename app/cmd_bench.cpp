@@ -1,4 +1,4 @@
-// tfwb bench render: frame time against error for every scene of app/bench_scenes.h, each mode
+// tfwb bench render: frame time against error for every scene of scene/bench_scenes.h, each mode
 // (preclass, post, preint; shaded and not) and a range of slice rates. Writes the measurements as
 // CSV, a log-log plot and a montage into the output folder. A measurement, not a test.
 #include <algorithm>
@@ -14,18 +14,19 @@
 #include <tuple>
 #include <vector>
 
-#include "app/bench_report.h"
-#include "app/bench_scenes.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
-#include "app/progress.h"
-#include "classify/byte_io.h"
 #include "classify/error.h"
-#include "classify/preintegration_integrals.h"
-#include "classify/preintegration_table.h"
-#include "render/gl_context.h"
-#include "render/reference_integrator.h"
-#include "render/slice_renderer.h"
+#include "classify/io/byte_io.h"
+#include "classify/preintegration/preintegration_integrals.h"
+#include "classify/preintegration/preintegration_table.h"
+#include "render/gl/gl_context.h"
+#include "render/reference/reference_integrator.h"
+#include "render/slicer/slice_renderer.h"
+#include "scene/bench_report.h"
+#include "scene/bench_scenes.h"
+#include "scene/progress.h"
+#include "scene/timed_frame.h"
 
 namespace tfwb::app {
 namespace {
@@ -52,7 +53,7 @@ std::filesystem::path default_data_dir() {
   return env && *env ? env : TFWB_SHARED_DATA_DIR;
 }
 
-// What tfwb render's preint reads for the slabs of `settings` (app/document_scene.h's default
+// What tfwb render's preint reads for the slabs of `settings` (scene/document_scene.h's default
 // sources): a 1D TF's table for the sample spacing, a 2D TF's integrals.
 PreintegrationTexture preintegration_for(const BenchScene& scene, const FrameSettings& settings) {
   if (scene.tf_2d) return PreintegrationTexture::from_integrals(build_preintegration_integrals(*scene.tf_2d, false));

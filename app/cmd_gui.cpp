@@ -7,7 +7,7 @@
 #include "app/gui/workbench.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
-#include "render/gl_error.h"
+#include "render/gl/gl_error.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb::app {

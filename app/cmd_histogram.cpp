@@ -8,10 +8,10 @@
 #include <string>
 
 #include "app/commands.h"
-#include "app/progress.h"
 #include "app/volume_args.h"
-#include "classify/histogram_image.h"
-#include "classify/volume_analysis.h"
+#include "classify/analysis/histogram_image.h"
+#include "classify/analysis/volume_analysis.h"
+#include "scene/progress.h"
 
 namespace tfwb::app {
 namespace {

@@ -16,8 +16,8 @@
 
 #include "app/commands.h"
 #include "app/volume_args.h"
-#include "classify/byte_io.h"
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "widgets/paraview_preset.h"
 #include "widgets/preset_json.h"
 #include "widgets/rasterize.h"

@@ -10,26 +10,26 @@
 #include <sstream>
 #include <string>
 
-#include "app/bench_scenes.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
-#include "app/document_scene.h"
-#include "app/error_target.h"
-#include "app/progress.h"
-#include "app/progressive_render.h"
-#include "app/scene_export.h"
-#include "app/timed_frame.h"
 #include "app/volume_args.h"
+#include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
-#include "classify/tf_builders.h"
-#include "classify/volume_analysis.h"
+#include "classify/tf/tf_builders.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_error.h"
+#include "render/image/image_io.h"
+#include "render/reference/reference_integrator.h"
+#include "render/slicer/slice_renderer.h"
+#include "scene/bench_scenes.h"
+#include "scene/document_scene.h"
+#include "scene/error_target.h"
+#include "scene/progress.h"
+#include "scene/progressive_render.h"
+#include "scene/scene_export.h"
+#include "scene/timed_frame.h"
 #include "widgets/preset_json.h"
-#include "render/gl_context.h"
-#include "render/gl_error.h"
-#include "render/image_io.h"
-#include "render/reference_integrator.h"
-#include "render/slice_renderer.h"
 
 namespace tfwb::app {
 namespace {
@@ -65,7 +65,7 @@ struct RenderArgs {
   bool early_termination = false;
   bool progressive = false;
   double max_error = 0.0;  // with --max-error given: choose mode and rate for this estimated RMSE
-  std::string export_scene;    // folder for a peer renderer's copy of the scene (app/scene_export.h)
+  std::string export_scene;    // folder for a peer renderer's copy of the scene (scene/scene_export.h)
   std::string reference_from;  // an export whose reference replaces the integration
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
@@ -110,7 +110,7 @@ TfTable1D ramp_tf(double l0_mm) {
 }
 
 // --max-error: the cheapest of post and preint (or the mode given) at the slice rate whose
-// estimated error meets the target (app/error_target.h), reported on stdout.
+// estimated error meets the target (scene/error_target.h), reported on stdout.
 FrameSettings choose_mode_and_rate(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings,
                                    const RenderArgs& a) {
   ErrorTarget target{.max_rmse = a.max_error, .frames = a.frames};

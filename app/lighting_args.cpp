@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "classify/error.h"
-#include "render/image_io.h"
+#include "render/image/image_io.h"
 
 namespace tfwb::app {
 namespace {
@@ -26,15 +26,6 @@ glm::dvec3 parse_triple(const std::string& text, const char* option, const char*
   if (values.size() != 3)
     throw Error("", option, std::string(option) + " expects " + what + ", got '" + text + "'");
   return {values[0], values[1], values[2]};
-}
-
-LightingModel lighting_model(Lighting lighting) {
-  switch (lighting) {
-    case Lighting::none: return LightingModel::None;
-    case Lighting::shadows: return LightingModel::Shadows;
-    case Lighting::translucent: return LightingModel::Translucent;
-  }
-  return LightingModel::None;
 }
 
 }  // namespace
@@ -61,15 +52,6 @@ void note_given_lighting_options(const CLI::App& command, LightingArgs& args) {
   for (const char* option : {"--lighting", "--light-dir", "--light-color", "--light-map", "--blur-angle", "--phase-g",
                              "--light-buffer-scale", "--light-distance"})
     if (command.count(option) > 0) args.given.insert(option);
-}
-
-void apply_render_lighting(const RenderSettings& render, FrameSettings& settings) {
-  const RenderSettings r = sanitized(render);
-  settings.light.model = lighting_model(r.lighting);
-  settings.lighting.light_in_view = {r.light_direction[0], r.light_direction[1], r.light_direction[2]};
-  settings.light.color = {r.light_color[0], r.light_color[1], r.light_color[2]};
-  settings.light.blur_angle_deg = r.blur_angle_deg;
-  settings.light.phase_g = r.phase_g;
 }
 
 void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {

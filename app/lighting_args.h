@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/frame_settings.h"
+#include "scene/render_lighting.h"
 #include "widgets/render_settings.h"
 
 namespace tfwb::app {
@@ -29,11 +30,6 @@ struct LightingArgs {
 void add_lighting_options(CLI::App& command, LightingArgs& args);
 // Records which of them the command line set (call from the command's callback).
 void note_given_lighting_options(const CLI::App& command, LightingArgs& args);
-
-// The lighting of a TF document's render settings (presets, the workbench): model, light
-// direction (eye space), colour, blur angle and phase asymmetry, sanitized as
-// widgets/render_settings.h says.
-void apply_render_lighting(const RenderSettings& render, FrameSettings& settings);
 
 // The options given on the command line, over what `settings` holds. Reads the light map.
 // Throws tfwb::Error naming the option (or the light map's file) and what is wrong.

@@ -2,9 +2,9 @@
 
 #include <sstream>
 
-#include "app/progress.h"
 #include "classify/error.h"
-#include "classify/volume_io.h"
+#include "classify/io/volume_io.h"
+#include "scene/progress.h"
 
 namespace tfwb::app {
 namespace {

@@ -15,8 +15,8 @@
 #include <chrono>
 #include <string>
 
-#include "app/document_scene.h"
-#include "classify/synthetic_volumes.h"
+#include "classify/io/synthetic_volumes.h"
+#include "scene/document_scene.h"
 #include "widgets/edit_action.h"
 #include "widgets/preset_json.h"
 
@@ -35,13 +35,13 @@ VolumeAnalysis& phantom() {
 void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
   VolumeAnalysis& analysis = phantom();
   TfDocument doc = load_preset(std::string(TFWB_SOURCE_DIR) + "/presets/phantom_head.json").document;
-  FrameSettings settings = app::frame_settings_for(doc.render);
+  FrameSettings settings = frame_settings_for(doc.render);
   if (which == Case::preclass_synchronous) settings.mode = FrameMode::Preclass;
   settings.width = 576, settings.height = 739;  // the workbench's render view at 1280x800
-  app::DocumentScene scene(analysis);
+  DocumentScene scene(analysis);
   scene.set_background_tables(which == Case::preint_background);
   if (which != Case::preint_integrals)
-    scene.set_preintegration_sources({.tf_1d = app::PreintegrationSource::Table, .tf_2d = app::PreintegrationSource::Table});
+    scene.set_preintegration_sources({.tf_1d = PreintegrationSource::Table, .tf_2d = PreintegrationSource::Table});
   scene.set_document(doc);
   scene.prepare(settings);
   scene.wait_for_tables();

@@ -8,12 +8,12 @@
 #include <memory>
 #include <string>
 
+#include "classify/analysis/gradient.h"
+#include "classify/analysis/histogram.h"
+#include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
-#include "classify/gradient.h"
-#include "classify/histogram.h"
-#include "classify/synthetic_volumes.h"
-#include "classify/volume_analysis.h"
-#include "classify/volume_io.h"
+#include "classify/io/synthetic_volumes.h"
+#include "classify/io/volume_io.h"
 
 using namespace tfwb;
 

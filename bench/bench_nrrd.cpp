@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "classify/nrrd_writer.h"
-#include "classify/volume_io.h"
+#include "classify/io/nrrd_writer.h"
+#include "classify/io/volume_io.h"
 
 namespace {
 

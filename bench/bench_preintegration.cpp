@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "classify/preintegration_table.h"
+#include "classify/preintegration/preintegration_table.h"
 
 namespace {
 

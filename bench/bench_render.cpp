@@ -12,13 +12,13 @@
 #include <memory>
 #include <optional>
 
-#include "classify/gradient.h"
-#include "classify/preintegration_table.h"
-#include "classify/synthetic_volumes.h"
-#include "classify/tf_builders.h"
-#include "render/gl_context.h"
-#include "render/reference_integrator.h"
-#include "render/slice_renderer.h"
+#include "classify/analysis/gradient.h"
+#include "classify/io/synthetic_volumes.h"
+#include "classify/preintegration/preintegration_table.h"
+#include "classify/tf/tf_builders.h"
+#include "render/gl/gl_context.h"
+#include "render/reference/reference_integrator.h"
+#include "render/slicer/slice_renderer.h"
 
 namespace tfwb {
 namespace {

@@ -10,17 +10,17 @@
 #include <optional>
 #include <string>
 
-#include "classify/brick_occupancy.h"
-#include "classify/gradient.h"
-#include "classify/preintegration_2d.h"
-#include "classify/preintegration_table.h"
-#include "classify/synthetic_volumes.h"
-#include "classify/volume_io.h"
-#include "render/brick_boxes.h"
-#include "render/gl_context.h"
-#include "render/slab_passes.h"
-#include "render/slice_geometry.h"
-#include "render/slice_renderer.h"
+#include "classify/analysis/brick_occupancy.h"
+#include "classify/analysis/gradient.h"
+#include "classify/io/synthetic_volumes.h"
+#include "classify/io/volume_io.h"
+#include "classify/preintegration/preintegration_2d.h"
+#include "classify/preintegration/preintegration_table.h"
+#include "render/gl/gl_context.h"
+#include "render/slicer/brick_boxes.h"
+#include "render/slicer/slab_passes.h"
+#include "render/slicer/slice_geometry.h"
+#include "render/slicer/slice_renderer.h"
 #include "widgets/preset_json.h"
 #include "widgets/rasterize.h"
 
@@ -107,7 +107,7 @@ BENCHMARK(BM_VisibilityAfterTfChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisec
 
 // A frame's slice polygons: whole slices, and cut to the visible boxes (1 slice per voxel);
 // range(2) 1: the boxes' polygons split into the three passes' ring and interior
-// (render/slab_passes.h).
+// (render/slicer/slab_passes.h).
 void BM_FrameGeometry(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());

@@ -20,11 +20,11 @@
 #include <string>
 #include <utility>
 
-#include "classify/corrected_tf_table.h"
-#include "classify/preintegration_update.h"
-#include "render/gl_context.h"
-#include "render/scene_data.h"
-#include "render/slice_renderer.h"
+#include "classify/preintegration/preintegration_update.h"
+#include "classify/tf/corrected_tf_table.h"
+#include "render/gl/gl_context.h"
+#include "render/slicer/scene_data.h"
+#include "render/slicer/slice_renderer.h"
 #include "widgets/preset_json.h"
 #include "widgets/rasterize.h"
 
@@ -52,7 +52,7 @@ Gl& gl() {
 // 1-voxel error, D = 1.75 l0, read at its nearest entry; its upload of at most 256 KiB, in the
 // renderer's draw, is not timed); Preint: the pre-integration table kept up to date
 // (PreintegrationCache); PreintFullRebuild: the table built anew; Integrals: the TF's integrals
-// kept up to date (classify/preintegration_integrals.h), the workbench's default for 2D TFs.
+// kept up to date (classify/preintegration/preintegration_integrals.h), the workbench's default for 2D TFs.
 enum class Table { Post, PostCorrected, Preint, PreintFullRebuild, Integrals };
 constexpr double kCorrectedSlabLength = 1.75 * kL0;
 
@@ -117,7 +117,7 @@ void BM_Edit2D(benchmark::State& state, Table table) {
   WidgetStyle& style = doc.widgets.at(static_cast<std::size_t>(state.range(0))).style;
   const double a = style.opacity, b = 0.8 * a;
   PreintegrationCache cache;
-  // As the workbench (app/document_scene.cpp): the texture it showed before the last one is
+  // As the workbench (scene/document_scene.cpp): the texture it showed before the last one is
   // filled again (its memory recycled), the last one kept while the new one is made.
   PreintegrationTexture shown, spare;
   const auto upload = [&](std::size_t& texels, std::size_t& tables) {

@@ -4,7 +4,7 @@
     xvfb-run -a /usr/bin/python3 bench/vtk_peer.py [--tfwb build/app/tfwb] [-o bench/results] [--tfwb-args "..."]
 
 For each scene, `tfwb render --export-scene` writes the field, the 1D TF, the camera and the CPU
-reference (app/scene_export.h, docs/formats.md "Scene export"). This script builds VTK's pipeline
+reference (scene/scene_export.h, docs/formats.md "Scene export"). This script builds VTK's pipeline
 from those files, matched to tfwb's optical model as far as VTK allows, renders with
 vtkFixedPointVolumeRayCastMapper (CPU, 2 threads) and vtkGPUVolumeRayCastMapper (OpenGL, here
 Mesa's llvmpipe under Xvfb), and measures frame time (median of --frames renders after a
@@ -153,7 +153,7 @@ def tfwb_frame(tfwb, scene, data_dir, folder, variant, rate, frames, scratch, ex
 # ---- the exported scene -----------------------------------------------------------------------------
 
 def read_nrrd_float(path):
-    """The exported field: NRRD0004, float, raw, 3D, x fastest (classify/nrrd_writer.h)."""
+    """The exported field: NRRD0004, float, raw, 3D, x fastest (classify/io/nrrd_writer.h)."""
     with open(path, "rb") as f:
         data = f.read()
     end = data.index(b"\n\n")

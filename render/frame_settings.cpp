@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/slice_geometry.h"
+#include "render/slicer/slice_geometry.h"
 
 namespace tfwb {
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "render/camera.h"
-#include "render/image.h"
+#include "render/image/image.h"
 
 namespace tfwb {
 
@@ -119,11 +119,11 @@ struct FrameSettings {
   // Orthographic frames drawn with empty-space skipping (back to front, or front to back with
   // early termination): the slabs wholly inside the box drawn by a shader that neither clips
   // them nor rescales table entries, each ray's first and last slab in passes of their own
-  // (render/slab_passes.h). The image is the same (to float rounding); off draws every slab
+  // (render/slicer/slab_passes.h). The image is the same (to float rounding); off draws every slab
   // with the clipping shader.
   bool interior_slabs = true;
   // Post, 1D TF, interior slabs: read the opacity already corrected to the slab length D from
-  // a table instead of a log and an exp per sample (classify/corrected_tf_table.h): at the
+  // a table instead of a log and an exp per sample (classify/tf/corrected_tf_table.h): at the
   // entry nearest s within 1e-3 min(1, (D / l0)^3) of correcting per sample where that fits in
   // 16384 entries, else interpolated within 1e-5 where that fits in 4096; a TF that needs more
   // (an opacity ramp into 1 at thin slabs) is corrected per fragment.

@@ -1,7 +1,7 @@
 #pragma once
 // The per-sample optics both renderers evaluate (render/shaders/slice.frag holds the GLSL twin):
 // Blinn-Phong shading, the light direction and the phase function of translucent lighting. Extinction, opacity correction and the surface
-// scalar come from classify/optical_model.h.
+// scalar come from classify/tf/optical_model.h.
 #include <glm/glm.hpp>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
 // Dual-domain interaction (seed 17.2, Fig. 17.5; Kniss et al.): point at a feature in the
-// rendering, probe the ray there (classify/probe.h), and let the TF follow: a widget is created
+// rendering, probe the ray there (classify/analysis/probe.h), and let the TF follow: a widget is created
 // on, or moved to, the feature the ray hit.
 //   boundary -> inverted triangle: apex at the boundary's mid value (the s where g peaks, which
 //               for a blurred step lies halfway between the two materials), g range from the
@@ -9,7 +9,7 @@
 //               standard deviations.
 #include <optional>
 
-#include "classify/probe.h"
+#include "classify/analysis/probe.h"
 #include "widgets/edit_action.h"
 
 namespace tfwb {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "classify/byte_io.h"
 #include "classify/error.h"
-#include "classify/optical_model.h"
+#include "classify/io/byte_io.h"
+#include "classify/tf/optical_model.h"
 #include "widgets/paraview_interpolation.h"
 #include "widgets/rasterize.h"
 #include "widgets/strict_json.h"

@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <variant>
 
-#include "classify/byte_io.h"
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "widgets/strict_json.h"
 
 namespace tfwb {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "classify/tf_builders.h"
+#include "classify/tf/tf_builders.h"
 #include "widgets/widget_math.h"
 
 namespace tfwb {

@@ -18,7 +18,7 @@
 // (widgets: f; control points: opacity(s) / max opacity; paint: alpha / max alpha).
 #include <cstddef>
 
-#include "classify/tf_table.h"
+#include "classify/tf/tf_table.h"
 #include "widgets/tf_document.h"
 
 namespace tfwb {

@@ -5,7 +5,7 @@
 #include <set>
 #include <utility>
 
-#include "classify/tf_builders.h"
+#include "classify/tf/tf_builders.h"
 
 namespace tfwb {
 

@@ -72,7 +72,7 @@ std::string document_problem(const TfDocument& doc);
 
 // The start-up TF of seed Fig. 17.7: colour from a perceptual map over s (the colour channel),
 // opacity rising with g (a gradient ramp whose colour comes from that map). Rasterized, it equals
-// make_default_tf_2d() of classify/tf_builders.h (within float rounding).
+// make_default_tf_2d() of classify/tf/tf_builders.h (within float rounding).
 TfDocument default_document();
 
 }  // namespace tfwb

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "classify/tf_table.h"
+#include "classify/tf/tf_table.h"
 #include "widgets/edit_action.h"
 #include "widgets/tf_document.h"
 #include "widgets/undo_history.h"

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "classify/byte_io.h"
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 
 namespace tfwb::app::gui {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/gui/workbench.h"
-#include "classify/probe.h"
+#include "classify/analysis/probe.h"
 #include "widgets/widget.h"
 
 namespace tfwb::app::gui {

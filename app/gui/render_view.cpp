@@ -1,6 +1,6 @@
 // The render view: the volume as the slice renderer draws it with the document's TF and render
 // settings, camera interaction (orbit, zoom, pan, reset) and probing. Progressive: while a drag
-// is in progress (camera or TF) frames are drawn with render/interactive_settings.h's reduced
+// is in progress (camera or TF) frames are drawn with render/slicer/interactive_settings.h's reduced
 // settings (half the size, a quarter of the sample rate, preint as post); the first frame after
 // the drag is drawn in full. While a pre-integration table is built in the background
 // (DocumentScene), preint is drawn as post at the same rate and the corner says so.
@@ -14,10 +14,10 @@
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
-#include "render/gl_context.h"
-#include "render/gl_error.h"
-#include "render/interactive_settings.h"
-#include "render/render_target.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_error.h"
+#include "render/gl/render_target.h"
+#include "render/slicer/interactive_settings.h"
 
 namespace tfwb::app::gui {
 namespace {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "classify/error.h"
-#include "classify/text_parse.h"
+#include "classify/io/text_parse.h"
 
 namespace tfwb::app::gui {
 namespace {

@@ -11,10 +11,10 @@
 
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
-#include "classify/byte_io.h"
 #include "classify/error.h"
-#include "classify/text_parse.h"
-#include "render/gl_context.h"
+#include "classify/io/byte_io.h"
+#include "classify/io/text_parse.h"
+#include "render/gl/gl_context.h"
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>

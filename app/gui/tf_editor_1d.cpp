@@ -12,8 +12,8 @@
 #include "app/gui/panels.h"
 #include "app/gui/widget_outline.h"
 #include "app/gui/workbench_actions.h"
-#include "classify/histogram_image.h"
-#include "render/gl_context.h"
+#include "classify/analysis/histogram_image.h"
+#include "render/gl/gl_context.h"
 
 namespace tfwb::app::gui {
 namespace {

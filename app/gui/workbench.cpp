@@ -16,9 +16,9 @@
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
-#include "render/gl_context.h"
-#include "render/gl_error.h"
-#include "render/leak_check_support.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_error.h"
+#include "render/gl/leak_check_support.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb::app::gui {

@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "app/document_scene.h"
 #include "app/gui/autosave.h"
 #include "app/gui/script.h"
-#include "classify/probe.h"
+#include "classify/analysis/probe.h"
+#include "classify/analysis/volume_analysis.h"
 #include "classify/volume.h"
-#include "classify/volume_analysis.h"
 #include "render/camera.h"
-#include "render/slice_renderer.h"
-#include "render/window_display.h"
+#include "render/gl/window_display.h"
+#include "render/slicer/slice_renderer.h"
+#include "scene/document_scene.h"
 #include "widgets/control_points.h"
 #include "widgets/handles.h"
 #include "widgets/paint_layer.h"

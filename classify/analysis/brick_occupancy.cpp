@@ -1,0 +1,142 @@
+#include "classify/analysis/brick_occupancy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tfwb {
+
+std::array<std::size_t, 3> BrickRanges::first_voxel(std::size_t bx, std::size_t by, std::size_t bz) const {
+  return {bx * brick_voxels, by * brick_voxels, bz * brick_voxels};
+}
+
+std::array<std::size_t, 3> BrickRanges::end_voxel(std::size_t bx, std::size_t by, std::size_t bz) const {
+  const std::array<std::size_t, 3> b{bx, by, bz};
+  std::array<std::size_t, 3> end{};
+  for (int a = 0; a < 3; ++a) end[a] = std::min((b[a] + 1) * brick_voxels, volume_dims[a]);
+  return end;
+}
+
+namespace {
+
+// Min and max of value(i) over every brick's voxels grown by one voxel, clamped to the volume.
+template <class Value>
+void brick_min_max(const BrickRanges& r, Value value, std::vector<float>& lo, std::vector<float>& hi) {
+  const Dims& d = r.volume_dims;
+  lo.assign(r.brick_count(), std::numeric_limits<float>::infinity());
+  hi.assign(r.brick_count(), -std::numeric_limits<float>::infinity());
+  for (std::size_t bz = 0; bz < r.bricks[2]; ++bz)
+    for (std::size_t by = 0; by < r.bricks[1]; ++by)
+      for (std::size_t bx = 0; bx < r.bricks[0]; ++bx) {
+        const auto first = r.first_voxel(bx, by, bz), end = r.end_voxel(bx, by, bz);
+        std::array<std::size_t, 3> a{}, b{};
+        for (int k = 0; k < 3; ++k) a[k] = first[k] > 0 ? first[k] - 1 : 0, b[k] = std::min(end[k] + 1, d[k]);
+        float mn = lo[r.brick_index(bx, by, bz)], mx = hi[r.brick_index(bx, by, bz)];
+        for (std::size_t z = a[2]; z < b[2]; ++z)
+          for (std::size_t y = a[1]; y < b[1]; ++y) {
+            const std::size_t row = d[0] * (y + d[1] * z);
+            for (std::size_t x = a[0]; x < b[0]; ++x) {
+              const float v = value(row + x);
+              mn = std::min(mn, v);
+              mx = std::max(mx, v);
+            }
+          }
+        lo[r.brick_index(bx, by, bz)] = mn;
+        hi[r.brick_index(bx, by, bz)] = mx;
+      }
+}
+
+// Node index range [first, last] of a table of n nodes at i / (n - 1) whose linear interpolation
+// covers [a, b] (clamped to [0, 1]).
+std::pair<std::size_t, std::size_t> node_range(double a, double b, std::size_t n) {
+  const double scale = static_cast<double>(n - 1);
+  const double lo = std::clamp(a, 0.0, 1.0) * scale, hi = std::clamp(b, 0.0, 1.0) * scale;
+  // A hair of slack against the float rounding of the ranges and of the GPU's coordinates.
+  const auto first = static_cast<std::size_t>(std::max(0.0, std::floor(lo - 1e-4)));
+  const auto last = static_cast<std::size_t>(std::min(scale, std::ceil(hi + 1e-4)));
+  return {first, last};
+}
+
+}  // namespace
+
+BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels) {
+  if (brick_voxels == 0) throw std::invalid_argument("brick_ranges: bricks need at least one voxel");
+  if (s.size() != dims[0] * dims[1] * dims[2] || s.empty())
+    throw std::invalid_argument("brick_ranges: the values do not match the volume's dimensions");
+  BrickRanges r;
+  r.volume_dims = dims;
+  r.brick_voxels = brick_voxels;
+  for (int a = 0; a < 3; ++a) r.bricks[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
+  brick_min_max(r, [&](std::size_t i) { return s[i]; }, r.s_min, r.s_max);
+  return r;
+}
+
+void add_gradient_ranges(BrickRanges& r, std::span<const std::array<float, 4>> texels) {
+  const Dims& d = r.volume_dims;
+  if (texels.size() != d[0] * d[1] * d[2])
+    throw std::invalid_argument("add_gradient_ranges: the gradients do not match the volume's dimensions");
+  brick_min_max(r, [&](std::size_t i) { return texels[i][3]; }, r.g_min, r.g_max);
+}
+
+OpacityMask opacity_mask(const TfTable1D& tf) {
+  if (tf.size() < 2) throw std::invalid_argument("opacity_mask: a 1D TF needs at least 2 entries");
+  OpacityMask mask{.value_bins = tf.size(), .gradient_bins = 1, .nonzero = {}};
+  mask.nonzero.reserve(tf.size());
+  for (const TfSample& e : tf.entries) mask.nonzero.push_back(e.alpha > 0.f);
+  return mask;
+}
+
+OpacityMask opacity_mask(const TfTable2D& tf) {
+  if (tf.value_bins < 2 || tf.gradient_bins < 2 || tf.entries.size() != tf.value_bins * tf.gradient_bins)
+    throw std::invalid_argument("opacity_mask: a 2D TF needs at least 2 x 2 entries");
+  OpacityMask mask{.value_bins = tf.value_bins, .gradient_bins = tf.gradient_bins, .nonzero = {}};
+  mask.nonzero.reserve(tf.entries.size());
+  for (const TfSample& e : tf.entries) mask.nonzero.push_back(e.alpha > 0.f);
+  return mask;
+}
+
+std::vector<std::uint8_t> visible_bricks(const BrickRanges& r, const OpacityMask& mask, const OccupancyOptions& options) {
+  const std::size_t ns = mask.value_bins, ng = mask.gradient_bins;
+  const bool two_d = ng > 1;
+  if (ns < 2 || ng < 1 || mask.nonzero.size() != ns * ng)
+    throw std::invalid_argument("visible_bricks: the opacity mask needs value_bins * gradient_bins entries");
+  if (two_d && r.g_min.size() != r.brick_count())
+    throw std::invalid_argument("visible_bricks: a 2D TF needs the bricks' gradient ranges (add_gradient_ranges)");
+  // Summed-area table of the non-zero nodes: sat[i + (ns + 1) j] counts those below (i, j); a
+  // 1D TF is one row of it.
+  std::vector<std::size_t> sat((ns + 1) * (ng + 1), 0);
+  for (std::size_t j = 0; j < ng; ++j)
+    for (std::size_t i = 0; i < ns; ++i)
+      sat[(i + 1) + (ns + 1) * (j + 1)] = mask.nonzero[i + ns * j] + sat[i + (ns + 1) * (j + 1)] +
+                                          sat[(i + 1) + (ns + 1) * j] - sat[i + (ns + 1) * j];
+  auto count = [&](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1) {  // inclusive ranges
+    return sat[(i1 + 1) + (ns + 1) * (j1 + 1)] - sat[i0 + (ns + 1) * (j1 + 1)] - sat[(i1 + 1) + (ns + 1) * j0] +
+           sat[i0 + (ns + 1) * j0];
+  };
+  std::vector<float> g_lo = r.g_min, g_hi = r.g_max;
+  if (two_d && options.g_from_neighbours) {
+    const Dims& nb = r.bricks;
+    for (std::size_t bz = 0; bz < nb[2]; ++bz)
+      for (std::size_t by = 0; by < nb[1]; ++by)
+        for (std::size_t bx = 0; bx < nb[0]; ++bx) {
+          const std::size_t b = r.brick_index(bx, by, bz);
+          for (std::size_t z = bz > 0 ? bz - 1 : 0; z <= std::min(bz + 1, nb[2] - 1); ++z)
+            for (std::size_t y = by > 0 ? by - 1 : 0; y <= std::min(by + 1, nb[1] - 1); ++y)
+              for (std::size_t x = bx > 0 ? bx - 1 : 0; x <= std::min(bx + 1, nb[0] - 1); ++x) {
+                g_lo[b] = std::min(g_lo[b], r.g_min[r.brick_index(x, y, z)]);
+                g_hi[b] = std::max(g_hi[b], r.g_max[r.brick_index(x, y, z)]);
+              }
+        }
+  }
+  std::vector<std::uint8_t> visible(r.brick_count(), 0);
+  for (std::size_t b = 0; b < visible.size(); ++b) {
+    const auto [i0, i1] = node_range(r.s_min[b] - options.s_margin, r.s_max[b] + options.s_margin, ns);
+    const auto [j0, j1] = two_d ? node_range(g_lo[b] - options.g_margin, g_hi[b] + options.g_margin, ng)
+                                : std::pair<std::size_t, std::size_t>{0, 0};
+    visible[b] = count(i0, i1, j0, j1) > 0;
+  }
+  return visible;
+}
+
+}  // namespace tfwb

@@ -1,0 +1,76 @@
+#pragma once
+// The data side of empty-space skipping (docs/speed.md): the volume cut into bricks of
+// brick_voxels^3 voxels, each with the range of s (and g) that sampling anywhere inside the brick
+// can return, and the bricks a TF leaves visible: those where its opacity is non-zero somewhere
+// over that range. Ranges are computed once per volume; visibility per TF, in time linear in the
+// table and brick counts (prefix sums over the table's non-zero entries).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "classify/tf/tf_table.h"
+#include "classify/volume.h"
+
+namespace tfwb {
+
+struct BrickRanges {
+  Dims volume_dims{};
+  std::size_t brick_voxels = 16;
+  Dims bricks{};                    // bricks per axis (the last ones may be partial)
+  std::vector<float> s_min, s_max;  // per brick, x fastest
+  std::vector<float> g_min, g_max;  // per brick; empty until add_gradient_ranges
+
+  std::size_t brick_count() const { return bricks[0] * bricks[1] * bricks[2]; }
+  std::size_t brick_index(std::size_t bx, std::size_t by, std::size_t bz) const {
+    return bx + bricks[0] * (by + bricks[1] * bz);
+  }
+  // The brick's voxels, [first, last) per axis.
+  std::array<std::size_t, 3> first_voxel(std::size_t bx, std::size_t by, std::size_t bz) const;
+  std::array<std::size_t, 3> end_voxel(std::size_t bx, std::size_t by, std::size_t bz) const;
+};
+
+// Ranges of s (x fastest, one value per voxel) over each brick's voxels and one voxel more on
+// every side, clamped at the volume's faces: trilinear sampling anywhere in the brick's region
+// (voxel centres at (i + 1/2) spacing, the region reaching the box faces) reads only those.
+// Throws std::invalid_argument when the sizes disagree or brick_voxels is 0.
+BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels = 16);
+
+// Adds the ranges of g, component 3 of each texel (as the renderer's gradient texture holds it).
+void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);
+
+struct OccupancyOptions {
+  // Each range widened by this much to either side: a table sampled with linear filtering
+  // between its own nodes (pre-integration's, when they are coarser than the TF's) reads entries
+  // up to one node away.
+  double s_margin = 0.0;
+  double g_margin = 0.0;
+  // Take each brick's g range over its 3x3x3 neighbourhood of bricks: a pre-integrated slab uses
+  // the mean g of its two ends, which may lie in neighbouring bricks.
+  bool g_from_neighbours = false;
+};
+
+// Where a TF's opacity is non-zero, node by node: all that the bricks' visibility depends on
+// (a TF edit that keeps it leaves the visible bricks as they are).
+struct OpacityMask {
+  std::size_t value_bins = 0;
+  std::size_t gradient_bins = 1;      // 1 for a 1D TF
+  std::vector<std::uint8_t> nonzero;  // value_bins * gradient_bins, value fastest
+  bool operator==(const OpacityMask&) const = default;
+};
+OpacityMask opacity_mask(const TfTable1D& tf);
+OpacityMask opacity_mask(const TfTable2D& tf);
+
+// 1 for each brick where the TF's opacity (linear between its nodes) is non-zero somewhere over
+// the brick's s range (and g range, for a 2D TF; that needs add_gradient_ranges first, else
+// std::invalid_argument). Conservative: a brick marked 0 contributes nothing to any image.
+std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const OpacityMask& mask, const OccupancyOptions& options = {});
+inline std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable1D& tf, const OccupancyOptions& options = {}) {
+  return visible_bricks(ranges, opacity_mask(tf), options);
+}
+inline std::vector<std::uint8_t> visible_bricks(const BrickRanges& ranges, const TfTable2D& tf, const OccupancyOptions& options = {}) {
+  return visible_bricks(ranges, opacity_mask(tf), options);
+}
+
+}  // namespace tfwb

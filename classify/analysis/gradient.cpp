@@ -1,0 +1,182 @@
+#include "classify/analysis/gradient.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cstdint>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "classify/parallel.h"
+
+namespace tfwb {
+namespace {
+
+// Differences are taken in float where float holds every stored value exactly (8/16-bit
+// integers, f32), in double for 32-bit integers and f64.
+template <class T>
+using DiffType = std::conditional_t<(sizeof(T) <= 2 || std::is_same_v<T, float>), float, double>;
+
+// The neighbours and the factor of one axis at index i of n: f'(i) = (f(plus) - f(minus)) * factor.
+struct Stencil {
+  std::size_t minus, plus;
+  double factor;  // data scale / distance in mm
+};
+
+Stencil stencil(std::size_t i, std::size_t n, double spacing_mm, double scale) {
+  if (n == 1) return {0, 0, 0.0};
+  if (i == 0) return {0, 1, scale / spacing_mm};
+  if (i == n - 1) return {n - 2, n - 1, scale / spacing_mm};
+  return {i - 1, i + 1, scale / (2.0 * spacing_mm)};
+}
+
+template <class T, bool kVectors>
+void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale, std::size_t row_begin,
+                   std::size_t row_end, std::array<float, 3>* vectors, float* magnitudes,
+                   std::atomic<std::size_t>* rows_done, const std::function<void(double)>& progress) {
+  using A = DiffType<T>;
+  const std::size_t nx = d[0], ny = d[1], nz = d[2];
+  const A fx_inside = static_cast<A>(scale / (2.0 * h[0]));
+  const A fx_border = static_cast<A>(scale / h[0]);
+  for (std::size_t row = row_begin; row < row_end; ++row) {
+    const std::size_t y = row % ny, z = row / ny;
+    const Stencil sy = stencil(y, ny, h[1], scale), sz = stencil(z, nz, h[2], scale);
+    const T* f = voxels + nx * (y + ny * z);
+    const T* fym = voxels + nx * (sy.minus + ny * z);
+    const T* fyp = voxels + nx * (sy.plus + ny * z);
+    const T* fzm = voxels + nx * (y + ny * sz.minus);
+    const T* fzp = voxels + nx * (y + ny * sz.plus);
+    const A fy = static_cast<A>(sy.factor), fz = static_cast<A>(sz.factor);
+    std::array<float, 3>* out = kVectors ? vectors + nx * row : nullptr;
+    float* mag = magnitudes + nx * row;
+
+    auto emit = [&](std::size_t x, A gx) {
+      A gy = (static_cast<A>(fyp[x]) - static_cast<A>(fym[x])) * fy;
+      A gz = (static_cast<A>(fzp[x]) - static_cast<A>(fzm[x])) * fz;
+      if constexpr (std::is_floating_point_v<T>) {
+        // A non-finite voxel gets a NaN gradient even where its own stencil skips it:
+        // v - v is 0 for finite v and NaN for NaN and +-Inf.
+        const A own = static_cast<A>(f[x]) - static_cast<A>(f[x]);
+        gx += own, gy += own, gz += own;
+      }
+      if constexpr (kVectors) out[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
+      mag[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+    };
+    if (nx == 1) {
+      emit(0, (static_cast<A>(f[0]) - static_cast<A>(f[0])) * A(0));
+    } else {
+      emit(0, (static_cast<A>(f[1]) - static_cast<A>(f[0])) * fx_border);
+      for (std::size_t x = 1; x + 1 < nx; ++x) emit(x, (static_cast<A>(f[x + 1]) - static_cast<A>(f[x - 1])) * fx_inside);
+      emit(nx - 1, (static_cast<A>(f[nx - 1]) - static_cast<A>(f[nx - 2])) * fx_border);
+    }
+    if (progress) {
+      const std::size_t done = rows_done->fetch_add(1) + 1;
+      if (done % 64 == 0) progress(static_cast<double>(done) / static_cast<double>(ny * nz));
+    }
+  }
+}
+
+}  // namespace
+
+GradientField GradientField::compute(const Volume& volume, GradientParts parts,
+                                     const std::function<void(double)>& progress) {
+  GradientField field;
+  field.dims_ = volume.dims();
+  const std::size_t n = volume.voxel_count();
+  const bool with_vectors = parts == GradientParts::VectorsAndMagnitudes;
+  if (with_vectors) field.vectors_ = LargeArray<std::array<float, 3>>(n);  // every element written below
+  field.magnitudes_ = LargeArray<float>(n);
+  const std::size_t rows = field.dims_[1] * field.dims_[2];
+  std::atomic<std::size_t> rows_done{0};
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const T* voxels = volume.voxels<T>().data();
+    parallel_for(
+        0, rows,
+        [&](std::size_t r0, std::size_t r1) {
+          if (with_vectors)
+            gradient_rows<T, true>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1,
+                                   field.vectors_.data(), field.magnitudes_.data(), &rows_done, progress);
+          else
+            gradient_rows<T, false>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1, nullptr,
+                                    field.magnitudes_.data(), &rows_done, progress);
+        },
+        std::max<std::size_t>(1, 4096 / field.dims_[0]));
+  });
+  if (progress) progress(1.0);
+  return field;
+}
+
+double GradientField::percentile(double p) const {
+  if (!(p >= 0.0 && p <= 100.0)) throw std::invalid_argument("gradient percentile must lie in [0, 100]");
+  const std::size_t n = magnitudes_.size();
+  const float* m = magnitudes_.data();
+  constexpr std::size_t kMinChunk = 1 << 16;
+  std::mutex merge;
+
+  // Pass 1: a coarse histogram of the magnitudes by the top 16 bits of their float bit pattern.
+  // For floats >= 0 the bit pattern is monotonic in the value, so ranks stay ordered across
+  // buckets; each bucket spans 1/128 of an octave. NaN and +Inf fall at kNonFiniteBucket and above.
+  constexpr std::uint32_t kNonFiniteBucket = 0x7F800000u >> 16;
+  auto bucket_of = [](float v) { return std::bit_cast<std::uint32_t>(v) >> 16; };
+  std::vector<std::size_t> buckets(std::size_t{1} << 16, 0);
+  parallel_for(
+      0, n,
+      [&](std::size_t i0, std::size_t i1) {
+        std::vector<std::size_t> local(buckets.size(), 0);
+        for (std::size_t i = i0; i < i1; ++i) ++local[bucket_of(m[i])];
+        std::lock_guard lock(merge);
+        for (std::size_t b = 0; b < local.size(); ++b) buckets[b] += local[b];
+      },
+      kMinChunk);
+  std::size_t finite = 0;
+  for (std::size_t b = 0; b < kNonFiniteBucket; ++b) finite += buckets[b];
+  if (finite == 0) return 0.0;
+
+  const double q = p / 100.0 * static_cast<double>(finite - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(q), finite - 1);
+  const double frac = q - static_cast<double>(k);
+  const std::size_t k_next = std::min(k + 1, finite - 1);
+  auto locate = [&](std::size_t rank, std::size_t& before) {
+    before = 0;
+    std::uint32_t b = 0;
+    while (before + buckets[b] <= rank) before += buckets[b++];
+    return b;
+  };
+  std::size_t before_k = 0, before_next = 0;
+  const std::uint32_t bucket_k = locate(k, before_k);
+  const std::uint32_t bucket_next = locate(k_next, before_next);
+
+  // Pass 2: gather those buckets and select inside them.
+  std::vector<float> in_k, in_next;
+  parallel_for(
+      0, n,
+      [&](std::size_t i0, std::size_t i1) {
+        std::vector<float> a, b;
+        for (std::size_t i = i0; i < i1; ++i) {
+          const std::uint32_t bucket = bucket_of(m[i]);
+          if (bucket == bucket_k) a.push_back(m[i]);
+          else if (bucket == bucket_next) b.push_back(m[i]);
+        }
+        std::lock_guard lock(merge);
+        in_k.insert(in_k.end(), a.begin(), a.end());
+        in_next.insert(in_next.end(), b.begin(), b.end());
+      },
+      kMinChunk);
+  const std::size_t local_k = k - before_k;
+  std::nth_element(in_k.begin(), in_k.begin() + static_cast<std::ptrdiff_t>(local_k), in_k.end());
+  const double x_k = in_k[local_k];
+  if (frac == 0.0 || k_next == k) return x_k;
+  double x_next;
+  if (bucket_next == bucket_k) {
+    x_next = *std::min_element(in_k.begin() + static_cast<std::ptrdiff_t>(local_k) + 1, in_k.end());
+  } else {
+    x_next = *std::min_element(in_next.begin(), in_next.end());  // rank k+1 opens its bucket
+  }
+  return x_k + frac * (x_next - x_k);
+}
+
+}  // namespace tfwb

@@ -1,0 +1,110 @@
+#include "classify/analysis/volume_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "classify/parallel.h"
+
+namespace tfwb {
+
+VolumeAnalysis::VolumeAnalysis(std::shared_ptr<const Volume> volume) : volume_(std::move(volume)) {
+  if (!volume_) throw std::invalid_argument("VolumeAnalysis needs a volume");
+  volume_->range();  // computed now, so that later (concurrent) calls only read it
+}
+
+VolumeAnalysis::VolumeAnalysis(Volume volume) : VolumeAnalysis(std::make_shared<const Volume>(std::move(volume))) {}
+
+const GradientField& VolumeAnalysis::gradient(const std::function<void(double)>& progress) {
+  std::lock_guard lock(mutex_);
+  return gradient_locked(progress);
+}
+
+std::span<const float> VolumeAnalysis::gradient_magnitudes(const std::function<void(double)>& progress) {
+  std::lock_guard lock(mutex_);
+  return magnitude_field_locked(progress).magnitudes();
+}
+
+double VolumeAnalysis::gradient_max(double percentile) {
+  std::lock_guard lock(mutex_);
+  return gradient_max_locked(percentile);
+}
+
+std::span<const float> VolumeAnalysis::normalized_gradient(double g_max) {
+  std::lock_guard lock(mutex_);
+  return normalized_gradient_locked(g_max);
+}
+
+const Histogram1D& VolumeAnalysis::histogram_1d(const Histogram1DParams& params) {
+  std::lock_guard lock(mutex_);
+  const ValueWindow window = params.window.value_or(default_window());
+  const auto key = std::make_tuple(params.bins, window.lo, window.hi);
+  if (auto it = histogram_1d_.find(key); it != histogram_1d_.end()) return it->second;
+  Histogram1D h = compute_histogram_1d(*volume_, params.bins, window);
+  ++counts_.histogram_1d;
+  return histogram_1d_.emplace(key, std::move(h)).first->second;
+}
+
+const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params) {
+  std::lock_guard lock(mutex_);
+  const ValueWindow window = params.window.value_or(default_window());
+  const double g_max = params.gradient_max ? *params.gradient_max : gradient_max_locked(kDefaultGradientPercentile);
+  const auto key = std::make_tuple(params.value_bins, params.gradient_bins, window.lo, window.hi, g_max);
+  if (auto it = histogram_2d_.find(key); it != histogram_2d_.end()) return it->second;
+  Histogram2D h = compute_histogram_2d(*volume_, magnitude_field_locked({}).magnitudes(), g_max, params.value_bins,
+                                       params.gradient_bins, window);
+  ++counts_.histogram_2d;
+  return histogram_2d_.emplace(key, std::move(h)).first->second;
+}
+
+VolumeAnalysis::ComputeCounts VolumeAnalysis::compute_counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+const GradientField& VolumeAnalysis::gradient_locked(const std::function<void(double)>& progress) {
+  if (!gradient_) {
+    gradient_ = std::make_unique<GradientField>(
+        GradientField::compute(*volume_, GradientParts::VectorsAndMagnitudes, progress));
+    ++counts_.gradient;
+  }
+  return *gradient_;
+}
+
+const GradientField& VolumeAnalysis::magnitude_field_locked(const std::function<void(double)>& progress) {
+  if (gradient_) return *gradient_;
+  if (!magnitudes_only_) {
+    magnitudes_only_ = std::make_unique<GradientField>(
+        GradientField::compute(*volume_, GradientParts::MagnitudesOnly, progress));
+    ++counts_.gradient_magnitudes;
+  }
+  return *magnitudes_only_;
+}
+
+double VolumeAnalysis::gradient_max_locked(double percentile) {
+  if (auto it = gradient_max_.find(percentile); it != gradient_max_.end()) return it->second;
+  const double g_max = magnitude_field_locked({}).percentile(percentile);
+  ++counts_.gradient_max;
+  gradient_max_.emplace(percentile, g_max);
+  return g_max;
+}
+
+const LargeArray<float>& VolumeAnalysis::normalized_gradient_locked(double g_max) {
+  if (!(std::isfinite(g_max) && g_max >= 0.0))
+    throw std::invalid_argument("g_max must be finite and >= 0, got " + std::to_string(g_max));
+  if (auto it = normalized_gradient_.find(g_max); it != normalized_gradient_.end()) return it->second;
+  const std::span<const float> m = magnitude_field_locked({}).magnitudes();
+  LargeArray<float> g(m.size());
+  const GradientNormalizer normalize(g_max);
+  parallel_for(
+      0, m.size(),
+      [&](std::size_t i0, std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i) g[i] = normalize(m[i]);
+      },
+      1 << 16);
+  ++counts_.normalized_gradient;
+  return normalized_gradient_.emplace(g_max, std::move(g)).first->second;
+}
+
+}  // namespace tfwb

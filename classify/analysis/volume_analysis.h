@@ -1,0 +1,86 @@
+#pragma once
+// The data derived from one volume, computed lazily, once, and cached by what it depends on
+// (DESIGN.md): the gradient field, g_max per percentile, the normalized gradient magnitude per
+// g_max, and the histograms per parameters. Returned references stay valid as long as the
+// VolumeAnalysis lives. Thread safe: concurrent callers wait for the one computation.
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <tuple>
+#include <vector>
+
+#include "classify/analysis/gradient.h"
+#include "classify/analysis/histogram.h"
+#include "classify/large_array.h"
+#include "classify/volume.h"
+
+namespace tfwb {
+
+struct Histogram1DParams {
+  std::size_t bins = kDefaultHistogramBins;
+  std::optional<ValueWindow> window = std::nullopt;  // default: the volume's min..max
+};
+
+struct Histogram2DParams {
+  std::size_t value_bins = kDefaultHistogramBins;
+  std::size_t gradient_bins = kDefaultGradientHistogramBins;
+  std::optional<ValueWindow> window = std::nullopt;   // default: the volume's min..max
+  std::optional<double> gradient_max = std::nullopt;  // g_max; default: gradient_max(kDefaultGradientPercentile)
+};
+
+class VolumeAnalysis {
+ public:
+  explicit VolumeAnalysis(std::shared_ptr<const Volume> volume);
+  explicit VolumeAnalysis(Volume volume);
+
+  const Volume& volume() const { return *volume_; }
+  const std::shared_ptr<const Volume>& shared_volume() const { return volume_; }
+  ValueWindow default_window() const { return volume_->default_window(); }
+
+  // The full field (vectors and magnitudes), for shading. `progress` (fraction 0..1) is only
+  // called when this call computes the field.
+  const GradientField& gradient(const std::function<void(double)>& progress = {});
+  // |grad f| per voxel: the full field's when it exists, else a magnitudes-only field (a quarter
+  // of the memory), which is all that g_max and the histograms need.
+  std::span<const float> gradient_magnitudes(const std::function<void(double)>& progress = {});
+  // g_max: the `percentile`-th percentile of |grad f| (see GradientField::percentile).
+  double gradient_max(double percentile = kDefaultGradientPercentile);
+  // g = GradientNormalizer(g_max)(|grad f|) per voxel: min(|grad f| / g_max, 1), NaN where
+  // |grad f| is NaN, 0 when g_max == 0. Each distinct g_max keeps one float per voxel.
+  // Throws std::invalid_argument for a negative or non-finite g_max.
+  std::span<const float> normalized_gradient(double g_max);
+  std::span<const float> normalized_gradient() { return normalized_gradient(gradient_max()); }
+
+  const Histogram1D& histogram_1d(const Histogram1DParams& params = {});
+  const Histogram2D& histogram_2d(const Histogram2DParams& params = {});
+
+  // How many times each derived quantity was computed (for tests of the cache).
+  struct ComputeCounts {
+    int gradient = 0, gradient_magnitudes = 0, gradient_max = 0, normalized_gradient = 0, histogram_1d = 0,
+        histogram_2d = 0;
+  };
+  ComputeCounts compute_counts() const;
+
+ private:
+  const GradientField& gradient_locked(const std::function<void(double)>& progress);
+  const GradientField& magnitude_field_locked(const std::function<void(double)>& progress);
+  double gradient_max_locked(double percentile);
+  const LargeArray<float>& normalized_gradient_locked(double g_max);
+
+  std::shared_ptr<const Volume> volume_;
+  mutable std::mutex mutex_;
+  std::unique_ptr<GradientField> gradient_;            // vectors and magnitudes
+  std::unique_ptr<GradientField> magnitudes_only_;    // when magnitudes were needed first
+  std::map<double, double> gradient_max_;                            // by percentile
+  std::map<double, LargeArray<float>> normalized_gradient_;          // by g_max
+  std::map<std::tuple<std::size_t, double, double>, Histogram1D> histogram_1d_;  // bins, lo, hi
+  std::map<std::tuple<std::size_t, std::size_t, double, double, double>, Histogram2D>
+      histogram_2d_;  // value bins, gradient bins, lo, hi, g_max
+  ComputeCounts counts_;
+};
+
+}  // namespace tfwb

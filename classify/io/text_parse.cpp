@@ -1,0 +1,78 @@
+#include "classify/io/text_parse.h"
+
+#include <charconv>
+
+namespace tfwb {
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// std::from_chars rejects a leading '+'; the formats we read allow one.
+std::string_view without_plus(std::string_view token) {
+  if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+  return token;
+}
+}  // namespace
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+std::vector<std::string_view> split_words(std::string_view text) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && is_space(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !is_space(text[i])) ++i;
+    if (i > start) words.push_back(text.substr(start, i - start));
+  }
+  return words;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
+
+std::optional<double> parse_double(std::string_view token) {
+  token = without_plus(token);
+  if (token.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<std::int64_t> parse_int64(std::string_view token) {
+  token = without_plus(token);
+  if (token.empty()) return std::nullopt;
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+  return value;
+}
+
+std::string quote_token(std::string_view token) {
+  constexpr std::size_t kMax = 60;
+  std::string text = "'";
+  for (char c : token.substr(0, kMax)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 32 && u < 127) {
+      text.push_back(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      text.append("\\x").push_back(hex[u >> 4]);
+      text.push_back(hex[u & 15]);
+    }
+  }
+  if (token.size() > kMax) text.append("...");
+  text.append("'");
+  return text;
+}
+
+}  // namespace tfwb

@@ -1,0 +1,98 @@
+#include "render/gl/render_target.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "render/gl/gl_api.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_error.h"
+#include "render/gl/gl_objects.h"
+
+namespace tfwb {
+
+struct RenderTarget::Impl {
+  const GlApi* gl = nullptr;
+  int width = 0, height = 0;
+  GlTexture color;
+  GlTexture depth;  // one depth value per slice orders empty-space skipping's overlapping polygons
+  GlFramebuffer framebuffer;
+  GlFramebuffer depth_only;  // the depth texture alone: a pass may then sample the colour
+};
+
+RenderTarget::RenderTarget(const GlContext& context, int width, int height) : impl_(std::make_unique<Impl>()) {
+  const GlApi& gl = context.gl();
+  GLint max_size = 0;
+  gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (width <= 0 || height <= 0 || width > max_size || height > max_size)
+    throw std::invalid_argument("render target size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " is outside 1.." + std::to_string(max_size));
+  impl_->gl = &gl;
+  impl_->width = width;
+  impl_->height = height;
+  impl_->color = make_texture(gl, GL_TEXTURE_2D);
+  gl.TextureStorage2D(impl_->color.id(), 1, GL_RGBA32F, width, height);
+  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  impl_->depth = make_texture(gl, GL_TEXTURE_2D);
+  gl.TextureStorage2D(impl_->depth.id(), 1, GL_DEPTH_COMPONENT24, width, height);
+  impl_->framebuffer = make_framebuffer(gl);
+  gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0, impl_->color.id(), 0);
+  gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
+  gl.NamedFramebufferDrawBuffer(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0);
+  gl.NamedFramebufferReadBuffer(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0);
+  const GLenum status = gl.CheckNamedFramebufferStatus(impl_->framebuffer.id(), GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw GlError("the RGBA32F + depth framebuffer is incomplete (status " + std::to_string(status) + ")");
+  impl_->depth_only = make_framebuffer(gl);
+  gl.NamedFramebufferTexture(impl_->depth_only.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
+  gl.NamedFramebufferDrawBuffer(impl_->depth_only.id(), GL_NONE);
+  gl.NamedFramebufferReadBuffer(impl_->depth_only.id(), GL_NONE);
+  if (gl.CheckNamedFramebufferStatus(impl_->depth_only.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw GlError("the depth-only framebuffer is incomplete");
+  check_gl_error(gl, "creating the render target");
+}
+
+RenderTarget::~RenderTarget() = default;
+RenderTarget::RenderTarget(RenderTarget&&) noexcept = default;
+RenderTarget& RenderTarget::operator=(RenderTarget&&) noexcept = default;
+
+int RenderTarget::width() const { return impl_->width; }
+int RenderTarget::height() const { return impl_->height; }
+unsigned RenderTarget::texture_name() const { return impl_->color.id(); }
+
+void RenderTarget::bind() const {
+  impl_->gl->BindFramebuffer(GL_FRAMEBUFFER, impl_->framebuffer.id());
+  impl_->gl->Viewport(0, 0, impl_->width, impl_->height);
+}
+
+void RenderTarget::bind_depth_only() const {
+  impl_->gl->BindFramebuffer(GL_FRAMEBUFFER, impl_->depth_only.id());
+  impl_->gl->Viewport(0, 0, impl_->width, impl_->height);
+}
+
+void RenderTarget::clear(const Rgbaf& rgba) const {
+  const GlApi& gl = *impl_->gl;
+  bind();
+  gl.ClearColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+  gl.DepthMask(GL_TRUE);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // depth clears to 1, the far end
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+RgbaImage RenderTarget::read() const {
+  const GlApi& gl = *impl_->gl;
+  bind();
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  RgbaImage bottom_up(impl_->width, impl_->height);
+  gl.ReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_FLOAT, bottom_up.pixels.data());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl_error(gl, "reading the render target back");
+  // GL's row 0 is the bottom one; images keep row 0 at the top.
+  RgbaImage image(impl_->width, impl_->height);
+  const std::size_t row = static_cast<std::size_t>(impl_->width) * 4;
+  for (int y = 0; y < impl_->height; ++y)
+    std::copy_n(bottom_up.pixels.data() + row * (impl_->height - 1 - y), row, image.pixels.data() + row * y);
+  return image;
+}
+
+}  // namespace tfwb

@@ -1,0 +1,14 @@
+#pragma once
+// Compiles and links a program from embedded shaders with a list of #defines. Internal.
+#include <string>
+#include <vector>
+
+#include "render/gl/gl_objects.h"
+
+namespace tfwb {
+
+// Throws GlError with the compiler's or linker's log when a stage fails.
+GlProgram build_program(const GlApi& gl, const std::string& vertex_name, const std::string& fragment_name,
+                        const std::vector<std::string>& defines);
+
+}  // namespace tfwb

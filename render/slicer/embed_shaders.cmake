@@ -1,0 +1,18 @@
+# Writes OUTPUT, a C++ file holding every shader in SHADERS as a raw string literal, looked up
+# by file name through tfwb::shader_source() (render/slicer/shader_sources.h).
+set(body "// Generated from render/shaders/*.glsl by render/slicer/embed_shaders.cmake. Do not edit.\n")
+string(APPEND body "#include \"render/slicer/shader_sources.h\"\n\n#include <stdexcept>\n#include <string>\n\n")
+string(APPEND body "namespace tfwb {\n\nstd::string_view shader_source(std::string_view name) {\n")
+foreach(path IN LISTS SHADERS)
+  get_filename_component(name ${path} NAME)
+  file(READ ${path} text)
+  string(FIND "${text}" ")tfwb_glsl\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${path} contains the raw-string delimiter")
+  endif()
+  string(APPEND body "  if (name == \"${name}\") return R\"tfwb_glsl(${text})tfwb_glsl\";\n")
+endforeach()
+string(APPEND body "  throw std::logic_error(\"no embedded shader named \" + std::string(name));\n}\n\n}  // namespace tfwb\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)
+file(REMOVE ${OUTPUT}.tmp)

@@ -1,0 +1,117 @@
+#include "render/slicer/scene_data.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+
+#include "classify/parallel.h"
+
+namespace tfwb {
+
+namespace {
+
+// The number of stored steps the window spans when the volume holds integers and the window
+// runs from a whole stored value over a whole number N <= 65535 of steps: then s = k / N with
+// k = clamp(stored - window start, 0, N). 0 otherwise.
+int window_levels(const Volume& volume, const ValueWindow& window) {
+  if (is_floating(volume.type()) || !(volume.scale() != 0.0)) return 0;
+  const double steps = (window.hi - window.lo) / volume.scale();
+  const double start = (window.lo - volume.offset()) / volume.scale();
+  const auto whole = [](double x) { return std::abs(x - std::round(x)) <= 1e-9 * std::max(1.0, std::abs(x)); };
+  if (!(steps >= 1.0 && steps <= 65535.0) || !whole(steps) || !whole(start)) return 0;
+  return static_cast<int>(std::round(steps));
+}
+
+}  // namespace
+
+ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {
+  ScalarField field;
+  field.dims = volume.dims();
+  field.spacing_mm = {volume.spacing_mm()[0], volume.spacing_mm()[1], volume.spacing_mm()[2]};
+  field.s.resize(volume.voxel_count());
+  const int levels = window_levels(volume, window);
+  std::atomic<bool> on_levels{levels > 0};
+  parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const float s = window.normalize(volume.value(i));
+      field.s[i] = std::isnan(s) ? 0.f : s;  // a NaN voxel is treated as empty space
+    }
+    if (levels == 0) return;  // nothing to confirm
+    for (std::size_t i = lo; i < hi; ++i) {
+      const float k = field.s[i] * static_cast<float>(levels);
+      if (std::abs(k - std::round(k)) > 1e-2f) {
+        on_levels = false;
+        return;
+      }
+    }
+  }, 1 << 16);
+  field.levels = on_levels ? levels : 0;
+  return field;
+}
+
+double ScalarField::min_spacing_mm() const { return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}); }
+
+GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients,
+                                            double g_max) {
+  if (!(g_max > 0.0) || !std::isfinite(g_max)) throw std::invalid_argument("g_max must be positive and finite");
+  if (gradients.size() != dims[0] * dims[1] * dims[2])
+    throw std::invalid_argument("gradient count does not match the volume's dimensions");
+  GradientVolume out;
+  out.dims = dims;
+  out.g_max = g_max;
+  out.texels.resize(gradients.size());
+  const float inv = static_cast<float>(1.0 / g_max);
+  parallel_for(0, gradients.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      std::array<float, 4> t{};
+      for (int c = 0; c < 3; ++c) t[c] = std::isfinite(gradients[i][c]) ? gradients[i][c] * inv : 0.f;
+      t[3] = std::min(1.f, std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
+      out.texels[i] = t;
+    }
+  }, 1 << 16);
+  return out;
+}
+
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table, bool with_indirect) {
+  return {table.size, 1, table.length, table.rgba, with_indirect ? table.indirect_rgba() : std::vector<float>{}};
+}
+
+PreintegrationTexture PreintegrationTexture::from_integrals(const PreintegrationIntegrals& integrals) {
+  return from_integrals(integrals, PreintegrationTexture{});
+}
+
+PreintegrationTexture PreintegrationTexture::from_integrals(const PreintegrationIntegrals& integrals,
+                                                            PreintegrationTexture&& recycled) {
+  PreintegrationTexture t = std::move(recycled);
+  t.size = integrals.size;
+  t.gradient_bins = integrals.rows;
+  t.segment_length_mm = 0.0;
+  t.rgba.assign(integrals.rgba.begin(), integrals.rgba.end());
+  t.indirect_rgba.assign(integrals.indirect.begin(), integrals.indirect.end());
+  t.integrals = true;
+  t.l0_mm = integrals.l0;
+  return t;
+}
+
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect) {
+  return from_table(table, with_indirect, PreintegrationTexture{});
+}
+
+PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable3D& table, bool with_indirect,
+                                                        PreintegrationTexture&& recycled) {
+  PreintegrationTexture t = std::move(recycled);
+  t.integrals = false;  // whatever the recycled texture held
+  t.l0_mm = 0.0;
+  t.size = table.size;
+  t.gradient_bins = table.gradient_bins();
+  t.segment_length_mm = table.slices.empty() ? 0.0 : table.slices.front().length;
+  table.rgba(t.rgba);
+  if (with_indirect)
+    table.indirect_rgba(t.indirect_rgba);
+  else
+    t.indirect_rgba = {};
+  return t;
+}
+
+}  // namespace tfwb

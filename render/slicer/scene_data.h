@@ -1,0 +1,98 @@
+#pragma once
+// The sampled fields both renderers read, in the exact form the GL textures hold, so the slice
+// renderer and the CPU reference see the same numbers:
+//   ScalarField    s in [0, 1] per voxel (the volume through its value window); for integer
+//                  volumes often exactly k / levels, which the textures store in 16 bits
+//   GradientVolume per voxel grad f / g_max (physical units) and g = min(|grad f| / g_max, 1)
+//   PreintegrationTexture  pre-integrated (C, alpha) per (s_front, s_back) for one slab length
+// Voxel centres sit at (i + 1/2) spacing inside the box [0, dims * spacing]; world space centres
+// that box at the origin, and sampling clamps to the outermost voxel centres (GL_CLAMP_TO_EDGE).
+#include <glm/glm.hpp>
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "classify/analysis/gradient.h"
+#include "classify/preintegration/preintegration_2d.h"
+#include "classify/preintegration/preintegration_integrals.h"
+#include "classify/preintegration/preintegration_table.h"
+#include "classify/tf/tf_table.h"
+#include "classify/volume.h"
+
+namespace tfwb {
+
+struct ScalarField {
+  Dims dims{};
+  glm::dvec3 spacing_mm{1.0};
+  std::vector<float> s;  // x fastest
+  // When > 0, every s is k / levels for a whole k in [0, levels] (to float rounding): an
+  // integer volume through a window of a whole number <= 65535 of its steps. The slice renderer
+  // then stores k in a 16-bit texture, which is exact and cheaper to sample than float; 0 makes
+  // no such claim (a float texture).
+  int levels = 0;
+
+  // Sets `levels` when the volume's type, value mapping and window allow it and every voxel
+  // confirms it.
+  static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
+  glm::dvec3 extent_mm() const {
+    return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z};
+  }
+  double min_spacing_mm() const;
+};
+
+struct GradientVolume {
+  Dims dims{};
+  double g_max = 1.0;                       // data units per mm that map to g = 1
+  std::vector<std::array<float, 4>> texels;  // (grad f / g_max, min(|grad f| / g_max, 1))
+
+  // Throws std::invalid_argument when g_max is not positive or the sizes disagree.
+  static GradientVolume from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients, double g_max);
+  static GradientVolume from_field(const GradientField& field, double g_max) {
+    return from_vectors(field.dims(), field.vectors(), g_max);
+  }
+};
+
+// Pre-integrated slabs of one length (classify/preintegration/preintegration_table.h), or the integrals the
+// renderer evaluates each slab from (`integrals`, classify/preintegration/preintegration_integrals.h). A table:
+// entry (i_front, i_back,
+// j_gradient) at rgba[4 (i_front + size (i_back + size j_gradient))], s_i = i / (size - 1) as in
+// TfTable1D, g_j = j / (gradient_bins - 1); colour associated (premultiplied), alpha for the slab.
+// gradient_bins == 1 for a 1D TF (a 2D texture), > 1 for a 2D TF (a 3D texture, one table per
+// gradient node, classify/preintegration/preintegration_2d.h).
+struct PreintegrationTexture {
+  std::size_t size = 0;
+  std::size_t gradient_bins = 1;
+  double segment_length_mm = 1.0;
+  std::vector<float> rgba;
+  // Same layout: the slab's indirect opacity R, G, B and its opacity as A (the light pass of
+  // translucent lighting reads it); empty unless asked for.
+  std::vector<float> indirect_rgba;
+  // Integrals instead of a table: `size` nodes along s by `gradient_bins` rows (1 for a 1D TF),
+  // rgba (T, K) and indirect_rgba (T of the indirect channels) in a 2D texture's layout, for
+  // slabs of any length (segment_length_mm 0) of a TF whose l0 is l0_mm.
+  bool integrals = false;
+  double l0_mm = 0.0;
+
+  static PreintegrationTexture from_table(const PreintegrationTable& table, bool with_indirect = false);
+  static PreintegrationTexture from_integrals(const PreintegrationIntegrals& integrals);
+  // The same in `recycled`'s memory: no fresh pages for the copy.
+  static PreintegrationTexture from_integrals(const PreintegrationIntegrals& integrals, PreintegrationTexture&& recycled);
+  static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect = false);
+  // The same in `recycled`'s memory (a texture no longer needed): a 2D TF's table is 128 MiB per
+  // channel set, and filling pages already mapped saves most of the copy's cost.
+  static PreintegrationTexture from_table(const PreintegrationTable3D& table, bool with_indirect,
+                                          PreintegrationTexture&& recycled);
+};
+
+// What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of
+// tf_1d, tf_2d is set.
+struct SceneData {
+  const ScalarField* volume = nullptr;
+  const GradientVolume* gradients = nullptr;
+  const TfTable1D* tf_1d = nullptr;
+  const TfTable2D* tf_2d = nullptr;
+  const PreintegrationTexture* preintegration = nullptr;
+};
+
+}  // namespace tfwb

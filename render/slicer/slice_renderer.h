@@ -1,0 +1,89 @@
+#pragma once
+// The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
+// back to front into a float target (seed ch. 5-6), in the modes of FrameMode; with lighting
+// (FrameSettings::light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
+// Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
+// slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
+// ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
+// and mode.
+#include <memory>
+
+#include "render/frame_settings.h"
+#include "render/image/image.h"
+#include "render/slicer/scene_data.h"
+#include "render/slicer/table_upload.h"
+
+namespace tfwb {
+
+class GlContext;
+class RenderTarget;
+
+struct FrameInfo {
+  int slice_count = 0;
+  double slice_spacing_mm = 0.0;
+  int samples_per_slab = 1;  // sub-slabs per slab (FrameSettings::samples_per_slab where it applies)
+  // Empty-space skipping: whether this frame drew only the visible bricks, and the fraction of
+  // bricks the TF leaves visible for its mode (1 where that was not computed).
+  bool skipped_empty_space = false;
+  bool interior_slab_passes = false;  // drawn in render/slicer/slab_passes.h's three passes
+  bool rings_from_box_faces = false;  // their rings from the box's faces (every brick visible)
+  // Entries of the table the interior post slabs read opacities corrected to their length
+  // from (FrameSettings::corrected_tf_table); 0 when they corrected them per fragment.
+  std::size_t corrected_tf_entries = 0;
+  bool corrected_tf_nearest = false;  // read at the entry nearest s (else interpolated)
+  double visible_brick_fraction = 1.0;
+  // Early ray termination: how many times saturated pixels were masked (0 when it was off).
+  int termination_checks = 0;
+};
+
+class SliceRenderer {
+ public:
+  // `context` must outlive the renderer and be current whenever it is used.
+  explicit SliceRenderer(GlContext& context);
+  ~SliceRenderer();
+  SliceRenderer(const SliceRenderer&) = delete;
+  SliceRenderer& operator=(const SliceRenderer&) = delete;
+
+  void set_volume(const ScalarField& volume);
+  void set_gradients(const GradientVolume& gradients);
+  // The tables: a first upload or one of another size or kind allocates the textures; after
+  // that only the box of texels that differ from the last upload is sent (none: no GL call).
+  TableUpload set_transfer_function(const TfTable1D& tf);
+  TableUpload set_transfer_function(const TfTable2D& tf);
+  TableUpload set_preintegration(const PreintegrationTexture& table);
+  // (alpha c, alpha) per voxel, as preclassify() makes it; used by FrameMode::Preclass.
+  void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
+
+  // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0
+  // is bound again and blending is off, the viewport is the target's. Throws
+  // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
+  // a pre-integration table for another slab length or of the other TF dimension).
+  FrameInfo draw(const FrameSettings& settings);
+  // Waits until the GL has finished drawing (glFinish), for timing.
+  void finish();
+  // The last frame, premultiplied RGBA over transparent black.
+  RgbaImage read() const;
+  RgbaImage render(const FrameSettings& settings) {
+    draw(settings);
+    return read();
+  }
+  const RenderTarget& target() const;
+  // Light buffers the renderer holds after the last frame: 0 unlit, 1 for shadows, 2 for
+  // translucency (settings.light.model).
+  int light_buffer_count() const;
+  // The light buffer the last lit frame ended with (row 0 at the top of the light's view): RGB
+  // the light's colour times its map (shadows) or the indirect light's optical depth, -ln of its
+  // intensity (translucency); A the optical depth toward the light. Throws std::logic_error when
+  // the last frame was unlit.
+  RgbaImage read_light_buffer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
+// pre-integration table and pre-classified voxels only where the mode uses them.
+void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings);
+
+}  // namespace tfwb

@@ -1,0 +1,42 @@
+#pragma once
+// A progress line on stderr for work that takes longer than about a second. Quiet work stays
+// quiet: nothing is printed when the stage finishes within the first second.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace tfwb {
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string stage);
+  ~ProgressLine();
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  // Fraction done in [0, 1]; without calls the line shows elapsed time only.
+  void set_fraction(double fraction) { fraction_ = fraction; }
+  std::function<void(double)> callback() {
+    return [this](double f) { set_fraction(f); };
+  }
+
+ private:
+  void run();
+  void draw(bool final_line);
+
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_;
+  std::atomic<double> fraction_{-1.0};
+  bool done_ = false;
+  bool shown_ = false;
+  bool tty_ = false;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::thread thread_;
+};
+
+}  // namespace tfwb
