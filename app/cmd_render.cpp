@@ -126,28 +126,27 @@ FrameSettings choose_mode_and_rate(DocumentScene& scene, SliceRenderer& renderer
   return choice.settings;
 }
 
-void run_render(const RenderArgs& args) {
-  // A preset brings its TF, value window and render settings; options given on the command line
-  // win over the preset's settings.
-  RenderArgs a = args;
-  std::optional<Preset> preset;
-  if (!a.preset.empty()) {
-    preset = load_preset(a.preset);
-    const auto& r = preset->document.render;
-    const auto given = [&](const char* option) { return a.given.count(option) > 0; };
-    if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
-    if (!given("--shade")) a.shade = r.shading;
-    if (!given("--surface-scalar")) a.surface_scalar = r.surface_scalar;
-    if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
-    if (!given("--iso")) a.iso = r.iso_value;
-    if (!given("--background")) {
-      std::ostringstream bg;
-      bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
-      a.background = bg.str();
-    }
+// A preset brings its TF, value window and render settings; options given on the command line
+// win over the preset's settings.
+std::optional<Preset> apply_preset(RenderArgs& a) {
+  if (a.preset.empty()) return std::nullopt;
+  std::optional<Preset> preset = load_preset(a.preset);
+  const auto& r = preset->document.render;
+  const auto given = [&](const char* option) { return a.given.count(option) > 0; };
+  if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
+  if (!given("--shade")) a.shade = r.shading;
+  if (!given("--surface-scalar")) a.surface_scalar = r.surface_scalar;
+  if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
+  if (!given("--iso")) a.iso = r.iso_value;
+  if (!given("--background")) {
+    std::ostringstream bg;
+    bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
+    a.background = bg.str();
   }
+  return preset;
+}
 
-  FrameSettings settings;
+void set_mode_and_lighting(const RenderArgs& a, const std::optional<Preset>& preset, FrameSettings& settings) {
   const auto mode = parse_mode(a.mode);
   if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
   settings.mode = *mode;
@@ -164,6 +163,9 @@ void run_render(const RenderArgs& args) {
               << " lighting, which works in the post and preint modes; rendering " << mode_name(settings.mode) << " unlit\n";
     settings.light.model = LightingModel::None;
   }
+}
+
+void set_image_and_camera(const RenderArgs& a, FrameSettings& settings) {
   std::tie(settings.width, settings.height) = parse_size(a.size);
   if (!a.view.empty()) {
     const auto v = axis_view(a.view);
@@ -186,6 +188,9 @@ void run_render(const RenderArgs& args) {
       throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
     settings.camera.eye_distance_mm = a.eye_distance;
   }
+}
+
+void set_sampling(const RenderArgs& a, FrameSettings& settings) {
   if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
   if (!(a.slices_per_voxel > 0.0) || a.slices_per_voxel > 64.0)
     throw Error("", "--slices-per-voxel", "--slices-per-voxel must be in (0, 64]");
@@ -194,15 +199,27 @@ void run_render(const RenderArgs& args) {
   settings.samples_per_slab = parse_samples_per_slab(a.samples_per_slab);
   if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
   settings.iso_value = a.iso;
+}
+
+// What the options say besides the frame settings, checked in the order the options are listed.
+struct RenderChoices {
+  Rgbf background{};
+  HeadlessBackend backend{};
+  PreintegrationSources sources;  // auto: a table for a 1D TF, integrals for a 2D one
+};
+
+RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
+  RenderChoices choices;
   if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
     throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
-  const Rgbf background = parse_background(a.background);
+  choices.background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
   if (a.given.count("--max-error") > 0 && !(a.max_error > 0.0 && std::isfinite(a.max_error)))
     throw Error("", "--max-error", "--max-error expects a positive RMSE, got " + std::to_string(a.max_error));
 
   const auto backend = parse_headless_backend(a.backend);
   if (!backend) throw Error("", "--backend", "--backend expects osmesa, egl or auto, got '" + a.backend + "'");
+  choices.backend = *backend;
   const auto skipping = parse_skipping(a.skipping);
   if (!skipping) throw Error("", "--skipping", "--skipping expects auto, on or off, got '" + a.skipping + "'");
   settings.skipping = *skipping;
@@ -210,20 +227,19 @@ void run_render(const RenderArgs& args) {
   if (a.tf != "default" && a.tf != "ramp" && a.tf != "ml-peaks")
     throw Error("", "--tf", "--tf expects default, ramp or ml-peaks, got '" + a.tf + "'");
 
-  PreintegrationSources sources;  // auto: a table for a 1D TF, integrals for a 2D one
   if (a.preint_source == "table" || a.preint_source == "integrals") {
     const PreintegrationSource source =
         a.preint_source == "table" ? PreintegrationSource::Table : PreintegrationSource::Integrals;
-    sources = {.tf_1d = source, .tf_2d = source};
+    choices.sources = {.tf_1d = source, .tf_2d = source};
   } else if (a.preint_source != "auto") {
     throw Error("", "--preint-source", "--preint-source expects auto, table or integrals, got '" + a.preint_source + "'");
   }
+  return choices;
+}
 
-  VolumeAnalysis analysis(a.volume.load());
-  DocumentScene document_scene(analysis, /*progress_lines=*/true);
-  document_scene.set_preintegration_sources(sources);
-  // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
-  // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
+// The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
+// (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
+void set_tf(DocumentScene& document_scene, const RenderArgs& a, const std::optional<Preset>& preset) {
   const double l0 = document_scene.l0_mm();
   if (preset) {
     document_scene.set_document(preset->document);
@@ -236,54 +252,32 @@ void run_render(const RenderArgs& args) {
     tf_2d.l0 = l0;
     document_scene.set_table(std::move(tf_2d));
   }
-  if (a.progressive) {
-    render_progressive(document_scene, settings,
-                       {.output = a.output, .float_output = a.float_output, .bit_depth = a.bit_depth,
-                        .background = background, .frames = a.frames, .reference_step_voxels = a.reference_step,
-                        .backend = *backend, .backend_name = a.backend});
-    return;
-  }
-  std::unique_ptr<GlContext> context;
-  std::optional<SliceRenderer> renderer;
-  if (!a.reference || a.error_vs_reference) {
-    try {
-      context = create_headless_context(*backend);
-    } catch (const GlError& e) {
-      throw Error("", "--backend", std::string("no OpenGL context through ") + a.backend + ": " + e.what());
-    }
-    renderer.emplace(*context);
-  }
-  if (a.given.count("--max-error") > 0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
-  // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
-  const SceneData& scene = document_scene.prepare(settings);
-  if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
+}
 
-  RgbaImage image;
-  std::optional<RgbaImage> reference;
-  if (!a.reference_from.empty()) {
-    reference = load_exported_reference(a.reference_from, scene, settings, a.reference_step);
-  } else if (a.reference || a.error_vs_reference || !a.export_scene.empty()) {
+// The CPU reference when the image is one, is measured against it or is exported with it: read
+// from an export, or integrated.
+std::optional<RgbaImage> reference_image(const RenderArgs& a, const SceneData& scene, const FrameSettings& settings) {
+  if (!a.reference_from.empty()) return load_exported_reference(a.reference_from, scene, settings, a.reference_step);
+  if (a.reference || a.error_vs_reference || !a.export_scene.empty()) {
     ProgressLine progress("reference integration");
     const ReferenceOptions ref_options{.step_voxels = a.reference_step, .progress = progress.callback()};
-    reference = render_reference(scene, settings, ref_options);
+    return render_reference(scene, settings, ref_options);
   }
-  if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.reference_step);
-  double frame_ms = 0.0;
+  return std::nullopt;
+}
+
+// The GPU frame: its image, how it was drawn, and its time over --frames when measured.
+struct DrawnFrame {
+  RgbaImage image;
   FrameInfo info;
+  double frame_ms = 0.0;
   std::string gl_name;
-  if (renderer) {
-    gl_name = context->backend_name() + ", " + context->info().renderer;
-    const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.error_vs_reference ? a.frames : 0);
-    info = frame.info;
-    frame_ms = frame.frame_ms;
-    if (!a.reference) image = frame.image;
-  }
-  if (a.reference) image = *reference;
+};
 
-  const RgbaImage shown = composite_over(image, background);
-  write_png(a.output, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
-  if (!a.float_output.empty()) write_pfm(a.float_output, shown);
-
+// "wrote OUT: WxH mode ..., how it was sampled" and, with --error-vs-reference, the error and time.
+void print_render(const RenderArgs& a, const FrameSettings& settings, const DocumentScene& document_scene,
+                  const PreintegrationSources& sources, const DrawnFrame& drawn, const std::optional<RgbaImage>& reference) {
+  const FrameInfo& info = drawn.info;
   std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
@@ -309,14 +303,67 @@ void run_render(const RenderArgs& args) {
                             (info.corrected_tf_nearest ? " (nearest)" : " (interpolated)")
                       : std::string())
               << "\n"
-              << "GL: " << gl_name << "\n";
+              << "GL: " << drawn.gl_name << "\n";
   }
   if (a.error_vs_reference) {
-    const ImageError e = compare_images(image, *reference);
+    const ImageError e = compare_images(drawn.image, *reference);
     std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
               << e.psnr_db << " dB\n"
-              << "GPU frame time: " << frame_ms << " ms (median of " << a.frames << " frames, glFinish)\n";
+              << "GPU frame time: " << drawn.frame_ms << " ms (median of " << a.frames << " frames, glFinish)\n";
   }
+}
+
+void run_render(const RenderArgs& args) {
+  RenderArgs a = args;
+  const std::optional<Preset> preset = apply_preset(a);
+  FrameSettings settings;
+  set_mode_and_lighting(a, preset, settings);
+  set_image_and_camera(a, settings);
+  set_sampling(a, settings);
+  const RenderChoices choices = render_choices(a, settings);
+
+  VolumeAnalysis analysis(a.volume.load());
+  DocumentScene document_scene(analysis, /*progress_lines=*/true);
+  document_scene.set_preintegration_sources(choices.sources);
+  set_tf(document_scene, a, preset);
+  if (a.progressive) {
+    render_progressive(document_scene, settings,
+                       {.output = a.output, .float_output = a.float_output, .bit_depth = a.bit_depth,
+                        .background = choices.background, .frames = a.frames, .reference_step_voxels = a.reference_step,
+                        .backend = choices.backend, .backend_name = a.backend});
+    return;
+  }
+  std::unique_ptr<GlContext> context;
+  std::optional<SliceRenderer> renderer;
+  if (!a.reference || a.error_vs_reference) {
+    try {
+      context = create_headless_context(choices.backend);
+    } catch (const GlError& e) {
+      throw Error("", "--backend", std::string("no OpenGL context through ") + a.backend + ": " + e.what());
+    }
+    renderer.emplace(*context);
+  }
+  if (a.given.count("--max-error") > 0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
+  // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
+  const SceneData& scene = document_scene.prepare(settings);
+  if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
+
+  const std::optional<RgbaImage> reference = reference_image(a, scene, settings);
+  if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.reference_step);
+  DrawnFrame drawn;
+  if (renderer) {
+    drawn.gl_name = context->backend_name() + ", " + context->info().renderer;
+    const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.error_vs_reference ? a.frames : 0);
+    drawn.info = frame.info;
+    drawn.frame_ms = frame.frame_ms;
+    if (!a.reference) drawn.image = frame.image;
+  }
+  if (a.reference) drawn.image = *reference;
+
+  const RgbaImage shown = composite_over(drawn.image, choices.background);
+  write_png(a.output, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
+  if (!a.float_output.empty()) write_pfm(a.float_output, shown);
+  print_render(a, settings, document_scene, choices.sources, drawn, reference);
 }
 
 }  // namespace
