@@ -18,12 +18,7 @@ using tfwb::test::tfwb_exe;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using tfwb::test::read_text;
 
 // Sum of every count in a 1D CSV (last column) or a 2D CSV (columns after g_lo, g_hi).
 double csv_count_sum(const std::string& text, bool two_d) {

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <sys/wait.h>
 
@@ -55,6 +57,13 @@ std::optional<double> number_after(const std::string& text, const std::string& l
   } catch (const std::logic_error&) {
     return std::nullopt;
   }
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace tfwb::test

@@ -33,6 +33,9 @@ CommandResult run_command(const std::string& command_line);
 std::string tfwb_exe();
 std::string teem_unu();
 
+// The whole file, byte for byte ("" when it cannot be read).
+std::string read_text(const std::filesystem::path& path);
+
 // The number after `label` in `text` (like "RMSE 1.2e-4," in a command's report), if any.
 std::optional<double> number_after(const std::string& text, const std::string& label);
 

@@ -21,12 +21,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 // A document that uses every part of the format: a window, all four channels (with a step), one
 // widget of every kind with unusual parameters, a painted layer, odd resolutions, faux shading and
