@@ -8,32 +8,18 @@
 #include <random>
 
 #include "classify/preintegration/preintegration_table.h"
+#include "tests/support/ct_like_tf.h"
 
 namespace {
 
 using tfwb::PreintegrationMethod;
 
-// A CT-like TF: a soft-tissue ramp, a near-Dirac isosurface, an opaque bone plateau.
-tfwb::TfTable1D ct_like_tf(std::size_t n, unsigned seed = 1) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  tfwb::TfTable1D tf;
-  tf.entries.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
-    auto& e = tf.entries[i];
-    e.alpha = static_cast<float>(s < 0.2 ? 0.0 : s < 0.45 ? 0.3 * (s - 0.2) / 0.25 : s < 0.75 ? 0.05 : 1.0);
-    if (i == n / 2) e.alpha = 0.999f;
-    e.color = {u(rng), u(rng), u(rng)};
-    e.indirect = {0.5f * e.alpha, 0.7f * e.alpha, e.alpha};
-  }
-  return tf;
-}
+using tfwb::test::ct_like_tf;
 
 PreintegrationMethod method_of(int64_t m) { return static_cast<PreintegrationMethod>(m); }
 
 void BM_Build(benchmark::State& state) {
-  const tfwb::TfTable1D tf = ct_like_tf(static_cast<std::size_t>(state.range(0)));
+  const tfwb::TfTable1D tf = ct_like_tf(static_cast<std::size_t>(state.range(0)), 1);
   for (auto _ : state) benchmark::DoNotOptimize(tfwb::build_preintegration_table(tf, 1.0, method_of(state.range(1))));
 }
 
@@ -52,7 +38,7 @@ void BM_Rebuild(benchmark::State& state) {
 // One node edited at s = range(2) / 100: only the segments across its two bins are recomputed.
 void BM_LocalUpdate(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
-  const tfwb::TfTable1D a = ct_like_tf(n);
+  const tfwb::TfTable1D a = ct_like_tf(n, 1);
   tfwb::TfTable1D b = a;
   const std::size_t node = static_cast<std::size_t>(static_cast<double>(state.range(2)) / 100.0 * static_cast<double>(n - 1));
   b.entries[node].alpha = 0.5f * (b.entries[node].alpha + 1.0f);

@@ -7,31 +7,15 @@
 #include <random>
 
 #include "classify/preintegration/preintegration_table.h"
+#include "support/ct_like_tf.h"
 #include "support/test_preintegration_support.h"
 
 namespace tfwb {
 namespace {
 
-// A CT-like TF: transparent air, a soft-tissue ramp, a near-Dirac isosurface, an opaque plateau.
-TfTable1D ct_like_tf(std::size_t n) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  TfTable1D tf;
-  tf.entries.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / static_cast<double>(n - 1);
-    TfSample& e = tf.entries[i];
-    e.alpha = static_cast<float>(s < 0.2 ? 0.0 : s < 0.45 ? 0.3 * (s - 0.2) / 0.25 : s < 0.75 ? 0.05 : 1.0);
-    if (i == n / 2) e.alpha = 0.999f;
-    e.color = {u(rng), u(rng), u(rng)};
-    e.indirect = {0.5f * e.alpha, 0.7f * e.alpha, e.alpha};
-  }
-  return tf;
-}
-
 TEST(PreintegrationLarge, Exact4096KeepsInvariantsAndMatchesReferenceSegments) {
   const std::size_t n = 4096;
-  const TfTable1D tf = ct_like_tf(n);
+  const TfTable1D tf = test::ct_like_tf(n, 5);
   const PreintegrationTable t = build_preintegration_table(tf, 1.0, PreintegrationMethod::Exact);
   test::expect_invariants(t, "exact N=4096");
   const double scale = static_cast<double>(n - 1);
