@@ -13,23 +13,18 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/volume_io.h"
+#include "support/byte_order.h"
+#include "support/expect_error.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
 
 namespace {
 
-template <class T>
-std::vector<std::byte> encode(const std::vector<T>& values, bool msb) {
-  std::vector<std::byte> out(values.size() * sizeof(T));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::byte raw[sizeof(T)];
-    std::memcpy(raw, &values[i], sizeof(T));
-    if (msb != (host_endian() == Endian::Big)) std::reverse(raw, raw + sizeof(T));
-    std::memcpy(out.data() + i * sizeof(T), raw, sizeof(T));
-  }
-  return out;
-}
+using test::big_endian_if;
+using test::bytes_in_order;
+using test::expect_error;
+using test::position_is;
 
 // What MetaIO writes for CompressedData = True: a zlib (not gzip) stream.
 std::vector<std::byte> zlib_compress(const std::vector<std::byte>& data) {
@@ -58,18 +53,6 @@ std::vector<std::uint8_t> ramp(std::size_t n) {
 const std::string kHeader3 =  // 4 x 3 x 2 unsigned char
     "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_UCHAR\n";
 
-void expect_error(const std::function<void()>& load, const std::string& file, const std::string& position,
-                  const std::string& message_part) {
-  try {
-    load();
-    ADD_FAILURE() << "expected an Error mentioning '" << message_part << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.file(), file) << e.what();
-    EXPECT_EQ(e.position(), position) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
-
 class MetaImageTest : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::vector<std::byte>& bytes) {
@@ -87,7 +70,8 @@ class MetaImageTest : public ::testing::Test {
   void expect_header_error(const std::string& header, std::size_t line, const std::string& message_part) {
     const std::string path = write("bad.mhd", header);
     write("bad.raw", concat("", std::vector<std::byte>(24)));
-    expect_error([&] { read_metaimage(path); }, path, line ? line_position(line) : std::string(), message_part);
+    expect_error([&] { read_metaimage(path); }, path, position_is(line ? line_position(line) : std::string()),
+                 message_part);
   }
   test::TempDir dir;
 };
@@ -101,7 +85,8 @@ void check_local_type(const char* met, ScalarType type,
     const std::string header = std::string("NDims = 3\nDimSize = 3 2 1\nElementType = ") + met +
                                "\nElementByteOrderMSB = " + (msb ? "True" : "False") +
                                "\nElementDataFile = LOCAL\n";
-    const Volume v = read_metaimage(write(std::string(met) + ".mha", concat(header, encode(values, msb))));
+    const Volume v =
+        read_metaimage(write(std::string(met) + ".mha", concat(header, bytes_in_order(values, big_endian_if(msb)))));
     ASSERT_EQ(v.type(), type) << met;
     for (std::size_t i = 0; i < values.size(); ++i)
       EXPECT_EQ(v.voxels<T>()[i], values[i]) << met << (msb ? " MSB" : " LSB") << " voxel " << i;
@@ -126,9 +111,9 @@ TEST_F(MetaImageTest, LocalDataInEveryElementTypeAndByteOrder) {
 }
 
 TEST_F(MetaImageTest, DetachedDataWithSpacingOriginAndUnknownFieldsSkipped) {
-  write("vol.raw", concat("", encode(std::vector<std::int16_t>{-5, 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50,
-                                                               55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, -32768},
-                                     true)));
+  const std::vector<std::int16_t> stored{-5, 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50,
+                                         55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, -32768};
+  write("vol.raw", concat("", bytes_in_order(stored, Endian::Big)));
   const std::string path = write("vol.mhd",
                                  "ObjectType = Image\r\n"
                                  "NDims = 3\r\n"
@@ -155,7 +140,7 @@ TEST_F(MetaImageTest, DetachedDataWithSpacingOriginAndUnknownFieldsSkipped) {
 }
 
 TEST_F(MetaImageTest, ElementSizeStandsInForSpacingAndOriginBeatsOffsetBeatsPosition) {
-  write("d.raw", concat("", encode(ramp(24), false)));
+  write("d.raw", concat("", bytes_in_order(ramp(24), Endian::Little)));
   Volume v = read_metaimage(write("a.mhd", kHeader3 + "ElementSize = 2 3 4\nElementDataFile = d.raw\n"));
   EXPECT_EQ(v.spacing_mm(), (Vec3d{2, 3, 4}));
   v = read_metaimage(write("b.mhd", kHeader3 + "ElementSize = 2 3 4\nElementSpacing = 1 1 0.5\nElementDataFile = d.raw\n"));
@@ -173,7 +158,7 @@ TEST_F(MetaImageTest, ElementSizeStandsInForSpacingAndOriginBeatsOffsetBeatsPosi
 TEST_F(MetaImageTest, TwoDimensionalImageIsOneSlice) {
   const Volume v = read_metaimage(write("s.mha", concat("NDims = 2\nDimSize = 6 4\nElementSpacing = 0.5 0.5\n"
                                                         "Offset = 1 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n",
-                                                        encode(ramp(24), false))));
+                                                        bytes_in_order(ramp(24), Endian::Little))));
   EXPECT_EQ(v.dims(), (Dims{6, 4, 1}));
   EXPECT_EQ(v.spacing_mm(), (Vec3d{0.5, 0.5, 1.0}));
   EXPECT_EQ(v.origin_mm(), (Vec3d{1, 2, 0}));
@@ -181,7 +166,7 @@ TEST_F(MetaImageTest, TwoDimensionalImageIsOneSlice) {
 }
 
 TEST_F(MetaImageTest, CompressedLocalAndDetachedData) {
-  const auto z = zlib_compress(encode(ramp(24), false));
+  const auto z = zlib_compress(bytes_in_order(ramp(24), Endian::Little));
   // With CompressedDataSize, bytes after the stream are not read.
   auto padded = z;
   padded.resize(z.size() + 9, std::byte{0x77});
@@ -198,27 +183,27 @@ TEST_F(MetaImageTest, CompressedLocalAndDetachedData) {
   const Volume w = read_metaimage(
       write("c4.mha", concat("NDims = 3\nDimSize = 3 2 1\nElementType = MET_USHORT\nElementByteOrderMSB = True\n"
                              "CompressedData = True\nElementDataFile = LOCAL\n",
-                             zlib_compress(encode(wide, true)))));
+                             zlib_compress(bytes_in_order(wide, Endian::Big)))));
   for (std::size_t i = 0; i < wide.size(); ++i) EXPECT_EQ(w.voxels<std::uint16_t>()[i], wide[i]);
 }
 
 TEST_F(MetaImageTest, CompressedDataErrors) {
-  const auto z = zlib_compress(encode(ramp(24), false));
+  const auto z = zlib_compress(bytes_in_order(ramp(24), Endian::Little));
   const std::string text = kHeader3 + "CompressedData = True\nCompressedDataSize = 100000\nElementDataFile = LOCAL\n";
   const std::string big = write("big.mha", concat(text, z));
-  expect_error([&] { read_metaimage(big); }, big, "byte " + std::to_string(text.size()),
+  expect_error([&] { read_metaimage(big); }, big, position_is("byte " + std::to_string(text.size())),
                "CompressedDataSize is 100000 but only " + std::to_string(z.size()) + " bytes follow the header");
   auto cut = z;
   cut.resize(z.size() / 2);
   const std::string truncated = write("cut.mha", concat(kHeader3 + "CompressedData = True\nElementDataFile = LOCAL\n", cut));
-  expect_error([&] { read_metaimage(truncated); }, truncated, "", "compressed data");
+  expect_error([&] { read_metaimage(truncated); }, truncated, position_is(""), "compressed data");
   const std::string junk = write("junk.mha", concat(kHeader3 + "CompressedData = True\nElementDataFile = LOCAL\n",
                                                     std::vector<std::byte>(40, std::byte{0x42})));
-  expect_error([&] { read_metaimage(junk); }, junk, "", "compressed data is corrupt");
+  expect_error([&] { read_metaimage(junk); }, junk, position_is(""), "compressed data is corrupt");
 }
 
 TEST_F(MetaImageTest, HeaderSizeSkipsBytesOrTakesTheDataFromTheEnd) {
-  auto data = encode(ramp(24), false);
+  auto data = bytes_in_order(ramp(24), Endian::Little);
   auto with_header = data;
   with_header.insert(with_header.begin(), 100, std::byte{0xab});
   write("h.raw", with_header);
@@ -226,7 +211,7 @@ TEST_F(MetaImageTest, HeaderSizeSkipsBytesOrTakesTheDataFromTheEnd) {
   expect_ramp(read_metaimage(write("h2.mhd", kHeader3 + "HeaderSize = -1\nElementDataFile = h.raw\n")));
   // Without HeaderSize the longer file is refused, with a hint.
   const std::string h3 = write("h3.mhd", kHeader3 + "ElementDataFile = h.raw\n");
-  expect_error([&] { read_metaimage(h3); }, (dir / "h.raw").string(), "byte 0",
+  expect_error([&] { read_metaimage(h3); }, (dir / "h.raw").string(), position_is("byte 0"),
                "data is too long: DimSize and ElementType need 24 bytes, the file holds 124 (HeaderSize = -1");
   // In a LOCAL file HeaderSize counts from the start of the file, as in MetaIO.
   const std::string text = kHeader3 + "HeaderSize = 200\nElementDataFile = LOCAL\n";
@@ -235,11 +220,13 @@ TEST_F(MetaImageTest, HeaderSizeSkipsBytesOrTakesTheDataFromTheEnd) {
   local.insert(local.end(), data.begin(), data.end());
   expect_ramp(read_metaimage(write("h4.mha", local)));
   const std::string into = write("h5.mha", concat(kHeader3 + "HeaderSize = 10\nElementDataFile = LOCAL\n", data));
-  expect_error([&] { read_metaimage(into); }, into, "byte 10", "points into the header text");
+  expect_error([&] { read_metaimage(into); }, into, position_is("byte 10"), "points into the header text");
   const std::string past = write("h6.mhd", kHeader3 + "HeaderSize = 5000\nElementDataFile = h.raw\n");
-  expect_error([&] { read_metaimage(past); }, (dir / "h.raw").string(), "", "past the end of the file (124 bytes)");
+  expect_error([&] { read_metaimage(past); }, (dir / "h.raw").string(), position_is(""),
+               "past the end of the file (124 bytes)");
   const std::string both = write("h7.mhd", kHeader3 + "HeaderSize = -1\nCompressedData = True\nElementDataFile = h.raw\n");
-  expect_error([&] { read_metaimage(both); }, both, line_position(5), "cannot be combined with CompressedData");
+  expect_error([&] { read_metaimage(both); }, both, position_is(line_position(5)),
+               "cannot be combined with CompressedData");
 }
 
 TEST_F(MetaImageTest, ListOfSliceFiles) {
@@ -259,18 +246,18 @@ TEST_F(MetaImageTest, ListOfSliceFiles) {
     rows += "row" + std::to_string(r) + ".raw\n";
   }
   expect_ramp(read_metaimage(write("l3.mhd", kHeader3 + "ElementDataFile = LIST 1D\n" + rows)));
-  write("all.raw", concat("", encode(values, false)));
+  write("all.raw", concat("", bytes_in_order(values, Endian::Little)));
   expect_ramp(read_metaimage(write("l4.mhd", kHeader3 + "ElementDataFile = LIST 3D\nall.raw\n")));
 
   expect_header_error(kHeader3 + "ElementDataFile = LIST\nslice_0.raw\n", 5, "LIST names 1 files but DimSize needs 2");
   expect_header_error(kHeader3 + "ElementDataFile = LIST\na\nb\nc\n", 8, "more file names than the 2");
   expect_header_error(kHeader3 + "ElementDataFile = LIST 4D\na\n", 5, "must be 1D..3D");
   const std::string missing = write("l5.mhd", kHeader3 + "ElementDataFile = LIST\nslice_0.raw\nnot_there.raw\n");
-  expect_error([&] { read_metaimage(missing); }, missing, line_position(7), "data file 'not_there.raw'");
+  expect_error([&] { read_metaimage(missing); }, missing, position_is(line_position(7)), "data file 'not_there.raw'");
   // A listed file of the wrong size is named itself.
   write("short.raw", concat("", std::vector<std::byte>(5)));
   const std::string bad_slice = write("l6.mhd", kHeader3 + "ElementDataFile = LIST\nslice_0.raw\nshort.raw\n");
-  expect_error([&] { read_metaimage(bad_slice); }, (dir / "short.raw").string(), "byte 0",
+  expect_error([&] { read_metaimage(bad_slice); }, (dir / "short.raw").string(), position_is("byte 0"),
                "data is short: DimSize and ElementType need 12 bytes, the file holds 5");
 }
 
@@ -320,14 +307,17 @@ TEST_F(MetaImageTest, TextData) {
   };
   std::size_t at = 0;
   const std::string overflow = text_file("o.mha", "MET_UCHAR", "2 1", "12 256\n", &at);
-  expect_error([&] { read_metaimage(overflow); }, overflow, "byte " + std::to_string(at + 3),
+  expect_error([&] { read_metaimage(overflow); }, overflow, position_is("byte " + std::to_string(at + 3)),
                "text value 1 '256' is not a valid u8");
   const std::string fraction = text_file("fr.mha", "MET_INT", "2 1", "1.5 2\n", &at);
-  expect_error([&] { read_metaimage(fraction); }, fraction, "byte " + std::to_string(at), "'1.5' is not a valid i32");
+  expect_error([&] { read_metaimage(fraction); }, fraction, position_is("byte " + std::to_string(at)),
+               "'1.5' is not a valid i32");
   const std::string few = text_file("few.mha", "MET_INT", "2 2", "1 2 3\n", &at);
-  expect_error([&] { read_metaimage(few); }, few, "byte " + std::to_string(at), "text data holds 3 values but DimSize needs 4");
+  expect_error([&] { read_metaimage(few); }, few, position_is("byte " + std::to_string(at)),
+               "text data holds 3 values but DimSize needs 4");
   const std::string many = text_file("many.mha", "MET_INT", "1 1", "1  2\n", &at);
-  expect_error([&] { read_metaimage(many); }, many, "byte " + std::to_string(at + 3), "more than the 1 values");
+  expect_error([&] { read_metaimage(many); }, many, position_is("byte " + std::to_string(at + 3)),
+               "more than the 1 values");
   expect_header_error(kHeader3 + "BinaryData = False\nCompressedData = True\nElementDataFile = bad.raw\n", 7,
                       "compressed text");
 }
@@ -336,7 +326,7 @@ TEST_F(MetaImageTest, IntensityFunctionBecomesTheValueMapping) {
   const Volume v = read_metaimage(write("i.mha", concat(kHeader3 + "ElementToIntensityFunctionSlope = 0.5\n"
                                                                    "ElementToIntensityFunctionOffset = -100\n"
                                                                    "ElementDataFile = LOCAL\n",
-                                                        encode(ramp(24), false))));
+                                                        bytes_in_order(ramp(24), Endian::Little))));
   EXPECT_EQ(v.type(), ScalarType::U8);
   EXPECT_DOUBLE_EQ(v.value(5), ramp(24)[5] * 0.5 - 100.0);
 }
@@ -344,18 +334,19 @@ TEST_F(MetaImageTest, IntensityFunctionBecomesTheValueMapping) {
 TEST_F(MetaImageTest, DataShorterOrLongerThanTheHeaderSays) {
   const std::string text = kHeader3 + "ElementDataFile = LOCAL\n";
   const std::string shorter = write("short.mha", concat(text, std::vector<std::byte>(23)));
-  expect_error([&] { read_metaimage(shorter); }, shorter, "byte " + std::to_string(text.size()),
+  expect_error([&] { read_metaimage(shorter); }, shorter, position_is("byte " + std::to_string(text.size())),
                "data is short: DimSize and ElementType need 24 bytes, the file holds 23");
   const std::string longer = write("long.mha", concat(text, std::vector<std::byte>(25)));
-  expect_error([&] { read_metaimage(longer); }, longer, "byte " + std::to_string(text.size()), "data is too long");
+  expect_error([&] { read_metaimage(longer); }, longer, position_is("byte " + std::to_string(text.size())),
+               "data is too long");
 }
 
 TEST_F(MetaImageTest, MissingFiles) {
   const std::string missing = (dir / "nope.mhd").string();
-  expect_error([&] { read_metaimage(missing); }, missing, "", "does not exist");
+  expect_error([&] { read_metaimage(missing); }, missing, position_is(""), "does not exist");
   const std::string path = write("m.mhd", kHeader3 + "ElementDataFile = nope.raw\n");
-  expect_error([&] { read_metaimage(path); }, path, line_position(5), "data file 'nope.raw'");
-  expect_error([&] { read_metaimage(path); }, path, line_position(5), "does not exist");
+  expect_error([&] { read_metaimage(path); }, path, position_is(line_position(5)), "data file 'nope.raw'");
+  expect_error([&] { read_metaimage(path); }, path, position_is(line_position(5)), "does not exist");
 }
 
 TEST_F(MetaImageTest, MalformedHeaderLinesNameTheLine) {
@@ -396,7 +387,7 @@ TEST_F(MetaImageTest, UnknownAndUnsupportedValuesNameTheLine) {
 }
 
 TEST_F(MetaImageTest, FourDimensionsOfWhichTheLastIsOneAreAVolume) {
-  write("four.raw", concat("", encode(ramp(24), false)));
+  write("four.raw", concat("", bytes_in_order(ramp(24), Endian::Little)));
   const Volume v = read_metaimage(write("four.mhd", "NDims = 4\nDimSize = 4 3 2 1\nElementSpacing = 1 2 3 9\n"
                                                     "ElementType = MET_UCHAR\nElementDataFile = four.raw\n"));
   EXPECT_EQ(v.dims(), (Dims{4, 3, 2}));

@@ -14,11 +14,19 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/volume_io.h"
+#include "support/byte_order.h"
+#include "support/expect_error.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
 
 namespace {
+
+using test::big_endian_if;
+using test::bytes_in_order;
+using test::expect_error;
+using test::put_in_order;
+using test::position_containing;
 
 // ---- A small NIfTI-1 writer, field by field from nifti1.h (offsets in bytes). ----
 struct NiftiSpec {
@@ -39,40 +47,24 @@ struct NiftiSpec {
   bool big_endian = false;
 };
 
-template <class T>
-void put(std::vector<std::byte>& out, std::size_t offset, T value, bool big_endian) {
-  std::byte raw[sizeof(T)];
-  std::memcpy(raw, &value, sizeof(T));
-  if (big_endian != (host_endian() == Endian::Big)) std::reverse(raw, raw + sizeof(T));
-  std::memcpy(out.data() + offset, raw, sizeof(T));
-}
-
 std::vector<std::byte> header_bytes(const NiftiSpec& s) {
   std::vector<std::byte> h(348, std::byte{0});
-  const bool be = s.big_endian;
-  put(h, 0, s.sizeof_hdr, be);
-  for (std::size_t i = 0; i < 8; ++i) put(h, 40 + 2 * i, s.dim[i], be);
-  put(h, 70, s.datatype, be);
-  put(h, 72, s.bitpix, be);
-  for (std::size_t i = 0; i < 8; ++i) put(h, 76 + 4 * i, s.pixdim[i], be);
-  put(h, 108, s.vox_offset, be);
-  put(h, 112, s.scl_slope, be);
-  put(h, 116, s.scl_inter, be);
+  const Endian be = big_endian_if(s.big_endian);
+  put_in_order(h, 0, s.sizeof_hdr, be);
+  for (std::size_t i = 0; i < 8; ++i) put_in_order(h, 40 + 2 * i, s.dim[i], be);
+  put_in_order(h, 70, s.datatype, be);
+  put_in_order(h, 72, s.bitpix, be);
+  for (std::size_t i = 0; i < 8; ++i) put_in_order(h, 76 + 4 * i, s.pixdim[i], be);
+  put_in_order(h, 108, s.vox_offset, be);
+  put_in_order(h, 112, s.scl_slope, be);
+  put_in_order(h, 116, s.scl_inter, be);
   h[123] = std::byte{s.xyzt_units};
-  put(h, 252, s.qform_code, be);
-  put(h, 254, s.sform_code, be);
-  for (std::size_t i = 0; i < 3; ++i) put(h, 268 + 4 * i, s.qoffset[i], be);
-  for (std::size_t i = 0; i < 3; ++i) put(h, 280 + 16 * i + 12, s.srow_translation[i], be);
+  put_in_order(h, 252, s.qform_code, be);
+  put_in_order(h, 254, s.sform_code, be);
+  for (std::size_t i = 0; i < 3; ++i) put_in_order(h, 268 + 4 * i, s.qoffset[i], be);
+  for (std::size_t i = 0; i < 3; ++i) put_in_order(h, 280 + 16 * i + 12, s.srow_translation[i], be);
   std::memcpy(h.data() + 344, s.magic.data(), std::min<std::size_t>(4, s.magic.size()));
   return h;
-}
-
-// Voxel values in the spec's byte order.
-template <class T>
-std::vector<std::byte> voxel_bytes(const std::vector<T>& values, bool big_endian) {
-  std::vector<std::byte> out(values.size() * sizeof(T));
-  for (std::size_t i = 0; i < values.size(); ++i) put(out, i * sizeof(T), values[i], big_endian);
-  return out;
 }
 
 // Header, the 4-byte extension flag (plus `extension` bytes), padding up to vox_offset, data.
@@ -95,19 +87,6 @@ std::vector<std::uint8_t> ramp_u8(std::size_t n) {
   return v;
 }
 
-// Runs `load`, expects an Error whose file, position and message contain the given parts.
-void expect_error(const std::function<void()>& load, const std::string& file, const std::string& position_part,
-                  const std::string& message_part) {
-  try {
-    load();
-    ADD_FAILURE() << "expected an Error mentioning '" << message_part << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.file(), file) << e.what();
-    EXPECT_NE(e.position().find(position_part), std::string::npos) << "position: " << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
-
 class NiftiTest : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::vector<std::byte>& bytes) {
@@ -116,7 +95,7 @@ class NiftiTest : public ::testing::Test {
     return path;
   }
   std::string write_u8(const std::string& name, const NiftiSpec& s) {
-    return write(name, nii_file(s, voxel_bytes(ramp_u8(24), s.big_endian)));
+    return write(name, nii_file(s, bytes_in_order(ramp_u8(24), big_endian_if(s.big_endian))));
   }
   test::TempDir dir;
 };
@@ -125,7 +104,7 @@ class NiftiTest : public ::testing::Test {
 
 TEST_F(NiftiTest, ReadsDimsTypeSpacingAndValues) {
   NiftiSpec s;
-  const std::string path = write("a.nii", nii_file(s, voxel_bytes(ramp_u8(24), false)));
+  const std::string path = write("a.nii", nii_file(s, bytes_in_order(ramp_u8(24), Endian::Little)));
   const Volume v = read_nifti(path);
   EXPECT_EQ(v.dims(), (Dims{4, 3, 2}));
   EXPECT_EQ(v.type(), ScalarType::U8);
@@ -154,7 +133,7 @@ void check_type_both_orders(std::int16_t code, std::int16_t bits, ScalarType typ
     s.bitpix = bits;
     s.big_endian = big;
     const std::string name = std::string(scalar_name(type)) + (big ? "_be.nii" : "_le.nii");
-    const Volume v = read_nifti(write(name, nii_file(s, voxel_bytes(values, big))));
+    const Volume v = read_nifti(write(name, nii_file(s, bytes_in_order(values, big_endian_if(big)))));
     ASSERT_EQ(v.type(), type) << name;
     const auto got = v.voxels<T>();
     for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(got[i], values[i]) << name << " voxel " << i;
@@ -183,7 +162,7 @@ TEST_F(NiftiTest, BigEndianHeaderFieldsAreSwapped) {
   s.scl_inter = 1.0f;
   s.qform_code = 1;
   s.qoffset = {-10.0f, 20.0f, 30.5f};
-  const Volume v = read_nifti(write("be.nii", nii_file(s, voxel_bytes(ramp_u8(60), true))));
+  const Volume v = read_nifti(write("be.nii", nii_file(s, bytes_in_order(ramp_u8(60), Endian::Big))));
   EXPECT_EQ(v.dims(), (Dims{5, 4, 3}));
   EXPECT_EQ(v.spacing_mm(), (Vec3d{1.5, 2.5, 3.5}));
   EXPECT_EQ(v.origin_mm(), (Vec3d{-10.0, 20.0, 30.5}));
@@ -198,7 +177,7 @@ TEST_F(NiftiTest, SclSlopeAndInterMapStoredValuesAndSlopeZeroMeansNone) {
   s.scl_inter = -10.0f;
   const std::vector<std::int16_t> stored = {0, 1, -3, 100, 5, 6, 7, 8, 9, 10, 11, 12,
                                             13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24};
-  const Volume scaled = read_nifti(write("scaled.nii", nii_file(s, voxel_bytes(stored, false))));
+  const Volume scaled = read_nifti(write("scaled.nii", nii_file(s, bytes_in_order(stored, Endian::Little))));
   EXPECT_EQ(scaled.type(), ScalarType::I16);  // the native type is kept
   EXPECT_DOUBLE_EQ(scaled.scale(), 2.0);
   EXPECT_DOUBLE_EQ(scaled.offset(), -10.0);
@@ -211,7 +190,7 @@ TEST_F(NiftiTest, SclSlopeAndInterMapStoredValuesAndSlopeZeroMeansNone) {
   for (float slope : {0.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     s.scl_slope = slope;
     s.scl_inter = 50.0f;  // ignored along with the slope
-    const Volume plain = read_nifti(write("plain.nii", nii_file(s, voxel_bytes(stored, false))));
+    const Volume plain = read_nifti(write("plain.nii", nii_file(s, bytes_in_order(stored, Endian::Little))));
     EXPECT_DOUBLE_EQ(plain.scale(), 1.0) << slope;
     EXPECT_DOUBLE_EQ(plain.offset(), 0.0) << slope;
     EXPECT_DOUBLE_EQ(plain.value(3), 100.0) << slope;
@@ -223,7 +202,7 @@ TEST_F(NiftiTest, NonFiniteInterWithARealSlopeIsRefused) {
   s.scl_slope = 1.0f;
   s.scl_inter = std::numeric_limits<float>::quiet_NaN();
   const std::string path = write_u8("nan_inter.nii", s);
-  expect_error([&] { read_nifti(path); }, path, "scl_inter", "scl_inter is not finite");
+  expect_error([&] { read_nifti(path); }, path, position_containing("scl_inter"), "scl_inter is not finite");
 }
 
 TEST_F(NiftiTest, SkipsExtensionsBetweenHeaderAndVoxOffset) {
@@ -231,9 +210,9 @@ TEST_F(NiftiTest, SkipsExtensionsBetweenHeaderAndVoxOffset) {
   s.vox_offset = 352 + 32;
   // One extension: esize 32 (a multiple of 16), ecode 6 (comment), 24 bytes of text.
   std::vector<std::byte> ext(32, std::byte{'x'});
-  put(ext, 0, std::int32_t{32}, false);
-  put(ext, 4, std::int32_t{6}, false);
-  const std::string path = write("ext.nii", nii_file(s, voxel_bytes(ramp_u8(24), false), ext));
+  put_in_order(ext, 0, std::int32_t{32}, Endian::Little);
+  put_in_order(ext, 4, std::int32_t{6}, Endian::Little);
+  const std::string path = write("ext.nii", nii_file(s, bytes_in_order(ramp_u8(24), Endian::Little), ext));
   const Volume v = read_nifti(path);
   const auto expected = ramp_u8(24);
   for (std::size_t i = 0; i < 24; ++i) EXPECT_EQ(v.value(i), expected[i]) << i;
@@ -241,7 +220,7 @@ TEST_F(NiftiTest, SkipsExtensionsBetweenHeaderAndVoxOffset) {
 
 TEST_F(NiftiTest, TrailingBytesAfterTheVoxelsAreAllowed) {
   NiftiSpec s;
-  auto file = nii_file(s, voxel_bytes(ramp_u8(24), false));
+  auto file = nii_file(s, bytes_in_order(ramp_u8(24), Endian::Little));
   file.resize(file.size() + 16, std::byte{0xee});
   const Volume v = read_nifti(write("trailing.nii", file));
   EXPECT_EQ(v.value(23), ramp_u8(24)[23]);
@@ -254,7 +233,7 @@ TEST_F(NiftiTest, ReadsGzipCompressedFiles) {
   s.bitpix = 16;
   std::vector<std::uint16_t> values(24);
   for (std::size_t i = 0; i < 24; ++i) values[i] = static_cast<std::uint16_t>(1000 * i + 1);
-  const auto file = nii_file(s, voxel_bytes(values, true));
+  const auto file = nii_file(s, bytes_in_order(values, Endian::Big));
   const std::string path = write("z.nii.gz", gzip_bytes(file));
   const Volume v = load_volume(path);
   EXPECT_EQ(v.type(), ScalarType::U16);
@@ -264,7 +243,7 @@ TEST_F(NiftiTest, ReadsGzipCompressedFiles) {
   auto gz = gzip_bytes(file);
   gz.resize(gz.size() / 2);
   const std::string cut = write("cut.nii.gz", gz);
-  expect_error([&] { read_nifti(cut); }, cut, "", "compressed data");
+  expect_error([&] { read_nifti(cut); }, cut, position_containing(""), "compressed data");
 }
 
 TEST_F(NiftiTest, ReadsHdrImgPairsOpenedByEitherHalf) {
@@ -276,7 +255,7 @@ TEST_F(NiftiTest, ReadsHdrImgPairsOpenedByEitherHalf) {
   std::vector<float> values(24);
   for (std::size_t i = 0; i < 24; ++i) values[i] = 0.25f * static_cast<float>(i) - 2.0f;
   const std::string hdr = write("pair.hdr", header_bytes(s));
-  const std::string img = write("pair.img", voxel_bytes(values, false));
+  const std::string img = write("pair.img", bytes_in_order(values, Endian::Little));
   for (const std::string& path : {hdr, img}) {
     const Volume v = load_volume(path);
     EXPECT_EQ(v.dims(), (Dims{4, 3, 2}));
@@ -284,7 +263,7 @@ TEST_F(NiftiTest, ReadsHdrImgPairsOpenedByEitherHalf) {
   }
   // Compressed halves, and a data offset inside the .img.
   s.vox_offset = 16;
-  auto img_bytes = voxel_bytes(values, false);
+  auto img_bytes = bytes_in_order(values, Endian::Little);
   img_bytes.insert(img_bytes.begin(), 16, std::byte{0});
   const std::string hdr_gz = write("zpair.hdr.gz", gzip_bytes(header_bytes(s)));
   write("zpair.img.gz", gzip_bytes(img_bytes));
@@ -292,14 +271,14 @@ TEST_F(NiftiTest, ReadsHdrImgPairsOpenedByEitherHalf) {
 
   // A missing .img names the file it looked for.
   const std::string lonely = write("lonely.hdr", header_bytes(s));
-  expect_error([&] { read_nifti(lonely); }, (dir / "lonely.img").string(), "", "does not exist");
+  expect_error([&] { read_nifti(lonely); }, (dir / "lonely.img").string(), position_containing(""), "does not exist");
 }
 
 TEST_F(NiftiTest, MagicDecidesWhereTheDataIs) {
   NiftiSpec s;
   s.magic = std::string("ni1\0", 4);
   const std::string path = write_u8("ni1.nii", s);
-  expect_error([&] { read_nifti(path); }, path, "magic", "separate .img");
+  expect_error([&] { read_nifti(path); }, path, position_containing("magic"), "separate .img");
 }
 
 TEST_F(NiftiTest, TwoDimensionalImageIsOneSliceAndUnitDimsBeyondThreeAreAccepted) {
@@ -339,7 +318,7 @@ TEST_F(NiftiTest, UnitsConvertToMillimetres) {
 
   s.xyzt_units = 5;
   const std::string bad = write_u8("bad_units.nii", s);
-  expect_error([&] { read_nifti(bad); }, bad, "xyzt_units", "undefined spatial unit");
+  expect_error([&] { read_nifti(bad); }, bad, position_containing("xyzt_units"), "undefined spatial unit");
 }
 
 TEST_F(NiftiTest, NegativePixdimGivesItsMagnitude) {
@@ -363,26 +342,26 @@ TEST_F(NiftiTest, OriginPrefersSformThenQformThenZero) {
 
 TEST_F(NiftiTest, MissingAndTooShortFiles) {
   const std::string missing = (dir / "missing.nii").string();
-  expect_error([&] { read_nifti(missing); }, missing, "", "does not exist");
+  expect_error([&] { read_nifti(missing); }, missing, position_containing(""), "does not exist");
   const std::string tiny = write("tiny.nii", std::vector<std::byte>(100, std::byte{0}));
-  expect_error([&] { read_nifti(tiny); }, tiny, "", "too short for the 348-byte");
+  expect_error([&] { read_nifti(tiny); }, tiny, position_containing(""), "too short for the 348-byte");
 }
 
 TEST_F(NiftiTest, RefusesOtherHeadersByName) {
   NiftiSpec s;
   s.sizeof_hdr = 540;
   const std::string nifti2 = write_u8("n2.nii", s);
-  expect_error([&] { read_nifti(nifti2); }, nifti2, "sizeof_hdr", "NIfTI-2");
+  expect_error([&] { read_nifti(nifti2); }, nifti2, position_containing("sizeof_hdr"), "NIfTI-2");
   s.sizeof_hdr = 123;
   const std::string junk = write_u8("junk.nii", s);
-  expect_error([&] { read_nifti(junk); }, junk, "sizeof_hdr (byte 0)", "expected 348");
+  expect_error([&] { read_nifti(junk); }, junk, position_containing("sizeof_hdr (byte 0)"), "expected 348");
   s.sizeof_hdr = 348;
   s.magic = std::string(4, '\0');
   const std::string analyze = write_u8("analyze.nii", s);
-  expect_error([&] { read_nifti(analyze); }, analyze, "magic (byte 344)", "Analyze 7.5");
+  expect_error([&] { read_nifti(analyze); }, analyze, position_containing("magic (byte 344)"), "Analyze 7.5");
   s.magic = "n+2";
   const std::string wrong = write_u8("wrong.nii", s);
-  expect_error([&] { read_nifti(wrong); }, wrong, "magic", "'n+2\\x00'");
+  expect_error([&] { read_nifti(wrong); }, wrong, position_containing("magic"), "'n+2\\x00'");
 }
 
 TEST_F(NiftiTest, RefusesBadDims) {
@@ -404,7 +383,7 @@ TEST_F(NiftiTest, RefusesBadDims) {
     NiftiSpec s;
     s.dim = c.dim;
     const std::string path = write_u8("dims.nii", s);
-    expect_error([&] { read_nifti(path); }, path, c.position, c.message);
+    expect_error([&] { read_nifti(path); }, path, position_containing(c.position), c.message);
   }
 }
 
@@ -414,7 +393,7 @@ TEST_F(NiftiTest, RefusesVolumesTooLargeForMemory) {
   s.datatype = 64;
   s.bitpix = 64;  // 281 TB of doubles
   const std::string path = write_u8("huge.nii", s);
-  expect_error([&] { read_nifti(path); }, path, "", "memory");
+  expect_error([&] { read_nifti(path); }, path, position_containing(""), "memory");
 }
 
 TEST_F(NiftiTest, RefusesUnsupportedAndUnknownDatatypesByName) {
@@ -426,17 +405,18 @@ TEST_F(NiftiTest, RefusesUnsupportedAndUnknownDatatypesByName) {
     NiftiSpec s;
     s.datatype = code;
     const std::string path = write_u8("type.nii", s);
-    expect_error([&] { read_nifti(path); }, path, "datatype (byte 70)",
+    expect_error([&] { read_nifti(path); }, path, position_containing("datatype (byte 70)"),
                  "unsupported datatype " + std::to_string(code) + " (" + name + ")");
   }
   NiftiSpec s;
   s.datatype = 3;
   const std::string unknown = write_u8("unknown.nii", s);
-  expect_error([&] { read_nifti(unknown); }, unknown, "datatype", "unknown datatype 3");
+  expect_error([&] { read_nifti(unknown); }, unknown, position_containing("datatype"), "unknown datatype 3");
   s.datatype = 4;
   s.bitpix = 8;
   const std::string bitpix = write_u8("bitpix.nii", s);
-  expect_error([&] { read_nifti(bitpix); }, bitpix, "bitpix (byte 72)", "bitpix is 8 but datatype 4 (INT16) has 16");
+  expect_error([&] { read_nifti(bitpix); }, bitpix, position_containing("bitpix (byte 72)"),
+               "bitpix is 8 but datatype 4 (INT16) has 16");
 }
 
 TEST_F(NiftiTest, RefusesZeroOrNonFinitePixdim) {
@@ -444,7 +424,7 @@ TEST_F(NiftiTest, RefusesZeroOrNonFinitePixdim) {
     NiftiSpec s;
     s.pixdim[2] = bad;
     const std::string path = write_u8("pixdim.nii", s);
-    expect_error([&] { read_nifti(path); }, path, "pixdim[2] (byte 84)", "finite non-zero");
+    expect_error([&] { read_nifti(path); }, path, position_containing("pixdim[2] (byte 84)"), "finite non-zero");
   }
 }
 
@@ -456,11 +436,11 @@ TEST_F(NiftiTest, RefusesBadVoxOffsets) {
     f.resize(348 + 24, std::byte{1});
     return f;
   }());
-  expect_error([&] { read_nifti(small); }, small, "vox_offset", "starts at byte 352 or later");
+  expect_error([&] { read_nifti(small); }, small, position_containing("vox_offset"), "starts at byte 352 or later");
 
   s.vox_offset = 352.5f;
   const std::string fraction = write_u8("fraction.nii", s);
-  expect_error([&] { read_nifti(fraction); }, fraction, "vox_offset (byte 108)", "not a whole");
+  expect_error([&] { read_nifti(fraction); }, fraction, position_containing("vox_offset (byte 108)"), "not a whole");
 
   s.vox_offset = 4096;
   const std::string past = write("past.nii", [&] {
@@ -468,7 +448,8 @@ TEST_F(NiftiTest, RefusesBadVoxOffsets) {
     f.resize(400);
     return f;
   }());
-  expect_error([&] { read_nifti(past); }, past, "vox_offset", "points past the end of the data (the file holds 400 bytes)");
+  expect_error([&] { read_nifti(past); }, past, position_containing("vox_offset"),
+               "points past the end of the data (the file holds 400 bytes)");
 }
 
 TEST_F(NiftiTest, ShortDataSaysExpectedAndFoundBytes) {
@@ -477,7 +458,8 @@ TEST_F(NiftiTest, ShortDataSaysExpectedAndFoundBytes) {
   s.bitpix = 16;  // needs 48 bytes
   auto file = nii_file(s, std::vector<std::byte>(30, std::byte{0}));
   const std::string path = write("short.nii", file);
-  expect_error([&] { read_nifti(path); }, path, "byte 352", "needs 48 bytes (4 x 3 x 2 i16) from vox_offset 352, the file holds 30");
+  expect_error([&] { read_nifti(path); }, path, position_containing("byte 352"),
+               "needs 48 bytes (4 x 3 x 2 i16) from vox_offset 352, the file holds 30");
   const std::string gz = write("short.nii.gz", gzip_bytes(file));
-  expect_error([&] { read_nifti(gz); }, gz, "byte 352", "the file holds 30");
+  expect_error([&] { read_nifti(gz); }, gz, position_containing("byte 352"), "the file holds 30");
 }

@@ -11,33 +11,16 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/volume_io.h"
+#include "support/byte_order.h"
+#include "support/expect_error.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
 
 namespace {
 
-template <class T>
-std::vector<std::byte> encode(const std::vector<T>& values, Endian order) {
-  std::vector<std::byte> out(values.size() * sizeof(T));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::byte raw[sizeof(T)];
-    std::memcpy(raw, &values[i], sizeof(T));
-    if (order != host_endian()) std::reverse(raw, raw + sizeof(T));
-    std::memcpy(out.data() + i * sizeof(T), raw, sizeof(T));
-  }
-  return out;
-}
-
-void expect_error(const std::function<void()>& load, const std::string& file, const std::string& message_part) {
-  try {
-    load();
-    ADD_FAILURE() << "expected an Error mentioning '" << message_part << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.file(), file) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
+using test::bytes_in_order;
+using test::expect_error;
 
 class RawTest : public ::testing::Test {
  protected:
@@ -53,7 +36,7 @@ class RawTest : public ::testing::Test {
     if constexpr (std::is_floating_point_v<T>) values[4] = T(-0.125);
     for (Endian order : {Endian::Little, Endian::Big}) {
       for (std::size_t header : {std::size_t{0}, std::size_t{13}}) {
-        auto bytes = encode(values, order);
+        auto bytes = bytes_in_order(values, order);
         bytes.insert(bytes.begin(), header, std::byte{0x5a});
         const std::string path = write("v.raw", bytes);
         RawOptions o;
@@ -90,7 +73,8 @@ TEST_F(RawTest, AllTypesBothByteOrdersWithAndWithoutHeader) {
 }
 
 TEST_F(RawTest, LoadVolumeReadsAnyExtensionAsRawWhenGivenOptions) {
-  const std::string path = write("scan.dat", encode(std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6, 7, 300}, Endian::Big));
+  const std::string path =
+      write("scan.dat", bytes_in_order(std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6, 7, 300}, Endian::Big));
   LoadOptions options;
   options.raw = RawOptions{{2, 2, 2}, ScalarType::U16, {1, 1, 1}, Endian::Big, 0};
   EXPECT_EQ(load_volume(path, options).voxels<std::uint16_t>()[7], 300);
