@@ -15,6 +15,7 @@
 #include "classify/io/volume_io.h"
 #include "support/byte_order.h"
 #include "support/expect_error.h"
+#include "support/temp_folder_test.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -53,13 +54,9 @@ std::vector<std::uint8_t> ramp(std::size_t n) {
 const std::string kHeader3 =  // 4 x 3 x 2 unsigned char
     "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_UCHAR\n";
 
-class MetaImageTest : public ::testing::Test {
+class MetaImageTest : public test::TempFolderTest {
  protected:
-  std::string write(const std::string& name, const std::vector<std::byte>& bytes) {
-    const std::string path = (dir / name).string();
-    write_file_atomic(path, bytes);
-    return path;
-  }
+  using TempFolderTest::write;
   std::string write(const std::string& name, const std::string& text) { return write(name, concat(text)); }
   void expect_ramp(const Volume& v, std::size_t n = 24) {
     const auto expected = ramp(n);
@@ -73,7 +70,6 @@ class MetaImageTest : public ::testing::Test {
     expect_error([&] { read_metaimage(path); }, path, position_is(line ? line_position(line) : std::string()),
                  message_part);
   }
-  test::TempDir dir;
 };
 
 template <class T>

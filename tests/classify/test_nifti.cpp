@@ -16,6 +16,7 @@
 #include "classify/io/volume_io.h"
 #include "support/byte_order.h"
 #include "support/expect_error.h"
+#include "support/temp_folder_test.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -87,17 +88,11 @@ std::vector<std::uint8_t> ramp_u8(std::size_t n) {
   return v;
 }
 
-class NiftiTest : public ::testing::Test {
+class NiftiTest : public test::TempFolderTest {
  protected:
-  std::string write(const std::string& name, const std::vector<std::byte>& bytes) {
-    const std::string path = (dir / name).string();
-    write_file_atomic(path, bytes);
-    return path;
-  }
   std::string write_u8(const std::string& name, const NiftiSpec& s) {
     return write(name, nii_file(s, bytes_in_order(ramp_u8(24), big_endian_if(s.big_endian))));
   }
-  test::TempDir dir;
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "classify/io/volume_io.h"
 #include "support/byte_order.h"
 #include "support/expect_error.h"
+#include "support/temp_folder_test.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -22,13 +23,8 @@ namespace {
 using test::bytes_in_order;
 using test::expect_error;
 
-class RawTest : public ::testing::Test {
+class RawTest : public test::TempFolderTest {
  protected:
-  std::string write(const std::string& name, const std::vector<std::byte>& bytes) {
-    const std::string path = (dir / name).string();
-    write_file_atomic(path, bytes);
-    return path;
-  }
   template <class T>
   void check_type(ScalarType type) {
     std::vector<T> values = {T(0), T(1), std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest(),
@@ -56,7 +52,6 @@ class RawTest : public ::testing::Test {
       }
     }
   }
-  test::TempDir dir;
 };
 
 }  // namespace
