@@ -19,8 +19,7 @@ using nlohmann::json;
 namespace {
 
 using test::read_text;
-
-void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using test::write_text;
 
 // The path in single quotes for the shell (appended piecewise: GCC 12 warns falsely about
 // "'" + std::string&& under -Wrestrict).

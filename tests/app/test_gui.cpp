@@ -40,12 +40,8 @@ std::string quoted(const std::filesystem::path& p) {
   return q;
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
-
 using test::read_text;
+using test::write_text;
 
 nlohmann::json read_json(const std::filesystem::path& path) { return nlohmann::json::parse(read_text(path)); }
 

@@ -15,7 +15,7 @@
 namespace tfwb {
 namespace {
 
-std::string render_cmd(const std::string& args) { return test::tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
+using test::render_cmd;
 
 TEST(RenderLightingCli, LitImagesRenderCloseToTheirReference) {
   test::TempDir dir;

@@ -66,4 +66,10 @@ std::string read_text(const std::filesystem::path& path) {
   return s.str();
 }
 
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string render_cmd(const std::string& args) { return tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
+
 }  // namespace tfwb::test

@@ -29,12 +29,16 @@ struct CommandResult {
 };
 // Runs a shell command line and captures its output.
 CommandResult run_command(const std::string& command_line);
+// "tfwb render synthetic:sphere:32 ARGS 2>&1": a small render on the command line.
+std::string render_cmd(const std::string& args);
 // Path of the built tfwb executable, and of teem's unu ("" when not installed).
 std::string tfwb_exe();
 std::string teem_unu();
 
 // The whole file, byte for byte ("" when it cannot be read).
 std::string read_text(const std::filesystem::path& path);
+// Writes `text` as the whole file, byte for byte.
+void write_text(const std::filesystem::path& path, const std::string& text);
 
 // The number after `label` in `text` (like "RMSE 1.2e-4," in a command's report), if any.
 std::optional<double> number_after(const std::string& text, const std::string& label);
