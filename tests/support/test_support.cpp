@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <sys/wait.h>
 
@@ -56,5 +58,18 @@ std::optional<double> number_after(const std::string& text, const std::string& l
     return std::nullopt;
   }
 }
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string render_cmd(const std::string& args) { return tfwb_exe() + " render synthetic:sphere:32 " + args + " 2>&1"; }
 
 }  // namespace tfwb::test
