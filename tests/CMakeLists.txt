@@ -2,11 +2,6 @@
 include(GoogleTest)
 find_program(TFWB_TEEM_UNU NAMES teem-unu unu)
 
-# No source file over 500 lines, no function over 120 (scripts/check_code_shape.py); its self-test
-# shows on made-up sources that it passes 120 and 500 lines and catches 121 and 501.
-add_test(NAME code_shape COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_code_shape.py ${PROJECT_SOURCE_DIR})
-add_test(NAME code_shape_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_code_shape.py --self-test)
-
 # tests/<layer>/test_*.cpp mirror the libraries; shared fixtures and helpers are in tests/support/.
 file(GLOB_RECURSE TFWB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS TFWB_TEST_SOURCES)
@@ -25,7 +20,10 @@ foreach(src IN LISTS TFWB_TEST_SOURCES)
 endforeach()
 
 
-# The layering of DESIGN.md, checked on the includes (and the checker shown to catch a violation).
+# The rules of the code base, checked on the sources, each checker shown to catch what it forbids:
+# includes point down the layers (DESIGN.md); no file over 500 lines, no function over 120.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME code_shape COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_code_shape.py ${PROJECT_SOURCE_DIR})
+add_test(NAME code_shape_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_code_shape.py --self-test)
 add_test(NAME layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
