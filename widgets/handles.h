@@ -16,47 +16,20 @@ namespace tfwb {
 enum class EditorDomain { value_opacity, value_gradient };
 EditorDomain domain_of(const WidgetShape& shape);
 
-enum class HandleKind {
-  body,       // anywhere on the widget: drag moves it
-  center,     // Gaussian centre (1D: also its peak opacity)
-  width,      // 1D Gaussian: radius, at (center + radius, opacity / e)
-  radius_s,   // 2D Gaussian semi-axes, at centre + radius along the rotated axes
-  radius_g,
-  rotation,   // 2D Gaussian: on the 1/e ellipse at 45 degrees between the axes
-  opacity,    // peak opacity: 1D box top centre; 2D widgets a vertical slider beside the centre
-  apex,       // triangle apex (apex_s, 0)
-  top_left,   // triangle top corners: top width and g_hi
-  top_right,
-  cutoff,     // triangle cut-off line centre (apex_s, g_lo)
-  edge_s_lo,  // box / ramp edge midpoints (1D box: its edges at half height)
-  edge_s_hi,
-  edge_g_lo,
-  edge_g_hi,
-  corner_lo_lo,  // box / ramp corners (s_lo, g_lo), (s_hi, g_lo), (s_lo, g_hi), (s_hi, g_hi)
-  corner_hi_lo,
-  corner_lo_hi,
-  corner_hi_hi,
-  ramp_start,  // 1D ramp: (start, 0) and (end, opacity)
-  ramp_end,
-};
+// HandleKind and Handle: widgets/shapes/shape_types.h (each shape says which handles it has).
 const char* handle_name(HandleKind kind);
 
 // The 2D opacity slider: at centre + (kOpacityHandleOffset, (opacity - 1/2) * kOpacityHandleSpan).
 inline constexpr double kOpacityHandleOffset = 0.04;
 inline constexpr double kOpacityHandleSpan = 0.2;
 
-struct Handle {
-  HandleKind kind;
-  Vec2 position;
-};
-
 // Every handle of the widget except `body`, in picking priority order.
 std::vector<Handle> handles(const Widget& widget);
 // Where a handle is (for `body`: the widget's centre). Throws std::invalid_argument for a handle
 // the widget's kind does not have.
 Vec2 handle_position(const Widget& widget, HandleKind kind);
-// Whether the point lies on the widget's body (2D Gaussian: inside its 1/e ellipse; triangle,
-// box, ramp: inside the region; 1D widgets: under their curve).
+// Whether the point lies on the widget's body (2D shapes: ShapeTraits<T>::contains, e.g. the
+// 2D Gaussian's 1/e ellipse; 1D widgets: under their curve).
 bool body_contains(const Widget& widget, Vec2 p);
 
 // The widget after dragging a handle from `from` to `to`: the handle follows the pointer
@@ -77,5 +50,9 @@ std::optional<Hit> hit_test(const TfDocument& doc, EditorDomain domain, Vec2 p, 
 // The nearest control point of a channel within `radius` of p, in the 1D editor: scalar channels
 // at (s, value), colour channels on a strip (only s counts).
 std::optional<std::size_t> hit_control_point(const TfChannels1D& channels, Channel channel, Vec2 p, Vec2 radius);
+
+// What the editors draw of a widget, as polylines in its editor's domain coordinates: a 2D
+// shape's own outline (ShapeTraits<T>::outline), a 1D widget's curve opacity * f(s).
+std::vector<ShapeOutline> widget_outline(const Widget& widget, int segments = 64);
 
 }  // namespace tfwb

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <cstring>
 #include <set>
-#include <type_traits>
-#include <variant>
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "widgets/base64.h"
+#include "widgets/preset_shape_json.h"
 #include "widgets/strict_json.h"
 
 namespace tfwb {
@@ -23,61 +23,6 @@ constexpr const char* kPaintEncoding = "base64-float32le";
 constexpr std::size_t kFloatsPerCell = 8;
 constexpr std::size_t kMaxNameBytes = 200;
 constexpr std::size_t kMaxDescriptionBytes = 1000;
-
-// ---- base64 (RFC 4648, padded) ------------------------------------------------------------
-constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-std::string base64_encode(const std::vector<std::uint8_t>& bytes) {
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0,
-                        b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
-    const std::uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += kBase64[(triple >> 18) & 63];
-    out += kBase64[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? kBase64[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kBase64[triple & 63] : '=';
-  }
-  return out;
-}
-
-int base64_value(char c) {
-  if (c >= 'A' && c <= 'Z') return c - 'A';
-  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-  if (c >= '0' && c <= '9') return c - '0' + 52;
-  if (c == '+') return 62;
-  if (c == '/') return 63;
-  return -1;
-}
-
-// Strict: length a multiple of 4, only the alphabet, '=' only as the last one or two characters.
-std::vector<std::uint8_t> base64_decode(const std::string& text, const JsonNode& where) {
-  if (text.size() % 4 != 0) where.fail("base64 text length " + std::to_string(text.size()) + " is not a multiple of 4");
-  std::vector<std::uint8_t> out;
-  out.reserve(text.size() / 4 * 3);
-  for (std::size_t i = 0; i < text.size(); i += 4) {
-    int v[4];
-    int padding = 0;
-    for (int k = 0; k < 4; ++k) {
-      const char c = text[i + k];
-      if (c == '=' && i + 4 == text.size() && k >= 2) {
-        v[k] = 0;
-        ++padding;
-        continue;
-      }
-      v[k] = base64_value(c);
-      if (v[k] < 0 || padding > 0)
-        where.fail("invalid base64 character at offset " + std::to_string(i + k));
-    }
-    const std::uint32_t triple = (std::uint32_t(v[0]) << 18) | (std::uint32_t(v[1]) << 12) |
-                                 (std::uint32_t(v[2]) << 6) | std::uint32_t(v[3]);
-    out.push_back(std::uint8_t(triple >> 16));
-    if (padding < 2) out.push_back(std::uint8_t(triple >> 8));
-    if (padding < 1) out.push_back(std::uint8_t(triple));
-  }
-  return out;
-}
 
 // ---- float32 little endian ----------------------------------------------------------------
 void put_float_le(std::vector<std::uint8_t>& out, float f) {
@@ -126,45 +71,6 @@ Lighting lighting_from(const std::string& s) {
   if (s == "shadows") return Lighting::shadows;
   if (s == "translucent") return Lighting::translucent;
   return Lighting::none;
-}
-
-// Every shape parameter with its name in the file (the same names widget.h and widget_problem use).
-// Shape is WidgetShape or const WidgetShape; visit(name, double&) or visit(name, double).
-template <class Shape, class Visit>
-void shape_fields(Shape& shape, Visit&& visit) {
-  std::visit(
-      [&](auto& w) {
-        using T = std::remove_cvref_t<decltype(w)>;
-        if constexpr (std::is_same_v<T, Gaussian1D>) {
-          visit("center", w.center), visit("radius", w.radius);
-        } else if constexpr (std::is_same_v<T, Box1D>) {
-          visit("lo", w.lo), visit("hi", w.hi), visit("softness", w.softness);
-        } else if constexpr (std::is_same_v<T, Ramp1D>) {
-          visit("start", w.start), visit("end", w.end);
-        } else if constexpr (std::is_same_v<T, Gaussian2D>) {
-          visit("center_s", w.center_s), visit("center_g", w.center_g), visit("radius_s", w.radius_s);
-          visit("radius_g", w.radius_g), visit("rotation_rad", w.rotation_rad);
-        } else if constexpr (std::is_same_v<T, Triangle2D>) {
-          visit("apex_s", w.apex_s), visit("top_width", w.top_width), visit("g_lo", w.g_lo);
-          visit("g_hi", w.g_hi), visit("softness", w.softness);
-        } else if constexpr (std::is_same_v<T, Ramp2D>) {
-          visit("s_lo", w.s_lo), visit("s_hi", w.s_hi), visit("g_lo", w.g_lo), visit("g_hi", w.g_hi);
-        } else {
-          static_assert(std::is_same_v<T, Box2D>, "a shape kind is missing here");
-          visit("s_lo", w.s_lo), visit("s_hi", w.s_hi), visit("g_lo", w.g_lo), visit("g_hi", w.g_hi);
-          visit("softness", w.softness);
-        }
-      },
-      shape);
-}
-
-// A default-constructed shape of the kind named `kind` (one of shape_name()'s names).
-WidgetShape shape_of_kind(const std::string& kind) {
-  const WidgetShape kinds[] = {Gaussian1D{}, Box1D{}, Ramp1D{}, Gaussian2D{}, Triangle2D{}, Ramp2D{}, Box2D{}};
-  static_assert(std::size(kinds) == std::variant_size_v<WidgetShape>);
-  for (const WidgetShape& k : kinds)
-    if (kind == shape_name(k)) return k;
-  return kinds[0];  // not reached: the caller checked the name
 }
 
 std::string format_number(double v) { return json(v).dump(); }
@@ -311,13 +217,7 @@ ojson to_json(const Preset& preset) {
   root["channels"] = channels;
   ojson widgets = ojson::array();
   for (const Widget& w : d.widgets) {
-    ojson shape = ojson::object();
-    shape["kind"] = shape_name(w.shape);
-    shape_fields(w.shape, [&](const char* name, double v) { shape[name] = v; });
-    if (const auto* ramp = std::get_if<Ramp2D>(&w.shape)) {
-      shape["axis"] = ramp->axis == RampAxis::value ? "value" : "gradient";
-      shape["descending"] = ramp->descending;
-    }
+    const ojson shape = shape_to_json(w.shape);
     ojson style = ojson::object();
     style["color"] = rgb_json(w.style.color);
     style["opacity"] = w.style.opacity;
@@ -372,20 +272,7 @@ Widget read_widget(const JsonNode& n) {
   n.expect_object({"id", "shape", "style"});
   Widget w;
   w.id = static_cast<WidgetId>(n["id"].integer(1, 0xffffffffu));
-  const JsonNode shape = n["shape"];
-  shape.expect_member("kind");
-  const std::string kind =
-      shape["kind"].choice({"gaussian1d", "box1d", "ramp1d", "gaussian", "triangle", "ramp", "box"});
-  w.shape = shape_of_kind(kind);
-  std::vector<const char*> fields{"kind"};
-  shape_fields(w.shape, [&](const char* name, double) { fields.push_back(name); });
-  if (std::holds_alternative<Ramp2D>(w.shape)) fields.push_back("axis"), fields.push_back("descending");
-  shape.expect_object(fields, {});  // exactly the fields of this kind
-  shape_fields(w.shape, [&](const char* name, double& v) { v = shape[name].number(); });
-  if (auto* ramp = std::get_if<Ramp2D>(&w.shape)) {
-    ramp->axis = shape["axis"].choice({"value", "gradient"}) == "value" ? RampAxis::value : RampAxis::gradient;
-    ramp->descending = shape["descending"].boolean();
-  }
+  w.shape = shape_from_json(n["shape"]);
   const JsonNode style = n["style"];
   style.expect_object({"color", "opacity", "indirect", "shading", "use_color_map"});
   w.style.color = read_rgb(style["color"]);

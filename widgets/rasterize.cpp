@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "classify/tf/tf_builders.h"
-#include "widgets/widget_math.h"
+#include "widgets/shapes/shape_raster.h"
 
 namespace tfwb {
 namespace {
@@ -108,119 +108,38 @@ TfSample resolve(const Accumulator& acc, const Rgb& fallback_color, double fallb
   return out;
 }
 
-struct CellRange {
-  std::size_t lo, hi;  // inclusive; empty when lo > hi
-};
-// The grid nodes i / (n - 1) inside [lo, hi] (rounded outwards: callers evaluate the shape there).
-CellRange cells_of(double lo, double hi, std::size_t n) {
-  const double last = static_cast<double>(n - 1);
-  return {static_cast<std::size_t>(std::max(0.0, std::floor(lo * last))),
-          std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::ceil(hi * last))))};
-}
-
 // One 2D widget prepared for row-by-row rasterization: what depends on s alone is tabulated
-// per column once, each row then costs a few operations per covered cell.
+// per column once (ShapeTraits<T>::prepare_rows), each row then costs a few operations per
+// covered cell (ShapeTraits<T>::add_row).
 class RowRasterizer {
  public:
-  RowRasterizer(const Widget& w, std::size_t ns, std::size_t ng) : w_(w), ns_(ns) {
+  RowRasterizer(const Widget& w, std::size_t ns, std::size_t ng) : w_(w) {
     const DomainRect r = support(w.shape);
-    ci_ = cells_of(r.s_lo, r.s_hi, ns);
-    cj_ = cells_of(r.g_lo, r.g_hi, ng);
-    last_s_ = static_cast<double>(ns - 1);
-    std::visit(Overloaded{
-                   [&](const Box2D& x) { tabulate([&](double s) { return widget_math::soft_interval(s, x.s_lo, x.s_hi, x.softness); }); },
-                   [&](const Ramp2D& x) {
-                     tabulate([&](double s) {
-                       if (s < x.s_lo || s > x.s_hi) return 0.0;
-                       if (x.axis == RampAxis::gradient) return 1.0;
-                       const double f = widget_math::ramp(s, x.s_lo, x.s_hi);
-                       return x.descending ? 1.0 - f : f;
-                     });
-                   },
-                   [](const auto&) {},
-               },
-               w.shape);
+    grid_.ns = ns;
+    grid_.last_s = static_cast<double>(ns - 1);
+    grid_.columns = cells_of(r.s_lo, r.s_hi, ns);
+    rows_ = cells_of(r.g_lo, r.g_hi, ng);
+    visit_shape(w.shape, [&]<class Tr>(Tr, const auto& x) {
+      if constexpr (Tr::dimensions == 2) Tr::prepare_rows(x, grid_);
+    });
   }
 
-  bool covers_row(std::size_t j) const { return j >= cj_.lo && j <= cj_.hi && ci_.lo <= ci_.hi; }
+  bool covers_row(std::size_t j) const { return j >= rows_.lo && j <= rows_.hi && grid_.columns.lo <= grid_.columns.hi; }
 
   // Adds the widget's contribution to row j (at gradient g) of accumulators.
   void add_row(double g, Accumulator* row, const std::vector<Rgb>& map_color, bool faux) const {
     auto add = [&](std::size_t i, double f) {
       if (f > 0.0) add_widget(row[i], w_.style, f, map_color[i], faux);
     };
-    std::visit(
-        Overloaded{
-            [&](const Gaussian2D& x) {
-              // Along the row, d2(s) = a (s - s*)^2 + m: evaluate only where d2 <= the cut-off.
-              const widget_math::EllipseFrame e = widget_math::ellipse_frame(x);
-              const double dg = g - e.sg;
-              const double a = e.us * e.us + e.vs * e.vs;
-              const double b = (e.us * e.ug + e.vs * e.vg) * dg;
-              const double c = (e.ug * e.ug + e.vg * e.vg) * dg * dg;
-              const double m = c - b * b / a;
-              if (m > widget_math::kGaussianCutoffDistance2) return;
-              const double centre = e.cs - b / a, half = std::sqrt((widget_math::kGaussianCutoffDistance2 - m) / a);
-              const CellRange r = cells_of(centre - half, centre + half, ns_);
-              const std::size_t i0 = std::max(r.lo, ci_.lo), i1 = std::min(r.hi, ci_.hi);
-              if (i0 > i1) return;
-              // exp(-d2) by recurrence (no exp per cell): with step h, d2 changes by
-              // delta_i = a (2 x_i h + h^2) + 2 b h, and delta by 2 a h^2 per step, so
-              // E_{i+1} = E_i exp(-delta_i) and exp(-delta_{i+1}) = exp(-delta_i) exp(-2 a h^2).
-              // Inside the cut-off E stays in [1e-4, 1], so the products neither under- nor overflow.
-              const double h = 1.0 / last_s_;
-              double x0 = static_cast<double>(i0) / last_s_ - e.cs;
-              double d2 = a * x0 * x0 + 2.0 * b * x0 + c;
-              double delta = a * (2.0 * x0 * h + h * h) + 2.0 * b * h;
-              const double step2 = 2.0 * a * h * h;
-              double value = std::exp(-d2), ratio = std::exp(-delta);
-              const double ratio_step = std::exp(-step2);
-              for (std::size_t i = i0; i <= i1; ++i) {
-                if (d2 <= widget_math::kGaussianCutoffDistance2) add(i, value);
-                d2 += delta, delta += step2;
-                value *= ratio, ratio *= ratio_step;
-              }
-            },
-            [&](const Triangle2D& x) {
-              if (g < x.g_lo || g > x.g_hi) return;
-              const double half = 0.5 * x.top_width * g / x.g_hi;
-              const CellRange r = cells_of(x.apex_s - half, x.apex_s + half, ns_);
-              for (std::size_t i = std::max(r.lo, ci_.lo); i <= std::min(r.hi, ci_.hi); ++i)
-                add(i, widget_math::triangle_profile(x, static_cast<double>(i) / last_s_, g));
-            },
-            [&](const Box2D& x) {
-              const double fg = widget_math::soft_interval(g, x.g_lo, x.g_hi, x.softness);
-              if (fg > 0.0)
-                for (std::size_t i = ci_.lo; i <= ci_.hi; ++i) add(i, per_column_[i - ci_.lo] * fg);
-            },
-            [&](const Ramp2D& x) {
-              if (g < x.g_lo || g > x.g_hi) return;
-              double fg = 1.0;
-              if (x.axis == RampAxis::gradient) {
-                fg = widget_math::ramp(g, x.g_lo, x.g_hi);
-                if (x.descending) fg = 1.0 - fg;
-              }
-              if (fg > 0.0)
-                for (std::size_t i = ci_.lo; i <= ci_.hi; ++i) add(i, per_column_[i - ci_.lo] * fg);
-            },
-            [](const auto&) {},
-        },
-        w_.shape);
+    visit_shape(w_.shape, [&]<class Tr>(Tr, const auto& x) {
+      if constexpr (Tr::dimensions == 2) Tr::add_row(x, grid_, g, add);
+    });
   }
 
  private:
-  template <class F>
-  void tabulate(F&& f_of_s) {
-    if (ci_.lo > ci_.hi) return;
-    per_column_.resize(ci_.hi - ci_.lo + 1);
-    for (std::size_t i = ci_.lo; i <= ci_.hi; ++i) per_column_[i - ci_.lo] = f_of_s(static_cast<double>(i) / last_s_);
-  }
-
   const Widget& w_;
-  std::size_t ns_;
-  double last_s_ = 1.0;
-  CellRange ci_{1, 0}, cj_{1, 0};
-  std::vector<double> per_column_;
+  RowGrid grid_;
+  CellRange rows_{1, 0};
 };
 
 // The paint layer's contribution to row j.

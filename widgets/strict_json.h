@@ -61,6 +61,7 @@ class JsonNode {
   std::string string() const;
   // One of `choices`; the message lists them.
   std::string choice(std::initializer_list<const char*> choices) const;
+  std::string choice(const std::vector<const char*>& choices) const;
 
  private:
   const nlohmann::json* value_;

@@ -1,10 +1,8 @@
 #pragma once
-// The shape functions behind widget.h, shared by shape_value() and the rasterizer (which
-// evaluates the same formulas row by row). Internal to the widgets layer.
+// The profiles behind the shapes' functions (widgets/shapes/), shared by their values and the
+// rasterizer's row loops (which evaluate the same formulas). Internal to the widgets layer.
 #include <algorithm>
 #include <cmath>
-
-#include "widgets/widget.h"
 
 namespace tfwb::widget_math {
 
@@ -32,7 +30,8 @@ inline double soft_interval(double x, double lo, double hi, double softness) {
   return std::min(1.0, std::min(x - lo, hi - x) / fall);
 }
 
-// (u, v) = R(-rotation) (p - center) / radii, so that u^2 + v^2 = 1 on the 1/e ellipse.
+// (u, v) = R(-rotation) (p - center) / radii, so that u^2 + v^2 = 1 on the ellipse with those
+// semi-axes.
 struct EllipseFrame {
   double cs, sg;    // centre
   double us, ug;    // d u / d s, d u / d g
@@ -44,19 +43,11 @@ struct EllipseFrame {
     return a * a + b * b;
   }
 };
-inline EllipseFrame ellipse_frame(const Gaussian2D& w) {
+// For any shape with center_s, center_g, radius_s, radius_g and rotation_rad.
+template <class E>
+EllipseFrame ellipse_frame(const E& w) {
   const double c = std::cos(w.rotation_rad), sn = std::sin(w.rotation_rad);
   return {w.center_s, w.center_g, c / w.radius_s, sn / w.radius_s, -sn / w.radius_g, c / w.radius_g};
-}
-
-inline double triangle_profile(const Triangle2D& w, double s, double g) {
-  if (g < w.g_lo || g > w.g_hi) return 0.0;
-  const double half = 0.5 * w.top_width * g / w.g_hi;
-  const double d = std::abs(s - w.apex_s);
-  if (d > half) return 0.0;
-  const double fall = w.softness * half;
-  if (!(fall > 0.0)) return 1.0;
-  return std::min(1.0, (half - d) / fall);
 }
 
 }  // namespace tfwb::widget_math

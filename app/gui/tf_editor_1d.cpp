@@ -10,7 +10,6 @@
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/panels.h"
-#include "app/gui/widget_outline.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram_image.h"
 #include "render/gl/gl_context.h"
@@ -173,7 +172,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   for (const Widget& w : wb.doc().widgets) {
     if (!is_1d(w.shape)) continue;
     const bool selected = wb.doc().is_selected(w.id);
-    for (const Outline& o : widget_outline(w))
+    for (const ShapeOutline& o : widget_outline(w))
       draw_domain_polyline(draw, canvas, o.points, selected ? IM_COL32(255, 140, 0, 255) : IM_COL32(120, 0, 160, 255),
                            selected ? 2.5f : 1.5f, o.closed);
     for (const Handle& h : handles(w)) draw_handle(draw, canvas.to_screen(h.position), selected);

@@ -10,7 +10,6 @@
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/panels.h"
-#include "app/gui/widget_outline.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram_image.h"
 #include "render/gl/gl_context.h"
@@ -207,7 +206,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
   for (const Widget& w : wb.doc().widgets) {
     if (is_1d(w.shape)) continue;
     const bool selected = wb.doc().is_selected(w.id);
-    for (const Outline& o : widget_outline(w)) {
+    for (const ShapeOutline& o : widget_outline(w)) {
       if (o.faint) {
         draw_domain_polyline(draw, canvas, o.points, IM_COL32(40, 40, 40, 160), 1.f, o.closed);
         continue;
