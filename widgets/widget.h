@@ -16,13 +16,7 @@
 
 namespace tfwb {
 
-// Visits a shape variant with one lambda per alternative: std::visit(Overloaded{...}, shape).
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
+// (A shape is visited through its traits: visit_shape / visit_fields, shape_registry.h.)
 
 using Rgb = std::array<double, 3>;
 using WidgetId = std::uint32_t;  // 0 = "not assigned yet" (AddWidget assigns one)

@@ -4,6 +4,8 @@
 #include <imgui.h>
 
 #include <span>
+#include <string>
+#include <utility>
 
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
@@ -26,11 +28,13 @@ constexpr Shortcut kKeys[] = {
     {"R", "reset the view"},
     {"C", "classify here: a widget on the probed feature (moves the selected 2D widget)"},
     {"P (hold)", "probe the ray under the pointer in the render view"},
-    {"1 2 3 4 5 6", "2D tools: select, Gaussian, triangle, ramp, box, brush"},
+    // (here: the number keys of the 2D tools, tool_keys_row)
     {"Escape", "back to the select tool"},
     {"F1", "this help"},
     {"Ctrl+Q", "quit"},
 };
+
+constexpr std::size_t kToolKeysRow = 9;  // where the number keys' row goes in kKeys
 
 constexpr Shortcut kMouse[] = {
     {"render view: left drag", "orbit"},
@@ -47,6 +51,22 @@ constexpr Shortcut kMouse[] = {
 
 bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
 
+// "1 2 3 ..." and "2D tools: select, Gaussian, ...": the number keys, from the tools.
+Shortcut tool_keys_row() {
+  static const std::pair<std::string, std::string> row = [] {
+    std::string keys, what = "2D tools:";
+    for (const auto& [digit, tool] : tool_keys()) {
+      // Piece by piece: GCC 12 warns falsely (-Wrestrict) on a literal + a temporary string.
+      if (!keys.empty()) keys += ' ';
+      keys += std::to_string(digit);
+      what += what.back() == ':' ? " " : ", ";
+      what += tool_label(tool);
+    }
+    return std::pair{keys, what};
+  }();
+  return {row.first.c_str(), row.second.c_str()};
+}
+
 }  // namespace
 
 void draw_help(Workbench& wb) {
@@ -56,7 +76,10 @@ void draw_help(Workbench& wb) {
   ImGui::SetNextWindowSize(ImVec2(620.f, 0.f));
   if (ImGui::Begin("Help: keys and mouse", &wb.show_help, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      for (const auto& table : {std::span<const Shortcut>(kKeys), std::span<const Shortcut>(kMouse)})
+      const Shortcut tools[] = {tool_keys_row()};
+      const std::span<const Shortcut> keys(kKeys);
+      for (const auto& table : {keys.first(kToolKeysRow), std::span<const Shortcut>(tools), keys.subspan(kToolKeysRow),
+                                std::span<const Shortcut>(kMouse)})
         for (const Shortcut& s : table) {
           ImGui::TableNextRow();
           ImGui::TableSetColumnIndex(0);
@@ -99,10 +122,9 @@ void handle_shortcuts(Workbench& wb) {
   if (pressed(GLFW_KEY_R)) reset_view(wb);
   if (pressed(GLFW_KEY_C)) classify_here(wb);
   if (pressed(GLFW_KEY_F1)) wb.show_help = !wb.show_help;
-  if (pressed(GLFW_KEY_ESCAPE)) wb.tool = Tool::select;
-  const Tool tools[] = {Tool::select, Tool::gaussian, Tool::triangle, Tool::ramp, Tool::box, Tool::brush};
-  for (int i = 0; i < 6; ++i)
-    if (pressed(GLFW_KEY_1 + i)) wb.tool = tools[i];
+  if (pressed(GLFW_KEY_ESCAPE)) wb.tool = select_tool();
+  for (const auto& [digit, tool] : tool_keys())
+    if (pressed(GLFW_KEY_0 + digit)) wb.tool = tool;
 }
 
 }  // namespace tfwb::app::gui

@@ -3,6 +3,7 @@
 // and the list of all widgets to select from.
 #include <imgui.h>
 
+#include <array>
 #include <string>
 
 #include "app/gui/panels.h"
@@ -20,38 +21,26 @@ bool slider(Workbench& wb, const char* label, double& value, double lo, double h
   return changed;
 }
 
+// The shape's fields (ShapeTraits<T>::fields): a slider per number, a checkbox per flag, a
+// combo per choice.
+struct FieldEditor {
+  Workbench& wb;
+  bool changed = false;
+  void number(const char*, const char* label, double& v, const FieldRange& r) {
+    changed |= slider(wb, label, v, r.slider_lo, r.slider_hi);
+  }
+  void flag(const char*, const char* label, bool& v) { changed |= ImGui::Checkbox(label, &v); }
+  template <class E, std::size_t N>
+  void choice(const char*, const char* label, E& v, const std::array<const char*, N>& names) {
+    int index = static_cast<int>(v);
+    if (ImGui::Combo(label, &index, names.data(), static_cast<int>(N))) v = static_cast<E>(index), changed = true;
+  }
+};
+
 bool shape_parameters(Workbench& wb, WidgetShape& shape) {
-  return std::visit(
-      Overloaded{
-          [&](Gaussian1D& x) -> bool { return slider(wb, "centre", x.center, 0, 1) | slider(wb, "radius", x.radius, 0.001, 1); },
-          [&](Box1D& x) -> bool {
-            return slider(wb, "lo", x.lo, 0, 1) | slider(wb, "hi", x.hi, 0, 1) | slider(wb, "softness", x.softness, 0, 1);
-          },
-          [&](Ramp1D& x) -> bool { return slider(wb, "start", x.start, 0, 1) | slider(wb, "end", x.end, 0, 1); },
-          [&](Gaussian2D& x) -> bool {
-            return slider(wb, "centre s", x.center_s, 0, 1) | slider(wb, "centre g", x.center_g, 0, 1) |
-                   slider(wb, "radius s", x.radius_s, 0.001, 1) | slider(wb, "radius g", x.radius_g, 0.001, 1) |
-                   slider(wb, "rotation (rad)", x.rotation_rad, -3.1416, 3.1416);
-          },
-          [&](Triangle2D& x) -> bool {
-            return slider(wb, "apex s", x.apex_s, 0, 1) | slider(wb, "top width", x.top_width, 0.001, 1) |
-                   slider(wb, "g cut-off", x.g_lo, 0, 1) | slider(wb, "g top", x.g_hi, 0.001, 1) |
-                   slider(wb, "softness", x.softness, 0, 1);
-          },
-          [&](Ramp2D& x) -> bool {
-            bool c = slider(wb, "s lo", x.s_lo, 0, 1) | slider(wb, "s hi", x.s_hi, 0, 1) | slider(wb, "g lo", x.g_lo, 0, 1) |
-                     slider(wb, "g hi", x.g_hi, 0, 1);
-            int axis = x.axis == RampAxis::value ? 0 : 1;
-            if (ImGui::Combo("rises along", &axis, "value\0gradient\0")) x.axis = axis == 0 ? RampAxis::value : RampAxis::gradient, c = true;
-            if (ImGui::Checkbox("descending", &x.descending)) c = true;
-            return c;
-          },
-          [&](Box2D& x) -> bool {
-            return slider(wb, "s lo", x.s_lo, 0, 1) | slider(wb, "s hi", x.s_hi, 0, 1) | slider(wb, "g lo", x.g_lo, 0, 1) |
-                   slider(wb, "g hi", x.g_hi, 0, 1) | slider(wb, "softness", x.softness, 0, 1);
-          },
-      },
-      shape);
+  FieldEditor editor{wb};
+  visit_fields(shape, editor);
+  return editor.changed;
 }
 
 void inspect(Workbench& wb, const Widget& selected) {

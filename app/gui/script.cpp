@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/gui/tools.h"
 #include "classify/error.h"
 #include "classify/io/text_parse.h"
 
@@ -29,12 +30,18 @@ struct ActionSpec {
   std::set<std::string> words;  // for Arg::word: the allowed words (empty: any)
 };
 
+std::set<std::string> tool_names() {
+  std::set<std::string> names;
+  for (const Tool& t : tools_2d()) names.insert(tool_name(t));
+  return names;
+}
+
 const std::map<std::string, ActionSpec>& action_specs() {
   static const std::map<std::string, ActionSpec> specs = {
       {"create_widget", {1, 3, Arg::text, {}}},
       {"select", {1, 64, Arg::text, {}}},
       {"delete", {0, 0, Arg::word, {}}},
-      {"tool", {1, 1, Arg::word, {"select", "gaussian", "triangle", "ramp", "box", "brush"}}},
+      {"tool", {1, 1, Arg::word, tool_names()}},
       {"probe", {2, 2, Arg::number, {}}},
       {"classify_here", {0, 1, Arg::word, {"first", "boundary", "material"}}},
       {"save_preset", {1, 1, Arg::path, {}}},
@@ -52,7 +59,6 @@ const std::map<std::string, ActionSpec>& action_specs() {
   return specs;
 }
 
-const std::set<std::string> kWidgetKinds = {"gaussian", "triangle", "ramp", "box", "gaussian1d", "box1d", "ramp1d"};
 const std::map<std::string, std::set<std::string>> kSettings = {
     {"mode", {"post", "preint", "preclass", "mip", "iso"}},
     {"shading", {"on", "off"}},
@@ -245,8 +251,8 @@ class Parser {
         fail(name + " does not take " + quote_token(w[i]));
     }
     if (name == "create_widget") {
-      if (!kWidgetKinds.count(std::string(w[1])))
-        fail("unknown widget kind " + quote_token(w[1]) + "; use gaussian, triangle, ramp, box, gaussian1d, box1d or ramp1d");
+      if (!find_shape(w[1]))
+        fail("unknown widget kind " + quote_token(w[1]) + "; use " + shape_names(2) + ", " + shape_names(1, " or "));
       for (std::size_t i = 2; i < w.size(); ++i) number(w[i]);
     }
     if (name == "select" && !(w.size() == 2 && w[1] == "none"))

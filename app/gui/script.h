@@ -17,11 +17,12 @@
 //   resize WIDTH HEIGHT                resize the window (the layout follows)
 //   type TEXT                          text into the field that has the keyboard
 // Named actions (independent of the layout):
-//   create_widget KIND [S [G]]         gaussian triangle ramp box (2D) or gaussian1d box1d ramp1d,
-//                                      centred at (S, G) (default: the middle), selected
+//   create_widget KIND [S [G]]         a registered shape's name (gaussian triangle ramp box ... 2D,
+//                                      gaussian1d box1d ramp1d 1D), centred at (S, G) (default: the
+//                                      middle), selected
 //   select ID... / select none         select widgets by id
 //   delete                             remove the selected widgets
-//   tool NAME                          select gaussian triangle ramp box brush (the 2D editor's tool)
+//   tool NAME                          select, a 2D shape's name, or brush (the 2D editor's tool)
 //   tf_drag S0 G0 S1 G1 [FRAMES]       a left-button drag in the 2D editor between TF points
 //   tf1d_drag S0 A0 S1 A1 [FRAMES]     the same in the 1D editor (A = opacity)
 //   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor

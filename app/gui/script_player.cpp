@@ -143,11 +143,7 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (wb.doc().selection.empty()) fail("nothing is selected");
       delete_selection(wb);
     } else if (name == "tool") {
-      const std::pair<const char*, Tool> tools[] = {{"select", Tool::select}, {"gaussian", Tool::gaussian},
-                                                    {"triangle", Tool::triangle}, {"ramp", Tool::ramp},
-                                                    {"box", Tool::box}, {"brush", Tool::brush}};
-      for (const auto& [n, t] : tools)
-        if (w[1] == n) wb.tool = t;
+      if (const auto tool = tool_named(w[1])) wb.tool = *tool;
     } else if (name == "probe") {
       const double x = number(w[1]), y = number(w[2]);
       const PixelRect& r = wb.render_view_rect;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/panels.h"
@@ -51,9 +52,10 @@ void toolbar(Workbench& wb) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted("  1D widget:");
-  for (const auto& [kind, label] : {std::pair{"gaussian1d", "Gaussian##1d"}, {"box1d", "Box##1d"}, {"ramp1d", "Ramp##1d"}}) {
+  for (const ShapeInfo& shape : registered_shapes()) {
+    if (shape.dimensions != 1) continue;
     ImGui::SameLine();
-    if (ImGui::SmallButton(label)) create_widget(wb, kind, {0.5, 0.5});
+    if (ImGui::SmallButton((std::string(shape.label) + "##1d").c_str())) create_widget(wb, shape.name, {0.5, 0.5});
   }
   // The selected point's value.
   const auto& points = wb.doc().channels.points(wb.channel);

@@ -1,7 +1,7 @@
 // The 2D TF editor (seed Fig. 17.4b, 17.6): the log-scaled joint histogram of value and gradient
 // magnitude, the TF over it as a colour overlay, every 2D widget as an outline with its handles,
-// and the probe's trail. Tools: select (pick, move, resize and reshape by handles), create a
-// Gaussian, triangle, ramp or box (click, or drag to size it), and a paint brush.
+// and the probe's trail. Tools (tools.h): select (pick, move, resize and reshape by handles),
+// create any registered 2D shape (click, or drag to size it), and a paint brush.
 #include <imgui.h>
 
 #include <algorithm>
@@ -56,44 +56,14 @@ void update_textures(Workbench& wb) {
   }
 }
 
-// The shape a create drag from `a` to `b` makes (the default one around `a` for a short drag).
-WidgetShape sized_shape(const std::string& kind, Vec2 a, Vec2 b) {
-  const double ds = std::abs(b.x - a.x), dg = std::abs(b.y - a.y);
-  const double lo = 2.0 * kMinWidgetExtent;
-  if (kind == "gaussian")
-    return Gaussian2D{.center_s = a.x, .center_g = a.y, .radius_s = std::max(ds, lo), .radius_g = std::max(dg, lo)};
-  if (kind == "triangle") {
-    const double g_hi = std::clamp(b.y, 0.05, 1.0);
-    return Triangle2D{.apex_s = a.x, .top_width = std::max(2.0 * ds, lo), .g_lo = std::min(0.1, 0.5 * g_hi), .g_hi = g_hi,
-                      .softness = 0.5};
-  }
-  const double s_lo = std::min(a.x, b.x), s_hi = std::max(std::max(a.x, b.x), s_lo + lo);
-  const double g_lo = std::min(a.y, b.y), g_hi = std::max(std::max(a.y, b.y), g_lo + lo);
-  if (kind == "ramp") return Ramp2D{.s_lo = s_lo, .s_hi = s_hi, .g_lo = g_lo, .g_hi = g_hi};
-  return Box2D{.s_lo = s_lo, .s_hi = s_hi, .g_lo = g_lo, .g_hi = g_hi, .softness = 0.2};
-}
-
-const char* create_kind(Tool tool) {
-  switch (tool) {
-    case Tool::gaussian: return "gaussian";
-    case Tool::triangle: return "triangle";
-    case Tool::ramp: return "ramp";
-    case Tool::box: return "box";
-    default: return nullptr;
-  }
-}
-
 void toolbar(Workbench& wb) {
-  const std::pair<Tool, const char*> tools[] = {{Tool::select, "Select"},     {Tool::gaussian, "Gaussian"},
-                                                {Tool::triangle, "Triangle"}, {Tool::ramp, "Ramp"},
-                                                {Tool::box, "Box"},           {Tool::brush, "Brush"}};
-  for (const auto& [tool, label] : tools) {
-    if (ImGui::RadioButton(label, wb.tool == tool)) wb.tool = tool;
+  for (const Tool& tool : tools_2d()) {
+    if (ImGui::RadioButton(tool_label(tool), wb.tool == tool)) wb.tool = tool;
     ImGui::SameLine();
   }
   ImGui::SetNextItemWidth(90.f);
   ImGui::SliderFloat("overlay", &wb.textures.overlay_strength, 0.f, 1.f, "%.2f");
-  if (wb.tool == Tool::brush) {
+  if (wb.tool.kind == Tool::Kind::brush) {
     float radius = static_cast<float>(wb.brush.radius), opacity = static_cast<float>(wb.brush.opacity);
     float color[3] = {float(wb.brush.color[0]), float(wb.brush.color[1]), float(wb.brush.color[2])};
     ImGui::SetNextItemWidth(110.f);
@@ -122,12 +92,12 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
     drag = EditorDrag{};
     drag.from = clamped;
     wb.editor.begin_gesture();
-    if (const char* kind = create_kind(wb.tool)) {
+    if (wb.tool.kind == Tool::Kind::create) {
       drag.kind = EditorDrag::Kind::create;
-      drag.create_kind = kind;
-      drag.widget = create_widget(wb, kind, clamped);
+      drag.create_shape = wb.tool.shape;
+      drag.widget = create_widget(wb, wb.tool.shape->name, clamped);
       if (const Widget* w = wb.doc().find(drag.widget)) drag.original = *w;
-    } else if (wb.tool == Tool::brush) {
+    } else if (wb.tool.kind == Tool::Kind::brush) {
       drag.kind = EditorDrag::Kind::paint;
       drag.stroke.push_back(clamped);
     } else if (const auto hit = hit_test(wb.doc(), EditorDomain::value_gradient, p, canvas.pick_radius(kPickRadiusPx))) {
@@ -152,7 +122,7 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
           break;
         case EditorDrag::Kind::create: {
           Widget w = drag.original;
-          w.shape = sized_shape(drag.create_kind, drag.from, clamped);
+          w.shape = drag.create_shape->from_drag(drag.from, clamped);
           apply_edit(wb, SetWidget{w});
           break;
         }
@@ -169,7 +139,7 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       if (drag.stroke.back().x != clamped.x || drag.stroke.back().y != clamped.y) drag.stroke.push_back(clamped);
       apply_edit(wb, PaintStroke{wb.brush, drag.stroke});
     }
-    if (drag.kind == EditorDrag::Kind::create) wb.tool = Tool::select;
+    if (drag.kind == EditorDrag::Kind::create) wb.tool = select_tool();
     wb.editor.end_gesture();
     drag = EditorDrag{};
   }
@@ -220,7 +190,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
   if (wb.probe)
     draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return static_cast<double>(wb.probe->result.samples[i].g); });
   const ImGuiIO& io = ImGui::GetIO();
-  if (wb.tool == Tool::brush) {
+  if (wb.tool.kind == Tool::Kind::brush) {
     const float rx = static_cast<float>(wb.brush.radius) * r.width(), ry = static_cast<float>(wb.brush.radius) * r.height();
     if (r.contains(io.MousePos.x, io.MousePos.y)) {
       // The brush is round in (s, g): an ellipse on the stretched canvas.

@@ -173,18 +173,6 @@ void record_item(Workbench& wb, const char* name, float width) {
   if (r.width() > 0.f && r.height() > 0.f) wb.item_rects[name] = r;
 }
 
-const char* tool_name(Tool tool) {
-  switch (tool) {
-    case Tool::select: return "select";
-    case Tool::gaussian: return "gaussian";
-    case Tool::triangle: return "triangle";
-    case Tool::ramp: return "ramp";
-    case Tool::box: return "box";
-    case Tool::brush: return "brush";
-  }
-  return "select";
-}
-
 Workbench::Workbench(WorkbenchOptions o)
     : options(std::move(o)), autosave(options.state_dir.empty() ? default_state_dir() : options.state_dir) {}
 

@@ -14,6 +14,7 @@
 
 #include "app/gui/autosave.h"
 #include "app/gui/script.h"
+#include "app/gui/tools.h"
 #include "classify/analysis/probe.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/volume.h"
@@ -48,9 +49,6 @@ struct PixelRect {
   float height() const { return y1 - y0; }
   bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
-
-enum class Tool { select, gaussian, triangle, ramp, box, brush };
-const char* tool_name(Tool tool);
 
 // The last probe: where in the render view (pixels of the full-size view) and what the ray met.
 struct ProbeState {
@@ -95,7 +93,7 @@ struct EditorDrag {
   HandleKind handle = HandleKind::body;
   Widget original;       // the widget when the drag began: each frame applies dragged(original, ...)
   Vec2 from;             // where the drag began (domain)
-  std::string create_kind;
+  const ShapeInfo* create_shape = nullptr;  // Kind::create
   std::size_t point = 0;  // control point index
   std::vector<Vec2> stroke;
   bool moved = false;
@@ -130,7 +128,7 @@ struct Workbench {
   std::chrono::steady_clock::time_point last_autosave{};
 
   // View state.
-  Tool tool = Tool::select;
+  Tool tool;  // the 2D editor's (tools.h)
   Brush brush;
   Channel channel = Channel::opacity;  // the 1D editor's channel
   std::optional<std::size_t> selected_point;

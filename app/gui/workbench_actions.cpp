@@ -78,17 +78,6 @@ bool redo(Workbench& wb) {
   return true;
 }
 
-std::optional<WidgetShape> default_shape(const std::string& kind) {
-  if (kind == "gaussian") return Gaussian2D{.center_s = 0.5, .center_g = 0.5, .radius_s = 0.05, .radius_g = 0.1};
-  if (kind == "triangle") return Triangle2D{.apex_s = 0.5, .top_width = 0.2, .g_lo = 0.1, .g_hi = 0.9, .softness = 0.5};
-  if (kind == "ramp") return Ramp2D{.s_lo = 0.4, .s_hi = 0.6, .g_lo = 0.3, .g_hi = 0.7};
-  if (kind == "box") return Box2D{.s_lo = 0.45, .s_hi = 0.55, .g_lo = 0.4, .g_hi = 0.6, .softness = 0.2};
-  if (kind == "gaussian1d") return Gaussian1D{.center = 0.5, .radius = 0.05};
-  if (kind == "box1d") return Box1D{.lo = 0.45, .hi = 0.55, .softness = 0.2};
-  if (kind == "ramp1d") return Ramp1D{.start = 0.45, .end = 0.55};
-  return std::nullopt;
-}
-
 WidgetId create_widget(Workbench& wb, const std::string& kind, Vec2 at) {
   const auto shape = default_shape(kind);
   if (!shape) throw std::invalid_argument("unknown widget kind '" + kind + "'");

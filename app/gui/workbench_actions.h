@@ -19,11 +19,10 @@ bool apply_edit(Workbench& wb, const EditAction& action);
 bool undo(Workbench& wb);
 bool redo(Workbench& wb);
 
-// A new widget of `kind` ("gaussian", "triangle", "ramp", "box", "gaussian1d", "box1d", "ramp1d")
-// with its default size, its centre moved to `at` (x = s; y = g, or opacity for 1D kinds), added
-// on top and selected; its colour is the colour channel at its centre. Returns its id.
+// A new widget of `kind` (a registered shape's name: "gaussian", "triangle", ..., "gaussian1d",
+// ...) with the shape's default, its centre moved to `at` (x = s; y = g, or opacity for 1D kinds),
+// added on top and selected; its colour is the colour channel at its centre. Returns its id.
 WidgetId create_widget(Workbench& wb, const std::string& kind, Vec2 at);
-std::optional<WidgetShape> default_shape(const std::string& kind);
 void delete_selection(Workbench& wb);
 // The selected widget, if exactly one is selected.
 const Widget* selected_widget(const Workbench& wb);
