@@ -15,6 +15,7 @@
 
 #include "widgets/shapes/box_1d.h"
 #include "widgets/shapes/box_2d.h"
+#include "widgets/shapes/ellipse_2d.h"
 #include "widgets/shapes/gaussian_1d.h"
 #include "widgets/shapes/gaussian_2d.h"
 #include "widgets/shapes/ramp_1d.h"
@@ -24,7 +25,7 @@
 namespace tfwb {
 
 // The registered shapes, in the order the GUI lists them.
-using WidgetShape = std::variant<Gaussian1D, Box1D, Ramp1D, Gaussian2D, Triangle2D, Ramp2D, Box2D>;
+using WidgetShape = std::variant<Gaussian1D, Box1D, Ramp1D, Gaussian2D, Triangle2D, Ramp2D, Box2D, Ellipse2D>;
 
 namespace shape_registry_detail {
 // Accepts every kind of field, to check that fields() compiles for a shape.
