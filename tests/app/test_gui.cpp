@@ -608,6 +608,31 @@ TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   EXPECT_TRUE(std::filesystem::exists(state / "session.txt")) << "the other session's marker stays";
 }
 
+// Every registered shape is created by its name from a script, and every 2D shape by its tool
+// (a drag sizes it, then the tool goes back to select): the workbench lists what the registry holds.
+TEST(Gui, ScriptsCreateEveryRegisteredShapeByNameAndByItsTool) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  std::string script = "wait 2\n";
+  for (const ShapeInfo& s : registered_shapes()) script += std::string("create_widget ") + s.name + " 0.3 0.3\n";
+  script += "wait 1\nsave_preset named.json\n";
+  for (const ShapeInfo& s : registered_shapes())
+    if (s.dimensions == 2) script += std::string("tool ") + s.name + "\ntf_drag 0.6 0.5 0.7 0.6\nwait 1\n";
+  script += "save_preset tools.json\ndump_state state.json\nquit\n";
+  const auto r = run_gui(dir, script);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const TfDocument named = load_preset(dir / "named.json").document;
+  const TfDocument tools = load_preset(dir / "tools.json").document;
+  const auto count = [](const TfDocument& d, const char* kind) {
+    return std::count_if(d.widgets.begin(), d.widgets.end(), [&](const Widget& w) { return std::string(shape_name(w.shape)) == kind; });
+  };
+  for (const ShapeInfo& s : registered_shapes()) {
+    EXPECT_NE(find_kind(named, s.name), nullptr) << s.name;
+    EXPECT_EQ(count(tools, s.name) - count(named, s.name), s.dimensions == 2 ? 1 : 0) << s.name << ": one more by its tool";
+  }
+  EXPECT_EQ(read_json(dir / "state.json")["tool"], "select");
+}
+
 TEST(Gui, AFailingScriptActionNamesItsLineAndEndsCleanly) {
   TFWB_REQUIRE_XVFB();
   test::TempDir dir;
