@@ -1,11 +1,12 @@
 // The Ellipse2D shape (values at the centre, inside, in its soft band and outside; its
 // rasterization; a preset round trip; its handles) and every registered shape's descriptor: a
-// default, a label, a unique script name, a non-empty outline, handles, and a preset round trip
-// of its default.
+// default, a label, a unique script name, a non-empty outline, handles that keep it valid, and a
+// preset round trip of its default.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <set>
 #include <string>
 
@@ -185,6 +186,14 @@ TEST(ShapeRegistry, EveryShapeHasADefaultALabelAUniqueNameAnOutlineAndRoundTrips
     ASSERT_FALSE(outline.empty());
     for (const ShapeOutline& o : outline) EXPECT_GE(o.points.size(), 2u);
     EXPECT_FALSE(handles(w).empty());
+    // No drag of any of its handles makes it invalid.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    std::vector<HandleKind> kinds{HandleKind::body};
+    for (const Handle& h : handles(w)) kinds.push_back(h.kind);
+    for (HandleKind k : kinds)
+      for (int trial = 0; trial < 20; ++trial)
+        ASSERT_EQ(widget_problem(dragged(w, k, {u(rng), u(rng)}, {u(rng), u(rng)})), "") << handle_name(k);
     const Vec2 c = handle_position(w, HandleKind::body);
     EXPECT_GT(shape_value(shape, c.x, info.dimensions == 2 ? c.y : 0.0), 0.0) << "f > 0 at its centre";
     if (info.dimensions == 2) {
