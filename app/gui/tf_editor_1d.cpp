@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/panels.h"
-#include "app/gui/widget_outline.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram_image.h"
 #include "render/gl/gl_context.h"
@@ -52,9 +52,10 @@ void toolbar(Workbench& wb) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted("  1D widget:");
-  for (const auto& [kind, label] : {std::pair{"gaussian1d", "Gaussian##1d"}, {"box1d", "Box##1d"}, {"ramp1d", "Ramp##1d"}}) {
+  for (const ShapeInfo& shape : registered_shapes()) {
+    if (shape.dimensions != 1) continue;
     ImGui::SameLine();
-    if (ImGui::SmallButton(label)) create_widget(wb, kind, {0.5, 0.5});
+    if (ImGui::SmallButton((std::string(shape.label) + "##1d").c_str())) create_widget(wb, shape.name, {0.5, 0.5});
   }
   // The selected point's value.
   const auto& points = wb.doc().channels.points(wb.channel);
@@ -173,7 +174,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   for (const Widget& w : wb.doc().widgets) {
     if (!is_1d(w.shape)) continue;
     const bool selected = wb.doc().is_selected(w.id);
-    for (const Outline& o : widget_outline(w))
+    for (const ShapeOutline& o : widget_outline(w))
       draw_domain_polyline(draw, canvas, o.points, selected ? IM_COL32(255, 140, 0, 255) : IM_COL32(120, 0, 160, 255),
                            selected ? 2.5f : 1.5f, o.closed);
     for (const Handle& h : handles(w)) draw_handle(draw, canvas.to_screen(h.position), selected);
