@@ -94,7 +94,8 @@ WidgetId create_widget(Workbench& wb, const std::string& kind, Vec2 at) {
   const bool ok = apply_edit(wb, AddWidget{w}) && apply_edit(wb, Select{{id}});
   wb.editor.end_gesture();
   if (!ok) return 0;
-  set_status(wb, std::string("created a ") + kind + " widget (id " + std::to_string(id) + ")");
+  const bool vowel = !kind.empty() && std::string("aeiou").find(kind.front()) != std::string::npos;
+  set_status(wb, std::string(vowel ? "created an " : "created a ") + kind + " widget (id " + std::to_string(id) + ")");
   return id;
 }
 
