@@ -20,6 +20,7 @@
 #include "classify/io/byte_io.h"
 #include "classify/preintegration/preintegration_integrals.h"
 #include "classify/preintegration/preintegration_table.h"
+#include "classify/render_mode.h"
 #include "render/gl/gl_context.h"
 #include "render/reference/reference_integrator.h"
 #include "render/slicer/slice_renderer.h"
@@ -63,7 +64,7 @@ PreintegrationTexture preintegration_for(const BenchScene& scene, const FrameSet
 
 struct Plan {
   std::vector<std::string> scenes;
-  std::vector<FrameMode> modes;
+  std::vector<RenderMode> modes;
   std::vector<bool> shadings;
   std::vector<double> rates;
   int width = 0, height = 0;
@@ -81,8 +82,8 @@ Plan make_plan(const BenchArgs& a) {
       load_bench_scene(name, {}, {});  // throws the error that lists the scenes
   for (const std::string& name : split_list(a.modes, "--modes")) {
     const auto mode = parse_mode(name);
-    if (!mode || (*mode != FrameMode::Preclass && *mode != FrameMode::Post && *mode != FrameMode::Preint))
-      throw Error("", "--modes", "--modes takes preclass, post and preint, got '" + name + "'");
+    if (!mode || !classifies(*mode))
+      throw Error("", "--modes", "--modes takes " + mode_names("and", classifies) + ", got '" + name + "'");
     p.modes.push_back(*mode);
   }
   if (a.shading == "both") p.shadings = {false, true};
@@ -142,7 +143,7 @@ void run_bench(const BenchArgs& args) {
     std::map<bool, double> reference_ms;
     for (const bool shading : plan.shadings) {
       FrameSettings s = base;
-      s.mode = FrameMode::Post;
+      s.mode = RenderMode::Post;
       s.shading = shading;
       ProgressLine progress("reference " + name + (shading ? " shaded" : ""));
       const auto start = std::chrono::steady_clock::now();
@@ -154,9 +155,9 @@ void run_bench(const BenchArgs& args) {
     MontageRow row{.title = name + ": " + scene->description, .tiles = {}};
     const bool montage_shading = plan.shadings.front();
     row.tiles.push_back({"reference", reference[montage_shading]});
-    std::map<std::pair<FrameMode, double>, RgbaImage> montage_images;
+    std::map<std::pair<RenderMode, double>, RgbaImage> montage_images;
     SliceRenderer renderer(*context);
-    for (const FrameMode mode : plan.modes)
+    for (const RenderMode mode : plan.modes)
       for (const bool shading : plan.shadings) {
         FrameSettings s = base;
         s.mode = mode;
@@ -164,7 +165,7 @@ void run_bench(const BenchArgs& args) {
         SceneData data = scene->scene_data();
         std::optional<PreintegrationTexture> table;
         double table_ms = 0.0;
-        if (mode == FrameMode::Preint) {  // load_scene needs a table; the right one comes per rate
+        if (mode == RenderMode::Preint) {  // load_scene needs a table; the right one comes per rate
           s.slices_per_voxel = plan.rates.front();
           const auto start = std::chrono::steady_clock::now();
           table = preintegration_for(*scene, s);
@@ -174,7 +175,7 @@ void run_bench(const BenchArgs& args) {
         load_scene(renderer, data, s);
         for (std::size_t ri = 0; ri < plan.rates.size(); ++ri) {
           s.slices_per_voxel = plan.rates[ri];
-          if (mode == FrameMode::Preint && ri > 0) {
+          if (mode == RenderMode::Preint && ri > 0) {
             const auto start = std::chrono::steady_clock::now();
             table = preintegration_for(*scene, s);
             table_ms = elapsed_ms(start);
@@ -204,7 +205,7 @@ void run_bench(const BenchArgs& args) {
     std::vector<double> montage_rates{1.0};
     if (low_rate != 1.0) montage_rates.push_back(low_rate);
     for (const double rate : montage_rates)
-      for (const FrameMode mode : plan.modes) {
+      for (const RenderMode mode : plan.modes) {
         const auto it = montage_images.find({mode, rate});
         if (it == montage_images.end()) continue;
         char text[64];
@@ -233,7 +234,8 @@ void add_bench_command(CLI::App& app) {
   std::string names;
   for (const auto& s : bench_scene_specs()) names += (names.empty() ? "" : ", ") + s.name;
   cmd->add_option("--scenes", args->scenes, "all, or a comma-separated list of: " + names)->capture_default_str();
-  cmd->add_option("--modes", args->modes, "Comma-separated modes: preclass, post, preint")->capture_default_str();
+  cmd->add_option("--modes", args->modes, "Comma-separated modes: " + mode_list(", ", ", ", classifies))
+      ->capture_default_str();
   cmd->add_option("--shading", args->shading, "off | on | both")->capture_default_str();
   cmd->add_option("--rates", args->rates, "Slice rates (slices per voxel), comma-separated")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames per measurement (the median is reported)")->capture_default_str();

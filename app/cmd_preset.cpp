@@ -18,6 +18,7 @@
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/render_mode.h"
 #include "widgets/paraview_preset.h"
 #include "widgets/preset_json.h"
 #include "widgets/rasterize.h"
@@ -108,12 +109,10 @@ std::string summary(const Preset& p) {
   else out << "  paint layer: " << d.paint.width << " x " << d.paint.height << "\n";
   out << "  tables: 1D " << d.resolution.entries_1d << ", 2D " << d.resolution.value_bins << " x "
       << d.resolution.gradient_bins << "; faux shading " << (d.faux_shading ? "on" : "off") << "\n";
-  static const char* modes[] = {"post", "preint", "preclass", "mip", "iso"};
-  static const char* lightings[] = {"none", "shadows", "translucent"};
-  out << "  render: " << modes[static_cast<int>(d.render.mode)] << ", " << d.render.slices_per_voxel
+  out << "  render: " << mode_name(d.render.mode) << ", " << d.render.slices_per_voxel
       << " slices per voxel, shading " << (d.render.shading ? "on" : "off")
       << (d.render.shading && !d.render.surface_scalar ? " without the surface scalar" : "") << ", lighting "
-      << lightings[static_cast<int>(d.render.lighting)] << "\n";
+      << lighting_name(d.render.lighting) << "\n";
   return out.str();
 }
 

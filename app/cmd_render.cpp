@@ -16,6 +16,7 @@
 #include "app/volume_args.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
+#include "classify/render_mode.h"
 #include "classify/tf/tf_builders.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_error.h"
@@ -135,7 +136,7 @@ void run_render(const RenderArgs& args) {
     preset = load_preset(a.preset);
     const auto& r = preset->document.render;
     const auto given = [&](const char* option) { return a.given.count(option) > 0; };
-    if (!given("--mode")) a.mode = mode_name(frame_mode(r.mode));
+    if (!given("--mode")) a.mode = mode_name(r.mode);
     if (!given("--shade")) a.shade = r.shading;
     if (!given("--surface-scalar")) a.surface_scalar = r.surface_scalar;
     if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
@@ -149,19 +150,21 @@ void run_render(const RenderArgs& args) {
 
   FrameSettings settings;
   const auto mode = parse_mode(a.mode);
-  if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use post, preint, preclass, mip or iso");
+  if (!mode) throw Error("", "--mode", "unknown mode '" + a.mode + "'; use " + mode_names());
   settings.mode = *mode;
   settings.shading = a.shade;
   settings.surface_scalar = a.surface_scalar;
   // The lighting: the preset's, then the options given here.
   if (preset) apply_render_lighting(preset->document.render, settings);
   apply_lighting_args(a.lighting, settings);
-  if (settings.light.enabled() && settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint) {
+  if (settings.light.enabled() && !lightable(settings.mode)) {
     if (a.lighting.given.count("--lighting") > 0)
       throw Error("", "--lighting", std::string("--lighting ") + lighting_model_name(settings.light.model) +
-                                        " works with --mode post or preint, not " + mode_name(settings.mode));
+                                        " works with --mode " + mode_names("or", lightable) + ", not " +
+                                        mode_name(settings.mode));
     std::cerr << "tfwb: note: " << a.preset << " asks for " << lighting_model_name(settings.light.model)
-              << " lighting, which works in the post and preint modes; rendering " << mode_name(settings.mode) << " unlit\n";
+              << " lighting, which works in the " << mode_names("and", lightable) << " modes; rendering "
+              << mode_name(settings.mode) << " unlit\n";
     settings.light.model = LightingModel::None;
   }
   std::tie(settings.width, settings.height) = parse_size(a.size);
@@ -288,7 +291,7 @@ void run_render(const RenderArgs& args) {
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
             << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string())
-            << (settings.mode == FrameMode::Preint && !a.reference
+            << (settings.mode == RenderMode::Preint && !a.reference
                     ? std::string(", slabs from ") +
                           ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
                                ? "the TF's integrals"
@@ -325,7 +328,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render an image with the slice renderer (or the CPU reference)");
   args->volume.add_to(*cmd, false);
-  cmd->add_option("--mode", args->mode, "post | preint | preclass | mip | iso")->capture_default_str();
+  cmd->add_option("--mode", args->mode, mode_list(" | ", " | "))->capture_default_str();
   cmd->add_flag("--shade,!--no-shade", args->shade, "Blinn-Phong shading weighted by the surface scalar (or not)");
   cmd->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar,
                 "With --shade: scale the shading weight by S = 1 - (1 - g)^2 (default), or shade by the weight alone");

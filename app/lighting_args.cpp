@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "classify/error.h"
+#include "classify/render_mode.h"
 #include "render/image/image_io.h"
 
 namespace tfwb::app {
@@ -31,7 +32,9 @@ glm::dvec3 parse_triple(const std::string& text, const char* option, const char*
 }  // namespace
 
 void add_lighting_options(CLI::App& command, LightingArgs& args) {
-  command.add_option("--lighting", args.lighting, "none | shadows | translucent (half-angle slicing; post and preint)")
+  command
+      .add_option("--lighting", args.lighting,
+                  "none | shadows | translucent (half-angle slicing; " + mode_names("and", lightable) + ")")
       ->capture_default_str();
   command.add_option("--light-dir", args.light_dir,
                      "Direction toward the light x,y,z in eye space (x right, y up, z toward the viewer)");

@@ -36,7 +36,7 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
   VolumeAnalysis& analysis = phantom();
   TfDocument doc = load_preset(std::string(TFWB_SOURCE_DIR) + "/presets/phantom_head.json").document;
   FrameSettings settings = frame_settings_for(doc.render);
-  if (which == Case::preclass_synchronous) settings.mode = FrameMode::Preclass;
+  if (which == Case::preclass_synchronous) settings.mode = RenderMode::Preclass;
   settings.width = 576, settings.height = 739;  // the workbench's render view at 1280x800
   DocumentScene scene(analysis);
   scene.set_background_tables(which == Case::preint_background);

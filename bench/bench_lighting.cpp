@@ -61,7 +61,7 @@ struct LitScene {
   std::string skip;  // why the scene is not available
 
   SceneData scene() const { return {.volume = &field, .gradients = gradients ? &*gradients : nullptr, .tf_1d = &tf}; }
-  FrameSettings settings(FrameMode mode, LightingModel model, int size = kImageSize) const {
+  FrameSettings settings(RenderMode mode, LightingModel model, int size = kImageSize) const {
     FrameSettings s;
     s.mode = mode;
     s.shading = shading;
@@ -121,7 +121,7 @@ struct Prepared {
   std::optional<PreintegrationTexture> table;
   explicit Prepared(const LitScene& s, const FrameSettings& settings) : renderer(context()) {
     SceneData scene = s.scene();
-    if (settings.mode == FrameMode::Preint) {
+    if (settings.mode == RenderMode::Preint) {
       const double dv = slice_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
       table = PreintegrationTexture::from_table(build_preintegration_table(s.tf, dv), true);
       scene.preintegration = &*table;
@@ -130,7 +130,7 @@ struct Prepared {
   }
 };
 
-void BM_LitFrame(benchmark::State& state, LitScene& (*scene_of)(), FrameMode mode, LightingModel model,
+void BM_LitFrame(benchmark::State& state, LitScene& (*scene_of)(), RenderMode mode, LightingModel model,
                  double light_buffer_scale = 1.0) {
   LitScene& s = scene_of();
   if (!s.skip.empty()) {
@@ -155,7 +155,7 @@ void BM_LitFrame(benchmark::State& state, LitScene& (*scene_of)(), FrameMode mod
 // ray per sample), with the light buffer `light_buffer_scale` times the image's side. The
 // reference's own convergence: RMSE between its step and half of it. Translucency without blur
 // (the reference has none); the blur's own effect is the RMSE between blur_angle 30 and 0.
-void BM_LitError(benchmark::State& state, LitScene& (*scene_of)(), FrameMode mode, LightingModel model, int size,
+void BM_LitError(benchmark::State& state, LitScene& (*scene_of)(), RenderMode mode, LightingModel model, int size,
                  double reference_step, double light_buffer_scale) {
   LitScene& s = scene_of();
   if (!s.skip.empty()) {
@@ -170,7 +170,7 @@ void BM_LitError(benchmark::State& state, LitScene& (*scene_of)(), FrameMode mod
   ImageError e, blur, convergence;
   for (auto _ : state) {
     FrameSettings truth = settings;
-    truth.mode = FrameMode::Post;  // preint approximates the post-classified integral
+    truth.mode = RenderMode::Post;  // preint approximates the post-classified integral
     const RgbaImage reference = render_reference(s.scene(), truth, {.step_voxels = reference_step});
     const RgbaImage finer = render_reference(s.scene(), truth, {.step_voxels = 0.5 * reference_step});
     convergence = compare_images(reference, finer);
@@ -202,7 +202,7 @@ void BM_Montage(benchmark::State& state) {
     RgbaImage montage(3 * kImageSize, kImageSize);
     int column = 0;
     for (const LightingModel model : {LightingModel::None, LightingModel::Shadows, LightingModel::Translucent}) {
-      FrameSettings settings = s.settings(FrameMode::Preint, model);
+      FrameSettings settings = s.settings(RenderMode::Preint, model);
       settings.slices_per_voxel = 2.0;
       settings.light.light_buffer_scale = 4.0;  // resolves the opaque plate's shadow edges
       Prepared p(s, settings);
@@ -227,27 +227,27 @@ void once(benchmark::internal::Benchmark* b) { b->Unit(benchmark::kSecond)->Iter
 constexpr auto kNone = LightingModel::None;
 constexpr auto kShadows = LightingModel::Shadows;
 constexpr auto kTranslucent = LightingModel::Translucent;
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_unlit, engine_scene, FrameMode::Post, kNone)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows, engine_scene, FrameMode::Post, kShadows)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_translucent, engine_scene, FrameMode::Post, kTranslucent)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows_lb2, engine_scene, FrameMode::Post, kShadows, 2.0)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows_lb4, engine_scene, FrameMode::Post, kShadows, 4.0)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_post_translucent_lb2, engine_scene, FrameMode::Post, kTranslucent, 2.0)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_unlit, engine_scene, FrameMode::Preint, kNone)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_shadows, engine_scene, FrameMode::Preint, kShadows)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_translucent, engine_scene, FrameMode::Preint, kTranslucent)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_unlit, ml256, FrameMode::Post, kNone)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_shadows, ml256, FrameMode::Post, kShadows)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_translucent, ml256, FrameMode::Post, kTranslucent)->Apply(frame);
-BENCHMARK_CAPTURE(BM_LitError, engine_post_unlit, engine_scene, FrameMode::Post, kNone, 96, 0.125, 4.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, engine_post_shadows, engine_scene, FrameMode::Post, kShadows, 96, 0.125, 4.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, engine_post_shadows_lb1, engine_scene, FrameMode::Post, kShadows, 96, 0.125, 1.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, engine_post_translucent, engine_scene, FrameMode::Post, kTranslucent, 96, 0.125, 4.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, ml64_post_unlit, ml64, FrameMode::Post, kNone, 96, 0.125, 1.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, ml64_post_shadows, ml64, FrameMode::Post, kShadows, 96, 0.125, 1.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, ml64_post_shadows_lb4, ml64, FrameMode::Post, kShadows, 96, 0.125, 4.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, ml64_post_translucent, ml64, FrameMode::Post, kTranslucent, 96, 0.125, 1.0)->Apply(once);
-BENCHMARK_CAPTURE(BM_LitError, ml64_preint_shadows, ml64, FrameMode::Preint, kShadows, 96, 0.125, 1.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_unlit, engine_scene, RenderMode::Post, kNone)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows, engine_scene, RenderMode::Post, kShadows)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_translucent, engine_scene, RenderMode::Post, kTranslucent)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows_lb2, engine_scene, RenderMode::Post, kShadows, 2.0)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_shadows_lb4, engine_scene, RenderMode::Post, kShadows, 4.0)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_post_translucent_lb2, engine_scene, RenderMode::Post, kTranslucent, 2.0)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_unlit, engine_scene, RenderMode::Preint, kNone)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_shadows, engine_scene, RenderMode::Preint, kShadows)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, engine_preint_translucent, engine_scene, RenderMode::Preint, kTranslucent)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_unlit, ml256, RenderMode::Post, kNone)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_shadows, ml256, RenderMode::Post, kShadows)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitFrame, ml256_post_translucent, ml256, RenderMode::Post, kTranslucent)->Apply(frame);
+BENCHMARK_CAPTURE(BM_LitError, engine_post_unlit, engine_scene, RenderMode::Post, kNone, 96, 0.125, 4.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, engine_post_shadows, engine_scene, RenderMode::Post, kShadows, 96, 0.125, 4.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, engine_post_shadows_lb1, engine_scene, RenderMode::Post, kShadows, 96, 0.125, 1.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, engine_post_translucent, engine_scene, RenderMode::Post, kTranslucent, 96, 0.125, 4.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, ml64_post_unlit, ml64, RenderMode::Post, kNone, 96, 0.125, 1.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, ml64_post_shadows, ml64, RenderMode::Post, kShadows, 96, 0.125, 1.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, ml64_post_shadows_lb4, ml64, RenderMode::Post, kShadows, 96, 0.125, 4.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, ml64_post_translucent, ml64, RenderMode::Post, kTranslucent, 96, 0.125, 1.0)->Apply(once);
+BENCHMARK_CAPTURE(BM_LitError, ml64_preint_shadows, ml64, RenderMode::Preint, kShadows, 96, 0.125, 1.0)->Apply(once);
 BENCHMARK(BM_Montage)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -48,10 +48,10 @@ struct BenchScene {
   GradientField gradient_field = GradientField::compute(volume);
   GradientVolume gradients = GradientVolume::from_field(gradient_field, gradient_field.percentile(kDefaultGradientPercentile));
   std::unique_ptr<GlContext> context = create_osmesa_context();
-  std::map<std::pair<FrameMode, bool>, RgbaImage> references;
+  std::map<std::pair<RenderMode, bool>, RgbaImage> references;
 
   SceneData scene() const { return {.volume = &field, .gradients = &gradients, .tf_1d = &tf}; }
-  FrameSettings settings(FrameMode mode, double rate, bool shading = false) const {
+  FrameSettings settings(RenderMode mode, double rate, bool shading = false) const {
     FrameSettings s;
     s.mode = mode;
     s.shading = shading;
@@ -61,9 +61,9 @@ struct BenchScene {
   }
   // The true image of the mode: the post-classified integral for post, preint and preclass; its
   // own for MIP and iso.
-  const RgbaImage& reference(FrameMode mode, bool shading) {
-    const FrameMode truth = mode == FrameMode::Mip || mode == FrameMode::Iso ? mode : FrameMode::Post;
-    const auto key = std::pair{truth, shading && truth == FrameMode::Post};
+  const RgbaImage& reference(RenderMode mode, bool shading) {
+    const RenderMode truth = mode == RenderMode::Mip || mode == RenderMode::Iso ? mode : RenderMode::Post;
+    const auto key = std::pair{truth, shading && truth == RenderMode::Post};
     auto it = references.find(key);
     if (it == references.end())
       it = references.emplace(key, render_reference(scene(), settings(truth, 1.0, key.second))).first;
@@ -85,7 +85,7 @@ BenchScene& bench_scene(SceneName name) {
   return ml;
 }
 
-void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, bool shading) {
+void BM_SliceRenderer(benchmark::State& state, SceneName name, RenderMode mode, bool shading) {
   BenchScene& b = bench_scene(name);
   const double rate = static_cast<double>(state.range(0)) / 4.0;
   FrameSettings settings = b.settings(mode, rate, shading);
@@ -94,7 +94,7 @@ void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, b
   SliceRenderer renderer(*b.context);
   SceneData scene = b.scene();
   std::optional<PreintegrationTexture> table;
-  if (mode == FrameMode::Preint) {
+  if (mode == RenderMode::Preint) {
     table = PreintegrationTexture::from_table(
         build_preintegration_table(b.tf, sample_spacing_mm(settings, b.field.extent_mm(), b.field.spacing_mm)));
     scene.preintegration = &*table;
@@ -115,7 +115,7 @@ void BM_SliceRenderer(benchmark::State& state, SceneName name, FrameMode mode, b
   state.counters["psnr_db"] = e.psnr_db;
 }
 
-void BM_ReferenceConvergence(benchmark::State& state, SceneName name, FrameMode mode, bool shading) {
+void BM_ReferenceConvergence(benchmark::State& state, SceneName name, RenderMode mode, bool shading) {
   BenchScene& b = bench_scene(name);
   const FrameSettings settings = b.settings(mode, 1.0, shading);
   ImageError e;
@@ -136,19 +136,19 @@ void rates(benchmark::internal::Benchmark* b) {
 
 constexpr auto kML = SceneName::MarschnerLobb;
 constexpr auto kSphere = SceneName::Sphere;
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post, kML, FrameMode::Post, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post_shaded, kML, FrameMode::Post, true)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preint, kML, FrameMode::Preint, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preclass, kML, FrameMode::Preclass, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_mip, kML, FrameMode::Mip, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, ml_iso, kML, FrameMode::Iso, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_post, kSphere, FrameMode::Post, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_preint, kSphere, FrameMode::Preint, false)->Apply(rates);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post, kML, FrameMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post_shaded, kML, FrameMode::Post, true)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_mip, kML, FrameMode::Mip, false)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_iso, kML, FrameMode::Iso, false)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReferenceConvergence, sphere_post, kSphere, FrameMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post, kML, RenderMode::Post, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_post_shaded, kML, RenderMode::Post, true)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preint, kML, RenderMode::Preint, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_preclass, kML, RenderMode::Preclass, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_mip, kML, RenderMode::Mip, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, ml_iso, kML, RenderMode::Iso, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_post, kSphere, RenderMode::Post, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_SliceRenderer, sphere_preint, kSphere, RenderMode::Preint, false)->Apply(rates);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post, kML, RenderMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_post_shaded, kML, RenderMode::Post, true)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_mip, kML, RenderMode::Mip, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, ml_iso, kML, RenderMode::Iso, false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReferenceConvergence, sphere_post, kSphere, RenderMode::Post, false)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace tfwb

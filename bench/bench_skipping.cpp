@@ -42,7 +42,7 @@ struct SkipScene {
     return {.volume = &field, .gradients = &gradients, .tf_1d = tf_1d ? &*tf_1d : nullptr,
             .tf_2d = tf_2d ? &*tf_2d : nullptr, .preintegration = table};
   }
-  FrameSettings settings(FrameMode mode, bool shading, double rate, EmptySpaceSkipping skipping) const {
+  FrameSettings settings(RenderMode mode, bool shading, double rate, EmptySpaceSkipping skipping) const {
     FrameSettings s;
     s.mode = mode;
     s.shading = shading;
@@ -112,7 +112,7 @@ void BM_FrameGeometry(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
   const bool boxed = state.range(1) != 0, passes = state.range(2) != 0;
-  const FrameSettings settings = s.settings(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On);
+  const FrameSettings settings = s.settings(RenderMode::Post, false, 1.0, EmptySpaceSkipping::On);
   const glm::dvec3 extent = s.field.extent_mm();
   const CameraFrame frame = make_camera_frame(settings.camera, extent, s.field.spacing_mm, kImageSize, kImageSize);
   const double spacing = slice_spacing_mm(settings, extent, s.field.spacing_mm);
@@ -147,7 +147,7 @@ BENCHMARK(BM_FrameGeometry)->ArgsProduct({{0, 1}, {0, 1}, {0}})->Args({0, 1, 1})
 void BM_Frame(benchmark::State& state) {
   SkipScene& s = scene_of(static_cast<int>(state.range(0)));
   if (!s.skip.empty()) return state.SkipWithError(s.skip.c_str());
-  const auto mode = state.range(1) == 0 ? FrameMode::Post : FrameMode::Preint;
+  const auto mode = state.range(1) == 0 ? RenderMode::Post : RenderMode::Preint;
   const bool shading = state.range(2) != 0;
   const auto skipping = state.range(3) != 0 ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
   FrameSettings settings = s.settings(mode, shading, 1.0, skipping);
@@ -157,7 +157,7 @@ void BM_Frame(benchmark::State& state) {
   settings.samples_per_slab = state.range(6) == 0 ? kAutomaticSamplesPerSlab : 1;
   const double spacing = sample_spacing_mm(settings, s.field.extent_mm(), s.field.spacing_mm);
   std::optional<PreintegrationTexture> table;
-  if (mode == FrameMode::Preint)
+  if (mode == RenderMode::Preint)
     table = s.tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*s.tf_2d, spacing, 32))
                     : PreintegrationTexture::from_table(build_preintegration_table(*s.tf_1d, spacing));
   const auto context = create_osmesa_context();

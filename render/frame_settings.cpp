@@ -9,27 +9,6 @@
 
 namespace tfwb {
 
-const char* mode_name(FrameMode mode) {
-  switch (mode) {
-    case FrameMode::Post: return "post";
-    case FrameMode::Preint: return "preint";
-    case FrameMode::Preclass: return "preclass";
-    case FrameMode::Mip: return "mip";
-    case FrameMode::Iso: return "iso";
-  }
-  return "?";
-}
-
-std::optional<FrameMode> parse_mode(const std::string& name) {
-  for (FrameMode m : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass, FrameMode::Mip, FrameMode::Iso})
-    if (name == mode_name(m)) return m;
-  return std::nullopt;
-}
-
-bool classifies(FrameMode mode) {
-  return mode == FrameMode::Post || mode == FrameMode::Preint || mode == FrameMode::Preclass;
-}
-
 const char* lighting_model_name(LightingModel model) {
   switch (model) {
     case LightingModel::None: return "none";
@@ -62,8 +41,9 @@ std::optional<EmptySpaceSkipping> parse_skipping(const std::string& name) {
 
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   SceneNeeds needs;
-  needs.gradients = settings.mode == FrameMode::Iso || (classifies(settings.mode) && (settings.shading || tf_is_2d));
-  needs.preintegration_table = settings.mode == FrameMode::Preint;
+  const RenderModeInfo& mode = mode_info(settings.mode);
+  needs.gradients = mode.needs_gradients || (mode.classifies && (settings.shading || tf_is_2d));
+  needs.preintegration_table = mode.needs_preintegration;
   needs.preintegration_indirect = needs.preintegration_table && settings.light.model == LightingModel::Translucent;
   return needs;
 }

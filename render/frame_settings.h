@@ -1,30 +1,19 @@
 #pragma once
 // What one image is made of besides the data: mode, shading, camera, image size, slice rate.
 // Shared by the slice renderer and the CPU reference integrator. (Frame*, not Render*: a TF
-// document's own RenderSettings and RenderMode live in widgets/render_settings.h; the app
-// translates them into these.)
+// document's own RenderSettings live in widgets/render_settings.h; the scene translates them into
+// these. The modes are classify/render_mode.h's, shared by both.)
 #include <glm/glm.hpp>
 
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "classify/render_mode.h"
 #include "render/camera.h"
 #include "render/image/image.h"
 
 namespace tfwb {
-
-enum class FrameMode {
-  Post,      // post-classification: interpolate s, then look up the TF (1D or 2D)
-  Preint,    // pre-integrated slabs: (front s, back s[, mean g]) -> pre-integrated table
-  Preclass,  // pre-classification: TF at the voxels, then interpolate RGBA (for comparison)
-  Mip,       // maximum intensity projection m of s, premultiplied grey (m, m, m, m)
-  Iso,       // shaded opaque iso-surface s = iso_value, found in slabs between slices
-};
-const char* mode_name(FrameMode mode);
-// Post, preint and preclass: the modes that classify s through a TF.
-bool classifies(FrameMode mode);
-std::optional<FrameMode> parse_mode(const std::string& name);
 
 // Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
 // direction fixed relative to the camera (a head light from the upper left).
@@ -94,7 +83,7 @@ inline constexpr int kAutomaticSamplesPerSlab = 0;
 inline constexpr int kMinAutomaticSlices = 16;
 
 struct FrameSettings {
-  FrameMode mode = FrameMode::Post;
+  RenderMode mode = RenderMode::Post;
   bool shading = false;
   // With shading: the shading weight is scaled by the surface scalar S = 1 - (1 - g)^2, so that
   // homogeneous regions (g near 0) stay unshaded. Off: the TF's shading weight alone blends in

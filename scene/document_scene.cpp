@@ -11,6 +11,7 @@
 
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_table.h"
+#include "classify/render_mode.h"
 #include "render/slicer/preclassification.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/progress.h"
@@ -98,28 +99,17 @@ class DocumentScene::CacheLender {
   PreintegrationTexture spare_;
 };
 
-FrameMode frame_mode(RenderMode mode) {
-  switch (mode) {
-    case RenderMode::post: return FrameMode::Post;
-    case RenderMode::preint: return FrameMode::Preint;
-    case RenderMode::preclass: return FrameMode::Preclass;
-    case RenderMode::mip: return FrameMode::Mip;
-    case RenderMode::iso: return FrameMode::Iso;
-  }
-  return FrameMode::Post;
-}
-
 FrameSettings frame_settings_for(const RenderSettings& render) {
   FrameSettings settings;
-  settings.mode = frame_mode(render.mode);
+  settings.mode = render.mode;
   settings.shading = render.shading;
   settings.surface_scalar = render.surface_scalar;
   settings.slices_per_voxel = render.slices_per_voxel;
   settings.samples_per_slab = kAutomaticSamplesPerSlab;  // the document's rate is of samples
   settings.iso_value = render.iso_value;
   apply_render_lighting(render, settings);  // the light: direction, colour, model, blur, phase
-  // Half-angle lighting exists for the classifying slab modes; the others are drawn unlit.
-  if (settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint) settings.light.model = LightingModel::None;
+  // Half-angle lighting exists for the lightable modes; the others are drawn unlit.
+  if (!lightable(settings.mode)) settings.light.model = LightingModel::None;
   return settings;
 }
 
@@ -318,7 +308,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     if (preintegration_ && preint_made_from_.tf_version == versions_.tf) scene_.preintegration = &*preintegration_;
   }
 
-  if (settings.mode == FrameMode::Preclass) {
+  if (settings.mode == RenderMode::Preclass) {
     if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||
         preclass_made_from_.gradients != versions_.gradients) {
       preclassified_ = preclassify(scene_);
@@ -361,7 +351,7 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
       uploaded_.preintegration = versions_.preintegration;
     }
   }
-  if (settings.mode == FrameMode::Preclass && uploaded_.preclassified != versions_.preclassified) {
+  if (settings.mode == RenderMode::Preclass && uploaded_.preclassified != versions_.preclassified) {
     renderer.set_classified_volume(*preclassified_);
     uploaded_.preclassified = versions_.preclassified;
   }

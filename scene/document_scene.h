@@ -46,8 +46,6 @@ class SliceRenderer;
 
 namespace tfwb {
 
-FrameMode frame_mode(RenderMode mode);
-
 // Where preint's slabs come from: a table per slab length (classify/preintegration/preintegration_table.h,
 // preintegration_2d.h), or the TF's integrals evaluated per slab by the renderer
 // (classify/preintegration/preintegration_integrals.h), which a TF edit updates in well under a millisecond.

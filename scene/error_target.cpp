@@ -26,8 +26,8 @@ ErrorTargetChoice choose_for_error(DocumentScene& scene, SliceRenderer& renderer
   ErrorTargetChoice choice;
   bool have_choice = false;
   std::string misses;
-  for (const FrameMode mode : target.modes) {
-    if (mode != FrameMode::Post && mode != FrameMode::Preint)
+  for (const RenderMode mode : target.modes) {
+    if (mode != RenderMode::Post && mode != RenderMode::Preint)
       throw Error("", "--max-error", std::string("--max-error chooses between post and preint, not ") + mode_name(mode));
     FrameSettings settings = base;
     settings.mode = mode;

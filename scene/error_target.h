@@ -21,14 +21,14 @@ namespace tfwb {
 
 struct ErrorTarget {
   double max_rmse = 1e-3;
-  std::vector<FrameMode> modes{FrameMode::Post, FrameMode::Preint};  // the candidates
+  std::vector<RenderMode> modes{RenderMode::Post, RenderMode::Preint};  // the candidates
   double min_rate = 0.25;   // slices per voxel
   double max_rate = 16.0;   // the finer frame of an estimate may reach this rate
   int frames = 3;           // timed frames for each mode's choice (median)
 };
 
 struct ErrorTargetRun {
-  FrameMode mode = FrameMode::Post;
+  RenderMode mode = RenderMode::Post;
   double slices_per_voxel = 0.0;
   double estimated_rmse = 0.0;  // 4/3 RMSE against the frame at twice the rate
   double frame_ms = 0.0;        // 0 unless this run was timed (a mode's choice)

@@ -15,6 +15,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/nrrd_writer.h"
+#include "classify/render_mode.h"
 #include "render/image/image_io.h"
 #include "render/optics.h"
 
@@ -194,9 +195,9 @@ void check_exportable(const SceneData& scene, const FrameSettings& settings, con
   if (!scene.tf_1d)
     throw Error("", option, option + " needs a 1D TF (the peers' ray casters take 1D TFs); this TF is 2D: use --tf ramp, "
                             "--tf ml-peaks or a preset without 2D widgets or paint");
-  if (settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint && settings.mode != FrameMode::Preclass)
-    throw Error("", option, option + " exports emission-absorption scenes (--mode post, preint or preclass), not " +
-                                mode_name(settings.mode));
+  if (!classifies(settings.mode))
+    throw Error("", option, option + " exports emission-absorption scenes (--mode " + mode_names("or", classifies) +
+                                "), not " + mode_name(settings.mode));
   if (settings.light.enabled())
     throw Error("", option, option + " exports scenes without volumetric lighting; add --lighting none");
 }

@@ -97,31 +97,7 @@ constexpr const char* kCellFloatNames[kFloatsPerCell] = {"color r", "color g",  
                                                           "indirect r", "indirect g", "indirect b", "shading"};
 
 // ---- names of enumerations ------------------------------------------------------------------
-const char* mode_name(RenderMode m) {
-  switch (m) {
-    case RenderMode::post: return "post";
-    case RenderMode::preint: return "preint";
-    case RenderMode::preclass: return "preclass";
-    case RenderMode::mip: return "mip";
-    case RenderMode::iso: return "iso";
-  }
-  return "preint";
-}
-const char* lighting_name(Lighting l) {
-  switch (l) {
-    case Lighting::none: return "none";
-    case Lighting::shadows: return "shadows";
-    case Lighting::translucent: return "translucent";
-  }
-  return "none";
-}
-RenderMode mode_from(const std::string& s) {
-  if (s == "post") return RenderMode::post;
-  if (s == "preclass") return RenderMode::preclass;
-  if (s == "mip") return RenderMode::mip;
-  if (s == "iso") return RenderMode::iso;
-  return RenderMode::preint;
-}
+RenderMode mode_from(const std::string& s) { return parse_mode(s).value_or(RenderMode::Preint); }
 Lighting lighting_from(const std::string& s) {
   if (s == "shadows") return Lighting::shadows;
   if (s == "translucent") return Lighting::translucent;
@@ -429,7 +405,7 @@ RenderSettings read_render(const JsonNode& n) {
                    "blur_angle_deg", "phase_g", "background", "iso_value"},
                   {"surface_scalar"});
   RenderSettings r;
-  r.mode = mode_from(n["mode"].choice({"post", "preint", "preclass", "mip", "iso"}));
+  r.mode = mode_from(n["mode"].choice(kRenderModeNames));
   r.slices_per_voxel = n["slices_per_voxel"].number();
   r.shading = n["shading"].boolean();
   if (n.has("surface_scalar")) r.surface_scalar = n["surface_scalar"].boolean();

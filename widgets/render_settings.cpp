@@ -3,8 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace tfwb {
+
+const char* lighting_name(Lighting lighting) {
+  switch (lighting) {
+    case Lighting::none: return "none";
+    case Lighting::shadows: return "shadows";
+    case Lighting::translucent: return "translucent";
+  }
+  return "none";
+}
 
 RenderSettings sanitized(const RenderSettings& in) {
   RenderSettings r = in;

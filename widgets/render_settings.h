@@ -4,15 +4,9 @@
 // the widgets layer only stores them.
 #include <array>
 
-namespace tfwb {
+#include "classify/render_mode.h"
 
-enum class RenderMode {
-  post,     // post-classification: interpolate, then look up the TF (seed 15)
-  preint,   // pre-integrated classification (seed 19-20)
-  preclass, // pre-classification: classify voxels, then interpolate (seed Fig. 15.2, for comparison)
-  mip,      // maximum intensity projection
-  iso,      // shaded isosurface at iso_value
-};
+namespace tfwb {
 
 enum class Lighting {
   none,         // emission/absorption with optional local shading only
@@ -20,8 +14,11 @@ enum class Lighting {
   translucent,  // shadows + blurred indirect attenuation (seed 16.5)
 };
 
+// "none", "shadows", "translucent": the preset and script word.
+const char* lighting_name(Lighting lighting);
+
 struct RenderSettings {
-  RenderMode mode = RenderMode::preint;
+  RenderMode mode = RenderMode::Preint;
   double slices_per_voxel = 2.0;  // sampling rate along the view (samples per voxel), > 0
   bool shading = true;            // Blinn-Phong with the surface scalar (seed eq. 16.5-16.6)
   bool surface_scalar = true;     // shading weight times S = 1 - (1 - g)^2; off: the weight alone

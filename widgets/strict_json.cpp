@@ -321,6 +321,10 @@ std::string JsonNode::string() const {
 }
 
 std::string JsonNode::choice(std::initializer_list<const char*> choices) const {
+  return choice(std::span<const char* const>(choices.begin(), choices.size()));
+}
+
+std::string JsonNode::choice(std::span<const char* const> choices) const {
   std::string list;
   for (const char* c : choices) list += (list.empty() ? "\"" : ", \"") + std::string(c) + "\"";
   if (!value_->is_string()) fail("expected one of " + list + ", got " + json_type_phrase(*value_));

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -61,6 +62,7 @@ class JsonNode {
   std::string string() const;
   // One of `choices`; the message lists them.
   std::string choice(std::initializer_list<const char*> choices) const;
+  std::string choice(std::span<const char* const> choices) const;
 
  private:
   const nlohmann::json* value_;

@@ -10,10 +10,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
+#include "classify/render_mode.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/render_target.h"
@@ -91,7 +93,7 @@ void update_render(Workbench& wb, bool wait_for_tables) {
     // While the table is built, preint is drawn as post at the same rate: the closest correct image.
     view.table_pending = wb.scene->preintegration_pending();
     if (view.table_pending) {
-      drawn.mode = FrameMode::Post;
+      drawn.mode = RenderMode::Post;
       wb.scene->prepare(drawn);
     }
     wb.scene->upload(*view.renderer, drawn);
@@ -194,9 +196,11 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
                 s.width, s.height, view.full_quality ? "" : "  (interactive)");
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
-  if (wb.doc().render.lighting != Lighting::none && view.drawn_mode != FrameMode::Post && view.drawn_mode != FrameMode::Preint)
-    draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255),
-                  "lighting: shadows and translucency are drawn in post and preint; this mode is unlit");
+  if (wb.doc().render.lighting != Lighting::none && !lightable(view.drawn_mode)) {
+    static const std::string unlit =
+        "lighting: shadows and translucency are drawn in " + mode_names("and", lightable) + "; this mode is unlit";
+    draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255), unlit.c_str());
+  }
   if (!view.error.empty()) draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 20.f), IM_COL32(255, 90, 90, 255), view.error.c_str());
   ImGui::End();
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "classify/error.h"
+#include "classify/render_mode.h"
 #include "classify/io/text_parse.h"
 
 namespace tfwb::app::gui {
@@ -54,7 +55,7 @@ const std::map<std::string, ActionSpec>& action_specs() {
 
 const std::set<std::string> kWidgetKinds = {"gaussian", "triangle", "ramp", "box", "gaussian1d", "box1d", "ramp1d"};
 const std::map<std::string, std::set<std::string>> kSettings = {
-    {"mode", {"post", "preint", "preclass", "mip", "iso"}},
+    {"mode", {kRenderModeNames.begin(), kRenderModeNames.end()}},
     {"shading", {"on", "off"}},
     {"surface_scalar", {"on", "off"}},
     {"lighting", {"none", "shadows", "translucent"}},

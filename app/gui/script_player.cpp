@@ -14,6 +14,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
+#include "classify/render_mode.h"
 #include "render/gl/gl_context.h"
 #include <opencv2/imgcodecs.hpp>
 
@@ -176,11 +177,7 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       const std::string& value = w[2];
       change_render_settings(wb, [&](RenderSettings& r) {
         if (key == "mode") {
-          const std::pair<const char*, RenderMode> modes[] = {{"post", RenderMode::post}, {"preint", RenderMode::preint},
-                                                              {"preclass", RenderMode::preclass}, {"mip", RenderMode::mip},
-                                                              {"iso", RenderMode::iso}};
-          for (const auto& [n, m] : modes)
-            if (value == n) r.mode = m;
+          if (const auto mode = parse_mode(value)) r.mode = *mode;
         } else if (key == "shading") {
           r.shading = value == "on";
         } else if (key == "surface_scalar") {

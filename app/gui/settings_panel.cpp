@@ -5,10 +5,13 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstddef>
+#include <string>
 
 #include "app/gui/arcball.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
+#include "classify/render_mode.h"
 
 namespace tfwb::app::gui {
 namespace {
@@ -21,14 +24,31 @@ void settings_item(Workbench& wb, bool changed, const RenderSettings& r) {
   if (ImGui::IsItemDeactivated()) wb.editor.end_gesture();
 }
 
+// The combo's items: the modes' labels in the table's order, each ended by a zero.
+const std::string& mode_labels() {
+  static const std::string labels = [] {
+    std::string text;
+    for (const RenderModeInfo& info : kRenderModes) text += std::string(info.label) + '\0';
+    return text;
+  }();
+  return labels;
+}
+
+int mode_index(RenderMode mode) { return static_cast<int>(&mode_info(mode) - kRenderModes.data()); }
+
+const std::string& lighting_note() {
+  static const std::string note = "half-angle slicing, in the " + mode_names("and", lightable) + " modes";
+  return note;
+}
+
 }  // namespace
 
 void draw_render_settings(Workbench& wb) {
   RenderSettings r = wb.doc().render;
   ImGui::PushItemWidth(170.f);
-  int mode = static_cast<int>(r.mode);
-  if (ImGui::Combo("mode", &mode, "post-classification\0pre-integrated\0pre-classification\0MIP\0isosurface\0")) {
-    r.mode = static_cast<RenderMode>(mode);
+  int mode = mode_index(r.mode);
+  if (ImGui::Combo("mode", &mode, mode_labels().c_str())) {
+    r.mode = kRenderModes[static_cast<std::size_t>(mode)].mode;
     apply_edit(wb, SetRenderSettings{r});
   }
   ImGui::SameLine();
@@ -55,7 +75,7 @@ void draw_render_settings(Workbench& wb) {
                       "Off: the shading weight alone, fully shaded wherever it is 1 (iso always shades fully)");
   ImGui::EndDisabled();
   ImGui::Unindent();
-  if (r.mode == RenderMode::iso) {
+  if (r.mode == RenderMode::Iso) {
     float iso = static_cast<float>(r.iso_value);
     const bool changed = ImGui::SliderFloat("iso value s", &iso, 0.f, 1.f, "%.3f");
     r.iso_value = iso;
@@ -82,7 +102,7 @@ void draw_render_settings(Workbench& wb) {
     apply_edit(wb, SetRenderSettings{r});
   }
   if (r.lighting != Lighting::none)
-    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.45f, 1.f), "half-angle slicing, in the post and preint modes");
+    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.45f, 1.f), "%s", lighting_note().c_str());
   ImGui::BeginGroup();
   {
     const bool changed = light_arcball("##light", r.light_direction, 42.f);

@@ -68,7 +68,7 @@ struct RenderViewState {
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
   FrameSettings last_settings;   // asked for
-  FrameMode drawn_mode = FrameMode::Post;  // the mode drawn: post while preint's table is built
+  RenderMode drawn_mode = RenderMode::Post;  // the mode drawn: post while preint's table is built
   bool table_pending = false;    // the pre-integration table is being built (in the background)
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;

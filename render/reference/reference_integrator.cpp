@@ -9,6 +9,7 @@
 #include <string>
 
 #include "classify/parallel.h"
+#include "classify/render_mode.h"
 #include "classify/tf/optical_model.h"
 #include "render/optics.h"
 #include "render/reference/trilinear_sampler.h"
@@ -58,7 +59,7 @@ struct Integrator {
   Integrator(const SceneData& sc, const FrameSettings& se, const ReferenceOptions& op)
       : scene(sc), settings(se), options(op) {
     if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
-    const FrameMode mode = settings.mode;
+    const RenderMode mode = settings.mode;
     if (classifies(mode) && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
     use_gradient = needs.gradients;
@@ -68,14 +69,14 @@ struct Integrator {
     frame = make_camera_frame(settings.camera, extent, scene.volume->spacing_mm, settings.width, settings.height);
     light = light_direction(frame, settings.lighting);
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
-    preclassified = mode == FrameMode::Preclass && options.integrate_preclassified;
+    preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
     l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
     lit = settings.light.enabled();
     if (lit) {
-      if (mode != FrameMode::Post && mode != FrameMode::Preint)
-        throw std::invalid_argument(std::string("reference: lighting works in the post and preint modes, not in ") +
-                                    mode_name(mode));
+      if (!lightable(mode))
+        throw std::invalid_argument("reference: lighting works in the " + mode_names("and", lightable) +
+                                    " modes, not in " + mode_name(mode));
       translucent = settings.light.model == LightingModel::Translucent;
       point_light = settings.light.point_distance_mm > 0.0;
       light_position = light * settings.light.point_distance_mm;
@@ -185,8 +186,8 @@ struct Integrator {
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
     const double h = length / static_cast<double>(std::max<std::size_t>(n, 1));
     switch (settings.mode) {
-      case FrameMode::Mip: return mip(ray, range.x, h, n);
-      case FrameMode::Iso: return iso(ray, range.x, h, n);
+      case RenderMode::Mip: return mip(ray, range.x, h, n);
+      case RenderMode::Iso: return iso(ray, range.x, h, n);
       default: return dvr(ray, range.x, h, n);
     }
   }

@@ -149,7 +149,7 @@ struct SliceRenderer::Impl {
   }
   struct Occupancy {
     std::uint64_t tables_version = 0;
-    FrameMode mode = FrameMode::Post;
+    RenderMode mode = RenderMode::Post;
     std::vector<Box> boxes;
     double visible_fraction = 1.0;
   };
@@ -175,11 +175,11 @@ struct SliceRenderer::Impl {
 
   // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
   // bricks' gradient ranges).
-  const Occupancy* occupancy_for(FrameMode mode) {
+  const Occupancy* occupancy_for(RenderMode mode) {
     if (!bricks || !tf_opacity) return nullptr;
     if (occupancy && occupancy->tables_version == tables_version && occupancy->mode == mode) return &*occupancy;
     OccupancyOptions options;
-    if (mode == FrameMode::Preint && preint_size >= 2) {
+    if (mode == RenderMode::Preint && preint_size >= 2) {
       // The table is read with linear filtering between its nodes, each integrating the TF from
       // its front to its back value; a 2D table's g is the mean of the slab's ends.
       // Integrals: the slab's window reaches up to a node spacing beyond its values, and the
@@ -494,11 +494,11 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (classifies && !m.has_tf) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " needs a transfer function");
   const SceneNeeds needs = scene_needs(settings, m.has_tf && m.tf.two_d);
   if (needs.gradients && !m.gradient) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
-  if (settings.mode == FrameMode::Preclass && (!m.classified || m.classified_dims != m.dims))
+  if (settings.mode == RenderMode::Preclass && (!m.classified || m.classified_dims != m.dims))
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
   const bool lit = settings.light.enabled();
   const bool translucent = settings.light.model == LightingModel::Translucent;
-  if (lit && settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint)
+  if (lit && settings.mode != RenderMode::Post && settings.mode != RenderMode::Preint)
     throw std::invalid_argument(std::string("lighting works in the post and preint modes, not in ") + mode_name(settings.mode));
 
   const glm::dvec3 extent{m.dims[0] * m.spacing_mm.x, m.dims[1] * m.spacing_mm.y, m.dims[2] * m.spacing_mm.z};
@@ -506,7 +506,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   const double sample_spacing = sample_spacing_mm(settings, extent, m.spacing_mm);
   const int samples_per_slab = effective_samples_per_slab(settings, extent, m.spacing_mm);
   const double view_spacing = sample_spacing * samples_per_slab;  // slice_spacing_mm
-  if (settings.mode == FrameMode::Preint) {
+  if (settings.mode == RenderMode::Preint) {
     if (!m.preint) throw std::invalid_argument("preint needs a pre-integration table");
     if ((m.preint_gradient_bins > 1) != m.tf.two_d)
       throw std::invalid_argument(m.tf.two_d ? "preint with a 2D TF needs a table or integrals per gradient node"
@@ -540,7 +540,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
   // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
   const bool passes_fit = !lit && settings.interior_slabs && frame.projection == Projection::Orthographic;
-  const bool table_fits = passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && m.has_tf && !m.tf.two_d;
+  const bool table_fits = passes_fit && settings.corrected_tf_table && settings.mode == RenderMode::Post && m.has_tf && !m.tf.two_d;
   // The table's entries (0: none), built only for a frame that asks (it is kept).
   const auto corrected_table = [&] {
     return m.corrected_tf_for(spacing / samples_per_slab / std::abs(glm::dot(frame.forward, axis)));
@@ -580,14 +580,14 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
 
   std::vector<std::string> defines;
   switch (settings.mode) {
-    case FrameMode::Post: defines.push_back("MODE_POST"); break;
-    case FrameMode::Preint: defines.push_back("MODE_PREINT"); break;
-    case FrameMode::Preclass: defines.push_back("MODE_PRECLASS"); break;
-    case FrameMode::Mip: defines.push_back("MODE_MIP"); break;
-    case FrameMode::Iso: defines.push_back("MODE_ISO"); break;
+    case RenderMode::Post: defines.push_back("MODE_POST"); break;
+    case RenderMode::Preint: defines.push_back("MODE_PREINT"); break;
+    case RenderMode::Preclass: defines.push_back("MODE_PRECLASS"); break;
+    case RenderMode::Mip: defines.push_back("MODE_MIP"); break;
+    case RenderMode::Iso: defines.push_back("MODE_ISO"); break;
   }
   if (m.has_tf && m.tf.two_d) defines.push_back("TF_2D");
-  if (settings.mode == FrameMode::Preint && m.preint_integrals) defines.push_back("PREINT_INTEGRALS");
+  if (settings.mode == RenderMode::Preint && m.preint_integrals) defines.push_back("PREINT_INTEGRALS");
   if (classifies && settings.shading) defines.push_back("SHADING");
   if (classifies && settings.shading && settings.surface_scalar) defines.push_back("SURFACE_SCALAR");
   if (needs.gradients) defines.push_back("NEEDS_GRADIENT");
@@ -768,7 +768,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       gl.DepthMask(GL_TRUE);
     }
     gl.Enable(GL_BLEND);
-    if (settings.mode == FrameMode::Mip) {
+    if (settings.mode == RenderMode::Mip) {
       gl.BlendEquation(GL_MAX);
       gl.BlendFunc(GL_ONE, GL_ONE);
     } else {
@@ -930,7 +930,7 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
       throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
     renderer.set_preintegration(*scene.preintegration);
   }
-  if (settings.mode == FrameMode::Preclass) renderer.set_classified_volume(preclassify(scene));
+  if (settings.mode == RenderMode::Preclass) renderer.set_classified_volume(preclassify(scene));
 }
 
 }  // namespace tfwb

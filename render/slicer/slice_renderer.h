@@ -1,6 +1,6 @@
 #pragma once
 // The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
-// back to front into a float target (seed ch. 5-6), in the modes of FrameMode; with lighting
+// back to front into a float target (seed ch. 5-6), in the modes of RenderMode; with lighting
 // (FrameSettings::light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
 // Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
 // slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
@@ -51,7 +51,7 @@ class SliceRenderer {
   TableUpload set_transfer_function(const TfTable1D& tf);
   TableUpload set_transfer_function(const TfTable2D& tf);
   TableUpload set_preintegration(const PreintegrationTexture& table);
-  // (alpha c, alpha) per voxel, as preclassify() makes it; used by FrameMode::Preclass.
+  // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
   // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0

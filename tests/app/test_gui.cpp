@@ -414,7 +414,7 @@ quit
   EXPECT_EQ(final_doc.render.lighting, Lighting::shadows);
   EXPECT_EQ(final_doc.render.blur_angle_deg, 45.0);
   EXPECT_DOUBLE_EQ(final_doc.render.phase_g, 0.3);
-  EXPECT_EQ(final_doc.render.mode, RenderMode::post);
+  EXPECT_EQ(final_doc.render.mode, RenderMode::Post);
   EXPECT_EQ(read_json(dir / "final_state.json")["tool"], "brush");
   // Ctrl+S saved the current file (resaved.json) with the 1D Gaussian dragged by its body to 0.4.
   const TfDocument resaved = load_preset(dir / "resaved.json").document;
@@ -442,7 +442,7 @@ quit
   const Preset imported = load_preset(dir / "imported.json");
   EXPECT_EQ(imported.name, "two points");
   EXPECT_EQ(imported.document.channels.opacity.size(), 2u);
-  EXPECT_EQ(imported.document.render.mode, RenderMode::post);
+  EXPECT_EQ(imported.document.render.mode, RenderMode::Post);
 }
 
 // The light direction arcball and the render settings' sliders driven by the mouse, at the
@@ -588,7 +588,7 @@ TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   EXPECT_TRUE(restored["unsaved"].get<bool>());
   const Preset doc = preset_from_json(restored["document"].dump(), "restored.json");
   EXPECT_NE(find_kind(doc.document, "box"), nullptr);
-  EXPECT_EQ(doc.document.render.mode, RenderMode::mip);
+  EXPECT_EQ(doc.document.render.mode, RenderMode::Mip);
   EXPECT_FALSE(std::filesystem::exists(state / "session.txt")) << "a clean end removes the marker";
 
   // After a clean end nothing is restored.

@@ -226,7 +226,7 @@ TEST(RenderCli, TransparentPresetRendersTheBackgroundExactly) {
 // The reduced frame the workbench draws while dragging, which --progressive measures.
 TEST(InteractiveSettings, HalveTheSizeQuarterTheSliceRateAndDrawPreintAsPost) {
   FrameSettings full;
-  full.mode = FrameMode::Preint;
+  full.mode = RenderMode::Preint;
   full.shading = true;
   full.width = 577;
   full.height = 300;
@@ -235,16 +235,16 @@ TEST(InteractiveSettings, HalveTheSizeQuarterTheSliceRateAndDrawPreintAsPost) {
   EXPECT_EQ(reduced.width, 288);
   EXPECT_EQ(reduced.height, 150);
   EXPECT_EQ(reduced.slices_per_voxel, 0.25);
-  EXPECT_EQ(reduced.mode, FrameMode::Post);
+  EXPECT_EQ(reduced.mode, RenderMode::Post);
   EXPECT_TRUE(reduced.shading);
   full.slices_per_voxel = 8.0;  // a quarter, but at most 0.5 slices per voxel
   EXPECT_EQ(interactive_settings(full).slices_per_voxel, 0.5);
   full.slice_count = 40;
-  full.mode = FrameMode::Mip;
+  full.mode = RenderMode::Mip;
   full.width = full.height = 1;
   const FrameSettings counted = interactive_settings(full);
   EXPECT_EQ(counted.slice_count, 10);
-  EXPECT_EQ(counted.mode, FrameMode::Mip);
+  EXPECT_EQ(counted.mode, RenderMode::Mip);
   EXPECT_EQ(counted.width, 1);
 }
 

@@ -87,7 +87,7 @@ TEST(ReferenceIntegrator, TwoDimensionalTfConverges) {
 TEST(ReferenceIntegrator, MipFindsTheBlobsPeak) {
   const ScalarField field = test::blob_field(32);
   FrameSettings s = small_settings(33);  // odd: pixel 16's ray passes through the centre
-  s.mode = FrameMode::Mip;
+  s.mode = RenderMode::Mip;
   s.camera = *axis_view("+y");
   const RgbaImage image = render_reference({.volume = &field}, s);
   // The ray through the centre passes the 8 central voxels' shared corner: the trilinear maximum
@@ -101,7 +101,7 @@ TEST(ReferenceIntegrator, IsoSurfaceOfTheBlobIsASphereOfTheRightRadius) {
   const ScalarField field = test::blob_field(48);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(48), 0.1);
   FrameSettings s = small_settings(64);
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   s.iso_value = 0.5;  // exp(-r^2 / (2 sigma^2)) = 1/2 at r = sigma sqrt(2 ln 2) in p units
   s.camera = *axis_view("+x");
   const RgbaImage image = render_reference({.volume = &field, .gradients = &gradients}, s);
@@ -126,7 +126,7 @@ TEST(ReferenceIntegrator, IsoSurfaceOfADetailedFieldDoesNotDependOnTheStep) {
   const GradientField g = GradientField::compute(volume);
   const GradientVolume gradients = GradientVolume::from_field(g, g.percentile(kDefaultGradientPercentile));
   FrameSettings s = small_settings(64);
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   s.iso_value = 0.5;
   const SceneData scene{.volume = &field, .gradients = &gradients};
   const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 1.0 / 4.0});
@@ -141,7 +141,7 @@ TEST(ReferenceIntegrator, RejectsScenesWithoutWhatTheModeNeeds) {
   EXPECT_THROW(render_reference({.volume = &field}, s), std::invalid_argument);
   s.shading = true;
   EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   EXPECT_THROW(render_reference({.volume = &field}, s), std::invalid_argument);
 }
 

@@ -137,11 +137,11 @@ TEST(ReferenceLighting, LightingOutsidePostAndPreintIsRefused) {
   const ScalarField field = test::blob_field(16);
   const TfTable1D tf = test::ramp_tf(0.2, 0.9, 0.3);
   FrameSettings s = lit(LightingModel::Shadows, {1, 0, 0}, 8);
-  for (const FrameMode mode : {FrameMode::Mip, FrameMode::Iso, FrameMode::Preclass}) {
+  for (const RenderMode mode : {RenderMode::Mip, RenderMode::Iso, RenderMode::Preclass}) {
     s.mode = mode;
     EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
   }
-  s.mode = FrameMode::Post;
+  s.mode = RenderMode::Post;
   s.light.point_distance_mm = 5.0;  // inside the bounding sphere
   EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
 }

@@ -27,7 +27,7 @@ struct Blob : test::GradientBlob {
 const TfTable1D kSteep = test::ramp_tf(0.45, 0.55, 0.9f);
 
 FrameSettings view(double rate, bool shading, bool corrected) {
-  FrameSettings s = test::oblique_view(FrameMode::Post, shading, rate);
+  FrameSettings s = test::oblique_view(RenderMode::Post, shading, rate);
   s.skipping = EmptySpaceSkipping::On;  // the three passes
   s.corrected_tf_table = corrected;
   return s;
@@ -131,7 +131,7 @@ TEST_F(CorrectedTfRender, FramesAndTfsItDoesNotFitCorrectEveryFragment) {
   perspective.camera.projection = Projection::Perspective;
   EXPECT_EQ(renderer.draw(perspective).corrected_tf_entries, 0u);  // no interior slabs
   FrameSettings preint = view(0.6, false, true);
-  preint.mode = FrameMode::Preint;
+  preint.mode = RenderMode::Preint;
   renderer.set_preintegration(PreintegrationTexture::from_table(
       build_preintegration_table(kSteep, slice_spacing_mm(preint, b.field.extent_mm(), b.field.spacing_mm))));
   EXPECT_EQ(renderer.draw(preint).corrected_tf_entries, 0u);  // its table is corrected already
@@ -150,7 +150,7 @@ TEST_F(CorrectedTfRender, AutoSkippingTakesThePassesForUnshadedPostWithEveryBric
   const ScalarField field = test::homogeneous_field({24, 20, 28}, 0.5);
   const TfTable1D tf = test::ramp_tf(0.3, 0.7, 0.4f, 64);
   SliceRenderer renderer(context());
-  FrameSettings s = test::oblique_view(FrameMode::Post, false, 0.8);
+  FrameSettings s = test::oblique_view(RenderMode::Post, false, 0.8);
   load_scene(renderer, {.volume = &field, .tf_1d = &tf}, s);
   const FrameInfo automatic = renderer.draw(s);
   EXPECT_EQ(automatic.visible_brick_fraction, 1.0);
@@ -162,12 +162,12 @@ TEST_F(CorrectedTfRender, AutoSkippingTakesThePassesForUnshadedPostWithEveryBric
   EXPECT_FALSE(renderer.draw(s).skipped_empty_space);
   EXPECT_LT(compare_images(passes, renderer.read()).max_abs, 3e-5);
 
-  FrameSettings other = test::oblique_view(FrameMode::Post, false, 0.8);
+  FrameSettings other = test::oblique_view(RenderMode::Post, false, 0.8);
   other.corrected_tf_table = false;
   EXPECT_FALSE(renderer.draw(other).skipped_empty_space);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, std::vector<std::array<float, 3>>(field.s.size()), 0.05);
   renderer.set_gradients(gradients);
-  EXPECT_FALSE(renderer.draw(test::oblique_view(FrameMode::Post, true, 0.8)).skipped_empty_space);
+  EXPECT_FALSE(renderer.draw(test::oblique_view(RenderMode::Post, true, 0.8)).skipped_empty_space);
 }
 
 }  // namespace

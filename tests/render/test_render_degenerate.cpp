@@ -24,7 +24,7 @@ class DegenerateRenderTest : public test::GlContextTest {
   // the pre-integration table for preint.
   static RgbaImage render(SceneData scene, const FrameSettings& settings) {
     std::optional<PreintegrationTexture> table;
-    if (settings.mode == FrameMode::Preint) {
+    if (settings.mode == RenderMode::Preint) {
       const double length = slice_spacing_mm(settings, scene.volume->extent_mm(), scene.volume->spacing_mm);
       table = PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));
       scene.preintegration = &*table;
@@ -46,7 +46,7 @@ void expect_all_finite(const RgbaImage& image) {
   }
 }
 
-FrameSettings settings_for(const CameraSpec& camera, int size, FrameMode mode = FrameMode::Post, double rate = 1.0) {
+FrameSettings settings_for(const CameraSpec& camera, int size, RenderMode mode = RenderMode::Post, double rate = 1.0) {
   FrameSettings s;
   s.camera = camera;
   s.width = s.height = size;
@@ -92,7 +92,7 @@ TEST_F(DegenerateRenderTest, ViewsExactlyAlongTheAxesMatchTheReference) {
     const RgbaImage reference = render_reference(b.scene(), settings_for(camera, 48));
     double previous = 1.0;
     for (const double rate : {1.0, 2.0}) {
-      const RgbaImage image = render(b.scene(), settings_for(camera, 48, FrameMode::Post, rate));
+      const RgbaImage image = render(b.scene(), settings_for(camera, 48, RenderMode::Post, rate));
       expect_all_finite(image);
       const double rmse = compare_images(image, reference).rmse;
       EXPECT_LT(rmse, rate == 1.0 ? 1e-3 : 2.5e-4) << "rate " << rate;
@@ -111,7 +111,7 @@ TEST_F(DegenerateRenderTest, ViewExactlyAlongABoxDiagonal) {
     const TfTable1D tf = test::constant_tf(0.03f, {1.f, 0.5f, 0.25f});
     const glm::dvec3 extent = field.extent_mm();
     SCOPED_TRACE(std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]));
-    for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint}) {
+    for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
       const FrameSettings s = settings_for(along_diagonal(extent), 33, mode);
       const RgbaImage image = render({.volume = &field, .tf_1d = &tf}, s);
       expect_all_finite(image);
@@ -146,7 +146,7 @@ TEST_F(DegenerateRenderTest, EyeInsideTheVolume) {
   camera.projection = Projection::Perspective;
   camera.fov_deg = 70.0;
   camera.eye_distance_mm = 3.0;
-  for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint}) {
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
     SCOPED_TRACE(mode_name(mode));
     const FrameSettings s = settings_for(camera, 40, mode);
     const RgbaImage image = render({.volume = &field, .tf_1d = &tf}, s);
@@ -168,7 +168,7 @@ TEST_F(DegenerateRenderTest, EyeInsideTheVolume) {
   const BlobScene b;
   CameraSpec inside = camera;
   inside.eye_distance_mm = 6.0;
-  const FrameSettings s = settings_for(inside, 48, FrameMode::Post, 2.0);
+  const FrameSettings s = settings_for(inside, 48, RenderMode::Post, 2.0);
   const RgbaImage image = render(b.scene(), s);
   expect_all_finite(image);
   const RgbaImage reference = render_reference(b.scene(), s);
@@ -186,7 +186,7 @@ TEST_F(DegenerateRenderTest, AllTransparentTfGivesExactlyTheBackgroundInEveryMod
   const ScalarField field = test::blob_field(24);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(24), 0.1);
   const TfTable1D tf = test::constant_tf(0.f, {1.f, 1.f, 1.f}, 1.0, 16);
-  for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass})
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint, RenderMode::Preclass})
     for (const bool shading : {false, true}) {
       SCOPED_TRACE(std::string(mode_name(mode)) + (shading ? " shaded" : ""));
       FrameSettings s = settings_for(orbit(30, 20), 32, mode);
@@ -204,7 +204,7 @@ TEST_F(DegenerateRenderTest, AllOpaqueTfShowsTheFrontSurfaceWithoutNaN) {
   const ScalarField field = test::blob_field(24);
   const GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(24), 0.1);
   const TfTable1D tf = test::constant_tf(1.f, {0.8f, 0.6f, 0.4f}, 1.0, 16);
-  for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass})
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint, RenderMode::Preclass})
     for (const bool shading : {false, true}) {
       SCOPED_TRACE(std::string(mode_name(mode)) + (shading ? " shaded" : ""));
       FrameSettings s = settings_for(orbit(30, 20), 32, mode, 0.5);
@@ -228,7 +228,7 @@ TEST_F(DegenerateRenderTest, VolumeOneVoxelThick) {
   // opacity of 1 mm; oblique and edge-on views agree with the reference.
   const ScalarField slab = test::homogeneous_field({32, 32, 1}, 0.5);
   const TfTable1D tf = test::constant_tf(0.2f, {0.3f, 0.6f, 0.9f});
-  for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint}) {
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
     const RgbaImage image = render({.volume = &slab, .tf_1d = &tf}, settings_for(*axis_view("-z"), 32, mode));
     expect_all_finite(image);
     EXPECT_NEAR(image.at(10, 20)[3], 0.2f, 1e-5f) << mode_name(mode);
@@ -240,7 +240,7 @@ TEST_F(DegenerateRenderTest, VolumeOneVoxelThick) {
   for (const auto& [name, camera] : {std::pair<const char*, CameraSpec>{"oblique", orbit(30, 20)},
                                      {"edge-on", *axis_view("+x")}, {"grazing", orbit(10, 3)}}) {
     SCOPED_TRACE(name);
-    const FrameSettings s = settings_for(camera, 48, FrameMode::Post, 2.0);
+    const FrameSettings s = settings_for(camera, 48, RenderMode::Post, 2.0);
     const RgbaImage image = render({.volume = &ramp, .tf_1d = &ramp_tf}, s);
     expect_all_finite(image);
     const RgbaImage reference = render_reference({.volume = &ramp, .tf_1d = &ramp_tf}, s);

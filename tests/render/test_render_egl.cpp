@@ -64,7 +64,7 @@ TEST(EglContext, RendersTheSameImagesAsOsmesa) {
   FrameSettings settings;
   settings.width = 48;
   settings.height = 40;
-  for (FrameMode mode : {FrameMode::Post, FrameMode::Mip, FrameMode::Iso})
+  for (RenderMode mode : {RenderMode::Post, RenderMode::Mip, RenderMode::Iso})
     for (bool shading : {false, true}) {
       settings.mode = mode;
       settings.shading = shading;

@@ -233,7 +233,7 @@ TEST(FrameSettings, SliceSpacingFromRateOrCount) {
   s.slice_count = 0;
   s.slices_per_voxel = -1.0;
   EXPECT_THROW(slice_spacing_mm(s, {1, 1, 1}, {1, 1, 1}), std::invalid_argument);
-  EXPECT_EQ(parse_mode("preint"), FrameMode::Preint);
+  EXPECT_EQ(parse_mode("preint"), RenderMode::Preint);
   EXPECT_FALSE(parse_mode("dvr").has_value());
 }
 

@@ -385,7 +385,7 @@ TEST_F(RenderLighting, TwoDimensionalTfsArePostAndPreintegratedLit) {
     s.slices_per_voxel = 2.0;
     s.light.blur_angle_deg = 0.0;
     EXPECT_LT(rmse_vs_reference(b.scene_2d(), s, (std::string("2D TF post ") + lighting_model_name(model)).c_str()), 3e-4);
-    s.mode = FrameMode::Preint;
+    s.mode = RenderMode::Preint;
     const double dv = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     const bool indirect = model == LightingModel::Translucent;
     const auto table_2d = PreintegrationTexture::from_table(build_preintegration_table_2d(b.tf_2d, dv, b.tf_2d.gradient_bins), indirect);
@@ -416,7 +416,7 @@ TEST_F(RenderLighting, PreintegratedShadowsBeatPostOnASharpTf) {
     const auto table = PreintegrationTexture::from_table(build_preintegration_table(tf, dv));
     const SceneData scene{.volume = &field, .tf_1d = &tf, .preintegration = &table};
     const double post = rmse_vs_reference(scene, s, ("sharp TF, post, " + std::to_string(rate) + " slices per voxel").c_str());
-    s.mode = FrameMode::Preint;
+    s.mode = RenderMode::Preint;
     const double preint = rmse_vs_reference(scene, s, ("sharp TF, preint, " + std::to_string(rate) + " slices per voxel").c_str());
     EXPECT_LT(preint, 0.6 * post);
   }
@@ -499,7 +499,7 @@ TEST_F(RenderLighting, WhatLightingCannotServeIsRefusedWithAReason) {
   SliceRenderer renderer(*context_);
   FrameSettings s = lit(LightingModel::Shadows, kPerpendicular);
   load_scene(renderer, b.scene_1d(), s);
-  for (const FrameMode mode : {FrameMode::Mip, FrameMode::Iso, FrameMode::Preclass}) {
+  for (const RenderMode mode : {RenderMode::Mip, RenderMode::Iso, RenderMode::Preclass}) {
     FrameSettings t = s;
     t.mode = mode;
     EXPECT_THROW(renderer.draw(t), std::invalid_argument) << mode_name(mode);
@@ -507,7 +507,7 @@ TEST_F(RenderLighting, WhatLightingCannotServeIsRefusedWithAReason) {
   }
   // Translucent preint needs the table's indirect channels.
   FrameSettings t = s;
-  t.mode = FrameMode::Preint;
+  t.mode = RenderMode::Preint;
   t.light.model = LightingModel::Translucent;
   const auto table = PreintegrationTexture::from_table(
       build_preintegration_table(b.tf, slice_spacing_mm(t, b.field.extent_mm(), b.field.spacing_mm)));

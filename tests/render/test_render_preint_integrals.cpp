@@ -38,7 +38,7 @@ struct BlobScene {
   }
 };
 
-FrameSettings oblique(FrameMode mode, bool shading) {
+FrameSettings oblique(RenderMode mode, bool shading) {
   FrameSettings s;
   s.width = s.height = 64;
   s.camera.azimuth_deg = 30.0;
@@ -59,7 +59,7 @@ double rmse(GlContext& context, const SceneData& scene, const FrameSettings& s, 
 TEST_F(RenderPreintIntegrals, TwoDimensionalTfConvergesAsTheTablesDoFromOneTexture) {
   const BlobScene b;
   for (const Projection projection : {Projection::Orthographic, Projection::Perspective}) {
-    FrameSettings s = oblique(FrameMode::Preint, true);
+    FrameSettings s = oblique(RenderMode::Preint, true);
     s.camera.projection = projection;
     const RgbaImage reference = render_reference(b.scene_2d(nullptr), s);
     const auto integrals = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf_2d, false));
@@ -84,7 +84,7 @@ TEST_F(RenderPreintIntegrals, TwoDimensionalTfConvergesAsTheTablesDoFromOneTextu
 // A 1D TF's integrals are one row: the same frames as its table's, to the method's error.
 TEST_F(RenderPreintIntegrals, OneDimensionalTfFromOneRowMatchesItsTable) {
   const BlobScene b;
-  FrameSettings s = oblique(FrameMode::Preint, false);
+  FrameSettings s = oblique(RenderMode::Preint, false);
   const RgbaImage reference = render_reference(b.scene_1d(nullptr), s);
   const auto integrals = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf, false));
   EXPECT_EQ(integrals.gradient_bins, 1u);
@@ -103,7 +103,7 @@ TEST_F(RenderPreintIntegrals, OneDimensionalTfFromOneRowMatchesItsTable) {
 TEST_F(RenderPreintIntegrals, ShadowsAndTranslucencyFromIntegralsMatchTheTables) {
   const BlobScene b;
   for (const LightingModel model : {LightingModel::Shadows, LightingModel::Translucent}) {
-    FrameSettings s = oblique(FrameMode::Preint, true);
+    FrameSettings s = oblique(RenderMode::Preint, true);
     s.slices_per_voxel = 2.0;
     s.lighting.light_in_view = {1.0, 0.0, 0.0};
     s.light.model = model;
@@ -125,7 +125,7 @@ TEST_F(RenderPreintIntegrals, ShadowsAndTranslucencyFromIntegralsMatchTheTables)
 
 TEST_F(RenderPreintIntegrals, WhatTheIntegralsCannotServeIsRefused) {
   const BlobScene b;
-  FrameSettings s = oblique(FrameMode::Preint, false);
+  FrameSettings s = oblique(RenderMode::Preint, false);
   SliceRenderer renderer(context());
   // One row (a 1D TF's) for a 2D TF, and rows for a 1D TF.
   const auto row = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf, false));

@@ -242,7 +242,7 @@ double skipping_difference(GlContext& context, const SceneData& scene, FrameSett
   return e.max_abs;
 }
 
-FrameSettings view(FrameMode mode, bool shading, Projection projection, double rate = 1.0) {
+FrameSettings view(RenderMode mode, bool shading, Projection projection, double rate = 1.0) {
   FrameSettings s = test::oblique_view(mode, shading, rate);
   s.camera.projection = projection;
   return s;
@@ -255,16 +255,16 @@ TEST_F(SkippingRender, PostAndPreclassImagesEqualWholeSlices) {
   const ShellScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
   for (Projection p : {Projection::Orthographic, Projection::Perspective}) {
-    EXPECT_LT(skipping_difference(context(), scene, view(FrameMode::Post, false, p)), kSameImage);
-    EXPECT_LT(skipping_difference(context(), scene, view(FrameMode::Post, true, p, 0.5)), kSameImage);
-    EXPECT_LT(skipping_difference(context(), scene, view(FrameMode::Preclass, true, p)), kSameImage);
+    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, false, p)), kSameImage);
+    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, true, p, 0.5)), kSameImage);
+    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Preclass, true, p)), kSameImage);
   }
 }
 
 TEST_F(SkippingRender, PreintImagesEqualWholeSlicesAtLowAndHighRates) {
   const ShellScene b;
   for (double rate : {0.25, 1.0, 3.0}) {
-    FrameSettings s = view(FrameMode::Preint, rate > 1.0, Projection::Orthographic, rate);
+    FrameSettings s = view(RenderMode::Preint, rate > 1.0, Projection::Orthographic, rate);
     const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing));
     SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf, .preintegration = &table};
@@ -275,8 +275,8 @@ TEST_F(SkippingRender, PreintImagesEqualWholeSlicesAtLowAndHighRates) {
 TEST_F(SkippingRender, TwoDimensionalTfPostAndPreintEqualWholeSlices) {
   const ShellScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d};
-  EXPECT_LT(skipping_difference(context(), scene, view(FrameMode::Post, true, Projection::Perspective)), kSameImage);
-  FrameSettings s = view(FrameMode::Preint, false, Projection::Orthographic, 0.5);
+  EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, true, Projection::Perspective)), kSameImage);
+  FrameSettings s = view(RenderMode::Preint, false, Projection::Orthographic, 0.5);
   const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
   const auto table = PreintegrationTexture::from_table(build_preintegration_table_2d(b.tf_2d, spacing, 16));
   scene.preintegration = &table;
@@ -293,7 +293,7 @@ TEST_F(SkippingRender, PreintFromIntegralsEqualsWholeSlices) {
   const auto integrals_2d = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf_2d, false));
   const auto integrals_1d = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf, false));
   for (double rate : {0.5, 2.0}) {
-    const FrameSettings s = view(FrameMode::Preint, rate > 1.0, Projection::Orthographic, rate);
+    const FrameSettings s = view(RenderMode::Preint, rate > 1.0, Projection::Orthographic, rate);
     EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d,
                                               .preintegration = &integrals_2d}, s), 2 * kSameImage) << "rate " << rate;
     EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf,
@@ -304,14 +304,14 @@ TEST_F(SkippingRender, PreintFromIntegralsEqualsWholeSlices) {
 TEST_F(SkippingRender, AutoSkipsSparseTfsOnlyAndNeverLitOrFromInside) {
   const ShellScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
-  FrameSettings s = view(FrameMode::Post, false, Projection::Orthographic);
+  FrameSettings s = view(RenderMode::Post, false, Projection::Orthographic);
   SliceRenderer renderer(context());
-  load_scene(renderer, scene, view(FrameMode::Post, true, Projection::Orthographic));  // gradients too
+  load_scene(renderer, scene, view(RenderMode::Post, true, Projection::Orthographic));  // gradients too
   EXPECT_TRUE(renderer.draw(s).skipped_empty_space);  // Auto on a sparse TF
   // A TF visible everywhere: every brick visible, Auto draws whole slices, except for unshaded
   // post with a 1D TF, whose passes read the corrected TF table (test_render_corrected_tf.cpp).
   renderer.set_transfer_function(test::constant_tf(0.05f, {1.f, 1.f, 1.f}, 1.0, 256));
-  FrameInfo dense = renderer.draw(view(FrameMode::Post, true, Projection::Orthographic));
+  FrameInfo dense = renderer.draw(view(RenderMode::Post, true, Projection::Orthographic));
   EXPECT_FALSE(dense.skipped_empty_space);
   EXPECT_DOUBLE_EQ(dense.visible_brick_fraction, 1.0);
   EXPECT_TRUE(renderer.draw(s).skipped_empty_space);
@@ -347,7 +347,7 @@ TEST_F(SkippingRender, FrontToBackWithoutSaturationEqualsBackToFront) {
   const EarlyScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
   for (bool skipping : {false, true}) {
-    FrameSettings s = view(FrameMode::Post, true, Projection::Perspective);
+    FrameSettings s = view(RenderMode::Post, true, Projection::Perspective);
     s.skipping = skipping ? EmptySpaceSkipping::On : EmptySpaceSkipping::Off;
     SliceRenderer renderer(context());
     load_scene(renderer, scene, s);
@@ -363,7 +363,7 @@ TEST_F(SkippingRender, FrontToBackWithoutSaturationEqualsBackToFront) {
 TEST_F(SkippingRender, SaturatedPixelsStopAndTheErrorStaysWithinTheThreshold) {
   const EarlyScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
-  FrameSettings s = view(FrameMode::Post, false, Projection::Orthographic, 2.0);
+  FrameSettings s = view(RenderMode::Post, false, Projection::Orthographic, 2.0);
   SliceRenderer renderer(context());
   load_scene(renderer, scene, s);
   const RgbaImage full = renderer.render(s);

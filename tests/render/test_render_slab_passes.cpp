@@ -287,7 +287,7 @@ struct BlobScene {
   TfTable1D tf = test::sparse_peak_tf(0.55, 0.08, 0.5f, 256);
 };
 
-FrameSettings blob_view(FrameMode mode, bool shading, double rate, EmptySpaceSkipping skipping) {
+FrameSettings blob_view(RenderMode mode, bool shading, double rate, EmptySpaceSkipping skipping) {
   FrameSettings s = test::oblique_view(mode, shading, rate);
   s.skipping = skipping;
   return s;
@@ -297,12 +297,12 @@ TEST_F(SlabPassRender, PostPreintAndPreclassEqualClippingEverySlab) {
   const BlobScene b;
   const EmptySpaceSkipping on = EmptySpaceSkipping::On;
   SliceRenderer renderer(context());
-  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, blob_view(FrameMode::Preclass, true, 1.0, on));
-  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, false, 1.0, on)), kSameImage);
-  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 0.6, on)), kSameImage);
-  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Preclass, true, 1.0, on)), kSameImage);
+  load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, blob_view(RenderMode::Preclass, true, 1.0, on));
+  EXPECT_LT(passes_difference(renderer, blob_view(RenderMode::Post, false, 1.0, on)), kSameImage);
+  EXPECT_LT(passes_difference(renderer, blob_view(RenderMode::Post, true, 0.6, on)), kSameImage);
+  EXPECT_LT(passes_difference(renderer, blob_view(RenderMode::Preclass, true, 1.0, on)), kSameImage);
   for (double rate : {0.4, 1.0, 2.5}) {
-    const FrameSettings s = blob_view(FrameMode::Preint, rate > 1.0, rate, on);
+    const FrameSettings s = blob_view(RenderMode::Preint, rate > 1.0, rate, on);
     const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
     EXPECT_LT(passes_difference(renderer, s), kSameImage) << "preint at rate " << rate;
@@ -324,10 +324,10 @@ TEST_F(SlabPassRender, RingsFromTheBoxFacesEqualClippingEverySlab) {
   }
   SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &everywhere},
-             blob_view(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On));
+             blob_view(RenderMode::Post, false, 1.0, EmptySpaceSkipping::On));
   for (const double azimuth : {30.0, 0.0, 90.0, 12.5})
     for (const double elevation : {20.0, 0.0, -60.0, 89.0})
-      for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint})
+      for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint})
         for (const bool early : {false, true}) {
           FrameSettings s = blob_view(mode, false, 0.7, EmptySpaceSkipping::On);
           s.camera.azimuth_deg = azimuth;
@@ -335,7 +335,7 @@ TEST_F(SlabPassRender, RingsFromTheBoxFacesEqualClippingEverySlab) {
           s.samples_per_slab = 4;
           // Front to back, masking at opacity 1, which these rays never reach: the same image.
           if (early) s.early_termination = EarlyRayTermination{.enabled = true, .opacity = 1.0, .check_every_samples = 4};
-          if (mode == FrameMode::Preint) {
+          if (mode == RenderMode::Preint) {
             const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm) / s.samples_per_slab;
             renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(everywhere, spacing)));
           }
@@ -347,7 +347,7 @@ TEST_F(SlabPassRender, RingsFromTheBoxFacesEqualClippingEverySlab) {
               << mode_name(mode) << (early ? " early" : "") << " azimuth " << azimuth << " elevation " << elevation;
         }
   renderer.set_transfer_function(b.tf);  // a peak: most bricks out
-  const FrameInfo sparse = renderer.draw(blob_view(FrameMode::Post, false, 0.7, EmptySpaceSkipping::On));
+  const FrameInfo sparse = renderer.draw(blob_view(RenderMode::Post, false, 0.7, EmptySpaceSkipping::On));
   EXPECT_TRUE(sparse.interior_slab_passes);
   EXPECT_LT(sparse.visible_brick_fraction, 1.0);
   EXPECT_FALSE(sparse.rings_from_box_faces);
@@ -358,9 +358,9 @@ TEST_F(SlabPassRender, TwoDimensionalTfsEqualClippingEverySlab) {
   const TfTable2D tf = test::boundary_tf_2d(128, 32, 0.5f);
   SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &tf},
-             blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On));
-  EXPECT_LT(passes_difference(renderer, blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On)), kSameImage);
-  const FrameSettings s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::On);
+             blob_view(RenderMode::Post, true, 1.0, EmptySpaceSkipping::On));
+  EXPECT_LT(passes_difference(renderer, blob_view(RenderMode::Post, true, 1.0, EmptySpaceSkipping::On)), kSameImage);
+  const FrameSettings s = blob_view(RenderMode::Preint, false, 0.5, EmptySpaceSkipping::On);
   const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
   renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table_2d(tf, spacing, 16)));
   // The 2D table is steep in s at this rate: the last float bits of a fragment's position show
@@ -398,21 +398,21 @@ TEST_F(SlabPassRender, EarlyTerminatedFramesDrawThePassesFrontToBack) {
   // The blob in post (the interiors' corrected table), preint and with a 2D TF.
   const BlobScene b;
   const TfTable2D tf_2d = test::boundary_tf_2d(128, 32, 0.5f);
-  const FrameSettings post = blob_view(FrameMode::Post, false, 1.0, EmptySpaceSkipping::On);
+  const FrameSettings post = blob_view(RenderMode::Post, false, 1.0, EmptySpaceSkipping::On);
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, post);
   const EarlyRayTermination never{.enabled = true, .opacity = 1.0, .check_every_samples = 4};
   FrameSettings s = post;
   s.early_termination = never;
   EXPECT_GT(renderer.draw(s).corrected_tf_entries, 0u);
   EXPECT_LT(passes_difference(renderer, s), kSameImage);
-  s = blob_view(FrameMode::Preint, false, 0.5, EmptySpaceSkipping::On);
+  s = blob_view(RenderMode::Preint, false, 0.5, EmptySpaceSkipping::On);
   s.samples_per_slab = 4;
   s.early_termination = never;
   const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm) / s.samples_per_slab;
   renderer.set_preintegration(PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing)));
   EXPECT_LT(passes_difference(renderer, s), kSameImage);
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &tf_2d}, post);
-  s = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::On);
+  s = blob_view(RenderMode::Post, true, 1.0, EmptySpaceSkipping::On);
   s.early_termination = never;
   EXPECT_LT(passes_difference(renderer, s), kSameImage);
 }
@@ -420,7 +420,7 @@ TEST_F(SlabPassRender, EarlyTerminatedFramesDrawThePassesFrontToBack) {
 TEST_F(SlabPassRender, PerspectiveLitAndWholeSliceFramesClipEverySlab) {
   const BlobScene b;
   SliceRenderer renderer(context());
-  const FrameSettings base = blob_view(FrameMode::Post, true, 1.0, EmptySpaceSkipping::Auto);
+  const FrameSettings base = blob_view(RenderMode::Post, true, 1.0, EmptySpaceSkipping::Auto);
   load_scene(renderer, {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf}, base);
   EXPECT_TRUE(renderer.draw(base).interior_slab_passes);
   FrameSettings perspective = base;
@@ -430,7 +430,7 @@ TEST_F(SlabPassRender, PerspectiveLitAndWholeSliceFramesClipEverySlab) {
   lit.light.model = LightingModel::Shadows;
   EXPECT_FALSE(renderer.draw(lit).interior_slab_passes);
   FrameSettings mip = base;
-  mip.mode = FrameMode::Mip;
+  mip.mode = RenderMode::Mip;
   EXPECT_FALSE(renderer.draw(mip).interior_slab_passes);
   FrameSettings whole = base;
   whole.skipping = EmptySpaceSkipping::Off;

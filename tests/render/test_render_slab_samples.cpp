@@ -33,7 +33,7 @@ const TfTable1D kPeaks = [] {
   return tf;
 }();
 
-FrameSettings view(FrameMode mode, bool shading, double rate, int samples) {
+FrameSettings view(RenderMode mode, bool shading, double rate, int samples) {
   FrameSettings s = test::oblique_view(mode, shading, rate);
   s.samples_per_slab = samples;
   return s;
@@ -42,7 +42,7 @@ FrameSettings view(FrameMode mode, bool shading, double rate, int samples) {
 // Uploads what `s` needs, with a pre-integration table for its sample spacing.
 void load(SliceRenderer& renderer, const Blob& b, const TfTable1D* tf_1d, const TfTable2D* tf_2d, const FrameSettings& s) {
   std::optional<PreintegrationTexture> table;
-  if (s.mode == FrameMode::Preint) {
+  if (s.mode == RenderMode::Preint) {
     const double length = sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     table = tf_2d ? PreintegrationTexture::from_table(build_preintegration_table_2d(*tf_2d, length, tf_2d->gradient_bins))
                   : PreintegrationTexture::from_table(build_preintegration_table(*tf_1d, length));
@@ -63,7 +63,7 @@ RgbaImage draw(SliceRenderer& renderer, const Blob& b, const TfTable1D* tf_1d, c
 
 struct Case {
   const char* name;
-  FrameMode mode;
+  RenderMode mode;
   bool shading;
   bool two_d;
 };
@@ -72,10 +72,10 @@ TEST_F(SlabSamplesRender, SamplesAsThatManyTimesTheSlicesWould) {
   const Blob b;
   const TfTable2D tf_2d = test::boundary_tf_2d(128, 32, 0.6f);
   SliceRenderer renderer(context());
-  for (const Case c : {Case{"post", FrameMode::Post, false, false}, Case{"post shaded", FrameMode::Post, true, false},
-                       Case{"post 2D", FrameMode::Post, false, true}, Case{"preint", FrameMode::Preint, false, false},
-                       Case{"preint shaded", FrameMode::Preint, true, false}, Case{"preint 2D", FrameMode::Preint, false, true},
-                       Case{"preclass", FrameMode::Preclass, false, false}}) {
+  for (const Case c : {Case{"post", RenderMode::Post, false, false}, Case{"post shaded", RenderMode::Post, true, false},
+                       Case{"post 2D", RenderMode::Post, false, true}, Case{"preint", RenderMode::Preint, false, false},
+                       Case{"preint shaded", RenderMode::Preint, true, false}, Case{"preint 2D", RenderMode::Preint, false, true},
+                       Case{"preclass", RenderMode::Preclass, false, false}}) {
     const TfTable1D* tf_1d = c.two_d ? nullptr : &kPeaks;
     const TfTable2D* two_d = c.two_d ? &tf_2d : nullptr;
     const RgbaImage reference = render_reference({.volume = &b.field, .gradients = &b.gradients, .tf_1d = tf_1d, .tf_2d = two_d},
@@ -111,13 +111,13 @@ TEST_F(SlabSamplesRender, PassesWholeSlicesFrontToBackAndPerspectiveAgree) {
   const Blob b;
   const TfTable1D sparse = test::sparse_peak_tf(0.75, 0.05, 0.9f, 256);
   SliceRenderer renderer(context());
-  for (const FrameMode mode : {FrameMode::Post, FrameMode::Preint}) {
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
     FrameSettings s = view(mode, false, 2.0, 4);
     s.skipping = EmptySpaceSkipping::On;
     FrameInfo info;
     const RgbaImage passes = draw(renderer, b, &sparse, nullptr, s, &info);
     ASSERT_TRUE(info.interior_slab_passes) << mode_name(mode);
-    if (mode == FrameMode::Post) {
+    if (mode == RenderMode::Post) {
       EXPECT_GT(info.corrected_tf_entries, 0u);
     }
     s.skipping = EmptySpaceSkipping::Off;
@@ -160,10 +160,10 @@ TEST_F(SlabSamplesRender, PassesWholeSlicesFrontToBackAndPerspectiveAgree) {
 TEST_F(SlabSamplesRender, LitMipAndIsoFramesTakeOneSamplePerSlab) {
   const Blob b;
   SliceRenderer renderer(context());
-  FrameSettings lit = view(FrameMode::Post, false, 0.5, 1);
+  FrameSettings lit = view(RenderMode::Post, false, 0.5, 1);
   lit.light.model = LightingModel::Shadows;
-  FrameSettings mip = view(FrameMode::Mip, false, 0.5, 1);
-  FrameSettings iso = view(FrameMode::Iso, false, 0.5, 1);
+  FrameSettings mip = view(RenderMode::Mip, false, 0.5, 1);
+  FrameSettings iso = view(RenderMode::Iso, false, 0.5, 1);
   for (FrameSettings s : {lit, mip, iso}) {
     const RgbaImage one = draw(renderer, b, &kPeaks, nullptr, s);
     s.samples_per_slab = 4;
@@ -183,8 +183,8 @@ TEST_F(SlabSamplesRender, TheAutomaticCountKeepsSixteenSlices) {
   SliceRenderer renderer(context());
   const glm::dvec3 extent = b.field.extent_mm(), spacing = b.field.spacing_mm;
   for (const double rate : {0.25, 0.5, 1.0, 2.0, 4.0}) {
-    FrameSettings s = view(FrameMode::Post, false, rate, kAutomaticSamplesPerSlab);
-    FrameSettings one = view(FrameMode::Post, false, rate, 1);
+    FrameSettings s = view(RenderMode::Post, false, rate, kAutomaticSamplesPerSlab);
+    FrameSettings one = view(RenderMode::Post, false, rate, 1);
     s.corrected_tf_table = one.corrected_tf_table = false;  // as in SamplesAsThatManyTimesTheSlicesWould
     const RgbaImage single = draw(renderer, b, &kPeaks, nullptr, one);
     const int samples = renderer.draw(one).slice_count;  // one per slice
@@ -204,9 +204,9 @@ TEST_F(SlabSamplesRender, TheAutomaticCountKeepsSixteenSlices) {
 TEST_F(SlabSamplesRender, RefusesCountsOutsideOneToEightAndATableForTheSlices) {
   const Blob b;
   SliceRenderer renderer(context());
-  FrameSettings s = view(FrameMode::Post, false, 0.5, kMaxSamplesPerSlab + 1);
+  FrameSettings s = view(RenderMode::Post, false, 0.5, kMaxSamplesPerSlab + 1);
   EXPECT_THROW(effective_samples_per_slab(s, b.field.extent_mm(), b.field.spacing_mm), std::invalid_argument);
-  load_scene(renderer, {.volume = &b.field, .tf_1d = &kPeaks}, view(FrameMode::Post, false, 0.5, 1));
+  load_scene(renderer, {.volume = &b.field, .tf_1d = &kPeaks}, view(RenderMode::Post, false, 0.5, 1));
   for (const int m : {-1, kMaxSamplesPerSlab + 1}) {
     s.samples_per_slab = m;
     try {
@@ -217,7 +217,7 @@ TEST_F(SlabSamplesRender, RefusesCountsOutsideOneToEightAndATableForTheSlices) {
     }
   }
   // Pre-integrated sub-slabs need a table for their own length, not the slices'.
-  s = view(FrameMode::Preint, false, 2.0, 4);
+  s = view(RenderMode::Preint, false, 2.0, 4);
   const double slices = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
   EXPECT_DOUBLE_EQ(slices, 2.0);  // 4 samples of 0.5 mm
   EXPECT_DOUBLE_EQ(sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm), 0.5);

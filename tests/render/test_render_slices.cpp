@@ -136,14 +136,14 @@ TEST_F(SliceRendererTest, ASceneLoadsOnlyWhatItsModeNeeds) {
   shaded.shading = true;
   EXPECT_TRUE(scene_needs(shaded, false).gradients);
   FrameSettings iso;
-  iso.mode = FrameMode::Iso;
+  iso.mode = RenderMode::Iso;
   EXPECT_TRUE(scene_needs(iso, false).gradients);
   FrameSettings mip;
-  mip.mode = FrameMode::Mip;
+  mip.mode = RenderMode::Mip;
   mip.shading = true;  // MIP is never shaded
   EXPECT_FALSE(scene_needs(mip, false).gradients);
   FrameSettings preint;
-  preint.mode = FrameMode::Preint;
+  preint.mode = RenderMode::Preint;
   EXPECT_TRUE(scene_needs(preint, false).preintegration_table);
   EXPECT_FALSE(scene_needs(post, false).preintegration_table);
 

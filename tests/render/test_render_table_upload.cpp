@@ -18,17 +18,17 @@ class TableUploadTest : public test::GlContextTest {
   ScalarField field = test::blob_field(kN);
   GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(kN), 0.1);
 
-  FrameSettings settings(FrameMode mode) const {
+  FrameSettings settings(RenderMode mode) const {
     FrameSettings s;
     s.mode = mode;
     s.width = s.height = 40;
     s.slices_per_voxel = 1.0;
     return s;
   }
-  double slab_mm() const { return slice_spacing_mm(settings(FrameMode::Preint), field.extent_mm(), field.spacing_mm); }
+  double slab_mm() const { return slice_spacing_mm(settings(RenderMode::Preint), field.extent_mm(), field.spacing_mm); }
 
   // The image of a renderer that got every table of `scene` from scratch.
-  RgbaImage fresh_image(SceneData scene, FrameMode mode) {
+  RgbaImage fresh_image(SceneData scene, RenderMode mode) {
     scene.volume = &field;
     scene.gradients = &gradients;
     SliceRenderer fresh(context());
@@ -36,7 +36,7 @@ class TableUploadTest : public test::GlContextTest {
     return fresh.render(settings(mode));
   }
   // How far `renderer`'s image is from that of a renderer loaded from scratch with `scene`.
-  double difference_from_fresh(SliceRenderer& renderer, SceneData scene, FrameMode mode) {
+  double difference_from_fresh(SliceRenderer& renderer, SceneData scene, RenderMode mode) {
     return compare_images(renderer.render(settings(mode)), fresh_image(scene, mode)).max_abs;
   }
   void load(SliceRenderer& r) {
@@ -52,20 +52,20 @@ TEST_F(TableUploadTest, OneNodeEditOfA1DTfUploadsOneTexel) {
   const TableUpload first = renderer.set_transfer_function(tf);
   EXPECT_TRUE(first.reallocated);
   EXPECT_EQ(first.texels, 2 * tf.size());  // colour + alpha, indirect + shading weight
-  renderer.render(settings(FrameMode::Post));
+  renderer.render(settings(RenderMode::Post));
 
   tf.entries[150].alpha = 0.9f;  // colour and alpha only: one texel of one texture
   const TableUpload edit = renderer.set_transfer_function(tf);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 1u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, FrameMode::Post), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, RenderMode::Post), 0.0);
 
   for (std::size_t i = 100; i <= 119; ++i) tf.entries[i].alpha *= 0.5f;  // a range of 20 nodes
   EXPECT_EQ(renderer.set_transfer_function(tf).texels, 20u);
   tf.entries[7].shading = 0.5f;
   tf.entries[9].indirect = {0.1f, 0.2f, 0.3f};  // the other texture: texels 7..9 of it
   EXPECT_EQ(renderer.set_transfer_function(tf).texels, 3u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, FrameMode::Post), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf}, RenderMode::Post), 0.0);
 }
 
 TEST_F(TableUploadTest, NoOpEditUploadsNothing) {
@@ -89,7 +89,7 @@ TEST_F(TableUploadTest, AnotherSizeOrKindReallocates) {
   const TableUpload resized = renderer.set_transfer_function(smaller);
   EXPECT_TRUE(resized.reallocated);
   EXPECT_EQ(resized.texels, 2 * 128u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &smaller}, FrameMode::Post), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &smaller}, RenderMode::Post), 0.0);
   const TfTable2D tf_2d = test::boundary_tf_2d(64, 32);
   EXPECT_TRUE(renderer.set_transfer_function(tf_2d).reallocated);  // 1D -> 2D
   const TableUpload other_2d = renderer.set_transfer_function(test::boundary_tf_2d(64, 16));
@@ -108,7 +108,7 @@ TEST_F(TableUploadTest, RectangleEditOfA2DTfUploadsItsSubRectangle) {
   const TableUpload edit = renderer.set_transfer_function(tf);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 31u * 16u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf}, FrameMode::Post), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf}, RenderMode::Post), 0.0);
 }
 
 // A 1D TF's table: entry (f, b) changes when f and b lie on either side of an edited node, so
@@ -124,7 +124,7 @@ TEST_F(TableUploadTest, PreintegrationTableOfA1DTfUpdatesAfterAnEdit) {
   const TableUpload first = renderer.set_preintegration(texture());
   EXPECT_TRUE(first.reallocated);
   EXPECT_EQ(first.texels, 2u * 64 * 64);  // RGBA and indirect
-  renderer.render(settings(FrameMode::Preint));
+  renderer.render(settings(RenderMode::Preint));
 
   // A colour edit changes the associated colours only: the RGBA texture, not the indirect one
   // (indirect opacities and the slab opacity).
@@ -140,7 +140,7 @@ TEST_F(TableUploadTest, PreintegrationTableOfA1DTfUpdatesAfterAnEdit) {
   const TableUpload edit = renderer.set_preintegration(edited);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 2u * 64u * 64u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf, .preintegration = &edited}, FrameMode::Preint), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_1d = &tf, .preintegration = &edited}, RenderMode::Preint), 0.0);
   EXPECT_EQ(renderer.set_preintegration(edited).texels, 0u);
 }
 
@@ -160,7 +160,7 @@ TEST_F(TableUploadTest, PreintegrationTableOfA2DTfUploadsTheChangedGradientNodes
   const TableUpload edit = renderer.set_preintegration(edited);
   EXPECT_FALSE(edit.reallocated);
   EXPECT_EQ(edit.texels, 32u * 32u * 3u);
-  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf, .preintegration = &edited}, FrameMode::Preint), 0.0);
+  EXPECT_EQ(difference_from_fresh(renderer, {.tf_2d = &tf, .preintegration = &edited}, RenderMode::Preint), 0.0);
   // Another slab length: the cache rebuilds, the texture keeps its size (no new storage).
   const PreintegrationTexture longer = PreintegrationTexture::from_table(cache.table(tf, 2.0 * slab_mm(), tf.gradient_bins));
   EXPECT_FALSE(renderer.set_preintegration(longer).reallocated);

@@ -93,10 +93,10 @@ TEST_F(VolumePrecisionRender, SixteenBitAndFloatTexturesGiveTheSameImage) {
       for (std::size_t x = 0; x < 41; ++x, ++i) vectors[i] = full[x + 41 * (y + 41 * z)];
   const GradientVolume gradients = GradientVolume::from_vectors(on_levels.dims, vectors, 0.05);
   const TfTable1D tf = test::peak_tf(0.55, 0.05, 0.5, 256);
-  for (FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Mip}) {
+  for (RenderMode mode : {RenderMode::Post, RenderMode::Preint, RenderMode::Mip}) {
     FrameSettings s;
     s.mode = mode;
-    s.shading = mode != FrameMode::Mip;
+    s.shading = mode != RenderMode::Mip;
     s.width = 96;
     s.height = 80;
     s.camera.azimuth_deg = 31.0;

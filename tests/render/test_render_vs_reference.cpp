@@ -77,7 +77,7 @@ double switch_change(const SceneData& scene, const FrameSettings& settings, cons
 // Preint with the blob's 1D TF at 1, 2 and 4 slices per voxel, each rate with the table for its
 // slab length, against one reference.
 std::vector<double> preint_1d_errors(GlContext& context, const BlobScene& b, FrameSettings s) {
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_1d(), s);
   SliceRenderer renderer(context);
@@ -147,7 +147,7 @@ TEST_F(RenderVsReference, ShadedPreintWithoutTheSurfaceScalarConverges) {
 TEST_F(RenderVsReference, ShadedPreclassWithoutTheSurfaceScalarConvergesToItsOwnLimit) {
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Preclass;
+  s.mode = RenderMode::Preclass;
   s.shading = true;
   s.surface_scalar = false;
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}, {.integrate_preclassified = true}), kPostBounds);
@@ -173,7 +173,7 @@ TEST_F(RenderVsReference, PerspectiveConverges) {
 TEST_F(RenderVsReference, IsoSurfaceConverges) {
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   s.iso_value = 0.5;
   // Hits between slices are found by linear interpolation in the slab: O(spacing^2).
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}), {1e-3, 2.5e-4, 8e-5});
@@ -182,7 +182,7 @@ TEST_F(RenderVsReference, IsoSurfaceConverges) {
 TEST_F(RenderVsReference, MipConverges) {
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Mip;
+  s.mode = RenderMode::Mip;
   const auto e = errors(b.scene_1d(), s, {1, 2, 4});
   for (double v : e) EXPECT_LT(v, 2e-3);
   EXPECT_LT(e[2], e[0]);
@@ -191,7 +191,7 @@ TEST_F(RenderVsReference, MipConverges) {
 TEST_F(RenderVsReference, PreclassConvergesToItsOwnLimitNotToTheTrueImage) {
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Preclass;
+  s.mode = RenderMode::Preclass;
   expect_converging(errors(b.scene_1d(), s, {1, 2, 4}, {.integrate_preclassified = true}), kPostBounds);
   // Interpolating classified voxels is a different image: its error against the true integral
   // stays at a floor that more slices do not remove.
@@ -209,7 +209,7 @@ TEST_F(RenderVsReference, PreIntegrationBeatsPostClassificationOnASharpTf) {
   const auto table = PreintegrationTexture::from_table(build_preintegration_table(tf, spacing));
   const SceneData scene{.volume = &field, .tf_1d = &tf, .preintegration = &table};
   const double post = errors(scene, s, {1})[0];
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   const double preint = errors(scene, s, {1})[0];
   EXPECT_LT(preint, 0.25 * post);
   EXPECT_LT(preint, 5e-3);
@@ -224,7 +224,7 @@ TEST_F(RenderVsReference, PreIntegrationUnderPerspectiveScalesEachSlab) {
   // Perspective rays see slabs longer than the table's; their optical depth is rescaled.
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   s.camera.projection = Projection::Perspective;
   s.camera.fov_deg = 50.0;
   s.camera.zoom = 1.4;
@@ -239,7 +239,7 @@ TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
   // One table per gradient node; g is the mean of the slab's ends.
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   s.shading = true;
   std::vector<double> rmse;
   const RgbaImage reference = render_reference(b.scene_2d(), s);
@@ -266,7 +266,7 @@ TEST_F(RenderVsReference, PreIntegrated2DTfConverges) {
 TEST_F(RenderVsReference, PreintRefusesATableForAnotherSlabLength) {
   const BlobScene b;
   FrameSettings s = oblique();
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, 0.5));
   SliceRenderer renderer(context());
   load_scene(renderer, {.volume = &b.field, .tf_1d = &b.tf, .preintegration = &table}, s);

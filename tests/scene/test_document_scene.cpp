@@ -41,7 +41,7 @@ TfDocument triangle_document() {
   return doc;
 }
 
-FrameSettings small_frame(FrameMode mode) {
+FrameSettings small_frame(RenderMode mode) {
   FrameSettings s;
   s.mode = mode;
   s.width = s.height = 24;
@@ -54,7 +54,7 @@ TEST(DocumentScene, GradientsOnceAndThePreintegrationTableOnlyWhenTheTfOrTheSpac
   scene.set_preintegration_sources(kTables);
   TfDocument doc = triangle_document();
   scene.set_document(doc);
-  FrameSettings preint = small_frame(FrameMode::Preint);
+  FrameSettings preint = small_frame(RenderMode::Preint);
   scene.prepare(preint);
   EXPECT_TRUE(scene.tf_is_2d());
   auto counts = scene.build_counts();
@@ -108,7 +108,7 @@ TEST(DocumentScene, TheTableFollowsTheDocumentAndIsOneDimensionalWithoutTwoDimen
   DocumentScene scene(analysis);
   TfDocument doc = ramp_document();
   scene.set_document(doc);
-  const SceneData& data = scene.prepare(small_frame(FrameMode::Post));
+  const SceneData& data = scene.prepare(small_frame(RenderMode::Post));
   ASSERT_NE(data.tf_1d, nullptr);
   EXPECT_EQ(data.tf_2d, nullptr);
   EXPECT_EQ(data.gradients, nullptr) << "unshaded post with a 1D TF needs no gradients";
@@ -124,7 +124,7 @@ TEST(DocumentScene, UploadingOnlyTheChangesDrawsWhatAFreshSceneDraws) {
   DocumentScene scene(analysis);
   SliceRenderer renderer(*context);
   TfDocument doc = triangle_document();
-  for (const FrameMode mode : {FrameMode::Preint, FrameMode::Post, FrameMode::Preclass, FrameMode::Preint}) {
+  for (const RenderMode mode : {RenderMode::Preint, RenderMode::Post, RenderMode::Preclass, RenderMode::Preint}) {
     // Each pass edits the TF, then draws through the long-lived scene and renderer.
     Widget w = doc.widgets.back();
     std::get<Triangle2D>(w.shape).top_width += 0.05;
@@ -155,7 +155,7 @@ TEST(DocumentScene, PreintegrationTableAfterATfEditEqualsAFullBuild) {
   TfDocument doc;
   doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.5, {0.4, 0.4, 0.4}}, {0.9, {0.7, 0.7, 0.7}}};
   doc.channels.color = {{0.0, {0.2, 0.4, 1.0}}, {1.0, {1.0, 0.6, 0.1}}};
-  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const FrameSettings preint = small_frame(RenderMode::Preint);
   scene.set_document(doc);
   scene.prepare(preint);
   apply(doc, MoveControlPoint{.channel = Channel::opacity, .index = 1, .point = {0.55, {0.9, 0.9, 0.9}}});
@@ -170,14 +170,14 @@ TEST(DocumentScene, PreintegrationTableAfterATfEditEqualsAFullBuild) {
 
 TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   RenderSettings r;
-  r.mode = RenderMode::iso;
+  r.mode = RenderMode::Iso;
   r.shading = false;
   r.surface_scalar = false;
   r.slices_per_voxel = 3.0;
   r.iso_value = 0.25;
   r.light_direction = {0.0, 1.0, 0.0};
   const FrameSettings f = frame_settings_for(r);
-  EXPECT_EQ(f.mode, FrameMode::Iso);
+  EXPECT_EQ(f.mode, RenderMode::Iso);
   EXPECT_FALSE(f.shading);
   EXPECT_FALSE(f.surface_scalar);
   EXPECT_EQ(f.slices_per_voxel, 3.0);
@@ -192,7 +192,7 @@ TEST(DocumentScene, ThePreintegrationTableIsForTheSampleSpacing) {
   DocumentScene scene(analysis);
   TfDocument doc = ramp_document();
   scene.set_document(doc);
-  FrameSettings preint = small_frame(FrameMode::Preint);
+  FrameSettings preint = small_frame(RenderMode::Preint);
   preint.samples_per_slab = 4;
   const SceneData& data = scene.prepare(preint);
   ASSERT_NE(data.preintegration, nullptr);
@@ -230,15 +230,15 @@ TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchrono
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   TfDocument doc_1d;
   doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
-  FrameSettings translucent = small_frame(FrameMode::Preint);
+  FrameSettings translucent = small_frame(RenderMode::Preint);
   translucent.light.model = LightingModel::Translucent;  // the table with its indirect channels
   const struct {
     const char* name;
     TfDocument doc;
     FrameSettings settings;
-  } cases[] = {{"2D TF", triangle_document(), small_frame(FrameMode::Preint)},
+  } cases[] = {{"2D TF", triangle_document(), small_frame(RenderMode::Preint)},
                {"2D TF, translucent", triangle_document(), translucent},
-               {"1D TF", doc_1d, small_frame(FrameMode::Preint)}};
+               {"1D TF", doc_1d, small_frame(RenderMode::Preint)}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
     DocumentScene scene(analysis);
@@ -262,7 +262,7 @@ TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchrono
 
     // Nothing changed: nothing is built again; post needs no table and waits for none.
     scene.prepare(c.settings);
-    scene.prepare(small_frame(FrameMode::Post));
+    scene.prepare(small_frame(RenderMode::Post));
     EXPECT_FALSE(scene.preintegration_pending());
     EXPECT_EQ(scene.build_counts().background_builds, 1u);
   }
@@ -270,7 +270,7 @@ TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchrono
 
 TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
-  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const FrameSettings preint = small_frame(RenderMode::Preint);
   TfDocument doc = triangle_document();
   DocumentScene scene(analysis);
   scene.set_preintegration_sources(kTables);
@@ -303,7 +303,7 @@ TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
   // A new slice rate while in post: the table is asked for when preint draws again.
   FrameSettings finer = preint;
   finer.slices_per_voxel = 2.0;
-  scene.prepare(small_frame(FrameMode::Post));
+  scene.prepare(small_frame(RenderMode::Post));
   EXPECT_EQ(scene.prepare(finer).preintegration, nullptr);
   scene.wait_for_tables();
   expect_same_table(*scene.prepare(finer).preintegration, synchronous_table(analysis, doc, finer));
@@ -313,7 +313,7 @@ TEST(DocumentScene, EditsDuringABackgroundBuildNeverInstallTheStaleTable) {
 // only those are recomputed, and the table is still the synchronous one bit for bit.
 TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItReaches) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
-  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const FrameSettings preint = small_frame(RenderMode::Preint);
   TfDocument doc = triangle_document();
   apply(doc, AddWidget{Widget{.shape = Box2D{.s_lo = 0.3, .s_hi = 0.5, .g_lo = 0.6, .g_hi = 0.8, .softness = 0.1},
                               .style = {.opacity = 0.5}}});
@@ -346,7 +346,7 @@ TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItR
 // into it, 2D with and without the indirect channels and then 1D, equal a fresh scene's.
 TEST(DocumentScene, TablesBuiltIntoRecycledTextureMemoryEqualFreshOnes) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
-  FrameSettings translucent = small_frame(FrameMode::Preint);
+  FrameSettings translucent = small_frame(RenderMode::Preint);
   translucent.light.model = LightingModel::Translucent;
   TfDocument doc = triangle_document();
   TfDocument doc_1d;
@@ -367,17 +367,17 @@ TEST(DocumentScene, TablesBuiltIntoRecycledTextureMemoryEqualFreshOnes) {
     Widget w = doc.widgets.back();
     w.style.opacity = 0.2 + 0.15 * edit;
     apply(doc, SetWidget{w});
-    build(doc, edit % 2 ? translucent : small_frame(FrameMode::Preint), "2D edit " + std::to_string(edit));
+    build(doc, edit % 2 ? translucent : small_frame(RenderMode::Preint), "2D edit " + std::to_string(edit));
   }
-  build(doc_1d, small_frame(FrameMode::Preint), "1D");
-  build(doc, small_frame(FrameMode::Preint), "2D again");
+  build(doc_1d, small_frame(RenderMode::Preint), "1D");
+  build(doc, small_frame(RenderMode::Preint), "2D again");
 }
 
 TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   TfDocument doc = triangle_document();
   apply(doc, SetResolution{TableResolution{.entries_1d = 256, .value_bins = 256, .gradient_bins = 64}});  // a slow table
-  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const FrameSettings preint = small_frame(RenderMode::Preint);
   for (int edits = 0; edits < 3; ++edits) {
     DocumentScene scene(analysis);
     scene.set_preintegration_sources(kTables);
@@ -412,7 +412,7 @@ TEST(DocumentScene, TwoDimensionalTfsTakeIntegralsAtOnceForEveryRateAndAnEditRec
   scene.set_background_tables(true);  // the workbench's mode: integrals are still built at once
   TfDocument doc = triangle_document();
   scene.set_document(doc);
-  FrameSettings preint = small_frame(FrameMode::Preint);
+  FrameSettings preint = small_frame(RenderMode::Preint);
   const SceneData& data = scene.prepare(preint);
   EXPECT_FALSE(scene.preintegration_pending());
   ASSERT_NE(data.preintegration, nullptr);
@@ -461,7 +461,7 @@ TEST(DocumentScene, TwoDimensionalTfsTakeIntegralsAtOnceForEveryRateAndAnEditRec
 TEST(DocumentScene, OneDimensionalTfsTakeIntegralsWhenAskedAndDrawWhatTheTableDraws) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   const TfDocument doc = ramp_document();
-  const FrameSettings preint = small_frame(FrameMode::Preint);
+  const FrameSettings preint = small_frame(RenderMode::Preint);
   const PreintegrationSources integrals{.tf_1d = PreintegrationSource::Integrals};
   const PreintegrationTexture t = synchronous_table(analysis, doc, preint, integrals);
   EXPECT_TRUE(t.integrals);

@@ -85,10 +85,10 @@ TEST_F(ErrorTargetTest, TheChosenFrameMeetsTheTargetAtTheLowestRateWhoseEstimate
 
 TEST_F(ErrorTargetTest, OneCandidateModeIsKeptAndTighterTargetsNeedHigherRates) {
   SliceRenderer renderer(*context_);
-  const ErrorTargetChoice loose = choose_for_error(scene, renderer, view(), {.max_rmse = 1e-2, .modes = {FrameMode::Preint}, .frames = 1});
-  const ErrorTargetChoice tight = choose_for_error(scene, renderer, view(), {.max_rmse = 1e-3, .modes = {FrameMode::Preint}, .frames = 1});
-  EXPECT_EQ(loose.chosen.mode, FrameMode::Preint);
-  EXPECT_EQ(tight.chosen.mode, FrameMode::Preint);
+  const ErrorTargetChoice loose = choose_for_error(scene, renderer, view(), {.max_rmse = 1e-2, .modes = {RenderMode::Preint}, .frames = 1});
+  const ErrorTargetChoice tight = choose_for_error(scene, renderer, view(), {.max_rmse = 1e-3, .modes = {RenderMode::Preint}, .frames = 1});
+  EXPECT_EQ(loose.chosen.mode, RenderMode::Preint);
+  EXPECT_EQ(tight.chosen.mode, RenderMode::Preint);
   EXPECT_LT(loose.chosen.slices_per_voxel, tight.chosen.slices_per_voxel);
   EXPECT_LE(true_error(tight), 1e-3);
 }
@@ -96,9 +96,9 @@ TEST_F(ErrorTargetTest, OneCandidateModeIsKeptAndTighterTargetsNeedHigherRates) 
 TEST_F(ErrorTargetTest, MalformedAndUnreachableTargetsAreErrors) {
   SliceRenderer renderer(*context_);
   EXPECT_THROW(choose_for_error(scene, renderer, view(), {.max_rmse = 0.0}), Error);
-  EXPECT_THROW(choose_for_error(scene, renderer, view(), {.max_rmse = 1e-3, .modes = {FrameMode::Mip}}), Error);
+  EXPECT_THROW(choose_for_error(scene, renderer, view(), {.max_rmse = 1e-3, .modes = {RenderMode::Mip}}), Error);
   try {
-    choose_for_error(scene, renderer, view(), {.max_rmse = 1e-9, .modes = {FrameMode::Post}, .max_rate = 2.0});
+    choose_for_error(scene, renderer, view(), {.max_rmse = 1e-9, .modes = {RenderMode::Post}, .max_rate = 2.0});
     ADD_FAILURE() << "1e-9 is out of reach below 1 slice per voxel";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("--max-error"), std::string::npos) << e.what();

@@ -122,7 +122,7 @@ inline TfTable1D peak_tf(double centre, double width, float alpha, std::size_t n
 }
 
 // An oblique view (azimuth 37, elevation -23, orthographic) at 96 x 80.
-inline FrameSettings oblique_view(FrameMode mode, bool shading, double rate = 1.0) {
+inline FrameSettings oblique_view(RenderMode mode, bool shading, double rate = 1.0) {
   FrameSettings s;
   s.mode = mode;
   s.shading = shading;

@@ -71,7 +71,7 @@ Preset everything_preset() {
   brush.opacity = 0.8;
   paint_stroke(d.paint, brush, {{0.2, 0.2}, {0.7, 0.6}});
   d.faux_shading = true;
-  d.render.mode = RenderMode::iso;
+  d.render.mode = RenderMode::Iso;
   d.render.slices_per_voxel = 3.7;
   d.render.shading = false;
   d.render.surface_scalar = false;

@@ -253,12 +253,12 @@ TEST(EditActions, DocumentSettings) {
   EXPECT_EQ(doc.resolution.gradient_bins, 256u);
   RenderSettings rs;
   rs.light_direction = {0.0, 3.0, 4.0};
-  rs.mode = RenderMode::mip;
+  rs.mode = RenderMode::Mip;
   rs.phase_g = 5.0;
   apply(doc, SetRenderSettings{rs});
   EXPECT_NEAR(doc.render.light_direction[1], 0.6, 1e-15);
   EXPECT_EQ(doc.render.phase_g, 0.99);
-  EXPECT_EQ(doc.render.mode, RenderMode::mip);
+  EXPECT_EQ(doc.render.mode, RenderMode::Mip);
   rs.light_direction = {0, 0, 0};
   EXPECT_THROW(apply(doc, SetRenderSettings{rs}), std::invalid_argument);
   apply(doc, SetFauxShading{true});
