@@ -308,7 +308,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     if (preintegration_ && preint_made_from_.tf_version == versions_.tf) scene_.preintegration = &*preintegration_;
   }
 
-  if (settings.mode == RenderMode::Preclass) {
+  if (mode_info(settings.mode).needs_classified_volume) {
     if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||
         preclass_made_from_.gradients != versions_.gradients) {
       preclassified_ = preclassify(scene_);
@@ -351,7 +351,7 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
       uploaded_.preintegration = versions_.preintegration;
     }
   }
-  if (settings.mode == RenderMode::Preclass && uploaded_.preclassified != versions_.preclassified) {
+  if (mode_info(settings.mode).needs_classified_volume && uploaded_.preclassified != versions_.preclassified) {
     renderer.set_classified_volume(*preclassified_);
     uploaded_.preclassified = versions_.preclassified;
   }
