@@ -12,6 +12,7 @@
 
 #include "app/gui/tools.h"
 #include "classify/error.h"
+#include "classify/render_mode.h"
 #include "classify/io/text_parse.h"
 
 namespace tfwb::app::gui {
@@ -60,7 +61,7 @@ const std::map<std::string, ActionSpec>& action_specs() {
 }
 
 const std::map<std::string, std::set<std::string>> kSettings = {
-    {"mode", {"post", "preint", "preclass", "mip", "iso"}},
+    {"mode", {kRenderModeNames.begin(), kRenderModeNames.end()}},
     {"shading", {"on", "off"}},
     {"surface_scalar", {"on", "off"}},
     {"lighting", {"none", "shadows", "translucent"}},
