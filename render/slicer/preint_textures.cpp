@@ -1,0 +1,40 @@
+// The slice renderer's pre-integration textures (render/slicer/preint_textures.h).
+#include "render/slicer/preint_textures.h"
+
+#include <stdexcept>
+
+namespace tfwb {
+
+TableUpload PreintTextures::set(const GlApi& gl, const PreintegrationTexture& t, bool& nodes_changed) {
+  const std::size_t g = t.gradient_bins;
+  if (t.integrals) {
+    if (t.size < 2 || g < 1 || t.rgba.size() != t.size * g * 4 || !(t.l0_mm > 0.0))
+      throw std::invalid_argument("pre-integration integrals need size >= 2, size x gradient_bins RGBA entries and a positive l0");
+  } else if (t.size < 2 || g < 1 || t.rgba.size() != t.size * t.size * g * 4 || !(t.segment_length_mm > 0.0)) {
+    throw std::invalid_argument(
+        "a pre-integration table needs size >= 2, size^2 x gradient_bins RGBA entries and a positive length");
+  }
+  if (!t.indirect_rgba.empty() && t.indirect_rgba.size() != t.rgba.size())
+    throw std::invalid_argument("a pre-integration table's indirect channels must have as many entries as its RGBA");
+  // Table: x = s_front, y = s_back (and z = the gradient node for a 2D TF). Integrals: x = s,
+  // y = the gradient node.
+  const int dimensions = t.integrals || g == 1 ? 2 : 3;
+  const TexelExtent extent = t.integrals ? TexelExtent{.x = t.size, .y = g, .z = 1} : TexelExtent{.x = t.size, .y = t.size, .z = g};
+  TableUpload upload = table.assign(gl, dimensions, extent, t.rgba);
+  if (t.indirect_rgba.empty()) {
+    indirect.reset();
+  } else {
+    const TableUpload more = indirect.assign(gl, dimensions, extent, t.indirect_rgba);
+    upload.texels += more.texels;
+    upload.reallocated = upload.reallocated || more.reallocated;
+  }
+  nodes_changed = size != t.size || gradient_bins != g || integrals != t.integrals;
+  integrals = t.integrals;
+  l0_mm = t.l0_mm;
+  size = t.size;
+  gradient_bins = g;
+  length_mm = t.segment_length_mm;
+  return upload;
+}
+
+}  // namespace tfwb

@@ -1,0 +1,53 @@
+// Empty-space skipping's cache (render/slicer/skipping_cache.h).
+#include "render/slicer/skipping_cache.h"
+
+#include <algorithm>
+
+#include "render/slicer/brick_boxes.h"
+
+namespace tfwb {
+
+void SkippingCache::set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm) {
+  bricks_ = brick_ranges(dims, s);
+  spacing_mm_ = spacing_mm;
+  occupancy_.reset();
+}
+
+void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<float, 4>> texels) {
+  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, texels);
+  occupancy_.reset();
+}
+
+void SkippingCache::set_tf_opacity(OpacityMask mask) {
+  if (tf_opacity_ == mask) return;
+  tf_opacity_ = std::move(mask);
+  ++tables_version_;
+}
+
+const SkippingCache::Occupancy* SkippingCache::occupancy_for(FrameMode mode, const PreintNodes& preint) {
+  if (!bricks_ || !tf_opacity_) return nullptr;
+  if (occupancy_ && occupancy_->tables_version == tables_version_ && occupancy_->mode == mode) return &*occupancy_;
+  OccupancyOptions options;
+  if (mode == FrameMode::Preint && preint.size >= 2) {
+    // The table is read with linear filtering between its nodes, each integrating the TF from
+    // its front to its back value; a 2D table's g is the mean of the slab's ends.
+    // Integrals: the slab's window reaches up to a node spacing beyond its values, and the
+    // interpolated integral one more into the bin it ends in.
+    options.s_margin = (preint.integrals ? 2.0 : 1.0) / static_cast<double>(preint.size - 1);
+    if (preint.gradient_bins > 1) {
+      options.g_margin = 1.0 / static_cast<double>(preint.gradient_bins - 1);
+      options.g_from_neighbours = true;
+    }
+  }
+  if (tf_opacity_->gradient_bins > 1 && bricks_->g_min.empty()) return nullptr;
+  const std::vector<std::uint8_t> visible = visible_bricks(*bricks_, *tf_opacity_, options);
+  Occupancy o;
+  o.tables_version = tables_version_;
+  o.mode = mode;
+  o.boxes = visible_boxes(*bricks_, visible, spacing_mm_);
+  o.visible_fraction = static_cast<double>(std::count(visible.begin(), visible.end(), 1)) / static_cast<double>(visible.size());
+  occupancy_ = std::move(o);
+  return &*occupancy_;
+}
+
+}  // namespace tfwb

@@ -1,0 +1,51 @@
+#pragma once
+// Empty-space skipping's cache: the volume's brick ranges, where the TF's opacity is non-zero,
+// and the visible boxes for the last TF and mode asked for (classify/analysis/brick_occupancy.h).
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "classify/analysis/brick_occupancy.h"
+#include "render/frame_settings.h"
+#include "render/slicer/slice_geometry.h"
+
+namespace tfwb {
+
+class SkippingCache {
+ public:
+  struct Occupancy {
+    std::uint64_t tables_version = 0;
+    FrameMode mode = FrameMode::Post;
+    std::vector<Box> boxes;
+    double visible_fraction = 1.0;
+  };
+  // What the preint table's node spacing widens a brick's range by.
+  struct PreintNodes {
+    std::size_t size = 0;
+    std::size_t gradient_bins = 0;
+    bool integrals = false;
+  };
+
+  void set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm);
+  void add_gradients(const Dims& dims, std::span<const std::array<float, 4>> texels);
+  // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
+  // table's nodes: tables_changed).
+  void set_tf_opacity(OpacityMask mask);
+  void tables_changed() { ++tables_version_; }
+
+  // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
+  // bricks' gradient ranges).
+  const Occupancy* occupancy_for(FrameMode mode, const PreintNodes& preint);
+
+ private:
+  std::optional<BrickRanges> bricks_;
+  std::optional<OpacityMask> tf_opacity_;
+  glm::dvec3 spacing_mm_{1.0};
+  std::uint64_t tables_version_ = 0;  // bumped when the opacity mask or the preint table's nodes change
+  std::optional<Occupancy> occupancy_;
+};
+
+}  // namespace tfwb

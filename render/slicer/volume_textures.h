@@ -1,0 +1,30 @@
+#pragma once
+// The slice renderer's volume textures: the scalars (16-bit exact levels or float), the
+// gradients and the pre-classified voxels, with the volume's dims and spacing.
+#include <glm/glm.hpp>
+
+#include <array>
+#include <vector>
+
+#include "classify/volume.h"
+#include "render/gl/gl_objects.h"
+#include "render/slicer/scene_data.h"
+
+namespace tfwb {
+
+struct VolumeTextures {
+  GlTexture scalar, gradient, classified;
+  Dims dims{};
+  glm::dvec3 spacing_mm{1.0};
+  bool has_volume = false;
+  double scalar_scale = 1.0;  // s per unit of the scalar texture (65535 / levels for a 16-bit one)
+  Dims classified_dims{};
+
+  void set_volume(const GlApi& gl, const ScalarField& volume);
+  void set_gradients(const GlApi& gl, const GradientVolume& gradients);
+  // Throws std::invalid_argument before a volume or for another voxel count.
+  void set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba);
+  bool classified_fits() const { return classified && classified_dims == dims; }
+};
+
+}  // namespace tfwb
