@@ -38,7 +38,9 @@ namespace tfwb {
   X(DeleteProgram, DELETEPROGRAM) X(UseProgram, USEPROGRAM) X(GetUniformLocation, GETUNIFORMLOCATION) \
   X(ProgramUniform1i, PROGRAMUNIFORM1I) X(ProgramUniform1f, PROGRAMUNIFORM1F) X(ProgramUniform2f, PROGRAMUNIFORM2F)                        \
   X(ProgramUniform3f, PROGRAMUNIFORM3F) X(ProgramUniform4f, PROGRAMUNIFORM4F)                        \
-  X(ProgramUniformMatrix4fv, PROGRAMUNIFORMMATRIX4FV)
+  X(ProgramUniformMatrix4fv, PROGRAMUNIFORMMATRIX4FV) X(GetUniformiv, GETUNIFORMIV)                 \
+  X(NamedBufferSubData, NAMEDBUFFERSUBDATA) X(BindBufferBase, BINDBUFFERBASE)                        \
+  X(GetProgramResourceIndex, GETPROGRAMRESOURCEINDEX) X(GetProgramResourceiv, GETPROGRAMRESOURCEIV)
 
 struct GlApi {
 #define TFWB_GL_MEMBER(name, stem) PFNGL##stem##PROC name = nullptr;

@@ -6,9 +6,11 @@
 namespace tfwb {
 namespace {
 
-GLuint compile(const GlApi& gl, GLenum stage, const std::string& name, const std::vector<std::string>& defines) {
+GLuint compile(const GlApi& gl, GLenum stage, const std::string& name, const std::vector<std::string>& defines,
+               const std::string& prelude) {
   std::string source = "#version 450 core\n";
   for (const auto& d : defines) source += "#define " + d + "\n";
+  source += prelude;
   source += "#line 1\n";
   source += shader_source(name);
   const GLuint shader = gl.CreateShader(stage);
@@ -31,11 +33,11 @@ GLuint compile(const GlApi& gl, GLenum stage, const std::string& name, const std
 }  // namespace
 
 GlProgram build_program(const GlApi& gl, const std::string& vertex_name, const std::string& fragment_name,
-                        const std::vector<std::string>& defines) {
-  const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex_name, defines);
+                        const std::vector<std::string>& defines, const std::string& prelude) {
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex_name, defines, prelude);
   GLuint fs = 0;
   try {
-    fs = compile(gl, GL_FRAGMENT_SHADER, fragment_name, defines);
+    fs = compile(gl, GL_FRAGMENT_SHADER, fragment_name, defines, prelude);
   } catch (...) {
     gl.DeleteShader(vs);
     throw;

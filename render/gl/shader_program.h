@@ -7,8 +7,9 @@
 
 namespace tfwb {
 
-// Throws GlError with the compiler's or linker's log when a stage fails.
+// Throws GlError with the compiler's or linker's log when a stage fails. `prelude` (GLSL text,
+// such as declarations both stages share) follows the #defines in both stages.
 GlProgram build_program(const GlApi& gl, const std::string& vertex_name, const std::string& fragment_name,
-                        const std::vector<std::string>& defines);
+                        const std::vector<std::string>& defines, const std::string& prelude = "");
 
 }  // namespace tfwb

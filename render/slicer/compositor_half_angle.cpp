@@ -12,7 +12,8 @@ namespace tfwb {
 namespace {
 
 // The light buffers start as the light: its colour (times the map), optical depth 0. A light
-// map is drawn into them with the clip-space triangle at `init_first`.
+// map is drawn into them with the clip-space triangle at `init_first` (light_color and
+// light_buffer_texel from the frame's uniforms).
 void init_light_buffers(const SliceFrame& f, LightResources& lights, int init_first) {
   const GlApi& gl = f.gl;
   const LightingSettings& ls = f.settings.light;
@@ -21,10 +22,6 @@ void init_light_buffers(const SliceFrame& f, LightResources& lights, int init_fi
     const GLuint init = f.program(ShaderPass::LightInit);
     const glm::mat4 identity(1.f);
     gl.ProgramUniformMatrix4fv(init, gl.GetUniformLocation(init, "world_to_clip"), 1, GL_FALSE, glm::value_ptr(identity));
-    gl.ProgramUniform3f(init, gl.GetUniformLocation(init, "light_color"), float(ls.color.x), float(ls.color.y),
-                        float(ls.color.z));
-    const float texel = 1.f / static_cast<float>(f.plan.light_buffer_size);
-    gl.ProgramUniform2f(init, gl.GetUniformLocation(init, "light_buffer_texel"), texel, texel);
     gl.Disable(GL_BLEND);
     gl.UseProgram(init);
     for (const LightBuffer& b : lights.buffers) {

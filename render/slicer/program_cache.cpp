@@ -2,6 +2,8 @@
 #include "render/slicer/program_cache.h"
 
 #include "render/gl/shader_program.h"
+#include "render/slicer/frame_uniforms.h"
+#include "render/slicer/texture_units.h"
 
 namespace tfwb {
 
@@ -9,7 +11,11 @@ const GlProgram& ProgramCache::get(const std::vector<std::string>& defines, cons
   std::string key = fragment + ":";
   for (const auto& d : defines) key += d + ";";
   auto it = programs_.find(key);
-  if (it == programs_.end()) it = programs_.emplace(key, build_program(*gl_, "slice.vert.glsl", fragment, defines)).first;
+  if (it == programs_.end()) {
+    // The texture units and the frame's uniform block, declared once in C++.
+    static const std::string prelude = texture_unit_defines() + frame_uniforms_glsl();
+    it = programs_.emplace(key, build_program(*gl_, "slice.vert.glsl", fragment, defines, prelude)).first;
+  }
   return it->second;
 }
 

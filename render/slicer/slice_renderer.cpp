@@ -38,6 +38,7 @@ struct SliceRenderer::Impl {
   std::optional<RenderTarget> target;
   GlVertexArray vertex_array;
   GlBuffer vertex_buffer;
+  GlBuffer frame_uniforms;  // the FrameUniforms block's buffer
   ProgramCache programs;
   VolumeTextures volume;
   TfTextures tf;
@@ -115,6 +116,7 @@ SliceRenderer::SliceRenderer(GlContext& context) : impl_(std::make_unique<Impl>(
   const GlApi& gl = *impl_->gl;
   impl_->vertex_array = make_vertex_array(gl);
   impl_->vertex_buffer = make_buffer(gl);
+  impl_->frame_uniforms = make_buffer(gl);
   const GLuint vao = impl_->vertex_array.id();
   gl.VertexArrayVertexBuffer(vao, 0, impl_->vertex_buffer.id(), 0, 3 * sizeof(float));
   gl.VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
@@ -191,6 +193,9 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   m.bind_textures();
   // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.
   m.lights.ensure_buffers(gl, plan.light_buffer_count, plan.light_buffer_size);
+  const FrameUniforms uniforms = make_frame_uniforms(plan, settings, loaded);
+  gl.NamedBufferData(m.frame_uniforms.id(), sizeof(uniforms), &uniforms, GL_STREAM_DRAW);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, m.frame_uniforms.id());
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.BindVertexArray(m.vertex_array.id());
@@ -201,11 +206,8 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       .program = [&](ShaderPass pass) {
         const GLuint p = m.programs.get(shader_defines(plan.variant, pass)).id();
         if (pass == ShaderPass::LightInit) return p;
-        set_frame_uniforms(gl, p, plan, settings, loaded, pass == ShaderPass::Light ? plan.half_angle->light_frame : plan.frame);
-        if (pass == ShaderPass::SlabInterior && plan.corrected_tf_entries > 0) {
-          gl.ProgramUniform1f(p, gl.GetUniformLocation(p, "corrected_tf_size"), static_cast<float>(plan.corrected_tf_entries));
-          gl.BindTextureUnit(kCorrectedTfUnit, m.tf.corrected());
-        }
+        set_ray_uniforms(gl, p, plan, pass == ShaderPass::Light ? plan.half_angle->light_frame : plan.frame);
+        if (pass == ShaderPass::SlabInterior && plan.corrected_tf_entries > 0) gl.BindTextureUnit(kCorrectedTfUnit, m.tf.corrected());
         return p;
       },
       .mask_program = [&] { return m.programs.get({}, "saturated_mask.frag.glsl").id(); },
@@ -216,6 +218,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
     case Compositor::HalfAngle: composite_half_angle(frame, m.lights); break;
   }
   gl.BindVertexArray(0);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, 0);
   gl.UseProgram(0);
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_BLEND);

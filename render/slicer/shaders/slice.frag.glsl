@@ -24,57 +24,33 @@
 in vec3 world_mm;
 layout(location = 0) out vec4 out_color;
 
-layout(binding = 0) uniform sampler3D scalar_volume;    // s in [0, 1]
-layout(binding = 1) uniform sampler3D gradient_volume;  // (grad f / g_max, g)
+layout(binding = UNIT_SCALAR) uniform sampler3D scalar_volume;    // s in [0, 1]
+layout(binding = UNIT_GRADIENT) uniform sampler3D gradient_volume;  // (grad f / g_max, g)
 #ifdef TF_2D
-layout(binding = 2) uniform sampler2D tf_color;         // (c, alpha at l0) over (s, g)
-layout(binding = 3) uniform sampler2D tf_extra;         // (indirect, shading weight)
+layout(binding = UNIT_TF_COLOR) uniform sampler2D tf_color;         // (c, alpha at l0) over (s, g)
+layout(binding = UNIT_TF_EXTRA) uniform sampler2D tf_extra;         // (indirect, shading weight)
 #else
-layout(binding = 2) uniform sampler1D tf_color;
-layout(binding = 3) uniform sampler1D tf_extra;
+layout(binding = UNIT_TF_COLOR) uniform sampler1D tf_color;
+layout(binding = UNIT_TF_EXTRA) uniform sampler1D tf_extra;
 #endif
-layout(binding = 4) uniform sampler2D preint_table;     // (C, alpha) over (s_front, s_back)
-layout(binding = 5) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
-layout(binding = 6) uniform sampler3D preint_table_3d;    // 2D TF: (C, alpha) over (s_front, s_back, g)
-layout(binding = 7) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
-layout(binding = 8) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
-layout(binding = 9) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
-layout(binding = 10) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
-layout(binding = 12) uniform sampler1D corrected_tf;  // (c, alpha for the slab length) on a finer grid
-layout(binding = 13) uniform sampler2D preint_integrals;           // (T, K_rgb) over (s, g)
-layout(binding = 14) uniform sampler2D preint_integrals_indirect;  // (T of the indirect RGB, 0) over (s, g)
+layout(binding = UNIT_PREINT) uniform sampler2D preint_table;     // (C, alpha) over (s_front, s_back)
+layout(binding = UNIT_CLASSIFIED) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
+layout(binding = UNIT_PREINT_3D) uniform sampler3D preint_table_3d;    // 2D TF: (C, alpha) over (s_front, s_back, g)
+layout(binding = UNIT_LIGHT_BUFFER) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
+layout(binding = UNIT_LIGHT_MAP) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
+layout(binding = UNIT_PREINT_INDIRECT) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)
+layout(binding = UNIT_PREINT_INDIRECT_3D) uniform sampler3D preint_indirect_3d;  // 2D TF: the same per gradient node
+layout(binding = UNIT_CORRECTED_TF) uniform sampler1D corrected_tf;  // (c, alpha for the slab length) on a finer grid
+layout(binding = UNIT_PREINT_INTEGRALS) uniform sampler2D preint_integrals;           // (T, K_rgb) over (s, g)
+layout(binding = UNIT_PREINT_INTEGRALS_INDIRECT) uniform sampler2D preint_integrals_indirect;  // (T of the indirect RGB, 0) over (s, g)
 
-uniform vec3 box_extent_mm;
-uniform vec3 inv_box_extent_mm;  // 1 / box_extent_mm
+// The frame's shared uniforms are the FrameUniforms block (render/slicer/frame_uniforms_fields.h),
+// prepended with the texture units' UNIT_* numbers (render/slicer/texture_units.h). Per pass:
 uniform vec3 eye_mm;         // the rays' origin under perspective (the light's, in the light pass)
 uniform vec3 view_forward;   // unit, into the scene
 uniform vec3 view_forward_inv;  // orthographic: 1 / view_forward (components near 0 taken as 1e-20)
 uniform float view_step_length_mm;  // orthographic: step_length(view_forward)
-uniform vec3 slice_axis;     // unit; depth = dot(p, slice_axis). Unlit: -view_forward
-uniform float slice_spacing_mm;
-uniform float min_slice_depth;  // depth of the slice with the smallest depth
-uniform float max_slice_depth;  // ... and of the one with the largest
-uniform float slice_count;      // slices in the stack
-uniform float inv_tf_l0_mm;  // 1 / the TF's l0 (the length its opacities are for)
-uniform vec2 tf_size;        // entries along s (and g)
-uniform float preint_size;
-uniform float corrected_tf_size;  // entries of corrected_tf
-uniform float preint_gradient_bins;
-uniform float preint_length_mm;
-uniform float preint_node_spacing;  // PREINT_INTEGRALS: 1 / (preint_size - 1), the narrowest window
-uniform float iso_value;
-uniform vec3 iso_color;
-uniform vec3 light_dir;      // unit, toward the light, world space
 uniform vec3 view_half_vector;  // orthographic, directional light: Blinn-Phong's h for every fragment
-uniform float scalar_scale;  // s = the scalar texture's value * scalar_scale (1 for a float texture)
-uniform vec4 lighting;       // ambient, diffuse, specular, shininess
-uniform mat4 light_world_to_clip;  // the light's view (orthographic or perspective)
-uniform vec3 light_pos_mm;         // POINT_LIGHT: where the light is
-uniform vec3 light_color;
-uniform vec2 light_buffer_texel;   // 1 / light buffer size
-uniform float light_half_extent;   // the light view's half width: mm (orthographic) or tan (perspective)
-uniform float blur_tan_half;       // tan(theta / 2) of the blur cone
-uniform float phase_g;             // Henyey-Greenstein asymmetry
 uniform int slice_index;           // the light pass's slice, seeds the blur's jitter
 uniform bool copy_only;            // translucent light pass: copy the current buffer (ping-pong upkeep)
 
@@ -152,7 +128,6 @@ vec4 tf_lookup(float s, float g) {
 
 #ifdef UNIFORM_SHADING_WEIGHT
 // Every TF entry has this shading weight: no lookup, and (preint) no fetch of s for it.
-uniform float tf_shading_weight;
 float shading_weight(float s, float g) { return tf_shading_weight; }
 #else
 float shading_weight(float s, float g) {

@@ -7,10 +7,7 @@ out vec3 world_mm;
 // Empty-space skipping draws several, overlapping polygons per slice. Every polygon of slice k
 // gets one depth value, nearer for later (nearer) slices: with GL_LESS a pixel takes slice k's
 // slab once, however many of its polygons cover it. All of a slice's vertices lie in its plane.
-uniform vec3 slice_axis;
-uniform float slice_spacing_mm;
-uniform float min_slice_depth;
-uniform float slice_count;
+// (slice_axis, slice_spacing_mm, min_slice_depth, slice_count: the FrameUniforms block.)
 #endif
 
 void main() {
