@@ -3,17 +3,21 @@
 #   slicer/     the slice renderer: frame plan, passes, proxy geometry, textures, shaders/
 #   reference/  the CPU reference integrator that errors are measured against
 #   image/      RGBA images and their files
-# GL headers stay private to this folder; slicer/shaders/*.glsl are embedded at build time.
+# GL headers stay private to this folder; slicer/shaders/*.glsl are embedded at build time, and
+# the programs that slicer/shaders/*.parts stitch from the parts in slicer/shaders/slice/.
 file(GLOB_RECURSE TFWB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB TFWB_RENDER_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slicer/shaders/*.glsl)
+file(GLOB TFWB_RENDER_PROGRAMS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slicer/shaders/*.parts)
+file(GLOB TFWB_RENDER_SHADER_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slicer/shaders/*/*.glsl)
 
 set(TFWB_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 add_custom_command(
   OUTPUT ${TFWB_SHADER_CPP}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${TFWB_SHADER_CPP} "-DSHADERS=${TFWB_RENDER_SHADERS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/slicer/embed_shaders.cmake
-  DEPENDS ${TFWB_RENDER_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/slicer/embed_shaders.cmake
-  COMMENT "Embedding render/slicer/shaders/*.glsl"
+          "-DPROGRAMS=${TFWB_RENDER_PROGRAMS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/slicer/embed_shaders.cmake
+  DEPENDS ${TFWB_RENDER_SHADERS} ${TFWB_RENDER_PROGRAMS} ${TFWB_RENDER_SHADER_PARTS}
+          ${CMAKE_CURRENT_SOURCE_DIR}/slicer/embed_shaders.cmake
+  COMMENT "Embedding render/slicer/shaders/"
   VERBATIM)
 
 # Mesa's OSMesa never frees a framebuffer it makes per context; LeakSanitizer would report it.

@@ -1,5 +1,5 @@
 #pragma once
-// The per-sample optics both renderers evaluate (render/shaders/slice.frag holds the GLSL twin):
+// The per-sample optics both renderers evaluate (render/slicer/shaders/slice/ holds the GLSL twin):
 // Blinn-Phong shading, the light direction and the phase function of translucent lighting. Extinction, opacity correction and the surface
 // scalar come from classify/tf/optical_model.h.
 #include <glm/glm.hpp>

@@ -164,11 +164,18 @@ FramePlan plan_frame(const FrameSettings& settings, const LoadedScene& loaded, c
   return plan;
 }
 
+const char* fragment_shader(ShaderPass pass) {
+  switch (pass) {
+    case ShaderPass::Light: return "slice_light.frag";
+    case ShaderPass::LightInit: return "slice_light_init.frag";
+    default: return "slice_eye.frag";
+  }
+}
+
 std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass) {
   if (pass == ShaderPass::LightInit) {
-    std::vector<std::string> d{"LIGHT_INIT"};
-    if (v.translucent) d.push_back("TRANSLUCENT");
-    return d;
+    if (v.translucent) return {"TRANSLUCENT"};
+    return {};
   }
   std::vector<std::string> d;
   switch (v.mode) {
@@ -189,7 +196,6 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   if (v.translucent) d.push_back("TRANSLUCENT");
   if (v.point_light) d.push_back("POINT_LIGHT");
   if (pass == ShaderPass::Light) {
-    d.push_back("LIGHT_PASS");
     if (v.light_perspective) d.push_back("PERSPECTIVE");
     return d;
   }

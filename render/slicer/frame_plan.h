@@ -133,6 +133,9 @@ FramePlan plan_frame(const FrameSettings& settings, const LoadedScene& loaded, c
 // The side of one pixel in mm at the far side of the box (perspective) or anywhere (orthographic).
 double pixel_size_mm(const CameraFrame& frame);
 
+// The fragment shader of `pass`'s program (render/slicer/shaders/<name>.parts).
+const char* fragment_shader(ShaderPass pass);
+
 // The #define lines (without "#define ") of the program for `pass` of a frame of `variant`.
 std::vector<std::string> shader_defines(const ShaderVariant& variant, ShaderPass pass);
 

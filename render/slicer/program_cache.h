@@ -13,7 +13,7 @@ namespace tfwb {
 class ProgramCache {
  public:
   explicit ProgramCache(const GlApi& gl) : gl_(&gl) {}
-  const GlProgram& get(const std::vector<std::string>& defines, const std::string& fragment = "slice.frag.glsl");
+  const GlProgram& get(const std::vector<std::string>& defines, const std::string& fragment);
 
  private:
   const GlApi* gl_;

@@ -204,7 +204,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       .gl = gl, .settings = settings, .plan = plan, .target = target, .vertex_buffer = m.vertex_buffer.id(),
       .skipped = skipped ? &*skipped : nullptr,
       .program = [&](ShaderPass pass) {
-        const GLuint p = m.programs.get(shader_defines(plan.variant, pass)).id();
+        const GLuint p = m.programs.get(shader_defines(plan.variant, pass), fragment_shader(pass)).id();
         if (pass == ShaderPass::LightInit) return p;
         set_ray_uniforms(gl, p, plan, pass == ShaderPass::Light ? plan.half_angle->light_frame : plan.frame);
         if (pass == ShaderPass::SlabInterior && plan.corrected_tf_entries > 0) gl.BindTextureUnit(kCorrectedTfUnit, m.tf.corrected());

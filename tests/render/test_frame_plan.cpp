@@ -71,7 +71,9 @@ TEST(FramePlan, ShadowsAndTranslucencyTakeTheHalfAngleCompositor) {
   EXPECT_EQ(p.samples_per_slab, 1);  // lit frames take one sample per slab
   EXPECT_TRUE(p.variant.eye_lit);
   EXPECT_TRUE(has(shader_defines(p.variant, ShaderPass::Eye), "EYE_LIT"));
-  EXPECT_TRUE(has(shader_defines(p.variant, ShaderPass::Light), "LIGHT_PASS"));
+  EXPECT_STREQ(fragment_shader(ShaderPass::Light), "slice_light.frag");
+  EXPECT_STREQ(fragment_shader(ShaderPass::LightInit), "slice_light_init.frag");
+  EXPECT_STREQ(fragment_shader(ShaderPass::SlabInterior), "slice_eye.frag");
   EXPECT_FALSE(has(shader_defines(p.variant, ShaderPass::Light), "EYE_LIT"));
   EXPECT_EQ(lookups.fraction_calls, 0);  // no skipping asked for
   s.light.model = LightingModel::Translucent;

@@ -26,28 +26,28 @@ std::vector<GLuint> programs(ProgramCache& cache) {
   for (FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass, FrameMode::Mip, FrameMode::Iso}) {
     v.mode = mode;
     v.needs_gradient = mode == FrameMode::Iso;
-    p.push_back(cache.get(shader_defines(v, ShaderPass::Eye)).id());
+    p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   }
   v = {};
   v.tf_2d = v.shading = v.surface_scalar = v.needs_gradient = v.slice_depth_order = true;
   v.samples_per_slab = 4;
-  p.push_back(cache.get(shader_defines(v, ShaderPass::SlabEntry)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::SlabEntry), fragment_shader(ShaderPass::SlabEntry)).id());
   v.tf_2d = false;
   v.interior_read = CorrectedTfRead::Nearest;
-  p.push_back(cache.get(shader_defines(v, ShaderPass::SlabInterior)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::SlabInterior), fragment_shader(ShaderPass::SlabInterior)).id());
   v = {};
   v.mode = FrameMode::Preint;
   v.eye_lit = v.translucent = v.point_light = v.light_perspective = true;
   v.preint_integrals = true;
-  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye)).id());
-  p.push_back(cache.get(shader_defines(v, ShaderPass::Light)).id());
-  p.push_back(cache.get(shader_defines(v, ShaderPass::LightInit)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Light), fragment_shader(ShaderPass::Light)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::LightInit), fragment_shader(ShaderPass::LightInit)).id());
   v.preint_integrals = v.point_light = v.light_perspective = false;  // lit preint from tables, 1D and 2D TFs
-  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   v.tf_2d = v.needs_gradient = true;
-  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   v.eye_lit = v.translucent = false;
-  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   p.push_back(cache.get({}, "saturated_mask.frag.glsl").id());
   return p;
 }

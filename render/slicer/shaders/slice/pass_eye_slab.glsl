@@ -1,0 +1,206 @@
+// The eye pass: each fragment's slab, in SLAB_SAMPLES sub-slabs for the classifying modes, or
+// MIP's maximum, or iso's surface crossing.
+// The eye's slabs, each in SLAB_SAMPLES equal sub-slabs (FrameSettings::samples_per_slab):
+// classified as a slab of its own, composited front to back within the fragment. m sub-slabs
+// of one slice sample the ray as m slices would, for one slice's rasterization and blending.
+// The sub-slabs are written out by the preprocessor, not looped over: llvmpipe runs a loop's
+// texture fetches through a far slower path.
+#ifndef SLAB_SAMPLES
+#define SLAB_SAMPLES 1
+#endif
+
+// The end of sub-slab i - 1 (the start of sub-slab i) of the slab [front, back].
+vec3 sub_slab_end(vec3 front, vec3 back, int i) { return mix(front, back, float(i) / float(SLAB_SAMPLES)); }
+
+// What a pre-integrated sub-slab reads at one of its ends: (s, g for a 2D TF, 0, 0).
+vec4 scalar_gradient_at(vec3 p_mm) {
+  vec3 t = texcoord(p_mm);
+#ifdef TF_2D
+  return vec4(scalar_at(t), texture(gradient_volume, t).a, 0.0, 0.0);
+#else
+  return vec4(scalar_at(t), 0.0, 0.0, 0.0);
+#endif
+}
+
+#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+// Composites the sub-slab [a, b] of length d behind `acc` (premultiplied, front to back:
+// acc += (1 - acc.a) slab). Preint: `front_sg` holds what a reads (scalar_gradient_at) and
+// becomes b's, the next sub-slab's front.
+void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, vec3 dir) {
+  vec3 mid_mm = 0.5 * (a + b);
+  vec3 p = texcoord(mid_mm);
+#ifdef NEEDS_GRADIENT
+  vec4 grad = texture(gradient_volume, p);
+#else
+  vec4 grad = vec4(0.0);
+#endif
+#ifdef EYE_LIT
+  vec3 shade_light = light_direction_at(mid_mm);
+#else
+  vec3 shade_light = light_dir;
+#endif
+
+#if defined(MODE_POST)
+  float s = scalar_at(p);
+#ifdef CORRECTED_TF
+  // Within the table's tolerance of correcting the interpolated opacity
+  // (classify/tf/corrected_tf_table.h); the entry nearest s is one texel where interpolation reads two.
+#ifdef CORRECTED_TF_NEAREST
+  vec4 tf = texelFetch(corrected_tf, int(clamp(s, 0.0, 1.0) * (corrected_tf_size - 1.0) + 0.5), 0);
+#else
+  vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
+#endif
+  float alpha = tf.a;
+#else
+  vec4 tf = tf_lookup(s, grad.a);
+  float alpha = corrected_alpha(tf.a, d);
+#endif
+  vec3 c = tf.rgb;
+#ifdef SHADING
+  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+  c *= light_at(mid_mm, dir);
+#endif
+  vec4 slab_rgba = vec4(c * alpha, alpha);
+
+#elif defined(MODE_PRECLASS)
+  vec4 v = texture(classified_volume, p);
+  float alpha = corrected_alpha(v.a, d);
+  vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
+#ifdef SHADING
+  float S = surface_scalar(grad.a);
+  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+  vec4 slab_rgba = vec4(c * alpha, alpha);
+
+#elif defined(MODE_PREINT)
+  // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
+  vec4 back_sg = scalar_gradient_at(b);
+  float sf = front_sg.x, sb = back_sg.x;
+#ifdef PREINT_INTEGRALS
+  // Any slab length: the integrals scale with it (no table for one length to rescale).
+  vec4 slab_cd = integral_slab(sf, sb, 0.5 * (front_sg.y + back_sg.y), d);
+  float slab_alpha = 1.0 - exp(-slab_cd.a);
+  vec4 slab_rgba = vec4(slab_cd.rgb * slab_alpha, slab_alpha);
+#elif defined(TF_2D)
+  // g is taken as constant over the slab, the mean of its ends (classify/preintegration/preintegration_2d.h).
+  float g_slab = 0.5 * (front_sg.y + back_sg.y);
+  vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
+                                                 node_coordinate(g_slab, preint_gradient_bins)));
+#else
+  vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+#endif
+  front_sg = back_sg;
+  // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
+  // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
+#if !defined(SLAB_INTERIOR) && !defined(PREINT_INTEGRALS)
+  slab_rgba = preint_rescaled(slab_rgba, d);
+#endif
+#ifdef SHADING
+  float s = scalar_at(p);
+  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+#endif
+#ifdef EYE_LIT
+  slab_rgba.rgb *= light_at(mid_mm, dir);  // the light reaching the slab's midpoint
+#endif
+#endif
+  acc += (1.0 - acc.a) * slab_rgba;
+}
+#endif
+
+void main() {
+  vec3 dir = ray_direction();
+#ifdef RING_FACES
+  // world_mm is where the ray enters (SLAB_ENTRY) or leaves (SLAB_EXIT) the box
+  // (render/slicer/slab_passes.h box_face_triangles): its slab is that of the slice whose cell holds
+  // that point, taken from the ray's point on that slice's plane.
+  float face_depth = dot(world_mm, slice_axis);
+  // A point on the boundary of two cells goes to the one whose slab it leaves empty (the one
+  // in front for an entry, behind for an exit): the other's slab, whole, is the interior's.
+  float x = (face_depth - min_slice_depth) / slice_spacing_mm;
+#ifdef SLAB_EXIT
+  float k = clamp(ceil(x - 0.5), 0.0, slice_count - 1.0);
+#else
+  float k = clamp(floor(x + 0.5), 0.0, slice_count - 1.0);
+#endif
+  vec3 origin = world_mm + ((min_slice_depth + k * slice_spacing_mm - face_depth) / dot(dir, slice_axis)) * dir;
+#else
+  vec3 origin = world_mm;
+#endif
+#ifdef SLAB_INTERIOR
+  // Inside the slice's interior the slab is the whole cell (render/slicer/slab_passes.h).
+  float L = ray_step_length(dir);
+  vec2 slab = vec2(-0.5 * L, 0.5 * L);
+#else
+  vec2 box = box_interval_inv(origin, ray_inverse_direction(dir));
+  vec2 slab = slab_in_box(origin, dir, box);
+#ifdef PERSPECTIVE
+  slab.x = max(slab.x, -distance(world_mm, eye_mm));  // only the part in front of the eye (which may be inside the box)
+#endif
+  if (slab.y <= slab.x) discard;
+#if defined(SLAB_EXIT)
+  if (slab.y < box.y) discard;  // not the ray's last slab
+#elif defined(SLAB_ENTRY)
+  if (slab.x > box.x || slab.y >= box.y) discard;  // not its first, or also its last (the exit pass drew it)
+#endif
+#endif
+  float D = slab.y - slab.x;                                  // this slab's length along the ray
+  vec3 front = origin + slab.x * dir, back = origin + slab.y * dir;
+#ifdef SLAB_INTERIOR
+  // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
+  vec3 half_box = 0.5 * box_extent_mm;
+  if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
+#endif
+#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+  // The slab in SLAB_SAMPLES equal parts, composited front to back (add_sub_slab above).
+  float d = D / float(SLAB_SAMPLES);
+#ifdef MODE_PREINT
+  vec4 front_sg = scalar_gradient_at(front);
+#else
+  vec4 front_sg = vec4(0.0);
+#endif
+  vec4 acc = vec4(0.0);
+  // Sub-slab i (the first starts at front, the last ends at back exactly); up to kMaxSamplesPerSlab.
+#define SUB_SLAB(i) add_sub_slab(acc, front_sg, i == 0 ? front : sub_slab_end(front, back, i), i + 1 == SLAB_SAMPLES ? back : sub_slab_end(front, back, i + 1), d, dir)
+  SUB_SLAB(0);
+#if SLAB_SAMPLES > 1
+  SUB_SLAB(1);
+#endif
+#if SLAB_SAMPLES > 2
+  SUB_SLAB(2);
+#endif
+#if SLAB_SAMPLES > 3
+  SUB_SLAB(3);
+#endif
+#if SLAB_SAMPLES > 4
+  SUB_SLAB(4);
+#endif
+#if SLAB_SAMPLES > 5
+  SUB_SLAB(5);
+#endif
+#if SLAB_SAMPLES > 6
+  SUB_SLAB(6);
+#endif
+#if SLAB_SAMPLES > 7
+  SUB_SLAB(7);
+#endif
+  out_color = acc;
+
+#elif defined(MODE_MIP)
+  // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
+  float s = scalar_at(texcoord(0.5 * (front + back)));
+  out_color = vec4(s);
+
+#elif defined(MODE_ISO)
+  // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
+  float df = scalar_at(texcoord(front)) - iso_value;
+  float db = scalar_at(texcoord(back)) - iso_value;
+  if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
+  vec3 hit = mix(front, back, df / (df - db));
+  vec4 g = texture(gradient_volume, texcoord(hit));
+  out_color = vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
+#endif
+}
