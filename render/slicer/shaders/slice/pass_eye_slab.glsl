@@ -3,8 +3,9 @@
 // The eye's slabs, each in SLAB_SAMPLES equal sub-slabs (FrameSettings::samples_per_slab):
 // classified as a slab of its own, composited front to back within the fragment. m sub-slabs
 // of one slice sample the ray as m slices would, for one slice's rasterization and blending.
-// The sub-slabs are written out by the preprocessor, not looped over: llvmpipe runs a loop's
-// texture fetches through a far slower path.
+// The sub-slabs are written out, not looped over: llvmpipe does not unroll the loop, which then
+// ran 1.5 to 2.3 times as long and changed images by up to 6e-4 (bench/RESULTS.md,
+// "Renderer as plan and passes").
 #ifndef SLAB_SAMPLES
 #define SLAB_SAMPLES 1
 #endif
@@ -163,30 +164,12 @@ void main() {
   vec4 front_sg = vec4(0.0);
 #endif
   vec4 acc = vec4(0.0);
-  // Sub-slab i (the first starts at front, the last ends at back exactly); up to kMaxSamplesPerSlab.
-#define SUB_SLAB(i) add_sub_slab(acc, front_sg, i == 0 ? front : sub_slab_end(front, back, i), i + 1 == SLAB_SAMPLES ? back : sub_slab_end(front, back, i + 1), d, dir)
-  SUB_SLAB(0);
-#if SLAB_SAMPLES > 1
-  SUB_SLAB(1);
-#endif
-#if SLAB_SAMPLES > 2
-  SUB_SLAB(2);
-#endif
-#if SLAB_SAMPLES > 3
-  SUB_SLAB(3);
-#endif
-#if SLAB_SAMPLES > 4
-  SUB_SLAB(4);
-#endif
-#if SLAB_SAMPLES > 5
-  SUB_SLAB(5);
-#endif
-#if SLAB_SAMPLES > 6
-  SUB_SLAB(6);
-#endif
-#if SLAB_SAMPLES > 7
-  SUB_SLAB(7);
-#endif
+  // Sub-slab i (the first starts at front, the last ends at back exactly), up to
+  // kMaxSamplesPerSlab of them, each under a constant condition that the compiler folds.
+#define SUB_SLAB(i) if (i < SLAB_SAMPLES) add_sub_slab(acc, front_sg, i == 0 ? front : sub_slab_end(front, back, i), i + 1 == SLAB_SAMPLES ? back : sub_slab_end(front, back, i + 1), d, dir)
+  SUB_SLAB(0); SUB_SLAB(1); SUB_SLAB(2); SUB_SLAB(3);
+  SUB_SLAB(4); SUB_SLAB(5); SUB_SLAB(6); SUB_SLAB(7);
+#undef SUB_SLAB
   out_color = acc;
 
 #elif defined(MODE_MIP)
