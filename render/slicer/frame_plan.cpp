@@ -173,17 +173,27 @@ const char* fragment_shader(ShaderPass pass) {
 }
 
 std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass) {
-  if (pass == ShaderPass::LightInit) {
-    if (v.translucent) return {"TRANSLUCENT"};
-    return {};
-  }
-  std::vector<std::string> d;
+  const char* mode = "MODE_POST";
   switch (v.mode) {
-    case FrameMode::Post: d.push_back("MODE_POST"); break;
-    case FrameMode::Preint: d.push_back("MODE_PREINT"); break;
-    case FrameMode::Preclass: d.push_back("MODE_PRECLASS"); break;
-    case FrameMode::Mip: d.push_back("MODE_MIP"); break;
-    case FrameMode::Iso: d.push_back("MODE_ISO"); break;
+    case FrameMode::Post: break;
+    case FrameMode::Preint: mode = "MODE_PREINT"; break;
+    case FrameMode::Preclass: mode = "MODE_PRECLASS"; break;
+    case FrameMode::Mip: mode = "MODE_MIP"; break;
+    case FrameMode::Iso: mode = "MODE_ISO"; break;
+  }
+  const char* slab_pass = pass == ShaderPass::SlabExit       ? "SLAB_EXIT"
+                          : pass == ShaderPass::SlabInterior ? "SLAB_INTERIOR"
+                          : pass == ShaderPass::SlabEntry    ? "SLAB_ENTRY"
+                                                             : "SLAB_WHOLE";
+  const bool corrected = pass == ShaderPass::SlabInterior && v.interior_read != CorrectedTfRead::PerFragment;
+  const char* read = !corrected                                   ? "CORRECTED_TF_NONE"
+                     : v.interior_read == CorrectedTfRead::Nearest ? "CORRECTED_TF_NEAREST"
+                                                                   : "CORRECTED_TF_INTERPOLATED";
+  std::vector<std::string> d{std::string("MODE ") + mode, std::string("SLAB_PASS ") + slab_pass,
+                             std::string("CORRECTED_TF_READ ") + read};
+  if (pass == ShaderPass::LightInit) {
+    if (v.translucent) d.push_back("TRANSLUCENT");
+    return d;
   }
   if (v.tf_2d) d.push_back("TF_2D");
   if (v.preint_integrals) d.push_back("PREINT_INTEGRALS");
@@ -201,17 +211,7 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   }
   if (v.eye_lit) d.push_back("EYE_LIT");
   if (v.eye_perspective) d.push_back("PERSPECTIVE");
-  switch (pass) {
-    case ShaderPass::SlabExit: d.push_back("SLAB_EXIT"); break;
-    case ShaderPass::SlabInterior: d.push_back("SLAB_INTERIOR"); break;
-    case ShaderPass::SlabEntry: d.push_back("SLAB_ENTRY"); break;
-    default: return d;
-  }
-  if (v.ring_faces && pass != ShaderPass::SlabInterior) d.push_back("RING_FACES");
-  if (pass == ShaderPass::SlabInterior && v.interior_read != CorrectedTfRead::PerFragment) {
-    d.push_back("CORRECTED_TF");
-    if (v.interior_read == CorrectedTfRead::Nearest) d.push_back("CORRECTED_TF_NEAREST");
-  }
+  if (v.ring_faces && (pass == ShaderPass::SlabExit || pass == ShaderPass::SlabEntry)) d.push_back("RING_FACES");
   return d;
 }
 

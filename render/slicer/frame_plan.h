@@ -136,7 +136,9 @@ double pixel_size_mm(const CameraFrame& frame);
 // The fragment shader of `pass`'s program (render/slicer/shaders/<name>.parts).
 const char* fragment_shader(ShaderPass pass);
 
-// The #define lines (without "#define ") of the program for `pass` of a frame of `variant`.
+// The #define lines (without "#define ") of the program for `pass` of a frame of `variant`: the
+// switches of render/slicer/shaders/slice/inputs.glsl (MODE, SLAB_PASS and CORRECTED_TF_READ
+// always, with values of render/slicer/shader_switches.h).
 std::vector<std::string> shader_defines(const ShaderVariant& variant, ShaderPass pass);
 
 }  // namespace tfwb

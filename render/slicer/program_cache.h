@@ -1,7 +1,7 @@
 #pragma once
 // The slice renderer's programs, built on first use per fragment shader and list of defines
-// and kept for the renderer's life; every one declares the texture units (texture_units.h) and
-// the FrameUniforms block (frame_uniforms.h).
+// and kept for the renderer's life; every one declares the texture units (texture_units.h), the
+// switches' values (shader_switches.h) and the FrameUniforms block (frame_uniforms.h).
 #include <map>
 #include <string>
 #include <vector>

@@ -188,10 +188,9 @@ TEST(FramePlan, SlabPassesAndTheCorrectedTableRead) {
   EXPECT_EQ(p.corrected_tf_entries, 4096u);
   EXPECT_EQ(p.interior_read, CorrectedTfRead::Nearest);
   const auto interior = shader_defines(p.variant, ShaderPass::SlabInterior);
-  EXPECT_TRUE(has(interior, "SLAB_INTERIOR"));
-  EXPECT_TRUE(has(interior, "CORRECTED_TF"));
-  EXPECT_TRUE(has(interior, "CORRECTED_TF_NEAREST"));
-  EXPECT_FALSE(has(shader_defines(p.variant, ShaderPass::SlabEntry), "CORRECTED_TF"));
+  EXPECT_TRUE(has(interior, "SLAB_PASS SLAB_INTERIOR"));
+  EXPECT_TRUE(has(interior, "CORRECTED_TF_READ CORRECTED_TF_NEAREST"));
+  EXPECT_TRUE(has(shader_defines(p.variant, ShaderPass::SlabEntry), "CORRECTED_TF_READ CORRECTED_TF_NONE"));
   lookups.table.nearest = false;
   EXPECT_EQ(plan(s, loaded_1d(), lookups).interior_read, CorrectedTfRead::Interpolated);
   s.corrected_tf_table = false;
@@ -262,7 +261,7 @@ TEST(FramePlan, ShaderSwitches) {
   EXPECT_TRUE(v.tf_2d);
   EXPECT_TRUE(v.needs_gradient);
   const auto defines = shader_defines(v, ShaderPass::Eye);
-  EXPECT_TRUE(has(defines, "MODE_POST"));
+  EXPECT_TRUE(has(defines, "MODE MODE_POST"));
   EXPECT_TRUE(has(defines, "TF_2D"));
   EXPECT_FALSE(has(defines, "SHADING"));
   // Preint integrals only in preint.

@@ -4,23 +4,28 @@
 // C = C_i + (1 - alpha_i) C_behind (seed eq. 2.11). The first and last slab on each ray reach
 // exactly to where the ray enters and leaves the box, so the slabs of a ray tile its box
 // interval with no gap and no overlap.
-// Variants by #define: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D;
-// SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
-// when every TF entry has the same shading weight); NEEDS_GRADIENT.
-// Half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md): the programs of
-// render/slicer/shaders/*.parts: slice_eye.frag (EYE_LIT: the eye pass, lit by the light buffer),
-// slice_light.frag (the same slice seen from the light, attenuating the light buffer),
-// slice_light_init.frag (a light map into the light buffer); TRANSLUCENT;
-// POINT_LIGHT. PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass)
-// start at a point; orthographic passes take their ray's direction, its reciprocal and the slab
-// length from uniforms, so that a fragment does no division for them.
-// Orthographic frames with empty-space skipping in three passes (render/slicer/slab_passes.h):
-// SLAB_EXIT draws only each ray's last slab, SLAB_INTERIOR slabs that are whole cells (no
-// clipping, no rescaling), SLAB_ENTRY only each ray's first slab. CORRECTED_TF (post, 1D TF,
-// interior slabs): the TF's opacity comes already corrected to the (sub-)slab length. SLAB_SAMPLES m
-// (post, preint, preclass, unlit): each slab in m sub-slabs composited in the fragment.
-// PREINT_INTEGRALS (preint): the slab is evaluated from the TF's integral functions along s
-// (classify/preintegration/preintegration_integrals.h) instead of looked up in a table per slab length.
+// Variants by a few switches (#defines that render/slicer/frame_plan.cpp shader_defines() makes;
+// the values of MODE, SLAB_PASS and CORRECTED_TF_READ come from render/slicer/shader_switches.h):
+//   MODE: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D; PREINT_INTEGRALS (preint:
+//     the slab from the TF's integral functions along s, classify/preintegration/
+//     preintegration_integrals.h, instead of a table per slab length);
+//   SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
+//     when every TF entry has the same shading weight); NEEDS_GRADIENT;
+//   PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass) start at a
+//     point; orthographic passes take their ray's direction, its reciprocal and the slab length
+//     from uniforms, so that a fragment does no division for them;
+//   half-angle lighting (seed ch. 16.4-16.5, docs/rendering.md), in the programs of
+//     render/slicer/shaders/*.parts: slice_eye.frag (EYE_LIT: the eye pass, lit by the light
+//     buffer), slice_light.frag (the same slice seen from the light, attenuating the light
+//     buffer), slice_light_init.frag (a light map into the light buffer); TRANSLUCENT; POINT_LIGHT;
+//   SLAB_PASS: orthographic frames with empty-space skipping in three passes
+//     (render/slicer/slab_passes.h): SLAB_EXIT draws only each ray's last slab, SLAB_INTERIOR
+//     slabs that are whole cells (no clipping, no rescaling), SLAB_ENTRY only each ray's first
+//     slab; SLAB_WHOLE every slab, clipped; RING_FACES: the rings are the box's faces;
+//   CORRECTED_TF_READ (post, 1D TF, interior slabs): CORRECTED_TF_INTERPOLATED or _NEAREST, the
+//     TF's opacity already corrected to the (sub-)slab length from a table; CORRECTED_TF_NONE;
+//   SLAB_SAMPLES m (post, preint, preclass, unlit): each slab in m sub-slabs composited in the
+//     fragment; SLICE_DEPTH_ORDER (slice.vert.glsl): each slice at a depth of its own.
 // The C++ mirror of every formula is render/optics.h.
 //
 // This part: the fragment's inputs and output, the textures (bound at the units of

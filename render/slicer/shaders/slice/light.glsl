@@ -20,7 +20,7 @@ float phase(vec3 l, vec3 dir) {
 // len_mm along a light ray: post samples its midpoint, preint looks its ends up in the
 // pre-integrated tables.
 void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out vec3 T_indirect) {
-#if defined(MODE_PREINT) && defined(PREINT_INTEGRALS)
+#if MODE == MODE_PREINT && defined(PREINT_INTEGRALS)
   float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
   float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
@@ -33,7 +33,7 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 #else
   T_indirect = vec3(1.0);
 #endif
-#elif defined(MODE_PREINT)
+#elif MODE == MODE_PREINT
   float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
   float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);

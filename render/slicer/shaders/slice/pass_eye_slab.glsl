@@ -23,7 +23,7 @@ vec4 scalar_gradient_at(vec3 p_mm) {
 #endif
 }
 
-#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+#if MODE == MODE_POST || MODE == MODE_PRECLASS || MODE == MODE_PREINT
 // Composites the sub-slab [a, b] of length d behind `acc` (premultiplied, front to back:
 // acc += (1 - acc.a) slab). Preint: `front_sg` holds what a reads (scalar_gradient_at) and
 // becomes b's, the next sub-slab's front.
@@ -41,12 +41,12 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   vec3 shade_light = light_dir;
 #endif
 
-#if defined(MODE_POST)
+#if MODE == MODE_POST
   float s = scalar_at(p);
-#ifdef CORRECTED_TF
+#if CORRECTED_TF_READ != CORRECTED_TF_NONE
   // Within the table's tolerance of correcting the interpolated opacity
   // (classify/tf/corrected_tf_table.h); the entry nearest s is one texel where interpolation reads two.
-#ifdef CORRECTED_TF_NEAREST
+#if CORRECTED_TF_READ == CORRECTED_TF_NEAREST
   vec4 tf = texelFetch(corrected_tf, int(clamp(s, 0.0, 1.0) * (corrected_tf_size - 1.0) + 0.5), 0);
 #else
   vec4 tf = texture(corrected_tf, node_coordinate(s, corrected_tf_size));
@@ -66,7 +66,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #endif
   vec4 slab_rgba = vec4(c * alpha, alpha);
 
-#elif defined(MODE_PRECLASS)
+#elif MODE == MODE_PRECLASS
   vec4 v = texture(classified_volume, p);
   float alpha = corrected_alpha(v.a, d);
   vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
@@ -76,7 +76,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #endif
   vec4 slab_rgba = vec4(c * alpha, alpha);
 
-#elif defined(MODE_PREINT)
+#elif MODE == MODE_PREINT
   // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
   vec4 back_sg = scalar_gradient_at(b);
   float sf = front_sg.x, sb = back_sg.x;
@@ -96,7 +96,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   front_sg = back_sg;
   // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
-#if !defined(SLAB_INTERIOR) && !defined(PREINT_INTEGRALS)
+#if SLAB_PASS != SLAB_INTERIOR && !defined(PREINT_INTEGRALS)
   slab_rgba = preint_rescaled(slab_rgba, d);
 #endif
 #ifdef SHADING
@@ -122,7 +122,7 @@ void main() {
   // A point on the boundary of two cells goes to the one whose slab it leaves empty (the one
   // in front for an entry, behind for an exit): the other's slab, whole, is the interior's.
   float x = (face_depth - min_slice_depth) / slice_spacing_mm;
-#ifdef SLAB_EXIT
+#if SLAB_PASS == SLAB_EXIT
   float k = clamp(ceil(x - 0.5), 0.0, slice_count - 1.0);
 #else
   float k = clamp(floor(x + 0.5), 0.0, slice_count - 1.0);
@@ -131,7 +131,7 @@ void main() {
 #else
   vec3 origin = world_mm;
 #endif
-#ifdef SLAB_INTERIOR
+#if SLAB_PASS == SLAB_INTERIOR
   // Inside the slice's interior the slab is the whole cell (render/slicer/slab_passes.h).
   float L = ray_step_length(dir);
   vec2 slab = vec2(-0.5 * L, 0.5 * L);
@@ -142,23 +142,23 @@ void main() {
   slab.x = max(slab.x, -distance(world_mm, eye_mm));  // only the part in front of the eye (which may be inside the box)
 #endif
   if (slab.y <= slab.x) discard;
-#if defined(SLAB_EXIT)
+#if SLAB_PASS == SLAB_EXIT
   if (slab.y < box.y) discard;  // not the ray's last slab
-#elif defined(SLAB_ENTRY)
+#elif SLAB_PASS == SLAB_ENTRY
   if (slab.x > box.x || slab.y >= box.y) discard;  // not its first, or also its last (the exit pass drew it)
 #endif
 #endif
   float D = slab.y - slab.x;                                  // this slab's length along the ray
   vec3 front = origin + slab.x * dir, back = origin + slab.y * dir;
-#ifdef SLAB_INTERIOR
+#if SLAB_PASS == SLAB_INTERIOR
   // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
   vec3 half_box = 0.5 * box_extent_mm;
   if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
 #endif
-#if defined(MODE_POST) || defined(MODE_PRECLASS) || defined(MODE_PREINT)
+#if MODE == MODE_POST || MODE == MODE_PRECLASS || MODE == MODE_PREINT
   // The slab in SLAB_SAMPLES equal parts, composited front to back (add_sub_slab above).
   float d = D / float(SLAB_SAMPLES);
-#ifdef MODE_PREINT
+#if MODE == MODE_PREINT
   vec4 front_sg = scalar_gradient_at(front);
 #else
   vec4 front_sg = vec4(0.0);
@@ -172,12 +172,12 @@ void main() {
 #undef SUB_SLAB
   out_color = acc;
 
-#elif defined(MODE_MIP)
+#elif MODE == MODE_MIP
   // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
   float s = scalar_at(texcoord(0.5 * (front + back)));
   out_color = vec4(s);
 
-#elif defined(MODE_ISO)
+#elif MODE == MODE_ISO
   // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
   float df = scalar_at(texcoord(front)) - iso_value;
   float db = scalar_at(texcoord(back)) - iso_value;

@@ -67,7 +67,7 @@ void main() {
 #else
   float g_mid = 0.0;
 #endif
-#if defined(MODE_PREINT) && defined(PREINT_INTEGRALS)
+#if MODE == MODE_PREINT && defined(PREINT_INTEGRALS)
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
@@ -79,7 +79,7 @@ void main() {
 #ifdef TRANSLUCENT
   vec3 indirect_transmittance = exp(-integral_indirect_depth(sf, sb, g_slab, D));
 #endif
-#elif defined(MODE_PREINT)
+#elif MODE == MODE_PREINT
   // The table's slab opacity for its length, as optical depth scaled to this slab's length.
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
