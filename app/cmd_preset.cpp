@@ -27,7 +27,7 @@
 namespace tfwb::app {
 namespace {
 
-enum class PresetFormat { tfwb, paraview };
+enum class PresetFormat { Tfwb, Paraview };
 
 std::string read_text(const std::string& path) {
   const std::vector<std::byte> bytes = read_file_bytes(path);
@@ -37,8 +37,8 @@ std::string read_text(const std::string& path) {
 // The format from the content: a JSON object with "format": "tfwb-preset", or ParaView's layout.
 PresetFormat detect_format(const std::string& text, const std::string& path) {
   const nlohmann::json root = parse_strict_json(text, path);  // malformed JSON: line and column
-  if (looks_like_tfwb_preset(root)) return PresetFormat::tfwb;
-  if (looks_like_paraview_preset(root)) return PresetFormat::paraview;
+  if (looks_like_tfwb_preset(root)) return PresetFormat::Tfwb;
+  if (looks_like_paraview_preset(root)) return PresetFormat::Paraview;
   throw Error(path, "", "neither a tfwb preset (no \"format\": \"tfwb-preset\") nor a ParaView preset "
                         "(no RGBPoints, Points or IndexedColors)");
 }
@@ -77,7 +77,7 @@ VolumeFacts volume_facts(const std::string& spec) {
 // A preset from either format; ParaView files become tfwb presets (notes on stderr).
 Preset read_any_preset(const std::string& path, const ParaViewImportOptions& pv_options) {
   const std::string text = read_text(path);
-  if (detect_format(text, path) == PresetFormat::tfwb) return preset_from_json(text, path);
+  if (detect_format(text, path) == PresetFormat::Tfwb) return preset_from_json(text, path);
   ParaViewImport imported = import_paraview_preset(text, path, pv_options);
   std::cerr << "tfwb: imported ParaView preset '" << imported.available[imported.index] << "' (" << imported.index + 1
             << " of " << imported.available.size() << " in " << path << ")\n";
@@ -119,7 +119,7 @@ std::string summary(const Preset& p) {
 // ---- validate -----------------------------------------------------------------------------
 void validate(const std::string& path) {
   const std::string text = read_text(path);
-  if (detect_format(text, path) == PresetFormat::tfwb) {
+  if (detect_format(text, path) == PresetFormat::Tfwb) {
     const Preset p = preset_from_json(text, path);
     std::cout << path << ": valid tfwb preset (version " << kPresetVersion << ")\n" << summary(p);
     return;
@@ -149,15 +149,15 @@ struct ConvertArgs {
 void convert(const ConvertArgs& a) {
   const std::string text = read_text(a.input);
   const PresetFormat from = detect_format(text, a.input);
-  PresetFormat to = from == PresetFormat::tfwb ? PresetFormat::paraview : PresetFormat::tfwb;
-  if (!a.to.empty()) to = a.to == "paraview" ? PresetFormat::paraview : PresetFormat::tfwb;
+  PresetFormat to = from == PresetFormat::Tfwb ? PresetFormat::Paraview : PresetFormat::Tfwb;
+  if (!a.to.empty()) to = a.to == "paraview" ? PresetFormat::Paraview : PresetFormat::Tfwb;
   const std::optional<ValueWindow> window = parse_window(a.window);
-  if (!a.name.empty() && from != PresetFormat::paraview)
+  if (!a.name.empty() && from != PresetFormat::Paraview)
     throw Error(a.input, "", "--name picks a preset from a ParaView file; this is a tfwb preset");
   const VolumeFacts vol = volume_facts(a.volume);
 
   Preset preset;
-  if (from == PresetFormat::tfwb) {
+  if (from == PresetFormat::Tfwb) {
     preset = preset_from_json(text, a.input);
   } else {
     ParaViewImportOptions o;
@@ -175,8 +175,8 @@ void convert(const ConvertArgs& a) {
     preset = std::move(imported.preset);
   }
 
-  if (to == PresetFormat::tfwb) {
-    if (window && from == PresetFormat::tfwb) preset.document.window = window;
+  if (to == PresetFormat::Tfwb) {
+    if (window && from == PresetFormat::Tfwb) preset.document.window = window;
     save_preset(a.output, preset);
     std::cerr << "tfwb: wrote tfwb preset " << a.output << "\n";
     return;

@@ -156,15 +156,15 @@ void set_mode_and_lighting(const RenderArgs& a, const std::optional<Preset>& pre
   // The lighting: the preset's, then the options given here.
   if (preset) apply_render_lighting(preset->document.render, settings);
   apply_lighting_args(a.lighting, settings);
-  if (settings.light.enabled() && !lightable(settings.mode)) {
+  if (settings.global_light.enabled() && !lightable(settings.mode)) {
     if (a.lighting.given.count("--lighting") > 0)
-      throw Error("", "--lighting", std::string("--lighting ") + lighting_model_name(settings.light.model) +
+      throw Error("", "--lighting", std::string("--lighting ") + lighting_model_name(settings.global_light.model) +
                                         " works with --mode " + mode_names("or", lightable) + ", not " +
                                         mode_name(settings.mode));
-    std::cerr << "tfwb: note: " << a.preset << " asks for " << lighting_model_name(settings.light.model)
+    std::cerr << "tfwb: note: " << a.preset << " asks for " << lighting_model_name(settings.global_light.model)
               << " lighting, which works in the " << mode_names("and", lightable) << " modes; rendering "
               << mode_name(settings.mode) << " unlit\n";
-    settings.light.model = LightingModel::None;
+    settings.global_light.model = LightingModel::None;
   }
 }
 
@@ -284,7 +284,7 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
   std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
-            << (settings.light.enabled() ? std::string(", ") + lighting_model_name(settings.light.model) : std::string())
+            << (settings.global_light.enabled() ? std::string(", ") + lighting_model_name(settings.global_light.model) : std::string())
             << (settings.mode == RenderMode::Preint && !a.reference
                     ? std::string(", slabs from ") +
                           ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals

@@ -59,7 +59,7 @@ void note_given_lighting_options(const CLI::App& command, LightingArgs& args) {
 
 void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
   const auto given = [&](const char* option) { return args.given.count(option) > 0; };
-  LightingSettings& light = settings.light;
+  GlobalLightSettings& light = settings.global_light;
   if (given("--lighting")) {
     const auto model = parse_lighting_model(args.lighting);
     if (!model) throw Error("", "--lighting", "--lighting expects none, shadows or translucent, got '" + args.lighting + "'");
@@ -68,7 +68,7 @@ void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
   if (given("--light-dir")) {
     const glm::dvec3 d = parse_triple(args.light_dir, "--light-dir", "a direction x,y,z");
     if (!(glm::length(d) > 0.0)) throw Error("", "--light-dir", "--light-dir must not be the zero vector");
-    settings.lighting.light_in_view = glm::normalize(d);
+    settings.local_shading.light_in_view = glm::normalize(d);
   }
   if (given("--light-color")) {
     const glm::dvec3 c = parse_triple(args.light_color, "--light-color", "r,g,b with each >= 0");

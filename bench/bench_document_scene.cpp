@@ -24,7 +24,7 @@ namespace {
 
 using namespace tfwb;
 
-enum class Case { preint_integrals, preint_synchronous, preint_background, preclass_synchronous };
+enum class Case { PreintIntegrals, PreintSynchronous, PreintBackground, PreclassSynchronous };
 
 // The phantom and its gradients, made once for every run.
 VolumeAnalysis& phantom() {
@@ -36,11 +36,11 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
   VolumeAnalysis& analysis = phantom();
   TfDocument doc = load_preset(std::string(TFWB_SOURCE_DIR) + "/presets/phantom_head.json").document;
   FrameSettings settings = frame_settings_for(doc.render);
-  if (which == Case::preclass_synchronous) settings.mode = RenderMode::Preclass;
+  if (which == Case::PreclassSynchronous) settings.mode = RenderMode::Preclass;
   settings.width = 576, settings.height = 739;  // the workbench's render view at 1280x800
   DocumentScene scene(analysis);
-  scene.set_background_tables(which == Case::preint_background);
-  if (which != Case::preint_integrals)
+  scene.set_background_tables(which == Case::PreintBackground);
+  if (which != Case::PreintIntegrals)
     scene.set_preintegration_sources({.tf_1d = PreintegrationSource::Table, .tf_2d = PreintegrationSource::Table});
   scene.set_document(doc);
   scene.prepare(settings);
@@ -76,19 +76,19 @@ void BM_PrepareAfterATfEdit(benchmark::State& state, Case which) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_integrals, Case::preint_integrals)
+BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_integrals, Case::PreintIntegrals)
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_synchronous, Case::preint_synchronous)
+BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_synchronous, Case::PreintSynchronous)
     ->Iterations(4)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_background, Case::preint_background)
+BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preint_background, Case::PreintBackground)
     ->Iterations(4)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preclass_synchronous, Case::preclass_synchronous)
+BENCHMARK_CAPTURE(BM_PrepareAfterATfEdit, preclass_synchronous, Case::PreclassSynchronous)
     ->Iterations(4)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -66,8 +66,8 @@ struct LitScene {
     s.mode = mode;
     s.shading = shading;
     s.width = s.height = size;
-    s.lighting.light_in_view = kLight;
-    s.light.model = model;
+    s.local_shading.light_in_view = kLight;
+    s.global_light.model = model;
     return s;
   }
 };
@@ -139,7 +139,7 @@ void BM_LitFrame(benchmark::State& state, LitScene& (*scene_of)(), RenderMode mo
   }
   context().make_current();
   FrameSettings settings = s.settings(mode, model);
-  settings.light.light_buffer_scale = light_buffer_scale;
+  settings.global_light.light_buffer_scale = light_buffer_scale;
   Prepared p(s, settings);
   FrameInfo info = p.renderer.draw(settings);  // compiles the shader variants
   p.renderer.finish();
@@ -164,8 +164,8 @@ void BM_LitError(benchmark::State& state, LitScene& (*scene_of)(), RenderMode mo
   }
   context().make_current();
   FrameSettings settings = s.settings(mode, model, size);
-  settings.light.blur_angle_deg = 0.0;
-  settings.light.light_buffer_scale = light_buffer_scale;
+  settings.global_light.blur_angle_deg = 0.0;
+  settings.global_light.light_buffer_scale = light_buffer_scale;
   Prepared p(s, settings);
   ImageError e, blur, convergence;
   for (auto _ : state) {
@@ -178,7 +178,7 @@ void BM_LitError(benchmark::State& state, LitScene& (*scene_of)(), RenderMode mo
     e = compare_images(sharp, reference);
     if (model == LightingModel::Translucent) {
       FrameSettings blurred = settings;
-      blurred.light.blur_angle_deg = 30.0;
+      blurred.global_light.blur_angle_deg = 30.0;
       blur = compare_images(p.renderer.render(blurred), sharp);
     }
   }
@@ -204,7 +204,7 @@ void BM_Montage(benchmark::State& state) {
     for (const LightingModel model : {LightingModel::None, LightingModel::Shadows, LightingModel::Translucent}) {
       FrameSettings settings = s.settings(RenderMode::Preint, model);
       settings.slices_per_voxel = 2.0;
-      settings.light.light_buffer_scale = 4.0;  // resolves the opaque plate's shadow edges
+      settings.global_light.light_buffer_scale = 4.0;  // resolves the opaque plate's shadow edges
       Prepared p(s, settings);
       const RgbaImage image = composite_over(p.renderer.render(settings), {0.f, 0.f, 0.f});
       for (int y = 0; y < kImageSize; ++y)

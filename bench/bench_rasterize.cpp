@@ -32,8 +32,8 @@ TfDocument ten_widgets() {
   add(Triangle2D{0.75, 0.25, 0.1, 0.8, 0.3}, style(0.6, 0.6, 1.0, 0.5));
   add(Box2D{0.1, 0.4, 0.0, 0.3, 0.3}, style(0.3, 0.3, 0.3, 0.1));
   add(Box2D{0.6, 0.95, 0.4, 0.9, 0.2}, style(1.0, 0.4, 0.4, 0.3));
-  add(Ramp2D{0.0, 1.0, 0.05, 1.0, RampAxis::gradient, false}, style(1.0, 1.0, 1.0, 0.2));
-  add(Ramp2D{0.4, 0.6, 0.0, 1.0, RampAxis::value, true}, style(0.5, 0.5, 1.0, 0.3));
+  add(Ramp2D{0.0, 1.0, 0.05, 1.0, RampAxis::Gradient, false}, style(1.0, 1.0, 1.0, 0.2));
+  add(Ramp2D{0.4, 0.6, 0.0, 1.0, RampAxis::Value, true}, style(0.5, 0.5, 1.0, 0.3));
   return doc;
 }
 

@@ -44,7 +44,7 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   const RenderModeInfo& mode = mode_info(settings.mode);
   needs.gradients = mode.needs_gradients || (mode.classifies && (settings.shading || tf_is_2d));
   needs.preintegration_table = mode.needs_preintegration;
-  needs.preintegration_indirect = needs.preintegration_table && settings.light.model == LightingModel::Translucent;
+  needs.preintegration_indirect = needs.preintegration_table && settings.global_light.model == LightingModel::Translucent;
   return needs;
 }
 
@@ -72,7 +72,7 @@ int effective_samples_per_slab(const FrameSettings& settings, const glm::dvec3& 
     throw std::invalid_argument("samples per slab must be 1 to " + std::to_string(kMaxSamplesPerSlab) + " (or " +
                                 std::to_string(kAutomaticSamplesPerSlab) + ", automatic), not " +
                                 std::to_string(settings.samples_per_slab));
-  if (!classifies(settings.mode) || settings.light.enabled()) return 1;
+  if (!classifies(settings.mode) || settings.global_light.enabled()) return 1;
   if (settings.samples_per_slab != kAutomaticSamplesPerSlab) return settings.samples_per_slab;
   const double samples = settings.slice_count > 0
                              ? settings.slice_count

@@ -17,7 +17,7 @@ namespace tfwb {
 
 // Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
 // direction fixed relative to the camera (a head light from the upper left).
-struct BlinnPhong {
+struct ShadingSettings {
   double ambient = 0.2;
   double diffuse = 0.6;
   double specular = 0.2;
@@ -26,7 +26,7 @@ struct BlinnPhong {
 };
 
 // Volumetric lighting by half-angle slicing (seed ch. 16.4-16.5, docs/rendering.md "Lighting").
-// The light shines from BlinnPhong::light_in_view (eye space, toward the light), which local
+// The light shines from ShadingSettings::light_in_view (eye space, toward the light), which local
 // shading uses too.
 enum class LightingModel {
   None,         // emission and absorption, optional local shading: no light buffer
@@ -36,7 +36,7 @@ enum class LightingModel {
 const char* lighting_model_name(LightingModel model);
 std::optional<LightingModel> parse_lighting_model(const std::string& name);
 
-struct LightingSettings {
+struct GlobalLightSettings {
   LightingModel model = LightingModel::None;
   glm::dvec3 color{1.0, 1.0, 1.0};  // linear RGB intensity of the light
   // Spotlight mask: the light's intensity across its view (row 0 at the light view's top,
@@ -99,8 +99,8 @@ struct FrameSettings {
   int slice_count = 0;
   double iso_value = 0.5;                 // Iso: the surface s = iso_value (s in [0, 1])
   glm::dvec3 iso_color{0.9, 0.85, 0.75};  // Iso: reflective colour of the surface
-  BlinnPhong lighting;
-  LightingSettings light;
+  ShadingSettings local_shading;
+  GlobalLightSettings global_light;
   // Used by unlit post, preint and preclass frames with the eye outside the box; other frames
   // draw whole slices whatever it says.
   EmptySpaceSkipping skipping = EmptySpaceSkipping::Auto;

@@ -13,7 +13,7 @@
 namespace tfwb {
 
 // The light direction (unit, toward the light) in world space for this camera.
-inline glm::dvec3 light_direction(const CameraFrame& frame, const BlinnPhong& lighting) {
+inline glm::dvec3 light_direction(const CameraFrame& frame, const ShadingSettings& lighting) {
   const glm::dvec3 v = glm::normalize(lighting.light_in_view);
   return glm::normalize(frame.right * v.x + frame.up * v.y - frame.forward * v.z);
 }
@@ -28,7 +28,7 @@ inline glm::dvec3 blinn_phong_half_vector(const glm::dvec3& light, const glm::dv
 // Two-sided Blinn-Phong factor f_s = ka + kd |n.l| + ks |n.h|^p with n = -grad f / |grad f|,
 // h = normalize(l + v), v = -ray direction (seed ch. 8). A zero gradient faces the viewer.
 inline double blinn_phong(const glm::dvec3& gradient, const glm::dvec3& ray_direction, const glm::dvec3& light,
-                          const BlinnPhong& lighting) {
+                          const ShadingSettings& lighting) {
   const double len = glm::length(gradient);
   const glm::dvec3 n = len > 1e-20 ? -gradient / len : -ray_direction;
   const glm::dvec3 h = blinn_phong_half_vector(light, ray_direction);

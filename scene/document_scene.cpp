@@ -109,7 +109,7 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
   settings.iso_value = render.iso_value;
   apply_render_lighting(render, settings);  // the light: direction, colour, model, blur, phase
   // Half-angle lighting exists for the lightable modes; the others are drawn unlit.
-  if (!lightable(settings.mode)) settings.light.model = LightingModel::None;
+  if (!lightable(settings.mode)) settings.global_light.model = LightingModel::None;
   return settings;
 }
 

@@ -20,7 +20,7 @@ namespace {
 
 std::string describe(const FrameSettings& s) {
   std::string text = std::string(mode_name(s.mode)) + (s.shading ? " shaded" : "");
-  if (s.light.enabled()) text += std::string(", ") + lighting_model_name(s.light.model);
+  if (s.global_light.enabled()) text += std::string(", ") + lighting_model_name(s.global_light.model);
   return text;
 }
 

@@ -5,9 +5,9 @@ namespace {
 
 LightingModel lighting_model(Lighting lighting) {
   switch (lighting) {
-    case Lighting::none: return LightingModel::None;
-    case Lighting::shadows: return LightingModel::Shadows;
-    case Lighting::translucent: return LightingModel::Translucent;
+    case Lighting::None: return LightingModel::None;
+    case Lighting::Shadows: return LightingModel::Shadows;
+    case Lighting::Translucent: return LightingModel::Translucent;
   }
   return LightingModel::None;
 }
@@ -16,11 +16,11 @@ LightingModel lighting_model(Lighting lighting) {
 
 void apply_render_lighting(const RenderSettings& render, FrameSettings& settings) {
   const RenderSettings r = sanitized(render);
-  settings.light.model = lighting_model(r.lighting);
-  settings.lighting.light_in_view = {r.light_direction[0], r.light_direction[1], r.light_direction[2]};
-  settings.light.color = {r.light_color[0], r.light_color[1], r.light_color[2]};
-  settings.light.blur_angle_deg = r.blur_angle_deg;
-  settings.light.phase_g = r.phase_g;
+  settings.global_light.model = lighting_model(r.lighting);
+  settings.local_shading.light_in_view = {r.light_direction[0], r.light_direction[1], r.light_direction[2]};
+  settings.global_light.color = {r.light_color[0], r.light_color[1], r.light_color[2]};
+  settings.global_light.blur_angle_deg = r.blur_angle_deg;
+  settings.global_light.phase_g = r.phase_g;
 }
 
 }  // namespace tfwb

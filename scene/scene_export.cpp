@@ -79,7 +79,7 @@ std::string scene_fingerprint(const SceneData& scene, const FrameSettings& setti
   f.add_value(reference_step_voxels);
   f.add_value(settings.shading);
   if (settings.shading) {
-    const BlinnPhong& b = settings.lighting;
+    const ShadingSettings& b = settings.local_shading;
     for (const double v : {b.ambient, b.diffuse, b.specular, b.shininess}) f.add_value(v);
     f.add_value(b.light_in_view);
     f.add_value(scene.gradients ? scene.gradients->g_max : 0.0);
@@ -129,7 +129,7 @@ std::string camera_json(const SceneData& scene, const FrameSettings& settings, d
   j["box_origin_mm"] = vec3(-0.5 * extent);  // tfwb centres the box at the world origin
   j["first_voxel_centre_mm"] = vec3(-0.5 * extent + 0.5 * field.spacing_mm);
   j["mode"] = mode_name(settings.mode);
-  const BlinnPhong& b = settings.lighting;
+  const ShadingSettings& b = settings.local_shading;
   Json shading;
   shading["enabled"] = settings.shading;
   shading["ambient"] = b.ambient;
@@ -198,7 +198,7 @@ void check_exportable(const SceneData& scene, const FrameSettings& settings, con
   if (!classifies(settings.mode))
     throw Error("", option, option + " exports emission-absorption scenes (--mode " + mode_names("or", classifies) +
                                 "), not " + mode_name(settings.mode));
-  if (settings.light.enabled())
+  if (settings.global_light.enabled())
     throw Error("", option, option + " exports scenes without volumetric lighting; add --lighting none");
 }
 

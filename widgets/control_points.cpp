@@ -8,22 +8,22 @@ namespace tfwb {
 
 const char* channel_name(Channel channel) {
   switch (channel) {
-    case Channel::color: return "color";
-    case Channel::opacity: return "opacity";
-    case Channel::indirect: return "indirect";
-    case Channel::shading: return "shading";
+    case Channel::Color: return "color";
+    case Channel::Opacity: return "opacity";
+    case Channel::Indirect: return "indirect";
+    case Channel::Shading: return "shading";
   }
   return "?";
 }
 
-bool is_scalar(Channel channel) { return channel == Channel::opacity || channel == Channel::shading; }
+bool is_scalar(Channel channel) { return channel == Channel::Opacity || channel == Channel::Shading; }
 
 std::vector<ControlPoint>& TfChannels1D::points(Channel c) {
   switch (c) {
-    case Channel::color: return color;
-    case Channel::opacity: return opacity;
-    case Channel::indirect: return indirect;
-    case Channel::shading: break;
+    case Channel::Color: return color;
+    case Channel::Opacity: return opacity;
+    case Channel::Indirect: return indirect;
+    case Channel::Shading: break;
   }
   return shading;
 }
@@ -34,10 +34,10 @@ const std::vector<ControlPoint>& TfChannels1D::points(Channel c) const {
 
 Rgb channel_default(Channel channel) {
   switch (channel) {
-    case Channel::color: return {1.0, 1.0, 1.0};
-    case Channel::opacity: return {0.0, 0.0, 0.0};
-    case Channel::indirect: return {0.0, 0.0, 0.0};
-    case Channel::shading: break;
+    case Channel::Color: return {1.0, 1.0, 1.0};
+    case Channel::Opacity: return {0.0, 0.0, 0.0};
+    case Channel::Indirect: return {0.0, 0.0, 0.0};
+    case Channel::Shading: break;
   }
   return {1.0, 1.0, 1.0};
 }

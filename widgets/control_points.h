@@ -10,9 +10,9 @@
 
 namespace tfwb {
 
-enum class Channel { color, opacity, indirect, shading };
-inline constexpr std::array<Channel, 4> kAllChannels{Channel::color, Channel::opacity, Channel::indirect,
-                                                     Channel::shading};
+enum class Channel { Color, Opacity, Indirect, Shading };
+inline constexpr std::array<Channel, 4> kAllChannels{Channel::Color, Channel::Opacity, Channel::Indirect,
+                                                     Channel::Shading};
 const char* channel_name(Channel channel);  // "color", "opacity", "indirect", "shading"
 bool is_scalar(Channel channel);            // opacity and shading hold one number per point
 

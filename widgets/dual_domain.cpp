@@ -51,9 +51,9 @@ Gaussian2D gaussian_for(const ProbeResult& probe, const ProbeFeature& m, const P
 }  // namespace
 
 std::optional<WidgetShape> shape_for_feature(const ProbeResult& probe, FeatureChoice choice, const PlacementOptions& o) {
-  const bool boundary = probe.boundary.found() && (choice == FeatureChoice::boundary || choice == FeatureChoice::first);
+  const bool boundary = probe.boundary.found() && (choice == FeatureChoice::Boundary || choice == FeatureChoice::First);
   if (boundary) return triangle_for(probe, o);
-  if (choice == FeatureChoice::boundary) return std::nullopt;
+  if (choice == FeatureChoice::Boundary) return std::nullopt;
   if (probe.material.found()) return gaussian_for(probe, probe.material, o);
   return std::nullopt;
 }

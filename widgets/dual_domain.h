@@ -15,9 +15,9 @@
 namespace tfwb {
 
 enum class FeatureChoice {
-  first,     // the first feature along the ray (its first boundary, else a material change)
-  boundary,  // the first boundary
-  material,  // the material behind the first boundary
+  First,     // the first feature along the ray (its first boundary, else a material change)
+  Boundary,  // the first boundary
+  Material,  // the material behind the first boundary
 };
 
 struct PlacementOptions {

@@ -30,7 +30,7 @@ struct SetWidget {  // replaces shape and style of the widget with widget.id (th
 };
 struct Drag {  // drags a handle (handles.h: dragged()); becomes a SetWidget when applied
   WidgetId id = 0;
-  HandleKind handle = HandleKind::body;
+  HandleKind handle = HandleKind::Body;
   Vec2 from, to;
   bool operator==(const Drag&) const = default;
 };
@@ -48,24 +48,24 @@ struct Select {  // replaces the selection
 
 // ---- 1D control points ----
 struct AddControlPoint {  // index kTop: the sorted position after points at the same s
-  Channel channel = Channel::opacity;
+  Channel channel = Channel::Opacity;
   ControlPoint point;
   std::size_t index = kTop;
   bool operator==(const AddControlPoint&) const = default;
 };
 struct MoveControlPoint {  // new position and value; s is clamped between the neighbours
-  Channel channel = Channel::opacity;
+  Channel channel = Channel::Opacity;
   std::size_t index = 0;
   ControlPoint point;
   bool operator==(const MoveControlPoint&) const = default;
 };
 struct RemoveControlPoint {
-  Channel channel = Channel::opacity;
+  Channel channel = Channel::Opacity;
   std::size_t index = 0;
   bool operator==(const RemoveControlPoint&) const = default;
 };
 struct SetChannel {  // replaces a channel's points (sorted by s, stable, when applied)
-  Channel channel = Channel::opacity;
+  Channel channel = Channel::Opacity;
   std::vector<ControlPoint> points;
   bool operator==(const SetChannel&) const = default;
 };

@@ -38,32 +38,32 @@ ShapeOutline curve_1d(const Widget& w, int segments) {
 }  // namespace
 
 EditorDomain domain_of(const WidgetShape& shape) {
-  return is_1d(shape) ? EditorDomain::value_opacity : EditorDomain::value_gradient;
+  return is_1d(shape) ? EditorDomain::ValueOpacity : EditorDomain::ValueGradient;
 }
 
 const char* handle_name(HandleKind k) {
   switch (k) {
-    case HandleKind::body: return "body";
-    case HandleKind::center: return "center";
-    case HandleKind::width: return "width";
-    case HandleKind::radius_s: return "radius_s";
-    case HandleKind::radius_g: return "radius_g";
-    case HandleKind::rotation: return "rotation";
-    case HandleKind::opacity: return "opacity";
-    case HandleKind::apex: return "apex";
-    case HandleKind::top_left: return "top_left";
-    case HandleKind::top_right: return "top_right";
-    case HandleKind::cutoff: return "cutoff";
-    case HandleKind::edge_s_lo: return "edge_s_lo";
-    case HandleKind::edge_s_hi: return "edge_s_hi";
-    case HandleKind::edge_g_lo: return "edge_g_lo";
-    case HandleKind::edge_g_hi: return "edge_g_hi";
-    case HandleKind::corner_lo_lo: return "corner_lo_lo";
-    case HandleKind::corner_hi_lo: return "corner_hi_lo";
-    case HandleKind::corner_lo_hi: return "corner_lo_hi";
-    case HandleKind::corner_hi_hi: return "corner_hi_hi";
-    case HandleKind::ramp_start: return "ramp_start";
-    case HandleKind::ramp_end: return "ramp_end";
+    case HandleKind::Body: return "body";
+    case HandleKind::Center: return "center";
+    case HandleKind::Width: return "width";
+    case HandleKind::RadiusS: return "radius_s";
+    case HandleKind::RadiusG: return "radius_g";
+    case HandleKind::Rotation: return "rotation";
+    case HandleKind::Opacity: return "opacity";
+    case HandleKind::Apex: return "apex";
+    case HandleKind::TopLeft: return "top_left";
+    case HandleKind::TopRight: return "top_right";
+    case HandleKind::Cutoff: return "cutoff";
+    case HandleKind::EdgeSLo: return "edge_s_lo";
+    case HandleKind::EdgeSHi: return "edge_s_hi";
+    case HandleKind::EdgeGLo: return "edge_g_lo";
+    case HandleKind::EdgeGHi: return "edge_g_hi";
+    case HandleKind::CornerLoLo: return "corner_lo_lo";
+    case HandleKind::CornerHiLo: return "corner_hi_lo";
+    case HandleKind::CornerLoHi: return "corner_lo_hi";
+    case HandleKind::CornerHiHi: return "corner_hi_hi";
+    case HandleKind::RampStart: return "ramp_start";
+    case HandleKind::RampEnd: return "ramp_end";
   }
   return "?";
 }
@@ -71,13 +71,13 @@ const char* handle_name(HandleKind k) {
 std::vector<Handle> handles(const Widget& w) {
   return visit_shape(w.shape, [&]<class Tr>(Tr, const auto& x) {
     std::vector<Handle> h = Tr::handles(x, w.style.opacity);
-    if constexpr (Tr::dimensions == 2) h.push_back({HandleKind::opacity, opacity_slider(w)});
+    if constexpr (Tr::dimensions == 2) h.push_back({HandleKind::Opacity, opacity_slider(w)});
     return h;
   });
 }
 
 Vec2 handle_position(const Widget& w, HandleKind kind) {
-  if (kind == HandleKind::body) return body_point(w);
+  if (kind == HandleKind::Body) return body_point(w);
   for (const Handle& h : handles(w))
     if (h.kind == kind) return h.position;
   no_such_handle(w, kind);
@@ -102,7 +102,7 @@ Widget dragged(const Widget& widget, HandleKind kind, Vec2 from, Vec2 to) {
   double& op = w.style.opacity;
   const bool ok = visit_shape(w.shape, [&]<class Tr>(Tr, auto& x) {
     if constexpr (Tr::dimensions == 2) {
-      if (kind == HandleKind::opacity) {  // the slider beside the body
+      if (kind == HandleKind::Opacity) {  // the slider beside the body
         op = clamp01((p.y - Tr::body(x, op).y) / kOpacityHandleSpan + 0.5);
         return true;
       }
@@ -135,7 +135,7 @@ std::optional<Hit> hit_test(const TfDocument& doc, EditorDomain domain, Vec2 p, 
     if (best) return best;
   }
   for (auto it = doc.widgets.rbegin(); it != doc.widgets.rend(); ++it)
-    if (domain_of(it->shape) == domain && body_contains(*it, p)) return Hit{it->id, HandleKind::body};
+    if (domain_of(it->shape) == domain && body_contains(*it, p)) return Hit{it->id, HandleKind::Body};
   return std::nullopt;
 }
 

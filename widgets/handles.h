@@ -13,7 +13,7 @@
 
 namespace tfwb {
 
-enum class EditorDomain { value_opacity, value_gradient };
+enum class EditorDomain { ValueOpacity, ValueGradient };
 EditorDomain domain_of(const WidgetShape& shape);
 
 // HandleKind and Handle: widgets/shapes/shape_types.h (each shape says which handles it has).
@@ -42,7 +42,7 @@ Widget dragged(const Widget& widget, HandleKind kind, Vec2 from, Vec2 to);
 // widgets of the domain, the topmost (last in doc.widgets) wins; within a widget the nearest handle.
 struct Hit {
   WidgetId widget = 0;
-  HandleKind handle = HandleKind::body;
+  HandleKind handle = HandleKind::Body;
   bool operator==(const Hit&) const = default;
 };
 std::optional<Hit> hit_test(const TfDocument& doc, EditorDomain domain, Vec2 p, Vec2 radius);

@@ -151,11 +151,11 @@ double pv_segment_position(double x, double x1, double x2, bool log_scale) {
 
 Rgb pv_color_between(const Rgb& a, const Rgb& b, double t, PvColorSpace space, bool hsv_wrap) {
   switch (space) {
-    case PvColorSpace::rgb: return lerp(a, b, t);
-    case PvColorSpace::step: return t > 0.0 ? b : a;
-    case PvColorSpace::hsv: return hsv_between(a, b, t, hsv_wrap);
-    case PvColorSpace::lab: return lab_to_srgb(lerp(srgb_to_lab(a), srgb_to_lab(b), t));
-    case PvColorSpace::diverging: return diverging_between(a, b, t);
+    case PvColorSpace::Rgb: return lerp(a, b, t);
+    case PvColorSpace::Step: return t > 0.0 ? b : a;
+    case PvColorSpace::Hsv: return hsv_between(a, b, t, hsv_wrap);
+    case PvColorSpace::Lab: return lab_to_srgb(lerp(srgb_to_lab(a), srgb_to_lab(b), t));
+    case PvColorSpace::Diverging: return diverging_between(a, b, t);
   }
   return lerp(a, b, t);
 }

@@ -22,7 +22,7 @@
 
 namespace tfwb {
 
-enum class PvColorSpace { rgb, hsv, lab, diverging, step };
+enum class PvColorSpace { Rgb, Hsv, Lab, Diverging, Step };
 
 struct PvColorNode {
   double x = 0.0;

@@ -104,12 +104,12 @@ ParaViewImport import_paraview_preset(const std::string& text, const std::string
   if (!pv.colors.empty()) {
     const Polyline color = color_polyline(pv);
     doc.channels.color = to_control_points(color, window, false);
-    if (pv.space != PvColorSpace::rgb || pv.log_scale)
+    if (pv.space != PvColorSpace::Rgb || pv.log_scale)
       result.notes.push_back(std::string(space_label(pv.space)) + (pv.log_scale ? " (log-scale)" : "") +
                              " colour interpolation sampled into " + std::to_string(doc.channels.color.size()) +
                              " RGB points within " + format_number(kPvColorTolerance) + " per channel" +
                              measured([&](double s, double x) {
-                               return max_difference(evaluate(doc.channels.color, Channel::color, s),
+                               return max_difference(evaluate(doc.channels.color, Channel::Color, s),
                                                      pv_color_at(pv.colors, x, pv.space, pv.hsv_wrap, pv.log_scale));
                              }));
   }
@@ -130,7 +130,7 @@ ParaViewImport import_paraview_preset(const std::string& text, const std::string
                                const double pv_alpha = pv_opacity_at(pv.opacities, x, pv.log_scale);
                                const double want = converted ? corrected_alpha(pv_alpha, options.unit_distance_mm, options.l0_mm)
                                                              : pv_alpha;
-                               return std::abs(evaluate(doc.channels.opacity, Channel::opacity, s)[0] - want);
+                               return std::abs(evaluate(doc.channels.opacity, Channel::Opacity, s)[0] - want);
                              }));
     }
   } else {

@@ -69,8 +69,8 @@ ParaViewExport export_paraview_preset(const Preset& preset, const ParaViewExport
                            " included) was sampled into " + std::to_string(color.size()) + " colour and " +
                            std::to_string(opacity.size()) + " opacity points");
   } else {
-    color = polyline_of(doc.channels.color, Channel::color);
-    opacity = polyline_of(doc.channels.opacity, Channel::opacity);
+    color = polyline_of(doc.channels.color, Channel::Color);
+    opacity = polyline_of(doc.channels.opacity, Channel::Opacity);
   }
   // ParaView's alpha is per unit distance: alpha_pv = 1 - (1 - alpha_tfwb)^(unit / l0); the curve
   // between two tfwb points is no longer straight, so it is refined like an import.

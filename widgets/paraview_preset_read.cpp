@@ -53,13 +53,13 @@ PvPreset read_pv_preset(const JsonNode& n, std::vector<std::string>& notes) {
     std::string lower = s;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     p.space_name = s;
-    if (lower == "rgb") p.space = PvColorSpace::rgb;
-    else if (lower == "hsv") p.space = PvColorSpace::hsv;
-    else if (lower == "lab") p.space = PvColorSpace::lab;
-    else if (lower == "diverging") p.space = PvColorSpace::diverging;
-    else if (lower == "step") p.space = PvColorSpace::step;
+    if (lower == "rgb") p.space = PvColorSpace::Rgb;
+    else if (lower == "hsv") p.space = PvColorSpace::Hsv;
+    else if (lower == "lab") p.space = PvColorSpace::Lab;
+    else if (lower == "diverging") p.space = PvColorSpace::Diverging;
+    else if (lower == "step") p.space = PvColorSpace::Step;
     else if (lower == "lab/ciede2000") {
-      p.space = PvColorSpace::lab;
+      p.space = PvColorSpace::Lab;
       notes.push_back("ColorSpace Lab/CIEDE2000 is approximated by plain CIELAB interpolation (ParaView's path "
                       "through Lab by equal CIEDE2000 steps differs from it by a few percent in the middle of "
                       "strongly coloured segments)");
@@ -116,9 +116,9 @@ Polyline color_polyline(const PvPreset& p) {
   Polyline out{{p.colors.front().x, p.colors.front().rgb}};
   for (std::size_t k = 0; k + 1 < p.colors.size(); ++k) {
     const PvColorNode &a = p.colors[k], &b = p.colors[k + 1];
-    if (!(b.x > a.x) || (p.space == PvColorSpace::rgb && !p.log_scale)) {
+    if (!(b.x > a.x) || (p.space == PvColorSpace::Rgb && !p.log_scale)) {
       out.push_back({b.x, b.rgb});  // a step, or already linear
-    } else if (p.space == PvColorSpace::step) {
+    } else if (p.space == PvColorSpace::Step) {
       out.push_back({a.x, b.rgb});  // the right node's colour over the whole segment
       out.push_back({b.x, b.rgb});
     } else {
@@ -160,11 +160,11 @@ Polyline opacity_polyline(const PvPreset& p, double l0_mm, double unit_mm) {
 
 const char* space_label(PvColorSpace s) {
   switch (s) {
-    case PvColorSpace::rgb: return "RGB";
-    case PvColorSpace::hsv: return "HSV";
-    case PvColorSpace::lab: return "Lab";
-    case PvColorSpace::diverging: return "Diverging";
-    case PvColorSpace::step: return "Step";
+    case PvColorSpace::Rgb: return "RGB";
+    case PvColorSpace::Hsv: return "HSV";
+    case PvColorSpace::Lab: return "Lab";
+    case PvColorSpace::Diverging: return "Diverging";
+    case PvColorSpace::Step: return "Step";
   }
   return "RGB";
 }

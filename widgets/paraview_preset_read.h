@@ -15,7 +15,7 @@ namespace tfwb::paraview_detail {
 struct PvPreset {
   std::string name;
   std::string space_name = "RGB";
-  PvColorSpace space = PvColorSpace::rgb;
+  PvColorSpace space = PvColorSpace::Rgb;
   bool hsv_wrap = false;  // ParaView applies presets without HSVWrap as 0
   bool log_scale = false;
   std::vector<PvColorNode> colors;

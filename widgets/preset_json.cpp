@@ -44,9 +44,9 @@ constexpr const char* kCellFloatNames[kFloatsPerCell] = {"color r", "color g",  
 // ---- names of enumerations ------------------------------------------------------------------
 RenderMode mode_from(const std::string& s) { return parse_mode(s).value_or(RenderMode::Preint); }
 Lighting lighting_from(const std::string& s) {
-  if (s == "shadows") return Lighting::shadows;
-  if (s == "translucent") return Lighting::translucent;
-  return Lighting::none;
+  if (s == "shadows") return Lighting::Shadows;
+  if (s == "translucent") return Lighting::Translucent;
+  return Lighting::None;
 }
 
 std::string format_number(double v) { return json(v).dump(); }

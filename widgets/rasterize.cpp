@@ -61,10 +61,10 @@ inline void add_widget(Accumulator& acc, const WidgetStyle& st, double f, const 
 Columns one_d_columns(const TfDocument& doc, std::size_t n) {
   Columns col;
   std::vector<Rgb> opacity, indirect, shading;
-  evaluate_grid(doc.channels.color, Channel::color, col.color, n);
-  evaluate_grid(doc.channels.opacity, Channel::opacity, opacity, n);
-  evaluate_grid(doc.channels.indirect, Channel::indirect, indirect, n);
-  evaluate_grid(doc.channels.shading, Channel::shading, shading, n);
+  evaluate_grid(doc.channels.color, Channel::Color, col.color, n);
+  evaluate_grid(doc.channels.opacity, Channel::Opacity, opacity, n);
+  evaluate_grid(doc.channels.indirect, Channel::Indirect, indirect, n);
+  evaluate_grid(doc.channels.shading, Channel::Shading, shading, n);
   double max_opacity = 0.0;
   for (const Rgb& a : opacity) max_opacity = std::max(max_opacity, a[0]);
 

@@ -9,9 +9,9 @@ namespace tfwb {
 
 const char* lighting_name(Lighting lighting) {
   switch (lighting) {
-    case Lighting::none: return "none";
-    case Lighting::shadows: return "shadows";
-    case Lighting::translucent: return "translucent";
+    case Lighting::None: return "none";
+    case Lighting::Shadows: return "shadows";
+    case Lighting::Translucent: return "translucent";
   }
   return "none";
 }

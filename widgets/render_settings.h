@@ -9,9 +9,9 @@
 namespace tfwb {
 
 enum class Lighting {
-  none,         // emission/absorption with optional local shading only
-  shadows,      // half-angle slicing with direct attenuation (seed 16.4)
-  translucent,  // shadows + blurred indirect attenuation (seed 16.5)
+  None,         // emission/absorption with optional local shading only
+  Shadows,      // half-angle slicing with direct attenuation (seed 16.4)
+  Translucent,  // shadows + blurred indirect attenuation (seed 16.5)
 };
 
 // "none", "shadows", "translucent": the preset and script word.
@@ -24,7 +24,7 @@ struct RenderSettings {
   bool surface_scalar = true;     // shading weight times S = 1 - (1 - g)^2; off: the weight alone
   std::array<double, 3> light_direction{0.0, 0.0, 1.0};  // towards the light, eye space; unit length
   std::array<double, 3> light_color{1.0, 1.0, 1.0};
-  Lighting lighting = Lighting::none;
+  Lighting lighting = Lighting::None;
   double blur_angle_deg = 30.0;  // theta of the indirect-light blur cone (seed eq. 16.13), in [0, 90]
   double phase_g = 0.0;          // Henyey-Greenstein asymmetry of the phase function, in (-1, 1)
   std::array<double, 4> background{0.0, 0.0, 0.0, 1.0};  // linear RGBA

@@ -85,7 +85,7 @@ TfDocument default_document() {
   // Opacity rising with g: a gradient ramp over all of s, coloured by the map.
   Widget ramp;
   ramp.id = 1;
-  ramp.shape = Ramp2D{0.0, 1.0, p.g_start, 1.0, RampAxis::gradient, false};
+  ramp.shape = Ramp2D{0.0, 1.0, p.g_start, 1.0, RampAxis::Gradient, false};
   ramp.style.opacity = p.peak_opacity;
   const double ind = p.indirect_fraction * p.peak_opacity;
   ramp.style.indirect = {ind, ind, ind};

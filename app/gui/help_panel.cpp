@@ -96,22 +96,22 @@ void draw_help(Workbench& wb) {
 
 void handle_shortcuts(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || wb.dialog.kind != PresetDialogState::Kind::none) return;
+  if (io.WantTextInput || wb.dialog.kind != PresetDialogState::Kind::None) return;
   if (ImGui::IsAnyMouseDown()) return;  // not in the middle of a drag
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ctrl) {
     if (pressed(GLFW_KEY_Z) && shift) redo(wb);
     else if (pressed(GLFW_KEY_Z)) undo(wb);
     else if (pressed(GLFW_KEY_Y)) redo(wb);
-    else if (pressed(GLFW_KEY_O)) open_preset_dialog(wb, PresetDialogState::Kind::open);
-    else if (pressed(GLFW_KEY_S) && (shift || wb.preset_path.empty())) open_preset_dialog(wb, PresetDialogState::Kind::save);
+    else if (pressed(GLFW_KEY_O)) open_preset_dialog(wb, PresetDialogState::Kind::Open);
+    else if (pressed(GLFW_KEY_S) && (shift || wb.preset_path.empty())) open_preset_dialog(wb, PresetDialogState::Kind::Save);
     else if (pressed(GLFW_KEY_S)) {
       try {
         save_preset_file(wb, wb.preset_path);
       } catch (const std::exception& e) {
         set_status(wb, e.what(), true);
       }
-    } else if (pressed(GLFW_KEY_I)) open_preset_dialog(wb, PresetDialogState::Kind::import_paraview);
+    } else if (pressed(GLFW_KEY_I)) open_preset_dialog(wb, PresetDialogState::Kind::ImportParaview);
     else if (pressed(GLFW_KEY_Q)) wb.quit = true;
     return;
   }

@@ -14,10 +14,10 @@ namespace {
 
 const char* title(PresetDialogState::Kind kind) {
   switch (kind) {
-    case PresetDialogState::Kind::open: return "Open preset";
-    case PresetDialogState::Kind::save: return "Save preset as";
-    case PresetDialogState::Kind::import_paraview: return "Import ParaView preset";
-    case PresetDialogState::Kind::none: break;
+    case PresetDialogState::Kind::Open: return "Open preset";
+    case PresetDialogState::Kind::Save: return "Save preset as";
+    case PresetDialogState::Kind::ImportParaview: return "Import ParaView preset";
+    case PresetDialogState::Kind::None: break;
   }
   return "Preset";
 }
@@ -31,10 +31,10 @@ bool run(Workbench& wb) {
   PresetDialogState& d = wb.dialog;
   try {
     switch (d.kind) {
-      case PresetDialogState::Kind::open: load_preset_file(wb, d.path); break;
-      case PresetDialogState::Kind::save: save_preset_file(wb, d.path); break;
-      case PresetDialogState::Kind::import_paraview: import_paraview_file(wb, d.path); break;
-      case PresetDialogState::Kind::none: break;
+      case PresetDialogState::Kind::Open: load_preset_file(wb, d.path); break;
+      case PresetDialogState::Kind::Save: save_preset_file(wb, d.path); break;
+      case PresetDialogState::Kind::ImportParaview: import_paraview_file(wb, d.path); break;
+      case PresetDialogState::Kind::None: break;
     }
     return true;
   } catch (const Error& e) {
@@ -51,13 +51,13 @@ void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind) {
   wb.dialog.kind = kind;
   wb.dialog.just_opened = true;
   wb.dialog.error.clear();
-  if (kind == PresetDialogState::Kind::save && !wb.preset_path.empty()) set_path(wb.dialog, wb.preset_path);
-  else if (kind == PresetDialogState::Kind::save) set_path(wb.dialog, wb.preset_name + ".json");
+  if (kind == PresetDialogState::Kind::Save && !wb.preset_path.empty()) set_path(wb.dialog, wb.preset_path);
+  else if (kind == PresetDialogState::Kind::Save) set_path(wb.dialog, wb.preset_name + ".json");
 }
 
 void draw_preset_dialog(Workbench& wb) {
   PresetDialogState& d = wb.dialog;
-  if (d.kind == PresetDialogState::Kind::none) return;
+  if (d.kind == PresetDialogState::Kind::None) return;
   const char* name = title(d.kind);
   if (d.just_opened) {
     ImGui::OpenPopup(name);
@@ -67,13 +67,13 @@ void draw_preset_dialog(Workbench& wb) {
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
   if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    d.kind = PresetDialogState::Kind::none;
+    d.kind = PresetDialogState::Kind::None;
     return;
   }
   ImGui::SetNextItemWidth(-1.f);
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   const bool enter = ImGui::InputText("##path", d.path, sizeof d.path, ImGuiInputTextFlags_EnterReturnsTrue);
-  if (d.kind != PresetDialogState::Kind::import_paraview) {
+  if (d.kind != PresetDialogState::Kind::ImportParaview) {
     ImGui::TextDisabled("shipped presets:");
     for (const std::string& p : shipped_presets())
       if (ImGui::Selectable(p.c_str(), p == d.path)) set_path(d, p);
@@ -84,14 +84,14 @@ void draw_preset_dialog(Workbench& wb) {
       if (ImGui::Selectable((p + "##recent").c_str(), p == d.path)) set_path(d, p);
   }
   if (!d.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.4f, 0.4f, 1.f), "%s", d.error.c_str());
-  const char* verb = d.kind == PresetDialogState::Kind::save ? "Save" : d.kind == PresetDialogState::Kind::open ? "Open" : "Import";
+  const char* verb = d.kind == PresetDialogState::Kind::Save ? "Save" : d.kind == PresetDialogState::Kind::Open ? "Open" : "Import";
   if ((ImGui::Button(verb) || enter) && std::strlen(d.path) > 0 && run(wb)) {
-    d.kind = PresetDialogState::Kind::none;
+    d.kind = PresetDialogState::Kind::None;
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-    d.kind = PresetDialogState::Kind::none;
+    d.kind = PresetDialogState::Kind::None;
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

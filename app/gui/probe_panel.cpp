@@ -60,11 +60,11 @@ void draw_probe_panel(Workbench& wb) {
   const Widget* selected = selected_widget(wb);
   const bool moves = selected && !is_1d(selected->shape);
   ImGui::TextDisabled(moves ? "classify here moves the selected widget" : "classify here adds a widget");
-  if (ImGui::Button("Classify here (C)")) classify_here(wb, FeatureChoice::first);
+  if (ImGui::Button("Classify here (C)")) classify_here(wb, FeatureChoice::First);
   ImGui::SameLine();
-  if (ImGui::Button("boundary")) classify_here(wb, FeatureChoice::boundary);
+  if (ImGui::Button("boundary")) classify_here(wb, FeatureChoice::Boundary);
   ImGui::SameLine();
-  if (ImGui::Button("material")) classify_here(wb, FeatureChoice::material);
+  if (ImGui::Button("material")) classify_here(wb, FeatureChoice::Material);
 }
 
 }  // namespace tfwb::app::gui

@@ -26,7 +26,7 @@ namespace {
 
 bool same_frame(const FrameSettings& a, const FrameSettings& b) {
   const CameraSpec &ca = a.camera, &cb = b.camera;
-  const BlinnPhong &la = a.lighting, &lb = b.lighting;
+  const ShadingSettings &la = a.local_shading, &lb = b.local_shading;
   return a.mode == b.mode && a.shading == b.shading && a.surface_scalar == b.surface_scalar && a.width == b.width &&
          a.height == b.height && a.slices_per_voxel == b.slices_per_voxel && a.slice_count == b.slice_count &&
          a.samples_per_slab == b.samples_per_slab &&
@@ -196,7 +196,7 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
                 s.width, s.height, view.full_quality ? "" : "  (interactive)");
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
-  if (wb.doc().render.lighting != Lighting::none && !lightable(view.drawn_mode)) {
+  if (wb.doc().render.lighting != Lighting::None && !lightable(view.drawn_mode)) {
     static const std::string unlit =
         "lighting: shadows and translucency are drawn in " + mode_names("and", lightable) + "; this mode is unlit";
     draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255), unlit.c_str());

@@ -24,11 +24,11 @@ struct KeyChord {
 };
 
 // What a named action takes: how many words after the name, and what each must be.
-enum class Arg { number, integer, word, path, text };
+enum class Arg { Number, Integer, Word, Path, Text };
 struct ActionSpec {
   std::size_t min_args, max_args;
   Arg arg;                     // the type of every argument
-  std::set<std::string> words;  // for Arg::word: the allowed words (empty: any)
+  std::set<std::string> words;  // for Arg::Word: the allowed words (empty: any)
 };
 
 std::set<std::string> tool_names() {
@@ -39,23 +39,23 @@ std::set<std::string> tool_names() {
 
 const std::map<std::string, ActionSpec>& action_specs() {
   static const std::map<std::string, ActionSpec> specs = {
-      {"create_widget", {1, 3, Arg::text, {}}},
-      {"select", {1, 64, Arg::text, {}}},
-      {"delete", {0, 0, Arg::word, {}}},
-      {"tool", {1, 1, Arg::word, tool_names()}},
-      {"probe", {2, 2, Arg::number, {}}},
-      {"classify_here", {0, 1, Arg::word, {"first", "boundary", "material"}}},
-      {"save_preset", {1, 1, Arg::path, {}}},
-      {"load_preset", {1, 1, Arg::path, {}}},
-      {"import_paraview", {1, 1, Arg::path, {}}},
-      {"undo", {0, 0, Arg::word, {}}},
-      {"redo", {0, 0, Arg::word, {}}},
-      {"set", {2, 2, Arg::text, {}}},
-      {"view", {2, 3, Arg::number, {}}},
-      {"reset_view", {0, 0, Arg::word, {}}},
-      {"screenshot", {1, 1, Arg::path, {}}},
-      {"dump_state", {1, 1, Arg::path, {}}},
-      {"quit", {0, 0, Arg::word, {}}},
+      {"create_widget", {1, 3, Arg::Text, {}}},
+      {"select", {1, 64, Arg::Text, {}}},
+      {"delete", {0, 0, Arg::Word, {}}},
+      {"tool", {1, 1, Arg::Word, tool_names()}},
+      {"probe", {2, 2, Arg::Number, {}}},
+      {"classify_here", {0, 1, Arg::Word, {"first", "boundary", "material"}}},
+      {"save_preset", {1, 1, Arg::Path, {}}},
+      {"load_preset", {1, 1, Arg::Path, {}}},
+      {"import_paraview", {1, 1, Arg::Path, {}}},
+      {"undo", {0, 0, Arg::Word, {}}},
+      {"redo", {0, 0, Arg::Word, {}}},
+      {"set", {2, 2, Arg::Text, {}}},
+      {"view", {2, 3, Arg::Number, {}}},
+      {"reset_view", {0, 0, Arg::Word, {}}},
+      {"screenshot", {1, 1, Arg::Path, {}}},
+      {"dump_state", {1, 1, Arg::Path, {}}},
+      {"quit", {0, 0, Arg::Word, {}}},
   };
   return specs;
 }
@@ -159,12 +159,12 @@ class Parser {
       for (int i = 0; i < n; ++i) next_frame();
     } else if (name == "move") {
       args(w, 2, 3);
-      move_to({ScriptPoint::Space::window, number(w[1]), number(w[2])}, w.size() > 3 ? count(w[3], "frames") : 1);
+      move_to({ScriptPoint::Space::Window, number(w[1]), number(w[2])}, w.size() > 3 ? count(w[3], "frames") : 1);
     } else if (name == "move_to") {
       args(w, 1, 4);
       if (w.size() == 3) fail("move_to takes an item, or an item and DX DY [FRAMES]");
       const double dx = w.size() > 2 ? number(w[2]) : 0.0, dy = w.size() > 3 ? number(w[3]) : 0.0;
-      move_to({ScriptPoint::Space::item, dx, dy, std::string(w[1])}, w.size() > 4 ? count(w[4], "frames") : 1);
+      move_to({ScriptPoint::Space::Item, dx, dy, std::string(w[1])}, w.size() > 4 ? count(w[4], "frames") : 1);
     } else if (name == "press" || name == "release") {
       args(w, 0, 1);
       state_.buttons[w.size() > 1 ? button(w[1]) : 0] = name == "press";
@@ -172,7 +172,7 @@ class Parser {
     } else if (name == "click") {
       args(w, 2, 3);
       const int b = w.size() > 3 ? button(w[3]) : 0;
-      state_.pointer = ScriptPoint{ScriptPoint::Space::window, number(w[1]), number(w[2])};
+      state_.pointer = ScriptPoint{ScriptPoint::Space::Window, number(w[1]), number(w[2])};
       next_frame();
       state_.buttons[b] = true;
       next_frame();
@@ -186,16 +186,16 @@ class Parser {
         else b = button(w[5]);
       }
       if (w.size() > 6) frames = count(w[6], "frames");
-      drag({ScriptPoint::Space::window, number(w[1]), number(w[2])}, {ScriptPoint::Space::window, number(w[3]), number(w[4])},
+      drag({ScriptPoint::Space::Window, number(w[1]), number(w[2])}, {ScriptPoint::Space::Window, number(w[3]), number(w[4])},
            b, frames);
     } else if (name == "tf_drag" || name == "tf1d_drag") {
       args(w, 4, 5);
-      const auto space = name == "tf_drag" ? ScriptPoint::Space::editor_2d : ScriptPoint::Space::editor_1d;
+      const auto space = name == "tf_drag" ? ScriptPoint::Space::Editor2D : ScriptPoint::Space::Editor1D;
       drag({space, number(w[1]), number(w[2])}, {space, number(w[3]), number(w[4])}, 0,
            w.size() > 5 ? count(w[5], "frames") : 10);
     } else if (name == "tf_click" || name == "tf1d_click") {
       args(w, 2, 3);
-      const auto space = name == "tf_click" ? ScriptPoint::Space::editor_2d : ScriptPoint::Space::editor_1d;
+      const auto space = name == "tf_click" ? ScriptPoint::Space::Editor2D : ScriptPoint::Space::Editor1D;
       const int b = w.size() > 3 ? button(w[3]) : 0;
       state_.pointer = ScriptPoint{space, number(w[1]), number(w[2])};
       next_frame();
@@ -205,7 +205,7 @@ class Parser {
       next_frame();
     } else if (name == "scroll") {
       args(w, 3, 3);
-      state_.pointer = ScriptPoint{ScriptPoint::Space::window, number(w[1]), number(w[2])};
+      state_.pointer = ScriptPoint{ScriptPoint::Space::Window, number(w[1]), number(w[2])};
       state_.wheel = static_cast<float>(number(w[3]));
       next_frame();
     } else if (name == "key") {
@@ -247,8 +247,8 @@ class Parser {
     if (spec == action_specs().end()) fail("unknown command " + quote_token(name) + " (docs/gui.md lists the commands)");
     args(w, spec->second.min_args, spec->second.max_args);
     for (std::size_t i = 1; i < w.size(); ++i) {
-      if (spec->second.arg == Arg::number) number(w[i]);
-      if (spec->second.arg == Arg::word && !spec->second.words.count(std::string(w[i])))
+      if (spec->second.arg == Arg::Number) number(w[i]);
+      if (spec->second.arg == Arg::Word && !spec->second.words.count(std::string(w[i])))
         fail(name + " does not take " + quote_token(w[i]));
     }
     if (name == "create_widget") {

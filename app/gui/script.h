@@ -50,10 +50,10 @@ namespace tfwb::app::gui {
 // the centre of a named item (resolved through that editor's or item's placement in the frame
 // it is used).
 struct ScriptPoint {
-  enum class Space { window, editor_2d, editor_1d, item };
-  Space space = Space::window;
+  enum class Space { Window, Editor2D, Editor1D, Item };
+  Space space = Space::Window;
   double x = 0.0, y = 0.0;
-  std::string item;  // Space::item: the name the panel recorded it under (panels.h, record_item)
+  std::string item;  // Space::Item: the name the panel recorded it under (panels.h, record_item)
 
   ScriptPoint() = default;
   ScriptPoint(Space space_, double x_, double y_, std::string item_ = {})

@@ -154,9 +154,9 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (!probe_view_pixel(wb, x - r.x0, y - r.y0)) fail(wb.status);
     } else if (name == "classify_here") {
       const std::string choice = w.size() > 1 ? w[1] : "first";
-      const FeatureChoice c = choice == "boundary" ? FeatureChoice::boundary
-                              : choice == "material" ? FeatureChoice::material
-                                                     : FeatureChoice::first;
+      const FeatureChoice c = choice == "boundary" ? FeatureChoice::Boundary
+                              : choice == "material" ? FeatureChoice::Material
+                                                     : FeatureChoice::First;
       if (!classify_here(wb, c)) fail(wb.status);
     } else if (name == "save_preset") {
       save_preset_file(wb, w[1]);
@@ -179,7 +179,7 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
         } else if (key == "surface_scalar") {
           r.surface_scalar = value == "on";
         } else if (key == "lighting") {
-          r.lighting = value == "shadows" ? Lighting::shadows : value == "translucent" ? Lighting::translucent : Lighting::none;
+          r.lighting = value == "shadows" ? Lighting::Shadows : value == "translucent" ? Lighting::Translucent : Lighting::None;
         } else if (key == "slices_per_voxel") {
           r.slices_per_voxel = number(value);
         } else if (key == "blur_angle_deg") {
@@ -229,13 +229,13 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
   if (f.pointer) {
     const ScriptPoint& p = *f.pointer;
-    const PixelRect* editor = p.space == ScriptPoint::Space::editor_2d   ? &wb.editor_2d_rect
-                              : p.space == ScriptPoint::Space::editor_1d ? &wb.editor_1d_rect
+    const PixelRect* editor = p.space == ScriptPoint::Space::Editor2D   ? &wb.editor_2d_rect
+                              : p.space == ScriptPoint::Space::Editor1D ? &wb.editor_1d_rect
                                                                          : nullptr;
     if (editor) {
       io.MousePos = ImVec2(editor->x0 + static_cast<float>(p.x) * editor->width(),
                            editor->y1 - static_cast<float>(p.y) * editor->height());
-    } else if (p.space == ScriptPoint::Space::item) {
+    } else if (p.space == ScriptPoint::Space::Item) {
       const auto item = wb.item_rects.find(p.item);
       if (item != wb.item_rects.end()) {
         const PixelRect& r = item->second;

@@ -101,7 +101,7 @@ void draw_render_settings(Workbench& wb) {
     r.lighting = static_cast<Lighting>(lighting);
     apply_edit(wb, SetRenderSettings{r});
   }
-  if (r.lighting != Lighting::none)
+  if (r.lighting != Lighting::None)
     ImGui::TextColored(ImVec4(1.f, 0.75f, 0.45f, 1.f), "%s", lighting_note().c_str());
   ImGui::BeginGroup();
   {

@@ -38,10 +38,10 @@ void update_histogram_texture(Workbench& wb) {
 double point_y(Channel channel, const ControlPoint& p) { return is_scalar(channel) ? p.value[0] : 0.0; }
 
 void toolbar(Workbench& wb) {
-  const std::pair<Channel, const char*> channels[] = {{Channel::opacity, "opacity"},
-                                                      {Channel::color, "colour"},
-                                                      {Channel::indirect, "transport"},
-                                                      {Channel::shading, "shading"}};
+  const std::pair<Channel, const char*> channels[] = {{Channel::Opacity, "opacity"},
+                                                      {Channel::Color, "colour"},
+                                                      {Channel::Indirect, "transport"},
+                                                      {Channel::Shading, "shading"}};
   ImGui::TextUnformatted("points:");
   for (const auto& [channel, label] : channels) {
     ImGui::SameLine();
@@ -69,7 +69,7 @@ void toolbar(Workbench& wb) {
       if (ImGui::DragFloat("##pointvalue", &v, 0.005f, 0.f, 1.f, "%.3f")) p.value = {v, v, v}, changed = true;
     } else {
       // The indirect channel is shown (and edited) as its transport colour 1 - indirect.
-      const bool transport = wb.channel == Channel::indirect;
+      const bool transport = wb.channel == Channel::Indirect;
       float c[3];
       for (int i = 0; i < 3; ++i) c[i] = static_cast<float>(transport ? 1.0 - p.value[i] : p.value[i]);
       if (ImGui::ColorEdit3("##pointcolour", c, ImGuiColorEditFlags_NoInputs)) {
@@ -97,8 +97,8 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
     drag = EditorDrag{};
     drag.from = p;
     wb.editor.begin_gesture();
-    if (const auto hit = hit_test(wb.doc(), EditorDomain::value_opacity, p, radius)) {
-      drag.kind = EditorDrag::Kind::widget;
+    if (const auto hit = hit_test(wb.doc(), EditorDomain::ValueOpacity, p, radius)) {
+      drag.kind = EditorDrag::Kind::Widget;
       drag.widget = hit->widget;
       drag.handle = hit->handle;
       drag.original = *wb.doc().find(hit->widget);
@@ -113,21 +113,21 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
         if (apply_edit(wb, AddControlPoint{wb.channel, point, at})) index = at;
       }
       if (index) {
-        drag.kind = EditorDrag::Kind::point;
+        drag.kind = EditorDrag::Kind::Point;
         drag.point = *index;
         wb.selected_point = index;
         if (!wb.doc().selection.empty()) apply_edit(wb, Select{});
       }
     }
   }
-  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::none) {
+  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::None) {
     const ImVec2 total = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
     if (std::abs(total.x) + std::abs(total.y) >= 3.f) drag.moved = true;
     if (drag.moved) wb.view.interacting = true;
     if (drag.moved && (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f)) {
-      if (drag.kind == EditorDrag::Kind::widget) {
+      if (drag.kind == EditorDrag::Kind::Widget) {
         apply_edit(wb, SetWidget{dragged(drag.original, drag.handle, drag.from, p)});
-      } else if (drag.kind == EditorDrag::Kind::point && drag.point < points.size()) {
+      } else if (drag.kind == EditorDrag::Kind::Point && drag.point < points.size()) {
         ControlPoint point = points[drag.point];
         point.s = clamped.x;
         if (is_scalar(wb.channel)) point.value = {clamped.y, clamped.y, clamped.y};
@@ -135,7 +135,7 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       }
     }
   }
-  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::none) {
+  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::None) {
     wb.editor.end_gesture();
     drag = EditorDrag{};
   }
@@ -167,7 +167,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
     shading.push_back({s, e.shading});
   }
   draw->PushClipRect(ImVec2(r.x0 - 6.f, r.y0 - 6.f), ImVec2(r.x1 + 6.f, strips.y1 + 6.f), true);
-  if (wb.channel == Channel::shading) draw_domain_polyline(draw, canvas, shading, IM_COL32(20, 150, 40, 255), 1.5f, false);
+  if (wb.channel == Channel::Shading) draw_domain_polyline(draw, canvas, shading, IM_COL32(20, 150, 40, 255), 1.5f, false);
   draw_domain_polyline(draw, canvas, alpha, IM_COL32(20, 60, 220, 255), 2.f, false);
 
   // 1D widgets.
@@ -191,8 +191,8 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
       draw->AddCircle(at, selected ? 5.5f : 4.f, IM_COL32(0, 0, 0, 255));
     } else {
       const float x = r.x0 + static_cast<float>(p.s) * r.width();
-      const float y = wb.channel == Channel::color ? strips.y0 + 0.5f * strip_h : strips.y0 + 1.5f * strip_h;
-      const Rgb shown = wb.channel == Channel::indirect ? Rgb{1.0 - p.value[0], 1.0 - p.value[1], 1.0 - p.value[2]} : p.value;
+      const float y = wb.channel == Channel::Color ? strips.y0 + 0.5f * strip_h : strips.y0 + 1.5f * strip_h;
+      const Rgb shown = wb.channel == Channel::Indirect ? Rgb{1.0 - p.value[0], 1.0 - p.value[1], 1.0 - p.value[2]} : p.value;
       const ImVec2 lo(x - 4.f, y - 6.f), hi(x + 4.f, y + 6.f);
       draw->AddRectFilled(lo, hi, colour_u32(shown));
       draw->AddRect(lo, hi, selected ? IM_COL32(255, 170, 0, 255) : IM_COL32(0, 0, 0, 255), 0.f, 0, selected ? 2.5f : 1.f);

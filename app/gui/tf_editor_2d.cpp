@@ -92,16 +92,16 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
     drag = EditorDrag{};
     drag.from = clamped;
     wb.editor.begin_gesture();
-    if (wb.tool.kind == Tool::Kind::create) {
-      drag.kind = EditorDrag::Kind::create;
+    if (wb.tool.kind == Tool::Kind::Create) {
+      drag.kind = EditorDrag::Kind::Create;
       drag.create_shape = wb.tool.shape;
       drag.widget = create_widget(wb, wb.tool.shape->name, clamped);
       if (const Widget* w = wb.doc().find(drag.widget)) drag.original = *w;
     } else if (wb.tool.kind == Tool::Kind::brush) {
-      drag.kind = EditorDrag::Kind::paint;
+      drag.kind = EditorDrag::Kind::Paint;
       drag.stroke.push_back(clamped);
-    } else if (const auto hit = hit_test(wb.doc(), EditorDomain::value_gradient, p, canvas.pick_radius(kPickRadiusPx))) {
-      drag.kind = EditorDrag::Kind::widget;
+    } else if (const auto hit = hit_test(wb.doc(), EditorDomain::ValueGradient, p, canvas.pick_radius(kPickRadiusPx))) {
+      drag.kind = EditorDrag::Kind::Widget;
       drag.widget = hit->widget;
       drag.handle = hit->handle;
       drag.original = *wb.doc().find(hit->widget);
@@ -111,22 +111,22 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       apply_edit(wb, Select{});
     }
   }
-  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::none) {
+  if (ImGui::IsItemActive() && drag.kind != EditorDrag::Kind::None) {
     const ImVec2 total = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
     if (std::abs(total.x) + std::abs(total.y) >= 3.f) drag.moved = true;
     if (drag.moved) wb.view.interacting = true;
     if (drag.moved && (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f)) {
       switch (drag.kind) {
-        case EditorDrag::Kind::widget:
+        case EditorDrag::Kind::Widget:
           apply_edit(wb, SetWidget{dragged(drag.original, drag.handle, drag.from, p)});
           break;
-        case EditorDrag::Kind::create: {
+        case EditorDrag::Kind::Create: {
           Widget w = drag.original;
           w.shape = drag.create_shape->from_drag(drag.from, clamped);
           apply_edit(wb, SetWidget{w});
           break;
         }
-        case EditorDrag::Kind::paint:
+        case EditorDrag::Kind::Paint:
           if (std::hypot(clamped.x - drag.stroke.back().x, clamped.y - drag.stroke.back().y) > 0.25 * wb.brush.radius)
             drag.stroke.push_back(clamped);
           break;
@@ -134,19 +134,19 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       }
     }
   }
-  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::none) {
-    if (drag.kind == EditorDrag::Kind::paint) {
+  if (ImGui::IsItemDeactivated() && drag.kind != EditorDrag::Kind::None) {
+    if (drag.kind == EditorDrag::Kind::Paint) {
       if (drag.stroke.back().x != clamped.x || drag.stroke.back().y != clamped.y) drag.stroke.push_back(clamped);
       apply_edit(wb, PaintStroke{wb.brush, drag.stroke});
     }
-    if (drag.kind == EditorDrag::Kind::create) wb.tool = select_tool();
+    if (drag.kind == EditorDrag::Kind::Create) wb.tool = select_tool();
     wb.editor.end_gesture();
     drag = EditorDrag{};
   }
 
   // Right click on a widget: its menu.
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
-    if (const auto hit = hit_test(wb.doc(), EditorDomain::value_gradient, p, canvas.pick_radius(kPickRadiusPx))) {
+    if (const auto hit = hit_test(wb.doc(), EditorDomain::ValueGradient, p, canvas.pick_radius(kPickRadiusPx))) {
       if (!(wb.doc().selection.size() == 1 && wb.doc().selection.front() == hit->widget)) apply_edit(wb, Select{{hit->widget}});
       ImGui::OpenPopup("widget menu 2d");
     }
@@ -201,7 +201,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
       }
       draw->AddPolyline(ring.data(), static_cast<int>(ring.size()), IM_COL32(255, 60, 160, 255), ImDrawFlags_Closed, 1.5f);
     }
-    if (wb.drag_2d.kind == EditorDrag::Kind::paint)
+    if (wb.drag_2d.kind == EditorDrag::Kind::Paint)
       draw_domain_polyline(draw, canvas, wb.drag_2d.stroke, IM_COL32(255, 60, 160, 150), std::max(2.f, 2.f * rx), false);
   }
   draw->PopClipRect();

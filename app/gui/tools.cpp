@@ -7,7 +7,7 @@ namespace tfwb::app::gui {
 std::vector<Tool> tools_2d() {
   std::vector<Tool> tools{select_tool()};
   for (const ShapeInfo& s : registered_shapes())
-    if (s.dimensions == 2) tools.push_back({Tool::Kind::create, &s});
+    if (s.dimensions == 2) tools.push_back({Tool::Kind::Create, &s});
   tools.push_back(brush_tool());
   return tools;
 }
@@ -16,7 +16,7 @@ const char* tool_name(const Tool& tool) {
   switch (tool.kind) {
     case Tool::Kind::select: return "select";
     case Tool::Kind::brush: return "brush";
-    case Tool::Kind::create: return tool.shape->name;
+    case Tool::Kind::Create: return tool.shape->name;
   }
   return "select";
 }
@@ -25,7 +25,7 @@ const char* tool_label(const Tool& tool) {
   switch (tool.kind) {
     case Tool::Kind::select: return "Select";
     case Tool::Kind::brush: return "Brush";
-    case Tool::Kind::create: return tool.shape->label;
+    case Tool::Kind::Create: return tool.shape->label;
   }
   return "Select";
 }
@@ -40,7 +40,7 @@ std::vector<std::pair<int, Tool>> tool_keys() {
   std::vector<std::pair<int, Tool>> keys{{1, select_tool()}, {6, brush_tool()}};
   int digit = 2;
   for (const Tool& t : tools_2d()) {
-    if (t.kind != Tool::Kind::create) continue;
+    if (t.kind != Tool::Kind::Create) continue;
     if (digit == 6) ++digit;
     if (digit > 9) break;
     keys.push_back({digit++, t});

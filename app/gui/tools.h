@@ -11,9 +11,9 @@
 namespace tfwb::app::gui {
 
 struct Tool {
-  enum class Kind { select, create, brush };
+  enum class Kind { select, Create, brush };
   Kind kind = Kind::select;
-  const ShapeInfo* shape = nullptr;  // Kind::create: the 2D shape a click or drag creates
+  const ShapeInfo* shape = nullptr;  // Kind::Create: the 2D shape a click or drag creates
   bool operator==(const Tool&) const = default;
 };
 

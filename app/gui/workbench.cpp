@@ -52,7 +52,7 @@ float draw_menu(Workbench& wb) {
   if (!ImGui::BeginMainMenuBar()) return height;
   height = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open preset...", "Ctrl+O")) open_preset_dialog(wb, PresetDialogState::Kind::open);
+    if (ImGui::MenuItem("Open preset...", "Ctrl+O")) open_preset_dialog(wb, PresetDialogState::Kind::Open);
     if (ImGui::MenuItem("Save preset", "Ctrl+S", false, !wb.preset_path.empty())) {
       try {
         save_preset_file(wb, wb.preset_path);
@@ -60,8 +60,8 @@ float draw_menu(Workbench& wb) {
         set_status(wb, e.what(), true);
       }
     }
-    if (ImGui::MenuItem("Save preset as...", "Ctrl+Shift+S")) open_preset_dialog(wb, PresetDialogState::Kind::save);
-    if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::import_paraview);
+    if (ImGui::MenuItem("Save preset as...", "Ctrl+Shift+S")) open_preset_dialog(wb, PresetDialogState::Kind::Save);
+    if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::ImportParaview);
     if (!wb.recent_presets.empty() && ImGui::BeginMenu("Recent presets")) {
       for (const std::string& p : std::vector<std::string>(wb.recent_presets))
         if (ImGui::MenuItem(p.c_str())) {

@@ -87,21 +87,21 @@ struct EditorTextures {
 
 // A drag in one of the TF editors, from mouse down to mouse up (one undo step).
 struct EditorDrag {
-  enum class Kind { none, widget, create, point, paint };
-  Kind kind = Kind::none;
+  enum class Kind { None, Widget, Create, Point, Paint };
+  Kind kind = Kind::None;
   WidgetId widget = 0;
-  HandleKind handle = HandleKind::body;
+  HandleKind handle = HandleKind::Body;
   Widget original;       // the widget when the drag began: each frame applies dragged(original, ...)
   Vec2 from;             // where the drag began (domain)
-  const ShapeInfo* create_shape = nullptr;  // Kind::create
+  const ShapeInfo* create_shape = nullptr;  // Kind::Create
   std::size_t point = 0;  // control point index
   std::vector<Vec2> stroke;
   bool moved = false;
 };
 
 struct PresetDialogState {
-  enum class Kind { none, open, save, import_paraview };
-  Kind kind = Kind::none;
+  enum class Kind { None, Open, Save, ImportParaview };
+  Kind kind = Kind::None;
   bool just_opened = false;
   char path[1024] = {};
   std::string error;
@@ -130,7 +130,7 @@ struct Workbench {
   // View state.
   Tool tool;  // the 2D editor's (tools.h)
   Brush brush;
-  Channel channel = Channel::opacity;  // the 1D editor's channel
+  Channel channel = Channel::Opacity;  // the 1D editor's channel
   std::optional<std::size_t> selected_point;
   EditorDrag drag_2d, drag_1d;
   std::optional<ProbeState> probe;

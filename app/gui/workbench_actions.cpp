@@ -84,11 +84,11 @@ WidgetId create_widget(Workbench& wb, const std::string& kind, Vec2 at) {
   Widget w;
   w.shape = *shape;
   w.style.opacity = is_1d(w.shape) ? std::clamp(at.y, 0.05, 1.0) : 0.6;
-  const Rgb c = evaluate(wb.doc().channels.color, Channel::color, at.x);
+  const Rgb c = evaluate(wb.doc().channels.color, Channel::Color, at.x);
   w.style.color = c;
   // Move its centre (the body handle) to `at`; 1D kinds move along s only.
-  const Vec2 centre = handle_position(w, HandleKind::body);
-  w = dragged(w, HandleKind::body, centre, is_1d(w.shape) ? Vec2{at.x, centre.y} : at);
+  const Vec2 centre = handle_position(w, HandleKind::Body);
+  w = dragged(w, HandleKind::Body, centre, is_1d(w.shape) ? Vec2{at.x, centre.y} : at);
   wb.editor.begin_gesture();
   const WidgetId id = wb.doc().next_widget_id();
   const bool ok = apply_edit(wb, AddWidget{w}) && apply_edit(wb, Select{{id}});
@@ -222,7 +222,7 @@ bool classify_here(Workbench& wb, FeatureChoice choice) {
   WidgetStyle style;
   style.opacity = 0.6;
   const double s = probe.first_feature ? probe.samples[*probe.first_feature].s : 0.5;
-  style.color = evaluate(wb.doc().channels.color, Channel::color, s);
+  style.color = evaluate(wb.doc().channels.color, Channel::Color, s);
   const auto edit = dual_domain_edit(wb.doc(), probe, choice, target, style);
   if (!edit) {
     set_status(wb, "classify here: the probed ray met no such feature", true);

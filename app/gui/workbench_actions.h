@@ -39,7 +39,7 @@ std::vector<std::string> shipped_presets();  // the .json files of the presets/ 
 // False (and the status says why) when the ray misses the volume.
 bool probe_view_pixel(Workbench& wb, double x, double y);
 // Places a widget on the probed feature, or moves the selected 2D widget there (dual_domain.h).
-bool classify_here(Workbench& wb, FeatureChoice choice = FeatureChoice::first);
+bool classify_here(Workbench& wb, FeatureChoice choice = FeatureChoice::First);
 
 void reset_view(Workbench& wb);
 // Applies `change` to a copy of the document's render settings as one edit.

@@ -73,7 +73,7 @@ ProbeFeature find_boundary(const std::vector<ProbeSample>& samples, double thres
   while (i < n && !(samples[i].g >= threshold)) ++i;
   if (i == n) return f;
   while (i + 1 < n && samples[i + 1].g >= samples[i].g) ++i;  // climb to the (last sample of the) peak
-  f.kind = FeatureKind::boundary;
+  f.kind = FeatureKind::Boundary;
   const float peak = samples[i].g, half = 0.5f * peak;
   f.begin = i;
   while (f.begin > 0 && samples[f.begin - 1].g >= half && samples[f.begin - 1].g <= samples[f.begin].g) --f.begin;
@@ -106,7 +106,7 @@ ProbeFeature find_material_behind(const std::vector<ProbeSample>& samples, const
   if (i == n) return f;
   std::size_t e = i;
   while (e < n && samples[e].g < low) ++e;
-  f.kind = FeatureKind::material;
+  f.kind = FeatureKind::Material;
   f.begin = i;
   f.end = e;
   f.index = i + (e - i) / 2;
@@ -133,7 +133,7 @@ ProbeFeature find_material_change(const std::vector<ProbeSample>& samples, doubl
   const double s1 = samples[b].s;
   std::size_t e = b;
   while (e < n && std::abs(samples[e].s - s1) <= delta) ++e;
-  f.kind = FeatureKind::material;
+  f.kind = FeatureKind::Material;
   f.begin = b;
   f.end = std::max(e, b + 1);
   f.index = b + (f.end - b) / 2;

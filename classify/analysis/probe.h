@@ -43,7 +43,7 @@ struct ProbeSample {
   float g = 0.f;         // trilinear gradient magnitude / g_max, clamped to [0, 1]
 };
 
-enum class FeatureKind { none, boundary, material };
+enum class FeatureKind { None, Boundary, Material };
 
 // A run [begin, end) of samples making up one feature, its centre sample `index` and its
 // place (s, g) in the TF domain.
@@ -55,13 +55,13 @@ enum class FeatureKind { none, boundary, material };
 // boundary, or, where the ray met no boundary, the stretch after the first change of s where s
 // has settled (within material_delta_s). (s, g): the run's mean; index its middle.
 struct ProbeFeature {
-  FeatureKind kind = FeatureKind::none;
+  FeatureKind kind = FeatureKind::None;
   std::size_t index = 0;
   std::size_t begin = 0;
   std::size_t end = 0;
   float s = 0.f;
   float g = 0.f;
-  bool found() const { return kind != FeatureKind::none; }
+  bool found() const { return kind != FeatureKind::None; }
 };
 
 struct ProbeResult {

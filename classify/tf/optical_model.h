@@ -14,7 +14,9 @@ inline double extinction_from_alpha(double alpha_l0, double l0) {
   return -std::log1p(-a) / l0;
 }
 
-// alpha_D = 1 - exp(-tau D)   (opacity correction, seed eq. 1.x / 5.x)
+// alpha_D = 1 - exp(-tau D)   (the opacity A_i of a ray segment, seed eq. 2.7, from the discretised
+// volume rendering integral, eqs. 2.3-2.10; opacity correction, seed sec. 5.2, for slice spacings
+// other than l0)
 inline double alpha_from_extinction(double tau, double length) { return -std::expm1(-tau * length); }
 
 // Opacity for a step of `length` from the opacity for l0.

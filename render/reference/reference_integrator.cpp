@@ -67,20 +67,20 @@ struct Integrator {
     if (!(options.step_voxels > 0.0)) throw std::invalid_argument("reference: the step must be positive");
     extent = scene.volume->extent_mm();
     frame = make_camera_frame(settings.camera, extent, scene.volume->spacing_mm, settings.width, settings.height);
-    light = light_direction(frame, settings.lighting);
+    light = light_direction(frame, settings.local_shading);
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
     preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
     l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
-    lit = settings.light.enabled();
+    lit = settings.global_light.enabled();
     if (lit) {
       if (!lightable(mode))
         throw std::invalid_argument("reference: lighting works in the " + mode_names("and", lightable) +
                                     " modes, not in " + mode_name(mode));
-      translucent = settings.light.model == LightingModel::Translucent;
-      point_light = settings.light.point_distance_mm > 0.0;
-      light_position = light * settings.light.point_distance_mm;
-      light_frame = light_camera_frame(light, settings.light.point_distance_mm, extent, light_buffer_size(settings));
+      translucent = settings.global_light.model == LightingModel::Translucent;
+      point_light = settings.global_light.point_distance_mm > 0.0;
+      light_position = light * settings.global_light.point_distance_mm;
+      light_frame = light_camera_frame(light, settings.global_light.point_distance_mm, extent, light_buffer_size(settings));
     }
   }
 
@@ -99,7 +99,7 @@ struct Integrator {
   // The light map's value where p falls in the light's view, bilinear on its pixel centres and
   // clamped at its edges as GL_LINEAR + GL_CLAMP_TO_EDGE samples it (row 0 at the view's top).
   glm::dvec3 light_map_at(const glm::dvec3& p) const {
-    const RgbaImage& map = *settings.light.light_map;
+    const RgbaImage& map = *settings.global_light.light_map;
     const glm::dvec4 clip = light_frame.projection_matrix() * light_frame.view() * glm::dvec4(p, 1.0);
     const double u = 0.5 * clip.x / clip.w + 0.5, v = 0.5 * clip.y / clip.w + 0.5;
     const double x = std::clamp(u * map.width - 0.5, 0.0, map.width - 1.0);
@@ -133,12 +133,12 @@ struct Integrator {
       depth_indirect += tau_i * h;
       if (depth > 30.0 && (!translucent || std::min({depth_indirect.x, depth_indirect.y, depth_indirect.z}) > 30.0)) break;
     }
-    glm::dvec3 source = settings.light.color;
-    if (settings.light.light_map) source *= light_map_at(p);
+    glm::dvec3 source = settings.global_light.color;
+    if (settings.global_light.light_map) source *= light_map_at(p);
     const glm::dvec3 direct = source * std::exp(-depth);
     if (!translucent) return direct;
     const glm::dvec3 indirect = source * glm::exp(-depth_indirect);
-    return henyey_greenstein_peak1(glm::dot(l, view_dir), settings.light.phase_g) * direct +
+    return henyey_greenstein_peak1(glm::dot(l, view_dir), settings.global_light.phase_g) * direct +
            glm::max(indirect - direct, glm::dvec3(0.0));
   }
 
@@ -163,7 +163,7 @@ struct Integrator {
     tau = extinction_from_alpha(alpha, l0);
     if (settings.shading) {
       const double S = shading_weight * (settings.surface_scalar ? surface_scalar(grad[3]) : 1.0);
-      color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light_toward(p), settings.lighting) * S;
+      color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light_toward(p), settings.local_shading) * S;
     }
     if (lit && tau > 0.0) color *= light_at(p, light_toward(p), dir);
   }
@@ -285,7 +285,7 @@ struct Integrator {
         const glm::dvec3 hit = ray.origin + *t * ray.direction;
         const ScalarField& f = *scene.volume;
         const auto g = trilinear_cell(f.dims, f.spacing_mm, hit).sample(scene.gradients->texels.data());
-        const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.lighting);
+        const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.local_shading);
         return {float(c.x), float(c.y), float(c.z), 1.f};
       }
       ta = tb, da = db;

@@ -34,7 +34,7 @@ void composite_back_to_front(const SliceFrame& f, FrameInfo& info) {
     gl.DepthMask(GL_TRUE);
   }
   gl.Enable(GL_BLEND);
-  if (plan.mode == FrameMode::Mip) {
+  if (plan.mode == RenderMode::Mip) {
     gl.BlendEquation(GL_MAX);
     gl.BlendFunc(GL_ONE, GL_ONE);
   } else {

@@ -16,7 +16,7 @@ namespace {
 // light_buffer_texel from the frame's uniforms).
 void init_light_buffers(const SliceFrame& f, LightResources& lights, int init_first) {
   const GlApi& gl = f.gl;
-  const LightingSettings& ls = f.settings.light;
+  const GlobalLightSettings& ls = f.settings.global_light;
   const bool translucent = f.plan.translucent;
   if (ls.light_map) {
     const GLuint init = f.program(ShaderPass::LightInit);
@@ -58,7 +58,7 @@ void composite_half_angle(const SliceFrame& f, LightResources& lights) {
   for (float v : {-1.f, -1.f, 0.f, 3.f, -1.f, 0.f, -1.f, 3.f, 0.f}) eye.xyz.push_back(v);
   f.upload(eye.xyz);
 
-  gl.BindTextureUnit(kLightMapUnit, lights.light_map_for(gl, f.settings.light));
+  gl.BindTextureUnit(kLightMapUnit, lights.light_map_for(gl, f.settings.global_light));
   init_light_buffers(f, lights, init_first);
 
   const GLuint program = f.program(ShaderPass::Eye);

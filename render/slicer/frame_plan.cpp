@@ -9,7 +9,7 @@
 namespace tfwb {
 namespace {
 
-std::string mode_error(FrameMode mode, const char* what) { return std::string(mode_name(mode)) + what; }
+std::string mode_error(RenderMode mode, const char* what) { return std::string(mode_name(mode)) + what; }
 
 // What the loaded scene must hold for `settings`; throws what draw throws without it.
 void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
@@ -18,15 +18,15 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   if (classifies && !loaded.tf) throw std::invalid_argument(mode_error(settings.mode, " needs a transfer function"));
   const SceneNeeds needs = scene_needs(settings, loaded.tf && loaded.tf_2d);
   if (needs.gradients && !loaded.gradients) throw std::invalid_argument(mode_error(settings.mode, " with these settings needs gradients"));
-  if (settings.mode == FrameMode::Preclass && !loaded.classified)
+  if (settings.mode == RenderMode::Preclass && !loaded.classified)
     throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
-  if (settings.light.enabled() && settings.mode != FrameMode::Post && settings.mode != FrameMode::Preint)
+  if (settings.global_light.enabled() && settings.mode != RenderMode::Post && settings.mode != RenderMode::Preint)
     throw std::invalid_argument(std::string("lighting works in the post and preint modes, not in ") + mode_name(settings.mode));
 }
 
 // Preint: a table (or integrals) of the TF's dimension, for this slab length (or the TF's l0).
 void check_preint(const FramePlan& plan, const LoadedScene& loaded) {
-  if (plan.mode != FrameMode::Preint) return;
+  if (plan.mode != RenderMode::Preint) return;
   if (!loaded.preint) throw std::invalid_argument("preint needs a pre-integration table");
   if ((loaded.preint_gradient_bins > 1) != loaded.tf_2d)
     throw std::invalid_argument(loaded.tf_2d ? "preint with a 2D TF needs a table or integrals per gradient node"
@@ -65,7 +65,7 @@ void plan_geometry(FramePlan& plan, const FrameSettings& settings, const LoadedS
   // One pixel of margin around each slab's cover polygon (at the far side of the box under
   // perspective) absorbs the rasterizer's sub-pixel rounding; the shader clips exactly.
   plan.stack = covering_slices_along(extent, frame, plan.axis, plan.slice_spacing_mm, plan.pixel_size_mm);
-  plan.shading_light = plan.lit ? plan.half_angle->light_direction : light_direction(frame, settings.lighting);
+  plan.shading_light = plan.lit ? plan.half_angle->light_direction : light_direction(frame, settings.local_shading);
   plan.light_buffer_count = !plan.lit ? 0 : plan.translucent ? 2 : 1;
   plan.light_buffer_size = plan.lit ? plan.half_angle->light_frame.width : 0;
 }
@@ -76,7 +76,7 @@ void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedS
   // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
   const bool passes_fit = !plan.lit && settings.interior_slabs && plan.frame.projection == Projection::Orthographic;
   const bool table_fits =
-      passes_fit && settings.corrected_tf_table && settings.mode == FrameMode::Post && loaded.tf && !loaded.tf_2d;
+      passes_fit && settings.corrected_tf_table && settings.mode == RenderMode::Post && loaded.tf && !loaded.tf_2d;
   // The table, built only for a frame that asks (it is kept).
   std::optional<CorrectedTfTableChoice> table;
   const auto corrected_table = [&] {
@@ -113,7 +113,7 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   ShaderVariant v;
   v.mode = settings.mode;
   v.tf_2d = loaded.tf && loaded.tf_2d;
-  v.preint_integrals = settings.mode == FrameMode::Preint && loaded.preint_integrals;
+  v.preint_integrals = settings.mode == RenderMode::Preint && loaded.preint_integrals;
   v.shading = plan.classifies && settings.shading;
   v.surface_scalar = v.shading && settings.surface_scalar;
   v.needs_gradient = scene_needs(settings, v.tf_2d).gradients;
@@ -150,8 +150,8 @@ FramePlan plan_frame(const FrameSettings& settings, const LoadedScene& loaded, c
   FramePlan plan;
   plan.mode = settings.mode;
   plan.classifies = classifies(settings.mode);
-  plan.lit = settings.light.enabled();
-  plan.translucent = settings.light.model == LightingModel::Translucent;
+  plan.lit = settings.global_light.enabled();
+  plan.translucent = settings.global_light.model == LightingModel::Translucent;
   plan.extent_mm = loaded.extent_mm();
   plan_geometry(plan, settings, loaded);
   const EarlyRayTermination& termination = settings.early_termination;
@@ -175,11 +175,11 @@ const char* fragment_shader(ShaderPass pass) {
 std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass) {
   const char* mode = "MODE_POST";
   switch (v.mode) {
-    case FrameMode::Post: break;
-    case FrameMode::Preint: mode = "MODE_PREINT"; break;
-    case FrameMode::Preclass: mode = "MODE_PRECLASS"; break;
-    case FrameMode::Mip: mode = "MODE_MIP"; break;
-    case FrameMode::Iso: mode = "MODE_ISO"; break;
+    case RenderMode::Post: break;
+    case RenderMode::Preint: mode = "MODE_PREINT"; break;
+    case RenderMode::Preclass: mode = "MODE_PRECLASS"; break;
+    case RenderMode::Mip: mode = "MODE_MIP"; break;
+    case RenderMode::Iso: mode = "MODE_ISO"; break;
   }
   const char* slab_pass = pass == ShaderPass::SlabExit       ? "SLAB_EXIT"
                           : pass == ShaderPass::SlabInterior ? "SLAB_INTERIOR"

@@ -56,7 +56,7 @@ struct CorrectedTfTableChoice {
 // what they are asked for and keep it).
 struct PlanLookups {
   // The fraction of bricks the TF leaves visible in `mode`; null where it cannot be found.
-  std::function<std::optional<double>(FrameMode)> visible_brick_fraction;
+  std::function<std::optional<double>(RenderMode)> visible_brick_fraction;
   // The corrected table for slabs of this length (mm).
   std::function<CorrectedTfTableChoice(double)> corrected_tf_table;
 };
@@ -76,7 +76,7 @@ enum class ShaderPass { Eye, SlabExit, SlabInterior, SlabEntry, Light, LightInit
 
 // The switches of the slice shader that hold for every program of a frame.
 struct ShaderVariant {
-  FrameMode mode = FrameMode::Post;
+  RenderMode mode = RenderMode::Post;
   bool tf_2d = false;
   bool preint_integrals = false;
   bool shading = false;
@@ -95,7 +95,7 @@ struct ShaderVariant {
 };
 
 struct FramePlan {
-  FrameMode mode = FrameMode::Post;
+  RenderMode mode = RenderMode::Post;
   bool classifies = false;
   bool lit = false;
   bool translucent = false;

@@ -37,13 +37,13 @@ FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& se
   u.iso_value = float(settings.iso_value);
   u.iso_color = glm::vec3(settings.iso_color);
   u.light_dir = glm::vec3(plan.shading_light);
-  const BlinnPhong& l = settings.lighting;
+  const ShadingSettings& l = settings.local_shading;
   u.lighting = glm::vec4(float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
   u.tf_size = loaded.tf_size;
   u.tf_shading_weight = loaded.tf_shading_weight;
   if (!plan.lit) return u;
   const HalfAngleSlicing& h = *plan.half_angle;
-  const LightingSettings& ls = settings.light;
+  const GlobalLightSettings& ls = settings.global_light;
   u.light_world_to_clip = glm::mat4(h.light_frame.projection_matrix() * h.light_frame.view());
   u.light_pos_mm = glm::vec3(h.light_position_mm);
   u.light_color = glm::vec3(ls.color);

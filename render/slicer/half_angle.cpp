@@ -11,7 +11,7 @@
 namespace tfwb {
 
 int light_buffer_size(const FrameSettings& settings) {
-  const double scale = settings.light.light_buffer_scale;
+  const double scale = settings.global_light.light_buffer_scale;
   if (!(scale > 0.0 && scale <= 8.0)) throw std::invalid_argument("the light buffer scale must be in (0, 8]");
   const double side = std::round(scale * std::max(settings.width, settings.height));
   return static_cast<int>(std::clamp(side, 16.0, 8192.0));
@@ -39,10 +39,10 @@ CameraFrame light_camera_frame(const glm::dvec3& light_direction, double point_d
 HalfAngleSlicing half_angle_slicing(const FrameSettings& settings, const CameraFrame& eye,
                                     const glm::dvec3& box_extent_mm, double view_spacing_mm) {
   HalfAngleSlicing h;
-  h.light_direction = light_direction(eye, settings.lighting);
-  h.point_light = settings.light.point_distance_mm > 0.0;
-  if (h.point_light) h.light_position_mm = h.light_direction * settings.light.point_distance_mm;
-  h.light_frame = light_camera_frame(h.light_direction, settings.light.point_distance_mm, box_extent_mm,
+  h.light_direction = light_direction(eye, settings.local_shading);
+  h.point_light = settings.global_light.point_distance_mm > 0.0;
+  if (h.point_light) h.light_position_mm = h.light_direction * settings.global_light.point_distance_mm;
+  h.light_frame = light_camera_frame(h.light_direction, settings.global_light.point_distance_mm, box_extent_mm,
                                      light_buffer_size(settings));
   const glm::dvec3 v = -eye.forward;
   const glm::dvec3& l = h.light_direction;

@@ -37,7 +37,7 @@ void LightResources::ensure_buffers(const GlApi& gl, std::size_t count, int size
   for (std::size_t i = 0; i < count; ++i) buffers.emplace_back(gl, size);
 }
 
-GLuint LightResources::light_map_for(const GlApi& gl, const LightingSettings& settings) {
+GLuint LightResources::light_map_for(const GlApi& gl, const GlobalLightSettings& settings) {
   if (settings.light_map && light_map_image_ != settings.light_map) {
     light_map_ = make_light_map_texture(gl, *settings.light_map);
     light_map_image_ = settings.light_map;

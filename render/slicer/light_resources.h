@@ -20,7 +20,7 @@ struct LightResources {
   // Keeps `count` buffers of `size` texels (reallocated when either changes).
   void ensure_buffers(const GlApi& gl, std::size_t count, int size);
   // The texture of settings' light map, or the white one without (uploaded when it changes).
-  GLuint light_map_for(const GlApi& gl, const LightingSettings& settings);
+  GLuint light_map_for(const GlApi& gl, const GlobalLightSettings& settings);
   // The last frame's light buffer, row 0 at the top (SliceRenderer::read_light_buffer).
   RgbaImage read_last(const GlApi& gl) const;
 

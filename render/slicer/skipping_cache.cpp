@@ -24,11 +24,11 @@ void SkippingCache::set_tf_opacity(OpacityMask mask) {
   ++tables_version_;
 }
 
-const SkippingCache::Occupancy* SkippingCache::occupancy_for(FrameMode mode, const PreintNodes& preint) {
+const SkippingCache::Occupancy* SkippingCache::occupancy_for(RenderMode mode, const PreintNodes& preint) {
   if (!bricks_ || !tf_opacity_) return nullptr;
   if (occupancy_ && occupancy_->tables_version == tables_version_ && occupancy_->mode == mode) return &*occupancy_;
   OccupancyOptions options;
-  if (mode == FrameMode::Preint && preint.size >= 2) {
+  if (mode == RenderMode::Preint && preint.size >= 2) {
     // The table is read with linear filtering between its nodes, each integrating the TF from
     // its front to its back value; a 2D table's g is the mean of the slab's ends.
     // Integrals: the slab's window reaches up to a node spacing beyond its values, and the

@@ -18,7 +18,7 @@ class SkippingCache {
  public:
   struct Occupancy {
     std::uint64_t tables_version = 0;
-    FrameMode mode = FrameMode::Post;
+    RenderMode mode = RenderMode::Post;
     std::vector<Box> boxes;
     double visible_fraction = 1.0;
   };
@@ -38,7 +38,7 @@ class SkippingCache {
 
   // The visible boxes for `mode` (cached), or null when they cannot be found (a 2D TF without the
   // bricks' gradient ranges).
-  const Occupancy* occupancy_for(FrameMode mode, const PreintNodes& preint);
+  const Occupancy* occupancy_for(RenderMode mode, const PreintNodes& preint);
 
  private:
   std::optional<BrickRanges> bricks_;

@@ -79,7 +79,7 @@ LoadedScene SliceRenderer::Impl::loaded() const {
 
 PlanLookups SliceRenderer::Impl::lookups() {
   return {
-      .visible_brick_fraction = [this](FrameMode mode) -> std::optional<double> {
+      .visible_brick_fraction = [this](RenderMode mode) -> std::optional<double> {
         const SkippingCache::Occupancy* o = skipping.occupancy_for(mode, {preint.size, preint.gradient_bins, preint.integrals});
         if (!o) return std::nullopt;
         return o->visible_fraction;
@@ -248,7 +248,7 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
       throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
     renderer.set_preintegration(*scene.preintegration);
   }
-  if (settings.mode == FrameMode::Preclass) renderer.set_classified_volume(preclassify(scene));
+  if (settings.mode == RenderMode::Preclass) renderer.set_classified_volume(preclassify(scene));
 }
 
 }  // namespace tfwb

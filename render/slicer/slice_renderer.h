@@ -1,7 +1,7 @@
 #pragma once
 // The slice-based OpenGL volume renderer: view-aligned slices through 3D textures, composited
 // back to front into a float target (seed ch. 5-6), in the modes of RenderMode; with lighting
-// (FrameSettings::light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
+// (FrameSettings::global_light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
 // Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
 // slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
 // ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
@@ -69,7 +69,7 @@ class SliceRenderer {
   }
   const RenderTarget& target() const;
   // Light buffers the renderer holds after the last frame: 0 unlit, 1 for shadows, 2 for
-  // translucency (settings.light.model).
+  // translucency (settings.global_light.model).
   int light_buffer_count() const;
   // The light buffer the last lit frame ended with (row 0 at the top of the light's view): RGB
   // the light's colour times its map (shadows) or the indirect light's optical depth, -ln of its

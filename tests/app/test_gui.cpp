@@ -402,7 +402,7 @@ quit
   const TfDocument final_doc = load_preset(dir / "final.json").document;
   EXPECT_EQ(final_doc.channels, painted.channels);
   EXPECT_EQ(final_doc.widgets, painted.widgets);
-  EXPECT_EQ(final_doc.render.lighting, Lighting::shadows);
+  EXPECT_EQ(final_doc.render.lighting, Lighting::Shadows);
   EXPECT_EQ(final_doc.render.blur_angle_deg, 45.0);
   EXPECT_DOUBLE_EQ(final_doc.render.phase_g, 0.3);
   EXPECT_EQ(final_doc.render.mode, RenderMode::Post);

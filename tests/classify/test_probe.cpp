@@ -127,7 +127,7 @@ TEST(Probe, FindsTheFirstBoundaryAndTheMaterialBehindIt) {
   EXPECT_GT(c[0] - b.position_mm[0], sh.r_inner + 4.0);
 
   ASSERT_TRUE(r.material.found());
-  EXPECT_EQ(r.material.kind, FeatureKind::material);
+  EXPECT_EQ(r.material.kind, FeatureKind::Material);
   EXPECT_GE(r.material.begin, r.boundary.end);
   EXPECT_NEAR(r.material.s, 0.4, 0.01);
   for (std::size_t i = r.material.begin; i < r.material.end; ++i) {

@@ -29,7 +29,7 @@ struct Lookups {
   CorrectedTfTableChoice table{.entries = 4096, .nearest = true};
   int fraction_calls = 0, table_calls = 0;
   PlanLookups get() {
-    return {.visible_brick_fraction = [this](FrameMode) { ++fraction_calls; return fraction; },
+    return {.visible_brick_fraction = [this](RenderMode) { ++fraction_calls; return fraction; },
             .corrected_tf_table = [this](double) { ++table_calls; return table; }};
   }
 };
@@ -49,16 +49,16 @@ TEST(FramePlan, UnlitFramesCompositeBackToFrontAndEarlyTerminationFrontToBack) {
   EXPECT_EQ(p.compositor, Compositor::FrontToBack);
   EXPECT_TRUE(p.variant.slice_depth_order);  // each slice at its own depth
   // MIP and iso do not classify: early termination leaves them back to front.
-  s.mode = FrameMode::Mip;
+  s.mode = RenderMode::Mip;
   EXPECT_EQ(plan(s, loaded_1d(), lookups).compositor, Compositor::BackToFront);
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   EXPECT_EQ(plan(s, loaded_1d(), lookups).compositor, Compositor::BackToFront);
 }
 
 TEST(FramePlan, ShadowsAndTranslucencyTakeTheHalfAngleCompositor) {
   Lookups lookups;
   FrameSettings s;
-  s.light.model = LightingModel::Shadows;
+  s.global_light.model = LightingModel::Shadows;
   s.early_termination.enabled = true;  // ignored when lit
   FramePlan p = plan(s, loaded_1d(), lookups);
   EXPECT_EQ(p.compositor, Compositor::HalfAngle);
@@ -76,7 +76,7 @@ TEST(FramePlan, ShadowsAndTranslucencyTakeTheHalfAngleCompositor) {
   EXPECT_STREQ(fragment_shader(ShaderPass::SlabInterior), "slice_eye.frag");
   EXPECT_FALSE(has(shader_defines(p.variant, ShaderPass::Light), "EYE_LIT"));
   EXPECT_EQ(lookups.fraction_calls, 0);  // no skipping asked for
-  s.light.model = LightingModel::Translucent;
+  s.global_light.model = LightingModel::Translucent;
   p = plan(s, loaded_1d(), lookups);
   EXPECT_EQ(p.light_buffer_count, 2u);
   EXPECT_TRUE(has(shader_defines(p.variant, ShaderPass::LightInit), "TRANSLUCENT"));
@@ -87,17 +87,17 @@ TEST(FramePlan, ShadowsAndTranslucencyTakeTheHalfAngleCompositor) {
 TEST(FramePlan, MipAndIsoAreNeverLitAndNeedTheirData) {
   Lookups lookups;
   FrameSettings s;
-  s.mode = FrameMode::Mip;
-  s.light.model = LightingModel::Shadows;
+  s.mode = RenderMode::Mip;
+  s.global_light.model = LightingModel::Shadows;
   EXPECT_THROW(plan(s, loaded_1d(), lookups), std::invalid_argument);
-  s.light.model = LightingModel::None;
+  s.global_light.model = LightingModel::None;
   const FramePlan mip = plan(s, loaded_1d(), lookups);
   EXPECT_FALSE(mip.lit);
   EXPECT_FALSE(mip.variant.eye_lit);
   EXPECT_FALSE(mip.variant.shading);
   EXPECT_EQ(mip.samples_per_slab, 1);
   EXPECT_FALSE(mip.skip_empty_space);  // only classifying modes skip
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   LoadedScene no_gradients = loaded_1d();
   no_gradients.gradients = false;
   EXPECT_THROW(plan(s, no_gradients, lookups), std::invalid_argument);
@@ -111,11 +111,11 @@ TEST(FramePlan, RefusesWhatTheLoadedSceneCannotServe) {
   LoadedScene l = loaded_1d();
   l.tf = false;
   EXPECT_THROW(plan(s, l, lookups), std::invalid_argument);
-  s.mode = FrameMode::Preclass;
+  s.mode = RenderMode::Preclass;
   l = loaded_1d();
   l.classified = false;
   EXPECT_THROW(plan(s, l, lookups), std::invalid_argument);
-  s.mode = FrameMode::Preint;
+  s.mode = RenderMode::Preint;
   EXPECT_THROW(plan(s, loaded_1d(), lookups), std::invalid_argument);  // no table
   l = loaded_1d();
   l.preint = true;
@@ -128,7 +128,7 @@ TEST(FramePlan, RefusesWhatTheLoadedSceneCannotServe) {
   EXPECT_NO_THROW(plan(s, l, lookups));
   l.preint_gradient_bins = 4;  // a table for a 2D TF
   EXPECT_THROW(plan(s, l, lookups), std::invalid_argument);
-  s.mode = FrameMode::Post;
+  s.mode = RenderMode::Post;
   s.early_termination = {.enabled = true, .opacity = 1.5, .check_every_samples = 16};
   EXPECT_THROW(plan(s, loaded_1d(), lookups), std::invalid_argument);
 }
@@ -227,9 +227,9 @@ TEST(FramePlan, SamplesPerSlab) {
   p = plan(s, loaded_1d(), lookups);
   EXPECT_EQ(p.samples_per_slab, 3);
   EXPECT_DOUBLE_EQ(p.slice_spacing_mm, 3.0);
-  s.mode = FrameMode::Iso;
+  s.mode = RenderMode::Iso;
   EXPECT_EQ(plan(s, loaded_1d(), lookups).samples_per_slab, 1);
-  s.mode = FrameMode::Post;
+  s.mode = RenderMode::Post;
   s.samples_per_slab = 9;
   EXPECT_THROW(plan(s, loaded_1d(), lookups), std::invalid_argument);
 }
@@ -249,12 +249,12 @@ TEST(FramePlan, ShaderSwitches) {
   s.surface_scalar = false;
   EXPECT_FALSE(plan(s, l, lookups).variant.surface_scalar);
   // MIP ignores shading.
-  s.mode = FrameMode::Mip;
+  s.mode = RenderMode::Mip;
   v = plan(s, l, lookups).variant;
   EXPECT_FALSE(v.shading);
   EXPECT_FALSE(v.uniform_shading_weight);
   // A 2D TF reads gradients whatever the shading.
-  s.mode = FrameMode::Post;
+  s.mode = RenderMode::Post;
   s.shading = false;
   l.tf_2d = true;
   v = plan(s, l, lookups).variant;

@@ -23,9 +23,9 @@ class FrameUniformsTest : public test::GlContextTest {};
 std::vector<GLuint> programs(ProgramCache& cache) {
   std::vector<GLuint> p;
   ShaderVariant v;
-  for (FrameMode mode : {FrameMode::Post, FrameMode::Preint, FrameMode::Preclass, FrameMode::Mip, FrameMode::Iso}) {
+  for (RenderMode mode : {RenderMode::Post, RenderMode::Preint, RenderMode::Preclass, RenderMode::Mip, RenderMode::Iso}) {
     v.mode = mode;
-    v.needs_gradient = mode == FrameMode::Iso;
+    v.needs_gradient = mode == RenderMode::Iso;
     p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   }
   v = {};
@@ -36,7 +36,7 @@ std::vector<GLuint> programs(ProgramCache& cache) {
   v.interior_read = CorrectedTfRead::Nearest;
   p.push_back(cache.get(shader_defines(v, ShaderPass::SlabInterior), fragment_shader(ShaderPass::SlabInterior)).id());
   v = {};
-  v.mode = FrameMode::Preint;
+  v.mode = RenderMode::Preint;
   v.eye_lit = v.translucent = v.point_light = v.light_perspective = true;
   v.preint_integrals = true;
   p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());

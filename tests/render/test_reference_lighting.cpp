@@ -16,8 +16,8 @@ namespace {
 FrameSettings lit(LightingModel model, glm::dvec3 light_in_view, int size = 64) {
   FrameSettings s;
   s.width = s.height = size;
-  s.lighting.light_in_view = light_in_view;
-  s.light.model = model;
+  s.local_shading.light_in_view = light_in_view;
+  s.global_light.model = model;
   return s;
 }
 
@@ -28,7 +28,7 @@ TEST(ReferenceLighting, AHomogeneousBoxLitFromTheSideHasTheAnalyticImage) {
   const TfTable1D tf = test::constant_tf(0.05f, {1.f, 0.5f, 0.25f});
   FrameSettings s = lit(LightingModel::Shadows, {1, 0, 0}, 65);
   s.camera = *axis_view("+z");
-  s.light.color = {1.0, 1.0, 0.5};
+  s.global_light.color = {1.0, 1.0, 0.5};
   const RgbaImage image = render_reference({.volume = &box, .tf_1d = &tf}, s, {.step_voxels = 0.25});
   const CameraFrame frame = make_camera_frame(s.camera, box.extent_mm(), box.spacing_mm, 65, 65);
   const double tau = -std::log(0.95);
@@ -65,9 +65,9 @@ TEST(ReferenceLighting, HalvingTheStepChangesLitImagesByLessThan1e4) {
                         Case{"translucent, light map", LightingModel::Translucent, false, 0.0, true}}) {
     FrameSettings s = lit(c.model, {1.0, 0.3, 0.2});
     s.shading = true;
-    s.light.point_distance_mm = c.point_mm;
-    s.light.phase_g = 0.4;
-    if (c.map) s.light.light_map = spot;
+    s.global_light.point_distance_mm = c.point_mm;
+    s.global_light.phase_g = 0.4;
+    if (c.map) s.global_light.light_map = spot;
     const SceneData scene{.volume = &field, .gradients = &gradients, .tf_1d = c.two_d ? nullptr : &tf,
                           .tf_2d = c.two_d ? &tf_2d : nullptr};
     const RgbaImage coarse = render_reference(scene, s, {.step_voxels = 0.25});
@@ -87,9 +87,9 @@ TEST(ReferenceLighting, ShadowsNeverAddLightAndTranslucencyLiesBetweenShadowsAnd
   const SceneData scene{.volume = &field, .tf_1d = &tf};
   FrameSettings s = lit(LightingModel::Shadows, {1.0, 0.0, 0.0}, 48);
   const RgbaImage shadows = render_reference(scene, s, {.step_voxels = 0.25});
-  s.light.model = LightingModel::Translucent;
+  s.global_light.model = LightingModel::Translucent;
   const RgbaImage translucent = render_reference(scene, s, {.step_voxels = 0.25});
-  s.light.model = LightingModel::None;
+  s.global_light.model = LightingModel::None;
   const RgbaImage unlit = render_reference(scene, s, {.step_voxels = 0.25});
   double gained = 0.0;
   for (std::size_t i = 0; i < shadows.pixel_count(); ++i)
@@ -117,7 +117,7 @@ TEST(ReferenceLighting, ThePhaseFunctionFavoursLightScatteredTowardTheEye) {
   const SceneData scene{.volume = &field, .tf_1d = &tf};
   FrameSettings s = lit(LightingModel::Translucent, {0.2, 0.1, -1.0}, 40);
   auto total = [&](double g) {
-    s.light.phase_g = g;
+    s.global_light.phase_g = g;
     const RgbaImage image = render_reference(scene, s, {.step_voxels = 0.5});
     double sum = 0.0;
     for (std::size_t i = 0; i < image.pixel_count(); ++i) sum += image.pixels[4 * i];
@@ -125,7 +125,7 @@ TEST(ReferenceLighting, ThePhaseFunctionFavoursLightScatteredTowardTheEye) {
   };
   const double forward = total(0.6), none = total(0.0), backward = total(-0.6);
   EXPECT_GT(forward, 3.0 * backward);
-  s.light.model = LightingModel::Shadows;
+  s.global_light.model = LightingModel::Shadows;
   const RgbaImage shadows = render_reference(scene, s, {.step_voxels = 0.5});
   double sum = 0.0;
   for (std::size_t i = 0; i < shadows.pixel_count(); ++i) sum += shadows.pixels[4 * i];
@@ -142,7 +142,7 @@ TEST(ReferenceLighting, LightingOutsidePostAndPreintIsRefused) {
     EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
   }
   s.mode = RenderMode::Post;
-  s.light.point_distance_mm = 5.0;  // inside the bounding sphere
+  s.global_light.point_distance_mm = 5.0;  // inside the bounding sphere
   EXPECT_THROW(render_reference({.volume = &field, .tf_1d = &tf}, s), std::invalid_argument);
 }
 

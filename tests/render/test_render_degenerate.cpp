@@ -176,7 +176,7 @@ TEST_F(DegenerateRenderTest, EyeInsideTheVolume) {
   EXPECT_LT(compare_images(image, reference).rmse, 4e-4);  // 2.3e-4 measured at 2 slices per voxel
   // Half-angle slices cannot start at an eye inside the box: the renderer says so.
   FrameSettings lit = s;
-  lit.light.model = LightingModel::Shadows;
+  lit.global_light.model = LightingModel::Shadows;
   SliceRenderer renderer(context());
   load_scene(renderer, b.scene(), lit);
   EXPECT_THROW(renderer.draw(lit), std::invalid_argument);

@@ -59,8 +59,8 @@ FrameSettings lit(LightingModel model, glm::dvec3 light_in_view, int size = 64) 
   s.width = s.height = size;
   s.camera.azimuth_deg = 30.0;
   s.camera.elevation_deg = 20.0;
-  s.lighting.light_in_view = light_in_view;
-  s.light.model = model;
+  s.local_shading.light_in_view = light_in_view;
+  s.global_light.model = model;
   return s;
 }
 
@@ -108,13 +108,13 @@ TEST_F(RenderLighting, OnlyWhatTheFrameNeedsNoLightBufferUnlitOneForShadowsTwoFo
   renderer.draw(s);
   EXPECT_EQ(renderer.light_buffer_count(), 0);
   EXPECT_THROW(renderer.read_light_buffer(), std::logic_error);
-  s.light.model = LightingModel::Shadows;
+  s.global_light.model = LightingModel::Shadows;
   renderer.draw(s);
   EXPECT_EQ(renderer.light_buffer_count(), 1);
-  s.light.model = LightingModel::Translucent;
+  s.global_light.model = LightingModel::Translucent;
   renderer.draw(s);
   EXPECT_EQ(renderer.light_buffer_count(), 2);
-  s.light.model = LightingModel::None;
+  s.global_light.model = LightingModel::None;
   renderer.draw(s);
   EXPECT_EQ(renderer.light_buffer_count(), 0);
   // The unlit frame is the view-aligned one of before: its error against the reference is
@@ -129,7 +129,7 @@ TEST_F(RenderLighting, TheLightBufferHoldsTheOpticalDepthTowardTheLight) {
   for (double rate : {1.0, 4.0}) {
     FrameSettings s = lit(LightingModel::Shadows, kPerpendicular);
     s.slices_per_voxel = rate;
-    s.light.color = {0.5, 1.0, 1.0};
+    s.global_light.color = {0.5, 1.0, 1.0};
     SliceRenderer renderer(*context_);
     load_scene(renderer, b.scene_1d(), s);
     renderer.draw(s);
@@ -183,7 +183,7 @@ TEST_F(RenderLighting, WithNoAbsorberBetweenLightAndObjectTheShadowedImageIsTheS
     s.shading = true;
     s.slices_per_voxel = 2.0;
     FrameSettings unlit = s;
-    unlit.light.model = LightingModel::None;
+    unlit.global_light.model = LightingModel::None;
     const RgbaImage shadowed = render(b.scene_1d(), s), shaded = render(b.scene_1d(), unlit);
     const double rmse = compare_images(shadowed, shaded).rmse;
     std::printf("  l = (%g, %g, %g): RMSE %.3g against the shaded image, delta %.3g\n", l.x, l.y, l.z, rmse, delta);
@@ -247,7 +247,7 @@ TEST_F(RenderLighting, LightPerpendicularEqualAndOppositeToTheViewMatchTheRefere
       FrameSettings s = lit(model, l);
       s.shading = true;
       s.slices_per_voxel = 2.0;
-      s.light.blur_angle_deg = 0.0;  // the reference does not blur
+      s.global_light.blur_angle_deg = 0.0;  // the reference does not blur
       const RgbaImage image = render(b.scene_1d(), s);
       EXPECT_TRUE(all_finite(image));
       EXPECT_GT(total_rgb(image), 30.0);  // not black: 53 for light from behind, up to 174
@@ -266,7 +266,7 @@ TEST_F(RenderLighting, LitWithoutTheSurfaceScalarMatchesTheReference) {
     s.shading = true;
     s.surface_scalar = false;
     s.slices_per_voxel = 2.0;
-    s.light.blur_angle_deg = 0.0;  // the reference does not blur
+    s.global_light.blur_angle_deg = 0.0;  // the reference does not blur
     FrameSettings with_surface_scalar = s;
     with_surface_scalar.surface_scalar = true;
     const std::string what = std::string(lighting_model_name(model)) + " without the surface scalar";
@@ -292,10 +292,10 @@ TEST_F(RenderLighting, ShadowsConvergeWithTheSliceRateAndTheLightBuffer) {
   EXPECT_LT(e[0], 4e-4);
   EXPECT_LT(e[1], 0.5 * e[0]);
   EXPECT_LT(e[2], 0.5 * e[1]);
-  s.lighting.light_in_view = kPerpendicular;
+  s.local_shading.light_in_view = kPerpendicular;
   s.slices_per_voxel = 4.0;
   const double coarse = rmse_vs_reference(b.scene_1d(), s, "perpendicular, light buffer scale 1");
-  s.light.light_buffer_scale = 4.0;
+  s.global_light.light_buffer_scale = 4.0;
   const double fine = rmse_vs_reference(b.scene_1d(), s, "perpendicular, light buffer scale 4");
   EXPECT_LT(fine, 0.3 * coarse);  // measured 8.8e-5 -> 1.2e-5
 }
@@ -308,9 +308,9 @@ TEST_F(RenderLighting, TranslucencyWithoutBlurAndIndirectAttenuationEqualToTheDi
   for (const glm::dvec3 l : {kPerpendicular, kFromBehind}) {
     FrameSettings s = lit(LightingModel::Translucent, l);
     s.shading = true;
-    s.light.blur_angle_deg = 0.0;
+    s.global_light.blur_angle_deg = 0.0;
     FrameSettings shadows = s;
-    shadows.light.model = LightingModel::Shadows;
+    shadows.global_light.model = LightingModel::Shadows;
     EXPECT_LT(compare_images(render(b.scene_1d(), s), render(b.scene_1d(), shadows)).max_abs, 1e-6);
   }
 }
@@ -324,9 +324,9 @@ TEST_F(RenderLighting, TranslucencyWithAWhiteTransportColourKeepsAllTheLight) {
   FrameSettings s = lit(LightingModel::Translucent, kPerpendicular);
   s.shading = true;
   s.slices_per_voxel = 2.0;
-  s.light.blur_angle_deg = 0.0;
+  s.global_light.blur_angle_deg = 0.0;
   FrameSettings unlit = s;
-  unlit.light.model = LightingModel::None;
+  unlit.global_light.model = LightingModel::None;
   EXPECT_LT(compare_images(render(b.scene_1d(), s), render_reference(b.scene_1d(), unlit)).rmse, 1.2e-4);
 }
 
@@ -339,15 +339,15 @@ TEST_F(RenderLighting, NoNanOrInfAndNeverMoreLightThanTheUnshadowedImage) {
   for (const glm::dvec3 l : {kPerpendicular, kFromViewer, kFromBehind, glm::dvec3(0.3, -0.8, 0.2)}) {
     FrameSettings bound_settings = lit(LightingModel::Translucent, l);
     bound_settings.shading = true;
-    bound_settings.light.blur_angle_deg = 0.0;
+    bound_settings.global_light.blur_angle_deg = 0.0;
     const RgbaImage bound = render(white.scene_1d(), bound_settings);
     for (const LightingModel model : {LightingModel::Shadows, LightingModel::Translucent})
       for (const double g : {0.0, 0.8, -0.8})
         for (const double blur : {0.0, 30.0, 90.0}) {
           FrameSettings s = bound_settings;
-          s.light.model = model;
-          s.light.phase_g = g;
-          s.light.blur_angle_deg = blur;
+          s.global_light.model = model;
+          s.global_light.phase_g = g;
+          s.global_light.blur_angle_deg = blur;
           const RgbaImage image = render(b.scene_1d(), s);
           ASSERT_TRUE(all_finite(image));
           EXPECT_LT(largest_excess(image, bound), 1e-6) << lighting_model_name(model) << " g " << g << " blur " << blur;
@@ -362,11 +362,11 @@ TEST_F(RenderLighting, TheBlurSoftensTheIndirectLightAndItsEffectIsMeasured) {
   FrameSettings s = lit(LightingModel::Translucent, kPerpendicular);
   s.shading = true;
   s.slices_per_voxel = 2.0;
-  s.light.blur_angle_deg = 0.0;
+  s.global_light.blur_angle_deg = 0.0;
   const RgbaImage sharp = render(b.scene_1d(), s);
   double previous = 0.0;
   for (const double theta : {15.0, 30.0, 60.0}) {
-    s.light.blur_angle_deg = theta;
+    s.global_light.blur_angle_deg = theta;
     const RgbaImage blurred = render(b.scene_1d(), s);
     const double d = compare_images(blurred, sharp).rmse;
     std::printf("  blur %g deg: RMSE %.3g against no blur, %.3g against the reference\n", theta, d,
@@ -383,7 +383,7 @@ TEST_F(RenderLighting, TwoDimensionalTfsArePostAndPreintegratedLit) {
     FrameSettings s = lit(model, kPerpendicular);
     s.shading = true;
     s.slices_per_voxel = 2.0;
-    s.light.blur_angle_deg = 0.0;
+    s.global_light.blur_angle_deg = 0.0;
     EXPECT_LT(rmse_vs_reference(b.scene_2d(), s, (std::string("2D TF post ") + lighting_model_name(model)).c_str()), 3e-4);
     s.mode = RenderMode::Preint;
     const double dv = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
@@ -411,7 +411,7 @@ TEST_F(RenderLighting, PreintegratedShadowsBeatPostOnASharpTf) {
   for (const double rate : {1.0, 2.0}) {
     FrameSettings s = lit(LightingModel::Shadows, kPerpendicular);
     s.slices_per_voxel = rate;
-    s.light.light_buffer_scale = 4.0;
+    s.global_light.light_buffer_scale = 4.0;
     const double dv = slice_spacing_mm(s, field.extent_mm(), field.spacing_mm);
     const auto table = PreintegrationTexture::from_table(build_preintegration_table(tf, dv));
     const SceneData scene{.volume = &field, .tf_1d = &tf, .preintegration = &table};
@@ -431,7 +431,7 @@ TEST_F(RenderLighting, ALightMapScalesAndShapesTheLight) {
   // A constant map of 0.5 halves the light, exactly.
   auto half = std::make_shared<RgbaImage>(8, 8);
   std::fill(half->pixels.begin(), half->pixels.end(), 0.5f);
-  s.light.light_map = half;
+  s.global_light.light_map = half;
   const RgbaImage halved = render(b.scene_1d(), s);
   for (std::size_t i = 0; i < halved.pixel_count(); ++i) {
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(halved.pixels[4 * i + c], 0.5f * uniform.pixels[4 * i + c], 1e-6);
@@ -447,15 +447,15 @@ TEST_F(RenderLighting, ALightMapScalesAndShapesTheLight) {
       float* p = spot->pixel(x, y);
       p[0] = v, p[1] = 0.8f * v, p[2] = 0.6f * v, p[3] = 1.f;
     }
-  s.light.light_map = spot;
+  s.global_light.light_map = spot;
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "spot light map, shadows"), 3e-4);
-  s.light.model = LightingModel::Translucent;
-  s.light.blur_angle_deg = 0.0;
+  s.global_light.model = LightingModel::Translucent;
+  s.global_light.blur_angle_deg = 0.0;
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "spot light map, translucent"), 3e-4);
   const RgbaImage spotted = render(b.scene_1d(), s);
   EXPECT_LT(total_rgb(spotted), 0.9 * total_rgb(render(b.scene_1d(), [&] {
               FrameSettings t = s;
-              t.light.light_map = nullptr;
+              t.global_light.light_map = nullptr;
               return t;
             }())));
 }
@@ -465,19 +465,19 @@ TEST_F(RenderLighting, APointLightSeesTheWholeVolumeInPerspective) {
   FrameSettings s = lit(LightingModel::Shadows, glm::dvec3(0.6, 0.5, 0.4));
   s.shading = true;
   s.slices_per_voxel = 2.0;
-  s.light.point_distance_mm = 60.0;  // the bounding sphere's radius is 27.7 mm
+  s.global_light.point_distance_mm = 60.0;  // the bounding sphere's radius is 27.7 mm
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "point light at 60 mm, shadows"), 3e-4);
-  s.light.model = LightingModel::Translucent;
-  s.light.blur_angle_deg = 0.0;
+  s.global_light.model = LightingModel::Translucent;
+  s.global_light.blur_angle_deg = 0.0;
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "point light at 60 mm, translucent"), 3e-4);
   // Far away it becomes the directional light of the same direction.
-  s.light.model = LightingModel::Shadows;
-  s.light.point_distance_mm = 1e5;
+  s.global_light.model = LightingModel::Shadows;
+  s.global_light.point_distance_mm = 1e5;
   const RgbaImage far = render(b.scene_1d(), s);
-  s.light.point_distance_mm = 0.0;
+  s.global_light.point_distance_mm = 0.0;
   EXPECT_LT(compare_images(far, render(b.scene_1d(), s)).rmse, 5e-5);
   // Inside the bounding sphere it cannot see the whole volume.
-  s.light.point_distance_mm = 20.0;
+  s.global_light.point_distance_mm = 20.0;
   EXPECT_THROW(render(b.scene_1d(), s), std::invalid_argument);
 }
 
@@ -490,7 +490,7 @@ TEST_F(RenderLighting, APerspectiveEyeIsLitToo) {
   s.camera.fov_deg = 40.0;
   s.camera.zoom = 1.3;
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "perspective eye, shadows"), 3e-4);
-  s.lighting.light_in_view = kFromBehind;
+  s.local_shading.light_in_view = kFromBehind;
   EXPECT_LT(rmse_vs_reference(b.scene_1d(), s, "perspective eye, light from behind"), 3e-4);
 }
 
@@ -508,7 +508,7 @@ TEST_F(RenderLighting, WhatLightingCannotServeIsRefusedWithAReason) {
   // Translucent preint needs the table's indirect channels.
   FrameSettings t = s;
   t.mode = RenderMode::Preint;
-  t.light.model = LightingModel::Translucent;
+  t.global_light.model = LightingModel::Translucent;
   const auto table = PreintegrationTexture::from_table(
       build_preintegration_table(b.tf, slice_spacing_mm(t, b.field.extent_mm(), b.field.spacing_mm)));
   SceneData scene = b.scene_1d();
@@ -518,7 +518,7 @@ TEST_F(RenderLighting, WhatLightingCannotServeIsRefusedWithAReason) {
   EXPECT_THROW(renderer.draw(t), std::invalid_argument);
   // A light buffer scale out of range, a perspective eye too close for half-angle slicing.
   t = s;
-  t.light.light_buffer_scale = 0.0;
+  t.global_light.light_buffer_scale = 0.0;
   EXPECT_THROW(renderer.draw(t), std::invalid_argument);
   t = s;
   t.camera.projection = Projection::Perspective;

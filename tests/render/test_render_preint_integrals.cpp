@@ -105,9 +105,9 @@ TEST_F(RenderPreintIntegrals, ShadowsAndTranslucencyFromIntegralsMatchTheTables)
   for (const LightingModel model : {LightingModel::Shadows, LightingModel::Translucent}) {
     FrameSettings s = oblique(RenderMode::Preint, true);
     s.slices_per_voxel = 2.0;
-    s.lighting.light_in_view = {1.0, 0.0, 0.0};
-    s.light.model = model;
-    s.light.blur_angle_deg = 0.0;
+    s.local_shading.light_in_view = {1.0, 0.0, 0.0};
+    s.global_light.model = model;
+    s.global_light.blur_angle_deg = 0.0;
     const bool indirect = model == LightingModel::Translucent;
     const double spacing = sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     const auto table =
@@ -146,14 +146,14 @@ TEST_F(RenderPreintIntegrals, WhatTheIntegralsCannotServeIsRefused) {
   const auto scaled = PreintegrationTexture::from_integrals(build_preintegration_integrals(other_l0, false));
   refused(b.scene_2d(&scaled), s);
   // Translucency without the indirect integrals.
-  s.light.model = LightingModel::Translucent;
+  s.global_light.model = LightingModel::Translucent;
   refused(b.scene_2d(&rows), s);
   // A texture whose sizes disagree.
   PreintegrationTexture broken = rows;
   broken.rgba.pop_back();
   EXPECT_THROW(renderer.set_preintegration(broken), std::invalid_argument);
   // The right ones draw.
-  s.light.model = LightingModel::None;
+  s.global_light.model = LightingModel::None;
   load_scene(renderer, b.scene_2d(&rows), s);
   EXPECT_NO_THROW(renderer.draw(s));
 }

@@ -325,7 +325,7 @@ TEST_F(SkippingRender, AutoSkipsSparseTfsOnlyAndNeverLitOrFromInside) {
   // Lit frames and an eye inside the box draw whole slices.
   FrameSettings lit = s;
   lit.skipping = EmptySpaceSkipping::On;
-  lit.light.model = LightingModel::Shadows;
+  lit.global_light.model = LightingModel::Shadows;
   EXPECT_FALSE(renderer.draw(lit).skipped_empty_space);
   FrameSettings inside = s;
   inside.skipping = EmptySpaceSkipping::On;

@@ -427,7 +427,7 @@ TEST_F(SlabPassRender, PerspectiveLitAndWholeSliceFramesClipEverySlab) {
   perspective.camera.projection = Projection::Perspective;
   EXPECT_FALSE(renderer.draw(perspective).interior_slab_passes);
   FrameSettings lit = base;
-  lit.light.model = LightingModel::Shadows;
+  lit.global_light.model = LightingModel::Shadows;
   EXPECT_FALSE(renderer.draw(lit).interior_slab_passes);
   FrameSettings mip = base;
   mip.mode = RenderMode::Mip;

@@ -161,7 +161,7 @@ TEST_F(SlabSamplesRender, LitMipAndIsoFramesTakeOneSamplePerSlab) {
   const Blob b;
   SliceRenderer renderer(context());
   FrameSettings lit = view(RenderMode::Post, false, 0.5, 1);
-  lit.light.model = LightingModel::Shadows;
+  lit.global_light.model = LightingModel::Shadows;
   FrameSettings mip = view(RenderMode::Mip, false, 0.5, 1);
   FrameSettings iso = view(RenderMode::Iso, false, 0.5, 1);
   for (FrameSettings s : {lit, mip, iso}) {

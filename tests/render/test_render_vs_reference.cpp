@@ -321,7 +321,7 @@ TEST_F(RenderVsReference, SurfaceScalarSwitchChangesLowGradientRegionsByTheModel
   const RgbaImage ref_on = render_reference(scene, on), ref_off = render_reference(scene, off);
 
   const CameraFrame frame = make_camera_frame(on.camera, h.field.extent_mm(), h.field.spacing_mm, on.width, on.height);
-  const double f_s = blinn_phong(glm::dvec3(0.0), frame.forward, light_direction(frame, on.lighting), on.lighting);
+  const double f_s = blinn_phong(glm::dvec3(0.0), frame.forward, light_direction(frame, on.local_shading), on.local_shading);
   const double factor = (1.0 - HalfFlatScene::w) + HalfFlatScene::w * f_s;
   std::printf("  f_s %.4f, colour factor %.4f\n", f_s, factor);
   ASSERT_LT(factor, 0.95);  // a visible change

@@ -158,7 +158,7 @@ TEST(DocumentScene, PreintegrationTableAfterATfEditEqualsAFullBuild) {
   const FrameSettings preint = small_frame(RenderMode::Preint);
   scene.set_document(doc);
   scene.prepare(preint);
-  apply(doc, MoveControlPoint{.channel = Channel::opacity, .index = 1, .point = {0.55, {0.9, 0.9, 0.9}}});
+  apply(doc, MoveControlPoint{.channel = Channel::Opacity, .index = 1, .point = {0.55, {0.9, 0.9, 0.9}}});
   scene.set_document(doc);
   const SceneData& data = scene.prepare(preint);
   ASSERT_NE(data.preintegration, nullptr);
@@ -182,7 +182,7 @@ TEST(DocumentScene, FrameSettingsComeFromTheDocumentsRenderSettings) {
   EXPECT_FALSE(f.surface_scalar);
   EXPECT_EQ(f.slices_per_voxel, 3.0);
   EXPECT_EQ(f.iso_value, 0.25);
-  EXPECT_EQ(f.lighting.light_in_view, glm::dvec3(0.0, 1.0, 0.0));
+  EXPECT_EQ(f.local_shading.light_in_view, glm::dvec3(0.0, 1.0, 0.0));
   EXPECT_EQ(f.samples_per_slab, kAutomaticSamplesPerSlab);  // the document's rate is of samples
 }
 
@@ -231,7 +231,7 @@ TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchrono
   TfDocument doc_1d;
   doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
   FrameSettings translucent = small_frame(RenderMode::Preint);
-  translucent.light.model = LightingModel::Translucent;  // the table with its indirect channels
+  translucent.global_light.model = LightingModel::Translucent;  // the table with its indirect channels
   const struct {
     const char* name;
     TfDocument doc;
@@ -347,7 +347,7 @@ TEST(DocumentScene, ABackgroundBuildAfterAnEditRecomputesOnlyTheGradientNodesItR
 TEST(DocumentScene, TablesBuiltIntoRecycledTextureMemoryEqualFreshOnes) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   FrameSettings translucent = small_frame(RenderMode::Preint);
-  translucent.light.model = LightingModel::Translucent;
+  translucent.global_light.model = LightingModel::Translucent;
   TfDocument doc = triangle_document();
   TfDocument doc_1d;
   doc_1d.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
@@ -443,7 +443,7 @@ TEST(DocumentScene, TwoDimensionalTfsTakeIntegralsAtOnceForEveryRateAndAnEditRec
 
   // Translucency asks for the indirect channels: integrals with them.
   FrameSettings translucent = preint;
-  translucent.light.model = LightingModel::Translucent;
+  translucent.global_light.model = LightingModel::Translucent;
   const SceneData& lit = scene.prepare(translucent);
   ASSERT_NE(lit.preintegration, nullptr);
   EXPECT_EQ(lit.preintegration->indirect_rgba.size(), lit.preintegration->rgba.size());

@@ -47,7 +47,7 @@ TEST(DualDomain, BoundaryBecomesATriangleAtItsMidValue) {
   const Vec3d c = shells_centre(sh);
   const ProbeResult r = p.probe({{-10.0, c[1], c[2]}, {1.0, 0.0, 0.0}});
   TfDocument doc;
-  const auto edit = dual_domain_edit(doc, r, FeatureChoice::first);
+  const auto edit = dual_domain_edit(doc, r, FeatureChoice::First);
   ASSERT_TRUE(edit);
   ASSERT_TRUE(std::holds_alternative<AddWidget>(*edit));
   const Widget w = std::get<AddWidget>(*edit).widget;
@@ -76,7 +76,7 @@ TEST(DualDomain, MaterialBecomesAGaussianAtItsMeanWithMinimumSizes) {
   const Probed p = prepare(make_shells(sh), {0.0, 1000.0});
   const Vec3d c = shells_centre(sh);
   const ProbeResult r = p.probe({{-10.0, c[1], c[2]}, {1.0, 0.0, 0.0}});
-  const auto shape = shape_for_feature(r, FeatureChoice::material);
+  const auto shape = shape_for_feature(r, FeatureChoice::Material);
   ASSERT_TRUE(shape);
   const Gaussian2D g = std::get<Gaussian2D>(*shape);
   EXPECT_NEAR(g.center_s, 0.4, 0.02);  // soft tissue
@@ -101,7 +101,7 @@ TEST(DualDomain, MovesAnExistingWidgetKeepingItsIdAndStyle) {
   st.opacity = 0.7;
   apply(doc, AddWidget{Widget{0, Gaussian2D{0.9, 0.9, 0.05, 0.05, 0.0}, st}});
   apply(doc, AddWidget{Widget{0, Triangle2D{0.8, 0.2, 0.3, 0.9, 0.1}, st}});
-  const auto move = dual_domain_edit(doc, r, FeatureChoice::boundary, WidgetId{2});
+  const auto move = dual_domain_edit(doc, r, FeatureChoice::Boundary, WidgetId{2});
   ASSERT_TRUE(move);
   apply(doc, *move);
   ASSERT_EQ(doc.widgets.size(), 2u);
@@ -109,12 +109,12 @@ TEST(DualDomain, MovesAnExistingWidgetKeepingItsIdAndStyle) {
   EXPECT_EQ(w.style, st);
   EXPECT_NEAR(std::get<Triangle2D>(w.shape).apex_s, 0.2, 0.01);
   EXPECT_EQ(std::get<Triangle2D>(w.shape).softness, 0.1);  // kept
-  const auto to_material = dual_domain_edit(doc, r, FeatureChoice::material, WidgetId{2});
+  const auto to_material = dual_domain_edit(doc, r, FeatureChoice::Material, WidgetId{2});
   apply(doc, *to_material);
   EXPECT_TRUE(std::holds_alternative<Gaussian2D>(doc.find(2)->shape));  // kind adapted
-  EXPECT_THROW(dual_domain_edit(doc, r, FeatureChoice::first, WidgetId{9}), std::invalid_argument);
+  EXPECT_THROW(dual_domain_edit(doc, r, FeatureChoice::First, WidgetId{9}), std::invalid_argument);
   // A ray that misses places nothing.
-  EXPECT_FALSE(dual_domain_edit(doc, p.probe({{-10.0, 500.0, 0.0}, {1.0, 0.0, 0.0}}), FeatureChoice::first));
+  EXPECT_FALSE(dual_domain_edit(doc, p.probe({{-10.0, 500.0, 0.0}, {1.0, 0.0, 0.0}}), FeatureChoice::First));
 }
 
 TEST(DualDomain, LandsOnThePhantomBoundaryItWasAimedAt) {
@@ -131,7 +131,7 @@ TEST(DualDomain, LandsOnThePhantomBoundaryItWasAimedAt) {
     const ProbeResult r = p.probe({{-5.0, centre, centre}, {1.0, 0.0, 0.0}});
     ASSERT_TRUE(r.boundary.found());
     EXPECT_NEAR(r.samples[r.boundary.index].position_mm[0], mm(-kPhantomSkinRadii[0]), 1.0);
-    const auto shape = shape_for_feature(r, FeatureChoice::first);
+    const auto shape = shape_for_feature(r, FeatureChoice::First);
     ASSERT_TRUE(shape);
     const Triangle2D t = std::get<Triangle2D>(*shape);
     const double skin = s_of(ct, 0.5 * (M::air + M::soft_tissue));
@@ -147,14 +147,14 @@ TEST(DualDomain, LandsOnThePhantomBoundaryItWasAimedAt) {
     const ProbeResult r = p.probe({{centre, centre, centre}, {-1.0, 0.0, 0.0}});
     ASSERT_TRUE(r.boundary.found());
     EXPECT_NEAR(r.samples[r.boundary.index].position_mm[0], mm(-kPhantomBoneInner * kPhantomSkinRadii[0]), 1.0);
-    const Triangle2D t = std::get<Triangle2D>(*shape_for_feature(r, FeatureChoice::boundary));
+    const Triangle2D t = std::get<Triangle2D>(*shape_for_feature(r, FeatureChoice::Boundary));
     const double inner = s_of(ct, 0.5 * (M::soft_tissue + M::bone));
     const auto [lo, hi] = value_range(t);
     EXPECT_LE(lo, inner);
     EXPECT_GE(hi, inner);
     EXPECT_NEAR(t.apex_s, inner, 0.03);
     // The material behind it is bone.
-    const Gaussian2D g = std::get<Gaussian2D>(*shape_for_feature(r, FeatureChoice::material));
+    const Gaussian2D g = std::get<Gaussian2D>(*shape_for_feature(r, FeatureChoice::Material));
     EXPECT_NEAR(g.center_s, s_of(ct, M::bone), 0.05);
   }
 }

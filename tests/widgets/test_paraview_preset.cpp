@@ -38,11 +38,11 @@ Deviation deviation(const TfDocument& doc, const std::vector<PvColorNode>& color
     const double s = double(i) / kSamples;
     const double x = doc.window->lo + s * (doc.window->hi - doc.window->lo);
     if (!colors.empty())
-      d.color = std::max(d.color, max_channel_difference(evaluate(doc.channels.color, Channel::color, s),
+      d.color = std::max(d.color, max_channel_difference(evaluate(doc.channels.color, Channel::Color, s),
                                                          pv_color_at(colors, x, space, wrap, false)));
     if (!opacities.empty()) {
       const double want = 1.0 - std::pow(1.0 - pv_opacity_at(opacities, x, false), ratio);
-      d.opacity = std::max(d.opacity, std::abs(evaluate(doc.channels.opacity, Channel::opacity, s)[0] - want));
+      d.opacity = std::max(d.opacity, std::abs(evaluate(doc.channels.opacity, Channel::Opacity, s)[0] - want));
     }
   }
   return d;
@@ -106,11 +106,11 @@ const char* kThreePresets = R"([
 TEST(ParaViewInterpolation, RgbAndStepAsVtksOwnColorSpaceTest) {
   // VTK's TestColorTransferFunction: red -> blue at 0.5 maps to (128, 0, 128) in RGB, blue in Step.
   const Rgb red{1, 0, 0}, blue{0, 0, 1};
-  const Rgb mid = pv_color_between(red, blue, 0.5, PvColorSpace::rgb, false);
+  const Rgb mid = pv_color_between(red, blue, 0.5, PvColorSpace::Rgb, false);
   EXPECT_EQ(int(255 * mid[0] + 0.5), 128);
   EXPECT_EQ(int(255 * mid[2] + 0.5), 128);
-  EXPECT_EQ(pv_color_between(red, blue, 0.5, PvColorSpace::step, false), blue);
-  EXPECT_EQ(pv_color_between(red, blue, 1e-9, PvColorSpace::step, false), blue);
+  EXPECT_EQ(pv_color_between(red, blue, 0.5, PvColorSpace::Step, false), blue);
+  EXPECT_EQ(pv_color_between(red, blue, 1e-9, PvColorSpace::Step, false), blue);
 }
 
 TEST(ParaViewInterpolation, LabOfKnownColours) {
@@ -145,15 +145,15 @@ TEST(ParaViewInterpolation, DivergingReproducesMorelandsCoolToWarmTable) {
                            {245, 196, 173}, {244, 154, 123}, {222, 96, 77},   {180, 4, 38}};
   const Rgb cool{59 / 255.0, 76 / 255.0, 192 / 255.0}, warm{180 / 255.0, 4 / 255.0, 38 / 255.0};
   for (int k = 0; k <= 8; ++k) {
-    const Rgb c = pv_color_between(cool, warm, k / 8.0, PvColorSpace::diverging, false);
+    const Rgb c = pv_color_between(cool, warm, k / 8.0, PvColorSpace::Diverging, false);
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(255.0 * c[ch], table[k][ch], 1.5) << "t = " << k / 8.0 << " channel " << ch;
   }
 }
 
 TEST(ParaViewInterpolation, HsvTakesTheShortWayOnlyWithWrap) {
   const Rgb red{1, 0, 0}, magenta{1, 0, 1};  // hues 0 and 5/6
-  const Rgb no_wrap = pv_color_between(red, magenta, 0.5, PvColorSpace::hsv, false);  // hue 5/12: green-ish
-  const Rgb wrap = pv_color_between(red, magenta, 0.5, PvColorSpace::hsv, true);      // hue 11/12: pink
+  const Rgb no_wrap = pv_color_between(red, magenta, 0.5, PvColorSpace::Hsv, false);  // hue 5/12: green-ish
+  const Rgb wrap = pv_color_between(red, magenta, 0.5, PvColorSpace::Hsv, true);      // hue 11/12: pink
   EXPECT_LT(max_channel_difference(rgb_to_hsv(no_wrap), {5.0 / 12, 1, 1}), 1e-12);
   EXPECT_LT(max_channel_difference(rgb_to_hsv(wrap), {11.0 / 12, 1, 1}), 1e-12);
 }
@@ -223,7 +223,7 @@ TEST(ParaViewImport, LabColoursAndShapedOpacityWithinTolerance) {
   o.name = "Lab bone";
   const ParaViewImport imp = import_paraview_preset(kThreePresets, "three.json", o);
   const json j = json::parse(kThreePresets)[1];
-  const Deviation dev = deviation(imp.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::lab, false,
+  const Deviation dev = deviation(imp.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::Lab, false,
                                   opacity_nodes(j["Points"]));
   EXPECT_LE(dev.color, kPvColorTolerance);
   EXPECT_LE(dev.opacity, kPvOpacityTolerance);
@@ -231,8 +231,8 @@ TEST(ParaViewImport, LabColoursAndShapedOpacityWithinTolerance) {
   EXPECT_LT(imp.preset.document.channels.color.size(), 200u);  // ... but not thousands
   // The sharpness-1 segment (200..300, midpoint 0.7) is an exact step at x = 270.
   const double s_step = 270.0 / 300.0;
-  EXPECT_EQ(evaluate(imp.preset.document.channels.opacity, Channel::opacity, s_step - 1e-9)[0], 0.15);
-  EXPECT_EQ(evaluate(imp.preset.document.channels.opacity, Channel::opacity, s_step + 1e-9)[0], 0.95);
+  EXPECT_EQ(evaluate(imp.preset.document.channels.opacity, Channel::Opacity, s_step - 1e-9)[0], 0.15);
+  EXPECT_EQ(evaluate(imp.preset.document.channels.opacity, Channel::Opacity, s_step + 1e-9)[0], 0.95);
   EXPECT_FALSE(imp.notes.empty());
 }
 
@@ -240,7 +240,7 @@ TEST(ParaViewImport, DivergingCoolToWarmWithinTolerance) {
   const ParaViewImport imp = import_paraview_preset(kCoolToWarm, "ctw.json");
   EXPECT_EQ(imp.preset.name, "Cool to Warm");
   const json j = json::parse(kCoolToWarm)[0];
-  const Deviation dev = deviation(imp.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::diverging, false, {});
+  const Deviation dev = deviation(imp.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::Diverging, false, {});
   EXPECT_LE(dev.color, kPvColorTolerance);
   EXPECT_GT(dev.color, 0.0);
   // No opacity in the preset: the channel stays empty, with a note saying so (and about NanColor).
@@ -255,19 +255,19 @@ TEST(ParaViewImport, HsvAndStepColourSpaces) {
   o.name = "HSV rainbow";
   const ParaViewImport hsv = import_paraview_preset(kThreePresets, "three.json", o);
   const json j = json::parse(kThreePresets)[2];
-  EXPECT_LE(deviation(hsv.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::hsv, false, {}).color,
+  EXPECT_LE(deviation(hsv.preset.document, color_nodes(j["RGBPoints"]), PvColorSpace::Hsv, false, {}).color,
             kPvColorTolerance);
   // Blue -> red without wrap passes through green (hue 2/3 -> 0).
-  EXPECT_GT(evaluate(hsv.preset.document.channels.color, Channel::color, 0.5)[1], 0.9);
+  EXPECT_GT(evaluate(hsv.preset.document.channels.color, Channel::Color, 0.5)[1], 0.9);
 
   const char* step = R"({"Name": "Steps", "ColorSpace": "Step",
                          "RGBPoints": [0, 1, 0, 0, 10, 0, 1, 0, 20, 0, 0, 1]})";
   const ParaViewImport st = import_paraview_preset(step, "step.json");
   const auto& c = st.preset.document.channels.color;
-  EXPECT_EQ(evaluate(c, Channel::color, 0.25), (Rgb{0, 1, 0}));  // (0, 10]: the right node's colour
-  EXPECT_EQ(evaluate(c, Channel::color, 0.75), (Rgb{0, 0, 1}));
-  EXPECT_EQ(evaluate(c, Channel::color, 0.0), (Rgb{0, 1, 0}));
-  EXPECT_LE(deviation(st.preset.document, color_nodes(json::parse(step)["RGBPoints"]), PvColorSpace::step, false, {}).color,
+  EXPECT_EQ(evaluate(c, Channel::Color, 0.25), (Rgb{0, 1, 0}));  // (0, 10]: the right node's colour
+  EXPECT_EQ(evaluate(c, Channel::Color, 0.75), (Rgb{0, 0, 1}));
+  EXPECT_EQ(evaluate(c, Channel::Color, 0.0), (Rgb{0, 1, 0}));
+  EXPECT_LE(deviation(st.preset.document, color_nodes(json::parse(step)["RGBPoints"]), PvColorSpace::Step, false, {}).color,
             1e-12);
 }
 
@@ -278,7 +278,7 @@ TEST(ParaViewImport, OpacityPerUnitDistanceBecomesOpacityPerL0) {
   o.l0_mm = 0.4;
   const ParaViewImport imp = import_paraview_preset(kThreePresets, "three.json", o);
   const json j = json::parse(kThreePresets)[0];
-  const Deviation dev = deviation(imp.preset.document, {}, PvColorSpace::rgb, false, opacity_nodes(j["Points"]), 0.4);
+  const Deviation dev = deviation(imp.preset.document, {}, PvColorSpace::Rgb, false, opacity_nodes(j["Points"]), 0.4);
   EXPECT_LE(dev.opacity, kPvOpacityTolerance);
   EXPECT_GT(imp.preset.document.channels.opacity.size(), 3u);
   // At a node the mapping is exact: 0.8 per mm is 1 - 0.2^0.4 per 0.4 mm.
@@ -299,8 +299,8 @@ TEST(ParaViewImport, AUserWindowCutsOrExtendsThePreset) {
   const auto& w = wide.preset.document.channels.color;
   EXPECT_DOUBLE_EQ(w.front().s, 1.0 / 6.0);
   EXPECT_DOUBLE_EQ(w.back().s, 4.0 / 6.0);
-  EXPECT_EQ(evaluate(w, Channel::color, 0.0), (Rgb{0, 0, 0}));
-  EXPECT_EQ(evaluate(w, Channel::color, 1.0), (Rgb{1, 1, 1}));
+  EXPECT_EQ(evaluate(w, Channel::Color, 0.0), (Rgb{0, 0, 0}));
+  EXPECT_EQ(evaluate(w, Channel::Color, 1.0), (Rgb{1, 1, 1}));
 }
 
 TEST(ParaViewImport, RescaleStretchesTheRangeOntoTheWindow) {
@@ -309,7 +309,7 @@ TEST(ParaViewImport, RescaleStretchesTheRangeOntoTheWindow) {
   o.rescale = true;
   const ParaViewImport imp = import_paraview_preset(kCoolToWarm, "ctw.json", o);
   EXPECT_EQ(imp.preset.document.window->hi, 255.0);
-  EXPECT_LT(max_channel_difference(evaluate(imp.preset.document.channels.color, Channel::color, 0.5), {0.865, 0.865, 0.865}),
+  EXPECT_LT(max_channel_difference(evaluate(imp.preset.document.channels.color, Channel::Color, 0.5), {0.865, 0.865, 0.865}),
             1e-12);
   o.rescale = true;
   o.window.reset();

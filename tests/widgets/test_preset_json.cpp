@@ -54,7 +54,7 @@ Preset everything_preset() {
   add(Ramp1D{0.9, 0.6});
   add(Gaussian2D{0.5, 0.25, 0.1, 0.05, -2.5});
   add(Triangle2D{0.45, 0.3, 0.08, 0.95, 0.6}, true);
-  add(Ramp2D{0.1, 0.4, 0.2, 0.9, RampAxis::value, true});
+  add(Ramp2D{0.1, 0.4, 0.2, 0.9, RampAxis::Value, true});
   add(Box2D{0.6, 0.8, 0.3, 0.7, 0.0});
   d.resolution = {300, 200, 77};
   d.paint.width = 40;
@@ -73,7 +73,7 @@ Preset everything_preset() {
   const double n = std::sqrt(1.0 + 4.0 + 9.0);
   d.render.light_direction = {1.0 / n, -2.0 / n, 3.0 / n};
   d.render.light_color = {1.0, 0.9, 0.8};
-  d.render.lighting = Lighting::translucent;
+  d.render.lighting = Lighting::Translucent;
   d.render.blur_angle_deg = 12.5;
   d.render.phase_g = -0.3;
   d.render.background = {0.1, 0.2, 0.3, 0.5};

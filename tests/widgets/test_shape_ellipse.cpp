@@ -121,41 +121,41 @@ TEST(Ellipse2D, RoundTripsThroughPresetsWithItsOwnKeys) {
 
 TEST(Ellipse2D, HandlesDragTheRadiiRotateMoveAndPick) {
   const Widget w = widget(1, kEllipse);
-  const Vec2 rs = handle_position(w, HandleKind::radius_s);
+  const Vec2 rs = handle_position(w, HandleKind::RadiusS);
   EXPECT_NEAR(rs.x, 0.7, 1e-12);
   EXPECT_NEAR(rs.y, 0.4, 1e-12);
   // Dragging the s radius handle out by 0.05 widens the ellipse to 0.25 and keeps the rest.
-  const Widget wider = dragged(w, HandleKind::radius_s, rs, {rs.x + 0.05, rs.y + 0.01});
+  const Widget wider = dragged(w, HandleKind::RadiusS, rs, {rs.x + 0.05, rs.y + 0.01});
   const auto& e = std::get<Ellipse2D>(wider.shape);
   EXPECT_NEAR(e.radius_s, 0.25, 1e-12);
   EXPECT_EQ(e.radius_g, kEllipse.radius_g);
   EXPECT_EQ(e.center_s, kEllipse.center_s);
   EXPECT_EQ(e.softness, kEllipse.softness);
   // The g radius handle, dragged down through the centre, keeps a positive radius.
-  const Vec2 rg = handle_position(w, HandleKind::radius_g);
-  const Widget thin = dragged(w, HandleKind::radius_g, rg, {rg.x, 0.4 + 0.03});
+  const Vec2 rg = handle_position(w, HandleKind::RadiusG);
+  const Widget thin = dragged(w, HandleKind::RadiusG, rg, {rg.x, 0.4 + 0.03});
   EXPECT_NEAR(std::get<Ellipse2D>(thin.shape).radius_g, 0.03, 1e-12);
   // Body drags move the centre; the opacity slider sets the opacity.
-  const Widget moved = dragged(w, HandleKind::body, {0.5, 0.4}, {0.55, 0.45});
+  const Widget moved = dragged(w, HandleKind::Body, {0.5, 0.4}, {0.55, 0.45});
   EXPECT_NEAR(std::get<Ellipse2D>(moved.shape).center_s, 0.55, 1e-12);
   EXPECT_NEAR(std::get<Ellipse2D>(moved.shape).center_g, 0.45, 1e-12);
-  const Vec2 op = handle_position(w, HandleKind::opacity);
-  EXPECT_NEAR(dragged(w, HandleKind::opacity, op, {op.x, op.y + 0.02}).style.opacity, 0.6, 1e-12);
+  const Vec2 op = handle_position(w, HandleKind::Opacity);
+  EXPECT_NEAR(dragged(w, HandleKind::Opacity, op, {op.x, op.y + 0.02}).style.opacity, 0.6, 1e-12);
   // Rotating by the rotation handle turns it.
-  const Vec2 rot = handle_position(w, HandleKind::rotation);
-  EXPECT_NE(std::get<Ellipse2D>(dragged(w, HandleKind::rotation, rot, {rot.x - 0.1, rot.y + 0.1}).shape).rotation_rad, 0.0);
-  EXPECT_THROW(dragged(w, HandleKind::apex, {0, 0}, {1, 1}), std::invalid_argument);
+  const Vec2 rot = handle_position(w, HandleKind::Rotation);
+  EXPECT_NE(std::get<Ellipse2D>(dragged(w, HandleKind::Rotation, rot, {rot.x - 0.1, rot.y + 0.1}).shape).rotation_rad, 0.0);
+  EXPECT_THROW(dragged(w, HandleKind::Apex, {0, 0}, {1, 1}), std::invalid_argument);
 
   TfDocument doc;
   doc.widgets.push_back(w);
-  const auto hit = hit_test(doc, EditorDomain::value_gradient, {0.7, 0.401}, {0.01, 0.01});
+  const auto hit = hit_test(doc, EditorDomain::ValueGradient, {0.7, 0.401}, {0.01, 0.01});
   ASSERT_TRUE(hit);
-  EXPECT_EQ(hit->handle, HandleKind::radius_s);
-  const auto body = hit_test(doc, EditorDomain::value_gradient, {0.42, 0.37}, {0.01, 0.01});
+  EXPECT_EQ(hit->handle, HandleKind::RadiusS);
+  const auto body = hit_test(doc, EditorDomain::ValueGradient, {0.42, 0.37}, {0.01, 0.01});
   ASSERT_TRUE(body);
-  EXPECT_EQ(body->handle, HandleKind::body);
-  EXPECT_FALSE(hit_test(doc, EditorDomain::value_gradient, {0.9, 0.9}, {0.01, 0.01}));
-  EXPECT_FALSE(hit_test(doc, EditorDomain::value_opacity, {0.5, 0.4}, {0.01, 0.01}));
+  EXPECT_EQ(body->handle, HandleKind::Body);
+  EXPECT_FALSE(hit_test(doc, EditorDomain::ValueGradient, {0.9, 0.9}, {0.01, 0.01}));
+  EXPECT_FALSE(hit_test(doc, EditorDomain::ValueOpacity, {0.5, 0.4}, {0.01, 0.01}));
 }
 
 TEST(ShapeRegistry, EveryShapeHasADefaultALabelAUniqueNameAnOutlineAndRoundTrips) {
@@ -189,12 +189,12 @@ TEST(ShapeRegistry, EveryShapeHasADefaultALabelAUniqueNameAnOutlineAndRoundTrips
     // No drag of any of its handles makes it invalid.
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-2.0, 2.0);
-    std::vector<HandleKind> kinds{HandleKind::body};
+    std::vector<HandleKind> kinds{HandleKind::Body};
     for (const Handle& h : handles(w)) kinds.push_back(h.kind);
     for (HandleKind k : kinds)
       for (int trial = 0; trial < 20; ++trial)
         ASSERT_EQ(widget_problem(dragged(w, k, {u(rng), u(rng)}, {u(rng), u(rng)})), "") << handle_name(k);
-    const Vec2 c = handle_position(w, HandleKind::body);
+    const Vec2 c = handle_position(w, HandleKind::Body);
     EXPECT_GT(shape_value(shape, c.x, info.dimensions == 2 ? c.y : 0.0), 0.0) << "f > 0 at its centre";
     if (info.dimensions == 2) {
       EXPECT_TRUE(body_contains(w, c));

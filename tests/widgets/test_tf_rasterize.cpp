@@ -128,12 +128,12 @@ TEST(RasterizeBox, HardEdgesAndSoftFalloff) {
 }
 
 TEST(RasterizeRamp, RisesLinearlyAlongItsAxisInsideItsRectangle) {
-  const Ramp2D up{0.0, 1.0, 0.2, 0.6, RampAxis::gradient, false};
+  const Ramp2D up{0.0, 1.0, 0.2, 0.6, RampAxis::Gradient, false};
   EXPECT_EQ(shape_value(up, 0.3, 0.2), 0.0);
   EXPECT_NEAR(shape_value(up, 0.3, 0.4), 0.5, 1e-12);
   EXPECT_NEAR(shape_value(up, 0.3, 0.6), 1.0, 1e-12);
   EXPECT_EQ(shape_value(up, 0.3, 0.7), 0.0);  // outside the rectangle
-  Ramp2D down{0.2, 0.4, 0.0, 1.0, RampAxis::value, true};
+  Ramp2D down{0.2, 0.4, 0.0, 1.0, RampAxis::Value, true};
   EXPECT_NEAR(shape_value(down, 0.25, 0.5), 0.75, 1e-12);
   EXPECT_EQ(shape_value(down, 0.5, 0.5), 0.0);
 }
@@ -203,7 +203,7 @@ TEST(RasterizeCombination, IsOrderIndependent) {
       case 0: w.shape = Gaussian2D{u(rng), u(rng), 0.05 + 0.2 * u(rng), 0.05 + 0.2 * u(rng), 3 * u(rng)}; break;
       case 1: w.shape = Triangle2D{u(rng), 0.1 + 0.5 * u(rng), 0.2 * u(rng), 0.5 + 0.5 * u(rng), u(rng)}; break;
       case 2: w.shape = Box2D{0.2 * u(rng), 0.3 + 0.7 * u(rng), 0.2 * u(rng), 0.3 + 0.7 * u(rng), u(rng)}; break;
-      case 3: w.shape = Ramp2D{0.0, 0.5 + 0.5 * u(rng), 0.0, 1.0, RampAxis::value, id % 2 == 0}; break;
+      case 3: w.shape = Ramp2D{0.0, 0.5 + 0.5 * u(rng), 0.0, 1.0, RampAxis::Value, id % 2 == 0}; break;
       case 4: w.shape = Gaussian1D{u(rng), 0.02 + 0.1 * u(rng)}; break;
       default: w.shape = Box1D{0.3 * u(rng), 0.4 + 0.6 * u(rng), u(rng)}; break;
     }
@@ -226,7 +226,7 @@ TEST(RasterizeCombination, IsOrderIndependent) {
   // And the value is the product rule, not a compositing order: check one entry by hand.
   const std::size_t i = 77, j = 40;
   const double s = s_of(i, 256), g = s_of(j, 128);
-  double transmittance = 1.0 - evaluate(doc.channels.opacity, Channel::opacity, s)[0];
+  double transmittance = 1.0 - evaluate(doc.channels.opacity, Channel::Opacity, s)[0];
   for (const Widget& w : doc.widgets) transmittance *= 1.0 - w.style.opacity * shape_value(w.shape, s, g);
   transmittance *= 1.0 - doc.paint.at(i, j).alpha;
   EXPECT_NEAR(reference.at(i, j).alpha, 1.0 - transmittance, 1e-6);

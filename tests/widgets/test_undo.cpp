@@ -26,7 +26,7 @@ class RandomEdits {
       case 2: return Ramp1D{u(), u()};
       case 3: return Gaussian2D{u(), u(), u(0.01, 0.3), u(0.01, 0.3), u(-3, 3)};
       case 4: return Triangle2D{u(), u(0.01, 0.8), u(0, 0.5), u(0.5, 1), u()};
-      case 5: return Ramp2D{u(), u(), u(), u(), chance(0.5) ? RampAxis::value : RampAxis::gradient, chance(0.5)};
+      case 5: return Ramp2D{u(), u(), u(), u(), chance(0.5) ? RampAxis::Value : RampAxis::Gradient, chance(0.5)};
       default: return Box2D{u(-0.2, 1.2), u(-0.2, 1.2), u(), u(), u()};  // some out of range: clamped
     }
   }
@@ -117,7 +117,7 @@ class RandomEdits {
 
   EditAction drag(const TfDocument& doc) {
     const WidgetId id = some_id(doc);
-    HandleKind h = HandleKind::body;
+    HandleKind h = HandleKind::Body;
     if (const Widget* w = doc.find(id)) {
       const auto hs = handles(*w);
       if (!chance(0.2)) h = hs[pick(hs.size())].kind;

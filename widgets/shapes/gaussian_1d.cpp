@@ -20,14 +20,14 @@ DomainRect T::support(const Gaussian1D& x) {
 }
 
 std::vector<Handle> T::handles(const Gaussian1D& x, double op) {
-  return {{HandleKind::center, {x.center, op}}, {HandleKind::width, {x.center + x.radius, op * std::exp(-1.0)}}};
+  return {{HandleKind::Center, {x.center, op}}, {HandleKind::Width, {x.center + x.radius, op * std::exp(-1.0)}}};
 }
 
 bool T::drag(Gaussian1D& x, HandleKind kind, Vec2 d, Vec2 p, double& op) {
   using shape_helpers::clamp01;
-  if (kind == HandleKind::body) x.center = clamp01(x.center + d.x);
-  else if (kind == HandleKind::center) x.center = clamp01(p.x), op = clamp01(p.y);
-  else if (kind == HandleKind::width) x.radius = std::clamp(std::abs(p.x - x.center), kMinWidgetExtent, 2.0);
+  if (kind == HandleKind::Body) x.center = clamp01(x.center + d.x);
+  else if (kind == HandleKind::Center) x.center = clamp01(p.x), op = clamp01(p.y);
+  else if (kind == HandleKind::Width) x.radius = std::clamp(std::abs(p.x - x.center), kMinWidgetExtent, 2.0);
   else return false;
   return true;
 }

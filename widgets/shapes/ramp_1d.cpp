@@ -15,14 +15,14 @@ DomainRect T::support(const Ramp1D& x) {
 }
 
 std::vector<Handle> T::handles(const Ramp1D& x, double op) {
-  return {{HandleKind::ramp_start, {x.start, 0.0}}, {HandleKind::ramp_end, {x.end, op}}};
+  return {{HandleKind::RampStart, {x.start, 0.0}}, {HandleKind::RampEnd, {x.end, op}}};
 }
 
 bool T::drag(Ramp1D& x, HandleKind kind, Vec2 d, Vec2 p, double& op) {
   using shape_helpers::clamp01;
-  if (kind == HandleKind::body) shape_helpers::shift_interval(x.start, x.end, d.x);
-  else if (kind == HandleKind::ramp_start) x.start = clamp01(p.x);
-  else if (kind == HandleKind::ramp_end) x.end = clamp01(p.x), op = clamp01(p.y);
+  if (kind == HandleKind::Body) shape_helpers::shift_interval(x.start, x.end, d.x);
+  else if (kind == HandleKind::RampStart) x.start = clamp01(p.x);
+  else if (kind == HandleKind::RampEnd) x.end = clamp01(p.x), op = clamp01(p.y);
   else return false;
   return true;
 }

@@ -8,7 +8,7 @@ using T = ShapeTraits<Ramp2D>;
 
 double T::value(const Ramp2D& x, double s, double g) {
   if (s < x.s_lo || s > x.s_hi || g < x.g_lo || g > x.g_hi) return 0.0;
-  const double f = x.axis == RampAxis::value ? widget_math::ramp(s, x.s_lo, x.s_hi) : widget_math::ramp(g, x.g_lo, x.g_hi);
+  const double f = x.axis == RampAxis::Value ? widget_math::ramp(s, x.s_lo, x.s_hi) : widget_math::ramp(g, x.g_lo, x.g_hi);
   return x.descending ? 1.0 - f : f;
 }
 
@@ -33,7 +33,7 @@ std::vector<ShapeOutline> T::outline(const Ramp2D& x, int) {
   const double sign = x.descending ? -1.0 : 1.0;
   ShapeOutline arrow;
   arrow.faint = true;
-  if (x.axis == RampAxis::value)
+  if (x.axis == RampAxis::Value)
     arrow.points = {{ms - sign * ds, mg}, {ms + sign * ds, mg}, {ms + sign * 0.7 * ds, mg + 0.3 * dg},
                     {ms + sign * ds, mg}, {ms + sign * 0.7 * ds, mg - 0.3 * dg}};
   else
@@ -51,7 +51,7 @@ Ramp2D T::from_drag(Vec2 a, Vec2 b) {
 void T::prepare_rows(const Ramp2D& x, RowGrid& grid) {
   grid.tabulate([&](double s) {
     if (s < x.s_lo || s > x.s_hi) return 0.0;
-    if (x.axis == RampAxis::gradient) return 1.0;
+    if (x.axis == RampAxis::Gradient) return 1.0;
     const double f = widget_math::ramp(s, x.s_lo, x.s_hi);
     return x.descending ? 1.0 - f : f;
   });

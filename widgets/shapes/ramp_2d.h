@@ -12,13 +12,13 @@
 
 namespace tfwb {
 
-enum class RampAxis { value, gradient };
+enum class RampAxis { Value, Gradient };
 inline constexpr std::array<const char*, 2> kRampAxisNames{"value", "gradient"};  // RampAxis's order
 
 struct Ramp2D {
   double s_lo = 0.4, s_hi = 0.6;
   double g_lo = 0.3, g_hi = 0.7;
-  RampAxis axis = RampAxis::gradient;
+  RampAxis axis = RampAxis::Gradient;
   bool descending = false;
   bool operator==(const Ramp2D&) const = default;
 };
@@ -55,7 +55,7 @@ struct ShapeTraits<Ramp2D> {
   static void add_row(const Ramp2D& x, const RowGrid& grid, double g, Add&& add) {
     if (g < x.g_lo || g > x.g_hi) return;
     double fg = 1.0;
-    if (x.axis == RampAxis::gradient) {
+    if (x.axis == RampAxis::Gradient) {
       fg = widget_math::ramp(g, x.g_lo, x.g_hi);
       if (x.descending) fg = 1.0 - fg;
     }

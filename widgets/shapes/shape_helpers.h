@@ -39,10 +39,10 @@ Vec2 rect_centre(const Rect& r) {
 template <class Rect>
 std::vector<Handle> rect_handles(const Rect& r) {
   const double ms = 0.5 * (r.s_lo + r.s_hi), mg = 0.5 * (r.g_lo + r.g_hi);
-  return {{HandleKind::corner_lo_lo, {r.s_lo, r.g_lo}}, {HandleKind::corner_hi_lo, {r.s_hi, r.g_lo}},
-          {HandleKind::corner_lo_hi, {r.s_lo, r.g_hi}}, {HandleKind::corner_hi_hi, {r.s_hi, r.g_hi}},
-          {HandleKind::edge_s_lo, {r.s_lo, mg}},        {HandleKind::edge_s_hi, {r.s_hi, mg}},
-          {HandleKind::edge_g_lo, {ms, r.g_lo}},        {HandleKind::edge_g_hi, {ms, r.g_hi}}};
+  return {{HandleKind::CornerLoLo, {r.s_lo, r.g_lo}}, {HandleKind::CornerHiLo, {r.s_hi, r.g_lo}},
+          {HandleKind::CornerLoHi, {r.s_lo, r.g_hi}}, {HandleKind::CornerHiHi, {r.s_hi, r.g_hi}},
+          {HandleKind::EdgeSLo, {r.s_lo, mg}},        {HandleKind::EdgeSHi, {r.s_hi, mg}},
+          {HandleKind::EdgeGLo, {ms, r.g_lo}},        {HandleKind::EdgeGHi, {ms, r.g_hi}}};
 }
 
 // Body drags move the rectangle, corner and edge handles move its sides; false for other handles.
@@ -54,15 +54,15 @@ bool drag_rect(Rect& r, HandleKind k, Vec2 d, Vec2 p) {
   auto set_g_lo = [&] { r.g_lo = std::clamp(p.y, 0.0, r.g_hi - kMin); };
   auto set_g_hi = [&] { r.g_hi = std::clamp(p.y, r.g_lo + kMin, 1.0); };
   switch (k) {
-    case HandleKind::body: shift_interval(r.s_lo, r.s_hi, d.x), shift_interval(r.g_lo, r.g_hi, d.y); return true;
-    case HandleKind::corner_lo_lo: set_s_lo(), set_g_lo(); return true;
-    case HandleKind::corner_hi_lo: set_s_hi(), set_g_lo(); return true;
-    case HandleKind::corner_lo_hi: set_s_lo(), set_g_hi(); return true;
-    case HandleKind::corner_hi_hi: set_s_hi(), set_g_hi(); return true;
-    case HandleKind::edge_s_lo: set_s_lo(); return true;
-    case HandleKind::edge_s_hi: set_s_hi(); return true;
-    case HandleKind::edge_g_lo: set_g_lo(); return true;
-    case HandleKind::edge_g_hi: set_g_hi(); return true;
+    case HandleKind::Body: shift_interval(r.s_lo, r.s_hi, d.x), shift_interval(r.g_lo, r.g_hi, d.y); return true;
+    case HandleKind::CornerLoLo: set_s_lo(), set_g_lo(); return true;
+    case HandleKind::CornerHiLo: set_s_hi(), set_g_lo(); return true;
+    case HandleKind::CornerLoHi: set_s_lo(), set_g_hi(); return true;
+    case HandleKind::CornerHiHi: set_s_hi(), set_g_hi(); return true;
+    case HandleKind::EdgeSLo: set_s_lo(); return true;
+    case HandleKind::EdgeSHi: set_s_hi(); return true;
+    case HandleKind::EdgeGLo: set_g_lo(); return true;
+    case HandleKind::EdgeGHi: set_g_hi(); return true;
     default: return false;
   }
 }
@@ -89,11 +89,11 @@ template <class E>
 std::vector<Handle> ellipse_handles(const E& x) {
   const double c = std::cos(x.rotation_rad), sn = std::sin(x.rotation_rad);
   const double k = std::sqrt(0.5);
-  return {{HandleKind::radius_s, {x.center_s + x.radius_s * c, x.center_g + x.radius_s * sn}},
-          {HandleKind::radius_g, {x.center_s - x.radius_g * sn, x.center_g + x.radius_g * c}},
-          {HandleKind::rotation,
+  return {{HandleKind::RadiusS, {x.center_s + x.radius_s * c, x.center_g + x.radius_s * sn}},
+          {HandleKind::RadiusG, {x.center_s - x.radius_g * sn, x.center_g + x.radius_g * c}},
+          {HandleKind::Rotation,
            {x.center_s + k * (x.radius_s * c - x.radius_g * sn), x.center_g + k * (x.radius_s * sn + x.radius_g * c)}},
-          {HandleKind::center, {x.center_s, x.center_g}}};
+          {HandleKind::Center, {x.center_s, x.center_g}}};
 }
 
 // Body and centre move it, the radius handles set a semi-axis to the pointer's distance along
@@ -103,11 +103,11 @@ bool drag_ellipse(E& x, HandleKind kind, Vec2 d, Vec2 p) {
   const double c = std::cos(x.rotation_rad), sn = std::sin(x.rotation_rad);
   const double rs = p.x - x.center_s, rg = p.y - x.center_g;  // pointer relative to the centre
   switch (kind) {
-    case HandleKind::body:
-    case HandleKind::center: x.center_s = clamp01(x.center_s + d.x), x.center_g = clamp01(x.center_g + d.y); return true;
-    case HandleKind::radius_s: x.radius_s = std::clamp(std::abs(rs * c + rg * sn), kMinWidgetExtent, 2.0); return true;
-    case HandleKind::radius_g: x.radius_g = std::clamp(std::abs(-rs * sn + rg * c), kMinWidgetExtent, 2.0); return true;
-    case HandleKind::rotation:
+    case HandleKind::Body:
+    case HandleKind::Center: x.center_s = clamp01(x.center_s + d.x), x.center_g = clamp01(x.center_g + d.y); return true;
+    case HandleKind::RadiusS: x.radius_s = std::clamp(std::abs(rs * c + rg * sn), kMinWidgetExtent, 2.0); return true;
+    case HandleKind::RadiusG: x.radius_g = std::clamp(std::abs(-rs * sn + rg * c), kMinWidgetExtent, 2.0); return true;
+    case HandleKind::Rotation:
       if (rs != 0.0 || rg != 0.0) x.rotation_rad = std::atan2(rg, rs) - std::atan2(x.radius_g, x.radius_s);
       return true;
     default: return false;

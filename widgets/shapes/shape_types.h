@@ -27,27 +27,27 @@ struct DomainRect {
 };
 
 enum class HandleKind {
-  body,       // anywhere on the widget: drag moves it
-  center,     // Gaussian / ellipse centre (1D: also its peak opacity)
-  width,      // 1D Gaussian: radius, at (center + radius, opacity / e)
-  radius_s,   // 2D Gaussian / ellipse semi-axes, at centre + radius along the rotated axes
-  radius_g,
-  rotation,   // 2D Gaussian / ellipse: on the ellipse at 45 degrees between the axes
-  opacity,    // peak opacity: 1D box top centre; 2D widgets a vertical slider beside the centre
-  apex,       // triangle apex (apex_s, 0)
-  top_left,   // triangle top corners: top width and g_hi
-  top_right,
-  cutoff,     // triangle cut-off line centre (apex_s, g_lo)
-  edge_s_lo,  // box / ramp edge midpoints (1D box: its edges at half height)
-  edge_s_hi,
-  edge_g_lo,
-  edge_g_hi,
-  corner_lo_lo,  // box / ramp corners (s_lo, g_lo), (s_hi, g_lo), (s_lo, g_hi), (s_hi, g_hi)
-  corner_hi_lo,
-  corner_lo_hi,
-  corner_hi_hi,
-  ramp_start,  // 1D ramp: (start, 0) and (end, opacity)
-  ramp_end,
+  Body,       // anywhere on the widget: drag moves it
+  Center,     // Gaussian / ellipse centre (1D: also its peak opacity)
+  Width,      // 1D Gaussian: radius, at (center + radius, opacity / e)
+  RadiusS,   // 2D Gaussian / ellipse semi-axes, at centre + radius along the rotated axes
+  RadiusG,
+  Rotation,   // 2D Gaussian / ellipse: on the ellipse at 45 degrees between the axes
+  Opacity,    // peak opacity: 1D box top centre; 2D widgets a vertical slider beside the centre
+  Apex,       // triangle apex (apex_s, 0)
+  TopLeft,   // triangle top corners: top width and g_hi
+  TopRight,
+  Cutoff,     // triangle cut-off line centre (apex_s, g_lo)
+  EdgeSLo,  // box / ramp edge midpoints (1D box: its edges at half height)
+  EdgeSHi,
+  EdgeGLo,
+  EdgeGHi,
+  CornerLoLo,  // box / ramp corners (s_lo, g_lo), (s_hi, g_lo), (s_lo, g_hi), (s_hi, g_hi)
+  CornerHiLo,
+  CornerLoHi,
+  CornerHiHi,
+  RampStart,  // 1D ramp: (start, 0) and (end, opacity)
+  RampEnd,
 };
 
 struct Handle {

@@ -25,23 +25,23 @@ void T::finish_sanitize(Triangle2D& x) {
 
 std::vector<Handle> T::handles(const Triangle2D& x, double) {
   const double hw = 0.5 * x.top_width;
-  return {{HandleKind::top_left, {x.apex_s - hw, x.g_hi}},
-          {HandleKind::top_right, {x.apex_s + hw, x.g_hi}},
-          {HandleKind::cutoff, {x.apex_s, x.g_lo}},
-          {HandleKind::apex, {x.apex_s, 0.0}}};
+  return {{HandleKind::TopLeft, {x.apex_s - hw, x.g_hi}},
+          {HandleKind::TopRight, {x.apex_s + hw, x.g_hi}},
+          {HandleKind::Cutoff, {x.apex_s, x.g_lo}},
+          {HandleKind::Apex, {x.apex_s, 0.0}}};
 }
 
 bool T::drag(Triangle2D& x, HandleKind kind, Vec2 d, Vec2 p, double&) {
   using shape_helpers::clamp01;
   switch (kind) {
-    case HandleKind::body: x.apex_s = clamp01(x.apex_s + d.x); return true;
-    case HandleKind::apex: x.apex_s = clamp01(p.x); return true;
-    case HandleKind::top_left:
-    case HandleKind::top_right:
+    case HandleKind::Body: x.apex_s = clamp01(x.apex_s + d.x); return true;
+    case HandleKind::Apex: x.apex_s = clamp01(p.x); return true;
+    case HandleKind::TopLeft:
+    case HandleKind::TopRight:
       x.top_width = std::clamp(2.0 * std::abs(p.x - x.apex_s), kMinWidgetExtent, 2.0);
       x.g_hi = std::clamp(p.y, std::max(x.g_lo, kMinWidgetExtent), 1.0);
       return true;
-    case HandleKind::cutoff: x.g_lo = std::clamp(p.y, 0.0, x.g_hi); return true;
+    case HandleKind::Cutoff: x.g_lo = std::clamp(p.y, 0.0, x.g_hi); return true;
     default: return false;
   }
 }
