@@ -1,8 +1,9 @@
 #pragma once
 // The render modes, declared once: the enum, and a table saying per mode its name (the word of the
 // command line, presets and GUI scripts), its GUI label, what it can do (classify through a TF,
-// local shading, half-angle lighting) and what data it reads. The CLI, presets, the GUI and the
-// renderer's plan checks read this table instead of listing modes of their own.
+// half-angle lighting) and what data it reads. Local shading (--shade) applies to the modes that
+// classify; iso is always shaded. The CLI, presets, the GUI and the renderer's plan checks read
+// this table instead of listing modes of their own.
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -24,7 +25,6 @@ struct RenderModeInfo {
   const char* name;   // command line, preset and script word
   const char* label;  // GUI
   bool classifies;    // looks s (and g) up in a transfer function
-  bool shadable;      // Blinn-Phong local shading applies
   bool lightable;     // half-angle lighting: shadows and translucency (seed ch. 16.4-16.5)
   // What it reads besides the scalar volume (the TF where it classifies). Gradients: always
   // (iso's normals); the classifying modes need them too when shaded or with a 2D TF.
@@ -35,11 +35,11 @@ struct RenderModeInfo {
 
 // In the enum's order: kRenderModes[i].mode == RenderMode(i) (checked below).
 inline constexpr std::array<RenderModeInfo, 5> kRenderModes{{
-    {RenderMode::Post, "post", "post-classification", true, true, true, false, false, false},
-    {RenderMode::Preint, "preint", "pre-integrated", true, true, true, false, true, false},
-    {RenderMode::Preclass, "preclass", "pre-classification", true, true, false, false, false, true},
-    {RenderMode::Mip, "mip", "MIP", false, false, false, false, false, false},
-    {RenderMode::Iso, "iso", "isosurface", false, true, false, true, false, false},
+    {RenderMode::Post, "post", "post-classification", true, true, false, false, false},
+    {RenderMode::Preint, "preint", "pre-integrated", true, true, false, true, false},
+    {RenderMode::Preclass, "preclass", "pre-classification", true, false, false, false, true},
+    {RenderMode::Mip, "mip", "MIP", false, false, false, false, false},
+    {RenderMode::Iso, "iso", "isosurface", false, false, true, false, false},
 }};
 
 constexpr bool render_modes_in_order() {

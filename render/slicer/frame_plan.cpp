@@ -18,10 +18,11 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   if (classifies && !loaded.tf) throw std::invalid_argument(mode_error(settings.mode, " needs a transfer function"));
   const SceneNeeds needs = scene_needs(settings, loaded.tf && loaded.tf_2d);
   if (needs.gradients && !loaded.gradients) throw std::invalid_argument(mode_error(settings.mode, " with these settings needs gradients"));
-  if (settings.mode == RenderMode::Preclass && !loaded.classified)
-    throw std::invalid_argument("preclass needs the pre-classified voxels (set_classified_volume)");
-  if (settings.global_light.enabled() && settings.mode != RenderMode::Post && settings.mode != RenderMode::Preint)
-    throw std::invalid_argument(std::string("lighting works in the post and preint modes, not in ") + mode_name(settings.mode));
+  if (mode_info(settings.mode).needs_classified_volume && !loaded.classified)
+    throw std::invalid_argument(mode_error(settings.mode, " needs the pre-classified voxels (set_classified_volume)"));
+  if (settings.global_light.enabled() && !lightable(settings.mode))
+    throw std::invalid_argument("lighting works in the " + mode_names("and", lightable) + " modes, not in " +
+                                mode_name(settings.mode));
 }
 
 // Preint: a table (or integrals) of the TF's dimension, for this slab length (or the TF's l0).

@@ -23,25 +23,11 @@ vec4 scalar_gradient_at(vec3 p_mm) {
 #endif
 }
 
-#if MODE == MODE_POST || MODE == MODE_PRECLASS || MODE == MODE_PREINT
-// Composites the sub-slab [a, b] of length d behind `acc` (premultiplied, front to back:
-// acc += (1 - acc.a) slab). Preint: `front_sg` holds what a reads (scalar_gradient_at) and
-// becomes b's, the next sub-slab's front.
-void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, vec3 dir) {
-  vec3 mid_mm = 0.5 * (a + b);
-  vec3 p = texcoord(mid_mm);
-#ifdef NEEDS_GRADIENT
-  vec4 grad = texture(gradient_volume, p);
-#else
-  vec4 grad = vec4(0.0);
-#endif
-#ifdef EYE_LIT
-  vec3 shade_light = light_direction_at(mid_mm);
-#else
-  vec3 shade_light = light_dir;
-#endif
-
+// One function per mode: a classifying mode's sub-slab [a, b] of length d (premultiplied
+// RGBA), with the gradient `grad` and shading light read at its midpoint p (texture
+// coordinates; mid_mm in box millimetres), or MIP's and iso's whole slab.
 #if MODE == MODE_POST
+vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, vec3 dir) {
   float s = scalar_at(p);
 #if CORRECTED_TF_READ != CORRECTED_TF_NONE
   // Within the table's tolerance of correcting the interpolated opacity
@@ -64,9 +50,12 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #ifdef EYE_LIT
   c *= light_at(mid_mm, dir);
 #endif
-  vec4 slab_rgba = vec4(c * alpha, alpha);
+  return vec4(c * alpha, alpha);
+}
+#endif
 
-#elif MODE == MODE_PRECLASS
+#if MODE == MODE_PRECLASS
+vec4 preclass_sub_slab(vec3 p, vec4 grad, vec3 shade_light, float d, vec3 dir) {
   vec4 v = texture(classified_volume, p);
   float alpha = corrected_alpha(v.a, d);
   vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
@@ -74,10 +63,15 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   float S = surface_scalar(grad.a);
   c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
-  vec4 slab_rgba = vec4(c * alpha, alpha);
+  return vec4(c * alpha, alpha);
+}
+#endif
 
-#elif MODE == MODE_PREINT
-  // Front and back scalar of the slab, looked up in the pre-integrated table (seed ch. 19-20).
+#if MODE == MODE_PREINT
+// Front and back scalar of the sub-slab, looked up in the pre-integrated table (seed ch. 19-20).
+// `front_sg` holds what a reads (scalar_gradient_at) and becomes b's, the next sub-slab's front.
+vec4 preint_sub_slab(inout vec4 front_sg, vec3 b, vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d,
+                     vec3 dir) {
   vec4 back_sg = scalar_gradient_at(b);
   float sf = front_sg.x, sb = back_sg.x;
 #ifdef PREINT_INTEGRALS
@@ -107,6 +101,52 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #ifdef EYE_LIT
   slab_rgba.rgb *= light_at(mid_mm, dir);  // the light reaching the slab's midpoint
 #endif
+  return slab_rgba;
+}
+#endif
+
+#if MODE == MODE_MIP
+// Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
+vec4 mip_slab(vec3 front, vec3 back) {
+  float s = scalar_at(texcoord(0.5 * (front + back)));
+  return vec4(s);
+}
+#endif
+
+#if MODE == MODE_ISO
+// Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
+vec4 iso_slab(vec3 front, vec3 back, vec3 dir) {
+  float df = scalar_at(texcoord(front)) - iso_value;
+  float db = scalar_at(texcoord(back)) - iso_value;
+  if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
+  vec3 hit = mix(front, back, df / (df - db));
+  vec4 g = texture(gradient_volume, texcoord(hit));
+  return vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
+}
+#endif
+
+#if MODE == MODE_POST || MODE == MODE_PRECLASS || MODE == MODE_PREINT
+// Composites the sub-slab [a, b] of length d behind `acc` (premultiplied, front to back:
+// acc += (1 - acc.a) slab), classified by the frame's mode.
+void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, vec3 dir) {
+  vec3 mid_mm = 0.5 * (a + b);
+  vec3 p = texcoord(mid_mm);
+#ifdef NEEDS_GRADIENT
+  vec4 grad = texture(gradient_volume, p);
+#else
+  vec4 grad = vec4(0.0);
+#endif
+#ifdef EYE_LIT
+  vec3 shade_light = light_direction_at(mid_mm);
+#else
+  vec3 shade_light = light_dir;
+#endif
+#if MODE == MODE_POST
+  vec4 slab_rgba = post_sub_slab(p, mid_mm, grad, shade_light, d, dir);
+#elif MODE == MODE_PRECLASS
+  vec4 slab_rgba = preclass_sub_slab(p, grad, shade_light, d, dir);
+#else
+  vec4 slab_rgba = preint_sub_slab(front_sg, b, p, mid_mm, grad, shade_light, d, dir);
 #endif
   acc += (1.0 - acc.a) * slab_rgba;
 }
@@ -173,17 +213,8 @@ void main() {
   out_color = acc;
 
 #elif MODE == MODE_MIP
-  // Grey with opacity s (premultiplied): over black the plain MIP, over a colour it fades in.
-  float s = scalar_at(texcoord(0.5 * (front + back)));
-  out_color = vec4(s);
-
+  out_color = mip_slab(front, back);
 #elif MODE == MODE_ISO
-  // Linear s between the slab's ends finds every crossing between slices (seed ch. 21).
-  float df = scalar_at(texcoord(front)) - iso_value;
-  float db = scalar_at(texcoord(back)) - iso_value;
-  if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
-  vec3 hit = mix(front, back, df / (df - db));
-  vec4 g = texture(gradient_volume, texcoord(hit));
-  out_color = vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
+  out_color = iso_slab(front, back, dir);
 #endif
 }
