@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "render/optics.h"
+#include "render/slicer/shader_switches.h"
 
 namespace tfwb {
 namespace {
@@ -174,14 +175,6 @@ const char* fragment_shader(ShaderPass pass) {
 }
 
 std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass) {
-  const char* mode = "MODE_POST";
-  switch (v.mode) {
-    case RenderMode::Post: break;
-    case RenderMode::Preint: mode = "MODE_PREINT"; break;
-    case RenderMode::Preclass: mode = "MODE_PRECLASS"; break;
-    case RenderMode::Mip: mode = "MODE_MIP"; break;
-    case RenderMode::Iso: mode = "MODE_ISO"; break;
-  }
   const char* slab_pass = pass == ShaderPass::SlabExit       ? "SLAB_EXIT"
                           : pass == ShaderPass::SlabInterior ? "SLAB_INTERIOR"
                           : pass == ShaderPass::SlabEntry    ? "SLAB_ENTRY"
@@ -190,7 +183,7 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   const char* read = !corrected                                   ? "CORRECTED_TF_NONE"
                      : v.interior_read == CorrectedTfRead::Nearest ? "CORRECTED_TF_NEAREST"
                                                                    : "CORRECTED_TF_INTERPOLATED";
-  std::vector<std::string> d{std::string("MODE ") + mode, std::string("SLAB_PASS ") + slab_pass,
+  std::vector<std::string> d{"MODE " + shader_mode_value(v.mode), std::string("SLAB_PASS ") + slab_pass,
                              std::string("CORRECTED_TF_READ ") + read};
   if (pass == ShaderPass::LightInit) {
     if (v.translucent) d.push_back("TRANSLUCENT");
