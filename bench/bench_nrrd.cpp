@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "classify/io/nrrd_reader.h"
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/volume_io.h"
 

@@ -6,9 +6,10 @@
 #include <limits>
 
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "classify/io/metaimage_header.h"
+#include "classify/io/metaimage_reader.h"
 #include "classify/io/text_parse.h"
-#include "classify/io/volume_io.h"
 
 namespace tfwb {
 namespace {

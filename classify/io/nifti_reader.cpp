@@ -5,8 +5,9 @@
 #include <filesystem>
 
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "classify/io/nifti_header.h"
-#include "classify/io/volume_io.h"
+#include "classify/io/nifti_reader.h"
 
 namespace tfwb {
 namespace {

@@ -10,9 +10,10 @@
 #include <memory>
 
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "classify/io/nrrd_header.h"
+#include "classify/io/nrrd_reader.h"
 #include "classify/io/nrrd_value_mapping.h"
-#include "classify/io/volume_io.h"
 
 namespace tfwb {
 namespace {

@@ -21,14 +21,12 @@ struct LoadOptions {
   std::optional<RawOptions> raw;  // set: read `spec` as raw whatever its extension
 };
 
-// .nrrd .nhdr -> NRRD, .nii .nii.gz .hdr .img (optionally .gz) -> NIfTI-1, .mhd .mha -> MetaImage, .raw -> raw (needs
-// options.raw), synthetic:NAME[:N] -> a synthetic volume. Throws Error naming the file.
+// synthetic:NAME[:N] -> a synthetic volume; options.raw -> the raw reader, whatever the name;
+// else the reader registered for the file's ending (classify/io/volume_readers.h: NRRD, NIfTI-1,
+// MetaImage). Throws Error naming the file.
 Volume load_volume(const std::string& spec, const LoadOptions& options = {});
 
-// Readers of the individual formats (each in its own file).
-Volume read_nrrd(const std::string& path);
-Volume read_nifti(const std::string& path);
-Volume read_metaimage(const std::string& path);
+// A headerless raw file, with everything its header would say given by the user.
 Volume read_raw(const std::string& path, const RawOptions& options);
 
 }  // namespace tfwb

@@ -13,6 +13,7 @@
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/nifti_reader.h"
 #include "classify/io/volume_io.h"
 #include "support/byte_order.h"
 #include "support/expect_error.h"

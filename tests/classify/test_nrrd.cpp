@@ -8,6 +8,7 @@
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/nrrd_reader.h"
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/volume_io.h"
 #include "support/test_nrrd_support.h"

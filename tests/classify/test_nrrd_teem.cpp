@@ -6,6 +6,7 @@
 #include <charconv>
 #include <sstream>
 
+#include "classify/io/nrrd_reader.h"
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/volume_io.h"
 #include "support/test_nrrd_support.h"

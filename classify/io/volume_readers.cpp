@@ -1,0 +1,43 @@
+#include "classify/io/volume_readers.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "classify/io/metaimage_reader.h"
+#include "classify/io/nifti_reader.h"
+#include "classify/io/nrrd_reader.h"
+
+namespace tfwb {
+
+const std::vector<VolumeReader>& volume_readers() {
+  static const std::vector<VolumeReader> readers{
+      {"NRRD", {".nrrd", ".nhdr"}, read_nrrd},
+      {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"}, read_nifti},
+      {"MetaImage", {".mhd", ".mha"}, read_metaimage},
+  };
+  return readers;
+}
+
+bool has_suffix(std::string_view text, std::string_view suffix) {
+  if (text.size() < suffix.size()) return false;
+  return std::equal(suffix.begin(), suffix.end(), text.end() - static_cast<std::ptrdiff_t>(suffix.size()),
+                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
+}
+
+const VolumeReader* reader_for(std::string_view path) {
+  for (const VolumeReader& reader : volume_readers())
+    for (std::string_view suffix : reader.suffixes)
+      if (has_suffix(path, suffix)) return &reader;
+  return nullptr;
+}
+
+std::string known_suffixes() {
+  std::vector<std::string_view> all;
+  for (const VolumeReader& reader : volume_readers()) all.insert(all.end(), reader.suffixes.begin(), reader.suffixes.end());
+  std::string text;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    text += std::string(i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + std::string(all[i]);
+  return text;
+}
+
+}  // namespace tfwb
