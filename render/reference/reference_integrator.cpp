@@ -185,11 +185,14 @@ struct Integrator {
     const double length = range.y - range.x;
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
     const double h = length / static_cast<double>(std::max<std::size_t>(n, 1));
-    switch (settings.mode) {
+    switch (settings.mode) {  // every mode listed, so that -Wswitch names a new one
+      case RenderMode::Post:
+      case RenderMode::Preint:
+      case RenderMode::Preclass: return dvr(ray, range.x, h, n);
       case RenderMode::Mip: return mip(ray, range.x, h, n);
       case RenderMode::Iso: return iso(ray, range.x, h, n);
-      default: return dvr(ray, range.x, h, n);
     }
+    throw std::logic_error("reference: a render mode without its integrator");
   }
 
   Rgbaf dvr(const Ray& ray, double t0, double h, std::size_t n) const {
