@@ -391,15 +391,19 @@ class HeaderParser {
       const std::int64_t first = numbers[0];
       const std::int64_t step = numbers[2];
       if (step == 0) fail(line, "the step of the ElementDataFile pattern is 0");
-      const std::int64_t last = words.size() >= 3 ? numbers[1] : first + (static_cast<std::int64_t>(files) - 1) * step;
-      if ((last - first) % step != 0 || (last - first) / step < 0 ||
-          static_cast<std::size_t>((last - first) / step) + 1 != files)
+      std::int64_t last = numbers[1];
+      if (words.size() < 3 && (__builtin_mul_overflow(static_cast<std::int64_t>(files) - 1, step, &last) ||
+                               __builtin_add_overflow(first, last, &last)))
+        fail(line, "the " + std::to_string(files) + " files that DimSize needs, numbered from " + std::to_string(first) +
+                       " in steps of " + std::to_string(step) + ", go past the largest file number");
+      const std::optional<NumberedRange> range = numbered_range(first, last, step);
+      if (!range || !range->ends_at_last || range->count != files)
         fail(line, "the pattern numbers " + std::to_string(first) + " to " + std::to_string(last) + " step " +
                        std::to_string(step) + " do not give the " + std::to_string(files) +
                        " files (one per slice) that DimSize needs");
       const std::string pattern(words[0]);
       for (std::size_t i = 0; i < files; ++i) {
-        header_.data_files.push_back(format_file_number(pattern, first + static_cast<std::int64_t>(i) * step, line));
+        header_.data_files.push_back(format_file_number(pattern, numbered_value(first, step, i), line));
         header_.data_file_lines.push_back(line);
       }
       header_.layout = MetaDataLayout::Pattern;

@@ -86,13 +86,15 @@ void NrrdHeaderParser::parse_data_file(std::string_view desc) {
   const long long first = *parse_int64(words[1]), last = *parse_int64(words[2]), step = *parse_int64(words[3]);
   if (words.size() == 5) header_.data_file_dimension = subdimension(words[4]);
   if (step == 0) fail("data file: the file number step must not be zero");
-  if ((last - first) != 0 && ((last - first) > 0) != (step > 0))
+  const std::optional<NumberedRange> range = numbered_range(first, last, step);
+  if (!range)
     fail("data file: the last file number " + std::to_string(last) + " cannot be reached from " +
          std::to_string(first) + " in steps of " + std::to_string(step));
-  const long long count = (last - first) / step + 1;
-  if (count > (1 << 24)) fail("data file: " + std::to_string(count) + " data files is more than this reader accepts");
-  for (long long i = 0, n = first; i < count; ++i, n += step)
-    header_.data_files.push_back(format_file_name(words[0], n, [this](std::string m) { fail("data file: " + m); }));
+  if (range->count > (1u << 24))
+    fail("data file: " + std::to_string(range->count) + " data files is more than this reader accepts");
+  for (std::uint64_t i = 0; i < range->count; ++i)
+    header_.data_files.push_back(format_file_name(words[0], numbered_value(first, step, i),
+                                                  [this](std::string m) { fail("data file: " + m); }));
 }
 
 std::size_t NrrdHeaderParser::subdimension(std::string_view word) {

@@ -57,6 +57,22 @@ std::optional<std::int64_t> parse_int64(std::string_view token) {
   return value;
 }
 
+std::optional<NumberedRange> numbered_range(std::int64_t first, std::int64_t last, std::int64_t step) {
+  if (step == 0 || (last != first && (last > first) != (step > 0))) return std::nullopt;
+  // Differences and magnitudes in unsigned arithmetic, where INT64_MIN - INT64_MAX and
+  // |INT64_MIN| are representable.
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+  const std::uint64_t span = last >= first ? u(last) - u(first) : u(first) - u(last);
+  const std::uint64_t stride = step > 0 ? u(step) : std::uint64_t{0} - u(step);
+  const std::uint64_t steps = span / stride;
+  return NumberedRange{steps == UINT64_MAX ? UINT64_MAX : steps + 1, span % stride == 0};
+}
+
+std::int64_t numbered_value(std::int64_t first, std::int64_t step, std::uint64_t i) {
+  // Modulo 2^64, whose result is the int64 between first and last.
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(first) + i * static_cast<std::uint64_t>(step));
+}
+
 std::string quote_token(std::string_view token) {
   constexpr std::size_t kMax = 60;
   std::string text = "'";

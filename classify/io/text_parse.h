@@ -25,6 +25,19 @@ std::optional<double> parse_double(std::string_view token);
 // A decimal integer ("42", "-1", "+7") that fits into int64.
 std::optional<std::int64_t> parse_int64(std::string_view token);
 
+// The numbers first, first + step, ... up to last, as a numbered file pattern gives them (NRRD's
+// "data file: NAME first last step", MetaImage's "ElementDataFile = NAME first last step"),
+// counted without overflow for any int64 values: how many there are (saturating at
+// UINT64_MAX) and whether the last one is `last` exactly. Nothing when step is 0 or the steps
+// go away from last.
+struct NumberedRange {
+  std::uint64_t count = 0;
+  bool ends_at_last = false;
+};
+std::optional<NumberedRange> numbered_range(std::int64_t first, std::int64_t last, std::int64_t step);
+// The i-th of them, first + i * step, for i < count (which keeps it between first and last).
+std::int64_t numbered_value(std::int64_t first, std::int64_t step, std::uint64_t i);
+
 // Puts a token into single quotes for messages: bytes outside printable ASCII as \xNN, and
 // shortened to 60 characters.
 std::string quote_token(std::string_view token);

@@ -282,6 +282,27 @@ TEST_F(MetaImageTest, NumberedFilePattern) {
   expect_header_error(kHeader3 + "ElementDataFile = im%d.raw one 2 1\n", 5, "'one' in the ElementDataFile pattern");
 }
 
+// Pattern numbers at the ends of int64 were divided and multiplied in int64: a range from 0 down
+// to INT64_MIN in steps of -1 trapped (SIGFPE), and a step that carries the count past INT64_MAX
+// overflowed. Each is a clear refusal naming the line now, in either order.
+TEST_F(MetaImageTest, PatternNumbersAtTheEndsOfInt64AreRefusedNotOverflowed) {
+  expect_header_error(kHeader3 + "ElementDataFile = s%d.raw 0 -9223372036854775808 -1\n", 5, "do not give the 2 files");
+  expect_header_error(kHeader3 + "ElementDataFile = s%d.raw -9223372036854775808 0 1\n", 5, "do not give the 2 files");
+  expect_header_error(kHeader3 + "ElementDataFile = s%d.raw -9223372036854775808 9223372036854775807 1\n", 5,
+                      "do not give the 2 files");
+  expect_header_error(kHeader3 + "ElementDataFile = s%d.raw 9223372036854775807\n", 5, "go past the largest file number");
+  // Numbers at the ends of int64 that do give the two files are read: INT64_MIN and INT64_MIN +
+  // INT64_MAX = -1, and INT64_MIN with the default step.
+  write("a-9223372036854775808.raw", concat("", std::vector<std::byte>(12)));
+  write("a-1.raw", concat("", std::vector<std::byte>(12)));
+  write("a-9223372036854775807.raw", concat("", std::vector<std::byte>(12)));
+  EXPECT_EQ(read_metaimage(write("ends.mhd", kHeader3 + "ElementDataFile = a%d.raw -9223372036854775808 -1 "
+                                                        "9223372036854775807\n"))
+                .byte_size(),
+            24u);
+  EXPECT_EQ(read_metaimage(write("min.mhd", kHeader3 + "ElementDataFile = a%d.raw -9223372036854775808\n")).byte_size(), 24u);
+}
+
 TEST_F(MetaImageTest, TextData) {
   const Volume v = read_metaimage(write("t.mha", "NDims = 3\nDimSize = 2 2 1\nElementType = MET_SHORT\n"
                                                  "BinaryData = False\nElementByteOrderMSB = True\n"

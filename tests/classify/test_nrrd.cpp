@@ -448,6 +448,24 @@ TEST(NrrdReaderErrors, MissingHeaderOrDataFile) {
   EXPECT_TRUE(contains(capture_error([&] { read_nrrd((dir / "folder.nrrd").string()); }).message(), "folder"));
 }
 
+// Data file numbers at the ends of int64 were divided in int64: 0 down to INT64_MIN in steps of
+// -1 trapped (SIGFPE). Now a count too large for the reader, or a range that cannot be walked.
+TEST(NrrdReaderErrors, DataFileNumbersAtTheEndsOfInt64AreRefusedNotOverflowed) {
+  TempDir dir;
+  const std::pair<const char*, const char*> ranges[] = {
+      {"0 -9223372036854775808 -1", "9223372036854775809"},  // 2^63 + 1 files
+      {"-9223372036854775808 0 1", "9223372036854775809"},
+      {"-9223372036854775808 9223372036854775807 1", "18446744073709551615"},  // 2^64, said as at least 2^64 - 1
+      {"9223372036854775807 -9223372036854775808 -1", "18446744073709551615"}};
+  for (const auto& [range, count] : ranges) {
+    const Error e = read_error(dir, "big.nhdr", "NRRD0004\n" + kU8Fields + "data file: s%d " + range + "\n");
+    EXPECT_TRUE(contains(e.message(), std::string(count) + " data files is more than this reader accepts"))
+        << range << ": " << e.what();
+  }
+  const Error away = read_error(dir, "away.nhdr", "NRRD0004\n" + kU8Fields + "data file: s%d 0 -9223372036854775808 1\n");
+  EXPECT_TRUE(contains(away.message(), "cannot be reached")) << away.what();
+}
+
 TEST(NrrdReaderErrors, NotANrrd) {
   TempDir dir;
   Error e = read_error(dir, "p.nrrd", "P5\n2 2\n255\nabcd");
