@@ -35,6 +35,8 @@
 namespace tfwb::app {
 namespace {
 
+constexpr double kMinReferenceStepVoxels = 1.0 / 1024.0;
+
 struct RenderArgs {
   VolumeArgs volume;
   std::string mode = "post";
@@ -213,8 +215,11 @@ struct RenderChoices {
 
 RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
   RenderChoices choices;
-  if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
-    throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
+  // Below 1/1024 voxel a reference ray of a 256^3 volume takes over 10^6 steps (and steps under
+  // about 1e-300 voxel round the count to nothing): a range that ends.
+  if (!(a.reference_step >= kMinReferenceStepVoxels && a.reference_step <= 1.0))
+    throw Error("", "--reference-step",
+                "--reference-step must be in [1/1024, 1] voxels (0.0009765625 to 1), got " + (std::ostringstream() << a.reference_step).str());
   choices.background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
   if (a.given.count("--max-error") > 0 && !(a.max_error > 0.0 && std::isfinite(a.max_error)))
@@ -408,7 +413,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--error-vs-reference", args->error_vs_reference,
                 "Print RMSE, max abs error and PSNR against the reference, and the GPU frame time");
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
-  cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
+  cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels, 1/1024 to 1")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
   cmd->add_option("--skipping", args->skipping,
                   "Empty-space skipping: auto (when at most 90 % of the bricks are visible, or unshaded post with a 1D TF) | on | off")

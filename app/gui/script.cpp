@@ -12,8 +12,9 @@
 
 #include "app/gui/tools.h"
 #include "classify/error.h"
-#include "classify/render_mode.h"
+#include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
+#include "classify/render_mode.h"
 
 namespace tfwb::app::gui {
 namespace {
@@ -319,11 +320,8 @@ int key_code(const std::string& name) {
 Script parse_script(const std::string& text, const std::string& source) { return Parser(source).run(text); }
 
 Script load_script(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "", "cannot open the script");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_script(text.str(), path);
+  const std::vector<std::byte> bytes = read_file_bytes(path);  // a folder or a FIFO is refused by name
+  return parse_script(std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
 }  // namespace tfwb::app::gui

@@ -13,10 +13,18 @@
 
 namespace tfwb {
 
-std::vector<std::byte> read_file_bytes(const std::filesystem::path& path) {
+void require_regular_file(const std::filesystem::path& path, const std::string& context) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path.string(), "", "file does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw Error(path.string(), "", "is a folder, not a file");
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw Error(path.string(), "", "file does not exist" + context);
+  if (std::filesystem::is_directory(status)) throw Error(path.string(), "", "is a folder, not a file" + context);
+  if (!std::filesystem::is_regular_file(status))
+    throw Error(path.string(), "",
+                "is not a regular file (a FIFO, socket or device" + context + "); tfwb reads volumes and presets from files");
+}
+
+std::vector<std::byte> read_file_bytes(const std::filesystem::path& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string(), "", std::string("cannot open file: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);

@@ -16,7 +16,12 @@ constexpr Endian host_endian() {
   return std::endian::native == std::endian::little ? Endian::Little : Endian::Big;
 }
 
-// Throws Error(path, ...) when the file is missing or unreadable.
+// Throws Error(path, ...) unless `path` names a regular file (or a link to one): missing, a
+// folder, or a FIFO, socket or device, whose reads could block forever or never end. `context`
+// follows the sentence (", named by h.nhdr").
+void require_regular_file(const std::filesystem::path& path, const std::string& context = "");
+
+// Throws Error(path, ...) when the file is missing, not a regular file or unreadable.
 std::vector<std::byte> read_file_bytes(const std::filesystem::path& path);
 
 // Inflates gzip or zlib data (auto-detected, concatenated gzip members allowed).

@@ -28,9 +28,7 @@ struct FileCloser {
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
 FilePtr open_file(const fs::path& path, const std::string& missing_context) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path.string(), "", "file does not exist" + missing_context);
-  if (fs::is_directory(path, ec)) throw Error(path.string(), "", "is a folder, not a file" + missing_context);
+  require_regular_file(path, missing_context);
   FilePtr file(std::fopen(path.c_str(), "rb"));
   if (!file) throw Error(path.string(), "", std::string("cannot open file: ") + std::strerror(errno) + missing_context);
   return file;

@@ -24,9 +24,8 @@ Volume read_raw(const std::string& path, const RawOptions& options) {
     throw Error(path, "", "--header-bytes " + std::to_string(options.header_bytes) + " overflows the file size");
   const std::size_t expected = options.header_bytes + voxel_bytes;
 
+  require_regular_file(path);
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path, "", "file does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw Error(path, "", "is a folder, not a file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw Error(path, "", "cannot determine the file size: " + ec.message());
   const std::string layout = std::to_string(options.dims[0]) + " x " + std::to_string(options.dims[1]) + " x " +

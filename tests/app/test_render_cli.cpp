@@ -138,6 +138,22 @@ TEST(RenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   EXPECT_NE(missing.output.find("none.nrrd"), std::string::npos) << missing.output;
 }
 
+// --reference-step once took any positive value: 1e-20 never ended and 1e-300 rounded the step
+// count to nothing (rc 0, an empty image). The range is [1/1024, 1] voxels.
+TEST(RenderCli, ReferenceStepOutsideItsRangeIsRefusedNamingTheRange) {
+  test::TempDir dir;
+  const std::string out = " -o " + (dir / "a.png").string() + " --reference --size 16x16";
+  for (const std::string bad : {"1e-20", "1e-300", "0.0009", "1.5", "0", "-1", "nan", "inf"}) {
+    const auto r = test::run_command(render_cmd("--reference-step " + bad + out));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_NE(r.output.find("--reference-step must be in [1/1024, 1] voxels"), std::string::npos) << bad << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.png")) << bad;
+  }
+  const auto edge = test::run_command(render_cmd("--reference-step 0.0009765625" + out));
+  EXPECT_EQ(edge.exit_code, 0) << edge.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
+}
+
 // A volume one voxel thick through the whole command: gradients (one-sided along z), the default
 // 2D TF, shading and a pre-integration table per gradient node; every pixel finite.
 TEST(RenderCli, OneVoxelThickVolumeRendersInEveryClassifyingMode) {
