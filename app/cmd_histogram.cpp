@@ -6,11 +6,13 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/volume_args.h"
 #include "classify/analysis/histogram_image.h"
 #include "classify/analysis/volume_analysis.h"
+#include "classify/io/byte_io.h"
 #include "scene/progress.h"
 
 namespace tfwb::app {
@@ -45,6 +47,9 @@ std::optional<ValueWindow> parse_window(const std::string& text) {
 }
 
 void run_histogram(const HistogramArgs& args) {
+  std::vector<OutputPath> outputs{{"-o", args.output}};
+  if (!args.csv.empty()) outputs.push_back({"--csv", args.csv});
+  check_output_paths(outputs);  // before any work: a failing command writes nothing
   if (args.two_d && args.bins > kMaxHistogram2DBins)
     throw CLI::ValidationError("--bins", "a 2D histogram takes at most " + std::to_string(kMaxHistogram2DBins) +
                                              " value bins, got " + std::to_string(args.bins));

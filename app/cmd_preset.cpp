@@ -261,6 +261,9 @@ std::string tables_csv(const TfTable1D& t1, const TfTable2D& t2, const std::opti
 void bake(const BakeArgs& a) {
   if (a.image.size() < 4 || a.image.substr(a.image.size() - 4) != ".png")
     throw Error(a.image, "", "the tables image must be a .png file");
+  std::vector<OutputPath> outputs{{"-o", a.image}};
+  if (!a.csv.empty()) outputs.push_back({"--csv", a.csv});
+  check_output_paths(outputs);  // before anything is written, so that a bad --csv leaves -o's file alone
   const VolumeFacts vol = volume_facts(a.volume);
   ParaViewImportOptions o;
   o.name = a.name;

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
@@ -16,6 +17,7 @@
 #include "app/volume_args.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
+#include "classify/io/byte_io.h"
 #include "classify/render_mode.h"
 #include "classify/tf/tf_builders.h"
 #include "render/gl/gl_context.h"
@@ -321,7 +323,19 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
   }
 }
 
+// Every file the command will write, checked before any work or write (classify/io/byte_io.h).
+void check_render_outputs(const RenderArgs& a) {
+  std::vector<OutputPath> outputs{{"-o", a.output}};
+  if (!a.float_output.empty()) outputs.push_back({"--float", a.float_output});
+  if (a.progressive) {
+    outputs.push_back({"--progressive", interactive_path(a.output)});
+    if (!a.float_output.empty()) outputs.push_back({"--progressive", interactive_path(a.float_output)});
+  }
+  check_output_paths(outputs);
+}
+
 void run_render(const RenderArgs& args) {
+  check_render_outputs(args);
   RenderArgs a = args;
   const std::optional<Preset> preset = apply_preset(a);
   FrameSettings settings;

@@ -1,5 +1,6 @@
 #include "classify/io/byte_io.h"
 
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -135,6 +136,26 @@ void write_file_atomic(const std::filesystem::path& path, std::span<const std::b
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
   write_file_atomic(path, std::span(reinterpret_cast<const std::byte*>(text.data()), text.size()));
+}
+
+void check_output_paths(const std::vector<OutputPath>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const OutputPath& out = outputs[i];
+    const std::string name = out.path.string();
+    if (name.empty()) throw Error("", out.option, out.option + " names no file (an empty path)");
+    std::error_code ec;
+    if (std::filesystem::is_directory(out.path, ec))
+      throw Error(name, out.option, "is a folder; " + out.option + " needs a file name");
+    const std::filesystem::path folder = out.path.has_parent_path() ? out.path.parent_path() : ".";
+    if (!std::filesystem::is_directory(folder, ec))
+      throw Error(name, out.option, "cannot write: the folder " + folder.string() + " does not exist; nothing was written");
+    if (::access(folder.c_str(), W_OK) != 0)
+      throw Error(name, out.option, "cannot write into " + folder.string() + ": " + std::strerror(errno) +
+                                        "; nothing was written");
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::filesystem::weakly_canonical(outputs[j].path, ec) == std::filesystem::weakly_canonical(out.path, ec))
+        throw Error(name, out.option, out.option + " and " + outputs[j].option + " name the same file");
+  }
 }
 
 }  // namespace tfwb
