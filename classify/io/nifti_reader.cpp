@@ -8,17 +8,10 @@
 #include "classify/io/byte_io.h"
 #include "classify/io/nifti_header.h"
 #include "classify/io/nifti_reader.h"
+#include "classify/io/text_parse.h"
 
 namespace tfwb {
 namespace {
-
-bool ends_with_ci(std::string_view text, std::string_view suffix) {
-  if (text.size() < suffix.size()) return false;
-  const auto tail = text.substr(text.size() - suffix.size());
-  return std::equal(tail.begin(), tail.end(), suffix.begin(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
-  });
-}
 
 // Gzip is recognised by its magic bytes, not by the file name: a NIfTI-1 file can never start
 // with 1f 8b (its first four bytes are sizeof_hdr = 348 in either byte order).
@@ -38,7 +31,7 @@ FileContent read_maybe_gzip(const std::string& path) {
 
 // The other half of a .hdr/.img pair: same stem, compressed or not.
 std::string partner_path(const std::string& path, const char* from, const char* to) {
-  const bool gz = ends_with_ci(path, ".gz");
+  const bool gz = iends_with(path, ".gz");
   const std::string stem = path.substr(0, path.size() - std::strlen(from) - (gz ? 3 : 0));
   const std::string same = stem + to + (gz ? ".gz" : "");
   const std::string other = stem + to + (gz ? "" : ".gz");
@@ -48,7 +41,7 @@ std::string partner_path(const std::string& path, const char* from, const char* 
 }
 
 bool is_pair_name(const std::string& path, const char* ext) {
-  return ends_with_ci(path, ext) || ends_with_ci(path, std::string(ext) + ".gz");
+  return iends_with(path, ext) || iends_with(path, std::string(ext) + ".gz");
 }
 
 }  // namespace

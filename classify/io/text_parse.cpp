@@ -39,6 +39,10 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+bool iends_with(std::string_view text, std::string_view suffix) {
+  return text.size() >= suffix.size() && iequals(text.substr(text.size() - suffix.size()), suffix);
+}
+
 std::optional<double> parse_double(std::string_view token) {
   token = without_plus(token);
   if (token.empty()) return std::nullopt;

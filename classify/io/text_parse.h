@@ -17,6 +17,8 @@ std::string_view trim(std::string_view text);
 std::vector<std::string_view> split_words(std::string_view text);
 
 bool iequals(std::string_view a, std::string_view b);
+// Whether `text` ends with `suffix`, compared case-insensitively (file names: "HEAD.NII.GZ").
+bool iends_with(std::string_view text, std::string_view suffix);
 
 // A decimal or exponent number ("4", "-0.5", "4.000000e+000", "+2"); also inf and nan,
 // which callers that need finite values must reject themselves.

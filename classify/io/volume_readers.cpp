@@ -1,11 +1,9 @@
 #include "classify/io/volume_readers.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "classify/io/metaimage_reader.h"
 #include "classify/io/nifti_reader.h"
 #include "classify/io/nrrd_reader.h"
+#include "classify/io/text_parse.h"
 
 namespace tfwb {
 
@@ -18,16 +16,10 @@ const std::vector<VolumeReader>& volume_readers() {
   return readers;
 }
 
-bool has_suffix(std::string_view text, std::string_view suffix) {
-  if (text.size() < suffix.size()) return false;
-  return std::equal(suffix.begin(), suffix.end(), text.end() - static_cast<std::ptrdiff_t>(suffix.size()),
-                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
-}
-
 const VolumeReader* reader_for(std::string_view path) {
   for (const VolumeReader& reader : volume_readers())
     for (std::string_view suffix : reader.suffixes)
-      if (has_suffix(path, suffix)) return &reader;
+      if (iends_with(path, suffix)) return &reader;
   return nullptr;
 }
 

@@ -23,9 +23,6 @@ const std::vector<VolumeReader>& volume_readers();
 // The reader whose suffix ends `path` (compared case-insensitively), or null.
 const VolumeReader* reader_for(std::string_view path);
 
-// Whether `path` ends with `suffix`, compared case-insensitively.
-bool has_suffix(std::string_view path, std::string_view suffix);
-
 // ".nrrd, .nhdr, .nii, ..., or .mha": every registered suffix, for messages.
 std::string known_suffixes();
 

@@ -8,6 +8,7 @@
 
 #include "classify/error.h"
 #include "classify/io/volume_io.h"
+#include "classify/io/text_parse.h"
 #include "classify/io/volume_readers.h"
 
 using namespace tfwb;
@@ -35,8 +36,8 @@ TEST(VolumeReaders, AFileIsMatchedByItsEndingInAnyCase) {
   EXPECT_EQ(reader_for("scan.mha")->name, "MetaImage");
   EXPECT_EQ(reader_for("scan.vti.bak"), nullptr);
   EXPECT_EQ(reader_for("nrrd"), nullptr);
-  EXPECT_TRUE(has_suffix("X.RAW", ".raw"));
-  EXPECT_FALSE(has_suffix("raw", ".raw"));
+  EXPECT_TRUE(iends_with("X.RAW", ".raw"));
+  EXPECT_FALSE(iends_with("raw", ".raw"));
 }
 
 TEST(VolumeReaders, AnUnknownFormatNamesTheFileAndEveryRegisteredSuffix) {
