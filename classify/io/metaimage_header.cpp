@@ -443,7 +443,7 @@ class HeaderParser {
       if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'i') || width > 20)
         fail(line, "unsupported file name pattern " + quote_token(pattern) + ": use %d, %3d or %03d");
       ++conversions;
-      const std::string digits = std::to_string(number < 0 ? -number : number);
+      const std::string digits = magnitude_digits(number);
       const std::string sign = number < 0 ? "-" : "";
       const std::size_t used = digits.size() + sign.size();
       const std::string pad(width > used ? width - used : 0, zero_pad ? '0' : ' ');

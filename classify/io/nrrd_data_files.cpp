@@ -45,7 +45,7 @@ std::string format_file_name(std::string_view format, long long number, const st
       fail("the file name format " + in_quotes(format) +
            " must hold exactly one integer conversion such as %d or %03d (and %% for a literal %)");
     converted = true;
-    std::string digits = std::to_string(number < 0 ? -number : number);
+    std::string digits = magnitude_digits(number);
     if (digits.size() < precision) digits.insert(0, precision - digits.size(), '0');
     std::string sign = number < 0 ? "-" : (plus ? "+" : (space ? " " : ""));
     std::string field = sign + digits;

@@ -39,6 +39,16 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+std::string join_list(const std::vector<std::string_view>& items, std::string_view separator,
+                      std::string_view last_separator) {
+  std::string text;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) text += i + 1 == items.size() ? last_separator : separator;
+    text += items[i];
+  }
+  return text;
+}
+
 bool iends_with(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && iequals(text.substr(text.size() - suffix.size()), suffix);
 }
@@ -70,6 +80,11 @@ std::optional<NumberedRange> numbered_range(std::int64_t first, std::int64_t las
   const std::uint64_t stride = step > 0 ? u(step) : std::uint64_t{0} - u(step);
   const std::uint64_t steps = span / stride;
   return NumberedRange{steps == UINT64_MAX ? UINT64_MAX : steps + 1, span % stride == 0};
+}
+
+std::string magnitude_digits(std::int64_t number) {
+  const auto u = static_cast<std::uint64_t>(number);
+  return std::to_string(number < 0 ? std::uint64_t{0} - u : u);
 }
 
 std::int64_t numbered_value(std::int64_t first, std::int64_t step, std::uint64_t i) {

@@ -17,6 +17,9 @@ std::string_view trim(std::string_view text);
 std::vector<std::string_view> split_words(std::string_view text);
 
 bool iequals(std::string_view a, std::string_view b);
+// "a, b or c": the items with `separator` between them and `last_separator` before the last.
+std::string join_list(const std::vector<std::string_view>& items, std::string_view separator,
+                      std::string_view last_separator);
 // Whether `text` ends with `suffix`, compared case-insensitively (file names: "HEAD.NII.GZ").
 bool iends_with(std::string_view text, std::string_view suffix);
 
@@ -37,6 +40,8 @@ struct NumberedRange {
   bool ends_at_last = false;
 };
 std::optional<NumberedRange> numbered_range(std::int64_t first, std::int64_t last, std::int64_t step);
+// The decimal digits of |number|, without a sign; INT64_MIN included, whose magnitude no int64 holds.
+std::string magnitude_digits(std::int64_t number);
 // The i-th of them, first + i * step, for i < count (which keeps it between first and last).
 std::int64_t numbered_value(std::int64_t first, std::int64_t step, std::uint64_t i);
 
