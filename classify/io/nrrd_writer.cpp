@@ -8,6 +8,7 @@
 #include "classify/io/byte_io.h"
 #include "classify/io/nrrd_header.h"
 #include "classify/io/nrrd_value_mapping.h"
+#include "classify/io/text_parse.h"
 
 namespace tfwb {
 namespace {
@@ -20,10 +21,6 @@ std::string number_text(double value) {
   char text[64];
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::string(text, result.ptr);
-}
-
-bool ends_with(const std::string& text, std::string_view suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string header_text(const Volume& volume, Encoding encoding, const std::string& data_file_name) {
@@ -89,7 +86,7 @@ std::vector<std::byte> data_bytes(const Volume& volume, Encoding encoding) {
 std::string data_file_name(const fs::path& header_path, Encoding encoding) {
   std::string stem = header_path.filename().string();
   for (std::string_view extension : {".nhdr", ".nrrd"})
-    if (ends_with(stem, extension)) {
+    if (iends_with(stem, extension)) {  // as the reader matches it: OUT.NHDR too
       stem.resize(stem.size() - extension.size());
       break;
     }
@@ -100,7 +97,7 @@ std::string data_file_name(const fs::path& header_path, Encoding encoding) {
 
 void write_nrrd(const Volume& volume, const std::string& path, const NrrdWriteOptions& options) {
   const fs::path header_path(path);
-  const bool detached = options.detached || ends_with(path, ".nhdr");
+  const bool detached = options.detached || iends_with(path, ".nhdr");
   // Everything is encoded in memory first, so an encoding failure touches no file.
   const std::vector<std::byte> data = data_bytes(volume, options.encoding);
   if (!detached) {
