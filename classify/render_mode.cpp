@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "classify/io/text_parse.h"
+
 namespace tfwb {
 
 std::optional<RenderMode> parse_mode(std::string_view name) {
@@ -12,15 +14,10 @@ std::optional<RenderMode> parse_mode(std::string_view name) {
 }
 
 std::string mode_list(std::string_view separator, std::string_view last_separator, bool (*keep)(RenderMode)) {
-  std::vector<const char*> names;
+  std::vector<std::string_view> names;
   for (const RenderModeInfo& info : kRenderModes)
     if (!keep || keep(info.mode)) names.push_back(info.name);
-  std::string text;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) text += i + 1 == names.size() ? last_separator : separator;
-    text += names[i];
-  }
-  return text;
+  return join_list(names, separator, last_separator);
 }
 
 std::string mode_names(std::string_view conjunction, bool (*keep)(RenderMode)) {

@@ -63,7 +63,7 @@ void toolbar(Workbench& wb) {
   }
   ImGui::SetNextItemWidth(90.f);
   ImGui::SliderFloat("overlay", &wb.textures.overlay_strength, 0.f, 1.f, "%.2f");
-  if (wb.tool.kind == Tool::Kind::brush) {
+  if (wb.tool.kind == Tool::Kind::Brush) {
     float radius = static_cast<float>(wb.brush.radius), opacity = static_cast<float>(wb.brush.opacity);
     float color[3] = {float(wb.brush.color[0]), float(wb.brush.color[1]), float(wb.brush.color[2])};
     ImGui::SetNextItemWidth(110.f);
@@ -97,7 +97,7 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       drag.create_shape = wb.tool.shape;
       drag.widget = create_widget(wb, wb.tool.shape->name, clamped);
       if (const Widget* w = wb.doc().find(drag.widget)) drag.original = *w;
-    } else if (wb.tool.kind == Tool::Kind::brush) {
+    } else if (wb.tool.kind == Tool::Kind::Brush) {
       drag.kind = EditorDrag::Kind::Paint;
       drag.stroke.push_back(clamped);
     } else if (const auto hit = hit_test(wb.doc(), EditorDomain::ValueGradient, p, canvas.pick_radius(kPickRadiusPx))) {
@@ -190,7 +190,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
   if (wb.probe)
     draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return static_cast<double>(wb.probe->result.samples[i].g); });
   const ImGuiIO& io = ImGui::GetIO();
-  if (wb.tool.kind == Tool::Kind::brush) {
+  if (wb.tool.kind == Tool::Kind::Brush) {
     const float rx = static_cast<float>(wb.brush.radius) * r.width(), ry = static_cast<float>(wb.brush.radius) * r.height();
     if (r.contains(io.MousePos.x, io.MousePos.y)) {
       // The brush is round in (s, g): an ellipse on the stretched canvas.

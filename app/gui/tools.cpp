@@ -14,8 +14,8 @@ std::vector<Tool> tools_2d() {
 
 const char* tool_name(const Tool& tool) {
   switch (tool.kind) {
-    case Tool::Kind::select: return "select";
-    case Tool::Kind::brush: return "brush";
+    case Tool::Kind::Select: return "select";
+    case Tool::Kind::Brush: return "brush";
     case Tool::Kind::Create: return tool.shape->name;
   }
   return "select";
@@ -23,8 +23,8 @@ const char* tool_name(const Tool& tool) {
 
 const char* tool_label(const Tool& tool) {
   switch (tool.kind) {
-    case Tool::Kind::select: return "Select";
-    case Tool::Kind::brush: return "Brush";
+    case Tool::Kind::Select: return "Select";
+    case Tool::Kind::Brush: return "Brush";
     case Tool::Kind::Create: return tool.shape->label;
   }
   return "Select";

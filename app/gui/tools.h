@@ -11,14 +11,14 @@
 namespace tfwb::app::gui {
 
 struct Tool {
-  enum class Kind { select, Create, brush };
-  Kind kind = Kind::select;
+  enum class Kind { Select, Create, Brush };
+  Kind kind = Kind::Select;
   const ShapeInfo* shape = nullptr;  // Kind::Create: the 2D shape a click or drag creates
   bool operator==(const Tool&) const = default;
 };
 
 inline Tool select_tool() { return {}; }
-inline Tool brush_tool() { return {Tool::Kind::brush, nullptr}; }
+inline Tool brush_tool() { return {Tool::Kind::Brush, nullptr}; }
 
 // In toolbar order: select, each registered 2D shape, brush.
 std::vector<Tool> tools_2d();

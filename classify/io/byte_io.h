@@ -38,6 +38,7 @@ void swap_byte_order(std::span<std::byte> data, std::size_t element_size);
 // Writes `data` to `path` through a temporary file in the same folder and a rename.
 // Throws Error(path, ...) and leaves any existing file untouched on failure.
 void write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> data);
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 // An output a command is about to write, and the option that named it ("-o", "--csv").
 struct OutputPath {
@@ -48,6 +49,5 @@ struct OutputPath {
 // its folder exists and can be written, and no two outputs are the same file. Throws Error naming
 // the file and the option, so that a command with several outputs fails before touching one.
 void check_output_paths(const std::vector<OutputPath>& outputs);
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace tfwb

@@ -26,10 +26,7 @@ const VolumeReader* reader_for(std::string_view path) {
 std::string known_suffixes() {
   std::vector<std::string_view> all;
   for (const VolumeReader& reader : volume_readers()) all.insert(all.end(), reader.suffixes.begin(), reader.suffixes.end());
-  std::string text;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    text += std::string(i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + std::string(all[i]);
-  return text;
+  return join_list(all, ", ", " or ");
 }
 
 }  // namespace tfwb

@@ -1,8 +1,8 @@
 #pragma once
 // The volume readers that load_volume (classify/io/volume_io.h) chooses from by a file's name:
 // one table, classify/io/volume_readers.cpp, where a reader is registered with one entry (its
-// name, the file-name endings it reads, its function). The unknown-format message and the
-// formats `tfwb info` names come from the same table.
+// name, the file-name endings it reads, its function). The unknown-format message comes from
+// the same table.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +12,7 @@
 namespace tfwb {
 
 struct VolumeReader {
-  std::string_view name;                   // "NRRD": what `tfwb info` and messages call the format
+  std::string_view name;                   // "NRRD": what the format is called
   std::vector<std::string_view> suffixes;  // lower-case file-name endings, ".nii.gz"
   Volume (*read)(const std::string& path);
 };

@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include "classify/io/text_parse.h"
+
 namespace tfwb {
 namespace {
 
@@ -37,13 +39,10 @@ std::optional<WidgetShape> default_shape(std::string_view name) {
 }
 
 std::string shape_names(int dimensions, const char* last_separator) {
-  std::vector<const char*> names;
+  std::vector<std::string_view> names;
   for (const ShapeInfo& s : kShapes)
     if (dimensions == 0 || s.dimensions == dimensions) names.push_back(s.name);
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += std::string(i == 0 ? "" : i + 1 == names.size() ? last_separator : ", ") + names[i];
-  return out;
+  return join_list(names, ", ", last_separator);
 }
 
 }  // namespace tfwb
