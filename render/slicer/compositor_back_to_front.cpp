@@ -5,7 +5,7 @@
 
 namespace tfwb {
 
-void composite_back_to_front(const SliceFrame& f, FrameInfo& info) {
+void composite_back_to_front(const SliceFrame& f) {
   const GlApi& gl = f.gl;
   const FramePlan& plan = f.plan;
   // The passes' triangles in the order drawn: the exit ring's, the interior's, the entry ring's.
@@ -18,7 +18,6 @@ void composite_back_to_front(const SliceFrame& f, FrameInfo& info) {
     triangles = std::move(passes.exit_ring);
     triangles.insert(triangles.end(), passes.interior.begin(), passes.interior.end());
     triangles.insert(triangles.end(), passes.entry_ring.begin(), passes.entry_ring.end());
-    info.interior_slab_passes = true;
   } else {
     triangles = f.skipped ? slice_triangle_ranges(*f.skipped).xyz : slice_triangles(plan.stack);
   }

@@ -6,7 +6,6 @@
 
 namespace tfwb {
 
-// Sets info.interior_slab_passes.
-void composite_back_to_front(const SliceFrame& frame, FrameInfo& info);
+void composite_back_to_front(const SliceFrame& frame);
 
 }  // namespace tfwb

@@ -133,7 +133,6 @@ void composite_front_to_back(const SliceFrame& f, FrameInfo& info) {
       add(interior, passes.interior, passes.interior_first[k], passes.interior_first[k + 1]);
     add(f.program(ShaderPass::SlabExit), passes.exit_ring, 0, passes.exit_ring.size() / 3);
     if (plan.ring_faces) draws.back().writes_depth = false;
-    info.interior_slab_passes = true;
   } else {
     const GLuint program = f.program(ShaderPass::Eye);
     const SliceTriangles slices = f.skipped ? slice_triangle_ranges(*f.skipped) : slice_triangle_ranges(plan.stack);

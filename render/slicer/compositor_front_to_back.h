@@ -6,7 +6,7 @@
 
 namespace tfwb {
 
-// Sets info.interior_slab_passes and info.termination_checks.
+// Sets info.termination_checks.
 void composite_front_to_back(const SliceFrame& frame, FrameInfo& info);
 
 }  // namespace tfwb

@@ -182,6 +182,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   info.visible_brick_fraction = plan.visible_brick_fraction;
   info.corrected_tf_entries = plan.corrected_tf_entries;
   info.rings_from_box_faces = plan.ring_faces;
+  info.interior_slab_passes = plan.slab_passes;
   info.corrected_tf_nearest = plan.interior_read == CorrectedTfRead::Nearest;
   std::optional<SlicePolygons> skipped;
   if (plan.skip_empty_space) {
@@ -213,7 +214,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
       .mask_program = [&] { return m.programs.get({}, "saturated_mask.frag.glsl").id(); },
   };
   switch (plan.compositor) {
-    case Compositor::BackToFront: composite_back_to_front(frame, info); break;
+    case Compositor::BackToFront: composite_back_to_front(frame); break;
     case Compositor::FrontToBack: composite_front_to_back(frame, info); break;
     case Compositor::HalfAngle: composite_half_angle(frame, m.lights); break;
   }
