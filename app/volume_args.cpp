@@ -1,5 +1,6 @@
 #include "app/volume_args.h"
 
+#include <iostream>
 #include <sstream>
 
 #include "classify/error.h"
@@ -38,10 +39,14 @@ void VolumeArgs::add_to(CLI::App& command, bool required) {
   command.add_option("--spacing", spacing, "Raw files: voxel spacing a,b,c in mm (default 1,1,1)");
   command.add_option("--endian", endian, "Raw files: byte order little|big")->check(CLI::IsMember({"little", "big"}));
   command.add_option("--header-bytes", header_bytes, "Raw files: bytes to skip before the voxels");
+  command.add_option("--series", series, "DICOM: the series to read, by number (as tfwb info lists them) or UID");
+  command.add_option("--array", array, "VTK files: the point-data array to read (default: the active scalars)");
 }
 
-Volume VolumeArgs::load() const {
+Volume VolumeArgs::load(bool print_notes) const {
   LoadOptions options;
+  options.read.series = series;
+  options.read.array = array;
   if (!dims.empty() || !type.empty()) {
     if (dims.empty() || type.empty()) throw Error(spec, "", "a raw file needs both --dims and --type");
     RawOptions raw;
@@ -54,8 +59,14 @@ Volume VolumeArgs::load() const {
     raw.header_bytes = header_bytes;
     options.raw = raw;
   }
-  ProgressLine progress("loading " + spec);
-  return load_volume(spec, options);
+  Volume volume = [&] {
+    ProgressLine progress("loading " + spec);
+    options.read.progress = progress.callback();
+    return load_volume(spec, options);
+  }();
+  if (print_notes)
+    for (const std::string& note : volume.metadata().notes) std::cerr << "tfwb: note: " << note << "\n";
+  return volume;
 }
 
 }  // namespace tfwb::app

@@ -15,11 +15,14 @@ struct VolumeArgs {
   std::string spacing;  // "a,b,c" in mm, raw only
   std::string endian = "little";
   std::size_t header_bytes = 0;
+  std::string series;  // DICOM folders with several series: number or UID
+  std::string array;   // VTK files with several point-data arrays: the array's name
 
   // Adds VOLUME (positional; `required` or defaulting to the built-in phantom) and the raw options.
   void add_to(CLI::App& command, bool required = true);
-  // Loads the volume, with a progress line when it takes long. Throws tfwb::Error.
-  Volume load() const;
+  // Loads the volume, with a progress line when it takes long, and prints the reader's notes
+  // (skipped files, resampling) to stderr when `print_notes`. Throws tfwb::Error.
+  Volume load(bool print_notes = true) const;
 };
 
 }  // namespace tfwb::app

@@ -32,6 +32,19 @@ struct ValueWindow {
   float normalize(double value) const;
 };
 
+// What a file says about a volume beyond its voxels, and what its reader did that a user should
+// know. Readers fill what their format has; load_volume fills `reader`.
+struct VolumeMetadata {
+  std::string reader;  // "NRRD", "DICOM": the reader that loaded it (tfwb info shows it)
+  // World frame of `axes` and the origin: "LPS" (DICOM), "RAS" (NIfTI), empty when unknown.
+  std::string space;
+  // Unit world direction of index axes x, y and z (direction cosines; identity when unknown).
+  std::array<Vec3d, 3> axes{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+  std::string units;                            // of the data values: "HU"; empty when unknown
+  std::optional<ValueWindow> suggested_window;  // the file's own display window (DICOM centre/width)
+  std::vector<std::string> notes;               // "skipped LICENSE: not a DICOM file", one sentence each
+};
+
 // Throws Error naming `source` when dims are zero, their byte size overflows size_t, or the
 // volume would not fit into the memory this machine has available.
 void check_volume_size(const Dims& dims, ScalarType type, const std::string& source);
@@ -60,6 +73,9 @@ class Volume {
   const std::string& source() const { return source_; }
   void set_source(std::string source) { source_ = std::move(source); }
 
+  const VolumeMetadata& metadata() const { return metadata_; }
+  VolumeMetadata& mutable_metadata() { return metadata_; }
+
   std::span<const std::byte> bytes() const { return bytes_; }
   // Writable storage for loaders; invalidates the cached value range.
   std::span<std::byte> mutable_bytes();
@@ -87,6 +103,7 @@ class Volume {
   double scale_ = 1.0;
   double offset_ = 0.0;
   std::string source_;
+  VolumeMetadata metadata_;
   std::vector<std::byte> bytes_;
   mutable std::optional<ValueRange> range_;
 };

@@ -6,11 +6,19 @@
 #include "classify/io/volume_readers.h"
 
 namespace tfwb {
+namespace {
+
+Volume named(Volume volume, std::string_view reader) {
+  if (volume.metadata().reader.empty()) volume.mutable_metadata().reader = reader;
+  return volume;
+}
+
+}  // namespace
 
 Volume load_volume(const std::string& spec, const LoadOptions& options) {
-  if (spec.rfind("synthetic:", 0) == 0) return make_synthetic(spec);
-  if (options.raw) return read_raw(spec, *options.raw);
-  if (const VolumeReader* reader = reader_for(spec)) return reader->read(spec);
+  if (spec.rfind("synthetic:", 0) == 0) return named(make_synthetic(spec), "synthetic");
+  if (options.raw) return named(read_raw(spec, *options.raw), "raw");
+  if (const VolumeReader* reader = reader_recognising(spec)) return named(reader->read(spec, options.read), reader->name);
   if (iends_with(spec, ".raw"))
     throw Error(spec, "", "a raw file needs --dims and --type (and usually --spacing and --endian)");
   throw Error(spec, "", "unknown volume format; expected " + known_suffixes() + ", .raw or synthetic:NAME");

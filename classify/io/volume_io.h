@@ -4,6 +4,7 @@
 #include <string>
 
 #include "classify/io/byte_io.h"
+#include "classify/io/volume_readers.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -19,11 +20,12 @@ struct RawOptions {
 
 struct LoadOptions {
   std::optional<RawOptions> raw;  // set: read `spec` as raw whatever its extension
+  ReadOptions read;               // --series, --array, progress
 };
 
 // synthetic:NAME[:N] -> a synthetic volume; options.raw -> the raw reader, whatever the name;
-// else the reader registered for the file's ending (classify/io/volume_readers.h: NRRD, NIfTI-1,
-// MetaImage). Throws Error naming the file.
+// else the reader registered for the file's ending or recognising it (classify/io/volume_readers.h),
+// whose name goes into the volume's metadata. Throws Error naming the file.
 Volume load_volume(const std::string& spec, const LoadOptions& options = {});
 
 // A headerless raw file, with everything its header would say given by the user.

@@ -9,9 +9,10 @@ namespace tfwb {
 
 const std::vector<VolumeReader>& volume_readers() {
   static const std::vector<VolumeReader> readers{
-      {"NRRD", {".nrrd", ".nhdr"}, read_nrrd},
-      {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"}, read_nifti},
-      {"MetaImage", {".mhd", ".mha"}, read_metaimage},
+      {"NRRD", {".nrrd", ".nhdr"}, [](const std::string& path, const ReadOptions&) { return read_nrrd(path); }},
+      {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"},
+       [](const std::string& path, const ReadOptions&) { return read_nifti(path); }},
+      {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
   };
   return readers;
 }
@@ -20,6 +21,13 @@ const VolumeReader* reader_for(std::string_view path) {
   for (const VolumeReader& reader : volume_readers())
     for (std::string_view suffix : reader.suffixes)
       if (iends_with(path, suffix)) return &reader;
+  return nullptr;
+}
+
+const VolumeReader* reader_recognising(const std::string& path) {
+  if (const VolumeReader* reader = reader_for(path)) return reader;
+  for (const VolumeReader& reader : volume_readers())
+    if (reader.recognises && reader.recognises(path)) return &reader;
   return nullptr;
 }
 

@@ -45,7 +45,7 @@ TEST(NonRegularFiles, AFifoAsAVolumeIsRefused) {
   const std::string raw = fifo(dir, "pipe.raw");
   RawOptions options;
   options.dims = {2, 2, 2};
-  expect_refused([&] { load_volume(raw, {.raw = options}); }, raw);
+  expect_refused([&] { load_volume(raw, {.raw = options, .read = {}}); }, raw);
 }
 
 TEST(NonRegularFiles, AFifoAsADetachedDataFileIsRefused) {
