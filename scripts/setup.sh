@@ -9,7 +9,8 @@ TFWB_PACKAGES=(
   zlib1g-dev libopencv-dev nlohmann-json3-dev libcli11-dev libglm-dev
   libglfw3-dev libosmesa6-dev libegl-dev libgl-dev libimgui-dev
   libgtest-dev libbenchmark-dev
-  teem-apps xvfb xauth
+  libgdcm-dev libgdcm-tools libpugixml-dev liblz4-dev liblzma-dev
+  teem-apps xvfb xauth python3-vtk9 python3-pydicom python3-numpy
 )
 
 tfwb_install_packages() {
