@@ -1,5 +1,6 @@
-// tfwb info VOLUME: what the volume is (dims, type, spacing, origin, value range, memory) and
-// its gradient-magnitude scale g_max.
+// tfwb info VOLUME: what the volume is (dims, type, spacing, origin, the reader and what the file
+// says beyond the voxels, value range, memory) and its gradient-magnitude scale g_max; for a DICOM
+// folder of several series, the list of series to choose from.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,6 +9,8 @@
 #include "app/commands.h"
 #include "app/volume_args.h"
 #include "classify/analysis/volume_analysis.h"
+#include "classify/io/dicom_series.h"
+#include "classify/io/volume_readers.h"
 #include "scene/progress.h"
 
 namespace tfwb::app {
@@ -38,8 +41,41 @@ void line(const std::string& key, const std::string& value) {
   std::cout << label << value << "\n";
 }
 
+std::string vector_text(const Vec3d& v) { return "(" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + ")"; }
+
+// A DICOM folder of several series and no --series: the list to choose from, instead of a volume.
+bool listed_series(const VolumeArgs& args) {
+  if (!args.series.empty()) return false;
+  const VolumeReader* reader = reader_recognising(args.spec);
+  if (!reader || reader->name != "DICOM") return false;
+  const DicomScan scan = scan_dicom(args.spec);
+  if (scan.series.size() < 2) return false;
+  line("volume", args.spec);
+  line("reader", "DICOM");
+  line("series", std::to_string(scan.series.size()) + "; open one with --series N or --series UID");
+  for (std::size_t i = 0; i < scan.series.size(); ++i) std::cout << "  " << i + 1 << ". " << describe_series(scan.series[i]) << "\n";
+  for (const std::string& note : scan.notes) line("note", note);
+  return true;
+}
+
+void metadata_lines(const VolumeMetadata& m) {
+  line("reader", m.reader);
+  if (!m.space.empty()) {
+    line("space", m.space + " (patient coordinates, mm)");
+    line("orientation", orientation_letters(m) + ": index axes x " + vector_text(m.axes[0]) + ", y " +
+                            vector_text(m.axes[1]) + ", z " + vector_text(m.axes[2]));
+  }
+  if (!m.units.empty()) line("units", m.units);
+  if (m.suggested_window)
+    line("window", number(m.suggested_window->lo) + " .. " + number(m.suggested_window->hi) + "  (the file's own; centre " +
+                       number(0.5 * (m.suggested_window->lo + m.suggested_window->hi)) + ", width " +
+                       number(m.suggested_window->hi - m.suggested_window->lo) + ")");
+  for (const std::string& note : m.notes) line("note", note);
+}
+
 void run_info(const VolumeArgs& args) {
-  VolumeAnalysis analysis(args.load());
+  if (listed_series(args)) return;
+  VolumeAnalysis analysis(args.load(false));
   const Volume& v = analysis.volume();
   const Dims& d = v.dims();
   const Vec3d& h = v.spacing_mm();
@@ -62,6 +98,7 @@ void run_info(const VolumeArgs& args) {
   line("type", std::string(scalar_name(v.type())));
   line("spacing", number(h[0]) + " x " + number(h[1]) + " x " + number(h[2]) + " mm");
   line("origin", number(o[0]) + ", " + number(o[1]) + ", " + number(o[2]) + " mm");
+  metadata_lines(v.metadata());
   if (v.scale() != 1.0 || v.offset() != 0.0)
     line("value map", "data = stored * " + number(v.scale()) + " + " + number(v.offset()));
   line("value range", number(range.min) + " .. " + number(range.max));

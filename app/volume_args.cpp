@@ -5,6 +5,7 @@
 
 #include "classify/error.h"
 #include "classify/io/volume_io.h"
+#include "classify/io/volume_readers.h"
 #include "scene/progress.h"
 
 namespace tfwb::app {
@@ -31,8 +32,8 @@ std::array<T, N> parse_list(const std::string& text, const char* option) {
 
 void VolumeArgs::add_to(CLI::App& command, bool required) {
   auto* opt = command.add_option("VOLUME", spec,
-                                 "Volume file (.nrrd .nhdr .nii .nii.gz .hdr/.img .mhd .mha .raw) or synthetic:NAME[:N] "
-                                 "(phantom, marschner-lobb, sphere, legendre)");
+                                 "Volume file (" + known_suffixes() + " or .raw), a DICOM folder, file or DICOMDIR, or "
+                                 "synthetic:NAME[:N] (phantom, marschner-lobb, sphere, legendre)");
   if (required) opt->required();
   command.add_option("--dims", dims, "Raw files: dimensions X,Y,Z");
   command.add_option("--type", type, "Raw files: voxel type u8 i8 u16 i16 u32 i32 f32 f64");

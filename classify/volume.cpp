@@ -127,4 +127,19 @@ const ValueRange& Volume::range() const {
   return *range_;
 }
 
+std::string orientation_letters(const VolumeMetadata& metadata) {
+  // The letter each world axis points to when positive, and when negative.
+  const char* positive = metadata.space == "LPS" ? "LPS" : metadata.space == "RAS" ? "RAS" : nullptr;
+  if (!positive) return {};
+  const char* negative = metadata.space == "LPS" ? "RAI" : "LPI";
+  std::string letters;
+  for (const Vec3d& axis : metadata.axes) {
+    std::size_t major = 0;
+    for (std::size_t i = 1; i < 3; ++i)
+      if (std::abs(axis[i]) > std::abs(axis[major])) major = i;
+    letters += axis[major] >= 0 ? positive[major] : negative[major];
+  }
+  return letters;
+}
+
 }  // namespace tfwb

@@ -45,6 +45,10 @@ struct VolumeMetadata {
   std::vector<std::string> notes;               // "skipped LICENSE: not a DICOM file", one sentence each
 };
 
+// "LPS": for each index axis, the anatomical direction it points to most (L/R, P/A, S/I), in the
+// metadata's space; empty when the space is unknown.
+std::string orientation_letters(const VolumeMetadata& metadata);
+
 // Throws Error naming `source` when dims are zero, their byte size overflows size_t, or the
 // volume would not fit into the memory this machine has available.
 void check_volume_size(const Dims& dims, ScalarType type, const std::string& source);

@@ -1,5 +1,7 @@
 #include "classify/io/volume_readers.h"
 
+#include "classify/io/dicom_reader.h"
+#include "classify/io/dicom_series.h"
 #include "classify/io/metaimage_reader.h"
 #include "classify/io/nifti_reader.h"
 #include "classify/io/nrrd_reader.h"
@@ -13,6 +15,8 @@ const std::vector<VolumeReader>& volume_readers() {
       {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"},
        [](const std::string& path, const ReadOptions&) { return read_nifti(path); }},
       {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
+      // A folder, a DICOMDIR, or files of any name (I10, IM-0001-0001) that start like DICOM.
+      {"DICOM", {".dcm", ".dicom", ".ima"}, read_dicom, looks_like_dicom},
   };
   return readers;
 }

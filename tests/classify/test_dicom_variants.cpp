@@ -1,0 +1,117 @@
+// The DICOM reader on variants of a real series made with pydicom (tests/support/dicom_fixtures.py):
+// a raw dataset without preamble, MONOCHROME1, rescale slopes that are not integers or differ per
+// slice, a missing slice, shuffled file names and instance numbers; and the errors: repeated
+// slices, two image sizes in a series, a corrupt pixel stream, an empty folder, a folder of no
+// DICOM.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "classify/io/volume_io.h"
+#include "support/dicom_test_support.h"
+#include "support/expect_error.h"
+
+using namespace tfwb;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path philips() { return test::shared_data_dir() / "dicom_ct_philips"; }
+
+class DicomVariants : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (test::shared_data_dir().empty()) GTEST_SKIP() << "../shared/data not found";
+    if (!test::pydicom_available()) GTEST_SKIP() << "/usr/bin/python3 with pydicom is needed";
+  }
+  fs::path variant(const std::string& kind, const fs::path& source = philips()) {
+    return test::make_dicom_variant(kind, source, dir / kind);
+  }
+  test::TempDir dir;
+};
+
+bool has_note(const Volume& v, const std::string& part) {
+  for (const std::string& note : v.metadata().notes)
+    if (note.find(part) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_F(DicomVariants, ARawDatasetWithoutPreambleIsReadLikeTheFileItCameFrom) {
+  const Volume original = load_volume((philips() / "I10").string());
+  const fs::path folder = variant("preambleless");
+  const Volume v = load_volume((folder / "IM0001").string());
+  ASSERT_EQ(v.dims(), (Dims{512, 512, 1}));
+  // I10 is the first slice of the series.
+  for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_EQ(v.value(i), original.value(i)) << i;
+  EXPECT_EQ(v.origin_mm(), original.origin_mm());
+}
+
+TEST_F(DicomVariants, MonochromeOneIsInvertedSoThatHigherIsBrighter) {
+  const Volume original = load_volume(philips().string());
+  const Volume v = load_volume(variant("monochrome1").string());
+  ASSERT_EQ(v.dims(), original.dims());
+  // Stored values s become 4095 - s (12 bits); data = stored - 1024, so the two sum to 2047.
+  for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_EQ(v.value(i) + original.value(i), 2047.0) << i;
+  EXPECT_TRUE(has_note(v, "MONOCHROME1"));
+  ASSERT_TRUE(v.metadata().suggested_window);  // the window moves with the values: centre 40 -> 2007
+  EXPECT_DOUBLE_EQ(v.metadata().suggested_window->lo + v.metadata().suggested_window->hi, 2.0 * 2007.0);
+}
+
+TEST_F(DicomVariants, RescaleSlopesGiveExactDataValuesWhetherSharedOrPerSlice) {
+  for (const char* kind : {"slope-half", "slope-per-slice"}) {
+    SCOPED_TRACE(kind);
+    const fs::path folder = variant(kind);
+    const Volume v = load_volume(folder.string());
+    const test::PydicomVolume reference = test::pydicom_volume(folder, dir.path());
+    ASSERT_EQ(reference.values.size(), v.voxel_count());
+    for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_EQ(v.value(i), reference.values[i]) << i;
+  }
+  EXPECT_EQ(load_volume((dir / "slope-half").string()).type(), ScalarType::U16);  // stored type, mapped
+  EXPECT_EQ(load_volume((dir / "slope-per-slice").string()).type(), ScalarType::F32);
+}
+
+TEST_F(DicomVariants, SlicesAreOrderedByPositionWhateverTheirNamesAndInstanceNumbers) {
+  const Volume original = load_volume(philips().string());
+  const Volume v = load_volume(variant("shuffled-numbers").string());
+  ASSERT_EQ(v.dims(), original.dims());
+  for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_EQ(v.value(i), original.value(i)) << i;
+}
+
+TEST_F(DicomVariants, AMissingSliceIsWarnedAboutWithItsPositionAndInterpolated) {
+  const Volume original = load_volume(philips().string());
+  const Volume v = load_volume(variant("missing-slice").string());
+  EXPECT_TRUE(has_note(v, "a gap of 10 mm between")) << (v.metadata().notes.empty() ? "" : v.metadata().notes[0]);
+  EXPECT_TRUE(has_note(v, "slices seem to be missing"));
+  ASSERT_EQ(v.dims(), original.dims());  // 5 mm apart again, the gap filled
+  const std::size_t plane = 512 * 512, middle = 14;
+  for (std::size_t i = 0; i < plane; i += 97) {
+    const double expected = 0.5 * (original.value(i + (middle - 1) * plane) + original.value(i + (middle + 1) * plane));
+    ASSERT_NEAR(v.value(i + middle * plane), expected, 0.5) << i;  // rounded to the nearest HU
+    ASSERT_EQ(v.value(i + (middle + 1) * plane), original.value(i + (middle + 1) * plane)) << i;
+  }
+}
+
+TEST_F(DicomVariants, BrokenSeriesAreRefusedNamingTheFile) {
+  const fs::path duplicate = variant("duplicate");
+  test::expect_error([&] { load_volume(duplicate.string()); }, duplicate.string(), {}, "I10 and I10_copy lie at the same position");
+  const fs::path two_sizes = variant("two-sizes");
+  test::expect_error([&] { load_volume(two_sizes.string()); }, (two_sizes / "small.dcm").string(),
+                     test::position_is("Rows"), "the image is 384 x 384 but I10 of the same series is 512 x 512");
+  const fs::path corrupt = variant("corrupt-stream", test::shared_data_dir() / "dicom_transfer_syntaxes" / "7.dcm");
+  test::expect_error([&] { load_volume(corrupt.string()); }, (corrupt / "broken.dcm").string(), {}, "cannot decode");
+}
+
+TEST_F(DicomVariants, EmptyFoldersAndFoldersOfNoDicomAreRefused) {
+  fs::create_directory(dir / "empty");
+  test::expect_error([&] { load_volume((dir / "empty").string()); }, (dir / "empty").string(), {}, "the folder is empty");
+  fs::create_directory(dir / "text");
+  test::write_text(dir / "text" / "README", "not an image\n");
+  test::write_text(dir / "text" / "notes.txt", "nor this\n");
+  test::expect_error([&] { load_volume((dir / "text").string()); }, (dir / "text").string(), {},
+                     "the folder holds no DICOM image (README, notes.txt)");
+  test::expect_error([&] { load_volume((dir / "text" / "README.dcm").string()); }, (dir / "text" / "README.dcm").string(), {},
+                     "no such file");
+}
