@@ -3,6 +3,7 @@
 #include "classify/io/metaimage_reader.h"
 #include "classify/io/nifti_reader.h"
 #include "classify/io/nrrd_reader.h"
+#include "classify/io/slc_reader.h"
 #include "classify/io/text_parse.h"
 #include "classify/io/vtk_legacy_reader.h"
 
@@ -15,6 +16,7 @@ const std::vector<VolumeReader>& volume_readers() {
        [](const std::string& path, const ReadOptions&) { return read_nifti(path); }},
       {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
       {"VTK legacy", {".vtk"}, read_vtk_legacy},
+      {"VolVis SLC", {".slc"}, [](const std::string& path, const ReadOptions&) { return read_slc(path); }},
   };
   return readers;
 }
