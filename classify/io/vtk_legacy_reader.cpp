@@ -23,10 +23,11 @@ std::string named(const PointArray& a) { return a.kind + " " + quote_token(a.nam
 // Throws unless `a` is one value per point of a type tfwb holds.
 void check_readable(const PointArray& a, const Header& h, const std::string& path) {
   const std::string at = line_position(a.line);
-  if (a.kind != "SCALARS" && a.kind != "FIELD")
+  if (a.kind != "SCALARS" && a.kind != "FIELD" && a.kind != "COLOR_SCALARS")
     throw Error(path, at,
                 "array " + quote_token(a.name) + " is " + a.kind + " (" + std::to_string(a.components) +
-                    " components per point); tfwb reads one value per point from a SCALARS or FIELD array");
+                    " components per point); tfwb reads one value per point from a SCALARS, COLOR_SCALARS or FIELD "
+                    "array");
   if (a.components != 1)
     throw Error(path, at,
                 named(a) + " has " + std::to_string(a.components) +
@@ -48,6 +49,7 @@ void decode_binary(TextCursor& text, const PointArray& a, Volume& volume) {
 // Whitespace-separated numbers, each a valid value of the array's type.
 void decode_ascii(TextCursor& text, const PointArray& a, Volume& volume) {
   text.seek(a.data);
+  const bool colour = a.kind == "COLOR_SCALARS";
   visit_scalar(volume.type(), [&](auto tag) {
     using T = decltype(tag);
     const auto out = volume.mutable_voxels<T>();
@@ -58,6 +60,15 @@ void decode_ascii(TextCursor& text, const PointArray& a, Volume& volume) {
                     "the file is truncated: " + named(a) + " ends after " + std::to_string(i) + " of its " +
                         std::to_string(out.size()) + " values");
       const auto v = parse_double(word->text);
+      if (colour) {  // as VTK reads them: a float in [0, 1], times 255, rounded
+        const float f = v ? static_cast<float>(*v) : -1.0f;
+        if (!(f >= 0.0f && f <= 1.0f))
+          throw Error(text.file(), line_position(word->at.line),
+                      "value " + std::to_string(i) + " of " + named(a) + ", " + quote_token(word->text) +
+                          ", is not a colour value between 0 and 1");
+        out[i] = static_cast<T>(static_cast<unsigned char>(255.0 * f + 0.5));
+        continue;
+      }
       bool ok = v.has_value();
       if (ok && std::is_integral_v<T>)
         ok = std::isfinite(*v) && *v == std::floor(*v) && *v >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
@@ -80,7 +91,9 @@ PointArray choose_array(TextCursor& text, const Header& h, const ReadOptions& op
   std::optional<PointArray> chosen;
   const bool cell_data = vtk_legacy::scan_point_arrays(text, h, [&](const PointArray& a) {
     seen.push_back(a);
-    const bool wanted = options.array.empty() ? a.kind == "SCALARS" : a.name == options.array;
+    // VTK's active scalars: the first SCALARS or COLOR_SCALARS section.
+    const bool wanted =
+        options.array.empty() ? a.kind == "SCALARS" || a.kind == "COLOR_SCALARS" : a.name == options.array;
     if (wanted) chosen = a;
     return wanted;
   });
@@ -98,7 +111,7 @@ PointArray choose_array(TextCursor& text, const Header& h, const ReadOptions& op
                 "POINT_DATA holds no arrays and the data is CELL_DATA (one value per cell); tfwb reads values at the "
                 "grid points");
   throw Error(path, line_position(h.point_data.line - 1),
-              "POINT_DATA holds no SCALARS or FIELD array to read; it holds " + vtk_legacy::list_arrays(seen) + cells);
+              "POINT_DATA holds no SCALARS, COLOR_SCALARS or FIELD array to read; it holds " + vtk_legacy::list_arrays(seen) + cells);
 }
 
 }  // namespace
@@ -110,7 +123,8 @@ Volume read_vtk_legacy(const std::string& path, const ReadOptions& options) {
   const PointArray a = choose_array(text, h, options);
   check_readable(a, h, path);
 
-  const ScalarType type = *a.type.type;
+  // COLOR_SCALARS are bytes, written in ASCII files as fractions of 255.
+  const ScalarType type = a.kind == "COLOR_SCALARS" ? ScalarType::U8 : *a.type.type;
   if (h.point_count > std::numeric_limits<std::size_t>::max() / scalar_size(type)) check_volume_size(h.dims, type, path);
   // The file must hold every value before the volume is allocated: a short file declaring
   // a huge grid fails here.
@@ -128,7 +142,7 @@ Volume read_vtk_legacy(const std::string& path, const ReadOptions& options) {
   if (h.binary) decode_binary(text, a, volume);
   else decode_ascii(text, a, volume);
   if (options.array.empty() && a.kind == "FIELD")
-    volume.mutable_metadata().notes.push_back("POINT_DATA has no SCALARS: read FIELD array " + quote_token(a.name) +
+    volume.mutable_metadata().notes.push_back("POINT_DATA has no SCALARS or COLOR_SCALARS: read FIELD array " + quote_token(a.name) +
                                               " (" + line_position(a.line) + "); --array chooses another");
   return volume;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The legacy VTK (.vtk) reader: STRUCTURED_POINTS with POINT_DATA, ASCII or BINARY (big-endian),
-// one SCALARS or FIELD array chosen by ReadOptions::array (default: the SCALARS, else the first
-// FIELD array). docs/formats.md describes what it reads and refuses. Throws tfwb::Error naming
+// one SCALARS, COLOR_SCALARS or FIELD array chosen by ReadOptions::array (default: the first
+// SCALARS or COLOR_SCALARS, VTK's active scalars, else the first FIELD array). docs/formats.md describes what it reads and refuses. Throws tfwb::Error naming
 // the file, the line or byte, and what is wrong.
 #include <string>
 
