@@ -67,10 +67,11 @@ TEST_F(VtkLegacyTest, EveryTypeVtkWritesInAsciiAndBinaryBothArrays) {
       EXPECT_EQ(first.type(), type) << path;
       EXPECT_EQ(first.spacing_mm(), (Vec3d{0.5, 1.25, 2.0})) << path;
       EXPECT_EQ(first.origin_mm(), (Vec3d{-1.0, 2.5, 3.0})) << path;
-      test::expect_same_as_vtk(first, test::vtk_read("legacy", path, dir.path()), path.string() + " first");
+      const std::string written = (dir / (name + "_" + mode)).string();
+      test::expect_same_as_vtk(first, test::vtk_reading(written + ".first"), path.string() + " first");
       // VTK writes the second array as a FIELD array: --array finds it by name.
       const Volume second = read(path.string(), "second");
-      test::expect_same_as_vtk(second, test::vtk_read("legacy", path, dir.path(), "second"), path.string() + " second");
+      test::expect_same_as_vtk(second, test::vtk_reading(written + ".second"), path.string() + " second");
       EXPECT_NE(std::memcmp(first.bytes().data(), second.bytes().data(), first.byte_size()), 0) << path;
     }
   }

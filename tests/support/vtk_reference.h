@@ -34,19 +34,10 @@ struct VtkReading {
   std::vector<char> values;  // little-endian, x fastest
 };
 
-// Reads `path` with VTK (kind "legacy" or "slc"), the array named `array` or the active scalars;
-// the files go into `folder`. Fails the test (and returns an empty reading) when the script fails.
-inline VtkReading vtk_read(const std::string& kind, const std::filesystem::path& path, const std::filesystem::path& folder,
-                           const std::string& array = "") {
-  const std::string out = (folder / ("vtk_reading_" + path.stem().string() + (array.empty() ? "" : "_" + array))).string();
-  const auto r = run_command("/usr/bin/python3 " + vtk_reference_script() + " dump " + kind + " '" + path.string() +
-                             "' '" + out + "'" + (array.empty() ? "" : " '" + array + "'"));
+// A reading that the script wrote as `prefix`.bin and `prefix`.txt.
+inline VtkReading vtk_reading(const std::string& prefix) {
   VtkReading reading;
-  if (r.exit_code != 0) {
-    ADD_FAILURE() << "VTK could not read " << path << ": " << r.output;
-    return reading;
-  }
-  std::istringstream text(read_text(out + ".txt"));
+  std::istringstream text(read_text(prefix + ".txt"));
   std::string key;
   while (text >> key) {
     if (key == "dims") text >> reading.dims[0] >> reading.dims[1] >> reading.dims[2];
@@ -55,9 +46,23 @@ inline VtkReading vtk_read(const std::string& kind, const std::filesystem::path&
     if (key == "dtype") text >> reading.dtype;
     if (key == "components") text >> reading.components;
   }
-  const std::string values = read_text(out + ".bin");
+  const std::string values = read_text(prefix + ".bin");
   reading.values.assign(values.begin(), values.end());
   return reading;
+}
+
+// Reads `path` with VTK (kind "legacy" or "slc"), the array named `array` or the active scalars;
+// the files go into `folder`. Fails the test (and returns an empty reading) when the script fails.
+inline VtkReading vtk_read(const std::string& kind, const std::filesystem::path& path, const std::filesystem::path& folder,
+                           const std::string& array = "") {
+  const std::string out = (folder / ("vtk_reading_" + path.stem().string() + (array.empty() ? "" : "_" + array))).string();
+  const auto r = run_command("/usr/bin/python3 " + vtk_reference_script() + " dump " + kind + " '" + path.string() +
+                             "' '" + out + "'" + (array.empty() ? "" : " '" + array + "'"));
+  if (r.exit_code != 0) {
+    ADD_FAILURE() << "VTK could not read " << path << ": " << r.output;
+    return {};
+  }
+  return vtk_reading(out);
 }
 
 inline const char* numpy_name(ScalarType type) {

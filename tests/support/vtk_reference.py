@@ -7,7 +7,9 @@
   vtk_reference.py write DIR
       writes with vtkStructuredPointsWriter, for each type and for ASCII and BINARY,
       DIR/TYPE_ascii.vtk and DIR/TYPE_binary.vtk: 5 x 4 x 3 points, two one-component arrays
-      'first' (the active scalars, the type's extremes among them) and 'second' (a FIELD array).
+      'first' (the active scalars, the type's extremes among them) and 'second' (a FIELD array);
+      then reads each back with vtkStructuredPointsReader into DIR/TYPE_MODE.first and .second
+      (.bin and .txt, as dump writes them).
 
 Imports VTK's submodules only (no `import vtk`), so ParaView's VTK runs it too.
 """
@@ -76,9 +78,13 @@ def write(folder):
             writer.SetInputData(image)
             if mode == "binary":
                 writer.SetFileTypeToBinary()
-            writer.SetFileName("%s/%s_%s.vtk" % (folder, name, mode))
+            path = "%s/%s_%s.vtk" % (folder, name, mode)
+            writer.SetFileName(path)
             if not writer.Write():
                 sys.exit("vtkStructuredPointsWriter failed on %s %s" % (name, mode))
+            # What VTK's reader makes of the file, as `dump` would write it.
+            dump("legacy", path, path[:-4] + ".first")
+            dump("legacy", path, path[:-4] + ".second", "second")
 
 
 if __name__ == "__main__":
