@@ -31,7 +31,7 @@ std::array<T, N> parse_list(const std::string& text, const char* option) {
 
 void VolumeArgs::add_to(CLI::App& command, bool required) {
   auto* opt = command.add_option("VOLUME", spec,
-                                 "Volume file (.nrrd .nhdr .nii .nii.gz .hdr/.img .mhd .mha .raw) or synthetic:NAME[:N] "
+                                 "Volume file (.nrrd .nhdr .nii .nii.gz .hdr/.img .mhd .mha .vtk .slc .raw) or synthetic:NAME[:N] "
                                  "(phantom, marschner-lobb, sphere, legendre)");
   if (required) opt->required();
   command.add_option("--dims", dims, "Raw files: dimensions X,Y,Z");
