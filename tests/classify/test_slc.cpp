@@ -106,6 +106,9 @@ TEST_F(SlcTest, BadMagicBitsAndHeaderFields) {
   expect_refused(slc_head(1, "11111", 16), "byte 12", "bits per voxel is 16; tfwb reads 8-bit SLC files");
   expect_refused(bytes_of("11111\n4 0 2 8\n"), "byte 8", "the y size must be at least 1, not 0");
   expect_refused(bytes_of("11111\n4 3 2 8\n0.5 0 2\n"), "byte 18", "the y spacing must be a number greater than 0");
+  expect_refused(bytes_of("11111\n4 3 2 8\n0.5 x 2\n"), "byte 18", "the y spacing should be a number here, found 'x'");
+  expect_refused(bytes_of("11111\n4 3 2 8\n0.5 1"), "byte 19", "the file ends where the z spacing should be");
+  expect_refused(bytes_of("11111\n4 3 2.5 8\n"), "byte 10", "the z size must be a whole number, not '2.5'");
   expect_refused(slc_head(2), "byte 31", "data compression is 2; SLC has 0 (none) and 1 (run-length)");
   expect_refused(bytes_of("11111\n4 3 2 8\n0.5 1.25 2\n1 6 0 1\n2 1 "), "byte 37", "expected the 'X' that ends the icon size");
   expect_refused(bytes_of("11111\n4 3 2 8\n0.5 1.25 2\n1 6 0 1\n2 1 X\x01"), "byte 38",
@@ -127,6 +130,11 @@ TEST_F(SlcTest, RunPastTheCompressedSizeAndShortSlices) {
   auto shorter = slc_head(1);
   rle_slice(shorter, {0x05, 1, 0});
   expect_refused(shorter, "byte 47", "slice 0 decodes to 5 bytes, but a slice has 12");
+  auto empty = slc_head(1);
+  const auto zero = bytes_of("0 X");
+  empty.insert(empty.end(), zero.begin(), zero.end());
+  append(empty, std::vector<std::uint8_t>(30, 0));
+  expect_refused(empty, "byte 44", "slice 0's compressed size must be at least 1, not 0");
 }
 
 TEST_F(SlcTest, TruncatedSlices) {

@@ -150,6 +150,18 @@ TEST_F(VtkLegacyErrorTest, UnknownSectionsAndMalformedLines) {
   expect_refused(kAsciiGrid + "GHOSTS g float\n", "line 7", "unknown point-data section 'GHOSTS'");
   expect_refused(kAsciiGrid + "SCALARS\n", "line 7", "SCALARS needs a name and a data type");
   expect_refused(kAsciiGrid + "SCALARS s float 0\n", "line 7", "SCALARS' number of components must be a whole number");
+  expect_refused(kAsciiGrid + "FIELD f\n", "line 7", "FIELD needs a name and a number of arrays");
+  expect_refused(kAsciiGrid + "FIELD f 1\nthird 1 -2 float\n", "line 8",
+                 "the number of tuples of FIELD array 'third' must be a whole number, not '-2'");
+  expect_refused(kAsciiGrid + "FIELD f 1\nhuge 4611686018427387904 8 float\n", "line 8",
+                 "FIELD 'huge' (line 8) declares more values than can be counted");
+  expect_refused(kAsciiGrid + "FIELD f 1\nnames 1 24 string\na\n", "line 8",
+                 "cannot step over FIELD 'names' (line 8): its values are text, not numbers", "x");
+  expect_refused(kAsciiGrid + "LOOKUP_TABLE t\n", "line 7", "LOOKUP_TABLE needs a name and a size");
+  expect_refused(kAsciiGrid + "COLOR_SCALARS c\n", "line 7", "COLOR_SCALARS needs a name and a number of values");
+  expect_refused(kAsciiGrid + "TEXTURE_COORDINATES t 2\n", "line 7",
+                 "TEXTURE_COORDINATES needs a name, a dimension and a data type");
+  expect_refused("# vtk DataFile Version 3.0", "line 1", "the file ends after its first line");
   expect_refused(kAsciiGrid + "FIELD f 1\nthird 1\n", "line 9",
                  "the file ends where the number of tuples of 'third' should follow");
 }
