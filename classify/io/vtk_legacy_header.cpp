@@ -3,7 +3,7 @@
 // skipped by the size its line declares.
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
+#include <string>
 #include <limits>
 
 #include "classify/error.h"
@@ -40,15 +40,11 @@ double finite_number(const Token& t, const std::string& file, const std::string&
 std::string decoded_name(std::string_view name) {
   std::string out;
   for (std::size_t i = 0; i < name.size(); ++i) {
-    if (name[i] == '%' && i + 2 < name.size()) {
-      const std::string hex(name.substr(i + 1, 2));
-      char* end = nullptr;
-      const long code = std::strtol(hex.c_str(), &end, 16);
-      if (end == hex.c_str() + 2) {
-        out += static_cast<char>(code);
-        i += 2;
-        continue;
-      }
+    const auto hex = [&](std::size_t at) { return at < name.size() && std::isxdigit(static_cast<unsigned char>(name[at])); };
+    if (name[i] == '%' && hex(i + 1) && hex(i + 2)) {
+      out += static_cast<char>(std::stoi(std::string(name.substr(i + 1, 2)), nullptr, 16));
+      i += 2;
+      continue;
     }
     out += name[i];
   }
