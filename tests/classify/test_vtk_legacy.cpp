@@ -155,3 +155,11 @@ TEST_F(VtkLegacyTest, WithoutScalarsTheFirstFieldArrayIsReadAndSaidSo) {
   ASSERT_EQ(v.metadata().notes.size(), 1u);
   EXPECT_NE(v.metadata().notes[0].find("read FIELD array 'narrow'"), std::string::npos) << v.metadata().notes[0];
 }
+
+TEST_F(VtkLegacyTest, OnlyTwoHexDigitsAfterAPercentSignAreAnEscape) {
+  const std::string path = write("names.vtk",
+                                 "# vtk DataFile Version 4.2\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 1 1 1\n"
+                                 "POINT_DATA 1\nSCALARS odd%-1 float\n5\nSCALARS pct%41%4 float\n6\n");
+  EXPECT_EQ(read(path, "odd%-1").value(0), 5.0);
+  EXPECT_EQ(read(path, "pctA%4").value(0), 6.0);
+}
