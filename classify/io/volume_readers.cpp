@@ -5,7 +5,9 @@
 #include "classify/io/metaimage_reader.h"
 #include "classify/io/nifti_reader.h"
 #include "classify/io/nrrd_reader.h"
+#include "classify/io/slc_reader.h"
 #include "classify/io/text_parse.h"
+#include "classify/io/vtk_legacy_reader.h"
 
 namespace tfwb {
 
@@ -15,6 +17,8 @@ const std::vector<VolumeReader>& volume_readers() {
       {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"},
        [](const std::string& path, const ReadOptions&) { return read_nifti(path); }},
       {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
+      {"VTK legacy", {".vtk"}, read_vtk_legacy},
+      {"VolVis SLC", {".slc"}, [](const std::string& path, const ReadOptions&) { return read_slc(path); }},
       // A folder, a DICOMDIR, or files of any name (I10, IM-0001-0001) that start like DICOM.
       {"DICOM", {".dcm", ".dicom", ".ima"}, read_dicom, looks_like_dicom},
   };
