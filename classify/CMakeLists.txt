@@ -5,4 +5,5 @@ add_library(tfwb_classify STATIC ${TFWB_CLASSIFY_SOURCES})
 target_include_directories(tfwb_classify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfwb_classify
   PUBLIC opencv_core Threads::Threads
-  PRIVATE tfwb_options opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+  PRIVATE tfwb_options opencv_imgproc opencv_imgcodecs ZLIB::ZLIB
+          pugixml::pugixml LibLZMA::LibLZMA PkgConfig::LZ4)

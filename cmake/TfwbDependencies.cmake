@@ -1,6 +1,9 @@
 # All dependencies come from Debian packages (scripts/setup.sh installs them).
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+# VTK XML files: pugixml parses the XML; LZ4 and LZMA inflate VTK's compressed blocks.
+find_package(pugixml REQUIRED)
+find_package(LibLZMA REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -9,6 +12,7 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 if(TFWB_BUILD_TESTS)
   find_package(GTest REQUIRED)

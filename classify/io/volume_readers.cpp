@@ -4,6 +4,7 @@
 #include "classify/io/nifti_reader.h"
 #include "classify/io/nrrd_reader.h"
 #include "classify/io/text_parse.h"
+#include "classify/io/vti_reader.h"
 
 namespace tfwb {
 
@@ -13,6 +14,7 @@ const std::vector<VolumeReader>& volume_readers() {
       {"NIfTI-1", {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"},
        [](const std::string& path, const ReadOptions&) { return read_nifti(path); }},
       {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
+      {"VTK XML image data", {".vti"}, read_vti},
   };
   return readers;
 }

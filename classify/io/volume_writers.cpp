@@ -2,6 +2,7 @@
 
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/text_parse.h"
+#include "classify/io/vti_writer.h"
 
 namespace tfwb {
 
@@ -13,6 +14,7 @@ const std::vector<VolumeWriter>& volume_writers() {
          nrrd.encoding = options.compress ? NrrdWriteOptions::Encoding::Gzip : NrrdWriteOptions::Encoding::Raw;
          write_nrrd(volume, path, nrrd);
        }},
+      {"VTK XML image data", {".vti"}, write_vti},
   };
   return writers;
 }

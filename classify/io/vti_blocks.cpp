@@ -1,0 +1,100 @@
+// The compressed blocks of VTK XML data: one function per vtkDataCompressor (zlib's compress2
+// stream, LZ4's raw block, LZMA's xz stream), each inflating into exactly the block's declared
+// size and refusing a block that holds more or less.
+#include <lz4.h>
+#include <lzma.h>
+#include <zlib.h>
+
+#include <climits>
+#include <cstdint>
+
+#include "classify/error.h"
+#include "classify/io/vti_data.h"
+
+namespace tfwb {
+namespace {
+
+[[noreturn]] void block_error(const std::string& file, const std::string& position, const char* compressor,
+                              const std::string& what) {
+  throw Error(file, position, std::string(compressor) + " block " + what);
+}
+
+void inflate_zlib(std::span<const std::byte> block, std::span<std::byte> out, const std::string& file,
+                  const std::string& position) {
+  if (block.size() > UINT_MAX || out.size() > UINT_MAX)
+    block_error(file, position, "zlib", "is larger than 4 GiB, more than VTK writes");
+  z_stream zs{};
+  if (inflateInit(&zs) != Z_OK) block_error(file, position, "zlib", "cannot be inflated: zlib does not start");
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<std::byte*>(block.data()));
+  zs.avail_in = static_cast<uInt>(block.size());
+  zs.next_out = reinterpret_cast<Bytef*>(out.data());
+  zs.avail_out = static_cast<uInt>(out.size());
+  int rc = inflate(&zs, Z_FINISH);
+  std::string why = zs.msg ? zs.msg : "";
+  const std::size_t produced = out.size() - zs.avail_out;
+  if (rc != Z_STREAM_END && zs.avail_out == 0 && !(rc == Z_DATA_ERROR || rc == Z_MEM_ERROR)) {
+    // The output is full but the stream goes on: is there more data, or only its end?
+    Bytef probe = 0;
+    zs.next_out = &probe;
+    zs.avail_out = 1;
+    rc = inflate(&zs, Z_FINISH);
+    if (zs.avail_out == 0) {
+      inflateEnd(&zs);
+      block_error(file, position, "zlib", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+    }
+    why = zs.msg ? zs.msg : "";
+  }
+  inflateEnd(&zs);
+  if (rc == Z_STREAM_END && produced == out.size()) return;
+  if (rc == Z_STREAM_END)
+    block_error(file, position, "zlib",
+                "inflates to " + std::to_string(produced) + " bytes, not its declared " + std::to_string(out.size()));
+  block_error(file, position, "zlib",
+              "is corrupt (" + (why.empty() ? std::string("the stream ends before its end marker") : why) + ")");
+}
+
+void inflate_lz4(std::span<const std::byte> block, std::span<std::byte> out, const std::string& file,
+                 const std::string& position) {
+  if (block.size() > INT_MAX || out.size() > INT_MAX)
+    block_error(file, position, "LZ4", "is larger than 2 GiB, more than LZ4 allows");
+  const int n = LZ4_decompress_safe(reinterpret_cast<const char*>(block.data()), reinterpret_cast<char*>(out.data()),
+                                    static_cast<int>(block.size()), static_cast<int>(out.size()));
+  if (n < 0)
+    block_error(file, position, "LZ4",
+                "is corrupt or inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+  if (static_cast<std::size_t>(n) != out.size())
+    block_error(file, position, "LZ4",
+                "inflates to " + std::to_string(n) + " bytes, not its declared " + std::to_string(out.size()));
+}
+
+void inflate_lzma(std::span<const std::byte> block, std::span<std::byte> out, const std::string& file,
+                  const std::string& position) {
+  std::uint64_t memlimit = UINT64_MAX;
+  std::size_t in_pos = 0, out_pos = 0;
+  const lzma_ret rc = lzma_stream_buffer_decode(&memlimit, 0, nullptr, reinterpret_cast<const std::uint8_t*>(block.data()),
+                                                &in_pos, block.size(), reinterpret_cast<std::uint8_t*>(out.data()),
+                                                &out_pos, out.size());
+  if (rc == LZMA_OK && out_pos == out.size()) return;
+  if (rc == LZMA_OK)
+    block_error(file, position, "LZMA",
+                "inflates to " + std::to_string(out_pos) + " bytes, not its declared " + std::to_string(out.size()));
+  if (rc == LZMA_BUF_ERROR && out_pos == out.size())
+    block_error(file, position, "LZMA", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+  block_error(file, position, "LZMA",
+              rc == LZMA_BUF_ERROR ? "is truncated" : "is corrupt (liblzma error " + std::to_string(rc) + ")");
+}
+
+}  // namespace
+
+void inflate_vti_block(VtiCompressor compressor, std::span<const std::byte> block, std::span<std::byte> out,
+                       const std::string& file, const std::string& position) {
+  switch (compressor) {
+    case VtiCompressor::ZLib: return inflate_zlib(block, out, file, position);
+    case VtiCompressor::LZ4: return inflate_lz4(block, out, file, position);
+    case VtiCompressor::LZMA: return inflate_lzma(block, out, file, position);
+    case VtiCompressor::None: break;
+  }
+  if (block.size() != out.size()) block_error(file, position, "uncompressed", "has the wrong size");
+}
+
+}  // namespace tfwb

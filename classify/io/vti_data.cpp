@@ -1,0 +1,222 @@
+// A VTK XML DataArray's bytes: a source that hands out the next n bytes (raw appended bytes in
+// place, or base64 decoded as VTK's reader decodes it), the size header that comes first, and
+// the uncompressed or block-compressed values after it; ascii values parsed strictly.
+#include "classify/io/vti_data.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "classify/error.h"
+#include "classify/io/byte_io.h"
+#include "classify/io/text_parse.h"
+
+namespace tfwb {
+namespace {
+
+int base64_value(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// The next bytes of an array's data. VTK base64-encodes the size header and the data either as
+// one stream or as two (the header padded with '=' on its own); decoding quad after quad, where
+// a padded quad gives fewer bytes and the next quad starts afresh, reads both alike.
+class ByteSource {
+ public:
+  ByteSource(std::span<const std::byte> raw, const std::string& file, const std::string& position)
+      : raw_(raw), file_(file), position_(position) {}
+  ByteSource(std::string_view base64, const std::string& file, const std::string& position)
+      : base64_(base64), is_base64_(true), file_(file), position_(position) {}
+
+  // The next n bytes; `what` names them for the message when the data ends first.
+  std::span<const std::byte> take(std::size_t n, const std::string& what) {
+    if (!is_base64_) {
+      if (n > raw_.size() - used_) truncated(n, raw_.size() - used_, what);
+      const auto out = raw_.subspan(used_, n);
+      used_ += n;
+      return out;
+    }
+    // At most 3 bytes for every 4 characters left: checked before anything is allocated.
+    if (n / 3 > (base64_.size() - pos_) / 4 + 1) truncated(n, (base64_.size() - pos_) / 4 * 3, what);
+    buffer_.resize(n);
+    std::size_t got = 0;
+    while (got < n) {
+      if (pending_at_ == pending_count_ && !decode_quad()) truncated(n, got, what);
+      buffer_[got++] = pending_[pending_at_++];
+    }
+    return buffer_;
+  }
+
+ private:
+  [[noreturn]] void truncated(std::size_t needed, std::size_t left, const std::string& what) const {
+    throw Error(file_, position_,
+                "data ends early: " + what + " needs " + std::to_string(needed) + " bytes but only " +
+                    std::to_string(left) + " are left" + (is_base64_ ? " (after base64 decoding)" : ""));
+  }
+  // Decodes the next quad into pending_; false at the end of the text.
+  bool decode_quad() {
+    int values[4];
+    int count = 0, padding = 0;
+    while (count < 4) {
+      while (pos_ < base64_.size() && is_space(base64_[pos_])) ++pos_;
+      if (pos_ == base64_.size()) {
+        if (count == 0) return false;
+        throw Error(file_, position_, "base64 data ends inside a group of four characters");
+      }
+      const char c = base64_[pos_];
+      const int v = base64_value(c);
+      if (v < 0 && !(c == '=' && count >= 2))
+        throw Error(file_, position_,
+                    "base64 data holds " + quote_token(std::string_view(&c, 1)) + " at character " +
+                        std::to_string(pos_) + ", which is not base64");
+      if (v >= 0 && padding > 0) throw Error(file_, position_, "base64 data goes on inside a padded group");
+      padding += v < 0;
+      values[count++] = v < 0 ? 0 : v;
+      ++pos_;
+    }
+    const std::uint32_t bits = (std::uint32_t(values[0]) << 18) | (std::uint32_t(values[1]) << 12) |
+                               (std::uint32_t(values[2]) << 6) | std::uint32_t(values[3]);
+    pending_[0] = std::byte(bits >> 16);
+    pending_[1] = std::byte((bits >> 8) & 0xff);
+    pending_[2] = std::byte(bits & 0xff);
+    pending_count_ = 3 - static_cast<std::size_t>(padding);
+    pending_at_ = 0;
+    return true;
+  }
+
+  std::span<const std::byte> raw_;
+  std::size_t used_ = 0;
+  std::string_view base64_;
+  bool is_base64_ = false;
+  std::size_t pos_ = 0;
+  std::byte pending_[3]{};
+  std::size_t pending_count_ = 0, pending_at_ = 0;
+  std::vector<std::byte> buffer_;
+  const std::string& file_;
+  const std::string& position_;
+};
+
+std::uint64_t header_word(std::span<const std::byte> bytes, std::size_t i, const VtiLayout& layout) {
+  std::byte word[8];
+  std::memcpy(word, bytes.data() + i * layout.header_size, layout.header_size);
+  if (layout.big_endian != (host_endian() == Endian::Big)) swap_byte_order({word, layout.header_size}, layout.header_size);
+  if (layout.header_size == 4) {
+    std::uint32_t v;
+    std::memcpy(&v, word, 4);
+    return v;
+  }
+  std::uint64_t v;
+  std::memcpy(&v, word, 8);
+  return v;
+}
+
+void read_uncompressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
+                       const std::string& position) {
+  const std::uint64_t size = header_word(source.take(layout.header_size, "the size header"), 0, layout);
+  if (size != out.size())
+    throw Error(file, position,
+                "data size header says " + std::to_string(size) + " bytes but the extent and type need " +
+                    std::to_string(out.size()));
+  const auto bytes = source.take(out.size(), "the data");
+  if (!out.empty()) std::memcpy(out.data(), bytes.data(), out.size());
+}
+
+// [nblocks, blocksize, lastblocksize, compressed size of each block] and then the blocks.
+void read_compressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
+                     const std::string& position) {
+  const std::size_t h = layout.header_size;
+  const auto head = source.take(3 * h, "the compression header");
+  const std::uint64_t blocks = header_word(head, 0, layout), block_size = header_word(head, 1, layout),
+                      last_size = header_word(head, 2, layout);
+  const auto header_text = [&] {
+    return "the compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) +
+           " bytes, the last " + std::to_string(last_size) + ")";
+  };
+  if (blocks == 0 ? !out.empty()
+                  : block_size == 0 || last_size > block_size || blocks - 1 > out.size() / block_size ||
+                        (blocks - 1) * block_size + (last_size ? last_size : block_size) != out.size())
+    throw Error(file, position,
+                header_text() + " does not give the " + std::to_string(out.size()) + " bytes the extent and type need");
+  const auto sizes_bytes = source.take(blocks * h, "the compressed block sizes");
+  std::vector<std::uint64_t> sizes(blocks);
+  for (std::size_t i = 0; i < blocks; ++i) sizes[i] = header_word(sizes_bytes, i, layout);
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < blocks; ++i) {
+    const std::size_t n = i + 1 == blocks && last_size ? last_size : block_size;
+    const std::string block = "block " + std::to_string(i + 1) + " of " + std::to_string(blocks);
+    if (sizes[i] > std::numeric_limits<std::size_t>::max() / 2)
+      throw Error(file, position, block + " declares an impossible compressed size " + std::to_string(sizes[i]));
+    const auto compressed = source.take(sizes[i], block);
+    inflate_vti_block(layout.compressor, compressed, out.subspan(at, n), file, position + ", " + block);
+    at += n;
+  }
+}
+
+// format="ascii": whitespace-separated numbers, as many as the extent needs, each valid for the type.
+void read_ascii(std::string_view text, ScalarType type, std::span<std::byte> out, const std::string& file,
+                const std::string& position) {
+  visit_scalar(type, [&](auto tag) {
+    using T = decltype(tag);
+    const std::size_t count = out.size() / sizeof(T);
+    std::size_t n = 0, i = 0;
+    while (true) {
+      while (i < text.size() && is_space(text[i])) ++i;
+      if (i == text.size()) break;
+      const std::size_t start = i;
+      while (i < text.size() && !is_space(text[i])) ++i;
+      const std::string_view word = text.substr(start, i - start);
+      if (n == count)
+        throw Error(file, position, "ascii data holds more than the " + std::to_string(count) + " values the extent needs");
+      const auto v = parse_double(word);
+      bool ok = v.has_value();
+      if (ok && !std::is_floating_point_v<T>)
+        ok = std::isfinite(*v) && *v == std::floor(*v) && *v >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
+             *v <= static_cast<double>(std::numeric_limits<T>::max());
+      if (!ok)
+        throw Error(file, position,
+                    "ascii value " + std::to_string(n) + " " + quote_token(word) + " is not a valid " +
+                        std::string(scalar_name(type)));
+      const T value = static_cast<T>(*v);
+      std::memcpy(out.data() + n * sizeof(T), &value, sizeof(T));
+      ++n;
+    }
+    if (n != count)
+      throw Error(file, position,
+                  "ascii data holds " + std::to_string(n) + " values but the extent needs " + std::to_string(count));
+  });
+}
+
+}  // namespace
+
+void decode_vti_array(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::span<std::byte> out,
+                      const std::string& file, const std::string& position) {
+  using Format = VtiArrayData::Format;
+  if (data.format == Format::Ascii) return read_ascii(data.text, type, out, file, position);
+  std::string_view text = data.text;
+  if (data.format != Format::Binary) {
+    if (data.offset > text.size())
+      throw Error(file, position,
+                  "offset " + std::to_string(data.offset) + " is beyond the appended data, which holds " +
+                      std::to_string(text.size()) + (data.format == Format::AppendedRaw ? " bytes" : " characters"));
+    text.remove_prefix(data.offset);
+  }
+  ByteSource source = data.format == Format::AppendedRaw
+                          ? ByteSource(std::as_bytes(std::span(text.data(), text.size())), file, position)
+                          : ByteSource(text, file, position);
+  if (layout.compressor == VtiCompressor::None)
+    read_uncompressed(source, layout, out, file, position);
+  else
+    read_compressed(source, layout, out, file, position);
+  if (layout.big_endian != (host_endian() == Endian::Big)) swap_byte_order(out, scalar_size(type));
+}
+
+}  // namespace tfwb
