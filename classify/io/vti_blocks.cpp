@@ -69,17 +69,31 @@ void inflate_lz4(std::span<const std::byte> block, std::span<std::byte> out, con
 
 void inflate_lzma(std::span<const std::byte> block, std::span<std::byte> out, const std::string& file,
                   const std::string& position) {
-  std::uint64_t memlimit = UINT64_MAX;
-  std::size_t in_pos = 0, out_pos = 0;
-  const lzma_ret rc = lzma_stream_buffer_decode(&memlimit, 0, nullptr, reinterpret_cast<const std::uint8_t*>(block.data()),
-                                                &in_pos, block.size(), reinterpret_cast<std::uint8_t*>(out.data()),
-                                                &out_pos, out.size());
-  if (rc == LZMA_OK && out_pos == out.size()) return;
-  if (rc == LZMA_OK)
+  lzma_stream zs = LZMA_STREAM_INIT;
+  if (lzma_stream_decoder(&zs, UINT64_MAX, 0) != LZMA_OK)
+    block_error(file, position, "LZMA", "cannot be inflated: liblzma does not start");
+  zs.next_in = reinterpret_cast<const std::uint8_t*>(block.data());
+  zs.avail_in = block.size();
+  zs.next_out = reinterpret_cast<std::uint8_t*>(out.data());
+  zs.avail_out = out.size();
+  lzma_ret rc = lzma_code(&zs, LZMA_FINISH);
+  const std::size_t produced = out.size() - zs.avail_out;
+  std::uint8_t probe = 0;
+  if (rc == LZMA_OK && zs.avail_out == 0) {
+    // The output is full but the stream goes on: is there more data, or only its end?
+    zs.next_out = &probe;
+    zs.avail_out = 1;
+    rc = lzma_code(&zs, LZMA_FINISH);
+    if (zs.avail_out == 0) {
+      lzma_end(&zs);
+      block_error(file, position, "LZMA", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+    }
+  }
+  lzma_end(&zs);
+  if (rc == LZMA_STREAM_END && produced == out.size()) return;
+  if (rc == LZMA_STREAM_END)
     block_error(file, position, "LZMA",
-                "inflates to " + std::to_string(out_pos) + " bytes, not its declared " + std::to_string(out.size()));
-  if (rc == LZMA_BUF_ERROR && out_pos == out.size())
-    block_error(file, position, "LZMA", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+                "inflates to " + std::to_string(produced) + " bytes, not its declared " + std::to_string(out.size()));
   block_error(file, position, "LZMA",
               rc == LZMA_BUF_ERROR ? "is truncated" : "is corrupt (liblzma error " + std::to_string(rc) + ")");
 }

@@ -46,7 +46,7 @@ class ByteSource {
       return out;
     }
     // At most 3 bytes for every 4 characters left: checked before anything is allocated.
-    if (n / 3 > (base64_.size() - pos_) / 4 + 1) truncated(n, (base64_.size() - pos_) / 4 * 3, what);
+    if (n / 3 > (base64_.size() - pos_) / 4 + 1) truncated(n, bytes_left(), what);
     buffer_.resize(n);
     std::size_t got = 0;
     while (got < n) {
@@ -59,8 +59,14 @@ class ByteSource {
  private:
   [[noreturn]] void truncated(std::size_t needed, std::size_t left, const std::string& what) const {
     throw Error(file_, position_,
-                "data ends early: " + what + " needs " + std::to_string(needed) + " bytes but only " +
+                "data ends early: " + std::to_string(needed) + " bytes are needed for " + what + " but only " +
                     std::to_string(left) + " are left" + (is_base64_ ? " (after base64 decoding)" : ""));
+  }
+  // The bytes the rest of the base64 text holds (for the message only: it reads the rest).
+  std::size_t bytes_left() const {
+    std::size_t digits = 0;
+    for (std::size_t i = pos_; i < base64_.size(); ++i) digits += base64_value(base64_[i]) >= 0;
+    return pending_count_ - pending_at_ + digits * 3 / 4;
   }
   // Decodes the next quad into pending_; false at the end of the text.
   bool decode_quad() {

@@ -167,8 +167,8 @@ void set_geometry(const VtiXml& xml, pugi::xml_node image, const Extent& whole, 
     const auto s = numbers(xml, image, "Spacing", 3);
     spacing = {s[0], s[1], s[2]};
   }
-  const bool has_direction = image.attribute("Direction");
-  if (has_direction) {
+  bool set_axes = image.attribute("Direction");
+  if (set_axes) {
     const auto d = numbers(xml, image, "Direction", 9);  // row-major: index axis i is column i
     for (int i = 0; i < 3; ++i) axes[i] = {d[i], d[3 + i], d[6 + i]};
   }
@@ -176,13 +176,14 @@ void set_geometry(const VtiXml& xml, pugi::xml_node image, const Extent& whole, 
     if (spacing[i] == 0.0) throw Error(xml.path(), xml.at(image), attribute_text(image, "Spacing") + " is 0 along " + "xyz"[i]);
     for (int k = 0; k < 3; ++k) origin[k] += axes[i][k] * spacing[i] * static_cast<double>(whole[2 * i]);
     if (spacing[i] < 0.0) {
+      set_axes = true;
       spacing[i] = -spacing[i];
       for (double& c : axes[i]) c = -c;
     }
   }
   volume.set_spacing_mm(spacing);
   volume.set_origin_mm(origin);
-  if (has_direction) volume.mutable_metadata().axes = axes;
+  if (set_axes) volume.mutable_metadata().axes = axes;
 }
 
 void copy_piece(std::span<const std::byte> piece, const Dims& piece_dims, const Extent& e, const Extent& whole,
@@ -243,8 +244,9 @@ Volume read_vti(const std::string& path, const ReadOptions& options) {
   }
   const auto missing = static_cast<std::size_t>(std::count(covered.begin(), covered.end(), false));
   if (missing)
-    throw Error(path, xml.at(image), "its " + std::to_string(pieces) + " pieces leave " + std::to_string(missing) +
-                                         " points of the WholeExtent without a value");
+    throw Error(path, xml.at(image), "its " + std::to_string(pieces) + " pieces give no value to " +
+                                         std::to_string(missing) + " of the WholeExtent's " +
+                                         std::to_string(volume.voxel_count()) + " points");
   return volume;
 }
 
