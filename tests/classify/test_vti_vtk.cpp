@@ -71,7 +71,7 @@ Volume geometry_volume(Volume v) {
 
 TEST(VtiAgainstVtk, VtkReadsWhatTfwbWrites) {
   test::TempDir dir;
-  const Volume i16 = geometry_volume(make_synthetic("synthetic:phantom:20"));
+  const Volume i16 = geometry_volume(make_synthetic("synthetic:phantom:40"));  // 4 zlib blocks
   for (bool compress : {false, true}) {
     const std::string path = (dir / (compress ? "z.vti" : "r.vti")).string();
     write_vti(i16, path, {compress});
