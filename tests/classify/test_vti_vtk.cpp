@@ -34,8 +34,8 @@ TEST(VtiAgainstVtk, ReadsEveryEncodingVtkWrites) {
     test::expect_matches_dump(v, *dump, name);
     ++count;
   }
-  // 8 types x (ascii + 3 modes x 4 compressors x 2 headers + 2 big-endian) and 4 more.
-  EXPECT_EQ(count, 8u * 27u + 4u);
+  // 8 types x (ascii + 3 modes x 4 compressors x 2 headers + 2 big-endian) and 5 more.
+  EXPECT_EQ(count, 8u * 27u + 5u);
 }
 
 TEST(VtiAgainstVtk, LoadVolumeFindsTheReaderByItsEnding) {

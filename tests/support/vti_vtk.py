@@ -19,6 +19,7 @@ try:
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
     from vtkmodules.vtkIOCore import vtkZLibDataCompressor, vtkLZ4DataCompressor, vtkLZMADataCompressor
+    from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
 except ImportError as e:
     print('vtkmodules not importable: %s' % e)
     sys.exit(77)
@@ -101,7 +102,10 @@ def read(path):
 def write(image, path, mode, compressor, header, big_endian=False, pieces=1):
     writer = vtkXMLImageDataWriter()
     writer.SetFileName(path)
-    writer.SetInputData(image)
+    if isinstance(image, vtkImageData):
+        writer.SetInputData(image)
+    else:
+        writer.SetInputConnection(image.GetOutputPort())
     if mode == 'ascii':
         writer.SetDataModeToAscii()
     elif mode == 'binary':
@@ -154,6 +158,10 @@ def write_all(folder):
     case('two_arrays_second', two, 'second', mode='raw', compressor='zlib', header=32)
     # Without a pipeline VTK writes the whole extent in every piece: three overlapping pieces.
     case('three_pieces', make_image(4), mode='base64', compressor='lz4', header=64, pieces=3)
+    # A source that streams: each of the four pieces has its own part of the extent.
+    wavelet = vtkRTAnalyticSource()
+    wavelet.SetWholeExtent(-3, 4, 0, 5, 1, 6)
+    case('four_wavelet_pieces', wavelet, mode='raw', compressor='zlib', header=32, pieces=4)
     with open(folder + '/cases.txt', 'w') as f:
         f.write('\n'.join(cases) + '\n')
 
