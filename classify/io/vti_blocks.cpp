@@ -40,7 +40,8 @@ void inflate_zlib(std::span<const std::byte> block, std::span<std::byte> out, co
     rc = inflate(&zs, Z_FINISH);
     if (zs.avail_out == 0) {
       inflateEnd(&zs);
-      block_error(file, position, "zlib", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+      block_error(file, position, "zlib",
+                  "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
     }
     why = zs.msg ? zs.msg : "";
   }
@@ -86,7 +87,8 @@ void inflate_lzma(std::span<const std::byte> block, std::span<std::byte> out, co
     rc = lzma_code(&zs, LZMA_FINISH);
     if (zs.avail_out == 0) {
       lzma_end(&zs);
-      block_error(file, position, "LZMA", "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
+      block_error(file, position, "LZMA",
+                  "inflates to more than its declared " + std::to_string(out.size()) + " bytes");
     }
   }
   lzma_end(&zs);

@@ -114,7 +114,8 @@ class ByteSource {
 std::uint64_t header_word(std::span<const std::byte> bytes, std::size_t i, const VtiLayout& layout) {
   std::byte word[8];
   std::memcpy(word, bytes.data() + i * layout.header_size, layout.header_size);
-  if (layout.big_endian != (host_endian() == Endian::Big)) swap_byte_order({word, layout.header_size}, layout.header_size);
+  if (layout.big_endian != (host_endian() == Endian::Big))
+    swap_byte_order({word, layout.header_size}, layout.header_size);
   if (layout.header_size == 4) {
     std::uint32_t v;
     std::memcpy(&v, word, 4);
@@ -181,7 +182,8 @@ void read_ascii(std::string_view text, ScalarType type, std::span<std::byte> out
       while (i < text.size() && !is_space(text[i])) ++i;
       const std::string_view word = text.substr(start, i - start);
       if (n == count)
-        throw Error(file, position, "ascii data holds more than the " + std::to_string(count) + " values the extent needs");
+        throw Error(file, position,
+                    "ascii data holds more than the " + std::to_string(count) + " values the extent needs");
       const auto v = parse_double(word);
       bool ok = v.has_value();
       if (ok && !std::is_floating_point_v<T>)

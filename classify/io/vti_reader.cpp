@@ -26,12 +26,14 @@ std::vector<double> numbers(const VtiXml& xml, pugi::xml_node node, const char* 
   for (std::string_view word : split_words(node.attribute(name).value())) {
     const auto v = parse_double(word);
     if (!v || !std::isfinite(*v))
-      throw Error(xml.path(), xml.at(node), attribute_text(node, name) + " holds " + quote_token(word) + ", not a finite number");
+      throw Error(xml.path(), xml.at(node),
+                  attribute_text(node, name) + " holds " + quote_token(word) + ", not a finite number");
     values.push_back(*v);
   }
   if (values.size() != count)
     throw Error(xml.path(), xml.at(node),
-                attribute_text(node, name) + " has " + std::to_string(values.size()) + " numbers, not " + std::to_string(count));
+                attribute_text(node, name) + " has " + std::to_string(values.size()) + " numbers, not " +
+                    std::to_string(count));
   return values;
 }
 
@@ -42,7 +44,8 @@ Extent extent(const VtiXml& xml, pugi::xml_node node, const char* name) {
   for (std::size_t i = 0; i < words.size() && i < 6; ++i) {
     const auto v = parse_int64(words[i]);
     if (!v || *v < -(std::int64_t(1) << 40) || *v > (std::int64_t(1) << 40))
-      throw Error(xml.path(), xml.at(node), attribute_text(node, name) + " holds " + quote_token(words[i]) + ", not an index");
+      throw Error(xml.path(), xml.at(node),
+                  attribute_text(node, name) + " holds " + quote_token(words[i]) + ", not an index");
     e[i] = *v;
   }
   if (words.size() != 6)
@@ -64,7 +67,8 @@ VtiLayout layout_of(const VtiXml& xml, pugi::xml_node file) {
   if (order == "BigEndian")
     layout.big_endian = true;
   else if (!order.empty() && order != "LittleEndian")
-    throw Error(xml.path(), xml.at(file), attribute_text(file, "byte_order") + " is neither LittleEndian nor BigEndian");
+    throw Error(xml.path(), xml.at(file),
+                attribute_text(file, "byte_order") + " is neither LittleEndian nor BigEndian");
   const std::string header = file.attribute("header_type").value();
   if (header == "UInt64")
     layout.header_size = 8;
@@ -86,8 +90,9 @@ VtiLayout layout_of(const VtiXml& xml, pugi::xml_node file) {
 
 ScalarType array_type(const VtiXml& xml, pugi::xml_node array) {
   static const std::pair<const char*, ScalarType> types[] = {
-      {"UInt8", ScalarType::U8},   {"Int8", ScalarType::I8},   {"UInt16", ScalarType::U16}, {"Int16", ScalarType::I16},
-      {"UInt32", ScalarType::U32}, {"Int32", ScalarType::I32}, {"Float32", ScalarType::F32}, {"Float64", ScalarType::F64}};
+      {"UInt8", ScalarType::U8},    {"Int8", ScalarType::I8},    {"UInt16", ScalarType::U16},
+      {"Int16", ScalarType::I16},   {"UInt32", ScalarType::U32}, {"Int32", ScalarType::I32},
+      {"Float32", ScalarType::F32}, {"Float64", ScalarType::F64}};
   const std::string type = array.attribute("type").value();
   for (const auto& [name, scalar] : types)
     if (type == name) return scalar;
@@ -115,7 +120,8 @@ pugi::xml_node choose_array(const VtiXml& xml, pugi::xml_node piece, const std::
     if (name == a.attribute("Name").value()) return a;
   throw Error(xml.path(), xml.at(point_data),
               (wanted.empty() ? "the Scalars array " : "no point-data array named ") + quote_token(name) +
-                  (wanted.empty() ? " is not among the arrays" : "") + "; the file has " + join_list(names, ", ", " and "));
+                  (wanted.empty() ? " is not among the arrays" : "") + "; the file has " +
+                  join_list(names, ", ", " and "));
 }
 
 VtiArrayData array_data(const VtiXml& xml, pugi::xml_node array) {
@@ -127,17 +133,20 @@ VtiArrayData array_data(const VtiXml& xml, pugi::xml_node array) {
     return data;
   }
   if (format != "appended")
-    throw Error(xml.path(), xml.at(array), "unknown " + attribute_text(array, "format") + "; VTK writes ascii, binary or appended");
+    throw Error(xml.path(), xml.at(array),
+                "unknown " + attribute_text(array, "format") + "; VTK writes ascii, binary or appended");
   const pugi::xml_node appended = xml.appended();
   if (!appended) throw Error(xml.path(), xml.at(array), "format=\"appended\" but the file has no <AppendedData>");
   const std::string encoding = appended.attribute("encoding").value();
   if (encoding != "raw" && encoding != "base64")
-    throw Error(xml.path(), xml.at(appended), "unknown " + attribute_text(appended, "encoding") + "; VTK writes raw or base64");
+    throw Error(xml.path(), xml.at(appended),
+                "unknown " + attribute_text(appended, "encoding") + "; VTK writes raw or base64");
   data.format = encoding == "raw" ? VtiArrayData::Format::AppendedRaw : VtiArrayData::Format::AppendedBase64;
   data.text = xml.appended_data();
   const auto offset = parse_int64(array.attribute("offset").value());
   if (!offset || *offset < 0)
-    throw Error(xml.path(), xml.at(array), attribute_text(array, "offset") + " is not a byte offset into the appended data");
+    throw Error(xml.path(), xml.at(array),
+                attribute_text(array, "offset") + " is not a byte offset into the appended data");
   data.offset = static_cast<std::size_t>(*offset);
   return data;
 }
@@ -173,7 +182,8 @@ void set_geometry(const VtiXml& xml, pugi::xml_node image, const Extent& whole, 
     for (int i = 0; i < 3; ++i) axes[i] = {d[i], d[3 + i], d[6 + i]};
   }
   for (int i = 0; i < 3; ++i) {
-    if (spacing[i] == 0.0) throw Error(xml.path(), xml.at(image), attribute_text(image, "Spacing") + " is 0 along " + "xyz"[i]);
+    if (spacing[i] == 0.0)
+      throw Error(xml.path(), xml.at(image), attribute_text(image, "Spacing") + " is 0 along " + "xyz"[i]);
     for (int k = 0; k < 3; ++k) origin[k] += axes[i][k] * spacing[i] * static_cast<double>(whole[2 * i]);
     if (spacing[i] < 0.0) {
       set_axes = true;
@@ -193,8 +203,9 @@ void copy_piece(std::span<const std::byte> piece, const Dims& piece_dims, const 
   const std::size_t row = piece_dims[0] * size;
   for (std::size_t z = 0; z < piece_dims[2]; ++z)
     for (std::size_t y = 0; y < piece_dims[1]; ++y) {
-      const std::size_t to = volume.index(static_cast<std::size_t>(e[0] - whole[0]), static_cast<std::size_t>(e[2] - whole[2]) + y,
-                                          static_cast<std::size_t>(e[4] - whole[4]) + z);
+      const std::size_t to =
+          volume.index(static_cast<std::size_t>(e[0] - whole[0]), static_cast<std::size_t>(e[2] - whole[2]) + y,
+                       static_cast<std::size_t>(e[4] - whole[4]) + z);
       std::memcpy(out.data() + to * size, piece.data() + (y + piece_dims[1] * z) * row, row);
       for (std::size_t x = 0; x < piece_dims[0]; ++x) covered[to + x] = true;
     }
@@ -207,9 +218,11 @@ Volume read_vti(const std::string& path, const ReadOptions& options) {
   const VtiXml xml(bytes, path);
   const pugi::xml_node file = xml.root();
   if (std::string(file.name()) != "VTKFile")
-    throw Error(path, xml.at(file), "is not a VTK XML file: its root element is <" + std::string(file.name()) + ">, not <VTKFile>");
+    throw Error(path, xml.at(file),
+                "is not a VTK XML file: its root element is <" + std::string(file.name()) + ">, not <VTKFile>");
   if (std::string(file.attribute("type").value()) != "ImageData")
-    throw Error(path, xml.at(file), attribute_text(file, "type") + ": tfwb reads VTK XML image data (type=\"ImageData\") only");
+    throw Error(path, xml.at(file),
+                attribute_text(file, "type") + ": tfwb reads VTK XML image data (type=\"ImageData\") only");
   const VtiLayout layout = layout_of(xml, file);
   const pugi::xml_node image = file.child("ImageData");
   if (!image) throw Error(path, xml.at(file), "has no <ImageData> element");
@@ -236,7 +249,8 @@ Volume read_vti(const std::string& path, const ReadOptions& options) {
     const Extent e = extent(xml, p, "Extent");
     for (int a = 0; a < 3; ++a)
       if (e[2 * a] < whole[2 * a] || e[2 * a + 1] > whole[2 * a + 1])
-        throw Error(path, xml.at(p), attribute_text(p, "Extent") + " reaches outside the WholeExtent along " + "xyz"[a]);
+        throw Error(path, xml.at(p),
+                    attribute_text(p, "Extent") + " reaches outside the WholeExtent along " + "xyz"[a]);
     const Dims piece_dims = extent_dims(e);
     std::vector<std::byte> values(piece_dims[0] * piece_dims[1] * piece_dims[2] * scalar_size(type));
     read_piece(xml, layout, p, name, type, values);
@@ -244,9 +258,9 @@ Volume read_vti(const std::string& path, const ReadOptions& options) {
   }
   const auto missing = static_cast<std::size_t>(std::count(covered.begin(), covered.end(), false));
   if (missing)
-    throw Error(path, xml.at(image), "its " + std::to_string(pieces) + " pieces give no value to " +
-                                         std::to_string(missing) + " of the WholeExtent's " +
-                                         std::to_string(volume.voxel_count()) + " points");
+    throw Error(path, xml.at(image),
+                "its " + std::to_string(pieces) + " pieces give no value to " + std::to_string(missing) +
+                    " of the WholeExtent's " + std::to_string(volume.voxel_count()) + " points");
   return volume;
 }
 

@@ -115,7 +115,8 @@ std::string header_text(const Volume& volume, ScalarType type, bool compress) {
   h.append("<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"");
   h.append(compress ? " compressor=\"vtkZLibDataCompressor\">\n" : ">\n");
   h.append("  <ImageData WholeExtent=\"").append(extent).append("\" Origin=\"").append(triple(volume.origin_mm()));
-  h.append("\" Spacing=\"").append(triple(volume.spacing_mm())).append("\" Direction=\"").append(direction).append("\">\n");
+  h.append("\" Spacing=\"").append(triple(volume.spacing_mm()));
+  h.append("\" Direction=\"").append(direction).append("\">\n");
   h.append("    <Piece Extent=\"").append(extent).append("\">\n");
   h.append("      <PointData Scalars=\"scalars\">\n");
   h.append("        <DataArray type=\"").append(vtk_type_name(type));

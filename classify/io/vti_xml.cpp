@@ -41,8 +41,9 @@ VtiXml::VtiXml(std::vector<std::byte>& file, const std::string& path)
   if (!result) {
     const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(result.offset, 0));
     if (offset >= parsed_size)
-      throw Error(path, line_at(start), "not well-formed XML: an element before <AppendedData> is not closed (" +
-                                            std::string(result.description()) + ")");
+      throw Error(path, line_at(start),
+                  "not well-formed XML: an element before <AppendedData> is not closed (" +
+                      std::string(result.description()) + ")");
     throw Error(path, line_at(offset), "not well-formed XML: " + std::string(result.description()));
   }
   if (start != std::string_view::npos) {
@@ -56,13 +57,14 @@ VtiXml::VtiXml(std::vector<std::byte>& file, const std::string& path)
 
 std::string VtiXml::line_at(std::size_t offset) const {
   offset = std::min(offset, file_text_.size());
-  return line_position(1 + static_cast<std::size_t>(std::count(file_text_.begin(),
-                                                                file_text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n')));
+  return line_position(1 + static_cast<std::size_t>(std::count(
+                               file_text_.begin(), file_text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n')));
 }
 
 std::string VtiXml::at(pugi::xml_node node) const {
   const std::ptrdiff_t offset = node.offset_debug();
-  const std::string element = "<" + std::string(node.name()) + ">";
+  std::string element = "<";  // appended, not concatenated: GCC 12 warns falsely on "<" + string
+  element.append(node.name()).append(">");
   return offset < 0 ? element : line_at(static_cast<std::size_t>(offset)) + ", " + element;
 }
 

@@ -38,9 +38,10 @@ TEST_F(VtiCli, InfoReadsTheScalarsArrayOrTheOneNamedByArray) {
 TEST_F(VtiCli, AnUnknownArrayIsRefusedWithTheNamesTheFileHas) {
   const CommandResult r = info("--array velocity");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find(path + ": line 5, <PointData>: no point-data array named 'velocity'; the file has density and "
-                                 "pressure"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find(path + ": line 5, <PointData>: no point-data array named 'velocity'; the file has density and "
+                           "pressure"),
+      std::string::npos)
       << r.output;
 }
 

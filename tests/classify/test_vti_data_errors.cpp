@@ -21,7 +21,8 @@ const Bytes kData = values_bytes(std::vector<std::uint16_t>{1, 300, 65535, 7}); 
 
 class VtiDataErrorTest : public TempFolderTest {
  protected:
-  void expect_refused(const Bytes& file, const std::string& message, const std::string& position = "line 6, <DataArray>") {
+  void expect_refused(const Bytes& file, const std::string& message,
+                      const std::string& position = "line 6, <DataArray>") {
     const std::string path = write("bad.vti", file);
     expect_error([&] { read_vti(path); }, path, position_containing(position), message);
   }
@@ -50,12 +51,14 @@ TEST_F(VtiDataErrorTest, AsciiValuesTooFewTooManyOrNotOfTheType) {
 
 TEST_F(VtiDataErrorTest, SizeHeaderDisagreesWithTheExtent) {
   expect_refused(binary(base64(words(4, {6}) + kData)), "data size header says 6 bytes but the extent and type need 8");
-  expect_refused(appended(words(4, {16}) + kData + kData), "data size header says 16 bytes but the extent and type need 8");
+  expect_refused(appended(words(4, {16}) + kData + kData),
+                 "data size header says 16 bytes but the extent and type need 8");
 }
 
 TEST_F(VtiDataErrorTest, Base64ThatIsNotBase64OrEndsEarly) {
   std::string text = base64(words(4, {8}) + kData);
-  expect_refused(binary(text.substr(0, 8)), "data ends early: 8 bytes are needed for the data but only 2 are left (after base64");
+  expect_refused(binary(text.substr(0, 8)),
+                 "data ends early: 8 bytes are needed for the data but only 2 are left (after base64");
   expect_refused(binary(text.substr(0, text.size() - 2)), "base64 data ends inside a group of four characters");
   text[5] = '*';
   expect_refused(binary(text), "base64 data holds '*' at character 5, which is not base64");
@@ -77,7 +80,8 @@ TEST_F(VtiDataErrorTest, TruncatedAppendedData) {
 }
 
 TEST_F(VtiDataErrorTest, OffsetBeyondTheAppendedData) {
-  expect_refused(appended(words(4, {8}) + kData, "", "100"), "offset 100 is beyond the appended data, which holds 15 bytes");
+  expect_refused(appended(words(4, {8}) + kData, "", "100"),
+                 "offset 100 is beyond the appended data, which holds 15 bytes");
 }
 
 TEST_F(VtiDataErrorTest, CorruptZlibBlock) {
@@ -91,7 +95,9 @@ TEST_F(VtiDataErrorTest, CorruptZlibBlock) {
 TEST_F(VtiDataErrorTest, BlocksThatInflateToAnotherSizeThanDeclared) {
   // Two blocks of 4 bytes declared; the first holds all 8.
   const Bytes half(kData.begin(), kData.begin() + 4);
-  const auto two_blocks = [&](const Bytes& a, const Bytes& b) { return words(4, {2, 4, 4, a.size(), b.size()}) + a + b; };
+  const auto two_blocks = [&](const Bytes& a, const Bytes& b) {
+    return words(4, {2, 4, 4, a.size(), b.size()}) + a + b;
+  };
   expect_refused(appended(two_blocks(zlib_block(kData), zlib_block(half)), "vtkZLibDataCompressor"),
                  "zlib block inflates to more than its declared 4 bytes", "block 1 of 2");
   expect_refused(appended(two_blocks(zlib_block(half), zlib_block(Bytes(2))), "vtkZLibDataCompressor"),

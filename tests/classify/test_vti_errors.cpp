@@ -47,7 +47,8 @@ TEST_F(VtiErrorTest, XmlThatIsNotWellFormedNamesTheLine) {
 }
 
 TEST_F(VtiErrorTest, AnElementLeftOpenBeforeAppendedData) {
-  const std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n  <ImageData WholeExtent=\"0 0 0 0 0 0\">\n";
+  const std::string xml =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n  <ImageData WholeExtent=\"0 0 0 0 0 0\">\n";
   expect_refused(with_appended(xml, words(4, {2, 0})), "line 4", "an element before <AppendedData> is not closed");
 }
 
@@ -64,7 +65,8 @@ TEST_F(VtiErrorTest, WholeExtentMissingShortEmptyOrNotIntegers) {
   expect_refused(vti_xml("", kArray, "0 1 0 1 0") + "</VTKFile>", "line 3, <ImageData>",
                  "attribute WholeExtent=\"0 1 0 1 0\" needs 6 integers");
   expect_refused(vti_xml("", kArray, "0 1 3 2 0 0") + "</VTKFile>", "line 3, <ImageData>", "is empty along axis y");
-  expect_refused(vti_xml("", kArray, "0 1 0 1.5 0 0") + "</VTKFile>", "line 3, <ImageData>", "holds '1.5', not an index");
+  expect_refused(vti_xml("", kArray, "0 1 0 1.5 0 0") + "</VTKFile>", "line 3, <ImageData>",
+                 "holds '1.5', not an index");
 }
 
 TEST_F(VtiErrorTest, NoImageDataOrNoPiece) {
@@ -88,18 +90,20 @@ TEST_F(VtiErrorTest, TypesAndComponentsTfwbDoesNotRead) {
   expect_refused(vti_xml("", point_data(data_array("Int64", "a", "ascii", "1 2 3 4"))) + "</VTKFile>",
                  "line 6, <DataArray>", "type=\"Int64\" is not supported: tfwb keeps no 64-bit integer voxels");
   expect_refused(vti_xml("", point_data(data_array("UInt8", "rgb", "ascii", "1 2 3 4 5 6 7 8 9 10 11 12",
-                                                   " NumberOfComponents=\"3\""))) + "</VTKFile>",
+                                                   " NumberOfComponents=\"3\""))) +
+                     "</VTKFile>",
                  "line 6, <DataArray>", "NumberOfComponents=\"3\": tfwb reads scalar arrays (one component) only");
 }
 
 TEST_F(VtiErrorTest, ArraysThatAreNotThere) {
-  const std::string two = point_data(data_array("UInt16", "u", "ascii", "1 2 3 4") + data_array("Int8", "i", "ascii", "1 2 3 4"));
+  const std::string two =
+      point_data(data_array("UInt16", "u", "ascii", "1 2 3 4") + data_array("Int8", "i", "ascii", "1 2 3 4"));
   ReadOptions options;
   options.array = "density";
-  expect_refused(closed(vti_xml("", two)), "line 5, <PointData>", "no point-data array named 'density'; the file has u and i",
-                 options);
-  expect_refused(closed(vti_xml("", point_data(data_array("UInt16", "u", "ascii", "1 2 3 4"), "v"))), "line 5, <PointData>",
-                 "the Scalars array 'v' is not among the arrays; the file has u");
+  expect_refused(closed(vti_xml("", two)), "line 5, <PointData>",
+                 "no point-data array named 'density'; the file has u and i", options);
+  expect_refused(closed(vti_xml("", point_data(data_array("UInt16", "u", "ascii", "1 2 3 4"), "v"))),
+                 "line 5, <PointData>", "the Scalars array 'v' is not among the arrays; the file has u");
   expect_refused(closed(vti_xml("", "      <CellData>" + data_array("UInt16", "c", "ascii", "1") + "</CellData>\n")),
                  "line 4, <Piece>", "has only cell data; tfwb reads point data");
   expect_refused(closed(vti_xml("", point_data(""))), "line 5, <PointData>", "has no point-data array");
@@ -128,12 +132,14 @@ TEST_F(VtiErrorTest, BadGeometry) {
 
 TEST_F(VtiErrorTest, PiecesOutsideTheWholeExtentLeavingGapsOrOfAnotherType) {
   const auto file = [](const std::string& second_extent, const std::string& second_type) {
-    return closed("<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 3 0 0 0 0\">\n<Piece Extent=\"0 1 0 0 0 0\">" +
-                  point_data(data_array("UInt8", "a", "ascii", "1 2")) + "</Piece>\n<Piece Extent=\"" + second_extent +
-                  "\">" + point_data(data_array(second_type, "a", "ascii", "3 4")) + "</Piece>\n</ImageData>\n");
+    return closed(
+        "<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 3 0 0 0 0\">\n<Piece Extent=\"0 1 0 0 0 0\">" +
+        point_data(data_array("UInt8", "a", "ascii", "1 2")) + "</Piece>\n<Piece Extent=\"" + second_extent + "\">" +
+        point_data(data_array(second_type, "a", "ascii", "3 4")) + "</Piece>\n</ImageData>\n");
   };
   expect_refused(file("3 4 0 0 0 0", "UInt8"), "line 7, <Piece>", "reaches outside the WholeExtent along x");
-  expect_refused(file("1 2 0 0 0 0", "UInt8"), "line 2, <ImageData>", "its 2 pieces give no value to 1 of the WholeExtent's 4 points");
+  expect_refused(file("1 2 0 0 0 0", "UInt8"), "line 2, <ImageData>",
+                 "its 2 pieces give no value to 1 of the WholeExtent's 4 points");
   expect_refused(file("2 3 0 0 0 0", "Int8"), "<DataArray>", "has another type than in the first piece");
 }
 

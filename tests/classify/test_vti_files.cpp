@@ -49,7 +49,8 @@ TEST_F(VtiFileTest, InlineBase64HeaderAndDataInOneStreamOrTwo) {
     const std::string two = base64(words(header, {data.size()})) + base64(data);
     EXPECT_NE(one, two);
     for (const std::string& text : {one, two})
-      expect_k_values(read(closed(vti_xml(attrs, point_data(data_array("UInt16", "a", "binary", "\n   " + text + "\n"))))));
+      expect_k_values(
+          read(closed(vti_xml(attrs, point_data(data_array("UInt16", "a", "binary", "\n   " + text + "\n"))))));
   }
 }
 
@@ -61,15 +62,16 @@ TEST_F(VtiFileTest, InlineCompressedBlocksWithEachCompressor) {
   for (const auto& [compressor, block] : cases) {
     SCOPED_TRACE(compressor);
     const std::string text = base64(words(4, {1, 8, 8, block.size()})) + base64(block);
-    expect_k_values(read(closed(vti_xml("compressor=\"" + compressor + "\"",
-                                        point_data(data_array("UInt16", "a", "binary", text))))));
+    expect_k_values(read(
+        closed(vti_xml("compressor=\"" + compressor + "\"", point_data(data_array("UInt16", "a", "binary", text))))));
   }
 }
 
 TEST_F(VtiFileTest, FullLastBlockIsDeclaredAsZero) {
   // Two blocks of 4 bytes; lastblocksize 0: the last block is full, as VTK writes it.
   const Bytes data = values_bytes(kValues);
-  const Bytes a = zlib_block(Bytes(data.begin(), data.begin() + 4)), b = zlib_block(Bytes(data.begin() + 4, data.end()));
+  const Bytes a = zlib_block(Bytes(data.begin(), data.begin() + 4)),
+              b = zlib_block(Bytes(data.begin() + 4, data.end()));
   const std::string xml = vti_xml("compressor=\"vtkZLibDataCompressor\" header_type=\"UInt64\"",
                                   point_data(data_array("UInt16", "a", "appended", "", " offset=\"0\"")));
   expect_k_values(read(with_appended(xml, words(8, {2, 4, 0, a.size(), b.size()}) + a + b)));
@@ -79,8 +81,8 @@ TEST_F(VtiFileTest, ArrayByNameByScalarsOrTheFirst) {
   const Bytes first = words(4, {8}) + values_bytes(kValues);
   const Bytes second = words(4, {32}) + values_bytes(std::vector<double>{0.5, -2, 3, 4});
   const std::string offset = " offset=\"" + std::to_string(base64(first).size()) + "\"";
-  const std::string arrays = data_array("UInt16", "u", "appended", "", " offset=\"0\"") +
-                             data_array("Float64", "d", "appended", "", offset);
+  const std::string arrays =
+      data_array("UInt16", "u", "appended", "", " offset=\"0\"") + data_array("Float64", "d", "appended", "", offset);
   const Bytes data = bytes_of(base64(first) + base64(second));
   const std::vector<double> d{0.5, -2, 3, 4};
   expect_k_values(read(with_appended(vti_xml("", point_data(arrays)), data, "base64")));
@@ -92,12 +94,12 @@ TEST_F(VtiFileTest, ArrayByNameByScalarsOrTheFirst) {
 
 TEST_F(VtiFileTest, PiecesArePutTogetherIntoTheWholeExtent) {
   // Whole extent x 1..4, y 0..1; two pieces split along x, the first written after the second.
-  const std::string xml = "<VTKFile type=\"ImageData\" version=\"1.0\">\n"
-                          "<ImageData WholeExtent=\"1 4 0 1 0 0\" Origin=\"10 0 0\" Spacing=\"2 1 1\">\n"
-                          "<Piece Extent=\"3 4 0 1 0 0\"><PointData>" +
-                          data_array("Int8", "a", "ascii", "3 4 7 8") +
-                          "</PointData></Piece>\n<Piece Extent=\"1 2 0 1 0 0\"><PointData>" +
-                          data_array("Int8", "a", "ascii", "1 2 5 -6") + "</PointData></Piece>\n</ImageData>\n";
+  const std::string xml =
+      "<VTKFile type=\"ImageData\" version=\"1.0\">\n"
+      "<ImageData WholeExtent=\"1 4 0 1 0 0\" Origin=\"10 0 0\" Spacing=\"2 1 1\">\n"
+      "<Piece Extent=\"3 4 0 1 0 0\"><PointData>" +
+      data_array("Int8", "a", "ascii", "3 4 7 8") + "</PointData></Piece>\n<Piece Extent=\"1 2 0 1 0 0\"><PointData>" +
+      data_array("Int8", "a", "ascii", "1 2 5 -6") + "</PointData></Piece>\n</ImageData>\n";
   const Volume v = read(closed(xml));
   EXPECT_EQ(v.dims(), (Dims{4, 2, 1}));
   expect_values(v, {1, 2, 3, 4, 5, -6, 7, 8});
@@ -114,8 +116,8 @@ TEST_F(VtiFileTest, NegativeSpacingFlipsItsAxis) {
 
 TEST_F(VtiFileTest, DirectionColumnsAreTheIndexAxes) {
   // Row-major 3x3: index x goes along world y, index y along world -x.
-  const Volume v = read(closed(vti_xml("", point_data(data_array("UInt16", "a", "ascii", "1 300 65535 7")), "1 2 0 1 0 0",
-                                       " Spacing=\"3 1 1\" Direction=\"0 -1 0  1 0 0  0 0 1\"")));
+  const Volume v = read(closed(vti_xml("", point_data(data_array("UInt16", "a", "ascii", "1 300 65535 7")),
+                                       "1 2 0 1 0 0", " Spacing=\"3 1 1\" Direction=\"0 -1 0  1 0 0  0 0 1\"")));
   EXPECT_EQ(v.metadata().axes[0], (Vec3d{0, 1, 0}));
   EXPECT_EQ(v.metadata().axes[1], (Vec3d{-1, 0, 0}));
   EXPECT_EQ(v.metadata().axes[2], (Vec3d{0, 0, 1}));

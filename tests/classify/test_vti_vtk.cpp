@@ -7,10 +7,10 @@
 
 #include <fstream>
 
+#include "classify/io/synthetic_volumes.h"
 #include "classify/io/volume_io.h"
 #include "classify/io/vti_reader.h"
 #include "classify/io/vti_writer.h"
-#include "classify/io/synthetic_volumes.h"
 #include "support/test_support.h"
 #include "support/vti_vtk_check.h"
 

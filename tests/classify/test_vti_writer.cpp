@@ -100,7 +100,8 @@ TEST(VtiWriter, HeaderSaysWhatVtkNeeds) {
   EXPECT_NE(text.find("WholeExtent=\"0 2 0 1 0 0\" Origin=\"-3 7.5 0.125\" Spacing=\"0.25 1.5 2\" "
                       "Direction=\"0 1 0 0 0 1 1 0 0\""),
             std::string::npos);
-  EXPECT_NE(text.find("<DataArray type=\"Int16\" Name=\"scalars\" format=\"appended\" offset=\"0\"/>"), std::string::npos);
+  EXPECT_NE(text.find("<DataArray type=\"Int16\" Name=\"scalars\" format=\"appended\" offset=\"0\"/>"),
+            std::string::npos);
   EXPECT_NE(text.find("<AppendedData encoding=\"raw\">\n   _"), std::string::npos);
   write_vti(ramp_volume(ScalarType::I16, {3, 2, 1}), path, {false});
   EXPECT_EQ(test::read_text(path).find("compressor"), std::string::npos);

@@ -90,8 +90,8 @@ inline Bytes one_block(std::size_t header, const Bytes& data, const Bytes& block
 inline std::string vti_xml(const std::string& file_attrs, const std::string& body,
                            const std::string& whole = "0 1 0 1 0 0", const std::string& image_attrs = "") {
   return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" " + file_attrs + ">\n" +
-         "  <ImageData WholeExtent=\"" + whole + "\"" + image_attrs + ">\n    <Piece Extent=\"" + whole + "\">\n" + body +
-         "    </Piece>\n  </ImageData>\n";
+         "  <ImageData WholeExtent=\"" + whole + "\"" + image_attrs + ">\n    <Piece Extent=\"" + whole + "\">\n" +
+         body + "    </Piece>\n  </ImageData>\n";
 }
 
 inline std::string point_data(const std::string& arrays, const std::string& scalars = "") {
@@ -101,8 +101,8 @@ inline std::string point_data(const std::string& arrays, const std::string& scal
 
 inline std::string data_array(const std::string& type, const std::string& name, const std::string& format,
                               const std::string& content, const std::string& extra = "") {
-  return "        <DataArray type=\"" + type + "\" Name=\"" + name + "\" format=\"" + format + "\"" + extra + ">" + content +
-         "</DataArray>\n";
+  return "        <DataArray type=\"" + type + "\" Name=\"" + name + "\" format=\"" + format + "\"" + extra + ">" +
+         content + "</DataArray>\n";
 }
 
 // The XML (without </VTKFile>) and then <AppendedData encoding=ENCODING> _DATA.

@@ -33,12 +33,11 @@ inline CommandResult run_vti_vtk(const std::string& args) {
   return run_command("/usr/bin/python3 " + vti_vtk_script() + " " + args);
 }
 
-#define TFWB_SKIP_WITHOUT_VTK(result)                                                                   \
-  do {                                                                                                 \
-    if ((result).exit_code == 77 || (result).exit_code == 127)                                         \
-      GTEST_SKIP() << "/usr/bin/python3 cannot import vtkmodules, VTK's reader to check against: "      \
-                   << (result).output;                                                                 \
-    ASSERT_EQ((result).exit_code, 0) << (result).output;                                               \
+#define TFWB_SKIP_WITHOUT_VTK(result)                                                                                  \
+  do {                                                                                                                 \
+    if ((result).exit_code == 77 || (result).exit_code == 127)                                                         \
+      GTEST_SKIP() << "/usr/bin/python3 cannot import vtkmodules, VTK's reader to check against: " << (result).output; \
+    ASSERT_EQ((result).exit_code, 0) << (result).output;                                                               \
   } while (0)
 
 inline std::optional<VtkDump> read_vtk_dump(const std::filesystem::path& path) {
@@ -49,13 +48,14 @@ inline std::optional<VtkDump> read_vtk_dump(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     std::istringstream words(line);
     words >> key;
+    if (key == "values") break;
     if (key == "dims") words >> d.dims[0] >> d.dims[1] >> d.dims[2];
-    else if (key == "type") std::getline(words >> std::ws, d.type);
-    else if (key == "first") words >> d.first[0] >> d.first[1] >> d.first[2];
-    else if (key.rfind("step", 0) == 0) {
+    if (key == "type") std::getline(words >> std::ws, d.type);
+    if (key == "first") words >> d.first[0] >> d.first[1] >> d.first[2];
+    if (key.rfind("step", 0) == 0) {
       Vec3d& s = d.steps[static_cast<std::size_t>(key[4] - '0')];
       words >> s[0] >> s[1] >> s[2];
-    } else if (key == "values") break;
+    }
   }
   while (std::getline(in, line)) d.values.push_back(std::stod(line));
   return d;
@@ -64,7 +64,7 @@ inline std::optional<VtkDump> read_vtk_dump(const std::filesystem::path& path) {
 // VTK's GetDataTypeAsString for each tfwb type.
 inline std::string vtk_type_string(ScalarType type) {
   static const std::map<ScalarType, std::string> names{
-      {ScalarType::U8, "unsigned char"}, {ScalarType::I8, "signed char"}, {ScalarType::U16, "unsigned short"},
+      {ScalarType::U8, "unsigned char"}, {ScalarType::I8, "signed char"},   {ScalarType::U16, "unsigned short"},
       {ScalarType::I16, "short"},        {ScalarType::U32, "unsigned int"}, {ScalarType::I32, "int"},
       {ScalarType::F32, "float"},        {ScalarType::F64, "double"}};
   return names.at(type);
