@@ -3,6 +3,7 @@
 // the uncompressed or block-compressed values after it; ascii values parsed strictly.
 #include "classify/io/vti_data.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -16,14 +17,16 @@
 namespace tfwb {
 namespace {
 
-int base64_value(char c) {
-  if (c >= 'A' && c <= 'Z') return c - 'A';
-  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-  if (c >= '0' && c <= '9') return c - '0' + 52;
-  if (c == '+') return 62;
-  if (c == '/') return 63;
-  return -1;
-}
+// The 6-bit value of each base64 digit; -1 for every other byte.
+constexpr std::array<std::int8_t, 256> kBase64Values = [] {
+  std::array<std::int8_t, 256> values{};
+  values.fill(-1);
+  const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  for (int i = 0; i < 64; ++i) values[static_cast<unsigned char>(digits[i])] = static_cast<std::int8_t>(i);
+  return values;
+}();
+
+int base64_value(char c) { return kBase64Values[static_cast<unsigned char>(c)]; }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
@@ -50,7 +53,11 @@ class ByteSource {
     buffer_.resize(n);
     std::size_t got = 0;
     while (got < n) {
-      if (pending_at_ == pending_count_ && !decode_quad()) truncated(n, got, what);
+      if (pending_at_ == pending_count_) {
+        got += decode_run(std::span(buffer_).subspan(got));
+        if (got == n) break;
+        if (!decode_quad()) truncated(n, got, what);
+      }
       buffer_[got++] = pending_[pending_at_++];
     }
     return buffer_;
@@ -67,6 +74,24 @@ class ByteSource {
     std::size_t digits = 0;
     for (std::size_t i = pos_; i < base64_.size(); ++i) digits += base64_value(base64_[i]) >= 0;
     return pending_count_ - pending_at_ + digits * 3 / 4;
+  }
+  // Decodes whole groups of four base64 digits straight into `out` while they last (no white
+  // space, no padding), up to out's size rounded down to 3 bytes; returns the bytes decoded.
+  std::size_t decode_run(std::span<std::byte> out) {
+    std::size_t got = 0;
+    const char* text = base64_.data();
+    while (got + 3 <= out.size() && pos_ + 4 <= base64_.size()) {
+      const int a = base64_value(text[pos_]), b = base64_value(text[pos_ + 1]), c = base64_value(text[pos_ + 2]),
+                d = base64_value(text[pos_ + 3]);
+      if ((a | b | c | d) < 0) break;
+      const auto bits = (std::uint32_t(a) << 18) | (std::uint32_t(b) << 12) | (std::uint32_t(c) << 6) | std::uint32_t(d);
+      out[got] = std::byte(bits >> 16);
+      out[got + 1] = std::byte((bits >> 8) & 0xff);
+      out[got + 2] = std::byte(bits & 0xff);
+      got += 3;
+      pos_ += 4;
+    }
+    return got;
   }
   // Decodes the next quad into pending_; false at the end of the text.
   bool decode_quad() {
