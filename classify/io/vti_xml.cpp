@@ -47,8 +47,7 @@ VtiXml::VtiXml(std::vector<std::byte>& file, const std::string& path)
     throw Error(path, line_at(offset), "not well-formed XML: " + std::string(result.description()));
   }
   if (start != std::string_view::npos) {
-    appended_ = doc_.document_element().child("AppendedData");
-    if (!appended_) throw Error(path, line_at(start), "<AppendedData> is not an element of <VTKFile>");
+    appended_ = doc_.document_element().child("AppendedData");  // parsed above, closed by </VTKFile>
     std::size_t data_end = file_text_.rfind("</AppendedData>");
     if (data_end == std::string_view::npos || data_end < data_start) data_end = file_text_.size();
     appended_data_ = file_text_.substr(data_start, data_end - data_start);

@@ -126,6 +126,11 @@ TEST_F(VtiDataErrorTest, CompressionHeadersThatDoNotAddUp) {
                  "data ends early: 8 bytes are needed for the compressed block sizes but only 7 are left");
   expect_refused(appended(words(4, {1, 8, 8, 500}) + block, "vtkZLibDataCompressor"),
                  "data ends early: 500 bytes are needed for block 1 of 1");
+  const Bytes huge = words(8, {1, 8, 8, std::uint64_t(1) << 63}) + block;
+  expect_refused(with_appended(vti_xml("compressor=\"vtkZLibDataCompressor\" header_type=\"UInt64\"",
+                                       point_data(data_array("UInt16", "a", "appended", "", " offset=\"0\""))),
+                               huge),
+                 "block 1 of 1 declares an impossible compressed size 9223372036854775808");
 }
 
 }  // namespace

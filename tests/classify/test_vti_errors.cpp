@@ -52,6 +52,11 @@ TEST_F(VtiErrorTest, AnElementLeftOpenBeforeAppendedData) {
   expect_refused(with_appended(xml, words(4, {2, 0})), "line 4", "an element before <AppendedData> is not closed");
 }
 
+TEST_F(VtiErrorTest, AppendedDataStartTagNeverClosed) {
+  const std::string xml = vti_xml("", point_data(data_array("UInt16", "a", "appended", "", " offset=\"0\"")));
+  expect_refused(xml + "  <AppendedData encoding=\"raw\"", "line 10", "the <AppendedData> start tag is never closed");
+}
+
 TEST_F(VtiErrorTest, AppendedDataWithoutItsUnderscore) {
   const std::string xml = vti_xml("", point_data(data_array("UInt16", "a", "appended", "", " offset=\"0\"")));
   expect_refused(bytes_of(xml + "  <AppendedData encoding=\"raw\">\n   xyz</AppendedData></VTKFile>"), "line 10",
