@@ -7,6 +7,7 @@
 #include "classify/io/nrrd_reader.h"
 #include "classify/io/slc_reader.h"
 #include "classify/io/text_parse.h"
+#include "classify/io/vti_reader.h"
 #include "classify/io/vtk_legacy_reader.h"
 
 namespace tfwb {
@@ -19,6 +20,7 @@ const std::vector<VolumeReader>& volume_readers() {
       {"MetaImage", {".mhd", ".mha"}, [](const std::string& path, const ReadOptions&) { return read_metaimage(path); }},
       {"VTK legacy", {".vtk"}, read_vtk_legacy},
       {"VolVis SLC", {".slc"}, [](const std::string& path, const ReadOptions&) { return read_slc(path); }},
+      {"VTK XML image data", {".vti"}, read_vti},
       // A folder, a DICOMDIR, or files of any name (I10, IM-0001-0001) that start like DICOM.
       {"DICOM", {".dcm", ".dicom", ".ima"}, read_dicom, looks_like_dicom},
   };
