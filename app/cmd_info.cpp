@@ -41,7 +41,10 @@ void line(const std::string& key, const std::string& value) {
   std::cout << label << value << "\n";
 }
 
-std::string vector_text(const Vec3d& v) { return "(" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + ")"; }
+std::string vector_text(const Vec3d& v) {
+  const auto n = [](double x) { return number(x == 0.0 ? 0.0 : x); };  // no "-0"
+  return "(" + n(v[0]) + ", " + n(v[1]) + ", " + n(v[2]) + ")";
+}
 
 // A DICOM folder of several series and no --series: the list to choose from, instead of a volume.
 bool listed_series(const VolumeArgs& args) {
