@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "classify/error.h"
+#include "classify/io/nifti_orientation.h"
 
 namespace tfwb {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 // Byte offsets of the fields in the 348-byte header (nifti1.h, struct nifti_1_header).
 constexpr std::size_t kSizeofHdr = 0, kDim = 40, kDatatype = 70, kBitpix = 72, kPixdim = 76,
                       kVoxOffset = 108, kSclSlope = 112, kSclInter = 116, kXyztUnits = 123,
-                      kQformCode = 252, kSformCode = 254, kQoffsetX = 268, kSrowX = 280, kSrowY = 296,
+                      kQformCode = 252, kSformCode = 254, kQuaternB = 256, kQoffsetX = 268, kSrowX = 280, kSrowY = 296,
                       kSrowZ = 312, kMagic = 344;
 
 std::string field(const std::string& name, std::size_t byte) {
@@ -118,11 +119,55 @@ Nifti1Header decode_nifti1_header(std::span<const std::byte> bytes, const std::s
   h.xyzt_units = static_cast<std::uint8_t>(bytes[kXyztUnits]);
   h.qform_code = read_at<std::int16_t>(bytes, kQformCode, swap);
   h.sform_code = read_at<std::int16_t>(bytes, kSformCode, swap);
+  for (std::size_t i = 0; i < 3; ++i) h.quatern[i] = read_at<float>(bytes, kQuaternB + 4 * i, swap);
   for (std::size_t i = 0; i < 3; ++i) h.qoffset[i] = read_at<float>(bytes, kQoffsetX + 4 * i, swap);
-  h.srow_translation = {read_at<float>(bytes, kSrowX + 12, swap), read_at<float>(bytes, kSrowY + 12, swap),
-                        read_at<float>(bytes, kSrowZ + 12, swap)};
+  const std::size_t rows[] = {kSrowX, kSrowY, kSrowZ};
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 4; ++c) h.srow[r][c] = read_at<float>(bytes, rows[r] + 4 * c, swap);
   return h;
 }
+
+namespace {
+
+// The world position of voxel (0,0,0) and the directions of the index axes. The sform (method 3)
+// is preferred where it is set, then the qform (method 2); both are in xyzt_units and in RAS. An
+// sform column that is not finite or has no length leaves the index axes as the directions.
+void place_in_world(const Nifti1Header& h, double to_mm, Nifti1Layout& layout, const std::string& source) {
+  if (h.sform_code > 0) {
+    static const char* names[] = {"srow_x[3]", "srow_y[3]", "srow_z[3]"};
+    for (std::size_t r = 0; r < 3; ++r) {
+      if (!std::isfinite(h.srow[r][3]))
+        throw Error(source, field(names[r], kSrowX + 16 * r + 12), std::string(names[r]) + " is not finite");
+      layout.origin_mm[r] = h.srow[r][3] * to_mm;
+    }
+    layout.space = "RAS";
+    std::array<Vec3d, 3> axes;
+    for (std::size_t c = 0; c < 3; ++c) {
+      double sum = 0.0;
+      for (std::size_t r = 0; r < 3; ++r) sum += static_cast<double>(h.srow[r][c]) * h.srow[r][c];
+      const double length = std::sqrt(sum);
+      if (!(length > 0.0) || !std::isfinite(length)) return;
+      for (std::size_t r = 0; r < 3; ++r) axes[c][r] = h.srow[r][c] / length;
+    }
+    layout.axes = axes;
+  } else if (h.qform_code > 0) {
+    static const char* names[] = {"qoffset_x", "qoffset_y", "qoffset_z"};
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      if (!std::isfinite(h.qoffset[axis]))
+        throw Error(source, field(names[axis], kQoffsetX + 4 * axis), std::string(names[axis]) + " is not finite");
+      layout.origin_mm[axis] = h.qoffset[axis] * to_mm;
+    }
+    static const char* quatern_names[] = {"quatern_b", "quatern_c", "quatern_d"};
+    for (std::size_t i = 0; i < 3; ++i)
+      if (!std::isfinite(h.quatern[i]))
+        throw Error(source, field(quatern_names[i], kQuaternB + 4 * i),
+                    std::string(quatern_names[i]) + " is not finite");
+    layout.space = "RAS";
+    layout.axes = nifti_axes_of({h.quatern[0], h.quatern[1], h.quatern[2], h.pixdim[0]});
+  }
+}
+
+}  // namespace
 
 Nifti1Layout nifti1_layout(const Nifti1Header& h, const std::string& source) {
   Nifti1Layout layout;
@@ -190,23 +235,7 @@ Nifti1Layout nifti1_layout(const Nifti1Header& h, const std::string& source) {
     layout.spacing_mm[axis] = p * to_mm;
   }
 
-  // Origin: the world position of voxel (0,0,0). The sform (method 3) is preferred where it
-  // is set, then the qform (method 2); both are in xyzt_units. Rotations are not represented.
-  if (h.sform_code > 0) {
-    static const char* names[] = {"srow_x[3]", "srow_y[3]", "srow_z[3]"};
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!std::isfinite(h.srow_translation[axis]))
-        throw Error(source, field(names[axis], kSrowX + 16 * axis + 12), std::string(names[axis]) + " is not finite");
-      layout.origin_mm[axis] = h.srow_translation[axis] * to_mm;
-    }
-  } else if (h.qform_code > 0) {
-    static const char* names[] = {"qoffset_x", "qoffset_y", "qoffset_z"};
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!std::isfinite(h.qoffset[axis]))
-        throw Error(source, field(names[axis], kQoffsetX + 4 * axis), std::string(names[axis]) + " is not finite");
-      layout.origin_mm[axis] = h.qoffset[axis] * to_mm;
-    }
-  }
+  place_in_world(h, to_mm, layout, source);
 
   // nifti1.h: "If the scl_slope field is nonzero, then each voxel value in the dataset should
   // be scaled as y = scl_slope * x + scl_inter". A non-finite slope is treated as zero.

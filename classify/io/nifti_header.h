@@ -29,8 +29,9 @@ struct Nifti1Header {
   std::uint8_t xyzt_units = 0;
   std::int16_t qform_code = 0;
   std::int16_t sform_code = 0;
+  std::array<float, 3> quatern{};  // quatern_b, _c, _d
   std::array<float, 3> qoffset{};  // qoffset_x, _y, _z
-  std::array<float, 3> srow_translation{};  // srow_x[3], srow_y[3], srow_z[3]
+  std::array<std::array<float, 4>, 3> srow{};  // srow_x, srow_y, srow_z: the rows of the sform's affine
 };
 
 // Decodes the first 348 bytes. The byte order is the one in which sizeof_hdr reads 348; the
@@ -44,6 +45,10 @@ struct Nifti1Layout {
   ScalarType type = ScalarType::U8;
   Vec3d spacing_mm{1.0, 1.0, 1.0};
   Vec3d origin_mm{0.0, 0.0, 0.0};
+  // From the sform, else the qform: "RAS" and the unit directions of the index axes. Neither set
+  // (method 1): space "" and the identity.
+  std::string space;
+  std::array<Vec3d, 3> axes{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
   bool scaled = false;  // scl_slope is finite and non-zero: data = slope * stored + inter
   double slope = 1.0;
   double inter = 0.0;

@@ -88,6 +88,8 @@ Volume read_nifti(const std::string& path) {
   std::memcpy(out.data(), data_file.bytes.data() + layout.data_offset, layout.data_bytes);
   if (header.byte_order != host_endian()) swap_byte_order(out, scalar_size(layout.type));
   if (layout.scaled) volume.set_value_mapping(layout.slope, layout.inter);
+  volume.mutable_metadata().space = layout.space;
+  volume.mutable_metadata().axes = layout.axes;
   return volume;
 }
 

@@ -12,6 +12,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/nrrd_header.h"
+#include "classify/io/nrrd_orientation.h"
 #include "classify/io/nrrd_reader.h"
 #include "classify/io/nrrd_value_mapping.h"
 
@@ -408,6 +409,7 @@ Volume read_nrrd(const std::string& path) {
   const ValueMapping mapping = nrrd_value_mapping(header, path);
 
   Volume volume(dims, header.type, spacing, volume_origin(header, map, spacing), path);
+  read_nrrd_orientation(header, map, volume);
   const std::vector<DataSource> sources = data_sources(header, path, header_bytes);
   std::span<std::byte> bytes = volume.mutable_bytes();
   const std::size_t piece = bytes.size() / sources.size();  // the header checked they divide evenly

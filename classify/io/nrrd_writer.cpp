@@ -7,6 +7,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/nrrd_header.h"
+#include "classify/io/nrrd_orientation.h"
 #include "classify/io/nrrd_value_mapping.h"
 #include "classify/io/text_parse.h"
 
@@ -32,10 +33,14 @@ std::string header_text(const Volume& volume, Encoding encoding, const std::stri
   h += "# http://teem.sourceforge.net/nrrd/format.html\n";
   h += "type: " + std::string(nrrd_type_name(volume.type())) + "\n";
   h += "dimension: 3\n";
-  h += "space: left-posterior-superior\n";
+  h += "space: " + std::string(nrrd_space_of(volume.metadata().space)) + "\n";
   h += "sizes: " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " + std::to_string(d[2]) + "\n";
-  h += "space directions: (" + number_text(s[0]) + ",0,0) (0," + number_text(s[1]) + ",0) (0,0," +
-       number_text(s[2]) + ")\n";
+  h += "space directions:";
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3d& axis = volume.metadata().axes[i];
+    h += " (" + number_text(axis[0] * s[i]) + "," + number_text(axis[1] * s[i]) + "," + number_text(axis[2] * s[i]) + ")";
+  }
+  h += "\n";
   h += "kinds: domain domain domain\n";
   if (scalar_size(volume.type()) > 1 && encoding != Encoding::Ascii)
     h += std::string("endian: ") + (host_endian() == Endian::Little ? "little" : "big") + "\n";

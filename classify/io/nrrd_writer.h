@@ -1,7 +1,8 @@
 #pragma once
 // Writing a Volume as NRRD (NRRD0004), readable by teem and every NRRD reader: dimension 3, the
-// spacing as axis-aligned space directions in a left-posterior-superior space, the origin as the
-// space origin, and a non-identity value mapping as tfwb's key/value pairs (nrrd_value_mapping.h).
+// space directions as the metadata's axes times the spacing, in the metadata's space
+// (right-anterior-superior for RAS, else left-posterior-superior), the origin as the space origin,
+// and a non-identity value mapping as tfwb's key/value pairs (nrrd_value_mapping.h).
 #include <string>
 
 #include "classify/volume.h"
