@@ -1,5 +1,6 @@
 #include "classify/io/volume_writers.h"
 
+#include "classify/io/nifti_writer.h"
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/text_parse.h"
 
@@ -13,6 +14,7 @@ const std::vector<VolumeWriter>& volume_writers() {
          nrrd.encoding = options.compress ? NrrdWriteOptions::Encoding::Gzip : NrrdWriteOptions::Encoding::Raw;
          write_nrrd(volume, path, nrrd);
        }},
+      {"NIfTI-1", {".nii", ".nii.gz"}, write_nifti},
   };
   return writers;
 }
