@@ -61,6 +61,22 @@ NiftiQuaternion nifti_quaternion_of(const Axes& axes) {
   return q;
 }
 
+std::array<float, 3> nifti_stored_quaternion(const NiftiQuaternion& q) {
+  std::array<float, 3> f{static_cast<float>(q.b), static_cast<float>(q.c), static_cast<float>(q.d)};
+  const auto sum = [&] {
+    double total = 0.0;
+    for (float x : f) total += static_cast<double>(x) * x;
+    return total;
+  };
+  if (1.0 - sum() >= 1e-7) return f;
+  std::size_t largest = 0;
+  for (std::size_t i = 1; i < 3; ++i)
+    if (std::fabs(f[i]) > std::fabs(f[largest])) largest = i;
+  const float away = f[largest] < 0.0f ? -2.0f : 2.0f;
+  for (int step = 0; step < 8 && sum() < 1.0; ++step) f[largest] = std::nextafter(f[largest], away);
+  return f;
+}
+
 Axes nifti_axes_of(const NiftiQuaternion& q) {
   double b = q.b, c = q.c, d = q.d, a = 0.0;
   const double sum = b * b + c * c + d * d;

@@ -25,6 +25,12 @@ struct NiftiQuaternion {
 // orthonormal axes; for sheared ones the sform holds the exact frame.
 NiftiQuaternion nifti_quaternion_of(const Axes& axes);
 
+// (b, c, d) as the header's floats. Near a rotation by 180 degrees (a < 3e-4) the rounding to
+// float leaves 1 - b² - c² - d² at noise whose square root is no longer near 0: there one
+// component moves away from zero by an ulp or two until the sum reaches 1, which every reader
+// takes as a = 0 (nifti1_io normalises (b, c, d) below 1e-7, VTK and nibabel above 1).
+std::array<float, 3> nifti_stored_quaternion(const NiftiQuaternion& q);
+
 // The axes that a qform's quaternion and qfac say (qfac 0 counts as 1, as nifti1.h says).
 Axes nifti_axes_of(const NiftiQuaternion& q);
 

@@ -71,9 +71,8 @@ void put_orientation(std::vector<std::byte>& h, const Volume& volume) {
   const NiftiQuaternion q = nifti_quaternion_of(ras);
   put_float(h, kPixdim, q.qfac);
   put<std::int16_t>(h, kQformCode, kScannerAnat);
-  put_float(h, kQuaternB, q.b);
-  put_float(h, kQuaternB + 4, q.c);
-  put_float(h, kQuaternB + 8, q.d);
+  const std::array<float, 3> stored = nifti_stored_quaternion(q);
+  for (std::size_t i = 0; i < 3; ++i) put(h, kQuaternB + 4 * i, stored[i]);
   for (std::size_t r = 0; r < 3; ++r) put_float(h, kQoffsetX + 4 * r, origin[r]);
 
   put<std::int16_t>(h, kSformCode, kScannerAnat);
