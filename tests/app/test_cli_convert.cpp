@@ -9,6 +9,7 @@
 
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/volume_io.h"
+#include "classify/io/volume_writers.h"
 #include "support/orientation_support.h"
 #include "support/test_nrrd_support.h"
 #include "support/test_support.h"
@@ -74,6 +75,11 @@ TEST(CliConvert, PrintsWhatItWrote) {
   EXPECT_EQ(r.output, "wrote " + (dir / "s.nrrd").string() + ": 8 x 8 x 8 f32, spacing 1 x 1 x 1 mm, NRRD (gzip)\n");
   const CommandResult n = convert("synthetic:sphere:8 " + (dir / "s.nii").string());
   EXPECT_EQ(n.output, "wrote " + (dir / "s.nii").string() + ": 8 x 8 x 8 f32, spacing 1 x 1 x 1 mm, NIfTI-1\n");
+  const CommandResult help = convert("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("File to write: " + known_output_suffixes()), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--downsample"), std::string::npos) << help.output;
+  EXPECT_NE(convert("synthetic:sphere:8").exit_code, 0);  // OUT is required
 }
 
 TEST(CliConvert, CropsThenDownsamples) {
@@ -116,7 +122,7 @@ TEST(CliConvert, RefusalsNameTheOptionOrFileAndLeaveTheDestinationAlone) {
       {"kept.nrrd", "--crop 0:2,2:2,0:1", in.string() + ": --crop: the crop box 2:2 along y is empty"},
       {"kept.nrrd", "--downsample 0", "--downsample: needs a whole number N >= 1, got 0"},
       {"kept.nrrd", "--downsample=-3", "--downsample: needs a whole number N >= 1, got -3"},
-      {"new.vti", "", "new.vti: unknown output format; tfwb convert writes .nrrd, .nhdr, .nii or .nii.gz"},
+      {"new.xyz", "", "new.xyz: unknown output format; tfwb convert writes " + known_output_suffixes()},
       {"new.nii", "--gzip", "new.nii: compression asked for, but a .nii file is uncompressed: name the file .nii.gz"},
       {"no/new.nrrd", "", "no/new.nrrd: OUT: cannot write: the folder"},
   };
