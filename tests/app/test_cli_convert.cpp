@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -173,5 +174,17 @@ TEST(CliConvert, RealHeadsqToNiftiGzAndAvg152T1ToNrrd) {
     EXPECT_EQ(back.metadata().axes, original.metadata().axes);
     EXPECT_EQ(back.scale(), original.scale());
     EXPECT_EQ(back.offset(), original.offset());
+  }
+  const fs::path pitch = shared_data_dir() / "ct_pitch_head" / "CT_pitch.nii.gz";
+  if (fs::exists(pitch)) {  // a gantry tilt: sheared axes, through NRRD and back to NIfTI
+    const Volume original = load_volume(pitch.string());
+    ASSERT_EQ(convert(q(pitch) + " " + q(dir / "p.nrrd")).exit_code, 0);
+    ASSERT_EQ(convert(q(dir / "p.nrrd") + " " + q(dir / "p.nii")).exit_code, 0);
+    const Volume back = load_volume((dir / "p.nii").string());
+    EXPECT_TRUE(same_bytes(back, original));
+    EXPECT_GT(std::fabs(original.metadata().axes[1][2]), 0.2);  // y tilts towards z
+    expect_lps_frame(back, lps_of(original.origin_mm(), "RAS"), {lps_of(original.metadata().axes[0], "RAS"),
+                     lps_of(original.metadata().axes[1], "RAS"), lps_of(original.metadata().axes[2], "RAS")}, 1e-6,
+                     "CT_pitch");
   }
 }
