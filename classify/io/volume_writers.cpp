@@ -1,5 +1,6 @@
 #include "classify/io/volume_writers.h"
 
+#include "classify/io/nifti_writer.h"
 #include "classify/io/nrrd_writer.h"
 #include "classify/io/text_parse.h"
 #include "classify/io/vti_writer.h"
@@ -14,6 +15,7 @@ const std::vector<VolumeWriter>& volume_writers() {
          nrrd.encoding = options.compress ? NrrdWriteOptions::Encoding::Gzip : NrrdWriteOptions::Encoding::Raw;
          write_nrrd(volume, path, nrrd);
        }},
+      {"NIfTI-1", {".nii", ".nii.gz"}, write_nifti},
       {"VTK XML image data", {".vti"}, write_vti},
   };
   return writers;
