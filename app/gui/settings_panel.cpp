@@ -147,6 +147,13 @@ void draw_render_settings(Workbench& wb) {
   track_item_gesture(wb);
   ImGui::SameLine();
   if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
+  // The display window the file itself suggests (DICOM window centre / width), when it has one.
+  if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("file's window")) apply_edit(wb, SetWindow{*suggested});
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%.6g .. %.6g, the window the file suggests", suggested->lo, suggested->hi);
+  }
 
   bool perspective = wb.view.camera.projection == Projection::Perspective;
   if (ImGui::Checkbox("perspective", &perspective))

@@ -99,7 +99,10 @@ Volume apply_rescale(Volume stack, const DicomSeries& series, std::vector<std::s
   const ValueRange stored = stack.range();
   const double a = stored.min * first.slope + first.intercept, b = stored.max * first.slope + first.intercept;
   const ScalarType type = integer_type_for(std::min(a, b), std::max(a, b));
-  return with_values(stack, type, [&](std::size_t i) { return stack.value(i) * first.slope + first.intercept; });
+  return visit_scalar(stack.type(), [&](auto stored_tag) {
+    const auto voxels = stack.voxels<decltype(stored_tag)>();
+    return with_values(stack, type, [&](std::size_t i) { return double(voxels[i]) * first.slope + first.intercept; });
+  });
 }
 
 Volume resample(const Volume& stack, const DicomGrid& grid, const std::vector<DicomSliceGeometry>& sorted,

@@ -100,6 +100,9 @@ TEST_F(DicomVariants, BrokenSeriesAreRefusedNamingTheFile) {
   const fs::path two_sizes = variant("two-sizes");
   test::expect_error([&] { load_volume(two_sizes.string()); }, (two_sizes / "small.dcm").string(),
                      test::position_is("Rows"), "the image is 384 x 384 but I10 of the same series is 512 x 512");
+  const fs::path two_types = variant("two-types");
+  test::expect_error([&] { load_volume(two_types.string()); }, (two_types / "I120").string(), test::position_is("BitsStored"),
+                     "the pixel type differs from I10's in the same series");
   const fs::path corrupt = variant("corrupt-stream", test::shared_data_dir() / "dicom_transfer_syntaxes" / "7.dcm");
   test::expect_error([&] { load_volume(corrupt.string()); }, (corrupt / "broken.dcm").string(), {}, "cannot decode");
 }

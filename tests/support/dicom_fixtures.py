@@ -12,7 +12,8 @@ Kinds: preambleless (the first image as a raw implicit little-endian dataset, no
 meta header), monochrome1, slope-half (rescale slope 0.5), slope-per-slice (slope 1 + k/4),
 missing-slice (the middle slice removed), duplicate (the first slice twice, a second UID),
 shuffled-numbers (InstanceNumber reversed and file names scrambled), two-sizes (SRC plus one
-384x384 image given SRC's series UID), corrupt-stream (FILE=SRC/7.dcm: its JPEG-LS stream cut).
+384x384 image given SRC's series UID), two-types (the fourth image signed),
+corrupt-stream (FILE=SRC/7.dcm: its JPEG-LS stream cut).
 """
 import json
 import os
@@ -106,6 +107,8 @@ def make(kind, src, out):
         other = pydicom.dcmread(os.path.join(os.path.dirname(os.path.abspath(src)), "dicom_transfer_syntaxes", "1.dcm"))
         other.SeriesInstanceUID, other.SeriesNumber = first.SeriesInstanceUID, first.SeriesNumber
         other.save_as(os.path.join(out, "small.dcm"))
+    elif kind == "two-types":
+        copy_series(src, out, lambda k, ds: setattr(ds, "PixelRepresentation", 1) if k == 3 else None)
     elif kind == "corrupt-stream":
         os.makedirs(out)
         data = bytearray(open(src, "rb").read())
