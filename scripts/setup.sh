@@ -10,7 +10,8 @@ TFWB_PACKAGES=(
   libglfw3-dev libosmesa6-dev libegl-dev libgl-dev libimgui-dev
   libgtest-dev libbenchmark-dev
   libgdcm-dev libgdcm-tools libpugixml-dev liblz4-dev liblzma-dev
-  teem-apps xvfb xauth python3-vtk9 python3-pydicom python3-numpy
+  teem-apps xvfb xauth python3-pydicom python3-numpy
+  paraview python3-paraview  # pvpython, pvbatch, mpiexec; and VTK 9.2 (vtkmodules) for the readers' tests
 )
 
 tfwb_install_packages() {
