@@ -41,6 +41,27 @@ const std::string& lighting_note() {
   return note;
 }
 
+// The value window (data units) the TF's s axis spans, with the volume's range and the file's own.
+void draw_value_window(Workbench& wb) {
+  const ValueWindow full = wb.analysis->default_window();
+  const ValueWindow window = wb.value_window();
+  float lo_hi[2] = {static_cast<float>(window.lo), static_cast<float>(window.hi)};
+  const float speed = static_cast<float>((full.hi - full.lo) / 500.0);
+  if (ImGui::DragFloat2("value window", lo_hi, speed > 0.f ? speed : 0.01f, 0.f, 0.f, "%.4g")) {
+    if (lo_hi[1] > lo_hi[0]) apply_edit(wb, SetWindow{ValueWindow{lo_hi[0], lo_hi[1]}});
+  }
+  track_item_gesture(wb);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
+  // The display window the file itself suggests (DICOM window centre / width), when it has one.
+  if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("file's window")) apply_edit(wb, SetWindow{*suggested});
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%.6g .. %.6g, the window the file suggests", suggested->lo, suggested->hi);
+  }
+}
+
 }  // namespace
 
 void draw_render_settings(Workbench& wb) {
@@ -136,24 +157,7 @@ void draw_render_settings(Workbench& wb) {
   ImGui::EndGroup();
 
   ImGui::Separator();
-  // The value window (data units) the TF's s axis spans.
-  const ValueWindow full = wb.analysis->default_window();
-  const ValueWindow window = wb.value_window();
-  float lo_hi[2] = {static_cast<float>(window.lo), static_cast<float>(window.hi)};
-  const float speed = static_cast<float>((full.hi - full.lo) / 500.0);
-  if (ImGui::DragFloat2("value window", lo_hi, speed > 0.f ? speed : 0.01f, 0.f, 0.f, "%.4g")) {
-    if (lo_hi[1] > lo_hi[0]) apply_edit(wb, SetWindow{ValueWindow{lo_hi[0], lo_hi[1]}});
-  }
-  track_item_gesture(wb);
-  ImGui::SameLine();
-  if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
-  // The display window the file itself suggests (DICOM window centre / width), when it has one.
-  if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
-    ImGui::SameLine();
-    if (ImGui::SmallButton("file's window")) apply_edit(wb, SetWindow{*suggested});
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%.6g .. %.6g, the window the file suggests", suggested->lo, suggested->hi);
-  }
+  draw_value_window(wb);
 
   bool perspective = wb.view.camera.projection == Projection::Perspective;
   if (ImGui::Checkbox("perspective", &perspective))
