@@ -55,8 +55,8 @@ void draw_value_window(Workbench& wb) {
   if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
   // The display window the file itself suggests (DICOM window centre / width), when it has one.
   if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
-    ImGui::SameLine();
     if (ImGui::SmallButton("file's window")) apply_edit(wb, SetWindow{*suggested});
+    record_item(wb, "file_window");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%.6g .. %.6g, the window the file suggests", suggested->lo, suggested->hi);
   }

@@ -45,12 +45,17 @@ using test::write_text;
 
 nlohmann::json read_json(const std::filesystem::path& path) { return nlohmann::json::parse(read_text(path)); }
 
-// The command line that runs the workbench in `dir` under Xvfb with its state folder inside `dir`.
-std::string gui_command(const test::TempDir& dir, const std::string& script_text, const std::string& extra = "") {
+// The command line that runs the workbench on `volume` in `dir` under Xvfb with its state folder
+// inside `dir`.
+std::string gui_command_on(const std::string& volume, const test::TempDir& dir, const std::string& script_text,
+                           const std::string& extra = "") {
   write_text(dir / "script.txt", script_text);
   return "cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-         " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() + " gui synthetic:phantom --script script.txt " +
+         " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() + " gui " + volume + " --script script.txt " +
          extra + " 2>&1";
+}
+std::string gui_command(const test::TempDir& dir, const std::string& script_text, const std::string& extra = "") {
+  return gui_command_on("synthetic:phantom", dir, script_text, extra);
 }
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script_text, const std::string& extra = "") {
@@ -673,4 +678,31 @@ quit
 }
 
 }  // namespace
+TEST(Gui, TheFilesWindowButtonSetsTheValueWindowADicomSeriesSuggests) {
+  TFWB_REQUIRE_XVFB();
+  TFWB_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const auto r = test::run_command(gui_command_on(quoted(test::shared_data_dir() / "dicom_ct_philips"), dir, R"(wait 2
+save_preset before.json
+move_to render_settings
+press
+release
+wait 2
+scroll 1080 700 -10
+wait 2
+move_to file_window
+press
+release
+wait 2
+save_preset after.json
+quit
+)"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(read_json(dir / "before.json")["window"].is_null());
+  const nlohmann::json window = read_json(dir / "after.json")["window"];
+  ASSERT_FALSE(window.is_null()) << r.output;
+  EXPECT_DOUBLE_EQ(window["lo"].get<double>(), 0.0);  // WindowCenter 40, WindowWidth 80
+  EXPECT_DOUBLE_EQ(window["hi"].get<double>(), 80.0);
+}
+
 }  // namespace tfwb
