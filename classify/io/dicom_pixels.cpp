@@ -72,8 +72,17 @@ void decode_dicom_pixels(const DicomFileHeader& h, std::span<std::byte> out) {
     throw Error(h.path, "PixelData", "the pixel data hold " + std::to_string(image.GetBufferLength()) + " bytes, not the " +
                                          std::to_string(expected) + " its header declares");
   std::vector<char> buffer(expected);
-  if (!image.GetBuffer(buffer.data()))
+  const gdcm::TransferSyntax& syntax = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+  const gdcm::DataElement& pixels = reader.GetFile().GetDataSet().GetDataElement(gdcm::Tag(0x7fe0, 0x0010));
+  const gdcm::ByteValue* raw = pixels.GetByteValue();
+  const bool little_endian = syntax.GetSwapCode() == gdcm::SwapCode::LittleEndian;
+  if (!syntax.IsEncapsulated() && little_endian && raw && raw->GetLength() >= expected) {
+    // Uncompressed little-endian: the element's bytes are the pixels. GetBuffer would copy them
+    // through its raw codec at about 8 ms a slice. Big-endian files go through GetBuffer.
+    std::memcpy(buffer.data(), raw->GetPointer(), expected);
+  } else if (!image.GetBuffer(buffer.data())) {
     throw Error(h.path, "PixelData", "GDCM cannot decode the pixel data (" + h.transfer_syntax + "): the stream is corrupt");
+  }
   const bool invert = h.photometric == "MONOCHROME1";
   // Stored types follow BitsStored; the raw container follows BitsAllocated.
   const bool s = h.pixel_representation == 1;

@@ -99,10 +99,18 @@ Volume apply_rescale(Volume stack, const DicomSeries& series, std::vector<std::s
   const ValueRange stored = stack.range();
   const double a = stored.min * first.slope + first.intercept, b = stored.max * first.slope + first.intercept;
   const ScalarType type = integer_type_for(std::min(a, b), std::max(a, b));
-  return visit_scalar(stack.type(), [&](auto stored_tag) {
-    const auto voxels = stack.voxels<decltype(stored_tag)>();
-    return with_values(stack, type, [&](std::size_t i) { return double(voxels[i]) * first.slope + first.intercept; });
+  // Whole slope and intercept: the data values are whole numbers, computed exactly in 64 bits.
+  const auto slope = static_cast<std::int64_t>(first.slope), intercept = static_cast<std::int64_t>(first.intercept);
+  Volume out(stack.dims(), type);
+  visit_scalar(stack.type(), [&](auto stored_tag) {
+    const auto src = stack.voxels<decltype(stored_tag)>();
+    visit_scalar(type, [&](auto data_tag) {
+      using T = decltype(data_tag);
+      const std::span<T> dst = out.mutable_voxels<T>();
+      for (std::size_t i = 0; i < dst.size(); ++i) dst[i] = static_cast<T>(static_cast<std::int64_t>(src[i]) * slope + intercept);
+    });
   });
+  return out;
 }
 
 Volume resample(const Volume& stack, const DicomGrid& grid, const std::vector<DicomSliceGeometry>& sorted,
