@@ -48,6 +48,7 @@ struct CameraSpec {
   double eye_distance_mm = 0.0;
   std::optional<AxisView> axis = std::nullopt;  // when set, azimuth and elevation are not used
   glm::dvec2 pan_mm{0.0, 0.0};  // offset of the look-at point from the box centre, image right/up
+  bool operator==(const CameraSpec&) const = default;
 };
 
 // "+x" "-x" "+y" "-y" "+z" "-z": the axis view looking along that direction (orthographic,

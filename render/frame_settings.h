@@ -23,6 +23,7 @@ struct ShadingSettings {
   double specular = 0.2;
   double shininess = 32.0;
   glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // x right, y up, z toward the viewer; normalized on use
+  bool operator==(const ShadingSettings&) const = default;
 };
 
 // Volumetric lighting by half-angle slicing (seed ch. 16.4-16.5, docs/rendering.md "Lighting").
@@ -51,6 +52,7 @@ struct GlobalLightSettings {
   double light_buffer_scale = 1.0;
 
   bool enabled() const { return model != LightingModel::None; }
+  bool operator==(const GlobalLightSettings&) const = default;  // the light map by identity
 };
 
 // Empty-space skipping (docs/speed.md): slices drawn only over the bricks of the volume where the
@@ -75,6 +77,7 @@ struct EarlyRayTermination {
   bool enabled = false;
   double opacity = 0.99;
   int check_every_samples = 16;
+  bool operator==(const EarlyRayTermination&) const = default;
 };
 
 // FrameSettings::samples_per_slab: at most 8; 0 chooses, keeping at least 16 slices.
@@ -126,6 +129,8 @@ struct FrameSettings {
   // kMinAutomaticSlices slices over the box's depth. Lit, MIP and iso frames take one sample per
   // slab whatever it says.
   int samples_per_slab = 1;
+  // Every field: two settings that compare equal draw the same image.
+  bool operator==(const FrameSettings&) const = default;
 };
 
 // What a mode reads besides the scalar texture and the TF, so a scene computes only that.

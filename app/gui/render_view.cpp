@@ -24,18 +24,6 @@
 namespace tfwb::app::gui {
 namespace {
 
-bool same_frame(const FrameSettings& a, const FrameSettings& b) {
-  const CameraSpec &ca = a.camera, &cb = b.camera;
-  const ShadingSettings &la = a.local_shading, &lb = b.local_shading;
-  return a.mode == b.mode && a.shading == b.shading && a.surface_scalar == b.surface_scalar && a.width == b.width &&
-         a.height == b.height && a.slices_per_voxel == b.slices_per_voxel && a.slice_count == b.slice_count &&
-         a.samples_per_slab == b.samples_per_slab &&
-         a.iso_value == b.iso_value && a.iso_color == b.iso_color && ca.azimuth_deg == cb.azimuth_deg &&
-         ca.elevation_deg == cb.elevation_deg && ca.zoom == cb.zoom && ca.projection == cb.projection &&
-         ca.fov_deg == cb.fov_deg && ca.pan_mm == cb.pan_mm && la.ambient == lb.ambient && la.diffuse == lb.diffuse &&
-         la.specular == lb.specular && la.shininess == lb.shininess && la.light_in_view == lb.light_in_view;
-}
-
 glm::dvec3 box_extent_mm(const Volume& v) {
   const auto& d = v.dims();
   const auto& s = v.spacing_mm();
@@ -88,7 +76,7 @@ void update_render(Workbench& wb, bool wait_for_tables) {
     // Cheap when nothing changed; installs a table finished in the background (the scene's
     // generation changes, so the view redraws).
     wb.scene->prepare(settings);
-    if (view.has_image && wb.scene->generation() == view.last_scene_generation && same_frame(settings, view.last_settings))
+    if (view.has_image && wb.scene->generation() == view.last_scene_generation && settings == view.last_settings)
       return;
     // While the table is built, preint is drawn as post at the same rate: the closest correct image.
     view.table_pending = wb.scene->preintegration_pending();

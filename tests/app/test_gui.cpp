@@ -677,6 +677,38 @@ quit
   EXPECT_TRUE(load_preset(dir / "undone.json").document.render.surface_scalar);
 }
 
+TEST(Gui, ChangingOnlyTheLightingRedrawsTheViewAndUndoingItToo) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  const auto r = run_gui(dir, R"(set mode post
+set slices_per_voxel 1
+wait 2
+screenshot none.png
+dump_state none.json
+set lighting shadows
+wait 3
+screenshot shadows.png
+dump_state shadows.json
+undo
+wait 3
+screenshot undone.png
+dump_state undone.json
+quit
+)");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json none = read_json(dir / "none.json"), shadows = read_json(dir / "shadows.json"),
+                       undone = read_json(dir / "undone.json");
+  EXPECT_GT(shadows["render"]["renders"].get<int>(), none["render"]["renders"].get<int>()) << "a new frame for the light";
+  EXPECT_GT(undone["render"]["renders"].get<int>(), shadows["render"]["renders"].get<int>()) << "and for its undo";
+  Rect view = panel(shadows, "render_view");
+  view.y1 -= 22;  // not the status line
+  const auto [max_lit, mean_lit] = difference(read_png(dir / "none.png"), read_png(dir / "shadows.png"), view);
+  EXPECT_GT(max_lit, 0.05);  // the shadows darken the image
+  const auto [max_back, mean_back] = difference(read_png(dir / "none.png"), read_png(dir / "undone.png"), view);
+  EXPECT_LT(max_back, 1e-6) << "undo draws the unlit image again";
+  (void)mean_lit, (void)mean_back;
+}
+
 }  // namespace
 TEST(Gui, TheFilesWindowButtonSetsTheValueWindowADicomSeriesSuggests) {
   TFWB_REQUIRE_XVFB();
