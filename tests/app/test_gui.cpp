@@ -709,6 +709,27 @@ quit
   (void)mean_lit, (void)mean_back;
 }
 
+TEST(Gui, EverySettingAScriptCanChangeDrawsANewFrame) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  // Each change in turn, in a state where it changes the image (blur and phase need translucency,
+  // the iso value the iso mode).
+  const std::vector<std::string> changes{"mode preint",         "shading off",      "shading on",
+                                         "surface_scalar off",  "mode post",        "slices_per_voxel 0.5",
+                                         "lighting translucent", "blur_angle_deg 10", "phase_g 0.5",
+                                         "lighting none",       "mode iso",         "iso_value 0.6"};
+  std::string script = "set mode post\nset slices_per_voxel 1\nwait 2\ndump_state 0.json\n";
+  for (std::size_t i = 0; i < changes.size(); ++i)
+    script += "set " + changes[i] + "\nwait 2\ndump_state " + std::to_string(i + 1) + ".json\n";
+  const auto r = run_gui(dir, script + "quit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    const int before = read_json(dir / (std::to_string(i) + ".json"))["render"]["renders"].get<int>();
+    const int after = read_json(dir / (std::to_string(i + 1) + ".json"))["render"]["renders"].get<int>();
+    EXPECT_GT(after, before) << "set " << changes[i] << " drew no new frame";
+  }
+}
+
 }  // namespace
 TEST(Gui, TheFilesWindowButtonSetsTheValueWindowADicomSeriesSuggests) {
   TFWB_REQUIRE_XVFB();
