@@ -267,6 +267,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
           write_screenshot(wb, options.screenshot);
           wb.quit = true;
         }
+        // A script ends the session when it runs out of lines, whether or not it says quit (with
+        // --screenshot, once the final screenshot is written, above).
+        if (player && player->done() && options.screenshot.empty()) wb.quit = true;
         window->swap_buffers();
         if (const std::string t = window_title(wb); t != title) {
           glfwSetWindowTitle(window->window(), t.c_str());

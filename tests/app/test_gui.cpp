@@ -730,6 +730,16 @@ TEST(Gui, EverySettingAScriptCanChangeDrawsANewFrame) {
   }
 }
 
+TEST(Gui, AScriptWithoutQuitEndsTheSessionWhenItRunsOutOfLines) {
+  TFWB_REQUIRE_XVFB();
+  test::TempDir dir;
+  // `timeout` turns a session that never ends into status 124 instead of a hung test.
+  const std::string session = gui_command(dir, "wait 2\nsave_preset end.json\n");  // single quotes only
+  const auto r = test::run_command("timeout 60 sh -c \"" + session + "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "end.json"));
+}
+
 }  // namespace
 TEST(Gui, TheFilesWindowButtonSetsTheValueWindowADicomSeriesSuggests) {
   TFWB_REQUIRE_XVFB();
