@@ -81,6 +81,16 @@ void evaluate_grid(const std::vector<ControlPoint>& points, Channel channel, std
   }
 }
 
+std::vector<ControlPoint> first_points(Channel channel, const ControlPoint& point) {
+  if (!is_scalar(channel) && channel != Channel::Indirect) return {point};
+  const Rgb end = channel_default(channel);
+  std::vector<ControlPoint> out;
+  if (point.s > 0.0) out.push_back({0.0, end});
+  out.push_back(point);
+  if (point.s < 1.0) out.push_back({1.0, end});
+  return out;
+}
+
 std::size_t sorted_insert_index(const std::vector<ControlPoint>& points, double s) {
   const auto it = std::upper_bound(points.begin(), points.end(), s,
                                    [](double v, const ControlPoint& p) { return v < p.s; });

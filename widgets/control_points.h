@@ -46,6 +46,12 @@ Rgb evaluate(const std::vector<ControlPoint>& points, Channel channel, double s)
 // Evaluates a channel at n sorted positions s_i = i / (n - 1) in one pass (out.size() == n).
 void evaluate_grid(const std::vector<ControlPoint>& points, Channel channel, std::vector<Rgb>& out, std::size_t n);
 
+// The points of a scalar channel (opacity, indirect, shading) that had none when `point` is added
+// to it: `point` between end points at s = 0 and s = 1 holding the channel's default, as ParaView's
+// editor starts with its two end points, so that one point is a peak, not a constant over the whole
+// range. (An end point is left out where `point` itself sits at that end.) Colour channels: {point}.
+std::vector<ControlPoint> first_points(Channel channel, const ControlPoint& point);
+
 // Where a point at s goes to keep the channel sorted: after the points at the same s.
 std::size_t sorted_insert_index(const std::vector<ControlPoint>& points, double s);
 

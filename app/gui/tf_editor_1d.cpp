@@ -109,8 +109,13 @@ void handle_canvas_input(Workbench& wb, const DomainCanvas& canvas) {
       if (!index) {
         ControlPoint point{clamped.x, {clamped.y, clamped.y, clamped.y}};
         if (!is_scalar(wb.channel)) point.value = evaluate(points, wb.channel, clamped.x);
-        const std::size_t at = sorted_insert_index(points, point.s);
-        if (apply_edit(wb, AddControlPoint{wb.channel, point, at})) index = at;
+        if (points.empty()) {  // the first point comes with the end points (first_points)
+          const std::vector<ControlPoint> first = first_points(wb.channel, point);
+          if (apply_edit(wb, SetChannel{wb.channel, first})) index = point.s > 0.0 && first.size() > 1 ? 1 : 0;
+        } else {
+          const std::size_t at = sorted_insert_index(points, point.s);
+          if (apply_edit(wb, AddControlPoint{wb.channel, point, at})) index = at;
+        }
       }
       if (index) {
         drag.kind = EditorDrag::Kind::Point;

@@ -395,9 +395,14 @@ quit
   };
   EXPECT_GT(cell(0.25, 0.25).alpha, 0.3f);
   EXPECT_EQ(cell(0.8, 0.8).alpha, 0.f);
-  // The 1D drag added an opacity point and dragged it to (0.6, 0.4).
+  // The 1D drag added an opacity point and dragged it to (0.6, 0.4); into an empty channel the
+  // first point comes with the two end points (at opacity 0), so it is a peak, not a constant.
   const TfDocument defaults = load_preset(dir / "undone.json").document;
-  ASSERT_EQ(painted.channels.opacity.size(), defaults.channels.opacity.size() + 1);
+  ASSERT_EQ(painted.channels.opacity.size(), defaults.channels.opacity.size() + (defaults.channels.opacity.empty() ? 3 : 1));
+  if (defaults.channels.opacity.empty()) {
+    EXPECT_EQ(painted.channels.opacity.front(), (ControlPoint{0.0, {0.0, 0.0, 0.0}}));
+    EXPECT_EQ(painted.channels.opacity.back(), (ControlPoint{1.0, {0.0, 0.0, 0.0}}));
+  }
   bool found = false;
   for (const ControlPoint& p : painted.channels.opacity)
     found = found || (std::abs(p.s - 0.6) < 0.005 && std::abs(p.value[0] - 0.4) < 0.01);
