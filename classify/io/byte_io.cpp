@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <random>
 
 #include "classify/error.h"
@@ -38,51 +40,106 @@ std::vector<std::byte> read_file_bytes(const std::filesystem::path& path) {
   return bytes;
 }
 
-std::vector<std::byte> inflate_bytes(std::span<const std::byte> compressed, const std::string& source,
-                                     std::size_t expected_size) {
-  std::vector<std::byte> out(expected_size ? expected_size : std::max<std::size_t>(compressed.size() * 4, 1024));
+namespace {
+
+struct ZlibStream {
   z_stream zs{};
+  bool open = false;
+  ~ZlibStream() {
+    if (open) inflateEnd(&zs);
+  }
+};
+
+// Inflates `compressed` in chunks, handing each to `sink` until it returns false (it has all it
+// needs) or the data end. `needed` (for the message) is how many bytes the caller wants; data
+// that stop without their end marker before the sink is satisfied are an error.
+void inflate_stream(std::span<const std::byte> compressed, const std::string& source, std::uint64_t needed,
+                    const std::function<bool(std::span<const std::byte>)>& sink) {
+  ZlibStream stream;
+  z_stream& zs = stream.zs;
   // 15 + 32: zlib or gzip header, detected automatically.
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(source, "", "cannot initialise zlib");
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<std::byte*>(compressed.data()));
+  stream.open = true;
+  std::vector<std::byte> chunk(std::size_t{1} << 18);
+  const std::byte* next = compressed.data();
   std::size_t in_left = compressed.size();
-  std::size_t produced = 0;
-  int rc = Z_OK;
+  std::uint64_t seen = 0;
   while (true) {
-    if (produced == out.size()) {
-      if (expected_size) break;  // have all the caller needs
-      out.resize(out.size() * 2);
-    }
     const uInt in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
-    const uInt out_chunk = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
+    zs.next_in = reinterpret_cast<Bytef*>(const_cast<std::byte*>(next));
     zs.avail_in = in_chunk;
-    zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
-    zs.avail_out = out_chunk;
-    rc = inflate(&zs, Z_NO_FLUSH);
-    in_left -= in_chunk - zs.avail_in;
-    produced += out_chunk - zs.avail_out;
+    zs.next_out = reinterpret_cast<Bytef*>(chunk.data());
+    zs.avail_out = static_cast<uInt>(chunk.size());
+    const int rc = inflate(&zs, Z_NO_FLUSH);
+    const std::size_t consumed = in_chunk - zs.avail_in;
+    next += consumed;
+    in_left -= consumed;
+    const std::size_t produced = chunk.size() - zs.avail_out;
+    seen += produced;
+    if (produced > 0 && !sink(std::span<const std::byte>(chunk.data(), produced))) return;
     if (rc == Z_STREAM_END) {
       // Another gzip member may follow (gzip allows concatenation).
-      if (in_left == 0) break;
-      if (inflateReset(&zs) != Z_OK) break;
+      if (in_left == 0 || inflateReset(&zs) != Z_OK) return;
       continue;
     }
-    if (rc == Z_BUF_ERROR && in_left == 0) break;  // input ended without a stream end
-    if (rc != Z_OK && rc != Z_BUF_ERROR) {
-      const std::string why = zs.msg ? zs.msg : "corrupt data";
-      inflateEnd(&zs);
-      throw Error(source, "", "compressed data is corrupt (" + why + ")");
-    }
+    if (rc == Z_BUF_ERROR && in_left == 0)  // the input ended without a stream end
+      throw Error(source, "",
+                  "compressed data ends before its end marker: they hold " + std::to_string(seen) + " bytes" +
+                      (needed ? " but " + std::to_string(needed) + " are needed" : std::string()));
+    if (rc != Z_OK && rc != Z_BUF_ERROR)
+      throw Error(source, "", std::string("compressed data is corrupt (") + (zs.msg ? zs.msg : "corrupt data") + ")");
   }
-  inflateEnd(&zs);
-  if (expected_size && produced < expected_size)
-    throw Error(source, "",
-                "compressed data holds " + std::to_string(produced) + " bytes but " +
-                    std::to_string(expected_size) + " are needed");
-  if (!expected_size && rc != Z_STREAM_END)
-    throw Error(source, "", "compressed data ends before its end marker");
-  out.resize(produced);
-  return out;
+}
+
+}  // namespace
+
+std::uint64_t inflate_into(std::span<const std::byte> compressed, std::uint64_t skip, std::span<std::byte> out,
+                           const std::string& source) {
+  const std::uint64_t skipped = skip;
+  std::size_t filled = 0;
+  if (out.empty() && skip == 0) return 0;
+  inflate_stream(compressed, source, skip + out.size(), [&](std::span<const std::byte> chunk) {
+    if (skip >= chunk.size()) {
+      skip -= chunk.size();
+      return true;
+    }
+    chunk = chunk.subspan(static_cast<std::size_t>(skip));
+    skip = 0;
+    const std::size_t n = std::min(chunk.size(), out.size() - filled);
+    std::memcpy(out.data() + filled, chunk.data(), n);
+    filled += n;
+    return filled < out.size();
+  });
+  return skipped - skip + filled;
+}
+
+std::uint64_t inflate_tail(std::span<const std::byte> compressed, std::span<std::byte> out, const std::string& source) {
+  std::uint64_t seen = 0;
+  std::size_t at = 0;  // where the next byte goes in the ring
+  inflate_stream(compressed, source, out.size(), [&](std::span<const std::byte> chunk) {
+    seen += chunk.size();
+    if (out.empty()) return true;
+    if (chunk.size() > out.size()) {  // only the chunk's last out.size() bytes can survive
+      at = (at + chunk.size() - out.size()) % out.size();
+      chunk = chunk.last(out.size());
+    }
+    while (!chunk.empty()) {
+      const std::size_t n = std::min(chunk.size(), out.size() - at);
+      std::memcpy(out.data() + at, chunk.data(), n);
+      chunk = chunk.subspan(n);
+      at = (at + n) % out.size();
+    }
+    return true;
+  });
+  // The oldest byte is at `at` once the ring has filled.
+  if (seen >= out.size()) std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(at), out.end());
+  return seen;
+}
+
+std::uint64_t max_inflated_bytes(std::uint64_t compressed_bytes) {
+  constexpr std::uint64_t kRatio = 1032;
+  if (compressed_bytes > std::numeric_limits<std::uint64_t>::max() / kRatio) return std::numeric_limits<std::uint64_t>::max();
+  return compressed_bytes * kRatio;
 }
 
 std::vector<std::byte> gzip_bytes(std::span<const std::byte> data) {

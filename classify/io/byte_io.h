@@ -4,6 +4,7 @@
 // half-written file or destroys the old one).
 #include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -24,11 +25,22 @@ void require_regular_file(const std::filesystem::path& path, const std::string& 
 // Throws Error(path, ...) when the file is missing, not a regular file or unreadable.
 std::vector<std::byte> read_file_bytes(const std::filesystem::path& path);
 
-// Inflates gzip or zlib data (auto-detected, concatenated gzip members allowed).
-// `expected_size`, when non-zero, is the size the caller needs; inflating stops there.
-// Throws Error(source, ...) on corrupt or truncated data.
-std::vector<std::byte> inflate_bytes(std::span<const std::byte> compressed, const std::string& source,
-                                     std::size_t expected_size = 0);
+// Inflating gzip or zlib data (auto-detected, concatenated gzip members allowed) straight into
+// the volume's storage, bounded by what the header declares: the first `skip` bytes of the
+// decompressed stream are passed over, and inflating stops once `out` is full, so a stream holding
+// more than the header declares costs no more than the declared bytes (the rest is ignored, as
+// the formats' own readers ignore it). Both return the decompressed bytes seen: skip + out.size()
+// when the stream held enough, fewer when it ended first (the caller says "data too short").
+// Throw Error(source, ...) on corrupt data.
+std::uint64_t inflate_into(std::span<const std::byte> compressed, std::uint64_t skip, std::span<std::byte> out,
+                           const std::string& source);
+// The last out.size() bytes of the whole stream (NRRD's "byte skip: -1"), in one pass through a
+// ring in `out`: memory stays the declared size however long the stream is.
+std::uint64_t inflate_tail(std::span<const std::byte> compressed, std::span<std::byte> out, const std::string& source);
+// The most that `compressed_bytes` of deflate data can inflate to (zlib's FAQ: 1032:1), so that a
+// header declaring more than its compressed data can hold is refused before anything is allocated.
+std::uint64_t max_inflated_bytes(std::uint64_t compressed_bytes);
+
 // Deflates into a gzip stream (level 6).
 std::vector<std::byte> gzip_bytes(std::span<const std::byte> data);
 

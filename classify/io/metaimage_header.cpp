@@ -355,12 +355,15 @@ class HeaderParser {
       header_.layout = MetaDataLayout::List;
       header_.voxels_per_file = product(0, file_dims);
       const std::size_t files = product(file_dims, n);
+      check_file_count(files, line);
+      std::size_t name_bytes = 0;
       while (auto name_line = lines.next()) {
         const std::string_view name = trim(name_line->text);
         if (name.empty()) continue;
         if (header_.data_files.size() == files)
           fail(name_line->number, "more file names than the " + std::to_string(files) +
                                       " that DimSize and LIST call for: " + quote_token(name));
+        check_name_bytes(name_bytes += name.size(), name_line->number);
         header_.data_files.emplace_back(name);
         header_.data_file_lines.push_back(name_line->number);
       }
@@ -402,8 +405,11 @@ class HeaderParser {
                        std::to_string(step) + " do not give the " + std::to_string(files) +
                        " files (one per slice) that DimSize needs");
       const std::string pattern(words[0]);
+      check_file_count(files, line);
+      std::size_t name_bytes = 0;
       for (std::size_t i = 0; i < files; ++i) {
         header_.data_files.push_back(format_file_number(pattern, numbered_value(first, step, i), line));
+        check_name_bytes(name_bytes += header_.data_files.back().size(), line);
         header_.data_file_lines.push_back(line);
       }
       header_.layout = MetaDataLayout::Pattern;
@@ -421,6 +427,21 @@ class HeaderParser {
 
   // printf-like: exactly one %d (optionally %Nd or %0Nd); "%%" is a literal '%'. Implemented
   // here, not with sprintf, so a file name can never act as a format string.
+  // No folder of slices holds a million files, and the names together stay under 64 MiB, so that a
+  // small header cannot make millions of long names.
+  static constexpr std::size_t kMaxDataFiles = 1'000'000;
+  static constexpr std::size_t kMaxDataFileNameBytes = std::size_t{64} << 20;
+  void check_file_count(std::size_t files, std::size_t line) const {
+    if (files > kMaxDataFiles)
+      fail(line, "DimSize calls for " + std::to_string(files) + " data files; this reader accepts at most " +
+                     std::to_string(kMaxDataFiles));
+  }
+  void check_name_bytes(std::size_t bytes, std::size_t line) const {
+    if (bytes > kMaxDataFileNameBytes)
+      fail(line, "the data file names come to more than " + std::to_string(kMaxDataFileNameBytes >> 20) +
+                     " MiB; this reader accepts at most that");
+  }
+
   std::string format_file_number(const std::string& pattern, std::int64_t number, std::size_t line) const {
     std::string out;
     int conversions = 0;

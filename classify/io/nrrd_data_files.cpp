@@ -90,11 +90,22 @@ void NrrdHeaderParser::parse_data_file(std::string_view desc) {
   if (!range)
     fail("data file: the last file number " + std::to_string(last) + " cannot be reached from " +
          std::to_string(first) + " in steps of " + std::to_string(step));
-  if (range->count > (1u << 24))
-    fail("data file: " + std::to_string(range->count) + " data files is more than this reader accepts");
+  if (range->count > kMaxDataFiles)
+    fail("data file: " + std::to_string(range->count) + " data files is more than this reader accepts (at most " +
+         std::to_string(kMaxDataFiles) + ")");
   for (std::uint64_t i = 0; i < range->count; ++i)
-    header_.data_files.push_back(format_file_name(words[0], numbered_value(first, step, i),
-                                                  [this](std::string m) { fail("data file: " + m); }));
+    add_data_file(format_file_name(words[0], numbered_value(first, step, i),
+                                   [this](std::string m) { fail("data file: " + m); }));
+}
+
+void NrrdHeaderParser::add_data_file(std::string name) {
+  if (header_.data_files.size() == kMaxDataFiles)
+    fail("data file: the LIST names more than " + std::to_string(kMaxDataFiles) + " data files, more than this reader accepts");
+  data_file_name_bytes_ += name.size();
+  if (data_file_name_bytes_ > kMaxDataFileNameBytes)
+    fail("data file: the " + std::to_string(header_.data_files.size() + 1) + " data file names come to more than " +
+         std::to_string(kMaxDataFileNameBytes >> 20) + " MiB; this reader accepts at most that");
+  header_.data_files.push_back(std::move(name));
 }
 
 std::size_t NrrdHeaderParser::subdimension(std::string_view word) {

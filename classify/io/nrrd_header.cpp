@@ -79,7 +79,7 @@ NrrdHeader NrrdHeaderParser::parse() {
     }
     if (in_data_file_list_) {
       const std::string_view name = trim(line_);
-      if (!name.empty()) header_.data_files.emplace_back(name);
+      if (!name.empty()) add_data_file(std::string(name));
       continue;
     }
     if (line_.front() == '#') continue;  // a comment

@@ -15,6 +15,11 @@
 namespace tfwb::nrrd_detail {
 
 constexpr std::size_t kMaxDimension = 16;  // the spec: readers must handle dimension up to 16
+// Bounds on the "data file" names, whatever the header asks for: no folder of slices holds a
+// million files, and the names together stay under what a header itself may be (64 MiB), so
+// that a small header cannot make millions of long names.
+constexpr std::size_t kMaxDataFiles = 1'000'000;
+constexpr std::size_t kMaxDataFileNameBytes = std::size_t{64} << 20;
 
 std::string lower(std::string_view text);
 bool is_space(char c);
@@ -61,6 +66,7 @@ class NrrdHeaderParser {
   void parse_data_file(std::string_view desc);
   std::size_t subdimension(std::string_view word);
   void check_data_file_count();
+  void add_data_file(std::string name);
 
   std::string_view bytes_;
   const std::string& file_;
@@ -69,6 +75,7 @@ class NrrdHeaderParser {
   std::string_view line_;
   bool in_data_file_list_ = false;
   bool single_data_file_ = false;
+  std::size_t data_file_name_bytes_ = 0;
   NrrdHeader header_;
 };
 

@@ -220,15 +220,15 @@ void read_raw(std::FILE* file, const NrrdHeader& header, std::span<std::byte> ou
 void read_gzip(std::FILE* file, const NrrdHeader& header, std::span<std::byte> out, const std::string& path) {
   const std::vector<char> compressed = read_rest(file, path);
   const std::span<const std::byte> in(reinterpret_cast<const std::byte*>(compressed.data()), compressed.size());
-  // The byte skip counts bytes of the decompressed stream.
-  const std::size_t skip = header.byte_skip > 0 ? static_cast<std::size_t>(header.byte_skip) : 0;
-  const std::vector<std::byte> data = inflate_bytes(in, path, header.byte_skip == -1 ? 0 : skip + out.size());
-  if (data.size() < skip + out.size())
+  // The byte skip counts bytes of the decompressed stream; -1 takes its last bytes. Inflating goes
+  // straight into the volume and stops once it is full: gzip data beyond it are not read.
+  const std::uint64_t skip = header.byte_skip > 0 ? static_cast<std::uint64_t>(header.byte_skip) : 0;
+  const std::uint64_t seen = header.byte_skip == -1 ? inflate_tail(in, out, path) : inflate_into(in, skip, out, path);
+  if (seen < skip + out.size())
     throw Error(path, "",
-                "data too short: expected " + size_text(out.size()) + " but the gzip data hold " +
-                    size_text(data.size()) + " (" + describe(header) + ")");
-  const std::size_t from = header.byte_skip == -1 ? data.size() - out.size() : skip;
-  std::memcpy(out.data(), data.data() + from, out.size());
+                "data too short: expected " + size_text(out.size()) +
+                    (skip ? " after skipping " + size_text(static_cast<std::size_t>(skip)) : std::string()) +
+                    " but the gzip data hold " + size_text(static_cast<std::size_t>(seen)) + " (" + describe(header) + ")");
 }
 
 std::size_t line_at(const std::vector<char>& text, std::size_t offset, std::size_t first_line) {
@@ -345,12 +345,14 @@ void read_hex(std::FILE* file, const NrrdHeader& header, std::span<std::byte> ou
   }
 }
 
+std::string piece_context(const DataSource& source, const std::string& header_path) {
+  return source.path == fs::path(header_path) ? std::string() : " (data file named by " + header_path + ")";
+}
+
 void read_piece(const DataSource& source, const NrrdHeader& header, std::span<std::byte> out,
                 const std::string& header_path) {
   const std::string path = source.path.string();
-  const std::string context =
-      source.path == fs::path(header_path) ? std::string() : " (data file named by " + header_path + ")";
-  FilePtr file = open_file(source.path, context);
+  FilePtr file = open_file(source.path, piece_context(source, header_path));
   if (fseeko(file.get(), static_cast<off_t>(source.offset), SEEK_SET) != 0)
     throw Error(path, "", "cannot seek to the data");
   skip_lines(file.get(), header.line_skip, path);
@@ -360,6 +362,62 @@ void read_piece(const DataSource& source, const NrrdHeader& header, std::span<st
     case NrrdEncoding::Ascii: return read_ascii(file.get(), header, out, source, header.line_skip);
     case NrrdEncoding::Hex: return read_hex(file.get(), header, out, source, header.line_skip);
   }
+}
+
+// The message for ascii or hex data certainly shorter than the piece (fewer bytes than values or
+// digits): the values found, counted without decoding them.
+[[noreturn]] void too_few_values(const DataSource& source, const NrrdHeader& header, std::size_t piece) {
+  const std::string path = source.path.string();
+  const bool hex = header.encoding == NrrdEncoding::Hex;
+  if (header.byte_skip == -1)
+    throw Error(path, "", std::string("byte skip: -1 (data at the end of the file) works only with raw and gzip data, not ") +
+                              (hex ? "hex" : "ascii"));
+  FilePtr file = open_file(source.path, "");
+  fseeko(file.get(), static_cast<off_t>(source.offset), SEEK_SET);
+  skip_lines(file.get(), header.line_skip, path);
+  const std::vector<char> text = read_rest(file.get(), path);
+  std::size_t found = 0;
+  for (std::size_t i = std::min(text.size(), static_cast<std::size_t>(header.byte_skip)); i < text.size(); ++i)
+    found += hex ? !is_separator(text[i]) : !is_separator(text[i]) && (i == 0 || is_separator(text[i - 1]));
+  const std::string position = line_position(line_at(text, text.size(), source.first_line + header.line_skip));
+  if (hex)
+    throw Error(path, position, "data too short: expected " + size_text(piece) + " of hex data but found " +
+                                    size_text(found / 2) + " (" + describe(header) + ")");
+  throw Error(path, position, "data too short: expected " + std::to_string(piece / scalar_size(header.type)) +
+                                  " ascii values but found " + std::to_string(found) + " (" + describe(header) + ")");
+}
+
+// Before the volume is allocated: each data file must be able to hold its piece, as far as its size
+// tells (raw: the bytes after the skip; gzip: what deflate's 1032:1 can inflate to; ascii and hex:
+// a byte per value or per hex digit), so that a small file declaring gigabytes costs nothing.
+void check_piece_length(const DataSource& source, const NrrdHeader& header, std::size_t piece,
+                        const std::string& header_path) {
+  const std::string path = source.path.string();
+  require_regular_file(source.path, piece_context(source, header_path));
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(source.path, ec);
+  if (ec) return;  // reading says why
+  const std::uint64_t have = size > source.offset ? size - source.offset : 0;
+  const std::uint64_t skip = header.byte_skip > 0 ? static_cast<std::uint64_t>(header.byte_skip) : 0;
+  const std::string lines =
+      header.line_skip ? " before the line skip of " + std::to_string(header.line_skip) + " lines" : std::string();
+  if (header.encoding == NrrdEncoding::Raw && have < skip + piece)
+    throw Error(path, "",
+                "data too short: expected " + size_text(piece) + " but found " +
+                    size_text(static_cast<std::size_t>(have > skip ? have - skip : 0)) +
+                    (skip ? " after skipping " + size_text(static_cast<std::size_t>(skip)) : std::string()) + lines +
+                    " (" + describe(header) + ")");
+  if (header.encoding == NrrdEncoding::Gzip && max_inflated_bytes(have) < skip + piece)
+    throw Error(path, "",
+                "data too short: expected " + size_text(piece) +
+                    (skip ? " after skipping " + std::to_string(skip) + " bytes" : std::string()) + ", but the " +
+                    size_text(static_cast<std::size_t>(have)) + " of gzip data can hold at most " +
+                    std::to_string(max_inflated_bytes(have)) + " once decompressed (deflate's limit is 1032:1) (" +
+                    describe(header) + ")");
+  const std::uint64_t least = header.encoding == NrrdEncoding::Ascii ? piece / scalar_size(header.type)
+                              : header.encoding == NrrdEncoding::Hex ? std::uint64_t{2} * piece
+                                                                     : 0;
+  if (least > 0 && have < skip + least) too_few_values(source, header, piece);
 }
 
 std::vector<DataSource> data_sources(const NrrdHeader& header, const std::string& path, const std::string& header_bytes) {
@@ -407,10 +465,12 @@ Volume read_nrrd(const std::string& path) {
   }
   const ValueMapping mapping = nrrd_value_mapping(header, path);
 
-  Volume volume(dims, header.type, spacing, volume_origin(header, map, spacing), path);
   const std::vector<DataSource> sources = data_sources(header, path, header_bytes);
+  const std::size_t piece = dims[0] * dims[1] * dims[2] * scalar_size(header.type) / sources.size();  // checked to divide
+  for (const DataSource& source : sources) check_piece_length(source, header, piece, path);
+
+  Volume volume(dims, header.type, spacing, volume_origin(header, map, spacing), path);
   std::span<std::byte> bytes = volume.mutable_bytes();
-  const std::size_t piece = bytes.size() / sources.size();  // the header checked they divide evenly
   for (std::size_t i = 0; i < sources.size(); ++i)
     read_piece(sources[i], header, bytes.subspan(i * piece, piece), path);
 
