@@ -14,7 +14,7 @@
 #include "classify/io/metaimage_reader.h"
 #include "classify/io/nifti_reader.h"
 #include "classify/io/volume_io.h"
-#include "support/peak_memory.h"
+#include "support/largest_allocation.h"
 #include "support/test_nrrd_support.h"
 #include "support/test_support.h"
 
@@ -23,7 +23,7 @@ using namespace tfwb::test;
 
 namespace {
 
-constexpr std::size_t kSmallGrowth = std::size_t{16} << 20;  // the most a read may touch
+constexpr std::size_t kSmallAllocation = std::size_t{16} << 20;  // the largest allocation a read may make
 
 std::string gzip_text(const std::string& data) {
   const auto gz = gzip_bytes(std::span(reinterpret_cast<const std::byte*>(data.data()), data.size()));
@@ -62,10 +62,10 @@ std::string nii_header(std::int16_t nx, std::int16_t ny, std::int16_t nz) {
 }
 
 template <class Read>
-Error error_without_growth(const Read& read) {
+Error error_without_allocating(const Read& read) {
   Error error("", "", "");
-  const std::size_t growth = peak_growth([&] { error = capture_error(read); });
-  EXPECT_LT(growth, kSmallGrowth) << "the refusal touched " << growth << " bytes: " << error.what();
+  const std::size_t largest = largest_allocation([&] { error = capture_error(read); });
+  EXPECT_LT(largest, kSmallAllocation) << "the refusal allocated " << largest << " bytes at once: " << error.what();
   EXPECT_FALSE(contains(error.what(), "std::")) << error.what();
   return error;
 }
@@ -88,8 +88,8 @@ TEST(ReaderDataBoundsNifti, GzipStreamLongerThanTheDataIsInflatedOnlyUpToIt) {
   const std::string path = (dir / "long.nii.gz").string();
   write_bytes(path, gzip_text(nii_header(4, 3, 2) + ramp(24)) + long_zero_members());
   Volume volume = Volume({1, 1, 1}, ScalarType::U8, {1, 1, 1}, {0, 0, 0}, "");
-  const std::size_t growth = peak_growth([&] { volume = read_nifti(path); });
-  EXPECT_LT(growth, kSmallGrowth);
+  const std::size_t largest = largest_allocation([&] { volume = read_nifti(path); });
+  EXPECT_LT(largest, kSmallAllocation);
   ASSERT_EQ(volume.byte_size(), 24u);
   EXPECT_EQ(std::memcmp(volume.bytes().data(), ramp(24).data(), 24), 0);
 }
@@ -98,7 +98,7 @@ TEST(ReaderDataBoundsNifti, GzipThatCannotHoldTheDeclaredDataIsRefusedBeforeAllo
   TempDir dir;
   const std::string path = (dir / "big.nii.gz").string();
   write_bytes(path, gzip_text(nii_header(1024, 1024, 256) + ramp(24)));
-  const Error e = error_without_growth([&] { read_nifti(path); });
+  const Error e = error_without_allocating([&] { read_nifti(path); });
   EXPECT_EQ(e.file(), path);
   EXPECT_TRUE(contains(e.message(), "the header needs 268435456 bytes")) << e.what();
   EXPECT_TRUE(contains(e.message(), "at most")) << e.what();
@@ -124,18 +124,18 @@ TEST(ReaderDataBoundsMetaImage, RawDataLengthIsCheckedBeforeTheVolumeIsAllocated
   const std::string head = "NDims = 3\nDimSize = 1024 1024 256\nElementType = MET_UCHAR\n";
   const std::string mha = (dir / "big.mha").string();
   write_bytes(mha, head + "ElementDataFile = LOCAL\n" + ramp(24));
-  Error e = error_without_growth([&] { read_metaimage(mha); });
+  Error e = error_without_allocating([&] { read_metaimage(mha); });
   EXPECT_EQ(e.file(), mha);
   EXPECT_TRUE(contains(e.message(), "data is short: DimSize and ElementType need 268435456 bytes, the file holds 24"))
       << e.what();
   write_bytes(dir / "big.raw", ramp(24));
   write_bytes(dir / "big.mhd", head + "ElementDataFile = big.raw\n");
-  e = error_without_growth([&] { read_metaimage((dir / "big.mhd").string()); });
+  e = error_without_allocating([&] { read_metaimage((dir / "big.mhd").string()); });
   EXPECT_EQ(e.file(), (dir / "big.raw").string());
   EXPECT_TRUE(contains(e.message(), "need 268435456 bytes, the file holds 24")) << e.what();
   // Text data: certainly short when the file has fewer bytes than values.
   write_bytes(mha, head + "BinaryData = False\nElementDataFile = LOCAL\n1 2 3\n");
-  e = error_without_growth([&] { read_metaimage(mha); });
+  e = error_without_allocating([&] { read_metaimage(mha); });
   EXPECT_TRUE(contains(e.message(), "text data holds 3 values but DimSize needs 268435456")) << e.what();
 }
 
@@ -144,7 +144,7 @@ TEST(ReaderDataBoundsMetaImage, ZlibThatCannotHoldTheDeclaredDataIsRefusedBefore
   const std::string mha = (dir / "big.mha").string();
   write_bytes(mha, "NDims = 3\nDimSize = 1024 1024 256\nElementType = MET_UCHAR\nCompressedData = True\n"
                    "ElementDataFile = LOCAL\n" + zlib_text(ramp(24)));
-  const Error e = error_without_growth([&] { read_metaimage(mha); });
+  const Error e = error_without_allocating([&] { read_metaimage(mha); });
   EXPECT_EQ(e.file(), mha);
   EXPECT_TRUE(contains(e.message(), "need 268435456 bytes, but")) << e.what();
   EXPECT_TRUE(contains(e.message(), "can hold at most")) << e.what();
@@ -156,8 +156,8 @@ TEST(ReaderDataBoundsMetaImage, ZlibLongerThanDeclaredIsReadUpToTheDeclaredBytes
   write_bytes(mha, "NDims = 3\nDimSize = 4 3 2\nElementType = MET_UCHAR\nCompressedData = True\n"
                    "ElementDataFile = LOCAL\n" + zlib_text(ramp(24) + std::string(std::size_t{8} << 20, '\0')));
   Volume volume = Volume({1, 1, 1}, ScalarType::U8, {1, 1, 1}, {0, 0, 0}, "");
-  const std::size_t growth = peak_growth([&] { volume = read_metaimage(mha); });
-  EXPECT_LT(growth, kSmallGrowth);
+  const std::size_t largest = largest_allocation([&] { volume = read_metaimage(mha); });
+  EXPECT_LT(largest, kSmallAllocation);
   EXPECT_EQ(std::memcmp(volume.bytes().data(), ramp(24).data(), 24), 0);
 }
 
