@@ -179,10 +179,12 @@ void set_image_and_camera(const RenderArgs& a, FrameSettings& settings) {
     if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
     settings.camera = *v;
   } else {
+    if (!std::isfinite(a.azimuth)) throw Error("", "--azimuth", "--azimuth must be a finite angle in degrees");
+    if (!std::isfinite(a.elevation)) throw Error("", "--elevation", "--elevation must be a finite angle in degrees");
     settings.camera.azimuth_deg = a.azimuth;
     settings.camera.elevation_deg = a.elevation;
   }
-  if (!(a.zoom > 0.0)) throw Error("", "--zoom", "--zoom must be positive");
+  if (!(a.zoom > 0.0) || !std::isfinite(a.zoom)) throw Error("", "--zoom", "--zoom must be positive and finite");
   settings.camera.zoom = a.zoom;
   if (a.fov != 0.0) {
     if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");

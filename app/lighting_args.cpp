@@ -67,8 +67,10 @@ void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
   }
   if (given("--light-dir")) {
     const glm::dvec3 d = parse_triple(args.light_dir, "--light-dir", "a direction x,y,z");
-    if (!(glm::length(d) > 0.0)) throw Error("", "--light-dir", "--light-dir must not be the zero vector");
-    settings.local_shading.light_in_view = glm::normalize(d);
+    // Scaled by its largest component first, so that 1e308,1e308,0 is a direction, not an overflow.
+    const double largest = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+    if (!(largest > 0.0)) throw Error("", "--light-dir", "--light-dir must not be the zero vector");
+    settings.local_shading.light_in_view = glm::normalize(d / largest);
   }
   if (given("--light-color")) {
     const glm::dvec3 c = parse_triple(args.light_color, "--light-color", "r,g,b with each >= 0");

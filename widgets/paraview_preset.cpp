@@ -78,9 +78,13 @@ ParaViewImport import_paraview_preset(const std::string& text, const std::string
   ValueWindow window{x_lo, x_hi};
   if (options.window) {
     window = *options.window;
-  } else if (!(x_hi > x_lo) || !std::isfinite(x_hi - x_lo)) {
+  } else if (!(x_hi > x_lo)) {
     throw Error(source, entries[result.index].position(),
                 "the preset spans the single value " + format_number(x_lo) + "; give a value window for it");
+  } else if (!std::isfinite(x_hi - x_lo)) {
+    throw Error(source, entries[result.index].position(),
+                "the preset's range " + format_number(x_lo) + " to " + format_number(x_hi) +
+                    " is too wide: its width overflows a double; give a value window for it");
   }
   if (options.rescale) {
     pv.colors = rescaled(pv.colors, pv.log_scale, window);

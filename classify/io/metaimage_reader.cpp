@@ -36,6 +36,13 @@ void decode_text(std::string_view text, std::span<std::byte> out, ScalarType typ
                     "text data holds more than the " + std::to_string(count) + " values DimSize needs");
       const auto v = parse_double(word);
       bool ok = v.has_value();
+      // A finite value beyond the type's range would become infinity (1e39 as MET_FLOAT): refused,
+      // as the NRRD reader refuses it; infinities and NaN written as such are kept.
+      if (ok && std::is_floating_point_v<T> && std::isfinite(*v) &&
+          std::fabs(*v) > static_cast<double>(std::numeric_limits<T>::max()))
+        throw Error(source, at,
+                    "text value " + std::to_string(n) + " " + quote_token(word) + " is beyond the range of " +
+                        std::string(scalar_name(type)) + " (it would become infinite)");
       if (ok && !std::is_floating_point_v<T>)
         ok = std::isfinite(*v) && *v == std::floor(*v) && *v >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
              *v <= static_cast<double>(std::numeric_limits<T>::max());

@@ -132,9 +132,13 @@ double axis_spacing(const NrrdHeader& header, int a, const std::string& path) {
     double sum = 0.0;
     for (double c : *axis.space_direction) sum += c * c;
     const double length = std::sqrt(sum);
-    if (!(length > 0.0) || !std::isfinite(length))
+    if (!(length > 0.0))
       throw Error(path, line_position(header.line_of("space directions")),
                   "space directions: axis " + std::to_string(a) + " has a zero-length direction");
+    if (!std::isfinite(length))
+      throw Error(path, line_position(header.line_of("space directions")),
+                  "space directions: the length of axis " + std::to_string(a) +
+                      "'s direction overflows (its components are too large for a spacing)");
     return length;
   }
   if (std::isnan(axis.spacing)) return 1.0;

@@ -19,22 +19,61 @@ struct RenderTarget::Impl {
   GlFramebuffer depth_only;  // the depth texture alone: a pass may then sample the colour
 };
 
+namespace {
+
+// The largest width and height this OpenGL lets a render target have: the least of its texture,
+// renderbuffer, framebuffer and viewport limits, with the limit that binds named for the message.
+struct SizeLimit {
+  int width = 0, height = 0;
+  std::string text;
+};
+SizeLimit size_limit(const GlApi& gl) {
+  GLint texture = 0, renderbuffer = 0, framebuffer_w = 0, framebuffer_h = 0, viewport[2] = {0, 0};
+  gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  gl.GetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &framebuffer_w);
+  gl.GetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &framebuffer_h);
+  gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  gl.GetError();  // a limit this implementation does not report stays 0 and is ignored below
+  SizeLimit limit{texture, texture, ""};
+  const auto bound = [](int& value, int by) {
+    if (by > 0 && by < value) value = by;
+  };
+  bound(limit.width, renderbuffer), bound(limit.height, renderbuffer);
+  bound(limit.width, framebuffer_w), bound(limit.height, framebuffer_h);
+  bound(limit.width, viewport[0]), bound(limit.height, viewport[1]);
+  limit.text = "GL_MAX_TEXTURE_SIZE " + std::to_string(texture) + ", GL_MAX_RENDERBUFFER_SIZE " +
+               std::to_string(renderbuffer) + ", GL_MAX_FRAMEBUFFER_WIDTH/HEIGHT " + std::to_string(framebuffer_w) + "x" +
+               std::to_string(framebuffer_h) + ", GL_MAX_VIEWPORT_DIMS " + std::to_string(viewport[0]) + "x" +
+               std::to_string(viewport[1]);
+  return limit;
+}
+
+std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+}  // namespace
+
 RenderTarget::RenderTarget(const GlContext& context, int width, int height) : impl_(std::make_unique<Impl>()) {
   const GlApi& gl = context.gl();
-  GLint max_size = 0;
-  gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (width <= 0 || height <= 0 || width > max_size || height > max_size)
-    throw std::invalid_argument("render target size " + std::to_string(width) + "x" + std::to_string(height) +
-                                " is outside 1.." + std::to_string(max_size));
+  const SizeLimit limit = size_limit(gl);
+  if (width <= 0 || height <= 0 || width > limit.width || height > limit.height)
+    throw std::invalid_argument("image size " + size_text(width, height) + " is outside what this OpenGL renders, 1x1 to " +
+                                size_text(limit.width, limit.height) + " (" + limit.text + ")");
   impl_->gl = &gl;
   impl_->width = width;
   impl_->height = height;
   impl_->color = make_texture(gl, GL_TEXTURE_2D);
   gl.TextureStorage2D(impl_->color.id(), 1, GL_RGBA32F, width, height);
-  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   impl_->depth = make_texture(gl, GL_TEXTURE_2D);
   gl.TextureStorage2D(impl_->depth.id(), 1, GL_DEPTH_COMPONENT24, width, height);
+  if (gl.GetError() == GL_OUT_OF_MEMORY) {
+    const double mib = static_cast<double>(width) * height * (16 + 4) / (1 << 20);
+    throw std::invalid_argument("image size " + size_text(width, height) + ": OpenGL has no memory for its " +
+                                std::to_string(static_cast<long long>(mib)) +
+                                " MiB float colour and depth buffers (GL_OUT_OF_MEMORY); give a smaller image size");
+  }
+  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TextureParameteri(impl_->color.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   impl_->framebuffer = make_framebuffer(gl);
   gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0, impl_->color.id(), 0);
   gl.NamedFramebufferTexture(impl_->framebuffer.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
@@ -42,7 +81,9 @@ RenderTarget::RenderTarget(const GlContext& context, int width, int height) : im
   gl.NamedFramebufferReadBuffer(impl_->framebuffer.id(), GL_COLOR_ATTACHMENT0);
   const GLenum status = gl.CheckNamedFramebufferStatus(impl_->framebuffer.id(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw GlError("the RGBA32F + depth framebuffer is incomplete (status " + std::to_string(status) + ")");
+    throw GlError("the RGBA32F + depth framebuffer of " + size_text(width, height) + " is incomplete (status " +
+                  std::to_string(status) + "); this OpenGL allows at most " + size_text(limit.width, limit.height) +
+                  " (" + limit.text + ")");
   impl_->depth_only = make_framebuffer(gl);
   gl.NamedFramebufferTexture(impl_->depth_only.id(), GL_DEPTH_ATTACHMENT, impl_->depth.id(), 0);
   gl.NamedFramebufferDrawBuffer(impl_->depth_only.id(), GL_NONE);
