@@ -13,6 +13,7 @@
 #include "classify/analysis/histogram_image.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/output_batch.h"
 #include "scene/progress.h"
 
 namespace tfwb::app {
@@ -59,6 +60,7 @@ void run_histogram(const HistogramArgs& args) {
   const std::string name = volume.source().empty() ? args.volume.spec : volume.source();
   cv::Mat image;
   std::string summary;
+  OutputBatch batch;  // -o and --csv together, or neither
   if (!args.two_d) {
     const Histogram1D* h = nullptr;
     {
@@ -66,7 +68,8 @@ void run_histogram(const HistogramArgs& args) {
       h = &analysis.histogram_1d({.bins = args.bins, .window = window});
     }
     image = histogram_1d_image(*h, args.log_only ? Histogram1DView::Log : Histogram1DView::LinearAndLog);
-    if (!args.csv.empty()) write_histogram_csv(args.csv, *h);
+    if (!args.csv.empty())
+      batch.stage_with(args.csv, [&](const std::filesystem::path& p) { write_histogram_csv(p, *h); });
     summary = "1D histogram of " + name + ": " + std::to_string(h->bins()) + " bins over [" + number(h->window.lo) +
               ", " + number(h->window.hi) + "]\n  " + std::to_string(volume.voxel_count()) + " voxels: " +
               std::to_string(static_cast<std::size_t>(h->binned())) + " binned, " + std::to_string(h->below) +
@@ -88,7 +91,8 @@ void run_histogram(const HistogramArgs& args) {
           {.value_bins = args.bins, .gradient_bins = args.gradient_bins, .window = window, .gradient_max = g_max});
     }
     image = histogram_2d_image(*h, CountScale::Log);
-    if (!args.csv.empty()) write_histogram_csv(args.csv, *h);
+    if (!args.csv.empty())
+      batch.stage_with(args.csv, [&](const std::filesystem::path& p) { write_histogram_csv(p, *h); });
     summary = "2D histogram of " + name + ": " + std::to_string(h->value_bins) + " value bins over [" +
               number(h->window.lo) + ", " + number(h->window.hi) + "] x " + std::to_string(h->gradient_bins) +
               " gradient bins over g in [0, 1], g_max " + number(g_max) + " per mm (" +
@@ -97,7 +101,8 @@ void run_histogram(const HistogramArgs& args) {
               std::to_string(h->outside_window) + " outside the window, " + std::to_string(h->nonfinite_value) +
               " non-finite values, " + std::to_string(h->nonfinite_gradient) + " non-finite gradients\n";
   }
-  write_png(args.output, image);
+  batch.stage_with(args.output, [&](const std::filesystem::path& p) { write_png(p, image); });
+  batch.commit();
   std::cout << summary << "wrote " << args.output << " (" << image.cols << " x " << image.rows << ")\n";
   if (!args.csv.empty()) std::cout << "wrote " << args.csv << "\n";
 }

@@ -18,6 +18,7 @@
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/output_batch.h"
 #include "classify/render_mode.h"
 #include "widgets/paraview_preset.h"
 #include "widgets/preset_json.h"
@@ -277,15 +278,10 @@ void bake(const BakeArgs& a) {
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", tables_image(t1, t2), png)) throw Error(a.image, "", "PNG encoding failed");
   const std::string csv = a.csv.empty() ? std::string() : tables_csv(t1, t2, window);
-  write_file_atomic(a.image, std::span(reinterpret_cast<const std::byte*>(png.data()), png.size()));
-  if (!a.csv.empty()) {
-    try {
-      write_file_atomic(a.csv, csv);
-    } catch (...) {
-      std::remove(a.image.c_str());  // no half of the output
-      throw;
-    }
-  }
+  OutputBatch batch;  // -o and --csv together, or neither (an existing -o file is kept)
+  batch.stage(a.image, std::span(reinterpret_cast<const std::byte*>(png.data()), png.size()));
+  if (!a.csv.empty()) batch.stage(a.csv, csv);
+  batch.commit();
   std::cerr << "tfwb: wrote " << a.image << (a.csv.empty() ? "" : " and " + a.csv) << " (1D " << t1.size()
             << " entries, 2D " << t2.value_bins << " x " << t2.gradient_bins << ", l0 " << vol.l0_mm << " mm)\n";
 }

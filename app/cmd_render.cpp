@@ -18,6 +18,7 @@
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/output_batch.h"
 #include "classify/render_mode.h"
 #include "classify/tf/tf_builders.h"
 #include "render/gl/gl_context.h"
@@ -385,8 +386,12 @@ void run_render(const RenderArgs& args) {
   if (a.reference) drawn.image = *reference;
 
   const RgbaImage shown = composite_over(drawn.image, choices.background);
-  write_png(a.output, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
-  if (!a.float_output.empty()) write_pfm(a.float_output, shown);
+  OutputBatch batch;  // -o and --float together, or neither
+  batch.stage_with(a.output, [&](const std::filesystem::path& p) {
+    write_png(p, shown, a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8);
+  });
+  if (!a.float_output.empty()) batch.stage_with(a.float_output, [&](const std::filesystem::path& p) { write_pfm(p, shown); });
+  batch.commit();
   print_render(a, settings, document_scene, choices.sources, drawn, reference);
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "classify/error.h"
+#include "classify/io/output_batch.h"
 #include "render/gl/gl_error.h"
 #include "render/image/image_io.h"
 #include "render/reference/reference_integrator.h"
@@ -61,12 +62,15 @@ void render_progressive(DocumentScene& scene, const FrameSettings& full, const P
   const PngDepth depth = options.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8;
   const std::pair<const TimedFrame*, std::string> outputs[] = {{&quality, options.output},
                                                                {&interactive, interactive_path(options.output)}};
+  OutputBatch batch;  // the two images (and their PFMs) together, or none of them
   for (const auto& [frame, path] : outputs) {
     const RgbaImage shown = composite_over(frame->image, options.background);
-    write_png(path, shown, depth);
+    batch.stage_with(path, [&](const std::filesystem::path& p) { write_png(p, shown, depth); });
     if (!options.float_output.empty())
-      write_pfm(frame == &quality ? options.float_output : interactive_path(options.float_output), shown);
+      batch.stage_with(frame == &quality ? options.float_output : interactive_path(options.float_output),
+                       [&](const std::filesystem::path& p) { write_pfm(p, shown); });
   }
+  batch.commit();
 
   std::cout << "wrote " << options.output << " and " << interactive_path(options.output) << "\n"
             << "GL: " << context->backend_name() << ", " << context->info().renderer << "\n";
