@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -72,6 +73,8 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"iso_value", {}},
 };
 
+constexpr std::size_t kMaxScriptFrames = 324'000;
+
 class Parser {
  public:
   Parser(std::string source) : source_(std::move(source)) {}
@@ -118,8 +121,13 @@ class Parser {
            " argument" + (hi == 1 ? "" : "s") + ", got " + std::to_string(n));
   }
 
-  // The frame that follows the current state.
+  // The frame that follows the current state. The frames a script expands to are bounded (an
+  // hour and a half at 60 frames a second), so that a few lines of long waits or moves cannot
+  // exhaust memory while the script is parsed.
   ScriptFrame& next_frame() {
+    if (script_.frames.size() == kMaxScriptFrames)
+      fail("the script runs to more than " + std::to_string(kMaxScriptFrames) +
+           " frames here (an hour and a half at 60 frames a second), more than a script may");
     ScriptFrame f = state_;
     f.line = line_;
     // Held modifier keys count as modifiers.
@@ -285,7 +293,11 @@ class Parser {
       }
       const std::string_view content = trim(std::string_view(line).substr(0, line.find('#')));
       if (content.empty()) continue;
-      command(split_words(content));
+      try {
+        command(split_words(content));
+      } catch (const std::bad_alloc&) {
+        fail("not enough memory for the frames of the script up to here");
+      }
     }
     return std::move(script_);
   }

@@ -88,7 +88,8 @@ struct Script {
 };
 
 // Parses the text into frames. Throws tfwb::Error(source, "line N", ...) naming the first bad
-// command, argument or key.
+// command, argument or key, or the line where the script runs past 324,000 frames (an hour and a
+// half at 60 frames a second: the most a script may expand to).
 Script parse_script(const std::string& text, const std::string& source);
 Script load_script(const std::string& path);
 
