@@ -1,9 +1,11 @@
 #pragma once
 // Autosave: the TF document a session edits is written to the user's state folder
 // ($XDG_STATE_HOME/tfwb, default ~/.local/state/tfwb) whenever it changed, atomically, as a
-// tfwb preset (autosave.json). A session marker (session.txt: the process id and the volume)
-// exists while a session runs and is removed when it ends cleanly, so the next start knows when
-// the previous session crashed and restores its autosave: no work is ever lost.
+// tfwb preset (autosave.json). A session marker (session.txt: the process id, the boot id and the
+// process's start time, and the volume) exists while a session runs and is removed when it ends
+// cleanly, so the next start knows when the previous session crashed (also across a reboot or a
+// reused process id) and restores its autosave. An autosave that cannot be restored is renamed
+// aside (autosave.unrestored.json) and said where, so that no work is ever lost.
 #include <filesystem>
 #include <optional>
 #include <string>

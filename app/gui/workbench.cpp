@@ -231,6 +231,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     } else if (!wb.autosave.message().empty()) {
       std::cerr << "tfwb gui: " << wb.autosave.message() << "\n";
     }
+    wb.autosaved_revision = wb.doc().revision;  // only an edit autosaves, never an untouched session
     set_status(wb, wb.restored ? wb.autosave.message() : "F1: keys and mouse");
     std::string title = window_options.title;
     bool final_screenshot_due = false;
