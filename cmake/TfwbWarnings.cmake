@@ -6,3 +6,9 @@ if(TFWB_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(tfwb_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(TFWB_FUZZ)
+  # Coverage for libFuzzer in every tfwb library; the fuzz targets link libFuzzer itself.
+  target_compile_options(tfwb_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(tfwb_options INTERFACE -fsanitize=address,undefined)
+endif()

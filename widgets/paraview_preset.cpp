@@ -29,6 +29,26 @@ bool looks_like_paraview_preset(const json& root) {
   return one(root);
 }
 
+namespace {
+
+// The window: the user's, else the preset's range over both functions (finite and not one value).
+ValueWindow preset_window(const PvPreset& pv, const ParaViewImportOptions& options, const std::string& source,
+                          const std::string& position) {
+  if (options.window) return *options.window;
+  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL;
+  for (const auto& c : pv.colors) x_lo = std::min(x_lo, c.x), x_hi = std::max(x_hi, c.x);
+  for (const auto& o : pv.opacities) x_lo = std::min(x_lo, o.x), x_hi = std::max(x_hi, o.x);
+  if (!(x_hi > x_lo))
+    throw Error(source, position, "the preset spans the single value " + format_number(x_lo) + "; give a value window for it");
+  if (!std::isfinite(x_hi - x_lo))
+    throw Error(source, position,
+                "the preset's range " + format_number(x_lo) + " to " + format_number(x_hi) +
+                    " is too wide: its width overflows a double; give a value window for it");
+  return {x_lo, x_hi};
+}
+
+}  // namespace
+
 ParaViewImport import_paraview_preset(const std::string& text, const std::string& source,
                                       const ParaViewImportOptions& options) {
   if (!(options.l0_mm > 0.0) || !std::isfinite(options.l0_mm) || !(options.unit_distance_mm > 0.0) ||
@@ -71,21 +91,7 @@ ParaViewImport import_paraview_preset(const std::string& text, const std::string
   PvPreset pv = read_pv_preset(entries[result.index], result.notes);
   const std::string display_name = pv.name.empty() ? result.available[result.index] : pv.name;
 
-  // The window: the user's, else the preset's range over both functions.
-  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL;
-  for (const auto& c : pv.colors) x_lo = std::min(x_lo, c.x), x_hi = std::max(x_hi, c.x);
-  for (const auto& o : pv.opacities) x_lo = std::min(x_lo, o.x), x_hi = std::max(x_hi, o.x);
-  ValueWindow window{x_lo, x_hi};
-  if (options.window) {
-    window = *options.window;
-  } else if (!(x_hi > x_lo)) {
-    throw Error(source, entries[result.index].position(),
-                "the preset spans the single value " + format_number(x_lo) + "; give a value window for it");
-  } else if (!std::isfinite(x_hi - x_lo)) {
-    throw Error(source, entries[result.index].position(),
-                "the preset's range " + format_number(x_lo) + " to " + format_number(x_hi) +
-                    " is too wide: its width overflows a double; give a value window for it");
-  }
+  const ValueWindow window = preset_window(pv, options, source, entries[result.index].position());
   if (options.rescale) {
     pv.colors = rescaled(pv.colors, pv.log_scale, window);
     pv.opacities = rescaled(pv.opacities, pv.log_scale, window);
