@@ -101,8 +101,10 @@ PaintCell sample(const PaintLayer& layer, double s, double g) {
   const auto [j, tj] = cell(g, layer.height);
   const std::size_t i1 = std::min(i + 1, layer.width - 1), j1 = std::min(j + 1, layer.height - 1);
   const PaintCell &a = layer.at(i, j), &b = layer.at(i1, j), &c = layer.at(i, j1), &d = layer.at(i1, j1);
-  auto bl = [&](float pa, float pb, float pc, float pd) {
-    return (pa + ti * (pb - pa)) + tj * ((pc + ti * (pd - pc)) - (pa + ti * (pb - pa)));
+  // Plain copies for the lambda: clang before 16 cannot capture structured bindings.
+  const float wi = ti, wj = tj;
+  auto bl = [wi, wj](float pa, float pb, float pc, float pd) {
+    return (pa + wi * (pb - pa)) + wj * ((pc + wi * (pd - pc)) - (pa + wi * (pb - pa)));
   };
   PaintCell r;
   for (int ch = 0; ch < 3; ++ch) {

@@ -38,8 +38,8 @@ PvPreset read_pv_preset(const JsonNode& n, std::vector<std::string>& notes) {
                             "individual annotated values, which a continuous tfwb transfer function cannot hold");
   if (!n.has("RGBPoints") && !n.has("Points"))
     n.fail("'" + p.name + "' has neither RGBPoints (colour) nor Points (opacity)");
-  for (const auto& [key, value] : n.value().items()) {
-    (void)value;
+  for (const auto& item : n.value().items()) {
+    const std::string& key = item.key();
     static const char* const handled[] = {"Name", "ColorSpace", "RGBPoints", "Points", "HSVWrap", "UseLogScale",
                                           "NanColor", "NanOpacity", "Creator", "License", "DefaultMap",
                                           "Comment", "Source", "Annotations"};
