@@ -1,0 +1,126 @@
+"""Wall time and peak RSS of tfwb's commands on volumes of the size users have, beside VTK 9.1's
+fixed-point ray caster on the same files.
+
+    /usr/bin/python3 bench/scale.py [--tfwb build/app/tfwb] [--sizes 128,256,512] [--big] [--runs 3]
+                                    [--vtk-path DIST_PACKAGES] [--keep DIR]
+
+Writes int16 phantoms (bench/scale_volume.py) of 128^3, 256^3 and 512^3 once into a temporary
+folder (with --big also a 1024 x 1024 x 512 uint16, 1 GiB), then runs each command under
+/usr/bin/time -v and prints a markdown table: size, command, wall s, peak RSS MiB, RSS / volume
+bytes, and whether the peak meets the target 2.5 x volume + 300 MiB. Medians of --runs runs for
+volumes under 512^3, one run for 512^3 and larger (the table says which).
+
+The VTK peer (bench/vtk_scale_peer.py) runs under xvfb-run with --vtk-path first on PYTHONPATH:
+VTK 9.1 from Debian's python3-vtk9, which conflicts with the installed ParaView, so it is
+unpacked beside it:
+    mkdir -p /tmp/vtk91 && cd /tmp/vtk91 && apt-get download python3-vtk9 && dpkg -x python3-vtk9_*.deb root
+    --vtk-path /tmp/vtk91/root/usr/lib/python3/dist-packages
+"""
+
+import argparse
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TYPES = {"i16": 2, "u16": 2}
+COMMANDS = [
+    ("info", ["info"]),
+    ("histogram --2d", ["histogram", "--2d", "-o", "{out}.png"]),
+    ("render --tf ramp --no-shade --mode post", ["render", "--tf", "ramp", "--no-shade", "--mode", "post", "-o", "{out}.png"]),
+    ("render --tf default", ["render", "--tf", "default", "-o", "{out}.png"]),
+]
+
+
+def machine_line():
+    model = "?"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    with open("/proc/meminfo") as f:
+        ram_kib = int(f.readline().split()[1])
+    return f"nproc {os.cpu_count()}, {model}, RAM {ram_kib / 2**20:.1f} GiB, {platform.platform()}"
+
+
+def timed(cmd, env=None):
+    """(wall s, peak RSS MiB, stdout) of one run under /usr/bin/time -v."""
+    proc = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True, env=env)
+    if proc.returncode != 0:
+        raise SystemExit(f"failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr[-2000:]}")
+    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", proc.stderr)
+    h, m, s = wall.groups()
+    seconds = (int(h) if h else 0) * 3600 + int(m) * 60 + float(s)
+    rss_kib = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr).group(1))
+    return seconds, rss_kib / 1024.0, proc.stdout, proc.stderr
+
+
+def volumes(args):
+    out = [((n, n, n), "i16") for n in args.sizes]
+    if args.big:
+        out.append(((1024, 1024, 512), "u16"))
+    return out
+
+
+def row(size_text, command, walls, rss, volume_bytes, runs):
+    wall = statistics.median(walls)
+    peak = statistics.median(rss)
+    target = 2.5 * volume_bytes / 2**20 + 300
+    ok = "yes" if peak <= target else f"no (target {target:.0f})"
+    return f"| {size_text} | `{command}` | {wall:.2f} | {peak:.0f} | {peak * 2**20 / volume_bytes:.1f}x | {ok} | {runs} |"
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--tfwb", default="build/app/tfwb")
+    parser.add_argument("--sizes", default="128,256,512", type=lambda t: [int(v) for v in t.split(",")])
+    parser.add_argument("--big", action="store_true")
+    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--vtk-path", default="")
+    parser.add_argument("--keep", default="", help="folder for the volumes (kept and reused); default a temporary one")
+    args = parser.parse_args()
+
+    folder = args.keep or tempfile.mkdtemp(prefix="tfwb_scale_")
+    os.makedirs(folder, exist_ok=True)
+    print(f"Machine: {machine_line()}")
+    print(f"tfwb: {args.tfwb}; volumes in {folder}\n")
+    print("| volume | command | wall s | peak RSS MiB | RSS / volume | <= 2.5x + 300 MiB | runs |")
+    print("|---|---|---|---|---|---|---|")
+    vtk_env = dict(os.environ)
+    if args.vtk_path:
+        vtk_env["PYTHONPATH"] = args.vtk_path + os.pathsep + vtk_env.get("PYTHONPATH", "")
+    for dims, type_name in volumes(args):
+        dims_text = ",".join(str(d) for d in dims)
+        path = os.path.join(folder, f"scale_{'x'.join(map(str, dims))}_{type_name}.raw")
+        volume_bytes = dims[0] * dims[1] * dims[2] * TYPES[type_name]
+        if not os.path.exists(path) or os.path.getsize(path) != volume_bytes:
+            subprocess.run(["/usr/bin/python3", os.path.join(HERE, "scale_volume.py"), path, dims_text, type_name],
+                           check=True)
+        runs = args.runs if dims[0] * dims[1] * dims[2] < 512**3 else 1
+        size_text = f"{'x'.join(map(str, dims))} {type_name} ({volume_bytes / 2**20:.0f} MiB)"
+        for name, cmd in COMMANDS:
+            full = [args.tfwb] + [c.replace("{out}", os.path.join(folder, "out")) for c in cmd]
+            full += [path, "--dims", dims_text, "--type", type_name]
+            results = [timed(full) for _ in range(runs)]
+            print(row(size_text, name, [r[0] for r in results], [r[1] for r in results], volume_bytes, runs))
+            for line in results[-1][3].splitlines():  # the last run's progress lines, for the record
+                if re.match(r"^\S.*: [\d.]+ s$", line.strip()):
+                    print(f"|  | &nbsp;&nbsp;{line.strip()} |  |  |  |  |  |")
+            sys.stdout.flush()
+        peer = [os.path.join(HERE, "vtk_scale_peer.py"), path, dims_text, type_name]
+        results = [timed(["xvfb-run", "-a", "/usr/bin/python3"] + peer, env=vtk_env) for _ in range(runs)]
+        info = [json.loads(r[2].strip().splitlines()[-1]) for r in results]
+        name = (f"VTK {info[0]['vtk']} fixed-point, read {statistics.median(i['read_s'] for i in info):.2f} s"
+                f" + first frame {statistics.median(i['first_frame_s'] for i in info):.2f} s")
+        print(row(size_text, name, [r[0] for r in results], [r[1] for r in results], volume_bytes, runs))
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
