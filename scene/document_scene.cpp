@@ -266,9 +266,11 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (needs.gradients && !gradients_) {
     std::unique_ptr<ProgressLine> progress;
     if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
-    const GradientField& gradient = analysis_.gradient(progress ? progress->callback() : std::function<void(double)>{});
+    // g_max from the analysis' magnitudes (which the histograms share), the texels straight from
+    // the volume: no full-size field of vectors.
     const double g_max = analysis_.gradient_max();
-    gradients_ = GradientVolume::from_field(gradient, g_max > 0.0 ? g_max : 1.0);
+    gradients_ = GradientVolume::from_volume(analysis_.volume(), g_max > 0.0 ? g_max : 1.0,
+                                             progress ? progress->callback() : std::function<void(double)>{});
     ++counts_.gradients;
     versions_.gradients = 1;
   }

@@ -33,10 +33,12 @@ Stencil stencil(std::size_t i, std::size_t n, double spacing_mm, double scale) {
   return {i - 1, i + 1, scale / (2.0 * spacing_mm)};
 }
 
-template <class T, bool kVectors>
+// The gradient of rows [row_begin, row_end) (row = y + ny z), handed voxel by voxel to
+// emit(row, x, gx, gy, gz) in the difference type.
+template <class T, class Emit>
 void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale, std::size_t row_begin,
-                   std::size_t row_end, std::array<float, 3>* vectors, float* magnitudes,
-                   std::atomic<std::size_t>* rows_done, const std::function<void(double)>& progress) {
+                   std::size_t row_end, Emit&& emit_voxel, std::atomic<std::size_t>* rows_done,
+                   const std::function<void(double)>& progress) {
   using A = DiffType<T>;
   const std::size_t nx = d[0], ny = d[1], nz = d[2];
   const A fx_inside = static_cast<A>(scale / (2.0 * h[0]));
@@ -50,8 +52,6 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
     const T* fzm = voxels + nx * (y + ny * sz.minus);
     const T* fzp = voxels + nx * (y + ny * sz.plus);
     const A fy = static_cast<A>(sy.factor), fz = static_cast<A>(sz.factor);
-    std::array<float, 3>* out = kVectors ? vectors + nx * row : nullptr;
-    float* mag = magnitudes + nx * row;
 
     auto emit = [&](std::size_t x, A gx) {
       A gy = (static_cast<A>(fyp[x]) - static_cast<A>(fym[x])) * fy;
@@ -62,8 +62,7 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
         const A own = static_cast<A>(f[x]) - static_cast<A>(f[x]);
         gx += own, gy += own, gz += own;
       }
-      if constexpr (kVectors) out[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
-      mag[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+      emit_voxel(row, x, gx, gy, gz);
     };
     if (nx == 1) {
       emit(0, (static_cast<A>(f[0]) - static_cast<A>(f[0])) * A(0));
@@ -79,6 +78,8 @@ void gradient_rows(const T* voxels, const Dims& d, const Vec3d& h, double scale,
   }
 }
 
+std::size_t rows_per_chunk(const Dims& d) { return std::max<std::size_t>(1, 4096 / d[0]); }
+
 }  // namespace
 
 GradientField GradientField::compute(const Volume& volume, GradientParts parts,
@@ -89,7 +90,37 @@ GradientField GradientField::compute(const Volume& volume, GradientParts parts,
   const bool with_vectors = parts == GradientParts::VectorsAndMagnitudes;
   if (with_vectors) field.vectors_ = LargeArray<std::array<float, 3>>(n);  // every element written below
   field.magnitudes_ = LargeArray<float>(n);
-  const std::size_t rows = field.dims_[1] * field.dims_[2];
+  const std::size_t nx = field.dims_[0], rows = field.dims_[1] * field.dims_[2];
+  std::array<float, 3>* vectors = field.vectors_.data();
+  float* magnitudes = field.magnitudes_.data();
+  std::atomic<std::size_t> rows_done{0};
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const T* voxels = volume.voxels<T>().data();
+    auto rows_of = [&](auto with) {
+      constexpr bool kVectors = decltype(with)::value;
+      return [&](std::size_t r0, std::size_t r1) {
+        gradient_rows(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1,
+                      [&](std::size_t row, std::size_t x, auto gx, auto gy, auto gz) {
+                        const std::size_t i = nx * row + x;
+                        if constexpr (kVectors)
+                          vectors[i] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
+                        magnitudes[i] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+                      },
+                      &rows_done, progress);
+      };
+    };
+    if (with_vectors) parallel_for(0, rows, rows_of(std::true_type{}), rows_per_chunk(field.dims_));
+    else parallel_for(0, rows, rows_of(std::false_type{}), rows_per_chunk(field.dims_));
+  });
+  if (progress) progress(1.0);
+  return field;
+}
+
+void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
+                           const std::function<void(double)>& progress) {
+  const Dims& d = volume.dims();
+  const std::size_t nx = d[0], rows = d[1] * d[2];
   std::atomic<std::size_t> rows_done{0};
   visit_scalar(volume.type(), [&](auto tag) {
     using T = decltype(tag);
@@ -97,17 +128,19 @@ GradientField GradientField::compute(const Volume& volume, GradientParts parts,
     parallel_for(
         0, rows,
         [&](std::size_t r0, std::size_t r1) {
-          if (with_vectors)
-            gradient_rows<T, true>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1,
-                                   field.vectors_.data(), field.magnitudes_.data(), &rows_done, progress);
-          else
-            gradient_rows<T, false>(voxels, field.dims_, volume.spacing_mm(), volume.scale(), r0, r1, nullptr,
-                                    field.magnitudes_.data(), &rows_done, progress);
+          std::vector<std::array<float, 3>> row_vectors(nx);
+          for (std::size_t row = r0; row < r1; ++row) {
+            gradient_rows(voxels, d, volume.spacing_mm(), volume.scale(), row, row + 1,
+                          [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
+                            row_vectors[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
+                          },
+                          &rows_done, progress);
+            sink(row, row_vectors);
+          }
         },
-        std::max<std::size_t>(1, 4096 / field.dims_[0]));
+        rows_per_chunk(d));
   });
   if (progress) progress(1.0);
-  return field;
 }
 
 double GradientField::percentile(double p) const {

@@ -47,6 +47,13 @@ class GradientField {
   LargeArray<float> magnitudes_;
 };
 
+// The gradient vectors of every voxel without a full-size field: sink(row, vectors) gets each row
+// of x (row = y + ny z, vectors.size() == nx) from the worker threads, each row once, with the
+// same numbers as GradientField::vectors(). `progress` as in GradientField::compute.
+using GradientRowSink = std::function<void(std::size_t row, std::span<const std::array<float, 3>> vectors)>;
+void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
+                           const std::function<void(double)>& progress = {});
+
 // g_max default of DESIGN.md.
 inline constexpr double kDefaultGradientPercentile = 99.9;
 

@@ -52,24 +52,55 @@ ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& wi
 
 double ScalarField::min_spacing_mm() const { return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}); }
 
+namespace {
+
+void check_g_max(double g_max) {
+  if (!(g_max > 0.0) || !std::isfinite(g_max)) throw std::invalid_argument("g_max must be positive and finite");
+}
+
+// One texel: (grad f / g_max, min(|grad f| / g_max, 1)), a non-finite component as 0.
+std::array<float, 4> gradient_texel(const std::array<float, 3>& gradient, float inverse_g_max) {
+  std::array<float, 4> t{};
+  for (int c = 0; c < 3; ++c) t[c] = std::isfinite(gradient[c]) ? gradient[c] * inverse_g_max : 0.f;
+  t[3] = std::min(1.f, std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
+  return t;
+}
+
+}  // namespace
+
 GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients,
                                             double g_max) {
-  if (!(g_max > 0.0) || !std::isfinite(g_max)) throw std::invalid_argument("g_max must be positive and finite");
+  check_g_max(g_max);
   if (gradients.size() != dims[0] * dims[1] * dims[2])
     throw std::invalid_argument("gradient count does not match the volume's dimensions");
   GradientVolume out;
   out.dims = dims;
   out.g_max = g_max;
-  out.texels.resize(gradients.size());
+  out.texels = LargeArray<std::array<float, 4>>(gradients.size());  // every texel written below, in parallel
   const float inv = static_cast<float>(1.0 / g_max);
   parallel_for(0, gradients.size(), [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      std::array<float, 4> t{};
-      for (int c = 0; c < 3; ++c) t[c] = std::isfinite(gradients[i][c]) ? gradients[i][c] * inv : 0.f;
-      t[3] = std::min(1.f, std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
-      out.texels[i] = t;
-    }
+    for (std::size_t i = lo; i < hi; ++i) out.texels[i] = gradient_texel(gradients[i], inv);
   }, 1 << 16);
+  return out;
+}
+
+GradientVolume GradientVolume::from_volume(const Volume& volume, double g_max,
+                                           const std::function<void(double)>& progress) {
+  check_g_max(g_max);
+  GradientVolume out;
+  out.dims = volume.dims();
+  out.g_max = g_max;
+  out.texels = LargeArray<std::array<float, 4>>(volume.voxel_count());  // every texel written below, in parallel
+  const float inv = static_cast<float>(1.0 / g_max);
+  std::array<float, 4>* texels = out.texels.data();
+  const std::size_t nx = out.dims[0];
+  for_each_gradient_row(
+      volume,
+      [&](std::size_t row, std::span<const std::array<float, 3>> vectors) {
+        std::array<float, 4>* t = texels + nx * row;
+        for (std::size_t x = 0; x < nx; ++x) t[x] = gradient_texel(vectors[x], inv);
+      },
+      progress);
   return out;
 }
 

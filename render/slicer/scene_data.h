@@ -10,10 +10,12 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
 #include "classify/analysis/gradient.h"
+#include "classify/large_array.h"
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_integrals.h"
 #include "classify/preintegration/preintegration_table.h"
@@ -44,10 +46,13 @@ struct ScalarField {
 struct GradientVolume {
   Dims dims{};
   double g_max = 1.0;                       // data units per mm that map to g = 1
-  std::vector<std::array<float, 4>> texels;  // (grad f / g_max, min(|grad f| / g_max, 1))
+  LargeArray<std::array<float, 4>> texels;  // (grad f / g_max, min(|grad f| / g_max, 1))
 
   // Throws std::invalid_argument when g_max is not positive or the sizes disagree.
   static GradientVolume from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients, double g_max);
+  // The same texels straight from the volume's gradient (for_each_gradient_row), without the
+  // full-size field of vectors (12 bytes per voxel) in between.
+  static GradientVolume from_volume(const Volume& volume, double g_max, const std::function<void(double)>& progress = {});
   static GradientVolume from_field(const GradientField& field, double g_max) {
     return from_vectors(field.dims(), field.vectors(), g_max);
   }
