@@ -40,7 +40,8 @@ namespace tfwb {
   X(ProgramUniform3f, PROGRAMUNIFORM3F) X(ProgramUniform4f, PROGRAMUNIFORM4F)                        \
   X(ProgramUniformMatrix4fv, PROGRAMUNIFORMMATRIX4FV) X(GetUniformiv, GETUNIFORMIV)                 \
   X(NamedBufferSubData, NAMEDBUFFERSUBDATA) X(BindBufferBase, BINDBUFFERBASE)                        \
-  X(GetProgramResourceIndex, GETPROGRAMRESOURCEINDEX) X(GetProgramResourceiv, GETPROGRAMRESOURCEIV)
+  X(GetProgramResourceIndex, GETPROGRAMRESOURCEINDEX) X(GetProgramResourceiv, GETPROGRAMRESOURCEIV)       \
+  X(GetTextureImage, GETTEXTUREIMAGE)
 
 struct GlApi {
 #define TFWB_GL_MEMBER(name, stem) PFNGL##stem##PROC name = nullptr;

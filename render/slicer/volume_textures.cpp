@@ -12,8 +12,14 @@
 namespace tfwb {
 namespace {
 
-GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
-                             const void* data) {
+// Texels of at most this many bytes are converted and sent per call: a staging copy is one slab
+// of slices, never the whole volume.
+constexpr std::size_t kSlabBytes = std::size_t{16} << 20;
+
+// Sends `Texel`s slab by slab into a new 3D texture of `internal` format: send(t, z0, n) sends
+// slices [z0, z0 + n), each n * dims[0] * dims[1] texels at most kSlabBytes.
+template <class Texel, class Send>
+GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, Send&& send) {
   GLint max_size = 0;
   gl.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
   for (std::size_t d : dims)
@@ -21,13 +27,45 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
       throw std::invalid_argument("a volume edge of " + std::to_string(d) + " voxels exceeds this GL's 3D texture limit of " +
                                   std::to_string(max_size));
   GlTexture t = make_texture(gl, GL_TEXTURE_3D);
-  const auto x = static_cast<GLsizei>(dims[0]), y = static_cast<GLsizei>(dims[1]), z = static_cast<GLsizei>(dims[2]);
-  gl.TextureStorage3D(t.id(), 1, internal, x, y, z);
+  gl.TextureStorage3D(t.id(), 1, internal, static_cast<GLsizei>(dims[0]), static_cast<GLsizei>(dims[1]),
+                      static_cast<GLsizei>(dims[2]));
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows are packed (16-bit rows of odd length are not 4-byte multiples)
-  gl.TextureSubImage3D(t.id(), 0, 0, 0, 0, x, y, z, format, type, data);
+  const std::size_t slices_per_slab = std::clamp<std::size_t>(kSlabBytes / (dims[0] * dims[1] * sizeof(Texel)), 1, dims[2]);
+  for (std::size_t z0 = 0; z0 < dims[2]; z0 += slices_per_slab) send(t, z0, std::min(slices_per_slab, dims[2] - z0));
   set_linear_clamped(gl, t.id());
   check_gl_error(gl, "uploading a volume texture");
   return t;
+}
+
+void send_slab(const GlApi& gl, const GlTexture& t, const Dims& dims, std::size_t z0, std::size_t n, GLenum format,
+               GLenum type, const void* data) {
+  gl.TextureSubImage3D(t.id(), 0, 0, 0, static_cast<GLint>(z0), static_cast<GLsizei>(dims[0]),
+                       static_cast<GLsizei>(dims[1]), static_cast<GLsizei>(n), format, type, data);
+}
+
+// Texels already in the texture's format, sent as they are.
+template <class Texel>
+GlTexture volume_texture_of(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
+                            const Texel* data) {
+  const std::size_t slice = dims[0] * dims[1];
+  return make_volume_texture<Texel>(gl, dims, internal, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+    send_slab(gl, t, dims, z0, n, format, type, data + z0 * slice);
+  });
+}
+
+// Texels converted slab by slab into one staging slab: convert(first, count, out) writes voxels
+// [first, first + count) (x fastest), called from both threads.
+template <class Texel, class Convert>
+GlTexture converted_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
+                                   Convert&& convert) {
+  const std::size_t slice = dims[0] * dims[1];
+  std::vector<Texel> slab;
+  return make_volume_texture<Texel>(gl, dims, internal, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+    slab.resize(n * slice);
+    parallel_for(0, n * slice, [&](std::size_t lo, std::size_t hi) { convert(z0 * slice + lo, hi - lo, slab.data() + lo); },
+                 1 << 16);
+    send_slab(gl, t, dims, z0, n, format, type, slab.data());
+  });
 }
 
 }  // namespace
@@ -35,16 +73,15 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
 void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
   if (volume.levels > 0 && volume.levels <= 65535) {
     // Exactly k / levels: k in 16 bits, which the shader scales back (scalar_scale).
-    std::vector<std::uint16_t> k(volume.s.size());
     const float levels = static_cast<float>(volume.levels);
-    parallel_for(0, k.size(), [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t i = lo; i < hi; ++i)
-        k[i] = static_cast<std::uint16_t>(std::clamp(volume.s[i] * levels + 0.5f, 0.f, levels));
-    }, 1 << 16);
-    scalar = make_volume_texture(gl, volume.dims, GL_R16, GL_RED, GL_UNSIGNED_SHORT, k.data());
+    scalar = converted_volume_texture<std::uint16_t>(
+        gl, volume.dims, GL_R16, GL_RED, GL_UNSIGNED_SHORT, [&](std::size_t first, std::size_t count, std::uint16_t* k) {
+          for (std::size_t i = 0; i < count; ++i)
+            k[i] = static_cast<std::uint16_t>(std::clamp(volume.s[first + i] * levels + 0.5f, 0.f, levels));
+        });
     scalar_scale = 65535.0 / volume.levels;
   } else {
-    scalar = make_volume_texture(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
+    scalar = volume_texture_of(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
     scalar_scale = 1.0;
   }
   dims = volume.dims;
@@ -53,13 +90,13 @@ void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
 }
 
 void VolumeTextures::set_gradients(const GlApi& gl, const GradientVolume& gradients) {
-  gradient = make_volume_texture(gl, gradients.dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, gradients.texels.data()->data());
+  gradient = volume_texture_of(gl, gradients.dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, gradients.texels.data());
 }
 
 void VolumeTextures::set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba) {
   if (!has_volume || rgba.size() != dims[0] * dims[1] * dims[2])
     throw std::invalid_argument("set_classified_volume: set the volume first; the voxel counts must agree");
-  classified = make_volume_texture(gl, dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, rgba.data()->data());
+  classified = volume_texture_of(gl, dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, rgba.data());
   classified_dims = dims;
 }
 
