@@ -264,11 +264,16 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients && !gradients_) {
-    std::unique_ptr<ProgressLine> progress;
-    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
     // g_max from the analysis' magnitudes (which the histograms share), the texels straight from
     // the volume: no full-size field of vectors.
-    const double g_max = analysis_.gradient_max();
+    double g_max = 0.0;
+    {
+      std::unique_ptr<ProgressLine> magnitudes;
+      if (progress_lines_) magnitudes = std::make_unique<ProgressLine>("gradient magnitudes");
+      g_max = analysis_.gradient_max();
+    }
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
     gradients_ = GradientVolume::from_volume(analysis_.volume(), g_max > 0.0 ? g_max : 1.0,
                                              progress ? progress->callback() : std::function<void(double)>{});
     ++counts_.gradients;

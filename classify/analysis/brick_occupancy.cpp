@@ -79,6 +79,14 @@ void add_gradient_ranges(BrickRanges& r, std::span<const std::array<float, 4>> t
   brick_min_max(r, [&](std::size_t i) { return texels[i][3]; }, r.g_min, r.g_max);
 }
 
+void add_gradient_ranges(BrickRanges& r, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
+  const Dims& d = r.volume_dims;
+  if (snorm_texels.size() != d[0] * d[1] * d[2])
+    throw std::invalid_argument("add_gradient_ranges: the gradients do not match the volume's dimensions");
+  brick_min_max(r, [&](std::size_t i) { return static_cast<float>(snorm_texels[i][3] * (1.0 / 32767.0)); }, r.g_min,
+                r.g_max);
+}
+
 OpacityMask opacity_mask(const TfTable1D& tf) {
   if (tf.size() < 2) throw std::invalid_argument("opacity_mask: a 1D TF needs at least 2 entries");
   OpacityMask mask{.value_bins = tf.size(), .gradient_bins = 1, .nonzero = {}};

@@ -39,6 +39,8 @@ BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t
 
 // Adds the ranges of g, component 3 of each texel (as the renderer's gradient texture holds it).
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);
+// The same from 16-bit snorm texels (g = k / 32767 for the stored k of component 3).
+void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<std::int16_t, 4>> snorm_texels);
 
 struct OccupancyOptions {
   // Each range widened by this much to either side: a table sampled with linear filtering

@@ -37,6 +37,13 @@ glm::dvec2 box_interval(const Ray& ray, const glm::dvec3& extent) {
   return {t0, t1};
 }
 
+// The gradient texels (16-bit snorm) trilinearly at `cell`, decoded as the texture is.
+std::array<double, 4> gradient_at(const GradientVolume& gradients, const TrilinearCell& cell) {
+  std::array<double, 4> g = cell.sample(gradients.texels.data());
+  for (double& c : g) c *= GradientVolume::kSnormStep;
+  return g;
+}
+
 struct Integrator {
   const SceneData& scene;
   const FrameSettings& settings;
@@ -89,7 +96,7 @@ struct Integrator {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     const double s = cell.sample(f.s.data());
-    const double g = scene.tf_2d ? cell.sample(scene.gradients->texels.data())[3] : 0.0;
+    const double g = scene.tf_2d ? gradient_at(*scene.gradients, cell)[3] : 0.0;
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
     tau = extinction_from_alpha(t.alpha, l0);
     if (translucent)
@@ -147,7 +154,7 @@ struct Integrator {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     std::array<double, 4> grad{};
-    if (use_gradient) grad = cell.sample(scene.gradients->texels.data());
+    if (use_gradient) grad = gradient_at(*scene.gradients, cell);
     double shading_weight = 1.0, alpha = 0.0;
     if (preclassified) {
       const auto v = cell.sample(classified.data());
@@ -287,7 +294,7 @@ struct Integrator {
       if (const auto t = first_crossing(at, ta, da, tb, db, slope, 1e-4 * h)) {
         const glm::dvec3 hit = ray.origin + *t * ray.direction;
         const ScalarField& f = *scene.volume;
-        const auto g = trilinear_cell(f.dims, f.spacing_mm, hit).sample(scene.gradients->texels.data());
+        const auto g = gradient_at(*scene.gradients, trilinear_cell(f.dims, f.spacing_mm, hit));
         const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.local_shading);
         return {float(c.x), float(c.y), float(c.z), 1.f};
       }

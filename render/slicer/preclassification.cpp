@@ -14,7 +14,7 @@ std::vector<std::array<float, 4>> preclassify(const SceneData& scene) {
   std::vector<std::array<float, 4>> out(s.size());
   parallel_for(0, s.size(), [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s[i], scene.gradients->texels[i][3]) : scene.tf_1d->lookup(s[i]);
+      const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s[i], scene.gradients->g(i)) : scene.tf_1d->lookup(s[i]);
       out[i] = {t.color[0] * t.alpha, t.color[1] * t.alpha, t.color[2] * t.alpha, t.alpha};
     }
   }, 1 << 15);

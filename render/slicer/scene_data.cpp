@@ -58,12 +58,15 @@ void check_g_max(double g_max) {
   if (!(g_max > 0.0) || !std::isfinite(g_max)) throw std::invalid_argument("g_max must be positive and finite");
 }
 
-// One texel: (grad f / g_max, min(|grad f| / g_max, 1)), a non-finite component as 0.
-std::array<float, 4> gradient_texel(const std::array<float, 3>& gradient, float inverse_g_max) {
-  std::array<float, 4> t{};
-  for (int c = 0; c < 3; ++c) t[c] = std::isfinite(gradient[c]) ? gradient[c] * inverse_g_max : 0.f;
-  t[3] = std::min(1.f, std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
-  return t;
+// One texel: (grad f / g_max shortened to length 1 where longer, min(|grad f| / g_max, 1)) in
+// 16-bit snorm, a non-finite component as 0.
+std::array<std::int16_t, 4> gradient_texel(const std::array<float, 3>& gradient, float inverse_g_max) {
+  std::array<float, 3> v{};
+  for (int c = 0; c < 3; ++c) v[c] = std::isfinite(gradient[c]) ? gradient[c] * inverse_g_max : 0.f;
+  const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const float shorten = length > 1.f ? 1.f / length : 1.f;
+  return {GradientVolume::snorm16(v[0] * shorten), GradientVolume::snorm16(v[1] * shorten),
+          GradientVolume::snorm16(v[2] * shorten), GradientVolume::snorm16(std::min(1.f, length))};
 }
 
 }  // namespace
@@ -76,7 +79,7 @@ GradientVolume GradientVolume::from_vectors(const Dims& dims, std::span<const st
   GradientVolume out;
   out.dims = dims;
   out.g_max = g_max;
-  out.texels = LargeArray<std::array<float, 4>>(gradients.size());  // every texel written below, in parallel
+  out.texels = LargeArray<std::array<std::int16_t, 4>>(gradients.size());  // every texel written below, in parallel
   const float inv = static_cast<float>(1.0 / g_max);
   parallel_for(0, gradients.size(), [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) out.texels[i] = gradient_texel(gradients[i], inv);
@@ -90,14 +93,14 @@ GradientVolume GradientVolume::from_volume(const Volume& volume, double g_max,
   GradientVolume out;
   out.dims = volume.dims();
   out.g_max = g_max;
-  out.texels = LargeArray<std::array<float, 4>>(volume.voxel_count());  // every texel written below, in parallel
+  out.texels = LargeArray<std::array<std::int16_t, 4>>(volume.voxel_count());  // every texel written below, in parallel
   const float inv = static_cast<float>(1.0 / g_max);
-  std::array<float, 4>* texels = out.texels.data();
+  std::array<std::int16_t, 4>* texels = out.texels.data();
   const std::size_t nx = out.dims[0];
   for_each_gradient_row(
       volume,
       [&](std::size_t row, std::span<const std::array<float, 3>> vectors) {
-        std::array<float, 4>* t = texels + nx * row;
+        std::array<std::int16_t, 4>* t = texels + nx * row;
         for (std::size_t x = 0; x < nx; ++x) t[x] = gradient_texel(vectors[x], inv);
       },
       progress);

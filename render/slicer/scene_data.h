@@ -3,13 +3,16 @@
 // renderer and the CPU reference see the same numbers:
 //   ScalarField    s in [0, 1] per voxel (the volume through its value window); for integer
 //                  volumes often exactly k / levels, which the textures store in 16 bits
-//   GradientVolume per voxel grad f / g_max (physical units) and g = min(|grad f| / g_max, 1)
+//   GradientVolume per voxel grad f / g_max (physical units, shortened to length 1 where longer)
+//                  and g = min(|grad f| / g_max, 1), as 16-bit snorm (k / 32767)
 //   PreintegrationTexture  pre-integrated (C, alpha) per (s_front, s_back) for one slab length
 // Voxel centres sit at (i + 1/2) spacing inside the box [0, dims * spacing]; world space centres
 // that box at the origin, and sampling clamps to the outermost voxel centres (GL_CLAMP_TO_EDGE).
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -45,8 +48,18 @@ struct ScalarField {
 
 struct GradientVolume {
   Dims dims{};
-  double g_max = 1.0;                       // data units per mm that map to g = 1
-  LargeArray<std::array<float, 4>> texels;  // (grad f / g_max, min(|grad f| / g_max, 1))
+  double g_max = 1.0;  // data units per mm that map to g = 1
+  // (n, g) per voxel as the RGBA16_SNORM texture holds them, each component k / 32767 for the
+  // stored k: g = min(|grad f| / g_max, 1) and n = grad f / g_max, shortened to length 1 where it
+  // is longer (the direction, all that shading reads, is kept; no component leaves [-1, 1]).
+  // 8 bytes per voxel (a float texel took 16).
+  LargeArray<std::array<std::int16_t, 4>> texels;
+
+  static constexpr double kSnormStep = 1.0 / 32767.0;  // a stored step
+  // The stored k of a component in [-1, 1] (rounded to the nearest step).
+  static std::int16_t snorm16(float value) { return static_cast<std::int16_t>(std::lround(value * 32767.f)); }
+  // g of voxel i.
+  float g(std::size_t i) const { return static_cast<float>(texels[i][3] * kSnormStep); }
 
   // Throws std::invalid_argument when g_max is not positive or the sizes disagree.
   static GradientVolume from_vectors(const Dims& dims, std::span<const std::array<float, 3>> gradients, double g_max);

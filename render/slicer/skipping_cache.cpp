@@ -13,8 +13,8 @@ void SkippingCache::set_volume(const Dims& dims, std::span<const float> s, const
   occupancy_.reset();
 }
 
-void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<float, 4>> texels) {
-  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, texels);
+void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
+  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, snorm_texels);
   occupancy_.reset();
 }
 

@@ -30,7 +30,7 @@ class SkippingCache {
   };
 
   void set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm);
-  void add_gradients(const Dims& dims, std::span<const std::array<float, 4>> texels);
+  void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).
   void set_tf_opacity(OpacityMask mask);

@@ -90,7 +90,9 @@ void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
 }
 
 void VolumeTextures::set_gradients(const GlApi& gl, const GradientVolume& gradients) {
-  gradient = volume_texture_of(gl, gradients.dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, gradients.texels.data());
+  // 16-bit snorm as the texels hold them: a quarter of RGBA32F's memory, and what the CPU
+  // reference reads.
+  gradient = volume_texture_of(gl, gradients.dims, GL_RGBA16_SNORM, GL_RGBA, GL_SHORT, gradients.texels.data());
 }
 
 void VolumeTextures::set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "render/slicer/scene_data.h"
 
@@ -38,6 +39,38 @@ TEST(GradientVolume, FromVolumeRefusesAGMaxThatIsNotPositiveAndFinite) {
   const Volume v = wavy_volume();
   for (double g_max : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
     EXPECT_THROW(GradientVolume::from_volume(v, g_max), std::invalid_argument) << g_max;
+}
+
+}  // namespace
+}  // namespace tfwb
+
+namespace tfwb {
+namespace {
+
+// The 16-bit snorm texels: g = min(|v|, 1) and the direction of v = grad f / g_max, with v
+// shortened to length 1 where longer, each to the nearest step of 1 / 32767; non-finite as 0.
+TEST(GradientVolume, TexelsAreSnormWithTheDirectionKeptAndGClamped) {
+  const std::vector<std::array<float, 3>> vectors{
+      {0.f, 0.f, 0.f},     {0.3f, -0.4f, 0.f},  {3.f, 4.f, 0.f},     {-20.f, 1.f, 2.f},
+      {1e-6f, 0.f, 0.f},   {std::numeric_limits<float>::quiet_NaN(), 0.5f, 0.f},
+      {std::numeric_limits<float>::infinity(), 0.f, -0.2f}, {0.99f, 0.f, 0.f}};
+  const double g_max = 2.0;
+  const GradientVolume gv = GradientVolume::from_vectors({vectors.size(), 1, 1}, vectors, g_max);
+  constexpr double step = 1.0 / 32767.0;
+  for (std::size_t i = 0; i < vectors.size(); ++i) {
+    std::array<double, 3> v{};
+    for (int c = 0; c < 3; ++c) v[c] = std::isfinite(vectors[i][c]) ? vectors[i][c] / g_max : 0.0;
+    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double shorten = length > 1.0 ? 1.0 / length : 1.0;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(gv.texels[i][c] * step, v[c] * shorten, 0.5 * step + 1e-7) << "texel " << i << " component " << c;
+    EXPECT_NEAR(gv.texels[i][3] * step, std::min(length, 1.0), 0.5 * step + 1e-7) << "texel " << i;
+    EXPECT_FLOAT_EQ(gv.g(i), static_cast<float>(gv.texels[i][3] * step));
+  }
+  EXPECT_EQ(gv.texels[2][3], 32767);             // |v| = 2.5: g = 1
+  EXPECT_EQ(gv.texels[2][0], 19660);             // (0.6, 0.8) of length 1
+  EXPECT_EQ(gv.texels[2][1], 26214);
+  EXPECT_EQ(gv.texels[0], (std::array<std::int16_t, 4>{0, 0, 0, 0}));
 }
 
 }  // namespace

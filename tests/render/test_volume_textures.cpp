@@ -66,7 +66,7 @@ TEST_F(VolumeTexturesTest, FloatScalarsGradientsAndClassifiedVoxelsArriveVoxelFo
     vectors[i] = {std::sin(0.001f * i), std::cos(0.002f * i), 0.5f * f.s[i] - 0.25f};
   const GradientVolume gradients = GradientVolume::from_vectors(kDims, vectors, 2.0);
   textures.set_gradients(gl, gradients);
-  const auto g = read_back<std::array<float, 4>>(gl, textures.gradient, GL_RGBA, GL_FLOAT);
+  const auto g = read_back<std::array<std::int16_t, 4>>(gl, textures.gradient, GL_RGBA, GL_SHORT);
   for (std::size_t i = 0; i < kVoxels; ++i) ASSERT_EQ(g[i], gradients.texels[i]) << "voxel " << i;
 
   std::vector<std::array<float, 4>> rgba(kVoxels);
