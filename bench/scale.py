@@ -2,7 +2,7 @@
 fixed-point ray caster on the same files.
 
     /usr/bin/python3 bench/scale.py [--tfwb build/app/tfwb] [--sizes 128,256,512] [--big] [--runs 3]
-                                    [--vtk-path DIST_PACKAGES] [--keep DIR]
+                                    [--vtk-path DIST_PACKAGES] [--keep DIR] [--only NAME]
 
 Writes int16 phantoms (bench/scale_volume.py) of 128^3, 256^3 and 512^3 once into a temporary
 folder (with --big also a 1024 x 1024 x 512 uint16, 1 GiB), then runs each command under
@@ -34,6 +34,8 @@ COMMANDS = [
     ("histogram --2d", ["histogram", "--2d", "-o", "{out}.png"]),
     ("render --tf ramp --no-shade --mode post", ["render", "--tf", "ramp", "--no-shade", "--mode", "post", "-o", "{out}.png"]),
     ("render --tf default", ["render", "--tf", "default", "-o", "{out}.png"]),
+    ("render --tf default --shade --mode preint",
+     ["render", "--tf", "default", "--shade", "--mode", "preint", "-o", "{out}.png"]),
 ]
 
 
@@ -83,6 +85,7 @@ def main():
     parser.add_argument("--big", action="store_true")
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--vtk-path", default="")
+    parser.add_argument("--only", default="", help="run only the commands whose name contains this (and no VTK peer)")
     parser.add_argument("--keep", default="", help="folder for the volumes (kept and reused); default a temporary one")
     args = parser.parse_args()
 
@@ -105,6 +108,8 @@ def main():
         runs = args.runs if dims[0] * dims[1] * dims[2] < 512**3 else 1
         size_text = f"{'x'.join(map(str, dims))} {type_name} ({volume_bytes / 2**20:.0f} MiB)"
         for name, cmd in COMMANDS:
+            if args.only and args.only not in name:
+                continue
             full = [args.tfwb] + [c.replace("{out}", os.path.join(folder, "out")) for c in cmd]
             full += [path, "--dims", dims_text, "--type", type_name]
             results = [timed(full) for _ in range(runs)]
@@ -113,6 +118,8 @@ def main():
                 if re.match(r"^\S.*: [\d.]+ s$", line.strip()):
                     print(f"|  | &nbsp;&nbsp;{line.strip()} |  |  |  |  |  |")
             sys.stdout.flush()
+        if args.only:
+            continue
         peer = [os.path.join(HERE, "vtk_scale_peer.py"), path, dims_text, type_name]
         results = [timed(["xvfb-run", "-a", "/usr/bin/python3"] + peer, env=vtk_env) for _ in range(runs)]
         info = [json.loads(r[2].strip().splitlines()[-1]) for r in results]
