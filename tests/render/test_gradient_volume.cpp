@@ -1,12 +1,15 @@
-// GradientVolume::from_volume: the texels straight from the volume are those of the full field
-// (from_field) texel for texel, and a g_max that is not positive and finite is refused.
+// GradientVolume: the texels straight from the volume (from_volume) are those of the full field
+// (from_field) texel for texel; a g_max that is not positive and finite is refused; the 16-bit
+// snorm mapping (direction kept, g clamped) and the brick ranges read from it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
+#include "classify/analysis/brick_occupancy.h"
 #include "render/slicer/scene_data.h"
 
 namespace tfwb {
@@ -71,6 +74,32 @@ TEST(GradientVolume, TexelsAreSnormWithTheDirectionKeptAndGClamped) {
   EXPECT_EQ(gv.texels[2][0], 19660);             // (0.6, 0.8) of length 1
   EXPECT_EQ(gv.texels[2][1], 26214);
   EXPECT_EQ(gv.texels[0], (std::array<std::int16_t, 4>{0, 0, 0, 0}));
+}
+
+}  // namespace
+}  // namespace tfwb
+
+namespace tfwb {
+namespace {
+
+// The brick ranges of g from the 16-bit texels are those of the decoded g, and a texel count
+// that is not the volume's is refused.
+TEST(GradientVolume, BrickRangesOfSnormTexelsAreThoseOfTheDecodedG) {
+  const Volume v = wavy_volume();
+  const GradientField field = GradientField::compute(v);
+  const GradientVolume gv = GradientVolume::from_field(field, field.percentile(kDefaultGradientPercentile));
+  std::vector<float> s(v.voxel_count(), 0.5f);
+  std::vector<std::array<float, 4>> decoded(v.voxel_count());
+  for (std::size_t i = 0; i < decoded.size(); ++i) decoded[i] = {0.f, 0.f, 0.f, gv.g(i)};
+  BrickRanges from_snorm = brick_ranges(v.dims(), s, 8), from_float = brick_ranges(v.dims(), s, 8);
+  add_gradient_ranges(from_snorm, gv.texels);
+  add_gradient_ranges(from_float, decoded);
+  EXPECT_EQ(from_snorm.g_min, from_float.g_min);
+  EXPECT_EQ(from_snorm.g_max, from_float.g_max);
+  EXPECT_GT(*std::max_element(from_snorm.g_max.begin(), from_snorm.g_max.end()), 0.9f);
+
+  const std::vector<std::array<std::int16_t, 4>> too_few(v.voxel_count() - 1);
+  EXPECT_THROW(add_gradient_ranges(from_snorm, too_few), std::invalid_argument);
 }
 
 }  // namespace
