@@ -368,6 +368,9 @@ void run_render(const RenderArgs& args) {
   if (a.given.count("--max-error") > 0) settings = choose_mode_and_rate(document_scene, *renderer, settings, a);
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneData& scene = document_scene.prepare(settings);
+  // The scene holds its gradient texels and g_max now: the magnitudes (4 bytes per voxel) go
+  // before the textures are made.
+  analysis.release_gradient_data();
   if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
 
   const std::optional<RgbaImage> reference = reference_image(a, scene, settings);

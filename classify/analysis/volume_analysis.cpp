@@ -58,6 +58,13 @@ const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params)
   return histogram_2d_.emplace(key, std::move(h)).first->second;
 }
 
+void VolumeAnalysis::release_gradient_data() {
+  std::lock_guard lock(mutex_);
+  gradient_.reset();
+  magnitudes_only_.reset();
+  normalized_gradient_.clear();
+}
+
 VolumeAnalysis::ComputeCounts VolumeAnalysis::compute_counts() const {
   std::lock_guard lock(mutex_);
   return counts_;

@@ -55,6 +55,12 @@ class VolumeAnalysis {
   std::span<const float> normalized_gradient(double g_max);
   std::span<const float> normalized_gradient() { return normalized_gradient(gradient_max()); }
 
+  // Frees the per-voxel gradient data (the field, the magnitudes, g per g_max) and keeps g_max
+  // and the histograms, for a caller that needs no more of it (tfwb render, once its gradient
+  // texels are made). References and spans returned before become invalid; a later call that
+  // needs the data computes it again.
+  void release_gradient_data();
+
   const Histogram1D& histogram_1d(const Histogram1DParams& params = {});
   const Histogram2D& histogram_2d(const Histogram2DParams& params = {});
 
