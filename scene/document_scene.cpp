@@ -264,11 +264,18 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients && !gradients_) {
+    // g_max from the analysis' magnitudes (which the histograms share), the texels straight from
+    // the volume: no full-size field of vectors.
+    double g_max = 0.0;
+    {
+      std::unique_ptr<ProgressLine> magnitudes;
+      if (progress_lines_) magnitudes = std::make_unique<ProgressLine>("gradient magnitudes");
+      g_max = analysis_.gradient_max();
+    }
     std::unique_ptr<ProgressLine> progress;
     if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
-    const GradientField& gradient = analysis_.gradient(progress ? progress->callback() : std::function<void(double)>{});
-    const double g_max = analysis_.gradient_max();
-    gradients_ = GradientVolume::from_field(gradient, g_max > 0.0 ? g_max : 1.0);
+    gradients_ = GradientVolume::from_volume(analysis_.volume(), g_max > 0.0 ? g_max : 1.0,
+                                             progress ? progress->callback() : std::function<void(double)>{});
     ++counts_.gradients;
     versions_.gradients = 1;
   }
