@@ -19,11 +19,11 @@ endfunction()
 tfwb_fuzz_target(fuzz_nrrd SOURCES targets/fuzz_nrrd.cpp LIBS tfwb_classify)
 tfwb_fuzz_target(fuzz_nifti SOURCES targets/fuzz_nifti.cpp LIBS tfwb_classify)
 tfwb_fuzz_target(fuzz_metaimage SOURCES targets/fuzz_metaimage.cpp LIBS tfwb_classify)
-# The DICOM, VTK and VTI readers: one target each here, in the same form, with a corpus folder
-# and a dictionary (fuzz/run.sh runs every fuzz_* target it finds built).
-#   tfwb_fuzz_target(fuzz_dicom SOURCES targets/fuzz_dicom.cpp LIBS tfwb_classify)
-#   tfwb_fuzz_target(fuzz_vtk SOURCES targets/fuzz_vtk.cpp LIBS tfwb_classify)
-#   tfwb_fuzz_target(fuzz_vti SOURCES targets/fuzz_vti.cpp LIBS tfwb_classify)
+# The DICOM (GDCM underneath), legacy VTK, VTK XML image data and SLC readers.
+tfwb_fuzz_target(fuzz_dicom SOURCES targets/fuzz_dicom.cpp LIBS tfwb_classify)
+tfwb_fuzz_target(fuzz_vtk SOURCES targets/fuzz_vtk.cpp LIBS tfwb_classify)
+tfwb_fuzz_target(fuzz_vti SOURCES targets/fuzz_vti.cpp LIBS tfwb_classify)
+tfwb_fuzz_target(fuzz_slc SOURCES targets/fuzz_slc.cpp LIBS tfwb_classify)
 
 # The presets.
 tfwb_fuzz_target(fuzz_preset_json SOURCES targets/fuzz_preset_json.cpp LIBS tfwb_widgets)

@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-20}
 build=${TFWB_FUZZ_BUILD:-$root/build-fuzz}
-targets=(${FUZZ_TARGETS:-nrrd nifti metaimage preset_json paraview_preset gui_script})
+targets=(${FUZZ_TARGETS:-nrrd nifti metaimage dicom vtk vti slc preset_json paraview_preset gui_script})
 cxx=${TFWB_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++)}
 cc=${TFWB_FUZZ_CC:-$(command -v clang-14 || command -v clang)}
 launcher=()

@@ -11,6 +11,7 @@ TFWB_PACKAGES=(
   libgtest-dev libbenchmark-dev
   libgdcm-dev libgdcm-tools libpugixml-dev liblz4-dev liblzma-dev
   teem-apps xvfb xauth python3-pydicom python3-numpy
+  clang libclang-rt-14-dev  # libFuzzer for fuzz/run.sh, which test.sh runs
   paraview python3-paraview  # pvpython, pvbatch, mpiexec; and VTK 9.2 (vtkmodules) for the readers' tests
 )
 

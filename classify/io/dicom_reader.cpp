@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "classify/error.h"
@@ -27,6 +28,17 @@ void check_alike(const DicomSeries& series) {
     if (f.bits_allocated != first.bits_allocated || f.bits_stored != first.bits_stored ||
         f.pixel_representation != first.pixel_representation || f.photometric != first.photometric)
       throw Error(f.path, "BitsStored", "the pixel type differs from " + first.name + "'s in the same series");
+    // Uncompressed pixels are in the file as they are: a file too small for what its header
+    // declares is refused before the volume is allocated.
+    const bool uncompressed = f.transfer_syntax.empty() || f.transfer_syntax == "1.2.840.10008.1.2" ||
+                              f.transfer_syntax == "1.2.840.10008.1.2.1" || f.transfer_syntax == "1.2.840.10008.1.2.2";
+    const double needed = double(f.rows) * double(f.columns) * double(f.bits_allocated / 8);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(f.path, ec);
+    if (uncompressed && !ec && needed > double(size))
+      throw Error(f.path, "PixelData", "the file is " + std::to_string(size) + " bytes, too small for its " +
+                                           std::to_string(f.columns) + " x " + std::to_string(f.rows) + " pixels of " +
+                                           std::to_string(f.bits_allocated) + " bits");
   }
 }
 

@@ -3,6 +3,7 @@
 // icon skipped, every slice decoded into the volume with each run checked against the slice.
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -169,11 +170,14 @@ Volume read_slc(const std::string& path) {
   // Before allocating: even run-length data needs 2 bytes per 127 voxels of a slice.
   const double plane = static_cast<double>(dims[0]) * static_cast<double>(dims[1]);
   const double least = static_cast<double>(dims[2]) * (compression ? 2.0 * std::ceil(plane / 127.0) : plane);
-  if (least > static_cast<double>(in.left()))
+  if (least > static_cast<double>(in.left())) {
+    char need[32];  // as a double: dims near 2^64 make more bytes than any integer type holds
+    std::snprintf(need, sizeof need, "%.0f", least);
     throw Error(path, SlcBytes::position(in.offset()),
                 "the file is truncated: " + std::to_string(dims[2]) + " slices of " + std::to_string(dims[0]) + " x " +
-                    std::to_string(dims[1]) + " voxels need at least " + std::to_string(static_cast<std::uint64_t>(least)) +
-                    " bytes after the icon, the file has " + std::to_string(in.left()));
+                    std::to_string(dims[1]) + " voxels need at least " + need + " bytes after the icon, the file has " +
+                    std::to_string(in.left()));
+  }
   check_volume_size(dims, ScalarType::U8, path);
 
   Volume volume(dims, ScalarType::U8, spacing, {0.0, 0.0, 0.0}, path);

@@ -118,3 +118,17 @@ TEST_F(DicomVariants, EmptyFoldersAndFoldersOfNoDicomAreRefused) {
   test::expect_error([&] { load_volume((dir / "text" / "README.dcm").string()); }, (dir / "text" / "README.dcm").string(), {},
                      "no such file");
 }
+
+TEST(DicomHeaders, AnUncompressedFileTooSmallForItsDeclaredPixelsIsRefusedBeforeAllocating) {
+  // An 8x8 CT (fuzz/corpus/dicom/explicit_le.dcm) whose Rows say 60000: 60000 x 8 pixels of 16
+  // bits need 960,000 bytes, the file has 854.
+  std::string bytes = test::read_text(std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/explicit_le.dcm");
+  const std::string rows_tag("\x28\x00\x10\x00US\x02\x00", 8);
+  const auto at = bytes.find(rows_tag);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 8] = char(60000 & 0xff), bytes[at + 9] = char(60000 >> 8);
+  test::TempDir dir;
+  test::write_text(dir / "big.dcm", bytes);
+  test::expect_error([&] { load_volume((dir / "big.dcm").string()); }, (dir / "big.dcm").string(),
+                     test::position_is("PixelData"), "the file is 854 bytes, too small for its 8 x 60000 pixels of 16 bits");
+}

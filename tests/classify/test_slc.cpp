@@ -151,4 +151,7 @@ TEST_F(SlcTest, TruncatedSlices) {
   // A huge grid declared by a small file fails before anything is allocated.
   expect_refused(bytes_of("11111\n3000 3000 3000 8\n1 1 1\n1 6 0 1\n0 0 X12 X"), "byte 42",
                  "the file is truncated: 3000 slices of 3000 x 3000 voxels need at least");
+  // Sizes whose product passes 2^64 (found by fuzz_slc: the byte count was cast to an integer).
+  expect_refused(bytes_of("11111\n660000 6333333333333333336 66 8\n1 1 1\n1 6 0 1\n0 0 X12 X"), "byte 57",
+                 "the file is truncated: 66 slices of 660000 x 6333333333333333336 voxels need at least 4344566929133858");
 }
