@@ -557,8 +557,9 @@ TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   TFWB_REQUIRE_XVFB();
   test::TempDir dir;
   const std::filesystem::path state = dir / "state" / "tfwb";
-  // A session that makes a change and then is killed: no clean end.
-  write_text(dir / "script.txt", "set mode mip\ncreate_widget box 0.3 0.3\nwait 2\n");
+  // A session that makes a change and then is killed: no clean end (the long wait keeps it alive,
+  // since a script ends the session when it runs out of lines).
+  write_text(dir / "script.txt", "set mode mip\ncreate_widget box 0.3 0.3\nwait 2\nwait 100000\n");
   const std::string background = "cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
                                  " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
                                  " gui synthetic:phantom --script script.txt > crashed.log 2>&1 &";
