@@ -1,0 +1,144 @@
+// tfwb export paraview: a preset's scene as a ParaView 5.11 script (render.py for pvbatch, one
+// rank or many) and README.txt, with the camera, size, background and shading of tfwb render.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "app/cli_parse.h"
+#include "app/commands.h"
+#include "app/lighting_args.h"
+#include "app/volume_args.h"
+#include "classify/analysis/volume_analysis.h"
+#include "classify/error.h"
+#include "scene/document_scene.h"
+#include "scene/paraview_export.h"
+#include "scene/render_lighting.h"
+#include "widgets/preset_json.h"
+
+namespace tfwb::app {
+namespace {
+
+struct ExportArgs {
+  VolumeArgs volume;
+  std::string preset;
+  bool shade = false;
+  bool surface_scalar = true;
+  std::string size = "512x512";
+  double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
+  std::string view;
+  double fov = 0.0;
+  double eye_distance = 0.0;
+  std::string background;  // "" = the preset's
+  std::string output;
+  LightingArgs lighting;
+  std::set<std::string> given;
+};
+
+Rgbf parse_rgb(const std::string& text) {
+  Rgbf c{};
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    std::stringstream one(item);
+    float v = -1.f;
+    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
+      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+    c[n++] = v;
+  }
+  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+  return c;
+}
+
+// As tfwb render sets its camera (app/cmd_render.cpp).
+void set_camera(const ExportArgs& a, FrameSettings& settings) {
+  std::tie(settings.width, settings.height) = parse_size(a.size);
+  if (!a.view.empty()) {
+    const auto v = axis_view(a.view);
+    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
+    settings.camera = *v;
+  } else {
+    settings.camera.azimuth_deg = a.azimuth;
+    settings.camera.elevation_deg = a.elevation;
+  }
+  if (!(a.zoom > 0.0)) throw Error("", "--zoom", "--zoom must be positive");
+  settings.camera.zoom = a.zoom;
+  if (a.fov != 0.0) {
+    if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");
+    settings.camera.projection = Projection::Perspective;
+    settings.camera.fov_deg = a.fov;
+  }
+  if (a.eye_distance != 0.0) {
+    if (a.fov == 0.0) throw Error("", "--eye-distance", "--eye-distance needs --perspective");
+    if (!(a.eye_distance > 0.0) || !std::isfinite(a.eye_distance))
+      throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
+    settings.camera.eye_distance_mm = a.eye_distance;
+  }
+}
+
+void run_export_paraview(const ExportArgs& a) {
+  const Preset preset = load_preset(a.preset);
+  const RenderSettings& r = preset.document.render;
+  FrameSettings settings = frame_settings_for(r);
+  settings.shading = a.given.count("--shade") > 0 ? a.shade : r.shading;
+  settings.surface_scalar = a.given.count("--surface-scalar") > 0 ? a.surface_scalar : r.surface_scalar;
+  apply_render_lighting(r, settings);
+  apply_lighting_args(a.lighting, settings);
+  set_camera(a, settings);
+  const Rgbf background = a.background.empty() ? Rgbf{float(r.background[0]), float(r.background[1]), float(r.background[2])}
+                                               : parse_rgb(a.background);
+
+  VolumeAnalysis analysis(a.volume.load());
+  DocumentScene document_scene(analysis, /*progress_lines=*/true);
+  document_scene.set_document(preset.document);
+  FrameSettings needs = settings;
+  needs.shading = settings.shading || document_scene.tf_is_2d();  // gradients for g_max and the 2D TF
+  const SceneData& scene = document_scene.prepare(needs);
+
+  ParaViewExportInput input;
+  input.volume = &analysis.volume();
+  input.volume_path = a.volume.spec.rfind("synthetic:", 0) == 0 ? "" : a.volume.spec;
+  input.array = a.volume.array;
+  input.window = document_scene.window();
+  input.background = background;
+  const ParaViewExportFiles files = write_paraview_export(a.output, input, scene, settings);
+  std::cout << "wrote " << a.output << "/render.py and README.txt" << (files.writes_volume ? " and volume.vti" : "")
+            << ": " << settings.width << "x" << settings.height << (scene.tf_1d ? ", 1D TF" : ", 2D TF")
+            << (settings.shading ? ", shaded" : "") << "\n";
+  for (const std::string& note : files.notes) std::cerr << "tfwb: note: " << note << "\n";
+  std::cout << "run: pvbatch " << a.output << "/render.py, or mpiexec -n N pvbatch " << a.output << "/render.py\n";
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Export a scene for another renderer");
+  cmd->require_subcommand(1);
+  auto args = std::make_shared<ExportArgs>();
+  auto* pv = cmd->add_subcommand("paraview", "A ParaView 5.11 script (pvbatch, MPI ranks) drawing the preset's scene");
+  args->volume.add_to(*pv, true);
+  pv->add_option("--preset", args->preset, "A tfwb preset: its TF, value window and render settings")->required();
+  pv->add_flag("--shade,!--no-shade", args->shade, "Shading (default: the preset's)");
+  pv->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar, "Noted only: ParaView has no surface scalar");
+  pv->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  auto* az = pv->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
+  auto* el = pv->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
+  pv->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
+  pv->add_option("--view", args->view, "Axis view looking along +x -x +y -y +z -z")->excludes(az)->excludes(el);
+  pv->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
+  pv->add_option("--eye-distance", args->eye_distance, "Perspective: the eye this many mm from the box centre");
+  pv->add_option("--background", args->background, "Background colour r,g,b in [0, 1] (default: the preset's)");
+  add_lighting_options(*pv, args->lighting);
+  pv->add_option("-o,--output", args->output, "Folder for render.py and README.txt (created when missing)")->required();
+  pv->callback([args, pv] {
+    note_given_lighting_options(*pv, args->lighting);
+    for (const char* option : {"--shade", "--surface-scalar"})
+      if (pv->count(option) > 0) args->given.insert(option);
+    run_export_paraview(*args);
+  });
+}
+
+}  // namespace tfwb::app
