@@ -81,6 +81,7 @@ std::string settings_lines(const ParaViewExportInput& input, const SceneData& sc
     << "WINDOW = [" << num(input.window.lo) << ", " << num(input.window.hi) << "]  # s = 0 and s = 1 in data units\n"
     << "L0_MM = " << num(scene.tf_1d ? scene.tf_1d->l0 : field.min_spacing_mm())
     << "  # the TF's opacities are per this length: ScalarOpacityUnitDistance\n"
+    << "SPACING = " << vec(field.spacing_mm) << "  # mm\n"
     << "SIZE = [" << settings.width << ", " << settings.height << "]\n"
     << "BACKGROUND = [" << num(input.background[0]) << ", " << num(input.background[1]) << ", "
     << num(input.background[2]) << "]\n"
@@ -122,7 +123,7 @@ ParaViewExportFiles paraview_export_files(const ParaViewExportInput& input, cons
 
   std::string tf_lines;
   if (scene.tf_1d) {
-    tf_lines = tf_1d_lines(*scene.tf_1d, input.window) + "BOXES_2D = []\nGRADIENT_RANGE = [0.0, 1.0]\n";
+    tf_lines = tf_1d_lines(*scene.tf_1d, input.window) + "BOXES_2D = []\n";
   } else {
     const ParaViewBoxes boxes = paraview_boxes(*scene.tf_2d, input.window, scene.gradients ? scene.gradients->g_max : 1.0);
     tf_lines = tf_1d_lines(boxes.fallback_1d, input.window) + boxes.python;

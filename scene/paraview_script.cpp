@@ -82,7 +82,13 @@ def main():
     if BOXES_2D:
         tf2d = GetTransferFunction2D(array)
         tf2d.AutomaticRescaleRangeMode = 'Never'
-        tf2d.Range = [WINDOW[0], WINDOW[1], GRADIENT_RANGE[0], GRADIENT_RANGE[1]]
+        # VTK's GPU mapper looks the 2D TF up at min(|grad| / (a quarter of the data range), 1), the
+        # gradient in data units per voxel of the mean spacing: the gradient axis in data units per
+        # mm ends where that reaches 1.
+        low, high = reader.PointData[array].GetRange()
+        mean_spacing = sum(SPACING) / 3.0
+        tf2d.Range = [WINDOW[0], WINDOW[1], 0.0, 0.25 * (high - low) / mean_spacing]
+        tf2d.OutputDimensions = [256, 128]  # the table's resolution (the default 10 x 10 loses small boxes)
         tf2d.Boxes = BOXES_2D
         tf2d.ScalarRangeInitialized = 1
         display.TransferFunction2D = tf2d
@@ -187,7 +193,7 @@ ParaViewBoxes paraview_boxes(const TfTable2D& tf, const ValueWindow& window, dou
       ++count;
     }
   }
-  out.python = "BOXES_2D = [\n" + boxes.str() + "]\nGRADIENT_RANGE = [0.0, " + num(g_max) + "]  # data units per mm\n";
+  out.python = "BOXES_2D = [\n" + boxes.str() + "]  # x: data value, y: gradient magnitude in data units per mm\n";
   out.notes.push_back("the 2D TF is drawn as " + std::to_string(count) + " TransferFunction2D boxes, the table's mean colour and opacity over cells of 1/" +
                       std::to_string(kCellsValue) + " of the value window by 1/" + std::to_string(kCellsGradient) +
                       " of the gradient range, whatever the widget's kind (every widget kind is approximated the same way)");

@@ -1,9 +1,11 @@
 """Compares an image `tfwb export paraview`'s render.py saved (an 8-bit RGBA PNG with a
 transparent background; ParaView writes it with straight colour, which is premultiplied here) with tfwb's CPU reference from `tfwb render --export-scene`
-(reference.pfm and reference_alpha.pfm), or with another such PNG, and prints one JSON line:
-RMSE and max abs error over premultiplied RGBA, and the covered pixels of each.
+(reference.pfm and reference_alpha.pfm), or with the reference as two PFMs from `tfwb render
+--reference --float`, over black and over white (premultiplied colour C = the one over black,
+alpha = 1 - (white - black)), or with another such PNG, and prints one JSON line: RMSE and max
+abs error over premultiplied RGBA, and the covered pixels of each.
 
-  python3 paraview_compare.py IMAGE.png (EXPORT_DIR | OTHER.png)
+  python3 paraview_compare.py IMAGE.png (EXPORT_DIR | OVER_BLACK.pfm OVER_WHITE.pfm | OTHER.png)
 """
 import json
 import os
@@ -45,7 +47,11 @@ def read_pfm(path):
 def main():
     image = read_png(sys.argv[1])
     other = sys.argv[2]
-    if os.path.isdir(other):
+    if other.endswith(".pfm"):
+        black, white = read_pfm(other), read_pfm(sys.argv[3])
+        alpha = np.clip(1.0 - np.mean(white - black, axis=2, keepdims=True), 0.0, 1.0)
+        reference = np.concatenate([black, alpha], axis=2)
+    elif os.path.isdir(other):
         reference = np.concatenate([read_pfm(os.path.join(other, "reference.pfm")),
                                     read_pfm(os.path.join(other, "reference_alpha.pfm"))], axis=2)
     else:

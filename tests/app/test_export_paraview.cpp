@@ -1,0 +1,131 @@
+// `tfwb export paraview` run by the real thing: the exported render.py under
+// `mpiexec -n 2 pvbatch` (Xvfb started by tests/support/with_xvfb.sh) prints both ranks and the
+// part of the volume each holds, and its image is compared with tfwb's CPU reference of the
+// same scene (tests/support/paraview_compare.py: RMSE and max abs error over premultiplied
+// RGBA); 1 rank against 2 ranks. The bounds are what was measured (docs/paraview.md says why
+// they are what they are). Skips where ParaView, Open MPI or Xvfb is absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.h"
+
+using namespace tfwb;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSupport = std::string(TFWB_SOURCE_DIR) + "/tests/support/";
+const std::string kPresets = std::string(TFWB_SOURCE_DIR) + "/presets/";
+
+bool paraview_present() {
+  return test::run_command("command -v pvbatch && command -v mpiexec && command -v Xvfb && command -v xdpyinfo && "
+                           "/usr/bin/python3 -c 'import vtkmodules.vtkIOImage, numpy' >/dev/null 2>&1")
+             .exit_code == 0;
+}
+
+// The scene's options: camera and size as tfwb render's, small enough for a short test.
+std::string scene_options(const std::string& preset, bool shade) {
+  return " --preset '" + kPresets + preset + "' " + (shade ? "--shade" : "--no-shade") + " --size 128x128";
+}
+
+// tfwb's CPU reference of the scene over black and over white (their difference gives alpha).
+void reference(const std::string& volume, const std::string& options, const fs::path& dir) {
+  for (const char* bg : {"0,0,0", "1,1,1"}) {
+    const auto r = test::run_command(test::tfwb_exe() + " render '" + volume + "'" + options +
+                                     " --lighting none --reference --background " + bg + " --float '" +
+                                     (dir / ("reference_" + std::string(bg) + ".pfm")).string() + "' -o '" +
+                                     (dir / "reference.png").string() + "' 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+}
+
+// render.py under `ranks` MPI ranks, writing `image` (and its _rgba.png).
+std::string run_pvbatch(const fs::path& dir, int ranks, const std::string& image) {
+  const auto r = test::run_command("cd '" + dir.string() + "' && '" + kSupport + "with_xvfb.sh' mpiexec --allow-run-as-root -n " +
+                                   std::to_string(ranks) + " pvbatch render.py '" + (dir / image).string() + "' 2>&1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.output;
+}
+
+nlohmann::json compare(const fs::path& image, const std::string& against) {
+  const auto r = test::run_command("/usr/bin/python3 '" + kSupport + "paraview_compare.py' '" + image.string() + "' " +
+                                   against + " 2>&1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::stringstream lines(r.output);
+  std::string line;
+  while (std::getline(lines, line))
+    if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
+  ADD_FAILURE() << "no comparison in: " << r.output;
+  return {{"rmse", 1.0}, {"max_abs", 1.0}};
+}
+
+std::set<std::string> ranks_that_ran(const std::string& output) {
+  std::set<std::string> ranks;
+  std::stringstream lines(output);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const auto at = line.find("render.py: rank ");
+    if (at != std::string::npos) ranks.insert(line.substr(at, line.find(" holds") - at));
+  }
+  return ranks;
+}
+
+struct Bounds {
+  double rmse, max_abs;
+};
+
+// Exports the scene, runs it on 2 ranks and checks both ranks and the error against the reference.
+fs::path export_and_check(const test::TempDir& tmp, const std::string& name, const std::string& volume,
+                          const std::string& options, Bounds bounds) {
+  const fs::path dir = tmp / name;
+  const auto e = test::run_command(test::tfwb_exe() + " export paraview '" + volume + "'" + options + " -o '" +
+                                   dir.string() + "' 2>&1");
+  EXPECT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_TRUE(fs::exists(dir / "render.py") && fs::exists(dir / "README.txt")) << e.output;
+  reference(volume, options, dir);
+  const std::string out = run_pvbatch(dir, 2, "two.png");
+  EXPECT_EQ(ranks_that_ran(out), (std::set<std::string>{"render.py: rank 0 of 2 ranks", "render.py: rank 1 of 2 ranks"}))
+      << out;
+  const nlohmann::json err = compare(dir / "two_rgba.png", "'" + (dir / "reference_0,0,0.pfm").string() + "' '" +
+                                                             (dir / "reference_1,1,1.pfm").string() + "'");
+  std::cout << name << ": 2 ranks against tfwb's reference: " << err.dump() << "\n";
+  EXPECT_LE(err["rmse"].get<double>(), bounds.rmse) << err.dump();
+  EXPECT_LE(err["max_abs"].get<double>(), bounds.max_abs) << err.dump();
+  EXPECT_GT(err["covered"].get<int>(), 0) << "ParaView drew nothing: " << err.dump();
+  return dir;
+}
+
+}  // namespace
+
+TEST(ExportParaView, EngineWithItsPresetOnTwoRanksAgreesWithTheReferenceAndWithOneRank) {
+  TFWB_REQUIRE_SHARED_DATA();
+  if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
+  test::TempDir tmp;
+  const std::string engine = (test::shared_data_dir() / "engine" / "engine.nii.gz").string();
+  const fs::path dir = export_and_check(tmp, "engine", engine, scene_options("engine_block.json", false), {3.5e-2, 1.0});
+  run_pvbatch(dir, 1, "one.png");
+  const nlohmann::json one = compare(dir / "one_rgba.png", "'" + (dir / "reference_0,0,0.pfm").string() + "' '" +
+                                                               (dir / "reference_1,1,1.pfm").string() + "'");
+  const nlohmann::json ranks = compare(dir / "one_rgba.png", "'" + (dir / "two_rgba.png").string() + "'");
+  std::cout << "engine: 1 rank against the reference " << one.dump() << ", 1 rank against 2 ranks " << ranks.dump() << "\n";
+  EXPECT_LE(one["rmse"].get<double>(), 2.5e-2) << one.dump();
+  EXPECT_LE(ranks["rmse"].get<double>(), 3.5e-2) << ranks.dump();
+
+  export_and_check(tmp, "engine_shaded", engine, scene_options("engine_block.json", true), {1.0, 1.0});
+}
+
+TEST(ExportParaView, PhantomWithItsTwoDimensionalPresetOnTwoRanks) {
+  if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
+  test::TempDir tmp;
+  const std::string readme = test::read_text(
+      export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {1.0, 1.0}) /
+      "README.txt");
+  EXPECT_NE(readme.find("TransferFunction2D boxes"), std::string::npos) << readme;
+  export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {1.0, 1.0});
+}
