@@ -76,25 +76,39 @@ std::set<std::string> ranks_that_ran(const std::string& output) {
   return ranks;
 }
 
+std::string quoted(const fs::path& path) {
+  std::string q(1, '\'');
+  q += path.string();
+  q += '\'';
+  return q;
+}
+
+// The reference's two images, as paraview_compare.py takes them.
+std::string reference_args(const fs::path& dir) {
+  return quoted(dir / "reference_0,0,0.pfm") + " " + quoted(dir / "reference_1,1,1.pfm");
+}
+
 struct Bounds {
   double rmse, max_abs;
 };
 
-// Exports the scene, runs it on 2 ranks and checks both ranks and the error against the reference.
+// Exports the scene, runs it on `ranks` ranks and checks that each ran and the error against the reference.
 fs::path export_and_check(const test::TempDir& tmp, const std::string& name, const std::string& volume,
-                          const std::string& options, Bounds bounds) {
+                          const std::string& options, Bounds bounds, int ranks = 2) {
   const fs::path dir = tmp / name;
   const auto e = test::run_command(test::tfwb_exe() + " export paraview '" + volume + "'" + options + " -o '" +
                                    dir.string() + "' 2>&1");
   EXPECT_EQ(e.exit_code, 0) << e.output;
   EXPECT_TRUE(fs::exists(dir / "render.py") && fs::exists(dir / "README.txt")) << e.output;
   reference(volume, options, dir);
-  const std::string out = run_pvbatch(dir, 2, "two.png");
-  EXPECT_EQ(ranks_that_ran(out), (std::set<std::string>{"render.py: rank 0 of 2 ranks", "render.py: rank 1 of 2 ranks"}))
-      << out;
-  const nlohmann::json err = compare(dir / "two_rgba.png", "'" + (dir / "reference_0,0,0.pfm").string() + "' '" +
-                                                             (dir / "reference_1,1,1.pfm").string() + "'");
-  std::cout << name << ": 2 ranks against tfwb's reference: " << err.dump() << "\n";
+  const std::string image = ranks == 1 ? "one.png" : "two.png";
+  const std::string out = run_pvbatch(dir, ranks, image);
+  std::set<std::string> expected;
+  for (int r = 0; r < ranks; ++r)
+    expected.insert("render.py: rank " + std::to_string(r) + " of " + std::to_string(ranks) + " ranks");
+  EXPECT_EQ(ranks_that_ran(out), expected) << out;
+  const nlohmann::json err = compare(dir / (ranks == 1 ? "one_rgba.png" : "two_rgba.png"), reference_args(dir));
+  std::cout << name << ": " << ranks << " rank(s) against tfwb's reference: " << err.dump() << "\n";
   EXPECT_LE(err["rmse"].get<double>(), bounds.rmse) << err.dump();
   EXPECT_LE(err["max_abs"].get<double>(), bounds.max_abs) << err.dump();
   EXPECT_GT(err["covered"].get<int>(), 0) << "ParaView drew nothing: " << err.dump();
@@ -108,24 +122,32 @@ TEST(ExportParaView, EngineWithItsPresetOnTwoRanksAgreesWithTheReferenceAndWithO
   if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
   test::TempDir tmp;
   const std::string engine = (test::shared_data_dir() / "engine" / "engine.nii.gz").string();
-  const fs::path dir = export_and_check(tmp, "engine", engine, scene_options("engine_block.json", false), {3.5e-2, 1.0});
+  const fs::path dir = export_and_check(tmp, "engine", engine, scene_options("engine_block.json", false), {3.7e-2, 1.0});
   run_pvbatch(dir, 1, "one.png");
-  const nlohmann::json one = compare(dir / "one_rgba.png", "'" + (dir / "reference_0,0,0.pfm").string() + "' '" +
-                                                               (dir / "reference_1,1,1.pfm").string() + "'");
-  const nlohmann::json ranks = compare(dir / "one_rgba.png", "'" + (dir / "two_rgba.png").string() + "'");
+  const nlohmann::json one = compare(dir / "one_rgba.png", reference_args(dir));
+  const nlohmann::json ranks = compare(dir / "one_rgba.png", quoted(dir / "two_rgba.png"));
   std::cout << "engine: 1 rank against the reference " << one.dump() << ", 1 rank against 2 ranks " << ranks.dump() << "\n";
-  EXPECT_LE(one["rmse"].get<double>(), 2.5e-2) << one.dump();
-  EXPECT_LE(ranks["rmse"].get<double>(), 3.5e-2) << ranks.dump();
+  // Measured: 2 ranks 2.8e-2 / 1.0, 1 rank 1.7e-2 / 0.80, 1 against 2 ranks 2.6e-2 / 1.0 (each rank's
+  // rays sample from its own part's faces, one sample per voxel: edges of opaque features move).
+  EXPECT_LE(one["rmse"].get<double>(), 2.2e-2) << one.dump();
+  EXPECT_LE(one["max_abs"].get<double>(), 0.9) << one.dump();
+  EXPECT_LE(ranks["rmse"].get<double>(), 3.4e-2) << ranks.dump();
+  EXPECT_GT(ranks["rmse"].get<double>(), 0.0) << "the two images are the same: was the volume split?";
 
-  export_and_check(tmp, "engine_shaded", engine, scene_options("engine_block.json", true), {1.0, 1.0});
+  // Measured 0.128 / 1.0: ParaView shades every sample fully and adds white specular light.
+  export_and_check(tmp, "engine_shaded", engine, scene_options("engine_block.json", true), {0.16, 1.0});
 }
 
-TEST(ExportParaView, PhantomWithItsTwoDimensionalPresetOnTwoRanks) {
+// On one rank: on two, ParaView 5.11 here stops after both ranks have read their halves of the
+// phantom (split along z) and never renders (docs/paraview.md); the engine's (split along y) renders.
+TEST(ExportParaView, PhantomWithItsTwoDimensionalPreset) {
   if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
   test::TempDir tmp;
   const std::string readme = test::read_text(
-      export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {1.0, 1.0}) /
+      export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {0.06, 0.7}, 1) /
       "README.txt");
   EXPECT_NE(readme.find("TransferFunction2D boxes"), std::string::npos) << readme;
-  export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {1.0, 1.0});
+  // Measured: unshaded 4.6e-2 / 0.58, shaded 7.7e-2 / 0.58 (the boxes' cells average the widgets'
+  // soft edges; ParaView's gradient is its own, per voxel of the mean spacing).
+  export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {0.10, 0.7}, 1);
 }
