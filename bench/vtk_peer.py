@@ -18,8 +18,10 @@ VTK's.
 Writes OUT/vtk_peer.json (every number) and OUT/vtk_peer.md (the tables), and puts the tables
 into bench/RESULTS.md between its "vtk-peer" markers.
 
-Needs VTK 9 and NumPy for the system Python (Debian: apt-get install python3-vtk9 python3-numpy)
-and an X display for VTK's OpenGL window (xvfb-run -a).
+Needs VTK 9 and NumPy for the system Python (Debian: apt-get install python3-vtk9 python3-numpy,
+or ParaView's VTK 9.2, python3-paraview, which replaces python3-vtk9's `vtkmodules`; the report
+and the first line of the log say which VTK ran) and an X display for VTK's OpenGL window
+(xvfb-run -a, or tests/support/with_xvfb.sh).
 """
 
 import argparse
@@ -180,6 +182,8 @@ def main():
     os.makedirs(args.output, exist_ok=True)
     load_before = os.getloadavg()
     started = time.monotonic()
+    log("VTK %s (vtkmodules from %s), Python %s" % (vtkVersion.GetVTKVersion(),
+                                                     os.path.dirname(sys.modules["vtkmodules"].__file__), sys.version.split()[0]))
     scratch = tempfile.mkdtemp(prefix="tfwb_vtk_peer_")
     scenes_dir = args.keep_scenes or scratch
     report = {"frames": args.frames, "vtk_version": vtkVersion.GetVTKVersion(), "scenes": [],
