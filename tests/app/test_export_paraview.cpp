@@ -45,10 +45,19 @@ void reference(const std::string& volume, const std::string& options, const fs::
   }
 }
 
-// render.py under `ranks` MPI ranks, writing `image` (and its _rgba.png).
+// render.py under `ranks` MPI ranks, writing `image` (and its _rgba.png). The ranks yield when idle
+// and llvmpipe draws on one thread each: busy-waiting ranks on a loaded 2-core machine took
+// minutes for a frame of seconds. pvbatch on this machine now and then stops before its first
+// frame (docs/paraview.md): a run past 90 s is stopped and tried once more, and says so.
 std::string run_pvbatch(const fs::path& dir, int ranks, const std::string& image) {
-  const auto r = test::run_command("cd '" + dir.string() + "' && '" + kSupport + "with_xvfb.sh' mpiexec --allow-run-as-root -n " +
-                                   std::to_string(ranks) + " pvbatch render.py '" + (dir / image).string() + "' 2>&1");
+  const std::string command = "cd '" + dir.string() + "' && timeout 90 '" + kSupport +
+                              "with_xvfb.sh' mpiexec --allow-run-as-root --mca mpi_yield_when_idle 1 -x LP_NUM_THREADS=1 -n " +
+                              std::to_string(ranks) + " pvbatch render.py '" + (dir / image).string() + "' 2>&1";
+  auto r = test::run_command(command);
+  if (r.exit_code == 124) {
+    std::cout << "pvbatch on " << ranks << " rank(s) stopped before its frame; trying once more\n";
+    r = test::run_command(command);
+  }
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return r.output;
 }
