@@ -136,6 +136,8 @@ std::string paraview_readme_text(const std::string& volume_line, const std::vect
     << "  pvbatch render.py                    one process\n"
     << "  mpiexec -n N pvbatch render.py       N ranks (add --allow-run-as-root as root)\n"
     << "  pvpython render.py                   the same through the client's built-in server\n"
+    << "On a small machine let idle ranks yield and give Mesa's llvmpipe one thread per rank:\n"
+    << "  mpiexec --mca mpi_yield_when_idle 1 -x LP_NUM_THREADS=1 -n N pvbatch render.py\n"
     << "Each rank prints 'render.py: rank R of N ranks holds extent ...'. The image is render.png\n"
     << "(over the background) and render_rgba.png (transparent background, premultiplied colour);\n"
     << "give another path as the script's argument.\n\n"
