@@ -157,6 +157,8 @@ struct Reading {
   std::vector<std::string> not_dicom, not_images, dicomdirs;
 };
 
+bool meta_group_well_formed(const fs::path& path);
+
 // Reads one file's header; sorts it into images, not DICOM, DICOM without an image.
 void read_header(const fs::path& path, Reading& reading, std::vector<fs::path>* dicomdir_targets) {
   if (!looks_like_dicom(path.string())) {
@@ -165,7 +167,7 @@ void read_header(const fs::path& path, Reading& reading, std::vector<fs::path>* 
   }
   gdcm::Reader reader;
   reader.SetFileName(path.string().c_str());
-  if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) {
+  if (!meta_group_well_formed(path) || !reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) {
     reading.not_dicom.push_back(path.filename().string());
     return;
   }
@@ -240,6 +242,44 @@ std::vector<fs::path> folder_files(const fs::path& folder, bool recursive) {
   if (ec) throw Error(folder.string(), "", "cannot list the folder: " + ec.message());
   std::sort(files.begin(), files.end());
   return files;
+}
+
+// The file meta information (group 0x0002, explicit VR little endian after "DICM") is well formed:
+// every element has a VR DICOM defines and a length inside the file. GDCM asserts on some
+// malformed meta groups (an abort, not an error), so they are refused before GDCM reads them.
+bool meta_group_well_formed(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> bytes(64 * 1024);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  std::error_code ec;
+  const std::uintmax_t file_size = fs::file_size(path, ec);
+  if (ec) return false;
+  if (bytes.size() < 132 || bytes[128] != 'D' || bytes[129] != 'I' || bytes[130] != 'C' || bytes[131] != 'M')
+    return true;  // no preamble: a raw dataset, which has no meta group
+  static const std::set<std::string> kShortVrs{"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FL", "FD", "IS", "LO",
+                                               "LT", "PN", "SH", "SL", "SS", "ST", "TM", "UI", "UL", "US"};
+  static const std::set<std::string> kLongVrs{"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
+  std::size_t at = 132;
+  while (at + 8 <= bytes.size()) {
+    const unsigned group = bytes[at] | (bytes[at + 1] << 8);
+    if (group != 0x0002) return true;  // the dataset starts: GDCM reads it with its syntax
+    const std::string vr{char(bytes[at + 4]), char(bytes[at + 5])};
+    std::uint64_t length = 0;
+    std::size_t header = 8;
+    if (kShortVrs.count(vr)) {
+      length = bytes[at + 6] | (bytes[at + 7] << 8);
+    } else if (kLongVrs.count(vr) && at + 12 <= bytes.size()) {
+      length = std::uint64_t(bytes[at + 8]) | (std::uint64_t(bytes[at + 9]) << 8) | (std::uint64_t(bytes[at + 10]) << 16) |
+               (std::uint64_t(bytes[at + 11]) << 24);
+      header = 12;
+    } else {
+      return false;
+    }
+    if (length == 0xffffffffu || at + header + length > file_size) return false;
+    at += header + static_cast<std::size_t>(length);
+  }
+  return at <= file_size;
 }
 
 }  // namespace

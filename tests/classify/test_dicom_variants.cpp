@@ -132,3 +132,12 @@ TEST(DicomHeaders, AnUncompressedFileTooSmallForItsDeclaredPixelsIsRefusedBefore
   test::expect_error([&] { load_volume((dir / "big.dcm").string()); }, (dir / "big.dcm").string(),
                      test::position_is("PixelData"), "the file is 854 bytes, too small for its 8 x 60000 pixels of 16 bits");
 }
+
+TEST(DicomHeaders, AMalformedMetaGroupIsRefusedBeforeGdcmAssertsOnIt) {
+  // Found by fuzz_dicom: an element of group 0002 with a VR DICOM does not define made GDCM abort
+  // (an assertion in gdcmFileMetaInformation.cxx), taking tfwb with it.
+  const std::string file = std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/gdcm_meta_assert.dcm";
+  test::TempDir dir;
+  test::write_text(dir / "x.dcm", test::read_text(file));
+  test::expect_error([&] { load_volume((dir / "x.dcm").string()); }, (dir / "x.dcm").string(), {}, "not a DICOM file");
+}
