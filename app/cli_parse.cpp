@@ -53,4 +53,20 @@ std::vector<double> parse_positive_numbers(const std::string& text, const std::s
   return numbers;
 }
 
+Rgbf parse_background(const std::string& text) {
+  Rgbf c{};
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    std::stringstream one(item);
+    float v = -1.f;
+    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
+      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+    c[n++] = v;
+  }
+  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
+  return c;
+}
+
 }  // namespace tfwb::app

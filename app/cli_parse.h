@@ -5,12 +5,16 @@
 #include <utility>
 #include <vector>
 
+#include "render/image/image.h"
+
 namespace tfwb::app {
 
 // "WIDTHxHEIGHT", both in 1..16384.
 std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
 // "a,b,c": non-empty items, without surrounding spaces.
 std::vector<std::string> split_list(const std::string& text, const std::string& option);
+// "--background r,g,b": three numbers in [0, 1].
+Rgbf parse_background(const std::string& text);
 // "0.25,1,4": positive finite numbers.
 std::vector<double> parse_positive_numbers(const std::string& text, const std::string& option);
 

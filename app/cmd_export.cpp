@@ -37,22 +37,6 @@ struct ExportArgs {
   std::set<std::string> given;
 };
 
-Rgbf parse_rgb(const std::string& text) {
-  Rgbf c{};
-  std::stringstream in(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    std::stringstream one(item);
-    float v = -1.f;
-    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
-      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
-    c[n++] = v;
-  }
-  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
-  return c;
-}
-
 // As tfwb render sets its camera (app/cmd_render.cpp).
 void set_camera(const ExportArgs& a, FrameSettings& settings) {
   std::tie(settings.width, settings.height) = parse_size(a.size);
@@ -89,7 +73,7 @@ void run_export_paraview(const ExportArgs& a) {
   apply_lighting_args(a.lighting, settings);
   set_camera(a, settings);
   const Rgbf background = a.background.empty() ? Rgbf{float(r.background[0]), float(r.background[1]), float(r.background[2])}
-                                               : parse_rgb(a.background);
+                                               : parse_background(a.background);
 
   VolumeAnalysis analysis(a.volume.load());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);

@@ -87,22 +87,6 @@ int parse_samples_per_slab(const std::string& text) {
   return m;
 }
 
-Rgbf parse_background(const std::string& text) {
-  Rgbf c{};
-  std::stringstream in(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    std::stringstream one(item);
-    float v = -1.f;
-    if (n == 3 || !(one >> v) || !(one >> std::ws).eof() || !(v >= 0.f && v <= 1.f))
-      throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
-    c[n++] = v;
-  }
-  if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
-  return c;
-}
-
 // `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
 // per voxel of the smallest spacing.
 TfTable1D ramp_tf(double l0_mm) {
