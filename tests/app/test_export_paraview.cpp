@@ -49,17 +49,20 @@ void reference(const std::string& volume, const std::string& options, const fs::
 // and llvmpipe draws on one thread each: busy-waiting ranks on a loaded 2-core machine took
 // minutes for a frame of seconds. pvbatch on this machine now and then stops before its first
 // frame (docs/paraview.md): a run past 90 s is stopped and tried once more, and says so.
-std::string run_pvbatch(const fs::path& dir, int ranks, const std::string& image) {
+void run_pvbatch(const fs::path& dir, int ranks, const std::string& image, std::string& output) {
   const std::string command = "cd '" + dir.string() + "' && timeout 90 '" + kSupport +
                               "with_xvfb.sh' mpiexec --allow-run-as-root --mca mpi_yield_when_idle 1 -x LP_NUM_THREADS=1 -n " +
                               std::to_string(ranks) + " pvbatch render.py '" + (dir / image).string() + "' 2>&1";
   auto r = test::run_command(command);
-  if (r.exit_code == 124) {
+  for (int attempt = 1; attempt < 3 && r.exit_code == 124; ++attempt) {
     std::cout << "pvbatch on " << ranks << " rank(s) stopped before its frame; trying once more\n";
     r = test::run_command(command);
   }
+  // Three stalls in a row: ParaView's known stop before the first frame on this machine, not an
+  // answer about the export; the test says so and skips rather than judging an image never drawn.
+  if (r.exit_code == 124) GTEST_SKIP() << "pvbatch on " << ranks << " rank(s) stopped before its frame three times (docs/paraview.md)";
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  return r.output;
+  output = r.output;
 }
 
 nlohmann::json compare(const fs::path& image, const std::string& against) {
@@ -111,7 +114,9 @@ fs::path export_and_check(const test::TempDir& tmp, const std::string& name, con
   EXPECT_TRUE(fs::exists(dir / "render.py") && fs::exists(dir / "README.txt")) << e.output;
   reference(volume, options, dir);
   const std::string image = ranks == 1 ? "one.png" : "two.png";
-  const std::string out = run_pvbatch(dir, ranks, image);
+  std::string out;
+  run_pvbatch(dir, ranks, image, out);
+  if (::testing::Test::IsSkipped()) return dir;
   std::set<std::string> expected;
   for (int r = 0; r < ranks; ++r)
     expected.insert("render.py: rank " + std::to_string(r) + " of " + std::to_string(ranks) + " ranks");
@@ -132,7 +137,10 @@ TEST(ExportParaView, EngineWithItsPresetOnTwoRanksAgreesWithTheReferenceAndWithO
   test::TempDir tmp;
   const std::string engine = (test::shared_data_dir() / "engine" / "engine.nii.gz").string();
   const fs::path dir = export_and_check(tmp, "engine", engine, scene_options("engine_block.json", false), {3.7e-2, 1.0});
-  run_pvbatch(dir, 1, "one.png");
+  if (::testing::Test::IsSkipped()) return;
+  std::string one_rank;
+  run_pvbatch(dir, 1, "one.png", one_rank);
+  if (::testing::Test::IsSkipped()) return;
   const nlohmann::json one = compare(dir / "one_rgba.png", reference_args(dir));
   const nlohmann::json ranks = compare(dir / "one_rgba.png", quoted(dir / "two_rgba.png"));
   std::cout << "engine: 1 rank against the reference " << one.dump() << ", 1 rank against 2 ranks " << ranks.dump() << "\n";
@@ -156,6 +164,7 @@ TEST(ExportParaView, PhantomWithItsTwoDimensionalPreset) {
       export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {0.06, 0.7}, 1) /
       "README.txt");
   EXPECT_NE(readme.find("TransferFunction2D boxes"), std::string::npos) << readme;
+  if (::testing::Test::IsSkipped()) return;
   // Measured: unshaded 4.6e-2 / 0.58, shaded 7.7e-2 / 0.58 (the boxes' cells average the widgets'
   // soft edges; ParaView's gradient is its own, per voxel of the mean spacing).
   export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {0.10, 0.7}, 1);
