@@ -1,7 +1,7 @@
 #include "classify/io/synthetic_volumes.h"
 
 #include <cmath>
-#include <functional>
+#include <cstdint>
 #include <numbers>
 
 #include "classify/error.h"
@@ -10,16 +10,19 @@
 namespace tfwb {
 namespace {
 
-struct Generator {
-  const char* name;
-  std::size_t default_size;
-  ScalarType type;
-  std::function<double(double, double, double, std::size_t)> field;  // (x, y, z in [-1,1], N)
-};
+// A field f(x, y, z, N) over [-1, 1]^3 for an N^3 volume.
+using Field = double (*)(double, double, double, std::size_t);
 
 // Soft inside indicator of a region with signed distance d (negative inside): a Gaussian-blurred
-// step, 1 deep inside, 0 far outside, 1/2 on the boundary.
-double blurred_inside(double d, double sigma) { return 0.5 * std::erfc(d / (sigma * std::numbers::sqrt2)); }
+// step, 1 deep inside, 0 far outside, 1/2 on the boundary. Beyond 9 sigma the step is 1 or 0 to
+// within 1e-19 (erfc(6.36) / 2), below any rounding of the stored integers, and erfc, which
+// dominated the phantom's cost, is not called: most voxels lie that far from every boundary.
+double blurred_inside(double d, double sigma) {
+  constexpr double kFlat = 9.0;
+  if (d <= -kFlat * sigma) return 1.0;
+  if (d >= kFlat * sigma) return 0.0;
+  return 0.5 * std::erfc(d / (sigma * std::numbers::sqrt2));
+}
 
 // Approximate signed distance to an ellipsoid with radii r (exact for spheres).
 double ellipsoid_distance(double x, double y, double z, const double r[3], double scale) {
@@ -53,18 +56,10 @@ double sphere(double x, double y, double z, std::size_t) { return 1.0 - std::sqr
 
 double legendre(double x, double y, double z, std::size_t) { return 0.5 + 0.5 * (x * x - y * y) * z; }
 
-const std::vector<Generator>& generators() {
-  static const std::vector<Generator> all = {
-      {"phantom", 128, ScalarType::I16, phantom},
-      {"marschner-lobb", 41, ScalarType::F32, marschner_lobb},
-      {"sphere", 64, ScalarType::F32, sphere},
-      {"legendre", 16, ScalarType::F32, legendre},
-  };
-  return all;
-}
-
-template <class T>
-void fill(Volume& volume, const Generator& g) {
+// Samples `field` at the voxel centres, in parallel over z. The field is a template argument so
+// that it is inlined into the loop (the phantom's cost is per voxel).
+template <class T, Field field>
+void fill(Volume& volume) {
   const std::size_t n = volume.dims()[0];
   T* out = volume.mutable_voxels<T>().data();
   auto coord = [n](std::size_t i) { return -1.0 + 2.0 * (static_cast<double>(i) + 0.5) / static_cast<double>(n); };
@@ -72,10 +67,27 @@ void fill(Volume& volume, const Generator& g) {
     for (std::size_t z = z0; z < z1; ++z)
       for (std::size_t y = 0; y < n; ++y)
         for (std::size_t x = 0; x < n; ++x) {
-          const double v = g.field(coord(x), coord(y), coord(z), n);
+          const double v = field(coord(x), coord(y), coord(z), n);
           out[x + n * (y + n * z)] = static_cast<T>(std::is_integral_v<T> ? std::lround(v) : v);
         }
   });
+}
+
+struct Generator {
+  const char* name;
+  std::size_t default_size;
+  ScalarType type;
+  void (*fill)(Volume&);
+};
+
+const std::vector<Generator>& generators() {
+  static const std::vector<Generator> all = {
+      {"phantom", 128, ScalarType::I16, fill<std::int16_t, phantom>},
+      {"marschner-lobb", 41, ScalarType::F32, fill<float, marschner_lobb>},
+      {"sphere", 64, ScalarType::F32, fill<float, sphere>},
+      {"legendre", 16, ScalarType::F32, fill<float, legendre>},
+  };
+  return all;
 }
 
 }  // namespace
@@ -110,7 +122,7 @@ Volume make_synthetic(std::string_view spec) {
     n = static_cast<std::size_t>(parsed);
   }
   Volume volume({n, n, n}, generator->type, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}, source);
-  visit_scalar(generator->type, [&](auto tag) { fill<decltype(tag)>(volume, *generator); });
+  generator->fill(volume);
   return volume;
 }
 
