@@ -255,7 +255,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   preintegration_pending_ = false;
   install_finished_background_build();
   if (!field_) {
-    field_ = ScalarField::from_volume(analysis_.volume(), window_);
+    field_ = ScalarField::view_of(analysis_.volume(), window_);  // no copy: the textures read the volume
     ++counts_.field;
     versions_.field = versions_.field + 1;
   }

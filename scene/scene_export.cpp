@@ -62,7 +62,8 @@ std::string scene_fingerprint(const SceneData& scene, const FrameSettings& setti
   const ScalarField& field = *scene.volume;
   f.add_value(field.dims);
   f.add_value(field.spacing_mm);
-  f.add(std::as_bytes(std::span(field.s)));
+  std::vector<float> storage;
+  f.add(std::as_bytes(field.samples(storage)));
   for (const TfSample& e : scene.tf_1d->entries) {
     f.add_value(e.color);
     f.add_value(e.alpha);
@@ -150,8 +151,7 @@ Volume field_volume(const ScalarField& field) {
   const glm::dvec3 origin = -0.5 * field.extent_mm() + 0.5 * field.spacing_mm;
   Volume v(field.dims, ScalarType::F32, {field.spacing_mm.x, field.spacing_mm.y, field.spacing_mm.z},
            {origin.x, origin.y, origin.z}, "exported field");
-  const auto voxels = v.mutable_voxels<float>();
-  std::copy(field.s.begin(), field.s.end(), voxels.begin());
+  field.read(0, field.size(), v.mutable_voxels<float>().data());
   return v;
 }
 

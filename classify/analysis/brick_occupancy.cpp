@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+
+#include "classify/parallel.h"
 
 namespace tfwb {
 
@@ -20,31 +23,55 @@ std::array<std::size_t, 3> BrickRanges::end_voxel(std::size_t bx, std::size_t by
 
 namespace {
 
-// Min and max of value(i) over every brick's voxels grown by one voxel, clamped to the volume.
+// The z range of brick layer bz's voxels grown by one voxel, clamped to the volume.
+std::pair<std::size_t, std::size_t> layer_slices(const BrickRanges& r, std::size_t bz) {
+  const std::size_t first = bz * r.brick_voxels, end = std::min((bz + 1) * r.brick_voxels, r.volume_dims[2]);
+  return {first > 0 ? first - 1 : 0, std::min(end + 1, r.volume_dims[2])};
+}
+
+// Min and max of value(i) (i the voxel's index in the volume) over the voxels of every brick of
+// layer bz grown by one voxel, clamped to the volume.
+template <class Value>
+void layer_min_max(const BrickRanges& r, std::size_t bz, Value value, std::vector<float>& lo, std::vector<float>& hi) {
+  const Dims& d = r.volume_dims;
+  const auto [z0, z1] = layer_slices(r, bz);
+  for (std::size_t by = 0; by < r.bricks[1]; ++by)
+    for (std::size_t bx = 0; bx < r.bricks[0]; ++bx) {
+      const auto first = r.first_voxel(bx, by, bz), end = r.end_voxel(bx, by, bz);
+      std::array<std::size_t, 2> a{}, b{};
+      for (int k = 0; k < 2; ++k) a[k] = first[k] > 0 ? first[k] - 1 : 0, b[k] = std::min(end[k] + 1, d[k]);
+      float mn = std::numeric_limits<float>::infinity(), mx = -std::numeric_limits<float>::infinity();
+      for (std::size_t z = z0; z < z1; ++z)
+        for (std::size_t y = a[1]; y < b[1]; ++y) {
+          const std::size_t row = d[0] * (y + d[1] * z);
+          for (std::size_t x = a[0]; x < b[0]; ++x) {
+            const float v = value(row + x);
+            mn = std::min(mn, v);
+            mx = std::max(mx, v);
+          }
+        }
+      lo[r.brick_index(bx, by, bz)] = mn;
+      hi[r.brick_index(bx, by, bz)] = mx;
+    }
+}
+
+// The same for every layer, the layers in parallel (each writes only its own bricks).
 template <class Value>
 void brick_min_max(const BrickRanges& r, Value value, std::vector<float>& lo, std::vector<float>& hi) {
-  const Dims& d = r.volume_dims;
   lo.assign(r.brick_count(), std::numeric_limits<float>::infinity());
   hi.assign(r.brick_count(), -std::numeric_limits<float>::infinity());
-  for (std::size_t bz = 0; bz < r.bricks[2]; ++bz)
-    for (std::size_t by = 0; by < r.bricks[1]; ++by)
-      for (std::size_t bx = 0; bx < r.bricks[0]; ++bx) {
-        const auto first = r.first_voxel(bx, by, bz), end = r.end_voxel(bx, by, bz);
-        std::array<std::size_t, 3> a{}, b{};
-        for (int k = 0; k < 3; ++k) a[k] = first[k] > 0 ? first[k] - 1 : 0, b[k] = std::min(end[k] + 1, d[k]);
-        float mn = lo[r.brick_index(bx, by, bz)], mx = hi[r.brick_index(bx, by, bz)];
-        for (std::size_t z = a[2]; z < b[2]; ++z)
-          for (std::size_t y = a[1]; y < b[1]; ++y) {
-            const std::size_t row = d[0] * (y + d[1] * z);
-            for (std::size_t x = a[0]; x < b[0]; ++x) {
-              const float v = value(row + x);
-              mn = std::min(mn, v);
-              mx = std::max(mx, v);
-            }
-          }
-        lo[r.brick_index(bx, by, bz)] = mn;
-        hi[r.brick_index(bx, by, bz)] = mx;
-      }
+  parallel_for(0, r.bricks[2], [&](std::size_t bz0, std::size_t bz1) {
+    for (std::size_t bz = bz0; bz < bz1; ++bz) layer_min_max(r, bz, value, lo, hi);
+  });
+}
+
+BrickRanges empty_ranges(const Dims& dims, std::size_t brick_voxels) {
+  if (brick_voxels == 0) throw std::invalid_argument("brick_ranges: bricks need at least one voxel");
+  BrickRanges r;
+  r.volume_dims = dims;
+  r.brick_voxels = brick_voxels;
+  for (int a = 0; a < 3; ++a) r.bricks[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
+  return r;
 }
 
 // Node index range [first, last] of a table of n nodes at i / (n - 1) whose linear interpolation
@@ -61,14 +88,29 @@ std::pair<std::size_t, std::size_t> node_range(double a, double b, std::size_t n
 }  // namespace
 
 BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels) {
-  if (brick_voxels == 0) throw std::invalid_argument("brick_ranges: bricks need at least one voxel");
+  BrickRanges r = empty_ranges(dims, brick_voxels);
   if (s.size() != dims[0] * dims[1] * dims[2] || s.empty())
     throw std::invalid_argument("brick_ranges: the values do not match the volume's dimensions");
-  BrickRanges r;
-  r.volume_dims = dims;
-  r.brick_voxels = brick_voxels;
-  for (int a = 0; a < 3; ++a) r.bricks[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
   brick_min_max(r, [&](std::size_t i) { return s[i]; }, r.s_min, r.s_max);
+  return r;
+}
+
+BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels) {
+  BrickRanges r = empty_ranges(dims, brick_voxels);
+  if (dims[0] * dims[1] * dims[2] == 0) throw std::invalid_argument("brick_ranges: the volume has no voxels");
+  r.s_min.assign(r.brick_count(), 0.f);
+  r.s_max.assign(r.brick_count(), 0.f);
+  const std::size_t slice = dims[0] * dims[1];
+  parallel_for(0, r.bricks[2], [&](std::size_t bz0, std::size_t bz1) {
+    std::vector<float> layer;  // the layer's slices, one voxel beyond it on either side
+    for (std::size_t bz = bz0; bz < bz1; ++bz) {
+      const auto [z0, z1] = layer_slices(r, bz);
+      layer.resize((z1 - z0) * slice);
+      read(z0 * slice, layer.size(), layer.data());
+      const std::size_t layer_start = z0 * slice;  // the volume index of layer[0]
+      layer_min_max(r, bz, [&](std::size_t i) { return layer[i - layer_start]; }, r.s_min, r.s_max);
+    }
+  });
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct BrickRanges {
 // (voxel centres at (i + 1/2) spacing, the region reaching the box faces) reads only those.
 // Throws std::invalid_argument when the sizes disagree or brick_voxels is 0.
 BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels = 16);
+// The same from a reader of the values (x fastest): read(first, count, out) writes values first
+// .. first + count - 1 to out. It is asked for one layer of bricks at a time (brick_voxels + 2
+// slices), from several threads at once, so no full-size copy of the values is made.
+using ValueReader = std::function<void(std::size_t first, std::size_t count, float* out)>;
+BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels = 16);
 
 // Adds the ranges of g, component 3 of each texel (as the renderer's gradient texture holds it).
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);

@@ -52,6 +52,9 @@ struct Integrator {
   glm::dvec3 extent{0.0};
   glm::dvec3 light{0.0};
   double max_step_mm = 1.0;
+  // The field's samples: its own, or (a view) a copy made for this image.
+  std::vector<float> field_storage;
+  std::span<const float> field_samples;
   bool use_gradient = false;
   bool preclassified = false;
   std::vector<std::array<float, 4>> classified;
@@ -66,6 +69,7 @@ struct Integrator {
   Integrator(const SceneData& sc, const FrameSettings& se, const ReferenceOptions& op)
       : scene(sc), settings(se), options(op) {
     if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
+    field_samples = scene.volume->samples(field_storage);
     const RenderMode mode = settings.mode;
     if (classifies(mode) && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
@@ -95,7 +99,7 @@ struct Integrator {
   void extinctions(const glm::dvec3& p, double& tau, glm::dvec3& tau_indirect) const {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
-    const double s = cell.sample(f.s.data());
+    const double s = cell.sample(field_samples.data());
     const double g = scene.tf_2d ? gradient_at(*scene.gradients, cell)[3] : 0.0;
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
     tau = extinction_from_alpha(t.alpha, l0);
@@ -161,7 +165,7 @@ struct Integrator {
       alpha = v[3];
       color = alpha > 0.0 ? glm::dvec3(v[0], v[1], v[2]) / alpha : glm::dvec3(0.0);
     } else {
-      const double s = cell.sample(f.s.data());
+      const double s = cell.sample(field_samples.data());
       const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, grad[3]) : scene.tf_1d->lookup(s);
       alpha = t.alpha;
       color = {t.color[0], t.color[1], t.color[2]};
@@ -181,7 +185,7 @@ struct Integrator {
 
   double scalar(const glm::dvec3& p) const {
     const ScalarField& f = *scene.volume;
-    return trilinear_cell(f.dims, f.spacing_mm, p).sample(f.s.data());
+    return trilinear_cell(f.dims, f.spacing_mm, p).sample(field_samples.data());
   }
 
   Rgbaf pixel(int x, int y) const {
@@ -253,7 +257,7 @@ struct Integrator {
     for (int a = 0; a < 3; ++a) {
       double edge = 0.0;
       for (int k = 0; k < 8; ++k)
-        if (!(k & (1 << a))) edge = std::max(edge, std::abs(double(f.s[cell.index[k | (1 << a)]]) - f.s[cell.index[k]]));
+        if (!(k & (1 << a))) edge = std::max(edge, std::abs(double(field_samples[cell.index[k | (1 << a)]]) - field_samples[cell.index[k]]));
       bound += std::abs(dir[a]) * edge / f.spacing_mm[a];
     }
     return bound;

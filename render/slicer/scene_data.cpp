@@ -1,7 +1,6 @@
 #include "render/slicer/scene_data.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,29 +24,52 @@ int window_levels(const Volume& volume, const ValueWindow& window) {
 
 }  // namespace
 
-ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {
+// Whether every s of such a field lies on its levels needs no pass over the voxels: the value
+// of an integer stored x is scale x + offset, exact in double for these volumes, so s =
+// k / levels up to one float rounding of the quotient, and |s levels - k| <= levels 2^-24 <
+// 0.004 for levels <= 65535: always within the half step that rounding k back needs.
+ScalarField ScalarField::view_of(const Volume& volume, const ValueWindow& window) {
   ScalarField field;
   field.dims = volume.dims();
   field.spacing_mm = {volume.spacing_mm()[0], volume.spacing_mm()[1], volume.spacing_mm()[2]};
-  field.s.resize(volume.voxel_count());
-  const int levels = window_levels(volume, window);
-  std::atomic<bool> on_levels{levels > 0};
-  parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      const float s = window.normalize(volume.value(i));
-      field.s[i] = std::isnan(s) ? 0.f : s;  // a NaN voxel is treated as empty space
-    }
-    if (levels == 0) return;  // nothing to confirm
-    for (std::size_t i = lo; i < hi; ++i) {
-      const float k = field.s[i] * static_cast<float>(levels);
-      if (std::abs(k - std::round(k)) > 1e-2f) {
-        on_levels = false;
-        return;
-      }
-    }
-  }, 1 << 16);
-  field.levels = on_levels ? levels : 0;
+  field.levels = window_levels(volume, window);
+  field.view_source = &volume;
+  field.view_window = window;
   return field;
+}
+
+ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {
+  ScalarField field = view_of(volume, window);
+  field.s.resize(field.size());
+  parallel_for(0, field.s.size(), [&](std::size_t lo, std::size_t hi) { field.read(lo, hi - lo, field.s.data() + lo); },
+               1 << 16);
+  field.view_source = nullptr;
+  return field;
+}
+
+void ScalarField::read(std::size_t first, std::size_t count, float* out) const {
+  if (!view_source) {
+    std::copy_n(s.begin() + static_cast<std::ptrdiff_t>(first), count, out);
+    return;
+  }
+  const Volume& volume = *view_source;
+  const double scale = volume.scale(), offset = volume.offset();
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const T* stored = volume.voxels<T>().data() + first;
+    for (std::size_t i = 0; i < count; ++i) {
+      const float v = view_window.normalize(static_cast<double>(stored[i]) * scale + offset);
+      out[i] = std::isnan(v) ? 0.f : v;  // a NaN voxel is treated as empty space
+    }
+  });
+}
+
+std::span<const float> ScalarField::samples(std::vector<float>& storage) const {
+  if (!view_source) return s;
+  storage.resize(size());
+  parallel_for(0, storage.size(), [&](std::size_t lo, std::size_t hi) { read(lo, hi - lo, storage.data() + lo); },
+               1 << 16);
+  return storage;
 }
 
 double ScalarField::min_spacing_mm() const { return std::min({spacing_mm.x, spacing_mm.y, spacing_mm.z}); }

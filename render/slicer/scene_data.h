@@ -30,16 +30,31 @@ namespace tfwb {
 struct ScalarField {
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
-  std::vector<float> s;  // x fastest
+  // The samples, x fastest, when the field owns them (from_volume, tests); empty for a view.
+  std::vector<float> s;
   // When > 0, every s is k / levels for a whole k in [0, levels] (to float rounding): an
   // integer volume through a window of a whole number <= 65535 of its steps. The slice renderer
   // then stores k in a 16-bit texture, which is exact and cheaper to sample than float; 0 makes
   // no such claim (a float texture).
   int levels = 0;
+  // A view (view_of): the samples are computed from this volume through `view_window` whenever
+  // they are read, so the field costs no memory of its own. Null when `s` holds them.
+  const Volume* view_source = nullptr;
+  ValueWindow view_window{};
 
-  // Sets `levels` when the volume's type, value mapping and window allow it and every voxel
-  // confirms it.
+  // s = window.normalize(value) per voxel (a NaN voxel is empty space: s = 0), `levels` set when
+  // the volume's type, value mapping and window allow it. from_volume keeps the samples (4 bytes
+  // per voxel); view_of computes the same numbers when read, and `volume` must outlive it.
   static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
+  static ScalarField view_of(const Volume& volume, const ValueWindow& window);
+
+  std::size_t size() const { return dims[0] * dims[1] * dims[2]; }
+  // Samples first .. first + count - 1 into `out`, from `s` or from the viewed volume; the same
+  // numbers either way.
+  void read(std::size_t first, std::size_t count, float* out) const;
+  // Every sample for random access: `s` itself, or (a view) `storage` filled with them.
+  std::span<const float> samples(std::vector<float>& storage) const;
+
   glm::dvec3 extent_mm() const {
     return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z};
   }

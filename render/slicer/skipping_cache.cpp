@@ -7,9 +7,9 @@
 
 namespace tfwb {
 
-void SkippingCache::set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm) {
-  bricks_ = brick_ranges(dims, s);
-  spacing_mm_ = spacing_mm;
+void SkippingCache::set_volume(const ScalarField& field) {
+  bricks_ = brick_ranges(field.dims, [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); });
+  spacing_mm_ = field.spacing_mm;
   occupancy_.reset();
 }
 

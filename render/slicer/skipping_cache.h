@@ -10,6 +10,7 @@
 
 #include "classify/analysis/brick_occupancy.h"
 #include "render/frame_settings.h"
+#include "render/slicer/scene_data.h"
 #include "render/slicer/slice_geometry.h"
 
 namespace tfwb {
@@ -29,7 +30,8 @@ class SkippingCache {
     bool integrals = false;
   };
 
-  void set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm);
+  // The brick ranges of the field's samples (read a layer of bricks at a time: no copy of a view).
+  void set_volume(const ScalarField& field);
   void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).

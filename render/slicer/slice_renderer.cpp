@@ -138,7 +138,7 @@ const RenderTarget& SliceRenderer::target() const {
 
 void SliceRenderer::set_volume(const ScalarField& volume) {
   impl_->volume.set_volume(*impl_->gl, volume);
-  impl_->skipping.set_volume(volume.dims, volume.s, volume.spacing_mm);
+  impl_->skipping.set_volume(volume);
 }
 
 void SliceRenderer::set_gradients(const GradientVolume& gradients) {

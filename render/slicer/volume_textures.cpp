@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -76,12 +77,21 @@ void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
     const float levels = static_cast<float>(volume.levels);
     scalar = converted_volume_texture<std::uint16_t>(
         gl, volume.dims, GL_R16, GL_RED, GL_UNSIGNED_SHORT, [&](std::size_t first, std::size_t count, std::uint16_t* k) {
-          for (std::size_t i = 0; i < count; ++i)
-            k[i] = static_cast<std::uint16_t>(std::clamp(volume.s[first + i] * levels + 0.5f, 0.f, levels));
+          float s[1024];
+          for (std::size_t done = 0; done < count; done += std::size(s)) {
+            const std::size_t n = std::min(std::size(s), count - done);
+            volume.read(first + done, n, s);
+            for (std::size_t i = 0; i < n; ++i)
+              k[done + i] = static_cast<std::uint16_t>(std::clamp(s[i] * levels + 0.5f, 0.f, levels));
+          }
         });
     scalar_scale = 65535.0 / volume.levels;
-  } else {
+  } else if (!volume.view_source) {
     scalar = volume_texture_of(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
+    scalar_scale = 1.0;
+  } else {
+    scalar = converted_volume_texture<float>(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT,
+                                             [&](std::size_t first, std::size_t count, float* s) { volume.read(first, count, s); });
     scalar_scale = 1.0;
   }
   dims = volume.dims;
