@@ -54,8 +54,12 @@ void check_volume_size(const Dims& dims, ScalarType type, const std::string& sou
   }
   if (const auto available = available_memory_bytes(); available && bytes > *available)
     throw Error(source, "",
-                "volume needs " + human_bytes(static_cast<double>(bytes)) + " but only " +
-                    human_bytes(static_cast<double>(*available)) + " of memory is available");
+                "the volume (" + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+                    std::to_string(dims[2]) + " " + std::string(scalar_name(type)) + ") needs " +
+                    human_bytes(static_cast<double>(bytes)) + " but only " +
+                    human_bytes(static_cast<double>(*available)) +
+                    " of memory is available; a part of it or a coarser copy fits: tfwb convert VOLUME OUT.nrrd "
+                    "--crop X0:X1,Y0:Y1,Z0:Z1 and/or --downsample N (on a machine with the memory to read it)");
 }
 
 Volume::Volume(Dims dims, ScalarType type, Vec3d spacing_mm, Vec3d origin_mm, std::string source)

@@ -63,3 +63,20 @@ TEST(CliOptionCauses, RenderTargetBeyondTheGlLimitsSaysThem) {
     EXPECT_NE(text.find("GL_MAX_VIEWPORT_DIMS"), std::string::npos) << text;
   }
 }
+
+// A volume larger than the memory there is is refused before anything is allocated (the raw file
+// itself is 16 bytes: its size is checked after), with its size, the memory available and the
+// way to a smaller copy; no image is written.
+TEST(CliOptionCauses, AVolumeLargerThanMemoryIsRefusedWithItsSizeAndTheWayOut) {
+  const test::TempDir dir;
+  const auto raw = dir / "huge.raw";
+  test::write_text(raw, "0123456789abcdef");
+  const auto r = test::run_command(test::tfwb_exe() + " render '" + raw.string() +
+                                   "' --dims 16384,16384,16384 --type u16 --size 16x16 -o '" +
+                                   (dir / "o.png").string() + "' 2>&1");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  for (const char* part : {"huge.raw", "16384 x 16384 x 16384 u16", "needs 8.0 TiB but only ", "of memory is available",
+                           "tfwb convert", "--crop", "--downsample"})
+    EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
+}
