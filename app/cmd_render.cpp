@@ -334,6 +334,10 @@ void run_render(const RenderArgs& args) {
   VolumeAnalysis analysis(a.volume.load());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
   document_scene.set_preintegration_sources(choices.sources);
+  // Gradient texels on the CPU only for the CPU's readers: the reference (also behind
+  // --error-vs-reference, --progressive and --max-error) and --export-scene.
+  document_scene.set_gradients_on_cpu(a.reference || a.error_vs_reference || a.progressive ||
+                                      !a.export_scene.empty() || a.given.count("--max-error") > 0);
   set_tf(document_scene, a, preset);
   if (a.progressive) {
     render_progressive(document_scene, settings,

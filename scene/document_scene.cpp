@@ -263,21 +263,21 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
 
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
-  if (needs.gradients && !gradients_) {
-    // g_max from the analysis' magnitudes (which the histograms share), the texels straight from
-    // the volume: no full-size field of vectors.
-    double g_max = 0.0;
-    {
-      std::unique_ptr<ProgressLine> magnitudes;
-      if (progress_lines_) magnitudes = std::make_unique<ProgressLine>("gradient magnitudes");
-      g_max = analysis_.gradient_max();
-    }
-    std::unique_ptr<ProgressLine> progress;
-    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
-    gradients_ = GradientVolume::from_volume(analysis_.volume(), g_max > 0.0 ? g_max : 1.0,
-                                             progress ? progress->callback() : std::function<void(double)>{});
+  if (needs.gradients && !g_max_) {
+    // g_max from the analysis' magnitudes (which the histograms share).
+    std::unique_ptr<ProgressLine> magnitudes;
+    if (progress_lines_) magnitudes = std::make_unique<ProgressLine>("gradient magnitudes");
+    const double g_max = analysis_.gradient_max();
+    g_max_ = g_max > 0.0 ? g_max : 1.0;
     ++counts_.gradients;
     versions_.gradients = 1;
+  }
+  if (needs.gradients && !gradients_ && (gradients_on_cpu_ || mode_info(settings.mode).needs_classified_volume)) {
+    // The texels straight from the volume: no full-size field of vectors.
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
+    gradients_ = GradientVolume::from_volume(analysis_.volume(), *g_max_,
+                                             progress ? progress->callback() : std::function<void(double)>{});
   }
   if (gradients_) scene_.gradients = &*gradients_;
 
@@ -345,9 +345,15 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
   }
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients) {
-    if (!gradients_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+    if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
     if (uploaded_.gradients != versions_.gradients) {
-      renderer.set_gradients(*gradients_);
+      if (gradients_) {
+        renderer.set_gradients(*gradients_);
+      } else {
+        std::unique_ptr<ProgressLine> progress;
+        if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
+        renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
+      }
       uploaded_.gradients = versions_.gradients;
     }
   }

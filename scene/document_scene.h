@@ -73,6 +73,13 @@ class DocumentScene {
 
   // Builds the pre-integration table on a worker thread (above); off stops a running build.
   void set_background_tables(bool on);
+  // Whether the gradient texels are kept on the CPU (default) for the CPU readers (the reference,
+  // scene exports, pre-classification). Off (`tfwb render` drawing with OpenGL only): prepare()
+  // finds g_max only, upload() makes the texels from the volume slab by slab as it sends them
+  // (8 bytes per voxel less), and the scene's `gradients` stays null except in preclass, which
+  // reads them on the CPU. Set before the first prepare().
+  void set_gradients_on_cpu(bool on) { gradients_on_cpu_ = on; }
+
   // Table or integrals, per TF kind (default: a table for 1D TFs, integrals for 2D ones).
   void set_preintegration_sources(PreintegrationSources sources) { sources_ = sources; }
   PreintegrationSources preintegration_sources() const { return sources_; }
@@ -154,6 +161,8 @@ class DocumentScene {
   std::optional<TfTable2D> tf_2d_;
 
   std::optional<GradientVolume> gradients_;
+  bool gradients_on_cpu_ = true;
+  std::optional<double> g_max_;  // what the gradients are normalized by, once a mode needed them
   std::optional<PreintegrationTexture> preintegration_;
   // The table(s) preintegration_ was made from, and their TF: a TF edit recomputes only what it
   // changed. Lent to the build that uses it (the synchronous path, or the background job).

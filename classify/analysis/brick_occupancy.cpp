@@ -95,24 +95,32 @@ BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t
   return r;
 }
 
-BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels) {
-  BrickRanges r = empty_ranges(dims, brick_voxels);
-  if (dims[0] * dims[1] * dims[2] == 0) throw std::invalid_argument("brick_ranges: the volume has no voxels");
-  r.s_min.assign(r.brick_count(), 0.f);
-  r.s_max.assign(r.brick_count(), 0.f);
-  const std::size_t slice = dims[0] * dims[1];
+// Min and max per brick of the values `read` gives, one layer of bricks (and a voxel beyond it on
+// either side) at a time, the layers in parallel.
+void read_min_max(const BrickRanges& r, const ValueReader& read, std::vector<float>& lo, std::vector<float>& hi) {
+  lo.assign(r.brick_count(), 0.f);
+  hi.assign(r.brick_count(), 0.f);
+  const std::size_t slice = r.volume_dims[0] * r.volume_dims[1];
   parallel_for(0, r.bricks[2], [&](std::size_t bz0, std::size_t bz1) {
-    std::vector<float> layer;  // the layer's slices, one voxel beyond it on either side
+    std::vector<float> layer;
     for (std::size_t bz = bz0; bz < bz1; ++bz) {
       const auto [z0, z1] = layer_slices(r, bz);
       layer.resize((z1 - z0) * slice);
       read(z0 * slice, layer.size(), layer.data());
       const std::size_t layer_start = z0 * slice;  // the volume index of layer[0]
-      layer_min_max(r, bz, [&](std::size_t i) { return layer[i - layer_start]; }, r.s_min, r.s_max);
+      layer_min_max(r, bz, [&](std::size_t i) { return layer[i - layer_start]; }, lo, hi);
     }
   });
+}
+
+BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels) {
+  BrickRanges r = empty_ranges(dims, brick_voxels);
+  if (dims[0] * dims[1] * dims[2] == 0) throw std::invalid_argument("brick_ranges: the volume has no voxels");
+  read_min_max(r, read, r.s_min, r.s_max);
   return r;
 }
+
+void add_gradient_ranges(BrickRanges& r, const ValueReader& read_g) { read_min_max(r, read_g, r.g_min, r.g_max); }
 
 void add_gradient_ranges(BrickRanges& r, std::span<const std::array<float, 4>> texels) {
   const Dims& d = r.volume_dims;

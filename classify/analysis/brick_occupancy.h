@@ -47,6 +47,8 @@ BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t 
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);
 // The same from 16-bit snorm texels (g = k / 32767 for the stored k of component 3).
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<std::int16_t, 4>> snorm_texels);
+// The same from a reader of g per voxel, a layer of bricks at a time (as brick_ranges' reader).
+void add_gradient_ranges(BrickRanges& ranges, const ValueReader& read_g);
 
 struct OccupancyOptions {
   // Each range widened by this much to either side: a table sampled with linear filtering

@@ -143,6 +143,31 @@ void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
   if (progress) progress(1.0);
 }
 
+void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end,
+                           const GradientRowSink& sink) {
+  const Dims& d = volume.dims();
+  const std::size_t nx = d[0];
+  row_end = std::min(row_end, d[1] * d[2]);
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const T* voxels = volume.voxels<T>().data();
+    parallel_for(
+        row_begin, row_end,
+        [&](std::size_t r0, std::size_t r1) {
+          std::vector<std::array<float, 3>> row_vectors(nx);
+          for (std::size_t row = r0; row < r1; ++row) {
+            gradient_rows(voxels, d, volume.spacing_mm(), volume.scale(), row, row + 1,
+                          [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
+                            row_vectors[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
+                          },
+                          nullptr, {});
+            sink(row, row_vectors);
+          }
+        },
+        rows_per_chunk(d));
+  });
+}
+
 double GradientField::percentile(double p) const {
   if (!(p >= 0.0 && p <= 100.0)) throw std::invalid_argument("gradient percentile must lie in [0, 100]");
   const std::size_t n = magnitudes_.size();

@@ -53,6 +53,9 @@ class GradientField {
 using GradientRowSink = std::function<void(std::size_t row, std::span<const std::array<float, 3>> vectors)>;
 void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
                            const std::function<void(double)>& progress = {});
+// The same for rows [row_begin, row_end) only (whole slices of a slab: row = y + ny z), in
+// parallel.
+void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end, const GradientRowSink& sink);
 
 // g_max default of DESIGN.md.
 inline constexpr double kDefaultGradientPercentile = 99.9;

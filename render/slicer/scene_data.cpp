@@ -129,6 +129,17 @@ GradientVolume GradientVolume::from_volume(const Volume& volume, double g_max,
   return out;
 }
 
+void GradientVolume::rows_of(const Volume& volume, double g_max, std::size_t row_begin, std::size_t row_end,
+                             std::array<std::int16_t, 4>* out) {
+  check_g_max(g_max);
+  const float inv = static_cast<float>(1.0 / g_max);
+  const std::size_t nx = volume.dims()[0];
+  for_each_gradient_row(volume, row_begin, row_end, [&](std::size_t row, std::span<const std::array<float, 3>> vectors) {
+    std::array<std::int16_t, 4>* t = out + nx * (row - row_begin);
+    for (std::size_t x = 0; x < nx; ++x) t[x] = gradient_texel(vectors[x], inv);
+  });
+}
+
 PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table, bool with_indirect) {
   return {table.size, 1, table.length, table.rgba, with_indirect ? table.indirect_rgba() : std::vector<float>{}};
 }

@@ -84,6 +84,11 @@ struct GradientVolume {
   static GradientVolume from_field(const GradientField& field, double g_max) {
     return from_vectors(field.dims(), field.vectors(), g_max);
   }
+  // The texels of rows [row_begin, row_end) of the volume (row = y + ny z; whole slices for a
+  // slab) into out[0 .. (row_end - row_begin) nx): what from_volume holds there, for a texture
+  // filled slab by slab with no CPU copy of the whole. Throws as from_volume.
+  static void rows_of(const Volume& volume, double g_max, std::size_t row_begin, std::size_t row_end,
+                      std::array<std::int16_t, 4>* out);
 };
 
 // Pre-integrated slabs of one length (classify/preintegration/preintegration_table.h), or the integrals the

@@ -18,6 +18,11 @@ void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<s
   occupancy_.reset();
 }
 
+void SkippingCache::add_gradients(const Dims& dims, const ValueReader& read_g) {
+  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, read_g);
+  occupancy_.reset();
+}
+
 void SkippingCache::set_tf_opacity(OpacityMask mask) {
   if (tf_opacity_ == mask) return;
   tf_opacity_ = std::move(mask);

@@ -46,6 +46,9 @@ class SliceRenderer {
 
   void set_volume(const ScalarField& volume);
   void set_gradients(const GradientVolume& gradients);
+  // The same gradients made from the volume slab by slab as they are sent (and the bricks' g
+  // ranges a layer at a time): no CPU copy of the texels. The image is the same.
+  void set_gradients(const Volume& volume, double g_max);
   // The tables: a first upload or one of another size or kind allocates the textures; after
   // that only the box of texels that differ from the last upload is sent (none: no GL call).
   TableUpload set_transfer_function(const TfTable1D& tf);

@@ -105,6 +105,17 @@ void VolumeTextures::set_gradients(const GlApi& gl, const GradientVolume& gradie
   gradient = volume_texture_of(gl, gradients.dims, GL_RGBA16_SNORM, GL_RGBA, GL_SHORT, gradients.texels.data());
 }
 
+void VolumeTextures::set_gradients(const GlApi& gl, const Volume& volume, double g_max) {
+  using Texel = std::array<std::int16_t, 4>;
+  const Dims& d = volume.dims();
+  std::vector<Texel> slab;
+  gradient = make_volume_texture<Texel>(gl, d, GL_RGBA16_SNORM, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+    slab.resize(n * d[0] * d[1]);
+    GradientVolume::rows_of(volume, g_max, z0 * d[1], (z0 + n) * d[1], slab.data());
+    send_slab(gl, t, d, z0, n, GL_RGBA, GL_SHORT, slab.data());
+  });
+}
+
 void VolumeTextures::set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba) {
   if (!has_volume || rgba.size() != dims[0] * dims[1] * dims[2])
     throw std::invalid_argument("set_classified_volume: set the volume first; the voxel counts must agree");

@@ -22,6 +22,9 @@ struct VolumeTextures {
 
   void set_volume(const GlApi& gl, const ScalarField& volume);
   void set_gradients(const GlApi& gl, const GradientVolume& gradients);
+  // The same texels made slab by slab from the volume (GradientVolume::rows_of): no CPU copy of
+  // the whole (8 bytes per voxel).
+  void set_gradients(const GlApi& gl, const Volume& volume, double g_max);
   // Throws std::invalid_argument before a volume or for another voxel count.
   void set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba);
   bool classified_fits() const { return classified && classified_dims == dims; }
