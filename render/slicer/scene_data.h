@@ -72,7 +72,13 @@ struct GradientVolume {
 
   static constexpr double kSnormStep = 1.0 / 32767.0;  // a stored step
   // The stored k of a component in [-1, 1] (rounded to the nearest step).
-  static std::int16_t snorm16(float value) { return static_cast<std::int16_t>(std::lround(value * 32767.f)); }
+  // Halves away from zero, as std::lround, without its library call (a fifth of the texels'
+  // cost): x - trunc(x) is exact in float.
+  static std::int16_t snorm16(float value) {
+    const float x = value * 32767.f;
+    const float whole = std::trunc(x);
+    return static_cast<std::int16_t>(std::abs(x - whole) >= 0.5f ? whole + std::copysign(1.f, x) : whole);
+  }
   // g of voxel i.
   float g(std::size_t i) const { return static_cast<float>(texels[i][3] * kSnormStep); }
 

@@ -103,4 +103,19 @@ TEST(GradientVolume, BrickRangesOfSnormTexelsAreThoseOfTheDecodedG) {
 }
 
 }  // namespace
+// The stored step rounds halves away from zero, exactly as std::lround: every float in [-1, 1]
+// whose product with 32767 is a half or next to one, and a sweep of the range.
+TEST(GradientVolume, Snorm16RoundsAsLround) {
+  const auto expect_lround = [](float v) {
+    ASSERT_EQ(GradientVolume::snorm16(v), static_cast<std::int16_t>(std::lround(v * 32767.f))) << v;
+  };
+  for (int k = -32767; k < 32767; ++k) {
+    const float tie = (static_cast<float>(k) + 0.5f) / 32767.f;
+    for (float v : {tie, std::nextafter(tie, -2.f), std::nextafter(tie, 2.f), static_cast<float>(k) / 32767.f}) expect_lround(v);
+  }
+  for (int i = -100000; i <= 100000; ++i) expect_lround(static_cast<float>(i) / 100000.f);
+  expect_lround(0.49999997f / 32767.f);
+  expect_lround(-0.f);
+}
+
 }  // namespace tfwb
