@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "classify/analysis/value_binner.h"
 #include "classify/large_array.h"
 #include "classify/parallel.h"
 
@@ -99,32 +100,6 @@ cv::Mat wrap(const T* data, std::size_t n) {
   static_assert(sizeof(T) <= 2);
   return cv::Mat(1, static_cast<int>(n), sizeof(T) == 1 ? CV_8U : CV_16U, const_cast<T*>(data));
 }
-
-// A data value's code: 0..bins-1 its bin, then below, above, non-finite.
-class ValueBinner {
- public:
-  ValueBinner(const ValueWindow& window, std::size_t bins)
-      : lo_(window.lo), hi_(window.hi), bins_(bins), n_(static_cast<double>(bins)),
-        width_(window.hi > window.lo ? window.hi - window.lo : 1.0) {}
-
-  // bin = floor((v - lo) N / (hi - lo)), dividing last: exact whenever (v - lo) N is (the
-  // quotient of two moderate integers is never within a rounding step below an integer).
-  std::uint16_t code(double v) const {
-    if (!std::isfinite(v)) return nonfinite();
-    if (v < lo_) return below();
-    if (v > hi_) return above();
-    return static_cast<std::uint16_t>(std::min(static_cast<std::size_t>((v - lo_) * n_ / width_), bins_ - 1));
-  }
-  std::uint16_t below() const { return static_cast<std::uint16_t>(bins_); }
-  std::uint16_t above() const { return static_cast<std::uint16_t>(bins_ + 1); }
-  std::uint16_t nonfinite() const { return static_cast<std::uint16_t>(bins_ + 2); }
-  std::size_t codes() const { return bins_ + 3; }
-
- private:
-  double lo_, hi_;
-  std::size_t bins_;
-  double n_, width_;  // a degenerate window gets width 1: its one value lands in bin 0
-};
 
 // The code of a normalized gradient magnitude g: 0..bins-1 its bin, bins for NaN.
 inline std::uint16_t gradient_code(float g, std::size_t bins) {

@@ -38,6 +38,10 @@ std::span<const float> VolumeAnalysis::normalized_gradient(double g_max) {
 
 const Histogram1D& VolumeAnalysis::histogram_1d(const Histogram1DParams& params) {
   std::lock_guard lock(mutex_);
+  return histogram_1d_locked(params);
+}
+
+const Histogram1D& VolumeAnalysis::histogram_1d_locked(const Histogram1DParams& params) {
   const ValueWindow window = params.window.value_or(default_window());
   const auto key = std::make_tuple(params.bins, window.lo, window.hi);
   if (auto it = histogram_1d_.find(key); it != histogram_1d_.end()) return it->second;
@@ -56,6 +60,17 @@ const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params)
                                        params.gradient_bins, window);
   ++counts_.histogram_2d;
   return histogram_2d_.emplace(key, std::move(h)).first->second;
+}
+
+const ContourSpectrum& VolumeAnalysis::contour_spectrum(const Histogram1DParams& params) {
+  std::lock_guard lock(mutex_);
+  const ValueWindow window = params.window.value_or(default_window());
+  const auto key = std::make_tuple(params.bins, window.lo, window.hi);
+  if (auto it = contour_spectrum_.find(key); it != contour_spectrum_.end()) return it->second;
+  const Histogram1D& h = histogram_1d_locked({.bins = params.bins, .window = window});
+  ContourSpectrum s = compute_contour_spectrum(*volume_, magnitude_field_locked({}).magnitudes(), h);
+  ++counts_.contour_spectrum;
+  return contour_spectrum_.emplace(key, std::move(s)).first->second;
 }
 
 void VolumeAnalysis::release_gradient_data() {

@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/gradient.h"
 #include "classify/analysis/histogram.h"
 #include "classify/large_array.h"
@@ -63,11 +64,14 @@ class VolumeAnalysis {
 
   const Histogram1D& histogram_1d(const Histogram1DParams& params = {});
   const Histogram2D& histogram_2d(const Histogram2DParams& params = {});
+  // Over the bins and window of histogram_1d(params), from the gradient magnitudes this keeps
+  // (computed first if need be). Cached per bins and window, and kept by release_gradient_data.
+  const ContourSpectrum& contour_spectrum(const Histogram1DParams& params = {});
 
   // How many times each derived quantity was computed (for tests of the cache).
   struct ComputeCounts {
     int gradient = 0, gradient_magnitudes = 0, gradient_max = 0, normalized_gradient = 0, histogram_1d = 0,
-        histogram_2d = 0;
+        histogram_2d = 0, contour_spectrum = 0;
   };
   ComputeCounts compute_counts() const;
 
@@ -75,6 +79,7 @@ class VolumeAnalysis {
   const GradientField& gradient_locked(const std::function<void(double)>& progress);
   const GradientField& magnitude_field_locked(const std::function<void(double)>& progress);
   double gradient_max_locked(double percentile);
+  const Histogram1D& histogram_1d_locked(const Histogram1DParams& params);
   const LargeArray<float>& normalized_gradient_locked(double g_max);
 
   std::shared_ptr<const Volume> volume_;
@@ -86,6 +91,7 @@ class VolumeAnalysis {
   std::map<std::tuple<std::size_t, double, double>, Histogram1D> histogram_1d_;  // bins, lo, hi
   std::map<std::tuple<std::size_t, std::size_t, double, double, double>, Histogram2D>
       histogram_2d_;  // value bins, gradient bins, lo, hi, g_max
+  std::map<std::tuple<std::size_t, double, double>, ContourSpectrum> contour_spectrum_;  // bins, lo, hi
   ComputeCounts counts_;
 };
 
