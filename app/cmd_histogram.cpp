@@ -1,5 +1,6 @@
 // tfwb histogram VOLUME -o hist.png: the 1D histogram (seed Fig. 17.4a) or, with --2d, the
-// joint value / gradient-magnitude histogram (Fig. 17.4b) as a PNG, optionally its counts as CSV.
+// joint value / gradient-magnitude histogram (Fig. 17.4b) as a PNG, optionally its counts as CSV
+// and, with --spectrum, the contour spectrum over the 1D histogram's bins as CSV.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/volume_args.h"
+#include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/histogram_image.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/byte_io.h"
@@ -27,7 +29,7 @@ struct HistogramArgs {
   bool log_only = false;
   std::string window;  // "lo,hi"
   double gradient_percentile = kDefaultGradientPercentile;
-  std::string output, csv;
+  std::string output, csv, spectrum;
 };
 
 std::string number(double v) {
@@ -47,9 +49,32 @@ std::optional<ValueWindow> parse_window(const std::string& text) {
   return w;
 }
 
+// Computes the contour spectrum over the 1D histogram of `params`, stages its CSV and returns the
+// summary's line about it: the value of the largest isosurface.
+std::string stage_spectrum(VolumeAnalysis& analysis, const Histogram1DParams& params, const std::string& path,
+                           OutputBatch& batch) {
+  {
+    ProgressLine progress("computing gradients");
+    analysis.gradient_magnitudes(progress.callback());
+  }
+  const ContourSpectrum* s = nullptr;
+  {
+    ProgressLine progress("contour spectrum");
+    s = &analysis.contour_spectrum(params);
+  }
+  batch.stage_with(path, [&](const std::filesystem::path& p) { write_contour_spectrum_csv(p, *s); });
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < s->bins(); ++i)
+    if (s->area_mm2[i] > s->area_mm2[top]) top = i;
+  if (!(s->area_mm2[top] > 0.0)) return "  contour spectrum: no isosurface area in the window\n";
+  return "  contour spectrum: the largest isosurface lies at v = " + number(s->bin_centre(top)) + " (bin " +
+         std::to_string(top) + "), " + number(s->area_mm2[top]) + " mm^2\n";
+}
+
 void run_histogram(const HistogramArgs& args) {
   std::vector<OutputPath> outputs{{"-o", args.output}};
   if (!args.csv.empty()) outputs.push_back({"--csv", args.csv});
+  if (!args.spectrum.empty()) outputs.push_back({"--spectrum", args.spectrum});
   check_output_paths(outputs);  // before any work: a failing command writes nothing
   if (args.two_d && args.bins > kMaxHistogram2DBins)
     throw CLI::ValidationError("--bins", "a 2D histogram takes at most " + std::to_string(kMaxHistogram2DBins) +
@@ -60,7 +85,7 @@ void run_histogram(const HistogramArgs& args) {
   const std::string name = volume.source().empty() ? args.volume.spec : volume.source();
   cv::Mat image;
   std::string summary;
-  OutputBatch batch;  // -o and --csv together, or neither
+  OutputBatch batch;  // -o, --csv and --spectrum together, or none
   if (!args.two_d) {
     const Histogram1D* h = nullptr;
     {
@@ -101,10 +126,12 @@ void run_histogram(const HistogramArgs& args) {
               std::to_string(h->outside_window) + " outside the window, " + std::to_string(h->nonfinite_value) +
               " non-finite values, " + std::to_string(h->nonfinite_gradient) + " non-finite gradients\n";
   }
+  if (!args.spectrum.empty()) summary += stage_spectrum(analysis, {.bins = args.bins, .window = window}, args.spectrum, batch);
   batch.stage_with(args.output, [&](const std::filesystem::path& p) { write_png(p, image); });
   batch.commit();
   std::cout << summary << "wrote " << args.output << " (" << image.cols << " x " << image.rows << ")\n";
   if (!args.csv.empty()) std::cout << "wrote " << args.csv << "\n";
+  if (!args.spectrum.empty()) std::cout << "wrote " << args.spectrum << "\n";
 }
 
 }  // namespace
@@ -115,6 +142,10 @@ void add_histogram_command(CLI::App& app) {
   args->volume.add_to(*cmd);
   cmd->add_option("-o,--output", args->output, "PNG file to write")->required();
   cmd->add_option("--csv", args->csv, "Also write the counts as CSV to this file");
+  cmd->add_option("--spectrum", args->spectrum,
+                  "Also write the contour spectrum as CSV to this file: per value bin (--bins, --window) the "
+                  "isosurface area (mm^2), the volume where f >= the bin's low end (mm^3) and the mean gradient "
+                  "magnitude (per mm)");
   cmd->add_option("--bins", args->bins, "Value bins (1D: 1..65533, 2D: 1..1024)")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, kMaxHistogram1DBins));
