@@ -71,6 +71,7 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"blur_angle_deg", {}},
     {"phase_g", {}},
     {"iso_value", {}},
+    {"contour_spectrum", {"on", "off"}},
 };
 
 constexpr std::size_t kMaxScriptFrames = 324'000;

@@ -32,7 +32,8 @@
 //   undo / redo
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
 //                                      surface_scalar on|off, lighting none|shadows|translucent,
-//                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S
+//                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S;
+//                                      and of the view, contour_spectrum on|off (the 1D editor's)
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
 //   screenshot PATH                    the whole window as PNG, after this frame is drawn
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)

@@ -104,6 +104,9 @@ std::string state_json(Workbench& wb) {
                    {"saves", wb.autosave.saves()},
                    {"message", wb.autosave.message()}};
   j["status"] = wb.status;
+  j["contour_spectrum"] = {{"shown", wb.show_contour_spectrum},
+                           {"curves_made", wb.textures.spectrum_1d.has_value()},
+                           {"computed", wb.analysis->compute_counts().contour_spectrum}};
   return j.dump(2) + "\n";
 }
 
@@ -168,6 +171,8 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (!undo(wb)) fail("nothing to undo");
     } else if (name == "redo") {
       if (!redo(wb)) fail("nothing to redo");
+    } else if (name == "set" && w[1] == "contour_spectrum") {
+      wb.show_contour_spectrum = w[2] == "on";
     } else if (name == "set") {
       const std::string& key = w[1];
       const std::string& value = w[2];

@@ -1,7 +1,9 @@
 // The 1D TF editor (seed Fig. 15.3, 17.4a): the 1D histogram (linear counts dark over log counts
 // light), the opacity the 1D table holds, the control points of one channel (click to add, drag
 // to move, right click or Delete to remove) and the 1D widgets with their handles. The colour and
-// transport colour (1 - indirect) channels show as strips below.
+// transport colour (1 - indirect) channels show as strips below. With "spectrum" ticked, the
+// contour spectrum's three curves (isosurface area, enclosed volume, mean gradient magnitude per
+// bin, each over its own maximum) lie on the histogram, under the TF's curves.
 #include <imgui.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include "app/gui/domain_canvas.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
+#include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/histogram_image.h"
 #include "render/gl/gl_context.h"
 
@@ -28,9 +31,63 @@ void update_histogram_texture(Workbench& wb) {
   EditorTextures& t = wb.textures;
   if (t.histogram_1d) return;
   t.histogram_1d = std::make_unique<ImageTexture>(*wb.window);
-  const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = wb.value_window()});
+  t.window_1d = wb.value_window();
+  const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = t.window_1d});
   const cv::Mat image = histogram_1d_image(h, Histogram1DView::LinearAndLog);
   t.histogram_1d->upload(image.cols, image.rows, grey_to_rgba(image.ptr<unsigned char>(), image.cols, image.rows));
+  t.spectrum_1d.reset();  // the spectrum follows the histogram's window
+}
+
+// The spectrum's curves over the 1D histogram's bins and window, made once per window (the
+// analysis computes the spectrum once from the gradient magnitudes it keeps).
+void update_spectrum_curves(Workbench& wb) {
+  EditorTextures& t = wb.textures;
+  if (!wb.show_contour_spectrum || t.spectrum_1d) return;
+  const ContourSpectrum& s = wb.analysis->contour_spectrum({.bins = kDefaultHistogramBins, .window = t.window_1d});
+  t.spectrum_1d = SpectrumCurves{normalized_curve(s.area_mm2), normalized_curve(s.enclosed_volume_mm3),
+                                 normalized_curve(s.mean_gradient)};
+}
+
+struct SpectrumCurveStyle {
+  const char* label;
+  ImU32 colour;
+  std::vector<float> SpectrumCurves::*values;
+};
+const SpectrumCurveStyle kSpectrumCurves[] = {
+    {"isosurface area", IM_COL32(215, 30, 30, 255), &SpectrumCurves::area},
+    {"volume f >= v", IM_COL32(0, 150, 160, 255), &SpectrumCurves::enclosed_volume},
+    {"mean |grad f|", IM_COL32(150, 95, 20, 255), &SpectrumCurves::mean_gradient},
+};
+
+// The three curves at the bins' centres (broken where a value is NaN) and their legend.
+void draw_spectrum(ImDrawList* draw, const DomainCanvas& canvas, const SpectrumCurves& curves) {
+  for (const SpectrumCurveStyle& style : kSpectrumCurves) {
+    const std::vector<float>& values = curves.*style.values;
+    const double n = static_cast<double>(values.size());
+    std::vector<Vec2> run;
+    for (std::size_t i = 0; i <= values.size(); ++i) {
+      if (i < values.size() && !std::isnan(values[i])) {
+        run.push_back({(static_cast<double>(i) + 0.5) / n, values[i]});
+        continue;
+      }
+      if (run.size() > 1) draw_domain_polyline(draw, canvas, run, style.colour, 1.5f, false);
+      run.clear();
+    }
+  }
+  // The legend: one line along the top, right of the "opacity" label, on a pale backing.
+  const PixelRect& r = canvas.rect;
+  const char* note = "(each over its maximum)";
+  float width = ImGui::CalcTextSize(note).x;
+  for (const SpectrumCurveStyle& style : kSpectrumCurves) width += 22.f + ImGui::CalcTextSize(style.label).x + 10.f;
+  float x = std::max(r.x0 + 64.f, r.x1 - width - 8.f);
+  const float y = r.y0 + 2.f;
+  draw->AddRectFilled(ImVec2(x - 4.f, y - 1.f), ImVec2(x + width + 4.f, y + 15.f), IM_COL32(255, 255, 255, 200));
+  for (const SpectrumCurveStyle& style : kSpectrumCurves) {
+    draw->AddLine(ImVec2(x, y + 7.f), ImVec2(x + 18.f, y + 7.f), style.colour, 2.f);
+    draw->AddText(ImVec2(x + 22.f, y), style.colour, style.label);
+    x += 22.f + ImGui::CalcTextSize(style.label).x + 10.f;
+  }
+  draw->AddText(ImVec2(x, y), IM_COL32(90, 90, 90, 255), note);
 }
 
 // Where the channel's points are drawn and picked: scalar channels at (s, value), colour channels
@@ -51,12 +108,20 @@ void toolbar(Workbench& wb) {
     }
   }
   ImGui::SameLine();
-  ImGui::TextUnformatted("  1D widget:");
+  ImGui::TextUnformatted("1D widget:");
   for (const ShapeInfo& shape : registered_shapes()) {
     if (shape.dimensions != 1) continue;
     ImGui::SameLine();
     if (ImGui::SmallButton((std::string(shape.label) + "##1d").c_str())) create_widget(wb, shape.name, {0.5, 0.5});
   }
+  ImGui::SameLine(0.f, 6.f);
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(2.f, 1.f));  // a small box: the line is full
+  ImGui::Checkbox("spectrum", &wb.show_contour_spectrum);
+  ImGui::PopStyleVar();
+  record_item(wb, "contour_spectrum");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The contour spectrum under the histogram: per value, the isosurface's area, the volume\n"
+                      "where f >= v and the mean gradient magnitude, each over its own maximum");
   // The selected point's value.
   const auto& points = wb.doc().channels.points(wb.channel);
   if (wb.selected_point && *wb.selected_point < points.size()) {
@@ -154,6 +219,11 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(wb.textures.histogram_1d->name())),
                  ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1));
   draw->AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(90, 90, 90, 255));
+  if (wb.show_contour_spectrum && wb.textures.spectrum_1d) {
+    draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
+    draw_spectrum(draw, canvas, *wb.textures.spectrum_1d);
+    draw->PopClipRect();
+  }
 
   // The 1D table: colour and transport strips, the opacity (and shading) curves.
   const TfTable1D& tf = wb.editor.table_1d(wb.scene->l0_mm());
@@ -226,6 +296,7 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus);
   toolbar(wb);
   update_histogram_texture(wb);
+  update_spectrum_curves(wb);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 size(std::max(avail.x, 16.f), std::max(avail.y, 2.f * kStripPx + 16.f));

@@ -86,6 +86,7 @@ float draw_menu(Workbench& wb) {
   }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Reset view", "R")) reset_view(wb);
+    ImGui::MenuItem("Contour spectrum under the 1D histogram", nullptr, &wb.show_contour_spectrum);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {

@@ -77,9 +77,18 @@ struct RenderViewState {
   std::string error;             // why the last frame could not be drawn
 };
 
-// Textures of the histogram views and the TF overlay, rebuilt when what they show changed.
+// The contour spectrum's curves under the 1D histogram, each over the histogram's bins and divided
+// by its own maximum (classify/analysis/contour_spectrum.h; NaN where a bin has no mean gradient).
+struct SpectrumCurves {
+  std::vector<float> area, enclosed_volume, mean_gradient;
+};
+
+// Textures of the histogram views and the TF overlay, rebuilt when what they show changed, and the
+// spectrum's curves, made with the 1D histogram's texture (once per window).
 struct EditorTextures {
   std::unique_ptr<ImageTexture> histogram_1d, histogram_2d, overlay_2d;
+  std::optional<ValueWindow> window_1d;  // the 1D histogram's window
+  std::optional<SpectrumCurves> spectrum_1d;
   std::optional<ValueWindow> window;  // the histograms' window
   std::uint64_t overlay_revision = ~std::uint64_t{0};
   float overlay_strength = 0.75f;
@@ -138,6 +147,7 @@ struct Workbench {
   EditorTextures textures;
   PresetDialogState dialog;
   bool show_help = false;
+  bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
 
   // Placement of the views in the last frame (what scripts resolve TF points through), and of
