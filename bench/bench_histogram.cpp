@@ -1,4 +1,5 @@
-// Gradient, g_max, 1D and 2D histogram of a 256^3 u8 CT-like volume and of the engine CT.
+// Gradient, g_max, 1D and 2D histogram and the contour spectrum of a 256^3 u8 CT-like volume and
+// of the engine CT.
 // Run: build/bench/bench_histogram --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Target: gradient + g_max + both histograms of 256^3 u8 in <= 300 ms (the "Total" line).
 #include <benchmark/benchmark.h>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/gradient.h"
 #include "classify/analysis/histogram.h"
 #include "classify/analysis/volume_analysis.h"
@@ -71,6 +73,14 @@ void histogram_2d(benchmark::State& state, std::shared_ptr<const Volume> v) {
     benchmark::DoNotOptimize(compute_histogram_2d(*v, m, g_max, 256, 256, v->default_window()).counts.data());
 }
 
+// The contour spectrum over the 1D histogram, from magnitudes and a histogram already made.
+void contour_spectrum(benchmark::State& state, std::shared_ptr<const Volume> v) {
+  VolumeAnalysis a(v);
+  const auto m = a.gradient_magnitudes();
+  const Histogram1D& h = a.histogram_1d();
+  for (auto _ : state) benchmark::DoNotOptimize(compute_contour_spectrum(*v, m, h).area_mm2.data());
+}
+
 // What the workbench needs on opening a volume: gradient magnitudes, g_max, the 1D and the 2D
 // histogram, from a fresh cache.
 void total(benchmark::State& state, std::shared_ptr<const Volume> v) {
@@ -97,6 +107,7 @@ void register_all(const std::string& name, std::shared_ptr<const Volume> v) {
   add("NormalizedGradient", normalized_gradient);
   add("Histogram1D", histogram_1d);
   add("Histogram2D", histogram_2d);
+  add("ContourSpectrum", contour_spectrum);
   add("Total", total);
 }
 

@@ -22,6 +22,8 @@ struct GradientSums {
   explicit GradientSums(std::size_t bins) : sum(bins, 0.0), finite(bins, 0.0) {}
 };
 
+constexpr std::size_t kLanes = 4;
+
 template <class T>
 using Bits = std::conditional_t<sizeof(T) == 1, std::uint8_t, std::uint16_t>;
 
@@ -44,7 +46,9 @@ GradientSums gradient_sums(const Volume& volume, std::span<const float> magnitud
   parallel_for(
       0, volume.voxel_count(),
       [&](std::size_t i0, std::size_t i1) {
-        GradientSums local(bins);
+        // Four lanes of sums, voxel i adding to lane i % 4: runs of voxels in one bin (most of a
+        // CT) then add into four chains instead of waiting on one.
+        GradientSums lanes(kLanes * bins);
         for (std::size_t i = i0; i < i1; ++i) {
           std::uint16_t code = 0;
           if constexpr (std::is_integral_v<T> && sizeof(T) <= 2)
@@ -53,10 +57,17 @@ GradientSums gradient_sums(const Volume& volume, std::span<const float> magnitud
             code = binner.code(static_cast<double>(voxels[i]) * scale + offset);
           const float m = magnitudes[i];
           if (code < bins && std::isfinite(m)) {
-            local.sum[code] += m;
-            local.finite[code] += 1.0;
+            const std::size_t at = (i % kLanes) * bins + code;
+            lanes.sum[at] += m;
+            lanes.finite[at] += 1.0;
           }
         }
+        GradientSums local(bins);
+        for (std::size_t lane = 0; lane < kLanes; ++lane)
+          for (std::size_t b = 0; b < bins; ++b) {
+            local.sum[b] += lanes.sum[lane * bins + b];
+            local.finite[b] += lanes.finite[lane * bins + b];
+          }
         std::lock_guard lock(merge);
         parts.emplace(i0, std::move(local));
       },
