@@ -108,16 +108,18 @@ void toolbar(Workbench& wb) {
     }
   }
   ImGui::SameLine();
-  ImGui::TextUnformatted("1D widget:");
+  ImGui::TextUnformatted(" 1D widget:");
   for (const ShapeInfo& shape : registered_shapes()) {
     if (shape.dimensions != 1) continue;
     ImGui::SameLine();
     if (ImGui::SmallButton((std::string(shape.label) + "##1d").c_str())) create_widget(wb, shape.name, {0.5, 0.5});
   }
-  ImGui::SameLine(0.f, 6.f);
-  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(2.f, 1.f));  // a small box: the line is full
+  ImGui::SameLine(0.f, 4.f);
+  // A small box, close to its label: the line is full at 1280 pixels.
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(1.f, 0.f));
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemInnerSpacing, ImVec2(2.f, 2.f));
   ImGui::Checkbox("spectrum", &wb.show_contour_spectrum);
-  ImGui::PopStyleVar();
+  ImGui::PopStyleVar(2);
   record_item(wb, "contour_spectrum");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("The contour spectrum under the histogram: per value, the isosurface's area, the volume\n"
