@@ -19,6 +19,19 @@ using tfwb::test::tfwb_exe;
 
 namespace {
 
+// "cd DIR && /usr/bin/python3 tests/support/contour_spectrum_reference.py ARGS": the spectrum
+// computed with numpy (and VTK's NIfTI reader) and compared with tfwb's CSV.
+tfwb::test::CommandResult reference(const std::string& args) {
+  return run_command("/usr/bin/python3 " + (fs::path(TFWB_SOURCE_DIR) / "tests/support/contour_spectrum_reference.py").string() +
+                     " " + args + " 2>&1");
+}
+
+bool have_numpy(bool vtk) {
+  return run_command(std::string("/usr/bin/python3 -c 'import numpy") + (vtk ? ", vtkmodules.vtkIOImage" : "") +
+                     "' >/dev/null 2>&1")
+             .exit_code == 0;
+}
+
 const char* kHeader = "bin_lo,bin_hi,value_centre,count,area_mm2,enclosed_volume_mm3,mean_gradient";
 
 // The CSV's rows after the header, each cell parsed whole by strtod (nan included).
@@ -133,4 +146,45 @@ TEST(CliSpectrum, AnUnwritableSpectrumPathFailsNamingItAndWritesNothingElse) {
   EXPECT_NE(same.exit_code, 0);
   EXPECT_NE(same.output.find("--spectrum and --csv name the same file"), std::string::npos) << same.output;
   EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+TEST(CliSpectrum, EqualsNumpysBinByBinOnAnisotropicVoxels) {
+  if (!have_numpy(false)) GTEST_SKIP() << "/usr/bin/python3 cannot import numpy";
+  // A smooth field with a ripple in voxels of 0.5 x 1.25 x 2 mm, f32; the window cuts both ends.
+  tfwb::test::TempDir dir;
+  const auto raw = dir / "field.raw";
+  std::vector<float> voxels;
+  for (int z = 0; z < 13; ++z)
+    for (int y = 0; y < 19; ++y)
+      for (int x = 0; x < 29; ++x)
+        voxels.push_back(static_cast<float>(std::sin(0.3 * x) * std::cos(0.2 * y) + 0.05 * z * z + 0.01 * ((x * 7 + y * 3) % 5)));
+  {
+    std::ofstream out(raw, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(voxels.data()), static_cast<std::streamsize>(voxels.size() * sizeof(float)));
+  }
+  const auto csv = dir / "s.csv";
+  const auto r = run_command(tfwb_exe() + " histogram " + raw.string() +
+                             " --dims 29,19,13 --type f32 --spacing 0.5,1.25,2 --bins 37 --window -0.5,6 -o " +
+                             (dir / "h.png").string() + " --spectrum " + csv.string() + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto check = reference(csv.string() + " 37 -0.5 6 raw " + raw.string() + " 29 19 13 f32 0.5 1.25 2");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("count 0 enclosed 0"), std::string::npos) << check.output;
+}
+
+TEST(CliSpectrum, EngineCtEqualsNumpyAndVtksReader) {
+  TFWB_REQUIRE_SHARED_DATA();
+  const auto engine = tfwb::test::shared_data_dir() / "engine" / "engine.nii.gz";
+  if (!fs::exists(engine)) GTEST_SKIP() << engine << " not found";
+  if (!have_numpy(true)) GTEST_SKIP() << "/usr/bin/python3 cannot import numpy and vtkmodules";
+  tfwb::test::TempDir dir;
+  const auto csv = dir / "engine.csv";
+  const auto r = run_command(tfwb_exe() + " histogram " + engine.string() + " -o " + (dir / "e.png").string() +
+                             " --spectrum " + csv.string() + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // docs/guidance.md's table: the largest isosurface is the air's bin, 81 % of the voxels.
+  EXPECT_NE(r.output.find("the largest isosurface lies at v = 0.498047 (bin 0)"), std::string::npos) << r.output;
+  const auto check = reference(csv.string() + " 256 0 255 nifti " + engine.string());
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("occupied 256"), std::string::npos) << check.output;
 }
