@@ -1,7 +1,8 @@
 # The contour spectrum computed independently of tfwb (numpy, and VTK's NIfTI reader for .nii
 # files) and compared bin by bin with the CSV tfwb wrote: counts and enclosed volumes exactly,
-# areas and mean gradients to 1e-5 relative. Gradients as docs/rendering.md defines them: central
-# differences inside, one-sided at the borders (numpy.gradient, edge_order 1), over the spacing.
+# areas and mean gradients to 1e-5 relative. Gradients as tfwb defines them: central
+# differences inside, one-sided at the borders (numpy.gradient, edge_order 1), over the spacing
+# (classify/analysis/gradient.h).
 # Run with /usr/bin/python3:
 #   contour_spectrum_reference.py CSV BINS LO HI raw FILE NX NY NZ f32|u8 HX HY HZ
 #   contour_spectrum_reference.py CSV BINS LO HI nifti FILE
