@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "tfwb 0.1.0");
   tfwb::app::add_info_command(app);
   tfwb::app::add_histogram_command(app);
+  tfwb::app::add_boundaries_command(app);
   tfwb::app::add_convert_command(app);
   tfwb::app::add_render_command(app);
   tfwb::app::add_export_command(app);

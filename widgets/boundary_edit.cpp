@@ -40,16 +40,26 @@ std::vector<ControlPoint> boundary_opacity_points(const std::vector<float>& alph
   return points;
 }
 
+namespace {
+
+const HistogramVolume& histogram_for(const TfDocument& doc, DerivativeAnalysis& analysis) {
+  HistogramVolumeParams params;
+  params.window = doc.window.value_or(analysis.volume_analysis().default_window());
+  params.gradient_bins = std::min(doc.resolution.gradient_bins, kMaxHistogramVolumeBins);
+  return analysis.histogram_volume(params);
+}
+
+}  // namespace
+
+BoundaryProfile boundary_profile_for(const TfDocument& doc, DerivativeAnalysis& analysis) {
+  return boundary_profile(histogram_for(doc, analysis), analysis.volume_analysis().volume().source());
+}
+
 BoundaryEdit make_boundary_edit(const TfDocument& doc, DerivativeAnalysis& analysis, const BoundaryEmphasis& emphasis,
                                 BoundaryForm form) {
   if (const std::string problem = emphasis_problem(emphasis); !problem.empty()) throw std::invalid_argument(problem);
-  VolumeAnalysis& volume = analysis.volume_analysis();
-  const ValueWindow window = doc.window.value_or(volume.default_window());
-  HistogramVolumeParams params;
-  params.window = window;
-  params.gradient_bins = std::min(doc.resolution.gradient_bins, kMaxHistogramVolumeBins);
-  const HistogramVolume& histogram = analysis.histogram_volume(params);
-  BoundaryEdit result{SetPaintLayer{}, boundary_profile(histogram, volume.volume().source())};
+  const HistogramVolume& histogram = histogram_for(doc, analysis);
+  BoundaryEdit result{SetPaintLayer{}, boundary_profile(histogram, analysis.volume_analysis().volume().source())};
   const TableResolution& r = doc.resolution;
   if (form == BoundaryForm::OneD) {
     const std::vector<float> alpha = boundary_opacity_1d(result.profile, emphasis, r.entries_1d);
@@ -62,9 +72,14 @@ BoundaryEdit make_boundary_edit(const TfDocument& doc, DerivativeAnalysis& analy
   return result;
 }
 
-TfDocument boundary_document(const BoundaryEdit& edit) {
+TfDocument boundary_base_document() {
   TfDocument doc;
   doc.channels.color = default_document().channels.color;
+  return doc;
+}
+
+TfDocument boundary_document(const BoundaryEdit& edit) {
+  TfDocument doc = boundary_base_document();
   doc.window = edit.profile.window;
   apply(doc, edit.edit);
   doc.revision = 0;

@@ -25,6 +25,14 @@ struct BoundaryEdit {
   BoundaryProfile profile;  // sigma, the boundary values, g(v), h(v), p(v)
 };
 
+// The profile make_boundary_edit() uses, from the same cached histogram volume: sigma and the
+// boundary values before an emphasis is chosen (its width defaults to a multiple of sigma).
+// Throws Error naming the volume's source when it has no boundaries.
+BoundaryProfile boundary_profile_for(const TfDocument& doc, DerivativeAnalysis& analysis);
+
+// The default emphasis width: kDefaultWidthSigmas sigma, the tent then covering |p| < sigma.
+inline constexpr double kDefaultWidthSigmas = 2.0;
+
 // Throws Error (a volume without boundaries, naming its source) or std::invalid_argument (an
 // emphasis with a problem: emphasis_problem()).
 BoundaryEdit make_boundary_edit(const TfDocument& doc, DerivativeAnalysis& analysis, const BoundaryEmphasis& emphasis,
@@ -35,8 +43,10 @@ PaintLayer boundary_paint_layer(const std::vector<float>& alpha, std::size_t wid
                                 const TfChannels1D& channels);
 std::vector<ControlPoint> boundary_opacity_points(const std::vector<float>& alpha);
 
-// A document holding only the boundary TF: the default document's colour channel, the window
-// the histogram spanned, and the edit applied.
+// The document a boundary TF starts from: the default document's colour channel, nothing else.
+TfDocument boundary_base_document();
+// boundary_base_document() with the window the histogram spanned and the edit applied (an edit
+// made from boundary_base_document(), whose colours the paint layer took).
 TfDocument boundary_document(const BoundaryEdit& edit);
 
 }  // namespace tfwb

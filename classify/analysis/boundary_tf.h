@@ -40,7 +40,7 @@ inline constexpr double kMinBoundaryBinFraction = 1e-5;
 
 struct BoundaryEmphasis {
   double width_mm = 1.0;   // > 0
-  double height = 0.4;     // in (0, 1]
+  double height = 0.1;     // in (0, 1]
   double offset_mm = 0.0;  // finite
 };
 // "" when the emphasis is usable, else a sentence naming the bad parameter.

@@ -66,7 +66,7 @@ TEST(BoundaryEdit, BoundaryDocumentIsAnOrdinaryPreset) {
   VolumeAnalysis analysis(test::BlurredSphere{}.make());
   DerivativeAnalysis derivatives(analysis);
   const BoundaryEdit edit =
-      make_boundary_edit(TfDocument{}, derivatives, {.width_mm = 3.0, .height = 0.4}, BoundaryForm::TwoD);
+      make_boundary_edit(boundary_base_document(), derivatives, {.width_mm = 3.0, .height = 0.4}, BoundaryForm::TwoD);
   const Preset preset{"boundaries", "from derivatives", boundary_document(edit)};
   const Preset back = preset_from_json(preset_to_json(preset), "boundaries.json");
   EXPECT_EQ(back, preset);
