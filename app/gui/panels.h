@@ -18,6 +18,9 @@ void draw_inspector(Workbench& wb, const PixelRect& rect);   // inspector_panel.
 void draw_settings_and_probe(Workbench& wb, const PixelRect& rect);  // settings_panel.cpp, probe_panel.cpp
 void draw_render_settings(Workbench& wb);                    // settings_panel.cpp (inside a tab)
 void draw_probe_panel(Workbench& wb);                        // probe_panel.cpp (inside a tab)
+void draw_boundary_panel(Workbench& wb);                     // boundary_panel.cpp (inside a tab)
+// The boundary TF with the panel's emphasis into the document, one undoable edit (boundary_panel.cpp).
+bool apply_boundaries(Workbench& wb);
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 void draw_help(Workbench& wb);                               // help_panel.cpp

@@ -192,6 +192,12 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
       draw_render_settings(wb);
       ImGui::EndTabItem();
     }
+    const bool boundaries_shown = ImGui::BeginTabItem("Boundaries");
+    record_item(wb, "boundaries");
+    if (boundaries_shown) {
+      draw_boundary_panel(wb);
+      ImGui::EndTabItem();
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();

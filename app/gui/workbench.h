@@ -15,6 +15,8 @@
 #include "app/gui/autosave.h"
 #include "app/gui/script.h"
 #include "app/gui/tools.h"
+#include "classify/analysis/boundary_tf.h"
+#include "classify/analysis/derivative_analysis.h"
 #include "classify/analysis/probe.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/volume.h"
@@ -99,6 +101,17 @@ struct EditorDrag {
   bool moved = false;
 };
 
+// The boundaries panel's emphasis (width 0: twice the estimated sigma), the second-derivative
+// data it computed once asked, and the last profile it applied.
+struct BoundaryPanelState {
+  double width_mm = 0.0;
+  double height = BoundaryEmphasis{}.height;
+  double offset_mm = 0.0;
+  bool one_d = false;
+  std::unique_ptr<DerivativeAnalysis> derivatives;  // of Workbench::analysis
+  std::optional<BoundaryProfile> profile;
+};
+
 struct PresetDialogState {
   enum class Kind { None, Open, Save, ImportParaview };
   Kind kind = Kind::None;
@@ -137,6 +150,7 @@ struct Workbench {
   RenderViewState view;
   EditorTextures textures;
   PresetDialogState dialog;
+  BoundaryPanelState boundaries;
   bool show_help = false;
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
 

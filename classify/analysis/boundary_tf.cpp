@@ -79,8 +79,9 @@ BoundaryProfile boundary_profile(const HistogramVolume& h, const std::string& so
     h_lo = std::min(h_lo, r.mean_second_derivative[i]);
   }
   if (!(g_top > 0.0) || !(h_hi > h_lo))
-    throw Error(source, "", "no boundary to find: the " + std::string(g_top > 0.0 ? "second derivative" : "gradient") +
-                                " along the gradient is the same everywhere in the value window");
+    throw Error(source, "",
+                g_top > 0.0 ? "no boundary to find: the second derivative along the gradient does not vary in the value window"
+                            : "no boundary to find: the gradient is zero everywhere in the value window");
   r.sigma_mm = 2.0 * g_top / (std::sqrt(std::exp(1.0)) * (h_hi - h_lo));
   r.gradient_threshold = threshold_fraction * g_top;
   const double sigma2 = r.sigma_mm * r.sigma_mm;
