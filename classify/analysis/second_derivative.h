@@ -38,8 +38,8 @@ LargeArray<float> compute_second_derivative(const Volume& volume, const std::fun
 double absolute_percentile(std::span<const float> values, double p);
 
 // The default f'' range of the histograms: [-H, H] with H this percentile of |f''|. Higher than
-// g_max's 99.9: f'' is extreme over a broad band at one sigma from each boundary, often more than
-// 0.1 % of the voxels, and clamping those would shrink max h - min h and inflate sigma.
+// g_max's 99.9: f'' is extreme over a broad band at one sigma from each boundary, and clamping
+// those voxels shrinks max h - min h, which inflates sigma (a little: docs/guidance.md).
 inline constexpr double kDefaultSecondDerivativePercentile = 99.99;
 
 }  // namespace tfwb
