@@ -245,6 +245,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--presets-dir", args->presets_dir, "Folder of the shipped presets")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output folder for render_bench.csv, _plot.png, _montage.png")->required();
   cmd->callback([args] { run_bench(*args); });
+  add_bench_preint_command(*bench);
 }
 
 }  // namespace tfwb::app

@@ -14,6 +14,7 @@
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
+#include "app/named_tf.h"
 #include "app/volume_args.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
@@ -85,18 +86,6 @@ int parse_samples_per_slab(const std::string& text) {
     throw Error("", "--samples-per-slab",
                 "--samples-per-slab expects auto or 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got '" + text + "'");
   return m;
-}
-
-// `--tf ramp`: a 1D ramp over the upper 70% of the value window, cool to warm, opacity 0.6 t^4
-// per voxel of the smallest spacing.
-TfTable1D ramp_tf(double l0_mm) {
-  return sampled_tf(256, l0_mm, [](double s) {
-    const double t = std::clamp((s - 0.3) / 0.7, 0.0, 1.0);
-    TfSample e;
-    e.alpha = static_cast<float>(0.6 * t * t * t * t);
-    e.color = {static_cast<float>(0.35 + 0.65 * t), static_cast<float>(0.45 + 0.4 * t), static_cast<float>(0.85 - 0.6 * t)};
-    return e;
-  });
 }
 
 // --max-error: the cheapest of post and preint (or the mode given) at the slice rate whose

@@ -10,7 +10,10 @@ void add_convert_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_preset_command(CLI::App& app);
+void add_preintegrate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+// `tfwb bench preint`, a subcommand of `bench`.
+void add_bench_preint_command(CLI::App& bench);
 void add_gui_command(CLI::App& app);
 
 }  // namespace tfwb::app

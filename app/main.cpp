@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tfwb::app::add_render_command(app);
   tfwb::app::add_export_command(app);
   tfwb::app::add_preset_command(app);
+  tfwb::app::add_preintegrate_command(app);
   tfwb::app::add_bench_command(app);
   tfwb::app::add_gui_command(app);
   try {

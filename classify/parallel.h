@@ -1,6 +1,7 @@
 #pragma once
 // A minimal parallel loop over an index range, one contiguous chunk per hardware thread.
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <thread>
@@ -8,7 +9,18 @@
 
 namespace tfwb {
 
-inline unsigned worker_count() { return std::max(1u, std::thread::hardware_concurrency()); }
+// At most this many threads per loop (0: one per hardware thread). Measurements set 1 to time
+// what one core does; everything else leaves it alone.
+inline std::atomic<unsigned>& worker_limit() {
+  static std::atomic<unsigned> limit{0};
+  return limit;
+}
+
+inline unsigned worker_count() {
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned limit = worker_limit().load(std::memory_order_relaxed);
+  return limit == 0 ? hardware : std::min(hardware, limit);
+}
 
 // Calls body(begin_i, end_i) on disjoint chunks covering [begin, end), the last one on the
 // calling thread. Exceptions thrown by a chunk are rethrown (the first one) after all chunks

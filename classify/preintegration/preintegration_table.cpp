@@ -112,6 +112,22 @@ PreintegratedSample preintegrate_segment_reference(const TfTable1D& tf, double s
   return preint::reference_segment(tf, u(s_front), u(s_back), length);
 }
 
+std::array<float, 4> reference_table_entry(const TfTable1D& tf, std::size_t i_front, std::size_t i_back,
+                                           double length) {
+  preint::check_tf(tf);
+  check_length(length, tf.l0);
+  if (i_front >= tf.size() || i_back >= tf.size())
+    throw Error("pre-integration", "entry (" + std::to_string(i_front) + ", " + std::to_string(i_back) + ")",
+                "lies outside the table of " + std::to_string(tf.size()) + " x " + std::to_string(tf.size()));
+  // As fill_diagonal and fill_reference compute and store it.
+  const PreintegratedSample v =
+      i_front == i_back ? preint::single_value(tf.entries[i_front], tf.l0, length)
+                        : preint::reference_segment(tf, static_cast<double>(i_front), static_cast<double>(i_back), length);
+  std::array<float, 4> rgba{};
+  preint::store_rgba(rgba.data(), v.color.data(), v.alpha);
+  return rgba;
+}
+
 namespace preint {
 
 void check_tf(const TfTable1D& tf) {

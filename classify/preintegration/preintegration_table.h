@@ -88,4 +88,10 @@ std::optional<ScalarInterval> changed_value_range(const TfTable1D& before, const
 PreintegratedSample preintegrate_segment_reference(const TfTable1D& tf, double s_front, double s_back,
                                                    double length);
 
+// The RGBA floats a Reference table of `tf` for `length` holds at entry (i_front, i_back),
+// computed alone, bit for bit: the truth where a whole reference table (O(N^3)) is too slow to
+// build. Throws tfwb::Error as build_preintegration_table does, or for an index >= tf.size().
+std::array<float, 4> reference_table_entry(const TfTable1D& tf, std::size_t i_front, std::size_t i_back,
+                                           double length);
+
 }  // namespace tfwb

@@ -45,12 +45,14 @@ inline double opacity_from_depth(double depth) { return depth > 0.0 ? -std::expm
 PreintegratedSample single_value(const TfSample& sample, double l0, double length);
 // Stores one entry's colour and opacity as floats, clamping away rounding (C to [0, alpha],
 // alpha to [0, 1]), leaving its indirect opacities as they are.
-inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                         double alpha) {
+inline void store_rgba(float* rgba, const double* color, double alpha) {
   alpha = std::clamp(alpha, 0.0, 1.0);
-  float* rgba = &table.rgba[4 * table.index(i_front, i_back)];
   for (int c = 0; c < 3; ++c) rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
   rgba[3] = static_cast<float>(alpha);
+}
+inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
+                         double alpha) {
+  store_rgba(&table.rgba[4 * table.index(i_front, i_back)], color, alpha);
 }
 // The same with the indirect opacities (clamped to [0, 1]).
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
