@@ -3,6 +3,7 @@
 // A measurement, not a test (docs/preintegration.md, bench/RESULTS.md).
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -26,7 +27,7 @@ namespace {
 
 struct BenchPreintArgs {
   std::string sizes = "256,1024";
-  std::string tfs = "smooth,spike,opaque";
+  std::string tfs = "smooth,spike,opaque,smooth-indirect";
   int repeats = 20;
   double step = 1.0;        // slab length in l0 (l0 = 1 mm)
   int error_grid = 32;      // entries compared with the reference: a grid of this many nodes per axis
@@ -39,7 +40,7 @@ struct Row {
   std::string kind, tf;  // kind: build or update
   std::size_t n = 0;
   std::string method;
-  std::optional<double> median_ms, min_ms, max_abs, mean_abs;
+  std::optional<double> median_ms, min_ms, cpu_ms, max_abs, mean_abs;  // cpu_ms: median thread CPU time
   int repeats = 0;
 };
 
@@ -56,16 +57,19 @@ const char* method_name(PreintegrationMethod m) {
   return m == PreintegrationMethod::Exact ? "exact" : m == PreintegrationMethod::Approximate ? "approx" : "reference";
 }
 
-// The TFs measured, at n nodes, l0 = 1: smooth (a sine bump of opacity, colour map across,
-// indirect attenuation half the opacity as in the default TF),
-// spike (transparent but for one node of opacity 0.95) and opaque (a step to opacity 1 at s = 0.3).
+// Grey indirect attenuation of half the opacity, as the default TF has (tf_builders.h).
+void set_indirect(TfSample& e) { e.indirect = {0.5f * e.alpha, 0.5f * e.alpha, 0.5f * e.alpha}; }
+
+// The TFs measured, at n nodes, l0 = 1: smooth (a sine bump of opacity, colour map across),
+// spike (transparent but for one node of opacity 0.95), opaque (a step to opacity 1 at s = 0.3)
+// and smooth-indirect (smooth with indirect channels, which the tables then carry too).
 TfTable1D bench_tf(const std::string& name, std::size_t n) {
-  if (name == "smooth")
-    return sampled_tf(n, 1.0, [](double s) {
+  if (name == "smooth" || name == "smooth-indirect")
+    return sampled_tf(n, 1.0, [&](double s) {
       TfSample e;
       e.alpha = static_cast<float>(0.3 * std::pow(std::sin(std::numbers::pi * s), 2));
       e.color = perceptual_color(s);
-      e.indirect = {0.5f * e.alpha, 0.5f * e.alpha, 0.5f * e.alpha};  // as the default TF's
+      if (name == "smooth-indirect") set_indirect(e);
       return e;
     });
   if (name == "spike") {
@@ -85,29 +89,48 @@ TfTable1D bench_tf(const std::string& name, std::size_t n) {
       e.color = perceptual_color(s);
       return e;
     });
-  throw Error("", "--tfs", "--tfs takes smooth, spike and opaque, got '" + name + "'");
+  throw Error("", "--tfs", "--tfs takes smooth, spike, opaque and smooth-indirect, got '" + name + "'");
 }
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+// CPU time of the calling thread: what one core spent, whatever else the machine ran.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+struct Times {
+  std::vector<double> wall, cpu;
+};
+
 template <class F>
-std::vector<double> timed(int repeats, F&& f) {
-  std::vector<double> times;
+Times timed(int repeats, F&& f) {
+  Times times;
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_ms();
     f();
-    times.push_back(ms_since(start));
+    times.cpu.push_back(thread_cpu_ms() - cpu_start);
+    times.wall.push_back(ms_since(start));
   }
   return times;
 }
 
-void set_times(Row& row, std::vector<double> times) {
-  std::sort(times.begin(), times.end());
-  row.repeats = static_cast<int>(times.size());
-  row.min_ms = times.front();
-  row.median_ms = times.size() % 2 ? times[times.size() / 2] : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Wall times; the thread's CPU time only where the build ran on this thread alone.
+void set_times(Row& row, const Times& times, bool one_thread) {
+  row.repeats = static_cast<int>(times.wall.size());
+  row.min_ms = *std::min_element(times.wall.begin(), times.wall.end());
+  row.median_ms = median(times.wall);
+  if (one_thread) row.cpu_ms = median(times.cpu);
 }
 
 // The compared entries: nodes i_j = round(j (n - 1) / (g - 1)) on both axes (every node when n <= g).
@@ -147,21 +170,30 @@ void set_errors(Row& row, const PreintegrationTable& table, const Truth& truth) 
   row.mean_abs = sum / static_cast<double>(4 * g * g);
 }
 
-// The 10-bin edit: nodes c+1 .. c+9 about the middle change opacity, so bins c .. c+9 change.
-Row local_update(std::size_t n, PreintegrationMethod method, double length, int repeats) {
-  const TfTable1D before = bench_tf("smooth", n);
+// The 10-bin edit: nodes c+1 .. c+9 about the middle change opacity (and the indirect channels
+// with it, where the TF has them), so bins c .. c+9 change.
+Row local_update(const std::string& tf, std::size_t n, PreintegrationMethod method, double length, int repeats,
+                 bool one_thread) {
+  const TfTable1D before = bench_tf(tf, n);
   TfTable1D after = before;
   const std::size_t c = n / 2 - 5;
-  for (std::size_t i = c + 1; i <= c + 9; ++i) after.entries[i].alpha = 0.5f * after.entries[i].alpha + 0.2f;
+  for (std::size_t i = c + 1; i <= c + 9; ++i) {
+    TfSample& e = after.entries[i];
+    e.alpha = 0.5f * e.alpha + 0.2f;
+    if (tf == "smooth-indirect") set_indirect(e);
+  }
   PreintegrationCache cache;
   cache.table(before, length, method);
   cache.table(after, length, method);  // the first update fills the slabs it keeps
   bool flip = false;
-  Row row = make_row("update", "smooth", n, method_name(method));
-  set_times(row, timed(repeats, [&] {
-              cache.table(flip ? after : before, length, method);
-              flip = !flip;
-            }));
+  Row row = make_row("update", tf, n, method_name(method));
+  set_times(row,
+            timed(repeats,
+                  [&] {
+                    cache.table(flip ? after : before, length, method);
+                    flip = !flip;
+                  }),
+            one_thread);
   return row;
 }
 
@@ -173,18 +205,18 @@ std::string cell(const std::optional<double>& v, const char* format) {
 }
 
 void print_row(const Row& r) {
-  std::printf("%-7s %-7s %5zu %-9s %10s %10s %10s %10s\n", r.kind.c_str(), r.tf.c_str(), r.n, r.method.c_str(),
-              cell(r.median_ms, "%.3f").c_str(), cell(r.min_ms, "%.3f").c_str(), cell(r.max_abs, "%.3g").c_str(),
-              cell(r.mean_abs, "%.3g").c_str());
+  std::printf("%-7s %-15s %5zu %-9s %10s %10s %10s %10s %10s\n", r.kind.c_str(), r.tf.c_str(), r.n, r.method.c_str(),
+              cell(r.median_ms, "%.3f").c_str(), cell(r.min_ms, "%.3f").c_str(), cell(r.cpu_ms, "%.3f").c_str(),
+              cell(r.max_abs, "%.3g").c_str(), cell(r.mean_abs, "%.3g").c_str());
   std::fflush(stdout);
 }
 
 std::string rows_csv(const std::vector<Row>& rows) {
-  std::string out = "kind,tf,n,method,median_ms,min_ms,max_abs_error,mean_abs_error,repeats\n";
+  std::string out = "kind,tf,n,method,median_ms,min_ms,cpu_median_ms,max_abs_error,mean_abs_error,repeats\n";
   const auto v = [](const std::optional<double>& x) { return x ? cell(x, "%.9g") : std::string(); };
   for (const Row& r : rows)
     out += r.kind + "," + r.tf + "," + std::to_string(r.n) + "," + r.method + "," + v(r.median_ms) + "," + v(r.min_ms) +
-           "," + v(r.max_abs) + "," + v(r.mean_abs) + "," + std::to_string(r.repeats) + "\n";
+           "," + v(r.cpu_ms) + "," + v(r.max_abs) + "," + v(r.mean_abs) + "," + std::to_string(r.repeats) + "\n";
   return out;
 }
 
@@ -215,7 +247,7 @@ void run_bench_preint(const BenchPreintArgs& a) {
             << (a.threads == 0 ? std::string("every core") : std::to_string(a.threads) + " thread(s)")
             << "; errors over premultiplied RGBA at " << a.error_grid << " x " << a.error_grid
             << " entries against the reference\n"
-            << "kind    tf          N method    median_ms     min_ms    max_abs   mean_abs\n";
+            << "kind    tf                  N method    median_ms     min_ms     cpu_ms    max_abs   mean_abs\n";
   std::vector<Row> rows;
   const auto keep = [&](const Row& r) {
     print_row(r);
@@ -234,15 +266,18 @@ void run_bench_preint(const BenchPreintArgs& a) {
           PreintegrationTable table = build_preintegration_table(tf, a.step, m);
           set_errors(row, table, truth);
           const int repeats = m == PreintegrationMethod::Reference ? std::min(a.repeats, 3) : a.repeats;
-          set_times(row, timed(repeats, [&] { table = build_preintegration_table(tf, a.step, m); }));
+          set_times(row, timed(repeats, [&] { table = build_preintegration_table(tf, a.step, m); }), a.threads == 1);
         }
         keep(row);
       }
     }
   worker_limit() = static_cast<unsigned>(a.threads);
-  for (const std::size_t n : sizes)
-    for (const PreintegrationMethod m : {PreintegrationMethod::Exact, PreintegrationMethod::Approximate})
-      keep(local_update(n, m, a.step, a.repeats));
+  for (const std::string& name : tfs) {
+    if (name != "smooth" && name != "smooth-indirect") continue;
+    for (const std::size_t n : sizes)
+      for (const PreintegrationMethod m : {PreintegrationMethod::Exact, PreintegrationMethod::Approximate})
+        keep(local_update(name, n, m, a.step, a.repeats, a.threads == 1));
+  }
   worker_limit() = 0;
   if (!a.csv.empty()) {
     write_file_atomic(a.csv, rows_csv(rows));

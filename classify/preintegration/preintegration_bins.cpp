@@ -93,6 +93,51 @@ double mean_neg_log1m(double aa, double ab) {
   return 1.0 - (xb * std::log1p(-ab) - xa * std::log1p(-aa)) / (aa - ab);
 }
 
+// int_0^1 t psi'(t) dt where alpha runs linearly from aa to ab (both at most 1 - 1e-6) and
+// m0 = int_0^1 psi' dt = mean_neg_log1m(aa, ab). With u = 1 - alpha = u_m (1 + e z), z = 2t - 1,
+// e = (u_b - u_a) / (u_a + u_b) in (-1, 1): the moment is m0 / 2 - J / 4 with
+//   J = int_-1^1 z ln(1 + e z) dz = atanh(e) (1 - 1 / e^2) + 1 / e = 2 sum_{n odd} e^n / (n (n + 2)),
+// the series where |e| is small (the closed form cancels there).
+double first_moment(double aa, double ab, double m0) {
+  const double ua = 1.0 - aa, ub = 1.0 - ab;
+  const double e = (ub - ua) / (ua + ub);
+  double j;
+  if (std::abs(e) < 0.05) {
+    const double e2 = e * e;
+    j = 2.0 * e * (1.0 / 3 + e2 * (1.0 / 15 + e2 * (1.0 / 35 + e2 * (1.0 / 63 + e2 * (1.0 / 99 + e2 * (1.0 / 143))))));
+  } else {
+    j = std::atanh(e) * (1.0 - 1.0 / (e * e)) + 1.0 / e;
+  }
+  return 0.5 * m0 - 0.25 * j;
+}
+
+// int psi' dw and int w psi' dw over [wa, wb] of one TF bin (w in [0, 1] from node to node):
+// the bin's optical depth there and its first moment, exact (closed forms) on each piece where
+// alpha is below the clamp or at it.
+DepthMoments depth_moments(const preint::OpacityRamp& ramp, double wa, double wb) {
+  DepthMoments m;
+  const auto constant = [&](double p, double q, double rate) {
+    if (!(q > p)) return;
+    m.depth += (q - p) * rate;
+    m.first += 0.5 * rate * (q * q - p * p);
+  };
+  if (ramp.constant()) {
+    constant(wa, wb, ramp.total());
+    return m;
+  }
+  const double clamp_rate = -std::log1p(-kMaxOpacity);
+  constant(wa, std::min(wb, ramp.unclamped_lo()), clamp_rate);
+  constant(std::max(wa, ramp.unclamped_hi()), wb, clamp_rate);
+  const double p = std::max(wa, ramp.unclamped_lo()), q = std::min(wb, ramp.unclamped_hi());
+  if (q > p) {
+    const double ap = ramp.alpha(p), aq = ramp.alpha(q);
+    const double m0 = preint::mean_neg_log1m(ap, aq);
+    m.depth += (q - p) * m0;
+    m.first += (q - p) * (p * m0 + (q - p) * first_moment(ap, aq, m0));
+  }
+  return m;
+}
+
 OpacityRamp::OpacityRamp(double a0, double a1)
     : a0_(a0), a1_(a1), tau_clamp_(-std::log1p(-kMaxOpacity)) {
   if (a0 == a1 || (a0 >= kMaxOpacity && a1 >= kMaxOpacity)) {

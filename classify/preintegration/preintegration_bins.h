@@ -47,6 +47,16 @@ class OpacityRamp {
   bool constant_ = false;
 };
 
+// int_wa^wb psi'(w) dw and int_wa^wb w psi'(w) dw of one bin (0 <= wa <= wb <= 1): its optical
+// depth there (times l0) and the first moment, in closed form on the pieces below and at the clamp.
+struct DepthMoments {
+  double depth = 0.0, first = 0.0;
+};
+DepthMoments depth_moments(const OpacityRamp& ramp, double wa, double wb);
+// int_0^1 t psi'(t) dt where alpha runs linearly from aa to ab (both at most 1 - 1e-6) and
+// m0 = mean_neg_log1m(aa, ab).
+double first_moment(double aa, double ab, double m0);
+
 struct RuleNode {
   double weight, phi, phi_bar;  // phi_bar = 1 - phi, computed from the far end
 };

@@ -13,7 +13,8 @@
 // The over operator is associative, so the blocking changes only rounding (<= 1e-15), and it is
 // the same blocking in a local update, which therefore reproduces a full build bitwise. Given
 // the slabs kept from the last fill (ExactSlabCache), an update evaluates only the changed bins'
-// slabs; opacities are composed as A_low + T_low A_high, so windows need no exp of their own.
+// slabs; opacities are composed as A_low + T_low A_high, so windows need no exp of their own,
+// and the indirect channels' optical depths are summed, one exp per window for both directions.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -34,15 +35,16 @@ SlabComposite bin_piece(const BinSlab& bin, double length) {
     // Forward: front node c0 weighs A - R_f, back node c1 weighs R_f (and the mirror image).
     p.forward[c] = bin.c0[c] * w.alpha + (bin.c1[c] - bin.c0[c]) * w.r_forward;
     p.backward[c] = bin.c1[c] * w.alpha + (bin.c0[c] - bin.c1[c]) * w.r_backward;
-    p.alpha[1 + c] = opacity_from_depth(bin.tau_indirect[c] * length);
+    p.alpha[1 + c] = bin.tau_indirect[c] * length;  // the indirect channels' optical depth
   }
   p.alpha[0] = w.alpha;
   return p;
 }
 
 // `low` covers lower bins than `high`. Forward the low piece is in front, backward the high one:
-// C = C_front + T_front C_back (premultiplied front-to-back over). Without kIndirect the
-// indirect opacities are left zero (the TF has none).
+// C = C_front + T_front C_back (premultiplied front-to-back over). The indirect channels carry
+// optical depths, which add (their opacity is formed once per window, write_window); without
+// kIndirect they are left zero (the TF has none).
 template <bool kIndirect>
 SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   SlabComposite r;
@@ -54,7 +56,7 @@ SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   // Opacities compose as 1 - T_low T_high = A_low + T_low A_high: a sum of non-negative terms,
   // so a thin window's opacity keeps its relative precision (no 1 - T cancellation).
   r.alpha[0] = low.alpha[0] + low.transmittance * high.alpha[0];
-  for (int c = 1; c < 4; ++c) r.alpha[c] = kIndirect ? low.alpha[c] + (1.0 - low.alpha[c]) * high.alpha[c] : 0.0;
+  for (int c = 1; c < 4; ++c) r.alpha[c] = kIndirect ? low.alpha[c] + high.alpha[c] : 0.0;
   return r;
 }
 
@@ -66,8 +68,13 @@ struct Scratch {
 template <bool kIndirect>
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
   if constexpr (kIndirect) {
-    store(table, i, i + k, w.forward, w.alpha[0], w.alpha + 1);
-    store(table, i + k, i, w.backward, w.alpha[0], w.alpha + 1);
+    // One exp per channel for both directions (the inline one: the window's depth is a sum
+    // already); grey attenuation (equal depths) needs one.
+    double indirect[3];
+    for (int c = 0; c < 3; ++c)
+      indirect[c] = c > 0 && w.alpha[1 + c] == w.alpha[c] ? indirect[c - 1] : opacity_from_depth_fast(w.alpha[1 + c]);
+    store(table, i, i + k, w.forward, w.alpha[0], indirect);
+    store(table, i + k, i, w.backward, w.alpha[0], indirect);
   } else {
     store_direct(table, i, i + k, w.forward, w.alpha[0]);
     store_direct(table, i + k, i, w.backward, w.alpha[0]);

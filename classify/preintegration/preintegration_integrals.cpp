@@ -17,59 +17,11 @@ namespace {
 
 constexpr std::size_t kMaxSubdivision = 64;
 
-// int_0^1 t psi'(t) dt where alpha runs linearly from aa to ab (both at most 1 - 1e-6) and
-// m0 = int_0^1 psi' dt = mean_neg_log1m(aa, ab). With u = 1 - alpha = u_m (1 + e z), z = 2t - 1,
-// e = (u_b - u_a) / (u_a + u_b) in (-1, 1): the moment is m0 / 2 - J / 4 with
-//   J = int_-1^1 z ln(1 + e z) dz = atanh(e) (1 - 1 / e^2) + 1 / e = 2 sum_{n odd} e^n / (n (n + 2)),
-// the series where |e| is small (the closed form cancels there).
-double first_moment(double aa, double ab, double m0) {
-  const double ua = 1.0 - aa, ub = 1.0 - ab;
-  const double e = (ub - ua) / (ua + ub);
-  double j;
-  if (std::abs(e) < 0.05) {
-    const double e2 = e * e;
-    j = 2.0 * e * (1.0 / 3 + e2 * (1.0 / 15 + e2 * (1.0 / 35 + e2 * (1.0 / 63 + e2 * (1.0 / 99 + e2 * (1.0 / 143))))));
-  } else {
-    j = std::atanh(e) * (1.0 - 1.0 / (e * e)) + 1.0 / e;
-  }
-  return 0.5 * m0 - 0.25 * j;
-}
-
-// int psi' dw and int w psi' dw over [wa, wb] of one TF bin (w in [0, 1] from node to node):
-// the bin's optical depth there and its first moment, exact (closed forms) on each piece where
-// alpha is below the clamp or at it.
-struct Moments {
-  double depth = 0.0, first = 0.0;
-};
-Moments bin_moments(const preint::OpacityRamp& ramp, double wa, double wb) {
-  Moments m;
-  const auto constant = [&](double p, double q, double rate) {
-    if (!(q > p)) return;
-    m.depth += (q - p) * rate;
-    m.first += 0.5 * rate * (q * q - p * p);
-  };
-  if (ramp.constant()) {
-    constant(wa, wb, ramp.total());
-    return m;
-  }
-  const double clamp_rate = -std::log1p(-kMaxOpacity);
-  constant(wa, std::min(wb, ramp.unclamped_lo()), clamp_rate);
-  constant(std::max(wa, ramp.unclamped_hi()), wb, clamp_rate);
-  const double p = std::max(wa, ramp.unclamped_lo()), q = std::min(wb, ramp.unclamped_hi());
-  if (q > p) {
-    const double ap = ramp.alpha(p), aq = ramp.alpha(q);
-    const double m0 = preint::mean_neg_log1m(ap, aq);
-    m.depth += (q - p) * m0;
-    m.first += (q - p) * (p * m0 + (q - p) * first_moment(ap, aq, m0));
-  }
-  return m;
-}
-
 // The same over [wa, wb] of a bin whose alpha stays below the clamp, running linearly from aa to
 // ab there, given la = ln(1 - aa) and lb = ln(1 - ab), which neighbouring fine bins share: the
 // closed forms of mean_neg_log1m and first_moment in la and lb (atanh(e) = (lb - la) / 2), and
 // their series (one logarithm) where the interval is narrow in 1 - alpha.
-Moments unclamped_moments(double aa, double ab, double la, double lb, double wa, double wb) {
+preint::DepthMoments unclamped_moments(double aa, double ab, double la, double lb, double wa, double wb) {
   const double ua = 1.0 - aa, ub = 1.0 - ab;
   const double e = (ub - ua) / (ua + ub);
   double m0, m1;
@@ -82,7 +34,7 @@ Moments unclamped_moments(double aa, double ab, double la, double lb, double wa,
     const double tail =
         e2 * (1.0 / 6 + e2 * (1.0 / 20 + e2 * (1.0 / 42 + e2 * (1.0 / 72 + e2 * (1.0 / 110 + e2 * (1.0 / 156 + e2 * (1.0 / 210)))))));
     m0 = neg_log_mid + tail;
-    m1 = first_moment(aa, ab, m0);
+    m1 = preint::first_moment(aa, ab, m0);
   } else {
     m0 = 1.0 - (ub * lb - ua * la) / (aa - ab);
     m1 = 0.5 * m0 - 0.25 * (0.5 * (lb - la) * (1.0 - 1.0 / (e * e)) + 1.0 / e);
@@ -144,7 +96,7 @@ void compute_bins(PreintegrationIntegrals& out, std::size_t row, const TfSample*
     for (std::size_t q = 0; q < k; ++q, v += channels) {
       const double w0 = static_cast<double>(q) / static_cast<double>(k);
       const double w1 = static_cast<double>(q + 1) / static_cast<double>(k);
-      Moments mom;
+      preint::DepthMoments mom;
       if (unclamped) {
         const double alpha_hi = q + 1 == k ? a1 : a0 + (a1 - a0) * w1;
         const double log_hi = std::log1p(-alpha_hi);
@@ -152,7 +104,7 @@ void compute_bins(PreintegrationIntegrals& out, std::size_t row, const TfSample*
         alpha_lo = alpha_hi;
         log_lo = log_hi;
       } else {
-        mom = bin_moments(*ramp, w0, w1);
+        mom = preint::depth_moments(*ramp, w0, w1);
       }
       std::fill(v, v + 4, 0.0);
       if (mom.depth > 0.0) {

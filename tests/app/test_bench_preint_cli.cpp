@@ -32,7 +32,7 @@ TEST(BenchPreintCli, TableShapeFiniteErrorsAndAReferenceOfErrorZero) {
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);
-  ASSERT_EQ(line, "kind,tf,n,method,median_ms,min_ms,max_abs_error,mean_abs_error,repeats");
+  ASSERT_EQ(line, "kind,tf,n,method,median_ms,min_ms,cpu_median_ms,max_abs_error,mean_abs_error,repeats");
   std::set<std::string> builds, updates;
   while (std::getline(in, line)) {
     const std::vector<std::string> cells = split(line);
@@ -40,10 +40,10 @@ TEST(BenchPreintCli, TableShapeFiniteErrorsAndAReferenceOfErrorZero) {
     std::map<std::string, std::string> row;
     for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
     EXPECT_GE(std::stod(row["median_ms"]), std::stod(row["min_ms"])) << line;
+    EXPECT_GE(std::stod(row["cpu_median_ms"]), 0.0) << line << ": one thread, so its CPU time is measured";
     EXPECT_EQ(row["repeats"], "2") << line;
     if (row["kind"] == "update") {
-      updates.insert(row["n"] + " " + row["method"]);
-      EXPECT_EQ(row["tf"], "smooth");
+      updates.insert(row["tf"] + " " + row["n"] + " " + row["method"]);
       EXPECT_EQ(row["max_abs_error"], "") << "an update is timed, not compared";
       continue;
     }
@@ -57,17 +57,22 @@ TEST(BenchPreintCli, TableShapeFiniteErrorsAndAReferenceOfErrorZero) {
       EXPECT_EQ(mean_abs, 0.0) << line;
     }
   }
-  EXPECT_EQ(builds.size(), 3u * 2u * 3u) << "3 TFs x 2 sizes x 3 methods";
-  EXPECT_EQ(updates, (std::set<std::string>{"16 exact", "16 approx", "20 exact", "20 approx"}));
+  EXPECT_EQ(builds.size(), 4u * 2u * 3u) << "4 TFs x 2 sizes x 3 methods";
+  std::set<std::string> expected_updates;
+  for (const char* tf : {"smooth", "smooth-indirect"})
+    for (const char* n : {"16", "20"})
+      for (const char* m : {"exact", "approx"}) expected_updates.insert(std::string(tf) + " " + n + " " + m);
+  EXPECT_EQ(updates, expected_updates);
   // The printed table: a header line and one line per row.
-  EXPECT_NE(r.output.find("kind    tf          N method    median_ms     min_ms    max_abs   mean_abs"), std::string::npos)
+  EXPECT_NE(r.output.find("kind    tf                  N method    median_ms     min_ms     cpu_ms    max_abs   mean_abs"),
+            std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("build   opaque     20 reference"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("build   opaque             20 reference"), std::string::npos) << r.output;
 }
 
 TEST(BenchPreintCli, BadOptionsAreRefusedByName) {
   for (const auto& [args, message] : {std::pair{"--sizes 8", "--sizes takes whole table sizes from 16 to 4096, got 8"},
-                                      std::pair{"--tfs smooth,flat", "--tfs takes smooth, spike and opaque, got 'flat'"},
+                                      std::pair{"--tfs smooth,flat", "--tfs takes smooth, spike, opaque and smooth-indirect, got 'flat'"},
                                       std::pair{"--repeats 0", "--repeats must be at least 1"},
                                       std::pair{"--step 0", "--step must be in (0, 1e6] l0"}}) {
     const auto r = test::run_command(test::tfwb_exe() + " bench preint " + args + " 2>&1");

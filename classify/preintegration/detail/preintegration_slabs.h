@@ -14,7 +14,7 @@ struct SlabComposite {
   double transmittance;  // product of the slabs' transmittances (either order)
   double forward[3];     // associated colour seen from the low-s end
   double backward[3];    // associated colour seen from the high-s end
-  double alpha[4];       // opacities: direct (apart from 1 - transmittance, for accuracy), indirect R, G, B
+  double alpha[4];       // direct opacity (apart from 1 - transmittance, for accuracy); indirect R, G, B depths
 };
 
 // The slabs of every bin at every diagonal's length for one table (its bin count and D) and
