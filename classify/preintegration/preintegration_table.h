@@ -71,8 +71,8 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
 // Recomputes, with the table's method and length, exactly the entries whose segment overlaps
 // [s_lo, s_hi] (seed 19.1), where `tf` is the edited TF: the caller guarantees that the
 // continuous TF changed only inside [s_lo, s_hi] (use changed_value_range). The result equals a
-// full rebuild bitwise for Exact and Reference, and to within 1e-7 for Approximate (its integral
-// functions are prefix sums that the edit shifts everywhere behind it).
+// full rebuild bitwise for every method (Approximate sums each segment's bins along its row, the
+// same sums whichever entries are recomputed).
 void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf, double s_lo, double s_hi);
 
 // The value range in which two TFs of the same size differ as continuous functions:

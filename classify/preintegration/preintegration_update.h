@@ -1,8 +1,7 @@
 #pragma once
 // Pre-integration tables kept up to date across TF edits (seed 19.1): an edit recomputes only
 // the entries it can change, with the code of a full build, so the table equals
-// build_preintegration_table[_2d] of the edited TF bit for bit (Exact, Reference; Approximate
-// to 1e-7, as update_preintegration_table says).
+// build_preintegration_table[_2d] of the edited TF bit for bit.
 //
 // What an edit can change: the TF is linear between nodes, so changing nodes first..last
 // changes it on the bins first-1 .. last (bin m joins nodes m and m+1). Entry (i_f, i_b) with
