@@ -98,11 +98,13 @@ void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::s
     s.suffix[stop - 1] = slab[stop - 1];
     for (std::size_t m = stop - 1, low = std::max(start, w_lo); m-- > low;) s.suffix[m] = join<kIndirect>(slab[m], s.suffix[m + 1]);
   }
-  for (std::size_t i = w_lo; i <= w_hi; ++i) {
-    if (i % k == 0)
+  // `offset` is i mod k, counted rather than divided.
+  for (std::size_t i = w_lo, offset = w_lo - first; i <= w_hi; ++i) {
+    if (offset == 0)
       write_window<kIndirect>(table, i, k, s.suffix[i]);
     else
       write_window<kIndirect>(table, i, k, join<kIndirect>(s.suffix[i], s.prefix[i + k - 1]));
+    if (++offset == k) offset = 0;
   }
 }
 
