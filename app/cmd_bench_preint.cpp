@@ -235,6 +235,7 @@ void check_args(const BenchPreintArgs& a) {
   if (!(std::isfinite(a.step) && a.step > 0.0 && a.step <= 1e6)) throw Error("", "--step", "--step must be in (0, 1e6] l0");
   if (a.error_grid < 2) throw Error("", "--error-grid", "--error-grid must be at least 2 nodes");
   if (a.threads < 0) throw Error("", "--threads", "--threads must be 0 (every core) or more");
+  if (a.reference_max < 0) throw Error("", "--reference-max", "--reference-max must be 0 (never) or more nodes");
 }
 
 void run_bench_preint(const BenchPreintArgs& a) {
@@ -298,7 +299,8 @@ void add_bench_preint_command(CLI::App& bench) {
   cmd->add_option("--step", a->step, "Slab length D in units of l0 (l0 = 1 mm)")->capture_default_str();
   cmd->add_option("--error-grid", a->error_grid, "Entries compared with the reference: this many nodes per axis")
       ->capture_default_str();
-  cmd->add_option("--reference-max", a->reference_max, "Largest N whose whole reference table is built and timed")
+  cmd->add_option("--reference-max", a->reference_max,
+                  "Largest N whose whole reference table is built and timed (3 builds at most: it is O(N^3))")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Threads per build (0: every core)")->capture_default_str();
   cmd->add_option("--csv", a->csv, "Also write the rows as CSV");

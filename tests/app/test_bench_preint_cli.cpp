@@ -74,7 +74,10 @@ TEST(BenchPreintCli, BadOptionsAreRefusedByName) {
   for (const auto& [args, message] : {std::pair{"--sizes 8", "--sizes takes whole table sizes from 16 to 4096, got 8"},
                                       std::pair{"--tfs smooth,flat", "--tfs takes smooth, spike, opaque and smooth-indirect, got 'flat'"},
                                       std::pair{"--repeats 0", "--repeats must be at least 1"},
-                                      std::pair{"--step 0", "--step must be in (0, 1e6] l0"}}) {
+                                      std::pair{"--step 0", "--step must be in (0, 1e6] l0"},
+                                      std::pair{"--error-grid 1", "--error-grid must be at least 2 nodes"},
+                                      std::pair{"--threads -1", "--threads must be 0 (every core) or more"},
+                                      std::pair{"--reference-max -1", "--reference-max must be 0 (never) or more nodes"}}) {
     const auto r = test::run_command(test::tfwb_exe() + " bench preint " + args + " 2>&1");
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
