@@ -176,9 +176,9 @@ Row local_update(const std::string& tf, std::size_t n, PreintegrationMethod meth
                  bool one_thread) {
   const TfTable1D before = bench_tf(tf, n);
   TfTable1D after = before;
-  const std::size_t c = n / 2 - 5;
-  for (std::size_t i = c + 1; i <= c + 9; ++i) {
-    TfSample& e = after.entries[i];
+  const std::size_t c = n / 2 - 5;  // n >= 16
+  for (std::size_t j = 1; j <= 9; ++j) {
+    TfSample& e = after.entries[c + j];
     e.alpha = 0.5f * e.alpha + 0.2f;
     if (tf == "smooth-indirect") set_indirect(e);
   }
