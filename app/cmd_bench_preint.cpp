@@ -238,8 +238,14 @@ void check_args(const BenchPreintArgs& a) {
   if (a.reference_max < 0) throw Error("", "--reference-max", "--reference-max must be 0 (never) or more nodes");
 }
 
+// Every core again once the bench ends, however it ends.
+struct WorkerLimitReset {
+  ~WorkerLimitReset() { worker_limit() = 0; }
+};
+
 void run_bench_preint(const BenchPreintArgs& a) {
   check_args(a);
+  const WorkerLimitReset reset;
   const std::vector<std::size_t> sizes = parse_sizes(a.sizes);
   const std::vector<std::string> tfs = split_list(a.tfs, "--tfs");
   for (const std::string& name : tfs) bench_tf(name, 16);  // an unknown name fails before any work
@@ -279,7 +285,6 @@ void run_bench_preint(const BenchPreintArgs& a) {
       for (const PreintegrationMethod m : {PreintegrationMethod::Exact, PreintegrationMethod::Approximate})
         keep(local_update(name, n, m, a.step, a.repeats, a.threads == 1));
   }
-  worker_limit() = 0;
   if (!a.csv.empty()) {
     write_file_atomic(a.csv, rows_csv(rows));
     std::cout << "wrote " << a.csv << "\n";
