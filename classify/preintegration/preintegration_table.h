@@ -71,8 +71,8 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
 // Recomputes, with the table's method and length, exactly the entries whose segment overlaps
 // [s_lo, s_hi] (seed 19.1), where `tf` is the edited TF: the caller guarantees that the
 // continuous TF changed only inside [s_lo, s_hi] (use changed_value_range). The result equals a
-// full rebuild bitwise for Exact and Reference, and to within 1e-7 for Approximate (its integral
-// functions are prefix sums that the edit shifts everywhere behind it).
+// full rebuild bitwise for every method (Approximate sums each segment's bins along its row, the
+// same sums whichever entries are recomputed).
 void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf, double s_lo, double s_hi);
 
 // The value range in which two TFs of the same size differ as continuous functions:
@@ -87,5 +87,11 @@ std::optional<ScalarInterval> changed_value_range(const TfTable1D& before, const
 // method), for any s_front, s_back in [0, 1] (clamped) and length >= 0.
 PreintegratedSample preintegrate_segment_reference(const TfTable1D& tf, double s_front, double s_back,
                                                    double length);
+
+// The RGBA floats a Reference table of `tf` for `length` holds at entry (i_front, i_back),
+// computed alone, bit for bit: the truth where a whole reference table (O(N^3)) is too slow to
+// build. Throws tfwb::Error as build_preintegration_table does, or for an index >= tf.size().
+std::array<float, 4> reference_table_entry(const TfTable1D& tf, std::size_t i_front, std::size_t i_back,
+                                           double length);
 
 }  // namespace tfwb
