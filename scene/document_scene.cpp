@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "classify/error.h"
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_table.h"
 #include "classify/render_mode.h"
@@ -334,7 +335,12 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
     uploaded_ = Versions{};
   }
   if (uploaded_.field != versions_.field) {
-    renderer.set_volume(*field_);
+    try {
+      renderer.set_volume(*field_);
+    } catch (const std::invalid_argument& e) {
+      throw Error(analysis_.volume().source(), "",
+                  std::string("the scalar texture: ") + e.what() + "; a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
+    }
     uploaded_.field = versions_.field;
     uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
   }
@@ -347,12 +353,18 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
   if (needs.gradients) {
     if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
     if (uploaded_.gradients != versions_.gradients) {
-      if (gradients_) {
-        renderer.set_gradients(*gradients_);
-      } else {
-        std::unique_ptr<ProgressLine> progress;
-        if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
-        renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
+      try {
+        if (gradients_) {
+          renderer.set_gradients(*gradients_);
+        } else {
+          std::unique_ptr<ProgressLine> progress;
+          if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
+          renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
+        }
+      } catch (const std::invalid_argument& e) {
+        throw Error(analysis_.volume().source(), "",
+                    std::string("the gradient texture that shading, 2D TFs and iso read: ") + e.what() +
+                        "; unshaded 1D TFs need none, or a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
       }
       uploaded_.gradients = versions_.gradients;
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,40 @@ namespace {
 // of slices, never the whole volume.
 constexpr std::size_t kSlabBytes = std::size_t{16} << 20;
 
+// The name of a volume texture's format, for messages.
+const char* format_name(GLenum internal) {
+  switch (internal) {
+    case GL_R16: return "R16";
+    case GL_R32F: return "R32F";
+    case GL_RGBA16_SNORM: return "RGBA16_SNORM";
+    case GL_RGBA32F: return "RGBA32F";
+    case GL_RGBA16F: return "RGBA16F";
+    case GL_RGBA8: return "RGBA8";
+    default: return "this format";
+  }
+}
+
+// Asks the GL, with a proxy texture, whether a 3D texture of these dims and format can be made
+// (llvmpipe refuses a 1024 x 1024 x 512 RGBA16_SNORM one, 4 GiB): a refusal before any texel is
+// computed, with the texture's size, instead of GL_OUT_OF_MEMORY after it.
+void check_texture_fits(const GlApi& gl, const Dims& dims, GLenum internal, std::size_t texel_bytes) {
+  while (gl.GetError() != GL_NO_ERROR) {
+  }
+  gl.TexImage3D(GL_PROXY_TEXTURE_3D, 0, static_cast<GLint>(internal), static_cast<GLsizei>(dims[0]),
+                static_cast<GLsizei>(dims[1]), static_cast<GLsizei>(dims[2]), 0, GL_RED, GL_FLOAT, nullptr);
+  GLint width = 0;
+  gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+  while (gl.GetError() != GL_NO_ERROR) {
+  }
+  if (width != 0) return;
+  const double gib = static_cast<double>(dims[0] * dims[1] * dims[2] * texel_bytes) / double(1u << 30);
+  char size[32];
+  std::snprintf(size, sizeof size, "%.2f GiB", gib);
+  throw std::invalid_argument(std::string("a ") + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+                              std::to_string(dims[2]) + " " + format_name(internal) + " texture (" + size +
+                              ") is more than this OpenGL can hold in one 3D texture");
+}
+
 // Sends `Texel`s slab by slab into a new 3D texture of `internal` format: send(t, z0, n) sends
 // slices [z0, z0 + n), each n * dims[0] * dims[1] texels at most kSlabBytes.
 template <class Texel, class Send>
@@ -27,6 +62,7 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
     if (d > static_cast<std::size_t>(max_size))
       throw std::invalid_argument("a volume edge of " + std::to_string(d) + " voxels exceeds this GL's 3D texture limit of " +
                                   std::to_string(max_size));
+  check_texture_fits(gl, dims, internal, sizeof(Texel));
   GlTexture t = make_texture(gl, GL_TEXTURE_3D);
   gl.TextureStorage3D(t.id(), 1, internal, static_cast<GLsizei>(dims[0]), static_cast<GLsizei>(dims[1]),
                       static_cast<GLsizei>(dims[2]));

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "classify/analysis/brick_occupancy.h"
@@ -77,6 +79,23 @@ TEST_F(StreamedGradientsRender, ImagesEqualThoseFromTheCpuTexels) {
     for (float p : images[0].pixels) peak = std::max(peak, double(p));
     EXPECT_GT(peak, 0.05) << mode_name(mode) << ": the scene must show something";
     EXPECT_EQ(compare_images(images[0], images[1]).max_abs, 0.0) << mode_name(mode);
+  }
+}
+
+// A gradient texture larger than the GL holds in one texture (llvmpipe refuses this one: 4 GiB
+// of RGBA16_SNORM for a 512 MiB u8 volume, the 1024 x 1024 x 512 of a micro-CT) is refused by a
+// proxy query before any texel is made, with its size, instead of GL_OUT_OF_MEMORY after seconds
+// of work.
+TEST_F(StreamedGradientsRender, ATextureTheGlCannotHoldIsRefusedWithItsSize) {
+  const Volume big({1024, 1024, 512}, ScalarType::U8);
+  SliceRenderer renderer(context());
+  try {
+    renderer.set_gradients(big, 1.0);
+    FAIL() << "llvmpipe holds no 4 GiB texture";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("1024 x 1024 x 512 RGBA16_SNORM texture (4.00 GiB)"), std::string::npos) << message;
+    EXPECT_NE(message.find("more than this OpenGL can hold"), std::string::npos) << message;
   }
 }
 
