@@ -210,6 +210,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   wb.view.camera = default_view_camera();
   wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
   wb.scene->set_background_tables(true);  // a 2D TF's pre-integration takes seconds: the window stays responsive
+  wb.scene->set_gradients_on_cpu(false);  // only OpenGL reads them: made slab by slab as they are sent
 
   int exit_code = 0;
   {
