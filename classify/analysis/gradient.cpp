@@ -117,34 +117,11 @@ GradientField GradientField::compute(const Volume& volume, GradientParts parts,
   return field;
 }
 
-void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
-                           const std::function<void(double)>& progress) {
-  const Dims& d = volume.dims();
-  const std::size_t nx = d[0], rows = d[1] * d[2];
-  std::atomic<std::size_t> rows_done{0};
-  visit_scalar(volume.type(), [&](auto tag) {
-    using T = decltype(tag);
-    const T* voxels = volume.voxels<T>().data();
-    parallel_for(
-        0, rows,
-        [&](std::size_t r0, std::size_t r1) {
-          std::vector<std::array<float, 3>> row_vectors(nx);
-          for (std::size_t row = r0; row < r1; ++row) {
-            gradient_rows(voxels, d, volume.spacing_mm(), volume.scale(), row, row + 1,
-                          [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
-                            row_vectors[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
-                          },
-                          &rows_done, progress);
-            sink(row, row_vectors);
-          }
-        },
-        rows_per_chunk(d));
-  });
-  if (progress) progress(1.0);
-}
+namespace {
 
-void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end,
-                           const GradientRowSink& sink) {
+// Rows [row_begin, row_end) to `sink`, in parallel; progress over every row of the volume.
+void gradient_row_range(const Volume& volume, std::size_t row_begin, std::size_t row_end, const GradientRowSink& sink,
+                        std::atomic<std::size_t>* rows_done, const std::function<void(double)>& progress) {
   const Dims& d = volume.dims();
   const std::size_t nx = d[0];
   row_end = std::min(row_end, d[1] * d[2]);
@@ -160,12 +137,26 @@ void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::siz
                           [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
                             row_vectors[x] = {static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz)};
                           },
-                          nullptr, {});
+                          rows_done, progress);
             sink(row, row_vectors);
           }
         },
         rows_per_chunk(d));
   });
+}
+
+}  // namespace
+
+void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
+                           const std::function<void(double)>& progress) {
+  std::atomic<std::size_t> rows_done{0};
+  gradient_row_range(volume, 0, volume.dims()[1] * volume.dims()[2], sink, &rows_done, progress);
+  if (progress) progress(1.0);
+}
+
+void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end,
+                           const GradientRowSink& sink) {
+  gradient_row_range(volume, row_begin, row_end, sink, nullptr, {});
 }
 
 double GradientField::percentile(double p) const {
