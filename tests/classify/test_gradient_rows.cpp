@@ -8,20 +8,13 @@
 #include <vector>
 
 #include "classify/analysis/gradient.h"
+#include "support/volume_of_function.h"
 
 using namespace tfwb;
 
 namespace {
 
-template <class T, class F>
-Volume make_volume(Dims dims, Vec3d spacing, F&& f) {
-  Volume v(dims, scalar_type_of<T>(), spacing);
-  auto voxels = v.mutable_voxels<T>();
-  for (std::size_t z = 0; z < dims[2]; ++z)
-    for (std::size_t y = 0; y < dims[1]; ++y)
-      for (std::size_t x = 0; x < dims[0]; ++x) voxels[v.index(x, y, z)] = static_cast<T>(f(x, y, z));
-  return v;
-}
+using test::make_volume;
 
 bool same_bits(float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
