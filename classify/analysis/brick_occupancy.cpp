@@ -120,8 +120,6 @@ BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t 
   return r;
 }
 
-void add_gradient_ranges(BrickRanges& r, const ValueReader& read_g) { read_min_max(r, read_g, r.g_min, r.g_max); }
-
 void add_gradient_ranges(BrickRanges& r, std::span<const std::array<float, 4>> texels) {
   const Dims& d = r.volume_dims;
   if (texels.size() != d[0] * d[1] * d[2])
@@ -135,6 +133,62 @@ void add_gradient_ranges(BrickRanges& r, std::span<const std::array<std::int16_t
     throw std::invalid_argument("add_gradient_ranges: the gradients do not match the volume's dimensions");
   brick_min_max(r, [&](std::size_t i) { return static_cast<float>(snorm_texels[i][3] * (1.0 / 32767.0)); }, r.g_min,
                 r.g_max);
+}
+
+SlabRanges::SlabRanges(const Dims& dims, std::size_t brick_voxels) : dims_(dims), brick_voxels_(brick_voxels) {
+  if (brick_voxels == 0) throw std::invalid_argument("SlabRanges: bricks need at least one voxel");
+  for (int a = 0; a < 3; ++a) bricks_[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
+  const std::size_t columns = bricks_[0] * bricks_[1];
+  lo_.assign(dims[2] * columns, std::numeric_limits<float>::infinity());
+  hi_.assign(dims[2] * columns, -std::numeric_limits<float>::infinity());
+}
+
+void SlabRanges::add(std::size_t z0, std::size_t n, std::span<const float> values) {
+  const std::size_t nx = dims_[0], ny = dims_[1], slice = nx * ny, columns = bricks_[0] * bricks_[1];
+  if (z0 + n > dims_[2] || values.size() != n * slice)
+    throw std::invalid_argument("SlabRanges::add: the slab does not fit the volume");
+  parallel_for(0, n, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      const float* v = values.data() + k * slice;
+      for (std::size_t by = 0; by < bricks_[1]; ++by)
+        for (std::size_t bx = 0; bx < bricks_[0]; ++bx) {
+          const std::size_t x0 = bx * brick_voxels_ > 0 ? bx * brick_voxels_ - 1 : 0;
+          const std::size_t x1 = std::min((bx + 1) * brick_voxels_ + 1, nx);
+          const std::size_t y0 = by * brick_voxels_ > 0 ? by * brick_voxels_ - 1 : 0;
+          const std::size_t y1 = std::min((by + 1) * brick_voxels_ + 1, ny);
+          float mn = std::numeric_limits<float>::infinity(), mx = -std::numeric_limits<float>::infinity();
+          for (std::size_t y = y0; y < y1; ++y)
+            for (std::size_t x = x0; x < x1; ++x) {
+              mn = std::min(mn, v[x + nx * y]);
+              mx = std::max(mx, v[x + nx * y]);
+            }
+          const std::size_t at = (z0 + k) * columns + bx + bricks_[0] * by;
+          lo_[at] = mn;
+          hi_[at] = mx;
+        }
+    }
+  });
+}
+
+void SlabRanges::finish(std::vector<float>& lo, std::vector<float>& hi) const {
+  const std::size_t columns = bricks_[0] * bricks_[1];
+  lo.assign(columns * bricks_[2], std::numeric_limits<float>::infinity());
+  hi.assign(columns * bricks_[2], -std::numeric_limits<float>::infinity());
+  for (std::size_t bz = 0; bz < bricks_[2]; ++bz) {
+    const std::size_t z0 = bz * brick_voxels_ > 0 ? bz * brick_voxels_ - 1 : 0;
+    const std::size_t z1 = std::min((bz + 1) * brick_voxels_ + 1, dims_[2]);
+    for (std::size_t z = z0; z < z1; ++z)
+      for (std::size_t c = 0; c < columns; ++c) {
+        lo[bz * columns + c] = std::min(lo[bz * columns + c], lo_[z * columns + c]);
+        hi[bz * columns + c] = std::max(hi[bz * columns + c], hi_[z * columns + c]);
+      }
+  }
+}
+
+void add_gradient_ranges(BrickRanges& r, const SlabRanges& g) {
+  if (g.dims() != r.volume_dims || g.brick_voxels() != r.brick_voxels)
+    throw std::invalid_argument("add_gradient_ranges: the slab ranges are of another volume or brick size");
+  g.finish(r.g_min, r.g_max);
 }
 
 OpacityMask opacity_mask(const TfTable1D& tf) {

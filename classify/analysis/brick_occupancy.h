@@ -47,8 +47,31 @@ BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t 
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);
 // The same from 16-bit snorm texels (g = k / 32767 for the stored k of component 3).
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<std::int16_t, 4>> snorm_texels);
-// The same from a reader of g per voxel, a layer of bricks at a time (as brick_ranges' reader).
-void add_gradient_ranges(BrickRanges& ranges, const ValueReader& read_g);
+
+// Ranges of values that arrive slab by slab, as a texture is filled (each slice once, in any
+// order): per slice, the range of each column of bricks over its footprint grown by one voxel in
+// x and y; the ranges of a brick are then those of its layer's slices and one more on either
+// side, exactly what brick_ranges finds in one pass. 8 bytes per slice and column of bricks.
+class SlabRanges {
+ public:
+  SlabRanges(const Dims& dims, std::size_t brick_voxels = 16);
+  // Slices z0 .. z0 + n - 1 of the values, x fastest; slices in parallel.
+  void add(std::size_t z0, std::size_t n, std::span<const float> values);
+  // Per brick (x fastest) of a BrickRanges of the same dims and brick size.
+  void finish(std::vector<float>& lo, std::vector<float>& hi) const;
+  const Dims& dims() const { return dims_; }
+  std::size_t brick_voxels() const { return brick_voxels_; }
+
+ private:
+  Dims dims_{};
+  std::size_t brick_voxels_ = 16;
+  Dims bricks_{};
+  std::vector<float> lo_, hi_;  // per slice z and column c = bx + bricks x by, at z * columns + c
+};
+
+// g_min / g_max of `ranges` from `g`, gathered as the gradient texture was filled. Throws
+// std::invalid_argument when the dims or brick sizes differ.
+void add_gradient_ranges(BrickRanges& ranges, const SlabRanges& g);
 
 struct OccupancyOptions {
   // Each range widened by this much to either side: a table sampled with linear filtering

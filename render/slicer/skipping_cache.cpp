@@ -18,8 +18,8 @@ void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<s
   occupancy_.reset();
 }
 
-void SkippingCache::add_gradients(const Dims& dims, const ValueReader& read_g) {
-  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, read_g);
+void SkippingCache::add_gradients(const SlabRanges& g) {
+  if (bricks_ && bricks_->volume_dims == g.dims() && bricks_->brick_voxels == g.brick_voxels()) add_gradient_ranges(*bricks_, g);
   occupancy_.reset();
 }
 

@@ -33,8 +33,8 @@ class SkippingCache {
   // The brick ranges of the field's samples (read a layer of bricks at a time: no copy of a view).
   void set_volume(const ScalarField& field);
   void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
-  // The same with g read a layer of bricks at a time (as the texture holds it).
-  void add_gradients(const Dims& dims, const ValueReader& read_g);
+  // The same from g's ranges gathered slab by slab as the texture was filled.
+  void add_gradients(const SlabRanges& g);
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).
   void set_tf_opacity(OpacityMask mask);

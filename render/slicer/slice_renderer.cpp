@@ -147,14 +147,17 @@ void SliceRenderer::set_gradients(const GradientVolume& gradients) {
 }
 
 void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
-  impl_->volume.set_gradients(*impl_->gl, volume, g_max);
-  impl_->skipping.add_gradients(volume.dims(), [&](std::size_t first, std::size_t count, float* g) {
-    // Whole slices: g of each texel as the snorm texture decodes it.
-    const std::size_t nx = volume.dims()[0];
-    std::vector<std::array<std::int16_t, 4>> texels(count);
-    GradientVolume::rows_of(volume, g_max, first / nx, (first + count) / nx, texels.data());
-    for (std::size_t i = 0; i < count; ++i) g[i] = static_cast<float>(texels[i][3] * GradientVolume::kSnormStep);
-  });
+  // The bricks' g ranges gathered from the slabs on their way: no second pass over the gradients.
+  SlabRanges g_ranges(volume.dims());
+  std::vector<float> g;
+  impl_->volume.set_gradients(*impl_->gl, volume, g_max,
+                              [&](std::size_t z0, std::size_t n, std::span<const std::array<std::int16_t, 4>> texels) {
+                                g.resize(texels.size());  // g of each texel as the snorm texture decodes it
+                                for (std::size_t i = 0; i < texels.size(); ++i)
+                                  g[i] = static_cast<float>(texels[i][3] * GradientVolume::kSnormStep);
+                                g_ranges.add(z0, n, g);
+                              });
+  impl_->skipping.add_gradients(g_ranges);
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {

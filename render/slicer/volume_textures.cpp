@@ -141,13 +141,16 @@ void VolumeTextures::set_gradients(const GlApi& gl, const GradientVolume& gradie
   gradient = volume_texture_of(gl, gradients.dims, GL_RGBA16_SNORM, GL_RGBA, GL_SHORT, gradients.texels.data());
 }
 
-void VolumeTextures::set_gradients(const GlApi& gl, const Volume& volume, double g_max) {
+void VolumeTextures::set_gradients(
+    const GlApi& gl, const Volume& volume, double g_max,
+    const std::function<void(std::size_t, std::size_t, std::span<const std::array<std::int16_t, 4>>)>& on_slab) {
   using Texel = std::array<std::int16_t, 4>;
   const Dims& d = volume.dims();
   std::vector<Texel> slab;
   gradient = make_volume_texture<Texel>(gl, d, GL_RGBA16_SNORM, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
     slab.resize(n * d[0] * d[1]);
     GradientVolume::rows_of(volume, g_max, z0 * d[1], (z0 + n) * d[1], slab.data());
+    if (on_slab) on_slab(z0, n, slab);
     send_slab(gl, t, d, z0, n, GL_RGBA, GL_SHORT, slab.data());
   });
 }

@@ -4,6 +4,8 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "classify/volume.h"
@@ -24,7 +26,10 @@ struct VolumeTextures {
   void set_gradients(const GlApi& gl, const GradientVolume& gradients);
   // The same texels made slab by slab from the volume (GradientVolume::rows_of): no CPU copy of
   // the whole (8 bytes per voxel).
-  void set_gradients(const GlApi& gl, const Volume& volume, double g_max);
+  // `on_slab(z0, n, texels)` sees each slab's texels before they are sent.
+  void set_gradients(const GlApi& gl, const Volume& volume, double g_max,
+                     const std::function<void(std::size_t z0, std::size_t n,
+                                              std::span<const std::array<std::int16_t, 4>> texels)>& on_slab = {});
   // Throws std::invalid_argument before a volume or for another voxel count.
   void set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba);
   bool classified_fits() const { return classified && classified_dims == dims; }

@@ -37,18 +37,31 @@ TEST(StreamedGradients, RowsEqualTheWholeVolumesTexels) {
   EXPECT_THROW(GradientVolume::rows_of(v, 0.0, 0, ny, nullptr), std::invalid_argument);
 }
 
-TEST(StreamedGradients, BrickGradientRangesFromAReaderEqualThoseOfTheTexels) {
+// g ranges gathered slab by slab (slabs of any size, in any order) equal those of the whole
+// array, for brick sizes that do and do not divide the volume.
+TEST(StreamedGradients, BrickGradientRangesFromSlabsEqualThoseOfTheTexels) {
   const Volume v = anisotropic_phantom();
   const GradientVolume whole = GradientVolume::from_volume(v, 150.0);
   const ScalarField field = ScalarField::view_of(v, v.default_window());
   const auto read_s = [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); };
-  BrickRanges from_texels = brick_ranges(v.dims(), read_s, 8), from_reader = brick_ranges(v.dims(), read_s, 8);
-  add_gradient_ranges(from_texels, whole.texels);
-  add_gradient_ranges(from_reader, [&](std::size_t first, std::size_t count, float* g) {
-    for (std::size_t i = 0; i < count; ++i) g[i] = whole.g(first + i);
-  });
-  EXPECT_EQ(from_reader.g_min, from_texels.g_min);
-  EXPECT_EQ(from_reader.g_max, from_texels.g_max);
+  const std::size_t slice = v.dims()[0] * v.dims()[1];
+  for (std::size_t brick : {std::size_t{8}, std::size_t{16}, std::size_t{5}}) {
+    BrickRanges from_texels = brick_ranges(v.dims(), read_s, brick), from_slabs = from_texels;
+    add_gradient_ranges(from_texels, whole.texels);
+    SlabRanges slabs(v.dims(), brick);
+    for (const auto& [z0, n] : {std::pair<std::size_t, std::size_t>{30, 6}, {0, 7}, {7, 1}, {8, 22}}) {
+      std::vector<float> g(n * slice);
+      for (std::size_t i = 0; i < g.size(); ++i) g[i] = whole.g(z0 * slice + i);
+      slabs.add(z0, n, g);
+    }
+    add_gradient_ranges(from_slabs, slabs);
+    EXPECT_EQ(from_slabs.g_min, from_texels.g_min) << brick;
+    EXPECT_EQ(from_slabs.g_max, from_texels.g_max) << brick;
+  }
+  SlabRanges other(v.dims(), 4);
+  BrickRanges r = brick_ranges(v.dims(), read_s, 8);
+  EXPECT_THROW(add_gradient_ranges(r, other), std::invalid_argument);
+  EXPECT_THROW(other.add(35, 2, std::vector<float>(2 * slice)), std::invalid_argument);
 }
 
 class StreamedGradientsRender : public test::GlContextTest {};
