@@ -33,7 +33,8 @@ std::vector<glm::dvec3> box_plane_polygon(const glm::dvec3& extent_mm, const glm
 // The box's depth range along `axis`: {d_min, d_max}.
 glm::dvec2 box_depth_range(const glm::dvec3& extent_mm, const glm::dvec3& axis);
 
-// All slices at d_min + (k + 1/2) spacing inside the box's depth range. Throws
+// All slices at d_min + (k + 1/2) spacing inside the box's depth range, or, for a box no deeper
+// than half a spacing along the axis (none of those inside it), one slice at the middle of its depth range. Throws
 // std::invalid_argument for a spacing that is not positive or would give over 100000 slices.
 SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& axis, double spacing_mm);
 
