@@ -33,6 +33,12 @@ void interleave(const PreintegrationTable3D& t, bool indirect, std::vector<float
 }  // namespace
 
 void PreintegrationTable3D::rgba(std::vector<float>& out) const { interleave(*this, false, out); }
+void PreintegrationTable3D::depth(std::vector<float>& out) const {
+  const std::size_t per_slice = size * size;
+  out.resize(per_slice * slices.size());  // every element is overwritten below
+  for (std::size_t j = 0; j < slices.size(); ++j)
+    std::copy(slices[j].depth.begin(), slices[j].depth.end(), out.begin() + static_cast<std::ptrdiff_t>(per_slice * j));
+}
 void PreintegrationTable3D::indirect_rgba(std::vector<float>& out) const { interleave(*this, true, out); }
 std::vector<float> PreintegrationTable3D::rgba() const {
   std::vector<float> out;

@@ -31,6 +31,8 @@ struct PreintegrationTable3D {
   // pages already mapped costs a fraction of a fresh allocation's page faults.
   void rgba(std::vector<float>& out) const;
   void indirect_rgba(std::vector<float>& out) const;
+  // The slabs' optical depths (PreintegrationTable::depth), one per entry in rgba()'s order.
+  void depth(std::vector<float>& out) const;
 };
 
 // The 1D TF at gradient magnitude g in [0, 1]: the value columns of `tf`, linear in g between

@@ -71,8 +71,8 @@ void fill_approximate(PreintegrationTable& table, const TfTable1D& tf, const Ent
       color[c] *= alpha;
       indirect[c] = opacity_from_depth(indirect[c] * length);
     }
-    store(table, lo, hi, color, alpha, indirect);
-    store(table, hi, lo, color, alpha, indirect);
+    store(table, lo, hi, color, alpha, tau * length, indirect);
+    store(table, hi, lo, color, alpha, tau * length, indirect);
   };
   // Rows hi and n - 1 - hi together hold n - 1 pairs: equal work per index.
   const auto row = [&](std::size_t hi) {

@@ -65,12 +65,15 @@ struct Scratch {
 
 template <bool kIndirect>
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
+  // The depth from the transmittance, which keeps it where the opacity rounds to 1 (store
+  // clamps an underflow's infinity).
+  const double depth = -std::log(w.transmittance);
   if constexpr (kIndirect) {
-    store(table, i, i + k, w.forward, w.alpha[0], w.alpha + 1);
-    store(table, i + k, i, w.backward, w.alpha[0], w.alpha + 1);
+    store(table, i, i + k, w.forward, w.alpha[0], depth, w.alpha + 1);
+    store(table, i + k, i, w.backward, w.alpha[0], depth, w.alpha + 1);
   } else {
-    store_direct(table, i, i + k, w.forward, w.alpha[0]);
-    store_direct(table, i + k, i, w.backward, w.alpha[0]);
+    store_direct(table, i, i + k, w.forward, w.alpha[0], depth);
+    store_direct(table, i + k, i, w.backward, w.alpha[0], depth);
   }
 }
 

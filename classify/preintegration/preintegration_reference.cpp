@@ -178,7 +178,9 @@ PreintegratedSample reference_segment(const TfTable1D& tf, double u_front, doubl
     const std::size_t m = std::min(static_cast<std::size_t>(u_front), n - 2);
     const Piece p{&tf, m, u_front, 0.0};
     PreintegratedSample v;
-    v.alpha = corrected_alpha(p.lerp(tf.entries[m].alpha, tf.entries[m + 1].alpha, p.t(0.0)), tf.l0, length);
+    const double alpha_l0 = p.lerp(tf.entries[m].alpha, tf.entries[m + 1].alpha, p.t(0.0));
+    v.alpha = corrected_alpha(alpha_l0, tf.l0, length);
+    v.depth = extinction_from_alpha(alpha_l0, tf.l0) * length;
     for (int c = 0; c < 3; ++c) {
       v.color[c] = p.color(0.0, c) * v.alpha;
       v.indirect[c] =
@@ -225,6 +227,7 @@ PreintegratedSample reference_segment(const TfTable1D& tf, double u_front, doubl
     for (int c = 0; c < 3; ++c) tau_indirect[c] += integrate_indirect(pieces[s], c, w0, w1, length, 0, intervals[c]);
   }
   v.alpha = -std::expm1(-length * st.phi);
+  v.depth = length * st.phi;  // past kOpaqueDepth no longer accumulated, as the colour
   for (int c = 0; c < 3; ++c) {
     v.color[c] = st.color[c];
     v.indirect[c] = -std::expm1(-length * tau_indirect[c]);

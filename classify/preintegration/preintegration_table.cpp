@@ -43,6 +43,7 @@ PreintegratedSample PreintegrationTable::at(std::size_t i_front, std::size_t i_b
     s.indirect[c] = indirect[3 * k + c];
   }
   s.alpha = rgba[4 * k + 3];
+  s.depth = depth[k];
   return s;
 }
 
@@ -65,6 +66,7 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
   table.method = method;
   table.rgba.assign(4 * table.size * table.size, 0.0f);
   table.indirect.assign(3 * table.size * table.size, 0.0f);
+  table.depth.assign(table.size * table.size, 0.0f);
   preint::EntrySelection all = preint::EntrySelection::all(table.size);
   all.indirect = preint::has_indirect(tf);  // the entries start at zero
   preint::fill(table, tf, all);
@@ -74,7 +76,7 @@ PreintegrationTable build_preintegration_table(const TfTable1D& tf, double lengt
 void update_preintegration_table(PreintegrationTable& table, const TfTable1D& tf, double s_lo, double s_hi) {
   preint::check_tf(tf);
   if (tf.size() != table.size || tf.l0 != table.l0 || table.rgba.size() != 4 * table.size * table.size ||
-      table.indirect.size() != 3 * table.size * table.size)
+      table.indirect.size() != 3 * table.size * table.size || table.depth.size() != table.size * table.size)
     throw Error("pre-integration", "update",
                 "the table was built for a different TF size or l0 (or is empty); rebuild it instead");
   if (!(s_lo <= s_hi)) throw Error("pre-integration", "update", "value range [" + number(s_lo) + ", " + number(s_hi) + "] is empty");
@@ -136,6 +138,7 @@ void check_tf(const TfTable1D& tf) {
 PreintegratedSample single_value(const TfSample& sample, double l0, double length) {
   PreintegratedSample v;
   v.alpha = corrected_alpha(sample.alpha, l0, length);
+  v.depth = extinction_from_alpha(sample.alpha, l0) * length;
   for (int c = 0; c < 3; ++c) {
     v.color[c] = sample.color[c] * v.alpha;
     v.indirect[c] = corrected_alpha(sample.indirect[c], l0, length);

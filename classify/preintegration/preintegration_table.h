@@ -8,6 +8,8 @@
 //   PreintegrationTable t = build_preintegration_table(tf, length_D, PreintegrationMethod::Exact);
 //   t.rgba            N*N*4 floats: associated (premultiplied) R, G, B and opacity A.
 //   t.indirect        N*N*3 floats: indirect (shadow) opacity per channel; t.indirect_rgba() for GL.
+//   t.depth           N*N floats: the slab's optical depth D int tau, alpha = 1 - exp(-depth), also
+//                     where alpha rounds to 1 in float (above 16.6), for rescaling to other lengths.
 //   Layout: entry (i_front, i_back) at index i_front + N * i_back (FRONT INDEX FASTEST), i.e.
 //   texture x = s_front, y = s_back. Nodes s_i = i / (N - 1), N = tf.size(): texel centres are
 //   the nodes, so sample at ((s (N - 1) + 0.5) / N) with linear filtering.
@@ -45,6 +47,7 @@ enum class PreintegrationMethod {
 struct PreintegratedSample {
   std::array<double, 3> color{0.0, 0.0, 0.0};     // associated (premultiplied) colour
   double alpha = 0.0;                             // slab opacity
+  double depth = 0.0;                             // slab optical depth: alpha = 1 - exp(-depth)
   std::array<double, 3> indirect{0.0, 0.0, 0.0};  // slab opacity of the indirect channels
 };
 
@@ -55,6 +58,7 @@ struct PreintegrationTable {
   PreintegrationMethod method = PreintegrationMethod::Exact;
   std::vector<float> rgba;      // 4 per entry: associated R, G, B, alpha; front index fastest
   std::vector<float> indirect;  // 3 per entry: indirect opacity R, G, B; same order
+  std::vector<float> depth;     // 1 per entry: the slab's optical depth (at most 13.8 D / l0); same order
 
   std::size_t index(std::size_t i_front, std::size_t i_back) const { return i_front + size * i_back; }
   PreintegratedSample at(std::size_t i_front, std::size_t i_back) const;

@@ -1,9 +1,30 @@
 // The slice renderer's pre-integration textures (render/slicer/preint_textures.h).
 #include "render/slicer/preint_textures.h"
 
+#include <span>
 #include <stdexcept>
 
+#include "classify/tf/optical_model.h"
+
 namespace tfwb {
+namespace {
+
+// The table's texels as the shaders read them: associated RGB and the slab's optical depth
+// (from alpha, clamped as the TF's opacities are, where the texture has no depths).
+void colour_and_depth(const PreintegrationTexture& t, std::vector<float>& out) {
+  out.resize(t.rgba.size());
+  const std::size_t n = t.rgba.size() / 4;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float* in = &t.rgba[4 * k];
+    float* texel = &out[4 * k];
+    texel[0] = in[0];
+    texel[1] = in[1];
+    texel[2] = in[2];
+    texel[3] = t.depth.empty() ? static_cast<float>(extinction_from_alpha(in[3], 1.0)) : t.depth[k];
+  }
+}
+
+}  // namespace
 
 TableUpload PreintTextures::set(const GlApi& gl, const PreintegrationTexture& t, bool& nodes_changed) {
   const std::size_t g = t.gradient_bins;
@@ -16,11 +37,14 @@ TableUpload PreintTextures::set(const GlApi& gl, const PreintegrationTexture& t,
   }
   if (!t.indirect_rgba.empty() && t.indirect_rgba.size() != t.rgba.size())
     throw std::invalid_argument("a pre-integration table's indirect channels must have as many entries as its RGBA");
+  if (!t.integrals && !t.depth.empty() && 4 * t.depth.size() != t.rgba.size())
+    throw std::invalid_argument("a pre-integration table's optical depths must be one per RGBA entry");
   // Table: x = s_front, y = s_back (and z = the gradient node for a 2D TF). Integrals: x = s,
   // y = the gradient node.
   const int dimensions = t.integrals || g == 1 ? 2 : 3;
   const TexelExtent extent = t.integrals ? TexelExtent{.x = t.size, .y = g, .z = 1} : TexelExtent{.x = t.size, .y = t.size, .z = g};
-  TableUpload upload = table.assign(gl, dimensions, extent, t.rgba);
+  if (!t.integrals) colour_and_depth(t, texels_);
+  TableUpload upload = table.assign(gl, dimensions, extent, t.integrals ? std::span<const float>(t.rgba) : texels_);
   if (t.indirect_rgba.empty()) {
     indirect.reset();
   } else {

@@ -108,7 +108,8 @@ GradientVolume GradientVolume::from_volume(const Volume& volume, double g_max,
 }
 
 PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTable& table, bool with_indirect) {
-  return {table.size, 1, table.length, table.rgba, with_indirect ? table.indirect_rgba() : std::vector<float>{}};
+  return {table.size, 1, table.length, table.rgba, table.depth,
+          with_indirect ? table.indirect_rgba() : std::vector<float>{}};
 }
 
 PreintegrationTexture PreintegrationTexture::from_integrals(const PreintegrationIntegrals& integrals) {
@@ -122,6 +123,7 @@ PreintegrationTexture PreintegrationTexture::from_integrals(const Preintegration
   t.gradient_bins = integrals.rows;
   t.segment_length_mm = 0.0;
   t.rgba.assign(integrals.rgba.begin(), integrals.rgba.end());
+  t.depth = {};
   t.indirect_rgba.assign(integrals.indirect.begin(), integrals.indirect.end());
   t.integrals = true;
   t.l0_mm = integrals.l0;
@@ -141,6 +143,7 @@ PreintegrationTexture PreintegrationTexture::from_table(const PreintegrationTabl
   t.gradient_bins = table.gradient_bins();
   t.segment_length_mm = table.slices.empty() ? 0.0 : table.slices.front().length;
   table.rgba(t.rgba);
+  table.depth(t.depth);
   if (with_indirect)
     table.indirect_rgba(t.indirect_rgba);
   else

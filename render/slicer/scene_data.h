@@ -83,6 +83,10 @@ struct PreintegrationTexture {
   std::size_t gradient_bins = 1;
   double segment_length_mm = 1.0;
   std::vector<float> rgba;
+  // A table's slab optical depths D int tau, one per entry in rgba's order: what alpha is
+  // 1 - exp(-) of, also where alpha rounds to 1 (float does above 16.6), so that a slab of
+  // another length gets exactly its opacity. Empty: taken from alpha (clamped to 1 - 1e-6).
+  std::vector<float> depth;
   // Same layout: the slab's indirect opacity R, G, B and its opacity as A (the light pass of
   // translucent lighting reads it); empty unless asked for.
   std::vector<float> indirect_rgba;

@@ -8,6 +8,7 @@
 
 #include "classify/preintegration/detail/preintegration_slabs.h"
 #include "classify/preintegration/preintegration_table.h"
+#include "classify/tf/optical_model.h"
 
 namespace tfwb::preint {
 
@@ -43,24 +44,28 @@ inline double opacity_from_depth(double depth) { return depth > 0.0 ? -std::expm
 
 // The single-value slab (s_f == s_b): alpha = 1 - exp(-tau D), C = c alpha, via optical_model.h.
 PreintegratedSample single_value(const TfSample& sample, double l0, double length);
-// Stores one entry's colour and opacity as floats, clamping away rounding (C to [0, alpha],
-// alpha to [0, 1]), leaving its indirect opacities as they are.
+// Stores one entry's colour, opacity and optical depth as floats, clamping away rounding (C to
+// [0, alpha], alpha to [0, 1], the depth to [0, the TF's largest extinction times D]), leaving
+// its indirect opacities as they are.
 inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                         double alpha) {
+                         double alpha, double depth) {
   alpha = std::clamp(alpha, 0.0, 1.0);
-  float* rgba = &table.rgba[4 * table.index(i_front, i_back)];
+  const std::size_t k = table.index(i_front, i_back);
+  float* rgba = &table.rgba[4 * k];
   for (int c = 0; c < 3; ++c) rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
   rgba[3] = static_cast<float>(alpha);
+  const double max_depth = extinction_from_alpha(1.0, table.l0) * table.length;
+  table.depth[k] = static_cast<float>(std::isnan(depth) ? max_depth : std::clamp(depth, 0.0, max_depth));
 }
 // The same with the indirect opacities (clamped to [0, 1]).
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                  double alpha, const double* indirect) {
-  store_direct(table, i_front, i_back, color, alpha);
+                  double alpha, double depth, const double* indirect) {
+  store_direct(table, i_front, i_back, color, alpha, depth);
   float* ind = &table.indirect[3 * table.index(i_front, i_back)];
   for (int c = 0; c < 3; ++c) ind[c] = static_cast<float>(std::clamp(indirect[c], 0.0, 1.0));
 }
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const PreintegratedSample& v) {
-  store(table, i_front, i_back, v.color.data(), v.alpha, v.indirect.data());
+  store(table, i_front, i_back, v.color.data(), v.alpha, v.depth, v.indirect.data());
 }
 void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 // The selected entries by the table's method (diagonal included): what a build and an update run.

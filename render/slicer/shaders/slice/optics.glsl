@@ -13,11 +13,23 @@ float corrected_alpha(float alpha_l0, float length_mm) { return 1.0 - exp(-extin
 // Per-channel extinction of the indirect light from the TF's indirect attenuation (for l0).
 vec3 extinction3(vec3 alpha) { return vec3(extinction(alpha.r), extinction(alpha.g), extinction(alpha.b)); }
 
-// A pre-integrated table entry for a slab of length D (the table is for preint_length_mm):
-// scaling the optical depth keeps the colour per opacity (seed 19.1).
-vec4 preint_rescaled(vec4 slab_rgba, float D) {
+// 1 - exp(-depth); a series keeps small depths exact.
+float opacity_from_depth(float depth) {
+  return depth < 0.01 ? depth * (1.0 - depth * (0.5 - depth * (1.0 / 6.0 - depth * (1.0 / 24.0)))) : 1.0 - exp(-depth);
+}
+
+// A pre-integrated table entry (associated colour, optical depth; the table is for
+// preint_length_mm, render/slicer/preint_textures.h) as the slab of its own length: RGBA.
+vec4 preint_table_slab(vec4 entry) { return vec4(entry.rgb, opacity_from_depth(entry.a)); }
+
+// The entry for a slab of length D: scaling the optical depth keeps the colour per opacity
+// (seed 19.1). The depth is the table's own, not one recomputed from an opacity that float
+// rounds to 1 at 16.6 (and the TF's clamp caps at 13.8 per l0), so a slab clipped at a
+// silhouette keeps the opacity of its length.
+vec4 preint_rescaled(vec4 entry, float D) {
+  vec4 slab_rgba = preint_table_slab(entry);
   if (abs(D - preint_length_mm) > 1e-5 * preint_length_mm && slab_rgba.a > 0.0) {
-    float a = 1.0 - pow(1.0 - min(slab_rgba.a, 1.0 - 1e-6), D / preint_length_mm);
+    float a = opacity_from_depth(entry.a * (D / preint_length_mm));
     slab_rgba = vec4(slab_rgba.rgb * (a / slab_rgba.a), a);
   }
   return slab_rgba;

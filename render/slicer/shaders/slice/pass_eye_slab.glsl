@@ -82,17 +82,21 @@ vec4 preint_sub_slab(inout vec4 front_sg, vec3 b, vec3 p, vec3 mid_mm, vec4 grad
 #elif defined(TF_2D)
   // g is taken as constant over the slab, the mean of its ends (classify/preintegration/preintegration_2d.h).
   float g_slab = 0.5 * (front_sg.y + back_sg.y);
-  vec4 slab_rgba = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
-                                                 node_coordinate(g_slab, preint_gradient_bins)));
+  vec4 entry = texture(preint_table_3d, vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
+                                             node_coordinate(g_slab, preint_gradient_bins)));
 #else
-  vec4 slab_rgba = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
+  vec4 entry = texture(preint_table, vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size)));
 #endif
-  front_sg = back_sg;
+#ifndef PREINT_INTEGRALS
   // A slab of another length (perspective rays, a ray's first and last slab): scale its optical
   // depth, keeping the table's colour per opacity (seed 19.1's linear dependence on length).
-#if SLAB_PASS != SLAB_INTERIOR && !defined(PREINT_INTEGRALS)
-  slab_rgba = preint_rescaled(slab_rgba, d);
+#if SLAB_PASS == SLAB_INTERIOR
+  vec4 slab_rgba = preint_table_slab(entry);
+#else
+  vec4 slab_rgba = preint_rescaled(entry, d);
 #endif
+#endif
+  front_sg = back_sg;
 #ifdef SHADING
   float s = scalar_at(p);
   float S = shading_weight(s, grad.a) * surface_scalar(grad.a);

@@ -80,25 +80,25 @@ void main() {
   vec3 indirect_transmittance = exp(-integral_indirect_depth(sf, sb, g_slab, D));
 #endif
 #elif MODE == MODE_PREINT
-  // The table's slab opacity for its length, as optical depth scaled to this slab's length.
+  // The table's optical depth for its length, scaled to this slab's length.
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
   float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
   vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
                           node_coordinate(g_slab, preint_gradient_bins));
-  float table_alpha = texture(preint_table_3d, table_coord).a;
+  float table_depth = texture(preint_table_3d, table_coord).a;
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect_3d, table_coord).rgb;
 #endif
 #else
   vec2 table_coord = vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size));
-  float table_alpha = texture(preint_table, table_coord).a;
+  float table_depth = texture(preint_table, table_coord).a;
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect, table_coord).rgb;
 #endif
 #endif
-  float depth = -log(1.0 - min(table_alpha, 1.0 - 1e-6)) * (D / preint_length_mm);
+  float depth = table_depth * (D / preint_length_mm);
 #ifdef TRANSLUCENT
   vec3 indirect_transmittance = pow(1.0 - min(indirect_alpha, vec3(1.0 - 1e-6)), vec3(D / preint_length_mm));
 #endif
