@@ -1,16 +1,24 @@
 // The slice renderer's pre-integration textures (render/slicer/preint_textures.h).
 #include "render/slicer/preint_textures.h"
 
+#include <cmath>
 #include <span>
 #include <stdexcept>
 
 #include "classify/tf/optical_model.h"
 
 namespace tfwb {
+
+float preint_texel_a(float alpha, double depth) {
+  if (!(depth > kPreintKneeDepth)) return alpha;
+  const double knee = std::exp(-kPreintKneeDepth);
+  return static_cast<float>(1.0 - knee + (depth - kPreintKneeDepth) * knee);
+}
+
 namespace {
 
-// The table's texels as the shaders read them: associated RGB and the slab's optical depth
-// (from alpha, clamped as the TF's opacities are, where the texture has no depths).
+// The table's texels as the shaders read them: associated RGB and preint_texel_a (the depth
+// from alpha, clamped as the TF's opacities are, where the texture has no depths).
 void colour_and_depth(const PreintegrationTexture& t, std::vector<float>& out) {
   out.resize(t.rgba.size());
   const std::size_t n = t.rgba.size() / 4;
@@ -20,7 +28,7 @@ void colour_and_depth(const PreintegrationTexture& t, std::vector<float>& out) {
     texel[0] = in[0];
     texel[1] = in[1];
     texel[2] = in[2];
-    texel[3] = t.depth.empty() ? static_cast<float>(extinction_from_alpha(in[3], 1.0)) : t.depth[k];
+    texel[3] = preint_texel_a(in[3], t.depth.empty() ? extinction_from_alpha(in[3], 1.0) : t.depth[k]);
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The slice renderer's pre-integration textures: the table (2D for a 1D TF, 3D for a 2D TF) or
 // the TF's integrals (2D), with their indirect channels, and what a frame checks them against.
-// A table's texels hold (associated colour, optical depth): the shaders rescale the depth to a
-// slab's length (PreintegrationTexture::depth).
+// A table's texels hold the associated colour and preint_texel_a: its opacity, or past optical
+// depth 9 its depth, which the shaders rescale to a slab's length.
 #include <cstddef>
 #include <vector>
 
@@ -11,6 +11,14 @@
 #include "render/slicer/table_upload.h"
 
 namespace tfwb {
+
+// A table texel's A for a slab of opacity `alpha` and optical depth `depth`: alpha itself up to
+// depth kPreintKneeDepth (so that filtering and compositing read the opacity, as without
+// depths), beyond it 1 - exp(-9) + (depth - 9) exp(-9), which goes on from the opacity with its
+// slope and keeps the depth (float resolves it to 1e-3 up to a depth of about 1e4) where float
+// rounds the opacity to 1. The shaders invert it (optics.glsl preint_entry_depth).
+inline constexpr double kPreintKneeDepth = 9.0;
+float preint_texel_a(float alpha, double depth);
 
 struct PreintTextures {
   TableTexture table, indirect;

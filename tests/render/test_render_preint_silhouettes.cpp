@@ -4,6 +4,8 @@
 // to 1, so preint's worst pixel stays within twice post's against the CPU reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +13,7 @@
 
 #include "classify/preintegration/preintegration_table.h"
 #include "render/reference/reference_integrator.h"
+#include "render/slicer/preint_textures.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
 #include "support/render_test_scenes.h"
@@ -49,6 +52,25 @@ class PreintSilhouettes : public test::GlContextTest {
     }
   }
 };
+
+// preint_texel_a: the opacity itself up to depth 9, then the depth, which the shaders'
+// preint_entry_depth (its float inversion, written out here) gets back to 2e-3.
+TEST(PreintTexels, OpacityUpToTheKneeThenTheDepth) {
+  for (const double depth : {0.0, 1e-4, 0.5, 4.0, 8.999}) {
+    const auto alpha = static_cast<float>(-std::expm1(-depth));
+    EXPECT_EQ(preint_texel_a(alpha, depth), alpha) << depth;
+  }
+  const auto knee = static_cast<float>(-std::expm1(-kPreintKneeDepth));
+  float previous = preint_texel_a(knee, kPreintKneeDepth);
+  EXPECT_EQ(previous, knee);
+  for (double depth = 9.01; depth < 2000.0; depth *= 1.1) {
+    const float a = preint_texel_a(1.f, depth);
+    EXPECT_GT(a, previous) << depth;
+    previous = a;
+    const double back = kPreintKneeDepth + double(a - knee) * std::exp(kPreintKneeDepth);
+    EXPECT_NEAR(back, depth, 2e-3 * std::max(1.0, depth / 1000.0)) << depth;
+  }
+}
 
 CameraSpec orbit(double azimuth_deg, double elevation_deg) {
   CameraSpec c;

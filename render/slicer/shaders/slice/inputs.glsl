@@ -42,9 +42,9 @@ layout(binding = UNIT_TF_EXTRA) uniform sampler2D tf_extra;         // (indirect
 layout(binding = UNIT_TF_COLOR) uniform sampler1D tf_color;
 layout(binding = UNIT_TF_EXTRA) uniform sampler1D tf_extra;
 #endif
-layout(binding = UNIT_PREINT) uniform sampler2D preint_table;     // (C, optical depth) over (s_front, s_back)
+layout(binding = UNIT_PREINT) uniform sampler2D preint_table;     // (C, alpha or depth: preint_entry_depth) over (s_front, s_back)
 layout(binding = UNIT_CLASSIFIED) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
-layout(binding = UNIT_PREINT_3D) uniform sampler3D preint_table_3d;    // 2D TF: (C, optical depth) over (s_front, s_back, g)
+layout(binding = UNIT_PREINT_3D) uniform sampler3D preint_table_3d;    // 2D TF: the same over (s_front, s_back, g)
 layout(binding = UNIT_LIGHT_BUFFER) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
 layout(binding = UNIT_LIGHT_MAP) uniform sampler2D light_map;          // the light's intensity across its view (white without one)
 layout(binding = UNIT_PREINT_INDIRECT) uniform sampler2D preint_indirect;    // (indirect alpha RGB, alpha) over (s_front, s_back)

@@ -38,13 +38,13 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 #ifdef TF_2D
   float g = 0.5 * (texture(gradient_volume, texcoord(a_mm)).a + texture(gradient_volume, texcoord(b_mm)).a);
   vec3 c = vec3(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size), node_coordinate(g, preint_gradient_bins));
-  T = exp(-texture(preint_table_3d, c).a * (len_mm / preint_length_mm));  // the entry's optical depth, rescaled
+  T = exp(-preint_entry_depth(texture(preint_table_3d, c).a) * (len_mm / preint_length_mm));  // rescaled
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect_3d, c).rgb;
 #endif
 #else
   vec2 c = vec2(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size));
-  T = exp(-texture(preint_table, c).a * (len_mm / preint_length_mm));
+  T = exp(-preint_entry_depth(texture(preint_table, c).a) * (len_mm / preint_length_mm));
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect, c).rgb;
 #endif

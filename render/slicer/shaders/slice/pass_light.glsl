@@ -87,13 +87,13 @@ void main() {
   float g_slab = 0.5 * (texture(gradient_volume, texcoord(front)).a + texture(gradient_volume, texcoord(back)).a);
   vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
                           node_coordinate(g_slab, preint_gradient_bins));
-  float table_depth = texture(preint_table_3d, table_coord).a;
+  float table_depth = preint_entry_depth(texture(preint_table_3d, table_coord).a);
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect_3d, table_coord).rgb;
 #endif
 #else
   vec2 table_coord = vec2(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size));
-  float table_depth = texture(preint_table, table_coord).a;
+  float table_depth = preint_entry_depth(texture(preint_table, table_coord).a);
 #ifdef TRANSLUCENT
   vec3 indirect_alpha = texture(preint_indirect, table_coord).rgb;
 #endif
