@@ -115,5 +115,25 @@ TEST_F(ThinVolumeRender, HomogeneousSlabKeepsItsOpacityAtLowRates) {
     }
 }
 
+// The one slice also under empty-space skipping (its passes and box polygons) and perspective
+// (rays crossing the slab obliquely), 32 x 32 x 1 at 0.5 slices per voxel seen along z.
+TEST_F(ThinVolumeRender, OneSliceWithSkippingAndPerspective) {
+  const TfTable1D tf = test::ramp_tf(0.1, 0.9, 0.6);
+  const ScalarField field = thin_ramp(1);
+  const SceneData scene{.volume = &field, .tf_1d = &tf};
+  for (const RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
+    FrameSettings skipping = view(*axis_view("-z"), mode, 0.5);
+    skipping.skipping = EmptySpaceSkipping::On;
+    FrameSettings perspective = view(*axis_view("-z"), mode, 0.5);
+    perspective.camera.projection = Projection::Perspective;
+    for (const auto& [name, s] : {std::pair<const char*, FrameSettings>{"skipping", skipping}, {"perspective", perspective}}) {
+      const RgbaImage reference = render_reference(scene, s);
+      const RgbaImage image = render(scene, s);
+      EXPECT_GT(max_alpha(image), 0.5 * max_alpha(reference)) << name << ", " << mode_name(mode) << ": drawn empty";
+      EXPECT_LT(compare_images(image, reference).rmse, 1e-4) << name << ", " << mode_name(mode);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tfwb
