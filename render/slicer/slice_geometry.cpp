@@ -73,9 +73,9 @@ SliceStack view_aligned_slices(const glm::dvec3& extent_mm, const glm::dvec3& ax
     stack.depths.push_back(d);
     stack.polygons.push_back(std::move(polygon));
   }
-  // A box thinner along the axis than the spacing holds no d_min + spacing/2: one slice at its
-  // middle, whose cell is the whole depth range, so every ray through the box gets its slab
-  // (the shader clips it to the ray's box interval, so its length is what the ray crosses).
+  // A box no deeper along the axis than half the spacing holds no d_min + spacing/2: one slice
+  // at its middle, whose cell is the whole depth range, so every ray through the box gets its
+  // slab (the shader clips it to the ray's box interval: its length is what the ray crosses).
   if (stack.depths.empty() && range.y > range.x) {
     auto polygon = box_plane_polygon(extent_mm, axis, 0.5 * (range.x + range.y));
     if (!polygon.empty()) {

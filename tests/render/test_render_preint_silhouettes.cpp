@@ -11,12 +11,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "classify/io/volume_io.h"
 #include "classify/preintegration/preintegration_table.h"
 #include "render/reference/reference_integrator.h"
 #include "render/slicer/preint_textures.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
 #include "support/render_test_scenes.h"
+#include "support/test_support.h"
 
 namespace tfwb {
 namespace {
@@ -93,6 +95,15 @@ TEST_F(PreintSilhouettes, BlobWithARampToOpaque) {
   const ScalarField field = test::blob_field(32);
   const TfTable1D tf = test::ramp_tf(0.2, 0.5, 1.f);
   expect_preint_as_close_as_post({.volume = &field, .tf_1d = &tf}, orbit(45.0, 35.26), "blob, diagonal");
+}
+
+// The nucleon (41^3, real data) through a TF opaque everywhere, seen along its diagonal.
+TEST_F(PreintSilhouettes, NucleonWithAnOpaqueTf) {
+  TFWB_REQUIRE_SHARED_DATA();
+  const Volume volume = load_volume((test::shared_data_dir() / "nucleon" / "nucleon.nrrd").string());
+  const ScalarField field = ScalarField::from_volume(volume, volume.default_window());
+  const TfTable1D tf = test::constant_tf(1.f, {0.8f, 0.6f, 0.4f}, 1.0, 256);
+  expect_preint_as_close_as_post({.volume = &field, .tf_1d = &tf}, orbit(45.0, 35.26), "nucleon, diagonal");
 }
 
 // A thin volume (32 x 32 x 2) rotated against the view: nearly every ray is a silhouette's.
