@@ -17,8 +17,21 @@ float preint_texel_a(float alpha, double depth) {
 
 namespace {
 
-// The table's texels as the shaders read them: associated RGB and preint_texel_a (the depth
-// from alpha, clamped as the TF's opacities are, where the texture has no depths).
+// Entry k's optical depth: the table's, or from alpha, clamped as the TF's opacities are, where
+// the texture has none.
+double entry_depth(const PreintegrationTexture& t, std::size_t k) {
+  return t.depth.empty() ? extinction_from_alpha(t.rgba[4 * k + 3], 1.0) : t.depth[k];
+}
+
+// Is any entry deeper than the knee, so that its texel's A differs from its alpha?
+bool any_past_the_knee(const PreintegrationTexture& t) {
+  const std::size_t n = t.rgba.size() / 4;
+  for (std::size_t k = 0; k < n; ++k)
+    if (entry_depth(t, k) > kPreintKneeDepth) return true;
+  return false;
+}
+
+// The table's texels as the shaders read them: associated RGB and preint_texel_a.
 void colour_and_depth(const PreintegrationTexture& t, std::vector<float>& out) {
   out.resize(t.rgba.size());
   const std::size_t n = t.rgba.size() / 4;
@@ -28,7 +41,7 @@ void colour_and_depth(const PreintegrationTexture& t, std::vector<float>& out) {
     texel[0] = in[0];
     texel[1] = in[1];
     texel[2] = in[2];
-    texel[3] = preint_texel_a(in[3], t.depth.empty() ? extinction_from_alpha(in[3], 1.0) : t.depth[k]);
+    texel[3] = preint_texel_a(in[3], entry_depth(t, k));
   }
 }
 
@@ -51,8 +64,16 @@ TableUpload PreintTextures::set(const GlApi& gl, const PreintegrationTexture& t,
   // y = the gradient node.
   const int dimensions = t.integrals || g == 1 ? 2 : 3;
   const TexelExtent extent = t.integrals ? TexelExtent{.x = t.size, .y = g, .z = 1} : TexelExtent{.x = t.size, .y = t.size, .z = g};
-  if (!t.integrals) colour_and_depth(t, texels_);
-  TableUpload upload = table.assign(gl, dimensions, extent, t.integrals ? std::span<const float>(t.rgba) : texels_);
+  // Where no slab is deeper than the knee the texels are the table's RGBA as it stands (no copy,
+  // and none of a 2D TF's 128 MiB kept).
+  const bool encode = !t.integrals && any_past_the_knee(t);
+  if (encode) {
+    colour_and_depth(t, texels_);
+  } else {
+    texels_ = {};
+  }
+  const std::span<const float> texels = encode ? std::span<const float>(texels_) : std::span<const float>(t.rgba);
+  TableUpload upload = table.assign(gl, dimensions, extent, texels);
   if (t.indirect_rgba.empty()) {
     indirect.reset();
   } else {

@@ -34,7 +34,7 @@ struct PreintTextures {
   TableUpload set(const GlApi& gl, const PreintegrationTexture& texture, bool& nodes_changed);
 
  private:
-  std::vector<float> texels_;  // a table's (C, depth), kept for the next upload's memory
+  std::vector<float> texels_;  // a table's texels where they differ from its RGBA, kept for the next upload
 };
 
 }  // namespace tfwb
