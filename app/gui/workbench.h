@@ -15,6 +15,8 @@
 #include "app/gui/autosave.h"
 #include "app/gui/script.h"
 #include "app/gui/tools.h"
+#include "classify/analysis/boundary_tf.h"
+#include "classify/analysis/derivative_analysis.h"
 #include "classify/analysis/probe.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/volume.h"
@@ -77,9 +79,18 @@ struct RenderViewState {
   std::string error;             // why the last frame could not be drawn
 };
 
-// Textures of the histogram views and the TF overlay, rebuilt when what they show changed.
+// The contour spectrum's curves under the 1D histogram, each over the histogram's bins and divided
+// by its own maximum (classify/analysis/contour_spectrum.h; NaN where a bin has no mean gradient).
+struct SpectrumCurves {
+  std::vector<float> area, enclosed_volume, mean_gradient;
+};
+
+// Textures of the histogram views and the TF overlay, rebuilt when what they show changed, and the
+// spectrum's curves, made with the 1D histogram's texture (once per window).
 struct EditorTextures {
   std::unique_ptr<ImageTexture> histogram_1d, histogram_2d, overlay_2d;
+  std::optional<ValueWindow> window_1d;  // the 1D histogram's window
+  std::optional<SpectrumCurves> spectrum_1d;
   std::optional<ValueWindow> window;  // the histograms' window
   std::uint64_t overlay_revision = ~std::uint64_t{0};
   float overlay_strength = 0.75f;
@@ -97,6 +108,17 @@ struct EditorDrag {
   std::size_t point = 0;  // control point index
   std::vector<Vec2> stroke;
   bool moved = false;
+};
+
+// The boundaries panel's emphasis (width 0: twice the estimated sigma), the second-derivative
+// data it computed once asked, and the last profile it applied.
+struct BoundaryPanelState {
+  double width_mm = 0.0;
+  double height = BoundaryEmphasis{}.height;
+  double offset_mm = 0.0;
+  bool one_d = false;
+  std::unique_ptr<DerivativeAnalysis> derivatives;  // of Workbench::analysis
+  std::optional<BoundaryProfile> profile;
 };
 
 struct PresetDialogState {
@@ -137,7 +159,9 @@ struct Workbench {
   RenderViewState view;
   EditorTextures textures;
   PresetDialogState dialog;
+  BoundaryPanelState boundaries;
   bool show_help = false;
+  bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
 
   // Placement of the views in the last frame (what scripts resolve TF points through), and of

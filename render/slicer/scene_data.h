@@ -30,16 +30,31 @@ namespace tfwb {
 struct ScalarField {
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
-  std::vector<float> s;  // x fastest
+  // The samples, x fastest, when the field owns them (from_volume, tests); empty for a view.
+  std::vector<float> s;
   // When > 0, every s is k / levels for a whole k in [0, levels] (to float rounding): an
   // integer volume through a window of a whole number <= 65535 of its steps. The slice renderer
   // then stores k in a 16-bit texture, which is exact and cheaper to sample than float; 0 makes
   // no such claim (a float texture).
   int levels = 0;
+  // A view (view_of): the samples are computed from this volume through `view_window` whenever
+  // they are read, so the field costs no memory of its own. Null when `s` holds them.
+  const Volume* view_source = nullptr;
+  ValueWindow view_window{};
 
-  // Sets `levels` when the volume's type, value mapping and window allow it and every voxel
-  // confirms it.
+  // s = window.normalize(value) per voxel (a NaN voxel is empty space: s = 0), `levels` set when
+  // the volume's type, value mapping and window allow it. from_volume keeps the samples (4 bytes
+  // per voxel); view_of computes the same numbers when read, and `volume` must outlive it.
   static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
+  static ScalarField view_of(const Volume& volume, const ValueWindow& window);
+
+  std::size_t size() const { return dims[0] * dims[1] * dims[2]; }
+  // Samples first .. first + count - 1 into `out`, from `s` or from the viewed volume; the same
+  // numbers either way.
+  void read(std::size_t first, std::size_t count, float* out) const;
+  // Every sample for random access: `s` itself, or (a view) `storage` filled with them.
+  std::span<const float> samples(std::vector<float>& storage) const;
+
   glm::dvec3 extent_mm() const {
     return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z};
   }
@@ -57,7 +72,13 @@ struct GradientVolume {
 
   static constexpr double kSnormStep = 1.0 / 32767.0;  // a stored step
   // The stored k of a component in [-1, 1] (rounded to the nearest step).
-  static std::int16_t snorm16(float value) { return static_cast<std::int16_t>(std::lround(value * 32767.f)); }
+  // Halves away from zero, as std::lround, without its library call (a fifth of the texels'
+  // cost): x - trunc(x) is exact in float.
+  static std::int16_t snorm16(float value) {
+    const float x = value * 32767.f;
+    const float whole = std::trunc(x);
+    return static_cast<std::int16_t>(std::abs(x - whole) >= 0.5f ? whole + std::copysign(1.f, x) : whole);
+  }
   // g of voxel i.
   float g(std::size_t i) const { return static_cast<float>(texels[i][3] * kSnormStep); }
 
@@ -69,6 +90,11 @@ struct GradientVolume {
   static GradientVolume from_field(const GradientField& field, double g_max) {
     return from_vectors(field.dims(), field.vectors(), g_max);
   }
+  // The texels of rows [row_begin, row_end) of the volume (row = y + ny z; whole slices for a
+  // slab) into out[0 .. (row_end - row_begin) nx): what from_volume holds there, for a texture
+  // filled slab by slab with no CPU copy of the whole. Throws as from_volume.
+  static void rows_of(const Volume& volume, double g_max, std::size_t row_begin, std::size_t row_end,
+                      std::array<std::int16_t, 4>* out);
 };
 
 // Pre-integrated slabs of one length (classify/preintegration/preintegration_table.h), or the integrals the

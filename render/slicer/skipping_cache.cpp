@@ -7,14 +7,19 @@
 
 namespace tfwb {
 
-void SkippingCache::set_volume(const Dims& dims, std::span<const float> s, const glm::dvec3& spacing_mm) {
-  bricks_ = brick_ranges(dims, s);
-  spacing_mm_ = spacing_mm;
+void SkippingCache::set_volume(const ScalarField& field) {
+  bricks_ = brick_ranges(field.dims, [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); });
+  spacing_mm_ = field.spacing_mm;
   occupancy_.reset();
 }
 
 void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
   if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, snorm_texels);
+  occupancy_.reset();
+}
+
+void SkippingCache::add_gradients(const Dims& dims, const ValueReader& read_g) {
+  if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, read_g);
   occupancy_.reset();
 }
 
