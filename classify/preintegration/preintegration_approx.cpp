@@ -39,6 +39,7 @@ void fill_row(PreintegrationTable& table, const std::vector<BinSums>& bins, cons
               const EntrySelection& sel, std::size_t lo) {
   const std::size_t n = table.size;
   if (lo > sel.bin_hi) return;
+  const double deepest = max_depth(table);
   double sum[kChannels] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (std::size_t hi = lo + 1; hi < n; ++hi) {
     const BinSums& b = bins[hi - 1];
@@ -60,7 +61,7 @@ void fill_row(PreintegrationTable& table, const std::vector<BinSums>& bins, cons
     rgba[3] = static_cast<float>(alpha);
     std::copy(rgba, rgba + 4, &table.rgba[4 * table.index(lo, hi)]);
     std::copy(rgba, rgba + 4, &table.rgba[4 * table.index(hi, lo)]);
-    table.depth[table.index(lo, hi)] = table.depth[table.index(hi, lo)] = stored_depth(table, tau * length);
+    table.depth[table.index(lo, hi)] = table.depth[table.index(hi, lo)] = stored_depth(deepest, tau * length);
     if (!sel.indirect) continue;
     float ind[3];
     double indirect = 0.0;

@@ -38,6 +38,7 @@ SlabComposite bin_piece(const BinSlab& bin, double length) {
     p.alpha[1 + c] = bin.tau_indirect[c] * length;  // the indirect channels' optical depth
   }
   p.alpha[0] = w.alpha;
+  p.depth = bin.tau * length;
   return p;
 }
 
@@ -49,6 +50,7 @@ template <bool kIndirect>
 SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   SlabComposite r;
   r.transmittance = low.transmittance * high.transmittance;
+  r.depth = low.depth + high.depth;
   for (int c = 0; c < 3; ++c) {
     r.forward[c] = low.forward[c] + low.transmittance * high.forward[c];
     r.backward[c] = high.backward[c] + high.transmittance * low.backward[c];
@@ -67,9 +69,8 @@ struct Scratch {
 
 template <bool kIndirect>
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
-  // The depth from the transmittance, which keeps it where the opacity rounds to 1 (store
-  // clamps an underflow's infinity).
-  const double depth = -std::log(w.transmittance);
+  // The depth, kept where the opacity rounds to 1.
+  const double depth = w.depth;
   if constexpr (kIndirect) {
     // One exp per channel for both directions (the inline one: the window's depth is a sum
     // already); grey attenuation (equal depths) needs one.

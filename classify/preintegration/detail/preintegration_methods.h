@@ -84,8 +84,9 @@ inline void store_rgba(float* rgba, const double* color, double alpha) {
 }
 // An entry's optical depth as stored: clamped to [0, the TF's largest extinction times D] (an
 // underflowed transmittance's infinity, or NaN, to the largest).
-inline float stored_depth(const PreintegrationTable& table, double depth) {
-  const double max_depth = extinction_from_alpha(1.0, table.l0) * table.length;
+inline const double kMaxDepthPerL0 = -std::log1p(-kMaxOpacity);  // 13.8
+inline double max_depth(const PreintegrationTable& table) { return kMaxDepthPerL0 * table.length / table.l0; }
+inline float stored_depth(double max_depth, double depth) {
   return static_cast<float>(std::isnan(depth) ? max_depth : std::clamp(depth, 0.0, max_depth));
 }
 // store_rgba and the entry's optical depth.
@@ -93,7 +94,7 @@ inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::s
                          double alpha, double depth) {
   const std::size_t k = table.index(i_front, i_back);
   store_rgba(&table.rgba[4 * k], color, alpha);
-  table.depth[k] = stored_depth(table, depth);
+  table.depth[k] = stored_depth(max_depth(table), depth);
 }
 // The same with the indirect opacities (clamped to [0, 1]).
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,

@@ -15,10 +15,11 @@ struct SlabComposite {
   double forward[3];     // associated colour seen from the low-s end
   double backward[3];    // associated colour seen from the high-s end
   double alpha[4];       // direct opacity (apart from 1 - transmittance, for accuracy); indirect R, G, B depths
+  double depth;          // direct optical depth, summed (-ln transmittance without a log per window)
 };
 
 // The slabs of every bin at every diagonal's length for one table (its bin count and D) and
-// the TF the table was last filled from. Kept only up to kMaxBytes (tables of up to 600
+// the TF the table was last filled from. Kept only up to kMaxBytes (tables of up to 590
 // nodes); a larger table evaluates its slabs on every update.
 struct ExactSlabCache {
   static constexpr std::size_t kMaxBytes = std::size_t{32} << 20;
