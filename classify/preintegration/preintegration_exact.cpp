@@ -38,6 +38,7 @@ SlabComposite bin_piece(const BinSlab& bin, double length) {
     p.alpha[1 + c] = bin.tau_indirect[c] * length;  // the indirect channels' optical depth
   }
   p.alpha[0] = w.alpha;
+  p.depth = bin.tau * length;
   return p;
 }
 
@@ -49,6 +50,7 @@ template <bool kIndirect>
 SlabComposite join(const SlabComposite& low, const SlabComposite& high) {
   SlabComposite r;
   r.transmittance = low.transmittance * high.transmittance;
+  r.depth = low.depth + high.depth;
   for (int c = 0; c < 3; ++c) {
     r.forward[c] = low.forward[c] + low.transmittance * high.forward[c];
     r.backward[c] = high.backward[c] + high.transmittance * low.backward[c];
@@ -67,17 +69,19 @@ struct Scratch {
 
 template <bool kIndirect>
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
+  // The depth, kept where the opacity rounds to 1.
+  const double depth = w.depth;
   if constexpr (kIndirect) {
     // One exp per channel for both directions (the inline one: the window's depth is a sum
     // already); grey attenuation (equal depths) needs one.
     double indirect[3];
     for (int c = 0; c < 3; ++c)
       indirect[c] = c > 0 && w.alpha[1 + c] == w.alpha[c] ? indirect[c - 1] : opacity_from_depth_fast(w.alpha[1 + c]);
-    store(table, i, i + k, w.forward, w.alpha[0], indirect);
-    store(table, i + k, i, w.backward, w.alpha[0], indirect);
+    store(table, i, i + k, w.forward, w.alpha[0], depth, indirect);
+    store(table, i + k, i, w.backward, w.alpha[0], depth, indirect);
   } else {
-    store_direct(table, i, i + k, w.forward, w.alpha[0]);
-    store_direct(table, i + k, i, w.backward, w.alpha[0]);
+    store_direct(table, i, i + k, w.forward, w.alpha[0], depth);
+    store_direct(table, i + k, i, w.backward, w.alpha[0], depth);
   }
 }
 

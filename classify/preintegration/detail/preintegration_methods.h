@@ -11,6 +11,7 @@
 
 #include "classify/preintegration/detail/preintegration_slabs.h"
 #include "classify/preintegration/preintegration_table.h"
+#include "classify/tf/optical_model.h"
 
 namespace tfwb::preint {
 
@@ -81,19 +82,29 @@ inline void store_rgba(float* rgba, const double* color, double alpha) {
   for (int c = 0; c < 3; ++c) rgba[c] = static_cast<float>(std::clamp(color[c], 0.0, alpha));
   rgba[3] = static_cast<float>(alpha);
 }
+// An entry's optical depth as stored: clamped to [0, the TF's largest extinction times D] (an
+// underflowed transmittance's infinity, or NaN, to the largest).
+inline const double kMaxDepthPerL0 = -std::log1p(-kMaxOpacity);  // 13.8
+inline double max_depth(const PreintegrationTable& table) { return kMaxDepthPerL0 * table.length / table.l0; }
+inline float stored_depth(double max_depth, double depth) {
+  return static_cast<float>(std::isnan(depth) ? max_depth : std::clamp(depth, 0.0, max_depth));
+}
+// store_rgba and the entry's optical depth.
 inline void store_direct(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                         double alpha) {
-  store_rgba(&table.rgba[4 * table.index(i_front, i_back)], color, alpha);
+                         double alpha, double depth) {
+  const std::size_t k = table.index(i_front, i_back);
+  store_rgba(&table.rgba[4 * k], color, alpha);
+  table.depth[k] = stored_depth(max_depth(table), depth);
 }
 // The same with the indirect opacities (clamped to [0, 1]).
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const double* color,
-                  double alpha, const double* indirect) {
-  store_direct(table, i_front, i_back, color, alpha);
+                  double alpha, double depth, const double* indirect) {
+  store_direct(table, i_front, i_back, color, alpha, depth);
   float* ind = &table.indirect[3 * table.index(i_front, i_back)];
   for (int c = 0; c < 3; ++c) ind[c] = static_cast<float>(std::clamp(indirect[c], 0.0, 1.0));
 }
 inline void store(PreintegrationTable& table, std::size_t i_front, std::size_t i_back, const PreintegratedSample& v) {
-  store(table, i_front, i_back, v.color.data(), v.alpha, v.indirect.data());
+  store(table, i_front, i_back, v.color.data(), v.alpha, v.depth, v.indirect.data());
 }
 void fill_diagonal(PreintegrationTable& table, const TfTable1D& tf, const EntrySelection& sel);
 // The selected entries by the table's method (diagonal included): what a build and an update run.
