@@ -17,6 +17,7 @@ const char* title(PresetDialogState::Kind kind) {
     case PresetDialogState::Kind::Open: return "Open preset";
     case PresetDialogState::Kind::Save: return "Save preset as";
     case PresetDialogState::Kind::ImportParaview: return "Import ParaView preset";
+    case PresetDialogState::Kind::ExportParaview: return "Export for ParaView (a folder)";
     case PresetDialogState::Kind::None: break;
   }
   return "Preset";
@@ -34,6 +35,7 @@ bool run(Workbench& wb) {
       case PresetDialogState::Kind::Open: load_preset_file(wb, d.path); break;
       case PresetDialogState::Kind::Save: save_preset_file(wb, d.path); break;
       case PresetDialogState::Kind::ImportParaview: import_paraview_file(wb, d.path); break;
+      case PresetDialogState::Kind::ExportParaview: export_paraview_folder(wb, d.path); break;
       case PresetDialogState::Kind::None: break;
     }
     return true;
@@ -53,6 +55,7 @@ void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind) {
   wb.dialog.error.clear();
   if (kind == PresetDialogState::Kind::Save && !wb.preset_path.empty()) set_path(wb.dialog, wb.preset_path);
   else if (kind == PresetDialogState::Kind::Save) set_path(wb.dialog, wb.preset_name + ".json");
+  else if (kind == PresetDialogState::Kind::ExportParaview) set_path(wb.dialog, wb.preset_name + "_paraview");
 }
 
 void draw_preset_dialog(Workbench& wb) {
@@ -73,18 +76,21 @@ void draw_preset_dialog(Workbench& wb) {
   ImGui::SetNextItemWidth(-1.f);
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   const bool enter = ImGui::InputText("##path", d.path, sizeof d.path, ImGuiInputTextFlags_EnterReturnsTrue);
-  if (d.kind != PresetDialogState::Kind::ImportParaview) {
+  if (d.kind == PresetDialogState::Kind::Open || d.kind == PresetDialogState::Kind::Save) {
     ImGui::TextDisabled("shipped presets:");
     for (const std::string& p : shipped_presets())
       if (ImGui::Selectable(p.c_str(), p == d.path)) set_path(d, p);
   }
-  if (!wb.recent_presets.empty()) {
+  if (!wb.recent_presets.empty() && d.kind != PresetDialogState::Kind::ExportParaview) {
     ImGui::TextDisabled("recent:");
     for (const std::string& p : wb.recent_presets)
       if (ImGui::Selectable((p + "##recent").c_str(), p == d.path)) set_path(d, p);
   }
   if (!d.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.4f, 0.4f, 1.f), "%s", d.error.c_str());
-  const char* verb = d.kind == PresetDialogState::Kind::Save ? "Save" : d.kind == PresetDialogState::Kind::Open ? "Open" : "Import";
+  const char* verb = d.kind == PresetDialogState::Kind::Save             ? "Save"
+                     : d.kind == PresetDialogState::Kind::Open           ? "Open"
+                     : d.kind == PresetDialogState::Kind::ExportParaview ? "Export"
+                                                                         : "Import";
   if ((ImGui::Button(verb) || enter) && std::strlen(d.path) > 0 && run(wb)) {
     d.kind = PresetDialogState::Kind::None;
     ImGui::CloseCurrentPopup();

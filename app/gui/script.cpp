@@ -50,6 +50,7 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"save_preset", {1, 1, Arg::Path, {}}},
       {"load_preset", {1, 1, Arg::Path, {}}},
       {"import_paraview", {1, 1, Arg::Path, {}}},
+      {"export_paraview", {1, 1, Arg::Path, {}}},
       {"undo", {0, 0, Arg::Word, {}}},
       {"redo", {0, 0, Arg::Word, {}}},
       {"set", {2, 2, Arg::Text, {}}},

@@ -28,7 +28,7 @@
 //   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor
 //   probe X Y                          probe the ray through window pixel (X, Y) of the render view
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
-//   save_preset PATH / load_preset PATH / import_paraview PATH
+//   save_preset PATH / load_preset PATH / import_paraview PATH / export_paraview FOLDER
 //   undo / redo
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
 //                                      surface_scalar on|off, lighting none|shadows|translucent,

@@ -167,6 +167,8 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       load_preset_file(wb, w[1]);
     } else if (name == "import_paraview") {
       import_paraview_file(wb, w[1]);
+    } else if (name == "export_paraview") {
+      export_paraview_folder(wb, w[1]);
     } else if (name == "undo") {
       if (!undo(wb)) fail("nothing to undo");
     } else if (name == "redo") {

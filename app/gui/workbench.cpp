@@ -62,6 +62,7 @@ float draw_menu(Workbench& wb) {
     }
     if (ImGui::MenuItem("Save preset as...", "Ctrl+Shift+S")) open_preset_dialog(wb, PresetDialogState::Kind::Save);
     if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::ImportParaview);
+    if (ImGui::MenuItem("Export for ParaView...")) open_preset_dialog(wb, PresetDialogState::Kind::ExportParaview);
     if (!wb.recent_presets.empty() && ImGui::BeginMenu("Recent presets")) {
       for (const std::string& p : std::vector<std::string>(wb.recent_presets))
         if (ImGui::MenuItem(p.c_str())) {

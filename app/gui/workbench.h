@@ -122,7 +122,7 @@ struct BoundaryPanelState {
 };
 
 struct PresetDialogState {
-  enum class Kind { None, Open, Save, ImportParaview };
+  enum class Kind { None, Open, Save, ImportParaview, ExportParaview };
   Kind kind = Kind::None;
   bool just_opened = false;
   char path[1024] = {};

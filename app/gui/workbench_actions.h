@@ -32,6 +32,10 @@ const Widget* selected_widget(const Workbench& wb);
 void load_preset_file(Workbench& wb, const std::filesystem::path& path);
 void save_preset_file(Workbench& wb, const std::filesystem::path& path);
 void import_paraview_file(Workbench& wb, const std::filesystem::path& path);
+// render.py and README.txt for ParaView's pvbatch in `dir` (and volume.vti where ParaView cannot
+// read the volume's file), with the view's camera and size (app/gui/paraview_export_action.cpp).
+// Throws tfwb::Error naming the folder or file.
+void export_paraview_folder(Workbench& wb, const std::filesystem::path& dir);
 Preset current_preset(const Workbench& wb);
 std::vector<std::string> shipped_presets();  // the .json files of the presets/ folder
 
