@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/camera_args.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
@@ -26,42 +27,12 @@ struct ExportArgs {
   std::string preset;
   bool shade = false;
   bool surface_scalar = true;
-  std::string size = "512x512";
-  double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
-  std::string view;
-  double fov = 0.0;
-  double eye_distance = 0.0;
+  CameraArgs camera;
   std::string background;  // "" = the preset's
   std::string output;
   LightingArgs lighting;
   std::set<std::string> given;
 };
-
-// As tfwb render sets its camera (app/cmd_render.cpp).
-void set_camera(const ExportArgs& a, FrameSettings& settings) {
-  std::tie(settings.width, settings.height) = parse_size(a.size);
-  if (!a.view.empty()) {
-    const auto v = axis_view(a.view);
-    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
-    settings.camera = *v;
-  } else {
-    settings.camera.azimuth_deg = a.azimuth;
-    settings.camera.elevation_deg = a.elevation;
-  }
-  if (!(a.zoom > 0.0)) throw Error("", "--zoom", "--zoom must be positive");
-  settings.camera.zoom = a.zoom;
-  if (a.fov != 0.0) {
-    if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");
-    settings.camera.projection = Projection::Perspective;
-    settings.camera.fov_deg = a.fov;
-  }
-  if (a.eye_distance != 0.0) {
-    if (a.fov == 0.0) throw Error("", "--eye-distance", "--eye-distance needs --perspective");
-    if (!(a.eye_distance > 0.0) || !std::isfinite(a.eye_distance))
-      throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
-    settings.camera.eye_distance_mm = a.eye_distance;
-  }
-}
 
 void run_export_paraview(const ExportArgs& a) {
   const Preset preset = load_preset(a.preset);
@@ -71,7 +42,7 @@ void run_export_paraview(const ExportArgs& a) {
   settings.surface_scalar = a.given.count("--surface-scalar") > 0 ? a.surface_scalar : r.surface_scalar;
   apply_render_lighting(r, settings);
   apply_lighting_args(a.lighting, settings);
-  set_camera(a, settings);
+  apply_camera_args(a.camera, settings);  // as tfwb render sets its camera
   const Rgbf background = a.background.empty() ? Rgbf{float(r.background[0]), float(r.background[1]), float(r.background[2])}
                                                : parse_background(a.background);
 
@@ -107,13 +78,7 @@ void add_export_command(CLI::App& app) {
   pv->add_option("--preset", args->preset, "A tfwb preset: its TF, value window and render settings")->required();
   pv->add_flag("--shade,!--no-shade", args->shade, "Shading (default: the preset's)");
   pv->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar, "Noted only: ParaView has no surface scalar");
-  pv->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  auto* az = pv->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
-  auto* el = pv->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
-  pv->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
-  pv->add_option("--view", args->view, "Axis view looking along +x -x +y -y +z -z")->excludes(az)->excludes(el);
-  pv->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
-  pv->add_option("--eye-distance", args->eye_distance, "Perspective: the eye this many mm from the box centre");
+  add_camera_options(*pv, args->camera, "Axis view looking along +x -x +y -y +z -z");
   pv->add_option("--background", args->background, "Background colour r,g,b in [0, 1] (default: the preset's)");
   add_lighting_options(*pv, args->lighting);
   pv->add_option("-o,--output", args->output, "Folder for render.py and README.txt (created when missing)")->required();

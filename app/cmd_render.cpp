@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/camera_args.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
@@ -50,11 +51,7 @@ struct RenderArgs {
   int slices = 0;
   std::string samples_per_slab = "auto";
   std::string preint_source = "auto";
-  std::string size = "512x512";
-  double azimuth = 30.0, elevation = 20.0, zoom = 1.0;
-  std::string view;
-  double fov = 0.0;
-  double eye_distance = 0.0;
+  CameraArgs camera;
   std::string background = "0,0,0";
   std::string output;
   int bit_depth = 8;
@@ -146,32 +143,7 @@ void set_mode_and_lighting(const RenderArgs& a, const std::optional<Preset>& pre
   }
 }
 
-void set_image_and_camera(const RenderArgs& a, FrameSettings& settings) {
-  std::tie(settings.width, settings.height) = parse_size(a.size);
-  if (!a.view.empty()) {
-    const auto v = axis_view(a.view);
-    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
-    settings.camera = *v;
-  } else {
-    if (!std::isfinite(a.azimuth)) throw Error("", "--azimuth", "--azimuth must be a finite angle in degrees");
-    if (!std::isfinite(a.elevation)) throw Error("", "--elevation", "--elevation must be a finite angle in degrees");
-    settings.camera.azimuth_deg = a.azimuth;
-    settings.camera.elevation_deg = a.elevation;
-  }
-  if (!(a.zoom > 0.0) || !std::isfinite(a.zoom)) throw Error("", "--zoom", "--zoom must be positive and finite");
-  settings.camera.zoom = a.zoom;
-  if (a.fov != 0.0) {
-    if (!(a.fov > 0.0 && a.fov < 170.0)) throw Error("", "--perspective", "--perspective expects a field of view in (0, 170) degrees");
-    settings.camera.projection = Projection::Perspective;
-    settings.camera.fov_deg = a.fov;
-  }
-  if (a.eye_distance != 0.0) {
-    if (a.fov == 0.0) throw Error("", "--eye-distance", "--eye-distance needs --perspective");
-    if (!(a.eye_distance > 0.0) || !std::isfinite(a.eye_distance))
-      throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
-    settings.camera.eye_distance_mm = a.eye_distance;
-  }
-}
+void set_image_and_camera(const RenderArgs& a, FrameSettings& settings) { apply_camera_args(a.camera, settings); }
 
 void set_sampling(const RenderArgs& a, FrameSettings& settings) {
   if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
@@ -397,15 +369,8 @@ void add_render_command(CLI::App& app) {
                   "auto | table | integrals. preint's slabs from a table per slab length or from the TF's integrals "
                   "evaluated per slab; auto: a table for a 1D TF, integrals for a 2D one")
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  auto* az = cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees")->capture_default_str();
-  auto* el = cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees")->capture_default_str();
-  cmd->add_option("--zoom", args->zoom, "Magnification (1 fits the volume's bounding sphere)")->capture_default_str();
-  auto* view = cmd->add_option("--view", args->view, "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");
-  view->excludes(az)->excludes(el);
-  cmd->add_option("--perspective", args->fov, "Perspective projection with this field of view in degrees");
-  cmd->add_option("--eye-distance", args->eye_distance,
-                  "Perspective: the eye this many mm from the box centre (inside the box when small)");
+  add_camera_options(*cmd, args->camera,
+                     "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output PNG")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();

@@ -336,6 +336,8 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
   }
   if (uploaded_.field != versions_.field) {
     try {
+      std::unique_ptr<ProgressLine> progress;
+      if (progress_lines_) progress = std::make_unique<ProgressLine>("scalar texture");
       renderer.set_volume(*field_);
     } catch (const std::invalid_argument& e) {
       throw Error(analysis_.volume().source(), "",

@@ -92,6 +92,10 @@ TEST(CliExport, RefusesAFileAsTheFolderAndBadOptions) {
   expect_refused(base + "--zoom 0 -o '" + (dir / "c").string() + "' 2>&1", "--zoom must be positive", dir / "c");
   expect_refused(base + "--eye-distance 5 -o '" + (dir / "d").string() + "' 2>&1", "--eye-distance needs --perspective", dir / "d");
   expect_refused(base + "--perspective 200 -o '" + (dir / "e").string() + "' 2>&1", "--perspective expects", dir / "e");
+  // The camera options are tfwb render's (app/camera_args.h): non-finite values name their option.
+  expect_refused(base + "--azimuth nan -o '" + (dir / "g").string() + "' 2>&1", "--azimuth must be a finite angle", dir / "g");
+  expect_refused(base + "--elevation inf -o '" + (dir / "h").string() + "' 2>&1", "--elevation must be a finite angle", dir / "h");
+  expect_refused(base + "--zoom inf -o '" + (dir / "i").string() + "' 2>&1", "--zoom must be positive and finite", dir / "i");
   expect_refused(tfwb_exe() + " export paraview synthetic:phantom:16 --preset '" + (dir / "none.json").string() + "' -o '" +
                      (dir / "f").string() + "' 2>&1",
                  (dir / "none.json").string(), dir / "f");
