@@ -3,18 +3,22 @@ include(GoogleTest)
 find_program(TFWB_TEEM_UNU NAMES teem-unu unu)
 
 # tests/<layer>/test_*.cpp mirror the libraries; shared fixtures and helpers are in tests/support/.
+# The helpers of tests/support/test_support.cpp, compiled once for every test executable.
+add_library(tfwb_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+target_include_directories(tfwb_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tfwb_test_support PUBLIC tfwb_options tfwb_scene tfwb_render tfwb_widgets tfwb_classify
+  GTest::gtest opencv_imgcodecs)
+target_compile_definitions(tfwb_test_support PUBLIC
+  TFWB_SHARED_DATA_DIR="${TFWB_SHARED_DATA_DIR}"
+  TFWB_TEEM_UNU="${TFWB_TEEM_UNU}"
+  TFWB_TFWB_EXE="$<TARGET_FILE:tfwb>"
+  TFWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 file(GLOB_RECURSE TFWB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS TFWB_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE tfwb_options tfwb_scene tfwb_render tfwb_widgets tfwb_classify
-    GTest::gtest_main opencv_imgcodecs)
-  target_compile_definitions(${name} PRIVATE
-    TFWB_SHARED_DATA_DIR="${TFWB_SHARED_DATA_DIR}"
-    TFWB_TEEM_UNU="${TFWB_TEEM_UNU}"
-    TFWB_TFWB_EXE="$<TARGET_FILE:tfwb>"
-    TFWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tfwb_test_support GTest::gtest_main)
   add_dependencies(${name} tfwb)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
