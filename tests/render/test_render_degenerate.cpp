@@ -13,6 +13,7 @@
 #include "render/reference/reference_integrator.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
+#include "support/render_scene_image.h"
 #include "support/render_test_scenes.h"
 
 namespace tfwb {
@@ -23,15 +24,7 @@ class DegenerateRenderTest : public test::GlContextTest {
   // The slice renderer's image of `scene` with `settings`; loads what the mode needs, building
   // the pre-integration table for preint.
   static RgbaImage render(SceneData scene, const FrameSettings& settings) {
-    std::optional<PreintegrationTexture> table;
-    if (settings.mode == RenderMode::Preint) {
-      const double length = slice_spacing_mm(settings, scene.volume->extent_mm(), scene.volume->spacing_mm);
-      table = PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));
-      scene.preintegration = &*table;
-    }
-    SliceRenderer renderer(context());
-    load_scene(renderer, scene, settings);
-    return renderer.render(settings);
+    return test::render_scene_image(context(), scene, settings);
   }
 };
 

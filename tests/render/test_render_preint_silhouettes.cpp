@@ -17,6 +17,7 @@
 #include "render/slicer/preint_textures.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
+#include "support/render_scene_image.h"
 #include "support/render_test_scenes.h"
 #include "support/test_support.h"
 
@@ -26,15 +27,7 @@ namespace {
 class PreintSilhouettes : public test::GlContextTest {
  protected:
   static RgbaImage render(SceneData scene, const FrameSettings& settings) {
-    std::optional<PreintegrationTexture> table;
-    if (settings.mode == RenderMode::Preint) {
-      const double length = slice_spacing_mm(settings, scene.volume->extent_mm(), scene.volume->spacing_mm);
-      table = PreintegrationTexture::from_table(build_preintegration_table(*scene.tf_1d, length));
-      scene.preintegration = &*table;
-    }
-    SliceRenderer renderer(context());
-    load_scene(renderer, scene, settings);
-    return renderer.render(settings);
+    return test::render_scene_image(context(), scene, settings);
   }
 
   // Max abs error of preint and of post against the reference, for `scene` seen with `camera`.
