@@ -1,10 +1,8 @@
 // tfwb export paraview: a preset's scene as a ParaView 5.11 script (render.py for pvbatch, one
 // rank or many) and README.txt, with the camera, size, background and shading of tfwb render.
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "app/camera_args.h"
@@ -15,7 +13,7 @@
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
 #include "scene/document_scene.h"
-#include "scene/paraview_export.h"
+#include "scene/paraview_document_export.h"
 #include "scene/render_lighting.h"
 #include "widgets/preset_json.h"
 
@@ -47,21 +45,15 @@ void run_export_paraview(const ExportArgs& a) {
                                                : parse_background(a.background);
 
   VolumeAnalysis analysis(a.volume.load());
-  DocumentScene document_scene(analysis, /*progress_lines=*/true);
-  document_scene.set_document(preset.document);
-  FrameSettings needs = settings;
-  needs.shading = settings.shading || document_scene.tf_is_2d();  // gradients for g_max and the 2D TF
-  const SceneData& scene = document_scene.prepare(needs);
-
   ParaViewExportInput input;
-  input.volume = &analysis.volume();
   input.volume_path = a.volume.spec.rfind("synthetic:", 0) == 0 ? "" : a.volume.spec;
   input.array = a.volume.array;
-  input.window = document_scene.window();
   input.background = background;
-  const ParaViewExportFiles files = write_paraview_export(a.output, input, scene, settings);
+  const ParaViewDocumentExport exported =
+      export_document_for_paraview(a.output, analysis, preset.document, settings, input, /*progress_lines=*/true);
+  const ParaViewExportFiles& files = exported.files;
   std::cout << "wrote " << a.output << "/render.py and README.txt" << (files.writes_volume ? " and volume.vti" : "")
-            << ": " << settings.width << "x" << settings.height << (scene.tf_1d ? ", 1D TF" : ", 2D TF")
+            << ": " << settings.width << "x" << settings.height << (exported.tf_is_2d ? ", 2D TF" : ", 1D TF")
             << (settings.shading ? ", shaded" : "") << "\n";
   for (const std::string& note : files.notes) std::cerr << "tfwb: note: " << note << "\n";
   std::cout << "run: pvbatch " << a.output << "/render.py, or mpiexec -n N pvbatch " << a.output << "/render.py\n";

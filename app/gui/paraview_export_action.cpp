@@ -7,7 +7,7 @@
 #include "app/gui/workbench.h"
 #include "app/gui/workbench_actions.h"
 #include "scene/document_scene.h"
-#include "scene/paraview_export.h"
+#include "scene/paraview_document_export.h"
 #include "scene/render_lighting.h"
 
 namespace tfwb::app::gui {
@@ -19,19 +19,10 @@ void export_paraview_folder(Workbench& wb, const std::filesystem::path& dir) {
   settings.camera = wb.view.camera;
   settings.width = std::max(8, static_cast<int>(wb.render_view_rect.width()));
   settings.height = std::max(8, static_cast<int>(wb.render_view_rect.height()));
-  // A scene of its own, with CPU gradients: the export reads g_max (a 2D TF's gradient axis).
-  DocumentScene scene(*wb.analysis);
-  scene.set_document(wb.doc());
-  FrameSettings needs = settings;
-  needs.mode = RenderMode::Post;  // the TF tables and gradients only, whatever the view draws
-  needs.shading = settings.shading || scene.tf_is_2d();
-  const SceneData& data = scene.prepare(needs);
   ParaViewExportInput input;
-  input.volume = &wb.analysis->volume();
   input.volume_path = wb.options.volume.rfind("synthetic:", 0) == 0 ? "" : wb.options.volume;
-  input.window = scene.window();
   input.background = {float(r.background[0]), float(r.background[1]), float(r.background[2])};
-  const ParaViewExportFiles files = write_paraview_export(dir, input, data, settings);
+  const ParaViewExportFiles files = export_document_for_paraview(dir, *wb.analysis, wb.doc(), settings, input).files;
   set_status(wb, "exported for ParaView: " + (dir / "render.py").string() + (files.writes_volume ? " and volume.vti" : "") +
                      (files.notes.empty() ? "" : " (" + std::to_string(files.notes.size()) + " notes in README.txt)"));
 }
