@@ -143,8 +143,6 @@ void set_mode_and_lighting(const RenderArgs& a, const std::optional<Preset>& pre
   }
 }
 
-void set_image_and_camera(const RenderArgs& a, FrameSettings& settings) { apply_camera_args(a.camera, settings); }
-
 void set_sampling(const RenderArgs& a, FrameSettings& settings) {
   if (a.slices < 0) throw Error("", "--slices", "--slices must be positive");
   if (!(a.slices_per_voxel > 0.0) || a.slices_per_voxel > 64.0)
@@ -288,7 +286,7 @@ void run_render(const RenderArgs& args) {
   const std::optional<Preset> preset = apply_preset(a);
   FrameSettings settings;
   set_mode_and_lighting(a, preset, settings);
-  set_image_and_camera(a, settings);
+  apply_camera_args(a.camera, settings);
   set_sampling(a, settings);
   const RenderChoices choices = render_choices(a, settings);
 

@@ -35,14 +35,11 @@ const char* format_name(GLenum internal) {
 // (llvmpipe refuses a 1024 x 1024 x 512 RGBA16_SNORM one, 4 GiB): a refusal before any texel is
 // computed, with the texture's size, instead of GL_OUT_OF_MEMORY after it.
 void check_texture_fits(const GlApi& gl, const Dims& dims, GLenum internal, std::size_t texel_bytes) {
-  while (gl.GetError() != GL_NO_ERROR) {
-  }
+  // A proxy that cannot be made raises no error: its level just reads back as width 0.
   gl.TexImage3D(GL_PROXY_TEXTURE_3D, 0, static_cast<GLint>(internal), static_cast<GLsizei>(dims[0]),
                 static_cast<GLsizei>(dims[1]), static_cast<GLsizei>(dims[2]), 0, GL_RED, GL_FLOAT, nullptr);
   GLint width = 0;
   gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
-  while (gl.GetError() != GL_NO_ERROR) {
-  }
   if (width != 0) return;
   const double gib = static_cast<double>(dims[0] * dims[1] * dims[2] * texel_bytes) / double(1u << 30);
   char size[32];
