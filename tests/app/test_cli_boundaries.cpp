@@ -20,12 +20,7 @@ using namespace tfwb;
 
 namespace {
 
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
+std::string q(const std::filesystem::path& p) { return tfwb::test::quoted(p); }
 
 test::CommandResult run_tfwb(const std::string& args) { return test::run_command(test::tfwb_exe() + " " + args + " 2>&1"); }
 

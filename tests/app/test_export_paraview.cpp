@@ -88,12 +88,7 @@ std::set<std::string> ranks_that_ran(const std::string& output) {
   return ranks;
 }
 
-std::string quoted(const fs::path& path) {
-  std::string q(1, '\'');
-  q += path.string();
-  q += '\'';
-  return q;
-}
+using tfwb::test::quoted;
 
 // The reference's two images, as paraview_compare.py takes them.
 std::string reference_args(const fs::path& dir) {

@@ -33,12 +33,7 @@ bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1
 
 // The path in single quotes for the shell (appended piecewise: GCC 12 warns falsely about
 // "'" + std::string&& under -Wrestrict).
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
+using tfwb::test::quoted;
 
 using test::read_text;
 using test::write_text;

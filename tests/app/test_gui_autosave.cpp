@@ -22,12 +22,7 @@ namespace fs = std::filesystem;
 
 bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
-std::string quoted(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
+using tfwb::test::quoted;
 
 // Runs the workbench in `dir` under Xvfb with its state folder inside `dir`.
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script_text) {

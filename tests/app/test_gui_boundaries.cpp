@@ -14,12 +14,7 @@ using namespace tfwb;
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
+using tfwb::test::quoted;
 
 }  // namespace
 

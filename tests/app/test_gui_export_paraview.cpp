@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& p) {
-  std::string q(1, '\'');  // built up, not "'" + ... + "'" (a false -Wrestrict of GCC 12)
-  q += p.string();
-  q += '\'';
-  return q;
-}
+using tfwb::test::quoted;
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
   test::write_text(dir / "script.txt", script);

@@ -11,11 +11,7 @@ using namespace tfwb;
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q("'");
-  q.append(p.string()).append("'");
-  return q;
-}
+using tfwb::test::quoted;
 
 test::CommandResult run_script(const std::filesystem::path& script) {
   // No display is needed: the script is parsed, and refused, before the window opens.

@@ -66,6 +66,13 @@ std::string read_text(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::string quoted(const std::filesystem::path& path) {
+  std::string q(1, '\'');  // built up, not "'" + ... + "'" (a false -Wrestrict of GCC 12)
+  q += path.string();
+  q += '\'';
+  return q;
+}
+
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

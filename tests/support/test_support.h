@@ -39,6 +39,8 @@ std::string teem_unu();
 std::string read_text(const std::filesystem::path& path);
 // Writes `text` as the whole file, byte for byte.
 void write_text(const std::filesystem::path& path, const std::string& text);
+// `path` in single quotes, for a shell command line.
+std::string quoted(const std::filesystem::path& path);
 
 // The number after `label` in `text` (like "RMSE 1.2e-4," in a command's report), if any.
 std::optional<double> number_after(const std::string& text, const std::string& label);
