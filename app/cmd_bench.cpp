@@ -246,6 +246,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output folder for render_bench.csv, _plot.png, _montage.png")->required();
   cmd->callback([args] { run_bench(*args); });
   add_bench_preint_command(*bench);
+  add_bench_gallery_command(*bench);
 }
 
 }  // namespace tfwb::app
