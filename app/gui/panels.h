@@ -21,6 +21,13 @@ void draw_probe_panel(Workbench& wb);                        // probe_panel.cpp 
 void draw_boundary_panel(Workbench& wb);                     // boundary_panel.cpp (inside a tab)
 // The boundary TF with the panel's emphasis into the document, one undoable edit (boundary_panel.cpp).
 bool apply_boundaries(Workbench& wb);
+void draw_gallery_panel(Workbench& wb);                      // gallery_panel.cpp (inside a tab)
+// Starts a gallery around the document on the panel's worker (`wait`: blocks until it is done and
+// shown, for scripts); update_gallery, once a frame, shows a finished one. gallery_pick loads the
+// shown TF `index` as one undoable edit; false (the status says why) when there is none.
+void start_gallery(Workbench& wb, bool wait = false);
+void update_gallery(Workbench& wb);
+bool gallery_pick(Workbench& wb, std::size_t index);
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 void draw_help(Workbench& wb);                               // help_panel.cpp

@@ -51,6 +51,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"load_preset", {1, 1, Arg::Path, {}}},
       {"import_paraview", {1, 1, Arg::Path, {}}},
       {"export_paraview", {1, 1, Arg::Path, {}}},
+      {"gallery_generate", {0, 2, Arg::Number, {}}},
+      {"gallery_pick", {1, 1, Arg::Number, {}}},
       {"undo", {0, 0, Arg::Word, {}}},
       {"redo", {0, 0, Arg::Word, {}}},
       {"set", {2, 2, Arg::Text, {}}},
@@ -269,6 +271,12 @@ class Parser {
     }
     if (name == "select" && !(w.size() == 2 && w[1] == "none"))
       for (std::size_t i = 1; i < w.size(); ++i) count(w[i], "a widget id");
+    if (name == "gallery_generate")
+      for (std::size_t i = 1; i < w.size(); ++i) count(w[i], i == 1 ? "the gallery's count" : "the gallery's shown TFs");
+    if (name == "gallery_pick") {
+      const auto index = parse_int64(w[1]);
+      if (!index || *index < 0 || *index > 4096) fail("gallery_pick takes a TF's index, 0 to 4096, got " + quote_token(w[1]));
+    }
     if (name == "set") {
       const auto setting = kSettings.find(std::string(w[1]));
       if (setting == kSettings.end()) fail("set: unknown setting " + quote_token(w[1]) + " (docs/gui.md lists them)");

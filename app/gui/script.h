@@ -29,6 +29,9 @@
 //   probe X Y                          probe the ray through window pixel (X, Y) of the render view
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
 //   save_preset PATH / load_preset PATH / import_paraview PATH / export_paraview FOLDER
+//   gallery_generate [COUNT [SHOWN]]  a design gallery of COUNT TFs around the document, SHOWN
+//                                      of them shown (the Gallery panel's; waits until it is shown)
+//   gallery_pick INDEX                 load the gallery's TF INDEX (its label, from 0): one undoable edit
 //   undo / redo
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
 //                                      surface_scalar on|off, lighting none|shadows|translucent,

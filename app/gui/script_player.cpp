@@ -104,6 +104,10 @@ std::string state_json(Workbench& wb) {
                    {"saves", wb.autosave.saves()},
                    {"message", wb.autosave.message()}};
   j["status"] = wb.status;
+  j["gallery"] = {{"shown", wb.gallery.documents.size()},
+                  {"running", wb.gallery.running},
+                  {"picked", wb.gallery.picked},
+                  {"error", wb.gallery.error}};
   j["contour_spectrum"] = {{"shown", wb.show_contour_spectrum},
                            {"curves_made", wb.textures.spectrum_1d.has_value()},
                            {"computed", wb.analysis->compute_counts().contour_spectrum}};
@@ -169,6 +173,13 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       import_paraview_file(wb, w[1]);
     } else if (name == "export_paraview") {
       export_paraview_folder(wb, w[1]);
+    } else if (name == "gallery_generate") {
+      if (w.size() > 1) wb.gallery.count = static_cast<int>(*parse_int64(w[1]));
+      if (w.size() > 2) wb.gallery.clusters = static_cast<int>(*parse_int64(w[2]));
+      start_gallery(wb, /*wait=*/true);
+      if (!wb.gallery.error.empty()) fail(wb.gallery.error);
+    } else if (name == "gallery_pick") {
+      if (!gallery_pick(wb, static_cast<std::size_t>(*parse_int64(w[1])))) fail(wb.status);
     } else if (name == "undo") {
       if (!undo(wb)) fail("nothing to undo");
     } else if (name == "redo") {

@@ -198,6 +198,12 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
       draw_boundary_panel(wb);
       ImGui::EndTabItem();
     }
+    const bool gallery_shown = ImGui::BeginTabItem("Gallery");
+    record_item(wb, "gallery");
+    if (gallery_shown) {
+      draw_gallery_panel(wb);
+      ImGui::EndTabItem();
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();

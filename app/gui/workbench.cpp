@@ -222,6 +222,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
       ~GlResources() {
         wb.view.renderer.reset();
         wb.textures = EditorTextures{};
+        wb.gallery.textures.clear();
       }
     } gl_resources{wb};
     wb.view.renderer = std::make_unique<SliceRenderer>(*window);
@@ -250,6 +251,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         if (player && player->done() && !options.screenshot.empty() && !script_running) final_screenshot_due = true;
         // A script's screenshots and state see the render a synchronous table build would give.
         update_render(wb, final_screenshot_due || (script_running && player->frame_reads_render()));
+        update_gallery(wb);  // a gallery finished on its worker is shown
         ImGui::NewFrame();
         wb.view.was_interacting = wb.view.interacting;
         wb.view.interacting = false;

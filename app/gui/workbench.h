@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/gui/autosave.h"
+#include "app/gui/gallery_state.h"
 #include "app/gui/script.h"
 #include "app/gui/tools.h"
 #include "classify/analysis/boundary_tf.h"
@@ -160,6 +161,7 @@ struct Workbench {
   EditorTextures textures;
   PresetDialogState dialog;
   BoundaryPanelState boundaries;
+  GalleryPanelState gallery;
   bool show_help = false;
   bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
