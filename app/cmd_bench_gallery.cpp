@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "scene/document_scene.h"
 #include "scene/gallery.h"
 #include "scene/timed_frame.h"
+#include "widgets/preset_json.h"
 
 namespace tfwb::app {
 namespace {
@@ -29,8 +31,10 @@ namespace {
 struct BenchGalleryArgs {
   VolumeArgs volume;
   int count = 64, clusters = 8, size = 128, repeats = 3;
+  double slices_per_voxel = GalleryOptions{}.slices_per_voxel;
   std::uint64_t seed = 1;
   bool placements = false;
+  std::string from;
 };
 
 std::string default_engine() {
@@ -91,10 +95,12 @@ void run_bench_gallery(BenchGalleryArgs a) {
   o.sampling.seed = a.seed;
   o.clusters = a.clusters;
   o.thumbnail_size = a.size;
+  o.slices_per_voxel = a.slices_per_voxel;
   if (const std::string problem = gallery_options_problem(o); !problem.empty()) throw Error("", "", problem);
   const std::shared_ptr<const Volume> volume = std::make_shared<const Volume>(a.volume.load());
   std::unique_ptr<GlContext> context = create_headless_context(HeadlessBackend::Auto);
-  const TfDocument start = gallery_starting_point(*volume);
+  const std::optional<Preset> preset = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
+  const TfDocument start = gallery_starting_point(*volume, preset ? &preset->document : nullptr);
   std::vector<double> total_s;
   Gallery gallery;
   for (int r = 0; r < a.repeats; ++r) {
@@ -128,9 +134,11 @@ void add_bench_gallery_command(CLI::App& bench) {
   cmd->add_option("--count", a->count, "TFs sampled and rendered")->capture_default_str();
   cmd->add_option("--clusters", a->clusters, "TFs shown")->capture_default_str();
   cmd->add_option("--size", a->size, "Thumbnail side in pixels")->capture_default_str();
+  cmd->add_option("--slices-per-voxel", a->slices_per_voxel, "The thumbnails' samples per voxel")->capture_default_str();
   cmd->add_option("--repeats", a->repeats, "Runs timed (the median is reported)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the sampling")->capture_default_str();
-  cmd->add_flag("--placements", a->placements, "Sample over widget placements instead of around the default TF");
+  cmd->add_flag("--placements", a->placements, "Sample over widget placements instead of around the start");
+  cmd->add_option("--from", a->from, "The tfwb preset to start from (default: the default TF)");
   cmd->callback([a] { run_bench_gallery(*a); });
 }
 
