@@ -1,4 +1,5 @@
-// The workbench's Gallery panel under Xvfb: a gallery generated around the document shows the
+// The workbench's Gallery panel under Xvfb: Generate renders on a worker while frames go on; a
+// gallery generated around the document shows the
 // TFs `tfwb gallery` shows for the same volume, start and seed; clicking a thumbnail (or the
 // script's gallery_pick) loads that TF as one undoable edit. Skips without xvfb-run.
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "support/test_support.h"
 #include "widgets/preset_json.h"
@@ -27,6 +29,11 @@ move_to gallery
 press
 release
 wait 2
+move_to gallery_generate
+press
+release
+wait 1
+dump_state running.json
 gallery_generate 8 3
 wait 2
 dump_state shown.json
@@ -50,6 +57,11 @@ quit
                                      quoted(dir / "cli.png") + " --json " + quoted(dir / "cli.json") + " 2>&1");
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
 
+  // The button's gallery of 64 renders on the worker while the window goes on drawing frames;
+  // gallery_generate then replaces it (the running job is asked to stop).
+  const nlohmann::json running = nlohmann::json::parse(test::read_text(dir / "running.json"));
+  EXPECT_EQ(running["gallery"]["running"], true);
+  EXPECT_EQ(running["gallery"]["shown"], 0);
   const nlohmann::json shown = nlohmann::json::parse(test::read_text(dir / "shown.json"));
   EXPECT_EQ(shown["gallery"]["shown"], 3);
   EXPECT_EQ(shown["gallery"]["running"], false);
@@ -73,4 +85,36 @@ TEST(GuiGallery, APickBeyondTheGalleryFailsTheScriptByName) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("line 3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the gallery shows 2 TFs, none numbered 2"), std::string::npos) << r.output;
+}
+
+TEST(GuiGallery, BadGalleryActionsAreRefusedByLine) {
+  test::TempDir dir;
+  const auto parse = [&](const std::string& line) {
+    test::write_text(dir / "bad.txt", "wait 1\n" + line + "\n");
+    // Refused while parsed, before a window opens: no display is needed.
+    return test::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + test::tfwb_exe() + " gui synthetic:phantom:16 --script " +
+                             quoted(dir / "bad.txt") + " 2>&1");
+  };
+  for (const auto& [line, message] : {std::pair<std::string, std::string>{"gallery_pick -1", "gallery_pick takes a TF's index"},
+                                      {"gallery_pick two", "expected a number"},
+                                      {"gallery_generate 0", "the gallery's count must be a whole number"},
+                                      {"gallery_generate 8 3 1", "takes 0 to 2 arguments"}}) {
+    const auto r = parse(line);
+    EXPECT_NE(r.exit_code, 0) << line;
+    EXPECT_NE(r.output.find("line 2"), std::string::npos) << line << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << line << ": " << r.output;
+  }
+}
+
+TEST(GuiGallery, AGalleryTheEngineRefusesFailsTheScriptWithItsReason) {
+  if (test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  test::write_text(dir / "script.txt", "wait 1\ngallery_generate 5000\nquit\n");
+  const auto r = test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
+                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " gui synthetic:phantom:16 --script script.txt 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("line 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("count must be in 1..4096, got 5000"), std::string::npos) << r.output;
 }
