@@ -1,7 +1,7 @@
 // The workbench's Gallery panel under Xvfb: Generate renders on a worker while frames go on; a
-// gallery generated around the document shows the
-// TFs `tfwb gallery` shows for the same volume, start and seed; clicking a thumbnail (or the
-// script's gallery_pick) loads that TF as one undoable edit. Skips without xvfb-run.
+// gallery generated around the document shows the TFs `tfwb gallery` shows for the same volume,
+// start and seed; clicking a thumbnail (or the script's gallery_pick) loads that TF as one
+// undoable edit. Skips without xvfb-run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
