@@ -100,7 +100,8 @@ void run_bench_gallery(BenchGalleryArgs a) {
   const std::shared_ptr<const Volume> volume = std::make_shared<const Volume>(a.volume.load());
   std::unique_ptr<GlContext> context = create_headless_context(HeadlessBackend::Auto);
   const std::optional<Preset> preset = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
-  const TfDocument start = gallery_starting_point(*volume, preset ? &preset->document : nullptr);
+  VolumeAnalysis start_analysis(volume);
+  const TfDocument start = gallery_starting_point(start_analysis, preset ? &preset->document : nullptr);
   std::vector<double> total_s;
   Gallery gallery;
   for (int r = 0; r < a.repeats; ++r) {

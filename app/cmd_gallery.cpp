@@ -72,7 +72,7 @@ void run_gallery(const GalleryArgs& a) {
   check_output_paths(outputs);
   const std::optional<Preset> from = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
   VolumeAnalysis analysis(a.volume.load());
-  const TfDocument start = gallery_starting_point(analysis.volume(), from ? &from->document : nullptr);
+  const TfDocument start = gallery_starting_point(analysis, from ? &from->document : nullptr);
 
   std::unique_ptr<GlContext> context;
   try {

@@ -31,7 +31,7 @@ std::string gallery_options_problem(const GalleryOptions& o) {
   return {};
 }
 
-TfDocument gallery_starting_point(const Volume&, const TfDocument* current) {
+TfDocument gallery_starting_point(VolumeAnalysis&, const TfDocument* current) {
   TfDocument start = current ? *current : default_document();
   start.selection.clear();
   start.revision = 0;

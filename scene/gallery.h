@@ -46,9 +46,10 @@ struct GalleryOptions {
 // sampling's, clusters in 1..count, thumbnail size in 16..1024, rate in (0, 64]).
 std::string gallery_options_problem(const GalleryOptions& options);
 
-// Where the gallery starts: the document being edited when there is one, else the default TF
-// (widgets/tf_document.h default_document()) of the volume.
-TfDocument gallery_starting_point(const Volume& volume, const TfDocument* current = nullptr);
+// Where the gallery starts: the document being edited (or given) when there is one, else the
+// default TF (widgets/tf_document.h default_document()); the analysis is there for a TF
+// proposed from the volume's histograms. Selection and revision are cleared.
+TfDocument gallery_starting_point(VolumeAnalysis& analysis, const TfDocument* current = nullptr);
 
 // The frame a thumbnail of `doc` is drawn with (above).
 FrameSettings thumbnail_settings(const TfDocument& doc, const GalleryOptions& options);

@@ -93,7 +93,7 @@ void start_gallery(Workbench& wb, bool wait) {
   if (!g.worker) g.worker = std::make_unique<LatestJobWorker<GalleryJobResult>>();
   g.rendered = std::make_shared<std::atomic<std::size_t>>(0);
   const auto& volume = wb.analysis->shared_volume();
-  g.worker->submit(gallery_job(volume, gallery_starting_point(*volume, &wb.doc()), options, g.rendered));
+  g.worker->submit(gallery_job(volume, gallery_starting_point(*wb.analysis, &wb.doc()), options, g.rendered));
   g.running = true;
   g.running_count = options.sampling.count;
   g.error.clear();
