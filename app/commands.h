@@ -7,6 +7,7 @@ namespace tfwb::app {
 void add_info_command(CLI::App& app);
 void add_histogram_command(CLI::App& app);
 void add_boundaries_command(CLI::App& app);
+void add_suggest_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_render_command(CLI::App& app);

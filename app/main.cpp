@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tfwb::app::add_info_command(app);
   tfwb::app::add_histogram_command(app);
   tfwb::app::add_boundaries_command(app);
+  tfwb::app::add_suggest_command(app);
   tfwb::app::add_convert_command(app);
   tfwb::app::add_render_command(app);
   tfwb::app::add_export_command(app);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 
 #include "widgets/paraview_interpolation.h"
 
@@ -28,17 +27,21 @@ WidgetStyle style(double hue, double opacity) {
   return st;
 }
 
-// Per material, its opacity: by rank of the low-g voxel count, the most common lowest.
+// Per material, its opacity: by rank of the low-g voxel count among the materials other than
+// the background, geometrically from kCommonMaterialOpacity (the most common) to
+// kRareMaterialOpacity (the rarest); the background 0.
 std::vector<double> material_opacities(const MaterialSuggestion& s) {
   const std::size_t k = s.materials.size();
-  std::vector<std::size_t> order(k);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.materials[a].voxels > s.materials[b].voxels; });
-  std::vector<double> opacity(k, kRareMaterialOpacity);
-  for (std::size_t r = 0; r < k && k > 1; ++r)
-    opacity[order[r]] = kCommonMaterialOpacity + (kRareMaterialOpacity - kCommonMaterialOpacity) * static_cast<double>(r) /
-                                                     static_cast<double>(k - 1);
-  if (s.background < k) opacity[s.background] = 0.0;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < k; ++i)
+    if (i != s.background) order.push_back(i);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return s.materials[a].voxels > s.materials[b].voxels; });
+  std::vector<double> opacity(k, 0.0);
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const double f = order.size() > 1 ? static_cast<double>(r) / static_cast<double>(order.size() - 1) : 1.0;
+    opacity[order[r]] = kCommonMaterialOpacity * std::pow(kRareMaterialOpacity / kCommonMaterialOpacity, f);
+  }
   return opacity;
 }
 

@@ -4,11 +4,12 @@
 // s and the low-gradient band in g) and an inverted triangle per boundary (apex at the arch's
 // midpoint (s_a + s_b) / 2, g = 0; at the arch's top g its base spans s_a .. s_b; cut off below
 // the low-gradient band, or half the top when that is lower).
-// Colours: evenly spaced hues, materials first. Opacities (for l0): the materials by how common
-// they are, the most common lowest (kCommonMaterialOpacity .. kRareMaterialOpacity), the
-// background (the lowest value when it also has the most voxels) 0; boundaries
-// kBoundaryOpacity, those with the background kBackgroundBoundaryOpacity, so that the inner
-// ones stay visible. Indirect attenuation half the opacity (grey), shading 1.
+// Colours: evenly spaced hues, materials first. Opacities (for l0, one voxel: a thick material
+// adds up): the materials by how common they are, geometrically from kCommonMaterialOpacity (the
+// most common) to kRareMaterialOpacity (the rarest), the background (the lowest value when it
+// also has the most voxels) 0; boundaries kBoundaryOpacity, those with the background
+// kBackgroundBoundaryOpacity, so that the inner ones stay visible. Indirect attenuation half
+// the opacity (grey), shading 1.
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,10 +21,10 @@
 
 namespace tfwb {
 
-inline constexpr double kCommonMaterialOpacity = 0.03;
+inline constexpr double kCommonMaterialOpacity = 0.004;
 inline constexpr double kRareMaterialOpacity = 0.3;
-inline constexpr double kBoundaryOpacity = 0.4;
-inline constexpr double kBackgroundBoundaryOpacity = 0.15;
+inline constexpr double kBoundaryOpacity = 0.3;
+inline constexpr double kBackgroundBoundaryOpacity = 0.08;
 
 struct SuggestedTf {
   MaterialSuggestion suggestion;
