@@ -1,6 +1,8 @@
 #pragma once
 // The workbench's panels. Each draws one part of the state into its rectangle of the window and
 // turns the input it receives into edits (workbench_actions.h); none holds state of its own.
+#include <optional>
+
 #include "app/gui/workbench.h"
 
 namespace tfwb::app::gui {
@@ -21,6 +23,10 @@ void draw_probe_panel(Workbench& wb);                        // probe_panel.cpp 
 void draw_boundary_panel(Workbench& wb);                     // boundary_panel.cpp (inside a tab)
 // The boundary TF with the panel's emphasis into the document, one undoable edit (boundary_panel.cpp).
 bool apply_boundaries(Workbench& wb);
+void draw_suggest_panel(Workbench& wb);                      // suggest_panel.cpp (inside a tab)
+// The materials and boundaries found in the 2D histogram into the 2D editor, replacing the TF,
+// one undoable edit (suggest_panel.cpp). `max_materials`: the panel's when absent.
+bool apply_suggestion(Workbench& wb, std::optional<int> max_materials = std::nullopt);
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 void draw_help(Workbench& wb);                               // help_panel.cpp

@@ -47,6 +47,7 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"tool", {1, 1, Arg::Word, tool_names()}},
       {"probe", {2, 2, Arg::Number, {}}},
       {"classify_here", {0, 1, Arg::Word, {"first", "boundary", "material"}}},
+      {"suggest", {0, 1, Arg::Integer, {}}},
       {"save_preset", {1, 1, Arg::Path, {}}},
       {"load_preset", {1, 1, Arg::Path, {}}},
       {"import_paraview", {1, 1, Arg::Path, {}}},
@@ -267,6 +268,7 @@ class Parser {
         fail("unknown widget kind " + quote_token(w[1]) + "; use " + shape_names(2) + ", " + shape_names(1, " or "));
       for (std::size_t i = 2; i < w.size(); ++i) number(w[i]);
     }
+    if (name == "suggest" && w.size() > 1) count(w[1], "the number of materials");
     if (name == "select" && !(w.size() == 2 && w[1] == "none"))
       for (std::size_t i = 1; i < w.size(); ++i) count(w[i], "a widget id");
     if (name == "set") {

@@ -28,6 +28,8 @@
 //   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor
 //   probe X Y                          probe the ray through window pixel (X, Y) of the render view
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
+//   suggest [K]                        the materials (at most K, default the panel's) and boundaries
+//                                      found in the 2D histogram as the TF, one undoable edit
 //   save_preset PATH / load_preset PATH / import_paraview PATH / export_paraview FOLDER
 //   undo / redo
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,

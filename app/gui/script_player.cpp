@@ -161,6 +161,10 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
                               : choice == "material" ? FeatureChoice::Material
                                                      : FeatureChoice::First;
       if (!classify_here(wb, c)) fail(wb.status);
+    } else if (name == "suggest") {
+      std::optional<int> k;
+      if (w.size() > 1) k = static_cast<int>(*parse_int64(w[1]));
+      if (!apply_suggestion(wb, k)) fail(wb.status);
     } else if (name == "save_preset") {
       save_preset_file(wb, w[1]);
     } else if (name == "load_preset") {

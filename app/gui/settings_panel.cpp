@@ -198,6 +198,12 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
       draw_boundary_panel(wb);
       ImGui::EndTabItem();
     }
+    const bool suggest_shown = ImGui::BeginTabItem("Suggest");
+    record_item(wb, "suggest");
+    if (suggest_shown) {
+      draw_suggest_panel(wb);
+      ImGui::EndTabItem();
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();

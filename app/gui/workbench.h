@@ -19,6 +19,7 @@
 #include "classify/analysis/derivative_analysis.h"
 #include "classify/analysis/probe.h"
 #include "classify/analysis/volume_analysis.h"
+#include "widgets/material_suggest_tf.h"
 #include "classify/volume.h"
 #include "render/camera.h"
 #include "render/gl/window_display.h"
@@ -121,6 +122,12 @@ struct BoundaryPanelState {
   std::optional<BoundaryProfile> profile;
 };
 
+// The suggest panel's cap on the materials and the last suggestion it applied.
+struct SuggestPanelState {
+  int max_materials = static_cast<int>(SuggestOptions{}.max_materials);
+  std::optional<SuggestedTf> last;
+};
+
 struct PresetDialogState {
   enum class Kind { None, Open, Save, ImportParaview, ExportParaview };
   Kind kind = Kind::None;
@@ -160,6 +167,7 @@ struct Workbench {
   EditorTextures textures;
   PresetDialogState dialog;
   BoundaryPanelState boundaries;
+  SuggestPanelState suggest;
   bool show_help = false;
   bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
