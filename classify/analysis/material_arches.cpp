@@ -166,7 +166,7 @@ ArchFit fit_arch(const Histogram2D& histogram, double s_a, double s_b, const Sug
   const double ng = static_cast<double>(histogram.gradient_bins);
   ArchQuality best;
   double best_margin = -static_cast<double>(segments) - 1.0;
-  for (double top = 2.0 / ng; top <= kMaxTop; top += 1.0 / ng) {
+  for (double top = std::max(2.0 / ng, options.low_gradient); top <= kMaxTop; top += 1.0 / ng) {
     const ArchQuality q = arch_quality(sums, shapes, taken, segments, top, min_mass);
     const double m = margin(q);
     if (m > best_margin || (m == best_margin && q.score > best.score)) best = q, best_margin = m, fit.top_g = top;

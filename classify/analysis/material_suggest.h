@@ -23,12 +23,17 @@
 // arch). A segment holds a ridge when its band has at least twice that, clearly more than
 // counting noise (3 sqrt), at least 0.35 of the segments' mean band (a real arch is populated
 // along all of its length; voxels per value bin grow only as 1 / g toward its feet) and at least
-// 5e-5 of the binned voxels. g_top is scanned in gradient bins up to 1.25 (g_max is the 99.9th
-// percentile, so no arch tops much above 1); the one with the most ridge segments, then the
-// most ridge mass, wins, and the boundary is present when at least `min_ridge_segments` hold one.
-// Pairs that do not touch (air and bone with tissue between) fail: their arch would follow the
-// real arches of their neighbours only over part of its length, and where it passes low over a
-// middle material's peak the counts fall with g (no ridge).
+// 5e-5 of the binned voxels. g_top is scanned in gradient bins from `low_gradient` (an arch
+// lower than that cannot be told from the material interiors) up to 1.25 (g_max is the 99.9th
+// percentile, so no arch tops much above 1).
+// Pairs that do not touch (air and bone with tissue between) must fail: their arch follows the
+// real arches of their neighbours over part of its length, and where it passes low over a
+// middle material's peak the counts fall with g (no ridge). So the pairs are taken strongest
+// first (most ridge segments, then most ridge mass: band minus chance over all columns), each
+// fitted again with the segments where its band meets an arch accepted before it left out
+// (explained by that arch): the g_top with the largest margin of ridge segments over the share
+// `min_ridge_segments` / `arch_segments` of the open ones wins, at least half of the segments
+// must be open, and the boundary is present when the margin is not negative.
 #include <cstddef>
 #include <string>
 #include <vector>
