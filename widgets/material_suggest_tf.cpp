@@ -59,7 +59,12 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
   SuggestedTf tf;
   tf.suggestion = suggestion;
   const std::size_t count = suggestion.materials.size() + suggestion.boundaries.size();
-  auto hue = [&](std::size_t i) { return 0.85 * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(count, 1)); };
+  // The next widget: id and hue from its position.
+  auto add = [&](const WidgetShape& shape, double opacity) {
+    const std::size_t i = tf.widgets.size();
+    const double hue = 0.85 * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(count, 1));
+    tf.widgets.push_back(sanitized(Widget{static_cast<WidgetId>(i + 1), shape, style(hue, opacity)}));
+  };
   const std::vector<double> opacity = material_opacities(suggestion);
   for (std::size_t i = 0; i < suggestion.materials.size(); ++i) {
     const SuggestedMaterial& m = suggestion.materials[i];
@@ -68,7 +73,7 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
     g.center_g = 0.0;
     g.radius_s = std::max(std::sqrt(2.0) * m.spread_s, 2.0 * kMinWidgetExtent);
     g.radius_g = options.low_gradient;
-    tf.widgets.push_back(sanitized(Widget{static_cast<WidgetId>(tf.widgets.size() + 1), g, style(hue(tf.widgets.size()), opacity[i])}));
+    add(g, opacity[i]);
     tf.names.push_back(material_name(suggestion, i));
   }
   for (const SuggestedBoundary& b : suggestion.boundaries) {
@@ -80,8 +85,7 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
     t.g_lo = std::min(options.low_gradient, 0.5 * t.g_hi);
     t.softness = 0.5;
     const bool with_background = b.a == suggestion.background || b.b == suggestion.background;
-    tf.widgets.push_back(sanitized(Widget{static_cast<WidgetId>(tf.widgets.size() + 1), t,
-                                          style(hue(tf.widgets.size()), with_background ? kBackgroundBoundaryOpacity : kBoundaryOpacity)}));
+    add(t, with_background ? kBackgroundBoundaryOpacity : kBoundaryOpacity);
     tf.names.push_back(boundary_name(suggestion, b));
   }
   return tf;
