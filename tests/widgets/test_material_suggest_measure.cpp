@@ -1,6 +1,7 @@
 // Precision and recall of the suggested materials and boundaries on volumes of known materials
-// (tests/support/material_volumes.h, 40 seeds of 64^3) and on the phantom (synthetic:phantom:128:
-// air, soft tissue, vessel, bone). Prints the table docs/guidance.md quotes.
+// (tests/support/material_volumes.h, seeds 1..40 of 64^3, asserted; seeds 41..120 in a disabled
+// test, run with --gtest_also_run_disabled_tests) and on the phantom (synthetic:phantom:128: air,
+// soft tissue, vessel, bone). Prints the rows of the table in docs/guidance.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>
