@@ -1,6 +1,8 @@
 #pragma once
 // The workbench's panels. Each draws one part of the state into its rectangle of the window and
 // turns the input it receives into edits (workbench_actions.h); none holds state of its own.
+#include <optional>
+
 #include "app/gui/workbench.h"
 
 namespace tfwb::app::gui {
@@ -28,6 +30,10 @@ void draw_gallery_panel(Workbench& wb);                      // gallery_panel.cp
 void start_gallery(Workbench& wb, bool wait = false);
 void update_gallery(Workbench& wb);
 bool gallery_pick(Workbench& wb, std::size_t index);
+void draw_suggest_panel(Workbench& wb);                      // suggest_panel.cpp (inside a tab)
+// The materials and boundaries found in the 2D histogram into the 2D editor, replacing the TF,
+// one undoable edit (suggest_panel.cpp). `max_materials`: the panel's when absent.
+bool apply_suggestion(Workbench& wb, std::optional<int> max_materials = std::nullopt);
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 void draw_help(Workbench& wb);                               // help_panel.cpp

@@ -27,6 +27,7 @@
 #include "scene/document_scene.h"
 #include "widgets/control_points.h"
 #include "widgets/handles.h"
+#include "widgets/material_suggest_tf.h"
 #include "widgets/paint_layer.h"
 #include "widgets/tf_editor.h"
 
@@ -122,6 +123,12 @@ struct BoundaryPanelState {
   std::optional<BoundaryProfile> profile;
 };
 
+// The suggest panel's cap on the materials and the last suggestion it applied.
+struct SuggestPanelState {
+  int max_materials = static_cast<int>(SuggestOptions{}.max_materials);
+  std::optional<SuggestedTf> last;
+};
+
 struct PresetDialogState {
   enum class Kind { None, Open, Save, ImportParaview, ExportParaview };
   Kind kind = Kind::None;
@@ -162,6 +169,7 @@ struct Workbench {
   PresetDialogState dialog;
   BoundaryPanelState boundaries;
   GalleryPanelState gallery;
+  SuggestPanelState suggest;
   bool show_help = false;
   bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
   int probe_tab_shown_for = 0;  // the probe count the probe tab was last brought forward for
