@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "classify/error.h"
+#include "classify/io/metaimage_orientation.h"
 #include "classify/io/text_parse.h"
 
 namespace tfwb {
@@ -15,33 +16,27 @@ namespace {
 constexpr int kMaxDims = 10;  // MetaIO's limit
 
 // The fields tfwb interprets. MetaIO matches field names case-sensitively and skips fields
-// it does not know (TransformMatrix, AnatomicalOrientation, CenterOfRotation, ...).
+// it does not know (AnatomicalOrientation, CenterOfRotation, ...).
 enum class Key {
   ObjectType, NDims, DimSize, ElementType, ElementSpacing, ElementSize, Offset, Position, Origin,
   ElementByteOrderMSB, BinaryDataByteOrderMSB, BinaryData, CompressedData, CompressedDataSize,
   HeaderSize, ElementNumberOfChannels, ElementToIntensityFunctionSlope,
-  ElementToIntensityFunctionOffset, ElementDataFile,
+  ElementToIntensityFunctionOffset, TransformMatrix, ElementDataFile,
 };
 constexpr std::pair<std::string_view, Key> kKeys[] = {
-    {"ObjectType", Key::ObjectType},
-    {"NDims", Key::NDims},
-    {"DimSize", Key::DimSize},
-    {"ElementType", Key::ElementType},
-    {"ElementSpacing", Key::ElementSpacing},
-    {"ElementSize", Key::ElementSize},
-    {"Offset", Key::Offset},
-    {"Position", Key::Position},
-    {"Origin", Key::Origin},
-    {"ElementByteOrderMSB", Key::ElementByteOrderMSB},
-    {"BinaryDataByteOrderMSB", Key::BinaryDataByteOrderMSB},
-    {"BinaryData", Key::BinaryData},
-    {"CompressedData", Key::CompressedData},
-    {"CompressedDataSize", Key::CompressedDataSize},
-    {"HeaderSize", Key::HeaderSize},
-    {"ElementNumberOfChannels", Key::ElementNumberOfChannels},
+    {"ObjectType", Key::ObjectType},       {"NDims", Key::NDims},
+    {"DimSize", Key::DimSize},             {"ElementType", Key::ElementType},
+    {"ElementSpacing", Key::ElementSpacing}, {"ElementSize", Key::ElementSize},
+    {"Offset", Key::Offset},               {"Position", Key::Position},
+    {"Origin", Key::Origin},               {"ElementByteOrderMSB", Key::ElementByteOrderMSB},
+    {"BinaryDataByteOrderMSB", Key::BinaryDataByteOrderMSB}, {"BinaryData", Key::BinaryData},
+    {"CompressedData", Key::CompressedData}, {"CompressedDataSize", Key::CompressedDataSize},
+    {"HeaderSize", Key::HeaderSize},       {"ElementNumberOfChannels", Key::ElementNumberOfChannels},
     {"ElementToIntensityFunctionSlope", Key::ElementToIntensityFunctionSlope},
     {"ElementToIntensityFunctionOffset", Key::ElementToIntensityFunctionOffset},
-    {"ElementDataFile", Key::ElementDataFile},
+    // MetaIO's three names of one matrix: row i is the world direction of index axis i.
+    {"TransformMatrix", Key::TransformMatrix}, {"Rotation", Key::TransformMatrix},
+    {"Orientation", Key::TransformMatrix},  {"ElementDataFile", Key::ElementDataFile},
 };
 
 struct ElementTypeInfo {
@@ -172,6 +167,7 @@ class HeaderParser {
       case Key::Offset: offset_ = numbers(key, value, line); break;
       case Key::Position: position_ = numbers(key, value, line); break;
       case Key::Origin: origin_ = numbers(key, value, line); break;
+      case Key::TransformMatrix: transform_ = numbers(key, value, line); break;
       case Key::ElementType: {
         const ElementTypeInfo* info = nullptr;
         for (const auto& t : kElementTypes)
@@ -311,6 +307,7 @@ class HeaderParser {
     // MetaIO reads Position, then Offset, then Origin, each overriding the one before.
     for (const auto* list : {&position_, &offset_, &origin_})
       if (*list) header_.origin_mm = to_vec3(**list, 0.0);
+    if (transform_) header_.axes = metaimage_axes(transform_->values, ndims_, source_, transform_->line);
 
     header_.msb = msb_.value_or(false);
     if (!header_.binary && header_.compressed)
@@ -483,7 +480,7 @@ class HeaderParser {
   std::size_t ndims_line_ = 0;
   bool type_known_ = false;
   std::optional<bool> msb_;
-  std::optional<NumberList> dim_size_, spacing_, element_size_, offset_, position_, origin_;
+  std::optional<NumberList> dim_size_, spacing_, element_size_, offset_, position_, origin_, transform_;
   std::vector<std::size_t> sizes_;
   std::string data_file_value_;
 };

@@ -2,6 +2,7 @@
 // The MetaImage (MetaIO) text header of a .mhd or .mha file: "Key = Value" lines ending with
 // ElementDataFile, and where the voxel data lives. Parsed and checked here; the reader
 // (metaimage_reader.cpp) fetches and decodes the data.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -25,6 +26,9 @@ struct MetaImageHeader {
   ScalarType type = ScalarType::U8;
   Vec3d spacing_mm{1.0, 1.0, 1.0};
   Vec3d origin_mm{0.0, 0.0, 0.0};
+  // TransformMatrix (or Rotation, Orientation): the unit world (LPS, as ITK takes it) direction
+  // of each index axis; empty when the header has none.
+  std::optional<std::array<Vec3d, 3>> axes;
   bool msb = false;         // ElementByteOrderMSB / BinaryDataByteOrderMSB
   bool binary = true;       // BinaryData = False: whitespace-separated numbers
   bool compressed = false;  // CompressedData = True: zlib stream(s)

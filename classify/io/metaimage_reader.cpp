@@ -210,6 +210,10 @@ Volume read_metaimage(const std::string& path) {
   if (h.binary && h.msb != (host_endian() == Endian::Big)) swap_byte_order(out, scalar_size(h.type));
   if (h.intensity_slope || h.intensity_offset)
     volume.set_value_mapping(h.intensity_slope.value_or(1.0), h.intensity_offset.value_or(0.0));
+  if (h.axes) {
+    volume.mutable_metadata().space = "LPS";
+    volume.mutable_metadata().axes = *h.axes;
+  }
   return volume;
 }
 
