@@ -25,11 +25,34 @@ glm::dvec3 unit_axis(int axis, double sign) {
   return v;
 }
 
-// Forward and up of an axis view, as camera.h's table says (up = -down).
+// Forward and up of an axis view, as camera.h's table says (up = -down), up turned by up_sign.
 std::pair<glm::dvec3, glm::dvec3> axis_view_directions(const AxisView& view) {
   const glm::dvec3 forward = unit_axis(view.axis, view.sign);
-  if (view.axis != 2) return {forward, glm::dvec3(0.0, 0.0, 1.0)};
-  return {forward, glm::dvec3(0.0, -view.sign, 0.0)};
+  glm::dvec3 up = view.axis != 2 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, -view.sign, 0.0);
+  if (view.up_sign != 0) up = glm::abs(up) * static_cast<double>(view.up_sign);
+  return {forward, up};
+}
+
+void check_orthonormal(const glm::dmat3& axes) {
+  const glm::dmat3 p = glm::transpose(axes) * axes;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(std::abs(p[i][j] - (i == j ? 1.0 : 0.0)) < 1e-6)) throw std::invalid_argument("the box axes must be orthonormal");
+}
+
+// The extent along the world axes of a box of `v` along the columns of `axes`: its bounding
+// box in world space.
+glm::dvec3 world_bounds(const glm::dmat3& axes, const glm::dvec3& v) {
+  glm::dvec3 w(0.0);
+  for (int c = 0; c < 3; ++c) w += glm::abs(axes[c]) * v[c];
+  return w;
+}
+
+// The world's camera carried into the box's frame: every point and direction times axes^T.
+void to_box_frame(CameraFrame& f, const glm::dmat3& axes) {
+  const glm::dmat3 to_box = glm::transpose(axes);
+  for (glm::dvec3* v : {&f.eye, &f.target, &f.forward, &f.right, &f.up}) *v = to_box * *v;
+  f.mirrored = glm::determinant(axes) < 0.0;
 }
 
 }  // namespace
@@ -43,6 +66,11 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
   if (!(spec.eye_distance_mm >= 0.0) || !std::isfinite(spec.eye_distance_mm))
     throw std::invalid_argument("the eye distance must be zero (automatic) or positive");
   const double deg = std::numbers::pi / 180.0;
+  const bool oriented = spec.box_axes != glm::dmat3(1.0);
+  if (oriented) check_orthonormal(spec.box_axes);
+  // Axis views fit the box's bounding box in world space; orbits its bounding sphere.
+  const glm::dvec3 extent_mm = oriented && spec.axis ? world_bounds(spec.box_axes, box_extent_mm) : box_extent_mm;
+  const glm::dvec3 spacing_mm = oriented && spec.axis ? world_bounds(spec.box_axes, voxel_spacing_mm) : voxel_spacing_mm;
 
   CameraFrame f;
   f.projection = spec.projection;
@@ -60,7 +88,7 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
   f.right = glm::normalize(glm::cross(f.forward, f.up));
   f.up = glm::cross(f.right, f.forward);
 
-  const double radius = 0.5 * glm::length(box_extent_mm);  // bounding sphere of the box
+  const double radius = 0.5 * glm::length(extent_mm);  // bounding sphere of the box
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
   double eye_distance = 0.0;
   if (spec.projection == Projection::Orthographic) {
@@ -68,9 +96,9 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
     if (spec.axis) {
       // The face's extent along the image axes; its size in voxels decides whether pixels sit
       // on voxel centres (then they take the voxels' shape) or the face is fitted.
-      const double face_w = std::abs(glm::dot(box_extent_mm, f.right)), face_h = std::abs(glm::dot(box_extent_mm, f.up));
-      const double voxels_w = face_w / std::abs(glm::dot(voxel_spacing_mm, f.right));
-      const double voxels_h = face_h / std::abs(glm::dot(voxel_spacing_mm, f.up));
+      const double face_w = std::abs(glm::dot(extent_mm, f.right)), face_h = std::abs(glm::dot(extent_mm, f.up));
+      const double voxels_w = face_w / std::abs(glm::dot(spacing_mm, f.right));
+      const double voxels_h = face_h / std::abs(glm::dot(spacing_mm, f.up));
       const bool on_voxels = std::abs(voxels_w - width) < 1e-6 * width && std::abs(voxels_h - height) < 1e-6 * height;
       const double pixel_w = on_voxels ? face_w / width : std::max(face_w / width, face_h / height);
       const double pixel_h = on_voxels ? face_h / height : pixel_w;
@@ -94,10 +122,24 @@ CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_exte
   f.eye = f.target - f.forward * eye_distance;
   f.near_mm = std::max(eye_distance - 1.01 * radius, 1e-3 * radius);
   f.far_mm = eye_distance + 1.01 * radius;
+  if (oriented) to_box_frame(f, spec.box_axes);
   return f;
 }
 
-glm::dmat4 CameraFrame::view() const { return glm::lookAt(eye, target, up); }
+glm::dmat4 CameraFrame::view() const {
+  if (!mirrored) return glm::lookAt(eye, target, up);
+  // lookAt would take up x forward for the eye's +x; a mirrored frame's right is the other way.
+  glm::dmat4 m(1.0);
+  for (int i = 0; i < 3; ++i) {
+    m[i][0] = right[i];
+    m[i][1] = up[i];
+    m[i][2] = -forward[i];
+  }
+  m[3][0] = -glm::dot(right, eye);
+  m[3][1] = -glm::dot(up, eye);
+  m[3][2] = glm::dot(forward, eye);
+  return m;
+}
 
 glm::dmat4 CameraFrame::projection_matrix() const {
   if (projection == Projection::Orthographic)

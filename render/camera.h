@@ -1,7 +1,10 @@
 #pragma once
 // The camera every image of tfwb shares, GL renderer and CPU reference alike: it orbits the
 // volume's box centre, looks at it, and frames the box's bounding sphere. World space is the
-// volume's physical space in mm with the box centred at the origin.
+// volume's physical space in mm with the box centred at the origin: its axes are the volume's
+// space (LPS, RAS: docs/orientation.md), along which the box's index axes point as
+// CameraSpec::box_axes says. The spec is given in world space; the frame comes out in the box's
+// own frame (index axes x, y, z, centred), where both renderers draw.
 //
 // Orbit: the direction to the eye is (cos E cos A, cos E sin A, sin E) for azimuth A and
 // elevation E; the image's up is world +z (world +y when looking along z). Zoom 1 fits the
@@ -21,6 +24,7 @@
 //   -y    -y           -x           -z
 //   +z    +z           +x           +y
 //   -z    -z           +x           -y
+// (AxisView::up_sign turns an axis view's image up around, for the anatomical views.)
 #include <glm/glm.hpp>
 
 #include <optional>
@@ -34,6 +38,9 @@ enum class Projection { Orthographic, Perspective };
 struct AxisView {
   int axis = 2;  // 0 x, 1 y, 2 z
   int sign = 1;  // +1 or -1
+  // 0: image up as the table says; +1 or -1: image up along + or - the table's up axis (z for
+  // x and y views, y for z views).
+  int up_sign = 0;
   bool operator==(const AxisView&) const = default;
 };
 
@@ -48,6 +55,9 @@ struct CameraSpec {
   double eye_distance_mm = 0.0;
   std::optional<AxisView> axis = std::nullopt;  // when set, azimuth and elevation are not used
   glm::dvec2 pan_mm{0.0, 0.0};  // offset of the look-at point from the box centre, image right/up
+  // Columns: the world directions of the box's index axes x, y, z (orthonormal; determinant -1
+  // when they are a mirror image of world space). Identity: world space is the box's frame.
+  glm::dmat3 box_axes{1.0};
   bool operator==(const CameraSpec&) const = default;
 };
 
@@ -75,6 +85,9 @@ struct CameraFrame {
   double far_mm = 10.0;
   int width = 1;
   int height = 1;
+  // The box's axes are a mirror of world space: `right` is then forward x up, not up x forward,
+  // so the image shows the world as it is (view() keeps right as the eye's +x).
+  bool mirrored = false;
 
   glm::dmat4 view() const;        // world -> eye (OpenGL convention, looking down -z)
   glm::dmat4 projection_matrix() const;  // eye -> clip
@@ -86,7 +99,10 @@ struct CameraFrame {
 // The frame for a box of `box_extent_mm` made of voxels of `voxel_spacing_mm` (axis views need
 // it to put pixels on voxel centres). Throws std::invalid_argument for a zoom that is not
 // positive, a field of view outside (0, 170) degrees, an eye distance that is negative or not
-// finite, or a size that is not positive.
+// finite, a size that is not positive, or box axes that are not orthonormal. The frame is the
+// world's camera carried into the box's frame by box_axes^T: eye, target and directions are in
+// box coordinates, and the image is the world's (axis views fit the box's bounding box in world
+// space).
 CameraFrame make_camera_frame(const CameraSpec& spec, const glm::dvec3& box_extent_mm, const glm::dvec3& voxel_spacing_mm,
                               int width, int height);
 
