@@ -4,6 +4,7 @@
 
 #include "app/cli_parse.h"
 #include "classify/error.h"
+#include "render/anatomical_view.h"
 
 namespace tfwb::app {
 
@@ -21,8 +22,10 @@ void add_camera_options(CLI::App& command, CameraArgs& args, const std::string& 
 void apply_camera_args(const CameraArgs& a, FrameSettings& settings) {
   std::tie(settings.width, settings.height) = parse_size(a.size);
   if (!a.view.empty()) {
-    const auto v = axis_view(a.view);
-    if (!v) throw Error("", "--view", "--view expects +x, -x, +y, -y, +z or -z, got '" + a.view + "'");
+    const auto v = is_anatomical_view(a.view) ? axis_view("-y") : axis_view(a.view);  // placed later
+    if (!v)
+      throw Error("", "--view", "--view expects +x, -x, +y, -y, +z, -z or an anatomical view (" +
+                                    std::string(anatomical_view_names()) + "), got '" + a.view + "'");
     settings.camera = *v;
   } else {
     if (!std::isfinite(a.azimuth)) throw Error("", "--azimuth", "--azimuth must be a finite angle in degrees");
@@ -43,6 +46,22 @@ void apply_camera_args(const CameraArgs& a, FrameSettings& settings) {
       throw Error("", "--eye-distance", "--eye-distance must be a positive distance in mm");
     settings.camera.eye_distance_mm = a.eye_distance;
   }
+}
+
+std::string apply_volume_orientation(const CameraArgs& a, const Volume& volume, FrameSettings& settings) {
+  const VolumeMetadata& m = volume.metadata();
+  const BoxOrientation o = box_orientation(m);
+  settings.camera.box_axes = o.axes;
+  if (is_anatomical_view(a.view)) {
+    const auto v = anatomical_view(a.view, m.space);
+    if (!v)
+      throw Error(volume.source(), "--view",
+                  "--view " + a.view + " needs a volume with an anatomical orientation (LPS or RAS space), and this volume has no orientation" +
+                      (m.space.empty() ? std::string() : " in an anatomical space (its space is '" + m.space + "')"));
+    settings.camera.axis = v->axis;
+  }
+  if (o.shear_deg > 0.0 || o.degenerate) return volume.source() + ": " + orientation_summary(o, m.space);
+  return {};
 }
 
 }  // namespace tfwb::app

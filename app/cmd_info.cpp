@@ -1,5 +1,5 @@
 // tfwb info VOLUME: what the volume is (dims, type, spacing, origin, the reader and what the file
-// says beyond the voxels, value range, memory) and its gradient-magnitude scale g_max; for a DICOM
+// says beyond the voxels, how tfwb draws it in its space, value range, memory) and its gradient-magnitude scale g_max; for a DICOM
 // folder of several series, the list of series to choose from.
 #include <cstdio>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/dicom_series.h"
 #include "classify/io/volume_readers.h"
+#include "render/anatomical_view.h"
 #include "scene/progress.h"
 
 namespace tfwb::app {
@@ -67,7 +68,11 @@ void metadata_lines(const VolumeMetadata& m) {
     line("space", m.space + " (patient coordinates, mm)");
     line("orientation", orientation_letters(m) + ": index axes x " + vector_text(m.axes[0]) + ", y " +
                             vector_text(m.axes[1]) + ", z " + vector_text(m.axes[2]));
+  } else if (m.axes != VolumeMetadata{}.axes) {
+    line("orientation", "index axes x " + vector_text(m.axes[0]) + ", y " + vector_text(m.axes[1]) + ", z " +
+                            vector_text(m.axes[2]) + " (no anatomical space)");
   }
+  line("rendering", orientation_summary(box_orientation(m), m.space));
   if (!m.units.empty()) line("units", m.units);
   if (m.suggested_window)
     line("window", number(m.suggested_window->lo) + " .. " + number(m.suggested_window->hi) + "  (the file's own; centre " +

@@ -291,6 +291,8 @@ void run_render(const RenderArgs& args) {
   const RenderChoices choices = render_choices(a, settings);
 
   VolumeAnalysis analysis(a.volume.load());
+  if (const std::string note = apply_volume_orientation(a.camera, analysis.volume(), settings); !note.empty())
+    std::cerr << "tfwb: note: " << note << "\n";
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
   document_scene.set_preintegration_sources(choices.sources);
   // Gradient texels on the CPU only for the CPU's readers: the reference (also behind
@@ -368,7 +370,8 @@ void add_render_command(CLI::App& app) {
                   "evaluated per slab; auto: a table for a 1D TF, integrals for a 2D one")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera,
-                     "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");
+                     "Axis view looking along +x -x +y -y +z -z of the volume's world space (with --size = the face's dims, "
+                     "pixels are the voxel columns), or an anatomical view: anterior posterior left right superior inferior");
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output PNG")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
