@@ -45,6 +45,8 @@ void run_export_paraview(const ExportArgs& a) {
                                                : parse_background(a.background);
 
   VolumeAnalysis analysis(a.volume.load());
+  if (const std::string note = apply_volume_orientation(a.camera, analysis.volume(), settings); !note.empty())
+    std::cerr << "tfwb: note: " << note << "\n";
   ParaViewExportInput input;
   input.volume_path = a.volume.spec.rfind("synthetic:", 0) == 0 ? "" : a.volume.spec;
   input.array = a.volume.array;
@@ -70,7 +72,9 @@ void add_export_command(CLI::App& app) {
   pv->add_option("--preset", args->preset, "A tfwb preset: its TF, value window and render settings")->required();
   pv->add_flag("--shade,!--no-shade", args->shade, "Shading (default: the preset's)");
   pv->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar, "Noted only: ParaView has no surface scalar");
-  add_camera_options(*pv, args->camera, "Axis view looking along +x -x +y -y +z -z");
+  add_camera_options(*pv, args->camera,
+                     "Axis view looking along +x -x +y -y +z -z of the volume's world space, or an anatomical view: "
+                     "anterior posterior left right superior inferior");
   pv->add_option("--background", args->background, "Background colour r,g,b in [0, 1] (default: the preset's)");
   add_lighting_options(*pv, args->lighting);
   pv->add_option("-o,--output", args->output, "Folder for render.py and README.txt (created when missing)")->required();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <span>
 #include <sstream>
 
 #include "classify/error.h"
@@ -55,6 +56,28 @@ bool axes_are_identity(const Volume& volume) {
   return true;
 }
 
+// The frame the script's camera is in: tfwb's box frame (the volume's index frame, centred), with x
+// negated where the box's axes are a mirror of world space, so that ParaView's camera (whose
+// right is forward x up) sees what tfwb draws; the .vti is then written mirrored in x to match.
+CameraFrame paraview_frame(const ScalarField& field, const FrameSettings& settings) {
+  CameraFrame frame = make_camera_frame(settings.camera, field.extent_mm(), field.spacing_mm, settings.width, settings.height);
+  if (frame.mirrored) {
+    for (glm::dvec3* v : {&frame.eye, &frame.target, &frame.forward, &frame.right, &frame.up}) v->x = -v->x;
+    frame.mirrored = false;
+  }
+  return frame;
+}
+
+// Voxel i of each x row moved to nx - 1 - i.
+void mirror_x(Volume& volume) {
+  const std::size_t nx = volume.dims()[0], size = scalar_size(volume.type()), row = nx * size;
+  const std::span<std::byte> bytes = volume.mutable_bytes();
+  for (std::size_t start = 0; start < bytes.size(); start += row)
+    for (std::size_t i = 0; i < nx / 2; ++i)
+      std::swap_ranges(bytes.begin() + start + i * size, bytes.begin() + start + (i + 1) * size,
+                       bytes.begin() + start + (nx - 1 - i) * size);
+}
+
 // The 1D TF's table entries as ParaView's RGBPoints (x, r, g, b) and Points (x, alpha, 0.5, 0)
 // over data values: entry i at s_i = i / (n - 1), x = lo + s_i (hi - lo).
 std::string tf_1d_lines(const TfTable1D& tf, const ValueWindow& window) {
@@ -72,8 +95,7 @@ std::string tf_1d_lines(const TfTable1D& tf, const ValueWindow& window) {
 std::string settings_lines(const ParaViewExportInput& input, const SceneData& scene, const FrameSettings& settings,
                            const std::string& data_file, const std::string& array) {
   const ScalarField& field = *scene.volume;
-  const CameraFrame frame =
-      make_camera_frame(settings.camera, field.extent_mm(), field.spacing_mm, settings.width, settings.height);
+  const CameraFrame frame = paraview_frame(field, settings);
   const ShadingSettings& b = settings.local_shading;
   std::ostringstream s;
   s << "DATA_FILE = " << quoted(data_file) << "\n"
@@ -85,7 +107,8 @@ std::string settings_lines(const ParaViewExportInput& input, const SceneData& sc
     << "SIZE = [" << settings.width << ", " << settings.height << "]\n"
     << "BACKGROUND = [" << num(input.background[0]) << ", " << num(input.background[1]) << ", "
     << num(input.background[2]) << "]\n"
-    << "# The camera relative to the volume's centre (tfwb centres its box at the origin), in mm.\n"
+    << "# The camera relative to the volume's centre (tfwb centres its box at the origin), in mm, in the\n"
+    << "# volume's index frame (x mirrored in volume.vti and here when its axes are a mirror).\n"
     << "PROJECTION = " << quoted(frame.projection == Projection::Orthographic ? "orthographic" : "perspective") << "\n"
     << "POSITION = " << vec(frame.eye) << "\n"
     << "FOCAL_POINT = " << vec(frame.target) << "\n"
@@ -153,7 +176,9 @@ ParaViewExportFiles write_paraview_export(const fs::path& dir, const ParaViewExp
   if (ec) throw Error(dir.string(), "", "could not create the folder: " + ec.message());
   if (files.writes_volume) {
     Volume copy = *input.volume;
-    copy.mutable_metadata().axes = VolumeMetadata{}.axes;  // tfwb draws in index space
+    // ParaView draws the index frame, the camera carried into it (paraview_frame).
+    copy.mutable_metadata().axes = VolumeMetadata{}.axes;
+    if (glm::determinant(settings.camera.box_axes) < 0.0) mirror_x(copy);
     write_vti(copy, (dir / "volume.vti").string());
   }
   write_file_atomic(dir / "render.py", files.render_py);
