@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "classify/io/nifti_writer.h"
+#include "support/oriented_volumes.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -163,4 +165,28 @@ TEST(ExportParaView, PhantomWithItsTwoDimensionalPreset) {
   // Measured: unshaded 4.6e-2 / 0.58, shaded 7.7e-2 / 0.58 (the boxes' cells average the widgets'
   // soft edges; ParaView's gradient is its own, per voxel of the mean spacing).
   export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {0.10, 0.7}, 1);
+}
+
+// A NIfTI whose sform mirrors x (the object's voxels stored mirrored): ParaView draws what tfwb
+// draws, as for the same object stored unmirrored, on one rank.
+TEST(ExportParaView, MirroredNiftiDrawsAsTfwbDrawsIt) {
+  if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
+  test::TempDir tmp;
+  const auto scaled = [](test::Layout layout) {  // into the engine preset's window, 0 .. 255
+    Volume v = test::oriented_volume(layout, "RAS");
+    for (float& x : v.mutable_voxels<float>()) x *= 250.f;
+    return v;
+  };
+  write_nifti(scaled(test::Layout::Identity), (tmp / "a.nii").string());
+  write_nifti(scaled(test::Layout::MirroredX), (tmp / "b.nii").string());
+  const std::string options = scene_options("engine_block.json", false) + " --azimuth 60 --elevation 25";
+  // Measured: each against tfwb's reference 1.0e-2 / 0.37; b against a exactly 0 (volume.vti holds
+  // the same voxels, the camera is the same).
+  const fs::path a = export_and_check(tmp, "a", (tmp / "a.nii").string(), options, {0.02, 0.5}, 1);
+  if (::testing::Test::IsSkipped()) return;
+  const fs::path b = export_and_check(tmp, "b", (tmp / "b.nii").string(), options, {0.02, 0.5}, 1);
+  if (::testing::Test::IsSkipped()) return;
+  const nlohmann::json same = compare(b / "one_rgba.png", quoted(a / "one_rgba.png"));
+  std::cout << "mirrored NIfTI in ParaView against the unmirrored one " << same.dump() << "\n";
+  EXPECT_LE(same["rmse"].get<double>(), 1e-6) << same.dump();
 }
