@@ -62,7 +62,10 @@ BoxOrientation box_orientation(const VolumeMetadata& metadata) {
   o.mirrored = det < 0.0;
   glm::dmat3 unmirrored = a;
   if (o.mirrored) unmirrored[0] = -unmirrored[0];
-  o.rotated = unmirrored != glm::dmat3(1.0);
+  double off_identity = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) off_identity = std::max(off_identity, std::abs(unmirrored[c][r] - (c == r ? 1.0 : 0.0)));
+  o.rotated = off_identity > 1e-9;  // rounding of the file's numbers aside
   return o;
 }
 
