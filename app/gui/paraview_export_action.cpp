@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/gui/workbench.h"
+#include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
 #include "scene/document_scene.h"
 #include "scene/paraview_document_export.h"
@@ -16,7 +17,7 @@ void export_paraview_folder(Workbench& wb, const std::filesystem::path& dir) {
   const RenderSettings& r = wb.doc().render;
   FrameSettings settings = frame_settings_for(r);
   apply_render_lighting(r, settings);
-  settings.camera = wb.view.camera;
+  settings.camera = oriented_camera(wb.view.camera, wb.analysis->volume().metadata());
   settings.width = std::max(8, static_cast<int>(wb.render_view_rect.width()));
   settings.height = std::max(8, static_cast<int>(wb.render_view_rect.height()));
   ParaViewExportInput input;

@@ -33,7 +33,7 @@ glm::dvec3 box_extent_mm(const Volume& v) {
 // The frame settings of the view now: full quality, or the reduced ones while interacting.
 FrameSettings view_settings(const Workbench& wb, int width, int height, bool interactive) {
   FrameSettings s = frame_settings_for(wb.doc().render);
-  s.camera = wb.view.camera;
+  s.camera = oriented_camera(wb.view.camera, wb.analysis->volume().metadata());
   s.width = width;
   s.height = height;
   return interactive ? interactive_settings(s) : s;
@@ -48,12 +48,42 @@ std::optional<ImVec2> project(const Workbench& wb, const Vec3d& p_mm, const Pixe
   const Volume& v = wb.analysis->volume();
   const glm::dvec3 extent = box_extent_mm(v);
   const int w = std::max(1, static_cast<int>(rect.width())), h = std::max(1, static_cast<int>(rect.height()));
-  const CameraFrame f = make_camera_frame(wb.view.camera, extent, glm::dvec3(v.spacing_mm()[0], v.spacing_mm()[1], v.spacing_mm()[2]), w, h);
+  const CameraFrame f = make_camera_frame(oriented_camera(wb.view.camera, v.metadata()), extent,
+                                          glm::dvec3(v.spacing_mm()[0], v.spacing_mm()[1], v.spacing_mm()[2]), w, h);
   glm::dvec3 world;
   for (int a = 0; a < 3; ++a) world[a] = p_mm[a] - v.origin_mm()[a] - 0.5 * extent[a] + 0.5 * v.spacing_mm()[a];
   const glm::dvec4 clip = f.projection_matrix() * f.view() * glm::dvec4(world, 1.0);
   if (!(clip.w > 0.0)) return std::nullopt;
   return ImVec2(static_cast<float>((clip.x / clip.w + 1.0) * 0.5 * w), static_cast<float>((1.0 - clip.y / clip.w) * 0.5 * h));
+}
+
+// The patient directions at the view's edges, and buttons for the six anatomical views in the
+// top right corner (volumes in LPS or RAS space only).
+void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
+  const VolumeMetadata& m = wb.analysis->volume().metadata();
+  const EdgeLabels labels = edge_labels(wb.view.camera, m.space);
+  if (labels.left.empty()) return;
+  const ImU32 colour = IM_COL32(255, 230, 120, 255);
+  const float cx = 0.5f * (r.x0 + r.x1), cy = 0.5f * (r.y0 + r.y1);
+  const auto text = [&](const std::string& t, float x, float y) {
+    const ImVec2 size = ImGui::CalcTextSize(t.c_str());
+    draw->AddText(ImVec2(x - 0.5f * size.x, y - 0.5f * size.y), colour, t.c_str());
+  };
+  text(labels.left, r.x0 + 12.f, cy);
+  text(labels.right, r.x1 - 12.f, cy);
+  text(labels.top, cx, r.y0 + 12.f);
+  text(labels.bottom, cx, r.y1 - 32.f);  // above the status line
+  static constexpr const char* kViews[] = {"anterior", "posterior", "left", "right", "superior", "inferior"};
+  static constexpr const char* kLetters[] = {"A", "P", "L", "R", "S", "I"};
+  const ImVec2 keep = ImGui::GetCursorScreenPos();
+  for (int i = 0; i < 6; ++i) {
+    ImGui::SetCursorScreenPos(ImVec2(r.x1 - 6.f - (6 - i) * 24.f, r.y0 + 28.f));
+    ImGui::PushID(i);
+    if (ImGui::SmallButton(kLetters[i])) set_anatomical_view(wb.view.camera, kViews[i], m);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s view", kViews[i]);
+    ImGui::PopID();
+  }
+  ImGui::SetCursorScreenPos(keep);
 }
 
 }  // namespace
@@ -190,6 +220,7 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
     draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255), unlit.c_str());
   }
   if (!view.error.empty()) draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 20.f), IM_COL32(255, 90, 90, 255), view.error.c_str());
+  draw_orientation(wb, r, draw);
   ImGui::End();
 }
 

@@ -16,6 +16,7 @@
 #include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
 #include "classify/render_mode.h"
+#include "render/anatomical_view.h"
 
 namespace tfwb::app::gui {
 namespace {
@@ -54,7 +55,7 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"undo", {0, 0, Arg::Word, {}}},
       {"redo", {0, 0, Arg::Word, {}}},
       {"set", {2, 2, Arg::Text, {}}},
-      {"view", {2, 3, Arg::Number, {}}},
+      {"view", {1, 3, Arg::Text, {}}},  // AZ EL [ZOOM], or an anatomical view
       {"reset_view", {0, 0, Arg::Word, {}}},
       {"screenshot", {1, 1, Arg::Path, {}}},
       {"dump_state", {1, 1, Arg::Path, {}}},
@@ -267,6 +268,11 @@ class Parser {
         fail("unknown widget kind " + quote_token(w[1]) + "; use " + shape_names(2) + ", " + shape_names(1, " or "));
       for (std::size_t i = 2; i < w.size(); ++i) number(w[i]);
     }
+    if (name == "view" && w.size() == 2 && !is_anatomical_view(std::string(w[1])))
+      fail("view takes AZ EL [ZOOM] or an anatomical view (" + std::string(anatomical_view_names()) + "), got " +
+           quote_token(w[1]));
+    if (name == "view" && w.size() > 2)
+      for (std::size_t i = 1; i < w.size(); ++i) number(w[i]);
     if (name == "select" && !(w.size() == 2 && w[1] == "none"))
       for (std::size_t i = 1; i < w.size(); ++i) count(w[i], "a widget id");
     if (name == "set") {

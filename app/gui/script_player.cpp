@@ -10,6 +10,7 @@
 #include <cfloat>
 
 #include "app/gui/panels.h"
+#include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
@@ -85,10 +86,13 @@ std::string state_json(Workbench& wb) {
                  {"frame_ms", v.frame_ms},
                  {"prepare_ms", v.prepare_ms},
                  {"error", v.error}};
+  const EdgeLabels labels = edge_labels(v.camera, wb.analysis->volume().metadata().space);
   j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
                  {"elevation_deg", v.camera.elevation_deg},
                  {"zoom", v.camera.zoom},
-                 {"pan_mm", {v.camera.pan_mm.x, v.camera.pan_mm.y}}};
+                 {"pan_mm", {v.camera.pan_mm.x, v.camera.pan_mm.y}},
+                 {"axis_view", v.camera.axis.has_value()},
+                 {"edge_labels", {{"left", labels.left}, {"right", labels.right}, {"top", labels.top}, {"bottom", labels.bottom}}}};
   if (wb.probe) {
     const ProbeResult& r = wb.probe->result;
     nlohmann::json p = {{"view_px", {wb.probe->view_x, wb.probe->view_y}}, {"samples", r.samples.size()}};
@@ -198,7 +202,12 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
         }
       });
       if (wb.status_is_error) fail(wb.status);
+    } else if (name == "view" && w.size() == 2) {
+      if (!set_anatomical_view(wb.view.camera, w[1], wb.analysis->volume().metadata()))
+        fail("view " + w[1] + " needs a volume with an anatomical orientation (LPS or RAS space); " +
+             wb.analysis->volume().source() + " has no orientation");
     } else if (name == "view") {
+      wb.view.camera.axis.reset();
       wb.view.camera.azimuth_deg = number(w[1]);
       wb.view.camera.elevation_deg = number(w[2]);
       if (w.size() > 3) {

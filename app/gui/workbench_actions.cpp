@@ -183,7 +183,8 @@ bool probe_view_pixel(Workbench& wb, double x, double y) {
   const auto& sp = volume.spacing_mm();
   const auto& dims = volume.dims();
   const glm::dvec3 extent(dims[0] * sp[0], dims[1] * sp[1], dims[2] * sp[2]);
-  const Ray ray = make_camera_frame(wb.view.camera, extent, glm::dvec3(sp[0], sp[1], sp[2]), w, h).ray(x, y);
+  const CameraSpec camera = oriented_camera(wb.view.camera, volume.metadata());
+  const Ray ray = make_camera_frame(camera, extent, glm::dvec3(sp[0], sp[1], sp[2]), w, h).ray(x, y);
   // World space centres the box at the origin; the probe works in the volume's physical frame,
   // where voxel i's centre is at origin + i spacing (world (i + 1/2) spacing - extent / 2).
   const auto& origin = volume.origin_mm();
