@@ -56,7 +56,8 @@ std::string apply_volume_orientation(const CameraArgs& a, const Volume& volume, 
     const auto v = anatomical_view(a.view, m.space);
     if (!v)
       throw Error(volume.source(), "--view",
-                  "--view " + a.view + " needs a volume with an anatomical orientation (LPS or RAS space), and this volume has no orientation" +
+                  "--view " + a.view +
+                      " needs a volume with an anatomical orientation (LPS or RAS space), and this volume has no orientation" +
                       (m.space.empty() ? std::string() : " in an anatomical space (its space is '" + m.space + "')"));
     settings.camera.axis = v->axis;
   }

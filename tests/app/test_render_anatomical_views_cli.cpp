@@ -43,7 +43,8 @@ constexpr Expected kExpected[] = {{"anterior", 1, -1}, {"posterior", -1, -1}, {"
 void expect_blob_sides(const std::filesystem::path& volume, const test::TempDir& dir) {
   for (const Expected& e : kExpected) {
     const std::filesystem::path out = dir / "v.pfm";
-    const auto r = test::run_command(test::tfwb_exe() + " render " + test::quoted(volume) + " --size 40x40 --tf ramp --background 0,0,0 --view " +
+    const auto r = test::run_command(test::tfwb_exe() + " render " + test::quoted(volume) +
+                                     " --size 40x40 --tf ramp --background 0,0,0 --view " +
                                      e.view + " --float " + test::quoted(out) + " -o " + test::quoted(dir / "v.png") +
                                      " 2>&1");
     ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -17,7 +17,7 @@ namespace {
 
 using test::Layout;
 
-// Views of every kind: orbits from either side, axis views, perspective, shading.
+// Views of every kind: orbits from either side, axis views, perspective, shading, shadows.
 const std::vector<std::string> kViews = {
     "",  // the default orbit
     "--azimuth 200 --elevation -35",
@@ -25,6 +25,7 @@ const std::vector<std::string> kViews = {
     "--view -z",
     "--azimuth 110 --elevation 50 --perspective 35",
     "--azimuth -60 --elevation 15 --shade",
+    "--azimuth 40 --elevation 30 --lighting shadows",
 };
 
 RgbaImage render(const std::filesystem::path& volume, const std::string& view, bool reference,
@@ -121,6 +122,25 @@ TEST(RenderOrientationCli, InfoSaysWhichSpaceAndHowTheVolumeIsDrawn) {
       << plain.output;
 }
 
+// --export-scene writes the field in its index frame: a camera carried into a mirrored box is not
+// one a peer can hold, so it is refused; a turned box exports.
+TEST(RenderOrientationCli, ExportSceneRefusesAMirroredVolume) {
+  test::TempDir dir;
+  write_nifti(test::oriented_volume(Layout::MirroredX, "RAS"), (dir / "b.nii").string());
+  const auto r = test::run_command(test::tfwb_exe() + " render " + test::quoted(dir / "b.nii") +
+                                   " --size 16x16 --tf ramp --export-scene " +
+                                   test::quoted(dir / "scene") + " -o " + test::quoted(dir / "b.png") + " 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--export-scene writes the field in its index frame, and this volume's axes are a mirror"),
+            std::string::npos)
+      << r.output;
+  write_metaimage(test::oriented_volume(Layout::TurnedZ, ""), dir / "t.mhd", "0 1 0 -1 0 0 0 0 1");
+  const auto turned = test::run_command(test::tfwb_exe() + " render " + test::quoted(dir / "t.mhd") +
+                                        " --size 16x16 --tf ramp --export-scene " + test::quoted(dir / "scene") + " -o " +
+                                        test::quoted(dir / "t.png") + " 2>&1");
+  EXPECT_EQ(turned.exit_code, 0) << turned.output;
+}
+
 // Axes 10 degrees from orthogonal (NRRD space directions) are drawn orthonormalised, and both
 // info and render say so.
 TEST(RenderOrientationCli, ShearedAxesAreDrawnOrthonormalisedWithANote) {
@@ -138,7 +158,8 @@ TEST(RenderOrientationCli, ShearedAxesAreDrawnOrthonormalisedWithANote) {
   const auto render = test::run_command(test::tfwb_exe() + " render " + test::quoted(dir / "s.nhdr") +
                                         " --size 16x16 -o " + test::quoted(dir / "s.png") + " 2>&1");
   ASSERT_EQ(render.exit_code, 0) << render.output;
-  EXPECT_NE(render.output.find("tfwb: note: " + (dir / "s.nhdr").string() + ": drawn as stored (index axes along LPS space); the axes are 10"),
+  EXPECT_NE(render.output.find("tfwb: note: " + (dir / "s.nhdr").string() +
+                               ": drawn as stored (index axes along LPS space); the axes are 10"),
             std::string::npos)
       << render.output;
 }
