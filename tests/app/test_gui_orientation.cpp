@@ -49,7 +49,7 @@ TEST(GuiOrientation, AnatomicalViewsAndTheLabelsOfTheViewsEdges) {
   const auto r = run_gui(dir, quoted(dir / "ras.nii"),
                          "wait 2\nview anterior\nwait 1\ndump_state anterior.json\nview superior\nwait 1\n"
                          "dump_state superior.json\nview 0 0\nwait 1\ndump_state side.json\nview inferior\nwait 1\n"
-                         "dump_state inferior.json\nquit\n");
+                         "dump_state inferior.json\nview anterior\nwait 1\ndrag 300 400 350 400\nwait 1\ndump_state dragged.json\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Anterior: the patient's right on the image's left, superior up.
   const nlohmann::json anterior = camera_of(dir, "anterior.json");
@@ -63,6 +63,15 @@ TEST(GuiOrientation, AnatomicalViewsAndTheLabelsOfTheViewsEdges) {
   expect_labels(side, "P", "A", "S", "I");
   // Inferior: looking up, anterior up, the patient's right on the image's left.
   expect_labels(camera_of(dir, "inferior.json"), "R", "L", "A", "P");
+  // Dragging the anterior view orbits from it: the eye at azimuth 90 and elevation 0 (world +y,
+  // anterior in RAS; the camera held 30 / 20 before), turned by the 50 pixels at 0.4 degrees each
+  // less the few that ImGui's drag threshold takes (measured 45 pixels: 72 degrees).
+  const nlohmann::json dragged = camera_of(dir, "dragged.json");
+  EXPECT_FALSE(dragged["axis_view"].get<bool>());
+  EXPECT_GE(dragged["azimuth_deg"].get<double>(), 70.0) << dragged.dump();
+  EXPECT_LE(dragged["azimuth_deg"].get<double>(), 74.0) << dragged.dump();
+  EXPECT_NEAR(dragged["elevation_deg"].get<double>(), 0.0, 1e-6) << dragged.dump();
+  expect_labels(dragged, "R", "L", "S", "I");
 }
 
 TEST(GuiOrientation, AnAnatomicalViewOfAVolumeWithoutOrientationFailsTheScript) {
