@@ -142,7 +142,7 @@ TEST(RenderOrientationCli, ExportSceneRefusesAMirroredVolume) {
 }
 
 // Axes 10 degrees from orthogonal (NRRD space directions) are drawn orthonormalised, and both
-// info and render say so.
+// info and render say so; axes that span no volume are drawn as stored, with a note.
 TEST(RenderOrientationCli, ShearedAxesAreDrawnOrthonormalisedWithANote) {
   test::TempDir dir;
   const Volume v = test::oriented_volume(Layout::Identity, "");
@@ -162,6 +162,14 @@ TEST(RenderOrientationCli, ShearedAxesAreDrawnOrthonormalisedWithANote) {
                                ": drawn as stored (index axes along LPS space); the axes are 10"),
             std::string::npos)
       << render.output;
+  // Axes that span no volume (x and y the same) are drawn as stored, and said so.
+  test::write_text(dir / "d.nhdr", "NRRD0004\ntype: float\ndimension: 3\nspace: left-posterior-superior\n"
+                                   "sizes: 20 16 12\nspace directions: (1,0,0) (1,0,0) (0,0,1)\n"
+                                   "endian: little\nencoding: raw\ndata file: s.raw\n");
+  const auto flat = test::run_command(test::tfwb_exe() + " render " + test::quoted(dir / "d.nhdr") + " --size 16x16 -o " +
+                                      test::quoted(dir / "d.png") + " 2>&1");
+  ASSERT_EQ(flat.exit_code, 0) << flat.output;
+  EXPECT_NE(flat.output.find(": drawn as stored: the file's axes span no volume"), std::string::npos) << flat.output;
 }
 
 }  // namespace
