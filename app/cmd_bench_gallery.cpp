@@ -101,7 +101,9 @@ void run_bench_gallery(BenchGalleryArgs a) {
   std::unique_ptr<GlContext> context = create_headless_context(HeadlessBackend::Auto);
   const std::optional<Preset> preset = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
   VolumeAnalysis start_analysis(volume);
-  const TfDocument start = gallery_starting_point(start_analysis, preset ? &preset->document : nullptr);
+  // The default TF unless --from says otherwise: the timed work is the gallery's, not a suggestion's.
+  const TfDocument fallback = default_document();
+  const TfDocument start = gallery_starting_point(start_analysis, preset ? &preset->document : &fallback);
   std::vector<double> total_s;
   Gallery gallery;
   for (int r = 0; r < a.repeats; ++r) {

@@ -131,7 +131,7 @@ void add_gallery_command(CLI::App& app) {
                   "beside it (the index is the picture's label)");
   cmd->add_option("--count", args->count, "How many TFs to sample and render")->capture_default_str();
   cmd->add_option("--clusters", args->clusters, "How many of the most different to show")->capture_default_str();
-  cmd->add_option("--from", args->from, "The tfwb preset to start from (default: the default TF)");
+  cmd->add_option("--from", args->from, "The tfwb preset to start from (default: the TF tfwb suggest proposes for the volume, else the default TF)");
   cmd->add_option("--seed", args->seed, "Seed of the sampling: the same seed gives the same gallery")->capture_default_str();
   cmd->add_option("--size", args->size, "Thumbnail width and height in pixels")->capture_default_str();
   cmd->add_option("--slices-per-voxel", args->slices_per_voxel, "The thumbnails' samples per voxel")->capture_default_str();

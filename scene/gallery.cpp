@@ -9,6 +9,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
 #include "scene/gallery_analysis.h"
+#include "widgets/material_suggest_tf.h"
 
 namespace tfwb {
 namespace {
@@ -31,8 +32,13 @@ std::string gallery_options_problem(const GalleryOptions& o) {
   return {};
 }
 
-TfDocument gallery_starting_point(VolumeAnalysis&, const TfDocument* current) {
-  TfDocument start = current ? *current : default_document();
+TfDocument gallery_starting_point(VolumeAnalysis& analysis, const TfDocument* current) {
+  TfDocument start = default_document();
+  if (current) {
+    start = *current;
+  } else if (const SuggestedTf suggested = suggest_transfer_function(analysis); !suggested.widgets.empty()) {
+    start = suggested_document(suggested);
+  }
   start.selection.clear();
   start.revision = 0;
   return start;

@@ -25,6 +25,7 @@ TEST(GuiGallery, APickedThumbnailLoadsItsTfAsOneUndoableEdit) {
     GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   test::write_text(dir / "script.txt", R"(wait 2
+save_preset start.json
 move_to gallery
 press
 release
@@ -53,7 +54,7 @@ quit
                                    " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
                                    " gui synthetic:phantom --script script.txt 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto cli = test::run_command(test::tfwb_exe() + " gallery synthetic:phantom --count 8 --clusters 3 -o " +
+  const auto cli = test::run_command(test::tfwb_exe() + " gallery synthetic:phantom --from " + quoted(dir / "start.json") + " --count 8 --clusters 3 -o " +
                                      quoted(dir / "cli.png") + " --json " + quoted(dir / "cli.json") + " 2>&1");
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
 
@@ -66,7 +67,8 @@ quit
   EXPECT_EQ(shown["gallery"]["shown"], 3);
   EXPECT_EQ(shown["gallery"]["running"], false);
   EXPECT_EQ(shown["gallery"]["error"], "");
-  const TfDocument start = default_document();
+  const TfDocument start = load_preset(dir / "start.json").document;
+  EXPECT_EQ(start, default_document());
   EXPECT_EQ(load_preset(dir / "clicked.json").document, load_preset(dir / "cli_1.json").document);
   EXPECT_NE(load_preset(dir / "clicked.json").document, start);
   EXPECT_EQ(load_preset(dir / "undone.json").document, start);

@@ -10,6 +10,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
 #include "scene/gallery.h"
+#include "widgets/material_suggest_tf.h"
 
 using namespace tfwb;
 
@@ -39,15 +40,20 @@ TEST(GalleryRender, ThumbnailsAreTheRenderersFramesOfTheirTfsAndRepeat) {
   const auto context = create_osmesa_context();
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:32"));
   const GalleryOptions o = small_gallery();
+  // Without a document the gallery starts from the TF proposed from the 2D histogram.
   const TfDocument start = gallery_starting_point(analysis);
-  EXPECT_EQ(start, default_document());
+  const SuggestedTf suggested = suggest_transfer_function(analysis);
+  ASSERT_FALSE(suggested.widgets.empty());
+  EXPECT_EQ(start, suggested_document(suggested));
+  const TfDocument current = default_document();
+  EXPECT_EQ(gallery_starting_point(analysis, &current), current);
   const Gallery gallery = make_gallery(analysis, *context, start, o);
   ASSERT_EQ(gallery.samples.size(), 6u);
   ASSERT_EQ(gallery.thumbnails.size(), 6u);
   ASSERT_EQ(gallery.shown.size(), 3u);
   EXPECT_EQ(gallery.layout.cells.size(), 3u);
   const FrameSettings settings = thumbnail_settings(gallery.samples[4], o);
-  EXPECT_EQ(settings.mode, RenderMode::Post);  // the default document's preint, drawn as post
+  EXPECT_EQ(settings.mode, RenderMode::Post);  // preint and preclass are drawn as post
   EXPECT_EQ(settings.width, 32);
   EXPECT_EQ(settings.slices_per_voxel, 0.5);
   EXPECT_FALSE(settings.global_light.enabled());
