@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/anatomical_view.h"
 #include "render/gl/gl_context.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
@@ -72,11 +73,13 @@ std::vector<RgbaImage> render_thumbnails(VolumeAnalysis& analysis, GlContext& co
   DocumentScene scene(analysis);
   scene.set_gradients_on_cpu(false);  // OpenGL alone reads them here
   SliceRenderer renderer(context);
+  const glm::dmat3 box_axes = box_orientation(analysis.volume().metadata()).axes;
   std::vector<RgbaImage> images;
   images.reserve(docs.size());
   for (std::size_t i = 0; i < docs.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
-    const FrameSettings settings = thumbnail_settings(docs[i], options);
+    FrameSettings settings = thumbnail_settings(docs[i], options);
+    settings.camera.box_axes = box_axes;  // drawn in the volume's world space, as the workbench draws it
     scene.set_document(docs[i]);
     scene.prepare(settings);
     scene.upload(renderer, settings);
