@@ -5,6 +5,7 @@
 // inverted for MONOCHROME1 so that higher values are brighter, as in MONOCHROME2.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 
@@ -21,9 +22,13 @@ ScalarType dicom_stored_type(const DicomFileHeader& header);
 std::int64_t dicom_stored_min(const DicomFileHeader& header);
 std::int64_t dicom_stored_max(const DicomFileHeader& header);
 
-// Decodes `header`'s file into `out` (rows x columns x frames values of dicom_stored_type, x
-// fastest). Throws Error naming the file when GDCM cannot decode it (a corrupt stream) or the
-// decoded image differs from what the header and the series say (size, bits).
-void decode_dicom_pixels(const DicomFileHeader& header, std::span<std::byte> out);
+// Decodes the files into `out`, one after the other (out.size() / files.size() bytes each: rows x
+// columns x frames values of dicom_stored_type, x fastest), calling progress(files done) on the
+// way. GDCM reads and decodes them in contained children (classify/io/contained_process.h), a few
+// at a time, so that a file GDCM aborts on is an Error naming it. Throws Error naming the file
+// when GDCM cannot decode it (a corrupt stream, or it stopped on it) or the decoded image differs
+// from what the header and the series say (size, bits).
+void decode_dicom_pixels(std::span<const DicomFileHeader> files, std::span<std::byte> out,
+                         const std::function<void(std::size_t)>& progress = {});
 
 }  // namespace tfwb

@@ -189,9 +189,12 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
   for (std::size_t k = 0; k < grid.order.size(); ++k) {
     ordered.files[k] = series.files[grid.order[k]];
     sorted.push_back(slices[grid.order[k]]);
-    decode_dicom_pixels(ordered.files[k], stack.mutable_bytes().subspan(k * slice_bytes, slice_bytes));
-    if (options.progress) options.progress(0.9 * double(k + 1) / double(grid.order.size()));
   }
+  const std::size_t decoded = grid.order.size();
+  decode_dicom_pixels(std::span(ordered.files).first(decoded), stack.mutable_bytes().subspan(0, slice_bytes * decoded),
+                      [&](std::size_t done) {
+                        if (options.progress) options.progress(0.9 * double(done) / double(decoded));
+                      });
   Volume data = apply_rescale(std::move(stack), ordered, notes);
   if (grid.resample) {
     const double background = first.padding_value ? *first.padding_value * first.slope + first.intercept : data.range().min;

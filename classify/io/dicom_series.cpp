@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
+#include "classify/io/contained_process.h"
 #include "classify/io/text_parse.h"
 
 namespace fs = std::filesystem;
@@ -157,30 +157,66 @@ struct Reading {
   std::vector<std::string> not_dicom, not_images, dicomdirs;
 };
 
-bool meta_group_well_formed(const fs::path& path);
+enum class FileKind { not_dicom, dicomdir, not_image, image };
 
-// Reads one file's header; sorts it into images, not DICOM, DICOM without an image.
-void read_header(const fs::path& path, Reading& reading, std::vector<fs::path>* dicomdir_targets) {
-  if (!looks_like_dicom(path.string())) {
-    reading.not_dicom.push_back(path.filename().string());
-    return;
-  }
+struct FileRead {
+  FileKind kind = FileKind::not_dicom;
+  DicomFileHeader header;          // for not_image and image
+  std::vector<fs::path> targets;   // the files a DICOMDIR names, when asked for
+};
+
+// GDCM's reading of one file up to its pixel data, and what tfwb takes from it.
+FileRead read_file_header(const fs::path& path, bool want_targets) {
+  FileRead out;
   gdcm::Reader reader;
   reader.SetFileName(path.string().c_str());
-  if (!meta_group_well_formed(path) || !reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) {
-    reading.not_dicom.push_back(path.filename().string());
-    return;
-  }
+  if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) return out;
   gdcm::MediaStorage storage;
   storage.SetFromFile(reader.GetFile());
   if (storage == gdcm::MediaStorage::MediaStorageDirectoryStorage) {
-    if (dicomdir_targets) *dicomdir_targets = dicomdir_files(reader.GetFile(), path);
-    reading.dicomdirs.push_back(path.filename().string());
-    return;
+    out.kind = FileKind::dicomdir;
+    if (want_targets) out.targets = dicomdir_files(reader.GetFile(), path);
+    return out;
   }
-  DicomFileHeader header = header_of(reader.GetFile(), path);
-  if (header.rows == 0 || header.columns == 0) reading.not_images.push_back(header.name);
-  else reading.images.push_back(std::move(header));
+  out.header = header_of(reader.GetFile(), path);
+  out.kind = out.header.rows == 0 || out.header.columns == 0 ? FileKind::not_image : FileKind::image;
+  return out;
+}
+
+// Reads the files' headers; sorts each into images, not DICOM, DICOM without an image. GDCM
+// reads them all in one contained child first (contained_process.h), so that a file GDCM aborts
+// on is an Error naming it rather than the end of tfwb. `dicomdir_targets`: where a DICOMDIR's
+// records go (one file given), or nullptr.
+void read_headers(const std::vector<fs::path>& files, Reading& reading, std::vector<fs::path>* dicomdir_targets) {
+  std::vector<fs::path> dicom;
+  for (const fs::path& path : files) {
+    if (looks_like_dicom(path.string())) dicom.push_back(path);
+    else reading.not_dicom.push_back(path.filename().string());
+  }
+  const bool want_targets = dicomdir_targets != nullptr;
+  // A header takes a few times its file's bytes at most; an element that declares more than the
+  // file holds would make GDCM allocate all it declares (up to 4 GiB) before finding it short.
+  std::uintmax_t largest = 0;
+  for (const fs::path& path : dicom) {
+    std::error_code ec;
+    largest = std::max(largest, fs::file_size(path, ec));
+  }
+  const std::size_t allowance = (std::size_t{128} << 20) + 4 * static_cast<std::size_t>(largest);
+  require_contained_reads(
+      dicom.size(), [&](std::size_t i) { return dicom[i].string(); }, "GDCM", "its header", allowance,
+      [&](std::size_t i) { (void)read_file_header(dicom[i], want_targets); });
+  for (const fs::path& path : dicom) {
+    FileRead read = read_file_header(path, want_targets);
+    switch (read.kind) {
+      case FileKind::not_dicom: reading.not_dicom.push_back(path.filename().string()); break;
+      case FileKind::dicomdir:
+        if (dicomdir_targets) *dicomdir_targets = std::move(read.targets);
+        reading.dicomdirs.push_back(path.filename().string());
+        break;
+      case FileKind::not_image: reading.not_images.push_back(read.header.name); break;
+      case FileKind::image: reading.images.push_back(std::move(read.header)); break;
+    }
+  }
 }
 
 std::string some_names(const std::vector<std::string>& names) {
@@ -244,44 +280,6 @@ std::vector<fs::path> folder_files(const fs::path& folder, bool recursive) {
   return files;
 }
 
-// The file meta information (group 0x0002, explicit VR little endian after "DICM") is well formed:
-// every element has a VR DICOM defines and a length inside the file. GDCM asserts on some
-// malformed meta groups (an abort, not an error), so they are refused before GDCM reads them.
-bool meta_group_well_formed(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes(64 * 1024);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  std::error_code ec;
-  const std::uintmax_t file_size = fs::file_size(path, ec);
-  if (ec) return false;
-  if (bytes.size() < 132 || bytes[128] != 'D' || bytes[129] != 'I' || bytes[130] != 'C' || bytes[131] != 'M')
-    return true;  // no preamble: a raw dataset, which has no meta group
-  static const std::set<std::string> kShortVrs{"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FL", "FD", "IS", "LO",
-                                               "LT", "PN", "SH", "SL", "SS", "ST", "TM", "UI", "UL", "US"};
-  static const std::set<std::string> kLongVrs{"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
-  std::size_t at = 132;
-  while (at + 8 <= bytes.size()) {
-    const unsigned group = bytes[at] | (bytes[at + 1] << 8);
-    if (group != 0x0002) return true;  // the dataset starts: GDCM reads it with its syntax
-    const std::string vr{char(bytes[at + 4]), char(bytes[at + 5])};
-    std::uint64_t length = 0;
-    std::size_t header = 8;
-    if (kShortVrs.count(vr)) {
-      length = bytes[at + 6] | (bytes[at + 7] << 8);
-    } else if (kLongVrs.count(vr) && at + 12 <= bytes.size()) {
-      length = std::uint64_t(bytes[at + 8]) | (std::uint64_t(bytes[at + 9]) << 8) | (std::uint64_t(bytes[at + 10]) << 16) |
-               (std::uint64_t(bytes[at + 11]) << 24);
-      header = 12;
-    } else {
-      return false;
-    }
-    if (length == 0xffffffffu || at + header + length > file_size) return false;
-    at += header + static_cast<std::size_t>(length);
-  }
-  return at <= file_size;
-}
-
 }  // namespace
 
 bool looks_like_dicom(const std::string& path) {
@@ -307,21 +305,20 @@ DicomScan scan_dicom(const std::string& path) {
   Reading reading;
   std::optional<std::string> only_file;  // a file of a series was given: keep its series
   if (fs::is_directory(given, ec)) {
-    for (const fs::path& file : folder_files(given, true)) read_header(file, reading, nullptr);
+    read_headers(folder_files(given, true), reading, nullptr);
   } else {
     require_regular_file(given);
     std::vector<fs::path> targets;
-    read_header(given, reading, &targets);
+    read_headers({given}, reading, &targets);
     if (!reading.dicomdirs.empty()) {
       reading = {};
-      for (const fs::path& file : targets) read_header(file, reading, nullptr);
+      read_headers(targets, reading, nullptr);
     } else if (reading.images.empty()) {
       throw Error(path, "", reading.not_dicom.empty() ? "a DICOM file without an image (no Rows/Columns)" : "not a DICOM file");
     } else {
       only_file = reading.images[0].path;
       reading = {};
-      for (const fs::path& file : folder_files(given.parent_path().empty() ? fs::path(".") : given.parent_path(), false))
-        read_header(file, reading, nullptr);
+      read_headers(folder_files(given.parent_path().empty() ? fs::path(".") : given.parent_path(), false), reading, nullptr);
     }
   }
   DicomScan scan;

@@ -133,11 +133,26 @@ TEST(DicomHeaders, AnUncompressedFileTooSmallForItsDeclaredPixelsIsRefusedBefore
                      test::position_is("PixelData"), "the file is 854 bytes, too small for its 8 x 60000 pixels of 16 bits");
 }
 
-TEST(DicomHeaders, AMalformedMetaGroupIsRefusedBeforeGdcmAssertsOnIt) {
-  // Found by fuzz_dicom: an element of group 0002 with a VR DICOM does not define made GDCM abort
-  // (an assertion in gdcmFileMetaInformation.cxx), taking tfwb with it.
+TEST(DicomHeaders, AFileGdcmStopsOnIsAnErrorNamingIt) {
+  // Found by fuzz_dicom: an element of group 0002 with a VR DICOM does not define makes GDCM abort
+  // (an assertion in gdcmFileMetaInformation.cxx) or reach for more memory than its header can
+  // need. GDCM reads in a contained child, so tfwb lives on and names the file, given alone or in
+  // its folder.
   const std::string file = std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/gdcm_meta_assert.dcm";
   test::TempDir dir;
   test::write_text(dir / "x.dcm", test::read_text(file));
-  test::expect_error([&] { load_volume((dir / "x.dcm").string()); }, (dir / "x.dcm").string(), {}, "not a DICOM file");
+  test::expect_error([&] { load_volume((dir / "x.dcm").string()); }, (dir / "x.dcm").string(), {},
+                     "GDCM stopped while reading its header (");
+  test::expect_error([&] { load_volume(dir.path().string()); }, (dir / "x.dcm").string(), {}, "): the file is damaged");
+}
+
+TEST(DicomHeaders, AnElementLongerThanItsFileIsRefusedWithinAFewTimesTheFileSize) {
+  // Found by fuzz_dicom: a 780-byte file whose element declares about 2 GB made GDCM allocate and
+  // clear all of it before finding the file short (11 s under ASan). The contained read may use
+  // 128 MiB plus a few times the file's size.
+  const std::string file = std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/gdcm_huge_element.dcm";
+  test::TempDir dir;
+  test::write_text(dir / "h.dcm", test::read_text(file));
+  test::expect_error([&] { load_volume((dir / "h.dcm").string()); }, (dir / "h.dcm").string(), {},
+                     "GDCM stopped while reading its header (more memory than the 128 MiB allowed): the file is damaged");
 }
