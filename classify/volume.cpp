@@ -87,6 +87,12 @@ std::span<std::byte> Volume::mutable_bytes() {
   return bytes_;
 }
 
+void Volume::retype_in_place(ScalarType type) {
+  if (scalar_size(type) != scalar_size(type_)) throw std::logic_error("Volume::retype_in_place: a type of another size");
+  type_ = type;
+  range_.reset();
+}
+
 double Volume::value(std::size_t i) const {
   const double stored = visit_scalar(type_, [&](auto tag) -> double {
     using T = decltype(tag);

@@ -83,6 +83,10 @@ class Volume {
   std::span<const std::byte> bytes() const { return bytes_; }
   // Writable storage for loaders; invalidates the cached value range.
   std::span<std::byte> mutable_bytes();
+  // Gives the voxels' bytes the type `type`, of the same size, for a loader that rewrites them in
+  // place (a DICOM rescale from u16 to i16 without a second volume); invalidates the range.
+  // Throws std::logic_error for a type of another size.
+  void retype_in_place(ScalarType type);
 
   // Typed views; throw std::logic_error when T is not the volume's type.
   template <class T> std::span<const T> voxels() const;

@@ -11,11 +11,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-20}
 build=${TFWB_FUZZ_BUILD:-$root/build-fuzz}
 targets=(${FUZZ_TARGETS:-nrrd nifti metaimage dicom vtk vti slc preset_json paraview_preset gui_script})
-# Without FUZZ_TARGETS, DICOM runs its saved corpus only: Debian's GDCM is built with assertions,
-# and mutated datasets can still reach one (tfwb refuses malformed meta groups before GDCM reads
-# them; docs/fuzzing.md). Name it to fuzz it: FUZZ_TARGETS=dicom fuzz/run.sh 600.
-corpus_only=" ${FUZZ_TARGETS:+none} "
-[ -z "${FUZZ_TARGETS:-}" ] && corpus_only=" dicom "
 cxx=${TFWB_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++)}
 cc=${TFWB_FUZZ_CC:-$(command -v clang-14 || command -v clang)}
 launcher=()
@@ -41,7 +36,7 @@ for name in "${targets[@]}"; do
   if ! (cd "$build" && "$exe" "${limits[@]}" "$saved"/* >"$build/$name.regression.log" 2>&1); then
     echo "fuzz_$name: a saved input fails (see $build/$name.regression.log)"; failed+=("$name"); continue
   fi
-  if [ "$seconds" -gt 0 ] && [[ "$corpus_only" != *" $name "* ]]; then
+  if [ "$seconds" -gt 0 ]; then
     if ! (cd "$build" && "$exe" "${limits[@]}" "${dict[@]}" -max_total_time="$seconds" -print_final_stats=1 \
           -artifact_prefix="$crashes/$name-" "$found" "$saved" >"$build/$name.fuzz.log" 2>&1); then
       echo "fuzz_$name: crash found (see $build/$name.fuzz.log and $crashes/)"; failed+=("$name"); continue

@@ -14,6 +14,17 @@
 
 #include "classify/error.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TFWB_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TFWB_SANITIZED 1
+#endif
+#endif
+#ifdef TFWB_SANITIZED
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace tfwb {
 namespace {
 
@@ -71,6 +82,11 @@ void bound_memory(std::size_t allowance) {
 }
 
 [[noreturn]] void run_child(int fd, const std::function<void()>& work, std::size_t allowance) {
+#ifdef TFWB_SANITIZED
+  // A sanitizer report in the child (the library's out-of-memory under the bound) ends the child
+  // only: the callbacks a fuzzer installed for its own process are not the child's to run.
+  __sanitizer_set_death_callback(nullptr);
+#endif
   if (allowance > 0) bound_memory(allowance);
   int code = 0;
   try {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -113,6 +114,27 @@ Volume apply_rescale(Volume stack, const DicomSeries& series, std::vector<std::s
   const ScalarType type = integer_type_for(std::min(a, b), std::max(a, b));
   // Whole slope and intercept: the data values are whole numbers, computed exactly in 64 bits.
   const auto slope = static_cast<std::int64_t>(first.slope), intercept = static_cast<std::int64_t>(first.intercept);
+  if (scalar_size(type) == scalar_size(stack.type())) {
+    // The common CT case (u16 stored, i16 data): rewritten in place, voxel by voxel, so that
+    // loading holds one volume, not two.
+    visit_scalar(stack.type(), [&](auto stored_tag) {
+      using S = decltype(stored_tag);
+      visit_scalar(type, [&](auto data_tag) {
+        using T = decltype(data_tag);
+        if constexpr (sizeof(T) == sizeof(S)) {
+          std::byte* bytes = stack.mutable_bytes().data();
+          for (std::size_t i = 0; i < stack.voxel_count(); ++i) {
+            S s;
+            std::memcpy(&s, bytes + i * sizeof(S), sizeof(S));
+            const T t = static_cast<T>(static_cast<std::int64_t>(s) * slope + intercept);
+            std::memcpy(bytes + i * sizeof(T), &t, sizeof(T));
+          }
+        }
+      });
+    });
+    stack.retype_in_place(type);
+    return stack;
+  }
   Volume out(stack.dims(), type);
   visit_scalar(stack.type(), [&](auto stored_tag) {
     const auto src = stack.voxels<decltype(stored_tag)>();
