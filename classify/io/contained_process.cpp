@@ -82,10 +82,11 @@ void bound_memory(std::size_t allowance) {
 }
 
 [[noreturn]] void run_child(int fd, const std::function<void()>& work, std::size_t allowance) {
+  // A crash in the child ends the child, by its signal: the handlers the caller installed for
+  // itself (a fuzzer's crash reports, a sanitizer's) are not the child's to run.
+  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGALRM, SIGXFSZ}) std::signal(sig, SIG_DFL);
 #ifdef TFWB_SANITIZED
-  // A sanitizer report in the child (the library's out-of-memory under the bound) ends the child
-  // only: the callbacks a fuzzer installed for its own process are not the child's to run.
-  __sanitizer_set_death_callback(nullptr);
+  __sanitizer_set_death_callback(nullptr);  // a sanitizer's report (out of memory under the bound) ends it too
 #endif
   if (allowance > 0) bound_memory(allowance);
   int code = 0;

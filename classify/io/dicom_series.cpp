@@ -201,7 +201,7 @@ void read_headers(const std::vector<fs::path>& files, Reading& reading, std::vec
     std::error_code ec;
     largest = std::max(largest, fs::file_size(path, ec));
   }
-  const std::size_t allowance = (std::size_t{128} << 20) + 4 * static_cast<std::size_t>(largest);
+  const std::size_t allowance = (std::size_t{32} << 20) + 4 * static_cast<std::size_t>(largest);
   require_contained_reads(
       dicom.size(), [&](std::size_t i) { return dicom[i].string(); }, "GDCM", "its header", allowance,
       [&](std::size_t i) { (void)read_file_header(dicom[i], want_targets); });

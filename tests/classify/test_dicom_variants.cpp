@@ -149,10 +149,10 @@ TEST(DicomHeaders, AFileGdcmStopsOnIsAnErrorNamingIt) {
 TEST(DicomHeaders, AnElementLongerThanItsFileIsRefusedWithinAFewTimesTheFileSize) {
   // Found by fuzz_dicom: a 780-byte file whose element declares about 2 GB made GDCM allocate and
   // clear all of it before finding the file short (11 s under ASan). The contained read may use
-  // 128 MiB plus a few times the file's size.
+  // 32 MiB plus a few times the file's size.
   const std::string file = std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/gdcm_huge_element.dcm";
   test::TempDir dir;
   test::write_text(dir / "h.dcm", test::read_text(file));
   test::expect_error([&] { load_volume((dir / "h.dcm").string()); }, (dir / "h.dcm").string(), {},
-                     "GDCM stopped while reading its header (more memory than the 128 MiB allowed): the file is damaged");
+                     "GDCM stopped while reading its header (more memory than the 32 MiB allowed): the file is damaged");
 }
