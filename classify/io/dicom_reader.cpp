@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -113,6 +114,27 @@ Volume apply_rescale(Volume stack, const DicomSeries& series, std::vector<std::s
   const ScalarType type = integer_type_for(std::min(a, b), std::max(a, b));
   // Whole slope and intercept: the data values are whole numbers, computed exactly in 64 bits.
   const auto slope = static_cast<std::int64_t>(first.slope), intercept = static_cast<std::int64_t>(first.intercept);
+  if (scalar_size(type) == scalar_size(stack.type())) {
+    // The common CT case (u16 stored, i16 data): rewritten in place, voxel by voxel, so that
+    // loading holds one volume, not two.
+    visit_scalar(stack.type(), [&](auto stored_tag) {
+      using S = decltype(stored_tag);
+      visit_scalar(type, [&](auto data_tag) {
+        using T = decltype(data_tag);
+        if constexpr (sizeof(T) == sizeof(S)) {
+          std::byte* bytes = stack.mutable_bytes().data();
+          for (std::size_t i = 0; i < stack.voxel_count(); ++i) {
+            S s;
+            std::memcpy(&s, bytes + i * sizeof(S), sizeof(S));
+            const T t = static_cast<T>(static_cast<std::int64_t>(s) * slope + intercept);
+            std::memcpy(bytes + i * sizeof(T), &t, sizeof(T));
+          }
+        }
+      });
+    });
+    stack.retype_in_place(type);
+    return stack;
+  }
   Volume out(stack.dims(), type);
   visit_scalar(stack.type(), [&](auto stored_tag) {
     const auto src = stack.voxels<decltype(stored_tag)>();
@@ -189,9 +211,12 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
   for (std::size_t k = 0; k < grid.order.size(); ++k) {
     ordered.files[k] = series.files[grid.order[k]];
     sorted.push_back(slices[grid.order[k]]);
-    decode_dicom_pixels(ordered.files[k], stack.mutable_bytes().subspan(k * slice_bytes, slice_bytes));
-    if (options.progress) options.progress(0.9 * double(k + 1) / double(grid.order.size()));
   }
+  const std::size_t decoded = grid.order.size();
+  decode_dicom_pixels(std::span(ordered.files).first(decoded), stack.mutable_bytes().subspan(0, slice_bytes * decoded),
+                      [&](std::size_t done) {
+                        if (options.progress) options.progress(0.9 * double(done) / double(decoded));
+                      });
   Volume data = apply_rescale(std::move(stack), ordered, notes);
   if (grid.resample) {
     const double background = first.padding_value ? *first.padding_value * first.slope + first.intercept : data.range().min;
