@@ -145,6 +145,32 @@ void gradient_row_range(const Volume& volume, std::size_t row_begin, std::size_t
   });
 }
 
+// The magnitudes of every row to `sink`, in parallel, computed as GradientField::compute
+// computes them (in the difference type, then rounded to float).
+void magnitude_rows(const Volume& volume, const GradientMagnitudeRowSink& sink, const std::function<void(double)>& progress) {
+  const Dims& d = volume.dims();
+  const std::size_t nx = d[0];
+  std::atomic<std::size_t> rows_done{0};
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const T* voxels = volume.voxels<T>().data();
+    parallel_for(
+        0, d[1] * d[2],
+        [&](std::size_t r0, std::size_t r1) {
+          std::vector<float> row_magnitudes(nx);
+          for (std::size_t row = r0; row < r1; ++row) {
+            gradient_rows(voxels, d, volume.spacing_mm(), volume.scale(), row, row + 1,
+                          [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
+                            row_magnitudes[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+                          },
+                          &rows_done, progress);
+            sink(row, row_magnitudes);
+          }
+        },
+        rows_per_chunk(d));
+  });
+}
+
 }  // namespace
 
 void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
@@ -157,6 +183,12 @@ void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
 void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end,
                            const GradientRowSink& sink) {
   gradient_row_range(volume, row_begin, row_end, sink, nullptr, {});
+}
+
+void for_each_gradient_magnitude_row(const Volume& volume, const GradientMagnitudeRowSink& sink,
+                                     const std::function<void(double)>& progress) {
+  magnitude_rows(volume, sink, progress);
+  if (progress) progress(1.0);
 }
 
 double GradientField::percentile(double p) const {

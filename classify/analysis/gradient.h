@@ -57,6 +57,13 @@ void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
 // parallel.
 void for_each_gradient_row(const Volume& volume, std::size_t row_begin, std::size_t row_end, const GradientRowSink& sink);
 
+// The magnitudes |grad f| of every row the same way, bit for bit GradientField::magnitudes()
+// (computed in the differences' type, then rounded to float; for_each_gradient_row's float
+// vectors would round first), without a full-size field of them.
+using GradientMagnitudeRowSink = std::function<void(std::size_t row, std::span<const float> magnitudes)>;
+void for_each_gradient_magnitude_row(const Volume& volume, const GradientMagnitudeRowSink& sink,
+                                     const std::function<void(double)>& progress = {});
+
 // g_max default of DESIGN.md.
 inline constexpr double kDefaultGradientPercentile = 99.9;
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "classify/analysis/gradient_percentile.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -53,6 +54,8 @@ const Histogram1D& VolumeAnalysis::histogram_1d_locked(const Histogram1DParams& 
 const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params) {
   std::lock_guard lock(mutex_);
   const ValueWindow window = params.window.value_or(default_window());
+  // The histogram reads the magnitudes anyway: g_max from them rather than from two more passes.
+  if (!params.gradient_max && !gradient_max_.contains(kDefaultGradientPercentile)) magnitude_field_locked({});
   const double g_max = params.gradient_max ? *params.gradient_max : gradient_max_locked(kDefaultGradientPercentile);
   const auto key = std::make_tuple(params.value_bins, params.gradient_bins, window.lo, window.hi, g_max);
   if (auto it = histogram_2d_.find(key); it != histogram_2d_.end()) return it->second;
@@ -106,7 +109,10 @@ const GradientField& VolumeAnalysis::magnitude_field_locked(const std::function<
 
 double VolumeAnalysis::gradient_max_locked(double percentile) {
   if (auto it = gradient_max_.find(percentile); it != gradient_max_.end()) return it->second;
-  const double g_max = magnitude_field_locked({}).percentile(percentile);
+  // From the magnitudes when they are held (the histograms keep them); else streamed from the
+  // volume, the same number without a magnitude per voxel (4 bytes each).
+  const GradientField* held = gradient_ ? gradient_.get() : magnitudes_only_.get();
+  const double g_max = held ? held->percentile(percentile) : streamed_gradient_percentile(*volume_, percentile);
   ++counts_.gradient_max;
   gradient_max_.emplace(percentile, g_max);
   return g_max;

@@ -48,7 +48,9 @@ class VolumeAnalysis {
   // |grad f| per voxel: the full field's when it exists, else a magnitudes-only field (a quarter
   // of the memory), which is all that g_max and the histograms need.
   std::span<const float> gradient_magnitudes(const std::function<void(double)>& progress = {});
-  // g_max: the `percentile`-th percentile of |grad f| (see GradientField::percentile).
+  // g_max: the `percentile`-th percentile of |grad f| (see GradientField::percentile): from the
+  // magnitudes when they are held, else streamed (classify/analysis/gradient_percentile.h, the
+  // same number) without keeping them.
   double gradient_max(double percentile = kDefaultGradientPercentile);
   // g = GradientNormalizer(g_max)(|grad f|) per voxel: min(|grad f| / g_max, 1), NaN where
   // |grad f| is NaN, 0 when g_max == 0. Each distinct g_max keeps one float per voxel.
