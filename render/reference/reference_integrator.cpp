@@ -44,6 +44,23 @@ std::array<double, 4> gradient_at(const GradientVolume& gradients, const Triline
   return g;
 }
 
+// ShaderGradients at p: the shaders' formula (render/slicer/shaders/slice/sampling.glsl
+// gradient_at) on the trilinear field, whose sampler clamps to the edge voxels as the texture does.
+std::array<double, 4> shader_gradient_at(const ScalarField& f, std::span<const float> samples, const ShaderGradients& sg,
+                                         const glm::dvec3& p) {
+  const glm::dvec3 factor = sg.factor(f.spacing_mm);
+  glm::dvec3 d(0.0);
+  for (int a = 0; a < 3; ++a) {
+    glm::dvec3 offset(0.0);
+    offset[a] = f.spacing_mm[a];
+    d[a] = (trilinear_cell(f.dims, f.spacing_mm, p + offset).sample(samples.data()) -
+            trilinear_cell(f.dims, f.spacing_mm, p - offset).sample(samples.data())) * factor[a];
+  }
+  const double length = glm::length(d);
+  const glm::dvec3 n = d / std::max(length, 1.0);
+  return {n.x, n.y, n.z, std::min(length, 1.0)};
+}
+
 struct Integrator {
   const SceneData& scene;
   const FrameSettings& settings;
@@ -74,7 +91,7 @@ struct Integrator {
     if (classifies(mode) && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
     use_gradient = needs.gradients;
-    if (use_gradient && !scene.gradients) throw std::invalid_argument("reference: this mode needs gradients");
+    if (use_gradient && !scene.has_gradients()) throw std::invalid_argument("reference: this mode needs gradients");
     if (!(options.step_voxels > 0.0)) throw std::invalid_argument("reference: the step must be positive");
     extent = scene.volume->extent_mm();
     frame = make_camera_frame(settings.camera, extent, scene.volume->spacing_mm, settings.width, settings.height);
@@ -95,12 +112,18 @@ struct Integrator {
     }
   }
 
+  // (grad f / g_max, g) at p (whose cell is `cell`): the texels', else the shaders' formula.
+  std::array<double, 4> gradient(const TrilinearCell& cell, const glm::dvec3& p) const {
+    if (scene.gradients) return gradient_at(*scene.gradients, cell);
+    return shader_gradient_at(*scene.volume, field_samples, *scene.shader_gradients, p);
+  }
+
   // The TF's extinction and the indirect light's per-channel extinction at p.
   void extinctions(const glm::dvec3& p, double& tau, glm::dvec3& tau_indirect) const {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     const double s = cell.sample(field_samples.data());
-    const double g = scene.tf_2d ? gradient_at(*scene.gradients, cell)[3] : 0.0;
+    const double g = scene.tf_2d ? gradient(cell, p)[3] : 0.0;
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
     tau = extinction_from_alpha(t.alpha, l0);
     if (translucent)
@@ -158,7 +181,7 @@ struct Integrator {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     std::array<double, 4> grad{};
-    if (use_gradient) grad = gradient_at(*scene.gradients, cell);
+    if (use_gradient) grad = gradient(cell, p);
     double shading_weight = 1.0, alpha = 0.0;
     if (preclassified) {
       const auto v = cell.sample(classified.data());
@@ -298,7 +321,7 @@ struct Integrator {
       if (const auto t = first_crossing(at, ta, da, tb, db, slope, 1e-4 * h)) {
         const glm::dvec3 hit = ray.origin + *t * ray.direction;
         const ScalarField& f = *scene.volume;
-        const auto g = gradient_at(*scene.gradients, trilinear_cell(f.dims, f.spacing_mm, hit));
+        const auto g = gradient(trilinear_cell(f.dims, f.spacing_mm, hit), hit);
         const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.local_shading);
         return {float(c.x), float(c.y), float(c.z), 1.f};
       }

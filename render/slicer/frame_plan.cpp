@@ -18,7 +18,7 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   const bool classifies = tfwb::classifies(settings.mode);
   if (classifies && !loaded.tf) throw std::invalid_argument(mode_error(settings.mode, " needs a transfer function"));
   const SceneNeeds needs = scene_needs(settings, loaded.tf && loaded.tf_2d);
-  if (needs.gradients && !loaded.gradients) throw std::invalid_argument(mode_error(settings.mode, " with these settings needs gradients"));
+  if (needs.gradients && !loaded.gradients && !loaded.shader_gradients) throw std::invalid_argument(mode_error(settings.mode, " with these settings needs gradients"));
   if (mode_info(settings.mode).needs_classified_volume && !loaded.classified)
     throw std::invalid_argument(mode_error(settings.mode, " needs the pre-classified voxels (set_classified_volume)"));
   if (settings.global_light.enabled() && !lightable(settings.mode))
@@ -119,6 +119,8 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   v.shading = plan.classifies && settings.shading;
   v.surface_scalar = v.shading && settings.surface_scalar;
   v.needs_gradient = scene_needs(settings, v.tf_2d).gradients;
+  // The gradient texture where one is loaded, else the scalar texture's differences.
+  v.shader_gradients = v.needs_gradient && !loaded.gradients && loaded.shader_gradients;
   v.uniform_shading_weight = v.shading && loaded.uniform_shading_weight;
   v.slice_depth_order = plan.skip_empty_space || plan.compositor == Compositor::FrontToBack || plan.slab_passes;
   v.samples_per_slab = plan.samples_per_slab;
@@ -194,6 +196,7 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   if (v.shading) d.push_back("SHADING");
   if (v.surface_scalar) d.push_back("SURFACE_SCALAR");
   if (v.needs_gradient) d.push_back("NEEDS_GRADIENT");
+  if (v.shader_gradients) d.push_back("SHADER_GRADIENTS");
   if (v.uniform_shading_weight) d.push_back("UNIFORM_SHADING_WEIGHT");
   if (v.slice_depth_order) d.push_back("SLICE_DEPTH_ORDER");
   if (v.samples_per_slab > 1) d.push_back("SLAB_SAMPLES " + std::to_string(v.samples_per_slab));

@@ -29,7 +29,8 @@ struct LoadedScene {
   bool tf_2d = false;
   double tf_l0_mm = 1.0;
   bool uniform_shading_weight = false;  // every TF entry has the same shading weight
-  bool gradients = false;
+  bool gradients = false;         // a gradient texture
+  bool shader_gradients = false;  // or gradients from the scalar texture (ShaderGradients)
   bool classified = false;  // pre-classified voxels for the volume's dims
   bool preint = false;
   bool preint_indirect = false;
@@ -42,6 +43,7 @@ struct LoadedScene {
   double scalar_scale = 1.0;    // s per unit of the scalar texture
   glm::vec2 tf_size{0.f};       // entries along s (and g)
   float tf_shading_weight = 1.f;  // uniform_shading_weight: the weight every entry has
+  glm::dvec3 gradient_factor{0.0};  // shader gradients: a texture difference -> grad f / g_max, per axis
 
   glm::dvec3 extent_mm() const { return {dims[0] * spacing_mm.x, dims[1] * spacing_mm.y, dims[2] * spacing_mm.z}; }
 };
@@ -82,6 +84,7 @@ struct ShaderVariant {
   bool shading = false;
   bool surface_scalar = false;
   bool needs_gradient = false;
+  bool shader_gradients = false;   // needs_gradient, from the scalar texture (no gradient texture loaded)
   bool uniform_shading_weight = false;
   bool slice_depth_order = false;  // several polygons per slice, or front to back: depth per slice
   int samples_per_slab = 1;

@@ -41,6 +41,9 @@ FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& se
   u.lighting = glm::vec4(float(l.ambient), float(l.diffuse), float(l.specular), float(l.shininess));
   u.tf_size = loaded.tf_size;
   u.tf_shading_weight = loaded.tf_shading_weight;
+  u.gradient_offset = glm::vec3(float(1.0 / double(loaded.dims[0])), float(1.0 / double(loaded.dims[1])),
+                                float(1.0 / double(loaded.dims[2])));
+  u.gradient_factor = glm::vec3(loaded.gradient_factor);
   if (!plan.lit) return u;
   const HalfAngleSlicing& h = *plan.half_angle;
   const GlobalLightSettings& ls = settings.global_light;

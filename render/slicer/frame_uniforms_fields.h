@@ -18,10 +18,12 @@ X(vec3, light_pos_mm)         // POINT_LIGHT: where the light is
 X(float, scalar_scale)        // s = the scalar texture's value * scalar_scale (1 for a float texture)
 X(vec3, light_color)
 X(float, inv_tf_l0_mm)        // 1 / the TF's l0 (the length its opacities are for)
+X(vec3, gradient_offset)      // SHADER_GRADIENTS: one voxel in texture coordinates per axis (1 / dims)
+X(float, preint_size)
+X(vec3, gradient_factor)      // SHADER_GRADIENTS: s difference -> grad f / g_max (scalar_scale width / (2 h g_max))
+X(float, preint_gradient_bins)
 X(vec2, tf_size)              // entries along s (and g)
 X(vec2, light_buffer_texel)   // 1 / light buffer size
-X(float, preint_size)
-X(float, preint_gradient_bins)
 X(float, preint_length_mm)
 X(float, preint_node_spacing)  // PREINT_INTEGRALS: 1 / (preint_size - 1), the narrowest window
 X(float, corrected_tf_size)    // entries of corrected_tf

@@ -97,6 +97,25 @@ struct GradientVolume {
                       std::array<std::int16_t, 4>* out);
 };
 
+// Gradients the shaders compute from the scalar texture instead of reading a gradient texture
+// (render/slicer/shaders/slice/sampling.glsl gradient_at): per axis the central difference of the
+// trilinear field at +-1 voxel (clamped to the edge voxels as the texture is), in data units per
+// mm, over g_max, shortened to length 1 where longer, g its length clamped to 1. Inside the
+// volume the same as the gradient texture's trilinear value up to its 16-bit steps and its
+// per-voxel shortening; at the outermost voxels half the texture's one-sided difference; where
+// the value window clips the data (s held at 0 or 1) the clipped field's gradient. No memory per
+// voxel: the CPU reference samples the field the same way (render/reference).
+struct ShaderGradients {
+  double g_max = 1.0;       // data units per mm that map to g = 1
+  double data_per_s = 1.0;  // data units per unit of s: the value window's width (0 for an empty window)
+
+  // The factor per axis that turns a difference of s at +-1 voxel into grad f / g_max.
+  glm::dvec3 factor(const glm::dvec3& spacing_mm) const { return data_per_s / (2.0 * g_max * spacing_mm); }
+  static ShaderGradients for_window(double g_max, const ValueWindow& window) {
+    return {g_max, window.hi > window.lo ? window.hi - window.lo : 0.0};
+  }
+};
+
 // Pre-integrated slabs of one length (classify/preintegration/preintegration_table.h), or the integrals the
 // renderer evaluates each slab from (`integrals`, classify/preintegration/preintegration_integrals.h). A table:
 // entry (i_front, i_back,
@@ -134,13 +153,21 @@ struct PreintegrationTexture {
 };
 
 // What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of
-// tf_1d, tf_2d is set.
+// tf_1d, tf_2d is set. Where a mode needs gradients, `gradients` (the texture's texels) or
+// `shader_gradients` (computed from the scalar field); the texels win where both are set.
 struct SceneData {
   const ScalarField* volume = nullptr;
   const GradientVolume* gradients = nullptr;
+  const ShaderGradients* shader_gradients = nullptr;
   const TfTable1D* tf_1d = nullptr;
   const TfTable2D* tf_2d = nullptr;
   const PreintegrationTexture* preintegration = nullptr;
+
+  bool has_gradients() const { return gradients || shader_gradients; }
+  // g_max of whichever gradients the scene has; `otherwise` without any.
+  double gradient_max(double otherwise) const {
+    return gradients ? gradients->g_max : shader_gradients ? shader_gradients->g_max : otherwise;
+  }
 };
 
 }  // namespace tfwb

@@ -23,6 +23,14 @@ void SkippingCache::add_gradients(const SlabRanges& g) {
   occupancy_.reset();
 }
 
+void SkippingCache::drop_gradients() {
+  if (bricks_) {
+    bricks_->g_min.clear();
+    bricks_->g_max.clear();
+  }
+  occupancy_.reset();
+}
+
 void SkippingCache::set_tf_opacity(OpacityMask mask) {
   if (tf_opacity_ == mask) return;
   tf_opacity_ = std::move(mask);

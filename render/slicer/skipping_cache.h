@@ -35,6 +35,8 @@ class SkippingCache {
   void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
   // The same from g's ranges gathered slab by slab as the texture was filled.
   void add_gradients(const SlabRanges& g);
+  // No g ranges (shader gradients): a 2D TF's frames then draw every brick.
+  void drop_gradients();
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).
   void set_tf_opacity(OpacityMask mask);

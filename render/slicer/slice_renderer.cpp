@@ -60,6 +60,8 @@ LoadedScene SliceRenderer::Impl::loaded() const {
   l.spacing_mm = volume.spacing_mm;
   l.scalar_scale = volume.scalar_scale;
   l.gradients = static_cast<bool>(volume.gradient);
+  l.shader_gradients = volume.shader_gradients.has_value();
+  if (volume.shader_gradients) l.gradient_factor = volume.shader_gradients->factor(volume.spacing_mm) * volume.scalar_scale;
   l.classified = volume.classified_fits();
   l.tf = tf.loaded();
   l.tf_2d = tf.two_d();
@@ -160,6 +162,11 @@ void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
   impl_->skipping.add_gradients(g_ranges);
 }
 
+void SliceRenderer::set_shader_gradients(const ShaderGradients& gradients) {
+  impl_->volume.set_shader_gradients(gradients);
+  impl_->skipping.drop_gradients();
+}
+
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
   impl_->volume.set_classified(*impl_->gl, rgba);
 }
@@ -198,6 +205,7 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   info.rings_from_box_faces = plan.ring_faces;
   info.interior_slab_passes = plan.slab_passes;
   info.corrected_tf_nearest = plan.interior_read == CorrectedTfRead::Nearest;
+  info.shader_gradients = plan.variant.shader_gradients;
   std::optional<SlicePolygons> skipped;
   if (plan.skip_empty_space) {
     const SkippingCache::Occupancy* occupancy =
@@ -254,8 +262,10 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
   else if (scene.tf_1d) renderer.set_transfer_function(*scene.tf_1d);
   const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
   if (needs.gradients) {
-    if (!scene.gradients) throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
-    renderer.set_gradients(*scene.gradients);
+    if (!scene.has_gradients())
+      throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
+    if (scene.gradients) renderer.set_gradients(*scene.gradients);
+    else renderer.set_shader_gradients(*scene.shader_gradients);
   }
   if (needs.preintegration_table) {
     if (!scene.preintegration) throw std::invalid_argument("preint needs a pre-integration table");

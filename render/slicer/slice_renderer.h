@@ -34,6 +34,9 @@ struct FrameInfo {
   double visible_brick_fraction = 1.0;
   // Early ray termination: how many times saturated pixels were masked (0 when it was off).
   int termination_checks = 0;
+  // Gradients computed by the shaders from the scalar texture (else read from the gradient
+  // texture, or none read).
+  bool shader_gradients = false;
 };
 
 class SliceRenderer {
@@ -49,6 +52,9 @@ class SliceRenderer {
   // The same gradients made from the volume slab by slab as they are sent (and the bricks' g
   // ranges a layer at a time): no CPU copy of the texels. The image is the same.
   void set_gradients(const Volume& volume, double g_max);
+  // No gradient texture (a held one is released): the shaders compute the gradients from the
+  // scalar texture (render/slicer/scene_data.h ShaderGradients). A later set_gradients undoes it.
+  void set_shader_gradients(const ShaderGradients& gradients);
   // The tables: a first upload or one of another size or kind allocates the textures; after
   // that only the box of texels that differ from the last upload is sent (none: no GL call).
   TableUpload set_transfer_function(const TfTable1D& tf);

@@ -136,6 +136,12 @@ void VolumeTextures::set_gradients(const GlApi& gl, const GradientVolume& gradie
   // 16-bit snorm as the texels hold them: a quarter of RGBA32F's memory, and what the CPU
   // reference reads.
   gradient = volume_texture_of(gl, gradients.dims, GL_RGBA16_SNORM, GL_RGBA, GL_SHORT, gradients.texels.data());
+  shader_gradients.reset();
+}
+
+void VolumeTextures::set_shader_gradients(const ShaderGradients& gradients) {
+  gradient = GlTexture{};
+  shader_gradients = gradients;
 }
 
 void VolumeTextures::set_gradients(
@@ -150,6 +156,7 @@ void VolumeTextures::set_gradients(
     if (on_slab) on_slab(z0, n, slab);
     send_slab(gl, t, d, z0, n, GL_RGBA, GL_SHORT, slab.data());
   });
+  shader_gradients.reset();
 }
 
 void VolumeTextures::set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct VolumeTextures {
   bool has_volume = false;
   double scalar_scale = 1.0;  // s per unit of the scalar texture (65535 / levels for a 16-bit one)
   Dims classified_dims{};
+  // Gradients from the scalar texture instead of `gradient` (which is then released).
+  std::optional<ShaderGradients> shader_gradients;
 
   void set_volume(const GlApi& gl, const ScalarField& volume);
   void set_gradients(const GlApi& gl, const GradientVolume& gradients);
@@ -30,6 +33,8 @@ struct VolumeTextures {
   void set_gradients(const GlApi& gl, const Volume& volume, double g_max,
                      const std::function<void(std::size_t z0, std::size_t n,
                                               std::span<const std::array<std::int16_t, 4>> texels)>& on_slab = {});
+  // No gradient texture: the shaders compute them (ShaderGradients); set_gradients undoes it.
+  void set_shader_gradients(const ShaderGradients& gradients);
   // Throws std::invalid_argument before a volume or for another voxel count.
   void set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba);
   bool classified_fits() const { return classified && classified_dims == dims; }

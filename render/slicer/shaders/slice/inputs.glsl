@@ -10,7 +10,9 @@
 //     the slab from the TF's integral functions along s, classify/preintegration/
 //     preintegration_integrals.h, instead of a table per slab length);
 //   SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
-//     when every TF entry has the same shading weight); NEEDS_GRADIENT;
+//     when every TF entry has the same shading weight); NEEDS_GRADIENT; SHADER_GRADIENTS (the
+//     gradients from the scalar texture's differences, sampling.glsl gradient_at, instead of
+//     the gradient texture);
 //   PERSPECTIVE when the pass's rays (the eye's, or the light's in the light pass) start at a
 //     point; orthographic passes take their ray's direction, its reciprocal and the slab length
 //     from uniforms, so that a fragment does no division for them;

@@ -17,7 +17,7 @@ vec3 sub_slab_end(vec3 front, vec3 back, int i) { return mix(front, back, float(
 vec4 scalar_gradient_at(vec3 p_mm) {
   vec3 t = texcoord(p_mm);
 #ifdef TF_2D
-  return vec4(scalar_at(t), texture(gradient_volume, t).a, 0.0, 0.0);
+  return vec4(scalar_at(t), gradient_at(t).a, 0.0, 0.0);
 #else
   return vec4(scalar_at(t), 0.0, 0.0, 0.0);
 #endif
@@ -124,7 +124,7 @@ vec4 iso_slab(vec3 front, vec3 back, vec3 dir) {
   float db = scalar_at(texcoord(back)) - iso_value;
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
   vec3 hit = mix(front, back, df / (df - db));
-  vec4 g = texture(gradient_volume, texcoord(hit));
+  vec4 g = gradient_at(texcoord(hit));
   return vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
 }
 #endif
@@ -136,7 +136,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
   vec3 mid_mm = 0.5 * (a + b);
   vec3 p = texcoord(mid_mm);
 #ifdef NEEDS_GRADIENT
-  vec4 grad = texture(gradient_volume, p);
+  vec4 grad = gradient_at(p);
 #else
   vec4 grad = vec4(0.0);
 #endif

@@ -5,6 +5,26 @@ vec3 texcoord(vec3 p_mm) { return p_mm * inv_box_extent_mm + 0.5; }
 // s at texture coordinate t. A 16-bit volume holds k / 65535 for s = k / levels (scene_data.h).
 float scalar_at(vec3 t) { return texture(scalar_volume, t).r * scalar_scale; }
 
+// (grad f / g_max, g) at texture coordinate t, wherever a gradient is read. SHADER_GRADIENTS:
+// central differences of the trilinear scalar field at +-1 voxel along each axis (the scalar
+// texture clamps to its edge voxels), in data units per mm over g_max (gradient_factor), the
+// vector shortened to length 1 where longer and g = min(length, 1), as the gradient texture
+// holds them per voxel. Inside the volume this is the trilinear interpolation of the voxels'
+// central differences (trilinear interpolation commutes with whole-voxel shifts); else the
+// gradient texture (render/slicer/scene_data.h GradientVolume).
+#ifdef SHADER_GRADIENTS
+vec4 gradient_at(vec3 t) {
+  vec3 ox = vec3(gradient_offset.x, 0.0, 0.0), oy = vec3(0.0, gradient_offset.y, 0.0), oz = vec3(0.0, 0.0, gradient_offset.z);
+  vec3 d = vec3(texture(scalar_volume, t + ox).r - texture(scalar_volume, t - ox).r,
+                texture(scalar_volume, t + oy).r - texture(scalar_volume, t - oy).r,
+                texture(scalar_volume, t + oz).r - texture(scalar_volume, t - oz).r) * gradient_factor;
+  float len = length(d);
+  return vec4(d / max(len, 1.0), min(len, 1.0));
+}
+#else
+vec4 gradient_at(vec3 t) { return texture(gradient_volume, t); }
+#endif
+
 // Texture coordinate of x in [0, 1] on a table of n nodes at i / (n - 1) (tf_table.h).
 float node_coordinate(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0) + 0.5) / n; }
 
