@@ -27,6 +27,7 @@
 #include "render/gl/gl_error.h"
 #include "render/image/image_io.h"
 #include "render/reference/reference_integrator.h"
+#include "render/slicer/gradient_source.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/bench_scenes.h"
 #include "scene/document_scene.h"
@@ -51,6 +52,7 @@ struct RenderArgs {
   int slices = 0;
   std::string samples_per_slab = "auto";
   std::string preint_source = "auto";
+  std::string gradients = "auto";
   CameraArgs camera;
   std::string background = "0,0,0";
   std::string output;
@@ -159,6 +161,7 @@ struct RenderChoices {
   Rgbf background{};
   HeadlessBackend backend{};
   PreintegrationSources sources;  // auto: a table for a 1D TF, integrals for a 2D one
+  GradientSource gradients = GradientSource::Auto;
 };
 
 RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
@@ -190,6 +193,10 @@ RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
   } else if (a.preint_source != "auto") {
     throw Error("", "--preint-source", "--preint-source expects auto, table or integrals, got '" + a.preint_source + "'");
   }
+  const std::optional<GradientSource> gradients = parse_gradient_source(a.gradients);
+  if (!gradients)
+    throw Error("", "--gradients", "--gradients expects " + gradient_source_list(", ") + ", got '" + a.gradients + "'");
+  choices.gradients = *gradients;
   return choices;
 }
 
@@ -243,7 +250,11 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
                           ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
                                ? "the TF's integrals"
                                : "a table")
-                    : std::string());
+                    : std::string())
+            << (scene_needs(settings, document_scene.tf_is_2d()).gradients
+                    ? (document_scene.uses_shader_gradients(settings) ? ", gradients computed in the shader"
+                                                                      : ", gradients from a texture")
+                    : "");
   if (a.reference) {
     std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
   } else {
@@ -293,6 +304,7 @@ void run_render(const RenderArgs& args) {
   VolumeAnalysis analysis(a.volume.load());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
   document_scene.set_preintegration_sources(choices.sources);
+  document_scene.set_gradient_source(choices.gradients);
   // Gradient texels on the CPU only for the CPU's readers: the reference (also behind
   // --error-vs-reference, --progressive and --max-error) and --export-scene.
   document_scene.set_gradients_on_cpu(a.reference || a.error_vs_reference || a.progressive ||
@@ -366,6 +378,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--preint-source", args->preint_source,
                   "auto | table | integrals. preint's slabs from a table per slab length or from the TF's integrals "
                   "evaluated per slab; auto: a table for a 1D TF, integrals for a 2D one")
+      ->capture_default_str();
+  cmd->add_option("--gradients", args->gradients,
+                  gradient_source_list(" | ") + ". Where shading, 2D TFs and iso get gradients: a texture (8 bytes "
+                  "per voxel) or the shader's differences of the scalar texture (no memory, slower frames); auto: "
+                  "the shader above 256^3 voxels")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera,
                      "Axis view looking along +x -x +y -y +z -z; with --size = the face's dims, pixels are the voxel columns");

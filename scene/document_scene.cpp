@@ -264,23 +264,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
 
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
-  if (needs.gradients && !g_max_) {
-    // g_max from the analysis' magnitudes (which the histograms share).
-    std::unique_ptr<ProgressLine> magnitudes;
-    if (progress_lines_) magnitudes = std::make_unique<ProgressLine>("gradient magnitudes");
-    const double g_max = analysis_.gradient_max();
-    g_max_ = g_max > 0.0 ? g_max : 1.0;
-    ++counts_.gradients;
-    versions_.gradients = 1;
-  }
-  if (needs.gradients && !gradients_ && (gradients_on_cpu_ || mode_info(settings.mode).needs_classified_volume)) {
-    // The texels straight from the volume: no full-size field of vectors.
-    std::unique_ptr<ProgressLine> progress;
-    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
-    gradients_ = GradientVolume::from_volume(analysis_.volume(), *g_max_,
-                                             progress ? progress->callback() : std::function<void(double)>{});
-  }
-  if (gradients_) scene_.gradients = &*gradients_;
+  if (needs.gradients) prepare_gradients(settings);
 
   if (needs.preintegration_table) {
     // Translucency reads the indirect channels.
@@ -328,11 +312,74 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   return scene_;
 }
 
+bool DocumentScene::uses_shader_gradients(const FrameSettings& settings) const {
+  // Pre-classification reads the texels on the CPU: preclass keeps the texture.
+  return !mode_info(settings.mode).needs_classified_volume &&
+         tfwb::uses_shader_gradients(gradient_source_, analysis_.volume().dims());
+}
+
+void DocumentScene::prepare_gradients(const FrameSettings& settings) {
+  if (!g_max_) {
+    // g_max from the analysis: its magnitudes where the histograms made them, else streamed.
+    std::unique_ptr<ProgressLine> line;
+    if (progress_lines_) line = std::make_unique<ProgressLine>("g_max");
+    const double g_max = analysis_.gradient_max();
+    g_max_ = g_max > 0.0 ? g_max : 1.0;
+    ++counts_.gradients;
+    versions_.gradients = 1;
+  }
+  if (uses_shader_gradients(settings)) {
+    shader_gradients_ = ShaderGradients::for_window(*g_max_, window_);
+    scene_.shader_gradients = &*shader_gradients_;
+    return;
+  }
+  if (!gradients_ && (gradients_on_cpu_ || mode_info(settings.mode).needs_classified_volume)) {
+    // The texels straight from the volume: no full-size field of vectors.
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
+    gradients_ = GradientVolume::from_volume(analysis_.volume(), *g_max_,
+                                             progress ? progress->callback() : std::function<void(double)>{});
+  }
+  if (gradients_) scene_.gradients = &*gradients_;
+}
+
+void DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSettings& settings) {
+  if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+  if (uses_shader_gradients(settings)) {
+    const ShaderGradients sg = ShaderGradients::for_window(*g_max_, window_);
+    if (!uploaded_shader_gradients_ || uploaded_shader_gradients_->g_max != sg.g_max ||
+        uploaded_shader_gradients_->data_per_s != sg.data_per_s) {
+      renderer.set_shader_gradients(sg);  // no texture: a held one is released
+      uploaded_shader_gradients_ = sg;
+      uploaded_.gradients = 0;
+    }
+    return;
+  }
+  if (uploaded_.gradients == versions_.gradients) return;
+  try {
+    if (gradients_) {
+      renderer.set_gradients(*gradients_);
+    } else {
+      std::unique_ptr<ProgressLine> progress;
+      if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
+      renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
+    }
+  } catch (const std::invalid_argument& e) {
+    throw Error(analysis_.volume().source(), "",
+                std::string("the gradient texture that shading, 2D TFs and iso read: ") + e.what() +
+                    "; --gradients shader computes them from the scalar texture instead, unshaded 1D TFs need none, "
+                    "or a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
+  }
+  uploaded_.gradients = versions_.gradients;
+  uploaded_shader_gradients_.reset();
+}
+
 void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& settings) {
   if (!field_) throw std::logic_error("DocumentScene::upload: prepare() first");
   if (uploaded_to_ != &renderer) {
     uploaded_to_ = &renderer;
     uploaded_ = Versions{};
+    uploaded_shader_gradients_.reset();
   }
   if (uploaded_.field != versions_.field) {
     try {
@@ -352,25 +399,7 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
     uploaded_.tf = versions_.tf;
   }
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
-  if (needs.gradients) {
-    if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
-    if (uploaded_.gradients != versions_.gradients) {
-      try {
-        if (gradients_) {
-          renderer.set_gradients(*gradients_);
-        } else {
-          std::unique_ptr<ProgressLine> progress;
-          if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
-          renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
-        }
-      } catch (const std::invalid_argument& e) {
-        throw Error(analysis_.volume().source(), "",
-                    std::string("the gradient texture that shading, 2D TFs and iso read: ") + e.what() +
-                        "; unshaded 1D TFs need none, or a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
-      }
-      uploaded_.gradients = versions_.gradients;
-    }
-  }
+  if (needs.gradients) upload_gradients(renderer, settings);
   if (needs.preintegration_table) {
     if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
     if (uploaded_.preintegration != versions_.preintegration) {

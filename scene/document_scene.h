@@ -35,6 +35,7 @@
 #include "classify/preintegration/preintegration_update.h"
 #include "classify/tf/tf_table.h"
 #include "render/frame_settings.h"
+#include "render/slicer/gradient_source.h"
 #include "render/slicer/scene_data.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/render_settings.h"
@@ -79,6 +80,15 @@ class DocumentScene {
   // (8 bytes per voxel less), and the scene's `gradients` stays null except in preclass, which
   // reads them on the CPU. Set before the first prepare().
   void set_gradients_on_cpu(bool on) { gradients_on_cpu_ = on; }
+
+  // Where gradients come from (render/slicer/gradient_source.h): the gradient texture, the
+  // shaders' differences of the scalar texture (no texels made, on the CPU or in GL; the scene's
+  // shader_gradients is set instead of its gradients), or auto (default): the shader above
+  // kShaderGradientVoxels. Preclass keeps the texture (pre-classification reads the texels).
+  void set_gradient_source(GradientSource source) { gradient_source_ = source; }
+  GradientSource gradient_source() const { return gradient_source_; }
+  // Whether frames of `settings` get shader gradients from this scene.
+  bool uses_shader_gradients(const FrameSettings& settings) const;
 
   // Table or integrals, per TF kind (default: a table for 1D TFs, integrals for 2D ones).
   void set_preintegration_sources(PreintegrationSources sources) { sources_ = sources; }
@@ -139,6 +149,8 @@ class DocumentScene {
   class CacheLender;
 
   void set_window(const std::optional<ValueWindow>& window);
+  void prepare_gradients(const FrameSettings& settings);
+  void upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
   void tf_changed();
   bool preintegration_is(const PreintegrationInputs& inputs) const;
   void install(PreintegrationBuild build);
@@ -163,6 +175,9 @@ class DocumentScene {
   std::optional<GradientVolume> gradients_;
   bool gradients_on_cpu_ = true;
   std::optional<double> g_max_;  // what the gradients are normalized by, once a mode needed them
+  GradientSource gradient_source_ = GradientSource::Auto;
+  std::optional<ShaderGradients> shader_gradients_;           // for the scene (the reference reads it)
+  std::optional<ShaderGradients> uploaded_shader_gradients_;  // what the renderer was last given
   std::optional<PreintegrationTexture> preintegration_;
   // The table(s) preintegration_ was made from, and their TF: a TF edit recomputes only what it
   // changed. Lent to the build that uses it (the synchronous path, or the background job).

@@ -125,7 +125,7 @@ ParaViewExportFiles paraview_export_files(const ParaViewExportInput& input, cons
   if (scene.tf_1d) {
     tf_lines = tf_1d_lines(*scene.tf_1d, input.window) + "BOXES_2D = []\n";
   } else {
-    const ParaViewBoxes boxes = paraview_boxes(*scene.tf_2d, input.window, scene.gradients ? scene.gradients->g_max : 1.0);
+    const ParaViewBoxes boxes = paraview_boxes(*scene.tf_2d, input.window, scene.gradient_max(1.0));
     tf_lines = tf_1d_lines(boxes.fallback_1d, input.window) + boxes.python;
     files.notes.insert(files.notes.end(), boxes.notes.begin(), boxes.notes.end());
   }

@@ -83,7 +83,7 @@ std::string scene_fingerprint(const SceneData& scene, const FrameSettings& setti
     const ShadingSettings& b = settings.local_shading;
     for (const double v : {b.ambient, b.diffuse, b.specular, b.shininess}) f.add_value(v);
     f.add_value(b.light_in_view);
-    f.add_value(scene.gradients ? scene.gradients->g_max : 0.0);
+    f.add_value(scene.gradient_max(0.0));
   }
   return f.hex();
 }
@@ -139,7 +139,7 @@ std::string camera_json(const SceneData& scene, const FrameSettings& settings, d
   shading["shininess"] = b.shininess;
   shading["light_direction_eye"] = vec3(glm::normalize(b.light_in_view));  // x right, y up, z toward the viewer
   shading["light_direction_world"] = vec3(light_direction(frame, b));      // toward the light
-  shading["g_max"] = scene.gradients ? scene.gradients->g_max : 0.0;
+  shading["g_max"] = scene.gradient_max(0.0);
   j["shading"] = shading;
   j["reference_step_voxels"] = reference_step_voxels;
   j["fingerprint"] = scene_fingerprint(scene, settings, reference_step_voxels);
