@@ -49,5 +49,42 @@ TEST(DocumentSceneGradients, TexelsOffTheCpuDrawWhatCpuTexelsDraw) {
   EXPECT_EQ(streamed.build_counts().gradients, 1);  // g_max once; the texels made as they were sent
 }
 
+// --gradients shader (and auto above 256^3): the scene makes no texels and sets its shader
+// gradients (g_max and the window's width), which the renderer draws with; preclass keeps the
+// texture; the scene's reference and GPU frames follow the same source.
+TEST(DocumentSceneGradients, ShaderGradientsMakeNoTexelsAndPreclassKeepsThem) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:28"));
+  const auto context = create_osmesa_context();
+  TfDocument doc = default_document();
+  apply(doc, SetResolution{TableResolution{.entries_1d = 64, .value_bins = 64, .gradient_bins = 16}});
+  DocumentScene scene(analysis);
+  EXPECT_EQ(scene.gradient_source(), GradientSource::Auto);
+  scene.set_gradient_source(GradientSource::Shader);
+  scene.set_document(doc);
+  SliceRenderer renderer(*context);
+  FrameSettings settings;
+  settings.shading = true;
+  settings.width = settings.height = 32;
+  EXPECT_TRUE(scene.uses_shader_gradients(settings));
+  const SceneData& data = scene.prepare(settings);
+  EXPECT_EQ(data.gradients, nullptr);
+  ASSERT_NE(data.shader_gradients, nullptr);
+  EXPECT_EQ(data.shader_gradients->g_max, analysis.gradient_max());
+  EXPECT_EQ(data.shader_gradients->data_per_s, scene.window().hi - scene.window().lo);
+  scene.upload(renderer, settings);
+  EXPECT_TRUE(renderer.draw(settings).shader_gradients);
+  settings.mode = RenderMode::Preclass;
+  EXPECT_FALSE(scene.uses_shader_gradients(settings));
+  EXPECT_NE(scene.prepare(settings).gradients, nullptr);
+  scene.upload(renderer, settings);
+  EXPECT_FALSE(renderer.draw(settings).shader_gradients);
+  // Auto on this 28^3 volume: the texture.
+  DocumentScene automatic(analysis);
+  automatic.set_document(doc);
+  settings.mode = RenderMode::Post;
+  EXPECT_FALSE(automatic.uses_shader_gradients(settings));
+  EXPECT_NE(automatic.prepare(settings).gradients, nullptr);
+}
+
 }  // namespace
 }  // namespace tfwb
