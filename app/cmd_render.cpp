@@ -250,13 +250,13 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
                           ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
                                ? "the TF's integrals"
                                : "a table")
-                    : std::string())
-            << (scene_needs(settings, document_scene.tf_is_2d()).gradients
-                    ? (document_scene.uses_shader_gradients(settings) ? ", gradients computed in the shader"
-                                                                      : ", gradients from a texture")
-                    : "");
+                    : std::string());
+  // Last on the line: where the gradients came from, when the frame read any.
+  const char* gradients = !scene_needs(settings, document_scene.tf_is_2d()).gradients ? ""
+                          : document_scene.uses_shader_gradients(settings)           ? ", gradients computed in the shader"
+                                                                                     : ", gradients from a texture";
   if (a.reference) {
-    std::cout << ", CPU reference (step " << a.reference_step << " voxel)\n";
+    std::cout << ", CPU reference (step " << a.reference_step << " voxel)" << gradients << "\n";
   } else {
     std::ostringstream samples;
     if (info.samples_per_slab > 1)
@@ -269,7 +269,7 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
                       ? ", interior opacities from a corrected TF table of " + std::to_string(info.corrected_tf_entries) + " entries" +
                             (info.corrected_tf_nearest ? " (nearest)" : " (interpolated)")
                       : std::string())
-              << "\n"
+              << gradients << "\n"
               << "GL: " << drawn.gl_name << "\n";
   }
   if (a.error_vs_reference) {
