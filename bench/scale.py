@@ -36,6 +36,7 @@ COMMANDS = [
     ("render --tf default", ["render", "--tf", "default", "-o", "{out}.png"]),
     ("render --tf default --shade --mode preint",
      ["render", "--tf", "default", "--shade", "--mode", "preint", "-o", "{out}.png"]),
+    ("render --mode iso", ["render", "--mode", "iso", "--iso", "0.5", "-o", "{out}.png"]),
 ]
 
 
