@@ -2,6 +2,7 @@
 #include "render/slicer/skipping_cache.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "render/slicer/brick_boxes.h"
 
@@ -10,25 +11,52 @@ namespace tfwb {
 void SkippingCache::set_volume(const ScalarField& field) {
   bricks_ = brick_ranges(field.dims, [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); });
   spacing_mm_ = field.spacing_mm;
+  bound_shader_gradients();
   occupancy_.reset();
 }
 
 void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
+  shader_gradients_.reset();
   if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, snorm_texels);
   occupancy_.reset();
 }
 
 void SkippingCache::add_gradients(const SlabRanges& g) {
+  shader_gradients_.reset();
   if (bricks_ && bricks_->volume_dims == g.dims() && bricks_->brick_voxels == g.brick_voxels()) add_gradient_ranges(*bricks_, g);
   occupancy_.reset();
 }
 
-void SkippingCache::drop_gradients() {
-  if (bricks_) {
-    bricks_->g_min.clear();
-    bricks_->g_max.clear();
-  }
+void SkippingCache::set_shader_gradients(const ShaderGradients& gradients) {
+  shader_gradients_ = gradients;
+  bound_shader_gradients();
   occupancy_.reset();
+}
+
+void SkippingCache::bound_shader_gradients() {
+  if (!bricks_ || !shader_gradients_) return;
+  BrickRanges& r = *bricks_;
+  // |grad f / g_max| per unit of s difference on every axis at once.
+  const double per_s = glm::length(shader_gradients_->factor(spacing_mm_));
+  const Dims& n = r.bricks;
+  r.g_min.assign(r.brick_count(), 0.f);
+  r.g_max.assign(r.brick_count(), 0.f);
+  for (std::size_t bz = 0; bz < n[2]; ++bz)
+    for (std::size_t by = 0; by < n[1]; ++by)
+      for (std::size_t bx = 0; bx < n[0]; ++bx) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (std::size_t z = bz > 0 ? bz - 1 : 0; z <= std::min(bz + 1, n[2] - 1); ++z)
+          for (std::size_t y = by > 0 ? by - 1 : 0; y <= std::min(by + 1, n[1] - 1); ++y)
+            for (std::size_t x = bx > 0 ? bx - 1 : 0; x <= std::min(bx + 1, n[0] - 1); ++x) {
+              const std::size_t b = r.brick_index(x, y, z);
+              lo = std::min(lo, r.s_min[b]);
+              hi = std::max(hi, r.s_max[b]);
+            }
+        // A flat neighbourhood is exactly 0 (the differences of equal samples); a relative
+        // margin covers the shader's float rounding.
+        const double bound = hi > lo ? std::min(1.0, (double(hi) - double(lo)) * per_s * (1.0 + 1e-4)) : 0.0;
+        r.g_max[r.brick_index(bx, by, bz)] = static_cast<float>(bound);
+      }
 }
 
 void SkippingCache::set_tf_opacity(OpacityMask mask) {

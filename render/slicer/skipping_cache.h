@@ -35,8 +35,11 @@ class SkippingCache {
   void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
   // The same from g's ranges gathered slab by slab as the texture was filled.
   void add_gradients(const SlabRanges& g);
-  // No g ranges (shader gradients): a 2D TF's frames then draw every brick.
-  void drop_gradients();
+  // Shader gradients (render/slicer/scene_data.h): each brick's g bounded from the s ranges of its
+  // 3 x 3 x 3 neighbourhood of bricks, g in [0, min(1, (s_max - s_min) |factor|)]: the shader's
+  // differences at +-1 voxel of any point of the brick's region read only voxels within two of
+  // the brick, and each axis' difference of s is at most that range. Kept across set_volume.
+  void set_shader_gradients(const ShaderGradients& gradients);
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).
   void set_tf_opacity(OpacityMask mask);
@@ -52,6 +55,9 @@ class SkippingCache {
   glm::dvec3 spacing_mm_{1.0};
   std::uint64_t tables_version_ = 0;  // bumped when the opacity mask or the preint table's nodes change
   std::optional<Occupancy> occupancy_;
+  std::optional<ShaderGradients> shader_gradients_;
+
+  void bound_shader_gradients();
 };
 
 }  // namespace tfwb

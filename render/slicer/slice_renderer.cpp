@@ -164,7 +164,7 @@ void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
 
 void SliceRenderer::set_shader_gradients(const ShaderGradients& gradients) {
   impl_->volume.set_shader_gradients(gradients);
-  impl_->skipping.drop_gradients();
+  impl_->skipping.set_shader_gradients(gradients);
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {

@@ -179,6 +179,43 @@ TEST_F(ShaderGradientsRender, PreintWithA2DTfMatchesTheReference) {
   EXPECT_LT(errors[1], 1.5 * errors[0] + 2e-4);
 }
 
+// Empty-space skipping with a 2D TF: the bricks' g bounded from their neighbourhoods' s ranges
+// skip the flat background and change nothing (post and preint). A ball in a flat 96^3
+// background: 6^3 bricks.
+TEST_F(ShaderGradientsRender, SkippingWithA2DTfChangesNothing) {
+  const Volume ball = test::make_volume<std::uint8_t>({96, 96, 96}, {1.0, 1.0, 1.0}, [](std::size_t x, std::size_t y, std::size_t z) {
+    const double r = std::sqrt(std::pow(x - 40.0, 2) + std::pow(y - 50.0, 2) + std::pow(z - 45.0, 2));
+    return std::clamp(20.0 * (14.0 - r), 0.0, 200.0);
+  });
+  const ValueWindow window = ball.default_window();
+  const ScalarField field = ScalarField::view_of(ball, window);
+  const ShaderGradients shader = ShaderGradients::for_window(streamed_gradient_percentile(ball, 99.0), window);
+  // Clear below g = 4/31, as boundary TFs are: the flat bricks (g bounded by 0) hold nothing.
+  TfTable2D tf = test::boundary_tf_2d(64, 32, 0.5f);
+  for (std::size_t j = 0; j < 4; ++j)
+    for (std::size_t i = 0; i < tf.value_bins; ++i) tf.at(i, j).alpha = 0.f;
+  const double spacing = slice_spacing_mm(test::oblique_view(RenderMode::Preint, false), field.extent_mm(), field.spacing_mm);
+  const auto table = PreintegrationTexture::from_table(build_preintegration_table_2d(tf, spacing, tf.gradient_bins));
+  const SceneData scene{.volume = &field, .shader_gradients = &shader, .tf_2d = &tf, .preintegration = &table};
+  for (RenderMode mode : {RenderMode::Post, RenderMode::Preint}) {
+    FrameSettings s = test::oblique_view(mode, false);
+    s.skipping = EmptySpaceSkipping::Off;
+    const RgbaImage all = gpu(scene, s);
+    s.skipping = EmptySpaceSkipping::On;
+    FrameInfo info;
+    const RgbaImage skipped = gpu(scene, s, &info);
+    EXPECT_TRUE(info.skipped_empty_space) << mode_name(mode);
+    // Post skips half the bricks (measured 0.48); preint's slabs widen g by a node and take it
+    // over the neighbouring bricks as well, which leaves every brick of this small volume.
+    if (mode == RenderMode::Post) {
+      EXPECT_LT(info.visible_brick_fraction, 0.5);
+    }
+    std::printf("  %s 2D TF, shader gradients: visible bricks %.2f\n", mode_name(mode), info.visible_brick_fraction);
+    ASSERT_GT(peak(all), 0.05);
+    EXPECT_LT(compare_images(skipped, all).max_abs, 2e-5) << mode_name(mode);
+  }
+}
+
 // The renderer holds one source: shader gradients release the texture; texels given again win.
 TEST_F(ShaderGradientsRender, TheLastSourceGivenIsTheOneDrawn) {
   const Scene sc;
