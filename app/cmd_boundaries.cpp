@@ -2,6 +2,7 @@
 // found from the first and second derivatives along the gradient (Kindlmann and Durkin 1998),
 // written as an ordinary preset (a 2D paint layer, or with --1d the opacity channel). Prints
 // sigma and the boundary values; --csv writes g(v), h(v) and p(v) per value bin.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -101,6 +102,14 @@ void run_boundaries(const BoundariesArgs& args) {
             << " voxels of the smallest spacing)\n  boundary values (p crosses 0):";
   if (profile.boundary_values.empty()) std::cout << " none";
   for (double v : profile.boundary_values) std::cout << " " << number(v);
+  // Over (value, g), the crossings with at least a tenth of the strongest's voxels: the
+  // others are noise of a few bins (docs/guidance.md).
+  double strongest = 0.0;
+  for (const BoundaryCrossing& c : edit.crossings_2d) strongest = std::max(strongest, c.voxels);
+  std::cout << "\n  boundary values over (value, g) (p(v, g) crosses 0; voxels):";
+  if (edit.crossings_2d.empty()) std::cout << " none";
+  for (const BoundaryCrossing& c : edit.crossings_2d)
+    if (c.voxels >= strongest / 10.0) std::cout << " " << number(c.value) << " (" << number(c.voxels) << ")";
   std::cout << "\n  emphasis: width " << number(emphasis.width_mm) << " mm, height " << number(emphasis.height)
             << ", offset " << number(emphasis.offset_mm) << " mm\n  computed in " << number(seconds) << " s (after reading the volume)\n";
   std::cout << "wrote " << args.output << " (" << (args.one_d ? "1D opacity channel" : "2D paint layer") << ")\n";

@@ -59,13 +59,14 @@ BoundaryEdit make_boundary_edit(const TfDocument& doc, DerivativeAnalysis& analy
                                 BoundaryForm form) {
   if (const std::string problem = emphasis_problem(emphasis); !problem.empty()) throw std::invalid_argument(problem);
   const HistogramVolume& histogram = histogram_for(doc, analysis);
-  BoundaryEdit result{SetPaintLayer{}, boundary_profile(histogram, analysis.volume_analysis().volume().source())};
+  BoundaryEdit result{SetPaintLayer{}, boundary_profile(histogram, analysis.volume_analysis().volume().source()), {}};
   const TableResolution& r = doc.resolution;
+  const BoundaryPositions2D positions = boundary_positions_2d(histogram, result.profile);
+  result.crossings_2d = boundary_crossings_2d(positions, result.profile);
   if (form == BoundaryForm::OneD) {
     const std::vector<float> alpha = boundary_opacity_1d(result.profile, emphasis, r.entries_1d);
     result.edit = SetChannel{Channel::Opacity, boundary_opacity_points(alpha)};
   } else {
-    const BoundaryPositions2D positions = boundary_positions_2d(histogram, result.profile);
     const std::vector<float> alpha = boundary_opacity_2d(positions, emphasis, r.value_bins, r.gradient_bins);
     result.edit = SetPaintLayer{boundary_paint_layer(alpha, r.value_bins, r.gradient_bins, doc.channels)};
   }

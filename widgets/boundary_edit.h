@@ -23,6 +23,7 @@ enum class BoundaryForm { OneD, TwoD };
 struct BoundaryEdit {
   EditAction edit;          // SetPaintLayer (2D) or SetChannel (1D)
   BoundaryProfile profile;  // sigma, the boundary values, g(v), h(v), p(v)
+  std::vector<BoundaryCrossing> crossings_2d;  // where p(v, g) crosses 0, with their voxels
 };
 
 // The profile make_boundary_edit() uses, from the same cached histogram volume: sigma and the

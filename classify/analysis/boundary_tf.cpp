@@ -123,7 +123,42 @@ BoundaryPositions2D boundary_positions_2d(const HistogramVolume& h, const Bounda
       if (count[cell] > 0.0) r.position[cell] = -sigma2 * (h_sum[cell] / count[cell]) / g;
     }
   }
+  r.count = std::move(count);
   return r;
+}
+
+std::vector<BoundaryCrossing> boundary_crossings_2d(const BoundaryPositions2D& positions, const BoundaryProfile& profile,
+                                                    double merge_fraction) {
+  std::vector<BoundaryCrossing> found;
+  const std::size_t nv = positions.value_bins;
+  for (std::size_t j = 0; j < positions.gradient_bins; ++j) {
+    const double* p = positions.position.data() + nv * j;
+    const double* c = positions.count.data() + nv * j;
+    std::size_t last = nv;
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (!std::isfinite(p[i])) continue;
+      if (last < nv && p[last] < 0.0 && p[i] >= 0.0) {
+        const double v = profile.value[last] + (profile.value[i] - profile.value[last]) * (-p[last]) / (p[i] - p[last]);
+        found.push_back({v, c[last] + c[i]});
+      }
+      last = i;
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const BoundaryCrossing& a, const BoundaryCrossing& b) { return a.value < b.value; });
+  const double merge = merge_fraction * (profile.window.hi - profile.window.lo);
+  std::vector<BoundaryCrossing> merged;
+  double first = 0.0;  // the lowest value of the group being merged
+  for (const BoundaryCrossing& x : found) {
+    if (merged.empty() || x.value - first > merge) {
+      merged.push_back(x);
+      first = x.value;
+      continue;
+    }
+    BoundaryCrossing& m = merged.back();
+    m.value = (m.value * m.voxels + x.value * x.voxels) / (m.voxels + x.voxels);
+    m.voxels += x.voxels;
+  }
+  return merged;
 }
 
 std::vector<float> boundary_opacity_1d(const BoundaryProfile& profile, const BoundaryEmphasis& emphasis,

@@ -71,8 +71,24 @@ BoundaryProfile boundary_profile(const HistogramVolume& histogram, const std::st
 struct BoundaryPositions2D {
   std::size_t value_bins = 0, gradient_bins = 0;
   std::vector<double> position;
+  std::vector<double> count;  // voxels per (value bin, g bin)
 };
 BoundaryPositions2D boundary_positions_2d(const HistogramVolume& histogram, const BoundaryProfile& profile);
+
+// The 2D form's boundary values: in each g bin where p is defined, where p(v, g) crosses 0 from
+// below along v (interpolated as in the 1D form), weighted by the voxels of the two bins around
+// it; crossings closer than `merge_fraction` of the value window are merged into their weighted
+// mean, ascending. Unlike p(v), which averages every boundary that passes through a value, p(v, g)
+// keeps apart boundaries that share values at different gradients: the phantom's tissue/vessel
+// boundary (170 HU, a step of 260) lies inside its tissue/bone transition (40 to 1000), where
+// the 1D form sees only the larger step. `voxels`: the support of each, to tell boundaries from
+// noise (a few voxels).
+struct BoundaryCrossing {
+  double value = 0.0;
+  double voxels = 0.0;
+};
+std::vector<BoundaryCrossing> boundary_crossings_2d(const BoundaryPositions2D& positions, const BoundaryProfile& profile,
+                                                    double merge_fraction = 0.01);
 
 // Opacity at TF nodes: node i of n at s = i / (n - 1) (tf_table.h), from the bins' b(p) linearly
 // interpolated between bin middles (clamped at the ends). Throws std::invalid_argument for fewer

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "classify/analysis/boundary_tf.h"
 #include "classify/analysis/derivative_analysis.h"
@@ -76,6 +78,36 @@ TEST(BoundaryTf, PhantomZeroCrossingsIncludeItsBoundaries) {
   EXPECT_NEAR(nearest(p.boundary_values, air_tissue), air_tissue, tolerance) << listed(p.boundary_values);
   EXPECT_NEAR(nearest(p.boundary_values, tissue_bone), tissue_bone, tolerance) << listed(p.boundary_values);
   std::printf("phantom: sigma %.4f mm (blur %.2f voxels), boundaries %s\n", p.sigma_mm, kPhantomBlurVoxels, listed(p.boundary_values).c_str());
+}
+
+TEST(BoundaryTf, PhantomZeroCrossingsOverValueAndGradientIncludeAllThreeBoundaries) {
+  // The tissue/vessel boundary (170) lies inside the tissue/bone transition (40 .. 1000): p(v)
+  // sees the larger step there, p(v, g) keeps the two apart by their gradients.
+  const Volume volume = make_synthetic("synthetic:phantom:128");
+  VolumeAnalysis analysis(volume);
+  DerivativeAnalysis derivatives(analysis);
+  const HistogramVolume& histogram = derivatives.histogram_volume();
+  const BoundaryProfile p = boundary_profile(histogram, volume.source());
+  const std::vector<BoundaryCrossing> crossings = boundary_crossings_2d(boundary_positions_2d(histogram, p), p);
+  const ValueRange range = volume.range();
+  const double tolerance = 0.02 * (range.max - range.min);
+  using M = PhantomMaterials;
+  std::string text;
+  for (const BoundaryCrossing& c : crossings) {
+    text += std::to_string(c.value) + " (" + std::to_string(c.voxels) + ") ";
+  }
+  // The three crossings with the most voxels are the three boundaries; the rest are noise of a
+  // few bins (at most a tenth of the weakest boundary's voxels here).
+  std::vector<BoundaryCrossing> by_support = crossings;
+  std::sort(by_support.begin(), by_support.end(), [](const auto& a, const auto& b) { return a.voxels > b.voxels; });
+  ASSERT_GE(by_support.size(), 3u) << text;
+  std::vector<double> strongest{by_support[0].value, by_support[1].value, by_support[2].value};
+  for (const double boundary : {0.5 * (M::air + M::soft_tissue), 0.5 * (M::soft_tissue + M::vessel), 0.5 * (M::soft_tissue + M::bone)})
+    EXPECT_NEAR(nearest(strongest, boundary), boundary, tolerance) << text;
+  if (by_support.size() > 3) {
+    EXPECT_LT(by_support[3].voxels, 0.5 * by_support[2].voxels) << text;
+  }
+  std::printf("phantom, p(v, g) crossings (value, voxels): %s\n", text.c_str());
 }
 
 TEST(BoundaryTf, EmphasisIsATentOfTheGivenWidthHeightAndOffset) {
