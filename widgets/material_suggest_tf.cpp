@@ -60,10 +60,13 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
   tf.suggestion = suggestion;
   const std::size_t count = suggestion.materials.size() + suggestion.boundaries.size();
   // The next widget: id and hue from its position.
-  auto add = [&](const WidgetShape& shape, double opacity) {
+  auto add = [&](const WidgetShape& shape, double opacity, std::string name) {
     const std::size_t i = tf.widgets.size();
     const double hue = 0.85 * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(count, 1));
-    tf.widgets.push_back(sanitized(Widget{static_cast<WidgetId>(i + 1), shape, style(hue, opacity)}));
+    Widget w = sanitized(Widget{static_cast<WidgetId>(i + 1), shape, style(hue, opacity)});
+    w.name = name.substr(0, kMaxWidgetNameBytes);
+    tf.widgets.push_back(std::move(w));
+    tf.names.push_back(std::move(name));
   };
   const std::vector<double> opacity = material_opacities(suggestion);
   for (std::size_t i = 0; i < suggestion.materials.size(); ++i) {
@@ -73,8 +76,7 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
     g.center_g = 0.0;
     g.radius_s = std::max(std::sqrt(2.0) * m.spread_s, 2.0 * kMinWidgetExtent);
     g.radius_g = options.low_gradient;
-    add(g, opacity[i]);
-    tf.names.push_back(material_name(suggestion, i));
+    add(g, opacity[i], material_name(suggestion, i));
   }
   for (const SuggestedBoundary& b : suggestion.boundaries) {
     const double s_a = suggestion.materials[b.a].s, s_b = suggestion.materials[b.b].s;
@@ -85,8 +87,7 @@ SuggestedTf suggested_tf(const MaterialSuggestion& suggestion, const SuggestOpti
     t.g_lo = std::min(options.low_gradient, 0.5 * t.g_hi);
     t.softness = 0.5;
     const bool with_background = b.a == suggestion.background || b.b == suggestion.background;
-    add(t, with_background ? kBackgroundBoundaryOpacity : kBoundaryOpacity);
-    tf.names.push_back(boundary_name(suggestion, b));
+    add(t, with_background ? kBackgroundBoundaryOpacity : kBoundaryOpacity, boundary_name(suggestion, b));
   }
   return tf;
 }

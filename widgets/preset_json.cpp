@@ -129,6 +129,8 @@ PresetProblem widgets_problem(const std::vector<Widget>& widgets) {
     if (w.id == 0) return {at + "/id", "widget id 0 is reserved; ids start at 1"};
     if (!ids.insert(w.id).second) return {at + "/id", "widget id " + std::to_string(w.id) + " is used twice"};
     if (std::string p = widget_problem(w); !p.empty()) return {widget_field_path(at, p), p};
+    if (w.name.size() > kMaxWidgetNameBytes || has_control_character(w.name))
+      return {at + "/name", "a widget's name must be one line of at most " + std::to_string(kMaxWidgetNameBytes) + " bytes"};
   }
   return {};
 }
@@ -204,6 +206,7 @@ ojson to_json(const Preset& preset) {
     widget["id"] = w.id;
     widget["shape"] = shape;
     widget["style"] = style;
+    if (!w.name.empty()) widget["name"] = w.name;
     widgets.push_back(widget);
   }
   root["widgets"] = widgets;
@@ -245,8 +248,9 @@ std::vector<ControlPoint> read_channel(const JsonNode& n, Channel c) {
 }
 
 Widget read_widget(const JsonNode& n) {
-  n.expect_object({"id", "shape", "style"});
+  n.expect_object({"id", "shape", "style"}, {"name"});
   Widget w;
+  if (n.has("name")) w.name = n["name"].string();
   w.id = static_cast<WidgetId>(n["id"].integer(1, 0xffffffffu));
   w.shape = shape_from_json(n["shape"]);
   const JsonNode style = n["style"];

@@ -35,8 +35,12 @@ struct Widget {
   WidgetId id = 0;
   WidgetShape shape;
   WidgetStyle style;
+  // What the widget shows, for people ("boundary between material 1 (s 0.02) and material 3
+  // (s 0.55)"); "" when unnamed. One line of at most kMaxWidgetNameBytes (presets/README.md).
+  std::string name{};
   bool operator==(const Widget&) const = default;
 };
+inline constexpr std::size_t kMaxWidgetNameBytes = 200;
 
 // The shape's registered name ("gaussian1d", "box1d", "ramp1d", "gaussian", "triangle", "ramp",
 // "box", ...: file formats, scripts), its label (what the GUI shows) and whether it is 1D.

@@ -47,6 +47,7 @@ void inspect(Workbench& wb, const Widget& selected) {
   Widget w = selected;
   const auto z = wb.doc().z_index(w.id);
   ImGui::Text("%s widget, id %u, z %zu of %zu", shape_name(w.shape), w.id, z ? *z + 1 : 0, wb.doc().widgets.size());
+  if (!w.name.empty()) ImGui::TextWrapped("%s", w.name.c_str());
   if (ImGui::SmallButton("raise")) apply_edit(wb, raise(wb.doc(), w.id));
   ImGui::SameLine();
   if (ImGui::SmallButton("lower")) apply_edit(wb, lower(wb.doc(), w.id));

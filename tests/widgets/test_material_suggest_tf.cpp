@@ -66,6 +66,11 @@ TEST(MaterialSuggestTf, PresetIsValidReadsBackEqualAndNamesTheWidgets) {
   const Preset preset = suggested_preset(tf, "head.nrrd");
   EXPECT_EQ(preset.name, "suggested for head.nrrd");
   for (const std::string& name : tf.names) EXPECT_NE(preset.description.find(name), std::string::npos) << name;
+  // Each widget carries its own name, in the preset too.
+  ASSERT_EQ(preset.document.widgets.size(), tf.names.size());
+  for (std::size_t i = 0; i < tf.names.size(); ++i) EXPECT_EQ(preset.document.widgets[i].name, tf.names[i]) << i;
+  EXPECT_NE(preset_to_json(preset).find("\"name\": \"boundary between material 2 (s 0.31) and material 3 (s 0.55)\""),
+            std::string::npos);
   EXPECT_EQ(preset_from_json(preset_to_json(preset), "p.json"), preset);
   ASSERT_TRUE(preset.document.window.has_value());
   EXPECT_EQ(preset.document.window->lo, -1000.0);

@@ -56,6 +56,7 @@ Preset everything_preset() {
   add(Triangle2D{0.45, 0.3, 0.08, 0.95, 0.6}, true);
   add(Ramp2D{0.1, 0.4, 0.2, 0.9, RampAxis::Value, true});
   add(Box2D{0.6, 0.8, 0.3, 0.7, 0.0});
+  d.widgets[4].name = "boundary between material 1 (s 0.02) and material 3 (s 0.55)";
   d.resolution = {300, 200, 77};
   d.paint.width = 40;
   d.paint.height = 23;
@@ -225,6 +226,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"extra top-level field", [](json& j) { j["colour"] = 1; }, "/colour", "unknown field"},
         BadCase{"extra shape field", [](json& j) { j["widgets"][1]["shape"]["radius"] = 0.1; },
                 "/widgets/1/shape/radius", "unknown field"},
+        BadCase{"widget name as number", [](json& j) { j["widgets"][1]["name"] = 3; }, "/widgets/1/name",
+                "expected a string"},
+        BadCase{"widget name on two lines", [](json& j) { j["widgets"][1]["name"] = "skin\nbone"; }, "/widgets/1/name",
+                "one line of at most 200 bytes"},
+        BadCase{"widget name too long", [](json& j) { j["widgets"][1]["name"] = std::string(201, 'a'); },
+                "/widgets/1/name", "one line of at most 200 bytes"},
         BadCase{"extra render field", [](json& j) { j["render"]["gamma"] = 2.2; }, "/render/gamma", "unknown field"},
         BadCase{"opacity as text", [](json& j) { j["widgets"][2]["style"]["opacity"] = "0.5"; },
                 "/widgets/2/style/opacity", "expected a number"},
