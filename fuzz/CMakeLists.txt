@@ -29,7 +29,9 @@ tfwb_fuzz_target(fuzz_slc SOURCES targets/fuzz_slc.cpp LIBS tfwb_classify)
 tfwb_fuzz_target(fuzz_preset_json SOURCES targets/fuzz_preset_json.cpp LIBS tfwb_widgets)
 tfwb_fuzz_target(fuzz_paraview_preset SOURCES targets/fuzz_paraview_preset.cpp LIBS tfwb_widgets)
 
-# The GUI script parser: its two sources from app/gui (they need GLFW's key codes only).
+# The GUI script parser: its two sources from app/gui (they need GLFW's key codes only) and the
+# anatomical view names it checks (render/anatomical_view.cpp, with the camera it builds on).
 tfwb_fuzz_target(fuzz_gui_script
   SOURCES targets/fuzz_gui_script.cpp ${PROJECT_SOURCE_DIR}/app/gui/script.cpp ${PROJECT_SOURCE_DIR}/app/gui/tools.cpp
+          ${PROJECT_SOURCE_DIR}/render/anatomical_view.cpp ${PROJECT_SOURCE_DIR}/render/camera.cpp
   LIBS tfwb_widgets tfwb_classify glfw)
