@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/gallery_args.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "render/gl/gl_context.h"
@@ -30,10 +31,8 @@ namespace {
 
 struct BenchGalleryArgs {
   VolumeArgs volume;
-  int count = 64, clusters = 8, size = 128, repeats = 3;
-  double slices_per_voxel = GalleryOptions{}.slices_per_voxel;
-  std::uint64_t seed = 1;
-  bool placements = false;
+  GallerySamplingArgs sampling;
+  int repeats = 3;
   std::string from;
 };
 
@@ -89,14 +88,7 @@ void print_thumbnail_error(VolumeAnalysis& analysis, GlContext& context, const G
 void run_bench_gallery(BenchGalleryArgs a) {
   if (a.repeats < 1) throw Error("", "--repeats", "--repeats must be at least 1");
   if (a.volume.spec.empty()) a.volume.spec = default_engine();
-  GalleryOptions o;
-  o.sampling.mode = a.placements ? GallerySamplingMode::Placements : GallerySamplingMode::Perturb;
-  o.sampling.count = a.count;
-  o.sampling.seed = a.seed;
-  o.clusters = a.clusters;
-  o.thumbnail_size = a.size;
-  o.slices_per_voxel = a.slices_per_voxel;
-  if (const std::string problem = gallery_options_problem(o); !problem.empty()) throw Error("", "", problem);
+  const GalleryOptions o = a.sampling.options();
   const std::shared_ptr<const Volume> volume = std::make_shared<const Volume>(a.volume.load());
   std::unique_ptr<GlContext> context = create_headless_context(HeadlessBackend::Auto);
   const std::optional<Preset> preset = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
@@ -112,12 +104,12 @@ void run_bench_gallery(BenchGalleryArgs a) {
     gallery = make_gallery(analysis, *context, start, o);
     total_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
     std::cout << "run " << r + 1 << ": " << total_s.back() << " s (first thumbnail " << gallery.setup_ms / 1000.0
-              << " s, the other " << a.count - 1 << " " << gallery.render_ms / 1000.0 << " s, clusters and layout "
+              << " s, the other " << a.sampling.count - 1 << " " << gallery.render_ms / 1000.0 << " s, clusters and layout "
               << gallery.cluster_ms / 1000.0 << " s)\n";
   }
   std::cout << "gallery of " << volume->dims()[0] << " x " << volume->dims()[1] << " x " << volume->dims()[2] << ": "
-            << a.count << " thumbnails of " << a.size << " x " << a.size << " at " << o.slices_per_voxel
-            << " samples/voxel, " << a.clusters << " shown: median " << median(total_s) << " s of " << a.repeats
+            << a.sampling.count << " thumbnails of " << a.sampling.size << " x " << a.sampling.size << " at " << o.slices_per_voxel
+            << " samples/voxel, " << a.sampling.clusters << " shown: median " << median(total_s) << " s of " << a.repeats
             << " runs\n";
   VolumeAnalysis analysis(volume);
   print_thumbnail_error(analysis, *context, gallery, o);
@@ -134,13 +126,8 @@ void add_bench_gallery_command(CLI::App& bench) {
                                               "thumbnails, and their error against the document's rate");
   a->volume.add_to(*cmd, false);
   a->volume.spec.clear();
-  cmd->add_option("--count", a->count, "TFs sampled and rendered")->capture_default_str();
-  cmd->add_option("--clusters", a->clusters, "TFs shown")->capture_default_str();
-  cmd->add_option("--size", a->size, "Thumbnail side in pixels")->capture_default_str();
-  cmd->add_option("--slices-per-voxel", a->slices_per_voxel, "The thumbnails' samples per voxel")->capture_default_str();
+  a->sampling.add_to(*cmd);
   cmd->add_option("--repeats", a->repeats, "Runs timed (the median is reported)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the sampling")->capture_default_str();
-  cmd->add_flag("--placements", a->placements, "Sample over widget placements instead of around the start");
   cmd->add_option("--from", a->from, "The tfwb preset to start from (default: the default TF)");
   cmd->callback([a] { run_bench_gallery(*a); });
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/gallery_args.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
@@ -27,12 +28,7 @@ namespace {
 struct GalleryArgs {
   VolumeArgs volume;
   std::string output, json, from;
-  int count = 64;
-  int clusters = 8;
-  std::uint64_t seed = 1;
-  int size = 128;
-  double slices_per_voxel = GalleryOptions{}.slices_per_voxel;
-  bool placements = false;
+  GallerySamplingArgs sampling;
 };
 
 // tfs.json -> tfs_3.json: each shown TF alone, beside the array.
@@ -40,25 +36,13 @@ std::filesystem::path single_preset_path(const std::filesystem::path& json, std:
   return json.parent_path() / (json.stem().string() + "_" + std::to_string(index) + json.extension().string());
 }
 
-GalleryOptions gallery_options(const GalleryArgs& a) {
-  GalleryOptions o;
-  o.sampling.mode = a.placements ? GallerySamplingMode::Placements : GallerySamplingMode::Perturb;
-  o.sampling.count = a.count;
-  o.sampling.seed = a.seed;
-  o.clusters = a.clusters;
-  o.thumbnail_size = a.size;
-  o.slices_per_voxel = a.slices_per_voxel;
-  if (const std::string problem = gallery_options_problem(o); !problem.empty()) throw Error("", "", problem);
-  return o;
-}
-
 std::vector<Preset> shown_presets(const Gallery& gallery, const std::string& volume_name, const GalleryArgs& a) {
   std::vector<Preset> presets;
   for (std::size_t k = 0; k < gallery.shown.size(); ++k)
     presets.push_back({"gallery " + std::to_string(k) + " of " + volume_name,
                        "design gallery TF " + std::to_string(k) + ": sample " + std::to_string(gallery.shown[k]) + " of " +
-                           std::to_string(a.count) + (a.placements ? " placements" : " around the start") + ", seed " +
-                           std::to_string(a.seed),
+                           std::to_string(a.sampling.count) + (a.sampling.placements ? " placements" : " around the start") + ", seed " +
+                           std::to_string(a.sampling.seed),
                        gallery.samples[gallery.shown[k]]});
   return presets;
 }
@@ -67,9 +51,9 @@ void run_gallery(const GalleryArgs& a) {
   std::vector<OutputPath> outputs{{"-o", a.output}};
   if (!a.json.empty()) outputs.push_back({"--json", a.json});
   check_output_paths(outputs);  // before any work: a failing command writes nothing
-  const GalleryOptions options = gallery_options(a);
+  const GalleryOptions options = a.sampling.options();
   if (!a.json.empty())
-    for (int k = 0; k < a.clusters; ++k) outputs.push_back({"--json", single_preset_path(a.json, static_cast<std::size_t>(k))});
+    for (int k = 0; k < a.sampling.clusters; ++k) outputs.push_back({"--json", single_preset_path(a.json, static_cast<std::size_t>(k))});
   check_output_paths(outputs);
   const std::optional<Preset> from = a.from.empty() ? std::nullopt : std::optional<Preset>(load_preset(a.from));
   VolumeAnalysis analysis(a.volume.load());
@@ -83,7 +67,7 @@ void run_gallery(const GalleryArgs& a) {
   }
   Gallery gallery;
   {
-    ProgressLine progress("rendering " + std::to_string(a.count) + " thumbnails");
+    ProgressLine progress("rendering " + std::to_string(a.sampling.count) + " thumbnails");
     gallery = make_gallery(analysis, *context, start, options, [&](std::size_t done, std::size_t total) {
       progress.set_fraction(static_cast<double>(done) / static_cast<double>(total));
       return true;
@@ -105,9 +89,9 @@ void run_gallery(const GalleryArgs& a) {
     batch.stage(a.json, array + "]\n");
   }
   batch.commit();
-  std::cout << "gallery of " << name << ": " << a.count << " TFs " << (a.placements ? "placed" : "around the start")
-            << " (seed " << a.seed << "), " << gallery.shown.size() << " shown\n  thumbnails " << a.size << "x" << a.size
-            << " at " << a.slices_per_voxel << " samples/voxel: " << gallery.render_ms / 1000.0 << " s (first "
+  std::cout << "gallery of " << name << ": " << a.sampling.count << " TFs " << (a.sampling.placements ? "placed" : "around the start")
+            << " (seed " << a.sampling.seed << "), " << gallery.shown.size() << " shown\n  thumbnails " << a.sampling.size << "x" << a.sampling.size
+            << " at " << a.sampling.slices_per_voxel << " samples/voxel: " << gallery.render_ms / 1000.0 << " s (first "
             << gallery.setup_ms / 1000.0 << " s with gradients and shaders), clusters and layout "
             << gallery.cluster_ms / 1000.0 << " s\n  shown samples:";
   for (const std::size_t i : gallery.shown) std::cout << " " << i;
@@ -129,15 +113,8 @@ void add_gallery_command(CLI::App& app) {
   cmd->add_option("--json", args->json,
                   "Also write the shown TFs: this file as a JSON array of presets, and each alone as NAME_<index>.json "
                   "beside it (the index is the picture's label)");
-  cmd->add_option("--count", args->count, "How many TFs to sample and render")->capture_default_str();
-  cmd->add_option("--clusters", args->clusters, "How many of the most different to show")->capture_default_str();
   cmd->add_option("--from", args->from, "The tfwb preset to start from (default: the TF tfwb suggest proposes for the volume, else the default TF)");
-  cmd->add_option("--seed", args->seed, "Seed of the sampling: the same seed gives the same gallery")->capture_default_str();
-  cmd->add_option("--size", args->size, "Thumbnail width and height in pixels")->capture_default_str();
-  cmd->add_option("--slices-per-voxel", args->slices_per_voxel, "The thumbnails' samples per voxel")->capture_default_str();
-  cmd->add_flag("--placements", args->placements,
-                "Sample over widget placements (1D Gaussians and 2D triangles anywhere on the value range) instead of "
-                "perturbing the start's widgets");
+  args->sampling.add_to(*cmd);
   cmd->callback([args] { run_gallery(*args); });
 }
 
