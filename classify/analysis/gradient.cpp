@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <cstdint>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
 
+#include "classify/analysis/float_percentile.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -192,72 +191,14 @@ void for_each_gradient_magnitude_row(const Volume& volume, const GradientMagnitu
 }
 
 double GradientField::percentile(double p) const {
-  if (!(p >= 0.0 && p <= 100.0)) throw std::invalid_argument("gradient percentile must lie in [0, 100]");
   const std::size_t n = magnitudes_.size();
   const float* m = magnitudes_.data();
   constexpr std::size_t kMinChunk = 1 << 16;
-  std::mutex merge;
-
-  // Pass 1: a coarse histogram of the magnitudes by the top 16 bits of their float bit pattern.
-  // For floats >= 0 the bit pattern is monotonic in the value, so ranks stay ordered across
-  // buckets; each bucket spans 1/128 of an octave. NaN and +Inf fall at kNonFiniteBucket and above.
-  constexpr std::uint32_t kNonFiniteBucket = 0x7F800000u >> 16;
-  auto bucket_of = [](float v) { return std::bit_cast<std::uint32_t>(v) >> 16; };
-  std::vector<std::size_t> buckets(std::size_t{1} << 16, 0);
-  parallel_for(
-      0, n,
-      [&](std::size_t i0, std::size_t i1) {
-        std::vector<std::size_t> local(buckets.size(), 0);
-        for (std::size_t i = i0; i < i1; ++i) ++local[bucket_of(m[i])];
-        std::lock_guard lock(merge);
-        for (std::size_t b = 0; b < local.size(); ++b) buckets[b] += local[b];
+  return two_pass_percentile(
+      [&](const FloatChunkSink& sink, int) {
+        parallel_for(0, n, [&](std::size_t i0, std::size_t i1) { sink({m + i0, i1 - i0}); }, kMinChunk);
       },
-      kMinChunk);
-  std::size_t finite = 0;
-  for (std::size_t b = 0; b < kNonFiniteBucket; ++b) finite += buckets[b];
-  if (finite == 0) return 0.0;
-
-  const double q = p / 100.0 * static_cast<double>(finite - 1);
-  const std::size_t k = std::min(static_cast<std::size_t>(q), finite - 1);
-  const double frac = q - static_cast<double>(k);
-  const std::size_t k_next = std::min(k + 1, finite - 1);
-  auto locate = [&](std::size_t rank, std::size_t& before) {
-    before = 0;
-    std::uint32_t b = 0;
-    while (before + buckets[b] <= rank) before += buckets[b++];
-    return b;
-  };
-  std::size_t before_k = 0, before_next = 0;
-  const std::uint32_t bucket_k = locate(k, before_k);
-  const std::uint32_t bucket_next = locate(k_next, before_next);
-
-  // Pass 2: gather those buckets and select inside them.
-  std::vector<float> in_k, in_next;
-  parallel_for(
-      0, n,
-      [&](std::size_t i0, std::size_t i1) {
-        std::vector<float> a, b;
-        for (std::size_t i = i0; i < i1; ++i) {
-          const std::uint32_t bucket = bucket_of(m[i]);
-          if (bucket == bucket_k) a.push_back(m[i]);
-          else if (bucket == bucket_next) b.push_back(m[i]);
-        }
-        std::lock_guard lock(merge);
-        in_k.insert(in_k.end(), a.begin(), a.end());
-        in_next.insert(in_next.end(), b.begin(), b.end());
-      },
-      kMinChunk);
-  const std::size_t local_k = k - before_k;
-  std::nth_element(in_k.begin(), in_k.begin() + static_cast<std::ptrdiff_t>(local_k), in_k.end());
-  const double x_k = in_k[local_k];
-  if (frac == 0.0 || k_next == k) return x_k;
-  double x_next;
-  if (bucket_next == bucket_k) {
-    x_next = *std::min_element(in_k.begin() + static_cast<std::ptrdiff_t>(local_k) + 1, in_k.end());
-  } else {
-    x_next = *std::min_element(in_next.begin(), in_next.end());  // rank k+1 opens its bucket
-  }
-  return x_k + frac * (x_next - x_k);
+      p);
 }
 
 }  // namespace tfwb
