@@ -49,6 +49,9 @@ def main():
     marker = ProgrammableFilter(Input=reader)
     marker.Script = RANK_SCRIPT
     marker.UpdatePipeline()
+    # From here on, this module's sum, min, max, abs, all and any are ParaView's numpy_interface
+    # algorithms (the programmable filter imports them into __main__): reductions over all ranks
+    # that only this rank would enter, so that MPI waits forever. Plain arithmetic only below.
     array = ARRAY or reader.PointData.keys()[0]
 
     view = CreateView('RenderView')
@@ -86,7 +89,7 @@ def main():
         # gradient in data units per voxel of the mean spacing: the gradient axis in data units per
         # mm ends where that reaches 1.
         low, high = reader.PointData[array].GetRange()
-        mean_spacing = sum(SPACING) / 3.0
+        mean_spacing = (SPACING[0] + SPACING[1] + SPACING[2]) / 3.0
         tf2d.Range = [WINDOW[0], WINDOW[1], 0.0, 0.25 * (high - low) / mean_spacing]
         tf2d.OutputDimensions = [256, 128]  # the table's resolution (the default 10 x 10 loses small boxes)
         tf2d.Boxes = BOXES_2D

@@ -152,19 +152,20 @@ TEST(ExportParaView, EngineWithItsPresetOnTwoRanksAgreesWithTheReferenceAndWithO
   export_and_check(tmp, "engine_shaded", engine, scene_options("engine_block.json", true), {0.16, 1.0});
 }
 
-// On one rank: on two, ParaView 5.11 here stops after both ranks have read their halves of the
-// phantom (split along z) and never renders (docs/paraview.md); the engine's (split along y) renders.
-TEST(ExportParaView, PhantomWithItsTwoDimensionalPreset) {
+// On two ranks, the phantom split along z (render.py once deadlocked here: its 2D branch called
+// sum(), which after the programmable filter is ParaView's MPI-wide numpy_interface sum).
+TEST(ExportParaView, PhantomWithItsTwoDimensionalPresetOnTwoRanks) {
   if (!paraview_present()) GTEST_SKIP() << "pvbatch, mpiexec, Xvfb and /usr/bin/python3 with vtkmodules are needed";
   test::TempDir tmp;
   const std::string readme = test::read_text(
-      export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {0.06, 0.7}, 1) /
+      export_and_check(tmp, "phantom", "synthetic:phantom", scene_options("phantom_head.json", false), {0.06, 0.7}) /
       "README.txt");
   EXPECT_NE(readme.find("TransferFunction2D boxes"), std::string::npos) << readme;
   if (::testing::Test::IsSkipped()) return;
-  // Measured: unshaded 4.6e-2 / 0.58, shaded 7.7e-2 / 0.58 (the boxes' cells average the widgets'
-  // soft edges; ParaView's gradient is its own, per voxel of the mean spacing).
-  export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {0.10, 0.7}, 1);
+  // Measured on 2 ranks: unshaded 4.6e-2 / 0.50, shaded 0.105 / 0.996 (1 rank: 4.6e-2 / 0.58 and
+  // 7.7e-2 / 0.58). The boxes' cells average the widgets' soft edges; ParaView's gradient is its
+  // own, per voxel of the mean spacing; on 2 ranks a few pixels along the split differ by up to 1.
+  export_and_check(tmp, "phantom_shaded", "synthetic:phantom", scene_options("phantom_head.json", true), {0.13, 1.0});
 }
 
 // A NIfTI whose sform mirrors x (the object's voxels stored mirrored): ParaView draws what tfwb
