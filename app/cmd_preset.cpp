@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -20,6 +21,9 @@
 #include "classify/io/byte_io.h"
 #include "classify/io/output_batch.h"
 #include "classify/render_mode.h"
+#include "classify/tf/optical_model.h"
+#include "scene/paraview_script.h"
+#include "scene/paraview_state.h"
 #include "widgets/paraview_preset.h"
 #include "widgets/preset_json.h"
 #include "widgets/rasterize.h"
@@ -94,10 +98,44 @@ void validate(const std::string& path) {
 
 // ---- convert ------------------------------------------------------------------------------
 struct ConvertArgs {
-  std::string input, output, to, name, volume, window;
+  std::string input, output, to, name, volume, window, array = "scalars";
   bool rescale = false;
   double unit_distance_mm = 1.0;
 };
+
+// The 2D part (2D widgets or paint) goes beside the preset as OUT's name with .pvsm.
+bool has_2d_part(const TfDocument& doc) {
+  return !doc.paint.empty() || std::any_of(doc.widgets.begin(), doc.widgets.end(), [](const Widget& w) { return !is_1d(w.shape); });
+}
+
+std::string paraview_state_path(const std::string& output) {
+  std::filesystem::path state(output);
+  state.replace_extension(".pvsm");
+  if (state == std::filesystem::path(output)) throw Error(output, "", "the ParaView preset is JSON: name it .json, not .pvsm");
+  return state.string();
+}
+
+// ParaView's state for the document's 2D table: the exported preset's 1D functions, and the
+// table as the boxes `tfwb export paraview` draws, their opacity at ParaView's unit distance,
+// over the gradient axis that export's render.py sets (a quarter of the data range per voxel
+// of the mean spacing, where VTK's GPU mapper stops looking the 2D table up).
+ParaViewTfState paraview_2d_state(const TfDocument& doc, const nlohmann::json& preset_1d, const VolumeFacts& vol,
+                                  const ConvertArgs& a) {
+  const ValueWindow window = doc.window ? *doc.window : vol.window.value_or(ValueWindow{0.0, 1.0});
+  const TfTable2D table = rasterize_2d(doc, doc.resolution.value_bins, doc.resolution.gradient_bins, vol.l0_mm);
+  ParaViewBoxes boxes = paraview_boxes(table, window, vol.gradient_max > 0.0 ? vol.gradient_max : 1.0);
+  print_notes(boxes.notes);
+  for (std::size_t k = 7; k < boxes.values.size(); k += 8)
+    boxes.values[k] = corrected_alpha(boxes.values[k], vol.l0_mm, a.unit_distance_mm);
+  ParaViewTfState state;
+  state.array = a.array;
+  state.rgb_points = preset_1d.at("RGBPoints").get<std::vector<double>>();
+  state.opacity_points = preset_1d.at("Points").get<std::vector<double>>();
+  state.boxes = std::move(boxes.values);
+  const ValueWindow data = vol.window.value_or(window);
+  state.range = {window.lo, window.hi, 0.0, 0.25 * (data.hi - data.lo) / vol.mean_spacing_mm};
+  return state;
+}
 
 void convert(const ConvertArgs& a) {
   const std::string text = read_text(a.input);
@@ -141,8 +179,28 @@ void convert(const ConvertArgs& a) {
   o.unit_distance_mm = a.unit_distance_mm;
   const ParaViewExport exported = export_paraview_preset(preset, o);
   print_notes(exported.notes);
-  write_file_atomic(a.output, exported.text);
+  OutputBatch batch;  // the preset and its 2D state together, or neither
+  batch.stage(a.output, exported.text);
+  const bool has_2d = has_2d_part(preset.document);
+  const std::string state_path = has_2d ? paraview_state_path(a.output) : std::string();
+  if (has_2d && a.volume.empty())
+    print_notes({"the 2D part needs --volume (ParaView's 2D TF is over the volume's gradient magnitude, in its data "
+                 "units per mm): no " + state_path + " written"});
+  else if (has_2d)
+    print_notes({"the JSON preset holds the 1D part; the 2D part goes into " + state_path});
+  std::size_t boxes = 0;
+  if (has_2d && !a.volume.empty()) {
+    const ParaViewTfState state = paraview_2d_state(preset.document, nlohmann::json::parse(exported.text).at(0),
+                                                    volume_facts(a.volume, true), a);
+    boxes = state.boxes.size() / 8;
+    batch.stage(state_path, paraview_tf_state_text(state));
+  }
+  batch.commit();
   std::cerr << "tfwb: wrote ParaView preset " << a.output << "\n";
+  if (has_2d && !a.volume.empty())
+    std::cerr << "tfwb: wrote ParaView state " << state_path << " (the 2D TF as " << boxes
+              << " TransferFunction2D boxes for the array '" << a.array << "'; File > Load State, then colour by '"
+              << a.array << "', Volume, Scalar Opacity Unit Distance " << a.unit_distance_mm << ")\n";
 }
 
 // ---- bake ---------------------------------------------------------------------------------
@@ -263,6 +321,9 @@ void add_preset_command(CLI::App& app) {
                                           "(--window or the volume's min..max), as ParaView does when applying it");
   conv->add_option("--unit-distance", c->unit_distance_mm, "ParaView's ScalarOpacityUnitDistance in mm (default 1)")
       ->check(CLI::PositiveNumber);
+  conv->add_option("--array", c->array, "ParaView export of a 2D TF (with --volume): the point-data array its "
+                                        "functions are registered for in OUT.pvsm (default: scalars, the array of the "
+                                        ".vti files tfwb writes)");
   conv->callback([c] { convert(*c); });
 
   auto b = std::make_shared<BakeArgs>();

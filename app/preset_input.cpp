@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "app/volume_args.h"
+#include "classify/analysis/gradient.h"
+#include "classify/analysis/gradient_percentile.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "widgets/strict_json.h"
@@ -30,15 +32,18 @@ void print_notes(const std::vector<std::string>& notes) {
   for (const std::string& n : notes) std::cerr << "tfwb: note: " << n << "\n";
 }
 
-VolumeFacts volume_facts(const std::string& spec) {
+VolumeFacts volume_facts(const std::string& spec, bool with_gradient_max) {
   VolumeFacts f;
   if (spec.empty()) return f;
   VolumeArgs args;
   args.spec = spec;
   const Volume v = args.load();
-  f.l0_mm = std::min({v.spacing_mm()[0], v.spacing_mm()[1], v.spacing_mm()[2]});
+  const auto spacing = v.spacing_mm();
+  f.l0_mm = std::min({spacing[0], spacing[1], spacing[2]});
+  f.mean_spacing_mm = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
   const ValueWindow w = v.default_window();
   if (w.hi > w.lo) f.window = w;
+  if (with_gradient_max) f.gradient_max = streamed_gradient_percentile(v, kDefaultGradientPercentile);
   return f;
 }
 

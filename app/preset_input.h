@@ -24,10 +24,13 @@ void print_notes(const std::vector<std::string>& notes);
 
 struct VolumeFacts {
   double l0_mm = 1.0;                 // smallest spacing
+  double mean_spacing_mm = 1.0;       // the mean of the three spacings
   std::optional<ValueWindow> window;  // min..max
+  double gradient_max = 0.0;          // g_max (tfwb's gradient normalization), when asked for
 };
 // The facts of the volume `spec` names (tfwb's volume syntax); defaults for an empty spec.
-VolumeFacts volume_facts(const std::string& spec);
+// `with_gradient_max` adds g_max (one streamed pass over the gradients).
+VolumeFacts volume_facts(const std::string& spec, bool with_gradient_max = false);
 
 // A preset from either format; ParaView files become tfwb presets (notes on stderr).
 Preset read_any_preset(const std::string& path, const ParaViewImportOptions& pv_options);

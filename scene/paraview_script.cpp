@@ -173,8 +173,6 @@ ParaViewBoxes paraview_boxes(const TfTable2D& tf, const ValueWindow& window, dou
       if (tf.at(i, j).alpha > best.alpha) best = tf.at(i, j);
     out.fallback_1d.entries[i] = best;
   }
-  std::ostringstream boxes;
-  std::size_t count = 0;
   const double width = window.hi - window.lo;
   for (std::size_t cj = 0; cj < kCellsGradient; ++cj) {
     for (std::size_t ci = 0; ci < kCellsValue; ++ci) {
@@ -192,12 +190,16 @@ ParaViewBoxes paraview_boxes(const TfTable2D& tf, const ValueWindow& window, dou
       if (!(a > 0.0)) continue;
       const double n = double((i1 - i0) * (j1 - j0));
       const double x0 = window.lo + width * double(ci) / kCellsValue, y0 = g_max * double(cj) / kCellsGradient;
-      boxes << "    " << num(x0) << ", " << num(y0) << ", " << num(width / kCellsValue) << ", "
-            << num(g_max / kCellsGradient) << ", " << num(r / a) << ", " << num(g / a) << ", " << num(b / a) << ", "
-            << num(a / n) << ",\n";
-      ++count;
+      out.values.insert(out.values.end(), {x0, y0, width / kCellsValue, g_max / kCellsGradient, r / a, g / a, b / a, a / n});
     }
   }
+  std::ostringstream boxes;
+  for (std::size_t k = 0; k < out.values.size(); k += 8) {
+    boxes << "   ";
+    for (std::size_t m = k; m < k + 8; ++m) boxes << ' ' << num(out.values[m]) << ',';
+    boxes << '\n';
+  }
+  const std::size_t count = out.values.size() / 8;
   out.python = "BOXES_2D = [\n" + boxes.str() + "]  # x: data value, y: gradient magnitude in data units per mm\n";
   out.notes.push_back("the 2D TF is drawn as " + std::to_string(count) + " TransferFunction2D boxes, the table's mean colour and opacity over cells of 1/" +
                       std::to_string(kCellsValue) + " of the value window by 1/" + std::to_string(kCellsGradient) +

@@ -16,7 +16,8 @@ std::string paraview_script_text(const std::string& settings);
 std::string paraview_readme_text(const std::string& volume_line, const std::vector<std::string>& notes);
 
 struct ParaViewBoxes {
-  std::string python;      // BOXES_2D = [x, y, w, h, r, g, b, a, ...]
+  std::vector<double> values;  // x, y, w, h, r, g, b, a per box
+  std::string python;          // BOXES_2D = [the values, a box per line]
   TfTable1D fallback_1d;   // per value, the most opaque entry over the gradient (ParaView's 1D functions)
   std::vector<std::string> notes;
 };
