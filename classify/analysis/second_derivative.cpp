@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "classify/analysis/float_percentile.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -124,19 +125,19 @@ LargeArray<float> compute_second_derivative(const Volume& volume, const std::fun
 
 double absolute_percentile(std::span<const float> values, double p) {
   if (!(p >= 0.0 && p <= 100.0)) throw std::invalid_argument("f'' percentile must lie in [0, 100]");
-  std::vector<float> finite;
-  finite.reserve(values.size());
-  for (const float v : values)
-    if (std::isfinite(v)) finite.push_back(std::fabs(v));
-  if (finite.empty()) return 0.0;
-  const double q = p / 100.0 * static_cast<double>(finite.size() - 1);
-  const std::size_t k = std::min(static_cast<std::size_t>(q), finite.size() - 1);
-  const auto kth = finite.begin() + static_cast<std::ptrdiff_t>(k);
-  std::nth_element(finite.begin(), kth, finite.end());
-  const double x_k = *kth;
-  if (k + 1 >= finite.size() || q == static_cast<double>(k)) return x_k;
-  const double x_next = *std::min_element(kth + 1, finite.end());
-  return x_k + (q - static_cast<double>(k)) * (x_next - x_k);
+  // |f''| a chunk at a time into a small buffer per chunk, not a copy of the whole field.
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const FloatSource magnitudes = [&](const FloatChunkSink& sink, int) {
+    parallel_for(0, values.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<float> absolute(std::min(kChunk, end - begin));
+      for (std::size_t start = begin; start < end; start += kChunk) {
+        const std::span<const float> part = values.subspan(start, std::min(kChunk, end - start));
+        std::transform(part.begin(), part.end(), absolute.begin(), [](float v) { return std::fabs(v); });
+        sink({absolute.data(), part.size()});
+      }
+    }, kChunk);
+  };
+  return two_pass_percentile(magnitudes, p);
 }
 
 }  // namespace tfwb
