@@ -15,12 +15,17 @@ target_compile_definitions(tfwb_test_support PUBLIC
   TFWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE TFWB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# Under the sanitizers every test runs several times slower: a longer limit there.
+set(TFWB_TEST_TIMEOUT 300)
+if(TFWB_SANITIZE)
+  set(TFWB_TEST_TIMEOUT 1800)
+endif()
 foreach(src IN LISTS TFWB_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE tfwb_test_support GTest::gtest_main)
   add_dependencies(${name} tfwb)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TFWB_TEST_TIMEOUT})
 endforeach()
 
 
