@@ -1,5 +1,6 @@
 // tfwb render: one image of a volume with the slice renderer (or the CPU reference), written as
-// PNG (and PFM); --error-vs-reference measures it against the reference.
+// PNG (and PFM); --error-vs-reference measures it against the reference; --turntable N writes N
+// frames around the volume (scene/turntable.h).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -36,6 +37,7 @@
 #include "scene/progressive_render.h"
 #include "scene/scene_export.h"
 #include "scene/timed_frame.h"
+#include "scene/turntable.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb::app {
@@ -73,6 +75,9 @@ struct RenderArgs {
   double max_error = 0.0;  // with --max-error given: choose mode and rate for this estimated RMSE
   std::string export_scene;    // folder for a peer renderer's copy of the scene (scene/scene_export.h)
   std::string reference_from;  // an export whose reference replaces the integration
+  int turntable = 0;           // > 0: this many frames around the volume, -o a pattern or a video
+  double fps = 25.0;
+  std::string codec;
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
 
@@ -238,10 +243,10 @@ struct DrawnFrame {
 };
 
 // "wrote OUT: WxH mode ..., how it was sampled" and, with --error-vs-reference, the error and time.
-void print_render(const RenderArgs& a, const FrameSettings& settings, const DocumentScene& document_scene,
+void print_render(const RenderArgs& a, const std::string& written, const FrameSettings& settings, const DocumentScene& document_scene,
                   const PreintegrationSources& sources, const DrawnFrame& drawn, const std::optional<RgbaImage>& reference) {
   const FrameInfo& info = drawn.info;
-  std::cout << "wrote " << a.output << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
+  std::cout << "wrote " << written << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
             << (settings.global_light.enabled() ? std::string(", ") + lighting_model_name(settings.global_light.model) : std::string())
@@ -282,6 +287,14 @@ void print_render(const RenderArgs& a, const FrameSettings& settings, const Docu
 
 // Every file the command will write, checked before any work or write (classify/io/byte_io.h).
 void check_render_outputs(const RenderArgs& a) {
+  if (a.given.count("--turntable") > 0) {
+    if (a.turntable < 1) throw Error("", "--turntable", "--turntable needs at least 1 frame, got " + std::to_string(a.turntable));
+    const TurntableOutput out = parse_turntable_output(a.output, a.codec, "-o");
+    for (int i = 0; i < a.turntable; ++i) check_output_paths({{"-o", turntable_frame_path(out, i)}});
+    return;
+  }
+  for (const char* option : {"--fps", "--codec"})
+    if (a.given.count(option) > 0) throw Error("", option, std::string(option) + " is for --turntable videos");
   std::vector<OutputPath> outputs{{"-o", a.output}};
   if (!a.float_output.empty()) outputs.push_back({"--float", a.float_output});
   if (a.progressive) {
@@ -289,6 +302,28 @@ void check_render_outputs(const RenderArgs& a) {
     if (!a.float_output.empty()) outputs.push_back({"--progressive", interactive_path(a.float_output)});
   }
   check_output_paths(outputs);
+}
+
+// --turntable: every frame from the scene prepared once (tables are reused; only the camera changes).
+void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRenderer* renderer, const FrameSettings& settings,
+                     const RenderChoices& choices, DrawnFrame& drawn) {
+  Turntable turntable(settings, parse_turntable_output(a.output, a.codec, "-o"),
+                      {.frames = a.turntable, .fps = a.fps, .bit_depth = a.bit_depth == 16 ? PngDepth::Bits16 : PngDepth::Bits8,
+                       .background = choices.background});
+  ProgressLine progress("turntable of " + std::to_string(a.turntable) + " frames");
+  render_turntable(
+      turntable,
+      [&](const FrameSettings& s) {
+        if (!renderer) return render_reference(document_scene.prepare(s), s, {.step_voxels = a.reference_step});
+        const TimedFrame frame = draw_timed(document_scene, *renderer, s, 0);
+        drawn.info = frame.info;
+        return frame.image;
+      },
+      [&](int done, int count) {
+        progress.set_fraction(static_cast<double>(done) / count);
+        progress.set_detail("frame " + std::to_string(done) + " of " + std::to_string(count));
+      });
+  print_render(a, turntable.summary(), settings, document_scene, choices.sources, drawn, std::nullopt);
 }
 
 void run_render(const RenderArgs& args) {
@@ -336,6 +371,11 @@ void run_render(const RenderArgs& args) {
   // before the textures are made.
   analysis.release_gradient_data();
   if (!a.export_scene.empty()) check_exportable(scene, settings, "--export-scene");
+  if (a.turntable > 0) {
+    DrawnFrame drawn;
+    if (renderer) drawn.gl_name = context->backend_name() + ", " + context->info().renderer;
+    return write_turntable(a, document_scene, renderer ? &*renderer : nullptr, settings, choices, drawn);
+  }
 
   const std::optional<RgbaImage> reference = reference_image(a, scene, settings);
   if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.reference_step);
@@ -356,7 +396,7 @@ void run_render(const RenderArgs& args) {
   });
   if (!a.float_output.empty()) batch.stage_with(a.float_output, [&](const std::filesystem::path& p) { write_pfm(p, shown); });
   batch.commit();
-  print_render(a, settings, document_scene, choices.sources, drawn, reference);
+  print_render(a, a.output, settings, document_scene, choices.sources, drawn, reference);
 }
 
 }  // namespace
@@ -390,7 +430,7 @@ void add_render_command(CLI::App& app) {
                      "Axis view looking along +x -x +y -y +z -z of the volume's world space (with --size = the face's dims, "
                      "pixels are the voxel columns), or an anatomical view: anterior posterior left right superior inferior");
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "Output PNG")->required();
+  cmd->add_option("-o,--output", args->output, "Output PNG (with --turntable: a pattern frames_%03d.png, or a .avi, .mp4 or .mkv video)")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
   cmd->add_option("--float", args->float_output, "Also write the image as a float PFM");
   cmd->add_flag("--reference", args->reference, "Render with the CPU reference integrator instead of OpenGL");
@@ -428,10 +468,17 @@ void add_render_command(CLI::App& app) {
                   "Also write field, TF, camera and CPU reference into this folder for another renderer (1D TFs)");
   cmd->add_option("--reference-from", args->reference_from,
                   "Use the reference an --export-scene run wrote into this folder instead of integrating it");
+  auto* turntable = cmd->add_option("--turntable", args->turntable,
+                                    "N frames, the camera's azimuth advanced by 360/N degrees a frame around the world's up axis "
+                                    "from --azimuth (or --view); -o names one PNG per frame or a video");
+  for (const char* single : {"--float", "--error-vs-reference", "--progressive", "--export-scene", "--reference-from"})
+    turntable->excludes(single);
+  cmd->add_option("--fps", args->fps, "--turntable video: frames per second")->capture_default_str();
+  cmd->add_option("--codec", args->codec, "--turntable video: FourCC (default MJPG for .avi, avc1 (H.264) for .mp4 and .mkv)");
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);
     for (const char* option : {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso",
-                               "--background", "--max-error"})
+                               "--background", "--max-error", "--turntable", "--fps", "--codec"})
       if (cmd->count(option) > 0) args->given.insert(option);
     run_render(*args);
   });

@@ -4,7 +4,7 @@ find_package(ZLIB REQUIRED)
 # VTK XML files: pugixml parses the XML; LZ4 and LZMA inflate VTK's compressed blocks.
 find_package(pugixml REQUIRED)
 find_package(LibLZMA REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GDCM REQUIRED)
 find_package(CLI11 REQUIRED)

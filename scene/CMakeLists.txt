@@ -5,4 +5,4 @@
 file(GLOB_RECURSE TFWB_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tfwb_scene STATIC ${TFWB_SCENE_SOURCES})
 target_link_libraries(tfwb_scene PUBLIC tfwb_render tfwb_widgets tfwb_classify
-  PRIVATE tfwb_options opencv_imgcodecs opencv_imgproc)
+  PRIVATE tfwb_options opencv_imgcodecs opencv_imgproc opencv_videoio)

@@ -44,7 +44,8 @@ void ProgressLine::draw(bool final_line) {
     const int filled = static_cast<int>(f * kWidth + 0.5);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, ' ');
-    std::fprintf(stderr, "\r\033[K%s [%s] %3.0f%% %.1f s", stage_.c_str(), bar.c_str(), f * 100.0, seconds);
+    std::fprintf(stderr, "\r\033[K%s [%s] %3.0f%% %.1f s%s%s", stage_.c_str(), bar.c_str(), f * 100.0, seconds,
+                 detail_.empty() ? "" : ", ", detail_.c_str());
   } else {
     std::fprintf(stderr, "\r\033[K%s ... %.1f s", stage_.c_str(), seconds);
   }

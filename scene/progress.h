@@ -23,12 +23,18 @@ class ProgressLine {
   std::function<void(double)> callback() {
     return [this](double f) { set_fraction(f); };
   }
+  // Words after the bar, such as "frame 7 of 36".
+  void set_detail(std::string detail) {
+    std::lock_guard lock(mutex_);
+    detail_ = std::move(detail);
+  }
 
  private:
   void run();
   void draw(bool final_line);
 
   std::string stage_;
+  std::string detail_;  // guarded by mutex_
   std::chrono::steady_clock::time_point start_;
   std::atomic<double> fraction_{-1.0};
   bool done_ = false;

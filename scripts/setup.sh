@@ -6,7 +6,7 @@ set -euo pipefail
 # Debian packages tfwb builds and tests with. Installed only when missing.
 TFWB_PACKAGES=(
   cmake g++ make pkg-config
-  zlib1g-dev libopencv-dev nlohmann-json3-dev libcli11-dev libglm-dev
+  zlib1g-dev libopencv-dev libopencv-videoio-dev nlohmann-json3-dev libcli11-dev libglm-dev
   libglfw3-dev libosmesa6-dev libegl-dev libgl-dev libimgui-dev
   libgtest-dev libbenchmark-dev
   libgdcm-dev libgdcm-tools libpugixml-dev liblz4-dev liblzma-dev
