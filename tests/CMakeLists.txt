@@ -7,7 +7,7 @@ find_program(TFWB_TEEM_UNU NAMES teem-unu unu)
 add_library(tfwb_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
 target_include_directories(tfwb_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tfwb_test_support PUBLIC tfwb_options tfwb_scene tfwb_render tfwb_widgets tfwb_classify
-  GTest::gtest opencv_imgcodecs)
+  GTest::gtest opencv_imgcodecs opencv_videoio)
 target_compile_definitions(tfwb_test_support PUBLIC
   TFWB_SHARED_DATA_DIR="${TFWB_SHARED_DATA_DIR}"
   TFWB_TEEM_UNU="${TFWB_TEEM_UNU}"
