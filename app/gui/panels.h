@@ -36,6 +36,12 @@ void draw_suggest_panel(Workbench& wb);                      // suggest_panel.cp
 bool apply_suggestion(Workbench& wb, std::optional<int> max_materials = std::nullopt);
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
+// File > Save render view image... and File > Turntable... (render_output_dialog.cpp);
+// update_render_output, once a frame before the view updates, writes a running turntable's next
+// frame (errors in the dialog and the status bar).
+void open_render_output_dialog(Workbench& wb, RenderOutputState::Kind kind);
+void draw_render_output_dialog(Workbench& wb);
+void update_render_output(Workbench& wb);
 void draw_help(Workbench& wb);                               // help_panel.cpp
 // The keyboard shortcuts the help panel lists (help_panel.cpp), handled after the panels.
 void handle_shortcuts(Workbench& wb);

@@ -61,6 +61,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"view", {1, 3, Arg::Text, {}}},  // AZ EL [ZOOM], or an anatomical view
       {"reset_view", {0, 0, Arg::Word, {}}},
       {"screenshot", {1, 1, Arg::Path, {}}},
+      {"save_render", {1, 2, Arg::Text, {}}},  // PATH [WxH]
+      {"turntable", {2, 3, Arg::Text, {}}},    // N PATH [WxH]
       {"dump_state", {1, 1, Arg::Path, {}}},
       {"quit", {0, 0, Arg::Word, {}}},
   };
@@ -285,6 +287,10 @@ class Parser {
       const auto index = parse_int64(w[1]);
       if (!index || *index < 0 || *index > 4096) fail("gallery_pick takes a TF's index, 0 to 4096, got " + quote_token(w[1]));
     }
+    if (name == "turntable") count(w[1], "the turntable's frames");
+    if ((name == "turntable" && w.size() > 3) || (name == "save_render" && w.size() > 2))
+      if (!parse_script_size(w.back()))
+        fail(name + " takes a size WIDTHxHEIGHT with both in 8..8192, got " + quote_token(w.back()));
     if (name == "set") {
       const auto setting = kSettings.find(std::string(w[1]));
       if (setting == kSettings.end()) fail("set: unknown setting " + quote_token(w[1]) + " (docs/gui.md lists them)");
@@ -345,6 +351,14 @@ int key_code(const std::string& name) {
   };
   const auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
+}
+
+std::optional<std::array<int, 2>> parse_script_size(std::string_view text) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  const auto w = parse_int64(text.substr(0, x)), h = parse_int64(text.substr(x + 1));
+  if (!w || !h || *w < 8 || *h < 8 || *w > 8192 || *h > 8192) return std::nullopt;
+  return std::array<int, 2>{static_cast<int>(*w), static_cast<int>(*h)};
 }
 
 Script parse_script(const std::string& text, const std::string& source) { return Parser(source).run(text); }

@@ -41,12 +41,17 @@
 //                                      and of the view, contour_spectrum on|off (the 1D editor's)
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
 //   screenshot PATH                    the whole window as PNG, after this frame is drawn
+//   save_render PATH [WxH]             the render view's image alone, at full quality, as PNG (File >
+//                                      Save render view image...; size: the view's)
+//   turntable N PATH [WxH]             N frames turning the view's azimuth by 360/N degrees each, as
+//                                      PNGs of a %d pattern or a .avi/.mp4/.mkv video (File > Turntable...)
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)
 //   quit                               leave (the session ends cleanly)
 #include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -103,5 +108,8 @@ Script load_script(const std::string& path);
 // "escape", "enter", "tab", "space", "left", "right", "up", "down", "home", "end", and the
 // modifiers "shift", "ctrl", "alt"); -1 if none.
 int key_code(const std::string& name);
+
+// "WIDTHxHEIGHT" with both in 8..8192 (the sizes of save_render and turntable); empty otherwise.
+std::optional<std::array<int, 2>> parse_script_size(std::string_view text);
 
 }  // namespace tfwb::app::gui

@@ -231,6 +231,11 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       }
     } else if (name == "reset_view") {
       reset_view(wb);
+    } else if (name == "save_render" || name == "turntable") {
+      const bool sized = w.size() > (name == "turntable" ? 3u : 2u);
+      const std::array<int, 2> size = sized ? *parse_script_size(w.back()) : std::array<int, 2>{0, 0};
+      if (name == "save_render") save_render_image(wb, w[1], size[0], size[1]);
+      else run_turntable(wb, w[2], static_cast<int>(*parse_int64(w[1])), size[0], size[1]);
     } else if (name == "screenshot") {
       request_screenshot(w[1]);
     } else if (name == "dump_state") {

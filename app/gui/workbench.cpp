@@ -63,6 +63,10 @@ float draw_menu(Workbench& wb) {
     if (ImGui::MenuItem("Save preset as...", "Ctrl+Shift+S")) open_preset_dialog(wb, PresetDialogState::Kind::Save);
     if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::ImportParaview);
     if (ImGui::MenuItem("Export for ParaView...")) open_preset_dialog(wb, PresetDialogState::Kind::ExportParaview);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save render view image...")) open_render_output_dialog(wb, RenderOutputState::Kind::Image);
+    if (ImGui::MenuItem("Turntable...", nullptr, false, !wb.render_output.running))
+      open_render_output_dialog(wb, RenderOutputState::Kind::Turntable);
     if (!wb.recent_presets.empty() && ImGui::BeginMenu("Recent presets")) {
       for (const std::string& p : std::vector<std::string>(wb.recent_presets))
         if (ImGui::MenuItem(p.c_str())) {
@@ -130,6 +134,7 @@ void draw_workbench(Workbench& wb) {
   draw_settings_and_probe(wb, layout.settings);
   draw_status(wb, layout.status);
   draw_preset_dialog(wb);
+  draw_render_output_dialog(wb);
   draw_help(wb);
 }
 
@@ -243,7 +248,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     bool final_screenshot_due = false;
     try {
       while (!wb.quit) {
-        const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting;
+        const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting ||
+                          wb.render_output.running;
         if (busy) glfwPollEvents();
         else glfwWaitEventsTimeout(0.05);
         ImGui_ImplOpenGL3_NewFrame();
@@ -251,6 +257,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         const bool script_running = player && !player->done();
         if (script_running) player->begin_frame(wb);
         if (player && player->done() && !options.screenshot.empty() && !script_running) final_screenshot_due = true;
+        update_render_output(wb);  // a turntable's next frame, before the view draws itself again
         // A script's screenshots and state see the render a synchronous table build would give.
         update_render(wb, final_screenshot_due || (script_running && player->frame_reads_render()));
         update_gallery(wb);  // a gallery finished on its worker is shown

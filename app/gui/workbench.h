@@ -25,6 +25,7 @@
 #include "render/gl/window_display.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
+#include "scene/turntable.h"
 #include "widgets/control_points.h"
 #include "widgets/handles.h"
 #include "widgets/material_suggest_tf.h"
@@ -137,6 +138,20 @@ struct PresetDialogState {
   std::string error;
 };
 
+// File > Turntable... and File > Save render view image...: the dialog's fields, and the turntable
+// being written, a frame per workbench frame (app/gui/render_output_action.cpp).
+struct RenderOutputState {
+  enum class Kind { None, Turntable, Image };
+  Kind kind = Kind::None;
+  bool just_opened = false;
+  char path[1024] = {};
+  int width = 0, height = 0;  // the view's size when the dialog opened
+  int frames = 36;
+  std::string error;
+  std::unique_ptr<Turntable> running;
+  bool started = false;  // the dialog started `running` (it closes when that is written)
+};
+
 struct Workbench {
   WorkbenchOptions options;
   GlfwWindowContext* window = nullptr;
@@ -167,6 +182,7 @@ struct Workbench {
   RenderViewState view;
   EditorTextures textures;
   PresetDialogState dialog;
+  RenderOutputState render_output;
   BoundaryPanelState boundaries;
   GalleryPanelState gallery;
   SuggestPanelState suggest;

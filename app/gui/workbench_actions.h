@@ -36,6 +36,16 @@ void import_paraview_file(Workbench& wb, const std::filesystem::path& path);
 // read the volume's file), with the view's camera and size (app/gui/paraview_export_action.cpp).
 // Throws tfwb::Error naming the folder or file.
 void export_paraview_folder(Workbench& wb, const std::filesystem::path& dir);
+// The render view's image at `width` x `height` (0: the view's size), drawn at full quality (the
+// pre-integration table waited for) with the view's camera, over the background, as PNG; and a
+// turntable of it (scene/turntable.h: `frames` PNGs of a %d pattern, or a video). start_turntable
+// checks the names and begins; step_turntable, once a frame, draws and writes the next frame and
+// reports the files in the status bar after the last; run_turntable draws them all (scripts).
+// Throw tfwb::Error naming the file (a failed turntable leaves none of its files).
+void save_render_image(Workbench& wb, const std::filesystem::path& path, int width = 0, int height = 0);
+void start_turntable(Workbench& wb, const std::string& path, int frames, int width = 0, int height = 0);
+void step_turntable(Workbench& wb);
+void run_turntable(Workbench& wb, const std::string& path, int frames, int width = 0, int height = 0);
 Preset current_preset(const Workbench& wb);
 std::vector<std::string> shipped_presets();  // the .json files of the presets/ folder
 

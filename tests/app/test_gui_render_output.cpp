@@ -1,0 +1,91 @@
+// File > Save render view image... and File > Turntable... through their script actions
+// (save_render PATH [WxH], turntable N PATH [WxH]): the render view's image alone at the chosen
+// size (default the view's), and turntable frames that are `tfwb render`'s images of the same
+// document, camera and size turned by 360/N degrees each; a turntable that cannot be written
+// fails the script naming the file and leaves no frame. Skips without xvfb-run.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "render/image/image_io.h"
+#include "support/test_support.h"
+
+using namespace tfwb;
+namespace fs = std::filesystem;
+
+namespace {
+
+using tfwb::test::quoted;
+
+test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
+  test::write_text(dir / "script.txt", script);
+  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
+                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                           " gui synthetic:phantom:48 --script script.txt 2>&1");
+}
+
+bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
+
+}  // namespace
+
+TEST(GuiRenderOutput, SavesTheRenderViewAndATurntableAtTheChosenSize) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const auto r = run_gui(dir,
+                         "wait 2\nset shading off\nview 40 25\nwait 1\nsave_preset doc.json\n"
+                         "save_render sized.png 96x64\nsave_render view.png\nturntable 4 t_%02d.png 48x40\n"
+                         "turntable 3 t.avi 64x48\nwait 1\ndump_state state.json\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json state = nlohmann::json::parse(test::read_text(dir / "state.json"));
+  const RgbaImage sized = read_png(dir / "sized.png"), view = read_png(dir / "view.png");
+  EXPECT_EQ(sized.width, 96);
+  EXPECT_EQ(sized.height, 64);
+  EXPECT_EQ(view.width, state["render"]["width"].get<int>());  // the view's own size
+  EXPECT_EQ(view.height, state["render"]["height"].get<int>());
+  EXPECT_EQ(state["render"]["full_quality"], true);  // the view drew itself again afterwards
+  EXPECT_EQ(state["camera"]["azimuth_deg"], 40.0);   // the turntable left the view's camera as it was
+  EXPECT_NE(state["status"].get<std::string>().find("wrote the turntable t.avi (3 frames, MJPG, 25 fps)"), std::string::npos)
+      << state["status"];
+
+  for (int k = 0; k < 4; ++k) {
+    const std::string name = "t_0" + std::to_string(k) + ".png";
+    const auto cli = test::run_command(test::tfwb_exe() + " render synthetic:phantom:48 --preset " + quoted(dir / "doc.json") +
+                                       " --azimuth " + std::to_string(40 + 90 * k) + " --elevation 25 --size 48x40 -o " +
+                                       quoted(dir / ("cli_" + name)) + " 2>&1");
+    ASSERT_EQ(cli.exit_code, 0) << cli.output;
+    const RgbaImage frame = read_png(dir / name), single = read_png(dir / ("cli_" + name));
+    ASSERT_EQ(frame.width, 48);
+    ASSERT_EQ(frame.height, 40);
+    // The window's GL and the command's headless GL: the same llvmpipe, within a code.
+    EXPECT_LE(compare_images(frame, single).max_abs, 1.5 / 255.0) << name;
+  }
+  EXPECT_GT(compare_images(read_png(dir / "t_00.png"), read_png(dir / "t_01.png")).max_abs, 0.05);
+  cv::VideoCapture capture((dir / "t.avi").string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(capture.isOpened());
+  int count = 0;
+  for (cv::Mat frame; capture.read(frame); ++count) EXPECT_EQ(frame.size(), cv::Size(64, 48));
+  EXPECT_EQ(count, 3);
+}
+
+TEST(GuiRenderOutput, ATurntableThatCannotBeWrittenFailsTheScriptAndLeavesNoFrame) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  fs::create_directory(dir / "t_2.png");
+  const auto r = run_gui(dir, "wait 1\nturntable 4 t_%d.png\nquit\n");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("t_2.png: turntable: is a folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("script.txt"), std::string::npos) << "the script's line is named\n" << r.output;
+  EXPECT_FALSE(fs::exists(dir / "t_0.png"));
+  const auto bad = run_gui(dir, "wait 1\nsave_render a.png 4x4000\nquit\n");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("save_render takes a size WIDTHxHEIGHT with both in 8..8192, got '4x4000'"), std::string::npos)
+      << bad.output;
+  const auto pattern = run_gui(dir, "wait 1\nturntable 4 t.png\nquit\n");
+  EXPECT_NE(pattern.exit_code, 0);
+  EXPECT_NE(pattern.output.find("t.png: turntable: names no frame number"), std::string::npos) << pattern.output;
+}
