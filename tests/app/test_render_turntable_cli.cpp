@@ -128,11 +128,17 @@ TEST(RenderTurntableCli, AFrameNameThatIsAFolderLeavesNoFrames) {
 }
 
 TEST(RenderTurntableCli, AnUnwritableFolderIsRefused) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
   test::TempDir dir;
   fs::create_directory(dir / "ro");
   fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-  test::expect_refused(render_cmd("--turntable 2 -o " + (dir / "ro" / "m.mkv").string()), "cannot write into");
+  // Root writes into read-only folders: a read-only mount instead, where there is one.
+  fs::path folder = dir / "ro";
+  if (::access(folder.c_str(), W_OK) == 0) folder = "/proc/sys";
+  if (::access(folder.c_str(), W_OK) == 0) GTEST_SKIP() << "no folder here refuses this user's writes";
+  test::expect_refused(render_cmd("--turntable 2 -o " + (folder / "m.mkv").string()),
+                       (folder / "m.mkv").string() + ": -o: cannot write into " + folder.string(), folder / "m.mkv");
+  test::expect_refused(render_cmd("--turntable 2 -o " + (folder / "f%d.png").string()),
+                       (folder / "f0.png").string() + ": -o: cannot write into " + folder.string(), folder / "f0.png");
   fs::permissions(dir / "ro", fs::perms::owner_all);
 }
 
