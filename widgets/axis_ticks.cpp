@@ -24,8 +24,11 @@ bool place_labels(std::vector<AxisTick>& ticks, const AxisLayout& layout, const 
   return true;
 }
 
+// Whether a tick's position is inside the label interval (up to rounding: a tick at the axis's
+// end stays).
 bool inside_labels(double position, const AxisLayout& layout) {
-  return position >= layout.label_lo_px && position <= label_hi_of(layout);
+  const double slack = 1e-6 * std::max(1.0, layout.length_px);
+  return position >= layout.label_lo_px - slack && position <= label_hi_of(layout) + slack;
 }
 
 std::vector<AxisTick> ticks_of_step(double lo, double hi, double step, const AxisLayout& layout) {

@@ -1,6 +1,7 @@
 #pragma once
 // A TF editor's drawing area: the map between a domain point (x = s, y = g or opacity, both
-// over [0, 1], y up) and window pixels (y down), and the drawing helpers both editors share.
+// over [0, 1], y up) and window pixels (y down) through the editor's zoomed view, its zoom and
+// pan by the mouse, and the drawing helpers both editors share.
 #include <imgui.h>
 
 #include <cstdint>
@@ -8,22 +9,36 @@
 
 #include "app/gui/workbench.h"
 #include "classify/analysis/probe.h"
+#include "widgets/domain_view.h"
 #include "widgets/widget.h"
 
 namespace tfwb::app::gui {
 
 struct DomainCanvas {
   PixelRect rect;
+  DomainView view;  // the part of the domain shown (zoom and pan; widgets/domain_view.h)
 
+  CanvasMap map() const { return {{rect.x0, rect.y0, rect.x1, rect.y1}, view}; }
   ImVec2 to_screen(Vec2 p) const {
-    return {rect.x0 + static_cast<float>(p.x) * rect.width(), rect.y1 - static_cast<float>(p.y) * rect.height()};
+    const auto q = map().to_pixel(p);
+    return {static_cast<float>(q[0]), static_cast<float>(q[1])};
   }
-  Vec2 to_domain(ImVec2 q) const {
-    return {(q.x - rect.x0) / rect.width(), (rect.y1 - q.y) / rect.height()};
-  }
+  Vec2 to_domain(ImVec2 q) const { return map().to_domain(q.x, q.y); }
   // A pick radius of `pixels` in domain units along each axis.
-  Vec2 pick_radius(float pixels) const { return {pixels / rect.width(), pixels / rect.height()}; }
+  Vec2 pick_radius(float pixels) const {
+    const Vec2 d = map().per_pixel();
+    return {pixels * d.x, pixels * d.y};
+  }
+  // The view's part of a texture that covers the whole domain (g or opacity up): its uv corners.
+  ImVec2 uv_top_left() const { return {static_cast<float>(view.s.lo), static_cast<float>(1.0 - view.y.hi)}; }
+  ImVec2 uv_bottom_right() const { return {static_cast<float>(view.s.hi), static_cast<float>(1.0 - view.y.lo)}; }
 };
+
+// Zoom and pan of an editor's view by the mouse over its canvas item (the last ImGui item): the
+// wheel zooms about the pointer (both axes if `both_axes`, else s only; Ctrl: s only, Shift: y
+// only), a middle drag, or a right drag begun where `right_drag_pans`, pans, and a middle double
+// click shows the whole domain again (canvas_navigation.cpp).
+void navigate_canvas(DomainView& view, CanvasPan& pan, const DomainCanvas& canvas, bool both_axes, bool right_drag_pans);
 
 inline constexpr float kPickRadiusPx = 7.f;
 inline constexpr float kHandleHalfPx = 3.5f;

@@ -26,6 +26,7 @@ constexpr Shortcut kKeys[] = {
     {"Ctrl+S", "save the preset (Ctrl+Shift+S: save as)"},
     {"Ctrl+I", "import a ParaView preset"},
     {"R", "reset the view"},
+    {"Home", "show the whole TF domain in both editors (undo their zoom and pan)"},
     {"C", "classify here: a widget on the probed feature (moves the selected 2D widget)"},
     {"P (hold)", "probe the ray under the pointer in the render view"},
     // (here: the number keys of the 2D tools, tool_keys_row)
@@ -34,7 +35,7 @@ constexpr Shortcut kKeys[] = {
     {"Ctrl+Q", "quit"},
 };
 
-constexpr std::size_t kToolKeysRow = 9;  // where the number keys' row goes in kKeys
+constexpr std::size_t kToolKeysRow = 10;  // where the number keys' row goes in kKeys
 
 constexpr Shortcut kMouse[] = {
     {"render view: left drag", "orbit"},
@@ -47,6 +48,9 @@ constexpr Shortcut kMouse[] = {
     {"1D editor: click / drag", "add / move a control point of the chosen channel, or drag a 1D widget"},
     {"1D editor: right click", "remove a control point"},
     {"editors: right click a widget", "raise, lower, move onto the probed feature, delete"},
+    {"editors: wheel", "zoom about the pointer (2D: Ctrl+wheel s only, Shift+wheel g only; 1D: s)"},
+    {"editors: middle drag, right drag off widgets", "pan the zoomed view"},
+    {"editors: middle double click", "show the whole domain again"},
 };
 
 bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
@@ -120,6 +124,7 @@ void handle_shortcuts(Workbench& wb) {
     else if (wb.selected_point && apply_edit(wb, RemoveControlPoint{wb.channel, *wb.selected_point})) wb.selected_point.reset();
   }
   if (pressed(GLFW_KEY_R)) reset_view(wb);
+  if (pressed(GLFW_KEY_HOME)) wb.view_2d = wb.view_1d = DomainView{};
   if (pressed(GLFW_KEY_C)) classify_here(wb);
   if (pressed(GLFW_KEY_F1)) wb.show_help = !wb.show_help;
   if (pressed(GLFW_KEY_ESCAPE)) wb.tool = select_tool();

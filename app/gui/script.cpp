@@ -17,6 +17,7 @@
 #include "classify/io/text_parse.h"
 #include "classify/render_mode.h"
 #include "render/anatomical_view.h"
+#include "widgets/domain_view.h"
 
 namespace tfwb::app::gui {
 namespace {
@@ -60,6 +61,9 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"set", {2, 2, Arg::Text, {}}},
       {"view", {1, 3, Arg::Text, {}}},  // AZ EL [ZOOM], or an anatomical view
       {"reset_view", {0, 0, Arg::Word, {}}},
+      {"zoom_2d", {4, 4, Arg::Number, {}}},
+      {"zoom_1d", {2, 2, Arg::Number, {}}},
+      {"zoom_reset", {0, 0, Arg::Word, {}}},
       {"screenshot", {1, 1, Arg::Path, {}}},
       {"dump_state", {1, 1, Arg::Path, {}}},
       {"quit", {0, 0, Arg::Word, {}}},
@@ -77,6 +81,7 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"phase_g", {}},
     {"iso_value", {}},
     {"contour_spectrum", {"on", "off"}},
+    {"overlay_opacity", {}},
 };
 
 constexpr std::size_t kMaxScriptFrames = 324'000;
@@ -119,6 +124,14 @@ class Parser {
     c.key = key_code(rest);
     if (c.key < 0) fail("unknown key " + quote_token(rest) + " (see docs/gui.md for the key names)");
     return c;
+  }
+  // A zoom's domain interval LO HI: inside [0, 1], at least the least span (kMinViewSpan) wide.
+  static_assert(kMinViewSpan == 0.01, "the message below says 0.01");
+  void view_range(const std::string& name, std::string_view lo_word, std::string_view hi_word, const char* axis) const {
+    const double lo = number(lo_word), hi = number(hi_word);
+    if (!(lo >= 0.0 && hi <= 1.0 && hi - lo >= kMinViewSpan))
+      fail(name + ": " + axis + "0 " + axis + "1 must satisfy 0 <= " + axis + "0 < " + axis + "1 <= 1 with " + axis + "1 - " + axis +
+           "0 >= 0.01, got " + std::string(lo_word) + " " + std::string(hi_word));
   }
   void args(const std::vector<std::string_view>& w, std::size_t lo, std::size_t hi) const {
     const std::size_t n = w.size() - 1;
@@ -272,6 +285,10 @@ class Parser {
       for (std::size_t i = 2; i < w.size(); ++i) number(w[i]);
     }
     if (name == "suggest" && w.size() > 1) count(w[1], "the number of materials");
+    if (name == "zoom_2d" || name == "zoom_1d")
+      for (std::size_t i = 1; i + 1 < w.size(); i += 2) view_range(name, w[i], w[i + 1], i == 1 ? "S" : "G");
+    if (name == "set" && w[1] == "overlay_opacity" && !(number(w[2]) >= 0.0 && number(w[2]) <= 1.0))
+      fail("set overlay_opacity takes an opacity from 0 to 1, got " + quote_token(w[2]));
     if (name == "view" && w.size() == 2 && !is_anatomical_view(std::string(w[1])))
       fail("view takes AZ EL [ZOOM] or an anatomical view (" + std::string(anatomical_view_names()) + "), got " +
            quote_token(w[1]));

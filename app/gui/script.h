@@ -25,7 +25,8 @@
 //   tool NAME                          select, a 2D shape's name, or brush (the 2D editor's tool)
 //   tf_drag S0 G0 S1 G1 [FRAMES]       a left-button drag in the 2D editor between TF points
 //   tf1d_drag S0 A0 S1 A1 [FRAMES]     the same in the 1D editor (A = opacity)
-//   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor
+//   tf_click S G [BUTTON] / tf1d_click S A [BUTTON]   a click at a TF point of an editor (TF
+//                                      points go through the editor's zoomed view)
 //   probe X Y                          probe the ray through window pixel (X, Y) of the render view
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
 //   suggest [K]                        the materials (at most K, default the panel's) and boundaries
@@ -38,8 +39,11 @@
 //   set NAME VALUE                     mode post|preint|preclass|mip|iso, shading on|off,
 //                                      surface_scalar on|off, lighting none|shadows|translucent,
 //                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S;
-//                                      and of the view, contour_spectrum on|off (the 1D editor's)
+//                                      and of the view, contour_spectrum on|off (the 1D editor's),
+//                                      overlay_opacity A (the 2D editor's TF overlay, 0..1)
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
+//   zoom_2d S0 S1 G0 G1 / zoom_1d S0 S1   show that part of an editor's TF domain (each interval
+//                                      inside [0, 1], at least 0.01 wide); zoom_reset: all of both
 //   screenshot PATH                    the whole window as PNG, after this frame is drawn
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)
 //   quit                               leave (the session ends cleanly)

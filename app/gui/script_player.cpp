@@ -112,6 +112,19 @@ std::string state_json(Workbench& wb) {
                   {"running", wb.gallery.running},
                   {"picked", wb.gallery.picked},
                   {"error", wb.gallery.error}};
+  const auto range_json = [](const ViewRange& r) { return nlohmann::json::array({r.lo, r.hi}); };
+  j["views"] = {{"editor_2d", {{"s", range_json(wb.view_2d.s)}, {"g", range_json(wb.view_2d.y)}}},
+                {"editor_1d", {{"s", range_json(wb.view_1d.s)}, {"opacity", range_json(wb.view_1d.y)}}}};
+  nlohmann::json axes = nlohmann::json::object();
+  for (const auto& [axis, labels] : wb.axis_labels) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const DrawnAxisLabel& l : labels) list.push_back({{"value", l.value}, {"text", l.text}, {"rect", rect_json(l.rect)}});
+    axes[axis] = list;
+  }
+  j["axes"] = axes;
+  j["overlay_opacity"] = wb.textures.overlay_strength;
+  j["value_window"] = {wb.value_window().lo, wb.value_window().hi};
+  j["g_max"] = wb.g_max();
   j["contour_spectrum"] = {{"shown", wb.show_contour_spectrum},
                            {"curves_made", wb.textures.spectrum_1d.has_value()},
                            {"computed", wb.analysis->compute_counts().contour_spectrum}};
@@ -194,6 +207,8 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (!redo(wb)) fail("nothing to redo");
     } else if (name == "set" && w[1] == "contour_spectrum") {
       wb.show_contour_spectrum = w[2] == "on";
+    } else if (name == "set" && w[1] == "overlay_opacity") {
+      wb.textures.overlay_strength = static_cast<float>(number(w[2]));
     } else if (name == "set") {
       const std::string& key = w[1];
       const std::string& value = w[2];
@@ -231,6 +246,12 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       }
     } else if (name == "reset_view") {
       reset_view(wb);
+    } else if (name == "zoom_2d") {
+      wb.view_2d = {{number(w[1]), number(w[2])}, {number(w[3]), number(w[4])}};
+    } else if (name == "zoom_1d") {
+      wb.view_1d = {{number(w[1]), number(w[2])}, {}};
+    } else if (name == "zoom_reset") {
+      wb.view_2d = wb.view_1d = DomainView{};
     } else if (name == "screenshot") {
       request_screenshot(w[1]);
     } else if (name == "dump_state") {
@@ -264,8 +285,10 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
                               : p.space == ScriptPoint::Space::Editor1D ? &wb.editor_1d_rect
                                                                          : nullptr;
     if (editor) {
-      io.MousePos = ImVec2(editor->x0 + static_cast<float>(p.x) * editor->width(),
-                           editor->y1 - static_cast<float>(p.y) * editor->height());
+      // Through the editor's view: a TF point outside it is outside the canvas.
+      const DomainView& view = p.space == ScriptPoint::Space::Editor2D ? wb.view_2d : wb.view_1d;
+      const auto at = CanvasMap{{editor->x0, editor->y0, editor->x1, editor->y1}, view}.to_pixel({p.x, p.y});
+      io.MousePos = ImVec2(static_cast<float>(at[0]), static_cast<float>(at[1]));
     } else if (p.space == ScriptPoint::Space::Item) {
       const auto item = wb.item_rects.find(p.item);
       if (item != wb.item_rects.end()) {

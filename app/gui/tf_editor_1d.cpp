@@ -3,7 +3,9 @@
 // to move, right click or Delete to remove) and the 1D widgets with their handles. The colour and
 // transport colour (1 - indirect) channels show as strips below. With "spectrum" ticked, the
 // contour spectrum's three curves (isosurface area, enclosed volume, mean gradient magnitude per
-// bin, each over its own maximum) lie on the histogram, under the TF's curves.
+// bin, each over its own maximum) lie on the histogram, under the TF's curves. Value ticks in
+// data units along the bottom, count decades (log) along the right; the wheel zooms s about the
+// pointer, a middle or right drag pans it (domain_canvas.h).
 #include <imgui.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "app/gui/domain_canvas.h"
+#include "app/gui/editor_axes.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/contour_spectrum.h"
@@ -33,6 +36,7 @@ void update_histogram_texture(Workbench& wb) {
   t.histogram_1d = std::make_unique<ImageTexture>(*wb.window);
   t.window_1d = wb.value_window();
   const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = t.window_1d});
+  t.histogram_1d_max_count = h.max_count();
   const cv::Mat image = histogram_1d_image(h, Histogram1DView::LinearAndLog);
   t.histogram_1d->upload(image.cols, image.rows, grey_to_rgba(image.ptr<unsigned char>(), image.cols, image.rows));
   t.spectrum_1d.reset();  // the spectrum follows the histogram's window
@@ -219,8 +223,10 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const PixelRect& r = canvas.rect;
   draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(wb.textures.histogram_1d->name())),
-                 ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1));
+                 ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), canvas.uv_top_left(), canvas.uv_bottom_right());
   draw->AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(90, 90, 90, 255));
+  // Nothing outside the canvas and its strips.
+  draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, strips.y1), true);
   if (wb.show_contour_spectrum && wb.textures.spectrum_1d) {
     draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
     draw_spectrum(draw, canvas, *wb.textures.spectrum_1d);
@@ -235,15 +241,17 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   for (std::size_t i = 0; i < n; ++i) {
     const double s = static_cast<double>(i) / static_cast<double>(n - 1);
     const TfSample& e = tf.entries[i];
-    const float x0 = r.x0 + static_cast<float>(i) / n * r.width(), x1 = r.x0 + static_cast<float>(i + 1) / n * r.width();
-    draw->AddRectFilled(ImVec2(x0, strips.y0), ImVec2(x1 + 0.5f, strips.y0 + strip_h),
-                        colour_u32({e.color[0], e.color[1], e.color[2]}));
-    draw->AddRectFilled(ImVec2(x0, strips.y0 + strip_h), ImVec2(x1 + 0.5f, strips.y1),
-                        colour_u32({1.0 - e.indirect[0], 1.0 - e.indirect[1], 1.0 - e.indirect[2]}));
+    const float x0 = canvas.to_screen({static_cast<double>(i) / n, 0.0}).x;
+    const float x1 = canvas.to_screen({static_cast<double>(i + 1) / n, 0.0}).x;
+    if (x1 >= r.x0 && x0 <= r.x1) {
+      draw->AddRectFilled(ImVec2(x0, strips.y0), ImVec2(x1 + 0.5f, strips.y0 + strip_h),
+                          colour_u32({e.color[0], e.color[1], e.color[2]}));
+      draw->AddRectFilled(ImVec2(x0, strips.y0 + strip_h), ImVec2(x1 + 0.5f, strips.y1),
+                          colour_u32({1.0 - e.indirect[0], 1.0 - e.indirect[1], 1.0 - e.indirect[2]}));
+    }
     alpha.push_back({s, e.alpha});
     shading.push_back({s, e.shading});
   }
-  draw->PushClipRect(ImVec2(r.x0 - 6.f, r.y0 - 6.f), ImVec2(r.x1 + 6.f, strips.y1 + 6.f), true);
   if (wb.channel == Channel::Shading) draw_domain_polyline(draw, canvas, shading, IM_COL32(20, 150, 40, 255), 1.5f, false);
   draw_domain_polyline(draw, canvas, alpha, IM_COL32(20, 60, 220, 255), 2.f, false);
 
@@ -267,7 +275,7 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
       draw->AddCircleFilled(at, selected ? 5.5f : 4.f, selected ? IM_COL32(255, 170, 0, 255) : IM_COL32(255, 255, 255, 255));
       draw->AddCircle(at, selected ? 5.5f : 4.f, IM_COL32(0, 0, 0, 255));
     } else {
-      const float x = r.x0 + static_cast<float>(p.s) * r.width();
+      const float x = canvas.to_screen({p.s, 0.0}).x;
       const float y = wb.channel == Channel::Color ? strips.y0 + 0.5f * strip_h : strips.y0 + 1.5f * strip_h;
       const Rgb shown = wb.channel == Channel::Indirect ? Rgb{1.0 - p.value[0], 1.0 - p.value[1], 1.0 - p.value[2]} : p.value;
       const ImVec2 lo(x - 4.f, y - 6.f), hi(x + 4.f, y + 6.f);
@@ -283,9 +291,13 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
     draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return 1.0 - (static_cast<double>(i) + 0.5) / count; });
   }
   draw->PopClipRect();
-  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "opacity");
+  draw_value_axis(wb, draw, canvas, "editor_1d.value");
+  draw_count_axis(wb, draw, canvas, wb.textures.histogram_1d_max_count);
+  draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
+  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "opacity (counts: log, right)");
   if (wb.probe && !wb.probe->result.samples.empty())
     draw->AddText(ImVec2(r.x1 - 150.f, r.y0 + 2.f), IM_COL32(200, 90, 0, 255), "probe: ray depth downward");
+  draw->PopClipRect();
 }
 
 }  // namespace
@@ -303,7 +315,16 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 size(std::max(avail.x, 16.f), std::max(avail.y, 2.f * kStripPx + 16.f));
   ImGui::InvisibleButton("##canvas1d", size);
-  const DomainCanvas canvas{{origin.x, origin.y, origin.x + size.x, origin.y + size.y - 2.f * kStripPx - 2.f}};
+  const PixelRect canvas_rect{origin.x, origin.y, origin.x + size.x, origin.y + size.y - 2.f * kStripPx - 2.f};
+  {
+    // A right drag pans where a right click removes nothing (no control point under it).
+    const DomainCanvas before{canvas_rect, wb.view_1d};
+    const bool on_point = hit_control_point(wb.doc().channels, wb.channel, before.to_domain(ImGui::GetIO().MousePos),
+                                            before.pick_radius(kPickRadiusPx))
+                              .has_value();
+    navigate_canvas(wb.view_1d, wb.pan_1d, before, /*both_axes=*/false, /*right_drag_pans=*/!on_point);
+  }
+  const DomainCanvas canvas{canvas_rect, wb.view_1d};
   const PixelRect strips{origin.x, origin.y + size.y - 2.f * kStripPx, origin.x + size.x, origin.y + size.y};
   wb.editor_1d_rect = canvas.rect;
   handle_canvas_input(wb, canvas);

@@ -1,6 +1,7 @@
 // The 2D TF editor (seed Fig. 17.4b, 17.6): the log-scaled joint histogram of value and gradient
-// magnitude, the TF over it as a colour overlay, every 2D widget as an outline with its handles,
-// and the probe's trail. Tools (tools.h): select (pick, move, resize and reshape by handles),
+// magnitude with value and gradient axes in data units, the TF over it as a colour overlay,
+// every 2D widget as an outline with its handles, and the probe's trail, all through the
+// editor's zoomed and panned view (wheel, middle or right drag; domain_canvas.h). Tools (tools.h): select (pick, move, resize and reshape by handles),
 // create any registered 2D shape (click, or drag to size it), and a paint brush.
 #include <imgui.h>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 
 #include "app/gui/domain_canvas.h"
+#include "app/gui/editor_axes.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram_image.h"
@@ -63,6 +65,10 @@ void toolbar(Workbench& wb) {
   }
   ImGui::SetNextItemWidth(90.f);
   ImGui::SliderFloat("overlay", &wb.textures.overlay_strength, 0.f, 1.f, "%.2f");
+  record_item(wb, "overlay_opacity", ImGui::CalcItemWidth());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The TF overlay's opacity over the histogram (%.2f by default; each cell also by sqrt(its opacity))",
+                      kDefaultOverlayStrength);
   if (wb.tool.kind == Tool::Kind::Brush) {
     float radius = static_cast<float>(wb.brush.radius), opacity = static_cast<float>(wb.brush.opacity);
     float color[3] = {float(wb.brush.color[0]), float(wb.brush.color[1]), float(wb.brush.color[2])};
@@ -167,12 +173,13 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const PixelRect& r = canvas.rect;
   const ImVec2 lo(r.x0, r.y0), hi(r.x1, r.y1);
-  draw->AddImage(texture_id(*wb.textures.histogram_2d), lo, hi);
-  const int strength = static_cast<int>(std::lround(255.f * wb.textures.overlay_strength));
-  draw->AddImage(texture_id(*wb.textures.overlay_2d), lo, hi, ImVec2(0, 0), ImVec2(1, 1), IM_COL32(255, 255, 255, strength));
-  draw->AddRect(lo, hi, IM_COL32(90, 90, 90, 255));
+  // The textures cover the whole domain; the view shows its part of them.
+  draw->AddImage(texture_id(*wb.textures.histogram_2d), lo, hi, canvas.uv_top_left(), canvas.uv_bottom_right());
+  const int strength = static_cast<int>(std::lround(255.f * std::clamp(wb.textures.overlay_strength, 0.f, 1.f)));
+  draw->AddImage(texture_id(*wb.textures.overlay_2d), lo, hi, canvas.uv_top_left(), canvas.uv_bottom_right(),
+                 IM_COL32(255, 255, 255, strength));
 
-  draw->PushClipRect(ImVec2(lo.x - 8.f, lo.y - 8.f), ImVec2(hi.x + 8.f, hi.y + 8.f), true);
+  draw->PushClipRect(lo, hi, true);  // nothing outside the canvas
   for (const Widget& w : wb.doc().widgets) {
     if (is_1d(w.shape)) continue;
     const bool selected = wb.doc().is_selected(w.id);
@@ -191,7 +198,8 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
     draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return static_cast<double>(wb.probe->result.samples[i].g); });
   const ImGuiIO& io = ImGui::GetIO();
   if (wb.tool.kind == Tool::Kind::Brush) {
-    const float rx = static_cast<float>(wb.brush.radius) * r.width(), ry = static_cast<float>(wb.brush.radius) * r.height();
+    const Vec2 per_pixel = canvas.map().per_pixel();
+    const float rx = static_cast<float>(wb.brush.radius / per_pixel.x), ry = static_cast<float>(wb.brush.radius / per_pixel.y);
     if (r.contains(io.MousePos.x, io.MousePos.y)) {
       // The brush is round in (s, g): an ellipse on the stretched canvas.
       std::vector<ImVec2> ring;
@@ -204,17 +212,23 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
     if (wb.drag_2d.kind == EditorDrag::Kind::Paint)
       draw_domain_polyline(draw, canvas, wb.drag_2d.stroke, IM_COL32(255, 60, 160, 150), std::max(2.f, 2.f * rx), false);
   }
+  draw->AddRect(lo, hi, IM_COL32(90, 90, 90, 255));
   draw->PopClipRect();
 
-  // Axes.
-  draw->AddText(ImVec2(r.x1 - 60.f, r.y1 - 16.f), IM_COL32(60, 60, 60, 255), "value s");
-  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "|grad| g");
+  draw_value_axis(wb, draw, canvas, "editor_2d.value");
+  draw_gradient_axis(wb, draw, canvas);
   if (r.contains(io.MousePos.x, io.MousePos.y)) {
     const Vec2 p = canvas.to_domain(io.MousePos);
     const ValueWindow window = wb.value_window();
-    char text[96];
-    std::snprintf(text, sizeof text, "s %.3f (value %.4g)  g %.3f", p.x, window.lo + p.x * (window.hi - window.lo), p.y);
-    draw->AddText(ImVec2(r.x0 + 4.f, r.y1 - 16.f), IM_COL32(30, 30, 30, 255), text);
+    char text[128];
+    std::snprintf(text, sizeof text, "s %.3f (value %.4g)  g %.3f (%.4g per mm)", p.x, window.lo + p.x * (window.hi - window.lo),
+                  p.y, p.y * wb.g_max());
+    draw->PushClipRect(lo, hi, true);
+    const float x = r.x0 + 12.f + ImGui::CalcTextSize("|grad f| per mm").x;
+    draw->AddRectFilled(ImVec2(x - 2.f, r.y0 + 1.f), ImVec2(x + ImGui::CalcTextSize(text).x + 2.f, r.y0 + 3.f + ImGui::GetTextLineHeight()),
+                        IM_COL32(255, 255, 255, 200));
+    draw->AddText(ImVec2(x, r.y0 + 2.f), IM_COL32(30, 30, 30, 255), text);
+    draw->PopClipRect();
   }
 }
 
@@ -232,7 +246,16 @@ void draw_editor_2d(Workbench& wb, const PixelRect& rect) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 size(std::max(avail.x, 16.f), std::max(avail.y, 16.f));
   ImGui::InvisibleButton("##canvas2d", size);
-  const DomainCanvas canvas{{origin.x, origin.y, origin.x + size.x, origin.y + size.y}};
+  const PixelRect canvas_rect{origin.x, origin.y, origin.x + size.x, origin.y + size.y};
+  {
+    // A right drag pans where a right click has nothing to open (no widget under it).
+    const DomainCanvas before{canvas_rect, wb.view_2d};
+    const bool on_widget = hit_test(wb.doc(), EditorDomain::ValueGradient, before.to_domain(ImGui::GetIO().MousePos),
+                                    before.pick_radius(kPickRadiusPx))
+                               .has_value();
+    navigate_canvas(wb.view_2d, wb.pan_2d, before, /*both_axes=*/true, /*right_drag_pans=*/!on_widget);
+  }
+  const DomainCanvas canvas{canvas_rect, wb.view_2d};
   wb.editor_2d_rect = canvas.rect;
   handle_canvas_input(wb, canvas);
   draw_canvas(wb, canvas);

@@ -26,6 +26,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
 #include "widgets/control_points.h"
+#include "widgets/domain_view.h"
 #include "widgets/handles.h"
 #include "widgets/material_suggest_tf.h"
 #include "widgets/paint_layer.h"
@@ -87,6 +88,8 @@ struct SpectrumCurves {
   std::vector<float> area, enclosed_volume, mean_gradient;
 };
 
+inline constexpr float kDefaultOverlayStrength = 0.4f;
+
 // Textures of the histogram views and the TF overlay, rebuilt when what they show changed, and the
 // spectrum's curves, made with the 1D histogram's texture (once per window).
 struct EditorTextures {
@@ -94,8 +97,24 @@ struct EditorTextures {
   std::optional<ValueWindow> window_1d;  // the 1D histogram's window
   std::optional<SpectrumCurves> spectrum_1d;
   std::optional<ValueWindow> window;  // the histograms' window
+  double histogram_1d_max_count = 0.0;  // of the 1D histogram in the texture (its count axis)
   std::uint64_t overlay_revision = ~std::uint64_t{0};
-  float overlay_strength = 0.75f;
+  // The TF overlay's opacity over the 2D histogram (times sqrt(alpha) per cell, so transparent
+  // cells do not tint): 0.4 keeps 60 % of the arches' contrast where the TF is opaque (docs/gui.md).
+  float overlay_strength = kDefaultOverlayStrength;
+};
+
+// A pan of an editor's view in progress: the mouse button that drags it (-1: none).
+struct CanvasPan {
+  int button = -1;
+};
+
+// An axis label as drawn in the last frame (what dump_state reports): its value in data units
+// (a count on a count axis), its text and its rectangle in window pixels.
+struct DrawnAxisLabel {
+  double value = 0.0;
+  std::string text;
+  PixelRect rect;
 };
 
 // A drag in one of the TF editors, from mouse down to mouse up (one undo step).
@@ -163,6 +182,8 @@ struct Workbench {
   Channel channel = Channel::Opacity;  // the 1D editor's channel
   std::optional<std::size_t> selected_point;
   EditorDrag drag_2d, drag_1d;
+  DomainView view_2d, view_1d;  // the part of the TF domain each editor shows (zoom, pan)
+  CanvasPan pan_2d, pan_1d;
   std::optional<ProbeState> probe;
   RenderViewState view;
   EditorTextures textures;
@@ -178,6 +199,9 @@ struct Workbench {
   // the named items the panels recorded (record_item; what scripts' move_to aims at).
   PixelRect render_view_rect, editor_2d_rect, editor_1d_rect;
   std::map<std::string, PixelRect> item_rects;
+  // The editors' axis labels drawn in the last frame, by axis ("editor_2d.value",
+  // "editor_2d.gradient", "editor_1d.value", "editor_1d.count").
+  std::map<std::string, std::vector<DrawnAxisLabel>> axis_labels;
 
   std::string status;  // the last message shown in the status bar
   bool status_is_error = false;

@@ -104,6 +104,16 @@ TEST(AxisTicks, TickCountsStayWithinBoundsAndLabelsNeverOverlapFromSixtyToTwoTho
     }
 }
 
+TEST(AxisTicks, ATickAtTheAxisEndStaysThoughTheRangeEndIsRoundedOff) {
+  // A zoomed window's end, -1000 + 0.6 * 2000, computed with a rounding error either way.
+  for (const double hi : {std::nextafter(200.0, 0.0), 200.0, std::nextafter(200.0, 1000.0)}) {
+    const std::vector<AxisTick> ticks = linear_ticks(-600.0, hi, axis(534.0), text_width);
+    ASSERT_FALSE(ticks.empty());
+    EXPECT_EQ(ticks.back().label, "200");
+    EXPECT_NEAR(ticks.back().label_hi, 534.0, 1e-9);
+  }
+}
+
 TEST(AxisTicks, LabelsHaveTheDigitsTheStepNeeds) {
   EXPECT_EQ(tick_label(0.25, 0.05), "0.25");
   EXPECT_EQ(tick_label(2.0, 0.5), "2.0");
