@@ -100,7 +100,8 @@ struct EditorTextures {
   double histogram_1d_max_count = 0.0;  // of the 1D histogram in the texture (its count axis)
   std::uint64_t overlay_revision = ~std::uint64_t{0};
   // The TF overlay's opacity over the 2D histogram (times sqrt(alpha) per cell, so transparent
-  // cells do not tint): 0.4 keeps 60 % of the arches' contrast where the TF is opaque (docs/gui.md).
+  // cells do not tint). The default 0.4 keeps 87 % of the phantom's arch edge contrast under its
+  // default TF, where 0.75 kept 75 % (tests/app/test_gui_overlay_contrast.cpp, docs/gui.md).
   float overlay_strength = kDefaultOverlayStrength;
 };
 
