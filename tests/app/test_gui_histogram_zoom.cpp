@@ -1,6 +1,6 @@
 // `tfwb gui` under Xvfb: zoom and pan of the editors' views. The wheel zooms about the pointer
-// (the domain point under it stays), Ctrl+wheel zooms s only, a middle drag pans by the pixels
-// dragged, the views stop at the whole domain, Home, a middle double click and zoom_reset show
+// (the domain point under it stays), Ctrl+wheel zooms s only, a middle drag (and in the 1D
+// editor a right drag off its control points) pans by the pixels dragged, the views stop at the whole domain, Home, a middle double click and zoom_reset show
 // it all again; widgets created after zooming (a click at a window pixel, a tf_click at a TF
 // point) land at the (s, g) under the pointer, and the TF domain stays [0, 1]. Bad zoom script
 // lines are refused before any window opens.
@@ -85,6 +85,10 @@ click 900 200 middle
 click 900 200 middle
 wait 1
 dump_state double_click.json
+zoom_1d 0.2 0.6
+drag 900 450 950 450 right 5
+wait 1
+dump_state right_drag.json
 quit
 )");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -131,6 +135,11 @@ quit
       EXPECT_EQ(h.s1, 1.0) << name << " " << editor;
       EXPECT_EQ(h.y1, 1.0) << name << " " << editor;
     }
+  // A right drag off the control points pans the 1D view (s only).
+  const View rd = view(read_json(dir / "right_drag.json"), "editor_1d");
+  EXPECT_NEAR(rd.s0 - 0.2, -50.0 * 0.4 / (c1.x1 - c1.x0), 1e-6);
+  EXPECT_NEAR(rd.s1 - rd.s0, 0.4, 1e-12);
+  EXPECT_EQ(rd.y1, 1.0);
   // The document never changed.
   EXPECT_EQ(read_json(dir / "double_click.json")["document"], full["document"]);
 }
