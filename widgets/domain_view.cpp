@@ -2,10 +2,12 @@
 #include "widgets/domain_view.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tfwb {
 
 ViewRange clamped(ViewRange range) {
+  if (range.lo >= 0.0 && range.hi <= 1.0 && range.span() >= kMinViewSpan) return range;  // as it is, to the bit
   double span = range.span();
   if (!(span >= kMinViewSpan)) span = kMinViewSpan;  // NaN too
   span = std::min(span, 1.0);
@@ -17,7 +19,8 @@ ViewRange clamped(ViewRange range) {
 }
 
 ViewRange zoomed(ViewRange range, double at, double factor) {
-  if (!(factor > 0.0)) return clamped(range);
+  range = clamped(range);
+  if (!(factor > 0.0) || !std::isfinite(at)) return range;
   const double span = std::clamp(range.span() / factor, kMinViewSpan, 1.0);
   const double scale = span / range.span();
   const double lo = at - (at - range.lo) * scale;
@@ -28,6 +31,8 @@ ViewRange zoomed(ViewRange range, double at, double factor) {
 }
 
 ViewRange panned(ViewRange range, double delta) {
+  range = clamped(range);
+  if (!std::isfinite(delta)) return range;
   const double span = range.span();
   const double lo = std::clamp(range.lo + delta, 0.0, 1.0 - span);
   return {lo, lo + span};

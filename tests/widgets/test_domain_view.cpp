@@ -3,6 +3,7 @@
 // (never more than the whole domain, never less than the least span, always inside [0, 1]).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "widgets/domain_view.h"
@@ -83,6 +84,10 @@ TEST(DomainView, ZoomAndPanStayInsideTheDomainAndAboveTheLeastSpan) {
   EXPECT_DOUBLE_EQ(clamped({0.9, 1.2}).hi, 1.0);
   EXPECT_DOUBLE_EQ(clamped({-0.1, 0.2}).lo, 0.0);
   EXPECT_NEAR(clamped({-0.1, 0.2}).hi, 0.3, 1e-12);
+  // Zoom and pan of a degenerate interval, or by a NaN, give a valid one.
+  EXPECT_GE(zoomed({0.5, 0.5}, 0.5, 2.0).span(), kMinViewSpan);
+  EXPECT_EQ(zoomed({0.2, 0.4}, std::nan(""), 2.0), (ViewRange{0.2, 0.4}));
+  EXPECT_EQ(panned({0.2, 0.4}, std::nan("")), (ViewRange{0.2, 0.4}));
   const ViewRange bad = clamped({std::nan(""), 0.5});
   EXPECT_GE(bad.lo, 0.0);
   EXPECT_LE(bad.hi, 1.0);
