@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "classify/error.h"
+#include "classify/io/text_parse.h"
 
 namespace tfwb::app {
 
@@ -67,6 +68,28 @@ Rgbf parse_background(const std::string& text) {
   }
   if (n != 3) throw Error("", "--background", "--background expects r,g,b with each in [0, 1], got '" + text + "'");
   return c;
+}
+
+// "X0:X1,Y0:Y1,Z0:Z1", whole non-negative voxel indices.
+VoxelBox parse_crop(const std::string& text, const std::string& option) {
+  const std::string usage = "expects X0:X1,Y0:Y1,Z0:Z1 (voxel indices, each range half-open: first:last "
+                            "keeps first .. last - 1), got '" + text + "'";
+  VoxelBox box;
+  std::stringstream in(text);
+  std::string range;
+  std::size_t axis = 0;
+  while (std::getline(in, range, ',')) {
+    const std::size_t colon = range.find(':');
+    if (axis == 3 || colon == std::string::npos) throw Error("", option, usage);
+    const auto first = parse_int64(range.substr(0, colon));
+    const auto last = parse_int64(range.substr(colon + 1));
+    if (!first || !last || *first < 0 || *last < 0) throw Error("", option, usage);
+    box.begin[axis] = static_cast<std::size_t>(*first);
+    box.end[axis] = static_cast<std::size_t>(*last);
+    ++axis;
+  }
+  if (axis != 3 || text.empty() || text.back() == ',') throw Error("", option, usage);
+  return box;
 }
 
 }  // namespace tfwb::app

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "classify/io/volume_crop.h"
 #include "render/image/image.h"
 
 namespace tfwb::app {
@@ -17,5 +18,8 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
 Rgbf parse_background(const std::string& text);
 // "0.25,1,4": positive finite numbers.
 std::vector<double> parse_positive_numbers(const std::string& text, const std::string& option);
+// "X0:X1,Y0:Y1,Z0:Z1": whole non-negative voxel indices, each range half-open (not checked
+// against a volume here).
+VoxelBox parse_crop(const std::string& text, const std::string& option);
 
 }  // namespace tfwb::app

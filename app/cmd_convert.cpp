@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/volume_args.h"
 #include "classify/error.h"
@@ -32,28 +33,6 @@ std::string number(double v) {
   return text;
 }
 
-// "X0:X1,Y0:Y1,Z0:Z1", whole non-negative voxel indices.
-VoxelBox parse_crop(const std::string& text) {
-  const std::string usage = "expects X0:X1,Y0:Y1,Z0:Z1 (voxel indices, each range half-open: first:last "
-                            "keeps first .. last - 1), got '" + text + "'";
-  VoxelBox box;
-  std::stringstream in(text);
-  std::string range;
-  std::size_t axis = 0;
-  while (std::getline(in, range, ',')) {
-    const std::size_t colon = range.find(':');
-    if (axis == 3 || colon == std::string::npos) throw Error("", "--crop", usage);
-    const auto first = parse_int64(range.substr(0, colon));
-    const auto last = parse_int64(range.substr(colon + 1));
-    if (!first || !last || *first < 0 || *last < 0) throw Error("", "--crop", usage);
-    box.begin[axis] = static_cast<std::size_t>(*first);
-    box.end[axis] = static_cast<std::size_t>(*last);
-    ++axis;
-  }
-  if (axis != 3 || text.empty() || text.back() == ',') throw Error("", "--crop", usage);
-  return box;
-}
-
 void run_convert(const ConvertArgs& args) {
   check_output_paths({{"OUT", args.output}});  // before loading: a failing convert writes nothing
   const VolumeWriter* writer = writer_for(args.output);
@@ -61,7 +40,7 @@ void run_convert(const ConvertArgs& args) {
     throw Error(args.output, "", "unknown output format; tfwb convert writes " + known_output_suffixes());
   if (args.downsample < 1)
     throw Error("", "--downsample", "needs a whole number N >= 1, got " + std::to_string(args.downsample));
-  const std::optional<VoxelBox> box = args.crop.empty() ? std::nullopt : std::optional(parse_crop(args.crop));
+  const std::optional<VoxelBox> box = args.crop.empty() ? std::nullopt : std::optional(parse_crop(args.crop, "--crop"));
 
   Volume volume = args.volume.load();
   if (box) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/camera_args.h"
+#include "app/clip_args.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
@@ -54,6 +55,7 @@ struct RenderArgs {
   std::string preint_source = "auto";
   std::string gradients = "auto";
   CameraArgs camera;
+  ClipArgs clip;
   std::string background = "0,0,0";
   std::string output;
   int bit_depth = 8;
@@ -304,6 +306,7 @@ void run_render(const RenderArgs& args) {
   VolumeAnalysis analysis(a.volume.load());
   if (const std::string note = apply_volume_orientation(a.camera, analysis.volume(), settings); !note.empty())
     std::cerr << "tfwb: note: " << note << "\n";
+  settings.clip = clip_settings(a.clip, analysis.volume());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
   document_scene.set_preintegration_sources(choices.sources);
   document_scene.set_gradient_source(choices.gradients);
@@ -389,6 +392,7 @@ void add_render_command(CLI::App& app) {
   add_camera_options(*cmd, args->camera,
                      "Axis view looking along +x -x +y -y +z -z of the volume's world space (with --size = the face's dims, "
                      "pixels are the voxel columns), or an anatomical view: anterior posterior left right superior inferior");
+  add_clip_options(*cmd, args->clip);
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output PNG")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();

@@ -80,6 +80,21 @@ struct EarlyRayTermination {
   bool operator==(const EarlyRayTermination&) const = default;
 };
 
+// Clipping: what lies outside an axis-aligned crop box or on the far side of one plane is left
+// out of the image, by the slicer and the reference alike: each ray's interval through the box is
+// cut to the clip region (render/clip.h), so slabs and steps end exactly at its faces. Both in the
+// box frame: mm along the volume's index axes, the box centred at the origin (box corner voxel
+// (0, 0, 0)'s cell starts at -extent / 2).
+struct ClipSettings {
+  bool crop = false;
+  glm::dvec3 crop_lo{0.0}, crop_hi{0.0};  // with crop: the kept box, inside [-extent / 2, extent / 2]
+  bool plane = false;
+  glm::dvec3 plane_normal{0.0, 0.0, 1.0};  // with plane: keeps the points p with dot(n, p) <= offset
+  double plane_offset = 0.0;
+  bool enabled() const { return crop || plane; }
+  bool operator==(const ClipSettings&) const = default;
+};
+
 // FrameSettings::samples_per_slab: at most 8; 0 chooses, keeping at least 16 slices.
 inline constexpr int kMaxSamplesPerSlab = 8;
 inline constexpr int kAutomaticSamplesPerSlab = 0;
@@ -129,6 +144,7 @@ struct FrameSettings {
   // kMinAutomaticSlices slices over the box's depth. Lit, MIP and iso frames take one sample per
   // slab whatever it says.
   int samples_per_slab = 1;
+  ClipSettings clip;
   // Every field: two settings that compare equal draw the same image.
   bool operator==(const FrameSettings&) const = default;
 };

@@ -200,6 +200,8 @@ void check_exportable(const SceneData& scene, const FrameSettings& settings, con
                                 "), not " + mode_name(settings.mode));
   if (settings.global_light.enabled())
     throw Error("", option, option + " exports scenes without volumetric lighting; add --lighting none");
+  if (settings.clip.enabled())
+    throw Error("", option, option + " exports the whole volume: leave out --crop and --clip-plane");
   if (glm::determinant(settings.camera.box_axes) < 0.0)
     throw Error("", option, option + " writes the field in its index frame, and this volume's axes are a mirror of its "
                                 "space: a peer's camera (right = forward x up) would draw the mirror image");

@@ -12,6 +12,7 @@
 #include "classify/render_mode.h"
 #include "classify/tf/optical_model.h"
 #include "render/optics.h"
+#include "render/clip.h"
 #include "render/reference/trilinear_sampler.h"
 #include "render/slicer/half_angle.h"
 #include "render/slicer/preclassification.h"
@@ -153,8 +154,8 @@ struct Integrator {
   // as the eye's rays. Shadows: I_d = L T. Translucent: P I_d + max(I_i - I_d, 0) with
   // I_i = L T_i through the indirect extinction, unblurred (the renderer's blur is not modelled).
   glm::dvec3 light_at(const glm::dvec3& p, const glm::dvec3& l, const glm::dvec3& view_dir) const {
-    const glm::dvec2 range = box_interval({p, l}, extent);
-    const double length = std::max(range.y, 0.0);
+    const glm::dvec2 range = clipped(box_interval({p, l}, extent), p, l);
+    const double start = std::max(range.x, 0.0), length = std::max(range.y - start, 0.0);
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
     const double h = n > 0 ? length / static_cast<double>(n) : 0.0;
     double depth = 0.0;
@@ -162,7 +163,7 @@ struct Integrator {
     for (std::size_t i = 0; i < n; ++i) {
       double tau = 0.0;
       glm::dvec3 tau_i(0.0);
-      extinctions(p + (static_cast<double>(i) + 0.5) * h * l, tau, tau_i);
+      extinctions(p + (start + (static_cast<double>(i) + 0.5) * h) * l, tau, tau_i);
       depth += tau * h;
       depth_indirect += tau_i * h;
       if (depth > 30.0 && (!translucent || std::min({depth_indirect.x, depth_indirect.y, depth_indirect.z}) > 30.0)) break;
@@ -202,6 +203,13 @@ struct Integrator {
     if (lit && tau > 0.0) color *= light_at(p, light_toward(p), dir);
   }
 
+  // `range` cut to the clip region (FrameSettings::clip), for the ray origin + t dir.
+  glm::dvec2 clipped(glm::dvec2 range, const glm::dvec3& origin, const glm::dvec3& dir) const {
+    if (!settings.clip.enabled()) return range;
+    const glm::dvec2 keep = clip_interval(settings.clip, origin, dir);
+    return {std::max(range.x, keep.x), std::min(range.y, keep.y)};
+  }
+
   glm::dvec3 light_toward(const glm::dvec3& p) const {
     return point_light ? glm::normalize(light_position - p) : light;
   }
@@ -213,7 +221,7 @@ struct Integrator {
 
   Rgbaf pixel(int x, int y) const {
     const Ray ray = frame.ray(x + 0.5, y + 0.5);
-    glm::dvec2 range = box_interval(ray, extent);
+    glm::dvec2 range = clipped(box_interval(ray, extent), ray.origin, ray.direction);
     range.x = std::max(range.x, 0.0);  // the ray starts at the eye, which may be inside the box
     if (!(range.y > range.x)) return {0.f, 0.f, 0.f, 0.f};
     const double length = range.y - range.x;

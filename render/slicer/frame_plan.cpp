@@ -76,7 +76,9 @@ void plan_geometry(FramePlan& plan, const FrameSettings& settings, const LoadedS
 void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedScene& loaded, const PlanLookups& lookups) {
   // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
   // to it from a table (FrameSettings::corrected_tf_table), if the frame has the three passes.
-  const bool passes_fit = !plan.lit && settings.interior_slabs && plan.frame.projection == Projection::Orthographic;
+  // (Not with clipping: a clipped interior slab is shorter than the cell the passes assume.)
+  const bool passes_fit = !plan.lit && settings.interior_slabs && plan.frame.projection == Projection::Orthographic &&
+                          !settings.clip.enabled();
   const bool table_fits =
       passes_fit && settings.corrected_tf_table && settings.mode == RenderMode::Post && loaded.tf && !loaded.tf_2d;
   // The table, built only for a frame that asks (it is kept).
@@ -131,6 +133,7 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   v.light_perspective = plan.lit && plan.half_angle->light_frame.projection == Projection::Perspective;
   v.ring_faces = plan.ring_faces;
   v.interior_read = plan.interior_read;
+  v.clip = settings.clip.enabled();
   return v;
 }
 
@@ -202,6 +205,7 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   if (v.samples_per_slab > 1) d.push_back("SLAB_SAMPLES " + std::to_string(v.samples_per_slab));
   if (v.translucent) d.push_back("TRANSLUCENT");
   if (v.point_light) d.push_back("POINT_LIGHT");
+  if (v.clip) d.push_back("CLIP");
   if (pass == ShaderPass::Light) {
     if (v.light_perspective) d.push_back("PERSPECTIVE");
     return d;

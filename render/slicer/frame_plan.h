@@ -95,6 +95,7 @@ struct ShaderVariant {
   bool light_perspective = false;  // the light's rays start at a point (a point light)
   bool ring_faces = false;         // the slab passes' rings are the box's faces
   CorrectedTfRead interior_read = CorrectedTfRead::PerFragment;
+  bool clip = false;               // rays cut to the clip region (FrameSettings::clip)
 };
 
 struct FramePlan {

@@ -44,6 +44,11 @@ FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& se
   u.gradient_offset = glm::vec3(float(1.0 / double(loaded.dims[0])), float(1.0 / double(loaded.dims[1])),
                                 float(1.0 / double(loaded.dims[2])));
   u.gradient_factor = glm::vec3(loaded.gradient_factor);
+  const ClipSettings& clip = settings.clip;
+  u.clip_lo = clip.crop ? glm::vec3(clip.crop_lo) : glm::vec3(-1e30f);
+  u.clip_hi = clip.crop ? glm::vec3(clip.crop_hi) : glm::vec3(1e30f);
+  u.clip_plane_normal = clip.plane ? glm::vec3(clip.plane_normal) : glm::vec3(0.f);
+  u.clip_plane_offset = clip.plane ? float(clip.plane_offset) : 0.f;
   if (!plan.lit) return u;
   const HalfAngleSlicing& h = *plan.half_angle;
   const GlobalLightSettings& ls = settings.global_light;

@@ -22,6 +22,12 @@ X(vec3, gradient_offset)      // SHADER_GRADIENTS: one voxel in texture coordina
 X(float, preint_size)
 X(vec3, gradient_factor)      // SHADER_GRADIENTS: s difference -> grad f / g_max (scalar_scale width / (2 h g_max))
 X(float, preint_gradient_bins)
+X(vec3, clip_lo)               // CLIP: the crop box (the whole box without a crop)
+X(float, clip_plane_offset)    // CLIP: keeps dot(clip_plane_normal, p) <= clip_plane_offset
+X(vec3, clip_hi)
+X(float, clip_pad0)
+X(vec3, clip_plane_normal)     // CLIP: 0 without a plane
+X(float, clip_pad1)
 X(vec2, tf_size)              // entries along s (and g)
 X(vec2, light_buffer_texel)   // 1 / light buffer size
 X(float, preint_length_mm)

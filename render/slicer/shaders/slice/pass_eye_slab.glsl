@@ -192,13 +192,20 @@ void main() {
   if (slab.x > box.x || slab.y >= box.y) discard;  // not its first, or also its last (the exit pass drew it)
 #endif
 #endif
+#if SLAB_PASS == SLAB_INTERIOR
+  {
+    // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
+    vec3 half_box = 0.5 * box_extent_mm;
+    vec3 front = origin + slab.x * dir, back = origin + slab.y * dir;
+    if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
+  }
+#endif
+#ifdef CLIP
+  slab = clipped(slab, origin, dir);  // what lies outside the clip region is not there
+  if (slab.y <= slab.x) discard;
+#endif
   float D = slab.y - slab.x;                                  // this slab's length along the ray
   vec3 front = origin + slab.x * dir, back = origin + slab.y * dir;
-#if SLAB_PASS == SLAB_INTERIOR
-  // Outside I_k, where the interior's triangles overlap the ring: the ring draws that slab.
-  vec3 half_box = 0.5 * box_extent_mm;
-  if (any(greaterThan(abs(front), half_box)) || any(greaterThan(abs(back), half_box))) discard;
-#endif
 #if MODE == MODE_POST || MODE == MODE_PRECLASS || MODE == MODE_PREINT
   // The slab in SLAB_SAMPLES equal parts, composited front to back (add_sub_slab above).
   float d = D / float(SLAB_SAMPLES);

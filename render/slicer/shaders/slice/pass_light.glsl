@@ -49,6 +49,9 @@ void main() {
     box = vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
   }
   vec2 slab = slab_in_box(world_mm, dir, box);
+#ifdef CLIP
+  slab = clipped(slab, world_mm, dir);  // clipped material casts no shadow
+#endif
 #ifdef TRANSLUCENT
   vec2 uv = gl_FragCoord.xy * light_buffer_texel;
   vec4 current = texture(light_buffer, uv);

@@ -54,6 +54,22 @@ vec2 box_interval_inv(vec3 origin, vec3 inv_dir) {
   return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
 }
 vec2 box_interval_from(vec3 origin, vec3 dir) { return box_interval_inv(origin, inverse_direction(dir)); }
+
+#ifdef CLIP
+// The ray's interval inside the clip region (the crop box and the plane's half-space; C++:
+// render/clip.h clip_interval): `slab` cut to it.
+vec2 clipped(vec2 slab, vec3 origin, vec3 dir) {
+  vec3 inv_dir = inverse_direction(dir);
+  vec3 a = (clip_lo - origin) * inv_dir, b = (clip_hi - origin) * inv_dir;
+  vec3 lo = min(a, b), hi = max(a, b);
+  vec2 keep = vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+  float along = dot(clip_plane_normal, dir), at = clip_plane_offset - dot(clip_plane_normal, origin);
+  if (along > 0.0) keep.y = min(keep.y, at / along);
+  else if (along < 0.0) keep.x = max(keep.x, at / along);
+  else if (at < 0.0) keep = vec2(1.0, 0.0);
+  return vec2(max(slab.x, keep.x), min(slab.y, keep.y));
+}
+#endif
 vec2 box_interval(vec3 dir) { return box_interval_inv(world_mm, ray_inverse_direction(dir)); }
 
 // The slab [t_start, t_end] on the ray from `origin` (a point of the slice's plane) whose box
