@@ -5,6 +5,7 @@
 
 #include "app/cli_parse.h"
 #include "classify/error.h"
+#include "render/clip.h"
 
 namespace tfwb::app {
 
@@ -23,17 +24,12 @@ ClipSettings clip_settings(const ClipArgs& args, const Volume& volume) {
   const auto& sp = volume.spacing_mm();
   if (!args.crop.empty()) {
     const VoxelBox box = parse_crop(args.crop, "--crop");
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3; ++a)
       if (box.begin[a] >= box.end[a] || box.end[a] > dims[a])
         throw Error("", "--crop", "the box " + args.crop + " must keep at least one voxel along each axis and end "
                                   "within the volume's " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
                                   "x" + std::to_string(dims[2]) + " voxels");
-      // Voxel i's cell is [i, i + 1) spacings from the box's corner at -extent / 2.
-      const double half = 0.5 * double(dims[a]) * sp[a];
-      clip.crop_lo[a] = double(box.begin[a]) * sp[a] - half;
-      clip.crop_hi[a] = double(box.end[a]) * sp[a] - half;
-    }
-    clip.crop = true;
+    set_crop_voxels(clip, box.begin, box.end, dims, {sp[0], sp[1], sp[2]});
   }
   if (!args.plane.empty()) {
     const std::vector<std::string> items = split_list(args.plane, "--clip-plane");
@@ -47,9 +43,7 @@ ClipSettings clip_settings(const ClipArgs& args, const Volume& volume) {
     const glm::dvec3 n = v.size() == 4 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
     if (v.size() != 4 || !(glm::length(n) > 0.0))
       throw Error("", "--clip-plane", "expects nx,ny,nz,d (finite numbers, a non-zero normal), got '" + args.plane + "'");
-    clip.plane = true;
-    clip.plane_normal = n / glm::length(n);
-    clip.plane_offset = v[3] / glm::length(n);
+    set_clip_plane(clip, n, v[3]);
   }
   return clip;
 }

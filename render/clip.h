@@ -4,6 +4,8 @@
 // The reference integrator cuts its rays with it; the slice shaders' clip_interval
 // (render/slicer/shaders/slice/sampling.glsl) is the same computation in GLSL.
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 
@@ -12,6 +14,26 @@
 #include "render/frame_settings.h"
 
 namespace tfwb {
+
+// The crop box of voxels [begin, end) along each axis (voxel i's cell is [i, i + 1) spacings from
+// the box's corner at -extent / 2); `begin < end <= dims` is the caller's to check.
+inline void set_crop_voxels(ClipSettings& clip, const std::array<std::size_t, 3>& begin, const std::array<std::size_t, 3>& end,
+                            const std::array<std::size_t, 3>& dims, const glm::dvec3& spacing_mm) {
+  for (int a = 0; a < 3; ++a) {
+    const double half = 0.5 * double(dims[a]) * spacing_mm[a];
+    clip.crop_lo[a] = double(begin[a]) * spacing_mm[a] - half;
+    clip.crop_hi[a] = double(end[a]) * spacing_mm[a] - half;
+  }
+  clip.crop = true;
+}
+
+// The plane dot(n, p) <= d with n scaled to unit length (d with it); n must not be 0.
+inline void set_clip_plane(ClipSettings& clip, const glm::dvec3& n, double d) {
+  const double length = glm::length(n);
+  clip.plane = true;
+  clip.plane_normal = n / length;
+  clip.plane_offset = d / length;
+}
 
 // [t_in, t_out] of origin + t dir inside the region; t_in >= t_out when the ray misses it.
 inline glm::dvec2 clip_interval(const ClipSettings& clip, const glm::dvec3& origin, const glm::dvec3& dir) {

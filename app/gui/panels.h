@@ -19,6 +19,10 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect);   // tf_editor_1d.cpp
 void draw_inspector(Workbench& wb, const PixelRect& rect);   // inspector_panel.cpp
 void draw_settings_and_probe(Workbench& wb, const PixelRect& rect);  // settings_panel.cpp, probe_panel.cpp
 void draw_render_settings(Workbench& wb);                    // settings_panel.cpp (inside a tab)
+void draw_clip_settings(Workbench& wb);                      // clip_panel.cpp (in the render settings)
+// The script's `crop X0:X1,Y0:Y1,Z0:Z1|off` and `clip_plane nx,ny,nz,d|off` (clip_panel.cpp);
+// throws tfwb::Error with what is wrong with `value`.
+void run_clip_action(Workbench& wb, const std::string& name, const std::string& value);
 void draw_probe_panel(Workbench& wb);                        // probe_panel.cpp (inside a tab)
 void draw_boundary_panel(Workbench& wb);                     // boundary_panel.cpp (inside a tab)
 // The boundary TF with the panel's emphasis into the document, one undoable edit (boundary_panel.cpp).

@@ -36,6 +36,7 @@ FrameSettings view_settings(const Workbench& wb, int width, int height, bool int
   s.camera = oriented_camera(wb.view.camera, wb.analysis->volume().metadata());
   s.width = width;
   s.height = height;
+  s.clip = wb.view.clip;
   return interactive ? interactive_settings(s) : s;
 }
 

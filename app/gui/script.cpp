@@ -60,6 +60,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"set", {2, 2, Arg::Text, {}}},
       {"view", {1, 3, Arg::Text, {}}},  // AZ EL [ZOOM], or an anatomical view
       {"reset_view", {0, 0, Arg::Word, {}}},
+      {"crop", {1, 1, Arg::Text, {}}},        // X0:X1,Y0:Y1,Z0:Z1 or off
+      {"clip_plane", {1, 1, Arg::Text, {}}},  // nx,ny,nz,d or off
       {"screenshot", {1, 1, Arg::Path, {}}},
       {"dump_state", {1, 1, Arg::Path, {}}},
       {"quit", {0, 0, Arg::Word, {}}},

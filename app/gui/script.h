@@ -39,6 +39,8 @@
 //                                      surface_scalar on|off, lighting none|shadows|translucent,
 //                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S;
 //                                      and of the view, contour_spectrum on|off (the 1D editor's)
+//   crop X0:X1,Y0:Y1,Z0:Z1 | off       the view's crop box in voxels (half-open ranges)
+//   clip_plane NX,NY,NZ,D | off        the view's clip plane: keeps n . p <= D, p in mm from the centre
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
 //   screenshot PATH                    the whole window as PNG, after this frame is drawn
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)

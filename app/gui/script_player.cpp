@@ -86,6 +86,13 @@ std::string state_json(Workbench& wb) {
                  {"frame_ms", v.frame_ms},
                  {"prepare_ms", v.prepare_ms},
                  {"error", v.error}};
+  const ClipSettings& clip = v.last_settings.clip;  // as the last frame drew it
+  j["render"]["clip"] = {{"crop", clip.crop},
+                         {"crop_lo_mm", {clip.crop_lo.x, clip.crop_lo.y, clip.crop_lo.z}},
+                         {"crop_hi_mm", {clip.crop_hi.x, clip.crop_hi.y, clip.crop_hi.z}},
+                         {"plane", clip.plane},
+                         {"plane_normal", {clip.plane_normal.x, clip.plane_normal.y, clip.plane_normal.z}},
+                         {"plane_offset_mm", clip.plane_offset}};
   const EdgeLabels labels = edge_labels(v.camera, wb.analysis->volume().metadata().space);
   j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
                  {"elevation_deg", v.camera.elevation_deg},
@@ -228,6 +235,12 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (w.size() > 3) {
         if (!(number(w[3]) > 0.0)) fail("the zoom must be positive");
         wb.view.camera.zoom = number(w[3]);
+      }
+    } else if (name == "crop" || name == "clip_plane") {
+      try {
+        run_clip_action(wb, name, w[1]);
+      } catch (const Error& e) {
+        fail(e.message());
       }
     } else if (name == "reset_view") {
       reset_view(wb);

@@ -158,6 +158,7 @@ void draw_render_settings(Workbench& wb) {
 
   ImGui::Separator();
   draw_value_window(wb);
+  draw_clip_settings(wb);
 
   bool perspective = wb.view.camera.projection == Projection::Perspective;
   if (ImGui::Checkbox("perspective", &perspective))

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,6 +80,10 @@ struct RenderViewState {
   double prepare_ms = 0.0;  // bringing the scene's tables up to date and uploading them
   int renders = 0;
   std::string error;             // why the last frame could not be drawn
+  // Clipping of the view (render/frame_settings.h ClipSettings), and the crop box in voxels
+  // [x0, x1) [y0, y1) [z0, z1) as the panel edits it (render/clip.h set_crop_voxels).
+  ClipSettings clip;
+  std::array<int, 6> crop_voxels{};
 };
 
 // The contour spectrum's curves under the 1D histogram, each over the histogram's bins and divided
