@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/camera_args.h"
+#include "app/clip_args.h"
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/lighting_args.h"
@@ -56,6 +57,7 @@ struct RenderArgs {
   std::string preint_source = "auto";
   std::string gradients = "auto";
   CameraArgs camera;
+  ClipArgs clip;
   std::string background = "0,0,0";
   std::string output;
   int bit_depth = 8;
@@ -339,6 +341,7 @@ void run_render(const RenderArgs& args) {
   VolumeAnalysis analysis(a.volume.load());
   if (const std::string note = apply_volume_orientation(a.camera, analysis.volume(), settings); !note.empty())
     std::cerr << "tfwb: note: " << note << "\n";
+  settings.clip = clip_settings(a.clip, analysis.volume());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
   document_scene.set_preintegration_sources(choices.sources);
   document_scene.set_gradient_source(choices.gradients);
@@ -429,6 +432,7 @@ void add_render_command(CLI::App& app) {
   add_camera_options(*cmd, args->camera,
                      "Axis view looking along +x -x +y -y +z -z of the volume's world space (with --size = the face's dims, "
                      "pixels are the voxel columns), or an anatomical view: anterior posterior left right superior inferior");
+  add_clip_options(*cmd, args->clip);
   cmd->add_option("--background", args->background, "Background colour r,g,b in [0, 1]")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output PNG (with --turntable: a pattern frames_%03d.png, or a .avi, .mp4 or .mkv video)")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();

@@ -64,6 +64,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"zoom_2d", {4, 4, Arg::Number, {}}},
       {"zoom_1d", {2, 2, Arg::Number, {}}},
       {"zoom_reset", {0, 0, Arg::Word, {}}},
+      {"crop", {1, 1, Arg::Text, {}}},        // X0:X1,Y0:Y1,Z0:Z1 or off
+      {"clip_plane", {1, 1, Arg::Text, {}}},  // nx,ny,nz,d or off
       {"screenshot", {1, 1, Arg::Path, {}}},
       {"save_render", {1, 2, Arg::Text, {}}},  // PATH [WxH]
       {"turntable", {2, 3, Arg::Text, {}}},    // N PATH [WxH]

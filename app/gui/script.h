@@ -41,6 +41,8 @@
 //                                      slices_per_voxel R, blur_angle_deg A, phase_g G, iso_value S;
 //                                      and of the view, contour_spectrum on|off (the 1D editor's),
 //                                      overlay_opacity A (the 2D editor's TF overlay, 0..1)
+//   crop X0:X1,Y0:Y1,Z0:Z1 | off       the view's crop box in voxels (half-open ranges)
+//   clip_plane NX,NY,NZ,D | off        the view's clip plane: keeps n . p <= D, p in mm from the centre
 //   view AZIMUTH ELEVATION [ZOOM] / reset_view
 //   zoom_2d S0 S1 G0 G1 / zoom_1d S0 S1   show that part of an editor's TF domain (each interval
 //                                      inside [0, 1], at least 0.01 wide); zoom_reset: all of both
