@@ -6,7 +6,26 @@
 namespace tfwb {
 namespace {
 
-// The inverted triangle over a boundary's samples.
+// Where the transition around the boundary's peak ends on one side (step -1: towards the ray's
+// entry, +1: away from it): walking out from the peak, the first sample whose g is below
+// `foot_g`, or the lowest one so far once g rises again by more than `rise` (the valley in front
+// of a neighbouring boundary). Its s is the material's value on that side.
+std::size_t transition_end(const std::vector<ProbeSample>& smp, std::size_t peak, int step, double foot_g, double rise) {
+  std::size_t lowest = peak, i = peak;
+  while (step < 0 ? i > 0 : i + 1 < smp.size()) {
+    i = step < 0 ? i - 1 : i + 1;
+    const double g = smp[i].g;
+    if (!std::isfinite(g) || !std::isfinite(smp[i].s)) break;
+    if (g < smp[lowest].g) lowest = i;
+    if (g < foot_g) return i;
+    if (g > smp[lowest].g + rise) break;
+  }
+  return lowest;
+}
+
+// The inverted triangle over a boundary: apex at its mid value, top corners at the values of the
+// two materials it separates (as far from the apex as the nearer of them, so both corners stay
+// over the boundary's arch), g range from the boundary samples' g.
 Triangle2D triangle_for(const ProbeResult& probe, const PlacementOptions& o) {
   const auto& smp = probe.samples;
   const ProbeFeature& b = probe.boundary;
@@ -16,12 +35,12 @@ Triangle2D triangle_for(const ProbeResult& probe, const PlacementOptions& o) {
   for (std::size_t i = b.begin; i < b.end; ++i) g_min = std::min(g_min, double(smp[i].g)), g_max = std::max(g_max, double(smp[i].g));
   t.g_lo = std::clamp(o.g_margin * g_min, 0.0, 1.0);
   t.g_hi = std::clamp(g_max / o.g_margin, std::max(t.g_lo, kMinWidgetExtent), 1.0);
-  // Wide enough that every boundary sample lies inside: |s - apex| <= width/2 * g / g_hi.
-  double width = o.min_top_width;
-  for (std::size_t i = b.begin; i < b.end; ++i)
-    if (smp[i].g > 0.f)
-      width = std::max(width, o.width_margin * 2.0 * std::abs(smp[i].s - t.apex_s) * t.g_hi / smp[i].g);
-  t.top_width = std::min(width, 2.0);
+  const std::size_t peak = b.index;
+  const double foot_g = o.foot_relative * g_max, rise = o.valley_rise * g_max;
+  const double s_front = smp[transition_end(smp, peak, -1, foot_g, rise)].s;
+  const double s_back = smp[transition_end(smp, peak, +1, foot_g, rise)].s;
+  const double half = std::min(t.apex_s - std::min(s_front, s_back), std::max(s_front, s_back) - t.apex_s);
+  t.top_width = std::clamp(2.0 * half, o.min_top_width, 2.0);
   t.softness = 0.5;
   return t;
 }

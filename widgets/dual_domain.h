@@ -4,7 +4,11 @@
 // on, or moved to, the feature the ray hit.
 //   boundary -> inverted triangle: apex at the boundary's mid value (the s where g peaks, which
 //               for a blurred step lies halfway between the two materials), g range from the
-//               boundary samples' g, top width such that every boundary sample lies inside;
+//               boundary samples' g, top corners at the values of the two materials the
+//               boundary separates, read along the ray where the transition around the g peak
+//               ends on either side (g below foot_relative of the peak, or a valley), each
+//               corner as far from the apex as the nearer material: the triangle stays over the
+//               boundary's arch in the 2D histogram instead of spilling over its neighbours;
 //   material -> 2D Gaussian at the mean (s, g) of the material samples, radii from their
 //               standard deviations.
 #include <optional>
@@ -25,7 +29,8 @@ struct PlacementOptions {
   double min_radius_s = 0.02;    // smallest Gaussian radii
   double min_radius_g = 0.04;
   double min_top_width = 0.04;   // smallest triangle top width
-  double width_margin = 1.25;    // the triangle is this much wider than its samples need
+  double foot_relative = 0.25;   // the transition ends where g falls below this fraction of its peak
+  double valley_rise = 0.1;      // ... or where g rises again by this fraction of the peak (a valley)
   double g_margin = 0.8;         // g_lo = g_margin * lowest boundary sample g, g_hi = highest / g_margin
 };
 
