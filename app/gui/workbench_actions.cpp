@@ -8,6 +8,7 @@
 #include "classify/error.h"
 #include "widgets/handles.h"
 #include "widgets/paraview_preset.h"
+#include "widgets/placement_palette.h"
 #include "widgets/preset_json.h"
 
 #ifndef TFWB_PRESETS_DIR
@@ -220,10 +221,9 @@ bool classify_here(Workbench& wb, FeatureChoice choice) {
   std::optional<WidgetId> target;
   if (const Widget* w = selected_widget(wb); w && !is_1d(w->shape)) target = w->id;
   const ProbeResult& probe = wb.probe->result;
-  WidgetStyle style;
+  WidgetStyle style;  // for a new widget; a moved one keeps its own
   style.opacity = 0.6;
-  const double s = probe.first_feature ? probe.samples[*probe.first_feature].s : 0.5;
-  style.color = evaluate(wb.doc().channels.color, Channel::Color, s);
+  style.color = next_placement_color(wb.doc());
   const auto edit = dual_domain_edit(wb.doc(), probe, choice, target, style);
   if (!edit) {
     set_status(wb, "classify here: the probed ray met no such feature", true);
