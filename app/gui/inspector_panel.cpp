@@ -1,6 +1,7 @@
-// The widget inspector: the selected widget's optical properties (colour or the colour map,
-// opacity, transport colour = 1 - indirect, shading weight), its shape parameters and z-order,
-// and the list of all widgets to select from.
+// The widget inspector: the selected widget's optical properties (colour, a colour from the
+// colour-map library, or the 1D colour channel; opacity, transport colour = 1 - indirect, shading weight), its shape parameters and z-order,
+// and the list of all widgets to select from, under a combo applying a library map to the 1D
+// colour channel.
 #include <imgui.h>
 
 #include <array>
@@ -62,6 +63,7 @@ void inspect(Workbench& wb, const Widget& selected) {
   if (ImGui::ColorEdit3("colour", color)) w.style.color = {color[0], color[1], color[2]}, changed = true;
   track_item_gesture(wb);
   if (ImGui::Checkbox("colour from the 1D colour channel", &w.style.use_color_map)) changed = true;
+  if (color_map_combo(wb, "colour map##widget", /*widgets=*/true)) return;  // applied: the next frame shows it
   changed |= slider(wb, "opacity", w.style.opacity, 0, 1);
   // Transport colour: the light that passes the material, 1 - indirect attenuation.
   float transport[3] = {float(1.0 - w.style.indirect[0]), float(1.0 - w.style.indirect[1]), float(1.0 - w.style.indirect[2])};
@@ -91,6 +93,7 @@ void draw_inspector(Workbench& wb, const PixelRect& rect) {
   if (const Widget* w = selected_widget(wb)) {
     inspect(wb, *w);
   } else {
+    color_map_combo(wb, "colour map (1D colour channel)", /*widgets=*/false);
     ImGui::TextDisabled("Select a widget in an editor, or here:");
     for (auto it = wb.doc().widgets.rbegin(); it != wb.doc().widgets.rend(); ++it) {
       const std::string label = std::string(shape_name(it->shape)) + " widget " + std::to_string(it->id);

@@ -40,6 +40,12 @@ void draw_help(Workbench& wb);                               // help_panel.cpp
 // The keyboard shortcuts the help panel lists (help_panel.cpp), handled after the panels.
 void handle_shortcuts(Workbench& wb);
 
+// A combo of the colour-map library's maps: picking one applies it to the selected widgets
+// (`widgets`) or to the 1D colour channel (color_map_actions.cpp); true when one was applied.
+bool color_map_combo(Workbench& wb, const char* label, bool widgets);
+// The library's maps as menu items applying to the 1D colour channel (inside a popup or menu).
+void color_map_menu_items(Workbench& wb);
+
 // An ImGui item that edits the document is one undo step from activation to deactivation.
 void track_item_gesture(Workbench& wb);
 

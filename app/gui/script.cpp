@@ -49,6 +49,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"probe", {2, 2, Arg::Number, {}}},
       {"classify_here", {0, 1, Arg::Word, {"first", "boundary", "material"}}},
       {"suggest", {0, 1, Arg::Integer, {}}},
+      {"color_map", {1, 16, Arg::Text, {}}},         // NAME (words joined by single blanks)
+      {"widget_color_map", {1, 16, Arg::Text, {}}},
       {"save_preset", {1, 1, Arg::Path, {}}},
       {"load_preset", {1, 1, Arg::Path, {}}},
       {"import_paraview", {1, 1, Arg::Path, {}}},

@@ -30,6 +30,9 @@
 //   classify_here [first|boundary|material]  place (or move the selected 2D widget) on the feature
 //   suggest [K]                        the materials (at most K, default the panel's) and boundaries
 //                                      found in the 2D histogram as the TF, one undoable edit
+//   color_map NAME                     the colour-map library's map NAME (its words joined by single
+//                                      blanks, e.g. Viridis (matplotlib)) as the 1D colour channel
+//   widget_color_map NAME              the selected widgets' colour from that map at their centre
 //   save_preset PATH / load_preset PATH / import_paraview PATH / export_paraview FOLDER
 //   gallery_generate [COUNT [SHOWN]]  a design gallery of COUNT TFs around the document, SHOWN
 //                                      of them shown (the Gallery panel's; waits until it is shown)

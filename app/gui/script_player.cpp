@@ -173,6 +173,10 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       std::optional<int> k;
       if (w.size() > 1) k = static_cast<int>(*parse_int64(w[1]));
       if (!apply_suggestion(wb, k)) fail(wb.status);
+    } else if (name == "color_map" || name == "widget_color_map") {
+      std::string map = w[1];
+      for (std::size_t i = 2; i < w.size(); ++i) map += " " + w[i];
+      if (!(name == "color_map" ? apply_color_map(wb, map) : apply_widget_color_map(wb, map))) fail(wb.status);
     } else if (name == "save_preset") {
       save_preset_file(wb, w[1]);
     } else if (name == "load_preset") {

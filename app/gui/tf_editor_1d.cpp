@@ -1,7 +1,8 @@
 // The 1D TF editor (seed Fig. 15.3, 17.4a): the 1D histogram (linear counts dark over log counts
 // light), the opacity the 1D table holds, the control points of one channel (click to add, drag
 // to move, right click or Delete to remove) and the 1D widgets with their handles. The colour and
-// transport colour (1 - indirect) channels show as strips below. With "spectrum" ticked, the
+// transport colour (1 - indirect) channels show as strips below; a right click on them offers the
+// colour-map library for the colour channel. With "spectrum" ticked, the
 // contour spectrum's three curves (isosurface area, enclosed volume, mean gradient magnitude per
 // bin, each over its own maximum) lie on the histogram, under the TF's curves.
 #include <imgui.h>
@@ -307,6 +308,14 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
   const PixelRect strips{origin.x, origin.y + size.y - 2.f * kStripPx, origin.x + size.x, origin.y + size.y};
   wb.editor_1d_rect = canvas.rect;
   handle_canvas_input(wb, canvas);
+  // A right click on the colour strips offers the colour-map library for the colour channel.
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && ImGui::GetMousePos().y >= strips.y0)
+    ImGui::OpenPopup("colour_maps_1d");
+  if (ImGui::BeginPopup("colour_maps_1d")) {
+    ImGui::TextDisabled("colour channel from a map");
+    color_map_menu_items(wb);
+    ImGui::EndPopup();
+  }
   draw_canvas(wb, canvas, strips);
   ImGui::End();
 }

@@ -45,6 +45,13 @@ bool probe_view_pixel(Workbench& wb, double x, double y);
 // Places a widget on the probed feature, or moves the selected 2D widget there (dual_domain.h).
 bool classify_here(Workbench& wb, FeatureChoice choice = FeatureChoice::First);
 
+// The library's colour map `name` (widgets/color_map_library.h) as the 1D colour channel over the
+// value window, or as the colour of the selected widgets (the map's colour at each one's centre
+// s; their "colour from the 1D colour channel" turned off): one undoable edit. False (the status
+// says why) for an unknown name or, for widgets, an empty selection (app/gui/color_map_actions.cpp).
+bool apply_color_map(Workbench& wb, const std::string& name);
+bool apply_widget_color_map(Workbench& wb, const std::string& name);
+
 void reset_view(Workbench& wb);
 // Applies `change` to a copy of the document's render settings as one edit.
 template <class Change>
