@@ -1,3 +1,4 @@
+// Dual-domain placement: shapes over a probed ray's features (dual_domain.h).
 #include "widgets/dual_domain.h"
 
 #include <algorithm>
@@ -9,8 +10,10 @@ namespace {
 // Where the transition around the boundary's peak ends on one side (step -1: towards the ray's
 // entry, +1: away from it): walking out from the peak, the first sample whose g is below
 // `foot_g`, or the lowest one so far once g rises again by more than `rise` (the valley in front
-// of a neighbouring boundary). Its s is the material's value on that side.
-std::size_t transition_end(const std::vector<ProbeSample>& smp, std::size_t peak, int step, double foot_g, double rise) {
+// of a neighbouring boundary). Its s is the material's value on that side. nullopt when the ray
+// ends (or meets a NaN) while g is still above `half_g`: the ray holds no material on that side.
+std::optional<std::size_t> transition_end(const std::vector<ProbeSample>& smp, std::size_t peak, int step,
+                                          double foot_g, double rise, double half_g) {
   std::size_t lowest = peak, i = peak;
   while (step < 0 ? i > 0 : i + 1 < smp.size()) {
     i = step < 0 ? i - 1 : i + 1;
@@ -18,9 +21,29 @@ std::size_t transition_end(const std::vector<ProbeSample>& smp, std::size_t peak
     if (!std::isfinite(g) || !std::isfinite(smp[i].s)) break;
     if (g < smp[lowest].g) lowest = i;
     if (g < foot_g) return i;
-    if (g > smp[lowest].g + rise) break;
+    if (g > smp[lowest].g + rise) return lowest;
   }
+  if (smp[lowest].g >= half_g) return std::nullopt;
   return lowest;
+}
+
+// Half the top width: each corner as far from the apex as the nearer material (the one found
+// where the ray holds only one), or, with neither, as far as the boundary's farthest sample.
+double top_half_width(const ProbeResult& probe, double apex, double g_peak, const PlacementOptions& o) {
+  const auto& smp = probe.samples;
+  const ProbeFeature& b = probe.boundary;
+  const double foot_g = o.foot_relative * g_peak, rise = o.valley_rise * g_peak, half_g = 0.5 * g_peak;
+  double half = 2.0;
+  bool found = false;
+  for (const int step : {-1, +1})
+    if (const auto end = transition_end(smp, b.index, step, foot_g, rise, half_g)) {
+      half = std::min(half, std::abs(smp[*end].s - apex));
+      found = true;
+    }
+  if (found) return half;
+  half = 0.0;
+  for (std::size_t i = b.begin; i < b.end; ++i) half = std::max(half, std::abs(smp[i].s - apex));
+  return half;
 }
 
 // The inverted triangle over a boundary: apex at its mid value, top corners at the values of the
@@ -35,12 +58,7 @@ Triangle2D triangle_for(const ProbeResult& probe, const PlacementOptions& o) {
   for (std::size_t i = b.begin; i < b.end; ++i) g_min = std::min(g_min, double(smp[i].g)), g_max = std::max(g_max, double(smp[i].g));
   t.g_lo = std::clamp(o.g_margin * g_min, 0.0, 1.0);
   t.g_hi = std::clamp(g_max / o.g_margin, std::max(t.g_lo, kMinWidgetExtent), 1.0);
-  const std::size_t peak = b.index;
-  const double foot_g = o.foot_relative * g_max, rise = o.valley_rise * g_max;
-  const double s_front = smp[transition_end(smp, peak, -1, foot_g, rise)].s;
-  const double s_back = smp[transition_end(smp, peak, +1, foot_g, rise)].s;
-  const double half = std::min(t.apex_s - std::min(s_front, s_back), std::max(s_front, s_back) - t.apex_s);
-  t.top_width = std::clamp(2.0 * half, o.min_top_width, 2.0);
+  t.top_width = std::clamp(2.0 * top_half_width(probe, t.apex_s, g_max, o), o.min_top_width, 2.0);
   t.softness = 0.5;
   return t;
 }

@@ -7,8 +7,10 @@
 //               boundary samples' g, top corners at the values of the two materials the
 //               boundary separates, read along the ray where the transition around the g peak
 //               ends on either side (g below foot_relative of the peak, or a valley), each
-//               corner as far from the apex as the nearer material: the triangle stays over the
-//               boundary's arch in the 2D histogram instead of spilling over its neighbours;
+//               corner as far from the apex as the nearer material (the one material where
+//               the ray ends inside the transition on the other side; the boundary's farthest
+//               sample where it does on both): the triangle stays over the boundary's arch in
+//               the 2D histogram instead of spilling over its neighbours;
 //   material -> 2D Gaussian at the mean (s, g) of the material samples, radii from their
 //               standard deviations.
 #include <optional>

@@ -12,6 +12,7 @@
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/synthetic_volumes.h"
 #include "classify/io/volume_io.h"
+#include "support/probe_test_volumes.h"
 #include "support/test_support.h"
 #include "widgets/dual_domain.h"
 
@@ -128,4 +129,23 @@ TEST(DualDomainFit, HeadCtTrianglesFitTheBoundaryTheyWerePlacedOn) {
   if (side.probe.boundary.found()) expect_fits(side, materials_along(side.probe), 0.02, "head CT along +x");
   const Fit front = fit(a, {87.0, -5.0, 29.0}, {0.0, 1.0, 0.0});
   if (front.probe.boundary.found()) expect_fits(front, materials_along(front.probe), 0.02, "head CT along +y");
+}
+
+// A ray that starts inside a transition holds one material only: the corners are as far from the
+// apex as that one (the shells' air | soft tissue, 0 | 0.4, entered 0.5 mm before its mid radius).
+TEST(DualDomainFit, ARayStartingInsideTheTransitionSizesTheTriangleFromTheOtherMaterial) {
+  test::Shells sh;
+  const Volume v = test::make_shells(sh);
+  const std::vector<float> g = test::gradient_magnitudes(v);
+  const double g_max = *std::max_element(g.begin(), g.end());
+  const Vec3d c = test::shells_centre(sh);
+  const ProbeResult r = probe_ray(v, {0.0, 1000.0}, g, g_max, {{c[0] - sh.r_outer - 0.5, c[1], c[2]}, {1.0, 0.0, 0.0}});
+  ASSERT_TRUE(r.boundary.found());
+  ASSERT_GE(r.samples.front().g, 0.5 * r.samples[r.boundary.index].g) << "the ray starts inside the transition";
+  const Triangle2D t = std::get<Triangle2D>(*shape_for_feature(r, FeatureChoice::Boundary));
+  EXPECT_NEAR(t.apex_s, 0.2, 0.02);
+  const auto [lo, hi] = top_range(t);
+  EXPECT_GE(lo, -0.01);
+  EXPECT_LE(hi, 0.41);
+  EXPECT_GT(t.top_width, 0.3);  // not the sliver up to the first sample's value
 }
