@@ -53,8 +53,11 @@ bool apply_widget_color_map(Workbench& wb, const std::string& name) {
 }
 
 void color_map_menu_items(Workbench& wb) {
-  for (const std::string& name : color_map_names())
-    if (ImGui::MenuItem(name.c_str())) apply_color_map(wb, name);
+  const auto& names = color_map_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (ImGui::MenuItem(names[i].c_str())) apply_color_map(wb, names[i]);
+    record_item(wb, ("colour_map_item_" + std::to_string(i)).c_str());  // for scripts (move_to)
+  }
 }
 
 bool color_map_combo(Workbench& wb, const char* label, bool widgets) {

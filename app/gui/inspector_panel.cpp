@@ -1,7 +1,7 @@
 // The widget inspector: the selected widget's optical properties (colour, a colour from the
-// colour-map library, or the 1D colour channel; opacity, transport colour = 1 - indirect, shading weight), its shape parameters and z-order,
-// and the list of all widgets to select from, under a combo applying a library map to the 1D
-// colour channel.
+// colour-map library, or the 1D colour channel; opacity, transport colour = 1 - indirect, shading
+// weight), its shape parameters and z-order, and the list of all widgets to select from, under a
+// combo applying a library map to the 1D colour channel.
 #include <imgui.h>
 
 #include <array>
@@ -93,7 +93,7 @@ void draw_inspector(Workbench& wb, const PixelRect& rect) {
   if (const Widget* w = selected_widget(wb)) {
     inspect(wb, *w);
   } else {
-    color_map_combo(wb, "colour map (1D colour channel)", /*widgets=*/false);
+    color_map_combo(wb, "colour channel", /*widgets=*/false);
     ImGui::TextDisabled("Select a widget in an editor, or here:");
     for (auto it = wb.doc().widgets.rbegin(); it != wb.doc().widgets.rend(); ++it) {
       const std::string label = std::string(shape_name(it->shape)) + " widget " + std::to_string(it->id);

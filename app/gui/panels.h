@@ -43,7 +43,8 @@ void handle_shortcuts(Workbench& wb);
 // A combo of the colour-map library's maps: picking one applies it to the selected widgets
 // (`widgets`) or to the 1D colour channel (color_map_actions.cpp); true when one was applied.
 bool color_map_combo(Workbench& wb, const char* label, bool widgets);
-// The library's maps as menu items applying to the 1D colour channel (inside a popup or menu).
+// The library's maps as menu items applying to the 1D colour channel (inside a popup or menu),
+// recorded for scripts as colour_map_item_0, colour_map_item_1, ... in the library's order.
 void color_map_menu_items(Workbench& wb);
 
 // An ImGui item that edits the document is one undo step from activation to deactivation.

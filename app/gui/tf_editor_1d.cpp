@@ -311,6 +311,7 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
   // A right click on the colour strips offers the colour-map library for the colour channel.
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && ImGui::GetMousePos().y >= strips.y0)
     ImGui::OpenPopup("colour_maps_1d");
+  wb.item_rects["colour_strips_1d"] = strips;  // for scripts (move_to)
   if (ImGui::BeginPopup("colour_maps_1d")) {
     ImGui::TextDisabled("colour channel from a map");
     color_map_menu_items(wb);

@@ -1,7 +1,8 @@
 // Classify here's colours and the colour-map library in the workbench under Xvfb: five successive
 // placements get five distinct colours and a moved widget keeps its own; the script actions
-// `color_map` and `widget_color_map` apply a library map as one undoable edit (undo restores the
-// document exactly); an unknown map name ends the script naming its line. Skips without xvfb-run.
+// `color_map` and `widget_color_map`, and the 1D editor's right click on its colour strips, apply
+// a library map as one undoable edit (undo restores the document exactly); an unknown map name
+// ends the script naming its line. Skips without xvfb-run.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,6 +77,7 @@ quit
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const TfDocument start = load_preset(dir / "start.json").document;
   const TfDocument mapped = load_preset(dir / "mapped.json").document;
+  EXPECT_NE(start.channels.color, color_map_points("Viridis (matplotlib)"));
   EXPECT_EQ(mapped.channels.color, color_map_points("Viridis (matplotlib)"));
   EXPECT_EQ(mapped.widgets, start.widgets);
   EXPECT_EQ(load_preset(dir / "undone.json").document, start);
@@ -87,6 +89,33 @@ quit
   EXPECT_EQ(w.style.color, color_map_color("Inferno (matplotlib)", std::get<Gaussian2D>(w.shape).center_s));
   EXPECT_FALSE(w.style.use_color_map);
   EXPECT_EQ(load_preset(dir / "widget_undone.json").document, created);
+}
+
+// The 1D editor's way: a right click on the colour strips, then a click on the third map listed.
+TEST(GuiColorMaps, ARightClickOnTheColourStripsAppliesALibraryMap) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const auto r = run_gui(dir, R"(wait 2
+save_preset start.json
+move_to colour_strips_1d
+press right
+release right
+wait 2
+move_to colour_map_item_2
+press
+release
+wait 1
+save_preset picked.json
+undo
+save_preset undone.json
+quit
+)");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_GE(color_map_names().size(), 3u);
+  const TfDocument start = load_preset(dir / "start.json").document;
+  EXPECT_NE(start.channels.color, color_map_points(color_map_names()[2]));
+  EXPECT_EQ(load_preset(dir / "picked.json").document.channels.color, color_map_points(color_map_names()[2]));
+  EXPECT_EQ(load_preset(dir / "undone.json").document, start);
 }
 
 TEST(GuiColorMaps, AnUnknownMapNameEndsTheScriptNamingItsLine) {
