@@ -156,6 +156,42 @@ void write_screenshot(Workbench& wb, const std::string& path) {
   write_file_atomic(path, std::span<const std::byte>(reinterpret_cast<const std::byte*>(png.data()), png.size()));
 }
 
+namespace {
+
+// The script's `set KEY VALUE` (the parser checked KEY and VALUE's form): the view's own settings,
+// else the document's render settings as one edit.
+void set_setting(Workbench& wb, const std::string& key, const std::string& value) {
+  if (key == "contour_spectrum") {
+    wb.show_contour_spectrum = value == "on";
+    return;
+  }
+  if (key == "overlay_opacity") {
+    wb.textures.overlay_strength = static_cast<float>(number(value));
+    return;
+  }
+  change_render_settings(wb, [&](RenderSettings& r) {
+    if (key == "mode") {
+      if (const auto mode = parse_mode(value)) r.mode = *mode;
+    } else if (key == "shading") {
+      r.shading = value == "on";
+    } else if (key == "surface_scalar") {
+      r.surface_scalar = value == "on";
+    } else if (key == "lighting") {
+      r.lighting = value == "shadows" ? Lighting::Shadows : value == "translucent" ? Lighting::Translucent : Lighting::None;
+    } else if (key == "slices_per_voxel") {
+      r.slices_per_voxel = number(value);
+    } else if (key == "blur_angle_deg") {
+      r.blur_angle_deg = number(value);
+    } else if (key == "phase_g") {
+      r.phase_g = number(value);
+    } else if (key == "iso_value") {
+      r.iso_value = number(value);
+    }
+  });
+}
+
+}  // namespace
+
 void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
   const auto fail = [&](const std::string& message) -> void {
     throw Error(script_.source, line_position(a.line), a.name() + ": " + message);
@@ -216,32 +252,8 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       if (!undo(wb)) fail("nothing to undo");
     } else if (name == "redo") {
       if (!redo(wb)) fail("nothing to redo");
-    } else if (name == "set" && w[1] == "contour_spectrum") {
-      wb.show_contour_spectrum = w[2] == "on";
-    } else if (name == "set" && w[1] == "overlay_opacity") {
-      wb.textures.overlay_strength = static_cast<float>(number(w[2]));
     } else if (name == "set") {
-      const std::string& key = w[1];
-      const std::string& value = w[2];
-      change_render_settings(wb, [&](RenderSettings& r) {
-        if (key == "mode") {
-          if (const auto mode = parse_mode(value)) r.mode = *mode;
-        } else if (key == "shading") {
-          r.shading = value == "on";
-        } else if (key == "surface_scalar") {
-          r.surface_scalar = value == "on";
-        } else if (key == "lighting") {
-          r.lighting = value == "shadows" ? Lighting::Shadows : value == "translucent" ? Lighting::Translucent : Lighting::None;
-        } else if (key == "slices_per_voxel") {
-          r.slices_per_voxel = number(value);
-        } else if (key == "blur_angle_deg") {
-          r.blur_angle_deg = number(value);
-        } else if (key == "phase_g") {
-          r.phase_g = number(value);
-        } else if (key == "iso_value") {
-          r.iso_value = number(value);
-        }
-      });
+      set_setting(wb, w[1], w[2]);
       if (wb.status_is_error) fail(wb.status);
     } else if (name == "view" && w.size() == 2) {
       if (!set_anatomical_view(wb.view.camera, w[1], wb.analysis->volume().metadata()))
@@ -256,11 +268,7 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
         wb.view.camera.zoom = number(w[3]);
       }
     } else if (name == "crop" || name == "clip_plane") {
-      try {
-        run_clip_action(wb, name, w[1]);
-      } catch (const Error& e) {
-        fail(e.message());
-      }
+      run_clip_action(wb, name, w[1]);
     } else if (name == "reset_view") {
       reset_view(wb);
     } else if (name == "save_render" || name == "turntable") {
