@@ -91,8 +91,14 @@ TEST(ContainedProcess, WorkThatAsksForMoreThanItsAllowanceEndsOutOfMemory) {
       },
       allowance);
   EXPECT_FALSE(end.completed);
+#ifdef __SANITIZE_ADDRESS__
+  // AddressSanitizer's operator new does not throw when the allocation fails: it reports "allocator
+  // is out of memory" and ends the process (abort_on_error: SIGABRT). The child is still ended.
+  EXPECT_TRUE(end.out_of_memory || end.how_it_ended().find("signal") != std::string::npos) << end.how_it_ended();
+#else
   EXPECT_TRUE(end.out_of_memory);
   EXPECT_EQ(end.how_it_ended(), "more memory than the 64 MiB allowed");
+#endif
   // Within the allowance the same work completes.
   EXPECT_TRUE(run_contained([] { std::vector<char> some(std::size_t{16} << 20, 1); }, allowance).completed);
 }

@@ -153,6 +153,13 @@ TEST(DicomHeaders, AnElementLongerThanItsFileIsRefusedWithinAFewTimesTheFileSize
   const std::string file = std::string(TFWB_SOURCE_DIR) + "/fuzz/corpus/dicom/gdcm_huge_element.dcm";
   test::TempDir dir;
   test::write_text(dir / "h.dcm", test::read_text(file));
+#ifdef __SANITIZE_ADDRESS__
+  // Under AddressSanitizer the failed allocation ends the child with ASan's out-of-memory report
+  // (its operator new does not throw): the same refusal, ended by a signal.
+  test::expect_error([&] { load_volume((dir / "h.dcm").string()); }, (dir / "h.dcm").string(), {},
+                     "GDCM stopped while reading its header (");
+#else
   test::expect_error([&] { load_volume((dir / "h.dcm").string()); }, (dir / "h.dcm").string(), {},
                      "GDCM stopped while reading its header (more memory than the 32 MiB allowed): the file is damaged");
+#endif
 }
