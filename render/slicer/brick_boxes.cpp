@@ -42,4 +42,13 @@ std::vector<Box> visible_boxes(const BrickRanges& bricks, const std::vector<std:
   return boxes;
 }
 
+std::vector<Box> cropped_boxes(const std::vector<Box>& boxes, const glm::dvec3& lo, const glm::dvec3& hi) {
+  std::vector<Box> kept;
+  for (const Box& b : boxes) {
+    const Box c{glm::max(b.lo, lo), glm::min(b.hi, hi)};
+    if (c.lo.x < c.hi.x && c.lo.y < c.hi.y && c.lo.z < c.hi.z) kept.push_back(c);
+  }
+  return kept;
+}
+
 }  // namespace tfwb

@@ -17,4 +17,8 @@ namespace tfwb {
 std::vector<Box> visible_boxes(const BrickRanges& bricks, const std::vector<std::uint8_t>& visible,
                                const glm::dvec3& spacing_mm);
 
+// The parts of `boxes` inside the crop box [lo, hi] (empty ones dropped): what a cropped frame
+// slices (FrameSettings::clip; the shaders leave the rest out anyway).
+std::vector<Box> cropped_boxes(const std::vector<Box>& boxes, const glm::dvec3& lo, const glm::dvec3& hi);
+
 }  // namespace tfwb

@@ -72,6 +72,13 @@ void plan_geometry(FramePlan& plan, const FrameSettings& settings, const LoadedS
   plan.light_buffer_size = plan.lit ? plan.half_angle->light_frame.width : 0;
 }
 
+// The crop box's share of the box's volume (1 without a crop).
+double crop_share(const ClipSettings& clip, const glm::dvec3& extent) {
+  if (!clip.crop) return 1.0;
+  const glm::dvec3 size = glm::max(glm::min(clip.crop_hi, 0.5 * extent) - glm::max(clip.crop_lo, -0.5 * extent), glm::dvec3(0.0));
+  return size.x * size.y * size.z / (extent.x * extent.y * extent.z);
+}
+
 // Empty-space skipping, the slab passes and the corrected table.
 void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedScene& loaded, const PlanLookups& lookups) {
   // Post interior slabs of a 1D TF all have the slab length: their opacities can come corrected
@@ -97,7 +104,9 @@ void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedS
   if (!plan.lit && plan.classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
     if (const std::optional<double> fraction = lookups.visible_brick_fraction(settings.mode)) {
       plan.visible_brick_fraction = *fraction;
-      plan.skip_empty_space = settings.skipping == EmptySpaceSkipping::On || *fraction <= 0.9 ||
+      // A crop box leaves out the bricks outside it too (about its share of the box).
+      const double drawn = *fraction * crop_share(settings.clip, plan.extent_mm);
+      plan.skip_empty_space = settings.skipping == EmptySpaceSkipping::On || drawn <= 0.9 ||
                               (table_fits && !settings.shading && corrected_table().entries > 0);
     }
   }

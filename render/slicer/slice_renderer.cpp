@@ -21,6 +21,7 @@
 #include "render/slicer/preclassification.h"
 #include "render/slicer/preint_textures.h"
 #include "render/slicer/program_cache.h"
+#include "render/slicer/brick_boxes.h"
 #include "render/slicer/skipping_cache.h"
 #include "render/slicer/slice_frame.h"
 #include "render/slicer/texture_units.h"
@@ -210,7 +211,10 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   if (plan.skip_empty_space) {
     const SkippingCache::Occupancy* occupancy =
         m.skipping.occupancy_for(plan.mode, {m.preint.size, m.preint.gradient_bins, m.preint.integrals});
-    skipped = box_slice_polygons(plan.extent_mm, plan.frame, plan.stack, occupancy->boxes, plan.pixel_size_mm);
+    const ClipSettings& clip = settings.clip;
+    skipped = box_slice_polygons(plan.extent_mm, plan.frame, plan.stack,
+                                 clip.crop ? cropped_boxes(occupancy->boxes, clip.crop_lo, clip.crop_hi) : occupancy->boxes,
+                                 plan.pixel_size_mm);
   }
   const RenderTarget& target = m.clear_target(settings);
   m.bind_textures();

@@ -187,5 +187,26 @@ TEST_F(RenderClip, TheTwoHalvesOfAPlaneCompositeIntoTheWholeImage) {
   EXPECT_GT(total_alpha(back), 0.2 * total_alpha(whole));
 }
 
+TEST_F(RenderClip, ACropLeavesTheBricksOutsideItOutOfTheSlicesWithTheSameImage) {
+  const Scene scene;
+  const SceneData data = scene.data();
+  SliceRenderer renderer(*context_);
+  FrameSettings s = view(RenderMode::Post);
+  s.shading = true;  // (unshaded post skips even with every brick visible: docs/speed.md)
+  load_scene(renderer, data, s);
+  const FrameInfo whole = renderer.draw(s);
+  s.clip = crop({-16, -16, -16}, {0, 4, 16});  // about a third of the box
+  const FrameInfo cropped = renderer.draw(s);
+  const RgbaImage skipped = renderer.read();
+  s.skipping = EmptySpaceSkipping::Off;
+  const FrameInfo every_slice = renderer.draw(s);
+  std::printf("  visible bricks %.2f: skipped uncropped %d, cropped %d\n", whole.visible_brick_fraction,
+              int(whole.skipped_empty_space), int(cropped.skipped_empty_space));
+  EXPECT_FALSE(whole.skipped_empty_space) << "the blob's bricks are all visible: the test needs the crop to decide";
+  EXPECT_TRUE(cropped.skipped_empty_space);
+  EXPECT_FALSE(every_slice.skipped_empty_space);
+  EXPECT_LT(compare_images(skipped, renderer.read()).max_abs, 1e-5);
+}
+
 }  // namespace
 }  // namespace tfwb
