@@ -18,17 +18,16 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image/image_io.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb {
 namespace {
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 #define TFWB_REQUIRE_XVFB() \
   do {                      \
-    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)"; \
+    if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)"; \
   } while (0)
 
 // The path in single quotes for the shell (appended piecewise: GCC 12 warns falsely about

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 namespace tfwb {
@@ -20,16 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 using tfwb::test::quoted;
 
 // Runs the workbench in `dir` under Xvfb with its state folder inside `dir`.
-test::CommandResult run_gui(const test::TempDir& dir, const std::string& script_text) {
-  test::write_text(dir / "script.txt", script_text);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom:16 --script script.txt 2>&1");
+test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
+  return test::run_gui_script(dir, "synthetic:phantom:16", script);
 }
 
 std::string this_boot() {
@@ -42,7 +38,7 @@ std::string this_boot() {
 }  // namespace
 
 TEST(GuiAutosave, AnAutosaveThatCannotBeRestoredIsKeptAsideAndNeverOverwritten) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   test::TempDir dir;
   const fs::path state = dir / "state" / "tfwb";
   fs::create_directories(state);
@@ -63,7 +59,7 @@ TEST(GuiAutosave, AnAutosaveThatCannotBeRestoredIsKeptAsideAndNeverOverwritten) 
 }
 
 TEST(GuiAutosave, AMarkerFromAnotherBootOrAReusedProcessIdIsACrashedSession) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   test::TempDir dir;
   const fs::path state = dir / "state" / "tfwb";
   // A session that autosaves a box and ends cleanly; its marker shows what a session writes.

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -17,13 +18,8 @@ namespace {
 using tfwb::test::quoted;
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom:32 --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom:32", script);
 }
-
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 nlohmann::json render_of(const test::TempDir& dir, const std::string& name) {
   return nlohmann::json::parse(test::read_text(dir / name))["render"];
@@ -32,7 +28,7 @@ nlohmann::json render_of(const test::TempDir& dir, const std::string& name) {
 }  // namespace
 
 TEST(GuiClip, CropAndPlaneReachTheFrameAndGoOff) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, "wait 2\ndump_state none.json\ncrop 0:32,8:24,16:32\nwait 1\ndump_state crop.json\n"
                               "clip_plane 0,0,2,3\nwait 1\ndump_state both.json\ncrop off\nclip_plane off\nwait 1\n"
@@ -54,7 +50,7 @@ TEST(GuiClip, CropAndPlaneReachTheFrameAndGoOff) {
 }
 
 TEST(GuiClip, BadValuesFailTheScriptNamingTheLine) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   auto r = run_gui(dir, "wait 1\ncrop 0:40,0:32,0:32\nquit\n");
   EXPECT_NE(r.exit_code, 0);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 #include "widgets/color_map_library.h"
 #include "widgets/preset_json.h"
@@ -19,13 +20,8 @@ namespace {
 
 using tfwb::test::quoted;
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom", script);
 }
 
 double rgb_distance(const Rgb& a, const Rgb& b) {
@@ -35,7 +31,7 @@ double rgb_distance(const Rgb& a, const Rgb& b) {
 }  // namespace
 
 TEST(GuiColorMaps, FiveClassifyHerePlacementsGetDistinctColoursAndAMoveKeepsItsColour) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   std::string script = "wait 2\nsave_preset start.json\nprobe 288 407\n";
   for (int i = 0; i < 5; ++i) script += std::string("select none\nclassify_here ") + (i % 2 ? "material" : "boundary") + "\n";
@@ -57,7 +53,7 @@ TEST(GuiColorMaps, FiveClassifyHerePlacementsGetDistinctColoursAndAMoveKeepsItsC
 }
 
 TEST(GuiColorMaps, ColourMapActionsAreOneUndoableEditEach) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, R"(wait 2
 save_preset start.json
@@ -93,7 +89,7 @@ quit
 
 // The 1D editor's way: a right click on the colour strips, then a click on the third map listed.
 TEST(GuiColorMaps, ARightClickOnTheColourStripsAppliesALibraryMap) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, R"(wait 2
 save_preset start.json
@@ -119,7 +115,7 @@ quit
 }
 
 TEST(GuiColorMaps, AnUnknownMapNameEndsTheScriptNamingItsLine) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, "wait 1\ncolor_map Viridian\nquit\n");
   EXPECT_NE(r.exit_code, 0);

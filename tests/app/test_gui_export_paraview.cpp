@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -18,10 +19,7 @@ namespace {
 using tfwb::test::quoted;
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom:48 --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom:48", script);
 }
 
 }  // namespace

@@ -12,20 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image/image_io.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 namespace tfwb {
 namespace {
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 nlohmann::json read_json(const std::filesystem::path& path) { return nlohmann::json::parse(test::read_text(path)); }
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + test::quoted(dir.path()) + " && XDG_STATE_HOME=" + test::quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom --width 1000 --height 700 --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom --width 1000 --height 700", script);
 }
 
 struct Box {
@@ -67,7 +63,7 @@ void expect_at(double centre, double lo, double hi, double tick, double edge_lo,
 }  // namespace
 
 TEST(GuiHistogramAxes, LabelsInDataUnitsLieInsideTheCanvasesAtTheirTicksWithoutOverlapping) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, "wait 3\ndump_state full.json\nscreenshot full.png\n"
                               "zoom_2d 0.3 0.55 0.2 0.45\nzoom_1d 0.3 0.55\nwait 2\ndump_state zoomed.json\nscreenshot zoomed.png\nquit\n");

@@ -11,20 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 namespace tfwb {
 namespace {
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 nlohmann::json read_json(const std::filesystem::path& path) { return nlohmann::json::parse(test::read_text(path)); }
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + test::quoted(dir.path()) + " && XDG_STATE_HOME=" + test::quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom", script);
 }
 
 struct View {
@@ -54,7 +50,7 @@ const nlohmann::json& widget(const nlohmann::json& state, std::size_t index) { r
 }  // namespace
 
 TEST(GuiHistogramZoom, TheWheelZoomsAboutThePointerAndADragPansWithinTheDomain) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   // (900, 200) lies in the 2D canvas and (900, 450) in the 1D canvas at 1280x800 (checked below).
   const auto r = run_gui(dir, R"(wait 3
@@ -145,7 +141,7 @@ quit
 }
 
 TEST(GuiHistogramZoom, AWidgetCreatedAfterZoomingLandsAtTheTfPointUnderThePointer) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, R"(wait 3
 zoom_2d 0.2 0.6 0.1 0.5

@@ -11,6 +11,7 @@
 
 #include "classify/io/nifti_writer.h"
 #include "support/oriented_volumes.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -20,13 +21,8 @@ namespace {
 using tfwb::test::quoted;
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& volume, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() + " gui " + volume +
-                           " --script script.txt 2>&1");
+  return test::run_gui_script(dir, volume, script);
 }
-
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 nlohmann::json camera_of(const test::TempDir& dir, const std::string& name) {
   return nlohmann::json::parse(test::read_text(dir / name))["camera"];
@@ -43,7 +39,7 @@ void expect_labels(const nlohmann::json& camera, const char* left, const char* r
 }  // namespace
 
 TEST(GuiOrientation, AnatomicalViewsAndTheLabelsOfTheViewsEdges) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   write_nifti(test::oriented_volume(test::Layout::Identity, "RAS"), (dir / "ras.nii").string());
   const auto r = run_gui(dir, quoted(dir / "ras.nii"),
@@ -75,7 +71,7 @@ TEST(GuiOrientation, AnatomicalViewsAndTheLabelsOfTheViewsEdges) {
 }
 
 TEST(GuiOrientation, AnAnatomicalViewOfAVolumeWithoutOrientationFailsTheScript) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, "synthetic:phantom:32", "wait 1\nview anterior\nquit\n");
   EXPECT_NE(r.exit_code, 0) << r.output;
@@ -86,7 +82,7 @@ TEST(GuiOrientation, AnAnatomicalViewOfAVolumeWithoutOrientationFailsTheScript) 
 }
 
 TEST(GuiOrientation, AViewThatIsNeitherAnglesNorAnatomicalIsRefusedBeforeTheWindowOpens) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, "synthetic:phantom:32", "view sideways\nquit\n");
   EXPECT_NE(r.exit_code, 0) << r.output;

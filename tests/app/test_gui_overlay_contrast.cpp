@@ -13,12 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image/image_io.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 namespace tfwb {
 namespace {
-
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 struct Region {
   int x0, y0, x1, y1;
@@ -48,7 +47,7 @@ double retained_contrast(const RgbaImage& without, const RgbaImage& with, const 
 }  // namespace
 
 TEST(GuiOverlayContrast, TheDefaultOverlayLosesHalfTheArchesContrastThe075OneLost) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   test::write_text(dir / "script.txt", "wait 3\ndump_state state.json\nscreenshot default.png\n"
                                        "set overlay_opacity 0\nwait 2\nscreenshot none.png\n"

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "render/image/image_io.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 using namespace tfwb;
@@ -23,18 +24,13 @@ namespace {
 using tfwb::test::quoted;
 
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom:48 --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom:48", script);
 }
-
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 }  // namespace
 
 TEST(GuiRenderOutput, SavesTheRenderViewAndATurntableAtTheChosenSize) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir,
                          "wait 2\nset shading off\nview 40 25\nwait 1\nsave_preset doc.json\n"
@@ -73,7 +69,7 @@ TEST(GuiRenderOutput, SavesTheRenderViewAndATurntableAtTheChosenSize) {
 }
 
 TEST(GuiRenderOutput, ATurntableThatCannotBeWrittenFailsTheScriptAndLeavesNoFrame) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   fs::create_directory(dir / "t_2.png");
   const auto r = run_gui(dir, "wait 1\nturntable 4 t_%d.png\nquit\n");

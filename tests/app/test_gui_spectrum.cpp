@@ -12,12 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image/image_io.h"
+#include "support/gui_script.h"
 #include "support/test_support.h"
 
 namespace tfwb {
 namespace {
-
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 nlohmann::json read_json(const std::filesystem::path& path) { return nlohmann::json::parse(test::read_text(path)); }
 
@@ -43,7 +42,7 @@ constexpr std::array<std::array<int, 3>, 3> kCurveColours{{{215, 30, 30}, {0, 15
 }  // namespace
 
 TEST(GuiSpectrum, ASettingDrawsTheThreeCurvesComputedOnceAndTurnsThemOff) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   test::write_text(dir / "script.txt",
                    "wait 2\ndump_state off.json\nscreenshot off.png\n"

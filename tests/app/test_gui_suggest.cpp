@@ -8,6 +8,7 @@
 #include <string>
 #include <variant>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 #include "widgets/preset_json.h"
 
@@ -17,13 +18,8 @@ namespace {
 
 using tfwb::test::quoted;
 
-bool have_xvfb() { return test::run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
-
 test::CommandResult run_gui(const test::TempDir& dir, const std::string& script) {
-  test::write_text(dir / "script.txt", script);
-  return test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                           " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
-                           " gui synthetic:phantom --script script.txt 2>&1");
+  return test::run_gui_script(dir, "synthetic:phantom", script);
 }
 
 std::size_t count_triangles(const TfDocument& doc) {
@@ -35,7 +31,7 @@ std::size_t count_triangles(const TfDocument& doc) {
 }  // namespace
 
 TEST(GuiSuggest, ButtonAndScriptActionPutTheSuggestionInTheEditorAndUndoRestoresTheTf) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto r = run_gui(dir, R"(wait 2
 save_preset start.json
@@ -75,7 +71,7 @@ quit
 }
 
 TEST(GuiSuggest, ScriptRefusesACountOutsideTheRange) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
   const auto too_many = run_gui(dir, "wait 1\nsuggest 40\nquit\n");
   EXPECT_NE(too_many.exit_code, 0) << too_many.output;
