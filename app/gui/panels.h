@@ -2,6 +2,8 @@
 // The workbench's panels. Each draws one part of the state into its rectangle of the window and
 // turns the input it receives into edits (workbench_actions.h); none holds state of its own.
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/gui/workbench.h"
 
@@ -46,6 +48,19 @@ void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 void open_render_output_dialog(Workbench& wb, RenderOutputState::Kind kind);
 void draw_render_output_dialog(Workbench& wb);
 void update_render_output(Workbench& wb);
+// File > Open volume..., Recent volumes and a drop on the window (open_volume.cpp): start_open_volume
+// reads SPEC (any volume spec tfwb reads) and makes its analysis on a worker thread while the old
+// volume stays shown; update_open_volume, once a frame before the view updates, puts a finished
+// one in place of the old (or shows the error naming the file and keeps the old).
+// wait_open_volume blocks until the load ended and is in place (scripts); returns the error, ""
+// on success. open_dropped_paths is what the window's drop callback calls: it opens the first.
+void start_open_volume(Workbench& wb, const std::string& spec);
+void update_open_volume(Workbench& wb);
+std::string wait_open_volume(Workbench& wb);
+void open_dropped_paths(Workbench& wb, const std::vector<std::string>& paths);
+void open_volume_dialog(Workbench& wb);
+void draw_open_volume_dialog(Workbench& wb);
+void draw_open_volume_progress(Workbench& wb);  // inside the status bar, while a load runs
 void draw_help(Workbench& wb);                               // help_panel.cpp
 // The keyboard shortcuts the help panel lists (help_panel.cpp), handled after the panels.
 void handle_shortcuts(Workbench& wb);

@@ -56,6 +56,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"load_preset", {1, 1, Arg::Path, {}}},
       {"import_paraview", {1, 1, Arg::Path, {}}},
       {"export_paraview", {1, 1, Arg::Path, {}}},
+      {"open_volume", {1, 1, Arg::Text, {}}},  // SPEC (a file, a DICOM folder, synthetic:...)
+      {"drop", {1, 16, Arg::Text, {}}},        // PATH... as dropped on the window
       {"gallery_generate", {0, 2, Arg::Number, {}}},
       {"gallery_pick", {1, 1, Arg::Number, {}}},
       {"undo", {0, 0, Arg::Word, {}}},

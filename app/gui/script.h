@@ -35,6 +35,10 @@
 //                                      blanks, e.g. Viridis (matplotlib)) as the 1D colour channel
 //   widget_color_map NAME              the selected widgets' colour from that map at their centre
 //   save_preset PATH / load_preset PATH / import_paraview PATH / export_paraview FOLDER
+//   open_volume SPEC                   open another volume (File > Open volume...): waits until it is
+//                                      loaded and shown; fails naming the file when it cannot be read
+//   drop PATH...                       the paths dropped on the window (the first is opened), waiting
+//                                      as open_volume does
 //   gallery_generate [COUNT [SHOWN]]  a design gallery of COUNT TFs around the document, SHOWN
 //                                      of them shown (the Gallery panel's; waits until it is shown)
 //   gallery_pick INDEX                 load the gallery's TF INDEX (its label, from 0): one undoable edit

@@ -12,6 +12,7 @@
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
+#include "classify/analysis/histogram.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
@@ -53,6 +54,16 @@ std::string state_json(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
   nlohmann::json j;
   j["frame"] = wb.frame;
+  const Volume& volume = wb.analysis->volume();
+  const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = wb.value_window()});
+  j["volume"] = {{"spec", wb.options.volume},
+                 {"dims", volume.dims()},
+                 {"spacing_mm", {volume.spacing_mm()[0], volume.spacing_mm()[1], volume.spacing_mm()[2]}},
+                 {"default_window", {volume.default_window().lo, volume.default_window().hi}},
+                 {"histogram_1d", {{"window", {h.window.lo, h.window.hi}}, {"counts", h.counts}, {"total", h.total()}}},
+                 {"recent", wb.open_volume.recent},
+                 {"loading", wb.open_volume.running},
+                 {"error", wb.open_volume.error}};
   j["display"] = {io.DisplaySize.x, io.DisplaySize.y};
   j["panels"] = {{"render_view", rect_json(wb.render_view_rect)},
                  {"editor_2d", rect_json(wb.editor_2d_rect)},
@@ -241,6 +252,10 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       import_paraview_file(wb, w[1]);
     } else if (name == "export_paraview") {
       export_paraview_folder(wb, w[1]);
+    } else if (name == "open_volume" || name == "drop") {
+      if (name == "open_volume") start_open_volume(wb, w[1]);
+      else open_dropped_paths(wb, std::vector<std::string>(w.begin() + 1, w.end()));
+      if (const std::string error = wait_open_volume(wb); !error.empty()) fail(error);
     } else if (name == "gallery_generate") {
       if (w.size() > 1) wb.gallery.count = static_cast<int>(*parse_int64(w[1]));
       if (w.size() > 2) wb.gallery.clusters = static_cast<int>(*parse_int64(w[2]));

@@ -52,6 +52,13 @@ float draw_menu(Workbench& wb) {
   if (!ImGui::BeginMainMenuBar()) return height;
   height = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open volume...")) open_volume_dialog(wb);
+    if (!wb.open_volume.recent.empty() && ImGui::BeginMenu("Recent volumes")) {
+      for (const std::string& v : std::vector<std::string>(wb.open_volume.recent))
+        if (ImGui::MenuItem((v + "##volume").c_str())) start_open_volume(wb, v);
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
     if (ImGui::MenuItem("Open preset...", "Ctrl+O")) open_preset_dialog(wb, PresetDialogState::Kind::Open);
     if (ImGui::MenuItem("Save preset", "Ctrl+S", false, !wb.preset_path.empty())) {
       try {
@@ -112,6 +119,7 @@ void draw_status(Workbench& wb, const PixelRect& rect) {
   ImGui::PopStyleVar();
   if (wb.status_is_error) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.45f, 1.f), "%s", wb.status.c_str());
   else ImGui::TextUnformatted(wb.status.c_str());
+  draw_open_volume_progress(wb);
   char right[256];
   std::snprintf(right, sizeof right, "%s%s  |  undo %zu  redo %zu  |  %s", has_unsaved_changes(wb) ? "unsaved changes  |  " : "",
                 wb.autosave.enabled() ? "autosaved" : "no autosave", wb.editor.history().undo_steps(),
@@ -134,6 +142,7 @@ void draw_workbench(Workbench& wb) {
   draw_settings_and_probe(wb, layout.settings);
   draw_status(wb, layout.status);
   draw_preset_dialog(wb);
+  draw_open_volume_dialog(wb);
   draw_render_output_dialog(wb);
   draw_help(wb);
 }
@@ -161,6 +170,14 @@ class ImGuiSession {
   ImGuiSession(const ImGuiSession&) = delete;
   ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
+
+// A file or folder dropped on the window opens as the volume (the window's user pointer is the
+// workbench while it runs).
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  auto* wb = static_cast<Workbench*>(glfwGetWindowUserPointer(window));
+  if (!wb || count <= 0) return;
+  open_dropped_paths(*wb, std::vector<std::string>(paths, paths + count));
+}
 
 // Ends the gestures of items that are no longer active.
 void close_dangling_gestures(Workbench& wb) {
@@ -205,6 +222,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     wb.preset_description = preset.description;
     wb.recent_presets.push_back(options.preset);
   }
+  wb.open_volume.recent.push_back(options.volume);
   wb.saved_document = wb.doc();
   wb.saved_document.selection.clear();
   WindowOptions window_options;
@@ -233,6 +251,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
       }
     } gl_resources{wb};
     wb.view.renderer = std::make_unique<SliceRenderer>(*window);
+    glfwSetWindowUserPointer(window->window(), &wb);
+    glfwSetDropCallback(window->window(), on_drop);
     // The session starts (and may restore a crashed one's work) once its window and GL objects exist.
     if (const auto recovered = wb.autosave.begin_session(options.volume)) {
       wb.editor = TfEditor(recovered->preset.document);
@@ -257,6 +277,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         const bool script_running = player && !player->done();
         if (script_running) player->begin_frame(wb);
         if (player && player->done() && !options.screenshot.empty() && !script_running) final_screenshot_due = true;
+        update_open_volume(wb);    // a volume loaded on its worker replaces the shown one
         update_render_output(wb);  // a turntable's next frame, before the view draws itself again
         // A script's screenshots and state see the render a synchronous table build would give.
         update_render(wb, final_screenshot_due || (script_running && player->frame_reads_render()));
@@ -300,6 +321,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     }
     autosave_if_changed(wb);
   }
+  glfwSetDropCallback(window->window(), nullptr);
+  glfwSetWindowUserPointer(window->window(), nullptr);
   wb.autosave.end_session();
   return exit_code;
 }

@@ -15,6 +15,7 @@
 
 #include "app/gui/autosave.h"
 #include "app/gui/gallery_state.h"
+#include "app/gui/open_volume_state.h"
 #include "app/gui/script.h"
 #include "app/gui/tools.h"
 #include "classify/analysis/boundary_tf.h"
@@ -212,6 +213,7 @@ struct Workbench {
   RenderOutputState render_output;
   BoundaryPanelState boundaries;
   GalleryPanelState gallery;
+  OpenVolumeState open_volume;
   SuggestPanelState suggest;
   bool show_help = false;
   bool show_contour_spectrum = false;  // the 1D editor draws the contour spectrum under its histogram
