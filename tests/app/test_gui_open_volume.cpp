@@ -2,7 +2,8 @@
 // on the window; the script's open_volume and drop go through the functions those call): the new
 // volume's dims and histogram replace the old ones (the histogram voxel for voxel as tfwb's
 // analysis of that volume computes it), the view draws again, the TF document and its undo history
-// stay, the recent volumes list it first, and a volume that cannot be read fails the script naming
+// stay (a value window that was the old volume's default follows the new one, a chosen one is
+// kept), the recent volumes list it first, and a volume that cannot be read fails the script naming
 // the file and the line. Skips without xvfb-run.
 #include <gtest/gtest.h>
 
@@ -106,4 +107,39 @@ TEST(GuiOpenVolume, TheScriptActionsNeedTheirArguments) {
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("line 2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("open_volume"), std::string::npos) << r.output;
+}
+
+TEST(GuiOpenVolume, AWindowThatWasTheOldVolumesDefaultFollowsTheNewVolumeAndAChosenOneIsKept) {
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const ValueWindow old_default = VolumeAnalysis(load_volume("synthetic:phantom:24")).default_window();
+  const ValueWindow new_default = VolumeAnalysis(load_volume("synthetic:sphere:16")).default_window();
+  ASSERT_FALSE(old_default.lo == new_default.lo && old_default.hi == new_default.hi) << "the two volumes' windows must differ";
+  const ValueWindow chosen{old_default.lo + 0.25 * (old_default.hi - old_default.lo), old_default.hi};
+  const auto run = [&](const std::string& name, const ValueWindow& window) {
+    Preset preset{name, "", default_document()};
+    preset.document.window = window;
+    save_preset(dir / (name + ".json"), preset);
+    return test::run_gui_script(dir, "synthetic:phantom:24 --preset " + name + ".json",
+                                "wait 2\nopen_volume synthetic:sphere:16\nwait 1\nsave_preset " + name +
+                                    "_after.json\ndump_state " + name + "_state.json\nundo\nsave_preset " + name +
+                                    "_undone.json\nquit\n");
+  };
+  const auto d = run("default", old_default);
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const nlohmann::json followed = read_json(dir / "default_state.json");
+  EXPECT_EQ(followed["value_window"], nlohmann::json({new_default.lo, new_default.hi}));
+  EXPECT_FALSE(load_preset(dir / "default_after.json").document.window.has_value());
+  EXPECT_EQ(followed["undo_steps"], 1) << "one undoable edit takes the window off";
+  const auto undone = load_preset(dir / "default_undone.json").document.window;
+  ASSERT_TRUE(undone.has_value());
+  EXPECT_EQ(undone->lo, old_default.lo);
+  EXPECT_EQ(undone->hi, old_default.hi);
+
+  const auto c = run("chosen", chosen);
+  EXPECT_NE(c.exit_code, 0) << "nothing to undo: the chosen window was kept without an edit\n" << c.output;
+  EXPECT_NE(c.output.find("nothing to undo"), std::string::npos) << c.output;
+  const nlohmann::json kept = read_json(dir / "chosen_state.json");
+  EXPECT_EQ(kept["value_window"], nlohmann::json({chosen.lo, chosen.hi}));
+  EXPECT_EQ(kept["undo_steps"], 0);
 }
