@@ -23,6 +23,7 @@ constexpr Shortcut kKeys[] = {
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Delete, Backspace", "delete the selected widget (or 1D control point)"},
     {"Ctrl+O", "open a preset"},
+    {"Ctrl+Shift+O", "open another volume (or drop a file or folder on the window)"},
     {"Ctrl+S", "save the preset (Ctrl+Shift+S: save as)"},
     {"Ctrl+I", "import a ParaView preset"},
     {"R", "reset the view"},
@@ -100,13 +101,14 @@ void draw_help(Workbench& wb) {
 
 void handle_shortcuts(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || wb.dialog.kind != PresetDialogState::Kind::None) return;
+  if (io.WantTextInput || wb.dialog.kind != PresetDialogState::Kind::None || wb.open_volume.dialog_open) return;
   if (ImGui::IsAnyMouseDown()) return;  // not in the middle of a drag
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ctrl) {
     if (pressed(GLFW_KEY_Z) && shift) redo(wb);
     else if (pressed(GLFW_KEY_Z)) undo(wb);
     else if (pressed(GLFW_KEY_Y)) redo(wb);
+    else if (pressed(GLFW_KEY_O) && shift) open_volume_dialog(wb);
     else if (pressed(GLFW_KEY_O)) open_preset_dialog(wb, PresetDialogState::Kind::Open);
     else if (pressed(GLFW_KEY_S) && (shift || wb.preset_path.empty())) open_preset_dialog(wb, PresetDialogState::Kind::Save);
     else if (pressed(GLFW_KEY_S)) {

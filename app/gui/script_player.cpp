@@ -317,6 +317,8 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   reads_render_ = std::any_of(f.actions.begin(), f.actions.end(), [](const ScriptAction& a) {
     return a.name() == "screenshot" || a.name() == "dump_state" || a.name() == "probe" || a.name() == "quit";
   });
+  // A volume opened through the dialog or a drop is in place before what reads the render.
+  if (reads_render_ && wb.open_volume.running) wait_open_volume(wb);
   // The last frame was drawn while a table was built: draw it again with the table first.
   if (reads_render_ && wb.view.table_pending) update_render(wb, /*wait_for_tables=*/true);
   if (f.resize) glfwSetWindowSize(wb.window->window(), (*f.resize)[0], (*f.resize)[1]);

@@ -52,7 +52,7 @@ float draw_menu(Workbench& wb) {
   if (!ImGui::BeginMainMenuBar()) return height;
   height = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open volume...")) open_volume_dialog(wb);
+    if (ImGui::MenuItem("Open volume...", "Ctrl+Shift+O")) open_volume_dialog(wb);
     if (!wb.open_volume.recent.empty() && ImGui::BeginMenu("Recent volumes")) {
       for (const std::string& v : std::vector<std::string>(wb.open_volume.recent))
         if (ImGui::MenuItem((v + "##volume").c_str())) start_open_volume(wb, v);

@@ -143,3 +143,36 @@ TEST(GuiOpenVolume, AWindowThatWasTheOldVolumesDefaultFollowsTheNewVolumeAndACho
   EXPECT_EQ(kept["value_window"], nlohmann::json({chosen.lo, chosen.hi}));
   EXPECT_EQ(kept["undo_steps"], 0);
 }
+
+TEST(GuiOpenVolume, TheDialogOpensAVolumeAndAFailedOpenKeepsTheOldOneAndNamesTheFile) {
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const auto r = test::run_gui_script(dir, "synthetic:phantom:24", R"(wait 2
+key ctrl+shift+o
+wait 2
+key ctrl+a
+type synthetic:phantom:32
+key enter
+wait 1
+dump_state opened.json
+key ctrl+shift+o
+wait 2
+key ctrl+a
+type no_such_volume.nrrd
+key enter
+wait 1
+dump_state failed.json
+quit
+)");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json opened = read_json(dir / "opened.json");
+  EXPECT_EQ(opened["volume"]["dims"], nlohmann::json({32, 32, 32}));
+  EXPECT_EQ(opened["volume"]["spec"], "synthetic:phantom:32");
+  const nlohmann::json failed = read_json(dir / "failed.json");
+  EXPECT_EQ(failed["volume"]["dims"], nlohmann::json({32, 32, 32})) << "the old volume is kept";
+  EXPECT_EQ(failed["volume"]["spec"], "synthetic:phantom:32");
+  EXPECT_NE(failed["volume"]["error"].get<std::string>().find("no_such_volume.nrrd"), std::string::npos) << failed["volume"];
+  EXPECT_NE(failed["status"].get<std::string>().find("no_such_volume.nrrd"), std::string::npos) << failed["status"];
+  EXPECT_EQ(failed["volume"]["recent"], nlohmann::json({"synthetic:phantom:32", "synthetic:phantom:24"}));
+  EXPECT_EQ(failed["render"]["error"], "");
+}
