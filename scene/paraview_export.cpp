@@ -18,18 +18,13 @@
 namespace tfwb {
 namespace {
 
+std::string num(double v) { return round_trip_number(v); }  // scene/paraview_script.h
+
 namespace fs = std::filesystem;
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return text;
-}
-
-// A double as Python reads it back exactly (17 significant digits).
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
 }
 
 std::string vec(const glm::dvec3& v) {

@@ -162,6 +162,12 @@ std::string paraview_readme_text(const std::string& volume_line, const std::vect
   return r.str();
 }
 
+std::string round_trip_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
 ParaViewBoxes paraview_boxes(const TfTable2D& tf, const ValueWindow& window, double g_max) {
   constexpr std::size_t kCellsValue = 64, kCellsGradient = 32;
   ParaViewBoxes out;

@@ -9,6 +9,9 @@
 
 namespace tfwb {
 
+// A double in 17 significant digits: Python and ParaView's state reader read it back exactly.
+std::string round_trip_number(double v);
+
 // render.py: a header, `settings` (Python assignments), then the code that draws them.
 std::string paraview_script_text(const std::string& settings);
 

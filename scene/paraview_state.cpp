@@ -7,17 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scene/paraview_script.h"
+
 namespace tfwb {
 namespace {
 
+std::string num(double v) { return round_trip_number(v); }  // scene/paraview_script.h
+
 // Proxy ids of the state (any distinct numbers; ParaView maps them to its own on loading).
 constexpr int kOpacityId = 1, kLookupId = 2, kTransfer2dId = 3;
-
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
 
 // XML attribute text: the five characters XML reserves, escaped.
 std::string attribute(const std::string& text) {

@@ -156,14 +156,7 @@ void draw_open_volume_dialog(Workbench& wb) {
   OpenVolumeState& s = wb.open_volume;
   if (!s.dialog_open) return;
   const char* name = "Open volume";
-  if (s.just_opened) {
-    ImGui::OpenPopup(name);
-    s.just_opened = false;
-  }
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
-  if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!begin_dialog(name, s.just_opened)) {
     s.dialog_open = false;
     return;
   }

@@ -79,5 +79,9 @@ void track_item_gesture(Workbench& wb);
 // (move_to NAME; workbench.cpp). `width` > 0: only the item's first `width` pixels, for items
 // with their label on the right (sliders: ImGui::CalcItemWidth()).
 void record_item(Workbench& wb, const char* name, float width = 0.f);
+// The workbench's dialogs: a 640-pixel modal popup centred in the window, opened on the frame
+// `just_opened` is set (which it clears); false when it is not shown (closed), else the caller
+// draws its items and ends it with ImGui::EndPopup (preset_dialog.cpp).
+bool begin_dialog(const char* name, bool& just_opened);
 
 }  // namespace tfwb::app::gui

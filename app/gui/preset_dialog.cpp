@@ -58,18 +58,22 @@ void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind) {
   else if (kind == PresetDialogState::Kind::ExportParaview) set_path(wb.dialog, wb.preset_name + "_paraview");
 }
 
-void draw_preset_dialog(Workbench& wb) {
-  PresetDialogState& d = wb.dialog;
-  if (d.kind == PresetDialogState::Kind::None) return;
-  const char* name = title(d.kind);
-  if (d.just_opened) {
+bool begin_dialog(const char* name, bool& just_opened) {
+  if (just_opened) {
     ImGui::OpenPopup(name);
-    d.just_opened = false;
+    just_opened = false;
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
-  if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  return ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+}
+
+void draw_preset_dialog(Workbench& wb) {
+  PresetDialogState& d = wb.dialog;
+  if (d.kind == PresetDialogState::Kind::None) return;
+  const char* name = title(d.kind);
+  if (!begin_dialog(name, d.just_opened)) {
     d.kind = PresetDialogState::Kind::None;
     return;
   }

@@ -81,14 +81,7 @@ void draw_render_output_dialog(Workbench& wb) {
   RenderOutputState& d = wb.render_output;
   if (d.kind == RenderOutputState::Kind::None) return;
   const char* name = title(d.kind);
-  if (d.just_opened) {
-    ImGui::OpenPopup(name);
-    d.just_opened = false;
-  }
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
-  if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!begin_dialog(name, d.just_opened)) {
     d.kind = RenderOutputState::Kind::None;
     return;
   }
