@@ -5,6 +5,7 @@
 
 #include "app/cli_parse.h"
 #include "classify/error.h"
+#include "classify/io/text_parse.h"
 #include "render/clip.h"
 
 namespace tfwb::app {
@@ -18,32 +19,40 @@ void add_clip_options(CLI::App& cmd, ClipArgs& args) {
                  "the volume's centre along its index axes (n need not be unit)");
 }
 
+VoxelBox checked_crop(const std::string& text, const Dims& dims, const std::string& option) {
+  const VoxelBox box = parse_crop(text, option);
+  for (int a = 0; a < 3; ++a)
+    if (box.begin[a] >= box.end[a] || box.end[a] > dims[a])
+      throw Error("", option, "the box " + text + " must keep at least one voxel along each axis and end within the "
+                              "volume's " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                              std::to_string(dims[2]) + " voxels");
+  return box;
+}
+
+glm::dvec4 parse_clip_plane(const std::string& text, const std::string& option) {
+  const std::vector<std::string> items = split_list(text, option);
+  glm::dvec4 plane(0.0);
+  bool ok = items.size() == 4;
+  for (std::size_t i = 0; ok && i < 4; ++i) {
+    const auto x = parse_double(items[i]);
+    ok = x && std::isfinite(*x);
+    if (ok) plane[static_cast<int>(i)] = *x;
+  }
+  if (!ok || !(glm::length(glm::dvec3(plane)) > 0.0))
+    throw Error("", option, "expects nx,ny,nz,d (finite numbers, a non-zero normal), got '" + text + "'");
+  return plane;
+}
+
 ClipSettings clip_settings(const ClipArgs& args, const Volume& volume) {
   ClipSettings clip;
-  const auto& dims = volume.dims();
-  const auto& sp = volume.spacing_mm();
   if (!args.crop.empty()) {
-    const VoxelBox box = parse_crop(args.crop, "--crop");
-    for (int a = 0; a < 3; ++a)
-      if (box.begin[a] >= box.end[a] || box.end[a] > dims[a])
-        throw Error("", "--crop", "the box " + args.crop + " must keep at least one voxel along each axis and end "
-                                  "within the volume's " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-                                  "x" + std::to_string(dims[2]) + " voxels");
-    set_crop_voxels(clip, box.begin, box.end, dims, {sp[0], sp[1], sp[2]});
+    const VoxelBox box = checked_crop(args.crop, volume.dims(), "--crop");
+    const auto& sp = volume.spacing_mm();
+    set_crop_voxels(clip, box.begin, box.end, volume.dims(), {sp[0], sp[1], sp[2]});
   }
   if (!args.plane.empty()) {
-    const std::vector<std::string> items = split_list(args.plane, "--clip-plane");
-    std::vector<double> v;
-    for (const std::string& item : items) {
-      char* end = nullptr;
-      const double x = std::strtod(item.c_str(), &end);
-      if (end == item.c_str() || *end != '\0' || !std::isfinite(x)) v.clear(), v.resize(5);
-      else v.push_back(x);
-    }
-    const glm::dvec3 n = v.size() == 4 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
-    if (v.size() != 4 || !(glm::length(n) > 0.0))
-      throw Error("", "--clip-plane", "expects nx,ny,nz,d (finite numbers, a non-zero normal), got '" + args.plane + "'");
-    set_clip_plane(clip, n, v[3]);
+    const glm::dvec4 plane = parse_clip_plane(args.plane, "--clip-plane");
+    set_clip_plane(clip, glm::dvec3(plane), plane.w);
   }
   return clip;
 }

@@ -8,11 +8,9 @@
 
 #include <imgui.h>
 
-#include "app/cli_parse.h"
+#include "app/clip_args.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench.h"
-#include "classify/error.h"
-#include "classify/io/text_parse.h"
 #include "render/clip.h"
 
 namespace tfwb::app::gui {
@@ -44,11 +42,8 @@ void run_clip_action(Workbench& wb, const std::string& name, const std::string& 
       clip.crop = false;
       return;
     }
-    const VoxelBox box = parse_crop(value, "crop");
-    const auto& dims = wb.analysis->volume().dims();
+    const VoxelBox box = checked_crop(value, wb.analysis->volume().dims(), "");
     for (int a = 0; a < 3; ++a) {
-      if (box.begin[a] >= box.end[a] || box.end[a] > dims[a])
-        throw Error("", "", "the box " + value + " must keep at least one voxel along each axis and end within the volume");
       wb.view.crop_voxels[2 * a] = static_cast<int>(box.begin[a]);
       wb.view.crop_voxels[2 * a + 1] = static_cast<int>(box.end[a]);
     }
@@ -59,17 +54,8 @@ void run_clip_action(Workbench& wb, const std::string& name, const std::string& 
     clip.plane = false;
     return;
   }
-  const std::vector<std::string> items = split_list(value, "clip_plane");
-  double v[4] = {};
-  bool ok = items.size() == 4;
-  for (std::size_t i = 0; ok && i < 4; ++i) {
-    const auto x = parse_double(items[i]);
-    ok = x && std::isfinite(*x);
-    if (ok) v[i] = *x;
-  }
-  const glm::dvec3 n(v[0], v[1], v[2]);
-  if (!ok || !(glm::length(n) > 0.0)) throw Error("", "", "expects nx,ny,nz,d (a non-zero normal) or off, got '" + value + "'");
-  set_clip_plane(clip, n, v[3]);
+  const glm::dvec4 plane = parse_clip_plane(value, "");
+  set_clip_plane(clip, glm::dvec3(plane), plane.w);
 }
 
 void draw_clip_settings(Workbench& wb) {
