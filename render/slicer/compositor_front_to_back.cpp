@@ -46,9 +46,10 @@ void append_mask(std::vector<float>& xyz, const std::vector<glm::dvec3>& mask) {
 // smaller depths), and whenever the draws since the last check hold check_every_samples samples,
 // a mask pass into the depth buffer alone sets saturated pixels to depth 1, where no later slice
 // passes. `xyz` holds the draws' vertices; `mask` is the polygon the mask is drawn over (empty:
-// the whole viewport). Returns the number of mask passes.
-int draw_front_to_back(const SliceFrame& f, std::vector<float> xyz, const std::vector<Draw>& draws,
-                       const std::vector<glm::dvec3>& mask) {
+// the whole viewport). Sets `checks` to the number of mask passes. Drawn in steps, each draw is
+// a step.
+FrameSteps draw_front_to_back(const SliceFrame& f, std::vector<float> xyz, std::vector<Draw> draws,
+                              std::vector<glm::dvec3> mask, int& checks) {
   const GlApi& gl = f.gl;
   const EarlyRayTermination& termination = f.settings.early_termination;
   // One vertex buffer: the draws', then the mask's triangles.
@@ -70,7 +71,8 @@ int draw_front_to_back(const SliceFrame& f, std::vector<float> xyz, const std::v
   gl.ClearDepth(1.0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthMask(GL_TRUE);
-  int checks = 0, samples_since_check = 0;
+  checks = 0;
+  int samples_since_check = 0;
   // Consecutive draws of one program and adjacent vertices go out as one.
   Draw pending;
   const auto flush = [&] {
@@ -94,27 +96,34 @@ int draw_front_to_back(const SliceFrame& f, std::vector<float> xyz, const std::v
       else pending.count += d.count;
     }
     samples_since_check += d.samples;
-    if (samples_since_check < termination.check_every_samples || i + 1 == draws.size()) continue;
-    flush();
-    samples_since_check = 0;
-    // The mask: the colour so far is sampled, the depth alone is written.
-    f.target.bind_depth_only();
-    gl.Disable(GL_BLEND);
-    gl.DepthFunc(GL_ALWAYS);
-    gl.BindTextureUnit(kCompositedUnit, f.target.texture_name());
-    gl.UseProgram(mask_program);
-    gl.DrawArrays(GL_TRIANGLES, mask_first, mask_count);
-    gl.BindTextureUnit(kCompositedUnit, 0);
-    ++checks;
+    if (samples_since_check >= termination.check_every_samples && i + 1 < draws.size()) {
+      flush();
+      samples_since_check = 0;
+      // The mask: the colour so far is sampled, the depth alone is written.
+      f.target.bind_depth_only();
+      gl.Disable(GL_BLEND);
+      gl.DepthFunc(GL_ALWAYS);
+      gl.BindTextureUnit(kCompositedUnit, f.target.texture_name());
+      gl.UseProgram(mask_program);
+      gl.DrawArrays(GL_TRIANGLES, mask_first, mask_count);
+      gl.BindTextureUnit(kCompositedUnit, 0);
+      ++checks;
+    }
+    if (f.in_steps) {
+      flush();
+      co_yield SliceDrawn{};
+      f.target.bind();
+      gl.Enable(GL_DEPTH_TEST);
+      gl.DepthMask(GL_TRUE);
+    }
   }
   flush();
   gl.DepthFunc(GL_LESS);
-  return checks;
 }
 
 }  // namespace
 
-void composite_front_to_back(const SliceFrame& f, FrameInfo& info) {
+FrameSteps composite_front_to_back(const SliceFrame& f, FrameInfo& info) {
   const FramePlan& plan = f.plan;
   // The slices nearest first, or the three passes in reverse (the entry ring, the interiors
   // nearest first, the exit ring).
@@ -139,7 +148,8 @@ void composite_front_to_back(const SliceFrame& f, FrameInfo& info) {
     for (std::size_t i = slices.first.size(); i-- > 0;) add(program, slices.xyz, slices.first[i], slices.first[i] + slices.count[i]);
   }
   const bool eye_cuts_box = plan.stack.last_is_frustum_section;
-  info.termination_checks = draw_front_to_back(f, std::move(xyz), draws, eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(plan));
+  return draw_front_to_back(f, std::move(xyz), std::move(draws), eye_cuts_box ? std::vector<glm::dvec3>{} : whole_box_cover(plan),
+                            info.termination_checks);
 }
 
 }  // namespace tfwb

@@ -41,7 +41,7 @@ void init_light_buffers(const SliceFrame& f, LightResources& lights, int init_fi
 
 }  // namespace
 
-void composite_half_angle(const SliceFrame& f, LightResources& lights) {
+FrameSteps composite_half_angle(const SliceFrame& f, LightResources& lights) {
   const GlApi& gl = f.gl;
   const FramePlan& plan = f.plan;
   const HalfAngleSlicing& h = *plan.half_angle;
@@ -58,7 +58,8 @@ void composite_half_angle(const SliceFrame& f, LightResources& lights) {
   for (float v : {-1.f, -1.f, 0.f, 3.f, -1.f, 0.f, -1.f, 3.f, 0.f}) eye.xyz.push_back(v);
   f.upload(eye.xyz);
 
-  gl.BindTextureUnit(kLightMapUnit, lights.light_map_for(gl, f.settings.global_light));
+  const GLuint light_map = lights.light_map_for(gl, f.settings.global_light);
+  gl.BindTextureUnit(kLightMapUnit, light_map);
   init_light_buffers(f, lights, init_first);
 
   const GLuint program = f.program(ShaderPass::Eye);
@@ -71,6 +72,11 @@ void composite_half_angle(const SliceFrame& f, LightResources& lights) {
   const std::size_t n = stack.depths.size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = n - 1 - i;  // the light's front to back: largest depth first
+    if (f.in_steps && i > 0) {
+      co_yield SliceDrawn{};  // after a slice's eye and light passes
+      gl.BindTextureUnit(kLightMapUnit, light_map);
+      gl.BlendEquation(GL_FUNC_ADD);
+    }
     f.target.bind();
     gl.Enable(GL_BLEND);
     if (h.eye_front_to_back)
@@ -81,7 +87,6 @@ void composite_half_angle(const SliceFrame& f, LightResources& lights) {
     gl.BindTextureUnit(kLightBufferUnit, lights.buffers[current].texture());
     if (eye.count[k] > 0) gl.DrawArrays(GL_TRIANGLES, eye.first[k], eye.count[k]);
     if (i + 1 == n) break;  // no slice left to light
-
     gl.UseProgram(light_program);
     gl.ProgramUniform1i(light_program, slice_index_location, static_cast<GLint>(k));
     const int first = light_base + light_slices.first[k], count = light_slices.count[k];

@@ -21,6 +21,8 @@ struct SliceFrame {
   const RenderTarget& target;
   GLuint vertex_buffer = 0;
   const SlicePolygons* skipped = nullptr;  // skipping: the visible bricks' polygons per slice
+  // Drawn in steps (render/slicer/frame_steps.h): the compositor suspends after each slice.
+  bool in_steps = false;
   // The program for `pass` with its uniforms set (and the interior's corrected table bound).
   std::function<GLuint(ShaderPass)> program;
   // A program of the early-termination mask shader, its uniforms left to the caller.

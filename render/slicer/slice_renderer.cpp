@@ -3,6 +3,7 @@
 // the plan's compositor (render/slicer/compositor_*.h).
 #include "render/slicer/slice_renderer.h"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 #include "render/slicer/compositor_front_to_back.h"
 #include "render/slicer/compositor_half_angle.h"
 #include "render/slicer/frame_plan.h"
+#include "render/slicer/frame_steps.h"
 #include "render/slicer/frame_uniforms.h"
 #include "render/slicer/light_resources.h"
 #include "render/slicer/preclassification.h"
@@ -47,11 +49,28 @@ struct SliceRenderer::Impl {
   SkippingCache skipping;
   LightResources lights;
 
+  struct Frame;
+  std::unique_ptr<Frame> frame;  // begun and not yet drawn to its end
+
   LoadedScene loaded() const;
   PlanLookups lookups();
   void bind_textures() const;
+  // The GL state every step of a frame starts from, and the one it leaves behind.
+  void enter_frame() const;
+  void leave_frame() const;
   // The target sized to the settings, cleared to transparent black.
   const RenderTarget& clear_target(const FrameSettings& settings);
+};
+
+// A frame from begin_frame until its last step: what its compositor refers to.
+struct SliceRenderer::Impl::Frame {
+  FrameSettings settings;
+  FramePlan plan;
+  std::optional<SlicePolygons> skipped;
+  FrameInfo info;
+  std::optional<SliceFrame> slices;  // refers to the members above
+  FrameSteps steps;
+  int steps_drawn = 0;
 };
 
 LoadedScene SliceRenderer::Impl::loaded() const {
@@ -140,16 +159,19 @@ const RenderTarget& SliceRenderer::target() const {
 }
 
 void SliceRenderer::set_volume(const ScalarField& volume) {
+  impl_->frame.reset();  // planned for what was loaded before
   impl_->volume.set_volume(*impl_->gl, volume);
   impl_->skipping.set_volume(volume);
 }
 
 void SliceRenderer::set_gradients(const GradientVolume& gradients) {
+  impl_->frame.reset();  // planned for what was loaded before
   impl_->volume.set_gradients(*impl_->gl, gradients);
   impl_->skipping.add_gradients(gradients.dims, gradients.texels);
 }
 
 void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
+  impl_->frame.reset();  // planned for what was loaded before
   // The bricks' g ranges gathered from the slabs on their way: no second pass over the gradients.
   SlabRanges g_ranges(volume.dims());
   std::vector<float> g;
@@ -164,27 +186,32 @@ void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
 }
 
 void SliceRenderer::set_shader_gradients(const ShaderGradients& gradients) {
+  impl_->frame.reset();  // planned for what was loaded before
   impl_->volume.set_shader_gradients(gradients);
   impl_->skipping.set_shader_gradients(gradients);
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
+  impl_->frame.reset();  // planned for what was loaded before
   impl_->volume.set_classified(*impl_->gl, rgba);
 }
 
 TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
+  impl_->frame.reset();  // planned for what was loaded before
   const TableUpload upload = impl_->tf.set(*impl_->gl, tf);
   impl_->skipping.set_tf_opacity(opacity_mask(tf));
   return upload;
 }
 
 TableUpload SliceRenderer::set_transfer_function(const TfTable2D& tf) {
+  impl_->frame.reset();  // planned for what was loaded before
   const TableUpload upload = impl_->tf.set(*impl_->gl, tf);
   impl_->skipping.set_tf_opacity(opacity_mask(tf));
   return upload;
 }
 
 TableUpload SliceRenderer::set_preintegration(const PreintegrationTexture& table) {
+  impl_->frame.reset();  // planned for what was loaded before
   bool nodes_changed = false;
   const TableUpload upload = impl_->preint.set(*impl_->gl, table, nodes_changed);
   // The bricks' visibility in preint depends on the table's node spacing only.
@@ -192,13 +219,37 @@ TableUpload SliceRenderer::set_preintegration(const PreintegrationTexture& table
   return upload;
 }
 
-FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
+void SliceRenderer::Impl::enter_frame() const {
+  bind_textures();
+  gl->BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frame_uniforms.id());
+  gl->Disable(GL_DEPTH_TEST);
+  gl->Disable(GL_CULL_FACE);
+  gl->BindVertexArray(vertex_array.id());
+}
+
+void SliceRenderer::Impl::leave_frame() const {
+  gl->BindVertexArray(0);
+  gl->BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, 0);
+  gl->UseProgram(0);
+  gl->Disable(GL_DEPTH_TEST);
+  gl->Disable(GL_BLEND);
+  gl->BlendEquation(GL_FUNC_ADD);
+  gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+FrameInfo SliceRenderer::begin_frame(const FrameSettings& settings, bool in_steps) {
   Impl& m = *impl_;
+  m.frame.reset();
   const GlApi& gl = *m.gl;
   const LoadedScene loaded = m.loaded();
-  const FramePlan plan = plan_frame(settings, loaded, m.lookups());
+  auto f = std::make_unique<Impl::Frame>();
+  f->settings = settings;
+  f->plan = plan_frame(settings, loaded, m.lookups());
+  const FramePlan& plan = f->plan;
 
-  FrameInfo info{static_cast<int>(plan.stack.depths.size()), plan.slice_spacing_mm};
+  FrameInfo& info = f->info;
+  info.slice_count = static_cast<int>(plan.stack.depths.size());
+  info.slice_spacing_mm = plan.slice_spacing_mm;
   info.samples_per_slab = plan.samples_per_slab;
   info.skipped_empty_space = plan.skip_empty_space;
   info.visible_brick_fraction = plan.visible_brick_fraction;
@@ -207,52 +258,85 @@ FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
   info.interior_slab_passes = plan.slab_passes;
   info.corrected_tf_nearest = plan.interior_read == CorrectedTfRead::Nearest;
   info.shader_gradients = plan.variant.shader_gradients;
-  std::optional<SlicePolygons> skipped;
   if (plan.skip_empty_space) {
     const SkippingCache::Occupancy* occupancy =
         m.skipping.occupancy_for(plan.mode, {m.preint.size, m.preint.gradient_bins, m.preint.integrals});
     const ClipSettings& clip = settings.clip;
-    skipped = box_slice_polygons(plan.extent_mm, plan.frame, plan.stack,
-                                 clip.crop ? cropped_boxes(occupancy->boxes, clip.crop_lo, clip.crop_hi) : occupancy->boxes,
-                                 plan.pixel_size_mm);
+    f->skipped = box_slice_polygons(plan.extent_mm, plan.frame, plan.stack,
+                                    clip.crop ? cropped_boxes(occupancy->boxes, clip.crop_lo, clip.crop_hi) : occupancy->boxes,
+                                    plan.pixel_size_mm);
   }
   const RenderTarget& target = m.clear_target(settings);
-  m.bind_textures();
   // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.
   m.lights.ensure_buffers(gl, plan.light_buffer_count, plan.light_buffer_size);
   const FrameUniforms uniforms = make_frame_uniforms(plan, settings, loaded);
   gl.NamedBufferData(m.frame_uniforms.id(), sizeof(uniforms), &uniforms, GL_STREAM_DRAW);
-  gl.BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, m.frame_uniforms.id());
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Disable(GL_CULL_FACE);
-  gl.BindVertexArray(m.vertex_array.id());
+  m.enter_frame();
 
-  const SliceFrame frame{
-      .gl = gl, .settings = settings, .plan = plan, .target = target, .vertex_buffer = m.vertex_buffer.id(),
-      .skipped = skipped ? &*skipped : nullptr,
-      .program = [&](ShaderPass pass) {
-        const GLuint p = m.programs.get(shader_defines(plan.variant, pass), fragment_shader(pass)).id();
-        if (pass == ShaderPass::LightInit) return p;
-        set_ray_uniforms(gl, p, plan, pass == ShaderPass::Light ? plan.half_angle->light_frame : plan.frame);
-        if (pass == ShaderPass::SlabInterior && plan.corrected_tf_entries > 0) gl.BindTextureUnit(kCorrectedTfUnit, m.tf.corrected());
-        return p;
+  Impl::Frame* frame = f.get();
+  f->slices.emplace(SliceFrame{
+      .gl = gl, .settings = f->settings, .plan = plan, .target = target, .vertex_buffer = m.vertex_buffer.id(),
+      .skipped = f->skipped ? &*f->skipped : nullptr,
+      .in_steps = in_steps,
+      .program = [&m, frame](ShaderPass pass) {
+        const FramePlan& p = frame->plan;
+        const GLuint id = m.programs.get(shader_defines(p.variant, pass), fragment_shader(pass)).id();
+        if (pass == ShaderPass::LightInit) return id;
+        set_ray_uniforms(*m.gl, id, p, pass == ShaderPass::Light ? p.half_angle->light_frame : p.frame);
+        if (pass == ShaderPass::SlabInterior && p.corrected_tf_entries > 0) m.gl->BindTextureUnit(kCorrectedTfUnit, m.tf.corrected());
+        return id;
       },
-      .mask_program = [&] { return m.programs.get({}, "saturated_mask.frag.glsl").id(); },
-  };
+      .mask_program = [&m] { return m.programs.get({}, "saturated_mask.frag.glsl").id(); },
+  });
+  const SliceFrame& slices = *f->slices;
   switch (plan.compositor) {
-    case Compositor::BackToFront: composite_back_to_front(frame); break;
-    case Compositor::FrontToBack: composite_front_to_back(frame, info); break;
-    case Compositor::HalfAngle: composite_half_angle(frame, m.lights); break;
+    case Compositor::BackToFront: f->steps = composite_back_to_front(slices); break;
+    case Compositor::FrontToBack: f->steps = composite_front_to_back(slices, f->info); break;
+    case Compositor::HalfAngle: f->steps = composite_half_angle(slices, m.lights); break;
   }
-  gl.BindVertexArray(0);
-  gl.BindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, 0);
-  gl.UseProgram(0);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Disable(GL_BLEND);
-  gl.BlendEquation(GL_FUNC_ADD);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  check_gl_error(gl, "drawing the slices");
+  m.leave_frame();
+  check_gl_error(gl, "planning the slices");
+  m.frame = std::move(f);
   return info;
+}
+
+std::optional<FrameInfo> SliceRenderer::draw_step(int slices) {
+  Impl& m = *impl_;
+  if (!m.frame) throw std::logic_error("SliceRenderer::draw_step: no frame begun");
+  Impl::Frame& f = *m.frame;
+  m.enter_frame();
+  bool done = false;
+  try {
+    for (int i = 0; !done && (i < slices || !f.slices->in_steps); ++i) {
+      done = f.steps.resume();
+      ++f.steps_drawn;
+    }
+  } catch (...) {
+    m.leave_frame();
+    m.frame.reset();
+    throw;
+  }
+  m.leave_frame();
+  check_gl_error(*m.gl, "drawing the slices");
+  if (!done) return std::nullopt;
+  const FrameInfo info = f.info;
+  m.frame.reset();
+  return info;
+}
+
+bool SliceRenderer::frame_pending() const { return static_cast<bool>(impl_->frame); }
+
+double SliceRenderer::frame_progress() const {
+  if (!impl_->frame) return 1.0;
+  const Impl::Frame& f = *impl_->frame;
+  return std::min(1.0, static_cast<double>(f.steps_drawn) / std::max(1, f.info.slice_count));
+}
+
+void SliceRenderer::cancel_frame() { impl_->frame.reset(); }
+
+FrameInfo SliceRenderer::draw(const FrameSettings& settings) {
+  begin_frame(settings, /*in_steps=*/false);
+  return *draw_step(1);
 }
 
 void SliceRenderer::finish() { impl_->gl->Finish(); }

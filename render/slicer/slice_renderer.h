@@ -7,6 +7,7 @@
 // ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
 // and mode.
 #include <memory>
+#include <optional>
 
 #include "render/frame_settings.h"
 #include "render/image/image.h"
@@ -68,6 +69,18 @@ class SliceRenderer {
   // std::invalid_argument for settings the loaded scene cannot serve (a mode without its data,
   // a pre-integration table for another slab length or of the other TF dimension).
   FrameInfo draw(const FrameSettings& settings);
+  // A frame drawn in steps, for a view that must answer input while a slow frame is drawn:
+  // begin_frame plans it (throwing as draw does) and clears the target; each draw_step draws up
+  // to `slices` more slices (a lit slice with its light pass; a ring pass counts as one) and
+  // returns the frame's info once it is complete. The image is draw()'s. Between steps other GL
+  // code may run on the context. A set_* call, draw() or another begin_frame drops an
+  // unfinished frame (then draw_step throws std::logic_error). With in_steps false the first
+  // draw_step draws the whole frame.
+  FrameInfo begin_frame(const FrameSettings& settings, bool in_steps = true);
+  std::optional<FrameInfo> draw_step(int slices);
+  bool frame_pending() const;
+  double frame_progress() const;  // of the pending frame, 0 to 1 (1: none pending)
+  void cancel_frame();
   // Waits until the GL has finished drawing (glFinish), for timing.
   void finish();
   // The last frame, premultiplied RGBA over transparent black.
