@@ -9,11 +9,12 @@
 
 namespace tfwb::app::gui {
 
-// The render view (render_view.cpp): draws the volume into the view's texture when anything it
-// shows changed (call once a frame, before the panels), and the panel with camera and probing.
-// `wait_for_tables`: wait for a table built in the background instead of drawing without it
-// (scripts, before what reads the render).
-void update_render(Workbench& wb, bool wait_for_tables = false);
+// The render view's frames (view_frames.cpp): draws the volume when anything it shows changed,
+// slow frames in steps of about RenderViewState::step_budget_ms per call (call once a UI frame,
+// before the panels). `wait`: wait for a table built in the background instead of drawing
+// without it, and draw the frame to its end (scripts, before what reads the render).
+void update_render(Workbench& wb, bool wait = false);
+// The panel (render_view.cpp): the shown frame, camera and probing.
 void draw_render_view(Workbench& wb, const PixelRect& rect);
 
 void draw_editor_2d(Workbench& wb, const PixelRect& rect);   // tf_editor_2d.cpp

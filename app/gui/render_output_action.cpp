@@ -29,8 +29,8 @@ Rgbf background(const Workbench& wb) {
   return {static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2])};
 }
 
-// One frame with the view's renderer, the pre-integration table waited for; the view draws
-// itself again afterwards (its target now holds this frame).
+// One frame with the view's renderer, the pre-integration table waited for; the view keeps
+// showing its own last frame (a copy), and begins again one it was drawing in steps.
 RgbaImage draw_full_quality(Workbench& wb, const FrameSettings& settings, const std::string& file) {
   if (!wb.view.renderer) throw Error(file, "", "the render view has no renderer");
   try {
@@ -40,12 +40,10 @@ RgbaImage draw_full_quality(Workbench& wb, const FrameSettings& settings, const 
     wb.scene->prepare(settings);
     wb.scene->upload(*wb.view.renderer, settings);
     wb.view.renderer->draw(settings);
-    wb.view.has_image = false;
     return wb.view.renderer->read();
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
-    wb.view.has_image = false;
     throw Error(file, "", std::string("the render view cannot draw this frame: ") + e.what());
   }
 }

@@ -1,15 +1,13 @@
-// The render view: the volume as the slice renderer draws it with the document's TF and render
-// settings, camera interaction (orbit, zoom, pan, reset) and probing. Progressive: while a drag
-// is in progress (camera or TF) frames are drawn with render/slicer/interactive_settings.h's reduced
-// settings (half the size, a quarter of the sample rate, preint as post); the first frame after
-// the drag is drawn in full. While a pre-integration table is built in the background
-// (DocumentScene), preint is drawn as post at the same rate and the corner says so.
+// The render view: the last frame the view's frames drew to its end (app/gui/view_frames.cpp:
+// reduced while a drag is in progress, slow frames in steps while the view shows the last one),
+// camera interaction (orbit, zoom, pan, reset), probing, orientation labels and the status line
+// (which frame is shown, what is being drawn, pre-integration in the background).
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "app/gui/panels.h"
@@ -19,7 +17,6 @@
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/render_target.h"
-#include "render/slicer/interactive_settings.h"
 
 namespace tfwb::app::gui {
 namespace {
@@ -28,16 +25,6 @@ glm::dvec3 box_extent_mm(const Volume& v) {
   const auto& d = v.dims();
   const auto& s = v.spacing_mm();
   return {d[0] * s[0], d[1] * s[1], d[2] * s[2]};
-}
-
-// The frame settings of the view now: full quality, or the reduced ones while interacting.
-FrameSettings view_settings(const Workbench& wb, int width, int height, bool interactive) {
-  FrameSettings s = frame_settings_for(wb.doc().render);
-  s.camera = oriented_camera(wb.view.camera, wb.analysis->volume().metadata());
-  s.width = width;
-  s.height = height;
-  s.clip = wb.view.clip;
-  return interactive ? interactive_settings(s) : s;
 }
 
 void draw_premultiplied(const ImDrawList*, const ImDrawCmd* cmd) {
@@ -89,50 +76,6 @@ void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
 
 }  // namespace
 
-void update_render(Workbench& wb, bool wait_for_tables) {
-  RenderViewState& view = wb.view;
-  const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
-  if (width < 8 || height < 8 || !view.renderer) return;
-  const bool interactive = view.interacting;
-  const FrameSettings settings = view_settings(wb, width, height, interactive);
-  FrameSettings drawn = settings;
-  try {
-    wb.scene->set_document(wb.doc());
-    if (wait_for_tables) {
-      wb.scene->prepare(settings);
-      wb.scene->wait_for_tables();
-    }
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    // Cheap when nothing changed; installs a table finished in the background (the scene's
-    // generation changes, so the view redraws).
-    wb.scene->prepare(settings);
-    if (view.has_image && wb.scene->generation() == view.last_scene_generation && settings == view.last_settings)
-      return;
-    // While the table is built, preint is drawn as post at the same rate: the closest correct image.
-    view.table_pending = wb.scene->preintegration_pending();
-    if (view.table_pending) {
-      drawn.mode = RenderMode::Post;
-      wb.scene->prepare(drawn);
-    }
-    wb.scene->upload(*view.renderer, drawn);
-    const auto drawn_at = Clock::now();
-    view.info = view.renderer->draw(drawn);
-    view.renderer->finish();
-    view.prepare_ms = std::chrono::duration<double, std::milli>(drawn_at - start).count();
-    view.frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - drawn_at).count();
-    view.error.clear();
-  } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
-    view.error = e.what();
-  }
-  view.last_settings = settings;
-  view.drawn_mode = drawn.mode;
-  view.last_scene_generation = wb.scene->generation();
-  view.has_image = view.error.empty();
-  view.full_quality = !interactive;
-  ++view.renders;
-}
-
 void draw_render_view(Workbench& wb, const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
   ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
@@ -152,8 +95,8 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
   draw->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1),
                       ImGui::GetColorU32(ImVec4(float(bg[0]), float(bg[1]), float(bg[2]), 1.f)));
   RenderViewState& view = wb.view;
-  if (view.has_image && view.renderer) {
-    const RenderTarget& target = view.renderer->target();
+  if (view.has_image && view.shown) {
+    const RenderTarget& target = *view.shown;
     const GlContext* context = wb.window;
     draw->AddCallback(draw_premultiplied, const_cast<GlContext*>(context));
     // GL's row 0 is the bottom one: flip the texture vertically.
@@ -213,6 +156,11 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
                 view.table_pending ? "  pre-integrating..." : "", view.frame_ms, tables, view.info.slice_count,
                 view.info.samples_per_slab, s.slices_per_voxel, view.info.slice_spacing_mm / view.info.samples_per_slab,
                 s.width, s.height, view.full_quality ? "" : "  (interactive)");
+  if (view.in_steps) {
+    const std::size_t used = std::strlen(line);
+    std::snprintf(line + used, sizeof line - used, "  drawing %s %.0f %%", view.in_steps->reduced ? "preview" : "full quality",
+                  100.0 * view.renderer->frame_progress());
+  }
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
   draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
   if (wb.doc().render.lighting != Lighting::None && !lightable(view.drawn_mode)) {

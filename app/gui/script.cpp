@@ -90,6 +90,7 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"iso_value", {}},
     {"contour_spectrum", {"on", "off"}},
     {"overlay_opacity", {}},
+    {"step_budget_ms", {}},
 };
 
 constexpr std::size_t kMaxScriptFrames = 324'000;
@@ -297,6 +298,8 @@ class Parser {
       for (std::size_t i = 1; i + 1 < w.size(); i += 2) view_range(name, w[i], w[i + 1], i == 1 ? "S" : "G");
     if (name == "set" && w[1] == "overlay_opacity" && !(number(w[2]) >= 0.0 && number(w[2]) <= 1.0))
       fail("set overlay_opacity takes an opacity from 0 to 1, got " + quote_token(w[2]));
+    if (name == "set" && w[1] == "step_budget_ms" && !(number(w[2]) > 0.0 && number(w[2]) <= 10000.0))
+      fail("set step_budget_ms takes milliseconds above 0 and at most 10000, got " + quote_token(w[2]));
     if (name == "view" && w.size() == 2 && !is_anatomical_view(std::string(w[1])))
       fail("view takes AZ EL [ZOOM] or an anatomical view (" + std::string(anatomical_view_names()) + "), got " +
            quote_token(w[1]));

@@ -97,6 +97,17 @@ std::string state_json(Workbench& wb) {
                  {"frame_ms", v.frame_ms},
                  {"prepare_ms", v.prepare_ms},
                  {"error", v.error}};
+  std::vector<double> ms = v.latency.ui_frame_ms;
+  std::sort(ms.begin(), ms.end());
+  j["render"]["in_steps"] = {{"drawing", v.in_steps.has_value()},
+                             {"step_budget_ms", v.step_budget_ms},
+                             {"last_frame_ui_frames", v.last_frame_ui_frames},
+                             {"ui_frames_while_drawing", v.latency.ui_frames},
+                             {"inputs_while_drawing", v.latency.inputs},
+                             {"ui_frame_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+                             {"ui_frame_ms_p95", ms.empty() ? 0.0 : ms[ms.size() * 95 / 100]},
+                             {"ui_frame_ms_max", ms.empty() ? 0.0 : ms.back()},
+                             {"ui_frames_over_100_ms", std::count_if(ms.begin(), ms.end(), [](double t) { return t > 100.0; })}};
   const ClipSettings& clip = v.last_settings.clip;  // as the last frame drew it
   j["render"]["clip"] = {{"crop", clip.crop},
                          {"crop_lo_mm", {clip.crop_lo.x, clip.crop_lo.y, clip.crop_lo.z}},
@@ -178,6 +189,10 @@ void set_setting(Workbench& wb, const std::string& key, const std::string& value
   }
   if (key == "overlay_opacity") {
     wb.textures.overlay_strength = static_cast<float>(number(value));
+    return;
+  }
+  if (key == "step_budget_ms") {
+    wb.view.step_budget_ms = number(value);
     return;
   }
   change_render_settings(wb, [&](RenderSettings& r) {
@@ -319,8 +334,11 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   });
   // A volume opened through the dialog or a drop is in place before what reads the render.
   if (reads_render_ && wb.open_volume.running) wait_open_volume(wb);
-  // The last frame was drawn while a table was built: draw it again with the table first.
-  if (reads_render_ && wb.view.table_pending) update_render(wb, /*wait_for_tables=*/true);
+  // The last frame was drawn while a table was built, or is being drawn in steps: draw it to its
+  // end (with the table) first.
+  if (reads_render_ && (wb.view.table_pending || wb.view.in_steps)) update_render(wb, /*wait=*/true);
+  const bool input = std::any_of(std::begin(f.buttons), std::end(f.buttons), [](bool b) { return b; }) || !f.keys.empty();
+  if (input && wb.view.in_steps) ++wb.view.latency.inputs;
   if (f.resize) glfwSetWindowSize(wb.window->window(), (*f.resize)[0], (*f.resize)[1]);
   for (const ScriptAction& a : f.actions) run(wb, a);
 

@@ -8,6 +8,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -209,6 +210,19 @@ double Workbench::g_max() {
   return g > 0.0 ? g : 1.0;
 }
 
+namespace {
+
+// The GL objects the workbench holds, released before the window's context goes.
+void release_gl_objects(Workbench& wb) {
+  wb.view.in_steps.reset();
+  wb.view.shown.reset();
+  wb.view.renderer.reset();
+  wb.textures = EditorTextures{};
+  wb.gallery.textures.clear();
+}
+
+}  // namespace
+
 int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   std::optional<ScriptPlayer> player;
   if (input.script) player.emplace(std::move(*input.script));
@@ -244,11 +258,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     // GL objects go before the window's context does, however the loop ends.
     struct GlResources {
       Workbench& wb;
-      ~GlResources() {
-        wb.view.renderer.reset();
-        wb.textures = EditorTextures{};
-        wb.gallery.textures.clear();
-      }
+      ~GlResources() { release_gl_objects(wb); }
     } gl_resources{wb};
     wb.view.renderer = std::make_unique<SliceRenderer>(*window);
     glfwSetWindowUserPointer(window->window(), &wb);
@@ -268,8 +278,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     bool final_screenshot_due = false;
     try {
       while (!wb.quit) {
+        const auto ui_frame_start = std::chrono::steady_clock::now();
         const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting ||
-                          wb.render_output.running;
+                          wb.render_output.running || wb.view.in_steps;
         if (busy) glfwPollEvents();
         else glfwWaitEventsTimeout(0.05);
         ImGui_ImplOpenGL3_NewFrame();
@@ -312,6 +323,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
           title = t;
         }
         autosave_if_changed(wb);
+        if (wb.view.in_steps) record_drawing_frame(wb.view.latency, std::chrono::steady_clock::now() - ui_frame_start);
         ++wb.frame;
         if (window->should_close()) wb.quit = true;
       }

@@ -24,6 +24,7 @@
 #include "classify/analysis/volume_analysis.h"
 #include "classify/volume.h"
 #include "render/camera.h"
+#include "render/gl/render_target.h"
 #include "render/gl/window_display.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
@@ -66,10 +67,41 @@ struct ProbeState {
   int count = 0;          // probes so far
 };
 
+// A frame the view draws in steps across UI frames (app/gui/view_frames.cpp), so that the
+// window answers input while a slow frame is drawn.
+struct FrameInSteps {
+  FrameSettings drawn;          // what the renderer draws: the asked-for frame or its reduced one
+  bool reduced = false;         // the reduced frame of a drag, or the preview before a slow full frame
+  bool full_follows = false;    // a preview: the full frame (full_settings) begins when it ends
+  FrameSettings full_settings;
+  int ui_frames = 0;            // UI frames it has spanned so far
+  double ms = 0.0;              // drawing it so far (glFinish after each step)
+};
+
+// UI frames while a frame was drawn in steps: how many, and how long each took (window frame to
+// window frame), for the input-latency measurement in dump_state.
+struct DrawingLatency {
+  int ui_frames = 0;
+  int inputs = 0;  // script frames with mouse buttons or keys that came while a frame was drawn in steps
+  std::vector<double> ui_frame_ms;  // the last 4096
+};
+inline void record_drawing_frame(DrawingLatency& l, std::chrono::steady_clock::duration d) {
+  ++l.ui_frames;
+  if (l.ui_frame_ms.size() >= 4096) l.ui_frame_ms.erase(l.ui_frame_ms.begin());
+  l.ui_frame_ms.push_back(std::chrono::duration<double, std::milli>(d).count());
+}
+
 // The render view: its renderer, the camera and what the last frame was.
 struct RenderViewState {
   CameraSpec camera;
   std::unique_ptr<SliceRenderer> renderer;
+  std::optional<RenderTarget> shown;       // the last frame drawn to its end: what the view shows
+  std::optional<FrameInSteps> in_steps;    // the frame being drawn, if any
+  double step_budget_ms = 25.0;            // drawing per UI frame while a frame is drawn in steps
+  double ms_per_slice = 0.0;               // of the last steps
+  double full_frame_ms = -1.0, reduced_frame_ms = -1.0;  // the last ones drawn (-1: none yet)
+  int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
+  DrawingLatency latency;
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image

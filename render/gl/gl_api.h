@@ -41,7 +41,8 @@ namespace tfwb {
   X(ProgramUniformMatrix4fv, PROGRAMUNIFORMMATRIX4FV) X(GetUniformiv, GETUNIFORMIV)                 \
   X(NamedBufferSubData, NAMEDBUFFERSUBDATA) X(BindBufferBase, BINDBUFFERBASE)                        \
   X(GetProgramResourceIndex, GETPROGRAMRESOURCEINDEX) X(GetProgramResourceiv, GETPROGRAMRESOURCEIV)       \
-  X(GetTextureImage, GETTEXTUREIMAGE) X(TexImage3D, TEXIMAGE3D) X(GetTexLevelParameteriv, GETTEXLEVELPARAMETERIV)
+  X(GetTextureImage, GETTEXTUREIMAGE) X(TexImage3D, TEXIMAGE3D) X(GetTexLevelParameteriv, GETTEXLEVELPARAMETERIV) \
+  X(CopyImageSubData, COPYIMAGESUBDATA)
 
 struct GlApi {
 #define TFWB_GL_MEMBER(name, stem) PFNGL##stem##PROC name = nullptr;

@@ -101,6 +101,13 @@ int RenderTarget::width() const { return impl_->width; }
 int RenderTarget::height() const { return impl_->height; }
 unsigned RenderTarget::texture_name() const { return impl_->color.id(); }
 
+void RenderTarget::copy_color_from(const RenderTarget& source) const {
+  if (source.width() != width() || source.height() != height())
+    throw std::invalid_argument("RenderTarget::copy_color_from: the targets differ in size");
+  impl_->gl->CopyImageSubData(source.texture_name(), GL_TEXTURE_2D, 0, 0, 0, 0, texture_name(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                              width(), height(), 1);
+}
+
 void RenderTarget::bind() const {
   impl_->gl->BindFramebuffer(GL_FRAMEBUFFER, impl_->framebuffer.id());
   impl_->gl->Viewport(0, 0, impl_->width, impl_->height);

@@ -30,6 +30,8 @@ class RenderTarget {
   void clear(const Rgbaf& rgba) const;
   // Waits for drawing to finish and reads the target back, row 0 at the top.
   RgbaImage read() const;
+  // Copies `source`'s colour (a target of the same size, on the same context) into this one.
+  void copy_color_from(const RenderTarget& source) const;
   // The colour texture's GL name, for a view that wants to show it.
   unsigned texture_name() const;
 

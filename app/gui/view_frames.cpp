@@ -1,0 +1,168 @@
+// The render view's frames (app/gui/panels.h update_render): which frame to draw for the view
+// now, and drawing it so that the window keeps answering input. A frame whose kind was last
+// drawn within the step budget is drawn at once; others are drawn in steps
+// (SliceRenderer::begin_frame / draw_step), about step_budget_ms of slices per UI frame, while
+// the view goes on showing the last frame drawn to its end (RenderViewState::shown). Before a
+// slow full-quality frame its reduced frame (render/slicer/interactive_settings.h) is drawn
+// first, also in steps, so that a change shows at once. A change drops a full frame in steps and
+// begins again; a drag's reduced frame is drawn to its end and the next one then takes the
+// latest camera and TF. A script's screenshot or state (wait) draws the frame to its end first.
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+
+#include "app/gui/panels.h"
+#include "app/gui/view_camera.h"
+#include "app/gui/workbench_actions.h"
+#include "render/gl/gl_context.h"
+#include "render/slicer/interactive_settings.h"
+
+namespace tfwb::app::gui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// The frame settings of the view now: full quality, or the reduced ones while interacting.
+FrameSettings view_settings(const Workbench& wb, int width, int height, bool interactive) {
+  FrameSettings s = frame_settings_for(wb.doc().render);
+  s.camera = oriented_camera(wb.view.camera, wb.analysis->volume().metadata());
+  s.width = width;
+  s.height = height;
+  s.clip = wb.view.clip;
+  return interactive ? interactive_settings(s) : s;
+}
+
+// The renderer's frame, drawn to its end, becomes the one the view shows.
+void show_frame(Workbench& wb, const FrameInfo& info, bool reduced, double ms, int ui_frames) {
+  RenderViewState& view = wb.view;
+  const RenderTarget& drawn = view.renderer->target();
+  if (!view.shown || view.shown->width() != drawn.width() || view.shown->height() != drawn.height())
+    view.shown.emplace(*wb.window, drawn.width(), drawn.height());
+  view.shown->copy_color_from(drawn);
+  view.info = info;
+  view.frame_ms = ms;
+  (reduced ? view.reduced_frame_ms : view.full_frame_ms) = ms;
+  view.full_quality = !reduced;
+  view.last_frame_ui_frames = ui_frames;
+  view.has_image = true;
+  ++view.renders;
+}
+
+// Begins the frame in steps, or draws it at once when its kind was drawn within the budget last
+// time (or a script waits for it).
+// `shows_its_reduced`: the view shows this frame's reduced frame already (a drag that just ended).
+void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interactive, bool wait, bool shows_its_reduced) {
+  RenderViewState& view = wb.view;
+  FrameSettings drawn = settings;
+  // While the table is built, preint is drawn as post at the same rate: the closest correct image.
+  view.table_pending = wb.scene->preintegration_pending();
+  if (view.table_pending) {
+    drawn.mode = RenderMode::Post;
+    wb.scene->prepare(drawn);
+  }
+  view.in_steps.reset();
+  view.renderer->cancel_frame();
+  const auto uploading = Clock::now();
+  wb.scene->upload(*view.renderer, drawn);
+  view.prepare_ms += ms_since(uploading);
+  view.drawn_mode = drawn.mode;
+  const double last_ms = interactive ? view.reduced_frame_ms : view.full_frame_ms;
+  if (wait || (last_ms >= 0.0 && last_ms < view.step_budget_ms)) {
+    const auto start = Clock::now();
+    const FrameInfo info = view.renderer->draw(drawn);
+    view.renderer->finish();
+    show_frame(wb, info, interactive, ms_since(start), 1);
+    return;
+  }
+  FrameInSteps f{.drawn = drawn, .reduced = interactive};
+  // A slow full frame shows its reduced frame first, unless that is what the view shows already
+  // (the drag that just ended drew it).
+  const FrameSettings reduced = interactive_settings(drawn);
+  const bool slow = view.full_frame_ms < 0.0 || view.full_frame_ms > 4.0 * view.step_budget_ms;
+  if (!interactive && slow && !shows_its_reduced) {
+    f = {.drawn = reduced, .reduced = true, .full_follows = true, .full_settings = drawn};
+  }
+  view.renderer->begin_frame(f.drawn);
+  view.in_steps = f;
+}
+
+// Draws the frame in steps for about the step budget (to its end with `wait`).
+void continue_view_frame(Workbench& wb, bool wait) {
+  RenderViewState& view = wb.view;
+  const auto start = Clock::now();
+  while (view.in_steps) {
+    FrameInSteps& f = *view.in_steps;
+    const double left = view.step_budget_ms - ms_since(start);
+    const int slices = wait ? INT_MAX
+                       : view.ms_per_slice > 0.0 ? static_cast<int>(std::clamp(std::floor(left / view.ms_per_slice), 1.0, 256.0))
+                                                 : 1;
+    const auto step = Clock::now();
+    const std::optional<FrameInfo> done = view.renderer->draw_step(slices);
+    view.renderer->finish();
+    const double ms = ms_since(step);
+    f.ms += ms;
+    if (!done && !wait) view.ms_per_slice = ms / slices;  // not done: all `slices` were drawn
+    if (done) {
+      const FrameInSteps ended = f;
+      show_frame(wb, *done, ended.reduced, ended.ms, ended.ui_frames + 1);
+      view.in_steps.reset();
+      if (ended.full_follows) {
+        view.renderer->begin_frame(ended.full_settings);
+        view.in_steps = FrameInSteps{.drawn = ended.full_settings};
+      }
+    }
+    if (!wait && ms_since(start) >= view.step_budget_ms) break;
+  }
+  if (view.in_steps) ++view.in_steps->ui_frames;
+}
+
+}  // namespace
+
+void update_render(Workbench& wb, bool wait) {
+  RenderViewState& view = wb.view;
+  const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
+  if (width < 8 || height < 8 || !view.renderer) return;
+  const bool interactive = view.interacting;
+  const FrameSettings settings = view_settings(wb, width, height, interactive);
+  try {
+    wb.scene->set_document(wb.doc());
+    const auto start = Clock::now();
+    if (wait) {
+      wb.scene->prepare(settings);
+      wb.scene->wait_for_tables();
+    }
+    // Cheap when nothing changed; installs a table finished in the background (the scene's
+    // generation changes, so the view redraws).
+    wb.scene->prepare(settings);
+    // Another frame drawn with the renderer (a turntable's) dropped the one in steps.
+    if (view.in_steps && !view.renderer->frame_pending()) {
+      view.in_steps.reset();
+      view.has_image = false;
+    }
+    const bool current = view.has_image && wb.scene->generation() == view.last_scene_generation && settings == view.last_settings;
+    // A drag's reduced frame goes on to its end; anything else changed begins again.
+    const bool keep = view.in_steps && view.in_steps->reduced && !view.in_steps->full_follows && interactive && !wait;
+    if (!current && !keep) {
+      const bool shows_its_reduced = view.has_image && !view.full_quality && !view.in_steps &&
+                                     wb.scene->generation() == view.last_scene_generation &&
+                                     view.last_settings == interactive_settings(settings);
+      view.prepare_ms = ms_since(start);
+      view.last_settings = settings;
+      view.last_scene_generation = wb.scene->generation();
+      begin_view_frame(wb, settings, interactive, wait, shows_its_reduced);
+    }
+    if (view.in_steps) continue_view_frame(wb, wait);
+    view.error.clear();
+  } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
+    view.error = e.what();
+    view.in_steps.reset();
+    view.last_settings = settings;
+    view.last_scene_generation = wb.scene->generation();
+    view.has_image = false;
+  }
+}
+
+}  // namespace tfwb::app::gui
