@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -55,7 +56,7 @@ void draw_boundary_panel(Workbench& wb) {
   ImGui::TextWrapped("Opacity where the data has boundaries (Kindlmann and Durkin 1998): each voxel's distance p from "
                      "the boundary it lies on, from the first and second derivatives along the gradient, emphasized by "
                      "a tent.");
-  ImGui::PushItemWidth(170.f);
+  ImGui::PushItemWidth(frame_width_for("height", 170.f));
   float width = static_cast<float>(b.width_mm), height = static_cast<float>(b.height),
         offset = static_cast<float>(b.offset_mm);
   if (ImGui::SliderFloat("width", &width, 0.f, 20.f, b.width_mm > 0.0 ? "%.2f mm" : "2 sigma")) b.width_mm = width;
@@ -67,7 +68,7 @@ void draw_boundary_panel(Workbench& wb) {
   record_item(wb, "boundary_offset", ImGui::CalcItemWidth());
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("> 0: toward the higher values (inside a bright object), < 0: the lower");
   ImGui::PopItemWidth();
-  ImGui::Checkbox("1D (the opacity channel)", &b.one_d);
+  checkbox_fitted("1D (the opacity channel)", "boundary_1d", &b.one_d);
   record_item(wb, "boundary_1d");
   if (ImGui::Button("Apply")) apply_boundaries(wb);
   record_item(wb, "boundary_apply");

@@ -3,6 +3,7 @@
 // undoable edit. The combo both the Widget inspector and the 1D editor show.
 #include <imgui.h>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -62,7 +63,7 @@ void color_map_menu_items(Workbench& wb) {
 
 bool color_map_combo(Workbench& wb, const char* label, bool widgets) {
   bool applied = false;
-  ImGui::SetNextItemWidth(170.f);
+  ImGui::SetNextItemWidth(frame_width_for(label, 170.f));
   if (ImGui::BeginCombo(label, widgets ? "colour from a map" : "apply a colour map")) {
     for (const std::string& name : color_map_names())
       if (ImGui::Selectable(name.c_str(), false)) {

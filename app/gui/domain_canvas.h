@@ -68,7 +68,11 @@ void draw_probe_trail(ImDrawList* draw, const DomainCanvas& canvas, const ProbeR
     const ImVec2 p = canvas.to_screen({probe.samples[i].s, y_of(i)});
     draw->AddCircle(p, 8.f, IM_COL32(0, 0, 0, 255), 20, 3.f);
     draw->AddCircle(p, 8.f, IM_COL32(255, 220, 0, 255), 20, 1.5f);
-    draw->AddText(ImVec2(p.x + 10.f, p.y - 7.f), IM_COL32(200, 60, 0, 255), "first feature");
+    // Right of the ring, or left of it where the canvas ends first.
+    const char* label = "first feature";
+    const float width = ImGui::CalcTextSize(label).x;
+    const float x = p.x + 10.f + width <= draw->GetClipRectMax().x ? p.x + 10.f : p.x - 10.f - width;
+    draw->AddText(ImVec2(x, p.y - 7.f), IM_COL32(200, 60, 0, 255), label);
   }
 }
 

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -140,15 +141,15 @@ void draw_gallery_panel(Workbench& wb) {
   GalleryPanelState& g = wb.gallery;
   ImGui::TextWrapped("A design gallery (Marks et al. 1997): TFs sampled around the document, rendered small, the most "
                      "different shown. Click one to load it.");
-  ImGui::PushItemWidth(120.f);
+  ImGui::PushItemWidth(frame_width_for("shown", 120.f));
   ImGui::SliderInt("TFs", &g.count, 4, 256);
   record_item(wb, "gallery_count", ImGui::CalcItemWidth());
-  ImGui::SameLine();
+  same_line_if_fits(labelled_width(ImGui::CalcItemWidth(), "shown"));
   ImGui::SliderInt("shown", &g.clusters, 1, 16);
   record_item(wb, "gallery_clusters", ImGui::CalcItemWidth());
   ImGui::InputInt("seed", &g.seed);
   ImGui::PopItemWidth();
-  ImGui::SameLine();
+  same_line_if_fits(check_width("placements"));
   ImGui::Checkbox("placements", &g.placements);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Random 1D Gaussians and 2D triangles instead of the document's widgets moved");
   if (ImGui::Button(g.running ? "Generate again" : "Generate")) start_gallery(wb);
@@ -160,7 +161,7 @@ void draw_gallery_panel(Workbench& wb) {
     ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(std::max(g.running_count, 1)), ImVec2(-1.f, 0.f),
                        label.c_str());
   }
-  if (!g.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", g.error.c_str());
+  if (!g.error.empty()) text_wrapped_coloured(ImVec4(1.f, 0.45f, 0.4f, 1.f), g.error);
   const float spacing = ImGui::GetStyle().ItemSpacing.x + 2.f * ImGui::GetStyle().FramePadding.x;
   const int per_row = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / (kThumbnailPx + spacing)));
   for (std::size_t i = 0; i < g.textures.size(); ++i) {

@@ -3,10 +3,13 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <utility>
 
+#include "app/gui/fit_text.h"
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 
@@ -76,25 +79,35 @@ Shortcut tool_keys_row() {
 
 void draw_help(Workbench& wb) {
   if (!wb.show_help) return;
+  // As high as its rows, at most the window's height less a margin (it scrolls then); the keys'
+  // column as wide as its longest entry, what they do wrapped in the rest.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float width = std::min(680.f, display.x - 32.f);
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(620.f, 0.f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0.f), ImVec2(width, display.y - 32.f));
   if (ImGui::Begin("Help: keys and mouse", &wb.show_help, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
       const Shortcut tools[] = {tool_keys_row()};
       const std::span<const Shortcut> keys(kKeys);
-      for (const auto& table : {keys.first(kToolKeysRow), std::span<const Shortcut>(tools), keys.subspan(kToolKeysRow),
-                                std::span<const Shortcut>(kMouse)})
+      const std::span<const Shortcut> tables[] = {keys.first(kToolKeysRow), std::span<const Shortcut>(tools),
+                                                  keys.subspan(kToolKeysRow), std::span<const Shortcut>(kMouse)};
+      float keys_w = 0.f;
+      for (const auto& table : tables)
+        for (const Shortcut& s : table) keys_w = std::max(keys_w, ImGui::CalcTextSize(s.keys).x);
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, std::min(keys_w, 0.45f * width));
+      ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
+      for (const auto& table : tables)
         for (const Shortcut& s : table) {
           ImGui::TableNextRow();
           ImGui::TableSetColumnIndex(0);
-          ImGui::TextUnformatted(s.keys);
+          ImGui::TextWrapped("%s", s.keys);
           ImGui::TableSetColumnIndex(1);
-          ImGui::TextUnformatted(s.what);
+          ImGui::TextWrapped("%s", s.what);
         }
       ImGui::EndTable();
     }
-    ImGui::TextDisabled("Scripts (tfwb gui --script FILE) and every panel: docs/gui.md");
+    text_wrapped_disabled("Scripts (tfwb gui --script FILE) and every panel: docs/gui.md");
+    check_panel_fits(wb, "help window");
   }
   ImGui::End();
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 
@@ -47,27 +48,29 @@ bool shape_parameters(Workbench& wb, WidgetShape& shape) {
 void inspect(Workbench& wb, const Widget& selected) {
   Widget w = selected;
   const auto z = wb.doc().z_index(w.id);
-  ImGui::Text("%s widget, id %u, z %zu of %zu", shape_name(w.shape), w.id, z ? *z + 1 : 0, wb.doc().widgets.size());
+  ImGui::TextWrapped("%s widget, id %u, z %zu of %zu", shape_name(w.shape), w.id, z ? *z + 1 : 0, wb.doc().widgets.size());
   if (!w.name.empty()) ImGui::TextWrapped("%s", w.name.c_str());
   if (ImGui::SmallButton("raise")) apply_edit(wb, raise(wb.doc(), w.id));
-  ImGui::SameLine();
+  same_line_if_fits(small_button_width("lower"));
   if (ImGui::SmallButton("lower")) apply_edit(wb, lower(wb.doc(), w.id));
-  ImGui::SameLine();
+  same_line_if_fits(small_button_width("delete"));
   if (ImGui::SmallButton("delete")) {
     delete_selection(wb);
     return;
   }
   bool changed = false;
   ImGui::PushItemWidth(-130.f);
+  // The colours' R, G, B fields where the panel has room for them, else the swatch alone.
+  const ImGuiColorEditFlags colour_flags = ImGui::CalcItemWidth() >= 150.f ? 0 : ImGuiColorEditFlags_NoInputs;
   float color[3] = {float(w.style.color[0]), float(w.style.color[1]), float(w.style.color[2])};
-  if (ImGui::ColorEdit3("colour", color)) w.style.color = {color[0], color[1], color[2]}, changed = true;
+  if (ImGui::ColorEdit3("colour", color, colour_flags)) w.style.color = {color[0], color[1], color[2]}, changed = true;
   track_item_gesture(wb);
-  if (ImGui::Checkbox("colour from the 1D colour channel", &w.style.use_color_map)) changed = true;
+  if (checkbox_fitted("colour from the 1D colour channel", "use_color_map", &w.style.use_color_map)) changed = true;
   if (color_map_combo(wb, "colour map##widget", /*widgets=*/true)) return;  // applied: the next frame shows it
   changed |= slider(wb, "opacity", w.style.opacity, 0, 1);
   // Transport colour: the light that passes the material, 1 - indirect attenuation.
   float transport[3] = {float(1.0 - w.style.indirect[0]), float(1.0 - w.style.indirect[1]), float(1.0 - w.style.indirect[2])};
-  if (ImGui::ColorEdit3("transport colour", transport))
+  if (ImGui::ColorEdit3("transport colour", transport, colour_flags))
     w.style.indirect = {1.0 - transport[0], 1.0 - transport[1], 1.0 - transport[2]}, changed = true;
   track_item_gesture(wb);
   changed |= slider(wb, "shading weight", w.style.shading, 0, 1);
@@ -94,13 +97,14 @@ void draw_inspector(Workbench& wb, const PixelRect& rect) {
     inspect(wb, *w);
   } else {
     color_map_combo(wb, "colour channel", /*widgets=*/false);
-    ImGui::TextDisabled("Select a widget in an editor, or here:");
+    text_wrapped_disabled("Select a widget in an editor, or here:");
     for (auto it = wb.doc().widgets.rbegin(); it != wb.doc().widgets.rend(); ++it) {
       const std::string label = std::string(shape_name(it->shape)) + " widget " + std::to_string(it->id);
       if (ImGui::Selectable(label.c_str(), false)) apply_edit(wb, Select{{it->id}});
     }
     if (wb.doc().widgets.empty()) ImGui::TextWrapped("(no widgets yet: create one with the editors' tools, or probe the view and classify here)");
   }
+  check_panel_fits(wb, "Widget panel");
   ImGui::End();
 }
 

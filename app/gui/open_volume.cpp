@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
@@ -163,11 +164,11 @@ void draw_open_volume_dialog(Workbench& wb) {
   ImGui::SetNextItemWidth(-1.f);
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   const bool enter = ImGui::InputText("##volume", s.path, sizeof s.path, ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::TextDisabled("a file, a DICOM folder or synthetic:NAME[:N]; loaded in the background");
+  text_wrapped_disabled("a file, a DICOM folder or synthetic:NAME[:N]; loaded in the background");
   if (!s.recent.empty()) {
     ImGui::TextDisabled("recent:");
     for (const std::string& p : s.recent)
-      if (ImGui::Selectable((p + "##recent_volume").c_str(), p == s.path)) set_dialog_path(s, p);
+      if (selectable_fitted(p, "recent_volume", p == s.path)) set_dialog_path(s, p);
   }
   bool close = false;
   if ((ImGui::Button("Open") || enter) && std::strlen(s.path) > 0) {
@@ -180,6 +181,7 @@ void draw_open_volume_dialog(Workbench& wb) {
     s.dialog_open = false;
     ImGui::CloseCurrentPopup();
   }
+  check_panel_fits(wb, "open volume dialog");
   ImGui::EndPopup();
 }
 
@@ -190,7 +192,7 @@ void draw_open_volume_progress(Workbench& wb) {
   char text[64];
   std::snprintf(text, sizeof text, "loading ... %.0f %%", 100.0 * f);
   ImGui::SameLine();
-  ImGui::ProgressBar(static_cast<float>(f), ImVec2(220.f, 0.f), text);
+  ImGui::ProgressBar(static_cast<float>(f), ImVec2(kOpenVolumeProgressPx, 0.f), text);
 }
 
 }  // namespace tfwb::app::gui

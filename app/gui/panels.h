@@ -61,6 +61,7 @@ void open_dropped_paths(Workbench& wb, const std::vector<std::string>& paths);
 void open_volume_dialog(Workbench& wb);
 void draw_open_volume_dialog(Workbench& wb);
 void draw_open_volume_progress(Workbench& wb);  // inside the status bar, while a load runs
+inline constexpr float kOpenVolumeProgressPx = 220.f;  // its width
 void draw_help(Workbench& wb);                               // help_panel.cpp
 // The keyboard shortcuts the help panel lists (help_panel.cpp), handled after the panels.
 void handle_shortcuts(Workbench& wb);

@@ -3,8 +3,10 @@
 // nothing changes.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstring>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -65,7 +67,7 @@ bool begin_dialog(const char* name, bool& just_opened) {
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(640.f, 0.f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(640.f, display.x - 32.f), 0.f));
   return ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
 }
 
@@ -83,14 +85,14 @@ void draw_preset_dialog(Workbench& wb) {
   if (d.kind == PresetDialogState::Kind::Open || d.kind == PresetDialogState::Kind::Save) {
     ImGui::TextDisabled("shipped presets:");
     for (const std::string& p : shipped_presets())
-      if (ImGui::Selectable(p.c_str(), p == d.path)) set_path(d, p);
+      if (selectable_fitted(p, "shipped", p == d.path)) set_path(d, p);
   }
   if (!wb.recent_presets.empty() && d.kind != PresetDialogState::Kind::ExportParaview) {
     ImGui::TextDisabled("recent:");
     for (const std::string& p : wb.recent_presets)
-      if (ImGui::Selectable((p + "##recent").c_str(), p == d.path)) set_path(d, p);
+      if (selectable_fitted(p, "recent", p == d.path)) set_path(d, p);
   }
-  if (!d.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.4f, 0.4f, 1.f), "%s", d.error.c_str());
+  if (!d.error.empty()) text_wrapped_coloured(ImVec4(1.f, 0.4f, 0.4f, 1.f), d.error);
   const char* verb = d.kind == PresetDialogState::Kind::Save             ? "Save"
                      : d.kind == PresetDialogState::Kind::Open           ? "Open"
                      : d.kind == PresetDialogState::Kind::ExportParaview ? "Export"
@@ -104,6 +106,7 @@ void draw_preset_dialog(Workbench& wb) {
     d.kind = PresetDialogState::Kind::None;
     ImGui::CloseCurrentPopup();
   }
+  check_panel_fits(wb, "preset dialog");
   ImGui::EndPopup();
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 
@@ -36,13 +37,13 @@ void draw_probe_panel(Workbench& wb) {
   }
   const ProbeState& probe = *wb.probe;
   const ProbeResult& r = probe.result;
-  ImGui::Text("pixel (%.0f, %.0f) of the view: %zu samples", probe.view_x, probe.view_y, r.samples.size());
+  ImGui::TextWrapped("pixel (%.0f, %.0f) of the view: %zu samples", probe.view_x, probe.view_y, r.samples.size());
   if (r.samples.empty()) {
-    ImGui::TextDisabled("the ray misses the volume");
+    text_wrapped_disabled("the ray misses the volume");
     return;
   }
   if (r.first_feature) sample_line("first feature", r.samples[*r.first_feature]);
-  else ImGui::TextDisabled("no feature along the ray");
+  else text_wrapped_disabled("no feature along the ray");
   ImGui::TextUnformatted("boundary:");
   ImGui::SameLine();
   feature_line(r, r.boundary);
@@ -59,11 +60,11 @@ void draw_probe_panel(Workbench& wb) {
 
   const Widget* selected = selected_widget(wb);
   const bool moves = selected && !is_1d(selected->shape);
-  ImGui::TextDisabled(moves ? "classify here moves the selected widget" : "classify here adds a widget");
+  text_wrapped_disabled(moves ? "classify here moves the selected widget" : "classify here adds a widget");
   if (ImGui::Button("Classify here (C)")) classify_here(wb, FeatureChoice::First);
-  ImGui::SameLine();
+  same_line_if_fits(button_width("boundary"));
   if (ImGui::Button("boundary")) classify_here(wb, FeatureChoice::Boundary);
-  ImGui::SameLine();
+  same_line_if_fits(button_width("material"));
   if (ImGui::Button("material")) classify_here(wb, FeatureChoice::Material);
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -37,9 +38,9 @@ void draw_fields(RenderOutputState& d) {
   ImGui::SetNextItemWidth(-1.f);
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::InputText("##path", d.path, sizeof d.path);
-  ImGui::TextDisabled(d.kind == RenderOutputState::Kind::Turntable
-                          ? "frames_%%03d.png (one PNG a frame) or a .avi, .mp4 or .mkv video"
-                          : "a .png file");
+  text_wrapped_disabled(d.kind == RenderOutputState::Kind::Turntable
+                            ? "frames_%03d.png (one PNG a frame) or a .avi, .mp4 or .mkv video"
+                            : "a .png file");
   ImGui::SetNextItemWidth(120.f);
   ImGui::InputInt("width", &d.width);
   ImGui::SameLine();
@@ -49,7 +50,9 @@ void draw_fields(RenderOutputState& d) {
   d.height = std::clamp(d.height, 8, 8192);
   if (d.kind == RenderOutputState::Kind::Turntable) {
     ImGui::SetNextItemWidth(120.f);
-    ImGui::InputInt("frames (360 / N degrees each)", &d.frames);
+    ImGui::InputInt("frames", &d.frames);
+    ImGui::SameLine();
+    text_fitted("(360 / N degrees each)", ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     d.frames = std::clamp(d.frames, 1, 3600);
   }
 }
@@ -91,7 +94,7 @@ void draw_render_output_dialog(Workbench& wb) {
   };
   if (d.running) {
     const Turntable& t = *d.running;
-    ImGui::TextUnformatted(t.output().path.c_str());
+    text_fitted(t.output().path);
     const std::string progress = "frame " + std::to_string(t.frames_done()) + " of " + std::to_string(t.frame_count());
     ImGui::ProgressBar(static_cast<float>(t.frames_done()) / static_cast<float>(t.frame_count()), ImVec2(-1.f, 0.f),
                        progress.c_str());
@@ -106,12 +109,13 @@ void draw_render_output_dialog(Workbench& wb) {
   } else {
     d.started = false;
     draw_fields(d);
-    if (!d.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.4f, 0.4f, 1.f), "%s", d.error.c_str());
+    if (!d.error.empty()) text_wrapped_coloured(ImVec4(1.f, 0.4f, 0.4f, 1.f), d.error);
     const bool turntable = d.kind == RenderOutputState::Kind::Turntable;
     if (ImGui::Button(turntable ? "Write" : "Save") && std::strlen(d.path) > 0 && run(wb)) close();
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) close();
   }
+  check_panel_fits(wb, "render output dialog");
   ImGui::EndPopup();
 }
 

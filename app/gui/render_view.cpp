@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
@@ -59,8 +61,9 @@ std::optional<ImVec2> project(const Workbench& wb, const Vec3d& p_mm, const Pixe
 }
 
 // The patient directions at the view's edges, and buttons for the six anatomical views in the
-// top right corner (volumes in LPS or RAS space only).
-void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
+// top right corner (volumes in LPS or RAS space only); the bottom label above the status line
+// (`status_h` high).
+void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw, float status_h) {
   const VolumeMetadata& m = wb.analysis->volume().metadata();
   const EdgeLabels labels = edge_labels(wb.view.camera, m.space);
   if (labels.left.empty()) return;
@@ -73,7 +76,7 @@ void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
   text(labels.left, r.x0 + 12.f, cy);
   text(labels.right, r.x1 - 12.f, cy);
   text(labels.top, cx, r.y0 + 12.f);
-  text(labels.bottom, cx, r.y1 - 32.f);  // above the status line
+  text(labels.bottom, cx, r.y1 - status_h - 12.f);
   static constexpr const char* kViews[] = {"anterior", "posterior", "left", "right", "superior", "inferior"};
   static constexpr const char* kLetters[] = {"A", "P", "L", "R", "S", "I"};
   const ImVec2 keep = ImGui::GetCursorScreenPos();
@@ -85,6 +88,56 @@ void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
     ImGui::PopID();
   }
   ImGui::SetCursorScreenPos(keep);
+}
+
+// Frame time, slices and samples (rate and spacing) and quality along the view's bottom: one line,
+// or two where the view is narrow, the least telling fields left out where even two are too few.
+// Returns the bar's height.
+float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
+  const RenderViewState& view = wb.view;
+  const FrameSettings& s = view.last_settings;
+  char frame[64], tables[64] = "", slices[64], rate[64], size[32];
+  std::snprintf(frame, sizeof frame, "frame %.0f ms", view.frame_ms);
+  if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, "(+ %.0f ms for tables)", view.prepare_ms);
+  std::snprintf(slices, sizeof slices, "%d slices x %d samples", view.info.slice_count, view.info.samples_per_slab);
+  std::snprintf(rate, sizeof rate, "(%.2f / voxel, %.3f mm)", s.slices_per_voxel,
+                view.info.slice_spacing_mm / view.info.samples_per_slab);
+  std::snprintf(size, sizeof size, "%dx%d", s.width, s.height);
+  const std::string mode = std::string(mode_name(view.drawn_mode)) +
+                           (!s.shading ? "" : s.surface_scalar ? " shaded" : " shaded (no surface scalar)");
+  const std::vector<TextField> fields = {{mode, 0},
+                                         {view.table_pending ? "pre-integrating..." : "", 1},
+                                         {frame, 2},
+                                         {tables, 7},
+                                         {slices, 4},
+                                         {rate, 6},
+                                         {size, 5},
+                                         {view.full_quality ? "" : "(interactive)", 3}};
+  const float line_h = ImGui::GetTextLineHeight();
+  const std::vector<std::string> rows = fit_fields(fields, r.width() - 12.f, 2);
+  const float bar_h = static_cast<float>(rows.size()) * line_h + 6.f;
+  draw->AddRectFilled(ImVec2(r.x0, r.y1 - bar_h), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    draw_text_fitted(wb, draw, ImVec2(r.x0 + 6.f, r.y1 - bar_h + 3.f + static_cast<float>(i) * line_h), IM_COL32(230, 230, 230, 255),
+                     rows[i], r.x1 - 6.f, r, "render view status line");
+  return bar_h;
+}
+
+// Notes at the top of the view (lighting in an unlit mode, why a frame failed), wrapped to its width.
+void draw_notes(const Workbench& wb, const PixelRect& r, ImDrawList* draw) {
+  const RenderViewState& view = wb.view;
+  float note_y = r.y0 + 4.f;
+  const auto note = [&](const std::string& text, ImU32 colour) {
+    const float wrap = std::max(r.width() - 12.f, 1.f);
+    draw->AddText(nullptr, 0.f, ImVec2(r.x0 + 6.f, note_y), colour, text.c_str(), nullptr, wrap);
+    note_y += ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y + 2.f;
+  };
+  if (wb.doc().render.lighting != Lighting::None && !lightable(view.drawn_mode)) {
+    static const std::string unlit =
+        "lighting: shadows and translucency are drawn in " + mode_names("and", lightable) + "; this mode is unlit";
+    note(unlit, IM_COL32(255, 200, 120, 255));
+  }
+  if (!view.error.empty()) note(view.error, IM_COL32(255, 90, 90, 255));
 }
 
 }  // namespace
@@ -204,24 +257,10 @@ void draw_render_view(Workbench& wb, const PixelRect& rect) {
     }
   }
 
-  // Frame time, slices and samples (rate and spacing) and quality in the corner.
-  char line[256], tables[64] = "";
-  const FrameSettings& s = view.last_settings;
-  if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, " (+ %.0f ms for tables)", view.prepare_ms);
-  std::snprintf(line, sizeof line, "%s%s%s  frame %.0f ms%s  %d slices x %d samples (%.2f / voxel, %.3f mm)  %dx%d%s",
-                mode_name(view.drawn_mode), !s.shading ? "" : s.surface_scalar ? " shaded" : " shaded (no surface scalar)",
-                view.table_pending ? "  pre-integrating..." : "", view.frame_ms, tables, view.info.slice_count,
-                view.info.samples_per_slab, s.slices_per_voxel, view.info.slice_spacing_mm / view.info.samples_per_slab,
-                s.width, s.height, view.full_quality ? "" : "  (interactive)");
-  draw->AddRectFilled(ImVec2(r.x0, r.y1 - 20.f), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
-  draw->AddText(ImVec2(r.x0 + 6.f, r.y1 - 17.f), IM_COL32(230, 230, 230, 255), line);
-  if (wb.doc().render.lighting != Lighting::None && !lightable(view.drawn_mode)) {
-    static const std::string unlit =
-        "lighting: shadows and translucency are drawn in " + mode_names("and", lightable) + "; this mode is unlit";
-    draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 4.f), IM_COL32(255, 200, 120, 255), unlit.c_str());
-  }
-  if (!view.error.empty()) draw->AddText(ImVec2(r.x0 + 6.f, r.y0 + 20.f), IM_COL32(255, 90, 90, 255), view.error.c_str());
-  draw_orientation(wb, r, draw);
+  const float bar_h = draw_status_line(wb, r, draw);
+  draw_notes(wb, r, draw);
+  draw_orientation(wb, r, draw, bar_h);
+  check_panel_fits(wb, "render view");
   ImGui::End();
 }
 

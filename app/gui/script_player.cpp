@@ -71,6 +71,10 @@ std::string state_json(Workbench& wb) {
   nlohmann::json items = nlohmann::json::object();
   for (const auto& [name, rect] : wb.item_rects) items[name] = rect_json(rect);
   j["items"] = items;
+  nlohmann::json layout = nlohmann::json::object();
+  for (const auto& [name, rect] : wb.panel_rects) layout[name] = rect_json(rect);
+  j["layout"] = layout;
+  j["clipped_items"] = wb.clipped_items;
   j["title"] = window_title(wb);
   j["unsaved"] = has_unsaved_changes(wb);
   j["preset_path"] = wb.preset_path;

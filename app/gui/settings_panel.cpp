@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "app/gui/arcball.h"
+#include "app/gui/fit_text.h"
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/render_mode.h"
@@ -51,7 +54,7 @@ void draw_value_window(Workbench& wb) {
     if (lo_hi[1] > lo_hi[0]) apply_edit(wb, SetWindow{ValueWindow{lo_hi[0], lo_hi[1]}});
   }
   track_item_gesture(wb);
-  ImGui::SameLine();
+  same_line_if_fits(small_button_width("volume range"));
   if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
   // The display window the file itself suggests (DICOM window centre / width), when it has one.
   if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
@@ -66,13 +69,14 @@ void draw_value_window(Workbench& wb) {
 
 void draw_render_settings(Workbench& wb) {
   RenderSettings r = wb.doc().render;
-  ImGui::PushItemWidth(170.f);
+  // The frames take what the panel leaves beside the longest label, 170 pixels at most.
+  ImGui::PushItemWidth(frame_width_for("samples per voxel", 170.f, 60.f));
   int mode = mode_index(r.mode);
   if (ImGui::Combo("mode", &mode, mode_labels().c_str())) {
     r.mode = kRenderModes[static_cast<std::size_t>(mode)].mode;
     apply_edit(wb, SetRenderSettings{r});
   }
-  ImGui::SameLine();
+  same_line_if_fits(check_width("shading"));
   bool shading = r.shading;
   if (ImGui::Checkbox("shading", &shading)) {
     r.shading = shading;
@@ -80,7 +84,7 @@ void draw_render_settings(Workbench& wb) {
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Blinn-Phong, weighted by the surface scalar S = 1 - (1 - g)^2 and each widget's shading weight");
-  ImGui::SameLine();
+  same_line_if_fits(check_width("faux shading"));
   bool faux = wb.doc().faux_shading;
   if (ImGui::Checkbox("faux shading", &faux)) apply_edit(wb, SetFauxShading{faux});
   // Under "shading", greyed while shading is off (it changes nothing then).
@@ -123,7 +127,7 @@ void draw_render_settings(Workbench& wb) {
     apply_edit(wb, SetRenderSettings{r});
   }
   if (r.lighting != Lighting::None)
-    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.45f, 1.f), "%s", lighting_note().c_str());
+    text_wrapped_coloured(ImVec4(1.f, 0.75f, 0.45f, 1.f), lighting_note());
   ImGui::BeginGroup();
   {
     const bool changed = light_arcball("##light", r.light_direction, 42.f);
@@ -133,9 +137,11 @@ void draw_render_settings(Workbench& wb) {
   ImGui::EndGroup();
   ImGui::SameLine();
   ImGui::BeginGroup();
-  ImGui::Text("light toward (%.2f, %.2f, %.2f)", r.light_direction[0], r.light_direction[1], r.light_direction[2]);
-  ImGui::TextDisabled("eye space; drag the ball to turn it");
+  ImGui::TextWrapped("light toward (%.2f, %.2f, %.2f)", r.light_direction[0], r.light_direction[1], r.light_direction[2]);
+  text_wrapped_disabled("eye space; drag the ball to turn it");
   float blur = static_cast<float>(r.blur_angle_deg), phase = static_cast<float>(r.phase_g);
+  // Beside the ball: the sliders take what is left of the line.
+  ImGui::PushItemWidth(frame_width_for("blur angle", ImGui::CalcItemWidth(), 60.f));
   {
     const bool changed = ImGui::SliderFloat("blur angle", &blur, 0.f, 90.f, "%.1f deg");
     record_item(wb, "blur_angle_deg", ImGui::CalcItemWidth());
@@ -154,6 +160,7 @@ void draw_render_settings(Workbench& wb) {
     r.light_color = {light[0], light[1], light[2]};
     settings_item(wb, changed, r);
   }
+  ImGui::PopItemWidth();
   ImGui::EndGroup();
 
   ImGui::Separator();
@@ -164,15 +171,39 @@ void draw_render_settings(Workbench& wb) {
   if (ImGui::Checkbox("perspective", &perspective))
     wb.view.camera.projection = perspective ? Projection::Perspective : Projection::Orthographic;
   if (perspective) {
-    ImGui::SameLine();
+    same_line_if_fits(labelled_width(120.f, "field of view"));
     float fov = static_cast<float>(wb.view.camera.fov_deg);
-    ImGui::SetNextItemWidth(120.f);
+    ImGui::SetNextItemWidth(frame_width_for("field of view", 120.f));
     if (ImGui::SliderFloat("field of view", &fov, 5.f, 120.f, "%.0f deg")) wb.view.camera.fov_deg = fov;
   }
-  ImGui::SameLine();
+  same_line_if_fits(small_button_width("reset view (R)"));
   if (ImGui::SmallButton("reset view (R)")) reset_view(wb);
   ImGui::PopItemWidth();
 }
+
+namespace {
+
+// The tabs' labels, and the shorter ones the tab bar shows where the long ones do not fit (the ids
+// after ### stay; the long label is the short one's tooltip).
+struct TabLabels {
+  const char* long_label;
+  const char* short_label;
+};
+constexpr TabLabels kTabs[] = {{"Probe###probe", "Probe###probe"},
+                               {"Render settings###render", "Render###render"},
+                               {"Boundaries###boundaries", "Edges###boundaries"},
+                               {"Suggest###suggest", "Suggest###suggest"},
+                               {"Gallery###gallery", "Gallery###gallery"}};
+
+bool use_short_tab_labels() {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float width = -style.ItemInnerSpacing.x;
+  for (const TabLabels& t : kTabs)
+    width += ImGui::CalcTextSize(t.long_label, nullptr, true).x + 2.f * style.FramePadding.x + style.ItemInnerSpacing.x;
+  return width > ImGui::GetContentRegionAvail().x;
+}
+
+}  // namespace
 
 void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
@@ -180,32 +211,44 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
   ImGui::Begin("Settings and probe", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoTitleBar);
+  const bool short_labels = use_short_tab_labels();
+  const auto label = [&](std::size_t i) { return short_labels ? kTabs[i].short_label : kTabs[i].long_label; };
+  const auto tooltip = [&](std::size_t i) {
+    const char* full = kTabs[i].long_label;
+    if (short_labels && ImGui::IsItemHovered()) ImGui::SetTooltip("%.*s", static_cast<int>(std::strcspn(full, "#")), full);
+  };
   if (ImGui::BeginTabBar("settings tabs")) {
     const bool probe_new = wb.probe && wb.probe->count != wb.probe_tab_shown_for;
-    if (ImGui::BeginTabItem("Probe", nullptr, probe_new ? ImGuiTabItemFlags_SetSelected : 0)) {
+    const bool probe_shown = ImGui::BeginTabItem(label(0), nullptr, probe_new ? ImGuiTabItemFlags_SetSelected : 0);
+    tooltip(0);
+    if (probe_shown) {
       draw_probe_panel(wb);
       ImGui::EndTabItem();
     }
     if (probe_new) wb.probe_tab_shown_for = wb.probe->count;
-    const bool settings_shown = ImGui::BeginTabItem("Render settings");
+    const bool settings_shown = ImGui::BeginTabItem(label(1));
+    tooltip(1);
     record_item(wb, "render_settings");
     if (settings_shown) {
       draw_render_settings(wb);
       ImGui::EndTabItem();
     }
-    const bool boundaries_shown = ImGui::BeginTabItem("Boundaries");
+    const bool boundaries_shown = ImGui::BeginTabItem(label(2));
+    tooltip(2);
     record_item(wb, "boundaries");
     if (boundaries_shown) {
       draw_boundary_panel(wb);
       ImGui::EndTabItem();
     }
-    const bool suggest_shown = ImGui::BeginTabItem("Suggest");
+    const bool suggest_shown = ImGui::BeginTabItem(label(3));
+    tooltip(3);
     record_item(wb, "suggest");
     if (suggest_shown) {
       draw_suggest_panel(wb);
       ImGui::EndTabItem();
     }
-    const bool gallery_shown = ImGui::BeginTabItem("Gallery");
+    const bool gallery_shown = ImGui::BeginTabItem(label(4));
+    tooltip(4);
     record_item(wb, "gallery");
     if (gallery_shown) {
       draw_gallery_panel(wb);
@@ -213,6 +256,7 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
     }
     ImGui::EndTabBar();
   }
+  check_panel_fits(wb, "settings panel");
   ImGui::End();
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -41,14 +42,17 @@ void draw_suggest_panel(Workbench& wb) {
   SuggestPanelState& p = wb.suggest;
   ImGui::TextWrapped("Materials (peaks of the histogram at low gradient) and the boundaries between them (arches of "
                      "the 2D histogram) as Gaussians and inverted triangles; replaces the TF.");
-  ImGui::PushItemWidth(170.f);
+  ImGui::PushItemWidth(frame_width_for("materials at most", 170.f));
   ImGui::SliderInt("materials at most", &p.max_materials, 1, 12);
   record_item(wb, "suggest_max_materials", ImGui::CalcItemWidth());
   ImGui::PopItemWidth();
   if (ImGui::Button("Suggest")) apply_suggestion(wb);
   record_item(wb, "suggest_apply");
   if (p.last)
-    for (const std::string& name : p.last->names) ImGui::BulletText("%s", name.c_str());
+    for (const std::string& name : p.last->names) {
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", name.c_str());
+    }
 }
 
 }  // namespace tfwb::app::gui

@@ -16,6 +16,8 @@
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/editor_axes.h"
+#include "app/gui/fit_text.h"
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/contour_spectrum.h"
@@ -64,7 +66,7 @@ const SpectrumCurveStyle kSpectrumCurves[] = {
     {"mean |grad f|", IM_COL32(150, 95, 20, 255), &SpectrumCurves::mean_gradient},
 };
 
-// The three curves at the bins' centres (broken where a value is NaN) and their legend.
+// The three curves at the bins' centres (broken where a value is NaN).
 void draw_spectrum(ImDrawList* draw, const DomainCanvas& canvas, const SpectrumCurves& curves) {
   for (const SpectrumCurveStyle& style : kSpectrumCurves) {
     const std::vector<float>& values = curves.*style.values;
@@ -79,26 +81,64 @@ void draw_spectrum(ImDrawList* draw, const DomainCanvas& canvas, const SpectrumC
       run.clear();
     }
   }
-  // The legend: one line along the top, right of the "opacity" label, on a pale backing.
-  const PixelRect& r = canvas.rect;
-  const char* note = "(each over its maximum)";
-  float width = ImGui::CalcTextSize(note).x;
+}
+
+constexpr const char* kSpectrumNote = "(each over its maximum)";
+
+// The spectrum's legend: a line and a label per curve, and (with `note`) what they are over.
+float spectrum_legend_width(bool note) {
+  float width = note ? ImGui::CalcTextSize(kSpectrumNote).x : -10.f;
   for (const SpectrumCurveStyle& style : kSpectrumCurves) width += 22.f + ImGui::CalcTextSize(style.label).x + 10.f;
-  float x = std::max(r.x0 + 64.f, r.x1 - width - 8.f);
-  const float y = r.y0 + 2.f;
-  draw->AddRectFilled(ImVec2(x - 4.f, y - 1.f), ImVec2(x + width + 4.f, y + 15.f), IM_COL32(255, 255, 255, 200));
+  return width;
+}
+
+void draw_spectrum_legend(ImDrawList* draw, float x, float y, bool note) {
+  draw->AddRectFilled(ImVec2(x - 4.f, y - 1.f), ImVec2(x + spectrum_legend_width(note) + 4.f, y + 15.f), IM_COL32(255, 255, 255, 200));
   for (const SpectrumCurveStyle& style : kSpectrumCurves) {
     draw->AddLine(ImVec2(x, y + 7.f), ImVec2(x + 18.f, y + 7.f), style.colour, 2.f);
     draw->AddText(ImVec2(x + 22.f, y), style.colour, style.label);
     x += 22.f + ImGui::CalcTextSize(style.label).x + 10.f;
   }
-  draw->AddText(ImVec2(x, y), IM_COL32(90, 90, 90, 255), note);
+  if (note) draw->AddText(ImVec2(x, y), IM_COL32(90, 90, 90, 255), kSpectrumNote);
+}
+
+// The labels along the canvas's top: the opacity's on the left, then the spectrum's legend (without
+// its note where the canvas is narrow) and the probe's, each at the right of the first row that has
+// room for it.
+void draw_top_labels(Workbench& wb, ImDrawList* draw, const DomainCanvas& canvas) {
+  const PixelRect& r = canvas.rect;
+  const float row_h = ImGui::GetTextLineHeight() + 3.f;
+  std::vector<float> row_used{draw_text_fitted(wb, draw, ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255),
+                                               "opacity (counts: log, right)", r.x1 - 4.f, r, "1D editor's opacity label")
+                                  .x1};
+  // The row whose free part, right of what it holds, takes `width`; a new row when none does.
+  const auto place = [&](float width) {
+    std::size_t row = 0;
+    while (row < row_used.size() && r.x1 - 8.f - width < row_used[row] + 8.f) ++row;
+    if (row == row_used.size()) row_used.push_back(r.x0);
+    row_used[row] = r.x1 - 8.f;
+    return ImVec2(std::max(r.x1 - 8.f - width, r.x0 + 4.f), r.y0 + 2.f + static_cast<float>(row) * row_h);
+  };
+  if (wb.show_contour_spectrum && wb.textures.spectrum_1d) {
+    const bool note = spectrum_legend_width(true) <= r.width() - 16.f;
+    const float width = spectrum_legend_width(note);
+    const ImVec2 at = place(width);
+    draw_spectrum_legend(draw, at.x, at.y, note);
+    if (at.x + width > r.x1 + 0.5f) record_clipped(wb, "1D editor's spectrum legend does not fit");
+  }
+  if (wb.probe && !wb.probe->result.samples.empty()) {
+    const char* label = "probe: ray depth downward";
+    const ImVec2 at = place(ImGui::CalcTextSize(label).x);
+    draw_text_fitted(wb, draw, at, IM_COL32(200, 90, 0, 255), label, r.x1 - 4.f, r, "1D editor's probe label");
+  }
 }
 
 // Where the channel's points are drawn and picked: scalar channels at (s, value), colour channels
 // on their strip.
 double point_y(Channel channel, const ControlPoint& p) { return is_scalar(channel) ? p.value[0] : 0.0; }
 
+// The channels, the 1D shapes' buttons, the spectrum's box and the selected point's value, each on
+// the line before when it fits there, else on the next (the buttons with their label).
 void toolbar(Workbench& wb) {
   const std::pair<Channel, const char*> channels[] = {{Channel::Opacity, "opacity"},
                                                       {Channel::Color, "colour"},
@@ -106,25 +146,25 @@ void toolbar(Workbench& wb) {
                                                       {Channel::Shading, "shading"}};
   ImGui::TextUnformatted("points:");
   for (const auto& [channel, label] : channels) {
-    ImGui::SameLine();
+    same_line_if_fits(check_width(label));
     if (ImGui::RadioButton(label, wb.channel == channel)) {
       wb.channel = channel;
       wb.selected_point.reset();
     }
   }
-  ImGui::SameLine();
-  ImGui::TextUnformatted(" 1D widget:");
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  float buttons_w = ImGui::CalcTextSize("1D widget:").x;
+  for (const ShapeInfo& shape : registered_shapes())
+    if (shape.dimensions == 1) buttons_w += spacing + small_button_width(shape.label);
+  same_line_if_fits(buttons_w, 2.f * spacing);
+  ImGui::TextUnformatted("1D widget:");
   for (const ShapeInfo& shape : registered_shapes()) {
     if (shape.dimensions != 1) continue;
     ImGui::SameLine();
     if (ImGui::SmallButton((std::string(shape.label) + "##1d").c_str())) create_widget(wb, shape.name, {0.5, 0.5});
   }
-  ImGui::SameLine(0.f, 4.f);
-  // A small box, close to its label: the line is full at 1280 pixels.
-  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(1.f, 0.f));
-  ImGui::PushStyleVar(ImGuiStyleVar_ItemInnerSpacing, ImVec2(2.f, 2.f));
+  same_line_if_fits(check_width("spectrum"));
   ImGui::Checkbox("spectrum", &wb.show_contour_spectrum);
-  ImGui::PopStyleVar(2);
   record_item(wb, "contour_spectrum");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("The contour spectrum under the histogram: per value, the isosurface's area, the volume\n"
@@ -133,7 +173,7 @@ void toolbar(Workbench& wb) {
   const auto& points = wb.doc().channels.points(wb.channel);
   if (wb.selected_point && *wb.selected_point < points.size()) {
     ControlPoint p = points[*wb.selected_point];
-    ImGui::SameLine();
+    same_line_if_fits(is_scalar(wb.channel) ? 80.f : ImGui::GetFrameHeight());
     bool changed = false;
     if (is_scalar(wb.channel)) {
       float v = static_cast<float>(p.value[0]);
@@ -254,6 +294,8 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
     shading.push_back({s, e.shading});
   }
   if (wb.channel == Channel::Shading) draw_domain_polyline(draw, canvas, shading, IM_COL32(20, 150, 40, 255), 1.5f, false);
+  // Curves, widgets (their outlines and handles) and the probe: nothing outside the canvas.
+  draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   draw_domain_polyline(draw, canvas, alpha, IM_COL32(20, 60, 220, 255), 2.f, false);
 
   // 1D widgets.
@@ -266,7 +308,8 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
     for (const Handle& h : handles(w)) draw_handle(draw, canvas.to_screen(h.position), selected);
   }
 
-  // The active channel's points.
+  // The active channel's points: scalar ones in the canvas, colour ones on their strip.
+  if (!is_scalar(wb.channel)) draw->PopClipRect();
   const auto& points = wb.doc().channels.points(wb.channel);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const ControlPoint& p = points[i];
@@ -287,18 +330,16 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas, const PixelRect& str
   }
 
   // The probe's samples over s, front of the ray at the top.
+  if (!is_scalar(wb.channel)) draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
   if (wb.probe && !wb.probe->result.samples.empty()) {
     const double count = static_cast<double>(wb.probe->result.samples.size());
     draw_probe_trail(draw, canvas, wb.probe->result, [&](std::size_t i) { return 1.0 - (static_cast<double>(i) + 0.5) / count; });
   }
   draw->PopClipRect();
+  draw->PopClipRect();
   draw_value_axis(wb, draw, canvas, "editor_1d.value");
   draw_count_axis(wb, draw, canvas, wb.textures.histogram_1d_max_count);
-  draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
-  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), "opacity (counts: log, right)");
-  if (wb.probe && !wb.probe->result.samples.empty())
-    draw->AddText(ImVec2(r.x1 - 150.f, r.y0 + 2.f), IM_COL32(200, 90, 0, 255), "probe: ray depth downward");
-  draw->PopClipRect();
+  draw_top_labels(wb, draw, canvas);
 }
 
 }  // namespace
@@ -339,6 +380,7 @@ void draw_editor_1d(Workbench& wb, const PixelRect& rect) {
     ImGui::EndPopup();
   }
   draw_canvas(wb, canvas, strips);
+  check_panel_fits(wb, "1D editor");
   ImGui::End();
 }
 

@@ -11,6 +11,8 @@
 
 #include "app/gui/domain_canvas.h"
 #include "app/gui/editor_axes.h"
+#include "app/gui/fit_text.h"
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram_image.h"
@@ -58,12 +60,18 @@ void update_textures(Workbench& wb) {
   }
 }
 
+// The tools, the overlay's opacity and the brush's settings, each on the line before when it fits
+// there, else on the next.
 void toolbar(Workbench& wb) {
+  bool first = true;
   for (const Tool& tool : tools_2d()) {
+    if (!first) same_line_if_fits(check_width(tool_label(tool)));
+    first = false;
     if (ImGui::RadioButton(tool_label(tool), wb.tool == tool)) wb.tool = tool;
-    ImGui::SameLine();
   }
-  ImGui::SetNextItemWidth(90.f);
+  constexpr float kSliderPx = 90.f;
+  same_line_if_fits(labelled_width(kSliderPx, "overlay"));
+  ImGui::SetNextItemWidth(kSliderPx);
   ImGui::SliderFloat("overlay", &wb.textures.overlay_strength, 0.f, 1.f, "%.2f");
   record_item(wb, "overlay_opacity", ImGui::CalcItemWidth());
   if (ImGui::IsItemHovered())
@@ -72,17 +80,19 @@ void toolbar(Workbench& wb) {
   if (wb.tool.kind == Tool::Kind::Brush) {
     float radius = static_cast<float>(wb.brush.radius), opacity = static_cast<float>(wb.brush.opacity);
     float color[3] = {float(wb.brush.color[0]), float(wb.brush.color[1]), float(wb.brush.color[2])};
-    ImGui::SetNextItemWidth(110.f);
+    constexpr float kBrushSliderPx = 110.f;
+    same_line_if_fits(labelled_width(kBrushSliderPx, "radius"));
+    ImGui::SetNextItemWidth(kBrushSliderPx);
     if (ImGui::SliderFloat("radius", &radius, 0.005f, 0.2f, "%.3f")) wb.brush.radius = radius;
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(110.f);
+    same_line_if_fits(labelled_width(kBrushSliderPx, "opacity##brush"));
+    ImGui::SetNextItemWidth(kBrushSliderPx);
     if (ImGui::SliderFloat("opacity##brush", &opacity, 0.f, 1.f, "%.2f")) wb.brush.opacity = opacity;
-    ImGui::SameLine();
+    same_line_if_fits(check_width("colour##brush"));
     if (ImGui::ColorEdit3("colour##brush", color, ImGuiColorEditFlags_NoInputs))
       wb.brush.color = {color[0], color[1], color[2]};
-    ImGui::SameLine();
+    same_line_if_fits(check_width("erase"));
     ImGui::Checkbox("erase", &wb.brush.erase);
-    ImGui::SameLine();
+    same_line_if_fits(button_width("clear paint"));
     if (ImGui::Button("clear paint") && !wb.doc().paint.empty()) apply_edit(wb, SetPaintLayer{PaintLayer{}});
   }
 }
@@ -259,6 +269,7 @@ void draw_editor_2d(Workbench& wb, const PixelRect& rect) {
   wb.editor_2d_rect = canvas.rect;
   handle_canvas_input(wb, canvas);
   draw_canvas(wb, canvas);
+  check_panel_fits(wb, "2D editor");
   ImGui::End();
 }
 

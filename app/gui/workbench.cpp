@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/script_player.h"
 #include "app/gui/view_camera.h"
@@ -29,13 +30,16 @@ struct Layout {
 };
 
 // Render view on the left; on the right the 2D editor over the 1D editor over the inspector and
-// the settings/probe tabs. Proportions of the window, so any size works.
+// the settings/probe tabs. Proportions of the window, so any size works; the 1D editor at least
+// kMin1dEditorPx high (its toolbar takes two rows in a narrow window), taken from the 2D editor.
+constexpr float kMin1dEditorPx = 180.f;
 Layout compute_layout(float width, float height, float menu_h) {
   const float status_h = std::round(ImGui::GetFrameHeight() + 4.f);
   const float top = menu_h, bottom = height - status_h;
   const float split = std::round(width * 0.45f);
   const float avail = bottom - top;
-  const float y_1d = top + std::round(avail * 0.43f), y_panels = top + std::round(avail * 0.66f);
+  const float y_panels = top + std::round(avail * 0.66f);
+  const float y_1d = std::max(top + 0.5f * (y_panels - top), std::min(top + std::round(avail * 0.43f), y_panels - kMin1dEditorPx));
   const float mid = std::round(split + (width - split) * 0.45f);
   Layout l;
   l.render_view = {0.f, top, split, bottom};
@@ -109,32 +113,67 @@ float draw_menu(Workbench& wb) {
   return height;
 }
 
+// The status bar's right part within `width` pixels: the volume, unsaved changes, the undo steps
+// and the autosave, the last ones dropped first where they do not all fit, then the volume's
+// name shortened.
+std::string status_fields(Workbench& wb, float width) {
+  char undo[64];
+  std::snprintf(undo, sizeof undo, "undo %zu  redo %zu", wb.editor.history().undo_steps(), wb.editor.history().redo_steps());
+  std::vector<std::string> fields;  // in the order shown, the least important last but the volume
+  if (has_unsaved_changes(wb)) fields.push_back("unsaved changes");
+  fields.push_back(undo);
+  fields.push_back(wb.autosave.enabled() ? "autosaved" : "no autosave");
+  const auto joined = [&](std::size_t n, const std::string& volume) {
+    std::string text;
+    for (std::size_t i = 0; i < n; ++i) text += fields[i] + "  |  ";
+    return text + volume;
+  };
+  for (std::size_t n = fields.size() + 1; n-- > 0;)
+    if (const std::string text = joined(n, wb.options.volume); ImGui::CalcTextSize(text.c_str()).x <= width || n == 0)
+      return n > 0 ? text : ellipsized(text, width);
+  return {};
+}
+
 void draw_status(Workbench& wb, const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x0, rect.y0));
   ImGui::SetNextWindowSize(ImVec2(rect.width(), rect.height()));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.f, 3.f));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.f, 1.f));  // the bar is lower than a window's least height
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
-  ImGui::PopStyleVar();
-  if (wb.status_is_error) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.45f, 1.f), "%s", wb.status.c_str());
-  else ImGui::TextUnformatted(wb.status.c_str());
+  ImGui::PopStyleVar(2);
+  // The message on the left, the fields on the right: the fields get at most half the bar when both
+  // do not fit, the message what is left (shortened, whole in a tooltip).
+  const float gap = 24.f, avail = ImGui::GetContentRegionAvail().x;
+  const float progress = wb.open_volume.running ? kOpenVolumeProgressPx + ImGui::GetStyle().ItemSpacing.x : 0.f;
+  const float message_w = ImGui::CalcTextSize(wb.status.c_str()).x + progress;
+  const std::string right = status_fields(wb, std::max(avail - message_w - gap, 0.5f * avail));
+  const float right_w = ImGui::CalcTextSize(right.c_str()).x;
+  const std::string message = ellipsized(wb.status, std::max(avail - right_w - gap - progress, 0.f));
+  if (wb.status_is_error) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.45f, 1.f), "%s", message.c_str());
+  else ImGui::TextUnformatted(message.c_str());
+  if (message != wb.status && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", wb.status.c_str());
   draw_open_volume_progress(wb);
-  char right[256];
-  std::snprintf(right, sizeof right, "%s%s  |  undo %zu  redo %zu  |  %s", has_unsaved_changes(wb) ? "unsaved changes  |  " : "",
-                wb.autosave.enabled() ? "autosaved" : "no autosave", wb.editor.history().undo_steps(),
-                wb.editor.history().redo_steps(), wb.options.volume.c_str());
-  const float w = ImGui::CalcTextSize(right).x;
-  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.f, 0.f));
-  ImGui::TextDisabled("%s", right);
+  ImGui::SameLine(std::max(ImGui::GetWindowContentRegionMax().x - right_w, 0.f));
+  ImGui::TextDisabled("%s", right.c_str());
+  check_panel_fits(wb, "status bar");
   ImGui::End();
 }
 
 void draw_workbench(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
   wb.item_rects.clear();
+  wb.clipped_items.clear();
   const float menu_h = draw_menu(wb);
   const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y, menu_h);
+  wb.panel_rects = {{"menu", {0.f, 0.f, io.DisplaySize.x, menu_h}},
+                    {"render_view", layout.render_view},
+                    {"editor_2d", layout.editor_2d},
+                    {"editor_1d", layout.editor_1d},
+                    {"inspector", layout.inspector},
+                    {"settings", layout.settings},
+                    {"status", layout.status}};
   draw_render_view(wb, layout.render_view);
   draw_editor_2d(wb, layout.editor_2d);
   draw_editor_1d(wb, layout.editor_1d);

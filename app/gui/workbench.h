@@ -223,6 +223,11 @@ struct Workbench {
   // the named items the panels recorded (record_item; what scripts' move_to aims at).
   PixelRect render_view_rect, editor_2d_rect, editor_1d_rect;
   std::map<std::string, PixelRect> item_rects;
+  // The panels' rectangles in the last frame (menu, render_view, editor_2d, editor_1d, inspector,
+  // settings, status: they tile the window), and what was drawn beyond the part of its panel that
+  // shows it (fit_text.h: check_panel_fits, draw_text_fitted); empty while the layout holds.
+  std::map<std::string, PixelRect> panel_rects;
+  std::vector<std::string> clipped_items;
   // The editors' axis labels drawn in the last frame, by axis ("editor_2d.value",
   // "editor_2d.gradient", "editor_1d.value", "editor_1d.count").
   std::map<std::string, std::vector<DrawnAxisLabel>> axis_labels;

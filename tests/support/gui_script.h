@@ -1,7 +1,8 @@
 #pragma once
 // The real workbench under Xvfb, driven by a script: what the GUI tests share. Each run writes
 // its script into `dir`, runs there with its own state folder (the autosave lives in
-// dir/state) on an X screen of 1280x1024, and returns what tfwb printed (stdout and stderr).
+// dir/state) on an X screen of 1280x1024 (or `screen`, WIDTHxHEIGHTxDEPTH, for larger windows), and
+// returns what tfwb printed (stdout and stderr).
 #include <string>
 
 #include "support/test_support.h"
@@ -11,10 +12,11 @@ namespace tfwb::test {
 inline bool have_xvfb() { return run_command("command -v xvfb-run >/dev/null 2>&1").exit_code == 0; }
 
 // `tfwb gui GUI_ARGS --script script.txt`, GUI_ARGS the volume and any options ("synthetic:phantom:32").
-inline CommandResult run_gui_script(const TempDir& dir, const std::string& gui_args, const std::string& script) {
+inline CommandResult run_gui_script(const TempDir& dir, const std::string& gui_args, const std::string& script,
+                                    const std::string& screen = "1280x1024x24") {
   write_text(dir / "script.txt", script);
   return run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                     " xvfb-run -a -s '-screen 0 1280x1024x24' " + tfwb_exe() + " gui " + gui_args +
+                     " xvfb-run -a -s '-screen 0 " + screen + "' " + tfwb_exe() + " gui " + gui_args +
                      " --script script.txt 2>&1");
 }
 
