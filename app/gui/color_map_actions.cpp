@@ -64,7 +64,7 @@ void color_map_menu_items(Workbench& wb) {
 bool color_map_combo(Workbench& wb, const char* label, bool widgets) {
   bool applied = false;
   ImGui::SetNextItemWidth(frame_width_for(label, 170.f));
-  if (ImGui::BeginCombo(label, widgets ? "colour from a map" : "apply a colour map")) {
+  if (ImGui::BeginCombo(label, combo_preview(widgets ? "colour from a map" : "apply a colour map").c_str())) {
     for (const std::string& name : color_map_names())
       if (ImGui::Selectable(name.c_str(), false)) {
         applied = widgets ? apply_widget_color_map(wb, name) : apply_color_map(wb, name);

@@ -56,6 +56,27 @@ bool checkbox_fitted(const std::string& label, const char* id, bool* value) {
   return changed;
 }
 
+std::string combo_preview(const char* preview) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  return ellipsized(preview, ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.f * style.FramePadding.x);
+}
+
+bool combo_fitted(const char* label, int* index, std::span<const char* const> items) {
+  const char* current = *index >= 0 && static_cast<std::size_t>(*index) < items.size() ? items[static_cast<std::size_t>(*index)] : "";
+  const std::string preview = combo_preview(current);
+  bool picked = false;
+  if (ImGui::BeginCombo(label, preview.c_str())) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (ImGui::Selectable(items[i], static_cast<int>(i) == *index) && static_cast<int>(i) != *index) {
+        *index = static_cast<int>(i);
+        picked = true;
+      }
+    ImGui::EndCombo();
+  }
+  if (preview != current && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", current);
+  return picked;
+}
+
 void text_wrapped_coloured(ImVec4 colour, const std::string& text) {
   ImGui::PushStyleColor(ImGuiCol_Text, colour);
   ImGui::TextWrapped("%s", text.c_str());

@@ -5,6 +5,7 @@
 // which dump_state reports and the layout test expects empty at 1000x700 and up).
 #include <imgui.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ bool selectable_fitted(const std::string& text, const char* id, bool selected);
 // A checkbox whose label is shortened to the space left on its line (the whole label in a
 // tooltip when shortened); `id` identifies it.
 bool checkbox_fitted(const std::string& label, const char* id, bool* value);
+// A combo's preview shortened to its frame (the next item's width less the arrow); a combo of
+// `items` showing the chosen one so, whole in a tooltip when shortened. True when one was picked.
+std::string combo_preview(const char* preview);
+bool combo_fitted(const char* label, int* index, std::span<const char* const> items);
 // Wrapped text in a colour (ImGui::TextWrapped has none).
 void text_wrapped_coloured(ImVec4 colour, const std::string& text);
 void text_wrapped_disabled(const std::string& text);

@@ -35,7 +35,7 @@ struct FieldEditor {
   template <class E, std::size_t N>
   void choice(const char*, const char* label, E& v, const std::array<const char*, N>& names) {
     int index = static_cast<int>(v);
-    if (ImGui::Combo(label, &index, names.data(), static_cast<int>(N))) v = static_cast<E>(index), changed = true;
+    if (combo_fitted(label, &index, names)) v = static_cast<E>(index), changed = true;
   }
 };
 

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "app/gui/arcball.h"
 #include "app/gui/fit_text.h"
@@ -27,15 +28,17 @@ void settings_item(Workbench& wb, bool changed, const RenderSettings& r) {
   if (ImGui::IsItemDeactivated()) wb.editor.end_gesture();
 }
 
-// The combo's items: the modes' labels in the table's order, each ended by a zero.
-const std::string& mode_labels() {
-  static const std::string labels = [] {
-    std::string text;
-    for (const RenderModeInfo& info : kRenderModes) text += std::string(info.label) + '\0';
-    return text;
+// The combo's items: the modes' labels in the table's order.
+const std::vector<const char*>& mode_labels() {
+  static const std::vector<const char*> labels = [] {
+    std::vector<const char*> list;
+    for (const RenderModeInfo& info : kRenderModes) list.push_back(info.label);
+    return list;
   }();
   return labels;
 }
+
+constexpr const char* kLightingLabels[] = {"none (local shading)", "shadows", "translucent"};
 
 int mode_index(RenderMode mode) { return static_cast<int>(&mode_info(mode) - kRenderModes.data()); }
 
@@ -72,7 +75,7 @@ void draw_render_settings(Workbench& wb) {
   // The frames take what the panel leaves beside the longest label, 170 pixels at most.
   ImGui::PushItemWidth(frame_width_for("samples per voxel", 170.f, 60.f));
   int mode = mode_index(r.mode);
-  if (ImGui::Combo("mode", &mode, mode_labels().c_str())) {
+  if (combo_fitted("mode", &mode, mode_labels())) {
     r.mode = kRenderModes[static_cast<std::size_t>(mode)].mode;
     apply_edit(wb, SetRenderSettings{r});
   }
@@ -122,7 +125,7 @@ void draw_render_settings(Workbench& wb) {
 
   ImGui::Separator();
   int lighting = static_cast<int>(r.lighting);
-  if (ImGui::Combo("lighting", &lighting, "none (local shading)\0shadows\0translucent\0")) {
+  if (combo_fitted("lighting", &lighting, kLightingLabels)) {
     r.lighting = static_cast<Lighting>(lighting);
     apply_edit(wb, SetRenderSettings{r});
   }
@@ -215,7 +218,8 @@ void draw_settings_and_probe(Workbench& wb, const PixelRect& rect) {
   const auto label = [&](std::size_t i) { return short_labels ? kTabs[i].short_label : kTabs[i].long_label; };
   const auto tooltip = [&](std::size_t i) {
     const char* full = kTabs[i].long_label;
-    if (short_labels && ImGui::IsItemHovered()) ImGui::SetTooltip("%.*s", static_cast<int>(std::strcspn(full, "#")), full);
+    if (short_labels && std::strcmp(full, kTabs[i].short_label) != 0 && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%.*s", static_cast<int>(std::strcspn(full, "#")), full);
   };
   if (ImGui::BeginTabBar("settings tabs")) {
     const bool probe_new = wb.probe && wb.probe->count != wb.probe_tab_shown_for;

@@ -31,15 +31,16 @@ struct Layout {
 
 // Render view on the left; on the right the 2D editor over the 1D editor over the inspector and
 // the settings/probe tabs. Proportions of the window, so any size works; the 1D editor at least
-// kMin1dEditorPx high (its toolbar takes two rows in a narrow window), taken from the 2D editor.
-constexpr float kMin1dEditorPx = 180.f;
+// kMin1dEditorPx high (its toolbar takes two rows in a narrow window), taken from the panels below
+// it (they scroll), which keep at least half of their share.
+constexpr float kMin1dEditorPx = 170.f;
 Layout compute_layout(float width, float height, float menu_h) {
   const float status_h = std::round(ImGui::GetFrameHeight() + 4.f);
   const float top = menu_h, bottom = height - status_h;
   const float split = std::round(width * 0.45f);
   const float avail = bottom - top;
-  const float y_panels = top + std::round(avail * 0.66f);
-  const float y_1d = std::max(top + 0.5f * (y_panels - top), std::min(top + std::round(avail * 0.43f), y_panels - kMin1dEditorPx));
+  const float y_1d = top + std::round(avail * 0.43f);
+  const float y_panels = std::min(std::max(top + std::round(avail * 0.66f), y_1d + kMin1dEditorPx), bottom - std::round(avail * 0.17f));
   const float mid = std::round(split + (width - split) * 0.45f);
   Layout l;
   l.render_view = {0.f, top, split, bottom};

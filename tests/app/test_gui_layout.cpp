@@ -4,7 +4,8 @@
 // at each size nothing a panel draws leaves the part of the panel that shows it (dump_state's
 // "clipped_items" is empty), the panels tile the window, the screenshot has the window's size and
 // no widget outline or handle is drawn outside its editor's canvas (the window padding around the
-// canvases keeps one colour, with widgets on the domain's edges and the view zoomed in).
+// canvases keeps one colour, and so does each column of the 1D editor's colour strips, with widgets
+// on the domain's edges and the view zoomed in).
 // Skips without xvfb-run.
 #include <gtest/gtest.h>
 
@@ -90,6 +91,26 @@ void expect_plain(const RgbaImage& image, const Box& outside, const std::string&
                           << ", " << first_y << ")";
 }
 
+// The 1D editor's colour and transport strips (under its canvas) hold the TF's colours only: with
+// the opacity channel chosen, each column of each strip has one colour, so no widget outline,
+// handle or probe sample from the canvas above reaches into them.
+void expect_strips_plain(const RgbaImage& image, const Box& strips) {
+  const int x0 = int(std::ceil(strips.x0)) + 1, x1 = int(std::floor(strips.x1)) - 1;
+  const int mid = int(std::lround(0.5 * (strips.y0 + strips.y1)));
+  int differing = 0, first_x = -1, first_y = -1;
+  for (const auto& [y0, y1] : {std::pair{int(std::ceil(strips.y0)) + 1, mid - 1}, std::pair{mid + 1, int(std::floor(strips.y1)) - 1}})
+    for (int x = x0; x < x1; ++x) {
+      const Rgbaf ref = image.at(x, y0);
+      for (int y = y0 + 1; y < y1; ++y) {
+        const Rgbaf p = image.at(x, y);
+        if (std::abs(p[0] - ref[0]) + std::abs(p[1] - ref[1]) + std::abs(p[2] - ref[2]) > 3.f / 255.f && differing++ == 0)
+          first_x = x, first_y = y;
+      }
+    }
+  EXPECT_EQ(differing, 0) << "the 1D editor's strips: " << differing << " pixels drawn over them, the first at (" << first_x << ", "
+                          << first_y << ")";
+}
+
 void expect_outlines_inside(const RgbaImage& image, const nlohmann::json& state) {
   const Box c2 = box(state["panels"]["editor_2d"]), c1 = box(state["panels"]["editor_1d"]);
   const Box strips = box(state["items"]["colour_strips_1d"]);
@@ -99,6 +120,7 @@ void expect_outlines_inside(const RgbaImage& image, const nlohmann::json& state)
   expect_plain(image, {c1.x0 - 6, c1.y0, c1.x0 - 2, strips.y1}, "left of the 1D canvas");
   expect_plain(image, {c1.x1 + 2, c1.y0, c1.x1 + 6, strips.y1}, "right of the 1D canvas");
   expect_plain(image, {c1.x0, strips.y1 + 2, c1.x1, strips.y1 + 6}, "below the 1D colour strips");
+  expect_strips_plain(image, strips);
 }
 
 void check_size(int width, int height) {
