@@ -91,8 +91,8 @@ void draw_orientation(Workbench& wb, const PixelRect& r, ImDrawList* draw, float
 }
 
 // Frame time, slices and samples (rate and spacing) and quality along the view's bottom: one line,
-// or two where the view is narrow, the least telling fields left out where even two are too few.
-// Returns the bar's height.
+// without its least telling fields where the view is narrow (the whole line in a tooltip then), two
+// lines where even the mode, the frame time and the quality do not fit one. Returns the bar's height.
 float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
   const RenderViewState& view = wb.view;
   const FrameSettings& s = view.last_settings;
@@ -113,10 +113,20 @@ float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
                                          {rate, 6},
                                          {size, 5},
                                          {view.full_quality ? "" : "(interactive)", 3}};
-  const float line_h = ImGui::GetTextLineHeight();
-  const std::vector<std::string> rows = fit_fields(fields, r.width() - 12.f, 2);
+  constexpr int kEssentialRank = 3;
+  std::string all, essential;
+  for (const TextField& f : fields) {
+    if (f.text.empty()) continue;
+    all += (all.empty() ? "" : "  ") + f.text;
+    if (f.drop_rank <= kEssentialRank) essential += (essential.empty() ? "" : "  ") + f.text;
+  }
+  const float line_h = ImGui::GetTextLineHeight(), width = r.width() - 12.f;
+  const std::vector<std::string> rows = fit_fields(fields, width, ImGui::CalcTextSize(essential.c_str()).x <= width ? 1 : 2);
   const float bar_h = static_cast<float>(rows.size()) * line_h + 6.f;
   draw->AddRectFilled(ImVec2(r.x0, r.y1 - bar_h), ImVec2(r.x1, r.y1), IM_COL32(0, 0, 0, 150));
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (rows.size() == 1 && rows.front() != all && PixelRect{r.x0, r.y1 - bar_h, r.x1, r.y1}.contains(mouse.x, mouse.y))
+    ImGui::SetTooltip("%s", all.c_str());
   for (std::size_t i = 0; i < rows.size(); ++i)
     draw_text_fitted(wb, draw, ImVec2(r.x0 + 6.f, r.y1 - bar_h + 3.f + static_cast<float>(i) * line_h), IM_COL32(230, 230, 230, 255),
                      rows[i], r.x1 - 6.f, r, "render view status line");
