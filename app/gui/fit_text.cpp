@@ -117,9 +117,7 @@ float check_width(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + label_text_width(label);
 }
 
-float small_button_width(const char* label) { return label_text_width(label) + 2.f * ImGui::GetStyle().FramePadding.x; }
-
-float button_width(const char* label) { return small_button_width(label); }
+float button_width(const char* label) { return label_text_width(label) + 2.f * ImGui::GetStyle().FramePadding.x; }
 
 float labelled_width(float frame_width, const char* label) {
   const float text = label_text_width(label);

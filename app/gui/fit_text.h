@@ -52,10 +52,9 @@ struct TextField {
 };
 std::vector<std::string> fit_fields(const std::vector<TextField>& fields, float width, int max_rows);
 
-// Widths of items on a line: a checkbox or radio button, a small button, a slider's or combo's
-// frame `frame_width` with its label on the right.
+// Widths of items on a line: a checkbox or radio button, a button (small or not: the same width),
+// a slider's or combo's frame `frame_width` with its label on the right.
 float check_width(const char* label);
-float small_button_width(const char* label);
 float button_width(const char* label);
 float labelled_width(float frame_width, const char* label);
 // Before an item (or a group) `width` pixels wide that follows the last one: on the same line when

@@ -51,9 +51,9 @@ void inspect(Workbench& wb, const Widget& selected) {
   ImGui::TextWrapped("%s widget, id %u, z %zu of %zu", shape_name(w.shape), w.id, z ? *z + 1 : 0, wb.doc().widgets.size());
   if (!w.name.empty()) ImGui::TextWrapped("%s", w.name.c_str());
   if (ImGui::SmallButton("raise")) apply_edit(wb, raise(wb.doc(), w.id));
-  same_line_if_fits(small_button_width("lower"));
+  same_line_if_fits(button_width("lower"));
   if (ImGui::SmallButton("lower")) apply_edit(wb, lower(wb.doc(), w.id));
-  same_line_if_fits(small_button_width("delete"));
+  same_line_if_fits(button_width("delete"));
   if (ImGui::SmallButton("delete")) {
     delete_selection(wb);
     return;

@@ -57,7 +57,7 @@ void draw_value_window(Workbench& wb) {
     if (lo_hi[1] > lo_hi[0]) apply_edit(wb, SetWindow{ValueWindow{lo_hi[0], lo_hi[1]}});
   }
   track_item_gesture(wb);
-  same_line_if_fits(small_button_width("volume range"));
+  same_line_if_fits(button_width("volume range"));
   if (ImGui::SmallButton("volume range")) apply_edit(wb, SetWindow{std::nullopt});
   // The display window the file itself suggests (DICOM window centre / width), when it has one.
   if (const auto& suggested = wb.analysis->volume().metadata().suggested_window) {
@@ -179,7 +179,7 @@ void draw_render_settings(Workbench& wb) {
     ImGui::SetNextItemWidth(frame_width_for("field of view", 120.f));
     if (ImGui::SliderFloat("field of view", &fov, 5.f, 120.f, "%.0f deg")) wb.view.camera.fov_deg = fov;
   }
-  same_line_if_fits(small_button_width("reset view (R)"));
+  same_line_if_fits(button_width("reset view (R)"));
   if (ImGui::SmallButton("reset view (R)")) reset_view(wb);
   ImGui::PopItemWidth();
 }

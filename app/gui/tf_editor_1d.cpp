@@ -155,7 +155,7 @@ void toolbar(Workbench& wb) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   float buttons_w = ImGui::CalcTextSize("1D widget:").x;
   for (const ShapeInfo& shape : registered_shapes())
-    if (shape.dimensions == 1) buttons_w += spacing + small_button_width(shape.label);
+    if (shape.dimensions == 1) buttons_w += spacing + button_width(shape.label);
   same_line_if_fits(buttons_w, 2.f * spacing);
   ImGui::TextUnformatted("1D widget:");
   for (const ShapeInfo& shape : registered_shapes()) {
