@@ -77,13 +77,16 @@ void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interac
     show_frame(wb, info, interactive, ms_since(start), 1);
     return;
   }
-  FrameInSteps f{.drawn = drawn, .reduced = interactive};
+  FrameInSteps f;
+  f.drawn = drawn;
+  f.reduced = interactive;
   // A slow full frame shows its reduced frame first, unless that is what the view shows already
   // (the drag that just ended drew it).
-  const FrameSettings reduced = interactive_settings(drawn);
   const bool slow = view.full_frame_ms < 0.0 || view.full_frame_ms > 4.0 * view.step_budget_ms;
   if (!interactive && slow && !shows_its_reduced) {
-    f = {.drawn = reduced, .reduced = true, .full_follows = true, .full_settings = drawn};
+    f.drawn = interactive_settings(drawn);
+    f.reduced = f.full_follows = true;
+    f.full_settings = drawn;
   }
   view.renderer->begin_frame(f.drawn);
   view.in_steps = f;
@@ -111,7 +114,8 @@ void continue_view_frame(Workbench& wb, bool wait) {
       view.in_steps.reset();
       if (ended.full_follows) {
         view.renderer->begin_frame(ended.full_settings);
-        view.in_steps = FrameInSteps{.drawn = ended.full_settings};
+        view.in_steps.emplace();
+        view.in_steps->drawn = ended.full_settings;
       }
     }
     if (!wait && ms_since(start) >= view.step_budget_ms) break;
