@@ -1,6 +1,7 @@
 // tfwb histogram VOLUME -o hist.png: the 1D histogram (seed Fig. 17.4a) or, with --2d, the
-// joint value / gradient-magnitude histogram (Fig. 17.4b) as a PNG, optionally its counts as CSV
-// and, with --spectrum, the contour spectrum over the 1D histogram's bins as CSV.
+// joint value / gradient-magnitude histogram (Fig. 17.4b) as a PNG, or with --y-volume the joint
+// histogram of the value and a second volume's value (docs/multivariate.md), optionally its counts
+// as CSV and, with --spectrum, the contour spectrum over the 1D histogram's bins as CSV.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/volume_args.h"
+#include "app/y_volume_args.h"
 #include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/histogram_image.h"
 #include "classify/analysis/volume_analysis.h"
@@ -23,6 +25,7 @@ namespace {
 
 struct HistogramArgs {
   VolumeArgs volume;
+  YVolumeArgs y_volume;
   std::size_t bins = kDefaultHistogramBins;
   std::size_t gradient_bins = kDefaultGradientHistogramBins;
   bool two_d = false;
@@ -71,11 +74,23 @@ std::string stage_spectrum(VolumeAnalysis& analysis, const Histogram1DParams& pa
          std::to_string(top) + "), " + number(s->area_mm2[top]) + " mm^2\n";
 }
 
+std::string joint_summary(const std::string& name, const std::string& y_name, const Histogram2D& h,
+                          std::size_t voxels) {
+  return "2D histogram of " + name + " x " + y_name + ": " + std::to_string(h.value_bins) + " value bins over [" +
+         number(h.window.lo) + ", " + number(h.window.hi) + "] x " + std::to_string(h.gradient_bins) + " y bins of " +
+         y_name + " over [" + number(h.y_range->lo) + ", " + number(h.y_range->hi) + "]\n  " +
+         std::to_string(voxels) + " voxels: " + std::to_string(static_cast<std::size_t>(h.binned())) + " binned, " +
+         std::to_string(h.outside_window) + " outside the window, " + std::to_string(h.nonfinite_value) +
+         " non-finite values, " + std::to_string(h.nonfinite_gradient) + " non-finite y values\n";
+}
+
 void run_histogram(const HistogramArgs& args) {
   std::vector<OutputPath> outputs{{"-o", args.output}};
   if (!args.csv.empty()) outputs.push_back({"--csv", args.csv});
   if (!args.spectrum.empty()) outputs.push_back({"--spectrum", args.spectrum});
   check_output_paths(outputs);  // before any work: a failing command writes nothing
+  if (args.y_volume.given() && !args.two_d)
+    throw CLI::ValidationError("--y-volume", "needs --2d: the y volume is the 2D histogram's second axis");
   if (args.two_d && args.bins > kMaxHistogram2DBins)
     throw CLI::ValidationError("--bins", "a 2D histogram takes at most " + std::to_string(kMaxHistogram2DBins) +
                                              " value bins, got " + std::to_string(args.bins));
@@ -99,6 +114,17 @@ void run_histogram(const HistogramArgs& args) {
               ", " + number(h->window.hi) + "]\n  " + std::to_string(volume.voxel_count()) + " voxels: " +
               std::to_string(static_cast<std::size_t>(h->binned())) + " binned, " + std::to_string(h->below) +
               " below, " + std::to_string(h->above) + " above, " + std::to_string(h->nonfinite) + " non-finite\n";
+  } else if (args.y_volume.given()) {
+    analysis.set_y_volume(args.y_volume.load(volume));
+    const Histogram2D* h = nullptr;
+    {
+      ProgressLine progress("joint histogram");
+      h = &analysis.joint_histogram({.value_bins = args.bins, .gradient_bins = args.gradient_bins, .window = window});
+    }
+    image = histogram_2d_image(*h, CountScale::Log);
+    if (!args.csv.empty())
+      batch.stage_with(args.csv, [&](const std::filesystem::path& p) { write_histogram_csv(p, *h); });
+    summary = joint_summary(name, args.y_volume.name(), *h, volume.voxel_count());
   } else {
     {
       ProgressLine progress("computing gradients");
@@ -140,6 +166,7 @@ void add_histogram_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("histogram", "Write the 1D or 2D histogram as an image (and CSV)");
   auto args = std::make_shared<HistogramArgs>();
   args->volume.add_to(*cmd);
+  args->y_volume.add_to(*cmd);
   cmd->add_option("-o,--output", args->output, "PNG file to write")->required();
   cmd->add_option("--csv", args->csv, "Also write the counts as CSV to this file");
   cmd->add_option("--spectrum", args->spectrum,
@@ -150,7 +177,7 @@ void add_histogram_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, kMaxHistogram1DBins));
   auto* two_d = cmd->add_flag("--2d", args->two_d, "The joint value / gradient-magnitude histogram (log-scaled)");
-  cmd->add_option("--gradient-bins", args->gradient_bins, "2D: gradient-magnitude bins (1..1024)")
+  cmd->add_option("--gradient-bins", args->gradient_bins, "2D: gradient-magnitude (or --y-volume: y) bins (1..1024)")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, kMaxHistogram2DBins))
       ->needs(two_d);

@@ -8,8 +8,11 @@
 // (below, above), and so are non-finite values (NaN and +-Inf, as in Volume::range()).
 // Gradient bins (2D): M bins over the normalized gradient magnitude g in [0, 1]; bin j holds
 // j/M <= g < (j+1)/M, the last bin also holds g == 1. Voxels whose g is NaN are counted apart.
+// A joint histogram (classify/analysis/y_axis.h) has a second volume's values on the second
+// axis instead of g: y_range is set, and the gradient bins are y bins over it.
 // Every voxel is counted exactly once: binned or in one of the excluded counts.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,6 +49,7 @@ struct Histogram1D {
 struct Histogram2D {
   ValueWindow window;
   double gradient_max = 0.0;  // the g_max that normalized |grad f|
+  std::optional<ValueWindow> y_range;  // set for a joint histogram: the y volume's data values of the second axis
   std::size_t value_bins = 0, gradient_bins = 0;
   std::vector<double> counts;           // row-major by gradient bin: counts[g * value_bins + v]
   std::size_t outside_window = 0;       // finite values outside the window

@@ -96,16 +96,21 @@ std::string histogram_csv(const Histogram1D& histogram) {
 std::string histogram_csv(const Histogram2D& histogram) {
   const std::size_t nv = histogram.value_bins, ng = histogram.gradient_bins;
   const ValueWindow& w = histogram.window;
-  std::string out = "g_lo,g_hi";
+  std::string out = histogram.y_range ? "y_lo,y_hi" : "g_lo,g_hi";
+  // The second axis' bin ends: g in [0, 1], or y in the y volume's data units.
+  const ValueWindow axis = histogram.y_range.value_or(ValueWindow{0.0, 1.0});
+  const auto axis_at = [&](std::size_t bin) {
+    return bin == ng ? axis.hi : axis.lo + (axis.hi - axis.lo) * static_cast<double>(bin) / static_cast<double>(ng);
+  };
   for (std::size_t v = 0; v < nv; ++v) {
     out += ',';
     append_number(out, w.lo + (w.hi - w.lo) * static_cast<double>(v) / static_cast<double>(nv));
   }
   out += '\n';
   for (std::size_t g = 0; g < ng; ++g) {
-    append_number(out, static_cast<double>(g) / static_cast<double>(ng));
+    append_number(out, axis_at(g));
     out += ',';
-    append_number(out, static_cast<double>(g + 1) / static_cast<double>(ng));
+    append_number(out, axis_at(g + 1));
     for (std::size_t v = 0; v < nv; ++v) {
       out += ',';
       append_count(out, histogram.count(v, g));

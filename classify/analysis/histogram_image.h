@@ -12,6 +12,8 @@
 //   1D: "bin,value_lo,value_hi,count", one line per bin.
 //   2D: header "g_lo,g_hi,<value_lo of value bin 0>,...,<value_lo of bin N-1>", then one line
 //       per gradient bin j (g from j/M to (j+1)/M, normalized units): g_lo,g_hi,counts...
+//       A joint histogram (y_range set) writes "y_lo,y_hi,..." with its y bins' ends in the
+//       y volume's data units.
 // Files are written atomically (a failure leaves an existing file as it was); errors throw
 // tfwb::Error naming the file.
 #include <cstddef>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "classify/analysis/gradient_percentile.h"
+#include "classify/analysis/y_axis.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -74,6 +75,50 @@ const ContourSpectrum& VolumeAnalysis::contour_spectrum(const Histogram1DParams&
   ContourSpectrum s = compute_contour_spectrum(*volume_, magnitude_field_locked({}).magnitudes(), h);
   ++counts_.contour_spectrum;
   return contour_spectrum_.emplace(key, std::move(s)).first->second;
+}
+
+void VolumeAnalysis::set_y_volume(std::shared_ptr<const Volume> y) {
+  if (!y) throw std::invalid_argument("set_y_volume needs a volume");
+  if (y->voxel_count() != volume_->voxel_count())
+    throw std::invalid_argument("a y volume of " + std::to_string(y->voxel_count()) + " voxels for a volume of " +
+                                std::to_string(volume_->voxel_count()));
+  y->range();
+  std::lock_guard lock(mutex_);
+  y_volume_ = std::move(y);
+  normalized_y_.clear();
+  joint_histogram_.clear();
+}
+
+ValueWindow VolumeAnalysis::default_y_range() const {
+  std::lock_guard lock(mutex_);
+  if (!y_volume_) throw std::logic_error("default_y_range: no y volume");
+  return tfwb::default_y_range(*y_volume_);
+}
+
+std::span<const float> VolumeAnalysis::normalized_y(const ValueWindow& range) {
+  std::lock_guard lock(mutex_);
+  if (!y_volume_) throw std::logic_error("normalized_y: no y volume");
+  const auto key = std::make_pair(range.lo, range.hi);
+  auto it = normalized_y_.find(key);
+  if (it == normalized_y_.end()) {
+    it = normalized_y_.emplace(key, tfwb::normalized_y(*y_volume_, range)).first;
+    ++counts_.normalized_y;
+  }
+  return {it->second.data(), it->second.size()};
+}
+
+const Histogram2D& VolumeAnalysis::joint_histogram(const Histogram2DParams& params) {
+  std::lock_guard lock(mutex_);
+  if (!y_volume_) throw std::logic_error("joint_histogram: no y volume");
+  const ValueWindow window = params.window.value_or(default_window());
+  const ValueWindow y_range = params.y_range.value_or(tfwb::default_y_range(*y_volume_));
+  const auto key =
+      std::make_tuple(params.value_bins, params.gradient_bins, window.lo, window.hi, y_range.lo, y_range.hi);
+  if (auto it = joint_histogram_.find(key); it != joint_histogram_.end()) return it->second;
+  Histogram2D h =
+      compute_joint_histogram(*volume_, *y_volume_, y_range, params.value_bins, params.gradient_bins, window);
+  ++counts_.joint_histogram;
+  return joint_histogram_.emplace(key, std::move(h)).first->second;
 }
 
 void VolumeAnalysis::release_gradient_data() {

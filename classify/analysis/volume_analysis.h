@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "classify/analysis/contour_spectrum.h"
@@ -31,6 +32,7 @@ struct Histogram2DParams {
   std::size_t gradient_bins = kDefaultGradientHistogramBins;
   std::optional<ValueWindow> window = std::nullopt;   // default: the volume's min..max
   std::optional<double> gradient_max = std::nullopt;  // g_max; default: gradient_max(kDefaultGradientPercentile)
+  std::optional<ValueWindow> y_range = std::nullopt;  // joint_histogram: y's range; default: default_y_range()
 };
 
 class VolumeAnalysis {
@@ -70,10 +72,23 @@ class VolumeAnalysis {
   // (computed first if need be). Cached per bins and window, and kept by release_gradient_data.
   const ContourSpectrum& contour_spectrum(const Histogram1DParams& params = {});
 
+  // The y axis of a multivariate 2D TF (classify/analysis/y_axis.h): a second volume on this
+  // volume's grid, which the caller has checked with check_y_volume_grid. Setting it drops the y
+  // data cached before. Throws std::invalid_argument for a null volume or another voxel count.
+  void set_y_volume(std::shared_ptr<const Volume> y);
+  const std::shared_ptr<const Volume>& y_volume() const { return y_volume_; }  // null without one
+  // The y volume's min..max (the default y range); throws std::logic_error without a y volume.
+  ValueWindow default_y_range() const;
+  // y per voxel over `range` (classify/analysis/y_axis.h normalized_y), cached per range.
+  std::span<const float> normalized_y(const ValueWindow& range);
+  // The joint histogram of (value, y): params.gradient_bins y bins over params.y_range, cached.
+  // Throws std::logic_error without a y volume.
+  const Histogram2D& joint_histogram(const Histogram2DParams& params = {});
+
   // How many times each derived quantity was computed (for tests of the cache).
   struct ComputeCounts {
     int gradient = 0, gradient_magnitudes = 0, gradient_max = 0, normalized_gradient = 0, histogram_1d = 0,
-        histogram_2d = 0, contour_spectrum = 0;
+        histogram_2d = 0, contour_spectrum = 0, normalized_y = 0, joint_histogram = 0;
   };
   ComputeCounts compute_counts() const;
 
@@ -94,6 +109,10 @@ class VolumeAnalysis {
   std::map<std::tuple<std::size_t, std::size_t, double, double, double>, Histogram2D>
       histogram_2d_;  // value bins, gradient bins, lo, hi, g_max
   std::map<std::tuple<std::size_t, double, double>, ContourSpectrum> contour_spectrum_;  // bins, lo, hi
+  std::shared_ptr<const Volume> y_volume_;
+  std::map<std::pair<double, double>, LargeArray<float>> normalized_y_;  // by y range
+  std::map<std::tuple<std::size_t, std::size_t, double, double, double, double>, Histogram2D>
+      joint_histogram_;  // value bins, y bins, lo, hi, y lo, y hi
   ComputeCounts counts_;
 };
 
