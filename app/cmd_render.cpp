@@ -19,6 +19,7 @@
 #include "app/lighting_args.h"
 #include "app/named_tf.h"
 #include "app/volume_args.h"
+#include "app/y_volume_args.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
@@ -48,6 +49,7 @@ constexpr double kMinReferenceStepVoxels = 1.0 / 1024.0;
 
 struct RenderArgs {
   VolumeArgs volume;
+  YVolumeArgs y_volume;  // a 2D TF's y axis (docs/multivariate.md)
   std::string mode = "post";
   bool shade = false;
   bool surface_scalar = true;
@@ -339,6 +341,7 @@ void run_render(const RenderArgs& args) {
   const RenderChoices choices = render_choices(a, settings);
 
   VolumeAnalysis analysis(a.volume.load());
+  if (a.y_volume.given()) analysis.set_y_volume(a.y_volume.load(analysis.volume()));
   if (const std::string note = apply_volume_orientation(a.camera, analysis.volume(), settings); !note.empty())
     std::cerr << "tfwb: note: " << note << "\n";
   settings.clip = clip_settings(a.clip, analysis.volume());
@@ -408,6 +411,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render an image with the slice renderer (or the CPU reference)");
   args->volume.add_to(*cmd, false);
+  args->y_volume.add_to(*cmd);
   cmd->add_option("--mode", args->mode, mode_list(" | ", " | "))->capture_default_str();
   cmd->add_flag("--shade,!--no-shade", args->shade, "Blinn-Phong shading weighted by the surface scalar (or not)");
   cmd->add_flag("--surface-scalar,!--no-surface-scalar", args->surface_scalar,

@@ -262,6 +262,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   }
   scene_ = SceneData{.volume = &*field_, .tf_1d = tf_1d_ ? &*tf_1d_ : nullptr, .tf_2d = tf_2d_ ? &*tf_2d_ : nullptr};
 
+  if (tf_2d_) prepare_y_axis();
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients) prepare_gradients(settings);
@@ -302,7 +303,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
 
   if (mode_info(settings.mode).needs_classified_volume) {
     if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||
-        preclass_made_from_.gradients != versions_.gradients) {
+        preclass_made_from_.gradients != versions_.gradients || preclass_made_from_.y_axis != versions_.y_axis) {
       preclassified_ = preclassify(scene_);
       preclass_made_from_ = versions_;
       ++counts_.preclassified;
@@ -310,6 +311,32 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     }
   }
   return scene_;
+}
+
+void DocumentScene::set_y_range(std::optional<ValueWindow> range) {
+  const auto same = [](const std::optional<ValueWindow>& a, const std::optional<ValueWindow>& b) {
+    return a.has_value() == b.has_value() && (!a || (a->lo == b->lo && a->hi == b->hi));
+  };
+  if (same(range, y_range_)) return;
+  y_range_ = range;
+  y_field_.reset();
+}
+
+std::optional<ValueWindow> DocumentScene::y_range() const {
+  if (!analysis_.y_volume()) return std::nullopt;
+  return y_range_ ? *y_range_ : analysis_.default_y_range();
+}
+
+void DocumentScene::prepare_y_axis() {
+  if (!analysis_.y_volume()) return;
+  if (!y_field_ || y_field_->dims != analysis_.volume().dims()) {
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("y axis");
+    y_field_ = ScalarField::from_volume(*analysis_.y_volume(), *y_range());
+    ++counts_.y_axis;
+    versions_.y_axis = versions_.y_axis + 1;
+  }
+  scene_.y_axis = &*y_field_;
 }
 
 bool DocumentScene::uses_shader_gradients(const FrameSettings& settings) const {
@@ -397,6 +424,10 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
     if (tf_2d_) renderer.set_transfer_function(*tf_2d_);
     else renderer.set_transfer_function(*tf_1d_);
     uploaded_.tf = versions_.tf;
+  }
+  if (tf_2d_ && y_field_ && uploaded_.y_axis != versions_.y_axis) {
+    renderer.set_y_axis(*y_field_);
+    uploaded_.y_axis = versions_.y_axis;
   }
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients) upload_gradients(renderer, settings);

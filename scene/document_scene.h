@@ -12,7 +12,9 @@
 //   gradients        <- computed once, the first time a mode needs them
 //   pre-integration  <- TF table and slab length (the slice spacing); after a TF edit only the
 //                       entries the edit can change are recomputed (classify/preintegration/preintegration_update.h)
-//   pre-classified   <- TF table, field and gradients
+//   pre-classified   <- TF table, field and gradients (or the y axis)
+//   y axis           <- the analysis' y volume and the y range: with a 2D TF, y per voxel
+//                       (SceneData::y_axis, docs/multivariate.md), which the 2D TF reads for g
 // upload() sends a renderer only the parts that changed since its last upload.
 //
 // Background tables (set_background_tables, the workbench's mode): a 2D TF's pre-integration
@@ -113,6 +115,11 @@ class DocumentScene {
   // with the same settings first.
   void upload(SliceRenderer& renderer, const FrameSettings& settings);
 
+  // The y range of the analysis' y volume (a multivariate 2D TF's y axis; default: the y volume's
+  // min..max, VolumeAnalysis::default_y_range). Without a y volume there is no y axis.
+  void set_y_range(std::optional<ValueWindow> range);
+  std::optional<ValueWindow> y_range() const;  // the one in use; none without a y volume
+
   double l0_mm() const;  // the volume's smallest spacing: the TF tables' reference length
   bool tf_is_2d() const { return tf_2d_.has_value(); }
   const ScalarField& field() const;
@@ -120,13 +127,14 @@ class DocumentScene {
 
   // Changes whenever any part changed (a view redraws when it differs from the one it drew).
   std::uint64_t generation() const {
-    return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.preclassified;
+    return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.preclassified +
+           versions_.y_axis;
   }
 
   // How often each part was computed (for tests of the cache); background tables count when
   // they are installed, and background_builds counts the builds started on the worker.
   struct BuildCounts {
-    int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
+    int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0;
     std::uint64_t background_builds = 0;
     PreintegrationUpdate last_preintegration;  // what the installed table's build recomputed
   };
@@ -150,6 +158,7 @@ class DocumentScene {
 
   void set_window(const std::optional<ValueWindow>& window);
   void prepare_gradients(const FrameSettings& settings);
+  void prepare_y_axis();
   void upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
   void tf_changed();
   bool preintegration_is(const PreintegrationInputs& inputs) const;
@@ -183,10 +192,12 @@ class DocumentScene {
   // changed. Lent to the build that uses it (the synchronous path, or the background job).
   std::shared_ptr<CacheLender> preintegration_cache_;
   std::optional<std::vector<std::array<float, 4>>> preclassified_;
+  std::optional<ValueWindow> y_range_;  // set_y_range's
+  std::optional<ScalarField> y_field_;   // y per voxel, for a 2D TF and a y volume
 
   // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.
   struct Versions {
-    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0;
+    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0;
   };
   Versions versions_;
   PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts

@@ -39,6 +39,12 @@ void check_y_volume_grid(const Volume& primary, const Volume& y, const std::stri
       throw Error(y_file, "", "the y volume has origin " + triple(y.origin_mm()) + " mm but the volume has " +
                                   triple(primary.origin_mm()) + " mm; a y volume must lie on the volume's grid");
   }
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(y.metadata().axes[a][c] - primary.metadata().axes[a][c]) > kYAxisGridTolerance)
+        throw Error(y_file, "", std::string("the y volume's index axis ") + "xyz"[a] + " points along " +
+                                    triple(y.metadata().axes[a]) + " but the volume's along " +
+                                    triple(primary.metadata().axes[a]) + "; a y volume must lie on the volume's grid");
 }
 
 ValueWindow default_y_range(const Volume& y) { return {y.range().min, y.range().max}; }

@@ -2,6 +2,7 @@
 // The second axis of a multivariate 2D transfer function (Kniss et al. 2002): instead of the
 // gradient magnitude g, the TF's y coordinate is a second volume's value at the same voxel. The
 // y volume lies on the primary's grid (same dims; spacing and origin equal within
+// kYAxisGridTolerance of the smallest spacing, index axes' direction cosines within
 // kYAxisGridTolerance); its data values map onto y in [0, 1] through a range [lo, hi], by
 // default its own min..max, as |grad f| maps onto g through [0, g_max]; values outside the
 // range are clamped onto the axis' ends (as g above g_max is), non-finite values give NaN.
@@ -18,7 +19,7 @@ namespace tfwb {
 inline constexpr double kYAxisGridTolerance = 1e-3;
 
 // Throws Error naming `y_file` when `y` is not on `primary`'s grid: the message names both
-// dims (or both spacings, both origins).
+// dims (or both spacings, both origins, both directions of an index axis).
 void check_y_volume_grid(const Volume& primary, const Volume& y, const std::string& y_file);
 
 // The default range of y: the y volume's min..max over its finite values.

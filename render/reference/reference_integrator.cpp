@@ -73,6 +73,8 @@ struct Integrator {
   // The field's samples: its own, or (a view) a copy made for this image.
   std::vector<float> field_storage;
   std::span<const float> field_samples;
+  std::vector<float> y_storage;  // the y axis' samples, the same way (empty without a y axis)
+  std::span<const float> y_samples;
   bool use_gradient = false;
   bool preclassified = false;
   std::vector<std::array<float, 4>> classified;
@@ -88,6 +90,11 @@ struct Integrator {
       : scene(sc), settings(se), options(op) {
     if (!scene.volume) throw std::invalid_argument("reference: the scene has no volume");
     field_samples = scene.volume->samples(field_storage);
+    if (scene.y_axis) {
+      if (scene.y_axis->dims != scene.volume->dims)
+        throw std::invalid_argument("reference: the y axis' dims differ from the volume's");
+      y_samples = scene.y_axis->samples(y_storage);
+    }
     const RenderMode mode = settings.mode;
     if (classifies(mode) && !scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("reference: the scene has no transfer function");
     const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
@@ -119,12 +126,18 @@ struct Integrator {
     return shader_gradient_at(*scene.volume, field_samples, *scene.shader_gradients, p);
   }
 
+  // A 2D TF's second coordinate at p: y where the scene has a y axis (trilinear, as its texture
+  // is sampled), else g of `grad` (the gradient at p).
+  double tf_y(const TrilinearCell& cell, const std::array<double, 4>& grad) const {
+    return y_samples.empty() ? grad[3] : cell.sample(y_samples.data());
+  }
+
   // The TF's extinction and the indirect light's per-channel extinction at p.
   void extinctions(const glm::dvec3& p, double& tau, glm::dvec3& tau_indirect) const {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     const double s = cell.sample(field_samples.data());
-    const double g = scene.tf_2d ? gradient(cell, p)[3] : 0.0;
+    const double g = !scene.tf_2d ? 0.0 : scene.y_axis ? tf_y(cell, {}) : gradient(cell, p)[3];
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
     tau = extinction_from_alpha(t.alpha, l0);
     if (translucent)
@@ -190,7 +203,7 @@ struct Integrator {
       color = alpha > 0.0 ? glm::dvec3(v[0], v[1], v[2]) / alpha : glm::dvec3(0.0);
     } else {
       const double s = cell.sample(field_samples.data());
-      const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, grad[3]) : scene.tf_1d->lookup(s);
+      const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, tf_y(cell, grad)) : scene.tf_1d->lookup(s);
       alpha = t.alpha;
       color = {t.color[0], t.color[1], t.color[2]};
       shading_weight = t.shading;

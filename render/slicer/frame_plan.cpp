@@ -126,6 +126,7 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   ShaderVariant v;
   v.mode = settings.mode;
   v.tf_2d = loaded.tf && loaded.tf_2d;
+  v.y_axis = v.tf_2d && loaded.y_axis;
   v.preint_integrals = settings.mode == RenderMode::Preint && loaded.preint_integrals;
   v.shading = plan.classifies && settings.shading;
   v.surface_scalar = v.shading && settings.surface_scalar;
@@ -204,6 +205,7 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
     return d;
   }
   if (v.tf_2d) d.push_back("TF_2D");
+  if (v.y_axis) d.push_back("Y_AXIS");
   if (v.preint_integrals) d.push_back("PREINT_INTEGRALS");
   if (v.shading) d.push_back("SHADING");
   if (v.surface_scalar) d.push_back("SURFACE_SCALAR");

@@ -41,6 +41,8 @@ struct LoadedScene {
   double preint_l0_mm = 0.0;
   // What only the shaders read.
   double scalar_scale = 1.0;    // s per unit of the scalar texture
+  bool y_axis = false;          // a multivariate 2D TF's y texture (2D TFs read y instead of g)
+  double y_scale = 1.0;         // y per unit of the y texture
   glm::vec2 tf_size{0.f};       // entries along s (and g)
   float tf_shading_weight = 1.f;  // uniform_shading_weight: the weight every entry has
   glm::dvec3 gradient_factor{0.0};  // shader gradients: a texture difference -> grad f / g_max, per axis
@@ -80,6 +82,7 @@ enum class ShaderPass { Eye, SlabExit, SlabInterior, SlabEntry, Light, LightInit
 struct ShaderVariant {
   RenderMode mode = RenderMode::Post;
   bool tf_2d = false;
+  bool y_axis = false;             // tf_2d looked up at (s, y) from the y texture (Y_AXIS)
   bool preint_integrals = false;
   bool shading = false;
   bool surface_scalar = false;

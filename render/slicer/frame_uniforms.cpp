@@ -23,6 +23,7 @@ FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& se
   u.box_extent_mm = glm::vec3(extent);
   u.inv_box_extent_mm = glm::vec3(float(1.0 / extent.x), float(1.0 / extent.y), float(1.0 / extent.z));
   u.scalar_scale = float(loaded.scalar_scale);
+  u.y_scale = float(loaded.y_scale);
   u.slice_axis = glm::vec3(plan.axis);
   u.slice_spacing_mm = float(plan.slice_spacing_mm);
   u.min_slice_depth = stack.depths.empty() ? 0.f : float(stack.depths.front());

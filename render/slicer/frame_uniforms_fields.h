@@ -25,7 +25,7 @@ X(float, preint_gradient_bins)
 X(vec3, clip_lo)               // CLIP: the crop box (the whole box without a crop)
 X(float, clip_plane_offset)    // CLIP: keeps dot(clip_plane_normal, p) <= clip_plane_offset
 X(vec3, clip_hi)
-X(float, clip_pad0)
+X(float, y_scale)               // Y_AXIS: y = the y texture's value * y_scale (as scalar_scale)
 X(vec3, clip_plane_normal)     // CLIP: 0 without a plane
 X(float, clip_pad1)
 X(vec2, tf_size)              // entries along s (and g)

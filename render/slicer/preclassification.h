@@ -8,7 +8,8 @@
 
 namespace tfwb {
 
-// Per voxel (alpha c, alpha) with alpha for the TF's l0, from tf_1d at s or tf_2d at (s, g).
+// Per voxel (alpha c, alpha) with alpha for the TF's l0, from tf_1d at s or tf_2d at (s, g), or
+// (s, y) where the scene has a y axis.
 // Throws std::invalid_argument when the scene lacks the TF (or the gradients a 2D TF needs).
 std::vector<std::array<float, 4>> preclassify(const SceneData& scene);
 

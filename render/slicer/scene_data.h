@@ -153,12 +153,15 @@ struct PreintegrationTexture {
 };
 
 // What one image samples. `volume` is required; the rest as scene_needs() says. Exactly one of
-// tf_1d, tf_2d is set. Where a mode needs gradients, `gradients` (the texture's texels) or
+// tf_1d, tf_2d is set. `y_axis` (a multivariate 2D TF, classify/analysis/y_axis.h): y per voxel,
+// a second volume through its y range in the field's form; when set, a 2D TF is looked up at
+// (s, y) instead of (s, g), while shading keeps the gradients and their g. Where a mode needs gradients, `gradients` (the texture's texels) or
 // `shader_gradients` (computed from the scalar field); the texels win where both are set.
 struct SceneData {
   const ScalarField* volume = nullptr;
   const GradientVolume* gradients = nullptr;
   const ShaderGradients* shader_gradients = nullptr;
+  const ScalarField* y_axis = nullptr;
   const TfTable1D* tf_1d = nullptr;
   const TfTable2D* tf_2d = nullptr;
   const PreintegrationTexture* preintegration = nullptr;

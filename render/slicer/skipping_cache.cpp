@@ -12,24 +12,59 @@ void SkippingCache::set_volume(const ScalarField& field) {
   bricks_ = brick_ranges(field.dims, [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); });
   spacing_mm_ = field.spacing_mm;
   bound_shader_gradients();
+  apply_y_ranges();
   occupancy_.reset();
+}
+
+void SkippingCache::set_y_axis(const ScalarField& y) {
+  SlabRanges ranges(y.dims);
+  const std::size_t slice = y.dims[0] * y.dims[1], slab = 32;  // slices read (and ranged in parallel) at a time
+  std::vector<float> values;
+  for (std::size_t z = 0; z < y.dims[2]; z += slab) {
+    const std::size_t n = std::min(slab, y.dims[2] - z);
+    values.resize(n * slice);
+    y.read(z * slice, n * slice, values.data());
+    ranges.add(z, n, values);
+  }
+  y_ranges_ = std::move(ranges);
+  apply_y_ranges();
+  occupancy_.reset();
+}
+
+void SkippingCache::clear_y_axis() {
+  y_ranges_.reset();
+  if (bricks_ && !shader_gradients_) {  // g's ranges were overwritten: none until gradients come again
+    bricks_->g_min.clear();
+    bricks_->g_max.clear();
+  }
+  bound_shader_gradients();
+  occupancy_.reset();
+}
+
+void SkippingCache::apply_y_ranges() {
+  if (bricks_ && y_ranges_ && bricks_->volume_dims == y_ranges_->dims() &&
+      bricks_->brick_voxels == y_ranges_->brick_voxels())
+    add_gradient_ranges(*bricks_, *y_ranges_);
 }
 
 void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
   shader_gradients_.reset();
   if (bricks_ && bricks_->volume_dims == dims) add_gradient_ranges(*bricks_, snorm_texels);
+  apply_y_ranges();
   occupancy_.reset();
 }
 
 void SkippingCache::add_gradients(const SlabRanges& g) {
   shader_gradients_.reset();
   if (bricks_ && bricks_->volume_dims == g.dims() && bricks_->brick_voxels == g.brick_voxels()) add_gradient_ranges(*bricks_, g);
+  apply_y_ranges();
   occupancy_.reset();
 }
 
 void SkippingCache::set_shader_gradients(const ShaderGradients& gradients) {
   shader_gradients_ = gradients;
   bound_shader_gradients();
+  apply_y_ranges();
   occupancy_.reset();
 }
 

@@ -40,6 +40,11 @@ class SkippingCache {
   // differences at +-1 voxel of any point of the brick's region read only voxels within two of
   // the brick, and each axis' difference of s is at most that range. Kept across set_volume.
   void set_shader_gradients(const ShaderGradients& gradients);
+  // A multivariate 2D TF's y (render/slicer/scene_data.h SceneData::y_axis): the bricks' y ranges
+  // stand in for their g ranges (a 2D TF's second coordinate) until clear_y_axis, whatever
+  // gradients come later. Kept across set_volume of the same dims.
+  void set_y_axis(const ScalarField& y);
+  void clear_y_axis();
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).
   void set_tf_opacity(OpacityMask mask);
@@ -56,8 +61,10 @@ class SkippingCache {
   std::uint64_t tables_version_ = 0;  // bumped when the opacity mask or the preint table's nodes change
   std::optional<Occupancy> occupancy_;
   std::optional<ShaderGradients> shader_gradients_;
+  std::optional<SlabRanges> y_ranges_;
 
   void bound_shader_gradients();
+  void apply_y_ranges();  // the y ranges over g's, where they fit the bricks
 };
 
 }  // namespace tfwb

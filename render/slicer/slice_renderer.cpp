@@ -60,6 +60,8 @@ LoadedScene SliceRenderer::Impl::loaded() const {
   l.dims = volume.dims;
   l.spacing_mm = volume.spacing_mm;
   l.scalar_scale = volume.scalar_scale;
+  l.y_axis = volume.has_y_axis();
+  l.y_scale = volume.y_scale;
   l.gradients = static_cast<bool>(volume.gradient);
   l.shader_gradients = volume.shader_gradients.has_value();
   if (volume.shader_gradients) l.gradient_factor = volume.shader_gradients->factor(volume.spacing_mm) * volume.scalar_scale;
@@ -94,6 +96,7 @@ PlanLookups SliceRenderer::Impl::lookups() {
 void SliceRenderer::Impl::bind_textures() const {
   gl->BindTextureUnit(kScalarUnit, volume.scalar.id());
   gl->BindTextureUnit(kGradientUnit, volume.gradient.id());
+  gl->BindTextureUnit(kYAxisUnit, volume.y_axis.id());
   gl->BindTextureUnit(kTfColorUnit, tf.color());
   gl->BindTextureUnit(kTfExtraUnit, tf.extra());
   const bool integrals = preint.integrals;
@@ -166,6 +169,16 @@ void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
 void SliceRenderer::set_shader_gradients(const ShaderGradients& gradients) {
   impl_->volume.set_shader_gradients(gradients);
   impl_->skipping.set_shader_gradients(gradients);
+}
+
+void SliceRenderer::set_y_axis(const ScalarField& y) {
+  impl_->volume.set_y_axis(*impl_->gl, y);
+  impl_->skipping.set_y_axis(y);
+}
+
+void SliceRenderer::clear_y_axis() {
+  impl_->volume.clear_y_axis();
+  impl_->skipping.clear_y_axis();
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
@@ -264,6 +277,8 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
   renderer.set_volume(*scene.volume);
   if (scene.tf_2d) renderer.set_transfer_function(*scene.tf_2d);
   else if (scene.tf_1d) renderer.set_transfer_function(*scene.tf_1d);
+  if (scene.y_axis) renderer.set_y_axis(*scene.y_axis);
+  else renderer.clear_y_axis();
   const SceneNeeds needs = scene_needs(settings, scene.tf_2d != nullptr);
   if (needs.gradients) {
     if (!scene.has_gradients())

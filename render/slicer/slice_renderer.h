@@ -55,6 +55,12 @@ class SliceRenderer {
   // No gradient texture (a held one is released): the shaders compute the gradients from the
   // scalar texture (render/slicer/scene_data.h ShaderGradients). A later set_gradients undoes it.
   void set_shader_gradients(const ShaderGradients& gradients);
+  // A multivariate 2D TF's y per voxel (render/slicer/scene_data.h SceneData::y_axis): 2D TFs
+  // are then looked up at (s, y), and empty-space skipping takes the bricks' y ranges for g's.
+  // After set_volume, for its dims (else std::invalid_argument); a set_volume of other dims or
+  // clear_y_axis drops it.
+  void set_y_axis(const ScalarField& y);
+  void clear_y_axis();
   // The tables: a first upload or one of another size or kind allocates the textures; after
   // that only the box of texels that differ from the last upload is sent (none: no GL call).
   TableUpload set_transfer_function(const TfTable1D& tf);
@@ -92,7 +98,8 @@ class SliceRenderer {
 };
 
 // Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
-// pre-integration table and pre-classified voxels only where the mode uses them.
+// pre-integration table and pre-classified voxels only where the mode uses them, and the y axis
+// where the scene has one (else a y axis held before is dropped).
 void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings);
 
 }  // namespace tfwb

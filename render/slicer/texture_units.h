@@ -13,7 +13,7 @@ namespace tfwb {
 enum TextureUnit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit,
-  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kTextureUnitCount
+  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kTextureUnitCount
 };
 
 struct TextureUnitEntry {
@@ -38,6 +38,7 @@ inline constexpr std::array<TextureUnitEntry, kTextureUnitCount> kTextureUnits{{
     {kCorrectedTfUnit, "UNIT_CORRECTED_TF", "corrected_tf"},
     {kPreintIntegralsUnit, "UNIT_PREINT_INTEGRALS", "preint_integrals"},
     {kPreintIntegralsIndirectUnit, "UNIT_PREINT_INTEGRALS_INDIRECT", "preint_integrals_indirect"},
+    {kYAxisUnit, "UNIT_Y_AXIS", "y_axis_volume"},
 }};
 
 // Every entry at the index of its unit: the table lists each unit once.

@@ -102,9 +102,10 @@ GlTexture converted_volume_texture(const GlApi& gl, const Dims& dims, GLenum int
   });
 }
 
-}  // namespace
-
-void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
+// A field's texture: k in 16 bits where it holds k / levels (`scale` 65535 / levels, which the
+// shader multiplies back), else float (`scale` 1).
+GlTexture field_texture(const GlApi& gl, const ScalarField& volume, double& scale) {
+  GlTexture scalar;
   if (volume.levels > 0 && volume.levels <= 65535) {
     // Exactly k / levels: k in 16 bits, which the shader scales back (scalar_scale).
     const float levels = static_cast<float>(volume.levels);
@@ -118,15 +119,29 @@ void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
               k[done + i] = static_cast<std::uint16_t>(std::clamp(s[i] * levels + 0.5f, 0.f, levels));
           }
         });
-    scalar_scale = 65535.0 / volume.levels;
+    scale = 65535.0 / volume.levels;
   } else if (!volume.view_source) {
     scalar = volume_texture_of(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
-    scalar_scale = 1.0;
+    scale = 1.0;
   } else {
     scalar = converted_volume_texture<float>(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT,
                                              [&](std::size_t first, std::size_t count, float* s) { volume.read(first, count, s); });
-    scalar_scale = 1.0;
+    scale = 1.0;
   }
+  return scalar;
+}
+
+}  // namespace
+
+void VolumeTextures::set_y_axis(const GlApi& gl, const ScalarField& y) {
+  if (!has_volume) throw std::invalid_argument("set_y_axis before a volume");
+  if (y.dims != dims) throw std::invalid_argument("the y axis' dims differ from the volume's");
+  y_axis = field_texture(gl, y, y_scale);
+}
+
+void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
+  scalar = field_texture(gl, volume, scalar_scale);
+  if (volume.dims != dims) y_axis.reset();  // a y axis is for one grid
   dims = volume.dims;
   spacing_mm = volume.spacing_mm;
   has_volume = true;

@@ -139,7 +139,7 @@ TEST(YVolumeGrid, OtherDimsAreRefusedNamingTheFileAndBothDims) {
                      "dims 6 x 5 x 3 but the volume has 6 x 5 x 4");
 }
 
-TEST(YVolumeGrid, SpacingAndOriginMustAgreeWithinTheTolerance) {
+TEST(YVolumeGrid, SpacingOriginAndAxesMustAgreeWithinTheTolerance) {
   const Volume v = primary_volume();
   Volume y = y_volume();
   y.set_spacing_mm({1.0, 1.0, 1.0 + 0.5 * kYAxisGridTolerance});
@@ -150,6 +150,10 @@ TEST(YVolumeGrid, SpacingAndOriginMustAgreeWithinTheTolerance) {
   y.set_spacing_mm({1.0, 1.0, 1.0});
   y.set_origin_mm({0.0, 0.0, 2.0});
   test::expect_error([&] { check_y_volume_grid(v, y, "y.nrrd"); }, "y.nrrd", {}, "origin 0 x 0 x 2 mm");
+  y.set_origin_mm({0.0, 0.0, 0.0});
+  y.mutable_metadata().axes[0] = {0.0, 1.0, 0.0};
+  y.mutable_metadata().axes[1] = {1.0, 0.0, 0.0};
+  test::expect_error([&] { check_y_volume_grid(v, y, "y.nrrd"); }, "y.nrrd", {}, "index axis x points along 0 x 1 x 0");
 }
 
 TEST(VolumeAnalysisYAxis, JointHistogramAndNormalizedYAreCachedAndDroppedWithTheYVolume) {

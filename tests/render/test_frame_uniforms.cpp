@@ -18,7 +18,8 @@ namespace {
 
 class FrameUniformsTest : public test::GlContextTest {};
 
-// Programs of several variants: every mode, 1D and 2D TFs, shading, lit eye and light passes,
+// Programs of several variants: every mode, 1D and 2D TFs (over g and over a y axis), shading,
+// lit eye and light passes,
 // the light map's init, the slab passes and early termination's mask.
 std::vector<GLuint> programs(ProgramCache& cache) {
   std::vector<GLuint> p;
@@ -48,6 +49,9 @@ std::vector<GLuint> programs(ProgramCache& cache) {
   p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   v.eye_lit = v.translucent = false;
   p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
+  v.y_axis = v.eye_lit = v.translucent = true;  // a multivariate 2D TF's y, lit: the eye and light passes
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Light), fragment_shader(ShaderPass::Light)).id());
   p.push_back(cache.get({}, "saturated_mask.frag.glsl").id());
   return p;
 }

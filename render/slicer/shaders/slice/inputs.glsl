@@ -6,7 +6,8 @@
 // interval with no gap and no overlap.
 // Variants by a few switches (#defines that render/slicer/frame_plan.cpp shader_defines() makes;
 // the values of MODE, SLAB_PASS and CORRECTED_TF_READ come from render/slicer/shader_switches.h):
-//   MODE: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D; PREINT_INTEGRALS (preint:
+//   MODE: MODE_POST, MODE_PREINT, MODE_PRECLASS, MODE_MIP, MODE_ISO; TF_2D (Y_AXIS: its second
+//     coordinate is the y texture's y instead of g, sampling.glsl tf_y_at); PREINT_INTEGRALS (preint:
 //     the slab from the TF's integral functions along s, classify/preintegration/
 //     preintegration_integrals.h, instead of a table per slab length);
 //   SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
@@ -37,6 +38,9 @@ layout(location = 0) out vec4 out_color;
 
 layout(binding = UNIT_SCALAR) uniform sampler3D scalar_volume;    // s in [0, 1]
 layout(binding = UNIT_GRADIENT) uniform sampler3D gradient_volume;  // (grad f / g_max, g)
+#ifdef Y_AXIS
+layout(binding = UNIT_Y_AXIS) uniform sampler3D y_axis_volume;      // a multivariate 2D TF's y in [0, 1]
+#endif
 #ifdef TF_2D
 layout(binding = UNIT_TF_COLOR) uniform sampler2D tf_color;         // (c, alpha at l0) over (s, g)
 layout(binding = UNIT_TF_EXTRA) uniform sampler2D tf_extra;         // (indirect, shading weight)

@@ -23,7 +23,7 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 #if MODE == MODE_PREINT && defined(PREINT_INTEGRALS)
   float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
-  float g = 0.5 * (gradient_at(texcoord(a_mm)).a + gradient_at(texcoord(b_mm)).a);
+  float g = 0.5 * (tf_y_at(texcoord(a_mm)) + tf_y_at(texcoord(b_mm)));
 #else
   float g = 0.0;
 #endif
@@ -36,7 +36,7 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
 #elif MODE == MODE_PREINT
   float sa = scalar_at(texcoord(a_mm)), sb = scalar_at(texcoord(b_mm));
 #ifdef TF_2D
-  float g = 0.5 * (gradient_at(texcoord(a_mm)).a + gradient_at(texcoord(b_mm)).a);
+  float g = 0.5 * (tf_y_at(texcoord(a_mm)) + tf_y_at(texcoord(b_mm)));
   vec3 c = vec3(node_coordinate(sa, preint_size), node_coordinate(sb, preint_size), node_coordinate(g, preint_gradient_bins));
   T = exp(-preint_entry_depth(texture(preint_table_3d, c).a) * (len_mm / preint_length_mm));  // rescaled
 #ifdef TRANSLUCENT
@@ -58,7 +58,7 @@ void segment_transmittance(vec3 a_mm, vec3 b_mm, float len_mm, out float T, out 
   vec3 m = texcoord(0.5 * (a_mm + b_mm));
   float s = scalar_at(m);
 #ifdef TF_2D
-  float g = gradient_at(m).a;
+  float g = tf_y_at(m);
 #else
   float g = 0.0;
 #endif

@@ -13,11 +13,11 @@
 // The end of sub-slab i - 1 (the start of sub-slab i) of the slab [front, back].
 vec3 sub_slab_end(vec3 front, vec3 back, int i) { return mix(front, back, float(i) / float(SLAB_SAMPLES)); }
 
-// What a pre-integrated sub-slab reads at one of its ends: (s, g for a 2D TF, 0, 0).
+// What a pre-integrated sub-slab reads at one of its ends: (s, a 2D TF's g or y, 0, 0).
 vec4 scalar_gradient_at(vec3 p_mm) {
   vec3 t = texcoord(p_mm);
 #ifdef TF_2D
-  return vec4(scalar_at(t), gradient_at(t).a, 0.0, 0.0);
+  return vec4(scalar_at(t), tf_y_at(t), 0.0, 0.0);
 #else
   return vec4(scalar_at(t), 0.0, 0.0, 0.0);
 #endif
@@ -39,12 +39,12 @@ vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, ve
 #endif
   float alpha = tf.a;
 #else
-  vec4 tf = tf_lookup(s, grad.a);
+  vec4 tf = tf_lookup(s, tf_y(p, grad));
   float alpha = corrected_alpha(tf.a, d);
 #endif
   vec3 c = tf.rgb;
 #ifdef SHADING
-  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  float S = shading_weight(s, tf_y(p, grad)) * surface_scalar(grad.a);
   c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
 #ifdef EYE_LIT
@@ -99,7 +99,7 @@ vec4 preint_sub_slab(inout vec4 front_sg, vec3 b, vec3 p, vec3 mid_mm, vec4 grad
   front_sg = back_sg;
 #ifdef SHADING
   float s = scalar_at(p);
-  float S = shading_weight(s, grad.a) * surface_scalar(grad.a);
+  float S = shading_weight(s, tf_y(p, grad)) * surface_scalar(grad.a);
   slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
 #endif
 #ifdef EYE_LIT

@@ -66,7 +66,7 @@ void main() {
   vec3 front = world_mm + slab.x * dir, back = world_mm + slab.y * dir;
   vec3 p = texcoord(0.5 * (front + back));
 #ifdef NEEDS_GRADIENT
-  float g_mid = gradient_at(p).a;
+  float g_mid = tf_y_at(p);
 #else
   float g_mid = 0.0;
 #endif
@@ -74,7 +74,7 @@ void main() {
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
-  float g_slab = 0.5 * (gradient_at(texcoord(front)).a + gradient_at(texcoord(back)).a);
+  float g_slab = 0.5 * (tf_y_at(texcoord(front)) + tf_y_at(texcoord(back)));
 #else
   float g_slab = 0.0;
 #endif
@@ -87,7 +87,7 @@ void main() {
   float sf = scalar_at(texcoord(front));
   float sb = scalar_at(texcoord(back));
 #ifdef TF_2D
-  float g_slab = 0.5 * (gradient_at(texcoord(front)).a + gradient_at(texcoord(back)).a);
+  float g_slab = 0.5 * (tf_y_at(texcoord(front)) + tf_y_at(texcoord(back)));
   vec3 table_coord = vec3(node_coordinate(sf, preint_size), node_coordinate(sb, preint_size),
                           node_coordinate(g_slab, preint_gradient_bins));
   float table_depth = preint_entry_depth(texture(preint_table_3d, table_coord).a);

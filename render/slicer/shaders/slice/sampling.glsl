@@ -25,6 +25,17 @@ vec4 gradient_at(vec3 t) {
 vec4 gradient_at(vec3 t) { return texture(gradient_volume, t); }
 #endif
 
+// The 2D TF's second coordinate at texture coordinate t (with `grad` read there): Y_AXIS: y,
+// the y texture's value (a second volume through its y range, render/slicer/scene_data.h
+// SceneData::y_axis), stored as the scalar texture is; else g, the gradient's magnitude.
+#ifdef Y_AXIS
+float tf_y_at(vec3 t) { return texture(y_axis_volume, t).r * y_scale; }
+float tf_y(vec3 t, vec4 grad) { return tf_y_at(t); }
+#else
+float tf_y_at(vec3 t) { return gradient_at(t).a; }
+float tf_y(vec3 t, vec4 grad) { return grad.a; }
+#endif
+
 // Texture coordinate of x in [0, 1] on a table of n nodes at i / (n - 1) (tf_table.h).
 float node_coordinate(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0) + 0.5) / n; }
 
