@@ -334,6 +334,7 @@ void run_render(const RenderArgs& args) {
   check_render_outputs(args);
   RenderArgs a = args;
   const std::optional<Preset> preset = apply_preset(a);
+  const std::optional<ValueWindow> y_range = a.y_volume.preset_y_range(preset, a.preset);
   FrameSettings settings;
   set_mode_and_lighting(a, preset, settings);
   apply_camera_args(a.camera, settings);
@@ -346,6 +347,7 @@ void run_render(const RenderArgs& args) {
     std::cerr << "tfwb: note: " << note << "\n";
   settings.clip = clip_settings(a.clip, analysis.volume());
   DocumentScene document_scene(analysis, /*progress_lines=*/true);
+  document_scene.set_y_range(y_range);
   document_scene.set_preintegration_sources(choices.sources);
   document_scene.set_gradient_source(choices.gradients);
   // Gradient texels on the CPU only for the CPU's readers: the reference (also behind

@@ -210,6 +210,9 @@ ojson to_json(const Preset& preset) {
     widgets.push_back(widget);
   }
   root["widgets"] = widgets;
+  // Written only for a volume axis: presets over g keep the bytes they always had.
+  if (!d.y_axis.is_gradient())
+    root["y_axis"] = ojson{{"volume", d.y_axis.volume}, {"range", ojson::array({d.y_axis.range.lo, d.y_axis.range.hi})}};
   if (d.paint.empty()) {
     root["paint"] = nullptr;
   } else {
@@ -224,6 +227,22 @@ ojson to_json(const Preset& preset) {
 }
 
 // ---- reading -------------------------------------------------------------------------------
+// "gradient_magnitude", or {"volume": FILE NAME, "range": [lo, hi]} (checked by preset_problem).
+TfYAxis read_y_axis(const JsonNode& n) {
+  if (n.value().is_string()) {
+    n.choice({"gradient_magnitude"});
+    return {};
+  }
+  n.expect_object({"volume", "range"});
+  TfYAxis axis;
+  axis.volume = n["volume"].string();
+  if (axis.volume.empty()) n["volume"].fail("the y volume's name must not be empty (leave out y_axis for g)");
+  const JsonNode range = n["range"];
+  range.expect_array(2);
+  axis.range = {range.at(0).number(), range.at(1).number()};
+  return axis;
+}
+
 Rgb read_rgb(const JsonNode& n) {
   n.expect_array(3);
   return {n.at(0).number(), n.at(1).number(), n.at(2).number()};
@@ -329,7 +348,8 @@ Preset read_preset(const JsonNode& root) {
     root["version"].fail("preset version " + std::to_string(version) + " is not supported (this tfwb reads version " +
                          std::to_string(kPresetVersion) + ")");
   root.expect_object({"format", "version", "name", "description", "window", "resolution", "faux_shading", "render",
-                      "channels", "widgets", "paint"});
+                      "channels", "widgets", "paint"},
+                     {"y_axis"});
   Preset preset;
   TfDocument& d = preset.document;
   preset.name = root["name"].string();
@@ -352,6 +372,7 @@ Preset read_preset(const JsonNode& root) {
   widgets.expect_array();
   for (std::size_t i = 0; i < widgets.size(); ++i) d.widgets.push_back(read_widget(widgets.at(i)));
   d.paint = read_paint(root["paint"]);
+  if (root.has("y_axis")) d.y_axis = read_y_axis(root["y_axis"]);
   return preset;
 }
 
@@ -377,6 +398,11 @@ PresetProblem preset_problem(const Preset& preset) {
     if (auto p = range_problem("/window/hi", "window hi", d.window->hi, -HUGE_VAL, HUGE_VAL)) return p;
     if (!(d.window->hi > d.window->lo)) return {"/window/hi", "the window needs hi > lo"};
     if (!std::isfinite(d.window->hi - d.window->lo)) return {"/window/hi", "the window's width hi - lo overflows"};
+  }
+  if (!d.y_axis.is_gradient()) {
+    if (has_control_character(d.y_axis.volume)) return {"/y_axis/volume", "the y volume's name must be one line"};
+    if (!(std::isfinite(d.y_axis.range.lo) && std::isfinite(d.y_axis.range.hi) && d.y_axis.range.hi > d.y_axis.range.lo))
+      return {"/y_axis/range", "the y range needs finite lo < hi"};
   }
   const TableResolution& r = d.resolution;
   for (auto [name, n] : {std::pair{"entries_1d", r.entries_1d}, std::pair{"value_bins", r.value_bins},

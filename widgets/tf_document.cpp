@@ -37,7 +37,7 @@ bool TfDocument::operator==(const TfDocument& o) const {
   const bool same_window = window.has_value() == o.window.has_value() &&
                            (!window || (window->lo == o.window->lo && window->hi == o.window->hi));
   return same_window && channels == o.channels && widgets == o.widgets && paint == o.paint &&
-         resolution == o.resolution && faux_shading == o.faux_shading && render == o.render &&
+         resolution == o.resolution && faux_shading == o.faux_shading && render == o.render && y_axis == o.y_axis &&
          selection == o.selection;
 }
 

@@ -9,6 +9,8 @@
 //   resolution   table sizes the TF is rasterized at
 //   faux_shading colour ramps to black with each contributor's opacity (seed Fig. 15.5)
 //   render       render settings the TF is designed for
+//   y_axis       what the 2D TF's second axis is: the gradient magnitude g (default), or a
+//                second volume's value over a range (multivariate TFs, docs/multivariate.md)
 // NOT part of the document (editor state, never saved, reset on load):
 //   selection    ids of the selected widgets
 //   revision     change counter for lazy table rebuilds; excluded from operator==
@@ -39,6 +41,17 @@ struct TableResolution {
   bool operator==(const TableResolution&) const = default;
 };
 
+// The 2D TF's second axis: g (an empty `volume`), or the values of the volume whose file name is
+// `volume` over `range` (its data units, lo < hi) mapped onto [0, 1] as g's [0, g_max] is.
+struct TfYAxis {
+  std::string volume;
+  ValueWindow range{};
+  bool is_gradient() const { return volume.empty(); }
+  bool operator==(const TfYAxis& o) const {
+    return volume == o.volume && (is_gradient() || (range.lo == o.range.lo && range.hi == o.range.hi));
+  }
+};
+
 struct TfDocument {
   // ---- the document ----
   std::optional<ValueWindow> window;
@@ -48,6 +61,7 @@ struct TfDocument {
   TableResolution resolution;
   bool faux_shading = false;
   RenderSettings render;
+  TfYAxis y_axis;
   // ---- editor state ----
   std::vector<WidgetId> selection;
   std::uint64_t revision = 0;

@@ -94,6 +94,40 @@ TEST(RenderYVolumeCli, ModesMatchTheReferenceAndTheImageFollowsY) {
   std::printf("  colour sums: y high %.1f, y low %.2f, over g %.1f\n", lit, dark, over_g);
 }
 
+// A preset whose y_axis names a volume: refused without --y-volume (naming the preset, /y_axis
+// and the volume), drawn over the preset's range with one.
+TEST(RenderYVolumeCli, APresetOverAYVolumeNeedsOneAndBringsItsRange) {
+  const Files f;
+  const std::string high = f.y_volume("high.nrrd", true);
+  const auto with_axis = [&](const std::string& name, double lo, double hi) {
+    std::string text = kHighYPreset;
+    text.insert(text.rfind('}'), R"(, "y_axis": {"volume": "high.nrrd", "range": [)" + std::to_string(lo) + ", " +
+                                     std::to_string(hi) + "]}");
+    const std::string path = (f.dir / name).string();
+    test::write_text(path, text);
+    return path;
+  };
+  const std::string same = with_axis("same.json", 0.0, 200.0), wide = with_axis("wide.json", 0.0, 1000.0);
+  const auto refused = test::run_command(test::tfwb_exe() + " render " + f.volume + " --preset " + same + " -o " +
+                                         (f.dir / "r.png").string() + " 2>&1");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find(same), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("/y_axis"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("high.nrrd over [0, 200]"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--y-volume"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(f.dir / "r.png"));
+  // [0, 200] is the y volume's own min..max: the image of the preset without the field.
+  ASSERT_EQ(test::run_command(f.render("--y-volume " + high, "default_range")).exit_code, 0);
+  const std::string base = test::tfwb_exe() + " render " + f.volume + " --y-volume " + high + " --size 40x40 -o " +
+                           (f.dir / "x.png").string() + " --preset ";
+  ASSERT_EQ(test::run_command(base + same + " --float " + (f.dir / "same.pfm").string()).exit_code, 0);
+  EXPECT_EQ(compare_images(read_pfm(f.dir / "same.pfm"), f.image("default_range")).max_abs, 0.0);
+  // Over [0, 1000] the y volume's 150 is y = 0.15, below the box: nothing is drawn.
+  const auto r = test::run_command(base + wide + " --float " + (f.dir / "wide.pfm").string() + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LT(colour_sum(read_pfm(f.dir / "wide.pfm")), 0.02 * colour_sum(f.image("default_range")));
+}
+
 TEST(RenderYVolumeCli, AYVolumeOnAnotherGridIsRefusedNamingIt) {
   const Files f;
   const std::string other = f.y_volume("other.nrrd", true, {24, 24, 23});
