@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/gui/workbench.h"
 #include "app/volume_args.h"
+#include "app/y_volume_args.h"
 #include "classify/error.h"
 #include "render/gl/gl_error.h"
 #include "widgets/preset_json.h"
@@ -15,6 +16,7 @@ namespace {
 
 struct GuiArgs {
   VolumeArgs volume;
+  YVolumeArgs y_volume;
   gui::WorkbenchOptions options;
 };
 
@@ -27,6 +29,7 @@ int run_gui(GuiArgs& args) {
   std::optional<Preset> preset;
   if (!args.options.script.empty()) script = gui::load_script(args.options.script);
   if (!args.options.preset.empty()) preset = load_preset(args.options.preset);
+  const std::optional<ValueWindow> y_range = args.y_volume.preset_y_range(preset, args.options.preset);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -35,7 +38,10 @@ int run_gui(GuiArgs& args) {
     return 2;
   }
   args.options.volume = args.volume.spec;
-  gui::WorkbenchInput input{args.volume.load(), std::move(preset), std::move(script)};
+  Volume volume = args.volume.load();
+  std::shared_ptr<const Volume> y = args.y_volume.load(volume);
+  gui::WorkbenchInput input{std::move(volume), std::move(y), args.y_volume.name(), y_range, std::move(preset),
+                            std::move(script)};
   try {
     return gui::run_workbench(args.options, std::move(input));
   } catch (const GlError& e) {
@@ -50,6 +56,7 @@ void add_gui_command(CLI::App& app) {
   auto args = std::make_shared<GuiArgs>();
   auto* cmd = app.add_subcommand("gui", "The interactive workbench: TF editors over the histograms, render view, probing");
   args->volume.add_to(*cmd, false);
+  args->y_volume.add_to(*cmd);
   cmd->add_option("--preset", args->options.preset, "Start with this tfwb preset");
   cmd->add_option("--script", args->options.script,
                   "Replay a script of input and named actions (docs/gui.md), at a fixed window size");

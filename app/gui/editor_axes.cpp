@@ -78,12 +78,16 @@ void draw_gradient_axis(Workbench& wb, ImDrawList* draw, const DomainCanvas& can
   const PixelRect& r = canvas.rect;
   const char* axis_name = "editor_2d.gradient";
   wb.axis_labels[axis_name].clear();
-  const double g_max = wb.g_max();
+  // g times g_max, or a y volume's data values over its range (docs/multivariate.md).
+  const std::optional<ValueWindow> y = wb.y_range();
+  const double lo = y ? y->lo : 0.0, per_unit = y ? y->hi - y->lo : wb.g_max();
   draw->PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), true);
-  draw_vertical_ticks(wb, draw, r, linear_ticks(canvas.view.y.lo * g_max, canvas.view.y.hi * g_max, vertical_layout(r), label_height),
+  draw_vertical_ticks(wb, draw, r,
+                      linear_ticks(lo + canvas.view.y.lo * per_unit, lo + canvas.view.y.hi * per_unit, vertical_layout(r),
+                                   label_height),
                       /*left=*/true, axis_name);
-  const char* title = "|grad f| per mm";
-  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), title);
+  const std::string title = y ? wb.y_name : "|grad f| per mm";
+  draw->AddText(ImVec2(r.x0 + 4.f, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), title.c_str());
   const char* value_title = "value";
   draw->AddText(ImVec2(r.x1 - 4.f - ImGui::CalcTextSize(value_title).x, r.y0 + 2.f), IM_COL32(60, 60, 60, 255), value_title);
   draw->PopClipRect();

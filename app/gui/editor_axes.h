@@ -16,7 +16,8 @@ float axis_band_px();
 
 // Along the bottom edge: the window's data values over the view's s range.
 void draw_value_axis(Workbench& wb, ImDrawList* draw, const DomainCanvas& canvas, const char* axis_name);
-// Along the left edge of the 2D canvas: |grad f| in data units per mm over the view's g range.
+// Along the left edge of the 2D canvas: |grad f| in data units per mm over the view's g range, or
+// with a y volume its data values over the view's y range, titled with its file name.
 void draw_gradient_axis(Workbench& wb, ImDrawList* draw, const DomainCanvas& canvas);
 // Along the right edge of the 1D canvas: the decades of counts, at the log1p height the
 // histogram's log bars have (classify/analysis/histogram.h, display_count).

@@ -76,6 +76,9 @@ void install(Workbench& wb, OpenVolumeResult result) {
   wb.boundaries.profile.reset();
   wb.suggest.last.reset();
   wb.probe.reset();
+  // The y volume lay on the old volume's grid: the 2D TF reads g again (the document keeps its
+  // y_axis field; tfwb gui NEW --y-volume FILE opens a pair).
+  wb.y_name.clear();
   wb.view.clip = ClipSettings{};
   wb.view.crop_voxels = {};
   wb.view.has_image = false;

@@ -117,6 +117,11 @@ std::string state_json(Workbench& wb) {
     p["first_feature"] = r.first_feature ? sample_json(r.samples[*r.first_feature]) : nlohmann::json(nullptr);
     p["boundary"] = feature_json(r, r.boundary);
     p["material"] = feature_json(r, r.material);
+    // With a y volume: y along the ray and at the first feature (the TF's second coordinate there).
+    if (!wb.probe->y.empty()) {
+      p["y"] = wb.probe->y;
+      p["first_feature_y"] = r.first_feature ? nlohmann::json(wb.probe->y[*r.first_feature]) : nlohmann::json(nullptr);
+    }
     j["probe"] = p;
   } else {
     j["probe"] = nullptr;
@@ -143,6 +148,10 @@ std::string state_json(Workbench& wb) {
   j["overlay_opacity"] = wb.textures.overlay_strength;
   j["value_window"] = {wb.value_window().lo, wb.value_window().hi};
   j["g_max"] = wb.g_max();
+  if (const std::optional<ValueWindow> y = wb.y_range())
+    j["y_axis"] = {{"volume", wb.y_name}, {"range", {y->lo, y->hi}}};
+  else
+    j["y_axis"] = "gradient_magnitude";
   j["contour_spectrum"] = {{"shown", wb.show_contour_spectrum},
                            {"curves_made", wb.textures.spectrum_1d.has_value()},
                            {"computed", wb.analysis->compute_counts().contour_spectrum}};

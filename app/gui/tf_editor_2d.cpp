@@ -35,8 +35,16 @@ void update_textures(Workbench& wb) {
   // computed and cached by the analysis).
   const bool window_changed = !t.window || t.window->lo != window.lo || t.window->hi != window.hi;
   if (t.histogram_2d->name() == 0 || (window_changed && !ImGui::IsAnyItemActive())) {
-    const Histogram2D& h = wb.analysis->histogram_2d(
-        {.value_bins = kHistogramValueBins, .gradient_bins = kHistogramGradientBins, .window = window, .gradient_max = wb.g_max()});
+    // With a y volume the joint histogram of (value, y) over the y axis' range (docs/multivariate.md).
+    const Histogram2D& h =
+        wb.y_range() ? wb.analysis->joint_histogram({.value_bins = kHistogramValueBins,
+                                                     .gradient_bins = kHistogramGradientBins,
+                                                     .window = window,
+                                                     .y_range = wb.y_range()})
+                     : wb.analysis->histogram_2d({.value_bins = kHistogramValueBins,
+                                                  .gradient_bins = kHistogramGradientBins,
+                                                  .window = window,
+                                                  .gradient_max = wb.g_max()});
     const cv::Mat image = histogram_2d_image(h, CountScale::Log);
     t.histogram_2d->upload(image.cols, image.rows, grey_to_rgba(image.ptr<unsigned char>(), image.cols, image.rows));
     t.window = window;
@@ -220,11 +228,15 @@ void draw_canvas(Workbench& wb, const DomainCanvas& canvas) {
   if (r.contains(io.MousePos.x, io.MousePos.y)) {
     const Vec2 p = canvas.to_domain(io.MousePos);
     const ValueWindow window = wb.value_window();
-    char text[128];
-    std::snprintf(text, sizeof text, "s %.3f (value %.4g)  g %.3f (%.4g per mm)", p.x, window.lo + p.x * (window.hi - window.lo),
-                  p.y, p.y * wb.g_max());
+    char text[192];
+    if (const std::optional<ValueWindow> y = wb.y_range())
+      std::snprintf(text, sizeof text, "s %.3f (value %.4g)  y %.3f (%s %.4g)", p.x, window.lo + p.x * (window.hi - window.lo),
+                    p.y, wb.y_name.c_str(), y->lo + p.y * (y->hi - y->lo));
+    else
+      std::snprintf(text, sizeof text, "s %.3f (value %.4g)  g %.3f (%.4g per mm)", p.x,
+                    window.lo + p.x * (window.hi - window.lo), p.y, p.y * wb.g_max());
     draw->PushClipRect(lo, hi, true);
-    const float x = r.x0 + 12.f + ImGui::CalcTextSize("|grad f| per mm").x;
+    const float x = r.x0 + 12.f + ImGui::CalcTextSize(wb.y_range() ? wb.y_name.c_str() : "|grad f| per mm").x;
     draw->AddRectFilled(ImVec2(x - 2.f, r.y0 + 1.f), ImVec2(x + ImGui::CalcTextSize(text).x + 2.f, r.y0 + 3.f + ImGui::GetTextLineHeight()),
                         IM_COL32(255, 255, 255, 200));
     draw->AddText(ImVec2(x, r.y0 + 2.f), IM_COL32(30, 30, 30, 255), text);

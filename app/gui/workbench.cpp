@@ -209,6 +209,21 @@ double Workbench::g_max() {
   return g > 0.0 ? g : 1.0;
 }
 
+namespace {
+
+// --y-volume: the analysis' y volume, and the document's y axis, so that a saved preset records
+// it (the preset's range, else y's min..max).
+void attach_y_volume(Workbench& wb, WorkbenchInput& input) {
+  if (!input.y_volume) return;
+  wb.analysis->set_y_volume(std::move(input.y_volume));
+  wb.y_name = input.y_name;
+  TfDocument doc = wb.doc();
+  doc.y_axis = {wb.y_name, input.y_range.value_or(wb.analysis->default_y_range())};
+  wb.editor = TfEditor(doc);
+}
+
+}  // namespace
+
 int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   std::optional<ScriptPlayer> player;
   if (input.script) player.emplace(std::move(*input.script));
@@ -223,6 +238,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     wb.recent_presets.push_back(options.preset);
   }
   wb.open_volume.recent.push_back(options.volume);
+  attach_y_volume(wb, input);
   wb.saved_document = wb.doc();
   wb.saved_document.selection.clear();
   WindowOptions window_options;
@@ -235,6 +251,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   keep_gl_drivers_loaded_for_leak_checks();
   wb.view.camera = default_view_camera();
   wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
+  if (wb.analysis->y_volume()) wb.scene->set_y_range(wb.doc().y_axis.range);
   wb.scene->set_background_tables(true);  // a 2D TF's pre-integration takes seconds: the window stays responsive
   wb.scene->set_gradients_on_cpu(false);  // only OpenGL reads them: made slab by slab as they are sent
 

@@ -63,6 +63,7 @@ struct ProbeState {
   double view_x = 0.0, view_y = 0.0;
   ProbeRay ray;           // in the volume's physical frame (mm)
   ProbeResult result;
+  std::vector<float> y;   // with a y volume: y at each sample (probe_y), else empty
   int count = 0;          // probes so far
 };
 
@@ -184,6 +185,9 @@ struct Workbench {
   std::unique_ptr<VolumeAnalysis> analysis;
   TfEditor editor;
   std::unique_ptr<DocumentScene> scene;
+  // The 2D TF's y axis from a second volume (tfwb gui --y-volume, docs/multivariate.md): its file
+  // name, empty for the gradient magnitude. The volume itself is the analysis' y_volume().
+  std::string y_name;
   Autosave autosave;
   bool restored = false;  // the document came from a crashed session's autosave
 
@@ -237,11 +241,16 @@ struct Workbench {
   const TfDocument& doc() const { return editor.document(); }
   ValueWindow value_window() const;
   double g_max();
+  // The y axis' range in the y volume's data units, none for the gradient magnitude.
+  std::optional<ValueWindow> y_range() const { return scene ? scene->y_range() : std::nullopt; }
 };
 
 // What the workbench opens, read and checked before any window exists.
 struct WorkbenchInput {
   Volume volume;
+  std::shared_ptr<const Volume> y_volume;  // --y-volume, checked against the volume's grid; null without
+  std::string y_name;                      // its file name
+  std::optional<ValueWindow> y_range;      // the preset's y range, none for the y volume's min..max
   std::optional<Preset> preset;  // options.preset, loaded
   std::optional<Script> script;  // options.script, parsed
 };

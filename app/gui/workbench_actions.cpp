@@ -1,6 +1,7 @@
 #include "app/gui/workbench_actions.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -199,6 +200,7 @@ bool probe_view_pixel(Workbench& wb, double x, double y) {
   state.view_y = y;
   state.ray = probe_ray_mm;
   state.result = probe_ray(volume, wb.value_window(), wb.analysis->gradient_magnitudes(), wb.g_max(), probe_ray_mm);
+  if (const std::optional<ValueWindow> y = wb.y_range()) state.y = probe_y(volume, wb.analysis->normalized_y(*y), state.result);
   state.count = wb.probe ? wb.probe->count + 1 : 1;
   if (state.result.samples.empty()) {
     wb.probe = std::move(state);
@@ -213,6 +215,25 @@ bool probe_view_pixel(Workbench& wb, double x, double y) {
   return true;
 }
 
+namespace {
+
+// The probe in the (s, y) domain of a multivariate 2D TF: each sample's second coordinate is its
+// y, a feature's that of its centre sample (a material's the mean over its run); the features
+// themselves stay where g found them.
+ProbeResult in_y_domain(ProbeResult r, const std::vector<float>& y) {
+  for (std::size_t i = 0; i < r.samples.size() && i < y.size(); ++i) r.samples[i].g = std::isfinite(y[i]) ? y[i] : 0.f;
+  if (r.boundary.found()) r.boundary.g = r.samples[r.boundary.index].g;
+  if (r.material.found()) {
+    double sum = 0.0;
+    for (std::size_t i = r.material.begin; i < r.material.end; ++i) sum += r.samples[i].g;
+    const std::size_t n = r.material.end - r.material.begin;
+    r.material.g = n > 0 ? static_cast<float>(sum / static_cast<double>(n)) : r.samples[r.material.index].g;
+  }
+  return r;
+}
+
+}  // namespace
+
 bool classify_here(Workbench& wb, FeatureChoice choice) {
   if (!wb.probe || wb.probe->result.samples.empty()) {
     set_status(wb, "classify here: probe the render view first (click it, or hold P)", true);
@@ -220,7 +241,8 @@ bool classify_here(Workbench& wb, FeatureChoice choice) {
   }
   std::optional<WidgetId> target;
   if (const Widget* w = selected_widget(wb); w && !is_1d(w->shape)) target = w->id;
-  const ProbeResult& probe = wb.probe->result;
+  // With a y volume the widget goes to the feature's (s, y).
+  const ProbeResult probe = wb.probe->y.empty() ? wb.probe->result : in_y_domain(wb.probe->result, wb.probe->y);
   WidgetStyle style;  // for a new widget; a moved one keeps its own
   style.opacity = 0.6;
   style.color = next_placement_color(wb.doc());

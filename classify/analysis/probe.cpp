@@ -213,4 +213,14 @@ ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, std::span
   return result;
 }
 
+std::vector<float> probe_y(const Volume& volume, std::span<const float> y, const ProbeResult& result) {
+  if (y.size() != volume.voxel_count()) throw std::invalid_argument("probe_y: y does not match the volume's voxel count");
+  std::vector<float> out;
+  out.reserve(result.samples.size());
+  for (const ProbeSample& p : result.samples)
+    out.push_back(static_cast<float>(
+        interpolate(volume, trilinear_at(volume, p.position_mm), [&](std::size_t i) { return static_cast<double>(y[i]); })));
+  return out;
+}
+
 }  // namespace tfwb

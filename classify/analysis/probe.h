@@ -87,6 +87,11 @@ inline ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, co
   return probe_ray(volume, window, gradient.magnitudes(), g_max, ray, options);
 }
 
+// A multivariate 2D TF's y (classify/analysis/y_axis.h) at each of `result`'s samples: `y` per
+// voxel of `volume`'s grid (normalized_y), trilinear at the sample's position as g is, NaN where
+// that reads a NaN y. Throws std::invalid_argument when `y` does not match the voxel count.
+std::vector<float> probe_y(const Volume& volume, std::span<const float> y, const ProbeResult& result);
+
 // The [t_enter, t_exit] range (mm along the normalized direction) where the ray is inside the
 // volume's box, clipped to t >= 0; nullopt when it misses.
 std::optional<std::pair<double, double>> clip_ray_to_box(const Volume& volume, const ProbeRay& ray);

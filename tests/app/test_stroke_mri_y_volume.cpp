@@ -58,9 +58,9 @@ TEST(StrokeMriYVolume, TheJointHistogramIsNotSeparable) {
   high += high_high_flair;
   std::printf("  high FLAIR: %.0f of %.0f mid-T1 voxels, %.0f of %.0f high-T1 voxels\n", mid_high_flair, mid,
               high_high_flair, high);
-  EXPECT_GT(mid_high_flair, 20000.0);  // the lesion region has counts (measured 45082)
+  EXPECT_GT(mid_high_flair, 20000.0);  // the lesion region has counts (measured 40338)
   // Separable (independent) values would give both T1 ranges the same share of high FLAIR;
-  // measured 9.9 % and 4.4 %.
+  // measured 9.3 % and 4.4 %.
   EXPECT_GT(mid_high_flair / mid, 1.5 * (high_high_flair / high));
 }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "classify/analysis/histogram_image.h"
+#include "classify/analysis/probe.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/analysis/y_axis.h"
 #include "support/expect_error.h"
@@ -176,4 +177,21 @@ TEST(VolumeAnalysisYAxis, JointHistogramAndNormalizedYAreCachedAndDroppedWithThe
   const Histogram2D& again = analysis.joint_histogram({.value_bins = 5, .gradient_bins = 11});
   EXPECT_EQ(analysis.compute_counts().joint_histogram, 2);
   EXPECT_EQ(again.y_range->hi, 19.0);
+}
+
+TEST(ProbeY, YAtTheSamplesIsTrilinearAsGIs) {
+  // y = x / 7 on an 8^3 grid: along a ray in x through voxel centres, y at a sample is its x / 7.
+  Volume v({8, 8, 8}, ScalarType::U8);
+  Volume y({8, 8, 8}, ScalarType::U8);
+  auto yv = y.mutable_voxels<std::uint8_t>();
+  for (std::size_t i = 0; i < yv.size(); ++i) yv[i] = static_cast<std::uint8_t>(i % 8);
+  const LargeArray<float> n = normalized_y(y, {0.0, 7.0});
+  const std::vector<float> magnitudes(v.voxel_count(), 0.f);
+  const ProbeResult r = probe_ray(v, {0.0, 1.0}, magnitudes, 1.0, {{-1.0, 3.0, 4.0}, {1.0, 0.0, 0.0}});
+  ASSERT_GT(r.samples.size(), 10u);
+  const std::vector<float> ys = probe_y(v, std::span<const float>(n.data(), n.size()), r);
+  ASSERT_EQ(ys.size(), r.samples.size());
+  for (std::size_t k = 0; k < ys.size(); ++k)
+    EXPECT_NEAR(ys[k], std::clamp(r.samples[k].position_mm[0], 0.0, 7.0) / 7.0, 1e-6) << k;
+  EXPECT_THROW(probe_y(v, std::span<const float>(n.data(), 10), r), std::invalid_argument);
 }
