@@ -1,3 +1,4 @@
+// --y-volume FILE and a preset's y axis (app/y_volume_args.h).
 #include "app/y_volume_args.h"
 
 #include <cstdio>

@@ -407,6 +407,7 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
     uploaded_to_ = &renderer;
     uploaded_ = Versions{};
     uploaded_shader_gradients_.reset();
+    renderer.clear_y_axis();  // one another scene left there (a volume opened in its place)
   }
   if (uploaded_.field != versions_.field) {
     try {

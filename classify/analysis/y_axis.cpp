@@ -1,7 +1,9 @@
+// A second volume as the 2D TF's y axis (classify/analysis/y_axis.h).
 #include "classify/analysis/y_axis.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>

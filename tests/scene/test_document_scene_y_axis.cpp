@@ -98,6 +98,30 @@ TEST(DocumentSceneYAxis, SkippingLeavesOutTheBricksWhereYLeavesTheTfEmpty) {
   EXPECT_LT(compare_images(renderer.render(s), whole).max_abs, 1e-5);
 }
 
+// A scene without a y axis drawing with a renderer that another scene gave one (the workbench
+// opening another volume of the same dims): the renderer reads g again.
+TEST(DocumentSceneYAxis, ASceneWithoutYDropsTheYAxisAnotherSceneLeftInTheRenderer) {
+  VolumeAnalysis with_y(make_synthetic("synthetic:sphere:32"));
+  with_y.set_y_volume(half_y_volume());
+  VolumeAnalysis without_y(make_synthetic("synthetic:sphere:32"));
+  const auto context = create_osmesa_context();
+  const FrameSettings s = settings_for(RenderMode::Post);
+  SliceRenderer shared(*context), fresh(*context);
+  {
+    DocumentScene first(with_y);
+    first.set_table(test::boundary_tf_2d(64, 32, 0.5f));
+    first.prepare(s);
+    first.upload(shared, s);
+    shared.render(s);
+  }
+  DocumentScene second(without_y);
+  second.set_table(test::boundary_tf_2d(64, 32, 0.5f));
+  second.prepare(s);
+  second.upload(shared, s);
+  second.upload(fresh, s);
+  EXPECT_EQ(compare_images(shared.render(s), fresh.render(s)).max_abs, 0.0);
+}
+
 TEST(DocumentSceneYAxis, WithoutAYVolumeThereIsNoYAxis) {
   VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
   DocumentScene scene(analysis);
