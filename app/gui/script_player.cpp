@@ -48,6 +48,44 @@ nlohmann::json feature_json(const ProbeResult& r, const ProbeFeature& f) {
   return j;
 }
 
+// The render view's frame: what it drew, how (frames in steps and their UI frames) and the clipping.
+nlohmann::json render_json(const RenderViewState& v) {
+  nlohmann::json j = {{"renders", v.renders},
+                 {"width", v.last_settings.width},
+                 {"height", v.last_settings.height},
+                 {"mode", mode_name(v.drawn_mode)},
+                 {"table_pending", v.table_pending},
+                 {"shading", v.last_settings.shading},
+                 {"surface_scalar", v.last_settings.surface_scalar},
+                 {"slices", v.info.slice_count},
+                 {"slice_spacing_mm", v.info.slice_spacing_mm},
+                 {"samples_per_slab", v.info.samples_per_slab},
+                 {"slices_per_voxel", v.last_settings.slices_per_voxel},
+                 {"full_quality", v.full_quality},
+                 {"frame_ms", v.frame_ms},
+                 {"prepare_ms", v.prepare_ms},
+                 {"error", v.error}};
+  std::vector<double> ms = v.latency.ui_frame_ms;
+  std::sort(ms.begin(), ms.end());
+  j["in_steps"] = {{"drawing", v.in_steps.has_value()},
+                             {"step_budget_ms", v.step_budget_ms},
+                             {"last_frame_ui_frames", v.last_frame_ui_frames},
+                             {"ui_frames_while_drawing", v.latency.ui_frames},
+                             {"inputs_while_drawing", v.latency.inputs},
+                             {"ui_frame_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+                             {"ui_frame_ms_p95", ms.empty() ? 0.0 : ms[ms.size() * 95 / 100]},
+                             {"ui_frame_ms_max", ms.empty() ? 0.0 : ms.back()},
+                             {"ui_frames_over_100_ms", std::count_if(ms.begin(), ms.end(), [](double t) { return t > 100.0; })}};
+  const ClipSettings& clip = v.last_settings.clip;  // as the last frame drew it
+  j["clip"] = {{"crop", clip.crop},
+                         {"crop_lo_mm", {clip.crop_lo.x, clip.crop_lo.y, clip.crop_lo.z}},
+                         {"crop_hi_mm", {clip.crop_hi.x, clip.crop_hi.y, clip.crop_hi.z}},
+                         {"plane", clip.plane},
+                         {"plane_normal", {clip.plane_normal.x, clip.plane_normal.y, clip.plane_normal.z}},
+                         {"plane_offset_mm", clip.plane_offset}};
+  return j;
+}
+
 }  // namespace
 
 std::string state_json(Workbench& wb) {
@@ -85,40 +123,8 @@ std::string state_json(Workbench& wb) {
   j["selection"] = wb.doc().selection;
   j["revision"] = wb.doc().revision;
   j["document"] = nlohmann::json::parse(preset_to_json(current_preset(wb)));
+  j["render"] = render_json(wb.view);
   const RenderViewState& v = wb.view;
-  j["render"] = {{"renders", v.renders},
-                 {"width", v.last_settings.width},
-                 {"height", v.last_settings.height},
-                 {"mode", mode_name(v.drawn_mode)},
-                 {"table_pending", v.table_pending},
-                 {"shading", v.last_settings.shading},
-                 {"surface_scalar", v.last_settings.surface_scalar},
-                 {"slices", v.info.slice_count},
-                 {"slice_spacing_mm", v.info.slice_spacing_mm},
-                 {"samples_per_slab", v.info.samples_per_slab},
-                 {"slices_per_voxel", v.last_settings.slices_per_voxel},
-                 {"full_quality", v.full_quality},
-                 {"frame_ms", v.frame_ms},
-                 {"prepare_ms", v.prepare_ms},
-                 {"error", v.error}};
-  std::vector<double> ms = v.latency.ui_frame_ms;
-  std::sort(ms.begin(), ms.end());
-  j["render"]["in_steps"] = {{"drawing", v.in_steps.has_value()},
-                             {"step_budget_ms", v.step_budget_ms},
-                             {"last_frame_ui_frames", v.last_frame_ui_frames},
-                             {"ui_frames_while_drawing", v.latency.ui_frames},
-                             {"inputs_while_drawing", v.latency.inputs},
-                             {"ui_frame_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
-                             {"ui_frame_ms_p95", ms.empty() ? 0.0 : ms[ms.size() * 95 / 100]},
-                             {"ui_frame_ms_max", ms.empty() ? 0.0 : ms.back()},
-                             {"ui_frames_over_100_ms", std::count_if(ms.begin(), ms.end(), [](double t) { return t > 100.0; })}};
-  const ClipSettings& clip = v.last_settings.clip;  // as the last frame drew it
-  j["render"]["clip"] = {{"crop", clip.crop},
-                         {"crop_lo_mm", {clip.crop_lo.x, clip.crop_lo.y, clip.crop_lo.z}},
-                         {"crop_hi_mm", {clip.crop_hi.x, clip.crop_hi.y, clip.crop_hi.z}},
-                         {"plane", clip.plane},
-                         {"plane_normal", {clip.plane_normal.x, clip.plane_normal.y, clip.plane_normal.z}},
-                         {"plane_offset_mm", clip.plane_offset}};
   const EdgeLabels labels = edge_labels(v.camera, wb.analysis->volume().metadata().space);
   j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
                  {"elevation_deg", v.camera.elevation_deg},
@@ -132,6 +138,11 @@ std::string state_json(Workbench& wb) {
     p["first_feature"] = r.first_feature ? sample_json(r.samples[*r.first_feature]) : nlohmann::json(nullptr);
     p["boundary"] = feature_json(r, r.boundary);
     p["material"] = feature_json(r, r.material);
+    // With a y volume: y along the ray and at the first feature (the TF's second coordinate there).
+    if (!wb.probe->y.empty()) {
+      p["y"] = wb.probe->y;
+      p["first_feature_y"] = r.first_feature ? nlohmann::json(wb.probe->y[*r.first_feature]) : nlohmann::json(nullptr);
+    }
     j["probe"] = p;
   } else {
     j["probe"] = nullptr;
@@ -158,6 +169,10 @@ std::string state_json(Workbench& wb) {
   j["overlay_opacity"] = wb.textures.overlay_strength;
   j["value_window"] = {wb.value_window().lo, wb.value_window().hi};
   j["g_max"] = wb.g_max();
+  if (const std::optional<ValueWindow> y = wb.y_range())
+    j["y_axis"] = {{"volume", wb.y_name}, {"range", {y->lo, y->hi}}};
+  else
+    j["y_axis"] = "gradient_magnitude";
   j["contour_spectrum"] = {{"shown", wb.show_contour_spectrum},
                            {"curves_made", wb.textures.spectrum_1d.has_value()},
                            {"computed", wb.analysis->compute_counts().contour_spectrum}};
