@@ -90,6 +90,8 @@ void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interac
   }
   view.renderer->begin_frame(f.drawn);
   view.in_steps = f;
+  view.ms_per_slice = 0.0;  // another frame's slices may cost far more or less: measure one first
+  view.step_slices = 1;
 }
 
 // Draws the frame in steps for about the step budget (to its end with `wait`).
@@ -99,15 +101,19 @@ void continue_view_frame(Workbench& wb, bool wait) {
   while (view.in_steps) {
     FrameInSteps& f = *view.in_steps;
     const double left = view.step_budget_ms - ms_since(start);
-    const int slices = wait ? INT_MAX
-                       : view.ms_per_slice > 0.0 ? static_cast<int>(std::clamp(std::floor(left / view.ms_per_slice), 1.0, 256.0))
-                                                 : 1;
+    // Slices near the box's corners are small and those through its middle large: a step draws
+    // at most twice the slices of the one before, so that the estimate follows the growing cost.
+    const double fit = view.ms_per_slice > 0.0 ? std::floor(left / view.ms_per_slice) : 1.0;
+    const int slices = wait ? INT_MAX : static_cast<int>(std::clamp(fit, 1.0, 2.0 * view.step_slices));
     const auto step = Clock::now();
     const std::optional<FrameInfo> done = view.renderer->draw_step(slices);
     view.renderer->finish();
     const double ms = ms_since(step);
     f.ms += ms;
-    if (!done && !wait) view.ms_per_slice = ms / slices;  // not done: all `slices` were drawn
+    if (!done && !wait) {  // not done: all `slices` were drawn
+      view.ms_per_slice = ms / slices;
+      view.step_slices = slices;
+    }
     if (done) {
       const FrameInSteps ended = f;
       show_frame(wb, *done, ended.reduced, ended.ms, ended.ui_frames + 1);
@@ -116,6 +122,8 @@ void continue_view_frame(Workbench& wb, bool wait) {
         view.renderer->begin_frame(ended.full_settings);
         view.in_steps.emplace();
         view.in_steps->drawn = ended.full_settings;
+        view.ms_per_slice = 0.0;
+        view.step_slices = 1;
       }
     }
     if (!wait && ms_since(start) >= view.step_budget_ms) break;

@@ -99,7 +99,8 @@ struct RenderViewState {
   std::optional<RenderTarget> shown;       // the last frame drawn to its end: what the view shows
   std::optional<FrameInSteps> in_steps;    // the frame being drawn, if any
   double step_budget_ms = 25.0;            // drawing per UI frame while a frame is drawn in steps
-  double ms_per_slice = 0.0;               // of the last steps
+  double ms_per_slice = 0.0;               // of the last step
+  int step_slices = 1;                     // slices the last step drew
   double full_frame_ms = -1.0, reduced_frame_ms = -1.0;  // the last ones drawn (-1: none yet)
   int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
   DrawingLatency latency;
