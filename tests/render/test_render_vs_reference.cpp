@@ -35,13 +35,7 @@ class RenderVsReference : public test::GlContextTest {
   }
 };
 
-FrameSettings oblique(int size = 64) {
-  FrameSettings s;
-  s.width = s.height = size;
-  s.camera.azimuth_deg = 30.0;
-  s.camera.elevation_deg = 20.0;
-  return s;
-}
+FrameSettings oblique(int size = 64) { return test::oblique_square(size); }
 
 struct BlobScene {
   ScalarField field = test::blob_field(32);

@@ -19,13 +19,7 @@ namespace {
 
 class RenderYAxis : public test::GlContextTest {};
 
-FrameSettings oblique(int size = 64) {
-  FrameSettings s;
-  s.width = s.height = size;
-  s.camera.azimuth_deg = 30.0;
-  s.camera.elevation_deg = 20.0;
-  return s;
-}
+FrameSettings oblique(int size = 64) { return test::oblique_square(size); }
 
 // y per voxel on the blob's grid: `at(x, y, z)` with coordinates in [0, 1] across the box.
 template <class F>

@@ -134,6 +134,15 @@ inline FrameSettings oblique_view(RenderMode mode, bool shading, double rate = 1
   return s;
 }
 
+// A square orthographic view from azimuth 30, elevation 20 (the reference comparisons' view).
+inline FrameSettings oblique_square(int size = 64) {
+  FrameSettings s;
+  s.width = s.height = size;
+  s.camera.azimuth_deg = 30.0;
+  s.camera.elevation_deg = 20.0;
+  return s;
+}
+
 // peak_tf with the opacities below 1e-3 set to 0: the bricks away from the peak's values are
 // empty (for skipping).
 inline TfTable1D sparse_peak_tf(double centre, double width, float alpha, std::size_t n) {
