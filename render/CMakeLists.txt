@@ -1,5 +1,6 @@
 # render: OpenGL renderer, context backends, CPU reference integrator. Knows no widgets.
-#   gl/         contexts (OSMesa, EGL, GLFW), the GL API loader, objects, programs, targets
+#   gl/         contexts (OSMesa, EGL, GLFW, shared), the GL API loader, objects, programs,
+#               targets, the texture storage worker
 #   slicer/     the slice renderer: frame plan, passes, proxy geometry, textures, shaders/
 #   reference/  the CPU reference integrator that errors are measured against
 #   image/      RGBA images and their files

@@ -185,6 +185,12 @@ void SlabRanges::finish(std::vector<float>& lo, std::vector<float>& hi) const {
   }
 }
 
+BrickRanges brick_ranges(const SlabRanges& s) {
+  BrickRanges r = empty_ranges(s.dims(), s.brick_voxels());
+  s.finish(r.s_min, r.s_max);
+  return r;
+}
+
 void add_gradient_ranges(BrickRanges& r, const SlabRanges& g) {
   if (g.dims() != r.volume_dims || g.brick_voxels() != r.brick_voxels)
     throw std::invalid_argument("add_gradient_ranges: the slab ranges are of another volume or brick size");

@@ -69,6 +69,9 @@ class SlabRanges {
   std::vector<float> lo_, hi_;  // per slice z and column c = bx + bricks x by, at z * columns + c
 };
 
+// The s ranges gathered slab by slab (every slice added once): brick_ranges' of the same values.
+BrickRanges brick_ranges(const SlabRanges& s);
+
 // g_min / g_max of `ranges` from `g`, gathered as the gradient texture was filled. Throws
 // std::invalid_argument when the dims or brick sizes differ.
 void add_gradient_ranges(BrickRanges& ranges, const SlabRanges& g);

@@ -55,9 +55,19 @@ enum class HeadlessBackend { OSMesa, Egl, Auto };
 std::optional<HeadlessBackend> parse_headless_backend(const std::string& name);  // osmesa | egl | auto
 std::unique_ptr<GlContext> create_headless_context(HeadlessBackend backend);
 
+// A context that shares objects (textures, buffers) with another, for a worker thread: current
+// there after make_current(), which loads its functions the first time; release_current() before
+// the thread ends.
+class SharedGlContext : public GlContext {
+ public:
+  virtual void release_current() = 0;
+};
+
 // A GLFW window with its own 4.5 core context, for the interactive workbench.
 class GlfwWindowContext : public GlContext {
  public:
+  // A hidden context sharing this window's objects. Create and destroy it on this window's thread.
+  virtual std::unique_ptr<SharedGlContext> create_shared_context() = 0;
   virtual GLFWwindow* window() const = 0;
   virtual bool should_close() const = 0;
   virtual void swap_buffers() = 0;

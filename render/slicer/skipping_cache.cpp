@@ -8,25 +8,16 @@
 
 namespace tfwb {
 
-void SkippingCache::set_volume(const ScalarField& field) {
-  bricks_ = brick_ranges(field.dims, [&](std::size_t first, std::size_t count, float* out) { field.read(first, count, out); });
-  spacing_mm_ = field.spacing_mm;
+void SkippingCache::set_volume(const glm::dvec3& spacing_mm, const SlabRanges& s) {
+  bricks_ = brick_ranges(s);
+  spacing_mm_ = spacing_mm;
   bound_shader_gradients();
   apply_y_ranges();
   occupancy_.reset();
 }
 
-void SkippingCache::set_y_axis(const ScalarField& y) {
-  SlabRanges ranges(y.dims);
-  const std::size_t slice = y.dims[0] * y.dims[1], slab = 32;  // slices read (and ranged in parallel) at a time
-  std::vector<float> values;
-  for (std::size_t z = 0; z < y.dims[2]; z += slab) {
-    const std::size_t n = std::min(slab, y.dims[2] - z);
-    values.resize(n * slice);
-    y.read(z * slice, n * slice, values.data());
-    ranges.add(z, n, values);
-  }
-  y_ranges_ = std::move(ranges);
+void SkippingCache::set_y_axis(SlabRanges y) {
+  y_ranges_ = std::move(y);
   apply_y_ranges();
   occupancy_.reset();
 }

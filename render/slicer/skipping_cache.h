@@ -30,8 +30,8 @@ class SkippingCache {
     bool integrals = false;
   };
 
-  // The brick ranges of the field's samples (read a layer of bricks at a time: no copy of a view).
-  void set_volume(const ScalarField& field);
+  // The brick ranges of the field's samples, gathered slab by slab as its texture was filled.
+  void set_volume(const glm::dvec3& spacing_mm, const SlabRanges& s);
   void add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels);
   // The same from g's ranges gathered slab by slab as the texture was filled.
   void add_gradients(const SlabRanges& g);
@@ -43,7 +43,7 @@ class SkippingCache {
   // A multivariate 2D TF's y (render/slicer/scene_data.h SceneData::y_axis): the bricks' y ranges
   // stand in for their g ranges (a 2D TF's second coordinate) until clear_y_axis, whatever
   // gradients come later. Kept across set_volume of the same dims.
-  void set_y_axis(const ScalarField& y);
+  void set_y_axis(SlabRanges y);
   void clear_y_axis();
   // The bricks' visibility changes only with the TF's mask of non-zero opacity (and the preint
   // table's nodes: tables_changed).

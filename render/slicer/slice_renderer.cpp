@@ -161,10 +161,17 @@ const RenderTarget& SliceRenderer::target() const {
   return *impl_->target;
 }
 
-void SliceRenderer::set_volume(const ScalarField& volume) {
+void SliceRenderer::set_volume(const ScalarField& volume) { volume_upload(volume).finish(); }
+
+void SliceRenderer::make_textures_on(TextureStorageWorker* worker) { impl_->volume.storage = worker; }
+
+UploadSteps SliceRenderer::volume_upload(const ScalarField& volume, std::size_t slab_bytes) {
+  // The bricks' s ranges gathered from the slabs on their way: no second pass over the volume.
+  SlabRanges ranges(volume.dims);
+  UploadSteps steps = impl_->volume.volume_steps(*impl_->gl, volume, slab_bytes, ranges);
+  while (!steps.resume()) co_yield SlabSent{};
   impl_->frame.reset();  // planned for what was loaded before
-  impl_->volume.set_volume(*impl_->gl, volume);
-  impl_->skipping.set_volume(volume);
+  impl_->skipping.set_volume(volume.spacing_mm, ranges);
 }
 
 void SliceRenderer::set_gradients(const GradientVolume& gradients) {
@@ -173,18 +180,14 @@ void SliceRenderer::set_gradients(const GradientVolume& gradients) {
   impl_->skipping.add_gradients(gradients.dims, gradients.texels);
 }
 
-void SliceRenderer::set_gradients(const Volume& volume, double g_max) {
-  impl_->frame.reset();  // planned for what was loaded before
+void SliceRenderer::set_gradients(const Volume& volume, double g_max) { gradient_upload(volume, g_max).finish(); }
+
+UploadSteps SliceRenderer::gradient_upload(const Volume& volume, double g_max, std::size_t slab_bytes) {
   // The bricks' g ranges gathered from the slabs on their way: no second pass over the gradients.
   SlabRanges g_ranges(volume.dims());
-  std::vector<float> g;
-  impl_->volume.set_gradients(*impl_->gl, volume, g_max,
-                              [&](std::size_t z0, std::size_t n, std::span<const std::array<std::int16_t, 4>> texels) {
-                                g.resize(texels.size());  // g of each texel as the snorm texture decodes it
-                                for (std::size_t i = 0; i < texels.size(); ++i)
-                                  g[i] = static_cast<float>(texels[i][3] * GradientVolume::kSnormStep);
-                                g_ranges.add(z0, n, g);
-                              });
+  UploadSteps steps = impl_->volume.gradient_steps(*impl_->gl, volume, g_max, slab_bytes, g_ranges);
+  while (!steps.resume()) co_yield SlabSent{};
+  impl_->frame.reset();  // planned for what was loaded before
   impl_->skipping.add_gradients(g_ranges);
 }
 
@@ -194,9 +197,14 @@ void SliceRenderer::set_shader_gradients(const ShaderGradients& gradients) {
   impl_->skipping.set_shader_gradients(gradients);
 }
 
-void SliceRenderer::set_y_axis(const ScalarField& y) {
-  impl_->volume.set_y_axis(*impl_->gl, y);
-  impl_->skipping.set_y_axis(y);
+void SliceRenderer::set_y_axis(const ScalarField& y) { y_axis_upload(y).finish(); }
+
+UploadSteps SliceRenderer::y_axis_upload(const ScalarField& y, std::size_t slab_bytes) {
+  SlabRanges ranges(y.dims);
+  UploadSteps steps = impl_->volume.y_axis_steps(*impl_->gl, y, slab_bytes, ranges);
+  while (!steps.resume()) co_yield SlabSent{};
+  impl_->frame.reset();  // planned for what was loaded before
+  impl_->skipping.set_y_axis(std::move(ranges));
 }
 
 void SliceRenderer::clear_y_axis() {

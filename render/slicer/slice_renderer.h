@@ -13,11 +13,13 @@
 #include "render/image/image.h"
 #include "render/slicer/scene_data.h"
 #include "render/slicer/table_upload.h"
+#include "render/slicer/upload_steps.h"
 
 namespace tfwb {
 
 class GlContext;
 class RenderTarget;
+class TextureStorageWorker;
 
 struct FrameInfo {
   int slice_count = 0;
@@ -51,8 +53,21 @@ class SliceRenderer {
   void set_volume(const ScalarField& volume);
   void set_gradients(const GradientVolume& gradients);
   // The same gradients made from the volume slab by slab as they are sent (and the bricks' g
-  // ranges a layer at a time): no CPU copy of the texels. The image is the same.
+  // ranges a slab at a time): no CPU copy of the texels. The image is the same.
   void set_gradients(const Volume& volume, double g_max);
+  // set_volume, set_gradients(volume, g_max) and set_y_axis in steps (render/slicer/upload_steps.h),
+  // for a view that must answer input while a large volume goes up: each step makes and sends
+  // one slab of at most `slab_bytes` of texels (at least one slice). What they set takes effect
+  // with their last step, as the call would; until then frames draw what the renderer held, and
+  // steps dropped before the last leave it so. The data and the renderer must outlive the steps.
+  UploadSteps volume_upload(const ScalarField& volume, std::size_t slab_bytes = kUploadSlabBytes);
+  UploadSteps gradient_upload(const Volume& volume, double g_max, std::size_t slab_bytes = kUploadSlabBytes);
+  UploadSteps y_axis_upload(const ScalarField& y, std::size_t slab_bytes = kUploadSlabBytes);
+  // The uploads above make their textures on `worker` (render/gl/texture_storage_worker.h; its
+  // context shares this one's objects), their steps waiting for it, so that no step waits for
+  // the driver's allocation; null (default) makes them on this thread. `worker` must outlive
+  // the renderer's uploads.
+  void make_textures_on(TextureStorageWorker* worker);
   // No gradient texture (a held one is released): the shaders compute the gradients from the
   // scalar texture (render/slicer/scene_data.h ShaderGradients). A later set_gradients undoes it.
   void set_shader_gradients(const ShaderGradients& gradients);

@@ -2,6 +2,8 @@
 #include "render/slicer/volume_textures.h"
 
 #include <algorithm>
+#include <chrono>
+#include <future>
 #include <cstdint>
 #include <cstdio>
 #include <iterator>
@@ -10,13 +12,10 @@
 
 #include "classify/parallel.h"
 #include "render/gl/gl_error.h"
+#include "render/gl/texture_storage_worker.h"
 
 namespace tfwb {
 namespace {
-
-// Texels of at most this many bytes are converted and sent per call: a staging copy is one slab
-// of slices, never the whole volume.
-constexpr std::size_t kSlabBytes = std::size_t{16} << 20;
 
 // The name of a volume texture's format, for messages.
 const char* format_name(GLenum internal) {
@@ -49,10 +48,28 @@ void check_texture_fits(const GlApi& gl, const Dims& dims, GLenum internal, std:
                               ") is more than this OpenGL can hold in one 3D texture");
 }
 
-// Sends `Texel`s slab by slab into a new 3D texture of `internal` format: send(t, z0, n) sends
-// slices [z0, z0 + n), each n * dims[0] * dims[1] texels at most kSlabBytes.
+// A texture being made on the storage worker: deleted when the steps are dropped before it is taken.
+struct MadeTexture {
+  std::future<GLuint> name;
+  const GlApi* gl;
+  GlTexture take() { return {gl, name.get()}; }
+  ~MadeTexture() {
+    if (!name.valid()) return;
+    try {
+      const GLuint id = name.get();  // waits for the worker
+      gl->DeleteTextures(1, &id);
+    } catch (const GlError&) {  // it was never made
+    }
+  }
+};
+
+// Makes a 3D texture of `internal` format for `Texel`s and fills it slab by slab, one slab per
+// step: send(t, z0, n) sends slices [z0, z0 + n), n * dims[0] * dims[1] texels of at most
+// `slab_bytes` (at least one slice). The texture is moved to `out` after the last slab. With a
+// `storage` worker the texture is made there, the steps waiting for it without sending a slab.
 template <class Texel, class Send>
-GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, Send&& send) {
+UploadSteps texture_steps(const GlApi& gl, TextureStorageWorker* storage, Dims dims, GLenum internal,
+                          std::size_t slab_bytes, Send send, GlTexture& out) {
   GLint max_size = 0;
   gl.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
   for (std::size_t d : dims)
@@ -60,15 +77,25 @@ GlTexture make_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal
       throw std::invalid_argument("a volume edge of " + std::to_string(d) + " voxels exceeds this GL's 3D texture limit of " +
                                   std::to_string(max_size));
   check_texture_fits(gl, dims, internal, sizeof(Texel));
-  GlTexture t = make_texture(gl, GL_TEXTURE_3D);
-  gl.TextureStorage3D(t.id(), 1, internal, static_cast<GLsizei>(dims[0]), static_cast<GLsizei>(dims[1]),
-                      static_cast<GLsizei>(dims[2]));
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows are packed (16-bit rows of odd length are not 4-byte multiples)
-  const std::size_t slices_per_slab = std::clamp<std::size_t>(kSlabBytes / (dims[0] * dims[1] * sizeof(Texel)), 1, dims[2]);
-  for (std::size_t z0 = 0; z0 < dims[2]; z0 += slices_per_slab) send(t, z0, std::min(slices_per_slab, dims[2] - z0));
+  const std::array<GLsizei, 3> size{static_cast<GLsizei>(dims[0]), static_cast<GLsizei>(dims[1]), static_cast<GLsizei>(dims[2])};
+  GlTexture t;
+  if (storage) {
+    MadeTexture made{storage->texture_3d(size, internal), &gl};
+    while (made.name.wait_for(std::chrono::seconds(0)) != std::future_status::ready) co_yield SlabSent{};
+    t = made.take();
+  } else {
+    t = make_texture(gl, GL_TEXTURE_3D);
+    gl.TextureStorage3D(t.id(), 1, internal, size[0], size[1], size[2]);
+  }
+  const std::size_t slices_per_slab = std::clamp<std::size_t>(slab_bytes / (dims[0] * dims[1] * sizeof(Texel)), 1, dims[2]);
+  for (std::size_t z0 = 0; z0 < dims[2]; z0 += slices_per_slab) {
+    if (z0 > 0) co_yield SlabSent{};
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows are packed (16-bit rows of odd length are not 4-byte multiples)
+    send(t, z0, std::min(slices_per_slab, dims[2] - z0));
+  }
   set_linear_clamped(gl, t.id());
   check_gl_error(gl, "uploading a volume texture");
-  return t;
+  out = std::move(t);
 }
 
 void send_slab(const GlApi& gl, const GlTexture& t, const Dims& dims, std::size_t z0, std::size_t n, GLenum format,
@@ -82,65 +109,84 @@ template <class Texel>
 GlTexture volume_texture_of(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
                             const Texel* data) {
   const std::size_t slice = dims[0] * dims[1];
-  return make_volume_texture<Texel>(gl, dims, internal, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
-    send_slab(gl, t, dims, z0, n, format, type, data + z0 * slice);
-  });
+  GlTexture out;
+  texture_steps<Texel>(gl, nullptr, dims, internal, kUploadSlabBytes,
+                       [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+                         send_slab(gl, t, dims, z0, n, format, type, data + z0 * slice);
+                       },
+                       out)
+      .finish();
+  return out;
 }
 
-// Texels converted slab by slab into one staging slab: convert(first, count, out) writes voxels
-// [first, first + count) (x fastest), called from both threads.
-template <class Texel, class Convert>
-GlTexture converted_volume_texture(const GlApi& gl, const Dims& dims, GLenum internal, GLenum format, GLenum type,
-                                   Convert&& convert) {
+// A field's texture, slab by slab: k in 16 bits where it holds k / levels (`scale` 65535 /
+// levels, which the shader multiplies back), else float (`scale` 1). Each slab's samples go to
+// `ranges` (the bricks' s ranges) on their way.
+UploadSteps field_texture_steps(const GlApi& gl, TextureStorageWorker* storage, const ScalarField& field,
+                                std::size_t slab_bytes, SlabRanges& ranges, double& scale, GlTexture& out) {
+  const Dims dims = field.dims;
   const std::size_t slice = dims[0] * dims[1];
-  std::vector<Texel> slab;
-  return make_volume_texture<Texel>(gl, dims, internal, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
-    slab.resize(n * slice);
-    parallel_for(0, n * slice, [&](std::size_t lo, std::size_t hi) { convert(z0 * slice + lo, hi - lo, slab.data() + lo); },
+  std::vector<float> samples;  // one slab's (a view's, or a field's own converted to 16 bits)
+  const auto slab_samples = [&](std::size_t z0, std::size_t n) -> const float* {
+    if (!field.view_source && field.levels == 0) return field.s.data() + z0 * slice;  // sent as they are
+    samples.resize(n * slice);
+    parallel_for(0, n * slice, [&](std::size_t lo, std::size_t hi) { field.read(z0 * slice + lo, hi - lo, samples.data() + lo); },
                  1 << 16);
-    send_slab(gl, t, dims, z0, n, format, type, slab.data());
-  });
-}
-
-// A field's texture: k in 16 bits where it holds k / levels (`scale` 65535 / levels, which the
-// shader multiplies back), else float (`scale` 1).
-GlTexture field_texture(const GlApi& gl, const ScalarField& volume, double& scale) {
-  GlTexture scalar;
-  if (volume.levels > 0 && volume.levels <= 65535) {
+    return samples.data();
+  };
+  if (field.levels > 0 && field.levels <= 65535) {
     // Exactly k / levels: k in 16 bits, which the shader scales back (scalar_scale).
-    const float levels = static_cast<float>(volume.levels);
-    scalar = converted_volume_texture<std::uint16_t>(
-        gl, volume.dims, GL_R16, GL_RED, GL_UNSIGNED_SHORT, [&](std::size_t first, std::size_t count, std::uint16_t* k) {
-          float s[1024];
-          for (std::size_t done = 0; done < count; done += std::size(s)) {
-            const std::size_t n = std::min(std::size(s), count - done);
-            volume.read(first + done, n, s);
-            for (std::size_t i = 0; i < n; ++i)
-              k[done + i] = static_cast<std::uint16_t>(std::clamp(s[i] * levels + 0.5f, 0.f, levels));
-          }
-        });
-    scale = 65535.0 / volume.levels;
-  } else if (!volume.view_source) {
-    scalar = volume_texture_of(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT, volume.s.data());
-    scale = 1.0;
+    const float levels = static_cast<float>(field.levels);
+    std::vector<std::uint16_t> k;
+    UploadSteps steps = texture_steps<std::uint16_t>(
+        gl, storage, dims, GL_R16, slab_bytes,
+        [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+          const float* s = slab_samples(z0, n);
+          ranges.add(z0, n, std::span(s, n * slice));
+          k.resize(n * slice);
+          parallel_for(0, n * slice, [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t i = lo; i < hi; ++i) k[i] = static_cast<std::uint16_t>(std::clamp(s[i] * levels + 0.5f, 0.f, levels));
+          }, 1 << 16);
+          send_slab(gl, t, dims, z0, n, GL_RED, GL_UNSIGNED_SHORT, k.data());
+        },
+        out);
+    while (!steps.resume()) co_yield SlabSent{};
+    scale = 65535.0 / field.levels;
   } else {
-    scalar = converted_volume_texture<float>(gl, volume.dims, GL_R32F, GL_RED, GL_FLOAT,
-                                             [&](std::size_t first, std::size_t count, float* s) { volume.read(first, count, s); });
+    UploadSteps steps = texture_steps<float>(
+        gl, storage, dims, GL_R32F, slab_bytes,
+        [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+          const float* s = slab_samples(z0, n);
+          ranges.add(z0, n, std::span(s, n * slice));
+          send_slab(gl, t, dims, z0, n, GL_RED, GL_FLOAT, s);
+        },
+        out);
+    while (!steps.resume()) co_yield SlabSent{};
     scale = 1.0;
   }
-  return scalar;
 }
 
 }  // namespace
 
-void VolumeTextures::set_y_axis(const GlApi& gl, const ScalarField& y) {
+UploadSteps VolumeTextures::y_axis_steps(const GlApi& gl, const ScalarField& y, std::size_t slab_bytes, SlabRanges& ranges) {
   if (!has_volume) throw std::invalid_argument("set_y_axis before a volume");
   if (y.dims != dims) throw std::invalid_argument("the y axis' dims differ from the volume's");
-  y_axis = field_texture(gl, y, y_scale);
+  GlTexture texture;
+  double scale = 1.0;
+  UploadSteps steps = field_texture_steps(gl, storage, y, slab_bytes, ranges, scale, texture);
+  while (!steps.resume()) co_yield SlabSent{};
+  y_axis = std::move(texture);
+  y_scale = scale;
 }
 
-void VolumeTextures::set_volume(const GlApi& gl, const ScalarField& volume) {
-  scalar = field_texture(gl, volume, scalar_scale);
+UploadSteps VolumeTextures::volume_steps(const GlApi& gl, const ScalarField& volume, std::size_t slab_bytes,
+                                         SlabRanges& ranges) {
+  GlTexture texture;
+  double scale = 1.0;
+  UploadSteps steps = field_texture_steps(gl, storage, volume, slab_bytes, ranges, scale, texture);
+  while (!steps.resume()) co_yield SlabSent{};
+  scalar = std::move(texture);
+  scalar_scale = scale;
   if (volume.dims != dims) y_axis.reset();  // a y axis is for one grid
   dims = volume.dims;
   spacing_mm = volume.spacing_mm;
@@ -159,18 +205,26 @@ void VolumeTextures::set_shader_gradients(const ShaderGradients& gradients) {
   shader_gradients = gradients;
 }
 
-void VolumeTextures::set_gradients(
-    const GlApi& gl, const Volume& volume, double g_max,
-    const std::function<void(std::size_t, std::size_t, std::span<const std::array<std::int16_t, 4>>)>& on_slab) {
+UploadSteps VolumeTextures::gradient_steps(const GlApi& gl, const Volume& volume, double g_max, std::size_t slab_bytes,
+                                           SlabRanges& g_ranges) {
   using Texel = std::array<std::int16_t, 4>;
-  const Dims& d = volume.dims();
+  const Dims d = volume.dims();
   std::vector<Texel> slab;
-  gradient = make_volume_texture<Texel>(gl, d, GL_RGBA16_SNORM, [&](const GlTexture& t, std::size_t z0, std::size_t n) {
-    slab.resize(n * d[0] * d[1]);
-    GradientVolume::rows_of(volume, g_max, z0 * d[1], (z0 + n) * d[1], slab.data());
-    if (on_slab) on_slab(z0, n, slab);
-    send_slab(gl, t, d, z0, n, GL_RGBA, GL_SHORT, slab.data());
-  });
+  std::vector<float> g;
+  GlTexture texture;
+  UploadSteps steps = texture_steps<Texel>(
+      gl, storage, d, GL_RGBA16_SNORM, slab_bytes,
+      [&](const GlTexture& t, std::size_t z0, std::size_t n) {
+        slab.resize(n * d[0] * d[1]);
+        GradientVolume::rows_of(volume, g_max, z0 * d[1], (z0 + n) * d[1], slab.data());
+        g.resize(slab.size());  // g of each texel as the snorm texture decodes it
+        for (std::size_t i = 0; i < slab.size(); ++i) g[i] = static_cast<float>(slab[i][3] * GradientVolume::kSnormStep);
+        g_ranges.add(z0, n, g);
+        send_slab(gl, t, d, z0, n, GL_RGBA, GL_SHORT, slab.data());
+      },
+      texture);
+  while (!steps.resume()) co_yield SlabSent{};
+  gradient = std::move(texture);
   shader_gradients.reset();
 }
 

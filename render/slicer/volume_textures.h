@@ -5,16 +5,19 @@
 #include <glm/glm.hpp>
 
 #include <array>
-#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "classify/analysis/brick_occupancy.h"
 #include "classify/volume.h"
 #include "render/gl/gl_objects.h"
 #include "render/slicer/scene_data.h"
+#include "render/slicer/upload_steps.h"
 
 namespace tfwb {
+
+class TextureStorageWorker;
 
 struct VolumeTextures {
   GlTexture scalar, gradient, classified, y_axis;
@@ -26,20 +29,24 @@ struct VolumeTextures {
   Dims classified_dims{};
   // Gradients from the scalar texture instead of `gradient` (which is then released).
   std::optional<ShaderGradients> shader_gradients;
+  // Where the steps below make their textures (null: on the drawing thread).
+  TextureStorageWorker* storage = nullptr;
 
-  void set_volume(const GlApi& gl, const ScalarField& volume);
-  // y in a texture of the scalar texture's form; throws std::invalid_argument before a volume or
-  // for other dims. clear_y_axis releases it (2D TFs read g again).
-  void set_y_axis(const GlApi& gl, const ScalarField& y);
+  // The scalar texture sent in steps (render/slicer/upload_steps.h), slab by slab with slabs of
+  // at most `slab_bytes` of texels; each slab's samples go to `ranges` (the bricks' s ranges) on
+  // their way. `volume` must outlive the steps; the texture replaces the held one after the last.
+  UploadSteps volume_steps(const GlApi& gl, const ScalarField& volume, std::size_t slab_bytes, SlabRanges& ranges);
+  // y in a texture of the scalar texture's form, the same way; throws std::invalid_argument
+  // (from the first step) before a volume or for other dims. clear_y_axis releases it (2D TFs
+  // read g again).
+  UploadSteps y_axis_steps(const GlApi& gl, const ScalarField& y, std::size_t slab_bytes, SlabRanges& ranges);
   void clear_y_axis() { y_axis.reset(); }
   bool has_y_axis() const { return static_cast<bool>(y_axis); }
   void set_gradients(const GlApi& gl, const GradientVolume& gradients);
-  // The same texels made slab by slab from the volume (GradientVolume::rows_of): no CPU copy of
-  // the whole (8 bytes per voxel).
-  // `on_slab(z0, n, texels)` sees each slab's texels before they are sent.
-  void set_gradients(const GlApi& gl, const Volume& volume, double g_max,
-                     const std::function<void(std::size_t z0, std::size_t n,
-                                              std::span<const std::array<std::int16_t, 4>> texels)>& on_slab = {});
+  // The same texels made slab by slab from the volume (GradientVolume::rows_of) as they are sent:
+  // no CPU copy of the whole (8 bytes per voxel); g of each slab's texels goes to `g_ranges`.
+  UploadSteps gradient_steps(const GlApi& gl, const Volume& volume, double g_max, std::size_t slab_bytes,
+                             SlabRanges& g_ranges);
   // No gradient texture: the shaders compute them (ShaderGradients); set_gradients undoes it.
   void set_shader_gradients(const ShaderGradients& gradients);
   // Throws std::invalid_argument before a volume or for another voxel count.

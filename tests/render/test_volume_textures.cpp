@@ -1,7 +1,8 @@
 // The volume textures are sent slab by slab (a staging copy of one slab at most, never the
 // whole volume): read back from GL, a volume of several slabs (the last one partial) holds every
 // voxel as the CPU fields do, for the 16-bit and float scalar textures, the gradients and the
-// pre-classified voxels.
+// pre-classified voxels. Sent in steps, a texture takes effect with its last slab, and the
+// bricks' ranges gathered on the way are those of one pass over the whole.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -44,7 +45,8 @@ TEST_F(VolumeTexturesTest, SixteenBitScalarsArriveVoxelForVoxelOverSeveralSlabs)
   const GlApi& gl = context().gl();
   const ScalarField f = field_on_levels(4095);
   VolumeTextures textures;
-  textures.set_volume(gl, f);
+  SlabRanges ranges(kDims);
+  textures.volume_steps(gl, f, kUploadSlabBytes, ranges).finish();
   EXPECT_DOUBLE_EQ(textures.scalar_scale, 65535.0 / 4095);
   const auto k = read_back<std::uint16_t>(gl, textures.scalar, GL_RED, GL_UNSIGNED_SHORT);
   for (std::size_t i = 0; i < kVoxels; ++i)
@@ -57,7 +59,8 @@ TEST_F(VolumeTexturesTest, FloatScalarsGradientsAndClassifiedVoxelsArriveVoxelFo
   f.levels = 0;  // a float texture
   for (std::size_t i = 0; i < kVoxels; i += 3) f.s[i] = std::sqrt(f.s[i]);
   VolumeTextures textures;
-  textures.set_volume(gl, f);
+  SlabRanges ranges(kDims);
+  textures.volume_steps(gl, f, kUploadSlabBytes, ranges).finish();
   const auto s = read_back<float>(gl, textures.scalar, GL_RED, GL_FLOAT);
   for (std::size_t i = 0; i < kVoxels; ++i) ASSERT_EQ(s[i], f.s[i]) << "voxel " << i;
 
@@ -74,6 +77,41 @@ TEST_F(VolumeTexturesTest, FloatScalarsGradientsAndClassifiedVoxelsArriveVoxelFo
   textures.set_classified(gl, rgba);
   const auto c = read_back<std::array<float, 4>>(gl, textures.classified, GL_RGBA, GL_FLOAT);
   for (std::size_t i = 0; i < kVoxels; ++i) ASSERT_EQ(c[i], rgba[i]) << "voxel " << i;
+}
+
+TEST_F(VolumeTexturesTest, InStepsATextureTakesEffectWithItsLastSlab) {
+  const GlApi& gl = context().gl();
+  const ScalarField first = field_on_levels(255), second = field_on_levels(4095);
+  VolumeTextures textures;
+  SlabRanges first_ranges(kDims);
+  textures.volume_steps(gl, first, kUploadSlabBytes, first_ranges).finish();
+  const GLuint held = textures.scalar.id();
+  // 100 slices of 16-bit texels a slab: 7 slabs for 700 slices.
+  SlabRanges ranges(kDims);
+  UploadSteps steps = textures.volume_steps(gl, second, 100 * kDims[0] * kDims[1] * 2, ranges);
+  int slabs = 0;
+  while (!steps.resume()) {
+    ++slabs;
+    ASSERT_EQ(textures.scalar.id(), held) << "a texture half sent replaced the one held, after slab " << slabs;
+    ASSERT_DOUBLE_EQ(textures.scalar_scale, 65535.0 / 255);
+  }
+  EXPECT_EQ(slabs + 1, 7);
+  EXPECT_DOUBLE_EQ(textures.scalar_scale, 65535.0 / 4095);
+  const auto k = read_back<std::uint16_t>(gl, textures.scalar, GL_RED, GL_UNSIGNED_SHORT);
+  for (std::size_t i = 0; i < kVoxels; ++i)
+    ASSERT_EQ(k[i], static_cast<std::uint16_t>(std::lround(second.s[i] * 4095))) << "voxel " << i;
+  // The s ranges gathered slab by slab are one pass's over the whole.
+  const BrickRanges gathered = brick_ranges(ranges), whole = brick_ranges(kDims, second.s);
+  EXPECT_EQ(gathered.s_min, whole.s_min);
+  EXPECT_EQ(gathered.s_max, whole.s_max);
+
+  // Steps dropped before their last slab leave the texture held.
+  SlabRanges dropped_ranges(kDims);
+  UploadSteps dropped = textures.volume_steps(gl, first, 100 * kDims[0] * kDims[1] * 2, dropped_ranges);
+  ASSERT_FALSE(dropped.resume());
+  dropped.reset();
+  EXPECT_DOUBLE_EQ(textures.scalar_scale, 65535.0 / 4095);
+  EXPECT_EQ(read_back<std::uint16_t>(gl, textures.scalar, GL_RED, GL_UNSIGNED_SHORT), k);
 }
 
 }  // namespace
