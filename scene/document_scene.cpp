@@ -208,6 +208,7 @@ void DocumentScene::set_window(const std::optional<ValueWindow>& window) {
   const ValueWindow w = window ? *window : analysis_.default_window();
   if (field_ && same_window(w, window_)) return;
   window_ = w;
+  cancel_upload();  // its steps read the field
   field_.reset();
 }
 
@@ -319,6 +320,7 @@ void DocumentScene::set_y_range(std::optional<ValueWindow> range) {
   };
   if (same(range, y_range_)) return;
   y_range_ = range;
+  cancel_upload();  // its steps read the y field
   y_field_.reset();
 }
 
@@ -370,7 +372,7 @@ void DocumentScene::prepare_gradients(const FrameSettings& settings) {
   if (gradients_) scene_.gradients = &*gradients_;
 }
 
-void DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSettings& settings) {
+UploadSteps DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSettings& settings) {
   if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
   if (uses_shader_gradients(settings)) {
     const ShaderGradients sg = ShaderGradients::for_window(*g_max_, window_);
@@ -380,16 +382,19 @@ void DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSetting
       uploaded_shader_gradients_ = sg;
       uploaded_.gradients = 0;
     }
-    return;
+    co_return;
   }
-  if (uploaded_.gradients == versions_.gradients) return;
+  if (uploaded_.gradients == versions_.gradients) co_return;
+  const std::uint64_t version = versions_.gradients;
   try {
     if (gradients_) {
       renderer.set_gradients(*gradients_);
     } else {
       std::unique_ptr<ProgressLine> progress;
       if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
-      renderer.set_gradients(analysis_.volume(), *g_max_);  // made slab by slab as they are sent
+      // Made slab by slab as they are sent.
+      UploadSteps steps = renderer.gradient_upload(analysis_.volume(), *g_max_, upload_slab_bytes_);
+      while (!steps.resume()) co_yield SlabSent{};
     }
   } catch (const std::invalid_argument& e) {
     throw Error(analysis_.volume().source(), "",
@@ -397,51 +402,87 @@ void DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSetting
                     "; --gradients shader computes them from the scalar texture instead, unshaded 1D TFs need none, "
                     "or a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
   }
-  uploaded_.gradients = versions_.gradients;
+  uploaded_.gradients = version;
   uploaded_shader_gradients_.reset();
 }
 
 void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& settings) {
+  begin_upload(renderer, settings, kUploadSlabBytes);
+  upload_steps_.finish();
+}
+
+void DocumentScene::begin_upload(SliceRenderer& renderer, const FrameSettings& settings, std::size_t slab_bytes) {
   if (!field_) throw std::logic_error("DocumentScene::upload: prepare() first");
   if (uploaded_to_ != &renderer) {
+    cancel_upload();
     uploaded_to_ = &renderer;
     uploaded_ = Versions{};
     uploaded_shader_gradients_.reset();
     renderer.clear_y_axis();  // one another scene left there (a volume opened in its place)
   }
-  if (uploaded_.field != versions_.field) {
-    try {
-      std::unique_ptr<ProgressLine> progress;
-      if (progress_lines_) progress = std::make_unique<ProgressLine>("scalar texture");
-      renderer.set_volume(*field_);
-    } catch (const std::invalid_argument& e) {
-      throw Error(analysis_.volume().source(), "",
-                  std::string("the scalar texture: ") + e.what() + "; a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
+  upload_settings_ = settings;
+  if (upload_steps_.done()) {
+    upload_slab_bytes_ = slab_bytes;
+    upload_steps_ = upload_parts(renderer);
+  }
+}
+
+bool DocumentScene::upload_step() { return upload_steps_.resume(); }
+
+UploadSteps DocumentScene::upload_parts(SliceRenderer& renderer) {
+  // Until the renderer holds all that the latest settings need (begin_upload may ask for more
+  // between the steps): the volume textures slab by slab, each followed by another look.
+  for (;;) {
+    if (uploaded_.field != versions_.field) {
+      const std::uint64_t version = versions_.field;
+      try {
+        std::unique_ptr<ProgressLine> progress;
+        if (progress_lines_) progress = std::make_unique<ProgressLine>("scalar texture");
+        UploadSteps steps = renderer.volume_upload(*field_, upload_slab_bytes_);
+        while (!steps.resume()) co_yield SlabSent{};
+      } catch (const std::invalid_argument& e) {
+        throw Error(analysis_.volume().source(), "",
+                    std::string("the scalar texture: ") + e.what() + "; a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
+      }
+      uploaded_.field = version;
+      uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
+      continue;
     }
-    uploaded_.field = versions_.field;
-    uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
-  }
-  if (uploaded_.tf != versions_.tf) {
-    if (tf_2d_) renderer.set_transfer_function(*tf_2d_);
-    else renderer.set_transfer_function(*tf_1d_);
-    uploaded_.tf = versions_.tf;
-  }
-  if (tf_2d_ && y_field_ && uploaded_.y_axis != versions_.y_axis) {
-    renderer.set_y_axis(*y_field_);
-    uploaded_.y_axis = versions_.y_axis;
-  }
-  const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
-  if (needs.gradients) upload_gradients(renderer, settings);
-  if (needs.preintegration_table) {
-    if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
-    if (uploaded_.preintegration != versions_.preintegration) {
-      renderer.set_preintegration(*preintegration_);
-      uploaded_.preintegration = versions_.preintegration;
+    if (uploaded_.tf != versions_.tf) {
+      if (tf_2d_) renderer.set_transfer_function(*tf_2d_);
+      else renderer.set_transfer_function(*tf_1d_);
+      uploaded_.tf = versions_.tf;
     }
-  }
-  if (mode_info(settings.mode).needs_classified_volume && uploaded_.preclassified != versions_.preclassified) {
-    renderer.set_classified_volume(*preclassified_);
-    uploaded_.preclassified = versions_.preclassified;
+    if (tf_2d_ && y_field_ && uploaded_.y_axis != versions_.y_axis) {
+      const std::uint64_t version = versions_.y_axis;
+      UploadSteps steps = renderer.y_axis_upload(*y_field_, upload_slab_bytes_);
+      while (!steps.resume()) co_yield SlabSent{};
+      uploaded_.y_axis = version;
+      continue;
+    }
+    const FrameSettings settings = upload_settings_;
+    const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
+    if (needs.gradients) {
+      UploadSteps steps = upload_gradients(renderer, settings);
+      bool stepped = false;
+      while (!steps.resume()) {
+        stepped = true;
+        co_yield SlabSent{};
+      }
+      if (stepped) continue;
+    }
+    if (needs.preintegration_table) {
+      if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+      if (uploaded_.preintegration != versions_.preintegration) {
+        renderer.set_preintegration(*preintegration_);
+        uploaded_.preintegration = versions_.preintegration;
+      }
+    }
+    if (mode_info(settings.mode).needs_classified_volume && uploaded_.preclassified != versions_.preclassified) {
+      renderer.set_classified_volume(*preclassified_);
+      uploaded_.preclassified = versions_.preclassified;
+    }
+    co_return;
   }
 }
 

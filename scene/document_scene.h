@@ -39,6 +39,7 @@
 #include "render/frame_settings.h"
 #include "render/slicer/gradient_source.h"
 #include "render/slicer/scene_data.h"
+#include "render/slicer/upload_steps.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/render_settings.h"
 #include "widgets/tf_document.h"
@@ -112,8 +113,19 @@ class DocumentScene {
   // Blocks until the background build (if any) has finished; the next prepare() installs it.
   void wait_for_tables();
   // Uploads to `renderer` what `settings` needs and the renderer does not hold yet; prepare()
-  // with the same settings first.
+  // with the same settings first. Finishes unfinished upload steps (below) first.
   void upload(SliceRenderer& renderer, const FrameSettings& settings);
+  // upload() in steps (render/slicer/upload_steps.h), for a view that answers input while a
+  // volume's textures go up: begin_upload asks for what `settings` need (called again before the
+  // steps are done, it keeps them and adds what its settings need); each upload_step() makes and
+  // sends one slab of at most `slab_bytes` of the scalar, gradient or y texture, or the small
+  // parts (tables, pre-classified voxels) at once, and returns true once the renderer holds all
+  // that was asked for. A new value window or y range drops unfinished steps, and the renderer
+  // keeps what it held before them. `renderer` must outlive the steps: cancel_upload() before it goes.
+  void begin_upload(SliceRenderer& renderer, const FrameSettings& settings, std::size_t slab_bytes);
+  bool upload_step();
+  bool upload_pending() const { return !upload_steps_.done(); }
+  void cancel_upload() { upload_steps_.reset(); }
 
   // The y range of the analysis' y volume (a multivariate 2D TF's y axis; default: the y volume's
   // min..max, VolumeAnalysis::default_y_range). Without a y volume there is no y axis.
@@ -159,7 +171,8 @@ class DocumentScene {
   void set_window(const std::optional<ValueWindow>& window);
   void prepare_gradients(const FrameSettings& settings);
   void prepare_y_axis();
-  void upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
+  UploadSteps upload_parts(SliceRenderer& renderer);
+  UploadSteps upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
   void tf_changed();
   bool preintegration_is(const PreintegrationInputs& inputs) const;
   void install(PreintegrationBuild build);
@@ -204,6 +217,10 @@ class DocumentScene {
   Versions preclass_made_from_;
   const SliceRenderer* uploaded_to_ = nullptr;
   Versions uploaded_;
+  // Unfinished upload steps, and what they were last asked for.
+  UploadSteps upload_steps_;
+  FrameSettings upload_settings_;
+  std::size_t upload_slab_bytes_ = kUploadSlabBytes;
 
   SceneData scene_;
   BuildCounts counts_;
