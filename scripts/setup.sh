@@ -10,7 +10,7 @@ TFWB_PACKAGES=(
   libglfw3-dev libosmesa6-dev libegl-dev libgl-dev libimgui-dev
   libgtest-dev libbenchmark-dev
   libgdcm-dev libgdcm-tools libpugixml-dev liblz4-dev liblzma-dev
-  teem-apps xvfb xauth python3-pydicom python3-numpy
+  teem-apps xvfb xauth x11-utils python3-pydicom python3-numpy  # x11-utils: xdpyinfo for tests/support/with_xvfb.sh
   clang libclang-rt-14-dev  # libFuzzer for fuzz/run.sh, which test.sh runs
   paraview python3-paraview  # pvpython, pvbatch, mpiexec; and VTK 9.2 (vtkmodules) for the readers' tests
 )

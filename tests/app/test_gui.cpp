@@ -45,7 +45,7 @@ std::string gui_command_on(const std::string& volume, const test::TempDir& dir, 
                            const std::string& extra = "") {
   write_text(dir / "script.txt", script_text);
   return "cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-         " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() + " gui " + volume + " --script script.txt " +
+         " " + test::under_xvfb() + " " + test::tfwb_exe() + " gui " + volume + " --script script.txt " +
          extra + " 2>&1";
 }
 std::string gui_command(const test::TempDir& dir, const std::string& script_text, const std::string& extra = "") {
@@ -555,7 +555,7 @@ TEST(Gui, AutosaveRestoresTheDocumentAfterACrash) {
   // since a script ends the session when it runs out of lines).
   write_text(dir / "script.txt", "set mode mip\ncreate_widget box 0.3 0.3\nwait 2\nwait 100000\n");
   const std::string background = "cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                                 " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                 " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                  " gui synthetic:phantom --script script.txt > crashed.log 2>&1 &";
   ASSERT_EQ(std::system(background.c_str()), 0);
   long pid = 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 #include "widgets/boundary_edit.h"
 #include "widgets/preset_json.h"
@@ -48,7 +49,7 @@ save_preset undone_1d.json
 quit
 )");
   const auto r = test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom --script script.txt 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto cli = test::run_command(test::tfwb_exe() + " boundaries synthetic:phantom -o " + quoted(dir / "cli.json"));

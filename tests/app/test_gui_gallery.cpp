@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "support/gui_script.h"
 #include "support/test_support.h"
 #include "widgets/preset_json.h"
 
@@ -51,7 +52,7 @@ dump_state picked_state.json
 quit
 )");
   const auto r = test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom --script script.txt 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto cli = test::run_command(test::tfwb_exe() + " gallery synthetic:phantom --from " + quoted(dir / "start.json") + " --count 8 --clusters 3 -o " +
@@ -82,7 +83,7 @@ TEST(GuiGallery, APickBeyondTheGalleryFailsTheScriptByName) {
   test::TempDir dir;
   test::write_text(dir / "script.txt", "wait 1\ngallery_generate 4 2\ngallery_pick 2\nquit\n");
   const auto r = test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom --script script.txt 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("line 3"), std::string::npos) << r.output;
@@ -114,7 +115,7 @@ TEST(GuiGallery, AGalleryTheEngineRefusesFailsTheScriptWithItsReason) {
   test::TempDir dir;
   test::write_text(dir / "script.txt", "wait 1\ngallery_generate 5000\nquit\n");
   const auto r = test::run_command("cd " + quoted(dir.path()) + " && XDG_STATE_HOME=" + quoted(dir / "state") +
-                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom:16 --script script.txt 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("line 2"), std::string::npos) << r.output;

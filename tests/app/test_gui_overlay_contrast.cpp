@@ -53,7 +53,7 @@ TEST(GuiOverlayContrast, TheDefaultOverlayLosesHalfTheArchesContrastThe075OneLos
                                        "set overlay_opacity 0\nwait 2\nscreenshot none.png\n"
                                        "set overlay_opacity 0.75\nwait 2\nscreenshot old.png\nquit\n");
   const auto r = test::run_command("cd " + test::quoted(dir.path()) + " && XDG_STATE_HOME=" + test::quoted(dir / "state") +
-                                   " xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   " " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom --width 1000 --height 700 --script script.txt 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json state = nlohmann::json::parse(test::read_text(dir / "state.json"));

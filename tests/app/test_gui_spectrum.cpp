@@ -50,7 +50,7 @@ TEST(GuiSpectrum, ASettingDrawsTheThreeCurvesComputedOnceAndTurnsThemOff) {
                    "set contour_spectrum off\nwait 2\nscreenshot off_again.png\n"
                    "set contour_spectrum on\nwait 2\ndump_state on_again.json\nquit\n");
   const auto r = test::run_command("cd '" + dir.path().string() + "' && XDG_STATE_HOME='" + (dir / "state").string() +
-                                   "' xvfb-run -a -s '-screen 0 1280x1024x24' " + test::tfwb_exe() +
+                                   "' " + test::under_xvfb() + " " + test::tfwb_exe() +
                                    " gui synthetic:phantom --script script.txt 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json off = read_json(dir / "off.json"), on = read_json(dir / "on.json");

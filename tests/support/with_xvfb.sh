@@ -6,10 +6,10 @@
 # default the server resets when its last client leaves, and a client connecting during the reset
 # is refused ("bad X server connection"), which pvbatch's ranks, each opening and closing
 # connections, ran into now and then.
-#   with_xvfb.sh COMMAND [ARG...]
+#   [TFWB_XVFB_SCREEN=WIDTHxHEIGHTxDEPTH] with_xvfb.sh COMMAND [ARG...]   (default 1024x768x24)
 if ! command -v Xvfb >/dev/null 2>&1; then echo "with_xvfb.sh: no Xvfb (apt-get install xvfb)" >&2; exit 2; fi
 number=$(mktemp)
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>"$number" >/dev/null 2>&1 &
+Xvfb -displayfd 3 -screen 0 "${TFWB_XVFB_SCREEN:-1024x768x24}" -nolisten tcp -noreset 3>"$number" >/dev/null 2>&1 &
 server=$!
 tries=0
 while [ $tries -lt 200 ]; do
