@@ -203,6 +203,12 @@ struct Applier {
     return {a, {SetResolution{old}}};
   }
 
+  AppliedEdit operator()(const SetYAxis& a) {
+    TfYAxis old = doc.y_axis;
+    doc.y_axis = a.axis;
+    return {a, {SetYAxis{std::move(old)}}};
+  }
+
   AppliedEdit operator()(const SetFauxShading& a) {
     const bool old = doc.faux_shading;
     doc.faux_shading = a.enabled;

@@ -97,6 +97,10 @@ struct SetResolution {
   TableResolution resolution;
   bool operator==(const SetResolution&) const = default;
 };
+struct SetYAxis {  // what the 2D TF's second axis is (a volume opened on another grid: g again)
+  TfYAxis axis;
+  bool operator==(const SetYAxis&) const = default;
+};
 struct SetFauxShading {
   bool enabled = false;
   bool operator==(const SetFauxShading&) const = default;
@@ -113,7 +117,7 @@ struct ReplaceDocument {  // loads a whole document (a preset); selection is cle
 using EditAction =
     std::variant<AddWidget, RemoveWidget, SetWidget, Drag, SetZOrder, Select, AddControlPoint, MoveControlPoint,
                  RemoveControlPoint, SetChannel, PaintStroke, SetPaintRegion, SetPaintLayer, SetWindow, SetResolution,
-                 SetFauxShading, SetRenderSettings, ReplaceDocument>;
+                 SetFauxShading, SetRenderSettings, ReplaceDocument, SetYAxis>;
 
 // What applying an action did: `applied` is the action as resolved against the document (ids
 // assigned, values clamped, a Drag turned into the SetWidget it caused, a stroke into the cells
