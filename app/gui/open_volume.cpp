@@ -67,9 +67,7 @@ void install(Workbench& wb, OpenVolumeResult result) {
   const ValueWindow old_default = wb.analysis->default_window();
   wb.scene.reset();  // it refers to the old analysis
   wb.analysis = std::move(result.analysis);
-  wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
-  wb.scene->set_background_tables(true);
-  wb.scene->set_gradients_on_cpu(false);
+  wb.scene = make_view_scene(*wb.analysis);
   // A value window that was the old volume's default follows the new volume (no window: the
   // volume's min..max); one the user chose is kept, in data units.
   if (same_window(wb.doc().window, old_default)) apply_edit(wb, SetWindow{std::nullopt});
@@ -77,9 +75,10 @@ void install(Workbench& wb, OpenVolumeResult result) {
   wb.boundaries.profile.reset();
   wb.suggest.last.reset();
   wb.probe.reset();
-  // The y volume lay on the old volume's grid: the 2D TF reads g again (the document keeps its
-  // y_axis field; tfwb gui NEW --y-volume FILE opens a pair).
+  // The y volume lay on the old volume's grid: the 2D TF reads g again, and the document says so
+  // (an undoable edit: a preset saved now names no y volume; tfwb gui NEW --y-volume FILE opens a pair).
   wb.y_name.clear();
+  if (!wb.doc().y_axis.is_gradient()) apply_edit(wb, SetYAxis{});
   wb.view.clip = ClipSettings{};
   wb.view.crop_voxels = {};
   wb.view.has_image = false;

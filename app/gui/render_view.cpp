@@ -91,7 +91,9 @@ float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
                 view.info.slice_spacing_mm / view.info.samples_per_slab);
   std::snprintf(size, sizeof size, "%dx%d", s.width, s.height);
   char drawing[64] = "";  // a frame drawn in steps (app/gui/view_frames.cpp) and how far it is
-  if (view.in_steps)
+  if (view.in_steps && view.in_steps->uploading)
+    std::snprintf(drawing, sizeof drawing, "sending the volume to OpenGL");
+  else if (view.in_steps)
     std::snprintf(drawing, sizeof drawing, "drawing %s %.0f %%", view.in_steps->reduced ? "preview" : "full quality",
                   100.0 * view.renderer->frame_progress());
   const std::string mode = std::string(mode_name(view.drawn_mode)) +

@@ -70,6 +70,7 @@ nlohmann::json render_json(const RenderViewState& v) {
   j["in_steps"] = {{"drawing", v.in_steps.has_value()},
                              {"step_budget_ms", v.step_budget_ms},
                              {"last_frame_ui_frames", v.last_frame_ui_frames},
+                             {"last_upload_ui_frames", v.last_upload_ui_frames},
                              {"ui_frames_while_drawing", v.latency.ui_frames},
                              {"inputs_while_drawing", v.latency.inputs},
                              {"ui_frame_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},

@@ -51,9 +51,14 @@ void show_frame(Workbench& wb, const FrameInfo& info, bool reduced, double ms, i
   ++view.renders;
 }
 
-// Begins the frame in steps, or draws it at once when its kind was drawn within the budget last
-// time (or a script waits for it).
-// `shows_its_reduced`: the view shows this frame's reduced frame already (a drag that just ended).
+// Slabs of at most this many bytes of texels per upload step: a 256 x 256 slice of gradients
+// (8 bytes a texel) is 512 KiB, made in about 1.5 ms here.
+constexpr std::size_t kViewUploadSlabBytes = std::size_t{2} << 20;
+
+// Begins the frame: the scene's textures go up first, slab by slab, then the frame is drawn at
+// once when its kind was drawn within the budget last time (or a script waits for it), else in
+// steps. `shows_its_reduced`: the view shows this frame's reduced frame already (a drag that just
+// ended).
 void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interactive, bool wait, bool shows_its_reduced) {
   RenderViewState& view = wb.view;
   FrameSettings drawn = settings;
@@ -65,65 +70,85 @@ void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interac
   }
   view.in_steps.reset();
   view.renderer->cancel_frame();
-  const auto uploading = Clock::now();
-  wb.scene->upload(*view.renderer, drawn);
-  view.prepare_ms += ms_since(uploading);
+  wb.scene->begin_upload(*view.renderer, drawn, kViewUploadSlabBytes);
   view.drawn_mode = drawn.mode;
-  const double last_ms = interactive ? view.reduced_frame_ms : view.full_frame_ms;
-  if (wait || (last_ms >= 0.0 && last_ms < view.step_budget_ms)) {
-    const auto start = Clock::now();
-    const FrameInfo info = view.renderer->draw(drawn);
-    view.renderer->finish();
-    show_frame(wb, info, interactive, ms_since(start), 1);
-    return;
-  }
   FrameInSteps f;
   f.drawn = drawn;
   f.reduced = interactive;
+  const double last_ms = interactive ? view.reduced_frame_ms : view.full_frame_ms;
+  f.at_once = wait || (last_ms >= 0.0 && last_ms < view.step_budget_ms);
   // A slow full frame shows its reduced frame first, unless that is what the view shows already
   // (the drag that just ended drew it).
   const bool slow = view.full_frame_ms < 0.0 || view.full_frame_ms > 4.0 * view.step_budget_ms;
-  if (!interactive && slow && !shows_its_reduced) {
+  if (!f.at_once && !interactive && slow && !shows_its_reduced) {
     f.drawn = interactive_settings(drawn);
-    f.reduced = f.full_follows = true;
-    f.full_settings = drawn;
+    f.reduced = true;
+    f.full_follows = drawn;
   }
-  view.renderer->begin_frame(f.drawn);
-  view.in_steps = f;
-  view.ms_per_slice = 0.0;  // another frame's slices may cost far more or less: measure one first
-  view.step_slices = 1;
+  view.in_steps = std::move(f);
 }
 
-// Draws the frame in steps for about the step budget (to its end with `wait`).
+// The scene's upload steps for what is left of the budget (to their end with `wait`); returns
+// whether they are done.
+bool continue_upload(Workbench& wb, bool wait, Clock::time_point start) {
+  RenderViewState& view = wb.view;
+  const auto uploading = Clock::now();
+  bool done = false;
+  while (!(done = wb.scene->upload_step()) && (wait || ms_since(start) < view.step_budget_ms)) {
+  }
+  view.prepare_ms += ms_since(uploading);
+  return done;
+}
+
+// Uploads, then draws the frame in steps for about the step budget (to its end with `wait`).
 void continue_view_frame(Workbench& wb, bool wait) {
   RenderViewState& view = wb.view;
   const auto start = Clock::now();
   while (view.in_steps) {
     FrameInSteps& f = *view.in_steps;
+    if (f.uploading) {
+      if (!continue_upload(wb, wait, start)) break;
+      f.uploading = false;
+      view.last_upload_ui_frames = f.ui_frames + 1;
+    }
+    if (f.at_once) {
+      const auto drawing = Clock::now();
+      const FrameInfo info = view.renderer->draw(f.drawn);
+      view.renderer->finish();
+      show_frame(wb, info, f.reduced, ms_since(drawing), f.ui_frames + 1);
+      view.in_steps.reset();
+      break;
+    }
+    if (!f.begun) {
+      view.renderer->begin_frame(f.drawn);
+      f.begun = true;
+    }
     const double left = view.step_budget_ms - ms_since(start);
-    // Slices near the box's corners are small and those through its middle large: a step draws
-    // at most twice the slices of the one before, so that the estimate follows the growing cost.
-    const double fit = view.ms_per_slice > 0.0 ? std::floor(left / view.ms_per_slice) : 1.0;
-    const int slices = wait ? INT_MAX : static_cast<int>(std::clamp(fit, 1.0, 2.0 * view.step_slices));
+    if (!wait && left <= 0.0) break;
+    // Slices near the box's corners are small and those through its middle large (one cost 3.7
+    // times the last step's here, engine with shadows): a step aims at half of what is left of
+    // the budget, the next one in this UI frame at half the rest, and draws at most twice the
+    // slices of the one before, so that the estimate follows the growing cost.
+    const double fit = f.ms_per_slice > 0.0 ? std::floor(0.5 * left / f.ms_per_slice) : 1.0;
+    const int slices = wait ? INT_MAX : static_cast<int>(std::clamp(fit, 1.0, 2.0 * f.step_slices));
     const auto step = Clock::now();
     const std::optional<FrameInfo> done = view.renderer->draw_step(slices);
     view.renderer->finish();
     const double ms = ms_since(step);
     f.ms += ms;
     if (!done && !wait) {  // not done: all `slices` were drawn
-      view.ms_per_slice = ms / slices;
-      view.step_slices = slices;
+      f.ms_per_slice = ms / slices;
+      f.step_slices = slices;
     }
     if (done) {
-      const FrameInSteps ended = f;
+      const FrameInSteps ended = std::move(f);
       show_frame(wb, *done, ended.reduced, ended.ms, ended.ui_frames + 1);
       view.in_steps.reset();
-      if (ended.full_follows) {
-        view.renderer->begin_frame(ended.full_settings);
-        view.in_steps.emplace();
-        view.in_steps->drawn = ended.full_settings;
-        view.ms_per_slice = 0.0;
-        view.step_slices = 1;
+      if (ended.full_follows) {  // its slices cost far more than the preview's: measured again
+        FrameInSteps full;
+        full.drawn = *ended.full_follows;
+        full.uploading = false;
+        view.in_steps = std::move(full);
       }
     }
     if (!wait && ms_since(start) >= view.step_budget_ms) break;
@@ -150,13 +175,17 @@ void update_render(Workbench& wb, bool wait) {
     // generation changes, so the view redraws).
     wb.scene->prepare(settings);
     // Another frame drawn with the renderer (a turntable's) dropped the one in steps.
-    if (view.in_steps && !view.renderer->frame_pending()) {
+    if (view.in_steps && view.in_steps->begun && !view.renderer->frame_pending()) {
       view.in_steps.reset();
       view.has_image = false;
     }
-    const bool current = view.has_image && wb.scene->generation() == view.last_scene_generation && settings == view.last_settings;
+    // Shown, or being drawn (the first frame of a volume has nothing to show yet).
+    const bool current = (view.has_image || view.in_steps) && wb.scene->generation() == view.last_scene_generation &&
+                         settings == view.last_settings;
     // A drag's reduced frame goes on to its end; anything else changed begins again.
     const bool keep = view.in_steps && view.in_steps->reduced && !view.in_steps->full_follows && interactive && !wait;
+    // The textures of a volume go up to their end whatever changes meanwhile (the next frame
+    // keeps the steps and asks for what its settings need).
     if (!current && !keep) {
       const bool shows_its_reduced = view.has_image && !view.full_quality && !view.in_steps &&
                                      wb.scene->generation() == view.last_scene_generation &&
@@ -171,6 +200,7 @@ void update_render(Workbench& wb, bool wait) {
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
     view.error = e.what();
     view.in_steps.reset();
+    wb.scene->cancel_upload();
     view.last_settings = settings;
     view.last_scene_generation = wb.scene->generation();
     view.has_image = false;

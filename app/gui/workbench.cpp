@@ -21,6 +21,7 @@
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/leak_check_support.h"
+#include "render/gl/texture_storage_worker.h"
 #include "widgets/preset_json.h"
 
 namespace tfwb::app::gui {
@@ -254,11 +255,21 @@ namespace {
 
 // The GL objects the workbench holds, released before the window's context goes.
 void release_gl_objects(Workbench& wb) {
+  if (wb.scene) wb.scene->cancel_upload();  // its steps hold textures of the renderer's
   wb.view.in_steps.reset();
   wb.view.shown.reset();
   wb.view.renderer.reset();
   wb.textures = EditorTextures{};
   wb.gallery.textures.clear();
+}
+
+// The preset the session opens with (--preset).
+void take_preset(Workbench& wb, const Preset& preset, const std::string& path) {
+  wb.editor = TfEditor(preset.document);
+  wb.preset_path = path;
+  wb.preset_name = preset.name;
+  wb.preset_description = preset.description;
+  wb.recent_presets.push_back(path);
 }
 
 // --y-volume: the analysis' y volume, and the document's y axis, so that a saved preset records
@@ -279,14 +290,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   if (input.script) player.emplace(std::move(*input.script));
   Workbench wb(options);
   wb.analysis = std::make_unique<VolumeAnalysis>(std::move(input.volume));
-  if (input.preset) {
-    const Preset& preset = *input.preset;
-    wb.editor = TfEditor(preset.document);
-    wb.preset_path = options.preset;
-    wb.preset_name = preset.name;
-    wb.preset_description = preset.description;
-    wb.recent_presets.push_back(options.preset);
-  }
+  if (input.preset) take_preset(wb, *input.preset, options.preset);
   wb.open_volume.recent.push_back(options.volume);
   attach_y_volume(wb, input);
   wb.saved_document = wb.doc();
@@ -299,11 +303,13 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   const auto window = create_glfw_window(window_options);
   wb.window = window.get();
   keep_gl_drivers_loaded_for_leak_checks();
+  // The volume textures are made in a context of their own on a worker thread: the driver's
+  // allocation (a quarter of a second for a 256^3 gradient texture on llvmpipe) holds no UI frame.
+  TextureStorageWorker texture_storage(window->create_shared_context());
+  window->make_current();
   wb.view.camera = default_view_camera();
-  wb.scene = std::make_unique<DocumentScene>(*wb.analysis);
+  wb.scene = make_view_scene(*wb.analysis);
   if (wb.analysis->y_volume()) wb.scene->set_y_range(wb.doc().y_axis.range);
-  wb.scene->set_background_tables(true);  // a 2D TF's pre-integration takes seconds: the window stays responsive
-  wb.scene->set_gradients_on_cpu(false);  // only OpenGL reads them: made slab by slab as they are sent
 
   int exit_code = 0;
   {
@@ -314,6 +320,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
       ~GlResources() { release_gl_objects(wb); }
     } gl_resources{wb};
     wb.view.renderer = std::make_unique<SliceRenderer>(*window);
+    wb.view.renderer->make_textures_on(&texture_storage);
     glfwSetWindowUserPointer(window->window(), &wb);
     glfwSetDropCallback(window->window(), on_drop);
     // The session starts (and may restore a crashed one's work) once its window and GL objects exist.

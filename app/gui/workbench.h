@@ -73,10 +73,16 @@ struct ProbeState {
 struct FrameInSteps {
   FrameSettings drawn;          // what the renderer draws: the asked-for frame or its reduced one
   bool reduced = false;         // the reduced frame of a drag, or the preview before a slow full frame
-  bool full_follows = false;    // a preview: the full frame (full_settings) begins when it ends
-  FrameSettings full_settings;
+  std::optional<FrameSettings> full_follows;  // a preview: the full frame that begins when it ends
+  // The scene's textures go up first, a slab per step (DocumentScene::upload_step); then the
+  // frame is drawn at once (its kind took less than the step budget last time) or begins.
+  bool uploading = true;
+  bool at_once = false;
+  bool begun = false;           // the renderer's frame (SliceRenderer::begin_frame)
   int ui_frames = 0;            // UI frames it has spanned so far
   double ms = 0.0;              // drawing it so far (glFinish after each step)
+  double ms_per_slice = 0.0;    // of its last step (0: none measured yet)
+  int step_slices = 1;          // slices its last step drew
 };
 
 // UI frames while a frame was drawn in steps: how many, and how long each took (window frame to
@@ -99,10 +105,9 @@ struct RenderViewState {
   std::optional<RenderTarget> shown;       // the last frame drawn to its end: what the view shows
   std::optional<FrameInSteps> in_steps;    // the frame being drawn, if any
   double step_budget_ms = 25.0;            // drawing per UI frame while a frame is drawn in steps
-  double ms_per_slice = 0.0;               // of the last step
-  int step_slices = 1;                     // slices the last step drew
   double full_frame_ms = -1.0, reduced_frame_ms = -1.0;  // the last ones drawn (-1: none yet)
   int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
+  int last_upload_ui_frames = 0;           // UI frames the last frame's upload steps spanned
   DrawingLatency latency;
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's

@@ -265,6 +265,13 @@ void reset_view(Workbench& wb) {
   set_status(wb, "view reset");
 }
 
+std::unique_ptr<DocumentScene> make_view_scene(VolumeAnalysis& analysis) {
+  auto scene = std::make_unique<DocumentScene>(analysis);
+  scene->set_background_tables(true);  // a 2D TF's pre-integration takes seconds: the window stays responsive
+  scene->set_gradients_on_cpu(false);  // only OpenGL reads them: made slab by slab as they are sent
+  return scene;
+}
+
 bool has_unsaved_changes(Workbench& wb) {
   if (wb.unsaved_checked_revision != wb.doc().revision) {
     wb.unsaved = !(without_selection(wb.doc()) == wb.saved_document);

@@ -63,6 +63,9 @@ bool apply_color_map(Workbench& wb, const std::string& name);
 bool apply_widget_color_map(Workbench& wb, const std::string& name);
 
 void reset_view(Workbench& wb);
+// The view's scene on `analysis` (which it refers to): pre-integration tables built in the
+// background, gradients made for OpenGL only.
+std::unique_ptr<DocumentScene> make_view_scene(VolumeAnalysis& analysis);
 // Applies `change` to a copy of the document's render settings as one edit.
 template <class Change>
 bool change_render_settings(Workbench& wb, Change change) {

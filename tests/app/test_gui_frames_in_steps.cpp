@@ -2,7 +2,8 @@
 // while a shadowed frame is being drawn is answered in the UI frame it is made, the frame goes on
 // to its end and is then shown at full quality with the slices of a frame drawn at once; a change
 // while drawing begins the frame again. `set step_budget_ms 1` makes each UI frame draw one step,
-// so the frame spans many UI frames on any machine. Skips without xvfb-run.
+// so the frame spans many UI frames on any machine. The volume's textures go up in steps before
+// the first frame. Skips without xvfb-run.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +50,25 @@ TEST(GuiFramesInSteps, AClickIsAnsweredWhileASlowFrameIsDrawn) {
   const nlohmann::json at_once = state(dir, "at_once.json");
   EXPECT_EQ(at_once["render"]["slices"], clicked["render"]["slices"]);
   EXPECT_EQ(at_once["render"]["in_steps"]["last_frame_ui_frames"].get<int>(), 1);
+}
+
+// The volume's textures go up a slab per step too (DocumentScene::begin_upload), made on a worker
+// thread's context: 128^3 voxels of gradients are 8 slabs, so with one step per UI frame the first
+// frame's upload spans at least 8 UI frames, and a click made meanwhile is answered.
+TEST(GuiFramesInSteps, AClickIsAnsweredWhileTheVolumeGoesUp) {
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const auto r = test::run_gui_script(dir, "synthetic:phantom:128",
+                                      "set step_budget_ms 1\ncreate_widget box 0.5 0.5\ntf_click 0.02 0.98\n"
+                                      "wait 40\ndump_state clicked.json\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json clicked = state(dir, "clicked.json");
+  EXPECT_EQ(clicked["selection"], nlohmann::json::array({1})) << "the click selected the default widget";
+  const nlohmann::json& steps = clicked["render"]["in_steps"];
+  EXPECT_GE(steps["inputs_while_drawing"].get<int>(), 1) << steps;
+  EXPECT_GE(steps["last_upload_ui_frames"].get<int>(), 8) << steps;
+  EXPECT_TRUE(clicked["render"]["full_quality"].get<bool>());
+  EXPECT_EQ(clicked["render"]["error"], "");
 }
 
 TEST(GuiFramesInSteps, BadBudgetsFailTheScriptNamingTheLine) {

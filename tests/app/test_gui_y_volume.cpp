@@ -92,6 +92,20 @@ TEST(GuiYVolume, TheEditorsSecondAxisIsTheYVolume) {
   EXPECT_NE(o.output.find("24 x 24 x 20"), std::string::npos) << o.output;
 }
 
+// Another volume opened from the workbench drops the y volume (it lay on the old grid), and the
+// document says so: a preset saved then has no y_axis, and the state dump reads g again.
+TEST(GuiYVolume, OpeningAnotherVolumeDropsTheYAxisFromTheDocument) {
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  write_pair(dir);
+  const auto r = test::run_gui_script(dir, "sphere.nrrd --y-volume flair.nrrd",
+                                      "wait 2\nopen_volume synthetic:sphere:24\nwait 2\ndump_state opened.json\n"
+                                      "save_preset opened_preset.json\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_json(dir / "opened.json")["y_axis"], "gradient_magnitude");
+  EXPECT_FALSE(read_json(dir / "opened_preset.json").contains("y_axis")) << test::read_text(dir / "opened_preset.json");
+}
+
 TEST(GuiYVolume, APresetOverAYVolumeIsRefusedWithoutOneBeforeAnyWindow) {
   test::TempDir dir;
   write_pair(dir);
