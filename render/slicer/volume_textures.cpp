@@ -120,8 +120,8 @@ GlTexture volume_texture_of(const GlApi& gl, const Dims& dims, GLenum internal, 
 }
 
 // A field's texture, slab by slab: k in 16 bits where it holds k / levels (`scale` 65535 /
-// levels, which the shader multiplies back), else float (`scale` 1). Each slab's samples go to
-// `ranges` (the bricks' s ranges) on their way.
+// levels, which the shader multiplies back), else float (`scale` 1); `out` and `scale` are set
+// with the last slab. Each slab's samples go to `ranges` (the bricks' s ranges) on their way.
 UploadSteps field_texture_steps(const GlApi& gl, TextureStorageWorker* storage, const ScalarField& field,
                                 std::size_t slab_bytes, SlabRanges& ranges, double& scale, GlTexture& out) {
   const Dims dims = field.dims;
@@ -171,22 +171,15 @@ UploadSteps field_texture_steps(const GlApi& gl, TextureStorageWorker* storage, 
 UploadSteps VolumeTextures::y_axis_steps(const GlApi& gl, const ScalarField& y, std::size_t slab_bytes, SlabRanges& ranges) {
   if (!has_volume) throw std::invalid_argument("set_y_axis before a volume");
   if (y.dims != dims) throw std::invalid_argument("the y axis' dims differ from the volume's");
-  GlTexture texture;
-  double scale = 1.0;
-  UploadSteps steps = field_texture_steps(gl, storage, y, slab_bytes, ranges, scale, texture);
+  // The texture and its scale are set with the last slab.
+  UploadSteps steps = field_texture_steps(gl, storage, y, slab_bytes, ranges, y_scale, y_axis);
   while (!steps.resume()) co_yield SlabSent{};
-  y_axis = std::move(texture);
-  y_scale = scale;
 }
 
 UploadSteps VolumeTextures::volume_steps(const GlApi& gl, const ScalarField& volume, std::size_t slab_bytes,
                                          SlabRanges& ranges) {
-  GlTexture texture;
-  double scale = 1.0;
-  UploadSteps steps = field_texture_steps(gl, storage, volume, slab_bytes, ranges, scale, texture);
+  UploadSteps steps = field_texture_steps(gl, storage, volume, slab_bytes, ranges, scalar_scale, scalar);
   while (!steps.resume()) co_yield SlabSent{};
-  scalar = std::move(texture);
-  scalar_scale = scale;
   if (volume.dims != dims) y_axis.reset();  // a y axis is for one grid
   dims = volume.dims;
   spacing_mm = volume.spacing_mm;

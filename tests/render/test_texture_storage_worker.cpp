@@ -42,11 +42,8 @@ bool rerun_under_xvfb(const std::string& test) {
 }
 
 FrameSettings shaded_frame() {
-  FrameSettings s;
+  FrameSettings s = test::oblique_square(48);
   s.shading = true;
-  s.width = s.height = 48;
-  s.camera.azimuth_deg = 30.0;
-  s.camera.elevation_deg = 20.0;
   s.slices_per_voxel = 2.0;
   return s;
 }

@@ -18,15 +18,20 @@ namespace tfwb {
 namespace {
 
 FrameSettings settings_for(RenderMode mode, bool shading) {
-  FrameSettings s;
+  FrameSettings s = test::oblique_square(48);
   s.mode = mode;
   s.shading = shading;
-  s.width = s.height = 48;
-  s.camera.azimuth_deg = 30.0;
-  s.camera.elevation_deg = 20.0;
   s.slices_per_voxel = 2.0;
   return s;
 }
+
+// A 40^3 sphere's scene, its gradient texture made slab by slab as the workbench makes it.
+struct SphereScene {
+  VolumeAnalysis analysis{make_synthetic("synthetic:sphere:40")};
+  std::unique_ptr<GlContext> context = create_osmesa_context();
+  DocumentScene scene{analysis};
+  SphereScene() { scene.set_gradients_on_cpu(false); }
+};
 
 // One slice of 40 x 40 gradient texels (8 bytes each) a step; the sphere's float scalars (4 bytes
 // a texel) go up two slices a step. Steps yield between slabs: 19 + 39 before the last.
@@ -53,10 +58,8 @@ int steps_to_the_end(DocumentScene& scene) {
 }  // namespace
 
 TEST(DocumentSceneUploadSteps, AVolumeGoesUpSlabBySlabAndDrawsAsAPlainUpload) {
-  VolumeAnalysis analysis(make_synthetic("synthetic:sphere:40"));
-  const auto context = create_osmesa_context();
-  DocumentScene scene(analysis);
-  scene.set_gradients_on_cpu(false);  // the gradient texture made slab by slab, as the workbench does
+  SphereScene sphere;
+  auto& [analysis, context, scene] = sphere;
   scene.set_table(test::boundary_tf_2d(64, 32, 0.5f));
   const FrameSettings shaded = settings_for(RenderMode::Post, true);
   const RgbaImage expected = uploaded_at_once(scene, *context, shaded);
@@ -75,10 +78,8 @@ TEST(DocumentSceneUploadSteps, AVolumeGoesUpSlabBySlabAndDrawsAsAPlainUpload) {
 }
 
 TEST(DocumentSceneUploadSteps, SettingsAskedForBetweenTheStepsAddWhatTheyNeed) {
-  VolumeAnalysis analysis(make_synthetic("synthetic:sphere:40"));
-  const auto context = create_osmesa_context();
-  DocumentScene scene(analysis);
-  scene.set_gradients_on_cpu(false);
+  SphereScene sphere;
+  auto& [analysis, context, scene] = sphere;
   scene.set_table(test::boundary_tf_2d(64, 32, 0.5f));
   const FrameSettings unshaded = settings_for(RenderMode::Mip, false), shaded = settings_for(RenderMode::Post, true);
   const RgbaImage expected = uploaded_at_once(scene, *context, shaded);
@@ -95,10 +96,8 @@ TEST(DocumentSceneUploadSteps, SettingsAskedForBetweenTheStepsAddWhatTheyNeed) {
 }
 
 TEST(DocumentSceneUploadSteps, ANewWindowDropsTheStepsAndTheRendererKeepsWhatItHeld) {
-  VolumeAnalysis analysis(make_synthetic("synthetic:sphere:40"));
-  const auto context = create_osmesa_context();
-  DocumentScene scene(analysis);
-  scene.set_gradients_on_cpu(false);
+  SphereScene sphere;
+  auto& [analysis, context, scene] = sphere;
   scene.set_table(test::ramp_tf(0.2, 0.8, 0.5f));
   const FrameSettings post = settings_for(RenderMode::Post, false);
   SliceRenderer renderer(*context);
