@@ -300,6 +300,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
   window_options.height = options.height;
   window_options.title = window_title(wb);
   window_options.vsync = !wb.scripted();
+  // Shown once its first frame is drawn: that frame makes ImGui's fonts and the histograms'
+  // textures (about 150 ms here), and no input can wait on a window not yet shown.
+  window_options.visible = false;
   const auto window = create_glfw_window(window_options);
   wb.window = window.get();
   keep_gl_drivers_loaded_for_leak_checks();
@@ -378,6 +381,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         // --screenshot, once the final screenshot is written, above).
         if (player && player->done() && options.screenshot.empty()) wb.quit = true;
         window->swap_buffers();
+        if (wb.frame == 0) glfwShowWindow(window->window());
         if (const std::string t = window_title(wb); t != title) {
           glfwSetWindowTitle(window->window(), t.c_str());
           title = t;
