@@ -14,6 +14,7 @@
 
 #include "classify/io/synthetic_volumes.h"
 #include "render/gl/gl_context.h"
+#include "render/gl/leak_check_support.h"
 #include "render/gl/texture_storage_worker.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gui_script.h"
@@ -60,6 +61,7 @@ TEST(TextureStorageWorker, TexturesMadeOnTheWorkerDrawAsThoseMadeOnTheDrawingThr
   options.visible = false;
   options.width = options.height = 64;
   const auto window = create_glfw_window(options);
+  keep_gl_drivers_loaded_for_leak_checks();  // as the workbench does: LeakSanitizer sees the driver's allocations
   TextureStorageWorker worker(window->create_shared_context());
   window->make_current();
 
