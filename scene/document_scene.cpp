@@ -14,7 +14,6 @@
 #include "classify/preintegration/preintegration_table.h"
 #include "classify/render_mode.h"
 #include "render/slicer/preclassification.h"
-#include "render/slicer/slice_renderer.h"
 #include "scene/progress.h"
 #include "widgets/rasterize.h"
 
@@ -125,18 +124,22 @@ DocumentScene::~DocumentScene() = default;
 void DocumentScene::set_background_tables(bool on) {
   if (on == static_cast<bool>(worker_)) return;
   worker_ = on ? std::make_unique<LatestJobWorker<PreintegrationBuild>>() : nullptr;
+  preclass_builds_ = on ? std::make_unique<BackgroundPreclassification>() : nullptr;
   requested_.reset();
   requested_error_ = nullptr;
   preintegration_pending_ = false;
+  preclassification_pending_ = false;
 }
 
 void DocumentScene::wait_for_tables() {
   if (worker_) worker_->wait_idle();
+  if (preclass_builds_) preclass_builds_->wait_idle();
 }
 
 DocumentScene::BuildCounts DocumentScene::build_counts() const {
   BuildCounts counts = counts_;
   counts.background_builds = worker_ ? worker_->started() : 0;
+  counts.background_preclassifications = preclass_builds_ ? preclass_builds_->started() : 0;
   return counts;
 }
 
@@ -255,6 +258,7 @@ void DocumentScene::set_table(TfTable2D tf, std::optional<ValueWindow> window) {
 const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (!tf_1d_ && !tf_2d_) throw std::logic_error("DocumentScene::prepare: no transfer function set");
   preintegration_pending_ = false;
+  preclassification_pending_ = false;
   install_finished_background_build();
   if (!field_) {
     field_ = ScalarField::view_of(analysis_.volume(), window_);  // no copy: the textures read the volume
@@ -302,16 +306,57 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     if (preintegration_ && preint_made_from_.tf_version == versions_.tf) scene_.preintegration = &*preintegration_;
   }
 
-  if (mode_info(settings.mode).needs_classified_volume) {
-    if (!preclassified_ || preclass_made_from_.tf != versions_.tf || preclass_made_from_.field != versions_.field ||
-        preclass_made_from_.gradients != versions_.gradients || preclass_made_from_.y_axis != versions_.y_axis) {
-      preclassified_ = preclassify(scene_);
-      preclass_made_from_ = versions_;
-      ++counts_.preclassified;
-      versions_.preclassified = versions_.preclassified + 1;
-    }
-  }
+  if (mode_info(settings.mode).needs_classified_volume) prepare_preclassified();
+  else if (preclass_builds_) preclass_builds_->drop_unless(preclass_inputs());  // nothing asks for a stale one
   return scene_;
+}
+
+BackgroundPreclassification::Inputs DocumentScene::preclass_inputs() const {
+  return {versions_.tf, versions_.field, versions_.y_axis};
+}
+
+void DocumentScene::install_preclassified(const BackgroundPreclassification::Inputs& inputs,
+                                          std::vector<std::array<float, 4>> voxels) {
+  preclassified_ = std::make_shared<const std::vector<std::array<float, 4>>>(std::move(voxels));
+  preclass_made_from_ = inputs;
+  ++counts_.preclassified;
+  versions_.preclassified = versions_.preclassified + 1;
+}
+
+void DocumentScene::prepare_preclassified() {
+  const BackgroundPreclassification::Inputs inputs = preclass_inputs();
+  if (preclass_builds_) {
+    // A build of older inputs is dropped: their request was superseded or is about to be.
+    if (auto built = preclass_builds_->take(); built && built->inputs == inputs)
+      install_preclassified(built->inputs, std::move(built->voxels));
+  }
+  if (preclassified_ && preclass_made_from_ == inputs) return;
+  if (!preclass_builds_) {
+    install_preclassified(inputs, preclassify(scene_));
+    return;
+  }
+  preclass_builds_->request(inputs, preclass_sources());
+  preclassification_pending_ = true;
+}
+
+BackgroundPreclassification::Sources DocumentScene::preclass_sources() const {
+  BackgroundPreclassification::Sources sources;
+  sources.field = *field_;  // a view of the analysis' volume
+  if (!tf_2d_) {
+    sources.tf_1d = *tf_1d_;
+    return sources;
+  }
+  sources.tf_2d = *tf_2d_;
+  if (analysis_.y_volume()) {  // the TF reads y, not g
+    sources.y_volume = analysis_.y_volume();
+    sources.y = ScalarField::view_of(*sources.y_volume, *y_range());
+    return sources;
+  }
+  if (!g_max_) throw std::logic_error("DocumentScene: a 2D TF's preclass needs g_max first");
+  sources.gradients = gradients_;  // made here already (gradients on the CPU), else on the worker
+  sources.gradients_of = &analysis_.volume();
+  sources.g_max = *g_max_;
+  return sources;
 }
 
 void DocumentScene::set_y_range(std::optional<ValueWindow> range) {
@@ -362,128 +407,20 @@ void DocumentScene::prepare_gradients(const FrameSettings& settings) {
     scene_.shader_gradients = &*shader_gradients_;
     return;
   }
-  if (!gradients_ && (gradients_on_cpu_ || mode_info(settings.mode).needs_classified_volume)) {
+  const bool preclass = mode_info(settings.mode).needs_classified_volume;
+  if (preclass && preclass_builds_ && !gradients_on_cpu_) {
+    // Made on the worker with the voxels (none until the first build made them).
+    scene_.gradients = preclass_builds_->gradients().get();
+    return;
+  }
+  if (!gradients_ && (gradients_on_cpu_ || preclass)) {
     // The texels straight from the volume: no full-size field of vectors.
     std::unique_ptr<ProgressLine> progress;
     if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");
-    gradients_ = GradientVolume::from_volume(analysis_.volume(), *g_max_,
-                                             progress ? progress->callback() : std::function<void(double)>{});
+    gradients_ = std::make_shared<const GradientVolume>(GradientVolume::from_volume(
+        analysis_.volume(), *g_max_, progress ? progress->callback() : std::function<void(double)>{}));
   }
-  if (gradients_) scene_.gradients = &*gradients_;
-}
-
-UploadSteps DocumentScene::upload_gradients(SliceRenderer& renderer, const FrameSettings& settings) {
-  if (!g_max_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
-  if (uses_shader_gradients(settings)) {
-    const ShaderGradients sg = ShaderGradients::for_window(*g_max_, window_);
-    if (!uploaded_shader_gradients_ || uploaded_shader_gradients_->g_max != sg.g_max ||
-        uploaded_shader_gradients_->data_per_s != sg.data_per_s) {
-      renderer.set_shader_gradients(sg);  // no texture: a held one is released
-      uploaded_shader_gradients_ = sg;
-      uploaded_.gradients = 0;
-    }
-    co_return;
-  }
-  if (uploaded_.gradients == versions_.gradients) co_return;
-  const std::uint64_t version = versions_.gradients;
-  try {
-    if (gradients_) {
-      renderer.set_gradients(*gradients_);
-    } else {
-      std::unique_ptr<ProgressLine> progress;
-      if (progress_lines_) progress = std::make_unique<ProgressLine>("gradient texture");
-      // Made slab by slab as they are sent.
-      UploadSteps steps = renderer.gradient_upload(analysis_.volume(), *g_max_, upload_slab_bytes_);
-      while (!steps.resume()) co_yield SlabSent{};
-    }
-  } catch (const std::invalid_argument& e) {
-    throw Error(analysis_.volume().source(), "",
-                std::string("the gradient texture that shading, 2D TFs and iso read: ") + e.what() +
-                    "; --gradients shader computes them from the scalar texture instead, unshaded 1D TFs need none, "
-                    "or a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
-  }
-  uploaded_.gradients = version;
-  uploaded_shader_gradients_.reset();
-}
-
-void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& settings) {
-  begin_upload(renderer, settings, kUploadSlabBytes);
-  upload_steps_.finish();
-}
-
-void DocumentScene::begin_upload(SliceRenderer& renderer, const FrameSettings& settings, std::size_t slab_bytes) {
-  if (!field_) throw std::logic_error("DocumentScene::upload: prepare() first");
-  if (uploaded_to_ != &renderer) {
-    cancel_upload();
-    uploaded_to_ = &renderer;
-    uploaded_ = Versions{};
-    uploaded_shader_gradients_.reset();
-    renderer.clear_y_axis();  // one another scene left there (a volume opened in its place)
-  }
-  upload_settings_ = settings;
-  if (upload_steps_.done()) {
-    upload_slab_bytes_ = slab_bytes;
-    upload_steps_ = upload_parts(renderer);
-  }
-}
-
-bool DocumentScene::upload_step() { return upload_steps_.resume(); }
-
-UploadSteps DocumentScene::upload_parts(SliceRenderer& renderer) {
-  // Until the renderer holds all that the latest settings need (begin_upload may ask for more
-  // between the steps): the volume textures slab by slab, each followed by another look.
-  for (;;) {
-    if (uploaded_.field != versions_.field) {
-      const std::uint64_t version = versions_.field;
-      try {
-        std::unique_ptr<ProgressLine> progress;
-        if (progress_lines_) progress = std::make_unique<ProgressLine>("scalar texture");
-        UploadSteps steps = renderer.volume_upload(*field_, upload_slab_bytes_);
-        while (!steps.resume()) co_yield SlabSent{};
-      } catch (const std::invalid_argument& e) {
-        throw Error(analysis_.volume().source(), "",
-                    std::string("the scalar texture: ") + e.what() + "; a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
-      }
-      uploaded_.field = version;
-      uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
-      continue;
-    }
-    if (uploaded_.tf != versions_.tf) {
-      if (tf_2d_) renderer.set_transfer_function(*tf_2d_);
-      else renderer.set_transfer_function(*tf_1d_);
-      uploaded_.tf = versions_.tf;
-    }
-    if (tf_2d_ && y_field_ && uploaded_.y_axis != versions_.y_axis) {
-      const std::uint64_t version = versions_.y_axis;
-      UploadSteps steps = renderer.y_axis_upload(*y_field_, upload_slab_bytes_);
-      while (!steps.resume()) co_yield SlabSent{};
-      uploaded_.y_axis = version;
-      continue;
-    }
-    const FrameSettings settings = upload_settings_;
-    const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
-    if (needs.gradients) {
-      UploadSteps steps = upload_gradients(renderer, settings);
-      bool stepped = false;
-      while (!steps.resume()) {
-        stepped = true;
-        co_yield SlabSent{};
-      }
-      if (stepped) continue;
-    }
-    if (needs.preintegration_table) {
-      if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
-      if (uploaded_.preintegration != versions_.preintegration) {
-        renderer.set_preintegration(*preintegration_);
-        uploaded_.preintegration = versions_.preintegration;
-      }
-    }
-    if (mode_info(settings.mode).needs_classified_volume && uploaded_.preclassified != versions_.preclassified) {
-      renderer.set_classified_volume(*preclassified_);
-      uploaded_.preclassified = versions_.preclassified;
-    }
-    co_return;
-  }
+  scene_.gradients = gradients_.get();
 }
 
 }  // namespace tfwb

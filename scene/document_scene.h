@@ -26,8 +26,9 @@
 // PreintegrationCache as the synchronous path (lent to the running build), so a build after an
 // edit recomputes only what the edit changed since the last build that ran to its end. No GL is involved off the
 // caller's thread: upload() stays on it. Off by default (`tfwb render`, tests): prepare() builds
-// every part before it returns. The other parts are always built in prepare() (pre-classified
-// voxels take a seventh of a 2D table's time; docs/gui.md has the numbers).
+// every part before it returns. Preclass's voxels are built on a worker too in this mode
+// (scene/background_preclassification.h; preclassification_pending() meanwhile, the caller
+// draws post), and sent in steps like the volume. The other parts are always built in prepare().
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -40,6 +41,7 @@
 #include "render/slicer/gradient_source.h"
 #include "render/slicer/scene_data.h"
 #include "render/slicer/upload_steps.h"
+#include "scene/background_preclassification.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/render_settings.h"
 #include "widgets/tf_document.h"
@@ -75,7 +77,8 @@ class DocumentScene {
   DocumentScene& operator=(const DocumentScene&) = delete;
   ~DocumentScene();  // a background build still running is stopped and joined
 
-  // Builds the pre-integration table on a worker thread (above); off stops a running build.
+  // Builds the pre-integration table and preclass's voxels on worker threads (above); off stops
+  // running builds.
   void set_background_tables(bool on);
   // Whether the gradient texels are kept on the CPU (default) for the CPU readers (the reference,
   // scene exports, pre-classification). Off (`tfwb render` drawing with OpenGL only): prepare()
@@ -110,7 +113,9 @@ class DocumentScene {
   const SceneData& prepare(const FrameSettings& settings);
   // Whether the last prepare() needed a pre-integration table that is still being built.
   bool preintegration_pending() const { return preintegration_pending_; }
-  // Blocks until the background build (if any) has finished; the next prepare() installs it.
+  // Whether the last prepare() needed pre-classified voxels that are still being built.
+  bool preclassification_pending() const { return preclassification_pending_; }
+  // Blocks until the background builds (if any) have finished; the next prepare() installs them.
   void wait_for_tables();
   // Uploads to `renderer` what `settings` needs and the renderer does not hold yet; prepare()
   // with the same settings first. Finishes unfinished upload steps (below) first.
@@ -144,10 +149,11 @@ class DocumentScene {
   }
 
   // How often each part was computed (for tests of the cache); background tables count when
-  // they are installed, and background_builds counts the builds started on the worker.
+  // they are installed; background_builds and background_preclassifications count the builds
+  // started on the workers.
   struct BuildCounts {
     int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0;
-    std::uint64_t background_builds = 0;
+    std::uint64_t background_builds = 0, background_preclassifications = 0;
     PreintegrationUpdate last_preintegration;  // what the installed table's build recomputed
   };
   BuildCounts build_counts() const;
@@ -171,6 +177,10 @@ class DocumentScene {
   void set_window(const std::optional<ValueWindow>& window);
   void prepare_gradients(const FrameSettings& settings);
   void prepare_y_axis();
+  void prepare_preclassified();
+  BackgroundPreclassification::Inputs preclass_inputs() const;
+  BackgroundPreclassification::Sources preclass_sources() const;
+  void install_preclassified(const BackgroundPreclassification::Inputs& inputs, std::vector<std::array<float, 4>> voxels);
   UploadSteps upload_parts(SliceRenderer& renderer);
   UploadSteps upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
   void tf_changed();
@@ -194,7 +204,7 @@ class DocumentScene {
   std::optional<TfTable1D> tf_1d_;
   std::optional<TfTable2D> tf_2d_;
 
-  std::optional<GradientVolume> gradients_;
+  std::shared_ptr<const GradientVolume> gradients_;  // the CPU texels, when the scene made them
   bool gradients_on_cpu_ = true;
   std::optional<double> g_max_;  // what the gradients are normalized by, once a mode needed them
   GradientSource gradient_source_ = GradientSource::Auto;
@@ -204,7 +214,8 @@ class DocumentScene {
   // The table(s) preintegration_ was made from, and their TF: a TF edit recomputes only what it
   // changed. Lent to the build that uses it (the synchronous path, or the background job).
   std::shared_ptr<CacheLender> preintegration_cache_;
-  std::optional<std::vector<std::array<float, 4>>> preclassified_;
+  // Shared with upload steps that send it (a newer one may be installed meanwhile).
+  std::shared_ptr<const std::vector<std::array<float, 4>>> preclassified_;
   std::optional<ValueWindow> y_range_;  // set_y_range's
   std::optional<ScalarField> y_field_;   // y per voxel, for a 2D TF and a y volume
 
@@ -214,7 +225,7 @@ class DocumentScene {
   };
   Versions versions_;
   PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts
-  Versions preclass_made_from_;
+  BackgroundPreclassification::Inputs preclass_made_from_;
   const SliceRenderer* uploaded_to_ = nullptr;
   Versions uploaded_;
   // Unfinished upload steps, and what they were last asked for.
@@ -231,6 +242,8 @@ class DocumentScene {
   std::optional<PreintegrationInputs> requested_;
   std::exception_ptr requested_error_;
   std::unique_ptr<LatestJobWorker<PreintegrationBuild>> worker_;
+  bool preclassification_pending_ = false;
+  std::unique_ptr<BackgroundPreclassification> preclass_builds_;
 };
 
 }  // namespace tfwb

@@ -55,6 +55,8 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"height", v.last_settings.height},
                  {"mode", mode_name(v.drawn_mode)},
                  {"table_pending", v.table_pending},
+                 {"classification_pending", v.classification_pending},
+                 {"classification_ui_frames", v.classification_ui_frames},
                  {"shading", v.last_settings.shading},
                  {"surface_scalar", v.last_settings.surface_scalar},
                  {"slices", v.info.slice_count},
@@ -354,9 +356,10 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   });
   // A volume opened through the dialog or a drop is in place before what reads the render.
   if (reads_render_ && wb.open_volume.running) wait_open_volume(wb);
-  // The last frame was drawn while a table was built, or is being drawn in steps: draw it to its
-  // end (with the table) first.
-  if (reads_render_ && (wb.view.table_pending || wb.view.in_steps)) update_render(wb, /*wait=*/true);
+  // The last frame was drawn while a table or preclass's voxels were built, or is being drawn in
+  // steps: draw it to its end (with the table or the voxels) first.
+  if (reads_render_ && (wb.view.table_pending || wb.view.classification_pending || wb.view.in_steps))
+    update_render(wb, /*wait=*/true);
   const bool input = std::any_of(std::begin(f.buttons), std::end(f.buttons), [](bool b) { return b; }) || !f.keys.empty();
   if (input && wb.view.in_steps) ++wb.view.latency.inputs;
   if (f.resize) glfwSetWindowSize(wb.window->window(), (*f.resize)[0], (*f.resize)[1]);

@@ -62,13 +62,18 @@ constexpr std::size_t kViewUploadSlabBytes = std::size_t{2} << 20;
 void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interactive, bool wait, bool shows_its_reduced) {
   RenderViewState& view = wb.view;
   FrameSettings drawn = settings;
-  // While the table is built, preint is drawn as post at the same rate: the closest correct image.
+  // While the table is built, preint is drawn as post at the same rate: the closest correct image;
+  // so is preclass while its voxels are classified.
   view.table_pending = wb.scene->preintegration_pending();
-  if (view.table_pending) {
+  const bool classifying = wb.scene->preclassification_pending();
+  if (classifying && !view.classification_pending) view.classification_ui_frames = 0;
+  view.classification_pending = classifying;
+  if (view.table_pending || view.classification_pending) {
     drawn.mode = RenderMode::Post;
     wb.scene->prepare(drawn);
   }
   view.in_steps.reset();
+  ++view.frames_begun;
   view.renderer->cancel_frame();
   wb.scene->begin_upload(*view.renderer, drawn, kViewUploadSlabBytes);
   view.drawn_mode = drawn.mode;
@@ -158,12 +163,22 @@ void continue_view_frame(Workbench& wb, bool wait) {
 
 }  // namespace
 
+BusyFrameWatch::BusyFrameWatch(const RenderViewState& view)
+    : start_(Clock::now()), frames_begun_(view.frames_begun), waits_(view.waits) {}
+
+void BusyFrameWatch::record(RenderViewState& view) const {
+  // Busy: a frame began (with the scene brought up to date for it) or is being drawn in steps.
+  if (view.waits != waits_ || !(view.in_steps || view.frames_begun != frames_begun_)) return;
+  record_drawing_frame(view.latency, Clock::now() - start_);
+}
+
 void update_render(Workbench& wb, bool wait) {
   RenderViewState& view = wb.view;
   const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
   if (width < 8 || height < 8 || !view.renderer) return;
   const bool interactive = view.interacting;
   const FrameSettings settings = view_settings(wb, width, height, interactive);
+  if (wait) ++view.waits;
   try {
     wb.scene->set_document(wb.doc());
     const auto start = Clock::now();
@@ -196,6 +211,7 @@ void update_render(Workbench& wb, bool wait) {
       begin_view_frame(wb, settings, interactive, wait, shows_its_reduced);
     }
     if (view.in_steps) continue_view_frame(wb, wait);
+    if (view.classification_pending) ++view.classification_ui_frames;
     view.error.clear();
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
     view.error = e.what();

@@ -341,7 +341,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     bool final_screenshot_due = false;
     try {
       while (!wb.quit) {
-        const auto ui_frame_start = std::chrono::steady_clock::now();
+        const BusyFrameWatch watch(wb.view);
         const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting ||
                           wb.render_output.running || wb.view.in_steps;
         if (busy) glfwPollEvents();
@@ -387,7 +387,8 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
           title = t;
         }
         autosave_if_changed(wb);
-        if (wb.view.in_steps) record_drawing_frame(wb.view.latency, std::chrono::steady_clock::now() - ui_frame_start);
+        // Not the first UI frame: the window is shown after it, so no input can wait for it.
+        if (wb.frame > 0) watch.record(wb.view);
         ++wb.frame;
         if (window->should_close()) wb.quit = true;
       }

@@ -85,8 +85,9 @@ struct FrameInSteps {
   int step_slices = 1;          // slices its last step drew
 };
 
-// UI frames while a frame was drawn in steps: how many, and how long each took (window frame to
-// window frame), for the input-latency measurement in dump_state.
+// UI frames while the view was busy (a frame began in them, with the scene brought up to date
+// for it, or was being drawn in steps): how many, and how long each took (window frame to window
+// frame), for the input-latency measurement in dump_state.
 struct DrawingLatency {
   int ui_frames = 0;
   int inputs = 0;  // script frames with mouse buttons or keys that came while a frame was drawn in steps
@@ -98,6 +99,19 @@ inline void record_drawing_frame(DrawingLatency& l, std::chrono::steady_clock::d
   l.ui_frame_ms.push_back(std::chrono::duration<double, std::milli>(d).count());
 }
 
+struct RenderViewState;
+// One UI frame's time, recorded in the view's DrawingLatency when the view was busy in it (not
+// when a script waited for the frame to its end).
+class BusyFrameWatch {
+ public:
+  explicit BusyFrameWatch(const RenderViewState& view);
+  void record(RenderViewState& view) const;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  int frames_begun_, waits_;
+};
+
 // The render view: its renderer, the camera and what the last frame was.
 struct RenderViewState {
   CameraSpec camera;
@@ -108,13 +122,17 @@ struct RenderViewState {
   double full_frame_ms = -1.0, reduced_frame_ms = -1.0;  // the last ones drawn (-1: none yet)
   int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
   int last_upload_ui_frames = 0;           // UI frames the last frame's upload steps spanned
+  int frames_begun = 0;
+  int waits = 0;  // update_render calls that drew to the end for a script (not counted as latency)
   DrawingLatency latency;
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
   FrameSettings last_settings;   // asked for
-  RenderMode drawn_mode = RenderMode::Post;  // the mode drawn: post while preint's table is built
+  RenderMode drawn_mode = RenderMode::Post;  // the mode drawn: post while preint's table or preclass's voxels are built
   bool table_pending = false;    // the pre-integration table is being built (in the background)
+  bool classification_pending = false;  // preclass's voxels are being classified (in the background)
+  int classification_ui_frames = 0;     // UI frames the last (or current) classification spanned
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
   FrameInfo info;

@@ -8,7 +8,9 @@
 
 namespace tfwb {
 
-std::vector<std::array<float, 4>> preclassify(const SceneData& scene) {
+std::vector<std::array<float, 4>> preclassify(const SceneData& scene) { return *preclassify(scene, std::stop_token{}); }
+
+std::optional<std::vector<std::array<float, 4>>> preclassify(const SceneData& scene, std::stop_token stop) {
   if (!scene.volume) throw std::invalid_argument("preclassify: no volume");
   if (!scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("preclassify: no transfer function");
   if (scene.tf_2d && !scene.gradients && !scene.y_axis)
@@ -19,7 +21,7 @@ std::vector<std::array<float, 4>> preclassify(const SceneData& scene) {
   std::vector<std::array<float, 4>> out(field.size());
   parallel_for(0, out.size(), [&](std::size_t lo, std::size_t hi) {
     float s[1024], y[1024];
-    for (std::size_t first = lo; first < hi; first += std::size(s)) {
+    for (std::size_t first = lo; first < hi && !stop.stop_requested(); first += std::size(s)) {
       const std::size_t n = std::min(std::size(s), hi - first);
       field.read(first, n, s);
       if (scene.tf_2d && scene.y_axis) scene.y_axis->read(first, n, y);  // the TF's second coordinate: y, not g
@@ -31,6 +33,7 @@ std::vector<std::array<float, 4>> preclassify(const SceneData& scene) {
       }
     }
   }, 1 << 15);
+  if (stop.stop_requested()) return std::nullopt;
   return out;
 }
 

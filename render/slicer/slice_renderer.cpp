@@ -212,9 +212,12 @@ void SliceRenderer::clear_y_axis() {
   impl_->skipping.clear_y_axis();
 }
 
-void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) {
+void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) { classified_upload(rgba).finish(); }
+
+UploadSteps SliceRenderer::classified_upload(const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes) {
+  UploadSteps steps = impl_->volume.classified_steps(*impl_->gl, rgba, slab_bytes);
+  while (!steps.resume()) co_yield SlabSent{};
   impl_->frame.reset();  // planned for what was loaded before
-  impl_->volume.set_classified(*impl_->gl, rgba);
 }
 
 TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {

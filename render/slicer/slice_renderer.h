@@ -55,7 +55,7 @@ class SliceRenderer {
   // The same gradients made from the volume slab by slab as they are sent (and the bricks' g
   // ranges a slab at a time): no CPU copy of the texels. The image is the same.
   void set_gradients(const Volume& volume, double g_max);
-  // set_volume, set_gradients(volume, g_max) and set_y_axis in steps (render/slicer/upload_steps.h),
+  // set_volume, set_gradients(volume, g_max), set_y_axis and set_classified_volume in steps (render/slicer/upload_steps.h),
   // for a view that must answer input while a large volume goes up: each step makes and sends
   // one slab of at most `slab_bytes` of texels (at least one slice). What they set takes effect
   // with their last step, as the call would; until then frames draw what the renderer held, and
@@ -63,6 +63,7 @@ class SliceRenderer {
   UploadSteps volume_upload(const ScalarField& volume, std::size_t slab_bytes = kUploadSlabBytes);
   UploadSteps gradient_upload(const Volume& volume, double g_max, std::size_t slab_bytes = kUploadSlabBytes);
   UploadSteps y_axis_upload(const ScalarField& y, std::size_t slab_bytes = kUploadSlabBytes);
+  UploadSteps classified_upload(const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes = kUploadSlabBytes);
   // The uploads above make their textures on `worker` (render/gl/texture_storage_worker.h; its
   // context shares this one's objects), their steps waiting for it, so that no step waits for
   // the driver's allocation; null (default) makes them on this thread. `worker` must outlive

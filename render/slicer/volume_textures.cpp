@@ -221,11 +221,19 @@ UploadSteps VolumeTextures::gradient_steps(const GlApi& gl, const Volume& volume
   shader_gradients.reset();
 }
 
-void VolumeTextures::set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba) {
+UploadSteps VolumeTextures::classified_steps(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba,
+                                             std::size_t slab_bytes) {
   if (!has_volume || rgba.size() != dims[0] * dims[1] * dims[2])
     throw std::invalid_argument("set_classified_volume: set the volume first; the voxel counts must agree");
-  classified = volume_texture_of(gl, dims, GL_RGBA32F, GL_RGBA, GL_FLOAT, rgba.data());
-  classified_dims = dims;
+  const Dims d = dims;
+  GlTexture texture;
+  UploadSteps steps = texture_steps<std::array<float, 4>>(
+      gl, storage, d, GL_RGBA32F, slab_bytes,
+      [&](const GlTexture& t, std::size_t z0, std::size_t n) { send_slab(gl, t, d, z0, n, GL_RGBA, GL_FLOAT, rgba.data() + z0 * d[0] * d[1]); },
+      texture);
+  while (!steps.resume()) co_yield SlabSent{};
+  classified = std::move(texture);
+  classified_dims = d;
 }
 
 }  // namespace tfwb

@@ -49,8 +49,9 @@ struct VolumeTextures {
                              SlabRanges& g_ranges);
   // No gradient texture: the shaders compute them (ShaderGradients); set_gradients undoes it.
   void set_shader_gradients(const ShaderGradients& gradients);
-  // Throws std::invalid_argument before a volume or for another voxel count.
-  void set_classified(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba);
+  // The pre-classified voxels (RGBA32F), slab by slab; `rgba` must outlive the steps. Throws
+  // std::invalid_argument (from the first step) before a volume or for another voxel count.
+  UploadSteps classified_steps(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes);
   bool classified_fits() const { return classified && classified_dims == dims; }
 };
 
