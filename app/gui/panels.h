@@ -44,11 +44,15 @@ bool apply_suggestion(Workbench& wb, std::optional<int> max_materials = std::nul
 void draw_preset_dialog(Workbench& wb);                      // preset_dialog.cpp
 void open_preset_dialog(Workbench& wb, PresetDialogState::Kind kind);
 // File > Save render view image... and File > Turntable... (render_output_dialog.cpp);
-// update_render_output, once a frame before the view updates, writes a running turntable's next
-// frame (errors in the dialog and the status bar).
+// update_render_output, once a frame before the view updates, draws a step of the image's or the
+// running turntable's next frame and writes it when done (errors in the dialog and the status bar).
 void open_render_output_dialog(Workbench& wb, RenderOutputState::Kind kind);
 void draw_render_output_dialog(Workbench& wb);
 void update_render_output(Workbench& wb);
+// One step of an output frame within the view's step budget (to its end with `wait`, the
+// pre-integration table or preclass's voxels waited for); the image once the frame is drawn. The
+// view does not draw while an output frame is unfinished (update_render returns at once).
+std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& frame, bool wait);
 // File > Open volume..., Recent volumes and a drop on the window (open_volume.cpp): start_open_volume
 // reads SPEC (any volume spec tfwb reads) and makes its analysis on a worker thread while the old
 // volume stays shown; update_open_volume, once a frame before the view updates, puts a finished

@@ -1,11 +1,15 @@
 // File > Save render view image... and File > Turntable...: the render view drawn at a chosen size
 // and at full quality with the view's camera and the document's render settings, through the
 // view's renderer and scene (nothing is built twice), written as PNG or as a turntable
-// (scene/turntable.h) a frame per workbench frame.
+// (scene/turntable.h). From the dialogs each frame is drawn in steps across UI frames
+// (draw_output_step), so the window answers input meanwhile; scripts draw them to their end.
 #include <algorithm>
 #include <exception>
+#include <optional>
 #include <string>
+#include <utility>
 
+#include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/error.h"
@@ -29,18 +33,12 @@ Rgbf background(const Workbench& wb) {
   return {static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2])};
 }
 
-// One frame with the view's renderer, the pre-integration table waited for; the view keeps
-// showing its own last frame (a copy), and begins again one it was drawing in steps.
-RgbaImage draw_full_quality(Workbench& wb, const FrameSettings& settings, const std::string& file) {
+// One step of an output frame through the view's renderer (to its end with `wait`); the image
+// once drawn. Errors name `file`.
+std::optional<RgbaImage> output_step(Workbench& wb, OutputFrame& frame, bool wait, const std::string& file) {
   if (!wb.view.renderer) throw Error(file, "", "the render view has no renderer");
   try {
-    wb.scene->set_document(wb.doc());
-    wb.scene->prepare(settings);
-    wb.scene->wait_for_tables();
-    wb.scene->prepare(settings);
-    wb.scene->upload(*wb.view.renderer, settings);
-    wb.view.renderer->draw(settings);
-    return wb.view.renderer->read();
+    return draw_output_step(wb, frame, wait);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
@@ -48,31 +46,75 @@ RgbaImage draw_full_quality(Workbench& wb, const FrameSettings& settings, const 
   }
 }
 
+void write_render_image(Workbench& wb, const std::string& path, const RgbaImage& image) {
+  write_png(path, composite_over(image, background(wb)));
+  set_status(wb, "saved the render view: " + path + " (" + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + ")");
+}
+
 }  // namespace
 
 void save_render_image(Workbench& wb, const std::filesystem::path& path, int width, int height) {
   check_output_paths({{"save_render", path}});
-  const FrameSettings settings = output_settings(wb, width, height);
-  write_png(path, composite_over(draw_full_quality(wb, settings, path.string()), background(wb)));
-  set_status(wb, "saved the render view: " + path.string() + " (" + std::to_string(settings.width) + "x" +
-                     std::to_string(settings.height) + ")");
+  OutputFrame frame{output_settings(wb, width, height)};
+  write_render_image(wb, path.string(), *output_step(wb, frame, /*wait=*/true, path.string()));
+}
+
+void start_render_image(Workbench& wb, const std::filesystem::path& path, int width, int height) {
+  check_output_paths({{"save_render", path}});
+  RenderOutputState& out = wb.render_output;
+  out.running.reset();
+  out.saving = path.string();
+  out.frame = OutputFrame{output_settings(wb, width, height)};
+  out.ui_frames = 0;
+  set_status(wb, "drawing the render view image: " + out.saving);
 }
 
 void start_turntable(Workbench& wb, const std::string& path, int frames, int width, int height) {
+  wb.render_output.saving.clear();
+  wb.render_output.frame.reset();
   wb.render_output.running.reset();  // a turntable still running is abandoned: its files go
   wb.render_output.running = std::make_unique<Turntable>(
       output_settings(wb, width, height), parse_turntable_output(path, "", "turntable"),
       TurntableOptions{.frames = frames, .background = background(wb), .option = "turntable"});
+  wb.render_output.ui_frames = 0;
   set_status(wb, "turntable: frame 0 of " + std::to_string(frames));
 }
 
-void step_turntable(Workbench& wb) {
-  std::unique_ptr<Turntable>& t = wb.render_output.running;
+void cancel_render_output(Workbench& wb) {
+  RenderOutputState& out = wb.render_output;
+  out.running.reset();  // nothing of a turntable is written
+  out.saving.clear();
+  out.frame.reset();
+}
+
+void step_render_output(Workbench& wb, bool wait) {
+  RenderOutputState& out = wb.render_output;
+  if (out.busy()) ++out.ui_frames;
+  if (!out.saving.empty()) {
+    try {
+      const std::optional<RgbaImage> image = output_step(wb, *out.frame, wait, out.saving);
+      if (!image) return;
+      const std::string path = std::exchange(out.saving, {});
+      out.frame.reset();
+      write_render_image(wb, path, *image);
+    } catch (const Error& e) {
+      cancel_render_output(wb);
+      set_status(wb, std::string("save render view image: ") + e.what(), true);
+      throw;
+    }
+    return;
+  }
+  std::unique_ptr<Turntable>& t = out.running;
   if (!t) return;
   try {
-    t->add_frame(draw_full_quality(wb, t->next_settings(), t->output().path));
+    if (!out.frame) out.frame = OutputFrame{t->next_settings()};
+    const std::optional<RgbaImage> image = output_step(wb, *out.frame, wait, t->output().path);
+    if (!image) return;
+    out.frame.reset();
+    t->add_frame(*image);
   } catch (const Error& e) {
-    t.reset();  // its temporaries go with it: no partial turntable
+    cancel_render_output(wb);  // its temporaries go with it: no partial turntable
     set_status(wb, std::string("turntable: ") + e.what(), true);
     throw;
   }
@@ -86,7 +128,7 @@ void step_turntable(Workbench& wb) {
 
 void run_turntable(Workbench& wb, const std::string& path, int frames, int width, int height) {
   start_turntable(wb, path, frames, width, height);
-  while (wb.render_output.running) step_turntable(wb);
+  while (wb.render_output.running) step_render_output(wb, /*wait=*/true);
 }
 
 }  // namespace tfwb::app::gui

@@ -26,8 +26,9 @@ bool run(Workbench& wb) {
       d.started = true;
       return false;  // the dialog stays open with the progress bar
     }
-    save_render_image(wb, d.path, d.width, d.height);
-    return true;
+    start_render_image(wb, d.path, d.width, d.height);
+    d.started = true;
+    return false;  // the dialog stays open until the image is written
   } catch (const Error& e) {
     d.error = e.what();
   }
@@ -72,9 +73,9 @@ void open_render_output_dialog(Workbench& wb, RenderOutputState::Kind kind) {
 }
 
 void update_render_output(Workbench& wb) {
-  if (!wb.render_output.running) return;
+  if (!wb.render_output.busy()) return;
   try {
-    step_turntable(wb);  // the status bar says how far it is, or why it stopped
+    step_render_output(wb);  // the status bar says how far it is, or why it stopped
   } catch (const Error& e) {
     wb.render_output.error = e.what();
   }
@@ -92,14 +93,22 @@ void draw_render_output_dialog(Workbench& wb) {
     d.kind = RenderOutputState::Kind::None;
     ImGui::CloseCurrentPopup();
   };
-  if (d.running) {
+  if (!d.saving.empty()) {
+    text_fitted(d.saving);
+    text_fitted("drawing the image at full quality...");
+    if (ImGui::Button("Cancel")) {
+      cancel_render_output(wb);  // nothing is written
+      set_status(wb, "render view image cancelled: nothing was written");
+      close();
+    }
+  } else if (d.running) {
     const Turntable& t = *d.running;
     text_fitted(t.output().path);
     const std::string progress = "frame " + std::to_string(t.frames_done()) + " of " + std::to_string(t.frame_count());
     ImGui::ProgressBar(static_cast<float>(t.frames_done()) / static_cast<float>(t.frame_count()), ImVec2(-1.f, 0.f),
                        progress.c_str());
     if (ImGui::Button("Cancel")) {
-      d.running.reset();  // nothing of it is written
+      cancel_render_output(wb);  // nothing of it is written
       set_status(wb, "turntable cancelled: nothing was written");
       close();
     }

@@ -73,6 +73,8 @@ const std::map<std::string, ActionSpec>& action_specs() {
       {"screenshot", {1, 1, Arg::Path, {}}},
       {"save_render", {1, 2, Arg::Text, {}}},  // PATH [WxH]
       {"turntable", {2, 3, Arg::Text, {}}},    // N PATH [WxH]
+      {"start_save_render", {1, 2, Arg::Text, {}}},  // as save_render, drawn in steps as the dialog does
+      {"start_turntable", {2, 3, Arg::Text, {}}},
       {"dump_state", {1, 1, Arg::Path, {}}},
       {"quit", {0, 0, Arg::Word, {}}},
   };
@@ -313,8 +315,9 @@ class Parser {
       const auto index = parse_int64(w[1]);
       if (!index || *index < 0 || *index > 4096) fail("gallery_pick takes a TF's index, 0 to 4096, got " + quote_token(w[1]));
     }
-    if (name == "turntable") count(w[1], "the turntable's frames");
-    if ((name == "turntable" && w.size() > 3) || (name == "save_render" && w.size() > 2))
+    const bool turntable = name == "turntable" || name == "start_turntable";
+    if (turntable) count(w[1], "the turntable's frames");
+    if ((turntable && w.size() > 3) || ((name == "save_render" || name == "start_save_render") && w.size() > 2))
       if (!parse_script_size(w.back()))
         fail(name + " takes a size WIDTHxHEIGHT with both in 8..8192, got " + quote_token(w.back()));
     if (name == "set") {

@@ -58,6 +58,9 @@
 //                                      Save render view image...; size: the view's)
 //   turntable N PATH [WxH]             N frames turning the view's azimuth by 360/N degrees each, as
 //                                      PNGs of a %d pattern or a .avi/.mp4/.mkv video (File > Turntable...)
+//   start_save_render PATH [WxH] / start_turntable N PATH [WxH]
+//                                      the same as the dialogs do them: drawn in steps across UI
+//                                      frames while the script goes on (dump_state's render_output)
 //   dump_state PATH                    the workbench's state as JSON (panels, document, probe, render)
 //   quit                               leave (the session ends cleanly)
 #include <array>

@@ -127,6 +127,7 @@ std::string state_json(Workbench& wb) {
   j["revision"] = wb.doc().revision;
   j["document"] = nlohmann::json::parse(preset_to_json(current_preset(wb)));
   j["render"] = render_json(wb.view);
+  j["render_output"] = {{"busy", wb.render_output.busy()}, {"ui_frames", wb.render_output.ui_frames}};
   const RenderViewState& v = wb.view;
   const EdgeLabels labels = edge_labels(v.camera, wb.analysis->volume().metadata().space);
   j["camera"] = {{"azimuth_deg", v.camera.azimuth_deg},
@@ -323,11 +324,14 @@ void ScriptPlayer::run(Workbench& wb, const ScriptAction& a) {
       run_clip_action(wb, name, w[1]);
     } else if (name == "reset_view") {
       reset_view(wb);
-    } else if (name == "save_render" || name == "turntable") {
-      const bool sized = w.size() > (name == "turntable" ? 3u : 2u);
+    } else if (name == "save_render" || name == "turntable" || name == "start_save_render" || name == "start_turntable") {
+      const bool turntable = name == "turntable" || name == "start_turntable";
+      const bool sized = w.size() > (turntable ? 3u : 2u);
       const std::array<int, 2> size = sized ? *parse_script_size(w.back()) : std::array<int, 2>{0, 0};
       if (name == "save_render") save_render_image(wb, w[1], size[0], size[1]);
-      else run_turntable(wb, w[2], static_cast<int>(*parse_int64(w[1])), size[0], size[1]);
+      else if (name == "turntable") run_turntable(wb, w[2], static_cast<int>(*parse_int64(w[1])), size[0], size[1]);
+      else if (name == "start_save_render") start_render_image(wb, w[1], size[0], size[1]);
+      else start_turntable(wb, w[2], static_cast<int>(*parse_int64(w[1])), size[0], size[1]);
     } else if (name == "zoom_2d") {
       wb.view_2d = {{number(w[1]), number(w[2])}, {number(w[3]), number(w[4])}};
     } else if (name == "zoom_1d") {

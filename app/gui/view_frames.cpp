@@ -105,6 +105,30 @@ bool continue_upload(Workbench& wb, bool wait, Clock::time_point start) {
   return done;
 }
 
+// One step of the renderer's frame with `left` ms of the budget (to its end with `wait`); the
+// frame's info once it is done, and the step's time. Slices near the box's corners are small and
+// those through its middle large (one cost 3.7 times the last step's here, engine with shadows):
+// a step aims at half of what is left of the budget, the next one in this UI frame at half the
+// rest, and draws at most twice the slices of the one before, so that the estimate follows the
+// growing cost. `ms_per_slice` and `step_slices` carry the estimate from step to step.
+struct SliceStep {
+  std::optional<FrameInfo> done;
+  double ms = 0.0;
+};
+SliceStep draw_slices(SliceRenderer& renderer, double left, bool wait, double& ms_per_slice, int& step_slices) {
+  const double fit = ms_per_slice > 0.0 ? std::floor(0.5 * left / ms_per_slice) : 1.0;
+  const int slices = wait ? INT_MAX : static_cast<int>(std::clamp(fit, 1.0, 2.0 * step_slices));
+  const auto step = Clock::now();
+  SliceStep result{renderer.draw_step(slices)};
+  renderer.finish();
+  result.ms = ms_since(step);
+  if (!result.done && !wait) {  // not done: all `slices` were drawn
+    ms_per_slice = result.ms / slices;
+    step_slices = slices;
+  }
+  return result;
+}
+
 // Uploads, then draws the frame in steps for about the step budget (to its end with `wait`).
 void continue_view_frame(Workbench& wb, bool wait) {
   RenderViewState& view = wb.view;
@@ -130,22 +154,9 @@ void continue_view_frame(Workbench& wb, bool wait) {
     }
     const double left = view.step_budget_ms - ms_since(start);
     if (!wait && left <= 0.0) break;
-    // Slices near the box's corners are small and those through its middle large (one cost 3.7
-    // times the last step's here, engine with shadows): a step aims at half of what is left of
-    // the budget, the next one in this UI frame at half the rest, and draws at most twice the
-    // slices of the one before, so that the estimate follows the growing cost.
-    const double fit = f.ms_per_slice > 0.0 ? std::floor(0.5 * left / f.ms_per_slice) : 1.0;
-    const int slices = wait ? INT_MAX : static_cast<int>(std::clamp(fit, 1.0, 2.0 * f.step_slices));
-    const auto step = Clock::now();
-    const std::optional<FrameInfo> done = view.renderer->draw_step(slices);
-    view.renderer->finish();
-    const double ms = ms_since(step);
-    f.ms += ms;
-    if (!done && !wait) {  // not done: all `slices` were drawn
-      f.ms_per_slice = ms / slices;
-      f.step_slices = slices;
-    }
-    if (done) {
+    const SliceStep step = draw_slices(*view.renderer, left, wait, f.ms_per_slice, f.step_slices);
+    f.ms += step.ms;
+    if (const std::optional<FrameInfo>& done = step.done) {
       const FrameInSteps ended = std::move(f);
       show_frame(wb, *done, ended.reduced, ended.ms, ended.ui_frames + 1);
       view.in_steps.reset();
@@ -163,17 +174,56 @@ void continue_view_frame(Workbench& wb, bool wait) {
 
 }  // namespace
 
-BusyFrameWatch::BusyFrameWatch(const RenderViewState& view)
-    : start_(Clock::now()), frames_begun_(view.frames_begun), waits_(view.waits) {}
+BusyFrameWatch::BusyFrameWatch(const Workbench& wb)
+    : start_(Clock::now()),
+      frames_begun_(wb.view.frames_begun),
+      waits_(wb.view.waits),
+      output_ui_frames_(wb.render_output.ui_frames) {}
 
-void BusyFrameWatch::record(RenderViewState& view) const {
+void BusyFrameWatch::record(Workbench& wb) const {
   // Busy: a frame began (with the scene brought up to date for it) or is being drawn in steps.
-  if (view.waits != waits_ || !(view.in_steps || view.frames_begun != frames_begun_)) return;
-  record_drawing_frame(view.latency, Clock::now() - start_);
+  const RenderViewState& view = wb.view;
+  const bool busy = view.in_steps || view.frames_begun != frames_begun_ || wb.render_output.ui_frames != output_ui_frames_;
+  if (view.waits != waits_ || !busy) return;
+  record_drawing_frame(wb.view.latency, Clock::now() - start_);
+}
+
+std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& f, bool wait) {
+  RenderViewState& view = wb.view;
+  const auto start = Clock::now();
+  wb.scene->set_document(wb.doc());
+  wb.scene->prepare(f.settings);
+  if (wait) {
+    wb.scene->wait_for_tables();
+    wb.scene->prepare(f.settings);
+  }
+  if (wb.scene->preintegration_pending() || wb.scene->preclassification_pending()) return std::nullopt;
+  if (f.uploading && wb.scene->generation() != f.scene_generation) f = OutputFrame{f.settings};  // an edit: again
+  if (!f.uploading) {
+    if (view.in_steps) {  // the view's frame in steps is dropped: it begins again afterwards
+      view.in_steps.reset();
+      view.last_scene_generation = ~std::uint64_t{0};
+    }
+    view.renderer->cancel_frame();
+    wb.scene->begin_upload(*view.renderer, f.settings, kViewUploadSlabBytes);
+    f.uploading = true;
+    f.scene_generation = wb.scene->generation();
+  }
+  if (!continue_upload(wb, wait, start)) return std::nullopt;
+  if (!f.begun) {
+    view.renderer->begin_frame(f.settings);
+    f.begun = true;
+  }
+  for (;;) {
+    const double left = view.step_budget_ms - ms_since(start);
+    if (!wait && left <= 0.0) return std::nullopt;
+    if (draw_slices(*view.renderer, left, wait, f.ms_per_slice, f.step_slices).done) return view.renderer->read();
+  }
 }
 
 void update_render(Workbench& wb, bool wait) {
   RenderViewState& view = wb.view;
+  if (wb.render_output.frame) return;  // an output frame is being drawn with the view's renderer
   const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
   if (width < 8 || height < 8 || !view.renderer) return;
   const bool interactive = view.interacting;

@@ -78,8 +78,9 @@ float draw_menu(Workbench& wb) {
     if (ImGui::MenuItem("Import ParaView preset...", "Ctrl+I")) open_preset_dialog(wb, PresetDialogState::Kind::ImportParaview);
     if (ImGui::MenuItem("Export for ParaView...")) open_preset_dialog(wb, PresetDialogState::Kind::ExportParaview);
     ImGui::Separator();
-    if (ImGui::MenuItem("Save render view image...")) open_render_output_dialog(wb, RenderOutputState::Kind::Image);
-    if (ImGui::MenuItem("Turntable...", nullptr, false, !wb.render_output.running))
+    if (ImGui::MenuItem("Save render view image...", nullptr, false, !wb.render_output.busy()))
+      open_render_output_dialog(wb, RenderOutputState::Kind::Image);
+    if (ImGui::MenuItem("Turntable...", nullptr, false, !wb.render_output.busy()))
       open_render_output_dialog(wb, RenderOutputState::Kind::Turntable);
     if (!wb.recent_presets.empty() && ImGui::BeginMenu("Recent presets")) {
       for (const std::string& p : std::vector<std::string>(wb.recent_presets))
@@ -341,9 +342,9 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
     bool final_screenshot_due = false;
     try {
       while (!wb.quit) {
-        const BusyFrameWatch watch(wb.view);
+        const BusyFrameWatch watch(wb);
         const bool busy = wb.scripted() || wb.frame < 3 || ImGui::IsAnyMouseDown() || wb.view.was_interacting ||
-                          wb.render_output.running || wb.view.in_steps;
+                          wb.render_output.busy() || wb.view.in_steps;
         if (busy) glfwPollEvents();
         else glfwWaitEventsTimeout(0.05);
         ImGui_ImplOpenGL3_NewFrame();
@@ -388,7 +389,7 @@ int run_workbench(const WorkbenchOptions& options, WorkbenchInput input) {
         }
         autosave_if_changed(wb);
         // Not the first UI frame: the window is shown after it, so no input can wait for it.
-        if (wb.frame > 0) watch.record(wb.view);
+        if (wb.frame > 0) watch.record(wb);
         ++wb.frame;
         if (window->should_close()) wb.quit = true;
       }

@@ -99,17 +99,18 @@ inline void record_drawing_frame(DrawingLatency& l, std::chrono::steady_clock::d
   l.ui_frame_ms.push_back(std::chrono::duration<double, std::milli>(d).count());
 }
 
-struct RenderViewState;
-// One UI frame's time, recorded in the view's DrawingLatency when the view was busy in it (not
-// when a script waited for the frame to its end).
+struct Workbench;
+// One UI frame's time, recorded in the view's DrawingLatency when the view was busy in it (a
+// frame of the view or of a render view image or turntable) and no script waited for a frame to
+// its end in it.
 class BusyFrameWatch {
  public:
-  explicit BusyFrameWatch(const RenderViewState& view);
-  void record(RenderViewState& view) const;
+  explicit BusyFrameWatch(const Workbench& wb);
+  void record(Workbench& wb) const;
 
  private:
   std::chrono::steady_clock::time_point start_;
-  int frames_begun_, waits_;
+  int frames_begun_, waits_, output_ui_frames_;
 };
 
 // The render view: its renderer, the camera and what the last frame was.
@@ -223,6 +224,18 @@ struct PresetDialogState {
 
 // File > Turntable... and File > Save render view image...: the dialog's fields, and the turntable
 // being written, a frame per workbench frame (app/gui/render_output_action.cpp).
+// A full-quality frame for a render view image or a turntable, drawn through the view's renderer
+// and scene in steps across UI frames as the view's own frames are (app/gui/view_frames.cpp
+// draw_output_step); the view shows its last frame meanwhile.
+struct OutputFrame {
+  FrameSettings settings;
+  bool uploading = false;  // the scene's upload steps for it have begun
+  bool begun = false;      // the renderer's frame
+  std::uint64_t scene_generation = 0;  // of the scene when it began: a change begins it again
+  double ms_per_slice = 0.0;
+  int step_slices = 1;
+};
+
 struct RenderOutputState {
   enum class Kind { None, Turntable, Image };
   Kind kind = Kind::None;
@@ -232,7 +245,11 @@ struct RenderOutputState {
   int frames = 36;
   std::string error;
   std::unique_ptr<Turntable> running;
-  bool started = false;  // the dialog started `running` (it closes when that is written)
+  std::string saving;                 // a render view image being drawn, to be written here
+  std::optional<OutputFrame> frame;   // the frame being drawn for `running` or `saving`
+  bool started = false;  // the dialog started `running` or `saving` (it closes when that is written)
+  bool busy() const { return running || !saving.empty(); }
+  int ui_frames = 0;  // UI frames the last (or current) image or turntable spanned
 };
 
 struct Workbench {

@@ -38,13 +38,17 @@ void import_paraview_file(Workbench& wb, const std::filesystem::path& path);
 void export_paraview_folder(Workbench& wb, const std::filesystem::path& dir);
 // The render view's image at `width` x `height` (0: the view's size), drawn at full quality (the
 // pre-integration table waited for) with the view's camera, over the background, as PNG; and a
-// turntable of it (scene/turntable.h: `frames` PNGs of a %d pattern, or a video). start_turntable
-// checks the names and begins; step_turntable, once a frame, draws and writes the next frame and
-// reports the files in the status bar after the last; run_turntable draws them all (scripts).
+// turntable of it (scene/turntable.h: `frames` PNGs of a %d pattern, or a video).
+// save_render_image and run_turntable draw and write at once (scripts). start_render_image and
+// start_turntable check the names and begin; step_render_output, once a UI frame, draws a step of
+// the next frame (to its end with `wait`), writes it when done and reports the files in the
+// status bar; cancel_render_output drops what is unfinished, writing nothing.
 // Throw tfwb::Error naming the file (a failed turntable leaves none of its files).
 void save_render_image(Workbench& wb, const std::filesystem::path& path, int width = 0, int height = 0);
+void start_render_image(Workbench& wb, const std::filesystem::path& path, int width = 0, int height = 0);
 void start_turntable(Workbench& wb, const std::string& path, int frames, int width = 0, int height = 0);
-void step_turntable(Workbench& wb);
+void step_render_output(Workbench& wb, bool wait = false);
+void cancel_render_output(Workbench& wb);
 void run_turntable(Workbench& wb, const std::string& path, int frames, int width = 0, int height = 0);
 Preset current_preset(const Workbench& wb);
 std::vector<std::string> shipped_presets();  // the .json files of the presets/ folder

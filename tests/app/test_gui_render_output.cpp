@@ -85,3 +85,32 @@ TEST(GuiRenderOutput, ATurntableThatCannotBeWrittenFailsTheScriptAndLeavesNoFram
   EXPECT_NE(pattern.exit_code, 0);
   EXPECT_NE(pattern.output.find("t.png: turntable: names no frame number"), std::string::npos) << pattern.output;
 }
+
+// As the dialogs draw them (start_save_render, start_turntable): each frame in steps across UI
+// frames, one step per UI frame with `set step_budget_ms 1`, while the view keeps its last frame
+// and a click is answered; the files are those the scripts' drawn-at-once actions write, bit for bit.
+TEST(GuiRenderOutput, TheDialogsDrawTheirFramesInStepsAndWriteWhatTheScriptActionsWrite) {
+  if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
+  test::TempDir dir;
+  const auto r = run_gui(dir,
+                         "wait 2\ncreate_widget box 0.5 0.5\nwait 2\nsave_render once.png 96x64\n"
+                         "turntable 3 once_%d.png 64x48\nset step_budget_ms 1\n"
+                         "start_save_render steps.png 96x64\nwait 2\ndump_state drawing.json\ntf_click 0.02 0.98\n"
+                         "wait 200\ndump_state saved.json\nstart_turntable 3 steps_%d.png 64x48\nwait 400\n"
+                         "dump_state turned.json\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto state = [&](const char* name) { return nlohmann::json::parse(test::read_text(dir / name)); };
+  const nlohmann::json drawing = state("drawing.json"), saved = state("saved.json"), turned = state("turned.json");
+  EXPECT_TRUE(drawing["render_output"]["busy"].get<bool>()) << "two UI frames were not enough to draw it";
+  EXPECT_NE(drawing["status"].get<std::string>().find("drawing the render view image"), std::string::npos) << drawing["status"];
+  EXPECT_EQ(saved["selection"], nlohmann::json::array({1})) << "the click during the drawing selected the default widget";
+  EXPECT_FALSE(saved["render_output"]["busy"].get<bool>());
+  EXPECT_GE(saved["render_output"]["ui_frames"].get<int>(), 3) << saved["render_output"];
+  EXPECT_EQ(read_png(dir / "steps.png").pixels, read_png(dir / "once.png").pixels);
+  EXPECT_FALSE(turned["render_output"]["busy"].get<bool>()) << turned["status"];
+  EXPECT_GE(turned["render_output"]["ui_frames"].get<int>(), 9) << "three frames, each over UI frames";
+  for (int k = 0; k < 3; ++k) {
+    const std::string n = std::to_string(k) + ".png";
+    EXPECT_EQ(read_png(dir / ("steps_" + n)).pixels, read_png(dir / ("once_" + n)).pixels) << n;
+  }
+}
