@@ -85,7 +85,8 @@ float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
   const FrameSettings& s = view.last_settings;
   char frame[64], tables[64] = "", slices[64], rate[64], size[32];
   std::snprintf(frame, sizeof frame, "frame %.0f ms", view.frame_ms);
-  if (view.prepare_ms >= 1.0) std::snprintf(tables, sizeof tables, "(+ %.0f ms for tables)", view.prepare_ms);
+  if (view.prepare_ms >= 1.0 || view.upload_ms >= 1.0)
+    std::snprintf(tables, sizeof tables, "(+ %.0f ms tables, %.0f ms upload)", view.prepare_ms, view.upload_ms);
   std::snprintf(slices, sizeof slices, "%d slices x %d samples", view.info.slice_count, view.info.samples_per_slab);
   std::snprintf(rate, sizeof rate, "(%.2f / voxel, %.3f mm)", s.slices_per_voxel,
                 view.info.slice_spacing_mm / view.info.samples_per_slab);

@@ -66,6 +66,7 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"full_quality", v.full_quality},
                  {"frame_ms", v.frame_ms},
                  {"prepare_ms", v.prepare_ms},
+                 {"upload_ms", v.upload_ms},
                  {"error", v.error}};
   std::vector<double> ms = v.latency.ui_frame_ms;
   std::sort(ms.begin(), ms.end());

@@ -101,7 +101,7 @@ bool continue_upload(Workbench& wb, bool wait, Clock::time_point start) {
   bool done = false;
   while (!(done = wb.scene->upload_step()) && (wait || ms_since(start) < view.step_budget_ms)) {
   }
-  view.prepare_ms += ms_since(uploading);
+  view.upload_ms += ms_since(uploading);
   return done;
 }
 
@@ -256,6 +256,7 @@ void update_render(Workbench& wb, bool wait) {
                                      wb.scene->generation() == view.last_scene_generation &&
                                      view.last_settings == interactive_settings(settings);
       view.prepare_ms = ms_since(start);
+      view.upload_ms = 0.0;
       view.last_settings = settings;
       view.last_scene_generation = wb.scene->generation();
       begin_view_frame(wb, settings, interactive, wait, shows_its_reduced);

@@ -138,7 +138,8 @@ struct RenderViewState {
   bool has_image = false;
   FrameInfo info;
   double frame_ms = 0.0;    // drawing the slices (glFinish)
-  double prepare_ms = 0.0;  // bringing the scene's tables up to date and uploading them
+  double prepare_ms = 0.0;  // bringing the scene's tables up to date for the last frame begun
+  double upload_ms = 0.0;   // its upload steps, over however many UI frames they spanned
   int renders = 0;
   std::string error;             // why the last frame could not be drawn
   // Clipping of the view (render/frame_settings.h ClipSettings), and the crop box in voxels

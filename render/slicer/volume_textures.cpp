@@ -81,7 +81,9 @@ UploadSteps texture_steps(const GlApi& gl, TextureStorageWorker* storage, Dims d
   GlTexture t;
   if (storage) {
     MadeTexture made{storage->texture_3d(size, internal), &gl};
-    while (made.name.wait_for(std::chrono::seconds(0)) != std::future_status::ready) co_yield SlabSent{};
+    // Each step waits a millisecond for it, sleeping: a caller that steps until its budget is
+    // spent must not spin on a core the worker needs.
+    while (made.name.wait_for(std::chrono::milliseconds(1)) != std::future_status::ready) co_yield SlabSent{};
     t = made.take();
   } else {
     t = make_texture(gl, GL_TEXTURE_3D);
