@@ -16,6 +16,7 @@
 #include "render/gl/gl_context.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
+#include "support/scene_documents.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/edit_action.h"
 #include "widgets/rasterize.h"
@@ -23,23 +24,13 @@
 namespace tfwb {
 namespace {
 
+using test::move_triangle;
+using test::ramp_document;
+using test::triangle_document;
+
 // Tables for both TF kinds: what the tests of the table's background builds ask for (2D TFs
 // default to integrals, which need no worker).
 const PreintegrationSources kTables{.tf_1d = PreintegrationSource::Table, .tf_2d = PreintegrationSource::Table};
-
-// A plain 1D opacity ramp from s = 0.2 to 0.9.
-TfDocument ramp_document() {
-  TfDocument doc;
-  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
-  return doc;
-}
-
-TfDocument triangle_document() {
-  TfDocument doc = default_document();
-  apply(doc, SetResolution{TableResolution{.entries_1d = 64, .value_bins = 64, .gradient_bins = 16}});  // quick tables
-  apply(doc, AddWidget{Widget{.shape = Triangle2D{.apex_s = 0.75, .top_width = 0.3}, .style = {.opacity = 0.8}}});
-  return doc;
-}
 
 FrameSettings small_frame(RenderMode mode) {
   FrameSettings s;
@@ -220,12 +211,6 @@ void expect_same_table(const PreintegrationTexture& a, const PreintegrationTextu
 }
 
 // Moves the document's triangle: a 2D TF edit.
-void move_triangle(TfDocument& doc, double apex_s) {
-  Widget w = doc.widgets.back();
-  std::get<Triangle2D>(w.shape).apex_s = apex_s;
-  apply(doc, SetWidget{w});
-}
-
 TEST(DocumentScene, ABackgroundTableIsPendingUntilBuiltAndThenEqualsTheSynchronousOne) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   TfDocument doc_1d;

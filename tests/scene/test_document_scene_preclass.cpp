@@ -12,11 +12,16 @@
 #include "render/gl/gl_context.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
+#include "support/scene_documents.h"
 #include "support/render_test_scenes.h"
 #include "widgets/edit_action.h"
 
 namespace tfwb {
 namespace {
+
+using test::move_triangle;
+using test::ramp_document;
+using test::triangle_document;
 
 FrameSettings preclass_frame(bool shading = true) {
   FrameSettings s = test::oblique_square(40);
@@ -24,26 +29,6 @@ FrameSettings preclass_frame(bool shading = true) {
   s.shading = shading;
   s.slices_per_voxel = 2.0;
   return s;
-}
-
-TfDocument ramp_document() {
-  TfDocument doc;
-  doc.channels.opacity = {{0.2, {0.0, 0.0, 0.0}}, {0.9, {0.7, 0.7, 0.7}}};
-  return doc;
-}
-
-TfDocument triangle_document() {
-  TfDocument doc = default_document();
-  apply(doc, SetResolution{TableResolution{.entries_1d = 64, .value_bins = 64, .gradient_bins = 16}});
-  apply(doc, AddWidget{Widget{.shape = Triangle2D{.apex_s = 0.75, .top_width = 0.3}, .style = {.opacity = 0.8}}});
-  return doc;
-}
-
-// An edit of the document (its revision changes, as the editor's do).
-void move_triangle(TfDocument& doc, double apex_s) {
-  Widget w = doc.widgets.back();
-  std::get<Triangle2D>(w.shape).apex_s = apex_s;
-  apply(doc, SetWidget{w});
 }
 
 // u8 y rising along x on a 28^3 grid: a 2D TF over it reads y, not g.
