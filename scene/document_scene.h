@@ -226,7 +226,7 @@ class DocumentScene {
   Versions versions_;
   PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts
   BackgroundPreclassification::Inputs preclass_made_from_;
-  const SliceRenderer* uploaded_to_ = nullptr;
+  std::uint64_t uploaded_to_ = 0;  // the renderer's serial()
   Versions uploaded_;
   // Unfinished upload steps, and what they were last asked for.
   UploadSteps upload_steps_;

@@ -53,9 +53,9 @@ void DocumentScene::upload(SliceRenderer& renderer, const FrameSettings& setting
 
 void DocumentScene::begin_upload(SliceRenderer& renderer, const FrameSettings& settings, std::size_t slab_bytes) {
   if (!field_) throw std::logic_error("DocumentScene::upload: prepare() first");
-  if (uploaded_to_ != &renderer) {
+  if (uploaded_to_ != renderer.serial()) {
     cancel_upload();
-    uploaded_to_ = &renderer;
+    uploaded_to_ = renderer.serial();
     uploaded_ = Versions{};
     uploaded_shader_gradients_.reset();
     renderer.clear_y_axis();  // one another scene left there (a volume opened in its place)

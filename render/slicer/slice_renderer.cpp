@@ -4,6 +4,7 @@
 #include "render/slicer/slice_renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -138,6 +139,8 @@ const RenderTarget& SliceRenderer::Impl::clear_target(const FrameSettings& setti
 }
 
 SliceRenderer::SliceRenderer(GlContext& context) : impl_(std::make_unique<Impl>(context)) {
+  static std::atomic<std::uint64_t> made{0};
+  serial_ = ++made;
   const GlApi& gl = *impl_->gl;
   impl_->vertex_array = make_vertex_array(gl);
   impl_->vertex_buffer = make_buffer(gl);

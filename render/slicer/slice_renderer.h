@@ -6,6 +6,7 @@
 // slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
 // ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
 // and mode.
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -49,6 +50,9 @@ class SliceRenderer {
   ~SliceRenderer();
   SliceRenderer(const SliceRenderer&) = delete;
   SliceRenderer& operator=(const SliceRenderer&) = delete;
+  // Different for every renderer made in the process (one made where another was is another):
+  // what a scene that uploads to renderers knows them by.
+  std::uint64_t serial() const { return serial_; }
 
   void set_volume(const ScalarField& volume);
   void set_gradients(const GradientVolume& gradients);
@@ -124,6 +128,7 @@ class SliceRenderer {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::uint64_t serial_;
 };
 
 // Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,

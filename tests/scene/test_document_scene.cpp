@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -140,6 +141,26 @@ TEST(DocumentScene, UploadingOnlyTheChangesDrawsWhatAFreshSceneDraws) {
 }
 
 // After a control point moves, the table the scene updates in place equals one built from scratch.
+// The scene knows a renderer by its serial, not its address: a renderer made in the place of
+// the one the scene uploaded to gets every part again.
+TEST(DocumentScene, ARendererMadeWhereTheLastOneWasGetsEverything) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  const auto context = create_osmesa_context();
+  DocumentScene scene(analysis);
+  scene.set_document(triangle_document());
+  const FrameSettings settings = small_frame(RenderMode::Preclass);
+  scene.prepare(settings);
+  std::optional<SliceRenderer> renderer;
+  renderer.emplace(*context);
+  scene.upload(*renderer, settings);
+  const RgbaImage first = renderer->render(settings);
+  const SliceRenderer* address = &*renderer;
+  renderer.emplace(*context);
+  ASSERT_EQ(&*renderer, address);
+  scene.upload(*renderer, settings);
+  EXPECT_EQ(renderer->render(settings).pixels, first.pixels);
+}
+
 TEST(DocumentScene, PreintegrationTableAfterATfEditEqualsAFullBuild) {
   VolumeAnalysis analysis(make_synthetic("synthetic:sphere:16"));
   DocumentScene scene(analysis);

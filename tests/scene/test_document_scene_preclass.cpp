@@ -49,8 +49,10 @@ RgbaImage synchronous_frame(VolumeAnalysis& analysis, GlContext& context, const 
   return renderer.render(s);
 }
 
-RgbaImage frame_of(DocumentScene& scene, GlContext& context, const FrameSettings& s) {
-  SliceRenderer renderer(context);
+// The scene's renderer is one for the whole test, as the workbench's view has one: the scene
+// knows the renderer it uploaded to by its address (a renderer made where the last one was would
+// look like it).
+RgbaImage frame_of(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& s) {
   scene.upload(renderer, s);
   return renderer.render(s);
 }
@@ -87,16 +89,14 @@ TEST(DocumentScenePreclass, BackgroundVoxelsArePendingUntilBuiltAndDrawWhatTheSy
     scene.prepare(s);
     EXPECT_TRUE(scene.preclassification_pending());
     EXPECT_EQ(scene.build_counts().preclassified, 0);
-    {
-      SliceRenderer renderer(*context);
-      EXPECT_THROW(scene.upload(renderer, s), std::logic_error) << "no voxels to send yet: the caller draws post";
-    }
+    SliceRenderer renderer(*context);
+    EXPECT_THROW(scene.upload(renderer, s), std::logic_error) << "no voxels to send yet: the caller draws post";
     const std::uint64_t before = scene.generation();
     scene.wait_for_tables();
     scene.prepare(s);
     EXPECT_FALSE(scene.preclassification_pending());
     EXPECT_NE(scene.generation(), before) << "the installed voxels make the view redraw";
-    const RgbaImage image = frame_of(scene, *context, s);
+    const RgbaImage image = frame_of(scene, renderer, s);
     EXPECT_GT(total(image), 1.0) << "the phantom shows";
     EXPECT_EQ(image.pixels, synchronous_frame(c.analysis, *context, c.doc, s).pixels);
     const auto counts = scene.build_counts();
@@ -118,6 +118,7 @@ TEST(DocumentScenePreclass, EditsAndWindowsDuringABuildNeverInstallStaleVoxels) 
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:32"));
   const FrameSettings s = preclass_frame();
   DocumentScene scene(analysis);
+  SliceRenderer renderer(*context);
   scene.set_background_tables(true);
   scene.set_gradients_on_cpu(false);
   TfDocument doc = triangle_document();
@@ -139,7 +140,7 @@ TEST(DocumentScenePreclass, EditsAndWindowsDuringABuildNeverInstallStaleVoxels) 
   scene.prepare(s);
   ASSERT_FALSE(scene.preclassification_pending());
   EXPECT_EQ(scene.build_counts().preclassified, 1) << "only the last TF's voxels were installed";
-  EXPECT_EQ(frame_of(scene, *context, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
+  EXPECT_EQ(frame_of(scene, renderer, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
 
   // An edit while another mode draws: its build is asked for when preclass draws again.
   move_triangle(doc, 0.7);
@@ -154,7 +155,7 @@ TEST(DocumentScenePreclass, EditsAndWindowsDuringABuildNeverInstallStaleVoxels) 
   scene.wait_for_tables();
   EXPECT_EQ(scene.build_counts().background_preclassifications, started + 1);
   scene.prepare(s);
-  EXPECT_EQ(frame_of(scene, *context, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
+  EXPECT_EQ(frame_of(scene, renderer, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
 }
 
 TEST(DocumentScenePreclass, DestroyingTheSceneOrSwitchingBuildsOffWhileItClassifiesIsClean) {
