@@ -51,7 +51,7 @@ void draw_render_output_dialog(Workbench& wb);
 void update_render_output(Workbench& wb);
 // One step of an output frame within the view's step budget (to its end with `wait`, the
 // pre-integration table or preclass's voxels waited for); the image once the frame is drawn. The
-// view does not draw while an output frame is unfinished (update_render returns at once).
+// view does not draw while an image or a turntable is drawn (update_render returns at once).
 std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& frame, bool wait);
 // File > Open volume..., Recent volumes and a drop on the window (open_volume.cpp): start_open_volume
 // reads SPEC (any volume spec tfwb reads) and makes its analysis on a worker thread while the old

@@ -91,13 +91,18 @@ void cancel_render_output(Workbench& wb) {
 void step_render_output(Workbench& wb, bool wait) {
   RenderOutputState& out = wb.render_output;
   if (out.busy()) ++out.ui_frames;
+  // A frame drawn is written in the next UI frame (its PNG or video frame takes tens of ms).
+  const auto drawn = [&](const std::string& file) -> bool {
+    if (!out.frame->image) out.frame->image = output_step(wb, *out.frame, wait, file);
+    return out.frame->image && (wait || std::exchange(out.frame->write_next, true));
+  };
   if (!out.saving.empty()) {
     try {
-      const std::optional<RgbaImage> image = output_step(wb, *out.frame, wait, out.saving);
-      if (!image) return;
+      if (!drawn(out.saving)) return;
+      const RgbaImage image = std::move(*out.frame->image);
       const std::string path = std::exchange(out.saving, {});
       out.frame.reset();
-      write_render_image(wb, path, *image);
+      write_render_image(wb, path, image);
     } catch (const Error& e) {
       cancel_render_output(wb);
       set_status(wb, std::string("save render view image: ") + e.what(), true);
@@ -109,10 +114,10 @@ void step_render_output(Workbench& wb, bool wait) {
   if (!t) return;
   try {
     if (!out.frame) out.frame = OutputFrame{t->next_settings()};
-    const std::optional<RgbaImage> image = output_step(wb, *out.frame, wait, t->output().path);
-    if (!image) return;
+    if (!drawn(t->output().path)) return;
+    const RgbaImage image = std::move(*out.frame->image);
     out.frame.reset();
-    t->add_frame(*image);
+    t->add_frame(image);
   } catch (const Error& e) {
     cancel_render_output(wb);  // its temporaries go with it: no partial turntable
     set_status(wb, std::string("turntable: ") + e.what(), true);

@@ -223,7 +223,8 @@ std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& f, bool wa
 
 void update_render(Workbench& wb, bool wait) {
   RenderViewState& view = wb.view;
-  if (wb.render_output.frame) return;  // an output frame is being drawn with the view's renderer
+  // An image or turntable is being drawn with the view's renderer: the view shows its last frame.
+  if (wb.render_output.busy()) return;
   const int width = static_cast<int>(wb.render_view_rect.width()), height = static_cast<int>(wb.render_view_rect.height());
   if (width < 8 || height < 8 || !view.renderer) return;
   const bool interactive = view.interacting;
