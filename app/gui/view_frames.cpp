@@ -198,7 +198,9 @@ std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& f, bool wa
     wb.scene->prepare(f.settings);
   }
   if (wb.scene->preintegration_pending() || wb.scene->preclassification_pending()) return std::nullopt;
-  if (f.uploading && wb.scene->generation() != f.scene_generation) f = OutputFrame{f.settings};  // an edit: again
+  // An edit, or another frame drawn with the renderer (a script's save_render) meanwhile: again.
+  if ((f.uploading && wb.scene->generation() != f.scene_generation) || (f.begun && !view.renderer->frame_pending()))
+    f = OutputFrame{f.settings};
   if (!f.uploading) {
     if (view.in_steps) {  // the view's frame in steps is dropped: it begins again afterwards
       view.in_steps.reset();

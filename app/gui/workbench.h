@@ -223,8 +223,6 @@ struct PresetDialogState {
   std::string error;
 };
 
-// File > Turntable... and File > Save render view image...: the dialog's fields, and the turntable
-// being written, a frame per workbench frame (app/gui/render_output_action.cpp).
 // A full-quality frame for a render view image or a turntable, drawn through the view's renderer
 // and scene in steps across UI frames as the view's own frames are (app/gui/view_frames.cpp
 // draw_output_step); the view shows its last frame meanwhile.
@@ -239,6 +237,8 @@ struct OutputFrame {
   bool write_next = false;
 };
 
+// File > Turntable... and File > Save render view image...: the dialog's fields, and the image or
+// turntable being drawn and written (app/gui/render_output_action.cpp).
 struct RenderOutputState {
   enum class Kind { None, Turntable, Image };
   Kind kind = Kind::None;

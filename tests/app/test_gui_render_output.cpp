@@ -88,7 +88,8 @@ TEST(GuiRenderOutput, ATurntableThatCannotBeWrittenFailsTheScriptAndLeavesNoFram
 
 // As the dialogs draw them (start_save_render, start_turntable): each frame in steps across UI
 // frames, one step per UI frame with `set step_budget_ms 1`, while the view keeps its last frame
-// and a click is answered; the files are those the scripts' drawn-at-once actions write, bit for bit.
+// and a click is answered; the files are those the scripts' drawn-at-once actions write, bit for
+// bit, also when a drawn-at-once image comes between the steps of a turntable's frame.
 TEST(GuiRenderOutput, TheDialogsDrawTheirFramesInStepsAndWriteWhatTheScriptActionsWrite) {
   if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
@@ -96,7 +97,8 @@ TEST(GuiRenderOutput, TheDialogsDrawTheirFramesInStepsAndWriteWhatTheScriptActio
                          "wait 2\ncreate_widget box 0.5 0.5\nwait 2\nsave_render once.png 96x64\n"
                          "turntable 3 once_%d.png 64x48\nset step_budget_ms 1\n"
                          "start_save_render steps.png 96x64\nwait 2\ndump_state drawing.json\ntf_click 0.02 0.98\n"
-                         "wait 200\ndump_state saved.json\nstart_turntable 3 steps_%d.png 64x48\nwait 400\n"
+                         "wait 200\ndump_state saved.json\nstart_turntable 3 steps_%d.png 64x48\nwait 3\n"
+                         "save_render between.png 96x64\nwait 400\n"
                          "dump_state turned.json\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto state = [&](const char* name) { return nlohmann::json::parse(test::read_text(dir / name)); };
@@ -107,6 +109,7 @@ TEST(GuiRenderOutput, TheDialogsDrawTheirFramesInStepsAndWriteWhatTheScriptActio
   EXPECT_FALSE(saved["render_output"]["busy"].get<bool>());
   EXPECT_GE(saved["render_output"]["ui_frames"].get<int>(), 3) << saved["render_output"];
   EXPECT_EQ(read_png(dir / "steps.png").pixels, read_png(dir / "once.png").pixels);
+  EXPECT_EQ(read_png(dir / "between.png").pixels, read_png(dir / "once.png").pixels);
   EXPECT_FALSE(turned["render_output"]["busy"].get<bool>()) << turned["status"];
   EXPECT_GE(turned["render_output"]["ui_frames"].get<int>(), 9) << "three frames, each over UI frames";
   for (int k = 0; k < 3; ++k) {
