@@ -140,6 +140,7 @@ void update_open_volume(Workbench& wb) {
 std::string wait_open_volume(Workbench& wb) {
   OpenVolumeState& s = wb.open_volume;
   if (!s.running || !s.worker) return s.error;
+  ++wb.view.waits;  // a script's wait: not input latency (BusyFrameWatch)
   s.worker->wait_idle();
   update_open_volume(wb);
   return s.error;

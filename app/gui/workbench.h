@@ -124,7 +124,7 @@ struct RenderViewState {
   int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
   int last_upload_ui_frames = 0;           // UI frames the last frame's upload steps spanned
   int frames_begun = 0;
-  int waits = 0;  // update_render calls that drew to the end for a script (not counted as latency)
+  int waits = 0;  // waits for a script (a frame drawn to its end, a volume's load): not counted as latency
   DrawingLatency latency;
   bool interacting = false;      // a drag (camera or TF) is in progress: reduced quality
   bool was_interacting = false;  // the previous frame's
