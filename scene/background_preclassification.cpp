@@ -31,14 +31,14 @@ BackgroundPreclassification::BackgroundPreclassification() : gradients_(std::mak
 
 BackgroundPreclassification::~BackgroundPreclassification() = default;
 
-void BackgroundPreclassification::request(const Inputs& inputs, Sources sources) {
+void BackgroundPreclassification::request(const Inputs& inputs, const std::function<Sources()>& make_sources) {
   if (requested_ == inputs) {  // being built already, or its build failed
     if (requested_error_) std::rethrow_exception(requested_error_);
     return;
   }
   requested_ = inputs;
   requested_error_ = nullptr;
-  worker_.submit([inputs, sources = std::move(sources), slot = gradients_](std::stop_token stop) -> std::optional<Result> {
+  worker_.submit([inputs, sources = make_sources(), slot = gradients_](std::stop_token stop) -> std::optional<Result> {
     std::shared_ptr<const GradientVolume> gradients = sources.gradients;
     if (sources.tf_2d && !sources.y && !gradients && sources.gradients_of)
       gradients = slot->get_or_make(*sources.gradients_of, sources.g_max);

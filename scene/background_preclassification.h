@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -53,9 +54,10 @@ class BackgroundPreclassification {
   BackgroundPreclassification();
   ~BackgroundPreclassification();  // a running build is stopped and joined
 
-  // Builds the voxels of `inputs` from `sources` unless they are being built already (what
-  // that build threw is rethrown here); a build of other inputs is stopped.
-  void request(const Inputs& inputs, Sources sources);
+  // Builds the voxels of `inputs` from what `sources()` returns unless they are being built
+  // already (then `sources` is not called; what that build threw is rethrown here); a build of
+  // other inputs is stopped.
+  void request(const Inputs& inputs, const std::function<Sources()>& sources);
   // Stops a build of other inputs than `current` (nothing asks for its voxels any more).
   void drop_unless(const Inputs& current);
   // The latest request's voxels once built, handed over once; nullopt while it runs.

@@ -335,7 +335,7 @@ void DocumentScene::prepare_preclassified() {
     install_preclassified(inputs, preclassify(scene_));
     return;
   }
-  preclass_builds_->request(inputs, preclass_sources());
+  preclass_builds_->request(inputs, [this] { return preclass_sources(); });  // copies only for a new build
   preclassification_pending_ = true;
 }
 
