@@ -45,6 +45,7 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d) {
   needs.gradients = mode.needs_gradients || (mode.classifies && (settings.shading || tf_is_2d));
   needs.preintegration_table = mode.needs_preintegration;
   needs.preintegration_indirect = needs.preintegration_table && settings.global_light.model == LightingModel::Translucent;
+  needs.bspline_coefficients = frame_filter(settings) == ReconstructionFilter::BSpline;
   return needs;
 }
 

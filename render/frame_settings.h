@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 #include "render/camera.h"
 #include "render/image/image.h"
@@ -145,6 +146,12 @@ struct FrameSettings {
   // slab whatever it says.
   int samples_per_slab = 1;
   ClipSettings clip;
+  // How s is reconstructed between the voxels (classify/reconstruction_filter.h), in every mode
+  // but preclass (which interpolates the classified voxels): with a cubic filter the gradients
+  // are the filter's own derivative (the scene's ShaderGradients scale them), and frames draw
+  // whole slices (no empty-space skipping: the bricks' ranges are the voxels' and a cubic
+  // reaches past them).
+  ReconstructionFilter filter = ReconstructionFilter::Trilinear;
   // Every field: two settings that compare equal draw the same image.
   bool operator==(const FrameSettings&) const = default;
 };
@@ -154,8 +161,15 @@ struct SceneNeeds {
   bool gradients = false;          // shading (normals, surface scalar or not), 2D TF (g axis), iso normals
   bool preintegration_table = false;
   bool preintegration_indirect = false;  // preint + translucent: the table's indirect channels
+  bool bspline_coefficients = false;     // the B-spline filter's prefiltered coefficients
 };
 SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
+
+// The filter a frame of `settings` reconstructs s with: FrameSettings::filter, trilinear in
+// preclass (which interpolates the classified voxels, whatever the filter).
+inline ReconstructionFilter frame_filter(const FrameSettings& settings) {
+  return mode_info(settings.mode).needs_classified_volume ? ReconstructionFilter::Trilinear : settings.filter;
+}
 
 // The spacing in mm of the samples along the view for a box of `extent_mm`, voxels of
 // `spacing_mm` and the camera of `settings`: the slab length a pre-integration table for these

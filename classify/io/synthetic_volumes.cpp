@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <utility>
 
 #include "classify/error.h"
 #include "classify/parallel.h"
@@ -78,21 +79,21 @@ struct Generator {
   std::size_t default_size;
   ScalarType type;
   void (*fill)(Volume&);
+  Field field;
 };
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> all = {
-      {"phantom", 128, ScalarType::I16, fill<std::int16_t, phantom>},
-      {"marschner-lobb", 41, ScalarType::F32, fill<float, marschner_lobb>},
-      {"sphere", 64, ScalarType::F32, fill<float, sphere>},
-      {"legendre", 16, ScalarType::F32, fill<float, legendre>},
+      {"phantom", 128, ScalarType::I16, fill<std::int16_t, phantom>, phantom},
+      {"marschner-lobb", 41, ScalarType::F32, fill<float, marschner_lobb>, marschner_lobb},
+      {"sphere", 64, ScalarType::F32, fill<float, sphere>, sphere},
+      {"legendre", 16, ScalarType::F32, fill<float, legendre>, legendre},
   };
   return all;
 }
 
-}  // namespace
-
-Volume make_synthetic(std::string_view spec) {
+// The generator `spec` names and its size; throws tfwb::Error naming what is wrong.
+std::pair<const Generator*, std::size_t> parse_spec(std::string_view spec) {
   const std::string source(spec);
   constexpr std::string_view prefix = "synthetic:";
   if (spec.substr(0, prefix.size()) != prefix)
@@ -121,9 +122,23 @@ Volume make_synthetic(std::string_view spec) {
       throw Error(source, "", "the size after the name must be an integer from 2 to 1024, got '" + size_text + "'");
     n = static_cast<std::size_t>(parsed);
   }
-  Volume volume({n, n, n}, generator->type, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}, source);
+  return {generator, n};
+}
+
+}  // namespace
+
+Volume make_synthetic(std::string_view spec) {
+  const auto [generator, n] = parse_spec(spec);
+  Volume volume({n, n, n}, generator->type, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}, std::string(spec));
   generator->fill(volume);
   return volume;
+}
+
+double SyntheticField::operator()(double x, double y, double z) const { return field(x, y, z, n); }
+
+SyntheticField synthetic_field(std::string_view spec) {
+  const auto [generator, n] = parse_spec(spec);
+  return {generator->field, n};
 }
 
 std::vector<std::string> synthetic_names() {

@@ -39,6 +39,19 @@ inline constexpr double kPhantomVesselCentre[3] = {0.25, 0.10, 0.0};
 inline constexpr double kPhantomVesselRadius = 0.15;
 
 Volume make_synthetic(std::string_view spec);
+
+// The continuous field a synthetic volume samples at its voxel centres, for errors measured
+// against the truth instead of a reconstruction of the voxels: f(p) at p in [-1, 1]^3 in the
+// volume's data units (before its type's rounding: the phantom's i16 voxels are the field
+// rounded to whole numbers). A point of the volume's box frame (mm, centred at the origin, 1 mm
+// voxels) is at p = 2 mm / n.
+struct SyntheticField {
+  double (*field)(double x, double y, double z, std::size_t n) = nullptr;
+  std::size_t n = 0;
+  double operator()(double x, double y, double z) const;
+};
+// Throws tfwb::Error as make_synthetic for a name it does not know.
+SyntheticField synthetic_field(std::string_view spec);
 std::vector<std::string> synthetic_names();
 
 }  // namespace tfwb

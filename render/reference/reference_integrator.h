@@ -1,14 +1,19 @@
 #pragma once
 // The CPU reference integrator: the converged image every render error is measured against
-// (DESIGN.md). Same camera, same textures (trilinear reconstruction of the same floats), same TF
-// lookup and shading as the slice renderer, but each ray is integrated through the box over its
+// (DESIGN.md). Same camera, same textures (the same floats), same TF
+// lookup and shading as the slice renderer, the same reconstruction filter (FrameSettings::filter:
+// render/reference/cubic_sampler.h for the cubics), but each ray is integrated through the box over its
 // exact entry and exit, in sub-steps of at most `step_voxels` of the smallest voxel spacing.
 //
 // Each sub-step is treated exactly as a homogeneous segment of its midpoint's optics:
-// alpha = 1 - exp(-tau h), C = c' alpha, composited front to back (seed eq. 2.3-2.13). This is
-// the midpoint rule for the optical depth and the emission, so the image error falls as h^2;
-// docs/rendering.md and test_reference_integrator show halving h changes the image by < 1e-4 RMSE.
+// alpha = 1 - exp(-tau h), C = c' alpha, composited front to back (seed eq. 2.3-2.13), the
+// midpoint rule for the optical depth and the emission. With a tolerance (the default) the
+// emission-absorption modes refine the sub-steps of each ray until their error estimates sum to at
+// most the tolerance (render/reference/adaptive_ray.h), so a sharp TF (a narrow peak, a one-node
+// spike) is integrated as exactly as a smooth one; without, every sub-step is `step_voxels` long
+// and the error falls as h^2. Shadow rays keep fixed sub-steps (docs/rendering.md).
 #include <functional>
+#include <vector>
 
 #include "render/frame_settings.h"
 #include "render/image/image.h"
@@ -18,6 +23,11 @@ namespace tfwb {
 
 struct ReferenceOptions {
   double step_voxels = 1.0 / 16.0;  // largest sub-step, in units of the smallest voxel spacing
+  // Post, preint, preclass: the largest estimated error a pixel may keep, in premultiplied colour
+  // and opacity (its estimates summed over the ray's sub-steps); 0 integrates in fixed sub-steps
+  // of step_voxels, the rule this reference had before it refined.
+  double tolerance = 1e-6;
+  double min_step_voxels = 1.0 / 16384.0;  // no sub-step is refined below this
   // Preclass: integrate the pre-classified field (interpolated voxel RGBA) instead of the true
   // one, to check the slice renderer's preclass mode against its own limit.
   bool integrate_preclassified = false;
@@ -31,5 +41,18 @@ struct ReferenceOptions {
 // shaded. Multi-threaded over rows. Throws std::invalid_argument when the scene lacks what the
 // mode needs.
 RgbaImage render_reference(const SceneData& scene, const FrameSettings& settings, const ReferenceOptions& options = {});
+
+// The reference image with its own error estimate: per pixel the sum over its ray's sub-steps of
+// the estimated error (at most the tolerance unless a sub-step reached min_step_voxels or a ray
+// its segment limit; 0 in MIP and iso, and in fixed sub-steps, which estimate nothing).
+struct ReferenceResult {
+  RgbaImage image;
+  std::vector<float> pixel_error;  // width * height, row-major as the image
+  double max_error = 0.0;          // the largest and the RMS of pixel_error
+  double rms_error = 0.0;
+  double mean_segments = 0.0;      // sub-steps per pixel whose ray meets the box, on average
+};
+ReferenceResult render_reference_estimated(const SceneData& scene, const FrameSettings& settings,
+                                           const ReferenceOptions& options = {});
 
 }  // namespace tfwb

@@ -19,6 +19,12 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   if (classifies && !loaded.tf) throw std::invalid_argument(mode_error(settings.mode, " needs a transfer function"));
   const SceneNeeds needs = scene_needs(settings, loaded.tf && loaded.tf_2d);
   if (needs.gradients && !loaded.gradients && !loaded.shader_gradients) throw std::invalid_argument(mode_error(settings.mode, " with these settings needs gradients"));
+  const ReconstructionFilter filter = frame_filter(settings);
+  if (needs.bspline_coefficients && !loaded.bspline_coefficients)
+    throw std::invalid_argument("the bspline filter needs the volume's B-spline coefficients (set_bspline_coefficients)");
+  if (is_cubic(filter) && needs.gradients && !loaded.shader_gradients)
+    throw std::invalid_argument(std::string("the ") + filter_name(filter) +
+                                " filter's gradients are its derivative, scaled as shader gradients (set_shader_gradients)");
   if (mode_info(settings.mode).needs_classified_volume && !loaded.classified)
     throw std::invalid_argument(mode_error(settings.mode, " needs the pre-classified voxels (set_classified_volume)"));
   if (settings.global_light.enabled() && !lightable(settings.mode))
@@ -100,8 +106,10 @@ void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedS
   // of the eye (an eye inside the box has a frustum-wide last slice). Above 90 % of the bricks
   // visible, only unshaded frames with the corrected table: their passes pay even then (6-8 %
   // on Marschner-Lobb, all visible), where shaded ones and whole slices lost (docs/speed.md).
+  // Not with a cubic filter: the bricks' ranges are their voxels', and a cubic reaches past them.
   const bool eye_cuts_box = plan.stack.last_is_frustum_section;
-  if (!plan.lit && plan.classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
+  if (!plan.lit && plan.classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off &&
+      !is_cubic(frame_filter(settings))) {
     if (const std::optional<double> fraction = lookups.visible_brick_fraction(settings.mode)) {
       plan.visible_brick_fraction = *fraction;
       // A crop box leaves out the bricks outside it too (about its share of the box).
@@ -132,7 +140,9 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   v.surface_scalar = v.shading && settings.surface_scalar;
   v.needs_gradient = scene_needs(settings, v.tf_2d).gradients;
   // The gradient texture where one is loaded, else the scalar texture's differences.
-  v.shader_gradients = v.needs_gradient && !loaded.gradients && loaded.shader_gradients;
+  // (A cubic filter's gradients are its own derivative.)
+  v.filter = frame_filter(settings);
+  v.shader_gradients = v.needs_gradient && !is_cubic(v.filter) && !loaded.gradients && loaded.shader_gradients;
   v.uniform_shading_weight = v.shading && loaded.uniform_shading_weight;
   v.slice_depth_order = plan.skip_empty_space || plan.compositor == Compositor::FrontToBack || plan.slab_passes;
   v.samples_per_slab = plan.samples_per_slab;
@@ -211,6 +221,8 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
   if (v.surface_scalar) d.push_back("SURFACE_SCALAR");
   if (v.needs_gradient) d.push_back("NEEDS_GRADIENT");
   if (v.shader_gradients) d.push_back("SHADER_GRADIENTS");
+  if (v.filter == ReconstructionFilter::BSpline) d.push_back("FILTER_BSPLINE");
+  if (v.filter == ReconstructionFilter::CatmullRom) d.push_back("FILTER_CATMULL_ROM");
   if (v.uniform_shading_weight) d.push_back("UNIFORM_SHADING_WEIGHT");
   if (v.slice_depth_order) d.push_back("SLICE_DEPTH_ORDER");
   if (v.samples_per_slab > 1) d.push_back("SLAB_SAMPLES " + std::to_string(v.samples_per_slab));

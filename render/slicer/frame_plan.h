@@ -32,6 +32,7 @@ struct LoadedScene {
   bool gradients = false;         // a gradient texture
   bool shader_gradients = false;  // or gradients from the scalar texture (ShaderGradients)
   bool classified = false;  // pre-classified voxels for the volume's dims
+  bool bspline_coefficients = false;  // the B-spline filter's, for the volume's dims
   bool preint = false;
   bool preint_indirect = false;
   bool preint_integrals = false;
@@ -88,6 +89,7 @@ struct ShaderVariant {
   bool surface_scalar = false;
   bool needs_gradient = false;
   bool shader_gradients = false;   // needs_gradient, from the scalar texture (no gradient texture loaded)
+  ReconstructionFilter filter = ReconstructionFilter::Trilinear;  // FILTER_BSPLINE, FILTER_CATMULL_ROM
   bool uniform_shading_weight = false;
   bool slice_depth_order = false;  // several polygons per slice, or front to back: depth per slice
   int samples_per_slab = 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "classify/analysis/bspline_prefilter.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -36,6 +37,16 @@ ScalarField ScalarField::view_of(const Volume& volume, const ValueWindow& window
   field.view_source = &volume;
   field.view_window = window;
   return field;
+}
+
+ScalarField ScalarField::bspline_coefficients() const {
+  ScalarField c;
+  c.dims = dims;
+  c.spacing_mm = spacing_mm;
+  c.s.resize(size());
+  read(0, c.s.size(), c.s.data());
+  bspline_prefilter(c.s, dims);
+  return c;
 }
 
 ScalarField ScalarField::from_volume(const Volume& volume, const ValueWindow& window) {

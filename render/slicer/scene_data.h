@@ -47,6 +47,9 @@ struct ScalarField {
   // per voxel); view_of computes the same numbers when read, and `volume` must outlive it.
   static ScalarField from_volume(const Volume& volume, const ValueWindow& window);
   static ScalarField view_of(const Volume& volume, const ValueWindow& window);
+  // The B-spline coefficients of this field's samples (classify/analysis/bspline_prefilter.h):
+  // a field of the same dims and spacing owning them (4 bytes per voxel).
+  ScalarField bspline_coefficients() const;
 
   std::size_t size() const { return dims[0] * dims[1] * dims[2]; }
   // Samples first .. first + count - 1 into `out`, from `s` or from the viewed volume; the same
@@ -165,6 +168,10 @@ struct SceneData {
   const TfTable1D* tf_1d = nullptr;
   const TfTable2D* tf_2d = nullptr;
   const PreintegrationTexture* preintegration = nullptr;
+  // The B-spline filter's coefficients (classify/analysis/bspline_prefilter.h) of `volume`'s s,
+  // in units of s (owned samples, no levels): what a frame with FrameSettings::filter bspline
+  // samples instead of the volume.
+  const ScalarField* bspline_coefficients = nullptr;
 
   bool has_gradients() const { return gradients || shader_gradients; }
   // g_max of whichever gradients the scene has; `otherwise` without any.

@@ -86,6 +86,7 @@ LoadedScene SliceRenderer::Impl::loaded() const {
   l.shader_gradients = volume.shader_gradients.has_value();
   if (volume.shader_gradients) l.gradient_factor = volume.shader_gradients->factor(volume.spacing_mm) * volume.scalar_scale;
   l.classified = volume.classified_fits();
+  l.bspline_coefficients = volume.bspline_fits();
   l.tf = tf.loaded();
   l.tf_2d = tf.two_d();
   l.tf_l0_mm = tf.l0();
@@ -117,6 +118,7 @@ void SliceRenderer::Impl::bind_textures() const {
   gl->BindTextureUnit(kScalarUnit, volume.scalar.id());
   gl->BindTextureUnit(kGradientUnit, volume.gradient.id());
   gl->BindTextureUnit(kYAxisUnit, volume.y_axis.id());
+  gl->BindTextureUnit(kFilterCoefficientsUnit, volume.bspline_coefficients.id());
   gl->BindTextureUnit(kTfColorUnit, tf.color());
   gl->BindTextureUnit(kTfExtraUnit, tf.extra());
   const bool integrals = preint.integrals;
@@ -213,6 +215,11 @@ UploadSteps SliceRenderer::y_axis_upload(const ScalarField& y, std::size_t slab_
 void SliceRenderer::clear_y_axis() {
   impl_->volume.clear_y_axis();
   impl_->skipping.clear_y_axis();
+}
+
+void SliceRenderer::set_bspline_coefficients(const ScalarField& coefficients) {
+  impl_->frame.reset();  // planned for what was loaded before
+  impl_->volume.set_bspline_coefficients(*impl_->gl, coefficients);
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) { classified_upload(rgba).finish(); }
@@ -381,8 +388,14 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
   if (needs.gradients) {
     if (!scene.has_gradients())
       throw std::invalid_argument(std::string(mode_name(settings.mode)) + " with these settings needs gradients");
-    if (scene.gradients) renderer.set_gradients(*scene.gradients);
-    else renderer.set_shader_gradients(*scene.shader_gradients);
+    // A cubic filter's gradients are its derivative, scaled as the shaders' own.
+    if (scene.shader_gradients && (!scene.gradients || is_cubic(frame_filter(settings))))
+      renderer.set_shader_gradients(*scene.shader_gradients);
+    else renderer.set_gradients(*scene.gradients);
+  }
+  if (needs.bspline_coefficients) {
+    if (!scene.bspline_coefficients) throw std::invalid_argument("the bspline filter needs the volume's B-spline coefficients");
+    renderer.set_bspline_coefficients(*scene.bspline_coefficients);
   }
   if (needs.preintegration_table) {
     if (!scene.preintegration) throw std::invalid_argument("preint needs a pre-integration table");

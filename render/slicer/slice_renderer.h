@@ -87,6 +87,9 @@ class SliceRenderer {
   TableUpload set_transfer_function(const TfTable1D& tf);
   TableUpload set_transfer_function(const TfTable2D& tf);
   TableUpload set_preintegration(const PreintegrationTexture& table);
+  // The B-spline filter's coefficients of the volume (SceneData::bspline_coefficients, for
+  // FrameSettings::filter bspline); after set_volume, for its dims (else std::invalid_argument).
+  void set_bspline_coefficients(const ScalarField& coefficients);
   // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
@@ -132,7 +135,8 @@ class SliceRenderer {
 };
 
 // Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
-// pre-integration table and pre-classified voxels only where the mode uses them, and the y axis
+// pre-integration table, pre-classified voxels and B-spline coefficients only where the frame
+// uses them (a cubic filter's gradients from the scene's ShaderGradients), and the y axis
 // where the scene has one (else a y axis held before is dropped).
 void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings);
 

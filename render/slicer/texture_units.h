@@ -13,7 +13,7 @@ namespace tfwb {
 enum TextureUnit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit,
-  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kTextureUnitCount
+  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kFilterCoefficientsUnit, kTextureUnitCount
 };
 
 struct TextureUnitEntry {
@@ -39,6 +39,7 @@ inline constexpr std::array<TextureUnitEntry, kTextureUnitCount> kTextureUnits{{
     {kPreintIntegralsUnit, "UNIT_PREINT_INTEGRALS", "preint_integrals"},
     {kPreintIntegralsIndirectUnit, "UNIT_PREINT_INTEGRALS_INDIRECT", "preint_integrals_indirect"},
     {kYAxisUnit, "UNIT_Y_AXIS", "y_axis_volume"},
+    {kFilterCoefficientsUnit, "UNIT_FILTER_COEFFICIENTS", "filter_coefficients"},
 }};
 
 // Every entry at the index of its unit: the table lists each unit once.

@@ -238,4 +238,12 @@ UploadSteps VolumeTextures::classified_steps(const GlApi& gl, const std::vector<
   classified_dims = d;
 }
 
+void VolumeTextures::set_bspline_coefficients(const GlApi& gl, const ScalarField& coefficients) {
+  if (!has_volume) throw std::invalid_argument("the B-spline coefficients need the volume first");
+  if (coefficients.dims != dims || coefficients.s.size() != coefficients.size())
+    throw std::invalid_argument("the B-spline coefficients are not of the volume's dims");
+  bspline_coefficients = volume_texture_of(gl, dims, GL_R32F, GL_RED, GL_FLOAT, coefficients.s.data());
+  bspline_dims = dims;
+}
+
 }  // namespace tfwb

@@ -21,6 +21,8 @@ class TextureStorageWorker;
 
 struct VolumeTextures {
   GlTexture scalar, gradient, classified, y_axis;
+  GlTexture bspline_coefficients;  // R32F, in units of s (the B-spline filter's)
+  Dims bspline_dims{};
   Dims dims{};
   glm::dvec3 spacing_mm{1.0};
   bool has_volume = false;
@@ -53,6 +55,10 @@ struct VolumeTextures {
   // std::invalid_argument (from the first step) before a volume or for another voxel count.
   UploadSteps classified_steps(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes);
   bool classified_fits() const { return classified && classified_dims == dims; }
+  // The B-spline filter's coefficients (SceneData::bspline_coefficients), in one upload; throws
+  // std::invalid_argument before a volume or for other dims.
+  void set_bspline_coefficients(const GlApi& gl, const ScalarField& coefficients);
+  bool bspline_fits() const { return bspline_coefficients && bspline_dims == dims; }
 };
 
 }  // namespace tfwb

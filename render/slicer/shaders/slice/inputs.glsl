@@ -10,6 +10,8 @@
 //     coordinate is the y texture's y instead of g, sampling.glsl tf_y_at); PREINT_INTEGRALS (preint:
 //     the slab from the TF's integral functions along s, classify/preintegration/
 //     preintegration_integrals.h, instead of a table per slab length);
+//   FILTER_BSPLINE, FILTER_CATMULL_ROM: s reconstructed by a cubic (filters.glsl), gradients
+//     from its derivative; else the texture's trilinear reconstruction;
 //   SHADING (with SURFACE_SCALAR unless the surface scalar is switched off, UNIFORM_SHADING_WEIGHT
 //     when every TF entry has the same shading weight); NEEDS_GRADIENT; SHADER_GRADIENTS (the
 //     gradients from the scalar texture's differences, sampling.glsl gradient_at, instead of
@@ -50,6 +52,9 @@ layout(binding = UNIT_TF_EXTRA) uniform sampler1D tf_extra;
 #endif
 layout(binding = UNIT_PREINT) uniform sampler2D preint_table;     // (C, alpha or depth: preint_entry_depth) over (s_front, s_back)
 layout(binding = UNIT_CLASSIFIED) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
+#ifdef FILTER_BSPLINE
+layout(binding = UNIT_FILTER_COEFFICIENTS) uniform sampler3D filter_coefficients;  // B-spline coefficients of s
+#endif
 layout(binding = UNIT_PREINT_3D) uniform sampler3D preint_table_3d;    // 2D TF: the same over (s_front, s_back, g)
 layout(binding = UNIT_LIGHT_BUFFER) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
 layout(binding = UNIT_LIGHT_MAP) uniform sampler2D light_map;          // the light's intensity across its view (white without one)

@@ -3,7 +3,13 @@
 vec3 texcoord(vec3 p_mm) { return p_mm * inv_box_extent_mm + 0.5; }
 
 // s at texture coordinate t. A 16-bit volume holds k / 65535 for s = k / levels (scene_data.h).
+// FILTER_BSPLINE, FILTER_CATMULL_ROM: the cubic of filters.glsl instead of the texture's own
+// trilinear reconstruction.
+#if defined(FILTER_BSPLINE) || defined(FILTER_CATMULL_ROM)
+float scalar_at(vec3 t) { return filtered_scalar(t); }
+#else
 float scalar_at(vec3 t) { return texture(scalar_volume, t).r * scalar_scale; }
+#endif
 
 // (grad f / g_max, g) at texture coordinate t, wherever a gradient is read. SHADER_GRADIENTS:
 // central differences of the trilinear scalar field at +-1 voxel along each axis (the scalar
@@ -11,8 +17,15 @@ float scalar_at(vec3 t) { return texture(scalar_volume, t).r * scalar_scale; }
 // vector shortened to length 1 where longer and g = min(length, 1), as the gradient texture
 // holds them per voxel. Inside the volume this is the trilinear interpolation of the voxels'
 // central differences (trilinear interpolation commutes with whole-voxel shifts); else the
-// gradient texture (render/slicer/scene_data.h GradientVolume).
-#ifdef SHADER_GRADIENTS
+// gradient texture (render/slicer/scene_data.h GradientVolume). A cubic filter: its own
+// derivative (s per voxel; gradient_factor turns a difference over two voxels into grad f / g_max).
+#if defined(FILTER_BSPLINE) || defined(FILTER_CATMULL_ROM)
+vec4 gradient_at(vec3 t) {
+  vec3 d = filtered_derivative(t) * (2.0 * gradient_factor / scalar_scale);
+  float len = length(d);
+  return vec4(d / max(len, 1.0), min(len, 1.0));
+}
+#elif defined(SHADER_GRADIENTS)
 vec4 gradient_at(vec3 t) {
   vec3 ox = vec3(gradient_offset.x, 0.0, 0.0), oy = vec3(0.0, gradient_offset.y, 0.0), oz = vec3(0.0, 0.0, gradient_offset.z);
   vec3 d = vec3(texture(scalar_volume, t + ox).r - texture(scalar_volume, t - ox).r,
