@@ -67,22 +67,45 @@ struct Scratch {
   explicit Scratch(std::size_t bins) : slab(bins), suffix(bins), prefix(bins) {}
 };
 
-template <bool kIndirect>
+// Without indirect channels: both entries' colour, opacity and depth.
 void write_window(PreintegrationTable& table, std::size_t i, std::size_t k, const SlabComposite& w) {
   // The depth, kept where the opacity rounds to 1.
-  const double depth = w.depth;
-  if constexpr (kIndirect) {
-    // One exp per channel for both directions (the inline one: the window's depth is a sum
-    // already); grey attenuation (equal depths) needs one.
-    double indirect[3];
-    for (int c = 0; c < 3; ++c)
-      indirect[c] = c > 0 && w.alpha[1 + c] == w.alpha[c] ? indirect[c - 1] : opacity_from_depth_fast(w.alpha[1 + c]);
-    store(table, i, i + k, w.forward, w.alpha[0], depth, indirect);
-    store(table, i + k, i, w.backward, w.alpha[0], depth, indirect);
-  } else {
-    store_direct(table, i, i + k, w.forward, w.alpha[0], depth);
-    store_direct(table, i + k, i, w.backward, w.alpha[0], depth);
+  store_direct(table, i, i + k, w.forward, w.alpha[0], w.depth);
+  store_direct(table, i + k, i, w.backward, w.alpha[0], w.depth);
+}
+
+// With them: the values the two entries share (opacity, depth, indirect opacities) converted
+// once, as store() converts them, `deepest` being max_depth(table).
+void write_window(PreintegrationTable& table, double deepest, std::size_t i, std::size_t k, const SlabComposite& w) {
+  const std::size_t forward = table.index(i, i + k), backward = table.index(i + k, i);
+  const double alpha = std::clamp(w.alpha[0], 0.0, 1.0);
+  float* f = &table.rgba[4 * forward];
+  float* b = &table.rgba[4 * backward];
+  for (int c = 0; c < 3; ++c) {
+    f[c] = static_cast<float>(std::clamp(w.forward[c], 0.0, alpha));
+    b[c] = static_cast<float>(std::clamp(w.backward[c], 0.0, alpha));
   }
+  f[3] = b[3] = static_cast<float>(alpha);
+  table.depth[forward] = table.depth[backward] = stored_depth(deepest, w.depth);
+  // One exp per channel for both directions (the inline one: the window's depth is a sum
+  // already); grey attenuation (equal depths) needs one.
+  float indirect[3];
+  double opacity = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    if (c == 0 || w.alpha[1 + c] != w.alpha[c]) opacity = std::clamp(opacity_from_depth_fast(w.alpha[1 + c]), 0.0, 1.0);
+    indirect[c] = static_cast<float>(opacity);
+  }
+  std::copy(indirect, indirect + 3, &table.indirect[3 * forward]);
+  std::copy(indirect, indirect + 3, &table.indirect[3 * backward]);
+}
+
+template <bool kIndirect>
+void write_window(PreintegrationTable& table, [[maybe_unused]] double deepest, std::size_t i, std::size_t k,
+                  const SlabComposite& w) {
+  if constexpr (kIndirect)
+    write_window(table, deepest, i, k, w);
+  else
+    write_window(table, i, k, w);
 }
 
 // Windows i in [w_lo, w_hi] of diagonal k, from the bin slabs at its length (`slab`, by bin).
@@ -102,12 +125,13 @@ void diagonal(const SlabComposite* slab, std::size_t k, std::size_t w_lo, std::s
     s.suffix[stop - 1] = slab[stop - 1];
     for (std::size_t m = stop - 1, low = std::max(start, w_lo); m-- > low;) s.suffix[m] = join<kIndirect>(slab[m], s.suffix[m + 1]);
   }
+  const double deepest = kIndirect ? max_depth(table) : 0.0;
   // `offset` is i mod k, counted rather than divided.
   for (std::size_t i = w_lo, offset = w_lo - first; i <= w_hi; ++i) {
     if (offset == 0)
-      write_window<kIndirect>(table, i, k, s.suffix[i]);
+      write_window<kIndirect>(table, deepest, i, k, s.suffix[i]);
     else
-      write_window<kIndirect>(table, i, k, join<kIndirect>(s.suffix[i], s.prefix[i + k - 1]));
+      write_window<kIndirect>(table, deepest, i, k, join<kIndirect>(s.suffix[i], s.prefix[i + k - 1]));
     if (++offset == k) offset = 0;
   }
 }
