@@ -13,6 +13,9 @@
 #include "classify/tf/optical_model.h"
 #include "render/optics.h"
 #include "render/clip.h"
+#include "render/reference/adaptive_ray.h"
+#include "render/reference/cubic_sampler.h"
+#include "render/reference/reference_image.h"
 #include "render/reference/trilinear_sampler.h"
 #include "render/slicer/half_angle.h"
 #include "render/slicer/preclassification.h"
@@ -76,6 +79,12 @@ struct Integrator {
   std::vector<float> y_storage;  // the y axis' samples, the same way (empty without a y axis)
   std::span<const float> y_samples;
   bool use_gradient = false;
+  // A cubic filter's taps: the B-spline's coefficients, or (Catmull-Rom) the field's samples;
+  // empty for trilinear.
+  ReconstructionFilter filter = ReconstructionFilter::Trilinear;
+  std::span<const float> filter_values;
+  bool continuous = false;  // s from cubic_at: a cubic filter or the analytic field
+  ShaderGradients gradient_scale;  // what turns its derivative into grad f / g_max
   bool preclassified = false;
   std::vector<std::array<float, 4>> classified;
   double l0 = 1.0;
@@ -107,6 +116,7 @@ struct Integrator {
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
     preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
+    set_filter(needs);
     l0 = scene.tf_2d ? scene.tf_2d->l0 : scene.tf_1d ? scene.tf_1d->l0 : 1.0;
     lit = settings.global_light.enabled();
     if (lit) {
@@ -120,8 +130,70 @@ struct Integrator {
     }
   }
 
-  // (grad f / g_max, g) at p (whose cell is `cell`): the texels', else the shaders' formula.
+  void set_filter(const SceneNeeds& needs) {
+    filter = frame_filter(settings);
+    continuous = is_cubic(filter) || options.analytic;
+    if (!continuous) return;
+    // The gradients' scale: the scene's ShaderGradients, else its texels' g_max over the field's window.
+    const ValueWindow& window = scene.volume->view_window;
+    if (scene.shader_gradients) gradient_scale = *scene.shader_gradients;
+    else if (scene.gradients && window.hi > window.lo) gradient_scale = ShaderGradients::for_window(scene.gradients->g_max, window);
+    else if (use_gradient)
+      throw std::invalid_argument(std::string("reference: the ") + (options.analytic ? "analytic field" : filter_name(filter)) +
+                                  "'s gradients need the scene's ShaderGradients (their scale)");
+    if (options.analytic) {
+      if (preclassified) throw std::invalid_argument("reference: the analytic field cannot be pre-classified");
+      return;
+    }
+    if (!needs.bspline_coefficients) {
+      filter_values = field_samples;
+      return;
+    }
+    if (!scene.bspline_coefficients || scene.bspline_coefficients->dims != scene.volume->dims)
+      throw std::invalid_argument("reference: the bspline filter needs the volume's B-spline coefficients");
+    filter_values = scene.bspline_coefficients->s;
+  }
+
+  // s at p from the analytic field or the cubic filter and, with `grad`, (grad f / g_max, g)
+  // from its derivative, scaled and shortened as the shaders' gradients are (ShaderGradients).
+  double cubic_at(const glm::dvec3& p, std::array<double, 4>* grad) const {
+    const ScalarField& f = *scene.volume;
+    if (options.analytic) {
+      const double s = options.analytic(p);
+      if (!grad) return s;
+      const double e = 1e-4 * f.min_spacing_mm();
+      glm::dvec3 d;  // per voxel
+      for (int a = 0; a < 3; ++a) {
+        glm::dvec3 o(0.0);
+        o[a] = e;
+        d[a] = (options.analytic(p + o) - options.analytic(p - o)) / (2.0 * e) * f.spacing_mm[a];
+      }
+      return finish_gradient(s, d, grad);
+    }
+    const CubicCell cell = cubic_cell(filter, f.dims, f.spacing_mm, p);
+    if (!grad) return cell.sample(filter_values.data());
+    glm::dvec3 d(0.0);
+    const double s = cell.sample(filter_values.data(), &d);
+    return finish_gradient(s, d, grad);
+  }
+
+  // `grad` from d (ds per voxel along each axis); returns s.
+  double finish_gradient(double s, glm::dvec3 d, std::array<double, 4>* grad) const {
+    d *= 2.0 * gradient_scale.factor(scene.volume->spacing_mm);  // per voxel -> grad f / g_max
+    const double length = glm::length(d);
+    const glm::dvec3 n = d / std::max(length, 1.0);
+    *grad = {n.x, n.y, n.z, std::min(length, 1.0)};
+    return s;
+  }
+
+  // (grad f / g_max, g) at p (whose cell is `cell`): the cubic filter's derivative, the
+  // texels', else the shaders' formula.
   std::array<double, 4> gradient(const TrilinearCell& cell, const glm::dvec3& p) const {
+    if (continuous) {
+      std::array<double, 4> g{};
+      cubic_at(p, &g);
+      return g;
+    }
     if (scene.gradients) return gradient_at(*scene.gradients, cell);
     return shader_gradient_at(*scene.volume, field_samples, *scene.shader_gradients, p);
   }
@@ -136,8 +208,11 @@ struct Integrator {
   void extinctions(const glm::dvec3& p, double& tau, glm::dvec3& tau_indirect) const {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
-    const double s = cell.sample(field_samples.data());
-    const double g = !scene.tf_2d ? 0.0 : scene.y_axis ? tf_y(cell, {}) : gradient(cell, p)[3];
+    std::array<double, 4> grad{};
+    const bool g_axis = scene.tf_2d && !scene.y_axis;
+    const double s = continuous ? cubic_at(p, g_axis ? &grad : nullptr) : cell.sample(field_samples.data());
+    if (g_axis && !continuous) grad = gradient(cell, p);
+    const double g = !scene.tf_2d ? 0.0 : scene.y_axis ? tf_y(cell, {}) : grad[3];
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
     tau = extinction_from_alpha(t.alpha, l0);
     if (translucent)
@@ -163,22 +238,24 @@ struct Integrator {
   }
 
   // The light reaching p (single scattering toward the light, docs/rendering.md "Lighting"): the
-  // shadow ray from p to where it leaves the box, integrated with the same midpoint sub-steps
-  // as the eye's rays. Shadows: I_d = L T. Translucent: P I_d + max(I_i - I_d, 0) with
+  // shadow ray from p to where it leaves the box, integrated in fixed midpoint sub-steps of the
+  // largest length. Fixed eye rays cut it into equal sub-steps; adaptive ones (a tolerance) need
+  // the light continuous along them, so its sub-steps are anchored at the far end and the first
+  // is the remainder. Shadows: I_d = L T. Translucent: P I_d + max(I_i - I_d, 0) with
   // I_i = L T_i through the indirect extinction, unblurred (the renderer's blur is not modelled).
   glm::dvec3 light_at(const glm::dvec3& p, const glm::dvec3& l, const glm::dvec3& view_dir) const {
     const glm::dvec2 range = clipped(box_interval({p, l}, extent), p, l);
     const double start = std::max(range.x, 0.0), length = std::max(range.y - start, 0.0);
-    const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
-    const double h = n > 0 ? length / static_cast<double>(n) : 0.0;
+    const ShadowSteps steps(length, max_step_mm, options.tolerance > 0.0);
     double depth = 0.0;
     glm::dvec3 depth_indirect(0.0);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < steps.count; ++i) {
+      const auto [a, len] = steps.step(i);
       double tau = 0.0;
       glm::dvec3 tau_i(0.0);
-      extinctions(p + (start + (static_cast<double>(i) + 0.5) * h) * l, tau, tau_i);
-      depth += tau * h;
-      depth_indirect += tau_i * h;
+      extinctions(p + (start + a + 0.5 * len) * l, tau, tau_i);
+      depth += tau * len;
+      depth_indirect += tau_i * len;
       if (depth > 30.0 && (!translucent || std::min({depth_indirect.x, depth_indirect.y, depth_indirect.z}) > 30.0)) break;
     }
     glm::dvec3 source = settings.global_light.color;
@@ -195,14 +272,19 @@ struct Integrator {
     const ScalarField& f = *scene.volume;
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     std::array<double, 4> grad{};
-    if (use_gradient) grad = gradient(cell, p);
+    double s = 0.0;
+    if (continuous) {
+      s = cubic_at(p, use_gradient ? &grad : nullptr);
+    } else {
+      if (use_gradient) grad = gradient(cell, p);
+      if (!preclassified) s = cell.sample(field_samples.data());
+    }
     double shading_weight = 1.0, alpha = 0.0;
     if (preclassified) {
       const auto v = cell.sample(classified.data());
       alpha = v[3];
       color = alpha > 0.0 ? glm::dvec3(v[0], v[1], v[2]) / alpha : glm::dvec3(0.0);
     } else {
-      const double s = cell.sample(field_samples.data());
       const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, tf_y(cell, grad)) : scene.tf_1d->lookup(s);
       alpha = t.alpha;
       color = {t.color[0], t.color[1], t.color[2]};
@@ -228,22 +310,29 @@ struct Integrator {
   }
 
   double scalar(const glm::dvec3& p) const {
+    if (continuous) return cubic_at(p, nullptr);
     const ScalarField& f = *scene.volume;
     return trilinear_cell(f.dims, f.spacing_mm, p).sample(field_samples.data());
   }
 
-  Rgbaf pixel(int x, int y) const {
+  // The pixel's colour; `error` and `segments` get its estimated error and sub-step count (0 and
+  // the fixed count where it estimates none).
+  Rgbaf pixel(int x, int y, const TfSlopeJumps& jumps, double& error, std::size_t& segments) const {
     const Ray ray = frame.ray(x + 0.5, y + 0.5);
+    error = 0.0, segments = 0;
     glm::dvec2 range = clipped(box_interval(ray, extent), ray.origin, ray.direction);
     range.x = std::max(range.x, 0.0);  // the ray starts at the eye, which may be inside the box
     if (!(range.y > range.x)) return {0.f, 0.f, 0.f, 0.f};
     const double length = range.y - range.x;
     const auto n = static_cast<std::size_t>(std::ceil(length / max_step_mm));
     const double h = length / static_cast<double>(std::max<std::size_t>(n, 1));
+    segments = n;
     switch (settings.mode) {  // every mode listed, so that -Wswitch names a new one
       case RenderMode::Post:
       case RenderMode::Preint:
-      case RenderMode::Preclass: return dvr(ray, range.x, h, n);
+      case RenderMode::Preclass:
+        if (options.tolerance > 0.0) return dvr_adaptive(ray, range.x, length, jumps, error, segments);
+        return dvr(ray, range.x, h, n);
       case RenderMode::Mip: return mip(ray, range.x, h, n);
       case RenderMode::Iso: return iso(ray, range.x, h, n);
     }
@@ -263,6 +352,25 @@ struct Integrator {
       T *= 1.0 - alpha;
     }
     return {float(C.x), float(C.y), float(C.z), float(1.0 - T)};
+  }
+
+  // The emission-absorption integral refined to the tolerance (render/reference/adaptive_ray.h),
+  // from segments within one trilinear cell each of at most four sub-steps of step_voxels,
+  // sampled at their ends and quarters. s is sampled only where the TF has slope jumps to bound.
+  Rgbaf dvr_adaptive(const Ray& ray, double t0, double length, const TfSlopeJumps& jumps, double& error,
+                     std::size_t& segments) const {
+    const AdaptiveRayLimits limits{options.tolerance, options.min_step_voxels * scene.volume->min_spacing_mm()};
+    const auto sample = [&](double t) {
+      RaySample r;
+      optics(ray.origin + t * ray.direction, ray.direction, r.color, r.tau);
+      r.s = jumps.empty() ? 0.0 : scalar(ray.origin + t * ray.direction);
+      return r;
+    };
+    const ScalarField& f = *scene.volume;
+    const auto breaks = cell_breaks(f.dims, f.spacing_mm, ray.origin, ray.direction, t0, t0 + length);
+    const AdaptiveRayResult r = integrate_adaptive(sample, jumps, breaks, 4.0 * max_step_mm, limits);
+    error = r.error_estimate, segments = 4 * r.segments;
+    return {float(r.color.x), float(r.color.y), float(r.color.z), float(1.0 - r.transmittance)};
   }
 
   // The maximum of s: samples every h, and each local maximum refined by golden-section search
@@ -293,9 +401,16 @@ struct Integrator {
   }
 
   // A bound on |ds/dt| along dir in the trilinear cell around p: each partial derivative of a
-  // trilinear interpolant is a bilinear blend of the cell's edge differences along that axis.
+  // trilinear interpolant is a bilinear blend of the cell's edge differences along that axis
+  // (a cubic filter: CubicCell::slope_bound over its taps).
   double slope_bound(const glm::dvec3& p, const glm::dvec3& dir) const {
     const ScalarField& f = *scene.volume;
+    // The analytic field: no bound (only crossings that change the sign between steps are found).
+    if (options.analytic) return 0.0;
+    if (is_cubic(filter)) {
+      const glm::dvec3 b = cubic_cell(filter, f.dims, f.spacing_mm, p).slope_bound(filter, filter_values.data());
+      return glm::dot(glm::abs(dir), b / f.spacing_mm);
+    }
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     double bound = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -355,21 +470,19 @@ struct Integrator {
 }  // namespace
 
 RgbaImage render_reference(const SceneData& scene, const FrameSettings& settings, const ReferenceOptions& options) {
+  return render_reference_estimated(scene, settings, options).image;
+}
+
+ReferenceResult render_reference_estimated(const SceneData& scene, const FrameSettings& settings,
+                                           const ReferenceOptions& options) {
+  if (!(options.tolerance >= 0.0 && options.min_step_voxels > 0.0))
+    throw std::invalid_argument("reference: the tolerance must not be negative, the minimum step positive");
   const Integrator integrator(scene, settings, options);
-  RgbaImage image(settings.width, settings.height);
-  std::atomic<std::size_t> rows_done{0};
-  const auto height = static_cast<std::size_t>(settings.height);
-  parallel_for(0, height, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t y = lo; y < hi; ++y) {
-      for (int x = 0; x < settings.width; ++x) {
-        const Rgbaf c = integrator.pixel(x, static_cast<int>(y));
-        std::copy(c.begin(), c.end(), image.pixel(x, static_cast<int>(y)));
-      }
-      const std::size_t done = ++rows_done;
-      if (options.progress) options.progress(static_cast<double>(done) / static_cast<double>(height));
-    }
-  });
-  return image;
+  // The TF's slope jumps, which the adaptive quadrature bounds where its samples cannot see them.
+  const bool tf_jumps = options.tolerance > 0.0 && classifies(settings.mode) && !integrator.preclassified;
+  const TfSlopeJumps jumps = tf_jumps ? TfSlopeJumps::of(scene.tf_1d, scene.tf_2d) : TfSlopeJumps();
+  return integrate_image(settings.width, settings.height, options.progress,
+                         [&](int x, int y, double& error, std::size_t& segments) { return integrator.pixel(x, y, jumps, error, segments); });
 }
 
 }  // namespace tfwb

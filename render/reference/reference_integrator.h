@@ -5,13 +5,13 @@
 // render/reference/cubic_sampler.h for the cubics), but each ray is integrated through the box over its
 // exact entry and exit, in sub-steps of at most `step_voxels` of the smallest voxel spacing.
 //
-// Each sub-step is treated exactly as a homogeneous segment of its midpoint's optics:
+// With a tolerance (the default) the emission-absorption modes integrate each ray by adaptive
+// Simpson quadrature of the optical depth and the emission, cut at the cells' faces and refined
+// until the segments' error estimates sum to at most the tolerance (render/reference/adaptive_ray.h),
+// so a sharp TF (a narrow peak, a one-node spike) is integrated as exactly as a smooth one. With
+// tolerance 0 (the fixed rule) each sub-step is a homogeneous segment of its midpoint's optics:
 // alpha = 1 - exp(-tau h), C = c' alpha, composited front to back (seed eq. 2.3-2.13), the
-// midpoint rule for the optical depth and the emission. With a tolerance (the default) the
-// emission-absorption modes refine the sub-steps of each ray until their error estimates sum to at
-// most the tolerance (render/reference/adaptive_ray.h), so a sharp TF (a narrow peak, a one-node
-// spike) is integrated as exactly as a smooth one; without, every sub-step is `step_voxels` long
-// and the error falls as h^2. Shadow rays keep fixed sub-steps (docs/rendering.md).
+// midpoint rule, whose error falls as h^2. Shadow rays keep fixed sub-steps (docs/rendering.md).
 #include <functional>
 #include <vector>
 
@@ -27,10 +27,16 @@ struct ReferenceOptions {
   // and opacity (its estimates summed over the ray's sub-steps); 0 integrates in fixed sub-steps
   // of step_voxels, the rule this reference had before it refined.
   double tolerance = 1e-6;
-  double min_step_voxels = 1.0 / 16384.0;  // no sub-step is refined below this
+  double min_step_voxels = 1.0 / 65536.0;  // no sub-step is refined below this
   // Preclass: integrate the pre-classified field (interpolated voxel RGBA) instead of the true
   // one, to check the slice renderer's preclass mode against its own limit.
   bool integrate_preclassified = false;
+  // The continuous field itself instead of a reconstruction of the voxels (an image of the truth,
+  // for volumes with a known field: classify/io/synthetic_volumes.h SyntheticField): s at a point
+  // of the box frame (mm, centred at the origin), in the scene's s units. Where the frame reads
+  // gradients, its central differences over 1e-4 of the smallest spacing, scaled as the scene's
+  // ShaderGradients (which it must have). Not with integrate_preclassified.
+  std::function<double(const glm::dvec3&)> analytic = nullptr;
   // Called with the fraction of rows done (0..1), possibly from worker threads.
   std::function<void(double)> progress = nullptr;
 };

@@ -62,7 +62,7 @@ TEST(ReferenceIntegrator, HalvingTheStepChangesTheImageByLessThan1e4) {
     std::printf("  halving the step (shading %d): RMSE %.3g, max abs %.3g\n", shading, e.rmse, e.max_abs);
     EXPECT_LT(e.rmse, 1e-4) << "shading " << shading;
     // ... while a step of a whole voxel is measurably off: the test can see a bad integrator.
-    const RgbaImage rough = render_reference(scene, s, {.step_voxels = 2.0});
+    const RgbaImage rough = render_reference(scene, s, {.step_voxels = 2.0, .tolerance = 0.0});
     EXPECT_GT(compare_images(rough, fine).rmse, 10.0 * e.rmse);
     // The image is not empty.
     EXPECT_GT(fine.at(32, 32)[3], 0.3f);
