@@ -44,6 +44,13 @@ constexpr bool filters_in_order() {
 }
 static_assert(filters_in_order(), "kReconstructionFilters lists every filter once, in the enum's order");
 
+// The names in the table's order.
+inline constexpr std::array<const char*, kReconstructionFilters.size()> kReconstructionFilterNames = [] {
+  std::array<const char*, kReconstructionFilters.size()> names{};
+  for (std::size_t i = 0; i < kReconstructionFilters.size(); ++i) names[i] = kReconstructionFilters[i].name;
+  return names;
+}();
+
 inline std::optional<ReconstructionFilter> parse_filter(std::string_view name) {
   for (const ReconstructionFilterInfo& f : kReconstructionFilters)
     if (name == f.name) return f.filter;

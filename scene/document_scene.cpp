@@ -107,6 +107,7 @@ FrameSettings frame_settings_for(const RenderSettings& render) {
   settings.slices_per_voxel = render.slices_per_voxel;
   settings.samples_per_slab = kAutomaticSamplesPerSlab;  // the document's rate is of samples
   settings.iso_value = render.iso_value;
+  settings.filter = render.filter;
   apply_render_lighting(render, settings);  // the light: direction, colour, model, blur, phase
   // Half-angle lighting exists for the lightable modes; the others are drawn unlit.
   if (!lightable(settings.mode)) settings.global_light.model = LightingModel::None;
@@ -213,6 +214,7 @@ void DocumentScene::set_window(const std::optional<ValueWindow>& window) {
   window_ = w;
   cancel_upload();  // its steps read the field
   field_.reset();
+  bspline_.reset();
 }
 
 void DocumentScene::tf_changed() {
@@ -222,6 +224,7 @@ void DocumentScene::tf_changed() {
 
 void DocumentScene::set_document(const TfDocument& doc) {
   set_window(doc.window);
+  document_filter_ = doc.render.filter;
   if (tf_source_ && source_address_ == &doc && source_revision_ == doc.revision) return;
   source_address_ = &doc;
   source_revision_ = doc.revision;
@@ -271,6 +274,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   // Only what the mode needs: gradients for shading, a 2D TF or iso; a table for preint.
   const SceneNeeds needs = scene_needs(settings, tf_2d_.has_value());
   if (needs.gradients) prepare_gradients(settings);
+  if (needs.bspline_coefficients) prepare_bspline();
 
   if (needs.preintegration_table) {
     // Translucency reads the indirect channels.
@@ -386,9 +390,23 @@ void DocumentScene::prepare_y_axis() {
   scene_.y_axis = &*y_field_;
 }
 
+void DocumentScene::prepare_bspline() {
+  if (!bspline_) {
+    std::unique_ptr<ProgressLine> progress;
+    if (progress_lines_) progress = std::make_unique<ProgressLine>("B-spline coefficients");
+    bspline_ = field_->bspline_coefficients();
+    versions_.bspline = versions_.bspline + 1;
+  }
+  scene_.bspline_coefficients = &*bspline_;
+}
+
 bool DocumentScene::uses_shader_gradients(const FrameSettings& settings) const {
-  // Pre-classification reads the texels on the CPU: preclass keeps the texture.
-  return !mode_info(settings.mode).needs_classified_volume &&
+  // Pre-classification reads the texels on the CPU: preclass keeps the texture. A cubic
+  // filter's gradients are its derivative, scaled as the shaders' own; the document's filter
+  // counts too, so that the trilinear interactive frames of a cubic document keep the shader's
+  // (no gradient texture made and dropped for every drag).
+  if (mode_info(settings.mode).needs_classified_volume) return false;
+  return is_cubic(frame_filter(settings)) || is_cubic(document_filter_) ||
          tfwb::uses_shader_gradients(gradient_source_, analysis_.volume().dims());
 }
 

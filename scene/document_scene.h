@@ -90,7 +90,8 @@ class DocumentScene {
   // Where gradients come from (render/slicer/gradient_source.h): the gradient texture, the
   // shaders' differences of the scalar texture (no texels made, on the CPU or in GL; the scene's
   // shader_gradients is set instead of its gradients), or auto (default): the shader above
-  // kShaderGradientVoxels. Preclass keeps the texture (pre-classification reads the texels).
+  // kShaderGradientVoxels. Preclass keeps the texture (pre-classification reads the texels);
+  // a frame or a document with a cubic filter takes the shader's (the filter's derivative).
   void set_gradient_source(GradientSource source) { gradient_source_ = source; }
   GradientSource gradient_source() const { return gradient_source_; }
   // Whether frames of `settings` get shader gradients from this scene.
@@ -177,6 +178,8 @@ class DocumentScene {
   void set_window(const std::optional<ValueWindow>& window);
   void prepare_gradients(const FrameSettings& settings);
   void prepare_y_axis();
+  // The B-spline filter's coefficients of the field (made once per field, 4 bytes per voxel).
+  void prepare_bspline();
   void prepare_preclassified();
   BackgroundPreclassification::Inputs preclass_inputs() const;
   BackgroundPreclassification::Sources preclass_sources() const;
@@ -217,11 +220,13 @@ class DocumentScene {
   // Shared with upload steps that send it (a newer one may be installed meanwhile).
   std::shared_ptr<const std::vector<std::array<float, 4>>> preclassified_;
   std::optional<ValueWindow> y_range_;  // set_y_range's
+  std::optional<ScalarField> bspline_;  // the field's B-spline coefficients, once a frame asks
+  ReconstructionFilter document_filter_ = ReconstructionFilter::Trilinear;  // the last set_document's
   std::optional<ScalarField> y_field_;   // y per voxel, for a 2D TF and a y volume
 
   // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.
   struct Versions {
-    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0;
+    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0, bspline = 0;
   };
   Versions versions_;
   PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts

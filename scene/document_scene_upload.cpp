@@ -111,6 +111,11 @@ UploadSteps DocumentScene::upload_parts(SliceRenderer& renderer) {
       }
       if (stepped) continue;
     }
+    if (needs.bspline_coefficients && uploaded_.bspline != versions_.bspline) {
+      if (!bspline_) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
+      renderer.set_bspline_coefficients(*bspline_);
+      uploaded_.bspline = versions_.bspline;
+    }
     if (needs.preintegration_table) {
       if (!scene_.preintegration) throw std::logic_error("DocumentScene::upload: prepare() with these settings first");
       if (uploaded_.preintegration != versions_.preintegration) {

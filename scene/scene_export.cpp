@@ -78,6 +78,7 @@ std::string scene_fingerprint(const SceneData& scene, const FrameSettings& setti
   f.add_value(settings.width);
   f.add_value(settings.height);
   f.add_value(reference_step_voxels);
+  f.add_value(frame_filter(settings));  // a cubic's reference is another image
   f.add_value(settings.shading);
   if (settings.shading) {
     const ShadingSettings& b = settings.local_shading;

@@ -184,6 +184,7 @@ ojson to_json(const Preset& preset) {
   render["phase_g"] = r.phase_g;
   render["background"] = ojson::array({r.background[0], r.background[1], r.background[2], r.background[3]});
   render["iso_value"] = r.iso_value;
+  render["filter"] = filter_name(r.filter);
   root["render"] = render;
   ojson channels = ojson::object();
   for (Channel c : kAllChannels) {
@@ -310,10 +311,11 @@ PaintLayer read_paint(const JsonNode& n) {
 }
 
 RenderSettings read_render(const JsonNode& n) {
-  // surface_scalar came later: a preset without it is one made with the surface scalar on.
+  // surface_scalar and filter came later: a preset without them is one made with the surface
+  // scalar on and trilinear reconstruction.
   n.expect_object({"mode", "slices_per_voxel", "shading", "light_direction", "light_color", "lighting",
                    "blur_angle_deg", "phase_g", "background", "iso_value"},
-                  {"surface_scalar"});
+                  {"surface_scalar", "filter"});
   RenderSettings r;
   r.mode = mode_from(n["mode"].choice(kRenderModeNames));
   r.slices_per_voxel = n["slices_per_voxel"].number();
@@ -333,6 +335,7 @@ RenderSettings read_render(const JsonNode& n) {
   bg.expect_array(4);
   r.background = {bg.at(0).number(), bg.at(1).number(), bg.at(2).number(), bg.at(3).number()};
   r.iso_value = n["iso_value"].number();
+  if (n.has("filter")) r.filter = parse_filter(n["filter"].choice(kReconstructionFilterNames)).value_or(r.filter);
   return r;
 }
 

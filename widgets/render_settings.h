@@ -4,6 +4,7 @@
 // the widgets layer only stores them.
 #include <array>
 
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 
 namespace tfwb {
@@ -29,6 +30,7 @@ struct RenderSettings {
   double phase_g = 0.0;          // Henyey-Greenstein asymmetry of the phase function, in (-1, 1)
   std::array<double, 4> background{0.0, 0.0, 0.0, 1.0};  // linear RGBA
   double iso_value = 0.5;        // s of the isosurface in iso mode
+  ReconstructionFilter filter = ReconstructionFilter::Trilinear;  // how s is reconstructed between voxels
 
   bool operator==(const RenderSettings&) const = default;
 };

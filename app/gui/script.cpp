@@ -15,6 +15,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 #include "render/anatomical_view.h"
 #include "widgets/domain_view.h"
@@ -90,6 +91,7 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"blur_angle_deg", {}},
     {"phase_g", {}},
     {"iso_value", {}},
+    {"filter", {kReconstructionFilterNames.begin(), kReconstructionFilterNames.end()}},
     {"contour_spectrum", {"on", "off"}},
     {"overlay_opacity", {}},
     {"step_budget_ms", {}},

@@ -16,6 +16,7 @@
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/text_parse.h"
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 #include "render/gl/gl_context.h"
 #include <opencv2/imgcodecs.hpp>
@@ -59,6 +60,7 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"classification_ui_frames", v.classification_ui_frames},
                  {"shading", v.last_settings.shading},
                  {"surface_scalar", v.last_settings.surface_scalar},
+                 {"filter", filter_name(v.last_settings.filter)},
                  {"slices", v.info.slice_count},
                  {"slice_spacing_mm", v.info.slice_spacing_mm},
                  {"samples_per_slab", v.info.samples_per_slab},
@@ -236,6 +238,8 @@ void set_setting(Workbench& wb, const std::string& key, const std::string& value
       r.phase_g = number(value);
     } else if (key == "iso_value") {
       r.iso_value = number(value);
+    } else if (key == "filter") {
+      if (const auto filter = parse_filter(value)) r.filter = *filter;
     }
   });
 }

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <string>
@@ -12,9 +13,9 @@
 
 #include "app/gui/arcball.h"
 #include "app/gui/fit_text.h"
-#include "app/gui/fit_text.h"
 #include "app/gui/panels.h"
 #include "app/gui/workbench_actions.h"
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 
 namespace tfwb::app::gui {
@@ -37,6 +38,13 @@ const std::vector<const char*>& mode_labels() {
   }();
   return labels;
 }
+
+// The filter combo's items: the filters' labels in the table's order.
+constexpr std::array<const char*, kReconstructionFilters.size()> kFilterLabels = [] {
+  std::array<const char*, kReconstructionFilters.size()> labels{};
+  for (std::size_t i = 0; i < kReconstructionFilters.size(); ++i) labels[i] = kReconstructionFilters[i].label;
+  return labels;
+}();
 
 constexpr const char* kLightingLabels[] = {"none (local shading)", "shadows", "translucent"};
 
@@ -66,6 +74,19 @@ void draw_value_window(Workbench& wb) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%.6g .. %.6g, the window the file suggests", suggested->lo, suggested->hi);
   }
+}
+
+// The reconstruction filter (classify/reconstruction_filter.h).
+void draw_filter(Workbench& wb, RenderSettings r) {
+  int filter = static_cast<int>(r.filter);
+  if (combo_fitted("filter", &filter, kFilterLabels)) {
+    r.filter = kReconstructionFilters[static_cast<std::size_t>(filter)].filter;
+    apply_edit(wb, SetRenderSettings{r});
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("How s is reconstructed between the voxels: trilinear (fastest), a cubic B-spline through the\n"
+                      "voxels (smooth values and normals, 8 to 32 texture reads) or Catmull-Rom (64 reads); dragging\n"
+                      "draws trilinear, the still frame the filter; preclass interpolates its classified voxels");
 }
 
 }  // namespace
@@ -181,6 +202,7 @@ void draw_render_settings(Workbench& wb) {
   }
   same_line_if_fits(button_width("reset view (R)"));
   if (ImGui::SmallButton("reset view (R)")) reset_view(wb);
+  draw_filter(wb, wb.doc().render);  // the document's, not the sliders' float-rounded copy
   ImGui::PopItemWidth();
 }
 

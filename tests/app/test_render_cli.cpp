@@ -247,7 +247,9 @@ TEST(InteractiveSettings, HalveTheSizeQuarterTheSliceRateAndDrawPreintAsPost) {
   full.width = 577;
   full.height = 300;
   full.slices_per_voxel = 1.0;
+  full.filter = ReconstructionFilter::BSpline;
   const FrameSettings reduced = interactive_settings(full);
+  EXPECT_EQ(reduced.filter, ReconstructionFilter::Trilinear);  // the still frame shows the cubic
   EXPECT_EQ(reduced.width, 288);
   EXPECT_EQ(reduced.height, 150);
   EXPECT_EQ(reduced.slices_per_voxel, 0.25);

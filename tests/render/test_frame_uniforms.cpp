@@ -20,7 +20,7 @@ class FrameUniformsTest : public test::GlContextTest {};
 
 // Programs of several variants: every mode, 1D and 2D TFs (over g and over a y axis), shading,
 // lit eye and light passes,
-// the light map's init, the slab passes and early termination's mask.
+// the light map's init, the slab passes, the cubic filters and early termination's mask.
 std::vector<GLuint> programs(ProgramCache& cache) {
   std::vector<GLuint> p;
   ShaderVariant v;
@@ -52,6 +52,12 @@ std::vector<GLuint> programs(ProgramCache& cache) {
   v.y_axis = v.eye_lit = v.translucent = true;  // a multivariate 2D TF's y, lit: the eye and light passes
   p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   p.push_back(cache.get(shader_defines(v, ShaderPass::Light), fragment_shader(ShaderPass::Light)).id());
+  v = {};  // the cubic filters, shaded post (the B-spline's coefficients, Catmull-Rom's voxel reads)
+  v.shading = v.needs_gradient = true;
+  for (ReconstructionFilter filter : {ReconstructionFilter::BSpline, ReconstructionFilter::CatmullRom}) {
+    v.filter = filter;
+    p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
+  }
   p.push_back(cache.get({}, "saturated_mask.frag.glsl").id());
   return p;
 }

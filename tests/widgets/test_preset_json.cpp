@@ -160,6 +160,32 @@ TEST(PresetRoundTrip, SurfaceScalarIsKeptAndAnOlderPresetWithoutItLoadsAsOn) {
   EXPECT_EQ(loaded, expected) << "nothing else changes";
 }
 
+// The reconstruction filter is saved under /render/filter by name; a preset without it (written
+// before filters existed) means trilinear, and an unknown name is an error naming the field.
+TEST(PresetRoundTrip, TheFilterIsKeptAndAPresetWithoutItLoadsAsTrilinear) {
+  for (const ReconstructionFilter filter : {ReconstructionFilter::Trilinear, ReconstructionFilter::BSpline,
+                                            ReconstructionFilter::CatmullRom}) {
+    Preset p = default_preset();
+    p.document.render.filter = filter;
+    const std::string text = preset_to_json(p);
+    EXPECT_EQ(json::parse(text)["render"]["filter"], json(filter_name(filter)));
+    EXPECT_EQ(preset_from_json(text, "mem.json").document.render.filter, filter);
+  }
+  json old = json::parse(preset_to_json(default_preset()));
+  old["render"].erase("filter");
+  EXPECT_EQ(preset_from_json(old.dump(2), "old.json").document.render.filter, ReconstructionFilter::Trilinear);
+  old["render"]["filter"] = "sinc";
+  try {
+    preset_from_json(old.dump(2), "bad.json");
+    ADD_FAILURE() << "an unknown filter loaded";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("filter"), std::string::npos) << what;
+    EXPECT_NE(what.find("bspline"), std::string::npos) << what << " (the names it takes)";
+  }
+}
+
 TEST(PresetRoundTrip, FormatDetection) {
   EXPECT_TRUE(looks_like_tfwb_preset(json::parse(preset_to_json(default_preset()))));
   EXPECT_TRUE(looks_like_tfwb_preset(json::parse(R"({"format": "other"})")));  // meant as one; loading says why not
