@@ -1,12 +1,14 @@
 #include "app/cli_parse.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "classify/error.h"
 #include "classify/io/text_parse.h"
+#include "render/frame_settings.h"
 
 namespace tfwb::app {
 
@@ -90,6 +92,16 @@ VoxelBox parse_crop(const std::string& text, const std::string& option) {
   }
   if (axis != 3 || text.empty() || text.back() == ',') throw Error("", option, usage);
   return box;
+}
+
+int parse_samples_per_slab(const std::string& text) {
+  if (text == "auto") return kAutomaticSamplesPerSlab;
+  int m = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), m);
+  if (ec != std::errc() || end != text.data() + text.size() || m < 1 || m > kMaxSamplesPerSlab)
+    throw Error("", "--samples-per-slab",
+                "--samples-per-slab expects auto or 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got '" + text + "'");
+  return m;
 }
 
 }  // namespace tfwb::app

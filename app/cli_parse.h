@@ -21,5 +21,7 @@ std::vector<double> parse_positive_numbers(const std::string& text, const std::s
 // "X0:X1,Y0:Y1,Z0:Z1": whole non-negative voxel indices, each range half-open (not checked
 // against a volume here).
 VoxelBox parse_crop(const std::string& text, const std::string& option);
+// --samples-per-slab: auto (kAutomaticSamplesPerSlab) or a count of 1 to kMaxSamplesPerSlab.
+int parse_samples_per_slab(const std::string& text);
 
 }  // namespace tfwb::app

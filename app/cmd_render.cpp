@@ -2,7 +2,6 @@
 // PNG (and PFM); --error-vs-reference measures it against the reference; --turntable N writes N
 // frames around the volume (scene/turntable.h).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -10,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "app/camera_args.h"
@@ -18,6 +18,7 @@
 #include "app/commands.h"
 #include "app/lighting_args.h"
 #include "app/named_tf.h"
+#include "app/reference_args.h"
 #include "app/volume_args.h"
 #include "app/y_volume_args.h"
 #include "classify/analysis/volume_analysis.h"
@@ -45,8 +46,6 @@
 namespace tfwb::app {
 namespace {
 
-constexpr double kMinReferenceStepVoxels = 1.0 / 1024.0;
-
 struct RenderArgs {
   VolumeArgs volume;
   YVolumeArgs y_volume;  // a 2D TF's y axis (docs/multivariate.md)
@@ -64,10 +63,9 @@ struct RenderArgs {
   std::string output;
   int bit_depth = 8;
   std::string float_output;
-  bool reference = false;
-  bool error_vs_reference = false;
+  ReferenceArgs ref;
+  std::string filter = "trilinear";
   double iso = 0.5;
-  double reference_step = 1.0 / 16.0;
   int frames = 5;
   std::string tf = "default";
   std::string preset;
@@ -84,17 +82,6 @@ struct RenderArgs {
   std::string codec;
   std::set<std::string> given;  // options set on the command line (they override the preset's)
 };
-
-// auto, or a count of 1 to kMaxSamplesPerSlab.
-int parse_samples_per_slab(const std::string& text) {
-  if (text == "auto") return kAutomaticSamplesPerSlab;
-  int m = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), m);
-  if (ec != std::errc() || end != text.data() + text.size() || m < 1 || m > kMaxSamplesPerSlab)
-    throw Error("", "--samples-per-slab",
-                "--samples-per-slab expects auto or 1 to " + std::to_string(kMaxSamplesPerSlab) + ", got '" + text + "'");
-  return m;
-}
 
 // --max-error: the cheapest of post and preint (or the mode given) at the slice rate whose
 // estimated error meets the target (scene/error_target.h), reported on stdout.
@@ -125,6 +112,7 @@ std::optional<Preset> apply_preset(RenderArgs& a) {
   if (!given("--surface-scalar")) a.surface_scalar = r.surface_scalar;
   if (!given("--slices-per-voxel") && !given("--slices")) a.slices_per_voxel = r.slices_per_voxel;
   if (!given("--iso")) a.iso = r.iso_value;
+  if (!given("--filter")) a.filter = filter_name(r.filter);
   if (!given("--background")) {
     std::ostringstream bg;
     bg << r.background[0] << "," << r.background[1] << "," << r.background[2];
@@ -163,6 +151,9 @@ void set_sampling(const RenderArgs& a, FrameSettings& settings) {
   settings.samples_per_slab = parse_samples_per_slab(a.samples_per_slab);
   if (!(a.iso >= 0.0 && a.iso <= 1.0)) throw Error("", "--iso", "--iso expects a value s in [0, 1]");
   settings.iso_value = a.iso;
+  const std::optional<ReconstructionFilter> filter = parse_filter(a.filter);
+  if (!filter) throw Error("", "--filter", "--filter expects " + filter_list(", ") + ", got '" + a.filter + "'");
+  settings.filter = *filter;
 }
 
 // What the options say besides the frame settings, checked in the order the options are listed.
@@ -175,11 +166,7 @@ struct RenderChoices {
 
 RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
   RenderChoices choices;
-  // Below 1/1024 voxel a reference ray of a 256^3 volume takes over 10^6 steps (and steps under
-  // about 1e-300 voxel round the count to nothing): a range that ends.
-  if (!(a.reference_step >= kMinReferenceStepVoxels && a.reference_step <= 1.0))
-    throw Error("", "--reference-step",
-                "--reference-step must be in [1/1024, 1] voxels (0.0009765625 to 1), got " + (std::ostringstream() << a.reference_step).str());
+  a.ref.check();
   choices.background = parse_background(a.background);
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
   if (a.given.count("--max-error") > 0 && !(a.max_error > 0.0 && std::isfinite(a.max_error)))
@@ -192,8 +179,7 @@ RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
   if (!skipping) throw Error("", "--skipping", "--skipping expects auto, on or off, got '" + a.skipping + "'");
   settings.skipping = *skipping;
   settings.early_termination.enabled = a.early_termination;
-  if (a.tf != "default" && a.tf != "ramp" && a.tf != "ml-peaks")
-    throw Error("", "--tf", "--tf expects default, ramp or ml-peaks, got '" + a.tf + "'");
+  if (!is_named_tf(a.tf)) throw Error("", "--tf", "--tf expects " + std::string(kNamedTfs) + ", got '" + a.tf + "'");
 
   if (a.preint_source == "table" || a.preint_source == "integrals") {
     const PreintegrationSource source =
@@ -212,28 +198,17 @@ RenderChoices render_choices(const RenderArgs& a, FrameSettings& settings) {
 // The TF: the preset's (1D unless 2D widgets or paint contribute), classify's default 2D TF
 // (seed Fig. 17.7) or the 1D ramp; alpha for one voxel of the smallest spacing (DESIGN.md's l0).
 void set_tf(DocumentScene& document_scene, const RenderArgs& a, const std::optional<Preset>& preset) {
-  const double l0 = document_scene.l0_mm();
-  if (preset) {
-    document_scene.set_document(preset->document);
-  } else if (a.tf == "ramp") {
-    document_scene.set_table(ramp_tf(l0));
-  } else if (a.tf == "ml-peaks") {
-    document_scene.set_table(narrow_peaks_tf(l0));
-  } else {
-    TfTable2D tf_2d = make_default_tf_2d();
-    tf_2d.l0 = l0;
-    document_scene.set_table(std::move(tf_2d));
-  }
+  if (preset) return document_scene.set_document(preset->document);
+  std::visit([&](auto&& tf) { document_scene.set_table(std::move(tf)); }, named_tf(a.tf, document_scene.l0_mm()));
 }
 
 // The CPU reference when the image is one, is measured against it or is exported with it: read
 // from an export, or integrated.
 std::optional<RgbaImage> reference_image(const RenderArgs& a, const SceneData& scene, const FrameSettings& settings) {
-  if (!a.reference_from.empty()) return load_exported_reference(a.reference_from, scene, settings, a.reference_step);
-  if (a.reference || a.error_vs_reference || !a.export_scene.empty()) {
+  if (!a.reference_from.empty()) return load_exported_reference(a.reference_from, scene, settings, a.ref.step);
+  if (a.ref.reference || a.ref.error_vs_reference || !a.export_scene.empty()) {
     ProgressLine progress("reference integration");
-    const ReferenceOptions ref_options{.step_voxels = a.reference_step, .progress = progress.callback()};
-    return render_reference(scene, settings, ref_options);
+    return integrate_reference(scene, settings, a.ref.options(a.volume.spec, scene.volume->view_window, progress.callback()));
   }
   return std::nullopt;
 }
@@ -253,8 +228,9 @@ void print_render(const RenderArgs& a, const std::string& written, const FrameSe
   std::cout << "wrote " << written << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
             << (settings.shading && !settings.surface_scalar ? " without the surface scalar" : "")
+            << (is_cubic(frame_filter(settings)) ? std::string(", ") + filter_name(settings.filter) + " filter" : std::string())
             << (settings.global_light.enabled() ? std::string(", ") + lighting_model_name(settings.global_light.model) : std::string())
-            << (settings.mode == RenderMode::Preint && !a.reference
+            << (settings.mode == RenderMode::Preint && !a.ref.reference
                     ? std::string(", slabs from ") +
                           ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
                                ? "the TF's integrals"
@@ -262,10 +238,12 @@ void print_render(const RenderArgs& a, const std::string& written, const FrameSe
                     : std::string());
   // Last on the line: where the gradients came from, when the frame read any.
   const char* gradients = !scene_needs(settings, document_scene.tf_is_2d()).gradients ? ""
+                          : is_cubic(frame_filter(settings))                         ? ", gradients from the filter's derivative"
                           : document_scene.uses_shader_gradients(settings)           ? ", gradients computed in the shader"
                                                                                      : ", gradients from a texture";
-  if (a.reference) {
-    std::cout << ", CPU reference (step " << a.reference_step << " voxel)" << gradients << "\n";
+  if (a.ref.reference) {
+    std::cout << ", CPU reference (step " << a.ref.step << " voxel" << (a.ref.analytic() ? ", analytic field)" : ")")
+              << gradients << "\n";
   } else {
     std::ostringstream samples;
     if (info.samples_per_slab > 1)
@@ -281,7 +259,7 @@ void print_render(const RenderArgs& a, const std::string& written, const FrameSe
               << gradients << "\n"
               << "GL: " << drawn.gl_name << "\n";
   }
-  if (a.error_vs_reference) {
+  if (a.ref.error_vs_reference) {
     const ImageError e = compare_images(drawn.image, *reference);
     std::cout << "error vs reference (premultiplied RGBA): RMSE " << e.rmse << ", max abs " << e.max_abs << ", PSNR "
               << e.psnr_db << " dB\n"
@@ -318,7 +296,7 @@ void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRe
   render_turntable(
       turntable,
       [&](const FrameSettings& s) {
-        if (!renderer) return render_reference(document_scene.prepare(s), s, {.step_voxels = a.reference_step});
+        if (!renderer) return render_reference(document_scene.prepare(s), s, a.ref.options(a.volume.spec, a.ref.analytic() ? document_scene.field().view_window : ValueWindow{}));
         const TimedFrame frame = draw_timed(document_scene, *renderer, s, 0);
         drawn.info = frame.info;
         return frame.image;
@@ -352,19 +330,19 @@ void run_render(const RenderArgs& args) {
   document_scene.set_gradient_source(choices.gradients);
   // Gradient texels on the CPU only for the CPU's readers: the reference (also behind
   // --error-vs-reference, --progressive and --max-error) and --export-scene.
-  document_scene.set_gradients_on_cpu(a.reference || a.error_vs_reference || a.progressive ||
+  document_scene.set_gradients_on_cpu(a.ref.reference || a.ref.error_vs_reference || a.progressive ||
                                       !a.export_scene.empty() || a.given.count("--max-error") > 0);
   set_tf(document_scene, a, preset);
   if (a.progressive) {
     render_progressive(document_scene, settings,
                        {.output = a.output, .float_output = a.float_output, .bit_depth = a.bit_depth,
-                        .background = choices.background, .frames = a.frames, .reference_step_voxels = a.reference_step,
+                        .background = choices.background, .frames = a.frames, .reference_step_voxels = a.ref.step,
                         .backend = choices.backend, .backend_name = a.backend});
     return;
   }
   std::unique_ptr<GlContext> context;
   std::optional<SliceRenderer> renderer;
-  if (!a.reference || a.error_vs_reference) {
+  if (!a.ref.reference || a.ref.error_vs_reference) {
     try {
       context = create_headless_context(choices.backend);
     } catch (const GlError& e) {
@@ -386,16 +364,16 @@ void run_render(const RenderArgs& args) {
   }
 
   const std::optional<RgbaImage> reference = reference_image(a, scene, settings);
-  if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.reference_step);
+  if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.ref.step);
   DrawnFrame drawn;
   if (renderer) {
     drawn.gl_name = context->backend_name() + ", " + context->info().renderer;
-    const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.error_vs_reference ? a.frames : 0);
+    const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.ref.error_vs_reference ? a.frames : 0);
     drawn.info = frame.info;
     drawn.frame_ms = frame.frame_ms;
-    if (!a.reference) drawn.image = frame.image;
+    if (!a.ref.reference) drawn.image = frame.image;
   }
-  if (a.reference) drawn.image = *reference;
+  if (a.ref.reference) drawn.image = *reference;
 
   const RgbaImage shown = composite_over(drawn.image, choices.background);
   OutputBatch batch;  // -o and --float together, or neither
@@ -443,11 +421,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output PNG (with --turntable: a pattern frames_%03d.png, or a .avi, .mp4 or .mkv video)")->required();
   cmd->add_option("--bit-depth", args->bit_depth, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
   cmd->add_option("--float", args->float_output, "Also write the image as a float PFM");
-  cmd->add_flag("--reference", args->reference, "Render with the CPU reference integrator instead of OpenGL");
-  cmd->add_flag("--error-vs-reference", args->error_vs_reference,
-                "Print RMSE, max abs error and PSNR against the reference, and the GPU frame time");
+  add_reference_options(*cmd, args->ref);
+  cmd->add_option("--filter", args->filter, filter_list(" | ") + ": how s is reconstructed between voxels (not in preclass)")
+      ->capture_default_str();
   cmd->add_option("--iso", args->iso, "Iso-value s in [0, 1] for --mode iso")->capture_default_str();
-  cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels, 1/1024 to 1")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames timed by --error-vs-reference")->capture_default_str();
   cmd->add_option("--skipping", args->skipping,
                   "Empty-space skipping: auto (when at most 90 % of the bricks are visible, or unshaded post with a 1D TF) | on | off")
@@ -487,7 +464,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--codec", args->codec, "--turntable video: FourCC (default MJPG for .avi, avc1 (H.264) for .mp4 and .mkv)");
   cmd->callback([args, cmd] {
     note_given_lighting_options(*cmd, args->lighting);
-    for (const char* option : {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso",
+    note_given_reference_options(*cmd, args->ref);
+    for (const char* option : {"--mode", "--shade", "--surface-scalar", "--slices-per-voxel", "--slices", "--iso", "--filter",
                                "--background", "--max-error", "--turntable", "--fps", "--codec"})
       if (cmd->count(option) > 0) args->given.insert(option);
     run_render(*args);
