@@ -20,10 +20,12 @@
 #include "classify/io/byte_io.h"
 #include "classify/preintegration/preintegration_integrals.h"
 #include "classify/preintegration/preintegration_table.h"
+#include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
 #include "render/gl/gl_context.h"
 #include "render/reference/reference_integrator.h"
 #include "render/slicer/slice_renderer.h"
+#include "scene/analytic_field.h"
 #include "scene/bench_report.h"
 #include "scene/bench_scenes.h"
 #include "scene/progress.h"
@@ -37,6 +39,8 @@ struct BenchArgs {
   std::string modes = "preclass,post,preint";
   std::string shading = "both";
   std::string rates = "0.25,0.5,1,2,4,8";
+  std::string filters = "trilinear";
+  bool analytic = false;  // also measure against the image of a synthetic volume's analytic field
   int frames = 5;
   std::string size = "256x256";
   double reference_step = 1.0 / 16.0;
@@ -67,6 +71,7 @@ struct Plan {
   std::vector<RenderMode> modes;
   std::vector<bool> shadings;
   std::vector<double> rates;
+  std::vector<ReconstructionFilter> filters;
   int width = 0, height = 0;
 };
 
@@ -90,6 +95,11 @@ Plan make_plan(const BenchArgs& a) {
   else if (a.shading == "off") p.shadings = {false};
   else if (a.shading == "on") p.shadings = {true};
   else throw Error("", "--shading", "--shading expects off, on or both, got '" + a.shading + "'");
+  for (const std::string& name : split_list(a.filters, "--filters")) {
+    const auto filter = parse_filter(name);
+    if (!filter) throw Error("", "--filters", "--filters takes " + filter_list(", ") + ", got '" + name + "'");
+    p.filters.push_back(*filter);
+  }
   p.rates = parse_positive_numbers(a.rates, "--rates");
   for (double r : p.rates)
     if (r > 64.0) throw Error("", "--rates", "slice rates must be at most 64 per voxel");
@@ -101,9 +111,66 @@ Plan make_plan(const BenchArgs& a) {
 }
 
 void print_row(const BenchRow& r) {
-  std::printf("%-11s %-8s %-6s %5g %6d %9.2f %9.3g %9.3g %7.2f\n", r.scene.c_str(), r.mode.c_str(), r.shading ? "shaded" : "-",
-              r.slices_per_voxel, r.slices, r.frame_ms, r.rmse, r.max_abs, r.psnr_db);
+  std::printf("%-11s %-8s %-6s %-11s %5g %6d %9.2f %9.3g %9.3g %7.2f", r.scene.c_str(), r.mode.c_str(),
+              r.shading ? "shaded" : "-", r.filter.c_str(), r.slices_per_voxel, r.slices, r.frame_ms, r.rmse, r.max_abs,
+              r.psnr_db);
+  if (r.rmse_analytic >= 0.0) std::printf(" %9.3g", r.rmse_analytic);
+  std::printf("\n");
   std::fflush(stdout);
+}
+
+// What a frame is measured against: the trilinear reference of its shading, and the analytic
+// field's image where there is one.
+struct Truths {
+  const RgbaImage& reference;
+  double reference_ms = 0.0;
+  const RgbaImage* analytic = nullptr;
+};
+
+// The frames of `s` (mode, shading, filter) at each of the plan's rates: timed, measured and
+// printed; `keep(rate, image)` sees each rate's image.
+template <class Keep>
+void measure_rates(const BenchScene& scene, SliceRenderer& renderer, FrameSettings s, const Plan& plan, int frames,
+                   const Truths& truth, std::vector<BenchRow>& rows, Keep keep) {
+  SceneData data = scene.scene_data();
+  std::optional<PreintegrationTexture> table;
+  double table_ms = 0.0;
+  if (s.mode == RenderMode::Preint) {  // load_scene needs a table; the right one comes per rate
+    s.slices_per_voxel = plan.rates.front();
+    const auto start = std::chrono::steady_clock::now();
+    table = preintegration_for(scene, s);
+    table_ms = elapsed_ms(start);
+    data.preintegration = &*table;
+  }
+  load_scene(renderer, data, s);
+  for (std::size_t ri = 0; ri < plan.rates.size(); ++ri) {
+    s.slices_per_voxel = plan.rates[ri];
+    if (s.mode == RenderMode::Preint && ri > 0) {
+      const auto start = std::chrono::steady_clock::now();
+      table = preintegration_for(scene, s);
+      table_ms = elapsed_ms(start);
+      renderer.set_preintegration(*table);
+    }
+    const FrameInfo info = renderer.draw(s);  // compiles the variant, warms the caches
+    renderer.finish();
+    std::vector<double> times;
+    for (int f = 0; f < frames; ++f) {
+      const auto start = std::chrono::steady_clock::now();
+      renderer.draw(s);
+      renderer.finish();
+      times.push_back(elapsed_ms(start));
+    }
+    const RgbaImage image = renderer.read();
+    const ImageError e = compare_images(image, truth.reference);
+    BenchRow r{.scene = scene.name, .mode = mode_name(s.mode), .shading = s.shading, .slices_per_voxel = s.slices_per_voxel,
+               .slices = info.slice_count, .frame_ms = median(times), .frames = frames, .table_ms = table_ms,
+               .filter = filter_name(s.filter), .rmse = e.rmse, .max_abs = e.max_abs, .psnr_db = e.psnr_db,
+               .reference_ms = truth.reference_ms};
+    if (truth.analytic) r.rmse_analytic = compare_images(image, *truth.analytic).rmse;
+    print_row(r);
+    rows.push_back(r);
+    keep(s.slices_per_voxel, image);
+  }
 }
 
 void run_bench(const BenchArgs& args) {
@@ -119,7 +186,8 @@ void run_bench(const BenchArgs& args) {
   const GlContextInfo gl = context->info();
   std::cout << "tfwb bench render: " << plan.width << "x" << plan.height << ", median of " << args.frames
             << " frames (glFinish), reference step " << args.reference_step << " voxel; GL " << gl.renderer << "\n"
-            << "scene       mode     shade  rate slices  frame_ms      rmse   max_abs    psnr\n";
+            << "scene       mode     shade  filter       rate slices  frame_ms      rmse   max_abs    psnr"
+            << (args.analytic ? "  analytic" : "") << "\n";
   std::vector<BenchRow> rows;
   std::vector<MontageRow> montage;
   const double low_rate = *std::min_element(plan.rates.begin(), plan.rates.end());
@@ -141,6 +209,7 @@ void run_bench(const BenchArgs& args) {
     // The truth of each shading variant: the post-classified integral, converged.
     std::map<bool, RgbaImage> reference;
     std::map<bool, double> reference_ms;
+    std::map<bool, RgbaImage> analytic;  // the analytic field's image, where the scene has one
     for (const bool shading : plan.shadings) {
       FrameSettings s = base;
       s.mode = RenderMode::Post;
@@ -150,68 +219,46 @@ void run_bench(const BenchArgs& args) {
       reference[shading] = render_reference(scene->scene_data(), s,
                                             {.step_voxels = args.reference_step, .progress = progress.callback()});
       reference_ms[shading] = elapsed_ms(start);
+      if (args.analytic && scene->volume_name.rfind("synthetic:", 0) == 0) {
+        ProgressLine analytic_progress("analytic image " + name + (shading ? " shaded" : ""));
+        ReferenceOptions options{.step_voxels = args.reference_step, .progress = analytic_progress.callback()};
+        options.analytic = analytic_s(scene->volume_name, scene->field.view_window);
+        analytic[shading] = render_reference(scene->scene_data(), s, options);
+      }
     }
 
     MontageRow row{.title = name + ": " + scene->description, .tiles = {}};
     const bool montage_shading = plan.shadings.front();
     row.tiles.push_back({"reference", reference[montage_shading]});
-    std::map<std::pair<RenderMode, double>, RgbaImage> montage_images;
+    if (analytic.count(montage_shading)) row.tiles.push_back({"analytic field", analytic[montage_shading]});
+    std::map<std::tuple<ReconstructionFilter, RenderMode, double>, RgbaImage> montage_images;
     SliceRenderer renderer(*context);
-    for (const RenderMode mode : plan.modes)
-      for (const bool shading : plan.shadings) {
-        FrameSettings s = base;
-        s.mode = mode;
-        s.shading = shading;
-        SceneData data = scene->scene_data();
-        std::optional<PreintegrationTexture> table;
-        double table_ms = 0.0;
-        if (mode == RenderMode::Preint) {  // load_scene needs a table; the right one comes per rate
-          s.slices_per_voxel = plan.rates.front();
-          const auto start = std::chrono::steady_clock::now();
-          table = preintegration_for(*scene, s);
-          table_ms = elapsed_ms(start);
-          data.preintegration = &*table;
+    for (const ReconstructionFilter filter : plan.filters) {
+      scene->with_filter(filter);
+      for (const RenderMode mode : plan.modes)
+        for (const bool shading : plan.shadings) {
+          FrameSettings s = base;
+          s.mode = mode;
+          s.shading = shading;
+          s.filter = filter;
+          const Truths truth{reference[shading], reference_ms[shading], analytic.count(shading) ? &analytic[shading] : nullptr};
+          measure_rates(*scene, renderer, s, plan, args.frames, truth, rows, [&](double rate, const RgbaImage& image) {
+            if (shading == montage_shading && (rate == 1.0 || rate == low_rate)) montage_images[{filter, mode, rate}] = image;
+          });
         }
-        load_scene(renderer, data, s);
-        for (std::size_t ri = 0; ri < plan.rates.size(); ++ri) {
-          s.slices_per_voxel = plan.rates[ri];
-          if (mode == RenderMode::Preint && ri > 0) {
-            const auto start = std::chrono::steady_clock::now();
-            table = preintegration_for(*scene, s);
-            table_ms = elapsed_ms(start);
-            renderer.set_preintegration(*table);
-          }
-          const FrameInfo info = renderer.draw(s);  // compiles the variant, warms the caches
-          renderer.finish();
-          std::vector<double> times;
-          for (int f = 0; f < args.frames; ++f) {
-            const auto start = std::chrono::steady_clock::now();
-            renderer.draw(s);
-            renderer.finish();
-            times.push_back(elapsed_ms(start));
-          }
-          const RgbaImage image = renderer.read();
-          const ImageError e = compare_images(image, reference[shading]);
-          BenchRow r{.scene = name, .mode = mode_name(mode), .shading = shading, .slices_per_voxel = s.slices_per_voxel,
-                     .slices = info.slice_count, .frame_ms = median(times), .frames = args.frames,
-                     .table_ms = table_ms, .rmse = e.rmse, .max_abs = e.max_abs, .psnr_db = e.psnr_db,
-                     .reference_ms = reference_ms[shading]};
-          print_row(r);
-          rows.push_back(r);
-          if (shading == montage_shading && (s.slices_per_voxel == 1.0 || s.slices_per_voxel == low_rate))
-            montage_images[{mode, s.slices_per_voxel}] = image;
-        }
-      }
+    }
     std::vector<double> montage_rates{1.0};
     if (low_rate != 1.0) montage_rates.push_back(low_rate);
     for (const double rate : montage_rates)
-      for (const RenderMode mode : plan.modes) {
-        const auto it = montage_images.find({mode, rate});
-        if (it == montage_images.end()) continue;
-        char text[64];
-        std::snprintf(text, sizeof text, "%s %g/voxel", mode_name(mode), rate);
-        row.tiles.push_back({text, it->second});
-      }
+      for (const ReconstructionFilter filter : plan.filters)
+        for (const RenderMode mode : plan.modes) {
+          const auto it = montage_images.find({filter, mode, rate});
+          if (it == montage_images.end()) continue;
+          char text[64];
+          std::snprintf(text, sizeof text, "%s %g/voxel%s%s", mode_name(mode), rate, is_cubic(filter) ? " " : "",
+                        is_cubic(filter) ? filter_name(filter) : "");
+          row.tiles.push_back({text, it->second});
+        }
     montage.push_back(std::move(row));
     std::cout << "reference " << name << ": " << reference_ms[plan.shadings.front()] << " ms\n";
   }
@@ -238,6 +285,11 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--shading", args->shading, "off | on | both")->capture_default_str();
   cmd->add_option("--rates", args->rates, "Slice rates (slices per voxel), comma-separated")->capture_default_str();
+  cmd->add_option("--filters", args->filters, "Comma-separated reconstruction filters: " + filter_list(", "))
+      ->capture_default_str();
+  cmd->add_flag("--analytic", args->analytic,
+                "Also measure each frame against the image of the analytic field the synthetic scenes sample "
+                "(the rmse column stays against the trilinear reference)");
   cmd->add_option("--frames", args->frames, "Frames per measurement (the median is reported)")->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
@@ -38,11 +39,19 @@ void label(cv::Mat& image, const std::string& text, cv::Point at, double scale, 
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA);
 }
 
-cv::Scalar curve_color(const std::string& mode, bool shading) {
-  const cv::Scalar base = mode == "preclass" ? cv::Scalar(40, 40, 220) : mode == "post" ? cv::Scalar(200, 90, 20)
-                                                                                    : cv::Scalar(40, 160, 40);
+// Hue by mode, darker shaded; the cubic filters' curves in the mode's colour turned toward
+// another hue (its channels rotated once for the B-spline, twice for Catmull-Rom).
+cv::Scalar curve_color(const std::string& mode, bool shading, const std::string& filter) {
+  cv::Scalar base = mode == "preclass" ? cv::Scalar(40, 40, 220) : mode == "post" ? cv::Scalar(200, 90, 20)
+                                                                              : cv::Scalar(40, 160, 40);
+  const int turns = filter == "bspline" ? 1 : filter == "catmull-rom" ? 2 : 0;
+  for (int t = 0; t < turns; ++t) base = cv::Scalar(0.5 * base[2] + 0.5 * base[0], base[0], base[1]);
   return shading ? base * 0.6 : base;
 }
+
+// The error a row is plotted at: against the analytic image where measured (where the filters
+// pay), else against the reference.
+double plotted_error(const BenchRow& r) { return std::max(r.rmse_analytic >= 0.0 ? r.rmse_analytic : r.rmse, 1e-8); }
 
 struct Axis {
   double lo_log, hi_log;  // decades
@@ -62,7 +71,7 @@ cv::Mat plot_panel(const std::string& scene, const std::vector<const BenchRow*>&
   double t_lo = 1e300, t_hi = 0, e_lo = 1e300, e_hi = 0;
   for (const BenchRow* r : rows) {
     t_lo = std::min(t_lo, r->frame_ms), t_hi = std::max(t_hi, r->frame_ms);
-    const double e = std::max(r->rmse, 1e-8);
+    const double e = plotted_error(*r);
     e_lo = std::min(e_lo, e), e_hi = std::max(e_hi, e);
   }
   t_lo = std::max(t_lo, 1e-3);
@@ -81,21 +90,23 @@ cv::Mat plot_panel(const std::string& scene, const std::vector<const BenchRow*>&
   cv::rectangle(panel, {left, top}, {width - right, height - bottom}, cv::Scalar(120, 120, 120));
   label(panel, scene, {left, 22}, 0.6, cv::Scalar(0, 0, 0), false);
   label(panel, "frame time (ms, median)", {left + 90, height - 10}, 0.45, cv::Scalar(0, 0, 0), false);
-  label(panel, "RMSE", {8, top - 10}, 0.45, cv::Scalar(0, 0, 0), false);
-  // One curve per (mode, shading), through increasing slice rates.
-  std::map<std::pair<std::string, bool>, std::vector<const BenchRow*>> curves;
-  for (const BenchRow* r : rows) curves[{r->mode, r->shading}].push_back(r);
+  const bool analytic = std::any_of(rows.begin(), rows.end(), [](const BenchRow* r) { return r->rmse_analytic >= 0.0; });
+  label(panel, analytic ? "RMSE vs the analytic field" : "RMSE", {8, top - 10}, 0.45, cv::Scalar(0, 0, 0), false);
+  // One curve per (mode, shading, filter), through increasing slice rates.
+  std::map<std::tuple<std::string, bool, std::string>, std::vector<const BenchRow*>> curves;
+  for (const BenchRow* r : rows) curves[{r->mode, r->shading, r->filter}].push_back(r);
   int legend_y = top + 14;
   for (auto& [key, points] : curves) {
     std::sort(points.begin(), points.end(), [](auto* a, auto* b) { return a->slices_per_voxel < b->slices_per_voxel; });
-    const cv::Scalar color = curve_color(key.first, key.second);
+    const auto& [mode, shading, filter] = key;
+    const cv::Scalar color = curve_color(mode, shading, filter);
     std::vector<cv::Point> line;
     for (const BenchRow* r : points)
       line.emplace_back(static_cast<int>(std::lround(x.map(std::max(r->frame_ms, 1e-3)))),
-                        static_cast<int>(std::lround(y.map(std::max(r->rmse, 1e-8)))));
+                        static_cast<int>(std::lround(y.map(plotted_error(*r)))));
     cv::polylines(panel, line, false, color, 2, cv::LINE_AA);
     for (std::size_t i = 0; i < line.size(); ++i) {
-      if (key.second)
+      if (shading)
         cv::rectangle(panel, line[i] - cv::Point(4, 4), line[i] + cv::Point(4, 4), color, cv::FILLED);
       else
         cv::circle(panel, line[i], 4, color, cv::FILLED, cv::LINE_AA);
@@ -104,9 +115,10 @@ cv::Mat plot_panel(const std::string& scene, const std::vector<const BenchRow*>&
     }
     const cv::Point mark(width - right + 14, legend_y);
     cv::line(panel, mark - cv::Point(8, 0), mark + cv::Point(8, 0), color, 2);
-    if (key.second) cv::rectangle(panel, mark - cv::Point(3, 3), mark + cv::Point(3, 3), color, cv::FILLED);
+    if (shading) cv::rectangle(panel, mark - cv::Point(3, 3), mark + cv::Point(3, 3), color, cv::FILLED);
     else cv::circle(panel, mark, 3, color, cv::FILLED);
-    label(panel, key.first + (key.second ? " shaded" : ""), mark + cv::Point(14, 5), 0.45, cv::Scalar(0, 0, 0), false);
+    label(panel, mode + (shading ? " shaded" : "") + (filter == "trilinear" ? "" : " " + filter), mark + cv::Point(14, 5),
+          0.42, cv::Scalar(0, 0, 0), false);
     legend_y += 22;
   }
   label(panel, "labels: slices/voxel", {width - right + 6, legend_y + 10}, 0.38, cv::Scalar(90, 90, 90), false);
@@ -128,11 +140,15 @@ cv::Mat to_bgr8(const RgbaImage& image) {
 
 std::string bench_csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
-  out << "scene,mode,shading,slices_per_voxel,slices,frame_ms_median,frames,table_ms,rmse,max_abs,psnr_db,reference_ms\n";
-  for (const BenchRow& r : rows)
-    out << r.scene << ',' << r.mode << ',' << (r.shading ? 1 : 0) << ',' << r.slices_per_voxel << ',' << r.slices << ','
-        << r.frame_ms << ',' << r.frames << ',' << r.table_ms << ',' << r.rmse << ',' << r.max_abs << ',' << r.psnr_db << ','
-        << r.reference_ms << '\n';
+  out << "scene,mode,shading,filter,slices_per_voxel,slices,frame_ms_median,frames,table_ms,rmse,max_abs,psnr_db,"
+         "reference_ms,rmse_analytic\n";
+  for (const BenchRow& r : rows) {
+    out << r.scene << ',' << r.mode << ',' << (r.shading ? 1 : 0) << ',' << r.filter << ',' << r.slices_per_voxel << ','
+        << r.slices << ',' << r.frame_ms << ',' << r.frames << ',' << r.table_ms << ',' << r.rmse << ',' << r.max_abs << ','
+        << r.psnr_db << ',' << r.reference_ms << ',';
+    if (r.rmse_analytic >= 0.0) out << r.rmse_analytic;  // empty where not measured
+    out << '\n';
+  }
   return out.str();
 }
 

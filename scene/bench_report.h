@@ -19,7 +19,9 @@ struct BenchRow {
   double frame_ms = 0.0;  // median over `frames` frames, glFinish included
   int frames = 0;
   double table_ms = 0.0;  // pre-integration table build (preint only), not in frame_ms
-  double rmse = 0.0, max_abs = 0.0, psnr_db = 0.0;  // against the scene's reference
+  std::string filter = "trilinear";  // the reconstruction filter (classify/reconstruction_filter.h)
+  double rmse = 0.0, max_abs = 0.0, psnr_db = 0.0;  // against the scene's (trilinear) reference
+  double rmse_analytic = -1.0;  // against the image of the analytic field (--analytic); -1 where not measured
   double reference_ms = 0.0;  // the CPU reference of the same scene and shading
 };
 

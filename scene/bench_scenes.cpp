@@ -48,6 +48,7 @@ void set_fields(BenchScene& scene, const Volume& volume, const ValueWindow& wind
   GradientField gradient = GradientField::compute(volume);
   const double g_max = gradient.percentile(kDefaultGradientPercentile);
   scene.gradients = GradientVolume::from_field(gradient, g_max > 0.0 ? g_max : 1.0);
+  scene.shader_gradients = ShaderGradients::for_window(scene.gradients.g_max, window);
 }
 
 void apply_preset(BenchScene& scene, const Volume& volume, const std::filesystem::path& preset_path) {

@@ -31,13 +31,20 @@ struct BenchScene {
   std::string volume_name;
   ScalarField field;
   GradientVolume gradients;
+  ShaderGradients shader_gradients;  // the same g_max: the scale of a cubic filter's gradients
+  std::optional<ScalarField> bspline;  // the field's B-spline coefficients, once a filter asks (with_filter)
   std::optional<TfTable1D> tf_1d;
   std::optional<TfTable2D> tf_2d;
   CameraSpec camera;
 
   SceneData scene_data() const {
-    return {.volume = &field, .gradients = &gradients, .tf_1d = tf_1d ? &*tf_1d : nullptr,
-            .tf_2d = tf_2d ? &*tf_2d : nullptr};
+    return {.volume = &field, .gradients = &gradients, .shader_gradients = &shader_gradients,
+            .tf_1d = tf_1d ? &*tf_1d : nullptr, .tf_2d = tf_2d ? &*tf_2d : nullptr,
+            .bspline_coefficients = bspline ? &*bspline : nullptr};
+  }
+  // Makes what frames with `filter` read (the B-spline's coefficients) if not made yet.
+  void with_filter(ReconstructionFilter filter) {
+    if (filter == ReconstructionFilter::BSpline && !bspline) bspline = field.bspline_coefficients();
   }
 };
 

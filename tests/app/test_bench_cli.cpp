@@ -30,6 +30,7 @@ std::vector<Row> read_csv(const std::filesystem::path& path) {
     std::stringstream s(text);
     std::string item;
     while (std::getline(s, item, ',')) items.push_back(item);
+    if (!text.empty() && text.back() == ',') items.emplace_back();  // an empty last field
     return items;
   };
   if (std::getline(in, line)) header = split(line);
@@ -85,10 +86,34 @@ TEST(BenchRenderCli, MeasuresEveryModeAndRateAndWritesCsvPlotAndMontage) {
   EXPECT_EQ(montage.rows, 24 + 32);
 }
 
+// Per filter, the error against the analytic field's image next to the trilinear reference's:
+// the B-spline reconstructs the Marschner-Lobb signal nearer the truth than trilinear does.
+TEST(BenchRenderCli, FiltersAreMeasuredAgainstTheAnalyticField) {
+  test::TempDir dir;
+  const auto r = test::run_command(test::tfwb_exe() +
+                                   " bench render --scenes ml --modes post --shading off --filters trilinear,bspline"
+                                   " --analytic --rates 4 --frames 1 --size 32x32 -o " + dir.path().string() + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = read_csv(dir / "render_bench.csv");
+  ASSERT_EQ(rows.size(), 2u) << "2 filters x 1 rate";
+  std::map<std::string, double> analytic, reference;
+  for (const Row& row : rows) {
+    analytic[row.at("filter")] = number(row, "rmse_analytic");
+    reference[row.at("filter")] = number(row, "rmse");
+  }
+  std::printf("  vs analytic: trilinear %.3g, bspline %.3g; vs the trilinear reference: %.3g, %.3g\n", analytic["trilinear"],
+              analytic["bspline"], reference["trilinear"], reference["bspline"]);
+  EXPECT_GT(analytic["trilinear"], 0.0);
+  EXPECT_LT(analytic["bspline"], 0.8 * analytic["trilinear"]);
+  // Trilinear frames converge to the trilinear reference; the B-spline's to another image.
+  EXPECT_LT(reference["trilinear"], analytic["trilinear"]);
+  EXPECT_GT(reference["bspline"], reference["trilinear"]);
+}
+
 TEST(BenchRenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   test::TempDir dir;
   for (const std::string bad : {"--scenes legendre-1,nowhere", "--modes mip", "--rates 0,1", "--rates 1,,2", "--shading maybe",
-                                "--frames 0", "--size 0x3"}) {
+                                "--frames 0", "--size 0x3", "--filters sinc"}) {
     const auto out = dir / "out";
     const std::string scene = bad.starts_with("--scenes") ? "" : "--scenes legendre-1 ";
     const auto r = test::run_command(test::tfwb_exe() + " bench render " + scene + bad + " -o " + out.string() + " 2>&1");
