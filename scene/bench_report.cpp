@@ -88,10 +88,10 @@ cv::Mat plot_panel(const std::string& scene, const std::vector<const BenchRow*>&
     label(panel, "1e" + format_number(d, "%.0f"), {8, py + 5}, 0.42, cv::Scalar(60, 60, 60), false);
   }
   cv::rectangle(panel, {left, top}, {width - right, height - bottom}, cv::Scalar(120, 120, 120));
-  label(panel, scene, {left, 22}, 0.6, cv::Scalar(0, 0, 0), false);
-  label(panel, "frame time (ms, median)", {left + 90, height - 10}, 0.45, cv::Scalar(0, 0, 0), false);
   const bool analytic = std::any_of(rows.begin(), rows.end(), [](const BenchRow* r) { return r->rmse_analytic >= 0.0; });
-  label(panel, analytic ? "RMSE vs the analytic field" : "RMSE", {8, top - 10}, 0.45, cv::Scalar(0, 0, 0), false);
+  label(panel, scene, {analytic ? left + 90 : left, 22}, 0.6, cv::Scalar(0, 0, 0), false);
+  label(panel, "frame time (ms, median)", {left + 90, height - 10}, 0.45, cv::Scalar(0, 0, 0), false);
+  label(panel, analytic ? "RMSE vs analytic" : "RMSE", {8, top - 10}, 0.45, cv::Scalar(0, 0, 0), false);
   // One curve per (mode, shading, filter), through increasing slice rates.
   std::map<std::tuple<std::string, bool, std::string>, std::vector<const BenchRow*>> curves;
   for (const BenchRow* r : rows) curves[{r->mode, r->shading, r->filter}].push_back(r);
@@ -117,8 +117,11 @@ cv::Mat plot_panel(const std::string& scene, const std::vector<const BenchRow*>&
     cv::line(panel, mark - cv::Point(8, 0), mark + cv::Point(8, 0), color, 2);
     if (shading) cv::rectangle(panel, mark - cv::Point(3, 3), mark + cv::Point(3, 3), color, cv::FILLED);
     else cv::circle(panel, mark, 3, color, cv::FILLED);
-    label(panel, mode + (shading ? " shaded" : "") + (filter == "trilinear" ? "" : " " + filter), mark + cv::Point(14, 5),
-          0.42, cv::Scalar(0, 0, 0), false);
+    // Short where a filter is named: "preint sh c-rom" fits the legend.
+    const bool cubic = filter != "trilinear";
+    const std::string text = mode + (shading ? (cubic ? " sh" : " shaded") : "") +
+                             (cubic ? " " + std::string(filter == "catmull-rom" ? "c-rom" : filter) : "");
+    label(panel, text, mark + cv::Point(14, 5), 0.42, cv::Scalar(0, 0, 0), false);
     legend_y += 22;
   }
   label(panel, "labels: slices/voxel", {width - right + 6, legend_y + 10}, 0.38, cv::Scalar(90, 90, 90), false);

@@ -233,7 +233,7 @@ struct OutputFrame {
   std::uint64_t scene_generation = 0;  // of the scene when it began: a change begins it again
   double ms_per_slice = 0.0;
   int step_slices = 1;
-  std::optional<RgbaImage> image;  // once drawn; written in the UI frame after (`write_next`)
+  std::optional<RgbaImage> image{};  // once drawn; written in the UI frame after (`write_next`)
   bool write_next = false;
 };
 
