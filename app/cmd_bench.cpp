@@ -151,19 +151,11 @@ void measure_rates(const BenchScene& scene, SliceRenderer& renderer, FrameSettin
       table_ms = elapsed_ms(start);
       renderer.set_preintegration(*table);
     }
-    const FrameInfo info = renderer.draw(s);  // compiles the variant, warms the caches
-    renderer.finish();
-    std::vector<double> times;
-    for (int f = 0; f < frames; ++f) {
-      const auto start = std::chrono::steady_clock::now();
-      renderer.draw(s);
-      renderer.finish();
-      times.push_back(elapsed_ms(start));
-    }
-    const RgbaImage image = renderer.read();
+    const TimedFrame timed = draw_timed(renderer, s, frames);  // the first draw compiles the variant, untimed
+    const RgbaImage& image = timed.image;
     const ImageError e = compare_images(image, truth.reference);
     BenchRow r{.scene = scene.name, .mode = mode_name(s.mode), .shading = s.shading, .slices_per_voxel = s.slices_per_voxel,
-               .slices = info.slice_count, .frame_ms = median(times), .frames = frames, .table_ms = table_ms,
+               .slices = timed.info.slice_count, .frame_ms = timed.frame_ms, .frames = frames, .table_ms = table_ms,
                .filter = filter_name(s.filter), .rmse = e.rmse, .max_abs = e.max_abs, .psnr_db = e.psnr_db,
                .reference_ms = truth.reference_ms};
     if (truth.analytic) r.rmse_analytic = compare_images(image, *truth.analytic).rmse;

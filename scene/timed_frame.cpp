@@ -15,6 +15,10 @@ double median(std::vector<double> values) {
 TimedFrame draw_timed(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings, int frames) {
   scene.prepare(settings);
   scene.upload(renderer, settings);
+  return draw_timed(renderer, settings, frames);
+}
+
+TimedFrame draw_timed(SliceRenderer& renderer, const FrameSettings& settings, int frames) {
   TimedFrame t;
   t.info = renderer.draw(settings);  // the first frame compiles the shader variant
   renderer.finish();

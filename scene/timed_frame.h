@@ -21,6 +21,8 @@ struct TimedFrame {
 double median(std::vector<double> values);
 
 TimedFrame draw_timed(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& settings, int frames);
+// The same of what `renderer` holds already.
+TimedFrame draw_timed(SliceRenderer& renderer, const FrameSettings& settings, int frames);
 
 // How a report names a frame's slices: "93 slices", or "93 slices of 8 samples".
 std::string slices_phrase(const FrameInfo& info);

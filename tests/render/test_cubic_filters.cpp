@@ -18,6 +18,7 @@
 #include "render/slicer/scene_data.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
+#include "support/render_scene_image.h"
 #include "support/render_test_scenes.h"
 #include "support/volume_of_function.h"
 
@@ -178,12 +179,7 @@ class CubicFilterRender : public test::GlContextTest {
               .tf_2d = two_d ? &tf_2d : nullptr, .bspline_coefficients = &coefficients};
     }
   };
-  static RgbaImage gpu(const SceneData& scene, const FrameSettings& s) {
-    SliceRenderer renderer(context());
-    load_scene(renderer, scene, s);
-    renderer.draw(s);
-    return renderer.read();
-  }
+  static RgbaImage gpu(const SceneData& scene, const FrameSettings& s) { return test::render_scene_image(context(), scene, s); }
 };
 
 // Each frame's error against the reference with its own filter is of the trilinear frame's
@@ -238,10 +234,7 @@ TEST_F(CubicFilterRender, FramesMatchTheReferenceWithTheSameFilterInEveryMode) {
 TEST_F(CubicFilterRender, PreintWithEachFilterMatchesItsReference) {
   const Scene sc;
   FrameSettings s = test::oblique_view(RenderMode::Preint, true);
-  const double spacing = slice_spacing_mm(s, sc.field.extent_mm(), sc.field.spacing_mm);
-  const auto table = PreintegrationTexture::from_table(build_preintegration_table(sc.tf_1d, spacing));
-  SceneData scene = sc.with(false);
-  scene.preintegration = &table;
+  const SceneData scene = sc.with(false);  // the frames' table: render_scene_image's, for their slab length
   const RgbaImage trilinear = gpu(scene, s);
   for (ReconstructionFilter filter : {ReconstructionFilter::BSpline, ReconstructionFilter::CatmullRom}) {
     s.filter = filter;
