@@ -44,6 +44,7 @@ struct BenchArgs {
   int frames = 5;
   std::string size = "256x256";
   double reference_step = 1.0 / 16.0;
+  double reference_tolerance = 1e-6;  // per pixel; 0: fixed sub-steps
   std::string data_dir;
   std::string presets_dir = TFWB_PRESETS_DIR;
   std::string output;
@@ -107,6 +108,8 @@ Plan make_plan(const BenchArgs& a) {
   if (a.frames < 1) throw Error("", "--frames", "--frames must be at least 1");
   if (!(a.reference_step > 0.0 && a.reference_step <= 1.0))
     throw Error("", "--reference-step", "--reference-step must be in (0, 1] voxels");
+  if (!(a.reference_tolerance >= 0.0 && a.reference_tolerance <= 1e-2))
+    throw Error("", "--reference-tolerance", "--reference-tolerance must be in [0, 0.01] (0: fixed sub-steps)");
   return p;
 }
 
@@ -177,7 +180,8 @@ void run_bench(const BenchArgs& args) {
   const auto context = create_osmesa_context();
   const GlContextInfo gl = context->info();
   std::cout << "tfwb bench render: " << plan.width << "x" << plan.height << ", median of " << args.frames
-            << " frames (glFinish), reference step " << args.reference_step << " voxel; GL " << gl.renderer << "\n"
+            << " frames (glFinish), reference step " << args.reference_step << " voxel, tolerance "
+            << args.reference_tolerance << "; GL " << gl.renderer << "\n"
             << "scene       mode     shade  filter       rate slices  frame_ms      rmse   max_abs    psnr"
             << (args.analytic ? "  analytic" : "") << "\n";
   std::vector<BenchRow> rows;
@@ -209,11 +213,13 @@ void run_bench(const BenchArgs& args) {
       ProgressLine progress("reference " + name + (shading ? " shaded" : ""));
       const auto start = std::chrono::steady_clock::now();
       reference[shading] = render_reference(scene->scene_data(), s,
-                                            {.step_voxels = args.reference_step, .progress = progress.callback()});
+                                            {.step_voxels = args.reference_step, .tolerance = args.reference_tolerance,
+                                             .progress = progress.callback()});
       reference_ms[shading] = elapsed_ms(start);
       if (args.analytic && scene->volume_name.rfind("synthetic:", 0) == 0) {
         ProgressLine analytic_progress("analytic image " + name + (shading ? " shaded" : ""));
-        ReferenceOptions options{.step_voxels = args.reference_step, .progress = analytic_progress.callback()};
+        ReferenceOptions options{.step_voxels = args.reference_step, .tolerance = args.reference_tolerance,
+                                 .progress = analytic_progress.callback()};
         options.analytic = analytic_s(scene->volume_name, scene->field.view_window);
         analytic[shading] = render_reference(scene->scene_data(), s, options);
       }
@@ -285,6 +291,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Frames per measurement (the median is reported)")->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--reference-step", args->reference_step, "Reference sub-step in voxels")->capture_default_str();
+  cmd->add_option("--reference-tolerance", args->reference_tolerance,
+                  "The reference's error per pixel it refines its sub-steps to; 0: fixed sub-steps (fast, h^2)")
+      ->capture_default_str();
   cmd->add_option("--data-dir", args->data_dir, "Folder of the shared volumes (default: $TFWB_DATA_DIR or ../shared/data)");
   cmd->add_option("--presets-dir", args->presets_dir, "Folder of the shipped presets")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output folder for render_bench.csv, _plot.png, _montage.png")->required();

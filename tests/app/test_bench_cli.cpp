@@ -113,7 +113,7 @@ TEST(BenchRenderCli, FiltersAreMeasuredAgainstTheAnalyticField) {
 TEST(BenchRenderCli, BadOptionsFailWithAReasonAndWriteNothing) {
   test::TempDir dir;
   for (const std::string bad : {"--scenes legendre-1,nowhere", "--modes mip", "--rates 0,1", "--rates 1,,2", "--shading maybe",
-                                "--frames 0", "--size 0x3", "--filters sinc"}) {
+                                "--frames 0", "--size 0x3", "--filters sinc", "--reference-tolerance -1"}) {
     const auto out = dir / "out";
     const std::string scene = bad.starts_with("--scenes") ? "" : "--scenes legendre-1 ";
     const auto r = test::run_command(test::tfwb_exe() + " bench render " + scene + bad + " -o " + out.string() + " 2>&1");
