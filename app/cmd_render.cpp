@@ -296,7 +296,10 @@ void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRe
   render_turntable(
       turntable,
       [&](const FrameSettings& s) {
-        if (!renderer) return render_reference(document_scene.prepare(s), s, a.ref.options(a.volume.spec, a.ref.analytic() ? document_scene.field().view_window : ValueWindow{}));
+        if (!renderer) {
+          const SceneData& scene = document_scene.prepare(s);  // before its field's window is read
+          return render_reference(scene, s, a.ref.options(a.volume.spec, scene.volume->view_window));
+        }
         const TimedFrame frame = draw_timed(document_scene, *renderer, s, 0);
         drawn.info = frame.info;
         return frame.image;

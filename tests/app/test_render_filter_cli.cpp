@@ -48,6 +48,16 @@ TEST(RenderFilterCli, TheBSplineFrameIsNearerTheAnalyticField) {
   EXPECT_GT(compare_images(read_pfm(dir / "v.pfm"), read_pfm(dir / "t.pfm")).rmse, 1e-3);
 }
 
+// A turntable of the analytic field's images: each frame integrates the field itself.
+TEST(RenderFilterCli, ATurntableOfTheAnalyticField) {
+  const test::TempDir dir;
+  const auto run = test::run_command(test::tfwb_exe() + " render synthetic:sphere:16 --tf ramp --size 16x16 --reference analytic"
+                                     " --turntable 2 -o " + test::quoted(dir / "t%d.png") + " 2>&1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "t0.png")) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "t1.png")) << run.output;
+}
+
 TEST(RenderFilterCli, APresetsFilterIsUsedUnlessTheCommandLineSaysOtherwise) {
   const test::TempDir dir;
   Preset preset{"filter", "a preset asking for Catmull-Rom", TfDocument{}};
