@@ -216,7 +216,7 @@ void run_bench(const BenchArgs& args) {
                                             {.step_voxels = args.reference_step, .tolerance = args.reference_tolerance,
                                              .progress = progress.callback()});
       reference_ms[shading] = elapsed_ms(start);
-      if (args.analytic && scene->volume_name.rfind("synthetic:", 0) == 0) {
+      if (args.analytic && has_analytic_field(scene->volume_name)) {
         ProgressLine analytic_progress("analytic image " + name + (shading ? " shaded" : ""));
         ReferenceOptions options{.step_voxels = args.reference_step, .tolerance = args.reference_tolerance,
                                  .progress = analytic_progress.callback()};

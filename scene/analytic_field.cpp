@@ -8,8 +8,10 @@
 
 namespace tfwb {
 
+bool has_analytic_field(const std::string& volume_spec) { return std::string_view(volume_spec).starts_with("synthetic:"); }
+
 std::function<double(const glm::dvec3&)> analytic_s(const std::string& volume_spec, const ValueWindow& window) {
-  if (std::string_view(volume_spec).substr(0, 10) != "synthetic:")
+  if (!has_analytic_field(volume_spec))
     throw Error(volume_spec, "",
                 "only synthetic volumes (synthetic:marschner-lobb, sphere, legendre, phantom) have an analytic field "
                 "to integrate; this is a file");

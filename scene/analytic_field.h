@@ -17,4 +17,7 @@ namespace tfwb {
 // tfwb::Error naming `volume_spec` when it is not a synthetic volume (synthetic:NAME[:N]).
 std::function<double(const glm::dvec3&)> analytic_s(const std::string& volume_spec, const ValueWindow& window);
 
+// Whether `volume_spec` names a volume analytic_s knows the field of (a synthetic volume).
+bool has_analytic_field(const std::string& volume_spec);
+
 }  // namespace tfwb

@@ -156,7 +156,7 @@ struct Integrator {
 
   // s at p from the analytic field or the cubic filter and, with `grad`, (grad f / g_max, g)
   // from its derivative, scaled and shortened as the shaders' gradients are (ShaderGradients).
-  double cubic_at(const glm::dvec3& p, std::array<double, 4>* grad) const {
+  double continuous_at(const glm::dvec3& p, std::array<double, 4>* grad) const {
     const ScalarField& f = *scene.volume;
     if (options.analytic) {
       const double s = options.analytic(p);
@@ -191,7 +191,7 @@ struct Integrator {
   std::array<double, 4> gradient(const TrilinearCell& cell, const glm::dvec3& p) const {
     if (continuous) {
       std::array<double, 4> g{};
-      cubic_at(p, &g);
+      continuous_at(p, &g);
       return g;
     }
     if (scene.gradients) return gradient_at(*scene.gradients, cell);
@@ -210,7 +210,7 @@ struct Integrator {
     const TrilinearCell cell = trilinear_cell(f.dims, f.spacing_mm, p);
     std::array<double, 4> grad{};
     const bool g_axis = scene.tf_2d && !scene.y_axis;
-    const double s = continuous ? cubic_at(p, g_axis ? &grad : nullptr) : cell.sample(field_samples.data());
+    const double s = continuous ? continuous_at(p, g_axis ? &grad : nullptr) : cell.sample(field_samples.data());
     if (g_axis && !continuous) grad = gradient(cell, p);
     const double g = !scene.tf_2d ? 0.0 : scene.y_axis ? tf_y(cell, {}) : grad[3];
     const TfSample t = scene.tf_2d ? scene.tf_2d->lookup(s, g) : scene.tf_1d->lookup(s);
@@ -274,7 +274,7 @@ struct Integrator {
     std::array<double, 4> grad{};
     double s = 0.0;
     if (continuous) {
-      s = cubic_at(p, use_gradient ? &grad : nullptr);
+      s = continuous_at(p, use_gradient ? &grad : nullptr);
     } else {
       if (use_gradient) grad = gradient(cell, p);
       if (!preclassified) s = cell.sample(field_samples.data());
@@ -310,7 +310,7 @@ struct Integrator {
   }
 
   double scalar(const glm::dvec3& p) const {
-    if (continuous) return cubic_at(p, nullptr);
+    if (continuous) return continuous_at(p, nullptr);
     const ScalarField& f = *scene.volume;
     return trilinear_cell(f.dims, f.spacing_mm, p).sample(field_samples.data());
   }
