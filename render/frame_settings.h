@@ -5,9 +5,11 @@
 // these. The modes are classify/render_mode.h's, shared by both.)
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "classify/reconstruction_filter.h"
 #include "classify/render_mode.h"
@@ -16,15 +18,37 @@
 
 namespace tfwb {
 
-// Blinn-Phong, two-sided (seed ch. 8): f_s = ka + kd |n.l| + ks |n.h|^shininess, with the light
-// direction fixed relative to the camera (a head light from the upper left).
+struct EnvironmentMap;
+
+// A light of local shading besides the key light: a direction fixed relative to the camera and
+// a colour (linear RGB intensity).
+struct ShadingLight {
+  glm::dvec3 direction_in_view{0.0, 0.0, 1.0};  // x right, y up, z toward the viewer; normalized on use
+  glm::dvec3 color{1.0, 1.0, 1.0};
+  bool operator==(const ShadingLight&) const = default;
+};
+// The key light and at most this many more: four lights in all.
+inline constexpr std::size_t kMaxExtraLights = 3;
+
+// Blinn-Phong, two-sided (seed ch. 8, 12), with a reflection map (seed ch. 13):
+//   f_s = ka + kd |n.l| + ks |n.h|^shininess                      the key light (white)
+//       + sum_i c_i (kd |n.l_i| + ks |n.h_i|^shininess)            the extra lights
+//       + reflectivity E(R(v, n))                                  the environment
+// with each light's direction fixed relative to the camera (the key light a head light from the
+// upper left) and E the environment map's radiance along the view vector reflected about the
+// normal that faces the viewer (in world space: the map stays with the volume's space). In
+// half-angle lit frames the key light is the one that casts shadows; the extra lights and the
+// environment light the samples unshadowed.
 struct ShadingSettings {
   double ambient = 0.2;
   double diffuse = 0.6;
   double specular = 0.2;
   double shininess = 32.0;
-  glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // x right, y up, z toward the viewer; normalized on use
-  bool operator==(const ShadingSettings&) const = default;
+  glm::dvec3 light_in_view{-0.35, 0.45, 1.0};  // the key light; x right, y up, z toward the viewer; normalized on use
+  std::vector<ShadingLight> extra_lights;       // at most kMaxExtraLights
+  std::shared_ptr<const EnvironmentMap> environment;  // null: no reflection map
+  double reflectivity = 0.4;                          // with an environment: its weight
+  bool operator==(const ShadingSettings&) const = default;  // the environment by identity
 };
 
 // Volumetric lighting by half-angle slicing (seed ch. 16.4-16.5, docs/rendering.md "Lighting").

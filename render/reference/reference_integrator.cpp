@@ -93,6 +93,9 @@ struct Integrator {
   bool translucent = false;
   bool point_light = false;
   glm::dvec3 light_position{0.0};
+  // Local shading's extra lights and environment (render/optics.h unshadowed_shading).
+  UnshadowedLights unshadowed;
+  bool unshadowed_on = false;
   CameraFrame light_frame;
 
   Integrator(const SceneData& sc, const FrameSettings& se, const ReferenceOptions& op)
@@ -113,6 +116,8 @@ struct Integrator {
     extent = scene.volume->extent_mm();
     frame = make_camera_frame(settings.camera, extent, scene.volume->spacing_mm, settings.width, settings.height);
     light = light_direction(frame, settings.local_shading);
+    unshadowed = unshadowed_lights(frame, settings.camera, settings.local_shading);
+    unshadowed_on = !unshadowed.directions.empty() || settings.local_shading.environment;
     max_step_mm = options.step_voxels * scene.volume->min_spacing_mm();
     preclassified = mode == RenderMode::Preclass && options.integrate_preclassified;
     if (preclassified) classified = preclassify(scene);
@@ -291,11 +296,16 @@ struct Integrator {
       shading_weight = t.shading;
     }
     tau = extinction_from_alpha(alpha, l0);
+    const glm::dvec3 base = color;
+    double S = 0.0;
     if (settings.shading) {
-      const double S = shading_weight * (settings.surface_scalar ? surface_scalar(grad[3]) : 1.0);
+      S = shading_weight * (settings.surface_scalar ? surface_scalar(grad[3]) : 1.0);
       color *= (1.0 - S) + blinn_phong({grad[0], grad[1], grad[2]}, dir, light_toward(p), settings.local_shading) * S;
     }
     if (lit && tau > 0.0) color *= light_at(p, light_toward(p), dir);
+    // The extra lights and the environment, which no shadow attenuates.
+    if (S > 0.0 && unshadowed_on)
+      color += base * S * unshadowed_shading({grad[0], grad[1], grad[2]}, dir, unshadowed, settings.local_shading);
   }
 
   // `range` cut to the clip region (FrameSettings::clip), for the ray origin + t dir.
@@ -458,7 +468,9 @@ struct Integrator {
         const glm::dvec3 hit = ray.origin + *t * ray.direction;
         const ScalarField& f = *scene.volume;
         const auto g = gradient(trilinear_cell(f.dims, f.spacing_mm, hit), hit);
-        const glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.local_shading);
+        glm::dvec3 c = settings.iso_color * blinn_phong({g[0], g[1], g[2]}, ray.direction, light, settings.local_shading);
+        if (unshadowed_on)
+          c += settings.iso_color * unshadowed_shading({g[0], g[1], g[2]}, ray.direction, unshadowed, settings.local_shading);
         return {float(c.x), float(c.y), float(c.z), 1.f};
       }
       ta = tb, da = db;

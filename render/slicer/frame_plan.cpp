@@ -25,6 +25,9 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   if (is_cubic(filter) && needs.gradients && !loaded.shader_gradients)
     throw std::invalid_argument(std::string("the ") + filter_name(filter) +
                                 " filter's gradients are its derivative, scaled as shader gradients (set_shader_gradients)");
+  if (settings.local_shading.extra_lights.size() > kMaxExtraLights)
+    throw std::invalid_argument("local shading takes at most " + std::to_string(kMaxExtraLights) +
+                                " lights besides the key light");
   if (mode_info(settings.mode).needs_classified_volume && !loaded.classified)
     throw std::invalid_argument(mode_error(settings.mode, " needs the pre-classified voxels (set_classified_volume)"));
   if (settings.global_light.enabled() && !lightable(settings.mode))
@@ -154,6 +157,10 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   v.ring_faces = plan.ring_faces;
   v.interior_read = plan.interior_read;
   v.clip = settings.clip.enabled();
+  // Iso shades its surface whatever FrameSettings::shading says.
+  const bool shades = v.shading || settings.mode == RenderMode::Iso;
+  v.extra_lights = shades ? static_cast<int>(settings.local_shading.extra_lights.size()) : 0;
+  v.environment = shades && settings.local_shading.environment != nullptr;
   return v;
 }
 
@@ -234,6 +241,8 @@ std::vector<std::string> shader_defines(const ShaderVariant& v, ShaderPass pass)
     return d;
   }
   if (v.eye_lit) d.push_back("EYE_LIT");
+  if (v.extra_lights > 0) d.push_back("EXTRA_LIGHTS " + std::to_string(v.extra_lights));
+  if (v.environment) d.push_back("ENVIRONMENT");
   if (v.eye_perspective) d.push_back("PERSPECTIVE");
   if (v.ring_faces && (pass == ShaderPass::SlabExit || pass == ShaderPass::SlabEntry)) d.push_back("RING_FACES");
   return d;

@@ -101,6 +101,8 @@ struct ShaderVariant {
   bool ring_faces = false;         // the slab passes' rings are the box's faces
   CorrectedTfRead interior_read = CorrectedTfRead::PerFragment;
   bool clip = false;               // rays cut to the clip region (FrameSettings::clip)
+  int extra_lights = 0;            // shaded frames: ShadingSettings::extra_lights (EXTRA_LIGHTS)
+  bool environment = false;        // shaded frames with a reflection map (ENVIRONMENT)
 };
 
 struct FramePlan {

@@ -16,6 +16,23 @@ std::string frame_uniforms_glsl() {
   return text + "};\n";
 }
 
+namespace {
+
+// The extra lights and the reflection map (render/optics.h unshadowed_shading).
+void set_unshadowed_lights(FrameUniforms& u, const FramePlan& plan, const FrameSettings& settings) {
+  const UnshadowedLights lights = unshadowed_lights(plan.frame, settings.camera, settings.local_shading);
+  glm::vec4* directions[] = {&u.extra_light_dir_0, &u.extra_light_dir_1, &u.extra_light_dir_2};
+  glm::vec4* colors[] = {&u.extra_light_color_0, &u.extra_light_color_1, &u.extra_light_color_2};
+  for (std::size_t i = 0; i < lights.directions.size() && i < kMaxExtraLights; ++i) {
+    *directions[i] = glm::vec4(glm::vec3(lights.directions[i]), 0.f);
+    *colors[i] = glm::vec4(glm::vec3(settings.local_shading.extra_lights[i].color), 0.f);
+  }
+  u.world_from_box = glm::mat4(glm::mat3(lights.world_from_box));
+  u.reflectivity = float(settings.local_shading.reflectivity);
+}
+
+}  // namespace
+
 FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& settings, const LoadedScene& loaded) {
   FrameUniforms u;
   const glm::dvec3& extent = plan.extent_mm;
@@ -50,6 +67,7 @@ FrameUniforms make_frame_uniforms(const FramePlan& plan, const FrameSettings& se
   u.clip_hi = clip.crop ? glm::vec3(clip.crop_hi) : glm::vec3(1e30f);
   u.clip_plane_normal = clip.plane ? glm::vec3(clip.plane_normal) : glm::vec3(0.f);
   u.clip_plane_offset = clip.plane ? float(clip.plane_offset) : 0.f;
+  set_unshadowed_lights(u, plan, settings);
   if (!plan.lit) return u;
   const HalfAngleSlicing& h = *plan.half_angle;
   const GlobalLightSettings& ls = settings.global_light;

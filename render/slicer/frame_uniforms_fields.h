@@ -37,3 +37,11 @@ X(float, tf_shading_weight)    // UNIFORM_SHADING_WEIGHT: every TF entry's shadi
 X(float, light_half_extent)    // the light view's half width: mm (orthographic) or tan (perspective)
 X(float, blur_tan_half)        // tan(theta / 2) of the blur cone
 X(float, phase_g)              // Henyey-Greenstein asymmetry
+X(float, reflectivity)         // ENVIRONMENT: the reflection map's weight
+X(vec4, extra_light_dir_0)     // EXTRA_LIGHTS: xyz unit, toward each extra light, world space
+X(vec4, extra_light_dir_1)
+X(vec4, extra_light_dir_2)
+X(vec4, extra_light_color_0)   // EXTRA_LIGHTS: rgb each light's colour
+X(vec4, extra_light_color_1)
+X(vec4, extra_light_color_2)
+X(mat4, world_from_box)        // ENVIRONMENT: directions of the box frame in the map's world space

@@ -27,6 +27,7 @@
 #include "render/slicer/brick_boxes.h"
 #include "render/slicer/skipping_cache.h"
 #include "render/slicer/slice_frame.h"
+#include "render/slicer/environment_texture.h"
 #include "render/slicer/texture_units.h"
 #include "render/slicer/tf_textures.h"
 #include "render/slicer/volume_textures.h"
@@ -49,6 +50,7 @@ struct SliceRenderer::Impl {
   PreintTextures preint;
   SkippingCache skipping;
   LightResources lights;
+  EnvironmentTexture environment;
 
   struct Frame;
   std::unique_ptr<Frame> frame;  // begun and not yet drawn to its end
@@ -131,6 +133,7 @@ void SliceRenderer::Impl::bind_textures() const {
   gl->BindTextureUnit(kPreintIntegralsUnit, integrals ? preint.table.id() : 0);
   gl->BindTextureUnit(kPreintIntegralsIndirectUnit, integrals ? preint.indirect.id() : 0);
   gl->BindTextureUnit(kClassifiedUnit, volume.classified.id());
+  gl->BindTextureUnit(kEnvironmentUnit, environment.id());
 }
 
 const RenderTarget& SliceRenderer::Impl::clear_target(const FrameSettings& settings) {
@@ -303,6 +306,7 @@ FrameInfo SliceRenderer::begin_frame(const FrameSettings& settings, bool in_step
   const RenderTarget& target = m.clear_target(settings);
   // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.
   m.lights.ensure_buffers(gl, plan.light_buffer_count, plan.light_buffer_size);
+  m.environment.update(gl, plan.variant.environment ? settings.local_shading.environment : nullptr);
   const FrameUniforms uniforms = make_frame_uniforms(plan, settings, loaded);
   gl.NamedBufferData(m.frame_uniforms.id(), sizeof(uniforms), &uniforms, GL_STREAM_DRAW);
   m.enter_frame();

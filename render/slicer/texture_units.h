@@ -13,7 +13,8 @@ namespace tfwb {
 enum TextureUnit : GLuint {
   kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit,
-  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kFilterCoefficientsUnit, kTextureUnitCount
+  kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kFilterCoefficientsUnit, kEnvironmentUnit,
+  kTextureUnitCount
 };
 
 struct TextureUnitEntry {
@@ -40,6 +41,7 @@ inline constexpr std::array<TextureUnitEntry, kTextureUnitCount> kTextureUnits{{
     {kPreintIntegralsIndirectUnit, "UNIT_PREINT_INTEGRALS_INDIRECT", "preint_integrals_indirect"},
     {kYAxisUnit, "UNIT_Y_AXIS", "y_axis_volume"},
     {kFilterCoefficientsUnit, "UNIT_FILTER_COEFFICIENTS", "filter_coefficients"},
+    {kEnvironmentUnit, "UNIT_ENVIRONMENT", "environment_map"},
 }};
 
 // Every entry at the index of its unit: the table lists each unit once.

@@ -58,6 +58,15 @@ std::vector<GLuint> programs(ProgramCache& cache) {
     v.filter = filter;
     p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   }
+  v = {};  // three extra lights and a reflection map: shaded preint lit by shadows, and iso
+  v.mode = RenderMode::Preint;
+  v.shading = v.needs_gradient = v.eye_lit = true;
+  v.extra_lights = 3;
+  v.environment = true;
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
+  v.mode = RenderMode::Iso;
+  v.shading = v.eye_lit = false;
+  p.push_back(cache.get(shader_defines(v, ShaderPass::Eye), fragment_shader(ShaderPass::Eye)).id());
   p.push_back(cache.get({}, "saturated_mask.frag.glsl").id());
   return p;
 }

@@ -55,6 +55,9 @@ layout(binding = UNIT_CLASSIFIED) uniform sampler3D classified_volume;  // (alph
 #ifdef FILTER_BSPLINE
 layout(binding = UNIT_FILTER_COEFFICIENTS) uniform sampler3D filter_coefficients;  // B-spline coefficients of s
 #endif
+#ifdef ENVIRONMENT
+layout(binding = UNIT_ENVIRONMENT) uniform sampler2D environment_map;  // latitude-longitude radiance (render/environment_map.h)
+#endif
 layout(binding = UNIT_PREINT_3D) uniform sampler3D preint_table_3d;    // 2D TF: the same over (s_front, s_back, g)
 layout(binding = UNIT_LIGHT_BUFFER) uniform sampler2D light_buffer;       // (light colour | indirect light's optical depth, optical depth)
 layout(binding = UNIT_LIGHT_MAP) uniform sampler2D light_map;          // the light's intensity across its view (white without one)

@@ -23,6 +23,22 @@ vec4 scalar_gradient_at(vec3 p_mm) {
 #endif
 }
 
+#ifdef SHADING
+// The colour c of a sample at mid_mm shaded with weight S: the key light's Blinn-Phong, times
+// the light arriving there in lit frames (EYE_LIT), plus what no shadow attenuates (the extra
+// lights and the environment).
+vec3 shaded(vec3 c, float S, vec3 gradient, vec3 dir, vec3 shade_light, vec3 mid_mm) {
+  vec3 lit = c * ((1.0 - S) + blinn_phong(gradient, dir, shade_light) * S);
+#ifdef EYE_LIT
+  lit *= light_at(mid_mm, dir);
+#endif
+#ifdef UNSHADOWED_SHADING
+  lit += c * S * unshadowed_shading(gradient, dir);
+#endif
+  return lit;
+}
+#endif
+
 // One function per mode: a classifying mode's sub-slab [a, b] of length d (premultiplied
 // RGBA), with the gradient `grad` and shading light read at its midpoint p (texture
 // coordinates; mid_mm in box millimetres), or MIP's and iso's whole slab.
@@ -45,9 +61,8 @@ vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, ve
   vec3 c = tf.rgb;
 #ifdef SHADING
   float S = shading_weight(s, tf_y(p, grad)) * surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
-#endif
-#ifdef EYE_LIT
+  c = shaded(c, S, grad.rgb, dir, shade_light, mid_mm);
+#elif defined(EYE_LIT)
   c *= light_at(mid_mm, dir);
 #endif
   return vec4(c * alpha, alpha);
@@ -55,13 +70,13 @@ vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, ve
 #endif
 
 #if MODE == MODE_PRECLASS
-vec4 preclass_sub_slab(vec3 p, vec4 grad, vec3 shade_light, float d, vec3 dir) {
+vec4 preclass_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, vec3 dir) {
   vec4 v = texture(classified_volume, p);
   float alpha = corrected_alpha(v.a, d);
   vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
 #ifdef SHADING
   float S = surface_scalar(grad.a);
-  c *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
+  c = shaded(c, S, grad.rgb, dir, shade_light, mid_mm);
 #endif
   return vec4(c * alpha, alpha);
 }
@@ -100,9 +115,8 @@ vec4 preint_sub_slab(inout vec4 front_sg, vec3 b, vec3 p, vec3 mid_mm, vec4 grad
 #ifdef SHADING
   float s = scalar_at(p);
   float S = shading_weight(s, tf_y(p, grad)) * surface_scalar(grad.a);
-  slab_rgba.rgb *= (1.0 - S) + blinn_phong(grad.rgb, dir, shade_light) * S;
-#endif
-#ifdef EYE_LIT
+  slab_rgba.rgb = shaded(slab_rgba.rgb, S, grad.rgb, dir, shade_light, mid_mm);
+#elif defined(EYE_LIT)
   slab_rgba.rgb *= light_at(mid_mm, dir);  // the light reaching the slab's midpoint
 #endif
   return slab_rgba;
@@ -125,7 +139,11 @@ vec4 iso_slab(vec3 front, vec3 back, vec3 dir) {
   if ((df > 0.0 && db > 0.0) || (df < 0.0 && db < 0.0) || df == db) discard;
   vec3 hit = mix(front, back, df / (df - db));
   vec4 g = gradient_at(texcoord(hit));
-  return vec4(iso_color * blinn_phong(g.rgb, dir, light_dir), 1.0);
+  vec3 f = vec3(blinn_phong(g.rgb, dir, light_dir));
+#ifdef UNSHADOWED_SHADING
+  f += unshadowed_shading(g.rgb, dir);
+#endif
+  return vec4(iso_color * f, 1.0);
 }
 #endif
 
@@ -148,7 +166,7 @@ void add_sub_slab(inout vec4 acc, inout vec4 front_sg, vec3 a, vec3 b, float d, 
 #if MODE == MODE_POST
   vec4 slab_rgba = post_sub_slab(p, mid_mm, grad, shade_light, d, dir);
 #elif MODE == MODE_PRECLASS
-  vec4 slab_rgba = preclass_sub_slab(p, grad, shade_light, d, dir);
+  vec4 slab_rgba = preclass_sub_slab(p, mid_mm, grad, shade_light, d, dir);
 #else
   vec4 slab_rgba = preint_sub_slab(front_sg, b, p, mid_mm, grad, shade_light, d, dir);
 #endif
