@@ -2,31 +2,86 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <vector>
 
 #include "classify/error.h"
 #include "classify/render_mode.h"
+#include "render/environment_map.h"
 #include "render/image/image_io.h"
 
 namespace tfwb::app {
 namespace {
 
-// "a,b,c" into three finite numbers, or an error naming the option.
-glm::dvec3 parse_triple(const std::string& text, const char* option, const char* what) {
+// "a,b,c,..." into finite numbers, as many as one of `counts` says, or an error naming the option.
+std::vector<double> parse_numbers(const std::string& text, const char* option, const char* what,
+                                  std::initializer_list<std::size_t> counts) {
   std::vector<double> values;
   std::stringstream in(text);
   std::string item;
+  bool bad = false;
   while (std::getline(in, item, ',')) {
     std::stringstream one(item);
     double v = 0.0;
-    if (!(one >> v) || !(one >> std::ws).eof() || !std::isfinite(v)) values.assign(4, 0.0);
-    else values.push_back(v);
+    if (!(one >> v) || !(one >> std::ws).eof() || !std::isfinite(v)) bad = true;
+    values.push_back(v);
   }
-  if (values.size() != 3)
+  if (bad || std::find(counts.begin(), counts.end(), values.size()) == counts.end())
     throw Error("", option, std::string(option) + " expects " + what + ", got '" + text + "'");
-  return {values[0], values[1], values[2]};
+  return values;
+}
+
+glm::dvec3 parse_triple(const std::string& text, const char* option, const char* what) {
+  const std::vector<double> v = parse_numbers(text, option, what, {3});
+  return {v[0], v[1], v[2]};
+}
+
+// A direction scaled by its largest component first, so that 1e308,1e308,0 is a direction, not
+// an overflow; the zero vector is an error naming the option.
+glm::dvec3 unit_direction(const glm::dvec3& d, const char* option) {
+  const double largest = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+  if (!(largest > 0.0)) throw Error("", option, std::string(option) + " must not be the zero vector");
+  return glm::normalize(d / largest);
+}
+
+// A light colour: each component in [0, 1000].
+glm::dvec3 light_color(const glm::dvec3& c, const char* option, const std::string& text) {
+  if (!(c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0) || std::max({c.r, c.g, c.b}) > 1000.0)
+    throw Error("", option, std::string(option) + " expects r,g,b with each in [0, 1000], got '" + text + "'");
+  return c;
+}
+
+// --extra-light "x,y,z" (a white light) or "x,y,z,r,g,b".
+ShadingLight parse_extra_light(const std::string& text) {
+  const char* option = "--extra-light";
+  const std::vector<double> v = parse_numbers(text, option, "x,y,z or x,y,z,r,g,b", {3, 6});
+  ShadingLight light;
+  light.direction_in_view = unit_direction({v[0], v[1], v[2]}, option);
+  if (v.size() == 6) light.color = light_color({v[3], v[4], v[5]}, option, text);
+  return light;
+}
+
+// --extra-light, --environment and --reflectivity: local shading's more lights and reflection map.
+void apply_shading_light_args(const LightingArgs& args, ShadingSettings& shading) {
+  const auto given = [&](const char* option) { return args.given.count(option) > 0; };
+  if (given("--extra-light")) {
+    if (args.extra_lights.size() > kMaxExtraLights)
+      throw Error("", "--extra-light", "--extra-light is given " + std::to_string(args.extra_lights.size()) +
+                                           " times; local shading takes at most " + std::to_string(kMaxExtraLights) +
+                                           " lights besides the key light (--light-dir)");
+    shading.extra_lights.clear();
+    for (const std::string& text : args.extra_lights) shading.extra_lights.push_back(parse_extra_light(text));
+  }
+  if (given("--reflectivity")) {
+    if (!(args.reflectivity >= 0.0 && args.reflectivity <= 100.0))
+      throw Error("", "--reflectivity", "--reflectivity must be in [0, 100]");
+    if (!given("--environment")) throw Error("", "--reflectivity", "--reflectivity needs --environment FILE");
+    shading.reflectivity = args.reflectivity;
+  }
+  if (given("--environment"))
+    shading.environment = std::make_shared<const EnvironmentMap>(read_environment_map(args.environment));
 }
 
 }  // namespace
@@ -49,11 +104,20 @@ void add_lighting_options(CLI::App& command, LightingArgs& args) {
       ->capture_default_str();
   command.add_option("--light-distance", args.light_distance_mm,
                      "A point light this many mm from the volume's centre along --light-dir (0: directional)");
+  command.add_option("--extra-light", args.extra_lights,
+                     "One more light for shading, x,y,z in eye space or x,y,z,r,g,b (repeat: up to 3 besides --light-dir; "
+                     "unshadowed)")
+      ->allow_extra_args(false);  // one light per --extra-light: a value after it is the next argument
+  command.add_option("--environment", args.environment,
+                     "Reflection map (PNG or PFM): a latitude-longitude image (2:1, +z up) or a cube map as a "
+                     "horizontal cross (4:3)");
+  command.add_option("--reflectivity", args.reflectivity, "Weight of the reflection map's light in shading, >= 0")
+      ->capture_default_str();
 }
 
 void note_given_lighting_options(const CLI::App& command, LightingArgs& args) {
   for (const char* option : {"--lighting", "--light-dir", "--light-color", "--light-map", "--blur-angle", "--phase-g",
-                             "--light-buffer-scale", "--light-distance"})
+                             "--light-buffer-scale", "--light-distance", "--extra-light", "--environment", "--reflectivity"})
     if (command.count(option) > 0) args.given.insert(option);
 }
 
@@ -66,17 +130,12 @@ void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
     light.model = *model;
   }
   if (given("--light-dir")) {
-    const glm::dvec3 d = parse_triple(args.light_dir, "--light-dir", "a direction x,y,z");
-    // Scaled by its largest component first, so that 1e308,1e308,0 is a direction, not an overflow.
-    const double largest = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
-    if (!(largest > 0.0)) throw Error("", "--light-dir", "--light-dir must not be the zero vector");
-    settings.local_shading.light_in_view = glm::normalize(d / largest);
+    settings.local_shading.light_in_view =
+        unit_direction(parse_triple(args.light_dir, "--light-dir", "a direction x,y,z"), "--light-dir");
   }
   if (given("--light-color")) {
-    const glm::dvec3 c = parse_triple(args.light_color, "--light-color", "r,g,b with each >= 0");
-    if (!(c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0) || std::max({c.r, c.g, c.b}) > 1000.0)
-      throw Error("", "--light-color", "--light-color expects r,g,b with each in [0, 1000], got '" + args.light_color + "'");
-    light.color = c;
+    light.color = light_color(parse_triple(args.light_color, "--light-color", "r,g,b with each >= 0"), "--light-color",
+                              args.light_color);
   }
   if (given("--blur-angle")) {
     if (!(args.blur_angle_deg >= 0.0 && args.blur_angle_deg <= 90.0))
@@ -103,6 +162,7 @@ void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
                 std::string(given("--light-map") ? "--light-map" : "--light-distance") +
                     " needs --lighting shadows or translucent");
   if (given("--light-map")) light.light_map = std::make_shared<const RgbaImage>(read_png(args.light_map));
+  apply_shading_light_args(args, settings.local_shading);
 }
 
 }  // namespace tfwb::app

@@ -6,6 +6,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include "render/frame_settings.h"
 #include "scene/render_lighting.h"
@@ -22,16 +23,21 @@ struct LightingArgs {
   double phase_g = 0.0;
   double light_buffer_scale = 1.0;
   double light_distance_mm = 0.0;  // > 0: a point light
+  std::vector<std::string> extra_lights;  // each "x,y,z" or "x,y,z,r,g,b": more lights for local shading
+  std::string environment;                // PNG or PFM: the reflection map
+  double reflectivity = 0.4;              // the reflection map's weight
   std::set<std::string> given;     // the options set on the command line
 };
 
 // Adds --lighting, --light-dir, --light-color, --light-map, --blur-angle, --phase-g,
-// --light-buffer-scale and --light-distance to `command`.
+// --light-buffer-scale, --light-distance, --extra-light, --environment and --reflectivity to
+// `command`.
 void add_lighting_options(CLI::App& command, LightingArgs& args);
 // Records which of them the command line set (call from the command's callback).
 void note_given_lighting_options(const CLI::App& command, LightingArgs& args);
 
-// The options given on the command line, over what `settings` holds. Reads the light map.
+// The options given on the command line, over what `settings` holds. Reads the light map and
+// the environment map.
 // Throws tfwb::Error naming the option (or the light map's file) and what is wrong.
 void apply_lighting_args(const LightingArgs& args, FrameSettings& settings);
 

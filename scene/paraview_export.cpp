@@ -152,6 +152,11 @@ ParaViewExportFiles paraview_export_files(const ParaViewExportInput& input, cons
   if (settings.global_light.enabled())
     files.notes.push_back(std::string("half-angle ") + lighting_model_name(settings.global_light.model) +
                           " lighting is not in ParaView's volume mapper: the script draws the scene without it");
+  if (settings.shading && !settings.local_shading.extra_lights.empty())
+    files.notes.push_back("the script lights the volume with the key light only: the " +
+                          std::to_string(settings.local_shading.extra_lights.size()) + " extra light(s) are not exported");
+  if (settings.shading && settings.local_shading.environment)
+    files.notes.push_back("the reflection map is not in ParaView's volume mapper: the script shades without it");
   files.render_py = paraview_script_text(settings_lines(input, scene, settings, data_file, array) + tf_lines);
   files.readme = paraview_readme_text(files.writes_volume ? "volume.vti (written here: " +
                                                                  (input.volume_path.empty() ? volume.source() : input.volume_path) +

@@ -201,6 +201,9 @@ void check_exportable(const SceneData& scene, const FrameSettings& settings, con
                                 "), not " + mode_name(settings.mode));
   if (settings.global_light.enabled())
     throw Error("", option, option + " exports scenes without volumetric lighting; add --lighting none");
+  if (settings.shading && (!settings.local_shading.extra_lights.empty() || settings.local_shading.environment))
+    throw Error("", option, option + " exports scenes shaded by the key light alone (the peers' mappers take one light "
+                                     "and no reflection map); leave out --extra-light and --environment");
   if (settings.clip.enabled())
     throw Error("", option, option + " exports the whole volume: leave out --crop and --clip-plane");
   if (glm::determinant(settings.camera.box_axes) < 0.0)

@@ -21,7 +21,7 @@ namespace tfwb {
 
 // Throws tfwb::Error naming `option` unless the scene is one the peers can draw: a 1D TF,
 // emission-absorption (post, preint or preclass, whose reference is the same integral), no
-// volumetric lighting, and box axes that are no mirror (the field goes out in its index frame,
+// volumetric lighting, the key light alone (no extra lights or reflection map), and box axes that are no mirror (the field goes out in its index frame,
 // the camera carried into it). Call it before the reference is integrated.
 void check_exportable(const SceneData& scene, const FrameSettings& settings, const std::string& option);
 

@@ -91,6 +91,19 @@ PresetProblem render_problem(const RenderSettings& r) {
     return {"/render/light_direction", "light_direction must be a unit vector (its length is " + format_number(len) + ")"};
   for (int k = 0; k < 3; ++k)
     if (auto p = range_problem("/render/light_color/" + std::to_string(k), "light_color", r.light_color[k], 0.0, 1.0)) return p;
+  if (r.extra_lights.size() > kMaxRenderExtraLights)
+    return {"/render/extra_lights", "extra_lights holds " + std::to_string(r.extra_lights.size()) + " lights, at most " +
+                                        std::to_string(kMaxRenderExtraLights)};
+  for (std::size_t i = 0; i < r.extra_lights.size(); ++i) {
+    const std::string at = "/render/extra_lights/" + std::to_string(i);
+    const RenderLight& l = r.extra_lights[i];
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(l.direction[k])) return {at + "/direction/" + std::to_string(k), "direction is not a finite number"};
+    const double n = std::hypot(l.direction[0], l.direction[1], l.direction[2]);
+    if (!(std::abs(n - 1.0) <= 1e-9)) return {at + "/direction", "direction must be a unit vector (its length is " + format_number(n) + ")"};
+    for (int k = 0; k < 3; ++k)
+      if (auto p = range_problem(at + "/color/" + std::to_string(k), "color", l.color[k], 0.0, 1.0)) return p;
+  }
   if (auto p = range_problem("/render/blur_angle_deg", "blur_angle_deg", r.blur_angle_deg, 0.0, 90.0)) return p;
   if (auto p = range_problem("/render/phase_g", "phase_g", r.phase_g, -0.99, 0.99)) return p;
   for (int k = 0; k < 4; ++k)
@@ -179,6 +192,11 @@ ojson to_json(const Preset& preset) {
   render["surface_scalar"] = r.surface_scalar;
   render["light_direction"] = ojson::array({r.light_direction[0], r.light_direction[1], r.light_direction[2]});
   render["light_color"] = ojson::array({r.light_color[0], r.light_color[1], r.light_color[2]});
+  ojson extra = ojson::array();
+  for (const RenderLight& l : r.extra_lights)
+    extra.push_back(ojson{{"direction", ojson::array({l.direction[0], l.direction[1], l.direction[2]})},
+                          {"color", ojson::array({l.color[0], l.color[1], l.color[2]})}});
+  render["extra_lights"] = extra;
   render["lighting"] = lighting_name(r.lighting);
   render["blur_angle_deg"] = r.blur_angle_deg;
   render["phase_g"] = r.phase_g;
@@ -310,24 +328,41 @@ PaintLayer read_paint(const JsonNode& n) {
   return layer;
 }
 
+// A non-zero direction, made unit (as sanitized(): a unit vector stays bit-exact).
+std::array<double, 3> read_direction(const JsonNode& node, const char* name) {
+  std::array<double, 3> d = read_rgb(node);
+  const double len = std::hypot(d[0], d[1], d[2]);
+  if (!(len > 0.0) || !std::isfinite(len)) node.fail(std::string(name) + " must be a non-zero vector of finite length");
+  if (std::abs(len - 1.0) > 1e-12)
+    for (double& v : d) v /= len;
+  return d;
+}
+
 RenderSettings read_render(const JsonNode& n) {
-  // surface_scalar and filter came later: a preset without them is one made with the surface
-  // scalar on and trilinear reconstruction.
+  // surface_scalar, filter and extra_lights came later: a preset without them is one made with
+  // the surface scalar on, trilinear reconstruction and the key light alone.
   n.expect_object({"mode", "slices_per_voxel", "shading", "light_direction", "light_color", "lighting",
                    "blur_angle_deg", "phase_g", "background", "iso_value"},
-                  {"surface_scalar", "filter"});
+                  {"surface_scalar", "filter", "extra_lights"});
   RenderSettings r;
   r.mode = mode_from(n["mode"].choice(kRenderModeNames));
   r.slices_per_voxel = n["slices_per_voxel"].number();
   r.shading = n["shading"].boolean();
   if (n.has("surface_scalar")) r.surface_scalar = n["surface_scalar"].boolean();
-  const JsonNode dir = n["light_direction"];
-  r.light_direction = read_rgb(dir);
-  const double len = std::hypot(r.light_direction[0], r.light_direction[1], r.light_direction[2]);
-  if (!(len > 0.0) || !std::isfinite(len)) dir.fail("light_direction must be a non-zero vector of finite length");
-  if (std::abs(len - 1.0) > 1e-12)  // as sanitized(): a unit vector stays bit-exact
-    for (double& v : r.light_direction) v /= len;
+  r.light_direction = read_direction(n["light_direction"], "light_direction");
   r.light_color = read_rgb(n["light_color"]);
+  if (n.has("extra_lights")) {
+    const JsonNode lights = n["extra_lights"];
+    lights.expect_array();
+    const std::size_t count = lights.size();
+    if (count > kMaxRenderExtraLights)
+      lights.fail("extra_lights holds " + std::to_string(count) + " lights, at most " + std::to_string(kMaxRenderExtraLights));
+    for (std::size_t i = 0; i < count; ++i) {
+      const JsonNode l = lights.at(i);
+      l.expect_object({"direction", "color"});
+      r.extra_lights.push_back({read_direction(l["direction"], "direction"), read_rgb(l["color"])});
+    }
+  }
   r.lighting = lighting_from(n["lighting"].choice({"none", "shadows", "translucent"}));
   r.blur_angle_deg = n["blur_angle_deg"].number();
   r.phase_g = n["phase_g"].number();

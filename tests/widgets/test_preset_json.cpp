@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "classify/error.h"
+#include "support/expect_error.h"
 #include "classify/io/byte_io.h"
 #include "support/test_support.h"
 #include "widgets/paint_layer.h"
@@ -184,6 +185,36 @@ TEST(PresetRoundTrip, TheFilterIsKeptAndAPresetWithoutItLoadsAsTrilinear) {
     EXPECT_NE(what.find("filter"), std::string::npos) << what;
     EXPECT_NE(what.find("bspline"), std::string::npos) << what << " (the names it takes)";
   }
+}
+
+TEST(PresetRoundTrip, ExtraLightsAreKeptAndAPresetWithoutThemHasTheKeyLightAlone) {
+  Preset p = default_preset();
+  p.document.render.extra_lights = {{{1.0, 0.0, 0.0}, {0.9, 0.2, 0.1}}, {{0.0, -0.6, 0.8}, {0.1, 0.3, 0.9}}};
+  const std::string text = preset_to_json(p);
+  EXPECT_EQ(json::parse(text)["render"]["extra_lights"].size(), 2u);
+  EXPECT_EQ(preset_from_json(text, "mem.json").document.render.extra_lights, p.document.render.extra_lights);
+  EXPECT_EQ(preset_to_json(preset_from_json(text, "mem.json")), text);
+  json old = json::parse(text);
+  old["render"].erase("extra_lights");
+  EXPECT_TRUE(preset_from_json(old.dump(2), "old.json").document.render.extra_lights.empty());
+  // A direction not of unit length is made unit, as light_direction is.
+  json scaled = json::parse(text);
+  scaled["render"]["extra_lights"][0]["direction"] = json::array({2.0, 0.0, 0.0});
+  EXPECT_EQ(preset_from_json(scaled.dump(2), "s.json").document.render.extra_lights[0].direction[0], 1.0);
+}
+
+TEST(PresetErrors, ExtraLightsBeyondThreeOrWithoutADirectionAreRefusedAtTheirPath) {
+  json j = json::parse(preset_to_json(default_preset()));
+  const json light = {{"direction", {0.0, 0.0, 1.0}}, {"color", {1.0, 1.0, 1.0}}};
+  j["render"]["extra_lights"] = json::array({light, light, light, light});
+  test::expect_error([&] { preset_from_json(j.dump(2), "four.json"); }, "four.json", test::position_is("/render/extra_lights"),
+               "at most 3");
+  j["render"]["extra_lights"] = json::array({{{"direction", {0.0, 0.0, 0.0}}, {"color", {1.0, 1.0, 1.0}}}});
+  test::expect_error([&] { preset_from_json(j.dump(2), "zero.json"); }, "zero.json",
+               test::position_is("/render/extra_lights/0/direction"), "non-zero");
+  j["render"]["extra_lights"] = json::array({{{"direction", {0.0, 0.0, 1.0}}}});
+  test::expect_error([&] { preset_from_json(j.dump(2), "colour.json"); }, "colour.json", test::position_is("/render/extra_lights/0/color"),
+               "color");
 }
 
 TEST(PresetRoundTrip, FormatDetection) {
