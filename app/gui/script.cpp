@@ -92,6 +92,7 @@ const std::map<std::string, std::set<std::string>> kSettings = {
     {"phase_g", {}},
     {"iso_value", {}},
     {"filter", {kReconstructionFilterNames.begin(), kReconstructionFilterNames.end()}},
+    {"extra_lights", {}},  // none or lights: parse_script_lights
     {"contour_spectrum", {"on", "off"}},
     {"overlay_opacity", {}},
     {"step_budget_ms", {}},
@@ -325,7 +326,10 @@ class Parser {
     if (name == "set") {
       const auto setting = kSettings.find(std::string(w[1]));
       if (setting == kSettings.end()) fail("set: unknown setting " + quote_token(w[1]) + " (docs/gui.md lists them)");
-      if (setting->second.empty()) number(w[2]);
+      if (setting->first == "extra_lights") {
+        if (!parse_script_lights(w[2]))
+          fail("set extra_lights takes none or up to 3 lights x,y,z[,r,g,b] joined by ';', got " + quote_token(w[2]));
+      } else if (setting->second.empty()) number(w[2]);
       else if (!setting->second.count(std::string(w[2]))) fail("set " + setting->first + " does not take " + quote_token(w[2]));
     }
     ScriptAction a;
@@ -382,6 +386,33 @@ int key_code(const std::string& name) {
   };
   const auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
+}
+
+std::optional<std::vector<RenderLight>> parse_script_lights(std::string_view text) {
+  std::vector<RenderLight> lights;
+  if (text == "none") return lights;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    std::vector<double> v;
+    for (std::size_t a = start; a <= end;) {
+      const std::size_t b = std::min(text.find(',', a), end);
+      const auto x = parse_double(text.substr(a, b - a));
+      if (!x || !std::isfinite(*x)) return std::nullopt;
+      v.push_back(*x);
+      a = b + 1;
+    }
+    if (v.size() != 3 && v.size() != 6) return std::nullopt;
+    RenderLight l;
+    l.direction = {v[0], v[1], v[2]};
+    if (std::hypot(v[0], v[1], v[2]) == 0.0) return std::nullopt;
+    if (v.size() == 6) l.color = {v[3], v[4], v[5]};
+    for (double c : l.color)
+      if (c < 0.0 || c > 1.0) return std::nullopt;
+    lights.push_back(l);
+    start = end + 1;
+  }
+  if (lights.size() > kMaxRenderExtraLights) return std::nullopt;
+  return lights;
 }
 
 std::optional<std::array<int, 2>> parse_script_size(std::string_view text) {

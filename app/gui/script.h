@@ -71,6 +71,8 @@
 #include <utility>
 #include <vector>
 
+#include "widgets/render_settings.h"
+
 namespace tfwb::app::gui {
 
 // Where the pointer is: window pixels, a point of one of the TF editors' domains, or pixels off
@@ -127,5 +129,9 @@ int key_code(const std::string& name);
 
 // "WIDTHxHEIGHT" with both in 8..8192 (the sizes of save_render and turntable); empty otherwise.
 std::optional<std::array<int, 2>> parse_script_size(std::string_view text);
+
+// `set extra_lights` VALUE: "none", or up to three lights "x,y,z" or "x,y,z,r,g,b" joined by ';'
+// (eye-space directions, not zero; colours in [0, 1]); empty when it is not that.
+std::optional<std::vector<RenderLight>> parse_script_lights(std::string_view text);
 
 }  // namespace tfwb::app::gui

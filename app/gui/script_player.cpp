@@ -61,6 +61,7 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"shading", v.last_settings.shading},
                  {"surface_scalar", v.last_settings.surface_scalar},
                  {"filter", filter_name(v.last_settings.filter)},
+                 {"extra_lights", v.last_settings.local_shading.extra_lights.size()},
                  {"slices", v.info.slice_count},
                  {"slice_spacing_mm", v.info.slice_spacing_mm},
                  {"samples_per_slab", v.info.samples_per_slab},
@@ -240,6 +241,8 @@ void set_setting(Workbench& wb, const std::string& key, const std::string& value
       r.iso_value = number(value);
     } else if (key == "filter") {
       if (const auto filter = parse_filter(value)) r.filter = *filter;
+    } else if (key == "extra_lights") {
+      if (const auto lights = parse_script_lights(value)) r.extra_lights = *lights;
     }
   });
 }

@@ -1,7 +1,7 @@
 // Render settings, bound to the document's RenderSettings (saved with presets): mode, shading
 // (Blinn-Phong weighted by the surface scalar, which can be switched off), lighting with its
-// light direction arcball, blur angle and phase g, slice rate, background, iso value; and the
-// value window and the camera.
+// light direction arcball, blur angle and phase g, up to three more lights for shading, slice
+// rate, background, iso value; and the value window and the camera.
 #include <imgui.h>
 
 #include <algorithm>
@@ -87,6 +87,53 @@ void draw_filter(Workbench& wb, RenderSettings r) {
     ImGui::SetTooltip("How s is reconstructed between the voxels: trilinear (fastest), a cubic B-spline through the\n"
                       "voxels (smooth values and normals, 8 to 32 texture reads) or Catmull-Rom (64 reads); dragging\n"
                       "draws trilinear, the still frame the filter; preclass interpolates its classified voxels");
+}
+
+// Local shading's lights besides the key light (unshadowed), each with its arcball, colour and a
+// button that removes it.
+void draw_extra_lights(Workbench& wb, RenderSettings r) {
+  for (std::size_t i = 0; i < r.extra_lights.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    RenderLight& light = r.extra_lights[i];
+    {
+      const bool changed = light_arcball("##extra_light", light.direction, 24.f);
+      record_item(wb, ("extra_light_" + std::to_string(i)).c_str());
+      settings_item(wb, changed, r);
+    }
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::Text("light %zu toward (%.2f, %.2f, %.2f)", i + 2, light.direction[0], light.direction[1], light.direction[2]);
+    float color[3] = {float(light.color[0]), float(light.color[1]), float(light.color[2])};
+    {
+      const bool changed = ImGui::ColorEdit3("colour", color, ImGuiColorEditFlags_NoInputs);
+      light.color = {color[0], color[1], color[2]};
+      settings_item(wb, changed, r);
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) {
+      RenderSettings fewer = wb.doc().render;
+      fewer.extra_lights.erase(fewer.extra_lights.begin() + static_cast<std::ptrdiff_t>(i));
+      apply_edit(wb, SetRenderSettings{fewer});
+    }
+    ImGui::EndGroup();
+    ImGui::PopID();
+  }
+}
+
+// Beside the key light's colour: a button that adds a light while there are fewer than
+// kMaxRenderExtraLights.
+void draw_add_light(Workbench& wb) {
+  if (wb.doc().render.extra_lights.size() >= kMaxRenderExtraLights) return;
+  same_line_if_fits(button_width("add light"));
+  if (ImGui::SmallButton("add light")) {
+    RenderSettings more = wb.doc().render;
+    more.extra_lights.push_back({{0.7, 0.0, 0.7}, {1.0, 1.0, 1.0}});  // from the right, a fill light
+    apply_edit(wb, SetRenderSettings{more});
+  }
+  record_item(wb, "add_light");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Up to %zu more lights for shading, unshadowed (the key light casts the shadows)",
+                      kMaxRenderExtraLights);
 }
 
 }  // namespace
@@ -184,8 +231,10 @@ void draw_render_settings(Workbench& wb) {
     r.light_color = {light[0], light[1], light[2]};
     settings_item(wb, changed, r);
   }
+  draw_add_light(wb);
   ImGui::PopItemWidth();
   ImGui::EndGroup();
+  draw_extra_lights(wb, r);
 
   ImGui::Separator();
   draw_value_window(wb);

@@ -717,7 +717,8 @@ TEST(Gui, EverySettingAScriptCanChangeDrawsANewFrame) {
   const std::vector<std::string> changes{"mode preint",         "shading off",      "shading on",
                                          "surface_scalar off",  "mode post",        "slices_per_voxel 0.5",
                                          "lighting translucent", "blur_angle_deg 10", "phase_g 0.5",
-                                         "lighting none",       "mode iso",         "iso_value 0.6"};
+                                         "lighting none",       "mode iso",         "iso_value 0.6",
+                                         "extra_lights 1,0,0,1,0,0"};
   std::string script = "set mode post\nset slices_per_voxel 1\nwait 2\ndump_state 0.json\n";
   for (std::size_t i = 0; i < changes.size(); ++i)
     script += "set " + changes[i] + "\nwait 2\ndump_state " + std::to_string(i + 1) + ".json\n";
