@@ -23,14 +23,19 @@ std::array<std::size_t, 3> BrickRanges::end_voxel(std::size_t bx, std::size_t by
 
 namespace {
 
-// The z range of brick layer bz's voxels grown by one voxel, clamped to the volume.
+// [first - halo, end + halo) clamped to [0, n): a brick's voxels along one axis and the voxels
+// `halo` beyond them on either side.
+std::pair<std::size_t, std::size_t> grown(std::size_t first, std::size_t end, std::size_t halo, std::size_t n) {
+  return {first > halo ? first - halo : 0, std::min(end + halo, n)};
+}
+
+// The z range of brick layer bz's voxels grown by the ranges' halo, clamped to the volume.
 std::pair<std::size_t, std::size_t> layer_slices(const BrickRanges& r, std::size_t bz) {
-  const std::size_t first = bz * r.brick_voxels, end = std::min((bz + 1) * r.brick_voxels, r.volume_dims[2]);
-  return {first > 0 ? first - 1 : 0, std::min(end + 1, r.volume_dims[2])};
+  return grown(bz * r.brick_voxels, std::min((bz + 1) * r.brick_voxels, r.volume_dims[2]), r.halo_voxels, r.volume_dims[2]);
 }
 
 // Min and max of value(i) (i the voxel's index in the volume) over the voxels of every brick of
-// layer bz grown by one voxel, clamped to the volume.
+// layer bz grown by the ranges' halo, clamped to the volume.
 template <class Value>
 void layer_min_max(const BrickRanges& r, std::size_t bz, Value value, std::vector<float>& lo, std::vector<float>& hi) {
   const Dims& d = r.volume_dims;
@@ -38,13 +43,13 @@ void layer_min_max(const BrickRanges& r, std::size_t bz, Value value, std::vecto
   for (std::size_t by = 0; by < r.bricks[1]; ++by)
     for (std::size_t bx = 0; bx < r.bricks[0]; ++bx) {
       const auto first = r.first_voxel(bx, by, bz), end = r.end_voxel(bx, by, bz);
-      std::array<std::size_t, 2> a{}, b{};
-      for (int k = 0; k < 2; ++k) a[k] = first[k] > 0 ? first[k] - 1 : 0, b[k] = std::min(end[k] + 1, d[k]);
+      const auto [x0, x1] = grown(first[0], end[0], r.halo_voxels, d[0]);
+      const auto [y0, y1] = grown(first[1], end[1], r.halo_voxels, d[1]);
       float mn = std::numeric_limits<float>::infinity(), mx = -std::numeric_limits<float>::infinity();
       for (std::size_t z = z0; z < z1; ++z)
-        for (std::size_t y = a[1]; y < b[1]; ++y) {
+        for (std::size_t y = y0; y < y1; ++y) {
           const std::size_t row = d[0] * (y + d[1] * z);
-          for (std::size_t x = a[0]; x < b[0]; ++x) {
+          for (std::size_t x = x0; x < x1; ++x) {
             const float v = value(row + x);
             mn = std::min(mn, v);
             mx = std::max(mx, v);
@@ -65,11 +70,12 @@ void brick_min_max(const BrickRanges& r, Value value, std::vector<float>& lo, st
   });
 }
 
-BrickRanges empty_ranges(const Dims& dims, std::size_t brick_voxels) {
+BrickRanges empty_ranges(const Dims& dims, std::size_t brick_voxels, std::size_t halo_voxels) {
   if (brick_voxels == 0) throw std::invalid_argument("brick_ranges: bricks need at least one voxel");
   BrickRanges r;
   r.volume_dims = dims;
   r.brick_voxels = brick_voxels;
+  r.halo_voxels = halo_voxels;
   for (int a = 0; a < 3; ++a) r.bricks[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
   return r;
 }
@@ -87,16 +93,16 @@ std::pair<std::size_t, std::size_t> node_range(double a, double b, std::size_t n
 
 }  // namespace
 
-BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels) {
-  BrickRanges r = empty_ranges(dims, brick_voxels);
+BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels, std::size_t halo_voxels) {
+  BrickRanges r = empty_ranges(dims, brick_voxels, halo_voxels);
   if (s.size() != dims[0] * dims[1] * dims[2] || s.empty())
     throw std::invalid_argument("brick_ranges: the values do not match the volume's dimensions");
   brick_min_max(r, [&](std::size_t i) { return s[i]; }, r.s_min, r.s_max);
   return r;
 }
 
-// Min and max per brick of the values `read` gives, one layer of bricks (and a voxel beyond it on
-// either side) at a time, the layers in parallel.
+// Min and max per brick of the values `read` gives, one layer of bricks (and its halo on either
+// side) at a time, the layers in parallel.
 void read_min_max(const BrickRanges& r, const ValueReader& read, std::vector<float>& lo, std::vector<float>& hi) {
   lo.assign(r.brick_count(), 0.f);
   hi.assign(r.brick_count(), 0.f);
@@ -113,8 +119,8 @@ void read_min_max(const BrickRanges& r, const ValueReader& read, std::vector<flo
   });
 }
 
-BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels) {
-  BrickRanges r = empty_ranges(dims, brick_voxels);
+BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels, std::size_t halo_voxels) {
+  BrickRanges r = empty_ranges(dims, brick_voxels, halo_voxels);
   if (dims[0] * dims[1] * dims[2] == 0) throw std::invalid_argument("brick_ranges: the volume has no voxels");
   read_min_max(r, read, r.s_min, r.s_max);
   return r;
@@ -135,13 +141,40 @@ void add_gradient_ranges(BrickRanges& r, std::span<const std::array<std::int16_t
                 r.g_max);
 }
 
-SlabRanges::SlabRanges(const Dims& dims, std::size_t brick_voxels) : dims_(dims), brick_voxels_(brick_voxels) {
+SlabRanges::SlabRanges(const Dims& dims, std::size_t brick_voxels, std::size_t max_halo_voxels)
+    : dims_(dims), brick_voxels_(brick_voxels), max_halo_(max_halo_voxels) {
   if (brick_voxels == 0) throw std::invalid_argument("SlabRanges: bricks need at least one voxel");
+  if (max_halo_voxels < 1 || max_halo_voxels > 2) throw std::invalid_argument("SlabRanges: halos of 1 or 2 voxels");
   for (int a = 0; a < 3; ++a) bricks_[a] = (dims[a] + brick_voxels - 1) / brick_voxels;
-  const std::size_t columns = bricks_[0] * bricks_[1];
-  lo_.assign(dims[2] * columns, std::numeric_limits<float>::infinity());
-  hi_.assign(dims[2] * columns, -std::numeric_limits<float>::infinity());
+  const std::size_t entries = max_halo_ * dims[2] * bricks_[0] * bricks_[1];
+  lo_.assign(entries, std::numeric_limits<float>::infinity());
+  hi_.assign(entries, -std::numeric_limits<float>::infinity());
 }
+
+namespace {
+
+// Widens [mn, mx] from the values of slice `v` (nx per row) over [x0, x1) x [y0, y1) to those over
+// the box around it, [x0 - 1, x1 + 1) x [y0 - 1, y1 + 1) clamped to nx x ny: only its ring is read.
+void add_ring(const float* v, std::size_t nx, std::size_t ny, std::array<std::size_t, 4>& box, float& mn, float& mx) {
+  auto [x0, x1, y0, y1] = box;
+  const auto take = [&](std::size_t x, std::size_t y) {
+    mn = std::min(mn, v[x + nx * y]);
+    mx = std::max(mx, v[x + nx * y]);
+  };
+  const std::size_t gx0 = x0 > 0 ? x0 - 1 : 0, gx1 = std::min(x1 + 1, nx);
+  const std::size_t gy0 = y0 > 0 ? y0 - 1 : 0, gy1 = std::min(y1 + 1, ny);
+  for (std::size_t y = y0; y < y1; ++y) {
+    if (gx0 < x0) take(gx0, y);
+    if (gx1 > x1) take(x1, y);
+  }
+  for (std::size_t x = gx0; x < gx1; ++x) {
+    if (gy0 < y0) take(x, gy0);
+    if (gy1 > y1) take(x, y1);
+  }
+  box = {gx0, gx1, gy0, gy1};
+}
+
+}  // namespace
 
 void SlabRanges::add(std::size_t z0, std::size_t n, std::span<const float> values) {
   const std::size_t nx = dims_[0], ny = dims_[1], slice = nx * ny, columns = bricks_[0] * bricks_[1];
@@ -152,42 +185,46 @@ void SlabRanges::add(std::size_t z0, std::size_t n, std::span<const float> value
       const float* v = values.data() + k * slice;
       for (std::size_t by = 0; by < bricks_[1]; ++by)
         for (std::size_t bx = 0; bx < bricks_[0]; ++bx) {
-          const std::size_t x0 = bx * brick_voxels_ > 0 ? bx * brick_voxels_ - 1 : 0;
-          const std::size_t x1 = std::min((bx + 1) * brick_voxels_ + 1, nx);
-          const std::size_t y0 = by * brick_voxels_ > 0 ? by * brick_voxels_ - 1 : 0;
-          const std::size_t y1 = std::min((by + 1) * brick_voxels_ + 1, ny);
+          const auto [x0, x1] = grown(bx * brick_voxels_, std::min((bx + 1) * brick_voxels_, nx), 1, nx);
+          const auto [y0, y1] = grown(by * brick_voxels_, std::min((by + 1) * brick_voxels_, ny), 1, ny);
           float mn = std::numeric_limits<float>::infinity(), mx = -std::numeric_limits<float>::infinity();
           for (std::size_t y = y0; y < y1; ++y)
             for (std::size_t x = x0; x < x1; ++x) {
               mn = std::min(mn, v[x + nx * y]);
               mx = std::max(mx, v[x + nx * y]);
             }
-          const std::size_t at = (z0 + k) * columns + bx + bricks_[0] * by;
-          lo_[at] = mn;
-          hi_[at] = mx;
+          std::array<std::size_t, 4> box{x0, x1, y0, y1};
+          for (std::size_t h = 1; h <= max_halo_; ++h) {
+            if (h > 1) add_ring(v, nx, ny, box, mn, mx);  // the footprint grown by one voxel more
+            const std::size_t at = ((h - 1) * dims_[2] + z0 + k) * columns + bx + bricks_[0] * by;
+            lo_[at] = mn;
+            hi_[at] = mx;
+          }
         }
     }
   });
 }
 
-void SlabRanges::finish(std::vector<float>& lo, std::vector<float>& hi) const {
+void SlabRanges::finish(std::vector<float>& lo, std::vector<float>& hi, std::size_t halo_voxels) const {
+  if (halo_voxels < 1 || halo_voxels > max_halo_)
+    throw std::invalid_argument("SlabRanges::finish: the halo was not gathered");
   const std::size_t columns = bricks_[0] * bricks_[1];
+  const std::size_t base = (halo_voxels - 1) * dims_[2] * columns;
   lo.assign(columns * bricks_[2], std::numeric_limits<float>::infinity());
   hi.assign(columns * bricks_[2], -std::numeric_limits<float>::infinity());
   for (std::size_t bz = 0; bz < bricks_[2]; ++bz) {
-    const std::size_t z0 = bz * brick_voxels_ > 0 ? bz * brick_voxels_ - 1 : 0;
-    const std::size_t z1 = std::min((bz + 1) * brick_voxels_ + 1, dims_[2]);
+    const auto [z0, z1] = grown(bz * brick_voxels_, std::min((bz + 1) * brick_voxels_, dims_[2]), halo_voxels, dims_[2]);
     for (std::size_t z = z0; z < z1; ++z)
       for (std::size_t c = 0; c < columns; ++c) {
-        lo[bz * columns + c] = std::min(lo[bz * columns + c], lo_[z * columns + c]);
-        hi[bz * columns + c] = std::max(hi[bz * columns + c], hi_[z * columns + c]);
+        lo[bz * columns + c] = std::min(lo[bz * columns + c], lo_[base + z * columns + c]);
+        hi[bz * columns + c] = std::max(hi[bz * columns + c], hi_[base + z * columns + c]);
       }
   }
 }
 
-BrickRanges brick_ranges(const SlabRanges& s) {
-  BrickRanges r = empty_ranges(s.dims(), s.brick_voxels());
-  s.finish(r.s_min, r.s_max);
+BrickRanges brick_ranges(const SlabRanges& s, std::size_t halo_voxels) {
+  BrickRanges r = empty_ranges(s.dims(), s.brick_voxels(), halo_voxels);
+  s.finish(r.s_min, r.s_max, halo_voxels);
   return r;
 }
 

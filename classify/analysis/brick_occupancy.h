@@ -20,6 +20,9 @@ struct BrickRanges {
   Dims volume_dims{};
   std::size_t brick_voxels = 16;
   Dims bricks{};                    // bricks per axis (the last ones may be partial)
+  // How many voxels past its own on every side (clamped at the faces) each brick's s range
+  // covers: 1 for trilinear sampling, 2 for the cubic filters' 4 x 4 x 4 taps.
+  std::size_t halo_voxels = 1;
   std::vector<float> s_min, s_max;  // per brick, x fastest
   std::vector<float> g_min, g_max;  // per brick; empty until add_gradient_ranges
 
@@ -32,48 +35,60 @@ struct BrickRanges {
   std::array<std::size_t, 3> end_voxel(std::size_t bx, std::size_t by, std::size_t bz) const;
 };
 
-// Ranges of s (x fastest, one value per voxel) over each brick's voxels and one voxel more on
-// every side, clamped at the volume's faces: trilinear sampling anywhere in the brick's region
-// (voxel centres at (i + 1/2) spacing, the region reaching the box faces) reads only those.
+// Ranges of s (x fastest, one value per voxel) over each brick's voxels and `halo_voxels` more on
+// every side, clamped at the volume's faces. With the voxel coordinate u (centres at whole u) a
+// brick of voxels [first, end) spans u in [first - 1/2, end - 1/2] (the outer ones reaching the
+// box faces), so i = floor(u) runs over first - 1 .. end - 1: trilinear sampling reads voxels
+// i, i + 1, within a halo of 1; a cubic's taps i - 1 .. i + 2 are within a halo of 2.
 // Throws std::invalid_argument when the sizes disagree or brick_voxels is 0.
-BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels = 16);
+BrickRanges brick_ranges(const Dims& dims, std::span<const float> s, std::size_t brick_voxels = 16,
+                         std::size_t halo_voxels = 1);
 // The same from a reader of the values (x fastest): read(first, count, out) writes values first
 // .. first + count - 1 to out. It is asked for one layer of bricks at a time (brick_voxels + 2
-// slices), from several threads at once, so no full-size copy of the values is made.
+// halo_voxels slices), from several threads at once, so no full-size copy of the values is made.
 using ValueReader = std::function<void(std::size_t first, std::size_t count, float* out)>;
-BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels = 16);
+BrickRanges brick_ranges(const Dims& dims, const ValueReader& read, std::size_t brick_voxels = 16,
+                         std::size_t halo_voxels = 1);
 
-// Adds the ranges of g, component 3 of each texel (as the renderer's gradient texture holds it).
+// Adds the ranges of g, component 3 of each texel (as the renderer's gradient texture holds it),
+// over the bricks grown by 1 voxel: what trilinear sampling of the texture reads.
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<float, 4>> texels);
 // The same from 16-bit snorm texels (g = k / 32767 for the stored k of component 3).
 void add_gradient_ranges(BrickRanges& ranges, std::span<const std::array<std::int16_t, 4>> snorm_texels);
 
 // Ranges of values that arrive slab by slab, as a texture is filled (each slice once, in any
-// order): per slice, the range of each column of bricks over its footprint grown by one voxel in
-// x and y; the ranges of a brick are then those of its layer's slices and one more on either
-// side, exactly what brick_ranges finds in one pass. 8 bytes per slice and column of bricks.
+// order): per slice, the range of each column of bricks over its footprint grown by h voxels in
+// x and y, for every halo h from 1 to max_halo_voxels (2: the ring of the second costs about a
+// quarter more reads); the ranges of a brick are then those of its layer's slices and h more on
+// either side, exactly what brick_ranges finds in one pass. 8 bytes per slice, column and halo.
 class SlabRanges {
  public:
-  SlabRanges(const Dims& dims, std::size_t brick_voxels = 16);
+  SlabRanges(const Dims& dims, std::size_t brick_voxels = 16, std::size_t max_halo_voxels = 1);
   // Slices z0 .. z0 + n - 1 of the values, x fastest; slices in parallel.
   void add(std::size_t z0, std::size_t n, std::span<const float> values);
-  // Per brick (x fastest) of a BrickRanges of the same dims and brick size.
-  void finish(std::vector<float>& lo, std::vector<float>& hi) const;
+  // Per brick (x fastest) of a BrickRanges of the same dims and brick size, over the bricks
+  // grown by halo_voxels (<= max_halo_voxels, else std::invalid_argument).
+  void finish(std::vector<float>& lo, std::vector<float>& hi, std::size_t halo_voxels = 1) const;
   const Dims& dims() const { return dims_; }
   std::size_t brick_voxels() const { return brick_voxels_; }
+  std::size_t max_halo_voxels() const { return max_halo_; }
 
  private:
   Dims dims_{};
   std::size_t brick_voxels_ = 16;
+  std::size_t max_halo_ = 1;
   Dims bricks_{};
-  std::vector<float> lo_, hi_;  // per slice z and column c = bx + bricks x by, at z * columns + c
+  // per halo h, slice z and column c = bx + bricks x by, at ((h - 1) dims z + z) * columns + c
+  std::vector<float> lo_, hi_;
 };
 
-// The s ranges gathered slab by slab (every slice added once): brick_ranges' of the same values.
-BrickRanges brick_ranges(const SlabRanges& s);
+// The s ranges gathered slab by slab (every slice added once): brick_ranges' of the same values
+// and halo.
+BrickRanges brick_ranges(const SlabRanges& s, std::size_t halo_voxels = 1);
 
-// g_min / g_max of `ranges` from `g`, gathered as the gradient texture was filled. Throws
-// std::invalid_argument when the dims or brick sizes differ.
+// g_min / g_max of `ranges` from `g`, gathered as a trilinearly sampled texture (the gradients',
+// a multivariate TF's y) was filled: over the bricks grown by 1 voxel, whatever the halo of
+// `ranges`' s. Throws std::invalid_argument when the dims or brick sizes differ.
 void add_gradient_ranges(BrickRanges& ranges, const SlabRanges& g);
 
 struct OccupancyOptions {
