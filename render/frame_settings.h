@@ -148,9 +148,9 @@ struct FrameSettings {
   ClipSettings clip;
   // How s is reconstructed between the voxels (classify/reconstruction_filter.h), in every mode
   // but preclass (which interpolates the classified voxels): with a cubic filter the gradients
-  // are the filter's own derivative (the scene's ShaderGradients scale them), and frames draw
-  // whole slices (no empty-space skipping: the bricks' ranges are the voxels' and a cubic
-  // reaches past them).
+  // are the filter's own derivative (the scene's ShaderGradients scale them), and empty-space
+  // skipping takes bricks whose ranges bound what the filter returns in them
+  // (classify/analysis/cubic_brick_ranges.h).
   ReconstructionFilter filter = ReconstructionFilter::Trilinear;
   // Every field: two settings that compare equal draw the same image.
   bool operator==(const FrameSettings&) const = default;

@@ -106,11 +106,11 @@ void plan_skipping(FramePlan& plan, const FrameSettings& settings, const LoadedS
   // of the eye (an eye inside the box has a frustum-wide last slice). Above 90 % of the bricks
   // visible, only unshaded frames with the corrected table: their passes pay even then (6-8 %
   // on Marschner-Lobb, all visible), where shaded ones and whole slices lost (docs/speed.md).
-  // Not with a cubic filter: the bricks' ranges are their voxels', and a cubic reaches past them.
+  // With a cubic filter the bricks' ranges are that filter's: they bound what it returns in each
+  // brick's region (classify/analysis/cubic_brick_ranges.h).
   const bool eye_cuts_box = plan.stack.last_is_frustum_section;
-  if (!plan.lit && plan.classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off &&
-      !is_cubic(frame_filter(settings))) {
-    if (const std::optional<double> fraction = lookups.visible_brick_fraction(settings.mode)) {
+  if (!plan.lit && plan.classifies && !eye_cuts_box && settings.skipping != EmptySpaceSkipping::Off) {
+    if (const std::optional<double> fraction = lookups.visible_brick_fraction(settings.mode, frame_filter(settings))) {
       plan.visible_brick_fraction = *fraction;
       // A crop box leaves out the bricks outside it too (about its share of the box).
       const double drawn = *fraction * crop_share(settings.clip, plan.extent_mm);

@@ -60,8 +60,9 @@ struct CorrectedTfTableChoice {
 // What the plan asks of the renderer's caches, only where a choice depends on it (both build
 // what they are asked for and keep it).
 struct PlanLookups {
-  // The fraction of bricks the TF leaves visible in `mode`; null where it cannot be found.
-  std::function<std::optional<double>(RenderMode)> visible_brick_fraction;
+  // The fraction of bricks the TF leaves visible in `mode` with s reconstructed by `filter`;
+  // null where it cannot be found.
+  std::function<std::optional<double>(RenderMode, ReconstructionFilter)> visible_brick_fraction;
   // The corrected table for slabs of this length (mm).
   std::function<CorrectedTfTableChoice(double)> corrected_tf_table;
 };

@@ -4,15 +4,29 @@
 #include <algorithm>
 #include <limits>
 
+#include "classify/analysis/cubic_brick_ranges.h"
 #include "render/slicer/brick_boxes.h"
 
 namespace tfwb {
 
 void SkippingCache::set_volume(const glm::dvec3& spacing_mm, const SlabRanges& s) {
   bricks_ = brick_ranges(s);
+  if (s.max_halo_voxels() >= 2) catmull_rom_taps_ = brick_ranges(s, 2);
+  else catmull_rom_taps_.reset();
+  if (bspline_taps_ && (bspline_taps_->volume_dims != s.dims() || bspline_taps_->brick_voxels != s.brick_voxels()))
+    bspline_taps_.reset();
   spacing_mm_ = spacing_mm;
   bound_shader_gradients();
   apply_y_ranges();
+  occupancy_.reset();
+}
+
+void SkippingCache::set_bspline_coefficients(const Dims& dims, std::span<const float> coefficients) {
+  set_bspline_coefficients(cubic_tap_ranges(dims, coefficients, bricks_ ? bricks_->brick_voxels : 16));
+}
+
+void SkippingCache::set_bspline_coefficients(BrickRanges tap_ranges) {
+  bspline_taps_ = std::move(tap_ranges);
   occupancy_.reset();
 }
 
@@ -33,9 +47,24 @@ void SkippingCache::clear_y_axis() {
 }
 
 void SkippingCache::apply_y_ranges() {
-  if (bricks_ && y_ranges_ && bricks_->volume_dims == y_ranges_->dims() &&
-      bricks_->brick_voxels == y_ranges_->brick_voxels())
-    add_gradient_ranges(*bricks_, *y_ranges_);
+  if (bricks_) apply_y_ranges(*bricks_);
+}
+
+void SkippingCache::apply_y_ranges(BrickRanges& bricks) const {
+  // The y texture is sampled trilinearly whatever the filter: its ranges with a halo of 1.
+  if (y_ranges_ && bricks.volume_dims == y_ranges_->dims() && bricks.brick_voxels == y_ranges_->brick_voxels())
+    add_gradient_ranges(bricks, *y_ranges_);
+}
+
+std::optional<BrickRanges> SkippingCache::cubic_bricks(ReconstructionFilter filter) const {
+  const std::optional<BrickRanges>& taps = filter == ReconstructionFilter::BSpline ? bspline_taps_ : catmull_rom_taps_;
+  if (!taps || !bricks_ || taps->volume_dims != bricks_->volume_dims) return std::nullopt;
+  // The derivative per axis (s per voxel) times 2 factor is grad f / g_max (the slice shader's
+  // gradient_at); without shader gradients a cubic frame reads no g (FramePlan refuses it).
+  const double per_slope = shader_gradients_ ? 2.0 * glm::length(shader_gradients_->factor(spacing_mm_)) : 0.0;
+  BrickRanges bricks = cubic_brick_ranges(filter, *taps, per_slope);
+  apply_y_ranges(bricks);
+  return bricks;
 }
 
 void SkippingCache::add_gradients(const Dims& dims, std::span<const std::array<std::int16_t, 4>> snorm_texels) {
@@ -91,9 +120,14 @@ void SkippingCache::set_tf_opacity(OpacityMask mask) {
   ++tables_version_;
 }
 
-const SkippingCache::Occupancy* SkippingCache::occupancy_for(RenderMode mode, const PreintNodes& preint) {
+const SkippingCache::Occupancy* SkippingCache::occupancy_for(RenderMode mode, const PreintNodes& preint,
+                                                             ReconstructionFilter filter) {
   if (!bricks_ || !tf_opacity_) return nullptr;
-  if (occupancy_ && occupancy_->tables_version == tables_version_ && occupancy_->mode == mode) return &*occupancy_;
+  if (occupancy_ && occupancy_->tables_version == tables_version_ && occupancy_->mode == mode && occupancy_->filter == filter)
+    return &*occupancy_;
+  std::optional<BrickRanges> cubic;
+  if (is_cubic(filter) && !(cubic = cubic_bricks(filter))) return nullptr;
+  const BrickRanges& bricks = cubic ? *cubic : *bricks_;
   OccupancyOptions options;
   if (mode == RenderMode::Preint && preint.size >= 2) {
     // The table is read with linear filtering between its nodes, each integrating the TF from
@@ -106,12 +140,13 @@ const SkippingCache::Occupancy* SkippingCache::occupancy_for(RenderMode mode, co
       options.g_from_neighbours = true;
     }
   }
-  if (tf_opacity_->gradient_bins > 1 && bricks_->g_min.empty()) return nullptr;
-  const std::vector<std::uint8_t> visible = visible_bricks(*bricks_, *tf_opacity_, options);
+  if (tf_opacity_->gradient_bins > 1 && bricks.g_min.empty()) return nullptr;
+  const std::vector<std::uint8_t> visible = visible_bricks(bricks, *tf_opacity_, options);
   Occupancy o;
   o.tables_version = tables_version_;
   o.mode = mode;
-  o.boxes = visible_boxes(*bricks_, visible, spacing_mm_);
+  o.filter = filter;
+  o.boxes = visible_boxes(bricks, visible, spacing_mm_);
   o.visible_fraction = static_cast<double>(std::count(visible.begin(), visible.end(), 1)) / static_cast<double>(visible.size());
   occupancy_ = std::move(o);
   return &*occupancy_;

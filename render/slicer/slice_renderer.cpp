@@ -105,8 +105,9 @@ LoadedScene SliceRenderer::Impl::loaded() const {
 
 PlanLookups SliceRenderer::Impl::lookups() {
   return {
-      .visible_brick_fraction = [this](RenderMode mode) -> std::optional<double> {
-        const SkippingCache::Occupancy* o = skipping.occupancy_for(mode, {preint.size, preint.gradient_bins, preint.integrals});
+      .visible_brick_fraction = [this](RenderMode mode, ReconstructionFilter filter) -> std::optional<double> {
+        const SkippingCache::Occupancy* o =
+            skipping.occupancy_for(mode, {preint.size, preint.gradient_bins, preint.integrals}, filter);
         if (!o) return std::nullopt;
         return o->visible_fraction;
       },
@@ -172,7 +173,8 @@ void SliceRenderer::make_textures_on(TextureStorageWorker* worker) { impl_->volu
 
 UploadSteps SliceRenderer::volume_upload(const ScalarField& volume, std::size_t slab_bytes) {
   // The bricks' s ranges gathered from the slabs on their way: no second pass over the volume.
-  SlabRanges ranges(volume.dims);
+  // Over the bricks grown by 1 voxel (trilinear) and by 2 (Catmull-Rom's taps).
+  SlabRanges ranges(volume.dims, 16, 2);
   UploadSteps steps = impl_->volume.volume_steps(*impl_->gl, volume, slab_bytes, ranges);
   while (!steps.resume()) co_yield SlabSent{};
   impl_->frame.reset();  // planned for what was loaded before
@@ -220,6 +222,13 @@ void SliceRenderer::clear_y_axis() {
 void SliceRenderer::set_bspline_coefficients(const ScalarField& coefficients) {
   impl_->frame.reset();  // planned for what was loaded before
   impl_->volume.set_bspline_coefficients(*impl_->gl, coefficients);
+  // Their ranges for skipping, while they are at hand (only B-spline frames load them).
+  if (coefficients.s.size() == coefficients.size()) {
+    impl_->skipping.set_bspline_coefficients(coefficients.dims, coefficients.s);
+  } else {
+    const auto read = [&](std::size_t first, std::size_t count, float* out) { coefficients.read(first, count, out); };
+    impl_->skipping.set_bspline_coefficients(brick_ranges(coefficients.dims, read, 16, 2));
+  }
 }
 
 void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) { classified_upload(rgba).finish(); }
@@ -294,7 +303,7 @@ FrameInfo SliceRenderer::begin_frame(const FrameSettings& settings, bool in_step
   info.shader_gradients = plan.variant.shader_gradients;
   if (plan.skip_empty_space) {
     const SkippingCache::Occupancy* occupancy =
-        m.skipping.occupancy_for(plan.mode, {m.preint.size, m.preint.gradient_bins, m.preint.integrals});
+        m.skipping.occupancy_for(plan.mode, {m.preint.size, m.preint.gradient_bins, m.preint.integrals}, plan.variant.filter);
     const ClipSettings& clip = settings.clip;
     f->skipped = box_slice_polygons(plan.extent_mm, plan.frame, plan.stack,
                                     clip.crop ? cropped_boxes(occupancy->boxes, clip.crop_lo, clip.crop_hi) : occupancy->boxes,

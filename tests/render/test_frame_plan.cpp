@@ -23,13 +23,19 @@ LoadedScene loaded_1d() {
 }
 
 // Lookups that answer `fraction` of the bricks visible and a corrected table of `entries`,
-// counting how often each is asked.
+// counting how often each is asked (and the filter the bricks were last asked for).
 struct Lookups {
   std::optional<double> fraction = 1.0;
   CorrectedTfTableChoice table{.entries = 4096, .nearest = true};
   int fraction_calls = 0, table_calls = 0;
+  std::optional<ReconstructionFilter> asked_filter;
   PlanLookups get() {
-    return {.visible_brick_fraction = [this](RenderMode) { ++fraction_calls; return fraction; },
+    return {.visible_brick_fraction =
+                [this](RenderMode, ReconstructionFilter filter) {
+                  ++fraction_calls;
+                  asked_filter = filter;
+                  return fraction;
+                },
             .corrected_tf_table = [this](double) { ++table_calls; return table; }};
   }
 };
@@ -164,6 +170,40 @@ TEST(FramePlan, SkippingAutoRule) {
   lookups.fraction = std::nullopt;
   s.skipping = EmptySpaceSkipping::On;
   EXPECT_FALSE(plan(s, loaded_1d(), lookups).skip_empty_space);
+}
+
+// Cubic frames skip as trilinear ones do, over the bricks of their own filter (whose ranges
+// bound what it returns); preclass interpolates the classified voxels, whatever the filter.
+TEST(FramePlan, CubicFramesSkipOverTheirFiltersBricks) {
+  LoadedScene l = loaded_1d();
+  l.gradients = false;
+  l.shader_gradients = true;  // the cubics' gradients are their derivative
+  l.bspline_coefficients = true;
+  Lookups lookups;
+  lookups.fraction = 0.4;
+  for (ReconstructionFilter filter : {ReconstructionFilter::BSpline, ReconstructionFilter::CatmullRom})
+    for (bool shading : {false, true}) {
+      FrameSettings s;
+      s.filter = filter;
+      s.shading = shading;
+      const FramePlan p = plan(s, l, lookups);
+      EXPECT_TRUE(p.skip_empty_space) << filter_name(filter);
+      EXPECT_DOUBLE_EQ(p.visible_brick_fraction, 0.4);
+      EXPECT_EQ(lookups.asked_filter, filter);
+      EXPECT_EQ(p.variant.filter, filter);
+      EXPECT_TRUE(p.variant.slice_depth_order);
+    }
+  FrameSettings preclass;
+  preclass.mode = RenderMode::Preclass;
+  preclass.filter = ReconstructionFilter::CatmullRom;
+  EXPECT_TRUE(plan(preclass, l, lookups).skip_empty_space);
+  EXPECT_EQ(lookups.asked_filter, ReconstructionFilter::Trilinear);
+  // No bricks for the filter (none found): whole slices.
+  lookups.fraction = std::nullopt;
+  FrameSettings cubic;
+  cubic.filter = ReconstructionFilter::BSpline;
+  cubic.skipping = EmptySpaceSkipping::On;
+  EXPECT_FALSE(plan(cubic, l, lookups).skip_empty_space);
 }
 
 TEST(FramePlan, SkippingNeedsTheEyeOutsideTheBox) {

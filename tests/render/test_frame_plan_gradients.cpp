@@ -30,7 +30,7 @@ LoadedScene loaded(bool texture, bool shader, bool tf_2d = false) {
 }
 
 FramePlan plan(const FrameSettings& s, const LoadedScene& l) {
-  return plan_frame(s, l, {.visible_brick_fraction = [](RenderMode) { return std::optional<double>(1.0); },
+  return plan_frame(s, l, {.visible_brick_fraction = [](RenderMode, ReconstructionFilter) { return std::optional<double>(1.0); },
                            .corrected_tf_table = [](double) { return CorrectedTfTableChoice{}; }});
 }
 
