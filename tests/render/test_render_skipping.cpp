@@ -17,6 +17,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
 #include "support/render_test_scenes.h"
+#include "support/skipping_difference.h"
 
 namespace tfwb {
 namespace {
@@ -203,44 +204,8 @@ struct ShellScene {
   ScalarField field = test::blob_field(80);
   GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(80), 0.05);
   TfTable1D tf = test::sparse_peak_tf(0.55, 0.04, 0.6f, 256);
-  TfTable2D tf_2d = [] {
-    TfTable2D t = test::boundary_tf_2d(128, 32, 0.5f);
-    for (std::size_t j = 0; j < t.gradient_bins; ++j)
-      for (std::size_t i = 0; i < t.value_bins; ++i) {
-        const double s = double(i) / (t.value_bins - 1);
-        if (std::abs(s - 0.5) > 0.08) t.at(i, j).alpha = 0.f;
-      }
-    return t;
-  }();
+  TfTable2D tf_2d = test::boundary_band_tf_2d(128, 32, 0.5f, 0.08);
 };
-
-// Renders `settings` with skipping off and on; returns the largest difference, checking that
-// skipping was used and left some bricks out.
-double skipping_difference(GlContext& context, const SceneData& scene, FrameSettings settings) {
-  // Every slab corrected per fragment: the corrected TF table, which only skipping's interior
-  // slabs read, errs by its own tolerance (test_render_corrected_tf.cpp).
-  settings.corrected_tf_table = false;
-  SliceRenderer renderer(context);
-  load_scene(renderer, scene, settings);
-  settings.skipping = EmptySpaceSkipping::Off;
-  const FrameInfo off_info = renderer.draw(settings);
-  const RgbaImage whole = renderer.read();
-  settings.skipping = EmptySpaceSkipping::On;
-  const FrameInfo on_info = renderer.draw(settings);
-  const RgbaImage skipped = renderer.read();
-  EXPECT_FALSE(off_info.skipped_empty_space);
-  EXPECT_TRUE(on_info.skipped_empty_space);
-  EXPECT_EQ(on_info.slice_count, off_info.slice_count);
-  EXPECT_LT(on_info.visible_brick_fraction, 0.8);
-  EXPECT_GT(on_info.visible_brick_fraction, 0.0);
-  double peak = 0.0;
-  for (float v : whole.pixels) peak = std::max(peak, double(v));
-  EXPECT_GT(peak, 0.05) << "the scene must show something";
-  const ImageError e = compare_images(skipped, whole);
-  std::printf("  %s%s visible %.2f: max abs %.2g\n", mode_name(settings.mode), settings.shading ? " shaded" : "",
-              on_info.visible_brick_fraction, e.max_abs);
-  return e.max_abs;
-}
 
 FrameSettings view(RenderMode mode, bool shading, Projection projection, double rate = 1.0) {
   FrameSettings s = test::oblique_view(mode, shading, rate);
@@ -255,9 +220,9 @@ TEST_F(SkippingRender, PostAndPreclassImagesEqualWholeSlices) {
   const ShellScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf};
   for (Projection p : {Projection::Orthographic, Projection::Perspective}) {
-    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, false, p)), kSameImage);
-    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, true, p, 0.5)), kSameImage);
-    EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Preclass, true, p)), kSameImage);
+    EXPECT_LT(test::skipping_difference(context(), scene, view(RenderMode::Post, false, p)), kSameImage);
+    EXPECT_LT(test::skipping_difference(context(), scene, view(RenderMode::Post, true, p, 0.5)), kSameImage);
+    EXPECT_LT(test::skipping_difference(context(), scene, view(RenderMode::Preclass, true, p)), kSameImage);
   }
 }
 
@@ -268,14 +233,14 @@ TEST_F(SkippingRender, PreintImagesEqualWholeSlicesAtLowAndHighRates) {
     const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
     const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing));
     SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf, .preintegration = &table};
-    EXPECT_LT(skipping_difference(context(), scene, s), kSameImage) << "rate " << rate;
+    EXPECT_LT(test::skipping_difference(context(), scene, s), kSameImage) << "rate " << rate;
   }
 }
 
 TEST_F(SkippingRender, TwoDimensionalTfPostAndPreintEqualWholeSlices) {
   const ShellScene b;
   SceneData scene{.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d};
-  EXPECT_LT(skipping_difference(context(), scene, view(RenderMode::Post, true, Projection::Perspective)), kSameImage);
+  EXPECT_LT(test::skipping_difference(context(), scene, view(RenderMode::Post, true, Projection::Perspective)), kSameImage);
   FrameSettings s = view(RenderMode::Preint, false, Projection::Orthographic, 0.5);
   const double spacing = slice_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
   const auto table = PreintegrationTexture::from_table(build_preintegration_table_2d(b.tf_2d, spacing, 16));
@@ -283,7 +248,7 @@ TEST_F(SkippingRender, TwoDimensionalTfPostAndPreintEqualWholeSlices) {
   // The fragments' positions, interpolated over other triangles, differ in the last float bits;
   // at 0.5 slices per voxel the 2D table is steep in s, which turns that into up to 1.6e-5 here
   // (wider margins than the lookup needs change nothing: no brick is missing).
-  EXPECT_LT(skipping_difference(context(), scene, s), 2 * kSameImage);
+  EXPECT_LT(test::skipping_difference(context(), scene, s), 2 * kSameImage);
 }
 
 // Integrals: the slab's window reaches a node spacing beyond its values (two margins' worth
@@ -294,9 +259,9 @@ TEST_F(SkippingRender, PreintFromIntegralsEqualsWholeSlices) {
   const auto integrals_1d = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf, false));
   for (double rate : {0.5, 2.0}) {
     const FrameSettings s = view(RenderMode::Preint, rate > 1.0, Projection::Orthographic, rate);
-    EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d,
+    EXPECT_LT(test::skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_2d = &b.tf_2d,
                                               .preintegration = &integrals_2d}, s), 2 * kSameImage) << "rate " << rate;
-    EXPECT_LT(skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf,
+    EXPECT_LT(test::skipping_difference(context(), {.volume = &b.field, .gradients = &b.gradients, .tf_1d = &b.tf,
                                               .preintegration = &integrals_1d}, s), 2 * kSameImage) << "rate " << rate;
   }
 }

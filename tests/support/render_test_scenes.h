@@ -104,6 +104,18 @@ inline TfTable2D boundary_tf_2d(std::size_t ns = 64, std::size_t ng = 32, float 
   return tf;
 }
 
+// boundary_tf_2d with no opacity where s is more than half_width from 0.5: the bricks away from
+// those values are empty (for skipping).
+inline TfTable2D boundary_band_tf_2d(std::size_t ns, std::size_t ng, float alpha, double half_width) {
+  TfTable2D t = boundary_tf_2d(ns, ng, alpha);
+  for (std::size_t j = 0; j < t.gradient_bins; ++j)
+    for (std::size_t i = 0; i < t.value_bins; ++i) {
+      const double s = static_cast<double>(i) / (t.value_bins - 1);
+      if (std::abs(s - 0.5) > half_width) t.at(i, j).alpha = 0.f;
+    }
+  return t;
+}
+
 }  // namespace tfwb::test
 
 
