@@ -2,7 +2,8 @@
 // drawn over the visible bricks equals the frame over whole slices, to float rounding, for the
 // B-spline and Catmull-Rom, post and preint, 1D and 2D TFs, shaded and unshaded, on a volume
 // whose TF leaves most bricks empty; a TF that only the filters' overshoot past the voxels'
-// values reaches is drawn the same way too; and the frames skip (fewer bricks than the whole).
+// values reaches is drawn the same way too; the frames skip (fewer bricks than the whole); and
+// the renderer's cache has a cubic's bricks only where it has that filter's taps' ranges.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_table.h"
 #include "render/slicer/scene_data.h"
+#include "render/slicer/skipping_cache.h"
 #include "render/slicer/slice_renderer.h"
 #include "support/blurred_sphere.h"
 #include "support/gl_test_fixture.h"
@@ -21,6 +23,38 @@ namespace tfwb {
 namespace {
 
 class CubicSkipping : public test::GlContextTest {};
+
+// The cache finds a cubic's bricks only from its taps' ranges: Catmull-Rom's gathered with the
+// volume (a halo of 2), the B-spline's from its coefficients, kept while the dims stay.
+TEST(CubicSkippingCache, ACubicsBricksNeedItsTapsRanges) {
+  const ScalarField field = test::blob_field(40);
+  const ScalarField coefficients = field.bspline_coefficients();
+  const auto slab_ranges = [](const ScalarField& f, std::size_t halo) {
+    SlabRanges r(f.dims, 16, halo);
+    r.add(0, f.dims[2], f.s);
+    return r;
+  };
+  SkippingCache cache;
+  cache.set_tf_opacity(opacity_mask(test::sparse_peak_tf(0.55, 0.04, 0.6f, 256)));
+  cache.set_volume(field.spacing_mm, slab_ranges(field, 1));
+  EXPECT_NE(cache.occupancy_for(RenderMode::Post, {}), nullptr);
+  EXPECT_EQ(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::CatmullRom), nullptr);
+  EXPECT_EQ(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::BSpline), nullptr);
+  cache.set_volume(field.spacing_mm, slab_ranges(field, 2));
+  EXPECT_NE(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::CatmullRom), nullptr);
+  cache.set_bspline_coefficients(coefficients.dims, coefficients.s);
+  const SkippingCache::Occupancy* o = cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::BSpline);
+  ASSERT_NE(o, nullptr);
+  EXPECT_EQ(o->filter, ReconstructionFilter::BSpline);
+  EXPECT_GT(o->visible_fraction, 0.0);
+  EXPECT_LT(o->visible_fraction, 1.0);
+  cache.set_volume(field.spacing_mm, slab_ranges(field, 2));  // the same dims: the coefficients stay
+  EXPECT_NE(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::BSpline), nullptr);
+  const ScalarField other = test::blob_field(24);
+  cache.set_volume(other.spacing_mm, slab_ranges(other, 2));  // another grid: they are gone
+  EXPECT_EQ(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::BSpline), nullptr);
+  EXPECT_NE(cache.occupancy_for(RenderMode::Post, {}, ReconstructionFilter::CatmullRom), nullptr);
+}
 
 // A blob of 64^3 seen through TFs of one narrow shell of its values: the blob's core and the
 // space around it are empty. Its gradients are the shader's (the cubics' derivative).
