@@ -4,8 +4,8 @@
 // (FrameSettings::global_light), half-angle slices lit through light buffers (seed ch. 16.4-16.5).
 // Textures are uploaded by the set_* calls and kept until replaced; a frame uploads only its
 // slice polygons. Empty-space skipping (FrameSettings::skipping) keeps the volume's brick
-// ranges from set_volume (and set_gradients after it) and finds the visible bricks once per TF
-// and mode.
+// ranges from set_volume (and set_gradients after it; the B-spline's from
+// set_bspline_coefficients) and finds the visible bricks once per TF, mode and filter.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -89,6 +89,7 @@ class SliceRenderer {
   TableUpload set_preintegration(const PreintegrationTexture& table);
   // The B-spline filter's coefficients of the volume (SceneData::bspline_coefficients, for
   // FrameSettings::filter bspline); after set_volume, for its dims (else std::invalid_argument).
+  // Their brick ranges for skipping are taken here, in one pass over them (no copy is kept).
   void set_bspline_coefficients(const ScalarField& coefficients);
   // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
   void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
