@@ -251,6 +251,38 @@ std::size_t update_preintegration_integrals(PreintegrationIntegrals& integrals, 
   return ranges.size();
 }
 
+namespace {
+
+// A narrow slab: the TF sample at its mean s, opacity-corrected to its length.
+PreintegratedSample midpoint_slab(const TfSample& e, double l0, double length, bool indirect) {
+  PreintegratedSample out;
+  out.depth = extinction_from_alpha(e.alpha, l0) * length;
+  out.alpha = preint::opacity_from_depth(out.depth);
+  for (int c = 0; c < 3; ++c) {
+    out.color[c] = static_cast<double>(e.color[c]) * out.alpha;
+    if (indirect) out.indirect[c] = preint::opacity_from_depth(extinction_from_alpha(e.indirect[c], l0) * length);
+  }
+  return out;
+}
+
+bool narrow(const PreintegrationIntegrals& t, double s_front, double s_back) {
+  return std::abs(s_back - s_front) < t.node_spacing();
+}
+
+}  // namespace
+
+PreintegratedSample preintegrated_slab(const PreintegrationIntegrals& t, const TfTable2D& tf, double s_front,
+                                       double s_back, double g, double length) {
+  if (!narrow(t, s_front, s_back)) return integral_slab(t, s_front, s_back, g, length);
+  return midpoint_slab(tf.lookup(0.5 * (s_front + s_back), g), t.l0, length, !t.indirect.empty());
+}
+
+PreintegratedSample preintegrated_slab(const PreintegrationIntegrals& t, const TfTable1D& tf, double s_front,
+                                       double s_back, double length) {
+  if (!narrow(t, s_front, s_back)) return integral_slab(t, s_front, s_back, 0.0, length);
+  return midpoint_slab(tf.lookup(0.5 * (s_front + s_back)), t.l0, length, !t.indirect.empty());
+}
+
 PreintegratedSample integral_slab(const PreintegrationIntegrals& t, double s_front, double s_back, double g,
                                   double length) {
   // The window: [s_f, s_b] ordered, at least one node spacing wide, inside [0, 1].

@@ -67,8 +67,20 @@ std::size_t update_preintegration_integrals(PreintegrationIntegrals& integrals, 
                                             const TfTable2D& after, bool indirect);
 
 // The slab from s_front to s_back of `length` at gradient magnitude g (ignored with one row),
-// as the renderer evaluates it (float texture values, linear between nodes and rows).
+// from the integrals alone as the renderer evaluates them (float texture values, linear between
+// nodes and rows).
 PreintegratedSample integral_slab(const PreintegrationIntegrals& integrals, double s_front, double s_back, double g,
                                   double length);
+
+// The slab as the renderer draws it, with the TF the integrals were built from at hand: a slab
+// whose s spans less than one node spacing takes the TF at its mean s (the midpoint rule, whose
+// error is second order in the span), a wider one integral_slab. Linear between their nodes, the
+// integrals give a narrow slab the TF's mean over a whole node spacing: on a sharp 2D TF (the
+// nucleon's boundaries, 8 samples per voxel) that held preint at 8.5e-4 RMSE from the reference
+// whatever the rate (docs/preintegration.md "Integral functions").
+PreintegratedSample preintegrated_slab(const PreintegrationIntegrals& integrals, const TfTable2D& tf, double s_front,
+                                       double s_back, double g, double length);
+PreintegratedSample preintegrated_slab(const PreintegrationIntegrals& integrals, const TfTable1D& tf, double s_front,
+                                       double s_back, double length);
 
 }  // namespace tfwb

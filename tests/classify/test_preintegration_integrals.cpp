@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "classify/error.h"
 #include "classify/preintegration/detail/preintegration_methods.h"
@@ -95,6 +96,32 @@ TEST(PreintegrationIntegrals, ASingleValueSlabIsTheTfToSecondOrderInTheNodeSpaci
       }
     }
   }
+}
+
+// A slab whose s spans less than a node spacing, at a kink of the TF (a tent peak on one node):
+// the integrals alone give the TF's mean over a whole node spacing, off by about the slope times
+// h / 4; the slab as drawn (preintegrated_slab) takes the TF at its mean s. A wider slab is the
+// integrals' either way, and a 2D TF's indirect channels follow the same rule.
+TEST(PreintegrationIntegrals, ANarrowSlabTakesTheTfAtItsMeanS) {
+  TfTable1D tf;
+  tf.l0 = 1.0;
+  tf.entries.resize(33);
+  tf.entries[16] = {.color = {0.9f, 0.4f, 0.1f}, .alpha = 0.8f, .indirect = {0.2f, 0.4f, 0.6f}};
+  const PreintegrationIntegrals t = build_preintegration_integrals(tf, false);
+  const double h = t.node_spacing();
+  const double lo = 0.5 - 0.25 * h, hi = 0.5 + 0.25 * h;
+  PreintegratedSample at_mean = preint::single_value(tf.lookup(0.5), tf.l0, 0.7);
+  at_mean.indirect = {0.0, 0.0, 0.0};  // integrals built without the indirect channels
+  EXPECT_LT(max_channel_difference(preintegrated_slab(t, tf, lo, hi, 0.7), at_mean), 1e-12);
+  EXPECT_GT(max_channel_difference(integral_slab(t, lo, hi, 0.0, 0.7), at_mean), 2e-3);  // the window's mean
+  for (const auto& [a, b] : {std::pair{0.45, 0.55}, std::pair{0.5, 0.5 + 1.5 * h}, std::pair{0.9, 0.2}})
+    EXPECT_EQ(max_channel_difference(preintegrated_slab(t, tf, a, b, 0.7), integral_slab(t, a, b, 0.0, 0.7)), 0.0);
+  const TfTable2D tf_2d = rows_of({tf, tf});
+  const PreintegrationIntegrals t2 = build_preintegration_integrals(tf_2d, true);
+  const PreintegratedSample v = preintegrated_slab(t2, tf_2d, lo, hi, 0.3, 0.7);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(v.indirect[c], 1.0 - std::exp(-extinction_from_alpha(tf.entries[16].indirect[c], 1.0) * 0.7), 1e-6);
+  EXPECT_LT(std::abs(v.alpha - at_mean.alpha), 1e-6);
 }
 
 // Against the exact slab (attenuation inside kept): the colour ignores the attenuation inside

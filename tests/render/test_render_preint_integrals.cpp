@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_integrals.h"
@@ -79,6 +80,28 @@ TEST_F(RenderPreintIntegrals, TwoDimensionalTfConvergesAsTheTablesDoFromOneTextu
     EXPECT_LT(errors[1], 0.5 * errors[0]);
     EXPECT_LT(errors[2], 0.5 * errors[1]);
   }
+}
+
+// A 2D TF whose opacity steps between neighbouring nodes in s (a band over 256 nodes, the
+// nucleon preset's kind of edge): slabs narrower in s than the integrals' node spacing take the
+// TF at their mean s, so the error keeps falling with the rate; with the integrals' window of a
+// whole node spacing it stood still from 4 samples per voxel on.
+TEST_F(RenderPreintIntegrals, ASharpTwoDimensionalTfKeepsConvergingWithTheRate) {
+  BlobScene b;
+  b.tf_2d = test::boundary_band_tf_2d(256, 32, 0.8f, 0.15);
+  FrameSettings s = oblique(RenderMode::Preint, false);
+  const RgbaImage reference = render_reference(b.scene_2d(nullptr), s);
+  const auto integrals = PreintegrationTexture::from_integrals(build_preintegration_integrals(b.tf_2d, false));
+  std::vector<double> errors;
+  for (double r : {2.0, 4.0, 8.0, 16.0}) {
+    s.slices_per_voxel = r;
+    errors.push_back(rmse(context(), b.scene_2d(&integrals), s, reference));
+    std::printf("  sharp 2D preint r=%g: integrals RMSE %.3g\n", r, errors.back());
+  }
+  // Measured 5.3e-4, 6.8e-5, 5.8e-5, 4.0e-5; with the window alone 6.4e-4, 2.5e-4, 2.0e-4, 1.7e-4.
+  EXPECT_LT(errors[1], 1.2e-4);
+  EXPECT_LT(errors[2], 1e-4);
+  EXPECT_LT(errors[3], 0.75 * errors[1]);
 }
 
 // A 1D TF's integrals are one row: the same frames as its table's, to the method's error.

@@ -1,5 +1,6 @@
 // The optical model (classify/tf/optical_model.h, render/optics.h): extinction from opacity,
-// opacity correction, pre-integrated slabs rescaled to their length, and the TF's integrals.
+// opacity correction, pre-integrated slabs rescaled to their length (the TF's integrals are in
+// preint_integrals.glsl).
 // tau = -ln(1 - min(alpha, 1 - 1e-6)) / l0 (optical_model.h); a series keeps small alphas exact.
 float extinction(float alpha) {
   float a = clamp(alpha, 0.0, 1.0 - 1e-6);
@@ -44,32 +45,3 @@ vec4 preint_rescaled(vec4 entry, float D) {
   }
   return slab_rgba;
 }
-
-#ifdef PREINT_INTEGRALS
-// The window [x, y] over which the slab from sf to sb takes the TF's mean: the two ordered, at
-// least one node spacing wide (no cancellation), inside [0, 1]; z = D / (l0 (y - x)) turns the
-// integral over it into the slab's optical depth.
-vec3 integral_window(float sf, float sb, float D) {
-  float lo = clamp(min(sf, sb), 0.0, 1.0), hi = clamp(max(sf, sb), 0.0, 1.0);
-  float w = max(hi - lo, preint_node_spacing);
-  float a = clamp(0.5 * (lo + hi) - 0.5 * w, 0.0, 1.0 - w);
-  return vec3(node_coordinate(a, preint_size), node_coordinate(a + w, preint_size), D * inv_tf_l0_mm / w);
-}
-
-// The slab's extinction-weighted mean colour and its optical depth (seed 19.4-19.6).
-vec4 integral_slab(float sf, float sb, float g, float D) {
-  vec3 win = integral_window(sf, sb, D);
-  float y = node_coordinate(g, preint_gradient_bins);
-  vec4 d = max(texture(preint_integrals, vec2(win.y, y)) - texture(preint_integrals, vec2(win.x, y)), vec4(0.0));
-  vec3 c = d.x > 0.0 ? min(d.yzw / d.x, vec3(1.0)) : vec3(0.0);
-  return vec4(c, d.x * win.z);
-}
-
-// The slab's optical depth for the indirect light, per channel.
-vec3 integral_indirect_depth(float sf, float sb, float g, float D) {
-  vec3 win = integral_window(sf, sb, D);
-  float y = node_coordinate(g, preint_gradient_bins);
-  vec3 d = texture(preint_integrals_indirect, vec2(win.y, y)).rgb - texture(preint_integrals_indirect, vec2(win.x, y)).rgb;
-  return max(d, vec3(0.0)) * win.z;
-}
-#endif
