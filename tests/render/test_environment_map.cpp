@@ -15,9 +15,8 @@
 #include "render/image/image_io.h"
 #include "render/reference/reference_integrator.h"
 #include "support/expect_error.h"
-#include "support/gl_test_fixture.h"
-#include "support/render_scene_image.h"
 #include "support/render_test_scenes.h"
+#include "support/shaded_blob_test.h"
 #include "support/test_support.h"
 
 namespace tfwb {
@@ -111,14 +110,8 @@ TEST(EnvironmentMap, FilesOfOtherShapesOrKindsAreRefusedNamingThem) {
   test::expect_error([&] { read_environment_map(dir / "missing.png"); }, (dir / "missing.png").string(), "");
 }
 
-class RenderEnvironment : public test::GlContextTest {
+class RenderEnvironment : public test::ShadedBlobTest {
  protected:
-  ScalarField field = test::blob_field(32);
-  TfTable1D tf = test::ramp_tf(0.2, 0.9, 0.4);
-  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(32), 0.1);
-  SceneData scene() const { return {.volume = &field, .gradients = &gradients, .tf_1d = &tf}; }
-  RgbaImage render(const FrameSettings& s) const { return test::render_scene_image(context(), scene(), s); }
-
   static FrameSettings shaded(RenderMode mode, std::shared_ptr<const EnvironmentMap> map) {
     FrameSettings s = test::oblique_square(64);
     s.mode = mode;

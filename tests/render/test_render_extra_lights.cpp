@@ -12,21 +12,13 @@
 
 #include "render/reference/reference_integrator.h"
 #include "render/slicer/slice_renderer.h"
-#include "support/gl_test_fixture.h"
-#include "support/render_scene_image.h"
 #include "support/render_test_scenes.h"
+#include "support/shaded_blob_test.h"
 
 namespace tfwb {
 namespace {
 
-class RenderExtraLights : public test::GlContextTest {
- protected:
-  ScalarField field = test::blob_field(32);
-  TfTable1D tf = test::ramp_tf(0.2, 0.9, 0.4);
-  GradientVolume gradients = GradientVolume::from_vectors(field.dims, test::blob_gradient(32), 0.1);
-  SceneData scene() const { return {.volume = &field, .gradients = &gradients, .tf_1d = &tf}; }
-  RgbaImage render(const FrameSettings& s) const { return test::render_scene_image(context(), scene(), s); }
-};
+class RenderExtraLights : public test::ShadedBlobTest {};
 
 // Three coloured lights from the right, from below and from behind-left.
 std::vector<ShadingLight> three_lights() {
