@@ -44,10 +44,11 @@ vec3 extra_light(vec3 n, vec3 dir, vec4 l, vec4 color) {
   return color.rgb * (lighting.y * abs(dot(n, l.xyz)) + lighting.z * pow(abs(dot(n, h)), lighting.w));
 }
 #ifdef ENVIRONMENT
-// The map's radiance along world direction r (u wraps by the texture's GL_REPEAT).
+// The map's radiance along world direction r (u wraps by the texture's GL_REPEAT; straight up
+// or down, where atan(0, 0) is undefined, u = 0 as the CPU's atan2 gives).
 vec3 environment_at(vec3 r) {
   const float pi = 3.14159265358979;
-  float u = atan(r.y, r.x) * (0.5 / pi);
+  float u = r.x == 0.0 && r.y == 0.0 ? 0.0 : atan(r.y, r.x) * (0.5 / pi);
   float v = acos(clamp(r.z / length(r), -1.0, 1.0)) * (1.0 / pi);
   return textureLod(environment_map, vec2(u, v), 0.0).rgb;
 }
