@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/image/image.h"
 #include "render/image/image_io.h"
 #include "support/gui_script.h"
 #include "support/test_support.h"
@@ -13,13 +14,6 @@
 
 namespace tfwb {
 namespace {
-
-double largest_change(const RgbaImage& a, const RgbaImage& b) {
-  double change = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i)
-    change = std::max(change, double(std::abs(a.pixels[i] - b.pixels[i])));
-  return change;
-}
 
 TEST(GuiExtraLights, TheButtonAndTheScriptAddLightsThatThePresetKeepsAndUndoTakesBack) {
   if (!test::have_xvfb()) GTEST_SKIP() << "Xvfb is not installed";
@@ -55,7 +49,7 @@ quit
   EXPECT_EQ(state("state_added.json")["render"]["extra_lights"], 1) << "the view drew with the added light";
   EXPECT_EQ(state("state_two.json")["render"]["extra_lights"], 2);
   EXPECT_EQ(state("state_undone.json")["render"]["extra_lights"], 0);
-  EXPECT_GT(largest_change(read_png(dir / "key.png"), read_png(dir / "added.png")), 0.02);
+  EXPECT_GT(compare_images(read_png(dir / "key.png"), read_png(dir / "added.png")).max_abs, 0.02);
   EXPECT_EQ(load_preset(dir / "added.json").document.render.extra_lights.size(), 1u);
   const auto two = load_preset(dir / "two.json").document.render.extra_lights;
   ASSERT_EQ(two.size(), 2u);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/image/image.h"
 #include "render/image/image_io.h"
 #include "support/gui_script.h"
 #include "support/test_support.h"
@@ -40,9 +41,7 @@ quit
   // The images differ: the cubic's smooth normals on Marschner-Lobb's rings.
   const RgbaImage a = read_png(dir / "trilinear.png"), b = read_png(dir / "bspline.png");
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  double change = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) change = std::max(change, double(std::abs(a.pixels[i] - b.pixels[i])));
-  EXPECT_GT(change, 0.05);
+  EXPECT_GT(compare_images(a, b).max_abs, 0.05);
   EXPECT_EQ(load_preset(dir / "bspline_preset.json").document.render.filter, ReconstructionFilter::BSpline);
   EXPECT_EQ(load_preset(dir / "undone.json").document.render.filter, ReconstructionFilter::Trilinear);
 }
