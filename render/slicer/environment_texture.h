@@ -10,9 +10,9 @@ namespace tfwb {
 
 class EnvironmentTexture {
  public:
-  // The texture of `map` (uploaded when it is not the one held); 0 for none.
+  // The texture of `map` (uploaded when it is not the one held; none for null).
   void update(const GlApi& gl, const std::shared_ptr<const EnvironmentMap>& map);
-  GLuint id() const { return texture_.id(); }
+  GLuint id() const { return texture_.id(); }  // 0 before the first map
 
  private:
   std::shared_ptr<const EnvironmentMap> map_;

@@ -315,7 +315,8 @@ FrameInfo SliceRenderer::begin_frame(const FrameSettings& settings, bool in_step
   const RenderTarget& target = m.clear_target(settings);
   // Only what the frame needs: no light buffer unlit, one for shadows, two for translucency.
   m.lights.ensure_buffers(gl, plan.light_buffer_count, plan.light_buffer_size);
-  m.environment.update(gl, plan.variant.environment ? settings.local_shading.environment : nullptr);
+  // The reflection map, uploaded when it changes; kept while frames without it are drawn.
+  if (plan.variant.environment) m.environment.update(gl, settings.local_shading.environment);
   const FrameUniforms uniforms = make_frame_uniforms(plan, settings, loaded);
   gl.NamedBufferData(m.frame_uniforms.id(), sizeof(uniforms), &uniforms, GL_STREAM_DRAW);
   m.enter_frame();
