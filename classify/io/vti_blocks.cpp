@@ -102,6 +102,17 @@ void inflate_lzma(std::span<const std::byte> block, std::span<std::byte> out, co
 
 }  // namespace
 
+std::uint64_t vti_block_max_inflated(VtiCompressor compressor, std::uint64_t compressed) {
+  // deflate's longest match (258 bytes) in a 2-bit code is 1032:1; an LZ4 sequence adds at most
+  // 255 bytes of match per byte; LZMA's adaptive range coder reaches about 7000:1 on zeros
+  // (LZMA2 chunks of 2 MiB), bounded here at 2^15:1.
+  const std::uint64_t ratio = compressor == VtiCompressor::ZLib  ? 1032
+                              : compressor == VtiCompressor::LZ4  ? 256
+                              : compressor == VtiCompressor::LZMA ? std::uint64_t(1) << 15
+                                                                  : 1;
+  return compressed > UINT64_MAX / ratio ? UINT64_MAX : compressed * ratio + 64;
+}
+
 void inflate_vti_block(VtiCompressor compressor, std::span<const std::byte> block, std::span<std::byte> out,
                        const std::string& file, const std::string& position) {
   switch (compressor) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "classify/error.h"
@@ -61,6 +62,14 @@ class ByteSource {
       buffer_[got++] = pending_[pending_at_++];
     }
     return buffer_;
+  }
+
+  // Passes over the next n bytes without decoding them, with take's message when they are not
+  // there (for base64, the digits left say how many bytes at most; padding only makes fewer).
+  void skip(std::size_t n, const std::string& what) {
+    if (!skip_left_) skip_left_ = is_base64_ ? bytes_left() : raw_.size() - used_;
+    if (n > *skip_left_) truncated(n, *skip_left_, what);
+    *skip_left_ -= n;
   }
 
  private:
@@ -132,6 +141,7 @@ class ByteSource {
   std::byte pending_[3]{};
   std::size_t pending_count_ = 0, pending_at_ = 0;
   std::vector<std::byte> buffer_;
+  std::optional<std::size_t> skip_left_;
   const std::string& file_;
   const std::string& position_;
 };
@@ -151,46 +161,94 @@ std::uint64_t header_word(std::span<const std::byte> bytes, std::size_t i, const
   return v;
 }
 
-void read_uncompressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
-                       const std::string& position) {
+// The uncompressed data's size header, checked against the bytes the extent and type need.
+void read_size_header(ByteSource& source, const VtiLayout& layout, std::size_t needed, const std::string& file,
+                      const std::string& position) {
   const std::uint64_t size = header_word(source.take(layout.header_size, "the size header"), 0, layout);
-  if (size != out.size())
+  if (size != needed)
     throw Error(file, position,
                 "data size header says " + std::to_string(size) + " bytes but the extent and type need " +
-                    std::to_string(out.size()));
+                    std::to_string(needed));
+}
+
+void read_uncompressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
+                       const std::string& position) {
+  read_size_header(source, layout, out.size(), file, position);
   const auto bytes = source.take(out.size(), "the data");
   if (!out.empty()) std::memcpy(out.data(), bytes.data(), out.size());
 }
 
-// [nblocks, blocksize, lastblocksize, compressed size of each block] and then the blocks.
-void read_compressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
-                     const std::string& position) {
+// [nblocks, blocksize, lastblocksize, compressed size of each block], checked against the bytes
+// the extent and type need.
+struct CompressionHeader {
+  std::uint64_t block_size = 0, last_size = 0;
+  std::vector<std::uint64_t> sizes;  // compressed, one per block
+  std::size_t inflated(std::size_t i) const {
+    return static_cast<std::size_t>(i + 1 == sizes.size() && last_size ? last_size : block_size);
+  }
+  static std::string name(std::size_t i, std::size_t blocks) {
+    return "block " + std::to_string(i + 1) + " of " + std::to_string(blocks);
+  }
+};
+
+CompressionHeader read_compression_header(ByteSource& source, const VtiLayout& layout, std::size_t needed,
+                                          const std::string& file, const std::string& position) {
   const std::size_t h = layout.header_size;
   const auto head = source.take(3 * h, "the compression header");
-  const std::uint64_t blocks = header_word(head, 0, layout), block_size = header_word(head, 1, layout),
-                      last_size = header_word(head, 2, layout);
-  const auto header_text = [&] {
-    return "the compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) +
-           " bytes, the last " + std::to_string(last_size) + ")";
-  };
-  if (blocks == 0 ? !out.empty()
-                  : block_size == 0 || last_size > block_size || blocks - 1 > out.size() / block_size ||
-                        (blocks - 1) * block_size + (last_size ? last_size : block_size) != out.size())
+  const std::uint64_t blocks = header_word(head, 0, layout);
+  CompressionHeader header{header_word(head, 1, layout), header_word(head, 2, layout), {}};
+  const std::uint64_t block_size = header.block_size, last_size = header.last_size;
+  if (blocks == 0 ? needed != 0
+                  : block_size == 0 || last_size > block_size || blocks - 1 > needed / block_size ||
+                        (blocks - 1) * block_size + (last_size ? last_size : block_size) != needed)
     throw Error(file, position,
-                header_text() + " does not give the " + std::to_string(out.size()) + " bytes the extent and type need");
+                "the compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) +
+                    " bytes, the last " + std::to_string(last_size) + ") does not give the " +
+                    std::to_string(needed) + " bytes the extent and type need");
   const auto sizes_bytes = source.take(blocks * h, "the compressed block sizes");
-  std::vector<std::uint64_t> sizes(blocks);
-  for (std::size_t i = 0; i < blocks; ++i) sizes[i] = header_word(sizes_bytes, i, layout);
-  std::size_t at = 0;
+  header.sizes.resize(blocks);
   for (std::size_t i = 0; i < blocks; ++i) {
-    const std::size_t n = i + 1 == blocks && last_size ? last_size : block_size;
-    const std::string block = "block " + std::to_string(i + 1) + " of " + std::to_string(blocks);
-    if (sizes[i] > std::numeric_limits<std::size_t>::max() / 2)
-      throw Error(file, position, block + " declares an impossible compressed size " + std::to_string(sizes[i]));
-    const auto compressed = source.take(sizes[i], block);
-    inflate_vti_block(layout.compressor, compressed, out.subspan(at, n), file, position + ", " + block);
-    at += n;
+    header.sizes[i] = header_word(sizes_bytes, i, layout);
+    if (header.sizes[i] > std::numeric_limits<std::size_t>::max() / 2)
+      throw Error(file, position,
+                  CompressionHeader::name(i, blocks) + " declares an impossible compressed size " +
+                      std::to_string(header.sizes[i]));
   }
+  return header;
+}
+
+void read_compressed(ByteSource& source, const VtiLayout& layout, std::span<std::byte> out, const std::string& file,
+                     const std::string& position) {
+  const CompressionHeader header = read_compression_header(source, layout, out.size(), file, position);
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < header.sizes.size(); ++i) {
+    const std::string block = CompressionHeader::name(i, header.sizes.size());
+    const auto compressed = source.take(header.sizes[i], block);
+    inflate_vti_block(layout.compressor, compressed, out.subspan(at, header.inflated(i)), file,
+                      position + ", " + block);
+    at += header.inflated(i);
+  }
+}
+
+// The blocks are there and none inflates by more than its compressor can; nothing is inflated.
+void check_compressed(ByteSource& source, const VtiLayout& layout, std::size_t needed, const std::string& file,
+                      const std::string& position) {
+  const CompressionHeader header = read_compression_header(source, layout, needed, file, position);
+  for (std::size_t i = 0; i < header.sizes.size(); ++i) {
+    const std::string block = CompressionHeader::name(i, header.sizes.size());
+    source.skip(header.sizes[i], block);
+    if (header.inflated(i) > vti_block_max_inflated(layout.compressor, header.sizes[i]))
+      throw Error(file, position + ", " + block,
+                  "declares " + std::to_string(header.inflated(i)) + " bytes from a compressed block of " +
+                      std::to_string(header.sizes[i]) + ", more than its compressor can inflate to");
+  }
+}
+
+// How many whitespace-separated words the text holds.
+std::size_t word_count(std::string_view text) {
+  std::size_t words = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) words += !is_space(text[i]) && (i == 0 || is_space(text[i - 1]));
+  return words;
 }
 
 // format="ascii": whitespace-separated numbers, as many as the extent needs, each valid for the type.
@@ -228,12 +286,9 @@ void read_ascii(std::string_view text, ScalarType type, std::span<std::byte> out
   });
 }
 
-}  // namespace
-
-void decode_vti_array(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::span<std::byte> out,
-                      const std::string& file, const std::string& position) {
+// The data's bytes after the appended offset, as raw bytes or base64 text.
+ByteSource byte_source(const VtiArrayData& data, const std::string& file, const std::string& position) {
   using Format = VtiArrayData::Format;
-  if (data.format == Format::Ascii) return read_ascii(data.text, type, out, file, position);
   std::string_view text = data.text;
   if (data.format != Format::Binary) {
     if (data.offset > text.size())
@@ -242,9 +297,33 @@ void decode_vti_array(const VtiLayout& layout, const VtiArrayData& data, ScalarT
                       std::to_string(text.size()) + (data.format == Format::AppendedRaw ? " bytes" : " characters"));
     text.remove_prefix(data.offset);
   }
-  ByteSource source = data.format == Format::AppendedRaw
-                          ? ByteSource(std::as_bytes(std::span(text.data(), text.size())), file, position)
-                          : ByteSource(text, file, position);
+  return data.format == Format::AppendedRaw
+             ? ByteSource(std::as_bytes(std::span(text.data(), text.size())), file, position)
+             : ByteSource(text, file, position);
+}
+
+}  // namespace
+
+void check_vti_array_size(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::size_t bytes,
+                          const std::string& file, const std::string& position) {
+  const std::size_t count = bytes / scalar_size(type);
+  if (data.format == VtiArrayData::Format::Ascii) {
+    // Too many values is read_ascii's to say, at the first one too many.
+    if (const std::size_t n = word_count(data.text); n < count)
+      throw Error(file, position,
+                  "ascii data holds " + std::to_string(n) + " values but the extent needs " + std::to_string(count));
+    return;
+  }
+  ByteSource source = byte_source(data, file, position);
+  if (layout.compressor != VtiCompressor::None) return check_compressed(source, layout, bytes, file, position);
+  read_size_header(source, layout, bytes, file, position);
+  source.skip(bytes, "the data");
+}
+
+void decode_vti_array(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::span<std::byte> out,
+                      const std::string& file, const std::string& position) {
+  if (data.format == VtiArrayData::Format::Ascii) return read_ascii(data.text, type, out, file, position);
+  ByteSource source = byte_source(data, file, position);
   if (layout.compressor == VtiCompressor::None)
     read_uncompressed(source, layout, out, file, position);
   else

@@ -5,6 +5,7 @@
 // order. The caller gives the exact byte count the extent and type need; nothing larger is
 // ever allocated, and every size the file declares is checked against it.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -36,6 +37,18 @@ struct VtiArrayData {
 // base64 or numbers, corrupt compressed blocks.
 void decode_vti_array(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::span<std::byte> out,
                       const std::string& file, const std::string& position);
+
+// Checks, before anything is allocated for the values, that `data` can hold `bytes` bytes of
+// them: ascii text holds that many numbers; the size header declares them and the data is long
+// enough; the compression header declares them, the blocks are there, and none would have to
+// inflate by more than its compressor can (vti_block_max_inflated). A small file that declares a
+// huge extent is refused here, with the message decode_vti_array would give.
+void check_vti_array_size(const VtiLayout& layout, const VtiArrayData& data, ScalarType type, std::size_t bytes,
+                          const std::string& file, const std::string& position);
+
+// The most bytes `compressed` bytes of the compressor's block can inflate to (zlib's deflate
+// at most 1032:1, LZ4 255:1, LZMA about 7000:1 measured on zeros; each bound with room to spare).
+std::uint64_t vti_block_max_inflated(VtiCompressor compressor, std::uint64_t compressed);
 
 // Inflates one compressed block into exactly `out`; throws Error when the block is corrupt or
 // inflates to more or fewer bytes than out holds.

@@ -3,8 +3,10 @@
 // whole extent. The data itself is decoded by classify/io/vti_data.h.
 #include "classify/io/vti_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "classify/error.h"
 #include "classify/io/byte_io.h"
@@ -151,17 +153,36 @@ VtiArrayData array_data(const VtiXml& xml, pugi::xml_node array) {
   return data;
 }
 
-// One piece's values of the chosen array, decoded into `out` (the piece's extent).
-void read_piece(const VtiXml& xml, const VtiLayout& layout, pugi::xml_node piece, const std::string& name,
-                ScalarType type, std::span<std::byte> out) {
-  const pugi::xml_node array = choose_array(xml, piece, name);
-  if (array_type(xml, array) != type)
-    throw Error(xml.path(), xml.at(array), "array " + quote_token(name) + " has another type than in the first piece");
-  const auto components = parse_int64(array.attribute("NumberOfComponents").as_string("1"));
+// One piece: its extent and where the chosen array's values are.
+struct VtiPiece {
+  pugi::xml_node node;
+  Extent extent{};
+  pugi::xml_node array;
+  VtiArrayData data;
+};
+
+// The piece's extent (inside the whole) and array (of the type of the first piece's, one
+// component, with data that can hold the extent's values): all checked before the volume
+// is allocated, so that a small file declaring a huge extent is refused without it.
+VtiPiece check_piece(const VtiXml& xml, const VtiLayout& layout, const Extent& whole, pugi::xml_node piece,
+                     const std::string& name, ScalarType type) {
+  VtiPiece p{piece, extent(xml, piece, "Extent"), choose_array(xml, piece, name), {}};
+  for (int a = 0; a < 3; ++a)
+    if (p.extent[2 * a] < whole[2 * a] || p.extent[2 * a + 1] > whole[2 * a + 1])
+      throw Error(xml.path(), xml.at(piece),
+                  attribute_text(piece, "Extent") + " reaches outside the WholeExtent along " + "xyz"[a]);
+  if (array_type(xml, p.array) != type)
+    throw Error(xml.path(), xml.at(p.array),
+                "array " + quote_token(name) + " has another type than in the first piece");
+  const auto components = parse_int64(p.array.attribute("NumberOfComponents").as_string("1"));
   if (!components || *components != 1)
-    throw Error(xml.path(), xml.at(array),
-                attribute_text(array, "NumberOfComponents") + ": tfwb reads scalar arrays (one component) only");
-  decode_vti_array(layout, array_data(xml, array), type, out, xml.path(), xml.at(array));
+    throw Error(xml.path(), xml.at(p.array),
+                attribute_text(p.array, "NumberOfComponents") + ": tfwb reads scalar arrays (one component) only");
+  p.data = array_data(xml, p.array);
+  const Dims dims = extent_dims(p.extent);
+  check_vti_array_size(layout, p.data, type, dims[0] * dims[1] * dims[2] * scalar_size(type), xml.path(),
+                       xml.at(p.array));
+  return p;
 }
 
 // Origin of index (0,0,0) moved to the extent's first point; negative spacing flips its axis.
@@ -235,31 +256,36 @@ Volume read_vti(const std::string& path, const ReadOptions& options) {
   const ScalarType type = array_type(xml, chosen);
   const Dims dims = extent_dims(whole);
   check_volume_size(dims, type, path);
+  std::vector<VtiPiece> pieces;
+  std::size_t piece_points = 0;
+  for (pugi::xml_node p = first; p; p = p.next_sibling("Piece")) {
+    pieces.push_back(check_piece(xml, layout, whole, p, name, type));
+    const Dims d = extent_dims(pieces.back().extent);
+    piece_points += d[0] * d[1] * d[2];
+  }
+  const std::size_t points = dims[0] * dims[1] * dims[2];
+  if (piece_points < points)
+    throw Error(path, xml.at(image),
+                "its " + std::to_string(pieces.size()) + " pieces hold " + std::to_string(piece_points) +
+                    " points, fewer than the WholeExtent's " + std::to_string(points));
+
   Volume volume(dims, type, {1, 1, 1}, {0, 0, 0}, path);
   set_geometry(xml, image, whole, volume);
-
-  std::size_t pieces = 0;
-  for (pugi::xml_node p = first; p; p = p.next_sibling("Piece")) ++pieces;
-  if (pieces == 1 && extent(xml, first, "Extent") == whole) {
-    read_piece(xml, layout, first, name, type, volume.mutable_bytes());
+  if (pieces.size() == 1 && pieces[0].extent == whole) {
+    decode_vti_array(layout, pieces[0].data, type, volume.mutable_bytes(), path, xml.at(pieces[0].array));
     return volume;
   }
   std::vector<bool> covered(volume.voxel_count());
-  for (pugi::xml_node p = first; p; p = p.next_sibling("Piece")) {
-    const Extent e = extent(xml, p, "Extent");
-    for (int a = 0; a < 3; ++a)
-      if (e[2 * a] < whole[2 * a] || e[2 * a + 1] > whole[2 * a + 1])
-        throw Error(path, xml.at(p),
-                    attribute_text(p, "Extent") + " reaches outside the WholeExtent along " + "xyz"[a]);
-    const Dims piece_dims = extent_dims(e);
+  for (const VtiPiece& p : pieces) {
+    const Dims piece_dims = extent_dims(p.extent);
     std::vector<std::byte> values(piece_dims[0] * piece_dims[1] * piece_dims[2] * scalar_size(type));
-    read_piece(xml, layout, p, name, type, values);
-    copy_piece(values, piece_dims, e, whole, volume, covered);
+    decode_vti_array(layout, p.data, type, values, path, xml.at(p.array));
+    copy_piece(values, piece_dims, p.extent, whole, volume, covered);
   }
   const auto missing = static_cast<std::size_t>(std::count(covered.begin(), covered.end(), false));
   if (missing)
     throw Error(path, xml.at(image),
-                "its " + std::to_string(pieces) + " pieces give no value to " + std::to_string(missing) +
+                "its " + std::to_string(pieces.size()) + " pieces give no value to " + std::to_string(missing) +
                     " of the WholeExtent's " + std::to_string(volume.voxel_count()) + " points");
   return volume;
 }

@@ -5,6 +5,8 @@
 // Error names the file, the line and <DataArray>.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <string>
 
 #include "classify/io/vti_reader.h"
@@ -16,6 +18,13 @@ using namespace tfwb;
 using namespace tfwb::test;
 
 namespace {
+
+// The process's peak resident memory so far, in MiB.
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
 
 const Bytes kData = values_bytes(std::vector<std::uint16_t>{1, 300, 65535, 7});  // 2 x 2 x 1, 8 bytes
 
@@ -59,7 +68,9 @@ TEST_F(VtiDataErrorTest, Base64ThatIsNotBase64OrEndsEarly) {
   std::string text = base64(words(4, {8}) + kData);
   expect_refused(binary(text.substr(0, 8)),
                  "data ends early: 8 bytes are needed for the data but only 2 are left (after base64");
-  expect_refused(binary(text.substr(0, text.size() - 2)), "base64 data ends inside a group of four characters");
+  expect_refused(binary(text.substr(0, text.size() - 2)),
+                 "data ends early: 8 bytes are needed for the data but only 6 are left (after base64");
+  expect_refused(binary(text.substr(0, 6)), "base64 data ends inside a group of four characters");
   text[5] = '*';
   expect_refused(binary(text), "base64 data holds '*' at character 5, which is not base64");
   expect_refused(binary("AA=A" + text), "base64 data goes on inside a padded group");
@@ -131,6 +142,40 @@ TEST_F(VtiDataErrorTest, CompressionHeadersThatDoNotAddUp) {
                                        point_data(data_array("UInt16", "a", "appended", "", " offset=\"0\""))),
                                huge),
                  "block 1 of 1 declares an impossible compressed size 9223372036854775808");
+}
+
+// A small file that declares 1 GiB of values is refused from what its data can hold, before the
+// volume is allocated: the peak memory does not grow by the gigabyte.
+TEST_F(VtiDataErrorTest, AHugeExtentWithLittleDataIsRefusedBeforeTheVolumeIsAllocated) {
+  const std::string whole = "0 1023 0 1023 0 1023";  // 2^30 UInt8 points
+  const auto file = [&](const std::string& file_attrs, const std::string& array) {
+    return vti_xml(file_attrs, point_data(array), whole);
+  };
+  const double before = peak_rss_mib();
+  expect_refused(closed(file("", data_array("UInt8", "a", "ascii", "1 2 3 4 5 6"))),
+                 "ascii data holds 6 values but the extent needs 1073741824");
+  expect_refused(closed(file("", data_array("UInt8", "a", "binary", base64(words(4, {1u << 30}) + kData)))),
+                 "data ends early: 1073741824 bytes are needed for the data but only");
+  const Bytes one_gib = words(8, {1, 1u << 30, 1u << 30});
+  const Bytes block = zlib_block(kData);
+  expect_refused(with_appended(file("header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\"",
+                                    data_array("UInt8", "a", "appended", "", " offset=\"0\"")),
+                               one_gib + words(8, {block.size()}) + block),
+                 "declares 1073741824 bytes from a compressed block of " + std::to_string(block.size()) +
+                     ", more than its compressor can inflate to",
+                 "block 1 of 1");
+  expect_refused(with_appended(file("header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\"",
+                                    data_array("UInt8", "a", "appended", "", " offset=\"0\"")),
+                               one_gib + words(8, {1u << 20}) + block),
+                 "data ends early: 1048576 bytes are needed for block 1 of 1 but only");
+  EXPECT_LT(peak_rss_mib() - before, 256.0);
+}
+
+TEST_F(VtiDataErrorTest, PiecesHoldingFewerPointsThanTheWholeExtentAreRefusedFirst) {
+  const Bytes file = closed(
+      "<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 1023 0 1023 0 1023\">\n<Piece Extent=\"0 1 0 0 0 0\">" +
+      point_data(data_array("UInt8", "a", "ascii", "1 2")) + "</Piece>\n</ImageData>\n");
+  expect_refused(file, "its 1 pieces hold 2 points, fewer than the WholeExtent's 1073741824", "line 2, <ImageData>");
 }
 
 }  // namespace
