@@ -160,7 +160,7 @@ void set_sampling(const RenderArgs& a, FrameSettings& settings) {
 struct RenderChoices {
   Rgbf background{};
   HeadlessBackend backend{};
-  PreintegrationSources sources;  // auto: a table for a 1D TF, integrals for a 2D one
+  PreintegrationSources sources;  // auto: document_scene.h
   GradientSource gradients = GradientSource::Auto;
 };
 
@@ -223,7 +223,7 @@ struct DrawnFrame {
 
 // "wrote OUT: WxH mode ..., how it was sampled" and, with --error-vs-reference, the error and time.
 void print_render(const RenderArgs& a, const std::string& written, const FrameSettings& settings, const DocumentScene& document_scene,
-                  const PreintegrationSources& sources, const DrawnFrame& drawn, const std::optional<RgbaImage>& reference) {
+                  const DrawnFrame& drawn, const std::optional<RgbaImage>& reference) {
   const FrameInfo& info = drawn.info;
   std::cout << "wrote " << written << ": " << settings.width << "x" << settings.height << " " << mode_name(settings.mode)
             << (settings.shading ? " shaded" : "")
@@ -232,7 +232,7 @@ void print_render(const RenderArgs& a, const std::string& written, const FrameSe
             << (settings.global_light.enabled() ? std::string(", ") + lighting_model_name(settings.global_light.model) : std::string())
             << (settings.mode == RenderMode::Preint && !a.ref.reference
                     ? std::string(", slabs from ") +
-                          ((document_scene.tf_is_2d() ? sources.tf_2d : sources.tf_1d) == PreintegrationSource::Integrals
+                          (document_scene.preintegration_source(settings) == PreintegrationSource::Integrals
                                ? "the TF's integrals"
                                : "a table")
                     : std::string());
@@ -308,7 +308,7 @@ void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRe
         progress.set_fraction(static_cast<double>(done) / count);
         progress.set_detail("frame " + std::to_string(done) + " of " + std::to_string(count));
       });
-  print_render(a, turntable.summary(), settings, document_scene, choices.sources, drawn, std::nullopt);
+  print_render(a, turntable.summary(), settings, document_scene, drawn, std::nullopt);
 }
 
 void run_render(const RenderArgs& args) {
@@ -385,7 +385,7 @@ void run_render(const RenderArgs& args) {
   });
   if (!a.float_output.empty()) batch.stage_with(a.float_output, [&](const std::filesystem::path& p) { write_pfm(p, shown); });
   batch.commit();
-  print_render(a, a.output, settings, document_scene, choices.sources, drawn, reference);
+  print_render(a, a.output, settings, document_scene, drawn, reference);
 }
 
 }  // namespace
@@ -409,7 +409,8 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--preint-source", args->preint_source,
                   "auto | table | integrals. preint's slabs from a table per slab length or from the TF's integrals "
-                  "evaluated per slab; auto: a table for a 1D TF, integrals for a 2D one")
+                  "evaluated per slab; auto: integrals for a 2D TF; for a 1D TF a table, or its integrals where the TF "
+                  "is sharp (a node's opacity jumping by more than 0.9 per l0) at 2 or more samples per voxel")
       ->capture_default_str();
   cmd->add_option("--gradients", args->gradients,
                   gradient_source_list(" | ") + ". Where shading, 2D TFs and iso get gradients: a texture (8 bytes "

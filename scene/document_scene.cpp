@@ -42,9 +42,13 @@ std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache&
                                                             const TfTable2D* tf_2d, double length_mm, bool indirect,
                                                             PreintegrationSource source, PreintegrationTexture&& recycled,
                                                             std::stop_token stop = {}) {
-  if (source == PreintegrationSource::Integrals)
-    return PreintegrationTexture::from_integrals(
-        tf_2d ? cache.integrals(*tf_2d, indirect) : cache.integrals(*tf_1d, indirect), std::move(recycled));
+  if (source == PreintegrationSource::Integrals) {
+    if (tf_2d) return PreintegrationTexture::from_integrals(cache.integrals(*tf_2d, indirect), std::move(recycled));
+    // A sharp 1D TF's integrals as finely as the texture allows: they follow its steps.
+    const std::size_t subdivision =
+        is_sharp_for_a_table(*tf_1d) ? sharp_integral_subdivision(tf_1d->size()) : kAutomaticIntegralSubdivision;
+    return PreintegrationTexture::from_integrals(cache.integrals(*tf_1d, indirect, subdivision), std::move(recycled));
+  }
   if (tf_2d) {
     const PreintegrationTable3D* table = cache.table(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
     if (!table) return std::nullopt;
@@ -279,7 +283,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (needs.preintegration_table) {
     // Translucency reads the indirect channels.
     // Integrals serve every slab length: only the TF (and the indirect channels) make them.
-    const PreintegrationSource source = tf_2d_ ? sources_.tf_2d : sources_.tf_1d;
+    const PreintegrationSource source = preintegration_source(settings);
     const bool integrals = source == PreintegrationSource::Integrals;
     const PreintegrationInputs inputs{
         versions_.tf, integrals ? 0.0 : sample_spacing_mm(settings, field_->extent_mm(), field_->spacing_mm),
@@ -398,6 +402,19 @@ void DocumentScene::prepare_bspline() {
     versions_.bspline = versions_.bspline + 1;
   }
   scene_.bspline_coefficients = &*bspline_;
+}
+
+PreintegrationSource DocumentScene::preintegration_source(const FrameSettings& settings) const {
+  const PreintegrationSource chosen = tf_2d_ ? sources_.tf_2d : sources_.tf_1d;
+  if (chosen != PreintegrationSource::Auto) return chosen;
+  if (tf_2d_) return PreintegrationSource::Integrals;
+  if (!tf_1d_) return PreintegrationSource::Table;
+  const Volume& volume = analysis_.volume();
+  const Vec3d& sp = volume.spacing_mm();
+  const glm::dvec3 spacing{sp[0], sp[1], sp[2]};
+  const glm::dvec3 extent{volume.dims()[0] * sp[0], volume.dims()[1] * sp[1], volume.dims()[2] * sp[2]};
+  const bool fine_samples = sample_spacing_mm(settings, extent, spacing) <= 0.5 * tf_1d_->l0 * (1 + 1e-9);
+  return fine_samples && is_sharp_for_a_table(*tf_1d_) ? PreintegrationSource::Integrals : PreintegrationSource::Table;
 }
 
 bool DocumentScene::uses_shader_gradients(const FrameSettings& settings) const {

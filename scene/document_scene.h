@@ -55,10 +55,14 @@ namespace tfwb {
 // Where preint's slabs come from: a table per slab length (classify/preintegration/preintegration_table.h,
 // preintegration_2d.h), or the TF's integrals evaluated per slab by the renderer
 // (classify/preintegration/preintegration_integrals.h), which a TF edit updates in well under a millisecond.
-enum class PreintegrationSource { Table, Integrals };
+// Auto: integrals for a 2D TF; for a 1D TF a table, unless the TF is sharp (is_sharp_for_a_table)
+// and samples are at most l0 / 2 apart: then its finely subdivided integrals. Measured on the
+// nucleon (docs/preintegration.md "Sharp 1D TFs"), the table's error stays or grows as the rate
+// rises while the integrals' falls; below 2 samples per l0 the table's was as low or lower.
+enum class PreintegrationSource { Table, Integrals, Auto };
 struct PreintegrationSources {
-  PreintegrationSource tf_1d = PreintegrationSource::Table;
-  PreintegrationSource tf_2d = PreintegrationSource::Integrals;
+  PreintegrationSource tf_1d = PreintegrationSource::Auto;
+  PreintegrationSource tf_2d = PreintegrationSource::Auto;
   bool operator==(const PreintegrationSources&) const = default;
 };
 
@@ -97,9 +101,12 @@ class DocumentScene {
   // Whether frames of `settings` get shader gradients from this scene.
   bool uses_shader_gradients(const FrameSettings& settings) const;
 
-  // Table or integrals, per TF kind (default: a table for 1D TFs, integrals for 2D ones).
+  // Table or integrals, per TF kind (default: auto for both, above).
   void set_preintegration_sources(PreintegrationSources sources) { sources_ = sources; }
   PreintegrationSources preintegration_sources() const { return sources_; }
+  // Where preint's slabs come from for the TF now set and frames of `settings` (Table or
+  // Integrals, auto resolved).
+  PreintegrationSource preintegration_source(const FrameSettings& settings) const;
 
   // The TF and window come from a document (rasterized when its TF content changed)...
   void set_document(const TfDocument& doc);

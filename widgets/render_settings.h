@@ -37,7 +37,7 @@ struct RenderSettings {
   bool surface_scalar = true;     // shading weight times S = 1 - (1 - g)^2; off: the weight alone
   std::array<double, 3> light_direction{0.0, 0.0, 1.0};  // towards the light, eye space; unit length
   std::array<double, 3> light_color{1.0, 1.0, 1.0};
-  std::vector<RenderLight> extra_lights;  // at most kMaxRenderExtraLights, unshadowed (seed ch. 12)
+  std::vector<RenderLight> extra_lights{};  // at most kMaxRenderExtraLights, unshadowed (seed ch. 12)
   Lighting lighting = Lighting::None;
   double blur_angle_deg = 30.0;  // theta of the indirect-light blur cone (seed eq. 16.13), in [0, 90]
   double phase_g = 0.0;          // Henyey-Greenstein asymmetry of the phase function, in (-1, 1)

@@ -200,6 +200,18 @@ std::size_t integral_subdivision(std::size_t nodes) {
   return std::clamp<std::size_t>((kFineBins + nodes - 2) / (nodes - 1), 1, kMaxSubdivision);
 }
 
+bool is_sharp_for_a_table(const TfTable1D& tf) {
+  const auto psi = [](float alpha) { return -std::log1p(-std::min(static_cast<double>(alpha), 1.0 - 1e-6)); };
+  for (std::size_t i = 1; i < tf.size(); ++i)
+    if (std::abs(psi(tf.entries[i].alpha) - psi(tf.entries[i - 1].alpha)) > std::log(10.0)) return true;
+  return false;
+}
+
+std::size_t sharp_integral_subdivision(std::size_t nodes) {
+  if (nodes < 2) return 1;
+  return std::clamp<std::size_t>((kMaxSharpIntegralNodes - 1) / (nodes - 1), 1, kMaxSubdivision);
+}
+
 PreintegrationIntegrals build_preintegration_integrals(const TfTable1D& tf, bool indirect, std::size_t subdivision) {
   preint::check_tf(tf);
   PreintegrationIntegrals out = empty_integrals(tf.size(), 1, tf.l0, indirect, resolve_subdivision(subdivision, tf.size()));

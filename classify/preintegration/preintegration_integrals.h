@@ -37,6 +37,19 @@ namespace tfwb {
 std::size_t integral_subdivision(std::size_t nodes);
 inline constexpr std::size_t kAutomaticIntegralSubdivision = 0;
 
+// Whether a 1D TF is too sharp for a table per slab length: some node's extinction times l0,
+// psi' = -ln(1 - min(alpha, 1 - 1e-6)), differs from its neighbour's by more than ln 10 (the
+// opacity per l0 goes from 0 to 0.9 within one bin: a one-node spike, a hard step). The table's
+// bilinear lookup between nodes blurs such a TF by an error no sampling rate removes (a one-node
+// spike of opacity 0.999 on the nucleon: 6.6e-3 RMSE at 1 to 4 samples per voxel); its finely
+// subdivided integrals follow it (docs/preintegration.md "Sharp 1D TFs").
+bool is_sharp_for_a_table(const TfTable1D& tf);
+
+// The subdivision of a sharp 1D TF's integrals: as fine as a row of kMaxSharpIntegralNodes
+// texels allows (the texture width every OpenGL 4 device has), 64 at most.
+inline constexpr std::size_t kMaxSharpIntegralNodes = 16384;
+std::size_t sharp_integral_subdivision(std::size_t nodes);
+
 struct PreintegrationIntegrals {
   std::size_t size = 0;           // nodes along s: (tf nodes - 1) * subdivision + 1
   std::size_t rows = 0;           // gradient nodes: 1 for a 1D TF, the 2D TF's gradient_bins

@@ -274,3 +274,34 @@ TEST(PreintegrationIntegrals, RefusesWhatItCannotIntegrate) {
 
 }  // namespace
 }  // namespace tfwb
+
+namespace tfwb {
+namespace {
+
+// Sharp: some node's extinction jumps by more than ln 10 from its neighbour's.
+TEST(PreintegrationIntegrals, SharpOneDimensionalTfsAreThoseWithAnExtinctionStepOfMoreThanLn10) {
+  EXPECT_TRUE(is_sharp_for_a_table(test::spike_tf(256)));
+  EXPECT_TRUE(is_sharp_for_a_table(test::plateau_tf(64)));
+  EXPECT_TRUE(is_sharp_for_a_table(test::ramp_tf(256)));  // alpha = s reaches 1: the clamp's step at the end
+  TfTable1D step;
+  step.entries.resize(256);
+  for (std::size_t i = 0; i < 256; ++i) step.entries[i].alpha = 0.99f * static_cast<float>(i) / 255.0f;
+  EXPECT_FALSE(is_sharp_for_a_table(step));  // a smooth ramp to 0.99
+  step.entries.assign(8, TfSample{});
+  for (std::size_t i = 4; i < 8; ++i) step.entries[i].alpha = 0.89f;  // psi' steps by ln(1 / 0.11) = 2.21 < ln 10
+  EXPECT_FALSE(is_sharp_for_a_table(step));
+  for (std::size_t i = 4; i < 8; ++i) step.entries[i].alpha = 0.91f;  // 2.41 > ln 10
+  EXPECT_TRUE(is_sharp_for_a_table(step));
+}
+
+TEST(PreintegrationIntegrals, SharpSubdivisionFillsARowOfAtMost16384Texels) {
+  EXPECT_EQ(sharp_integral_subdivision(256), 64u);   // 16321 nodes
+  EXPECT_EQ(sharp_integral_subdivision(1024), 16u);  // 16369
+  EXPECT_EQ(sharp_integral_subdivision(2), 64u);     // the most the integrals take
+  EXPECT_EQ(sharp_integral_subdivision(20000), 1u);  // finer TFs keep their own nodes
+  for (std::size_t n : {64u, 256u, 300u, 1024u, 4096u})
+    EXPECT_LE((n - 1) * sharp_integral_subdivision(n) + 1, kMaxSharpIntegralNodes) << n;
+}
+
+}  // namespace
+}  // namespace tfwb

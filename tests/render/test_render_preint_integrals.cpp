@@ -15,6 +15,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "support/gl_test_fixture.h"
 #include "support/render_test_scenes.h"
+#include "support/test_preintegration_support.h"
 
 namespace tfwb {
 namespace {
@@ -102,6 +103,35 @@ TEST_F(RenderPreintIntegrals, ASharpTwoDimensionalTfKeepsConvergingWithTheRate) 
   EXPECT_LT(errors[1], 1.2e-4);
   EXPECT_LT(errors[2], 1e-4);
   EXPECT_LT(errors[3], 0.75 * errors[1]);
+}
+
+// A near-Dirac 1D TF (one node of opacity 0.999 among 256): the table's bilinear lookup between
+// nodes blurs the spike by an error that stays as the rate rises, while the finely subdivided
+// integrals the scene picks for a sharp TF (sharp_integral_subdivision) keep converging.
+TEST_F(RenderPreintIntegrals, ANearDiracOneDimensionalTfConvergesFromFineIntegralsWhereTheTableStops) {
+  BlobScene b;
+  b.tf = test::spike_tf(256);
+  ASSERT_TRUE(is_sharp_for_a_table(b.tf));
+  FrameSettings s = oblique(RenderMode::Preint, false);
+  const RgbaImage reference = render_reference(b.scene_1d(nullptr), s);
+  const auto integrals = PreintegrationTexture::from_integrals(
+      build_preintegration_integrals(b.tf, false, sharp_integral_subdivision(b.tf.size())));
+  EXPECT_EQ(integrals.size, 255u * 64u + 1u);
+  std::vector<double> from_table, from_integrals;
+  for (double r : {2.0, 4.0, 8.0, 16.0}) {
+    s.slices_per_voxel = r;
+    const double spacing = sample_spacing_mm(s, b.field.extent_mm(), b.field.spacing_mm);
+    const auto table = PreintegrationTexture::from_table(build_preintegration_table(b.tf, spacing));
+    from_table.push_back(rmse(context(), b.scene_1d(&table), s, reference));
+    from_integrals.push_back(rmse(context(), b.scene_1d(&integrals), s, reference));
+    std::printf("  near-Dirac 1D preint r=%g: table RMSE %.3g, fine integrals %.3g\n", r, from_table.back(),
+                from_integrals.back());
+  }
+  // Measured: table 1.4e-3, 4.7e-3, 1.2e-2, 2.1e-2; fine integrals 1.1e-3, 5.0e-4, 3.6e-4, 1.7e-4.
+  EXPECT_LT(from_integrals[0], from_table[0]);
+  EXPECT_LT(from_integrals[1], 0.6 * from_integrals[0]);
+  EXPECT_LT(from_integrals[3], 0.5 * from_integrals[1]);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_LT(from_integrals[i], 0.2 * from_table[i]) << "rate " << (1 << (i + 1));
 }
 
 // A 1D TF's integrals are one row: the same frames as its table's, to the method's error.

@@ -18,6 +18,7 @@
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
 #include "support/scene_documents.h"
+#include "support/test_preintegration_support.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/edit_action.h"
 #include "widgets/rasterize.h"
@@ -413,11 +414,11 @@ TEST(DocumentScene, DestroyingTheSceneWhileItBuildsATableIsClean) {
 TEST(DocumentScene, TwoDimensionalTfsTakeIntegralsAtOnceForEveryRateAndAnEditRecomputesOnlyItsRows) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
   DocumentScene scene(analysis);
-  EXPECT_EQ(scene.preintegration_sources().tf_2d, PreintegrationSource::Integrals);
-  EXPECT_EQ(scene.preintegration_sources().tf_1d, PreintegrationSource::Table);
+  EXPECT_EQ(scene.preintegration_sources().tf_2d, PreintegrationSource::Auto);
   scene.set_background_tables(true);  // the workbench's mode: integrals are still built at once
   TfDocument doc = triangle_document();
   scene.set_document(doc);
+  EXPECT_EQ(scene.preintegration_source(small_frame(RenderMode::Preint)), PreintegrationSource::Integrals);
   FrameSettings preint = small_frame(RenderMode::Preint);
   const SceneData& data = scene.prepare(preint);
   EXPECT_FALSE(scene.preintegration_pending());
@@ -488,6 +489,40 @@ TEST(DocumentScene, OneDimensionalTfsTakeIntegralsWhenAskedAndDrawWhatTheTableDr
   for (float v : from_table.pixels) peak = std::max(peak, double(v));
   EXPECT_GT(peak, 0.05);
   EXPECT_LT(compare_images(from_integrals, from_table).max_abs, 2e-3);
+}
+
+// Auto: a sharp 1D TF (a one-node spike) takes its finely subdivided integrals from 2 samples per
+// voxel on, where the table's lookup would blur it, and a table below; a smooth one a table.
+TEST(DocumentScene, ASharpOneDimensionalTfTakesFineIntegralsFromTwoSamplesPerVoxelOn) {
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:24"));
+  DocumentScene scene(analysis);
+  EXPECT_EQ(scene.preintegration_sources().tf_1d, PreintegrationSource::Auto);
+  TfTable1D spike = test::spike_tf(256);
+  spike.l0 = scene.l0_mm();
+  scene.set_table(spike);
+  FrameSettings s = small_frame(RenderMode::Preint);
+  s.slices_per_voxel = 2.0;
+  EXPECT_EQ(scene.preintegration_source(s), PreintegrationSource::Integrals);
+  const SceneData& fine = scene.prepare(s);
+  ASSERT_NE(fine.preintegration, nullptr);
+  EXPECT_TRUE(fine.preintegration->integrals);
+  EXPECT_EQ(fine.preintegration->size, 255u * sharp_integral_subdivision(256) + 1u);
+  s.slices_per_voxel = 1.0;
+  EXPECT_EQ(scene.preintegration_source(s), PreintegrationSource::Table);
+  const SceneData& coarse = scene.prepare(s);
+  ASSERT_NE(coarse.preintegration, nullptr);
+  EXPECT_FALSE(coarse.preintegration->integrals);
+
+  TfTable1D ramp = test::ramp_tf(256);
+  for (TfSample& e : ramp.entries) e.alpha *= 0.9f;  // not reaching the clamp
+  ramp.l0 = scene.l0_mm();
+  scene.set_table(ramp);
+  s.slices_per_voxel = 8.0;
+  EXPECT_EQ(scene.preintegration_source(s), PreintegrationSource::Table);
+  // Asked for, a source is kept whatever the TF.
+  scene.set_table(spike);
+  scene.set_preintegration_sources(kTables);
+  EXPECT_EQ(scene.preintegration_source(s), PreintegrationSource::Table);
 }
 
 TEST(LatestJobWorker, RunsOnlyTheNewestOfTheJobsSubmittedWhileOneRuns) {
