@@ -83,6 +83,7 @@ void install(Workbench& wb, OpenVolumeResult result) {
   wb.view.crop_voxels = {};
   wb.view.has_image = false;
   wb.view.full_frame_ms = wb.view.reduced_frame_ms = -1.0;  // another volume: frames of unknown cost
+  wb.view.interactive_load = 1.0;
   wb.view.last_scene_generation = ~std::uint64_t{0};
   wb.view.error.clear();
   const float overlay = wb.textures.overlay_strength;

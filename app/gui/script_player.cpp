@@ -6,8 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cfloat>
+#include <chrono>
 
 #include "app/gui/panels.h"
 #include "app/gui/view_camera.h"
@@ -68,6 +71,7 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"slices_per_voxel", v.last_settings.slices_per_voxel},
                  {"full_quality", v.full_quality},
                  {"frame_ms", v.frame_ms},
+                 {"interactive_load", v.interactive_load},
                  {"prepare_ms", v.prepare_ms},
                  {"upload_ms", v.upload_ms},
                  {"error", v.error}};
@@ -99,6 +103,12 @@ std::string state_json(Workbench& wb) {
   const ImGuiIO& io = ImGui::GetIO();
   nlohmann::json j;
   j["frame"] = wb.frame;
+  // Wall-clock seconds (steady clock; only differences mean anything): scripts run at a fixed
+  // frame time, so ImGui's clock is not the wall's.
+  j["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j["peak_rss_mib"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   const Volume& volume = wb.analysis->volume();
   const Histogram1D& h = wb.analysis->histogram_1d({.bins = kDefaultHistogramBins, .window = wb.value_window()});
   j["volume"] = {{"spec", wb.options.volume},

@@ -32,8 +32,12 @@ FrameSettings view_settings(const Workbench& wb, int width, int height, bool int
   s.width = width;
   s.height = height;
   s.clip = wb.view.clip;
-  return interactive ? interactive_settings(s) : s;
+  return interactive ? interactive_settings(s, wb.view.interactive_load) : s;
 }
+
+// A reduced frame should take at most this share of the step budget: drawn at once, a drag
+// then shows a new frame every UI frame.
+constexpr double kInteractiveFrameShare = 0.8;
 
 // The renderer's frame, drawn to its end, becomes the one the view shows.
 void show_frame(Workbench& wb, const FrameInfo& info, bool reduced, double ms, int ui_frames) {
@@ -45,6 +49,8 @@ void show_frame(Workbench& wb, const FrameInfo& info, bool reduced, double ms, i
   view.info = info;
   view.frame_ms = ms;
   (reduced ? view.reduced_frame_ms : view.full_frame_ms) = ms;
+  if (reduced)
+    view.interactive_load = next_interactive_load(view.interactive_load, ms, kInteractiveFrameShare * view.step_budget_ms);
   view.full_quality = !reduced;
   view.last_frame_ui_frames = ui_frames;
   view.has_image = true;
@@ -86,7 +92,7 @@ void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interac
   // (the drag that just ended drew it).
   const bool slow = view.full_frame_ms < 0.0 || view.full_frame_ms > 4.0 * view.step_budget_ms;
   if (!f.at_once && !interactive && slow && !shows_its_reduced) {
-    f.drawn = interactive_settings(drawn);
+    f.drawn = interactive_settings(drawn, view.interactive_load);
     f.reduced = true;
     f.full_follows = drawn;
   }
@@ -257,7 +263,7 @@ void update_render(Workbench& wb, bool wait) {
     if (!current && !keep) {
       const bool shows_its_reduced = view.has_image && !view.full_quality && !view.in_steps &&
                                      wb.scene->generation() == view.last_scene_generation &&
-                                     view.last_settings == interactive_settings(settings);
+                                     view.last_settings == interactive_settings(settings, view.interactive_load);
       view.prepare_ms = ms_since(start);
       view.upload_ms = 0.0;
       view.last_settings = settings;

@@ -121,6 +121,9 @@ struct RenderViewState {
   std::optional<FrameInSteps> in_steps;    // the frame being drawn, if any
   double step_budget_ms = 25.0;            // drawing per UI frame while a frame is drawn in steps
   double full_frame_ms = -1.0, reduced_frame_ms = -1.0;  // the last ones drawn (-1: none yet)
+  // interactive_settings' further reduction, steered after each reduced frame so that the next
+  // one is drawn within kInteractiveFrameShare of the step budget: at once, one a UI frame.
+  double interactive_load = 1.0;
   int last_frame_ui_frames = 0;            // UI frames the last frame drawn to its end spanned
   int last_upload_ui_frames = 0;           // UI frames the last frame's upload steps spanned
   int frames_begun = 0;

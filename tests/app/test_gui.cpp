@@ -282,11 +282,18 @@ quit
 )");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json dragging = read_json(dir / "dragging.json"), orbited = read_json(dir / "orbited.json");
-  // While dragging: half the size, a quarter of the slice rate, preint drawn as post.
+  // While dragging: at most half the size and a quarter of the slice rate, preint drawn as post;
+  // below those, the pixels and the rate cut by the same factor (interactive_settings' load,
+  // steered by the reduced frames' times).
   EXPECT_FALSE(dragging["render"]["full_quality"].get<bool>());
   EXPECT_EQ(dragging["render"]["mode"], "post");
-  EXPECT_EQ(dragging["render"]["width"], orbited["render"]["width"].get<int>() / 2);
-  EXPECT_DOUBLE_EQ(dragging["render"]["slices_per_voxel"].get<double>(), 0.25);
+  const double half = orbited["render"]["width"].get<int>() / 2;
+  const double side = dragging["render"]["width"].get<int>() / half;
+  const double rate = dragging["render"]["slices_per_voxel"].get<double>() / 0.25;
+  EXPECT_LE(side, 1.0);
+  EXPECT_GE(dragging["render"]["width"].get<int>(), 64);
+  EXPECT_LE(rate, 1.0);
+  EXPECT_NEAR(side * side, rate, 2.0 / half) << "pixels and rate reduced alike";
   // After the drag: full quality again, the camera turned by 0.4 degrees per pixel (60 pixels).
   EXPECT_TRUE(orbited["render"]["full_quality"].get<bool>());
   EXPECT_EQ(orbited["render"]["mode"], "preint");
