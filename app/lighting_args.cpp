@@ -163,6 +163,11 @@ void apply_lighting_args(const LightingArgs& args, FrameSettings& settings) {
                     " needs --lighting shadows or translucent");
   if (given("--light-map")) light.light_map = std::make_shared<const RgbaImage>(read_png(args.light_map));
   apply_shading_light_args(args, settings.local_shading);
+  // Unshaded frames would draw the same image with them: say so rather than ignore them.
+  for (const char* option : {"--extra-light", "--environment"})
+    if (given(option) && !is_shaded(settings))
+      throw Error("", option,
+                  std::string(option) + " lights shaded frames only; add --shade (or a preset with shading on)");
 }
 
 }  // namespace tfwb::app

@@ -60,6 +60,10 @@ double view_depth_mm(const FrameSettings& settings, const glm::dvec3& extent_mm,
 
 }  // namespace
 
+bool is_shaded(const FrameSettings& settings) {
+  return (classifies(settings.mode) && settings.shading) || settings.mode == RenderMode::Iso;
+}
+
 double sample_spacing_mm(const FrameSettings& settings, const glm::dvec3& extent_mm, const glm::dvec3& spacing_mm) {
   if (settings.slice_count > 0) return view_depth_mm(settings, extent_mm, spacing_mm) / settings.slice_count;
   if (settings.slice_count < 0) throw std::invalid_argument("the slice count must be positive");

@@ -195,6 +195,10 @@ inline ReconstructionFilter frame_filter(const FrameSettings& settings) {
   return mode_info(settings.mode).needs_classified_volume ? ReconstructionFilter::Trilinear : settings.filter;
 }
 
+// Whether frames of `settings` are shaded (Blinn-Phong, the extra lights, the reflection map):
+// the classifying modes with `shading`, and iso, which shades its surface whatever `shading` says.
+bool is_shaded(const FrameSettings& settings);
+
 // The spacing in mm of the samples along the view for a box of `extent_mm`, voxels of
 // `spacing_mm` and the camera of `settings`: the slab length a pre-integration table for these
 // settings is built for. Throws std::invalid_argument for a rate or count that is not positive.

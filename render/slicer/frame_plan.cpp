@@ -157,8 +157,7 @@ ShaderVariant plan_variant(const FramePlan& plan, const FrameSettings& settings,
   v.ring_faces = plan.ring_faces;
   v.interior_read = plan.interior_read;
   v.clip = settings.clip.enabled();
-  // Iso shades its surface whatever FrameSettings::shading says.
-  const bool shades = v.shading || settings.mode == RenderMode::Iso;
+  const bool shades = is_shaded(settings);
   v.extra_lights = shades ? static_cast<int>(settings.local_shading.extra_lights.size()) : 0;
   v.environment = shades && settings.local_shading.environment != nullptr;
   return v;

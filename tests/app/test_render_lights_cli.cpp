@@ -88,6 +88,15 @@ TEST(RenderLightsCli, WrongLightsAndMapsAreRefusedWritingNothing) {
   test::expect_refused(test::render_cmd(kShaded + "--extra-light 0,0,0" + o), "zero vector", out);
   test::expect_refused(test::render_cmd(kShaded + "--extra-light 1,0,0,1,-1,0" + o), "each in [0, 1000]", out);
   test::expect_refused(test::render_cmd(kShaded + "--reflectivity 0.5" + o), "needs --environment", out);
+  // Unshaded frames would not change with them (iso shades whatever --shade says).
+  const std::string unshaded = "--tf ramp --no-shade --size 32x32 --frames 1 ";
+  test::expect_refused(test::render_cmd(unshaded + "--extra-light 1,0,0" + o), "--extra-light lights shaded frames only", out);
+  write_sky(dir / "sky.png", 16, 8);
+  test::expect_refused(test::render_cmd(unshaded + "--environment " + test::quoted(dir / "sky.png") + o),
+                       "--environment lights shaded frames only", out);
+  const auto iso = test::run_command(test::render_cmd(unshaded + "--mode iso --extra-light 1,0,0" + o));
+  EXPECT_EQ(iso.exit_code, 0) << iso.output;
+  std::filesystem::remove(out);
   test::expect_refused(test::render_cmd(kShaded + "--environment " + test::quoted(dir / "none.png") + o),
                        (dir / "none.png").string(), out);
   write_sky(dir / "square.png", 16, 16);
