@@ -155,7 +155,6 @@ VtiArrayData array_data(const VtiXml& xml, pugi::xml_node array) {
 
 // One piece: its extent and where the chosen array's values are.
 struct VtiPiece {
-  pugi::xml_node node;
   Extent extent{};
   pugi::xml_node array;
   VtiArrayData data;
@@ -166,7 +165,7 @@ struct VtiPiece {
 // is allocated, so that a small file declaring a huge extent is refused without it.
 VtiPiece check_piece(const VtiXml& xml, const VtiLayout& layout, const Extent& whole, pugi::xml_node piece,
                      const std::string& name, ScalarType type) {
-  VtiPiece p{piece, extent(xml, piece, "Extent"), choose_array(xml, piece, name), {}};
+  VtiPiece p{extent(xml, piece, "Extent"), choose_array(xml, piece, name), {}};
   for (int a = 0; a < 3; ++a)
     if (p.extent[2 * a] < whole[2 * a] || p.extent[2 * a + 1] > whole[2 * a + 1])
       throw Error(xml.path(), xml.at(piece),
