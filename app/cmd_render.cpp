@@ -3,6 +3,7 @@
 // frames around the volume (scene/turntable.h).
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -57,6 +58,7 @@ struct RenderArgs {
   std::string samples_per_slab = "auto";
   std::string preint_source = "auto";
   std::string gradients = "auto";
+  bool timings = false;
   CameraArgs camera;
   ClipArgs clip;
   std::string background = "0,0,0";
@@ -311,7 +313,18 @@ void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRe
   print_render(a, turntable.summary(), settings, document_scene, drawn, std::nullopt);
 }
 
+// --timings: each stage that ran (loading, g_max, textures, tables, ...) and the first frame's
+// drawing, from the start of the command to the written image.
+void print_timings(std::chrono::steady_clock::time_point start, double drawing_s) {
+  std::cout << "timings:";
+  for (const auto& [stage, seconds] : ProgressLine::recorded_stages()) std::cout << " " << stage << " " << seconds << " s;";
+  std::cout << " drawing " << drawing_s << " s; total "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+}
+
 void run_render(const RenderArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  if (args.timings) ProgressLine::record_stages(true);
   check_render_outputs(args);
   RenderArgs a = args;
   const std::optional<Preset> preset = apply_preset(a);
@@ -369,9 +382,15 @@ void run_render(const RenderArgs& args) {
   const std::optional<RgbaImage> reference = reference_image(a, scene, settings);
   if (!a.export_scene.empty()) export_scene(a.export_scene, scene, settings, *reference, a.ref.step);
   DrawnFrame drawn;
+  double drawing_s = 0.0;
   if (renderer) {
     drawn.gl_name = context->backend_name() + ", " + context->info().renderer;
+    const auto drawing = std::chrono::steady_clock::now();
+    const std::size_t stages_before = ProgressLine::recorded_stages().size();
     const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.ref.error_vs_reference ? a.frames : 0);
+    drawing_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawing).count();
+    const auto stages = ProgressLine::recorded_stages();  // the uploads inside draw_timed are stages of their own
+    for (std::size_t i = stages_before; i < stages.size(); ++i) drawing_s -= stages[i].second;
     drawn.info = frame.info;
     drawn.frame_ms = frame.frame_ms;
     if (!a.ref.reference) drawn.image = frame.image;
@@ -386,6 +405,7 @@ void run_render(const RenderArgs& args) {
   if (!a.float_output.empty()) batch.stage_with(a.float_output, [&](const std::filesystem::path& p) { write_pfm(p, shown); });
   batch.commit();
   print_render(a, a.output, settings, document_scene, drawn, reference);
+  if (a.timings) print_timings(start, drawing_s);
 }
 
 }  // namespace
@@ -443,6 +463,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--preset", args->preset,
                   "A tfwb preset: its TF, value window and render settings (options given here win)")
       ->excludes(tf);
+  cmd->add_flag("--timings", args->timings,
+                "Print each stage's wall time (loading, g_max, textures, tables, the first frame's drawing) and the "
+                "total from start to the written image");
   cmd->add_flag("--progressive", args->progressive,
                 "Also render the workbench's interactive frame (half size, a quarter of the sample rate, preint as "
                 "post): both timed and measured against the reference, OUTPUT and OUTPUT_interactive written")

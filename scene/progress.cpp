@@ -5,6 +5,33 @@
 #include <cstdio>
 
 namespace tfwb {
+namespace {
+
+struct StageRecord {
+  std::mutex mutex;
+  bool on = false;
+  std::vector<std::pair<std::string, double>> stages;
+};
+
+StageRecord& stage_record() {
+  static StageRecord record;
+  return record;
+}
+
+}  // namespace
+
+void ProgressLine::record_stages(bool on) {
+  StageRecord& r = stage_record();
+  std::lock_guard lock(r.mutex);
+  r.on = on;
+  r.stages.clear();
+}
+
+std::vector<std::pair<std::string, double>> ProgressLine::recorded_stages() {
+  StageRecord& r = stage_record();
+  std::lock_guard lock(r.mutex);
+  return r.stages;
+}
 
 ProgressLine::ProgressLine(std::string stage)
     : stage_(std::move(stage)), start_(std::chrono::steady_clock::now()), tty_(isatty(STDERR_FILENO) != 0) {
@@ -19,6 +46,9 @@ ProgressLine::~ProgressLine() {
   wake_.notify_all();
   thread_.join();
   if (shown_) draw(true);
+  StageRecord& r = stage_record();
+  std::lock_guard lock(r.mutex);
+  if (r.on) r.stages.emplace_back(stage_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
 }
 
 void ProgressLine::run() {

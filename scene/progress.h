@@ -8,6 +8,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace tfwb {
 
@@ -23,6 +25,11 @@ class ProgressLine {
   std::function<void(double)> callback() {
     return [this](double f) { set_fraction(f); };
   }
+  // While recording is on, every stage that ends is kept, shown or not (its name and seconds, in
+  // the order they end): `tfwb render --timings` lists them.
+  static void record_stages(bool on);
+  static std::vector<std::pair<std::string, double>> recorded_stages();
+
   // Words after the bar, such as "frame 7 of 36".
   void set_detail(std::string detail) {
     std::lock_guard lock(mutex_);
