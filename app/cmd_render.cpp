@@ -313,17 +313,11 @@ void write_turntable(const RenderArgs& a, DocumentScene& document_scene, SliceRe
   print_render(a, turntable.summary(), settings, document_scene, drawn, std::nullopt);
 }
 
-// --timings: each stage that ran (loading, g_max, textures, tables, ...) and the first frame's
-// drawing, from the start of the command to the written image.
-void print_timings(std::chrono::steady_clock::time_point start, double drawing_s) {
-  std::cout << "timings:";
-  for (const auto& [stage, seconds] : ProgressLine::recorded_stages()) std::cout << " " << stage << " " << seconds << " s;";
-  std::cout << " drawing " << drawing_s << " s; total "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
-}
-
 void run_render(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
+  const auto seconds_since_start = [start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (args.timings) ProgressLine::record_stages(true);
   check_render_outputs(args);
   RenderArgs a = args;
@@ -385,12 +379,10 @@ void run_render(const RenderArgs& args) {
   double drawing_s = 0.0;
   if (renderer) {
     drawn.gl_name = context->backend_name() + ", " + context->info().renderer;
-    const auto drawing = std::chrono::steady_clock::now();
-    const std::size_t stages_before = ProgressLine::recorded_stages().size();
+    const double stages_before = ProgressLine::recorded_seconds(), drawing = seconds_since_start();
     const TimedFrame frame = draw_timed(document_scene, *renderer, settings, a.ref.error_vs_reference ? a.frames : 0);
-    drawing_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawing).count();
-    const auto stages = ProgressLine::recorded_stages();  // the uploads inside draw_timed are stages of their own
-    for (std::size_t i = stages_before; i < stages.size(); ++i) drawing_s -= stages[i].second;
+    // The uploads inside draw_timed are stages of their own.
+    drawing_s = seconds_since_start() - drawing - (ProgressLine::recorded_seconds() - stages_before);
     drawn.info = frame.info;
     drawn.frame_ms = frame.frame_ms;
     if (!a.ref.reference) drawn.image = frame.image;
@@ -405,7 +397,10 @@ void run_render(const RenderArgs& args) {
   if (!a.float_output.empty()) batch.stage_with(a.float_output, [&](const std::filesystem::path& p) { write_pfm(p, shown); });
   batch.commit();
   print_render(a, a.output, settings, document_scene, drawn, reference);
-  if (a.timings) print_timings(start, drawing_s);
+  // --timings: each stage, the first frame's drawing, the total from the start to the written image.
+  if (a.timings)
+    std::cout << "timings:" << ProgressLine::recorded_stages_text() << " drawing " << drawing_s << " s; total "
+              << seconds_since_start() << " s\n";
 }
 
 }  // namespace

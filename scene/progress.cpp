@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <sstream>
 
 namespace tfwb {
 namespace {
@@ -31,6 +32,18 @@ std::vector<std::pair<std::string, double>> ProgressLine::recorded_stages() {
   StageRecord& r = stage_record();
   std::lock_guard lock(r.mutex);
   return r.stages;
+}
+
+double ProgressLine::recorded_seconds() {
+  double sum = 0.0;
+  for (const auto& stage : recorded_stages()) sum += stage.second;
+  return sum;
+}
+
+std::string ProgressLine::recorded_stages_text() {
+  std::ostringstream text;
+  for (const auto& [stage, seconds] : recorded_stages()) text << " " << stage << " " << seconds << " s;";
+  return text.str();
 }
 
 ProgressLine::ProgressLine(std::string stage)

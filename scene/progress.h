@@ -29,6 +29,8 @@ class ProgressLine {
   // the order they end): `tfwb render --timings` lists them.
   static void record_stages(bool on);
   static std::vector<std::pair<std::string, double>> recorded_stages();
+  static double recorded_seconds();  // the recorded stages' seconds in all
+  static std::string recorded_stages_text();  // " NAME SECONDS s;" for each
 
   // Words after the bar, such as "frame 7 of 36".
   void set_detail(std::string detail) {
