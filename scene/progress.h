@@ -26,7 +26,8 @@ class ProgressLine {
     return [this](double f) { set_fraction(f); };
   }
   // While recording is on, every stage that ends is kept, shown or not (its name and seconds, in
-  // the order they end): `tfwb render --timings` lists them.
+  // the order they end; a stage begun inside another is listed too, and its time is in both):
+  // `tfwb render --timings` lists them.
   static void record_stages(bool on);
   static std::vector<std::pair<std::string, double>> recorded_stages();
   static double recorded_seconds();  // the recorded stages' seconds in all

@@ -40,9 +40,9 @@ inline constexpr std::size_t kAutomaticIntegralSubdivision = 0;
 // Whether a 1D TF is too sharp for a table per slab length: some node's extinction times l0,
 // psi' = -ln(1 - min(alpha, 1 - 1e-6)), differs from its neighbour's by more than ln 10 (the
 // opacity per l0 goes from 0 to 0.9 within one bin: a one-node spike, a hard step). The table's
-// bilinear lookup between nodes blurs such a TF by an error no sampling rate removes (a one-node
-// spike of opacity 0.999 on the nucleon: 6.6e-3 RMSE at 1 to 4 samples per voxel); its finely
-// subdivided integrals follow it (docs/preintegration.md "Sharp 1D TFs").
+// bilinear lookup between nodes blurs such a TF by an error that grows with the sampling rate (a
+// one-node spike of opacity 0.999 on the nucleon: 5.9e-3, 1.1e-2, 2.9e-2 RMSE at 2, 4 and 8
+// samples per voxel); its finely subdivided integrals follow it (docs/preintegration.md "Sharp 1D TFs").
 bool is_sharp_for_a_table(const TfTable1D& tf);
 
 // The subdivision of a sharp 1D TF's integrals: as fine as a row of kMaxSharpIntegralNodes
