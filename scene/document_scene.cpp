@@ -42,13 +42,9 @@ std::optional<PreintegrationTexture> preintegration_texture(PreintegrationCache&
                                                             const TfTable2D* tf_2d, double length_mm, bool indirect,
                                                             PreintegrationSource source, PreintegrationTexture&& recycled,
                                                             std::stop_token stop = {}) {
-  if (source == PreintegrationSource::Integrals) {
-    if (tf_2d) return PreintegrationTexture::from_integrals(cache.integrals(*tf_2d, indirect), std::move(recycled));
-    // A sharp 1D TF's integrals as finely as the texture allows: they follow its steps.
-    const std::size_t subdivision =
-        is_sharp_for_a_table(*tf_1d) ? sharp_integral_subdivision(tf_1d->size()) : kAutomaticIntegralSubdivision;
-    return PreintegrationTexture::from_integrals(cache.integrals(*tf_1d, indirect, subdivision), std::move(recycled));
-  }
+  if (source == PreintegrationSource::Integrals)
+    return PreintegrationTexture::from_integrals(
+        tf_2d ? cache.integrals(*tf_2d, indirect) : cache.integrals(*tf_1d, indirect), std::move(recycled));
   if (tf_2d) {
     const PreintegrationTable3D* table = cache.table(*tf_2d, length_mm, tf_2d->gradient_bins, stop);
     if (!table) return std::nullopt;

@@ -214,6 +214,8 @@ std::size_t sharp_integral_subdivision(std::size_t nodes) {
 
 PreintegrationIntegrals build_preintegration_integrals(const TfTable1D& tf, bool indirect, std::size_t subdivision) {
   preint::check_tf(tf);
+  if (subdivision == kAutomaticIntegralSubdivision && is_sharp_for_a_table(tf))
+    subdivision = sharp_integral_subdivision(tf.size());
   PreintegrationIntegrals out = empty_integrals(tf.size(), 1, tf.l0, indirect, resolve_subdivision(subdivision, tf.size()));
   fill_ranges(out, tf.entries.data(), tf.size(), {{0, 0, tf.size() - 2}}, indirect);
   return out;

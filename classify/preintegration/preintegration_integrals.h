@@ -66,7 +66,8 @@ struct PreintegrationIntegrals {
 
 // Throws tfwb::Error for a TF pre-integration cannot take (fewer than 2 nodes along either
 // axis, values outside [0, 1], l0 not positive, subdivision above 64).
-// subdivision kAutomaticIntegralSubdivision: integral_subdivision(the TF's nodes along s).
+// subdivision kAutomaticIntegralSubdivision: integral_subdivision(the TF's nodes along s), for a
+// 1D TF that is_sharp_for_a_table sharp_integral_subdivision instead.
 PreintegrationIntegrals build_preintegration_integrals(const TfTable1D& tf, bool indirect,
                                                        std::size_t subdivision = kAutomaticIntegralSubdivision);
 PreintegrationIntegrals build_preintegration_integrals(const TfTable2D& tf, bool indirect,

@@ -203,7 +203,7 @@ TEST(PreintegrationIntegrals, RowsAreGradientNodes) {
   ASSERT_EQ(t.size, (n - 1) * integral_subdivision(n) + 1);
   const std::vector<TfTable1D> rows = {test::ramp_tf(n), test::spike_tf(n), test::random_tf(n)};
   for (std::size_t j = 0; j < 3; ++j) {
-    const PreintegrationIntegrals one = build_preintegration_integrals(rows[j], true);
+    const PreintegrationIntegrals one = build_preintegration_integrals(rows[j], true, integral_subdivision(n));
     for (auto [sf, sb] : {std::pair{0.1, 0.7}, {0.45, 0.55}, {0.9, 0.2}}) {
       const PreintegratedSample a = integral_slab(t, sf, sb, 0.5 * double(j), 0.7);
       const PreintegratedSample b = integral_slab(one, sf, sb, 0.0, 0.7);
@@ -299,6 +299,11 @@ TEST(PreintegrationIntegrals, SharpSubdivisionFillsARowOfAtMost16384Texels) {
   EXPECT_EQ(sharp_integral_subdivision(1024), 16u);  // 16369
   EXPECT_EQ(sharp_integral_subdivision(2), 64u);     // the most the integrals take
   EXPECT_EQ(sharp_integral_subdivision(20000), 1u);  // finer TFs keep their own nodes
+  // Automatic: a sharp 1D TF's integrals take it, a smooth one's the default.
+  EXPECT_EQ(build_preintegration_integrals(test::spike_tf(256), false).subdivision, 64u);
+  TfTable1D smooth = test::ramp_tf(256);
+  for (TfSample& e : smooth.entries) e.alpha *= 0.9f;
+  EXPECT_EQ(build_preintegration_integrals(smooth, false).subdivision, integral_subdivision(256));
   for (std::size_t n : {64u, 256u, 300u, 1024u, 4096u})
     EXPECT_LE((n - 1) * sharp_integral_subdivision(n) + 1, kMaxSharpIntegralNodes) << n;
 }
