@@ -263,10 +263,11 @@ void update_render(Workbench& wb, bool wait) {
     if (!current && !keep) {
       const bool shows_its_reduced = view.has_image && !view.full_quality && !view.in_steps &&
                                      wb.scene->generation() == view.last_scene_generation &&
-                                     view.last_settings == interactive_settings(settings, view.interactive_load);
+                                     view.last_settings == interactive_settings(settings, view.last_settings_load);
       view.prepare_ms = ms_since(start);
       view.upload_ms = 0.0;
       view.last_settings = settings;
+      view.last_settings_load = view.interactive_load;
       view.last_scene_generation = wb.scene->generation();
       begin_view_frame(wb, settings, interactive, wait, shows_its_reduced);
     }

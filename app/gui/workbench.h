@@ -133,6 +133,7 @@ struct RenderViewState {
   bool was_interacting = false;  // the previous frame's
   bool full_quality = false;     // the shown image
   FrameSettings last_settings;   // asked for
+  double last_settings_load = 1.0;  // interactive_load when they were (the drag's reduced frame was made with it)
   RenderMode drawn_mode = RenderMode::Post;  // the mode drawn: post while preint's table or preclass's voxels are built
   bool table_pending = false;    // the pre-integration table is being built (in the background)
   bool classification_pending = false;  // preclass's voxels are being classified (in the background)
