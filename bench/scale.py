@@ -41,6 +41,10 @@ COMMANDS = [
     ("render --tf default", ["render", "--tf", "default", "-o", "{out}.png"]),
     ("render --tf default --shade --mode preint",
      ["render", "--tf", "default", "--shade", "--mode", "preint", "-o", "{out}.png"]),
+    ("render --tf default --shade --mode preint --lighting shadows",
+     ["render", "--tf", "default", "--shade", "--mode", "preint", "--lighting", "shadows", "-o", "{out}.png"]),
+    ("render --tf default --mode preclass", ["render", "--tf", "default", "--mode", "preclass", "-o", "{out}.png"]),
+    ("render --mode mip", ["render", "--mode", "mip", "-o", "{out}.png"]),
     ("render --mode iso", ["render", "--mode", "iso", "--iso", "0.5", "-o", "{out}.png"]),
 ]
 

@@ -30,7 +30,9 @@ struct RenderModeInfo {
   // (iso's normals); the classifying modes need them too when shaded or with a 2D TF.
   bool needs_gradients;
   bool needs_preintegration;      // the pre-integrated table (or the TF's integrals)
-  bool needs_classified_volume;   // RGBA classified per voxel
+  // The TF applied at the voxels and their classified colours interpolated (in the shader, from
+  // the scalar texture): no reconstruction filter of s.
+  bool classifies_voxels;
 };
 
 // In the enum's order: kRenderModes[i].mode == RenderMode(i) (checked below).

@@ -192,7 +192,7 @@ SceneNeeds scene_needs(const FrameSettings& settings, bool tf_is_2d);
 // The filter a frame of `settings` reconstructs s with: FrameSettings::filter, trilinear in
 // preclass (which interpolates the classified voxels, whatever the filter).
 inline ReconstructionFilter frame_filter(const FrameSettings& settings) {
-  return mode_info(settings.mode).needs_classified_volume ? ReconstructionFilter::Trilinear : settings.filter;
+  return mode_info(settings.mode).classifies_voxels ? ReconstructionFilter::Trilinear : settings.filter;
 }
 
 // Whether frames of `settings` are shaded (Blinn-Phong, the extra lights, the reflection map):

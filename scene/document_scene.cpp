@@ -13,7 +13,6 @@
 #include "classify/preintegration/preintegration_2d.h"
 #include "classify/preintegration/preintegration_table.h"
 #include "classify/render_mode.h"
-#include "render/slicer/preclassification.h"
 #include "scene/progress.h"
 #include "widgets/rasterize.h"
 
@@ -125,22 +124,18 @@ DocumentScene::~DocumentScene() = default;
 void DocumentScene::set_background_tables(bool on) {
   if (on == static_cast<bool>(worker_)) return;
   worker_ = on ? std::make_unique<LatestJobWorker<PreintegrationBuild>>() : nullptr;
-  preclass_builds_ = on ? std::make_unique<BackgroundPreclassification>() : nullptr;
   requested_.reset();
   requested_error_ = nullptr;
   preintegration_pending_ = false;
-  preclassification_pending_ = false;
 }
 
 void DocumentScene::wait_for_tables() {
   if (worker_) worker_->wait_idle();
-  if (preclass_builds_) preclass_builds_->wait_idle();
 }
 
 DocumentScene::BuildCounts DocumentScene::build_counts() const {
   BuildCounts counts = counts_;
   counts.background_builds = worker_ ? worker_->started() : 0;
-  counts.background_preclassifications = preclass_builds_ ? preclass_builds_->started() : 0;
   return counts;
 }
 
@@ -261,7 +256,6 @@ void DocumentScene::set_table(TfTable2D tf, std::optional<ValueWindow> window) {
 const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
   if (!tf_1d_ && !tf_2d_) throw std::logic_error("DocumentScene::prepare: no transfer function set");
   preintegration_pending_ = false;
-  preclassification_pending_ = false;
   install_finished_background_build();
   if (!field_) {
     field_ = ScalarField::view_of(analysis_.volume(), window_);  // no copy: the textures read the volume
@@ -309,58 +303,7 @@ const SceneData& DocumentScene::prepare(const FrameSettings& settings) {
     }
     if (preintegration_ && preint_made_from_.tf_version == versions_.tf) scene_.preintegration = &*preintegration_;
   }
-
-  if (mode_info(settings.mode).needs_classified_volume) prepare_preclassified();
-  else if (preclass_builds_) preclass_builds_->drop_unless(preclass_inputs());  // nothing asks for a stale one
   return scene_;
-}
-
-BackgroundPreclassification::Inputs DocumentScene::preclass_inputs() const {
-  return {versions_.tf, versions_.field, versions_.y_axis};
-}
-
-void DocumentScene::install_preclassified(const BackgroundPreclassification::Inputs& inputs,
-                                          std::vector<std::array<float, 4>> voxels) {
-  preclassified_ = std::make_shared<const std::vector<std::array<float, 4>>>(std::move(voxels));
-  preclass_made_from_ = inputs;
-  ++counts_.preclassified;
-  versions_.preclassified = versions_.preclassified + 1;
-}
-
-void DocumentScene::prepare_preclassified() {
-  const BackgroundPreclassification::Inputs inputs = preclass_inputs();
-  if (preclass_builds_) {
-    // A build of older inputs is dropped: their request was superseded or is about to be.
-    if (auto built = preclass_builds_->take(); built && built->inputs == inputs)
-      install_preclassified(built->inputs, std::move(built->voxels));
-  }
-  if (preclassified_ && preclass_made_from_ == inputs) return;
-  if (!preclass_builds_) {
-    install_preclassified(inputs, preclassify(scene_));
-    return;
-  }
-  preclass_builds_->request(inputs, [this] { return preclass_sources(); });  // copies only for a new build
-  preclassification_pending_ = true;
-}
-
-BackgroundPreclassification::Sources DocumentScene::preclass_sources() const {
-  BackgroundPreclassification::Sources sources;
-  sources.field = *field_;  // a view of the analysis' volume
-  if (!tf_2d_) {
-    sources.tf_1d = *tf_1d_;
-    return sources;
-  }
-  sources.tf_2d = *tf_2d_;
-  if (analysis_.y_volume()) {  // the TF reads y, not g
-    sources.y_volume = analysis_.y_volume();
-    sources.y = ScalarField::view_of(*sources.y_volume, *y_range());
-    return sources;
-  }
-  if (!g_max_) throw std::logic_error("DocumentScene: a 2D TF's preclass needs g_max first");
-  sources.gradients = gradients_;  // made here already (gradients on the CPU), else on the worker
-  sources.gradients_of = &analysis_.volume();
-  sources.g_max = *g_max_;
-  return sources;
 }
 
 void DocumentScene::set_y_range(std::optional<ValueWindow> range) {
@@ -414,11 +357,9 @@ PreintegrationSource DocumentScene::preintegration_source(const FrameSettings& s
 }
 
 bool DocumentScene::uses_shader_gradients(const FrameSettings& settings) const {
-  // Pre-classification reads the texels on the CPU: preclass keeps the texture. A cubic
-  // filter's gradients are its derivative, scaled as the shaders' own; the document's filter
-  // counts too, so that the trilinear interactive frames of a cubic document keep the shader's
-  // (no gradient texture made and dropped for every drag).
-  if (mode_info(settings.mode).needs_classified_volume) return false;
+  // A cubic filter's gradients are its derivative, scaled as the shaders' own; the document's
+  // filter counts too, so that the trilinear interactive frames of a cubic document keep the
+  // shader's (no gradient texture made and dropped for every drag).
   return is_cubic(frame_filter(settings)) || is_cubic(document_filter_) ||
          tfwb::uses_shader_gradients(gradient_source_, analysis_.volume().dims());
 }
@@ -438,13 +379,7 @@ void DocumentScene::prepare_gradients(const FrameSettings& settings) {
     scene_.shader_gradients = &*shader_gradients_;
     return;
   }
-  const bool preclass = mode_info(settings.mode).needs_classified_volume;
-  if (preclass && preclass_builds_ && !gradients_on_cpu_) {
-    // Made on the worker with the voxels (none until the first build made them).
-    scene_.gradients = preclass_builds_->gradients().get();
-    return;
-  }
-  if (!gradients_ && (gradients_on_cpu_ || preclass)) {
+  if (!gradients_ && gradients_on_cpu_) {
     // The texels straight from the volume: no full-size field of vectors.
     std::unique_ptr<ProgressLine> progress;
     if (progress_lines_) progress = std::make_unique<ProgressLine>("gradients");

@@ -1,8 +1,9 @@
 #pragma once
 // The scene a transfer function makes on one volume, for the slice renderer and the CPU
 // reference: the scalar field through the value window, the TF table for l0 = the smallest voxel
-// spacing (DESIGN.md), gradients when the mode needs them, the pre-integration table for preint
-// and the pre-classified voxels for preclass. `tfwb render` and the workbench share it.
+// spacing (DESIGN.md), gradients when the mode needs them and the pre-integration table for
+// preint (preclass classifies the voxels in the shader: nothing of its own to build). `tfwb
+// render` and the workbench share it.
 //
 // Each part is computed lazily and cached by what it depends on:
 //   field            <- value window
@@ -12,7 +13,6 @@
 //   gradients        <- computed once, the first time a mode needs them
 //   pre-integration  <- TF table and slab length (the slice spacing); after a TF edit only the
 //                       entries the edit can change are recomputed (classify/preintegration/preintegration_update.h)
-//   pre-classified   <- TF table, field and gradients (or the y axis)
 //   y axis           <- the analysis' y volume and the y range: with a 2D TF, y per voxel
 //                       (SceneData::y_axis, docs/multivariate.md), which the 2D TF reads for g
 // upload() sends a renderer only the parts that changed since its last upload.
@@ -26,9 +26,7 @@
 // PreintegrationCache as the synchronous path (lent to the running build), so a build after an
 // edit recomputes only what the edit changed since the last build that ran to its end. No GL is involved off the
 // caller's thread: upload() stays on it. Off by default (`tfwb render`, tests): prepare() builds
-// every part before it returns. Preclass's voxels are built on a worker too in this mode
-// (scene/background_preclassification.h; preclassification_pending() meanwhile, the caller
-// draws post), and sent in steps like the volume. The other parts are always built in prepare().
+// every part before it returns. The other parts are always built in prepare().
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -41,7 +39,6 @@
 #include "render/slicer/gradient_source.h"
 #include "render/slicer/scene_data.h"
 #include "render/slicer/upload_steps.h"
-#include "scene/background_preclassification.h"
 #include "scene/latest_job_worker.h"
 #include "widgets/render_settings.h"
 #include "widgets/tf_document.h"
@@ -81,21 +78,19 @@ class DocumentScene {
   DocumentScene& operator=(const DocumentScene&) = delete;
   ~DocumentScene();  // a background build still running is stopped and joined
 
-  // Builds the pre-integration table and preclass's voxels on worker threads (above); off stops
-  // running builds.
+  // Builds the pre-integration table on a worker thread (above); off stops a running build.
   void set_background_tables(bool on);
   // Whether the gradient texels are kept on the CPU (default) for the CPU readers (the reference,
-  // scene exports, pre-classification). Off (`tfwb render` drawing with OpenGL only): prepare()
-  // finds g_max only, upload() makes the texels from the volume slab by slab as it sends them
-  // (8 bytes per voxel less), and the scene's `gradients` stays null except in preclass, which
-  // reads them on the CPU. Set before the first prepare().
+  // scene exports). Off (`tfwb render` drawing with OpenGL only): prepare() finds g_max only,
+  // upload() makes the texels from the volume slab by slab as it sends them (8 bytes per voxel
+  // less), and the scene's `gradients` stays null. Set before the first prepare().
   void set_gradients_on_cpu(bool on) { gradients_on_cpu_ = on; }
 
   // Where gradients come from (render/slicer/gradient_source.h): the gradient texture, the
   // shaders' differences of the scalar texture (no texels made, on the CPU or in GL; the scene's
   // shader_gradients is set instead of its gradients), or auto (default): the shader above
-  // kShaderGradientVoxels. Preclass keeps the texture (pre-classification reads the texels);
-  // a frame or a document with a cubic filter takes the shader's (the filter's derivative).
+  // kShaderGradientVoxels. A frame or a document with a cubic filter takes the shader's
+  // (the filter's derivative).
   void set_gradient_source(GradientSource source) { gradient_source_ = source; }
   GradientSource gradient_source() const { return gradient_source_; }
   // Whether frames of `settings` get shader gradients from this scene.
@@ -121,8 +116,6 @@ class DocumentScene {
   const SceneData& prepare(const FrameSettings& settings);
   // Whether the last prepare() needed a pre-integration table that is still being built.
   bool preintegration_pending() const { return preintegration_pending_; }
-  // Whether the last prepare() needed pre-classified voxels that are still being built.
-  bool preclassification_pending() const { return preclassification_pending_; }
   // Blocks until the background builds (if any) have finished; the next prepare() installs them.
   void wait_for_tables();
   // Uploads to `renderer` what `settings` needs and the renderer does not hold yet; prepare()
@@ -132,7 +125,7 @@ class DocumentScene {
   // volume's textures go up: begin_upload asks for what `settings` need (called again before the
   // steps are done, it keeps them and adds what its settings need); each upload_step() makes and
   // sends one slab of at most `slab_bytes` of the scalar, gradient or y texture, or the small
-  // parts (tables, pre-classified voxels) at once, and returns true once the renderer holds all
+  // parts (tables) at once, and returns true once the renderer holds all
   // that was asked for. A new value window or y range drops unfinished steps, and the renderer
   // keeps what it held before them. `renderer` must outlive the steps: cancel_upload() before it goes.
   void begin_upload(SliceRenderer& renderer, const FrameSettings& settings, std::size_t slab_bytes);
@@ -152,16 +145,14 @@ class DocumentScene {
 
   // Changes whenever any part changed (a view redraws when it differs from the one it drew).
   std::uint64_t generation() const {
-    return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.preclassified +
-           versions_.y_axis;
+    return versions_.field + versions_.tf + versions_.gradients + versions_.preintegration + versions_.y_axis;
   }
 
   // How often each part was computed (for tests of the cache); background tables count when
-  // they are installed; background_builds and background_preclassifications count the builds
-  // started on the workers.
+  // they are installed; background_builds counts the builds started on the worker.
   struct BuildCounts {
-    int field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0;
-    std::uint64_t background_builds = 0, background_preclassifications = 0;
+    int field = 0, tf = 0, gradients = 0, preintegration = 0, y_axis = 0;
+    std::uint64_t background_builds = 0;
     PreintegrationUpdate last_preintegration;  // what the installed table's build recomputed
   };
   BuildCounts build_counts() const;
@@ -187,10 +178,6 @@ class DocumentScene {
   void prepare_y_axis();
   // The B-spline filter's coefficients of the field (made once per field, 4 bytes per voxel).
   void prepare_bspline();
-  void prepare_preclassified();
-  BackgroundPreclassification::Inputs preclass_inputs() const;
-  BackgroundPreclassification::Sources preclass_sources() const;
-  void install_preclassified(const BackgroundPreclassification::Inputs& inputs, std::vector<std::array<float, 4>> voxels);
   UploadSteps upload_parts(SliceRenderer& renderer);
   UploadSteps upload_gradients(SliceRenderer& renderer, const FrameSettings& settings);
   void tf_changed();
@@ -224,8 +211,6 @@ class DocumentScene {
   // The table(s) preintegration_ was made from, and their TF: a TF edit recomputes only what it
   // changed. Lent to the build that uses it (the synchronous path, or the background job).
   std::shared_ptr<CacheLender> preintegration_cache_;
-  // Shared with upload steps that send it (a newer one may be installed meanwhile).
-  std::shared_ptr<const std::vector<std::array<float, 4>>> preclassified_;
   std::optional<ValueWindow> y_range_;  // set_y_range's
   std::optional<ScalarField> bspline_;  // the field's B-spline coefficients, once a frame asks
   ReconstructionFilter document_filter_ = ReconstructionFilter::Trilinear;  // the last set_document's
@@ -233,11 +218,10 @@ class DocumentScene {
 
   // Versions of the parts: bumped when a part is rebuilt; a renderer holds the versions it got.
   struct Versions {
-    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, preclassified = 0, y_axis = 0, bspline = 0;
+    std::uint64_t field = 0, tf = 0, gradients = 0, preintegration = 0, y_axis = 0, bspline = 0;
   };
   Versions versions_;
   PreintegrationInputs preint_made_from_;  // inputs of the cached derived parts
-  BackgroundPreclassification::Inputs preclass_made_from_;
   std::uint64_t uploaded_to_ = 0;  // the renderer's serial()
   Versions uploaded_;
   // Unfinished upload steps, and what they were last asked for.
@@ -254,8 +238,6 @@ class DocumentScene {
   std::optional<PreintegrationInputs> requested_;
   std::exception_ptr requested_error_;
   std::unique_ptr<LatestJobWorker<PreintegrationBuild>> worker_;
-  bool preclassification_pending_ = false;
-  std::unique_ptr<BackgroundPreclassification> preclass_builds_;
 };
 
 }  // namespace tfwb

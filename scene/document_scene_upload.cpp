@@ -1,5 +1,5 @@
 // DocumentScene's uploads (scene/document_scene.h): the parts a renderer does not hold yet, the
-// volume textures and pre-classified voxels slab by slab.
+// volume textures slab by slab.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -85,7 +85,6 @@ UploadSteps DocumentScene::upload_parts(SliceRenderer& renderer) {
                     std::string("the scalar texture: ") + e.what() + "; a coarser copy fits: tfwb convert VOLUME OUT.nrrd --downsample 2");
       }
       uploaded_.field = version;
-      uploaded_.preclassified = 0;  // set_classified_volume checks against the volume it holds
       continue;
     }
     if (uploaded_.tf != versions_.tf) {
@@ -122,16 +121,6 @@ UploadSteps DocumentScene::upload_parts(SliceRenderer& renderer) {
         renderer.set_preintegration(*preintegration_);
         uploaded_.preintegration = versions_.preintegration;
       }
-    }
-    if (mode_info(settings.mode).needs_classified_volume && !preclassified_)  // pending: the caller draws another mode
-      throw std::logic_error("DocumentScene::upload: preclass needs its voxels; prepare() with these settings first");
-    if (mode_info(settings.mode).needs_classified_volume && uploaded_.preclassified != versions_.preclassified) {
-      const std::uint64_t version = versions_.preclassified;
-      const auto voxels = preclassified_;  // held while its slabs go up
-      UploadSteps steps = renderer.classified_upload(*voxels, upload_slab_bytes_);
-      while (!steps.resume()) co_yield SlabSent{};
-      uploaded_.preclassified = version;
-      continue;
     }
     co_return;
   }

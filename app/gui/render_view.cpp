@@ -100,7 +100,7 @@ float draw_status_line(Workbench& wb, const PixelRect& r, ImDrawList* draw) {
   const std::string mode = std::string(mode_name(view.drawn_mode)) +
                            (!s.shading ? "" : s.surface_scalar ? " shaded" : " shaded (no surface scalar)");
   const std::vector<TextField> fields = {{mode, 0},
-                                         {view.table_pending ? "pre-integrating..." : view.classification_pending ? "classifying..." : "", 1},
+                                         {view.table_pending ? "pre-integrating..." : "", 1},
                                          {frame, 2},
                                          {tables, 7},
                                          {slices, 4},

@@ -59,8 +59,6 @@ nlohmann::json render_json(const RenderViewState& v) {
                  {"height", v.last_settings.height},
                  {"mode", mode_name(v.drawn_mode)},
                  {"table_pending", v.table_pending},
-                 {"classification_pending", v.classification_pending},
-                 {"classification_ui_frames", v.classification_ui_frames},
                  {"shading", v.last_settings.shading},
                  {"surface_scalar", v.last_settings.surface_scalar},
                  {"filter", filter_name(v.last_settings.filter)},
@@ -380,7 +378,7 @@ void ScriptPlayer::begin_frame(Workbench& wb) {
   if (reads_render_ && wb.open_volume.running) wait_open_volume(wb);
   // The last frame was drawn while a table or preclass's voxels were built, or is being drawn in
   // steps: draw it to its end (with the table or the voxels) first.
-  if (reads_render_ && (wb.view.table_pending || wb.view.classification_pending || wb.view.in_steps))
+  if (reads_render_ && (wb.view.table_pending || wb.view.in_steps))
     update_render(wb, /*wait=*/true);
   const bool input = std::any_of(std::begin(f.buttons), std::end(f.buttons), [](bool b) { return b; }) || !f.keys.empty();
   if (input && wb.view.in_steps) ++wb.view.latency.inputs;

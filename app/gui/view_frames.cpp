@@ -68,13 +68,9 @@ constexpr std::size_t kViewUploadSlabBytes = std::size_t{2} << 20;
 void begin_view_frame(Workbench& wb, const FrameSettings& settings, bool interactive, bool wait, bool shows_its_reduced) {
   RenderViewState& view = wb.view;
   FrameSettings drawn = settings;
-  // While the table is built, preint is drawn as post at the same rate: the closest correct image;
-  // so is preclass while its voxels are classified.
+  // While the table is built, preint is drawn as post at the same rate: the closest correct image.
   view.table_pending = wb.scene->preintegration_pending();
-  const bool classifying = wb.scene->preclassification_pending();
-  if (classifying && !view.classification_pending) view.classification_ui_frames = 0;
-  view.classification_pending = classifying;
-  if (view.table_pending || view.classification_pending) {
+  if (view.table_pending) {
     drawn.mode = RenderMode::Post;
     wb.scene->prepare(drawn);
   }
@@ -203,7 +199,7 @@ std::optional<RgbaImage> draw_output_step(Workbench& wb, OutputFrame& f, bool wa
     wb.scene->wait_for_tables();
     wb.scene->prepare(f.settings);
   }
-  if (wb.scene->preintegration_pending() || wb.scene->preclassification_pending()) return std::nullopt;
+  if (wb.scene->preintegration_pending()) return std::nullopt;
   // An edit, or another frame drawn with the renderer (a script's save_render) meanwhile: again.
   if ((f.uploading && wb.scene->generation() != f.scene_generation) || (f.begun && !view.renderer->frame_pending()))
     f = OutputFrame{f.settings};
@@ -272,7 +268,6 @@ void update_render(Workbench& wb, bool wait) {
       begin_view_frame(wb, settings, interactive, wait, shows_its_reduced);
     }
     if (view.in_steps) continue_view_frame(wb, wait);
-    if (view.classification_pending) ++view.classification_ui_frames;
     view.error.clear();
   } catch (const std::exception& e) {  // settings the renderer cannot serve, GL failures
     view.error = e.what();

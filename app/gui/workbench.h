@@ -136,8 +136,6 @@ struct RenderViewState {
   double last_settings_load = 1.0;  // interactive_load when they were (the drag's reduced frame was made with it)
   RenderMode drawn_mode = RenderMode::Post;  // the mode drawn: post while preint's table or preclass's voxels are built
   bool table_pending = false;    // the pre-integration table is being built (in the background)
-  bool classification_pending = false;  // preclass's voxels are being classified (in the background)
-  int classification_ui_frames = 0;     // UI frames the last (or current) classification spanned
   std::uint64_t last_scene_generation = ~std::uint64_t{0};
   bool has_image = false;
   FrameInfo info;

@@ -28,8 +28,6 @@ void check_loaded(const FrameSettings& settings, const LoadedScene& loaded) {
   if (settings.local_shading.extra_lights.size() > kMaxExtraLights)
     throw std::invalid_argument("local shading takes at most " + std::to_string(kMaxExtraLights) +
                                 " lights besides the key light");
-  if (mode_info(settings.mode).needs_classified_volume && !loaded.classified)
-    throw std::invalid_argument(mode_error(settings.mode, " needs the pre-classified voxels (set_classified_volume)"));
   if (settings.global_light.enabled() && !lightable(settings.mode))
     throw std::invalid_argument("lighting works in the " + mode_names("and", lightable) + " modes, not in " +
                                 mode_name(settings.mode));

@@ -31,7 +31,6 @@ struct LoadedScene {
   bool uniform_shading_weight = false;  // every TF entry has the same shading weight
   bool gradients = false;         // a gradient texture
   bool shader_gradients = false;  // or gradients from the scalar texture (ShaderGradients)
-  bool classified = false;  // pre-classified voxels for the volume's dims
   bool bspline_coefficients = false;  // the B-spline filter's, for the volume's dims
   bool preint = false;
   bool preint_indirect = false;

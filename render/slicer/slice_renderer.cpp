@@ -21,7 +21,6 @@
 #include "render/slicer/frame_steps.h"
 #include "render/slicer/frame_uniforms.h"
 #include "render/slicer/light_resources.h"
-#include "render/slicer/preclassification.h"
 #include "render/slicer/preint_textures.h"
 #include "render/slicer/program_cache.h"
 #include "render/slicer/brick_boxes.h"
@@ -87,7 +86,6 @@ LoadedScene SliceRenderer::Impl::loaded() const {
   l.gradients = static_cast<bool>(volume.gradient);
   l.shader_gradients = volume.shader_gradients.has_value();
   if (volume.shader_gradients) l.gradient_factor = volume.shader_gradients->factor(volume.spacing_mm) * volume.scalar_scale;
-  l.classified = volume.classified_fits();
   l.bspline_coefficients = volume.bspline_fits();
   l.tf = tf.loaded();
   l.tf_2d = tf.two_d();
@@ -133,7 +131,6 @@ void SliceRenderer::Impl::bind_textures() const {
   gl->BindTextureUnit(kPreintIndirect3DUnit, preint_3d ? preint.indirect.id() : 0);
   gl->BindTextureUnit(kPreintIntegralsUnit, integrals ? preint.table.id() : 0);
   gl->BindTextureUnit(kPreintIntegralsIndirectUnit, integrals ? preint.indirect.id() : 0);
-  gl->BindTextureUnit(kClassifiedUnit, volume.classified.id());
   gl->BindTextureUnit(kEnvironmentUnit, environment.id());
 }
 
@@ -232,14 +229,6 @@ void SliceRenderer::set_bspline_coefficients(const ScalarField& coefficients) {
     const auto read = [&](std::size_t first, std::size_t count, float* out) { coefficients.read(first, count, out); };
     impl_->skipping.set_bspline_coefficients(brick_ranges(coefficients.dims, read, 16, 2));
   }
-}
-
-void SliceRenderer::set_classified_volume(const std::vector<std::array<float, 4>>& rgba) { classified_upload(rgba).finish(); }
-
-UploadSteps SliceRenderer::classified_upload(const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes) {
-  UploadSteps steps = impl_->volume.classified_steps(*impl_->gl, rgba, slab_bytes);
-  while (!steps.resume()) co_yield SlabSent{};
-  impl_->frame.reset();  // planned for what was loaded before
 }
 
 TableUpload SliceRenderer::set_transfer_function(const TfTable1D& tf) {
@@ -417,7 +406,6 @@ void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSett
       throw std::invalid_argument("translucent preint needs the pre-integration table's indirect channels");
     renderer.set_preintegration(*scene.preintegration);
   }
-  if (settings.mode == RenderMode::Preclass) renderer.set_classified_volume(preclassify(scene));
 }
 
 }  // namespace tfwb

@@ -59,7 +59,7 @@ class SliceRenderer {
   // The same gradients made from the volume slab by slab as they are sent (and the bricks' g
   // ranges a slab at a time): no CPU copy of the texels. The image is the same.
   void set_gradients(const Volume& volume, double g_max);
-  // set_volume, set_gradients(volume, g_max), set_y_axis and set_classified_volume in steps (render/slicer/upload_steps.h),
+  // set_volume, set_gradients(volume, g_max), and set_y_axis in steps (render/slicer/upload_steps.h),
   // for a view that must answer input while a large volume goes up: each step makes and sends
   // one slab of at most `slab_bytes` of texels (at least one slice). What they set takes effect
   // with their last step, as the call would; until then frames draw what the renderer held, and
@@ -67,7 +67,6 @@ class SliceRenderer {
   UploadSteps volume_upload(const ScalarField& volume, std::size_t slab_bytes = kUploadSlabBytes);
   UploadSteps gradient_upload(const Volume& volume, double g_max, std::size_t slab_bytes = kUploadSlabBytes);
   UploadSteps y_axis_upload(const ScalarField& y, std::size_t slab_bytes = kUploadSlabBytes);
-  UploadSteps classified_upload(const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes = kUploadSlabBytes);
   // The uploads above make their textures on `worker` (render/gl/texture_storage_worker.h; its
   // context shares this one's objects), their steps waiting for it, so that no step waits for
   // the driver's allocation; null (default) makes them on this thread. `worker` must outlive
@@ -91,8 +90,6 @@ class SliceRenderer {
   // FrameSettings::filter bspline); after set_volume, for its dims (else std::invalid_argument).
   // Their brick ranges for skipping are taken here, in one pass over them (no copy is kept).
   void set_bspline_coefficients(const ScalarField& coefficients);
-  // (alpha c, alpha) per voxel, as preclassify() makes it; used by RenderMode::Preclass.
-  void set_classified_volume(const std::vector<std::array<float, 4>>& rgba);
 
   // Draws one frame into the renderer's target (sized to the settings); afterwards framebuffer 0
   // is bound again and blending is off, the viewport is the target's. Throws
@@ -136,7 +133,7 @@ class SliceRenderer {
 };
 
 // Uploads what `settings` needs from `scene` (scene_needs): the volume, the TF, and gradients,
-// pre-integration table, pre-classified voxels and B-spline coefficients only where the frame
+// pre-integration table and B-spline coefficients only where the frame
 // uses them (a cubic filter's gradients from the scene's ShaderGradients), and the y axis
 // where the scene has one (else a y axis held before is dropped).
 void load_scene(SliceRenderer& renderer, const SceneData& scene, const FrameSettings& settings);

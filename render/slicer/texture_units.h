@@ -11,7 +11,7 @@
 namespace tfwb {
 
 enum TextureUnit : GLuint {
-  kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kClassifiedUnit, kPreint3DUnit,
+  kScalarUnit = 0, kGradientUnit, kTfColorUnit, kTfExtraUnit, kPreintUnit, kPreint3DUnit,
   kLightBufferUnit, kLightMapUnit, kPreintIndirectUnit, kPreintIndirect3DUnit, kCompositedUnit, kCorrectedTfUnit,
   kPreintIntegralsUnit, kPreintIntegralsIndirectUnit, kYAxisUnit, kFilterCoefficientsUnit, kEnvironmentUnit,
   kTextureUnitCount
@@ -29,7 +29,6 @@ inline constexpr std::array<TextureUnitEntry, kTextureUnitCount> kTextureUnits{{
     {kTfColorUnit, "UNIT_TF_COLOR", "tf_color"},
     {kTfExtraUnit, "UNIT_TF_EXTRA", "tf_extra"},
     {kPreintUnit, "UNIT_PREINT", "preint_table"},
-    {kClassifiedUnit, "UNIT_CLASSIFIED", "classified_volume"},
     {kPreint3DUnit, "UNIT_PREINT_3D", "preint_table_3d"},
     {kLightBufferUnit, "UNIT_LIGHT_BUFFER", "light_buffer"},
     {kLightMapUnit, "UNIT_LIGHT_MAP", "light_map"},

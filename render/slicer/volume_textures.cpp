@@ -23,7 +23,6 @@ const char* format_name(GLenum internal) {
     case GL_R16: return "R16";
     case GL_R32F: return "R32F";
     case GL_RGBA16_SNORM: return "RGBA16_SNORM";
-    case GL_RGBA32F: return "RGBA32F";
     case GL_RGBA16F: return "RGBA16F";
     case GL_RGBA8: return "RGBA8";
     default: return "this format";
@@ -221,21 +220,6 @@ UploadSteps VolumeTextures::gradient_steps(const GlApi& gl, const Volume& volume
   while (!steps.resume()) co_yield SlabSent{};
   gradient = std::move(texture);
   shader_gradients.reset();
-}
-
-UploadSteps VolumeTextures::classified_steps(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba,
-                                             std::size_t slab_bytes) {
-  if (!has_volume || rgba.size() != dims[0] * dims[1] * dims[2])
-    throw std::invalid_argument("set_classified_volume: set the volume first; the voxel counts must agree");
-  const Dims d = dims;
-  GlTexture texture;
-  UploadSteps steps = texture_steps<std::array<float, 4>>(
-      gl, storage, d, GL_RGBA32F, slab_bytes,
-      [&](const GlTexture& t, std::size_t z0, std::size_t n) { send_slab(gl, t, d, z0, n, GL_RGBA, GL_FLOAT, rgba.data() + z0 * d[0] * d[1]); },
-      texture);
-  while (!steps.resume()) co_yield SlabSent{};
-  classified = std::move(texture);
-  classified_dims = d;
 }
 
 void VolumeTextures::set_bspline_coefficients(const GlApi& gl, const ScalarField& coefficients) {

@@ -1,7 +1,6 @@
 #pragma once
-// The slice renderer's volume textures: the scalars (16-bit exact levels or float), the
-// gradients and the pre-classified voxels, with the volume's dims and spacing, and a multivariate
-// 2D TF's y per voxel (render/slicer/scene_data.h SceneData::y_axis).
+// The slice renderer's volume textures: the scalars (16-bit exact levels or float) and the
+// gradients, with the volume's dims and spacing, a multivariate 2D TF's y per voxel (render/slicer/scene_data.h SceneData::y_axis).
 #include <glm/glm.hpp>
 
 #include <array>
@@ -20,7 +19,7 @@ namespace tfwb {
 class TextureStorageWorker;
 
 struct VolumeTextures {
-  GlTexture scalar, gradient, classified, y_axis;
+  GlTexture scalar, gradient, y_axis;
   GlTexture bspline_coefficients;  // R32F, in units of s (the B-spline filter's)
   Dims bspline_dims{};
   Dims dims{};
@@ -28,7 +27,6 @@ struct VolumeTextures {
   bool has_volume = false;
   double scalar_scale = 1.0;  // s per unit of the scalar texture (65535 / levels for a 16-bit one)
   double y_scale = 1.0;       // y per unit of the y texture, the same way
-  Dims classified_dims{};
   // Gradients from the scalar texture instead of `gradient` (which is then released).
   std::optional<ShaderGradients> shader_gradients;
   // Where the steps below make their textures (null: on the drawing thread).
@@ -51,10 +49,6 @@ struct VolumeTextures {
                              SlabRanges& g_ranges);
   // No gradient texture: the shaders compute them (ShaderGradients); set_gradients undoes it.
   void set_shader_gradients(const ShaderGradients& gradients);
-  // The pre-classified voxels (RGBA32F), slab by slab; `rgba` must outlive the steps. Throws
-  // std::invalid_argument (from the first step) before a volume or for another voxel count.
-  UploadSteps classified_steps(const GlApi& gl, const std::vector<std::array<float, 4>>& rgba, std::size_t slab_bytes);
-  bool classified_fits() const { return classified && classified_dims == dims; }
   // The B-spline filter's coefficients (SceneData::bspline_coefficients), in one upload; throws
   // std::invalid_argument before a volume or for other dims.
   void set_bspline_coefficients(const GlApi& gl, const ScalarField& coefficients);

@@ -81,24 +81,21 @@ TEST(GuiFramesInSteps, BadBudgetsFailTheScriptNamingTheLine) {
   }
 }
 
-// Preclass's voxels are classified on a worker (DocumentScene's background mode) while the view
-// draws post, then sent a slab per step: switching to preclass spans UI frames, and a click made
-// meanwhile is answered. 128^3 voxels of RGBA32F are 16 slabs of 2 MiB (sent in about 1 ms
-// each here, so a 1 ms budget sends one or two per UI frame).
-TEST(GuiFramesInSteps, AClickIsAnsweredWhilePreclassClassifiesTheVoxels) {
+// Preclass classifies in the shader: switching to it and editing its TF draw preclass in the
+// next frame, with nothing classified or sent meanwhile.
+TEST(GuiFramesInSteps, PreclassDrawsInTheFrameAfterTheSwitchAndAfterAnEdit) {
   if (!test::have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   test::TempDir dir;
-  const auto r = test::run_gui_script(dir, "synthetic:phantom:128",
-                                      "create_widget box 0.5 0.5\nwait 20\nset step_budget_ms 1\nset mode preclass\n"
-                                      "tf_click 0.02 0.98\nwait 60\ndump_state clicked.json\nquit\n");
+  const auto r = test::run_gui_script(dir, "synthetic:phantom:64",
+                                      "create_widget box 0.5 0.5\nwait 20\nset mode preclass\nwait 1\n"
+                                      "dump_state switched.json\ntf_drag 0.5 0.5 0.55 0.5\nwait 1\ndump_state edited.json\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json clicked = state(dir, "clicked.json");
-  EXPECT_EQ(clicked["selection"], nlohmann::json::array({1})) << "the click selected the default widget";
-  const nlohmann::json& render = clicked["render"];
-  EXPECT_EQ(render["mode"], "preclass") << "drawn with its voxels once they were done";
-  EXPECT_FALSE(render["classification_pending"].get<bool>());
-  EXPECT_GE(render["classification_ui_frames"].get<int>(), 1) << "the switch drew post while the voxels were classified";
-  EXPECT_GE(render["in_steps"]["inputs_while_drawing"].get<int>(), 1) << render;
-  EXPECT_GE(render["in_steps"]["last_upload_ui_frames"].get<int>(), 3) << "the voxels went up across UI frames";
-  EXPECT_EQ(render["error"], "");
+  for (const char* name : {"switched.json", "edited.json"}) {
+    SCOPED_TRACE(name);
+    const nlohmann::json dumped = state(dir, name);
+    const nlohmann::json& render = dumped["render"];
+    EXPECT_EQ(render["mode"], "preclass") << render;
+    EXPECT_FALSE(render["table_pending"].get<bool>());
+    EXPECT_EQ(render["error"], "");
+  }
 }

@@ -39,7 +39,7 @@ TEST(RenderModeTable, RulesAndNeeds) {
     const RenderModeInfo& info = mode_info(mode);
     EXPECT_TRUE(!info.lightable || info.classifies) << info.name << ": lighting goes through the TF's opacity";
     EXPECT_TRUE(!info.needs_preintegration || info.classifies) << info.name;
-    EXPECT_TRUE(!info.needs_classified_volume || info.classifies) << info.name;
+    EXPECT_TRUE(!info.classifies_voxels || info.classifies) << info.name;
   }
   EXPECT_TRUE(lightable(RenderMode::Post));
   EXPECT_TRUE(lightable(RenderMode::Preint));

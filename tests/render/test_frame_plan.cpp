@@ -18,7 +18,6 @@ LoadedScene loaded_1d() {
   l.dims = {32, 32, 32};
   l.tf = true;
   l.gradients = true;
-  l.classified = true;
   return l;
 }
 
@@ -118,9 +117,7 @@ TEST(FramePlan, RefusesWhatTheLoadedSceneCannotServe) {
   l.tf = false;
   EXPECT_THROW(plan(s, l, lookups), std::invalid_argument);
   s.mode = RenderMode::Preclass;
-  l = loaded_1d();
-  l.classified = false;
-  EXPECT_THROW(plan(s, l, lookups), std::invalid_argument);
+  EXPECT_NO_THROW(plan(s, loaded_1d(), lookups)) << "preclass classifies the voxels in the shader: nothing more to load";
   s.mode = RenderMode::Preint;
   EXPECT_THROW(plan(s, loaded_1d(), lookups), std::invalid_argument);  // no table
   l = loaded_1d();

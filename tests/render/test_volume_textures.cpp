@@ -53,7 +53,7 @@ TEST_F(VolumeTexturesTest, SixteenBitScalarsArriveVoxelForVoxelOverSeveralSlabs)
     ASSERT_EQ(k[i], static_cast<std::uint16_t>(std::lround(f.s[i] * 4095))) << "voxel " << i;
 }
 
-TEST_F(VolumeTexturesTest, FloatScalarsGradientsAndClassifiedVoxelsArriveVoxelForVoxel) {
+TEST_F(VolumeTexturesTest, FloatScalarsAndGradientsArriveVoxelForVoxel) {
   const GlApi& gl = context().gl();
   ScalarField f = field_on_levels(1000);
   f.levels = 0;  // a float texture
@@ -71,20 +71,6 @@ TEST_F(VolumeTexturesTest, FloatScalarsGradientsAndClassifiedVoxelsArriveVoxelFo
   textures.set_gradients(gl, gradients);
   const auto g = read_back<std::array<std::int16_t, 4>>(gl, textures.gradient, GL_RGBA, GL_SHORT);
   for (std::size_t i = 0; i < kVoxels; ++i) ASSERT_EQ(g[i], gradients.texels[i]) << "voxel " << i;
-
-  std::vector<std::array<float, 4>> rgba(kVoxels);
-  for (std::size_t i = 0; i < kVoxels; ++i) rgba[i] = {f.s[i], 1.f - f.s[i], 0.25f, 0.001f * (i % 1000)};
-  // In slabs of 64 slices (11 slabs), the last one short.
-  UploadSteps classified = textures.classified_steps(gl, rgba, 64 * kDims[0] * kDims[1] * sizeof(rgba[0]));
-  int slabs = 1;
-  while (!classified.resume()) {
-    ++slabs;
-    ASSERT_FALSE(textures.classified) << "the texture is there before its last slab";
-  }
-  EXPECT_EQ(slabs, static_cast<int>((kDims[2] + 63) / 64));
-  EXPECT_TRUE(textures.classified_fits());
-  const auto c = read_back<std::array<float, 4>>(gl, textures.classified, GL_RGBA, GL_FLOAT);
-  for (std::size_t i = 0; i < kVoxels; ++i) ASSERT_EQ(c[i], rgba[i]) << "voxel " << i;
 }
 
 TEST_F(VolumeTexturesTest, InStepsATextureTakesEffectWithItsLastSlab) {

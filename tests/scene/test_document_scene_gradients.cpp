@@ -1,7 +1,6 @@
 // A scene whose gradient texels stay off the CPU (DocumentScene::set_gradients_on_cpu(false),
 // tfwb render without a CPU reader) keeps no texels, yet its renderer draws exactly what a
-// scene with CPU texels draws, in every mode that reads gradients; preclass, which reads them on
-// the CPU, still gets them.
+// scene with CPU texels draws, in every mode that reads gradients.
 #include <gtest/gtest.h>
 
 #include "classify/io/synthetic_volumes.h"
@@ -30,7 +29,7 @@ TEST(DocumentSceneGradients, TexelsOffTheCpuDrawWhatCpuTexelsDraw) {
     settings.camera.azimuth_deg = 35.0;
     settings.iso_value = 0.5;
     const SceneData& data = streamed.prepare(settings);
-    EXPECT_EQ(data.gradients != nullptr, mode == RenderMode::Preclass) << mode_name(mode);
+    EXPECT_EQ(data.gradients, nullptr) << mode_name(mode);
     streamed.upload(renderer, settings);
     const RgbaImage image = renderer.render(settings);
 
@@ -50,9 +49,9 @@ TEST(DocumentSceneGradients, TexelsOffTheCpuDrawWhatCpuTexelsDraw) {
 }
 
 // --gradients shader (and auto above 256^3): the scene makes no texels and sets its shader
-// gradients (g_max and the window's width), which the renderer draws with; preclass keeps the
-// texture; the scene's reference and GPU frames follow the same source.
-TEST(DocumentSceneGradients, ShaderGradientsMakeNoTexelsAndPreclassKeepsThem) {
+// gradients (g_max and the window's width), which the renderer draws with, in preclass too; the
+// scene's reference and GPU frames follow the same source.
+TEST(DocumentSceneGradients, ShaderGradientsMakeNoTexelsInAnyMode) {
   VolumeAnalysis analysis(make_synthetic("synthetic:phantom:28"));
   const auto context = create_osmesa_context();
   TfDocument doc = default_document();
@@ -74,10 +73,10 @@ TEST(DocumentSceneGradients, ShaderGradientsMakeNoTexelsAndPreclassKeepsThem) {
   scene.upload(renderer, settings);
   EXPECT_TRUE(renderer.draw(settings).shader_gradients);
   settings.mode = RenderMode::Preclass;
-  EXPECT_FALSE(scene.uses_shader_gradients(settings));
-  EXPECT_NE(scene.prepare(settings).gradients, nullptr);
+  EXPECT_TRUE(scene.uses_shader_gradients(settings));
+  EXPECT_EQ(scene.prepare(settings).gradients, nullptr);
   scene.upload(renderer, settings);
-  EXPECT_FALSE(renderer.draw(settings).shader_gradients);
+  EXPECT_TRUE(renderer.draw(settings).shader_gradients);
   // Auto on this 28^3 volume: the texture.
   DocumentScene automatic(analysis);
   automatic.set_document(doc);

@@ -1,20 +1,21 @@
-// Preclass's voxels built in the background (DocumentScene::set_background_tables, the workbench's
-// mode; scene/background_preclassification.h): prepare() returns at once with the voxels pending,
-// the voxels installed later draw bit for bit what the synchronous scene draws (1D TF, 2D TF with
-// gradients made on the worker or on the CPU, 2D TF over a y volume), an edit or a new window
-// during a build never lets stale voxels through, another mode stops a stale build, and the
-// scene goes cleanly while a build runs.
+// Preclass in DocumentScene: the shader classifies the voxels around each sample (the TF at the
+// 8 voxels, their colours interpolated), so the scene builds nothing for it and holds nothing
+// more than post: a TF edit draws at once, with background tables (the workbench's mode) too.
+// Whatever gives a 2D TF its second coordinate at the voxels (the gradient texture, the
+// shader's differences of the scalar texture, a y volume), the frames converge to the CPU's
+// pre-classified field (render/slicer/preclassification.h through the reference integrator).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "classify/io/synthetic_volumes.h"
 #include "render/gl/gl_context.h"
+#include "render/reference/reference_integrator.h"
 #include "render/slicer/slice_renderer.h"
 #include "scene/document_scene.h"
-#include "support/scene_documents.h"
 #include "support/render_test_scenes.h"
-#include "widgets/edit_action.h"
+#include "support/scene_documents.h"
 
 namespace tfwb {
 namespace {
@@ -23,11 +24,11 @@ using test::move_triangle;
 using test::ramp_document;
 using test::triangle_document;
 
-FrameSettings preclass_frame(bool shading = true) {
+FrameSettings preclass_frame(double slices_per_voxel) {
   FrameSettings s = test::oblique_square(40);
   s.mode = RenderMode::Preclass;
-  s.shading = shading;
-  s.slices_per_voxel = 2.0;
+  s.shading = false;
+  s.slices_per_voxel = slices_per_voxel;
   return s;
 }
 
@@ -39,24 +40,6 @@ std::shared_ptr<const Volume> ramp_y_volume() {
   return std::make_shared<const Volume>(std::move(y));
 }
 
-// The frame a scene without background builds draws for `doc` (gradients on the CPU).
-RgbaImage synchronous_frame(VolumeAnalysis& analysis, GlContext& context, const TfDocument& doc, const FrameSettings& s) {
-  DocumentScene scene(analysis);
-  scene.set_document(doc);
-  scene.prepare(s);
-  SliceRenderer renderer(context);
-  scene.upload(renderer, s);
-  return renderer.render(s);
-}
-
-// The scene's renderer is one for the whole test, as the workbench's view has one: the scene
-// knows the renderer it uploaded to by its address (a renderer made where the last one was would
-// look like it).
-RgbaImage frame_of(DocumentScene& scene, SliceRenderer& renderer, const FrameSettings& s) {
-  scene.upload(renderer, s);
-  return renderer.render(s);
-}
-
 double total(const RgbaImage& image) {
   double sum = 0.0;
   for (float v : image.pixels) sum += v;
@@ -65,117 +48,80 @@ double total(const RgbaImage& image) {
 
 }  // namespace
 
-TEST(DocumentScenePreclass, BackgroundVoxelsArePendingUntilBuiltAndDrawWhatTheSynchronousOnesDraw) {
+TEST(DocumentScenePreclass, DrawsAtOnceAndATfEditBuildsNothing) {
   const auto context = create_osmesa_context();
-  VolumeAnalysis phantom(make_synthetic("synthetic:phantom:28"));
+  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:32"));
+  const FrameSettings s = preclass_frame(2.0);
+  DocumentScene scene(analysis);
+  scene.set_background_tables(true);
+  scene.set_gradients_on_cpu(false);
+  TfDocument doc = triangle_document();
+  scene.set_document(doc);
+  scene.prepare(s);
+  EXPECT_FALSE(scene.preintegration_pending()) << "nothing is built for preclass";
+  SliceRenderer renderer(*context);
+  scene.upload(renderer, s);
+  const RgbaImage before = renderer.render(s);
+  EXPECT_GT(total(before), 1.0) << "the phantom shows";
+  const DocumentScene::BuildCounts counts = scene.build_counts();
+  EXPECT_EQ(counts.background_builds, 0u);
+
+  move_triangle(doc, 0.6);
+  scene.set_document(doc);
+  scene.prepare(s);
+  scene.upload(renderer, s);
+  const RgbaImage after = renderer.render(s);
+  EXPECT_NE(after.pixels, before.pixels) << "the edit shows in the next frame";
+  EXPECT_EQ(scene.build_counts().gradients, counts.gradients);
+  EXPECT_EQ(scene.build_counts().tf, counts.tf + 1);
+  EXPECT_EQ(scene.build_counts().background_builds, 0u);
+}
+
+// Marschner-Lobb is far from constant at the box's faces, so the border voxels' g (one-sided
+// differences on the CPU) shows in the image: the shader's g at a voxel must be the CPU's there
+// too, not the clamped texture's half difference.
+TEST(DocumentScenePreclass, EverySourceOfTheTfsSecondCoordinateConvergesToTheCpusClassification) {
+  const auto context = create_osmesa_context();
+  VolumeAnalysis ml(make_synthetic("synthetic:marschner-lobb:24"));
   VolumeAnalysis with_y(make_synthetic("synthetic:phantom:28"));
   with_y.set_y_volume(ramp_y_volume());
   const struct {
     const char* name;
     VolumeAnalysis& analysis;
     TfDocument doc;
-    bool gradients_on_cpu;
-  } cases[] = {{"1D TF", phantom, ramp_document(), false},
-               {"2D TF, gradients made on the worker", phantom, triangle_document(), false},
-               {"2D TF, gradients on the CPU", phantom, triangle_document(), true},
-               {"2D TF over a y volume", with_y, triangle_document(), false}};
+    GradientSource source;
+  } cases[] = {{"1D TF", ml, ramp_document(), GradientSource::Texture},
+               {"2D TF, gradient texture", ml, triangle_document(), GradientSource::Texture},
+               {"2D TF, shader gradients", ml, triangle_document(), GradientSource::Shader},
+               {"2D TF over a y volume", with_y, triangle_document(), GradientSource::Texture}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
-    const FrameSettings s = preclass_frame();
+    // The truth: the CPU's classified voxels (gradients on the CPU), interpolated and integrated.
+    DocumentScene truth(c.analysis);
+    truth.set_gradient_source(GradientSource::Texture);
+    truth.set_document(c.doc);
+    const RgbaImage reference = render_reference(truth.prepare(preclass_frame(1.0)), preclass_frame(1.0),
+                                                 {.integrate_preclassified = true});
+    EXPECT_GT(total(reference), 1.0);
+
     DocumentScene scene(c.analysis);
     scene.set_background_tables(true);
-    scene.set_gradients_on_cpu(c.gradients_on_cpu);
-    scene.set_document(c.doc);
-    scene.prepare(s);
-    EXPECT_TRUE(scene.preclassification_pending());
-    EXPECT_EQ(scene.build_counts().preclassified, 0);
-    SliceRenderer renderer(*context);
-    EXPECT_THROW(scene.upload(renderer, s), std::logic_error) << "no voxels to send yet: the caller draws post";
-    const std::uint64_t before = scene.generation();
-    scene.wait_for_tables();
-    scene.prepare(s);
-    EXPECT_FALSE(scene.preclassification_pending());
-    EXPECT_NE(scene.generation(), before) << "the installed voxels make the view redraw";
-    const RgbaImage image = frame_of(scene, renderer, s);
-    EXPECT_GT(total(image), 1.0) << "the phantom shows";
-    EXPECT_EQ(image.pixels, synchronous_frame(c.analysis, *context, c.doc, s).pixels);
-    const auto counts = scene.build_counts();
-    EXPECT_EQ(counts.preclassified, 1);
-    EXPECT_EQ(counts.background_preclassifications, 1u);
-
-    // Nothing changed: nothing is built again, and post waits for nothing.
-    scene.prepare(s);
-    FrameSettings post = s;
-    post.mode = RenderMode::Post;
-    scene.prepare(post);
-    EXPECT_FALSE(scene.preclassification_pending());
-    EXPECT_EQ(scene.build_counts().background_preclassifications, 1u);
-  }
-}
-
-TEST(DocumentScenePreclass, EditsAndWindowsDuringABuildNeverInstallStaleVoxels) {
-  const auto context = create_osmesa_context();
-  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:32"));
-  const FrameSettings s = preclass_frame();
-  DocumentScene scene(analysis);
-  SliceRenderer renderer(*context);
-  scene.set_background_tables(true);
-  scene.set_gradients_on_cpu(false);
-  TfDocument doc = triangle_document();
-  scene.set_document(doc);
-  scene.prepare(s);
-  scene.wait_for_tables();  // the first TF's voxels are done but not installed yet
-
-  // Two quick edits and a new window: the finished voxels and those of the middle TF are stale.
-  move_triangle(doc, 0.6);
-  scene.set_document(doc);
-  scene.prepare(s);
-  EXPECT_TRUE(scene.preclassification_pending()) << "the voxels of the TF before the edit are not installed";
-  move_triangle(doc, 0.5);
-  apply(doc, SetWindow{ValueWindow{10.0, 200.0}});
-  scene.set_document(doc);
-  scene.prepare(s);
-  EXPECT_TRUE(scene.preclassification_pending());
-  scene.wait_for_tables();
-  scene.prepare(s);
-  ASSERT_FALSE(scene.preclassification_pending());
-  EXPECT_EQ(scene.build_counts().preclassified, 1) << "only the last TF's voxels were installed";
-  EXPECT_EQ(frame_of(scene, renderer, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
-
-  // An edit while another mode draws: its build is asked for when preclass draws again.
-  move_triangle(doc, 0.7);
-  scene.set_document(doc);
-  FrameSettings post = s;
-  post.mode = RenderMode::Post;
-  scene.prepare(post);
-  EXPECT_FALSE(scene.preclassification_pending());
-  const std::uint64_t started = scene.build_counts().background_preclassifications;
-  scene.prepare(s);
-  EXPECT_TRUE(scene.preclassification_pending());
-  scene.wait_for_tables();
-  EXPECT_EQ(scene.build_counts().background_preclassifications, started + 1);
-  scene.prepare(s);
-  EXPECT_EQ(frame_of(scene, renderer, s).pixels, synchronous_frame(analysis, *context, doc, s).pixels);
-}
-
-TEST(DocumentScenePreclass, DestroyingTheSceneOrSwitchingBuildsOffWhileItClassifiesIsClean) {
-  VolumeAnalysis analysis(make_synthetic("synthetic:phantom:64"));
-  for (int i = 0; i < 3; ++i) {
-    DocumentScene scene(analysis);
-    scene.set_background_tables(true);
     scene.set_gradients_on_cpu(false);
-    scene.set_document(triangle_document());
-    scene.prepare(preclass_frame());
-    EXPECT_TRUE(scene.preclassification_pending());
-  }  // each goes while its build may run: the build is stopped and joined
-  DocumentScene scene(analysis);
-  scene.set_background_tables(true);
-  scene.set_document(triangle_document());
-  scene.prepare(preclass_frame());
-  scene.set_background_tables(false);  // stops the build: the scene classifies synchronously again
-  scene.prepare(preclass_frame());
-  EXPECT_FALSE(scene.preclassification_pending());
-  EXPECT_EQ(scene.build_counts().preclassified, 1);
+    scene.set_gradient_source(c.source);
+    scene.set_document(c.doc);
+    SliceRenderer renderer(*context);
+    double last = 1.0;
+    for (const double rate : {1.0, 2.0, 4.0}) {
+      const FrameSettings s = preclass_frame(rate);
+      scene.prepare(s);
+      scene.upload(renderer, s);
+      const double rmse = compare_images(renderer.render(s), reference).rmse;
+      std::printf("  %s, %g samples per voxel: RMSE %.3g\n", c.name, rate, rmse);
+      EXPECT_LT(rmse, 0.5 * last) << rate << " samples per voxel";
+      last = rmse;
+    }
+    EXPECT_LT(last, 4e-4);  // measured 3.7e-5 to 2.6e-4 (a wrong g at the border voxels: 4.5e-2)
+  }
 }
 
 }  // namespace tfwb

@@ -51,7 +51,6 @@ layout(binding = UNIT_TF_COLOR) uniform sampler1D tf_color;
 layout(binding = UNIT_TF_EXTRA) uniform sampler1D tf_extra;
 #endif
 layout(binding = UNIT_PREINT) uniform sampler2D preint_table;     // (C, alpha or depth: preint_entry_depth) over (s_front, s_back)
-layout(binding = UNIT_CLASSIFIED) uniform sampler3D classified_volume;  // (alpha c, alpha) at the voxels
 #ifdef FILTER_BSPLINE
 layout(binding = UNIT_FILTER_COEFFICIENTS) uniform sampler3D filter_coefficients;  // B-spline coefficients of s
 #endif

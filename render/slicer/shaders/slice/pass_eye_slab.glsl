@@ -70,8 +70,58 @@ vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, ve
 #endif
 
 #if MODE == MODE_PRECLASS
+// A 2D TF's second coordinate at voxel v of the n voxels: Y_AXIS: y; else g as the CPU's
+// GradientVolume has it (classify/analysis/gradient.h: central differences, one-sided at the
+// borders), from the gradient texture or, SHADER_GRADIENTS, the scalar texture's voxels.
+#ifdef Y_AXIS
+float voxel_tf_y(ivec3 v, ivec3 n) { return texelFetch(y_axis_volume, v, 0).r * y_scale; }
+#elif defined(SHADER_GRADIENTS)
+// s at the voxels v - e and v + e clamped to the volume: their difference per voxel apart, times 2
+// (one-sided where v is on a border; 0 along a single voxel).
+float voxel_difference(ivec3 v, ivec3 e, int lo_i, int hi_i, ivec3 n) {
+  ivec3 lo = clamp(v - e, ivec3(0), n - 1), hi = clamp(v + e, ivec3(0), n - 1);
+  int span = hi_i - lo_i;
+  return span > 0 ? (texelFetch(scalar_volume, hi, 0).r - texelFetch(scalar_volume, lo, 0).r) * (2.0 / float(span)) : 0.0;
+}
+float voxel_tf_y(ivec3 v, ivec3 n) {
+  ivec3 lo = clamp(v - 1, ivec3(0), n - 1), hi = clamp(v + 1, ivec3(0), n - 1);
+  vec3 d = vec3(voxel_difference(v, ivec3(1, 0, 0), lo.x, hi.x, n), voxel_difference(v, ivec3(0, 1, 0), lo.y, hi.y, n),
+                voxel_difference(v, ivec3(0, 0, 1), lo.z, hi.z, n));
+  return min(length(d * gradient_factor), 1.0);
+}
+#else
+float voxel_tf_y(ivec3 v, ivec3 n) { return texelFetch(gradient_volume, v, 0).a; }
+#endif
+
+// (alpha c, alpha) of the TF at voxel v.
+vec4 classified_voxel(ivec3 v, ivec3 n) {
+  float s = texelFetch(scalar_volume, v, 0).r * scalar_scale;
+#ifdef TF_2D
+  vec4 tf = tf_lookup(s, voxel_tf_y(v, n));
+#else
+  vec4 tf = tf_lookup(s, 0.0);
+#endif
+  return vec4(tf.rgb * tf.a, tf.a);
+}
+
+// Pre-classification (seed ch. 6.2) at texture coordinate t: the TF applied at the 8 voxels
+// around t and their (alpha c, alpha) interpolated trilinearly, clamped to the edge voxels: what
+// a texture of classified voxels would give, without holding one (16 bytes a voxel) or
+// classifying the volume again for each TF edit.
+vec4 classified_at(vec3 t) {
+  ivec3 n = textureSize(scalar_volume, 0);
+  vec3 u = t * vec3(n) - 0.5;
+  vec3 i = floor(u), f = u - i;
+  ivec3 lo = clamp(ivec3(i), ivec3(0), n - 1), hi = clamp(ivec3(i) + 1, ivec3(0), n - 1);
+  vec4 z0 = mix(mix(classified_voxel(lo, n), classified_voxel(ivec3(hi.x, lo.y, lo.z), n), f.x),
+                mix(classified_voxel(ivec3(lo.x, hi.y, lo.z), n), classified_voxel(ivec3(hi.xy, lo.z), n), f.x), f.y);
+  vec4 z1 = mix(mix(classified_voxel(ivec3(lo.xy, hi.z), n), classified_voxel(ivec3(hi.x, lo.y, hi.z), n), f.x),
+                mix(classified_voxel(ivec3(lo.x, hi.yz), n), classified_voxel(hi, n), f.x), f.y);
+  return mix(z0, z1, f.z);
+}
+
 vec4 preclass_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, vec3 dir) {
-  vec4 v = texture(classified_volume, p);
+  vec4 v = classified_at(p);
   float alpha = corrected_alpha(v.a, d);
   vec3 c = v.a > 0.0 ? v.rgb / v.a : vec3(0.0);
 #ifdef SHADING
