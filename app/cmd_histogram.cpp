@@ -15,6 +15,7 @@
 #include "app/y_volume_args.h"
 #include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/histogram_image.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/byte_io.h"
 #include "classify/io/output_batch.h"
@@ -56,7 +57,7 @@ std::optional<ValueWindow> parse_window(const std::string& text) {
 // summary's line about it: the value of the largest isosurface.
 std::string stage_spectrum(VolumeAnalysis& analysis, const Histogram1DParams& params, const std::string& path,
                            OutputBatch& batch) {
-  {
+  if (holds_magnitudes(analysis.volume())) {  // else the spectrum computes them as it reads them
     ProgressLine progress("computing gradients");
     analysis.gradient_magnitudes(progress.callback());
   }
@@ -126,7 +127,7 @@ void run_histogram(const HistogramArgs& args) {
       batch.stage_with(args.csv, [&](const std::filesystem::path& p) { write_histogram_csv(p, *h); });
     summary = joint_summary(name, args.y_volume.name(), *h, volume.voxel_count());
   } else {
-    {
+    if (holds_magnitudes(volume)) {  // read twice (g_max, the histogram); larger volumes stream both
       ProgressLine progress("computing gradients");
       analysis.gradient_magnitudes(progress.callback());
     }

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/volume_args.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/analysis/volume_analysis.h"
 #include "classify/io/dicom_series.h"
 #include "classify/io/volume_readers.h"
@@ -91,7 +92,7 @@ void run_info(const VolumeArgs& args) {
   const ValueRange& range = v.range();
 
   double g_max = 0.0;
-  {
+  if (holds_magnitudes(v)) {  // g_max from one pass over held magnitudes; larger volumes stream it
     ProgressLine progress("computing gradients");
     analysis.gradient_magnitudes(progress.callback());
   }

@@ -17,6 +17,7 @@
 #include "app/gui/view_camera.h"
 #include "app/gui/workbench_actions.h"
 #include "classify/analysis/histogram.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/error.h"
 #include "classify/io/volume_io.h"
 
@@ -36,7 +37,10 @@ LatestJobWorker<OpenVolumeResult>::Job open_job(std::string spec, std::optional<
     auto analysis = std::make_unique<VolumeAnalysis>(load_volume(spec, options));
     progress->store(0.5);
     if (stop.stop_requested()) return std::nullopt;
-    analysis->gradient_magnitudes([&](double f) { progress->store(0.5 + 0.4 * std::clamp(f, 0.0, 1.0)); });
+    // Small volumes keep their magnitudes (4 bytes a voxel) for a new window's histogram and the
+    // probe to read again; larger ones compute them where read (VolumeAnalysis::magnitude_source).
+    if (holds_magnitudes(analysis->volume()))
+      analysis->gradient_magnitudes([&](double f) { progress->store(0.5 + 0.4 * std::clamp(f, 0.0, 1.0)); });
     const double g = analysis->gradient_max();
     if (stop.stop_requested()) return std::nullopt;
     const ValueWindow w = window ? *window : analysis->default_window();

@@ -46,7 +46,7 @@ void update_histogram_texture(Workbench& wb) {
 }
 
 // The spectrum's curves over the 1D histogram's bins and window, made once per window (the
-// analysis computes the spectrum once from the gradient magnitudes it keeps).
+// analysis computes the spectrum once, from the magnitudes it holds or computing them).
 void update_spectrum_curves(Workbench& wb) {
   EditorTextures& t = wb.textures;
   if (!wb.show_contour_spectrum || t.spectrum_1d) return;

@@ -246,9 +246,8 @@ Workbench::Workbench(WorkbenchOptions o)
 ValueWindow Workbench::value_window() const { return doc().window ? *doc().window : analysis->default_window(); }
 
 double Workbench::g_max() {
-  // The histograms and the probe keep the magnitudes anyway: g_max from them, not streamed.
-  analysis->gradient_magnitudes();
-  const double g = analysis->gradient_max();
+  const double g = analysis->gradient_max();  // from held magnitudes, else streamed; cached
+
   return g > 0.0 ? g : 1.0;
 }
 

@@ -199,7 +199,7 @@ bool probe_view_pixel(Workbench& wb, double x, double y) {
   state.view_x = x;
   state.view_y = y;
   state.ray = probe_ray_mm;
-  state.result = probe_ray(volume, wb.value_window(), wb.analysis->gradient_magnitudes(), wb.g_max(), probe_ray_mm);
+  state.result = probe_ray(volume, wb.value_window(), wb.analysis->magnitude_source(), wb.g_max(), probe_ray_mm);
   if (const std::optional<ValueWindow> y = wb.y_range()) state.y = probe_y(volume, wb.analysis->normalized_y(*y), state.result);
   state.count = wb.probe ? wb.probe->count + 1 : 1;
   if (state.result.samples.empty()) {

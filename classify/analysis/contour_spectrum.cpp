@@ -23,6 +23,7 @@ struct GradientSums {
 };
 
 constexpr std::size_t kLanes = 4;
+constexpr std::size_t kPiece = std::size_t{1} << 16;  // voxels whose magnitudes are read at once
 
 template <class T>
 using Bits = std::conditional_t<sizeof(T) == 1, std::uint8_t, std::uint16_t>;
@@ -30,7 +31,7 @@ using Bits = std::conditional_t<sizeof(T) == 1, std::uint8_t, std::uint16_t>;
 // Sums |grad f| per value bin. Each worker sums its contiguous range into its own sums; they are
 // added in the order of the ranges, so that one machine gives the same numbers on every run.
 template <class T>
-GradientSums gradient_sums(const Volume& volume, std::span<const float> magnitudes, const ValueBinner& binner,
+GradientSums gradient_sums(const Volume& volume, const MagnitudeSource& source, const ValueBinner& binner,
                            std::size_t bins) {
   const T* voxels = volume.voxels<T>().data();
   std::vector<std::uint16_t> table;  // stored bit pattern -> value code, for 8- and 16-bit integers
@@ -49,17 +50,22 @@ GradientSums gradient_sums(const Volume& volume, std::span<const float> magnitud
         // Four lanes of sums, voxel i adding to lane i % 4: runs of voxels in one bin (most of a
         // CT) then add into four chains instead of waiting on one.
         GradientSums lanes(kLanes * bins);
-        for (std::size_t i = i0; i < i1; ++i) {
-          std::uint16_t code = 0;
-          if constexpr (std::is_integral_v<T> && sizeof(T) <= 2)
-            code = table[std::bit_cast<Bits<T>>(voxels[i])];
-          else
-            code = binner.code(static_cast<double>(voxels[i]) * scale + offset);
-          const float m = magnitudes[i];
-          if (code < bins && std::isfinite(m)) {
-            const std::size_t at = (i % kLanes) * bins + code;
-            lanes.sum[at] += m;
-            lanes.finite[at] += 1.0;
+        std::vector<float> computed(source.held() ? 0 : std::min(i1 - i0, kPiece));
+        for (std::size_t p0 = i0; p0 < i1; p0 += kPiece) {  // pieces: a computed source's scratch stays small
+          const std::size_t p1 = std::min(i1, p0 + kPiece);
+          const float* magnitudes = source.read(p0, p1 - p0, computed.data()) - p0;
+          for (std::size_t i = p0; i < p1; ++i) {
+            std::uint16_t code = 0;
+            if constexpr (std::is_integral_v<T> && sizeof(T) <= 2)
+              code = table[std::bit_cast<Bits<T>>(voxels[i])];
+            else
+              code = binner.code(static_cast<double>(voxels[i]) * scale + offset);
+            const float m = magnitudes[i];
+            if (code < bins && std::isfinite(m)) {
+              const std::size_t at = (i % kLanes) * bins + code;
+              lanes.sum[at] += m;
+              lanes.finite[at] += 1.0;
+            }
           }
         }
         GradientSums local(bins);
@@ -93,7 +99,7 @@ void append_number(std::string& out, double v) {
 
 }  // namespace
 
-ContourSpectrum compute_contour_spectrum(const Volume& volume, std::span<const float> gradient_magnitudes,
+ContourSpectrum compute_contour_spectrum(const Volume& volume, const MagnitudeSource& gradient_magnitudes,
                                          const Histogram1D& histogram) {
   if (gradient_magnitudes.size() != volume.voxel_count())
     throw std::invalid_argument("contour spectrum: " + std::to_string(gradient_magnitudes.size()) +

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "classify/analysis/histogram.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -42,10 +43,10 @@ struct ContourSpectrum {
 };
 
 // `gradient_magnitudes`: |grad f| per voxel (GradientField::magnitudes, VolumeAnalysis keeps
-// them); `histogram`: the volume's 1D histogram (compute_histogram_1d), whose bins and window the
+// them, or computed from the volume as read); `histogram`: the volume's 1D histogram (compute_histogram_1d), whose bins and window the
 // spectrum takes. Throws std::invalid_argument when the span's size is not the voxel count or
 // the histogram's counts are not the volume's (its total differs from the voxel count).
-ContourSpectrum compute_contour_spectrum(const Volume& volume, std::span<const float> gradient_magnitudes,
+ContourSpectrum compute_contour_spectrum(const Volume& volume, const MagnitudeSource& gradient_magnitudes,
                                          const Histogram1D& histogram);
 
 // Each curve divided by its own largest finite value, for drawing: in [0, 1], NaN stays NaN;

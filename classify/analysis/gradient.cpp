@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "classify/analysis/float_percentile.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/parallel.h"
 
 namespace tfwb {
@@ -171,6 +172,28 @@ void magnitude_rows(const Volume& volume, const GradientMagnitudeRowSink& sink, 
 }
 
 }  // namespace
+
+void gradient_magnitudes_of(const Volume& volume, std::size_t first, std::size_t count, float* out) {
+  if (count == 0) return;
+  if (first > volume.voxel_count() || count > volume.voxel_count() - first)
+    throw std::out_of_range("gradient_magnitudes_of: voxels past the volume");
+  const Dims& d = volume.dims();
+  const std::size_t nx = d[0], end = first + count;
+  visit_scalar(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    std::vector<float> row_magnitudes(nx);
+    // Whole rows (the x stencil's borders are a row's ends), of which the range keeps its part.
+    for (std::size_t row = first / nx; row * nx < end; ++row) {
+      gradient_rows(volume.voxels<T>().data(), d, volume.spacing_mm(), volume.scale(), row, row + 1,
+                    [&](std::size_t, std::size_t x, auto gx, auto gy, auto gz) {
+                      row_magnitudes[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+                    },
+                    nullptr, {});
+      const std::size_t lo = std::max(first, row * nx), hi = std::min(end, (row + 1) * nx);
+      std::copy(row_magnitudes.begin() + (lo - row * nx), row_magnitudes.begin() + (hi - row * nx), out + (lo - first));
+    }
+  });
+}
 
 void for_each_gradient_row(const Volume& volume, const GradientRowSink& sink,
                            const std::function<void(double)>& progress) {

@@ -68,11 +68,21 @@ template <class Code>
 struct CodeScratch {
   explicit CodeScratch(std::size_t piece) : codes(piece) {}
   LargeArray<Code> codes;
+  std::vector<float> computed;  // a piece's magnitudes where the source computes them
+  float* magnitudes(std::size_t n) {
+    if (computed.size() < n) computed.resize(n);
+    return computed.data();
+  }
 };
 template <class Code>
 struct PairScratch {
   explicit PairScratch(std::size_t piece) : g(piece), value(piece) {}
   LargeArray<Code> g, value;
+  std::vector<float> computed;
+  float* magnitudes(std::size_t n) {
+    if (computed.size() < n) computed.resize(n);
+    return computed.data();
+  }
 };
 
 // Adds cv::calcHist of `images` (channels 0..images.size()-1, each counted over [0, sizes[c])
@@ -193,7 +203,7 @@ struct Histogram2DSink {
 // 8-bit volumes with at most 256 gradient bins: calcHist counts (g code, stored value) pairs of
 // two 8-bit images; voxels with a NaN g are masked out and tallied here.
 template <class T>
-void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> magnitudes, const GradientNormalizer& normalize,
+void histogram_2d_stored_8bit(const Volume& volume, const MagnitudeSource& source, const GradientNormalizer& normalize,
                               const ValueBinner& binner, Histogram2DSink& sink) {
   const auto* bits = reinterpret_cast<const std::uint8_t*>(volume.voxels<T>().data());
   const std::size_t n = volume.voxel_count(), gbins = sink.h.gradient_bins;
@@ -204,6 +214,7 @@ void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> magni
       count_pieces<CodeScratch<std::uint8_t>>(n, pairs + binner.codes(), piece_voxels(pairs), [&](std::size_t i0, std::size_t i1,
                                                                                              auto& local, auto& scratch) {
         std::uint8_t* code = scratch.codes.data();
+        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0)) - i0;
         bool any_nan = false;
         for (std::size_t i = i0; i < i1; ++i) {
           const std::uint16_t c = gradient_code(normalize(magnitudes[i]), gbins);
@@ -228,7 +239,7 @@ void histogram_2d_stored_8bit(const Volume& volume, std::span<const float> magni
 
 // Any volume: calcHist counts (g code, value code) pairs of two 16-bit code images.
 template <class T>
-void histogram_2d_codes(const Volume& volume, std::span<const float> magnitudes, const GradientNormalizer& normalize,
+void histogram_2d_codes(const Volume& volume, const MagnitudeSource& source, const GradientNormalizer& normalize,
                         const ValueBinner& binner, Histogram2DSink& sink) {
   const T* voxels = volume.voxels<T>().data();
   const std::size_t n = volume.voxel_count(), gbins = sink.h.gradient_bins;
@@ -241,6 +252,7 @@ void histogram_2d_codes(const Volume& volume, std::span<const float> magnitudes,
                                                [&](std::size_t i0, std::size_t i1, auto& local, auto& scratch) {
         std::uint16_t* gcode = scratch.g.data();
         std::uint16_t* vcode = scratch.value.data();
+        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0)) - i0;
         for (std::size_t i = i0; i < i1; ++i) {
           gcode[i - i0] = gradient_code(normalize(magnitudes[i]), gbins);
           if constexpr (kCountsStoredValues<T>)
@@ -295,7 +307,7 @@ Histogram1D compute_histogram_1d(const Volume& volume, std::size_t bins, const V
   return visit_scalar(volume.type(), [&](auto tag) { return histogram_1d<decltype(tag)>(volume, bins, window); });
 }
 
-Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> gradient_magnitudes, double g_max,
+Histogram2D compute_histogram_2d(const Volume& volume, const MagnitudeSource& gradient_magnitudes, double g_max,
                                  std::size_t value_bins, std::size_t gradient_bins, const ValueWindow& window) {
   check_bins(value_bins, kMaxHistogram2DBins, "2D histogram value bins");
   check_bins(gradient_bins, kMaxHistogram2DBins, "2D histogram gradient bins");

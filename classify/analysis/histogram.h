@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "classify/analysis/gradient.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -69,10 +70,10 @@ struct Histogram2D {
 // [1, kMaxHistogram2DBins] (2D, per axis), a non-finite window or hi < lo, or (2D) a span of
 // magnitudes whose size is not the voxel count.
 Histogram1D compute_histogram_1d(const Volume& volume, std::size_t bins, const ValueWindow& window);
-// `gradient_magnitudes`: |grad f| per voxel (GradientField::magnitudes); each becomes
-// g = GradientNormalizer(g_max)(|grad f|) before binning. Also throws for a negative or
-// non-finite g_max.
-Histogram2D compute_histogram_2d(const Volume& volume, std::span<const float> gradient_magnitudes, double g_max,
+// `gradient_magnitudes`: |grad f| per voxel (GradientField::magnitudes, or computed from the
+// volume as read); each becomes g = GradientNormalizer(g_max)(|grad f|) before binning. Also
+// throws for a negative or non-finite g_max.
+Histogram2D compute_histogram_2d(const Volume& volume, const MagnitudeSource& gradient_magnitudes, double g_max,
                                  std::size_t value_bins, std::size_t gradient_bins, const ValueWindow& window);
 
 }  // namespace tfwb

@@ -165,7 +165,7 @@ std::optional<std::pair<double, double>> clip_ray_to_box(const Volume& volume, c
   return std::pair{t0, t1};
 }
 
-ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, std::span<const float> magnitudes,
+ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, const MagnitudeSource& magnitudes,
                       double g_max, const ProbeRay& ray, const ProbeOptions& options) {
   if (magnitudes.size() != volume.voxel_count())
     throw std::invalid_argument("probe: the gradient magnitudes do not match the volume's voxel count");
@@ -192,7 +192,7 @@ ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, std::span
     const Trilinear t = trilinear_at(volume, p.position_mm);
     p.value = interpolate(volume, t, [&](std::size_t i) { return volume.value(i); });
     p.s = window.normalize(p.value);
-    const double g = interpolate(volume, t, [&](std::size_t i) { return static_cast<double>(magnitudes[i]); });
+    const double g = interpolate(volume, t, [&](std::size_t i) { return static_cast<double>(magnitudes.at(i)); });
     p.g = static_cast<float>(std::isfinite(g) ? std::clamp(g * g_scale, 0.0, 1.0) : 0.0);
     result.g_peak = std::max(result.g_peak, static_cast<double>(p.g));
     result.samples.push_back(p);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "classify/analysis/gradient.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/volume.h"
 
 namespace tfwb {
@@ -75,11 +76,12 @@ struct ProbeResult {
 };
 
 // Samples `ray` from where it enters the box to where it leaves it (from the origin on if the
-// origin lies inside), every options.step_mm. `gradient_magnitudes` holds |grad f| per voxel
-// (GradientField::magnitudes(), voxel order), normalized by g_max (<= 0: g is 0 everywhere).
+// origin lies inside), every options.step_mm. `gradient_magnitudes` gives |grad f| per voxel
+// (GradientField::magnitudes() in voxel order, or computed from the volume where a sample reads
+// it), normalized by g_max (<= 0: g is 0 everywhere).
 // Throws std::invalid_argument for a zero or non-finite direction or origin, a non-finite step,
 // or magnitudes that do not match the volume's voxel count.
-ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, std::span<const float> gradient_magnitudes,
+ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, const MagnitudeSource& gradient_magnitudes,
                       double g_max, const ProbeRay& ray, const ProbeOptions& options = {});
 
 inline ProbeResult probe_ray(const Volume& volume, const ValueWindow& window, const GradientField& gradient,

@@ -55,12 +55,10 @@ const Histogram1D& VolumeAnalysis::histogram_1d_locked(const Histogram1DParams& 
 const Histogram2D& VolumeAnalysis::histogram_2d(const Histogram2DParams& params) {
   std::lock_guard lock(mutex_);
   const ValueWindow window = params.window.value_or(default_window());
-  // The histogram reads the magnitudes anyway: g_max from them rather than from two more passes.
-  if (!params.gradient_max && !gradient_max_.contains(kDefaultGradientPercentile)) magnitude_field_locked({});
   const double g_max = params.gradient_max ? *params.gradient_max : gradient_max_locked(kDefaultGradientPercentile);
   const auto key = std::make_tuple(params.value_bins, params.gradient_bins, window.lo, window.hi, g_max);
   if (auto it = histogram_2d_.find(key); it != histogram_2d_.end()) return it->second;
-  Histogram2D h = compute_histogram_2d(*volume_, magnitude_field_locked({}).magnitudes(), g_max, params.value_bins,
+  Histogram2D h = compute_histogram_2d(*volume_, magnitude_source_locked(), g_max, params.value_bins,
                                        params.gradient_bins, window);
   ++counts_.histogram_2d;
   return histogram_2d_.emplace(key, std::move(h)).first->second;
@@ -72,7 +70,7 @@ const ContourSpectrum& VolumeAnalysis::contour_spectrum(const Histogram1DParams&
   const auto key = std::make_tuple(params.bins, window.lo, window.hi);
   if (auto it = contour_spectrum_.find(key); it != contour_spectrum_.end()) return it->second;
   const Histogram1D& h = histogram_1d_locked({.bins = params.bins, .window = window});
-  ContourSpectrum s = compute_contour_spectrum(*volume_, magnitude_field_locked({}).magnitudes(), h);
+  ContourSpectrum s = compute_contour_spectrum(*volume_, magnitude_source_locked(), h);
   ++counts_.contour_spectrum;
   return contour_spectrum_.emplace(key, std::move(s)).first->second;
 }
@@ -140,6 +138,17 @@ const GradientField& VolumeAnalysis::gradient_locked(const std::function<void(do
     ++counts_.gradient;
   }
   return *gradient_;
+}
+
+MagnitudeSource VolumeAnalysis::magnitude_source() {
+  std::lock_guard lock(mutex_);
+  return magnitude_source_locked();
+}
+
+MagnitudeSource VolumeAnalysis::magnitude_source_locked() const {
+  if (gradient_) return gradient_->magnitudes();
+  if (magnitudes_only_) return magnitudes_only_->magnitudes();
+  return MagnitudeSource::computed_from(*volume_);
 }
 
 const GradientField& VolumeAnalysis::magnitude_field_locked(const std::function<void(double)>& progress) {

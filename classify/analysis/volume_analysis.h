@@ -17,6 +17,7 @@
 #include "classify/analysis/contour_spectrum.h"
 #include "classify/analysis/gradient.h"
 #include "classify/analysis/histogram.h"
+#include "classify/analysis/magnitude_source.h"
 #include "classify/large_array.h"
 #include "classify/volume.h"
 
@@ -50,6 +51,11 @@ class VolumeAnalysis {
   // |grad f| per voxel: the full field's when it exists, else a magnitudes-only field (a quarter
   // of the memory), which is all that g_max and the histograms need.
   std::span<const float> gradient_magnitudes(const std::function<void(double)>& progress = {});
+  // Where the 2D histogram, the contour spectrum and probing read |grad f|: the magnitudes
+  // above when they are held (someone asked for them), else computed from the volume as read
+  // (no 4 bytes a voxel held, a gradient pass per reader instead). Valid while this lives and
+  // until release_gradient_data.
+  MagnitudeSource magnitude_source();
   // g_max: the `percentile`-th percentile of |grad f| (see GradientField::percentile): from the
   // magnitudes when they are held, else streamed (classify/analysis/gradient_percentile.h, the
   // same number) without keeping them.
@@ -68,8 +74,9 @@ class VolumeAnalysis {
 
   const Histogram1D& histogram_1d(const Histogram1DParams& params = {});
   const Histogram2D& histogram_2d(const Histogram2DParams& params = {});
-  // Over the bins and window of histogram_1d(params), from the gradient magnitudes this keeps
-  // (computed first if need be). Cached per bins and window, and kept by release_gradient_data.
+  // Over the bins and window of histogram_1d(params), with |grad f| from magnitude_source().
+  // Cached per bins and window, and kept by release_gradient_data. histogram_2d reads
+  // magnitude_source() too.
   const ContourSpectrum& contour_spectrum(const Histogram1DParams& params = {});
 
   // The y axis of a multivariate 2D TF (classify/analysis/y_axis.h): a second volume on this
@@ -95,6 +102,7 @@ class VolumeAnalysis {
  private:
   const GradientField& gradient_locked(const std::function<void(double)>& progress);
   const GradientField& magnitude_field_locked(const std::function<void(double)>& progress);
+  MagnitudeSource magnitude_source_locked() const;
   double gradient_max_locked(double percentile);
   const Histogram1D& histogram_1d_locked(const Histogram1DParams& params);
   const LargeArray<float>& normalized_gradient_locked(double g_max);

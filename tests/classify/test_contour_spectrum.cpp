@@ -191,6 +191,7 @@ TEST(ContourSpectrum, ADegenerateWindowHasNoAreaAndMismatchedInputsAreRefused) {
 
 TEST(ContourSpectrum, VolumeAnalysisComputesItOnceFromTheMagnitudesItKeeps) {
   VolumeAnalysis analysis(distance_field({16, 16, 16}, {1.0, 1.0, 1.0}, 8.0));
+  analysis.gradient_magnitudes();  // held: the spectra and the 2D histogram read them
   const ContourSpectrum& a = analysis.contour_spectrum({.bins = 32, .window = ValueWindow{0.0, 8.0}});
   const ContourSpectrum& b = analysis.contour_spectrum({.bins = 32, .window = ValueWindow{0.0, 8.0}});
   EXPECT_EQ(&a, &b);

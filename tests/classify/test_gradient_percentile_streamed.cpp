@@ -122,8 +122,11 @@ TEST(StreamedGradientPercentile, VolumeAnalysisStreamsWithoutKeepingMagnitudes) 
   EXPECT_EQ(a.gradient_max(), kept);
   EXPECT_EQ(a.compute_counts().gradient_magnitudes, 0);  // no magnitude field was made
   EXPECT_EQ(a.compute_counts().gradient_max, 1);
-  // Once held (a histogram), the magnitudes serve another percentile with the same numbers.
+  // A histogram computes its magnitudes as it reads them; once held, they serve another
+  // percentile with the same numbers.
   a.histogram_2d();
+  EXPECT_EQ(a.compute_counts().gradient_magnitudes, 0);
+  a.gradient_magnitudes();
   EXPECT_EQ(a.compute_counts().gradient_magnitudes, 1);
   EXPECT_EQ(a.gradient_max(50.0), streamed_gradient_percentile(v, 50.0));
 }
