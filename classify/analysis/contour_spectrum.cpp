@@ -53,14 +53,14 @@ GradientSums gradient_sums(const Volume& volume, const MagnitudeSource& source, 
         std::vector<float> computed(source.held() ? 0 : std::min(i1 - i0, kPiece));
         for (std::size_t p0 = i0; p0 < i1; p0 += kPiece) {  // pieces: a computed source's scratch stays small
           const std::size_t p1 = std::min(i1, p0 + kPiece);
-          const float* magnitudes = source.read(p0, p1 - p0, computed.data()) - p0;
+          const float* magnitudes = source.read(p0, p1 - p0, computed.data());  // voxel i at i - p0
           for (std::size_t i = p0; i < p1; ++i) {
             std::uint16_t code = 0;
             if constexpr (std::is_integral_v<T> && sizeof(T) <= 2)
               code = table[std::bit_cast<Bits<T>>(voxels[i])];
             else
               code = binner.code(static_cast<double>(voxels[i]) * scale + offset);
-            const float m = magnitudes[i];
+            const float m = magnitudes[i - p0];
             if (code < bins && std::isfinite(m)) {
               const std::size_t at = (i % kLanes) * bins + code;
               lanes.sum[at] += m;

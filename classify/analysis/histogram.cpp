@@ -214,10 +214,10 @@ void histogram_2d_stored_8bit(const Volume& volume, const MagnitudeSource& sourc
       count_pieces<CodeScratch<std::uint8_t>>(n, pairs + binner.codes(), piece_voxels(pairs), [&](std::size_t i0, std::size_t i1,
                                                                                              auto& local, auto& scratch) {
         std::uint8_t* code = scratch.codes.data();
-        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0)) - i0;
+        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0));  // voxel i at i - i0
         bool any_nan = false;
         for (std::size_t i = i0; i < i1; ++i) {
-          const std::uint16_t c = gradient_code(normalize(magnitudes[i]), gbins);
+          const std::uint16_t c = gradient_code(normalize(magnitudes[i - i0]), gbins);
           any_nan |= c == gbins;
           code[i - i0] = static_cast<std::uint8_t>(c);
         }
@@ -225,7 +225,7 @@ void histogram_2d_stored_8bit(const Volume& volume, const MagnitudeSource& sourc
         if (any_nan) {
           mask.create(1, static_cast<int>(i1 - i0), CV_8U);
           for (std::size_t i = i0; i < i1; ++i) {
-            const bool nan = std::isnan(magnitudes[i]);
+            const bool nan = std::isnan(magnitudes[i - i0]);
             mask.data[i - i0] = nan ? 0 : 255;
             if (nan) local[pairs + table[bits[i]]] += 1.0;
           }
@@ -252,9 +252,9 @@ void histogram_2d_codes(const Volume& volume, const MagnitudeSource& source, con
                                                [&](std::size_t i0, std::size_t i1, auto& local, auto& scratch) {
         std::uint16_t* gcode = scratch.g.data();
         std::uint16_t* vcode = scratch.value.data();
-        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0)) - i0;
+        const float* magnitudes = source.read(i0, i1 - i0, scratch.magnitudes(i1 - i0));  // voxel i at i - i0
         for (std::size_t i = i0; i < i1; ++i) {
-          gcode[i - i0] = gradient_code(normalize(magnitudes[i]), gbins);
+          gcode[i - i0] = gradient_code(normalize(magnitudes[i - i0]), gbins);
           if constexpr (kCountsStoredValues<T>)
             vcode[i - i0] = table[std::bit_cast<Bits<T>>(voxels[i])];
           else

@@ -8,9 +8,7 @@
 
 namespace tfwb {
 
-std::vector<std::array<float, 4>> preclassify(const SceneData& scene) { return *preclassify(scene, std::stop_token{}); }
-
-std::optional<std::vector<std::array<float, 4>>> preclassify(const SceneData& scene, std::stop_token stop) {
+std::vector<std::array<float, 4>> preclassify(const SceneData& scene) {
   if (!scene.volume) throw std::invalid_argument("preclassify: no volume");
   if (!scene.tf_1d && !scene.tf_2d) throw std::invalid_argument("preclassify: no transfer function");
   if (scene.tf_2d && !scene.gradients && !scene.y_axis)
@@ -21,7 +19,7 @@ std::optional<std::vector<std::array<float, 4>>> preclassify(const SceneData& sc
   std::vector<std::array<float, 4>> out(field.size());
   parallel_for(0, out.size(), [&](std::size_t lo, std::size_t hi) {
     float s[1024], y[1024];
-    for (std::size_t first = lo; first < hi && !stop.stop_requested(); first += std::size(s)) {
+    for (std::size_t first = lo; first < hi; first += std::size(s)) {
       const std::size_t n = std::min(std::size(s), hi - first);
       field.read(first, n, s);
       if (scene.tf_2d && scene.y_axis) scene.y_axis->read(first, n, y);  // the TF's second coordinate: y, not g
@@ -33,7 +31,6 @@ std::optional<std::vector<std::array<float, 4>>> preclassify(const SceneData& sc
       }
     }
   }, 1 << 15);
-  if (stop.stop_requested()) return std::nullopt;
   return out;
 }
 
