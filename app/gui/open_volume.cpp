@@ -40,8 +40,9 @@ LatestJobWorker<OpenVolumeResult>::Job open_job(std::string spec, std::optional<
     // Small volumes keep their magnitudes (4 bytes a voxel) for a new window's histogram and the
     // probe to read again; larger ones compute them where read (VolumeAnalysis::magnitude_source).
     if (holds_magnitudes(analysis->volume()))
-      analysis->gradient_magnitudes([&](double f) { progress->store(0.5 + 0.4 * std::clamp(f, 0.0, 1.0)); });
-    const double g = analysis->gradient_max();
+      analysis->gradient_magnitudes([&](double f) { progress->store(0.5 + 0.2 * std::clamp(f, 0.0, 1.0)); });
+    const double g = analysis->gradient_max();  // streamed (two gradient passes) above 256^3
+    progress->store(0.7);
     if (stop.stop_requested()) return std::nullopt;
     const ValueWindow w = window ? *window : analysis->default_window();
     analysis->histogram_2d({.value_bins = kDefaultHistogramBins,
