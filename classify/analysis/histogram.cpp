@@ -64,25 +64,23 @@ std::vector<double> count_pieces(std::size_t n, std::size_t size, std::size_t pi
 }
 
 // Per-worker code images for the pieces.
-template <class Code>
-struct CodeScratch {
-  explicit CodeScratch(std::size_t piece) : codes(piece) {}
-  LargeArray<Code> codes;
-  std::vector<float> computed;  // a piece's magnitudes where the source computes them
+// A piece's magnitudes where the source computes them (made on first use).
+struct MagnitudeScratch {
+  std::vector<float> computed;
   float* magnitudes(std::size_t n) {
     if (computed.size() < n) computed.resize(n);
     return computed.data();
   }
 };
 template <class Code>
-struct PairScratch {
+struct CodeScratch : MagnitudeScratch {
+  explicit CodeScratch(std::size_t piece) : codes(piece) {}
+  LargeArray<Code> codes;
+};
+template <class Code>
+struct PairScratch : MagnitudeScratch {
   explicit PairScratch(std::size_t piece) : g(piece), value(piece) {}
   LargeArray<Code> g, value;
-  std::vector<float> computed;
-  float* magnitudes(std::size_t n) {
-    if (computed.size() < n) computed.resize(n);
-    return computed.data();
-  }
 };
 
 // Adds cv::calcHist of `images` (channels 0..images.size()-1, each counted over [0, sizes[c])

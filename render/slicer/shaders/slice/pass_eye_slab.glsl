@@ -76,17 +76,19 @@ vec4 post_sub_slab(vec3 p, vec3 mid_mm, vec4 grad, vec3 shade_light, float d, ve
 #ifdef Y_AXIS
 float voxel_tf_y(ivec3 v, ivec3 n) { return texelFetch(y_axis_volume, v, 0).r * y_scale; }
 #elif defined(SHADER_GRADIENTS)
-// s at the voxels v - e and v + e clamped to the volume: their difference per voxel apart, times 2
-// (one-sided where v is on a border; 0 along a single voxel).
-float voxel_difference(ivec3 v, ivec3 e, int lo_i, int hi_i, ivec3 n) {
+// s at the voxels v - e and v + e (e a unit axis) clamped to the volume: their difference per
+// voxel apart, times 2 (one-sided where v is on a border; 0 along a single voxel). Written per
+// axis by the caller: a loop writing vector components through its index made llvmpipe's
+// compile of the 8-sub-slab shader take minutes.
+float voxel_difference(ivec3 v, ivec3 e, ivec3 n) {
   ivec3 lo = clamp(v - e, ivec3(0), n - 1), hi = clamp(v + e, ivec3(0), n - 1);
-  int span = hi_i - lo_i;
+  ivec3 apart = (hi - lo) * e;
+  int span = apart.x + apart.y + apart.z;
   return span > 0 ? (texelFetch(scalar_volume, hi, 0).r - texelFetch(scalar_volume, lo, 0).r) * (2.0 / float(span)) : 0.0;
 }
 float voxel_tf_y(ivec3 v, ivec3 n) {
-  ivec3 lo = clamp(v - 1, ivec3(0), n - 1), hi = clamp(v + 1, ivec3(0), n - 1);
-  vec3 d = vec3(voxel_difference(v, ivec3(1, 0, 0), lo.x, hi.x, n), voxel_difference(v, ivec3(0, 1, 0), lo.y, hi.y, n),
-                voxel_difference(v, ivec3(0, 0, 1), lo.z, hi.z, n));
+  vec3 d = vec3(voxel_difference(v, ivec3(1, 0, 0), n), voxel_difference(v, ivec3(0, 1, 0), n),
+                voxel_difference(v, ivec3(0, 0, 1), n));
   return min(length(d * gradient_factor), 1.0);
 }
 #else
